@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.25)
+project(rastertruth VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Every dependency is a Debian 12 package, found here; nothing is downloaded.
+find_package(glm REQUIRED)
+find_package(TBB REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(OpenImageIO REQUIRED)
+# Debian 12's OpenImageIO config names /usr/include/opencv4 as an include directory although OpenCV is only
+# an optional plugin dependency; without libopencv-dev that folder is absent and CMake refuses the target.
+get_target_property(_oiio_includes OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DIRECTORIES)
+list(FILTER _oiio_includes EXCLUDE REGEX "opencv4")
+set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_oiio_includes}")
+find_package(TinyGLTF REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Catch2 2 REQUIRED)
+
+# Warnings for project code only (dependencies are included as SYSTEM by their imported targets).
+add_library(rastertruth_warnings INTERFACE)
+target_compile_options(rastertruth_warnings INTERFACE -Wall -Wextra)
+
+# Version and commit, recorded in every report for reproducibility.
+execute_process(COMMAND git rev-parse --short=12 HEAD
+                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE RASTERTRUTH_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET)
+if(NOT RASTERTRUTH_COMMIT)
+  set(RASTERTRUTH_COMMIT "unknown")
+endif()
+
+add_subdirectory(core)
+add_subdirectory(raster)
+add_subdirectory(raytrace)
+add_subdirectory(compare)
+add_subdirectory(app)
+add_subdirectory(bench)
+
+enable_testing()
+add_subdirectory(tests)

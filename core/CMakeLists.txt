@@ -1,0 +1,21 @@
+add_library(rt_core STATIC
+  error.cpp
+  image.cpp
+  image_io.cpp
+  texture.cpp
+  scene.cpp
+  scene_load.cpp
+  scene_schema.cpp
+  scene_json.cpp
+  json_lines.cpp
+  shapes.cpp
+  gltf_load.cpp
+  gltf_scene.cpp
+  shading.cpp
+  effect_plan.cpp
+  camera_rays.cpp
+)
+target_include_directories(rt_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(rt_core
+  PUBLIC glm::glm nlohmann_json::nlohmann_json
+  PRIVATE rastertruth_warnings OpenImageIO::OpenImageIO TinyGLTF::TinyGLTF fmt::fmt TBB::tbb)

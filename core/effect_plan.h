@@ -1,0 +1,41 @@
+// EffectPlan: which of chapter 15's effects a scene calls for, derived once from the scene.
+// Nothing outside the plan is simulated; counters (below) prove it in tests.
+// Effect names: texture (15.1), normal_map (15.2), environment (15.3), projector (15.4),
+// reflection (15.5.1), shadow (15.5.2); each is added as its technique lands.
+#pragma once
+
+#include "core/scene.h"
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace rt {
+
+struct EffectPlan {
+    bool texture = false;  // some visible material samples a texture (15.1)
+
+    std::vector<std::string> names() const;  // e.g. {"texture"}; empty for an untextured scene
+};
+
+EffectPlan plan_effects(const Scene& scene);
+
+// What a renderer did, by name: "passes.main", "rays.primary", "triangles.rasterized", ...
+using Counters = std::map<std::string, std::uint64_t>;
+
+// Wall-clock time of one pass, milliseconds.
+struct PassTime {
+    std::string name;  // "main", "primary_rays", "bvh_build", ...
+    double ms = 0.0;
+};
+
+// What a renderer returns: the image with its AOVs, how long each pass took, and what it did.
+struct RenderResult {
+    Image image;
+    std::vector<PassTime> passes;
+    double total_ms = 0.0;
+    Counters counters;
+};
+
+} // namespace rt

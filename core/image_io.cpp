@@ -1,0 +1,290 @@
+// Image files through OpenImageIO (see image_io.h). Rows are top row first in files and in Image alike, so
+// nothing is flipped here.
+#include "core/image_io.h"
+
+#include "core/error.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <system_error>
+
+#include <unistd.h>
+
+namespace rt {
+
+namespace {
+
+namespace fs = std::filesystem;
+using OIIO::ImageInput;
+using OIIO::ImageOutput;
+using OIIO::ImageSpec;
+using OIIO::TypeDesc;
+
+// EXR header attribute that keeps each AOV's channel order ("depth:Z;normal:X,Y,Z"); OpenEXR itself stores
+// channels sorted by name.
+constexpr const char* aov_order_attribute = "rastertruth:aov_channels";
+
+std::string lower(std::string s) {
+    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return s;
+}
+
+std::string extension(const std::string& path) { return lower(fs::path(path).extension().string()); }
+
+// The temporary file a write goes to before it is renamed to `path`.
+std::string temp_path(const std::string& path) { return path + ".tmp-" + std::to_string(::getpid()); }
+
+void remove_quietly(const std::string& path) {
+    std::error_code ec;
+    fs::remove(path, ec);
+}
+
+// Renames the finished temporary file over `path`; removes it and throws when that fails.
+void commit_temp(const std::string& tmp, const std::string& path) {
+    std::error_code ec;
+    fs::rename(tmp, path, ec);
+    if (!ec) return;
+    remove_quietly(tmp);
+    throw InputError(path, "", "cannot write: " + ec.message());
+}
+
+// --- reading ---------------------------------------------------------------------------------------------
+
+bool names_linear_space(const std::string& colorspace) {
+    std::string cs = lower(colorspace);
+    return cs.find("linear") != std::string::npos || cs.rfind("lin_", 0) == 0 || cs == "acescg";
+}
+
+// True when integer data of this file are to be decoded from sRGB.
+bool decodes_srgb(const ImageSpec& spec, Decode decode) {
+    if (decode != Decode::linear || spec.format.is_floating_point()) return false;
+    return !names_linear_space(spec.get_string_attribute("oiio:ColorSpace"));
+}
+
+int channel_index(const ImageSpec& spec, const std::string& name) {
+    for (int c = 0; c < spec.nchannels; ++c)
+        if (spec.channelnames[std::size_t(c)] == name) return c;
+    return -1;
+}
+
+bool is_aov_channel(const std::string& name) { return name.find('.') != std::string::npos; }
+
+// Which file channels feed R, G, B and A (-1: missing). Grey images map one channel to all three.
+struct ColourChannels {
+    int r = -1, g = -1, b = -1, a = -1;
+};
+
+ColourChannels colour_channels(const ImageSpec& spec) {
+    ColourChannels m;
+    m.a = spec.alpha_channel >= 0 ? spec.alpha_channel : channel_index(spec, "A");
+    m.r = channel_index(spec, "R"), m.g = channel_index(spec, "G"), m.b = channel_index(spec, "B");
+    if (m.r >= 0 && m.g >= 0 && m.b >= 0) return m;
+    std::vector<int> plain;
+    for (int c = 0; c < spec.nchannels; ++c)
+        if (c != m.a && !is_aov_channel(spec.channelnames[std::size_t(c)])) plain.push_back(c);
+    if (plain.size() >= 3) m.r = plain[0], m.g = plain[1], m.b = plain[2];
+    else if (!plain.empty()) m.r = m.g = m.b = plain[0];
+    else m.r = m.g = m.b = -1;
+    return m;
+}
+
+float channel_value(const std::vector<float>& px, std::size_t base, int c, float missing) {
+    return c >= 0 ? px[base + std::size_t(c)] : missing;
+}
+
+void fill_rgba(Image& img, const std::vector<float>& px, int nch, const ColourChannels& m, bool srgb) {
+    auto colour = [&](std::size_t base, int c) {
+        float v = channel_value(px, base, c, 0.0f);
+        return srgb ? srgb_to_linear(v) : v;
+    };
+    for (std::size_t i = 0; i < img.pixel_count(); ++i) {
+        std::size_t base = i * std::size_t(nch);
+        img.rgba[i] = glm::vec4(colour(base, m.r), colour(base, m.g), colour(base, m.b),
+                                channel_value(px, base, m.a, 1.0f));
+    }
+}
+
+std::vector<std::string> split(const std::string& s, char sep) {
+    std::vector<std::string> parts;
+    for (std::size_t start = 0;;) {
+        std::size_t end = s.find(sep, start);
+        parts.push_back(s.substr(start, end == std::string::npos ? std::string::npos : end - start));
+        if (end == std::string::npos) return parts;
+        start = end + 1;
+    }
+}
+
+// AOV name -> its channel names in order: from our EXR attribute when present, else in file order.
+std::map<std::string, std::vector<std::string>> aov_layout(const ImageSpec& spec) {
+    std::map<std::string, std::vector<std::string>> layout;
+    std::string saved = spec.get_string_attribute(aov_order_attribute);
+    for (const std::string& entry : saved.empty() ? std::vector<std::string>{} : split(saved, ';')) {
+        std::size_t colon = entry.find(':');
+        if (colon != std::string::npos) layout[entry.substr(0, colon)] = split(entry.substr(colon + 1), ',');
+    }
+    if (!layout.empty()) return layout;
+    for (const std::string& name : spec.channelnames) {
+        std::size_t dot = name.rfind('.');
+        if (dot != std::string::npos) layout[name.substr(0, dot)].push_back(name.substr(dot + 1));
+    }
+    return layout;
+}
+
+void fill_aovs(Image& img, const ImageSpec& spec, const std::vector<float>& px) {
+    for (const auto& [aov_name, names] : aov_layout(spec)) {
+        std::vector<int> src;
+        for (const std::string& n : names) src.push_back(channel_index(spec, aov_name + "." + n));
+        if (std::find(src.begin(), src.end(), -1) != src.end()) continue;  // stale attribute: skip the AOV
+        Aov& aov = img.add_aov(aov_name, names);
+        for (std::size_t i = 0; i < img.pixel_count(); ++i)
+            for (std::size_t c = 0; c < src.size(); ++c)
+                aov.data[i * src.size() + c] = px[i * std::size_t(spec.nchannels) + std::size_t(src[c])];
+    }
+}
+
+std::unique_ptr<ImageInput> open_input(const std::string& path) {
+    if (!fs::exists(path)) throw InputError(path, "", "cannot read image: no such file");
+    ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);  // PNG: colour as stored, not multiplied by alpha
+    auto in = ImageInput::open(path, &config);
+    if (!in) throw InputError(path, "", "cannot read image: " + OIIO::geterror());
+    return in;
+}
+
+// --- writing ---------------------------------------------------------------------------------------------
+
+std::vector<std::string> exr_channel_names(const Image& image) {
+    std::vector<std::string> names{"R", "G", "B", "A"};
+    for (const auto& [name, aov] : image.aovs)
+        for (const std::string& ch : aov.channel_names) names.push_back(name + "." + ch);
+    return names;
+}
+
+std::string aov_order(const Image& image) {
+    std::string out;
+    for (const auto& [name, aov] : image.aovs) {
+        if (!out.empty()) out += ";";
+        out += name + ":";
+        for (std::size_t c = 0; c < aov.channel_names.size(); ++c) out += (c ? "," : "") + aov.channel_names[c];
+    }
+    return out;
+}
+
+// Interleaves RGBA and every AOV, pixel by pixel, in the order of exr_channel_names.
+std::vector<float> exr_pixels(const Image& image, int nch) {
+    std::vector<float> px(image.pixel_count() * std::size_t(nch));
+    for (std::size_t i = 0; i < image.pixel_count(); ++i) {
+        float* dst = &px[i * std::size_t(nch)];
+        for (int c = 0; c < 4; ++c) *dst++ = image.rgba[i][c];
+        for (const auto& [name, aov] : image.aovs)
+            for (int c = 0; c < aov.channels; ++c) *dst++ = aov.data[i * std::size_t(aov.channels) + std::size_t(c)];
+    }
+    return px;
+}
+
+unsigned char to_srgb8(float linear) {
+    float c = linear >= 0.0f ? std::min(linear, 1.0f) : 0.0f;  // also maps NaN to 0
+    return (unsigned char)std::lround(linear_to_srgb(c) * 255.0f);
+}
+
+// PNG is for looking at: opaque RGB, so background pixels (alpha 0 in the Image) show their colour.
+std::vector<unsigned char> png_pixels(const Image& image) {
+    std::vector<unsigned char> px(image.pixel_count() * 3);
+    for (std::size_t i = 0; i < image.pixel_count(); ++i)
+        for (int c = 0; c < 3; ++c) px[3 * i + std::size_t(c)] = to_srgb8(image.rgba[i][c]);
+    return px;
+}
+
+void check_aovs(const Image& image) {
+    for (const auto& [name, aov] : image.aovs) {
+        RT_CHECK(aov.channels == int(aov.channel_names.size()));
+        RT_CHECK(aov.data.size() == image.pixel_count() * std::size_t(aov.channels));
+    }
+}
+
+// Opens the format plugin chosen by the TARGET's extension on the temporary file, writes, closes.
+void write_pixels(const std::string& path, const std::string& tmp, const ImageSpec& spec, const void* data) {
+    auto out = ImageOutput::create(path);
+    if (!out) throw InputError(path, "", "cannot write: " + OIIO::geterror());
+    bool ok = out->open(tmp, spec) && out->write_image(spec.format, data) && out->close();
+    if (ok) return;
+    std::string why = out->geterror();
+    out.reset();
+    remove_quietly(tmp);
+    throw InputError(path, "", "cannot write: " + (why.empty() ? std::string("unknown error") : why));
+}
+
+void write_exr(const std::string& path, const std::string& tmp, const Image& image) {
+    std::vector<std::string> names = exr_channel_names(image);
+    ImageSpec spec(image.width, image.height, int(names.size()), TypeDesc::FLOAT);
+    spec.channelnames = names;
+    spec.alpha_channel = 3;
+    spec.attribute("compression", "zip");
+    spec.attribute(aov_order_attribute, aov_order(image));
+    std::vector<float> px = exr_pixels(image, spec.nchannels);
+    write_pixels(path, tmp, spec, px.data());
+}
+
+void write_png(const std::string& path, const std::string& tmp, const Image& image) {
+    ImageSpec spec(image.width, image.height, 3, TypeDesc::UINT8);
+    spec.attribute("oiio:ColorSpace", "sRGB");
+    std::vector<unsigned char> px = png_pixels(image);
+    write_pixels(path, tmp, spec, px.data());
+}
+
+} // namespace
+
+float srgb_to_linear(float c) {
+    return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
+}
+
+float linear_to_srgb(float c) {
+    return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
+}
+
+Image read_image(const std::string& path, Decode decode) {
+    auto in = open_input(path);
+    const ImageSpec& spec = in->spec();
+    std::vector<float> px(std::size_t(spec.width) * std::size_t(spec.height) * std::size_t(spec.nchannels));
+    if (!in->read_image(0, 0, 0, spec.nchannels, TypeDesc::FLOAT, px.data()))
+        throw InputError(path, "", "cannot read image: " + in->geterror());
+    Image img(spec.width, spec.height);
+    fill_rgba(img, px, spec.nchannels, colour_channels(spec), decodes_srgb(spec, decode));
+    fill_aovs(img, spec, px);
+    return img;
+}
+
+void write_image(const std::string& path, const Image& image) {
+    std::string ext = extension(path);
+    if (ext != ".exr" && ext != ".png")
+        throw InputError(path, "", "cannot write '" + ext + "' images; use .exr or .png");
+    RT_CHECK(image.width > 0 && image.height > 0 && image.pixel_count() == std::size_t(image.width) * std::size_t(image.height));
+    check_aovs(image);
+    std::string tmp = temp_path(path);
+    if (ext == ".exr") write_exr(path, tmp, image);
+    else write_png(path, tmp, image);
+    commit_temp(tmp, path);
+}
+
+void write_file_atomic(const std::string& path, const std::string& bytes) {
+    std::string tmp = temp_path(path);
+    {
+        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+        out.write(bytes.data(), std::streamsize(bytes.size()));
+        out.close();
+        if (!out) {
+            remove_quietly(tmp);
+            throw InputError(path, "", "cannot write: the file (or its temporary " + tmp + ") cannot be written");
+        }
+    }
+    commit_temp(tmp, path);
+}
+
+} // namespace rt

@@ -1,0 +1,31 @@
+// Image files through OpenImageIO: read PNG, JPEG, EXR, HDR (anything it reads); write EXR (float RGBA plus
+// every AOV as extra channels) and PNG (8-bit opaque RGB, sRGB-encoded, clamped to [0,1]; alpha is dropped so
+// that background pixels show their colour).
+// Writes are atomic: the file is written under a temporary name beside the target and renamed when complete,
+// so a failure never leaves a half-written file. Errors throw InputError naming the file.
+#pragma once
+
+#include "core/image.h"
+
+#include <string>
+
+namespace rt {
+
+enum class Decode {
+    linear,     // textures: 8- and 16-bit sRGB-tagged (or untagged) data are decoded from sRGB to linear
+    as_stored,  // comparison: the file's values as stored (as idiff reads them), scaled to [0,1] for integers
+};
+
+// Reads the first subimage. Missing channels: grey becomes RGB, missing alpha is 1.
+Image read_image(const std::string& path, Decode decode = Decode::linear);
+
+// Writes by extension: .exr (float32 RGBA with AOVs) or .png (sRGB 8-bit RGB). Other extensions throw InputError.
+void write_image(const std::string& path, const Image& image);
+
+// Writes `bytes` to `path` atomically (temporary name, then rename). Throws InputError on failure.
+void write_file_atomic(const std::string& path, const std::string& bytes);
+
+float srgb_to_linear(float c);
+float linear_to_srgb(float c);
+
+} // namespace rt

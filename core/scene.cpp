@@ -1,0 +1,22 @@
+#include "core/scene.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+namespace rt {
+
+glm::mat4 view_matrix(const Camera& c) {
+    return glm::lookAt(c.eye, c.target, c.up);
+}
+
+glm::mat4 projection_matrix(const Camera& c) {
+    float aspect = float(c.width) / float(c.height);
+    return glm::perspective(glm::radians(c.fov_y_deg), aspect, c.near, c.far);
+}
+
+std::size_t triangle_count(const Scene& s) {
+    std::size_t n = 0;
+    for (const Mesh& m : s.meshes) n += m.indices.size() / 3;
+    return n;
+}
+
+} // namespace rt

@@ -1,0 +1,115 @@
+// Scene: plain data, the output of loading and the input of everything else (STYLE.md habit 1).
+// Objects are linked by integer ids into the vectors of Scene.
+//
+// Space: world space is right-handed, y up; the camera looks down -z of its own frame (the chapter's
+// conventions). Lengths are in scene units, angles in degrees where the name says `_deg`.
+// All geometry is stored already transformed to world space and triangulated, so the rasterizer and the ray
+// tracer see exactly the same triangles.
+#pragma once
+
+#include "core/texture.h"
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace rt {
+
+struct Camera {
+    glm::vec3 eye{0.0f, 1.0f, 5.0f};
+    glm::vec3 target{0.0f, 0.0f, 0.0f};
+    glm::vec3 up{0.0f, 1.0f, 0.0f};
+    float fov_y_deg = 45.0f;  // vertical field of view, degrees, in (0, 180)
+    float near = 0.1f;        // distance to the near plane along the view direction, > 0
+    float far = 100.0f;       // distance to the far plane, > near
+    int width = 512;          // image size in pixels
+    int height = 512;
+};
+
+// Chapter 14's material: diffuse k_d (times the texture, when there is one), Blinn-Phong specular k_s with
+// exponent `shininess`, ambient = ambient_light * k_d. Colours are linear RGB.
+struct Material {
+    std::string name;
+    glm::vec3 diffuse{0.8f, 0.8f, 0.8f};
+    int diffuse_texture = -1;  // index into Scene::textures, -1 for none
+    Sampler sampler;           // how diffuse_texture is filtered and wrapped
+    glm::vec3 specular{0.0f};
+    float shininess = 32.0f;   // Blinn-Phong exponent, >= 0
+    bool double_sided = true;  // back faces are shaded with the flipped normal
+    // Later issues add: mirror (15.5.1), normal_texture (15.2).
+};
+
+// A triangle mesh in world space. normals and uvs are per vertex (same size as positions) or empty.
+struct Mesh {
+    std::string name;
+    std::vector<glm::vec3> positions;
+    std::vector<glm::vec3> normals;   // unit length, world space
+    std::vector<glm::vec2> uvs;       // texture space of texture.h (v = 0 at the image's top row)
+    std::vector<std::uint32_t> indices;  // 3 per triangle, counter-clockwise seen from the front
+    int material = 0;                 // index into Scene::materials
+    int object_id = 0;                // the scene object this mesh came from (AOV "object_id")
+};
+
+enum class LightType { point, spot, directional };  // KHR_lights_punctual's three kinds
+
+// A punctual light (KHR_lights_punctual semantics). Irradiance at a point at distance d:
+//   point, spot:  intensity * color / d^2  (spot: times the glTF cone falloff between inner and outer angle)
+//   directional:  intensity * color, arriving along `direction`
+struct Light {
+    std::string name;
+    LightType type = LightType::point;
+    glm::vec3 position{0.0f, 5.0f, 0.0f};    // world space; unused for directional
+    glm::vec3 direction{0.0f, -1.0f, 0.0f};  // unit, world space, the way the light travels; spot and directional
+    glm::vec3 color{1.0f};                   // linear RGB
+    float intensity = 25.0f;                 // point/spot: candela-like (irradiance at distance 1); directional: lux-like
+    float inner_cone_deg = 0.0f;             // spot: full intensity inside this angle from `direction`
+    float outer_cone_deg = 45.0f;            // spot: zero outside this angle
+    bool cast_shadows = false;               // used once shadow mapping (15.5.2) lands
+};
+
+enum class Interpolation { perspective, affine };  // section 15.1 / 13.3: varyings in screen space
+
+struct RasterParams {
+    Interpolation interpolation = Interpolation::perspective;
+    int tile_size = 32;  // pixels per side of a tile rendered by one task
+};
+
+struct TruthParams {
+    int max_depth = 1;  // ray recursion depth; 1 = primary rays only until reflections land
+};
+
+struct CompareParams {
+    float threshold = 1e-3f;    // a pixel is "over" when any RGB channel's |error| exceeds this (idiff's failthresh)
+    float heatmap_max = 0.1f;   // error mapped to the top of the heat map's colour scale, fixed per run
+};
+
+struct Scene {
+    std::string name;            // e.g. "fig15_1_basic_texturing"
+    std::string source_path;     // the file it was loaded from
+    Camera camera;
+    std::vector<Material> materials;
+    std::vector<Texture> textures;
+    std::vector<Mesh> meshes;
+    std::vector<std::string> object_names;  // by object_id
+    std::vector<Light> lights;
+    glm::vec3 ambient{0.05f};     // ambient light, linear RGB
+    glm::vec3 background{0.0f};  // colour of pixels that hit nothing
+    RasterParams raster;
+    TruthParams truth;
+    CompareParams compare;
+    nlohmann::json resolved;      // the fully resolved scene document (defaults and overrides), for reports
+};
+
+// View and projection matrices of the camera: GL conventions, clip space z in [-w, w].
+glm::mat4 view_matrix(const Camera& c);
+glm::mat4 projection_matrix(const Camera& c);
+inline glm::mat4 view_projection(const Camera& c) { return projection_matrix(c) * view_matrix(c); }
+
+std::size_t triangle_count(const Scene& s);
+
+} // namespace rt

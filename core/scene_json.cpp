@@ -1,0 +1,194 @@
+#include "core/scene_json.h"
+
+#include "core/error.h"
+#include "core/image_io.h"
+#include "core/scene_schema.h"
+#include "core/shapes.h"
+
+namespace rt {
+
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+glm::vec2 vec2_of(const json& j) { return {j[0].get<float>(), j[1].get<float>()}; }
+glm::vec3 vec3_of(const json& j) { return {j[0].get<float>(), j[1].get<float>(), j[2].get<float>()}; }
+std::string at_index(const char* list, std::size_t i) { return std::string(list) + "." + std::to_string(i); }
+
+Camera camera_of(const json& c) {
+    Camera cam;
+    cam.eye = vec3_of(c["eye"]);
+    cam.target = vec3_of(c["target"]);
+    cam.up = glm::normalize(vec3_of(c["up"]));
+    cam.fov_y_deg = c["fov_y_deg"].get<float>();
+    cam.near = c["near"].get<float>();
+    cam.far = c["far"].get<float>();
+    cam.width = c["width"].get<int>();
+    cam.height = c["height"].get<int>();
+    return cam;
+}
+
+std::string file_path(const SceneSource& source, const json& file) {
+    return (source.folder / fs::path(file.get<std::string>())).lexically_normal().string();
+}
+
+Texture image_texture(const json& t, const std::string& where, const SceneSource& source) {
+    try {
+        return make_texture(t["name"].get<std::string>(), read_image(file_path(source, t["file"]), Decode::linear));
+    } catch (const InputError& e) {
+        throw KeyError(where + ".file", e.what());
+    }
+}
+
+Texture texture_of(const json& t, const std::string& where, const SceneSource& source) {
+    if (t["type"] == "image") return image_texture(t, where, source);
+    glm::vec4 a(vec3_of(t["color_a"]), 1.0f), b(vec3_of(t["color_b"]), 1.0f);
+    return make_checkerboard(t["name"].get<std::string>(), t["resolution"].get<int>(), t["checks"].get<int>(), a, b);
+}
+
+Filter filter_of(const json& j) {
+    if (j == "nearest") return Filter::nearest;
+    if (j == "bilinear") return Filter::bilinear;
+    return Filter::trilinear;
+}
+
+Wrap wrap_of(const json& j) {
+    if (j == "clamp") return Wrap::clamp;
+    if (j == "mirror") return Wrap::mirror;
+    return Wrap::repeat;
+}
+
+int index_of_name(const json& list, const json& name) {
+    for (std::size_t i = 0; i < list.size(); ++i)
+        if (list[i]["name"] == name) return int(i);
+    return -1;
+}
+
+Material material_of(const json& m, const json& textures) {
+    Material mat;
+    mat.name = m["name"].get<std::string>();
+    mat.diffuse = vec3_of(m["diffuse"]);
+    mat.diffuse_texture = m["diffuse_texture"].is_null() ? -1 : index_of_name(textures, m["diffuse_texture"]);
+    mat.sampler = Sampler{filter_of(m["filter"]), wrap_of(m["wrap_u"]), wrap_of(m["wrap_v"])};
+    mat.specular = vec3_of(m["specular"]);
+    mat.shininess = m["shininess"].get<float>();
+    mat.double_sided = m["double_sided"].get<bool>();
+    return mat;
+}
+
+// Index of the material for objects without one, appended the first time it is needed.
+int default_material(Scene& scene) {
+    for (std::size_t i = 0; i < scene.materials.size(); ++i)
+        if (scene.materials[i].name == default_material_name) return int(i);
+    Material m;
+    m.name = default_material_name;
+    scene.materials.push_back(m);
+    return int(scene.materials.size() - 1);
+}
+
+Mesh builtin_mesh(const json& o) {
+    glm::vec2 uv_scale = vec2_of(o["uv_scale"]);
+    if (o["type"] == "plane") return make_plane(vec2_of(o["size"]), uv_scale, o["subdivisions"].get<int>());
+    if (o["type"] == "box") return make_box(vec3_of(o["size"]), uv_scale, o["subdivisions"].get<int>());
+    return make_sphere(o["radius"].get<float>(), o["segments"].get<int>(), o["rings"].get<int>(), uv_scale);
+}
+
+glm::mat4 matrix_of(const json& o) {
+    return object_matrix(vec3_of(o["translate"]), vec3_of(o["rotate_deg"]), vec3_of(o["scale"]));
+}
+
+const GltfAsset& gltf_asset(const json& o, const std::string& where, SceneSource& source) {
+    std::string path = fs::absolute(file_path(source, o["file"])).lexically_normal().string();
+    auto it = source.gltf_cache.find(path);
+    if (it != source.gltf_cache.end()) return it->second;
+    if (!fs::is_regular_file(path)) throw KeyError(where + ".file", "cannot read glTF file " + path + ": no such file");
+    return source.gltf_cache.emplace(path, load_gltf(path)).first->second;
+}
+
+// Appends the asset's textures and materials (named "<object>/<material>"); returns the first material's index.
+int add_gltf_materials(Scene& scene, const GltfAsset& asset, const std::string& object_name) {
+    int texture_base = int(scene.textures.size()), material_base = int(scene.materials.size());
+    scene.textures.insert(scene.textures.end(), asset.textures.begin(), asset.textures.end());
+    for (Material m : asset.materials) {
+        m.name = object_name + "/" + m.name;
+        if (m.diffuse_texture >= 0) m.diffuse_texture += texture_base;
+        scene.materials.push_back(m);
+    }
+    return material_base;
+}
+
+void add_gltf_object(Scene& scene, const json& o, int id, int override_material, SceneSource& source) {
+    const GltfAsset& asset = gltf_asset(o, at_index("objects", std::size_t(id)), source);
+    int base = override_material >= 0 ? 0 : add_gltf_materials(scene, asset, o["name"].get<std::string>());
+    glm::mat4 m = matrix_of(o);
+    for (Mesh mesh : asset.meshes) {
+        transform_mesh(mesh, m);
+        if (override_material >= 0) mesh.material = override_material;
+        else mesh.material = mesh.material >= 0 ? base + mesh.material : default_material(scene);
+        mesh.object_id = id;
+        scene.meshes.push_back(std::move(mesh));
+    }
+}
+
+void add_object(Scene& scene, const json& doc, std::size_t i, SceneSource& source) {
+    const json& o = doc["objects"][i];
+    int id = int(i);
+    scene.object_names.push_back(o["name"].get<std::string>());
+    int material = o["material"].is_null() ? -1 : index_of_name(doc["materials"], o["material"]);
+    if (o["type"] == "gltf") return add_gltf_object(scene, o, id, material, source);
+    Mesh mesh = builtin_mesh(o);
+    mesh.name = o["name"].get<std::string>();
+    transform_mesh(mesh, matrix_of(o));
+    mesh.material = material >= 0 ? material : default_material(scene);
+    mesh.object_id = id;
+    scene.meshes.push_back(std::move(mesh));
+}
+
+LightType light_type_of(const json& j) {
+    if (j == "spot") return LightType::spot;
+    if (j == "directional") return LightType::directional;
+    return LightType::point;
+}
+
+Light light_of(const json& l) {
+    Light light;
+    light.name = l["name"].get<std::string>();
+    light.type = light_type_of(l["type"]);
+    if (l.contains("position")) light.position = vec3_of(l["position"]);
+    if (l.contains("direction")) light.direction = glm::normalize(vec3_of(l["direction"]));
+    light.color = vec3_of(l["color"]);
+    light.intensity = l["intensity"].get<float>();
+    if (l.contains("inner_cone_deg")) light.inner_cone_deg = l["inner_cone_deg"].get<float>();
+    if (l.contains("outer_cone_deg")) light.outer_cone_deg = l["outer_cone_deg"].get<float>();
+    light.cast_shadows = l["cast_shadows"].get<bool>();
+    return light;
+}
+
+void read_params(Scene& scene, const json& doc) {
+    scene.raster.interpolation =
+        doc["raster"]["interpolation"] == "affine" ? Interpolation::affine : Interpolation::perspective;
+    scene.raster.tile_size = doc["raster"]["tile_size"].get<int>();
+    scene.truth.max_depth = doc["truth"]["max_depth"].get<int>();
+    scene.compare.threshold = doc["compare"]["threshold"].get<float>();
+    scene.compare.heatmap_max = doc["compare"]["heatmap_max"].get<float>();
+}
+
+} // namespace
+
+Scene build_scene(const nlohmann::json& doc, SceneSource& source) {
+    Scene scene;
+    scene.name = doc["name"].get<std::string>();
+    scene.camera = camera_of(doc["camera"]);
+    scene.ambient = vec3_of(doc["ambient"]);
+    scene.background = vec3_of(doc["background"]);
+    for (std::size_t i = 0; i < doc["textures"].size(); ++i)
+        scene.textures.push_back(texture_of(doc["textures"][i], at_index("textures", i), source));
+    for (const json& m : doc["materials"]) scene.materials.push_back(material_of(m, doc["textures"]));
+    for (std::size_t i = 0; i < doc["objects"].size(); ++i) add_object(scene, doc, i, source);
+    for (const json& l : doc["lights"]) scene.lights.push_back(light_of(l));
+    read_params(scene, doc);
+    return scene;
+}
+
+} // namespace rt

@@ -1,0 +1,469 @@
+// The scene document's schema as tables of fields (one table per section), and the walk that checks a
+// document against them and fills in the defaults. docs/scene-format.md documents the same tables.
+#include "core/scene_schema.h"
+
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <map>
+#include <set>
+#include <vector>
+
+namespace rt {
+
+namespace {
+
+using json = nlohmann::json;
+
+[[noreturn]] void fail(const std::string& path, const std::string& message) { throw KeyError(path, message); }
+
+std::string join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
+
+std::string number_text(double x) {
+    json j = x;
+    if (x == std::floor(x) && std::abs(x) < 1e15) j = (long long)x;
+    return j.dump();
+}
+
+// --- ranges ----------------------------------------------------------------------------------------------
+
+constexpr double inf = std::numeric_limits<double>::infinity();
+
+// An interval of allowed numbers; open ends exclude the bound.
+struct Range {
+    double lo = -inf, hi = inf;
+    bool lo_open = false, hi_open = false;
+
+    bool contains(double x) const {
+        return (lo_open ? x > lo : x >= lo) && (hi_open ? x < hi : x <= hi);
+    }
+    std::string text() const {
+        if (hi == inf) return std::string(lo_open ? "> " : ">= ") + number_text(lo);
+        if (lo == -inf) return std::string(hi_open ? "< " : "<= ") + number_text(hi);
+        return std::string("in ") + (lo_open ? "(" : "[") + number_text(lo) + ", " + number_text(hi) +
+               (hi_open ? ")" : "]");
+    }
+};
+
+const Range any_number{};
+const Range positive{0.0, inf, true, false};
+const Range non_negative{0.0, inf, false, false};
+Range closed(double lo, double hi) { return Range{lo, hi, false, false}; }
+
+void check_range(double x, const Range& r, const std::string& path) {
+    if (!r.contains(x)) fail(path, "must be " + r.text() + ", got " + number_text(x));
+}
+
+// --- checks of one value -----------------------------------------------------------------------------------
+
+// Checks (and may normalise) the value at `path`; throws KeyError.
+using Check = std::function<void(json& value, const std::string& path)>;
+
+Check real(Range r) {
+    return [r](json& v, const std::string& path) {
+        if (!v.is_number()) fail(path, "expected a number, got " + brief(v));
+        check_range(v.get<double>(), r, path);
+    };
+}
+
+std::string integer_noun(const Range& r) {
+    if (r.lo == 1 && !r.lo_open) return "a positive integer";
+    if (r.lo == 0 && !r.lo_open) return "a non-negative integer";
+    return "an integer";
+}
+
+bool is_integral(const json& v) {
+    if (v.is_number_integer()) return true;
+    if (!v.is_number_float()) return false;
+    double x = v.get<double>();
+    return std::isfinite(x) && x == std::floor(x) && std::abs(x) < 9e15;
+}
+
+Check integer(Range r) {
+    return [r](json& v, const std::string& path) {
+        if (!is_integral(v)) fail(path, "expected " + integer_noun(r) + ", got " + brief(v));
+        v = v.get<long long>();  // 256.0 -> 256
+        check_range(double(v.get<long long>()), r, path);
+    };
+}
+
+// A fixed-size array of numbers, each within `r`; `nonzero` rejects the zero vector (directions).
+Check vector_of(std::size_t n, Range r, bool nonzero = false) {
+    return [=](json& v, const std::string& path) {
+        bool numbers = v.is_array() && v.size() == n;
+        for (std::size_t i = 0; numbers && i < n; ++i) numbers = v[i].is_number();
+        if (!numbers) fail(path, "expected an array of " + std::to_string(n) + " numbers, got " + brief(v));
+        double length2 = 0.0;
+        for (std::size_t i = 0; i < n; ++i) {
+            check_range(v[i].get<double>(), r, join(path, std::to_string(i)));
+            length2 += v[i].get<double>() * v[i].get<double>();
+        }
+        if (nonzero && !(length2 > 0.0)) fail(path, "must not be the zero vector");
+    };
+}
+
+Check vec3() { return vector_of(3, any_number); }
+Check direction() { return vector_of(3, any_number, true); }
+Check color() { return vector_of(3, non_negative); }
+Check positive_vec(std::size_t n) { return vector_of(n, positive); }
+
+// Scale factors: any sign (a negative one mirrors), never 0.
+Check scale_factors() {
+    return [](json& v, const std::string& path) {
+        vector_of(3, any_number)(v, path);
+        for (std::size_t i = 0; i < 3; ++i)
+            if (v[i].get<double>() == 0.0) fail(join(path, std::to_string(i)), "must not be 0");
+    };
+}
+
+Check text() {
+    return [](json& v, const std::string& path) {
+        if (!v.is_string()) fail(path, "expected a string, got " + brief(v));
+    };
+}
+
+Check file_name() {
+    return [](json& v, const std::string& path) {
+        if (!v.is_string() || v.get<std::string>().empty()) fail(path, "expected a file name, got " + brief(v));
+    };
+}
+
+// A name referring to another entry (checked later by check_references), or null for none.
+Check optional_name() {
+    return [](json& v, const std::string& path) {
+        if (!v.is_null() && !v.is_string()) fail(path, "expected a name (string) or null, got " + brief(v));
+    };
+}
+
+Check flag() {
+    return [](json& v, const std::string& path) {
+        if (!v.is_boolean()) fail(path, "expected true or false, got " + brief(v));
+    };
+}
+
+std::string list(const std::vector<std::string>& items) {
+    std::string out;
+    for (const std::string& s : items) out += (out.empty() ? "" : ", ") + s;
+    return out;
+}
+
+Check one_of(std::vector<std::string> allowed) {
+    return [allowed](json& v, const std::string& path) {
+        if (!v.is_string()) fail(path, "expected one of " + list(allowed) + ", got " + brief(v));
+        for (const std::string& a : allowed)
+            if (v.get<std::string>() == a) return;
+        fail(path, "unknown value " + brief(v) + "; allowed: " + list(allowed));
+    };
+}
+
+// --- sections ------------------------------------------------------------------------------------------
+
+struct Field {
+    std::string key;
+    json fallback;         // the default when absent; null = stays null (optional, nothing to check)
+    Check check;
+    bool required = false;
+};
+using Fields = std::vector<Field>;
+
+Field opt(std::string key, json fallback, Check check) { return {std::move(key), std::move(fallback), std::move(check)}; }
+Field req(std::string key, Check check) { return {std::move(key), json(), std::move(check), true}; }
+
+std::vector<std::string> keys_of(const Fields& fields) {
+    std::vector<std::string> keys;
+    for (const Field& f : fields) keys.push_back(f.key);
+    return keys;
+}
+
+void expect_object(const json& v, const std::string& path, const std::string& what) {
+    if (!v.is_object()) fail(path, "expected " + what + " (a JSON object), got " + brief(v));
+}
+
+void reject_unknown_keys(const json& obj, const Fields& fields, const std::string& path, const std::string& what) {
+    std::vector<std::string> allowed = keys_of(fields);
+    for (const auto& [key, value] : obj.items()) {
+        bool known = false;
+        for (const std::string& a : allowed) known = known || a == key;
+        if (!known) fail(join(path, key), "unknown key in " + what + "; allowed keys: " + list(allowed));
+    }
+}
+
+void resolve_field(json& obj, const Field& f, const std::string& path) {
+    std::string p = join(path, f.key);
+    if (!obj.contains(f.key)) {
+        if (f.required) fail(p, "required key is missing");
+        obj[f.key] = f.fallback;
+    }
+    if (!obj[f.key].is_null() || f.required) f.check(obj[f.key], p);
+}
+
+void resolve_fields(json& obj, const Fields& fields, const std::string& path, const std::string& what) {
+    expect_object(obj, path, what);
+    reject_unknown_keys(obj, fields, path, what);
+    for (const Field& f : fields) resolve_field(obj, f, path);
+}
+
+// Checks across the keys of one section, run after its fields are resolved.
+using CrossCheck = std::function<void(const json& obj, const std::string& path)>;
+
+Check section(Fields fields, std::string what, CrossCheck cross = {}) {
+    return [=](json& v, const std::string& path) {
+        resolve_fields(v, fields, path, what);
+        if (cross) cross(v, path);
+    };
+}
+
+// An array whose elements are objects of several kinds told apart by their "type" key.
+struct TypedList {
+    std::string what;          // "object", "texture", "light"
+    std::string default_type;  // empty: "type" is required
+    Fields common;             // keys every type has (besides "type")
+    std::vector<std::pair<std::string, Fields>> types;  // type name -> its own keys
+    std::map<std::string, CrossCheck> cross;            // type name -> checks across its keys
+    bool auto_name = false;    // a missing "name" becomes "<type>_<index>"
+};
+
+std::vector<std::string> type_names(const TypedList& t) {
+    std::vector<std::string> names;
+    for (const auto& [name, fields] : t.types) names.push_back(name);
+    return names;
+}
+
+Field type_field(const TypedList& t) {
+    if (t.default_type.empty()) return req("type", one_of(type_names(t)));
+    return opt("type", t.default_type, one_of(type_names(t)));
+}
+
+Fields fields_of_type(const TypedList& t, const std::string& type) {
+    Fields fields = t.common;
+    fields.insert(fields.begin() + std::min<std::ptrdiff_t>(1, std::ptrdiff_t(fields.size())), type_field(t));
+    for (const auto& [name, own] : t.types)
+        if (name == type) fields.insert(fields.end(), own.begin(), own.end());
+    return fields;
+}
+
+void resolve_typed(json& v, const TypedList& t, std::size_t index, const std::string& path) {
+    expect_object(v, path, "a " + t.what);
+    resolve_field(v, type_field(t), path);
+    std::string type = v["type"].get<std::string>();
+    resolve_fields(v, fields_of_type(t, type), path, "a " + type + " " + t.what);
+    if (t.cross.count(type)) t.cross.at(type)(v, path);
+    if (t.auto_name && v["name"].is_null()) v["name"] = type + "_" + std::to_string(index);
+}
+
+Check array_of(std::function<void(json&, std::size_t, const std::string&)> element) {
+    return [element](json& v, const std::string& path) {
+        if (!v.is_array()) fail(path, "expected an array, got " + brief(v));
+        for (std::size_t i = 0; i < v.size(); ++i) element(v[i], i, join(path, std::to_string(i)));
+    };
+}
+
+Check typed_list(TypedList t) {
+    return array_of([t](json& v, std::size_t i, const std::string& p) { resolve_typed(v, t, i, p); });
+}
+
+Check section_list(Fields fields, std::string what) {
+    return array_of([=](json& v, std::size_t, const std::string& p) { resolve_fields(v, fields, p, what); });
+}
+
+// --- the tables ----------------------------------------------------------------------------------------
+
+double number_at(const json& obj, const char* key) { return obj.at(key).get<double>(); }
+
+bool same_vec3(const json& a, const json& b) {
+    for (std::size_t i = 0; i < 3; ++i)
+        if (a[i].get<double>() != b[i].get<double>()) return false;
+    return true;
+}
+
+void check_camera(const json& c, const std::string& path) {
+    if (!(number_at(c, "far") > number_at(c, "near")))
+        fail(join(path, "far"), "must be greater than near (" + number_text(number_at(c, "near")) + "), got " +
+                                    number_text(number_at(c, "far")));
+    if (same_vec3(c["eye"], c["target"])) fail(join(path, "target"), "must differ from eye");
+    double d[3], u[3], cross2 = 0.0;
+    for (std::size_t i = 0; i < 3; ++i)
+        d[i] = c["target"][i].get<double>() - c["eye"][i].get<double>(), u[i] = c["up"][i].get<double>();
+    for (int i = 0; i < 3; ++i) {
+        double x = d[(i + 1) % 3] * u[(i + 2) % 3] - d[(i + 2) % 3] * u[(i + 1) % 3];
+        cross2 += x * x;
+    }
+    if (!(cross2 > 0.0)) fail(join(path, "up"), "must not be parallel to the view direction (target - eye)");
+}
+
+Fields camera_fields() {
+    return {
+        opt("eye", {0.0, 1.0, 5.0}, vec3()),
+        opt("target", {0.0, 0.0, 0.0}, vec3()),
+        opt("up", {0.0, 1.0, 0.0}, direction()),
+        opt("fov_y_deg", 45.0, real(Range{0.0, 180.0, true, true})),
+        opt("near", 0.1, real(positive)),
+        opt("far", 100.0, real(positive)),
+        opt("width", 512, integer(closed(1, 16384))),
+        opt("height", 512, integer(closed(1, 16384))),
+    };
+}
+
+TypedList texture_list() {
+    TypedList t;
+    t.what = "texture";
+    t.common = {req("name", text())};
+    t.types = {
+        {"checkerboard",
+         {opt("resolution", 512, integer(closed(1, 16384))), opt("checks", 8, integer(closed(1, 16384))),
+          opt("color_a", {0.9, 0.9, 0.9}, color()), opt("color_b", {0.1, 0.1, 0.1}, color())}},
+        {"image", {req("file", file_name())}},
+    };
+    t.cross["checkerboard"] = [](const json& v, const std::string& path) {
+        if (number_at(v, "checks") > number_at(v, "resolution"))
+            fail(join(path, "checks"), "must be <= resolution (" + v["resolution"].dump() + "), got " + v["checks"].dump());
+    };
+    return t;
+}
+
+Fields material_fields() {
+    return {
+        req("name", text()),
+        opt("diffuse", {0.8, 0.8, 0.8}, color()),
+        opt("diffuse_texture", nullptr, optional_name()),
+        opt("filter", "trilinear", one_of({"trilinear", "bilinear", "nearest"})),
+        opt("wrap_u", "repeat", one_of({"repeat", "clamp", "mirror"})),
+        opt("wrap_v", "repeat", one_of({"repeat", "clamp", "mirror"})),
+        opt("specular", {0.0, 0.0, 0.0}, color()),
+        opt("shininess", 32.0, real(non_negative)),
+        opt("double_sided", true, flag()),
+    };
+}
+
+TypedList object_list() {
+    TypedList t;
+    t.what = "object";
+    t.auto_name = true;
+    t.common = {
+        opt("name", nullptr, optional_name()),
+        opt("material", nullptr, optional_name()),
+        opt("translate", {0.0, 0.0, 0.0}, vec3()),
+        opt("rotate_deg", {0.0, 0.0, 0.0}, vec3()),
+        opt("scale", {1.0, 1.0, 1.0}, scale_factors()),
+    };
+    Field uv_scale = opt("uv_scale", {1.0, 1.0}, vector_of(2, any_number));
+    Field subdivisions = opt("subdivisions", 1, integer(closed(1, 1024)));
+    t.types = {
+        {"plane", {opt("size", {10.0, 10.0}, positive_vec(2)), uv_scale, subdivisions}},
+        {"box", {opt("size", {1.0, 1.0, 1.0}, positive_vec(3)), uv_scale, subdivisions}},
+        {"sphere", {opt("radius", 1.0, real(positive)), opt("segments", 64, integer(closed(3, 4096))),
+                    opt("rings", 32, integer(closed(2, 4096))), uv_scale}},
+        {"gltf", {req("file", file_name())}},
+    };
+    return t;
+}
+
+TypedList light_list() {
+    TypedList t;
+    t.what = "light";
+    t.default_type = "point";
+    t.auto_name = true;
+    t.common = {
+        opt("name", nullptr, optional_name()),
+        opt("color", {1.0, 1.0, 1.0}, color()),
+        opt("intensity", 25.0, real(non_negative)),
+        opt("cast_shadows", false, flag()),
+    };
+    Field position = opt("position", {0.0, 5.0, 0.0}, vec3());
+    Field dir = opt("direction", {0.0, -1.0, 0.0}, direction());
+    t.types = {
+        {"point", {position}},
+        {"spot", {position, dir, opt("inner_cone_deg", 0.0, real(Range{0.0, 90.0, false, true})),
+                  opt("outer_cone_deg", 45.0, real(Range{0.0, 90.0, true, false}))}},
+        {"directional", {dir}},
+    };
+    t.cross["spot"] = [](const json& v, const std::string& path) {
+        if (number_at(v, "inner_cone_deg") > number_at(v, "outer_cone_deg"))
+            fail(join(path, "inner_cone_deg"), "must be <= outer_cone_deg (" + number_text(number_at(v, "outer_cone_deg")) +
+                                                   "), got " + number_text(number_at(v, "inner_cone_deg")));
+    };
+    return t;
+}
+
+Fields raster_fields() {
+    return {
+        opt("interpolation", "perspective", one_of({"perspective", "affine"})),
+        opt("tile_size", 32, integer(closed(1, 4096))),
+    };
+}
+
+Fields truth_fields() { return {opt("max_depth", 1, integer(closed(1, 64)))}; }
+
+Fields compare_fields() {
+    return {
+        opt("threshold", 1e-3, real(non_negative)),
+        opt("heatmap_max", 0.1, real(positive)),
+    };
+}
+
+Fields document_fields(const std::string& default_name) {
+    return {
+        opt("name", default_name, text()),
+        opt("description", "", text()),
+        opt("camera", json::object(), section(camera_fields(), "camera", check_camera)),
+        opt("ambient", {0.05, 0.05, 0.05}, color()),
+        opt("background", {0.0, 0.0, 0.0}, color()),
+        opt("textures", json::array(), typed_list(texture_list())),
+        opt("materials", json::array(), section_list(material_fields(), "a material")),
+        opt("objects", json::array(), typed_list(object_list())),
+        opt("lights", json::array(), typed_list(light_list())),
+        opt("raster", json::object(), section(raster_fields(), "raster")),
+        opt("truth", json::object(), section(truth_fields(), "truth")),
+        opt("compare", json::object(), section(compare_fields(), "compare")),
+    };
+}
+
+// --- references between sections -----------------------------------------------------------------------
+
+// Names of the entries of doc[list], checked to be unique.
+std::vector<std::string> unique_names(const json& doc, const std::string& list_key) {
+    std::vector<std::string> names;
+    std::map<std::string, std::size_t> first;
+    for (std::size_t i = 0; i < doc[list_key].size(); ++i) {
+        std::string name = doc[list_key][i]["name"].get<std::string>();
+        auto [it, inserted] = first.emplace(name, i);
+        if (!inserted)
+            fail(list_key + "." + std::to_string(i) + ".name",
+                 "duplicate name \"" + name + "\" (also " + list_key + "." + std::to_string(it->second) + ")");
+        names.push_back(name);
+    }
+    return names;
+}
+
+void check_reference(const json& v, const std::vector<std::string>& names, const std::string& what,
+                     const std::string& path) {
+    if (v.is_null()) return;
+    for (const std::string& n : names)
+        if (n == v.get<std::string>()) return;
+    fail(path, "unknown " + what + " " + brief(v) + "; defined: " + (names.empty() ? "none" : list(names)));
+}
+
+void check_references(const json& doc) {
+    std::vector<std::string> textures = unique_names(doc, "textures");
+    std::vector<std::string> materials = unique_names(doc, "materials");
+    for (std::size_t i = 0; i < doc["materials"].size(); ++i)
+        check_reference(doc["materials"][i]["diffuse_texture"], textures, "texture",
+                        "materials." + std::to_string(i) + ".diffuse_texture");
+    for (std::size_t i = 0; i < doc["objects"].size(); ++i)
+        check_reference(doc["objects"][i]["material"], materials, "material",
+                        "objects." + std::to_string(i) + ".material");
+}
+
+} // namespace
+
+std::string brief(const nlohmann::json& value) {
+    std::string s = value.dump();
+    return s.size() > 60 ? s.substr(0, 57) + "..." : s;
+}
+
+void resolve_scene_document(nlohmann::json& doc, const std::string& default_name) {
+    resolve_fields(doc, document_fields(default_name), "", "the scene document");
+    check_references(doc);
+}
+
+} // namespace rt

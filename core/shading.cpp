@@ -1,0 +1,70 @@
+#include "core/shading.h"
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace rt {
+
+namespace {
+
+struct Incidence {
+    glm::vec3 l{0.0f};  // unit direction from the point towards the light
+    glm::vec3 E{0.0f};  // irradiance on a surface facing the light, linear RGB
+};
+
+// glTF KHR_lights_punctual spot falloff: 1 inside the inner cone, 0 outside the outer, smooth in between.
+float spot_factor(const Light& light, glm::vec3 l) {
+    float cos_outer = std::cos(glm::radians(light.outer_cone_deg));
+    float cos_inner = std::cos(glm::radians(light.inner_cone_deg));
+    float cd = glm::dot(-l, light.direction);
+    float t = std::clamp((cd - cos_outer) / std::max(cos_inner - cos_outer, 1e-4f), 0.0f, 1.0f);
+    return t * t;
+}
+
+Incidence incidence(const Light& light, glm::vec3 position) {
+    glm::vec3 radiance = light.intensity * light.color;
+    if (light.type == LightType::directional) return {-light.direction, radiance};
+    glm::vec3 d = light.position - position;
+    float dist2 = std::max(glm::dot(d, d), 1e-12f);
+    glm::vec3 l = d / std::sqrt(dist2);
+    float falloff = light.type == LightType::spot ? spot_factor(light, l) : 1.0f;
+    return {l, radiance * (falloff / dist2)};
+}
+
+} // namespace
+
+glm::vec3 diffuse_albedo(const Scene& scene, const SurfacePoint& p) {
+    const Material& m = scene.materials[std::size_t(p.material)];
+    if (m.diffuse_texture < 0) return m.diffuse;
+    const Texture& tex = scene.textures[std::size_t(m.diffuse_texture)];
+    float lod = texture_lod(tex, p.duv_dx, p.duv_dy);
+    return m.diffuse * glm::vec3(sample(tex, m.sampler, p.uv, lod));
+}
+
+glm::vec3 face_forward(glm::vec3 n, glm::vec3 position, glm::vec3 eye) {
+    return glm::dot(n, eye - position) < 0.0f ? -n : n;
+}
+
+glm::vec3 shade(const Scene& scene, const SurfacePoint& p, glm::vec3 eye, std::span<const float> light_visibility) {
+    const Material& m = scene.materials[std::size_t(p.material)];
+    glm::vec3 kd = diffuse_albedo(scene, p);
+    glm::vec3 v = glm::normalize(eye - p.position);
+    glm::vec3 color = scene.ambient * kd;
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        float visibility = light_visibility.empty() ? 1.0f : light_visibility[i];
+        if (visibility <= 0.0f) continue;
+        Incidence in = incidence(scene.lights[i], p.position);
+        float n_dot_l = glm::dot(p.normal, in.l);
+        if (n_dot_l <= 0.0f) continue;
+        glm::vec3 h = glm::normalize(in.l + v);
+        float spec = std::pow(std::max(0.0f, glm::dot(p.normal, h)), m.shininess);
+        color += visibility * in.E * (kd * n_dot_l + m.specular * spec);
+    }
+    return color;
+}
+
+} // namespace rt

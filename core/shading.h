@@ -1,0 +1,39 @@
+// Chapter 14's shading, shared by both renderers so that their difference is only the approximation's.
+//   colour = ambient * k_d  +  sum over lights of  visibility * E * ( k_d max(0, n.l) + k_s max(0, n.h)^s [n.l > 0] )
+// with k_d = material diffuse times the texture at uv, E = intensity * colour / distance^2 (linear RGB),
+// h the half vector of l and v (Blinn-Phong). All vectors in world space, unit length.
+#pragma once
+
+#include "core/scene.h"
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include <span>
+
+namespace rt {
+
+// What a renderer found at one pixel: the visible surface point and its texture footprint.
+struct SurfacePoint {
+    glm::vec3 position{0.0f};  // world space
+    glm::vec3 normal{0.0f, 0.0f, 1.0f};  // unit shading normal, world space, already facing the viewer
+    glm::vec2 uv{0.0f};        // texture space (texture.h)
+    glm::vec2 duv_dx{0.0f};    // derivative of uv per pixel step in x (raster: 2x2 quads; truth: ray differentials)
+    glm::vec2 duv_dy{0.0f};    // derivative of uv per pixel step in y
+    int material = 0;
+    int object_id = 0;
+};
+
+// Diffuse colour k_d at the point: material diffuse times its texture (filtered with the material's sampler
+// at the LOD of the footprint), linear RGB.
+glm::vec3 diffuse_albedo(const Scene& scene, const SurfacePoint& p);
+
+// Flips a normal to face the viewer at `eye`; used for double-sided materials.
+glm::vec3 face_forward(glm::vec3 n, glm::vec3 position, glm::vec3 eye);
+
+// Shaded linear RGB radiance seen from `eye`. light_visibility holds one factor in [0,1] per scene light
+// (1 = unoccluded); empty means every light is visible (no shadow effect in the plan).
+glm::vec3 shade(const Scene& scene, const SurfacePoint& p, glm::vec3 eye,
+                std::span<const float> light_visibility = {});
+
+} // namespace rt

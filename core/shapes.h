@@ -1,0 +1,53 @@
+// Built-in shapes of the scene format (docs/scene-format.md) and the mesh operations scene loading needs.
+//
+// Shapes are tessellated in object space, centred on the origin, with unit normals and uvs in the texture
+// space of texture.h (v = 0 at the image's top row). Every face's texture appears unmirrored seen from the
+// front: u runs to the viewer's right, v downwards.
+//   plane:  in the xz plane, normal +y, size.x along x and size.y along z; u = 0 at x = -size.x/2,
+//           v = 0 at the far edge z = -size.y/2 (seen from above with -z up, the image is upright).
+//   box:    each face carries the whole texture (uv 0..1); side faces upright (v = 0 at +y), the top face
+//           has v = 0 at -z, the bottom face v = 0 at +z.
+//   sphere: u = longitude, 0 (and 1) at -z, 0.25 at -x, 0.5 at +z, 0.75 at +x; v = latitude, 0 at the
+//           north pole (+y), 1 at the south pole.
+// uv_scale multiplies the uvs (a texture then repeats uv_scale times with the repeat wrap mode).
+#pragma once
+
+#include "core/scene.h"
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+namespace rt {
+
+// (subdivisions + 1)^2 vertices, 2 * subdivisions^2 triangles.
+Mesh make_plane(glm::vec2 size, glm::vec2 uv_scale, int subdivisions);
+
+// 6 faces of (subdivisions + 1)^2 vertices each, 12 * subdivisions^2 triangles.
+Mesh make_box(glm::vec3 size, glm::vec2 uv_scale, int subdivisions);
+
+// (segments + 1) * (rings + 1) vertices (the seam and the poles repeated), 2 * segments * (rings - 1)
+// triangles (one per segment in each polar cap). segments >= 3, rings >= 2.
+Mesh make_sphere(float radius, int segments, int rings, glm::vec2 uv_scale);
+
+// Object to world: scale, then rotate about x, then y, then z (degrees, right-handed), then translate.
+glm::mat4 object_matrix(glm::vec3 translate, glm::vec3 rotate_deg, glm::vec3 scale);
+
+// Transforms positions by m and normals by the inverse transpose of its upper 3x3 (renormalised); when m
+// mirrors (negative determinant) the triangles' winding is reversed so that they stay counter-clockwise
+// seen from the front.
+void transform_mesh(Mesh& mesh, const glm::mat4& m);
+
+// Gives a mesh without normals flat ones: each triangle gets its own three vertices with its face normal
+// (what glTF 2.0 asks for when NORMAL is absent). Degenerate triangles get +z.
+void make_flat_normals(Mesh& mesh);
+
+// Axis-aligned bounds of positions in world space; empty when lo > hi.
+struct Bounds {
+    glm::vec3 lo{1e30f};
+    glm::vec3 hi{-1e30f};
+    bool empty() const { return lo.x > hi.x; }
+};
+void extend(Bounds& b, const Mesh& mesh);
+
+} // namespace rt

@@ -1,0 +1,159 @@
+#include "core/texture.h"
+
+#include "core/error.h"
+
+#include <glm/common.hpp>
+#include <glm/exponential.hpp>
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace rt {
+
+namespace {
+
+// One level of the mip chain: a 2x2 box filter of `src` (sizes halve, rounding down, at least 1).
+MipLevel downsample(const MipLevel& src) {
+    MipLevel dst;
+    dst.width = std::max(1, src.width / 2);
+    dst.height = std::max(1, src.height / 2);
+    dst.texels.resize(std::size_t(dst.width) * std::size_t(dst.height));
+    for (int j = 0; j < dst.height; ++j) {
+        for (int i = 0; i < dst.width; ++i) {
+            int i0 = std::min(2 * i, src.width - 1), i1 = std::min(2 * i + 1, src.width - 1);
+            int j0 = std::min(2 * j, src.height - 1), j1 = std::min(2 * j + 1, src.height - 1);
+            auto t = [&](int x, int y) { return src.texels[std::size_t(y) * std::size_t(src.width) + std::size_t(x)]; };
+            dst.texels[std::size_t(j) * std::size_t(dst.width) + std::size_t(i)] =
+                0.25f * (t(i0, j0) + t(i1, j0) + t(i0, j1) + t(i1, j1));
+        }
+    }
+    return dst;
+}
+
+void build_mip_chain(Texture& tex) {
+    while (tex.levels.back().width > 1 || tex.levels.back().height > 1)
+        tex.levels.push_back(downsample(tex.levels.back()));
+}
+
+// Bilinear filter within one level. uv in texture space; texel centres at (i + 0.5) / size.
+glm::vec4 bilinear(const Texture& tex, int level, glm::vec2 uv, const Sampler& s) {
+    const MipLevel& m = tex.levels[std::size_t(level)];
+    float x = uv.x * float(m.width) - 0.5f;
+    float y = uv.y * float(m.height) - 0.5f;
+    float x0 = std::floor(x), y0 = std::floor(y);
+    float fx = x - x0, fy = y - y0;
+    int i = int(x0), j = int(y0);
+    glm::vec4 top = glm::mix(fetch(tex, level, i, j, s), fetch(tex, level, i + 1, j, s), fx);
+    glm::vec4 bottom = glm::mix(fetch(tex, level, i, j + 1, s), fetch(tex, level, i + 1, j + 1, s), fx);
+    return glm::mix(top, bottom, fy);
+}
+
+glm::vec4 nearest(const Texture& tex, int level, glm::vec2 uv, const Sampler& s) {
+    const MipLevel& m = tex.levels[std::size_t(level)];
+    return fetch(tex, level, int(std::floor(uv.x * float(m.width))), int(std::floor(uv.y * float(m.height))), s);
+}
+
+// Keeps a coordinate finite and within a range where float -> int conversion is defined; a wrapped texture
+// repeats every 2^20 texels at most in practice, so the clamp never changes a sane lookup.
+glm::vec2 sanitize_uv(glm::vec2 uv) {
+    constexpr float limit = 1.0e6f;
+    if (!std::isfinite(uv.x)) uv.x = 0.0f;
+    if (!std::isfinite(uv.y)) uv.y = 0.0f;
+    return glm::clamp(uv, glm::vec2(-limit), glm::vec2(limit));
+}
+
+} // namespace
+
+Texture make_texture(const std::string& name, const Image& image) {
+    RT_CHECK(image.width > 0 && image.height > 0);
+    Texture tex;
+    tex.name = name;
+    tex.levels.push_back(MipLevel{image.width, image.height, image.rgba});
+    build_mip_chain(tex);
+    return tex;
+}
+
+Texture make_checkerboard(const std::string& name, int resolution, int checks, glm::vec4 color_a,
+                          glm::vec4 color_b) {
+    RT_CHECK(resolution > 0 && checks > 0);
+    Image image(resolution, resolution);
+    for (int y = 0; y < resolution; ++y) {
+        for (int x = 0; x < resolution; ++x) {
+            int cx = x * checks / resolution, cy = y * checks / resolution;
+            image.at(x, y) = ((cx + cy) % 2 == 0) ? color_a : color_b;
+        }
+    }
+    return make_texture(name, image);
+}
+
+int wrap_texel(int i, int size, Wrap wrap) {
+    switch (wrap) {
+    case Wrap::clamp:
+        return std::clamp(i, 0, size - 1);
+    case Wrap::mirror: {
+        int period = 2 * size;
+        int k = ((i % period) + period) % period;
+        return k < size ? k : period - 1 - k;
+    }
+    case Wrap::repeat:
+    default:
+        return ((i % size) + size) % size;
+    }
+}
+
+glm::vec4 fetch(const Texture& tex, int level, int i, int j, const Sampler& s) {
+    const MipLevel& m = tex.levels[std::size_t(level)];
+    int x = wrap_texel(i, m.width, s.wrap_u);
+    int y = wrap_texel(j, m.height, s.wrap_v);
+    return m.texels[std::size_t(y) * std::size_t(m.width) + std::size_t(x)];
+}
+
+glm::vec4 sample(const Texture& tex, const Sampler& s, glm::vec2 uv, float lod) {
+    RT_CHECK(!tex.levels.empty());
+    uv = sanitize_uv(uv);
+    switch (s.filter) {
+    case Filter::nearest:
+        return nearest(tex, 0, uv, s);
+    case Filter::bilinear:
+        return bilinear(tex, 0, uv, s);
+    case Filter::trilinear:
+    default: {
+        float max_level = float(tex.levels.size() - 1);
+        float l = std::isfinite(lod) ? std::clamp(lod, 0.0f, max_level) : 0.0f;
+        int l0 = int(std::floor(l));
+        int l1 = std::min(l0 + 1, int(max_level));
+        float f = l - float(l0);
+        glm::vec4 a = bilinear(tex, l0, uv, s);
+        return f > 0.0f ? glm::mix(a, bilinear(tex, l1, uv, s), f) : a;
+    }
+    }
+}
+
+float texture_lod(const Texture& tex, glm::vec2 duv_dx, glm::vec2 duv_dy) {
+    const MipLevel& m = tex.levels.front();
+    glm::vec2 size(float(m.width), float(m.height));
+    float rho = std::max(glm::length(duv_dx * size), glm::length(duv_dy * size));
+    if (!(rho > 0.0f) || !std::isfinite(rho)) return 0.0f;
+    return std::log2(rho);
+}
+
+const char* to_string(Filter f) {
+    switch (f) {
+    case Filter::nearest: return "nearest";
+    case Filter::bilinear: return "bilinear";
+    case Filter::trilinear: return "trilinear";
+    }
+    return "?";
+}
+
+const char* to_string(Wrap w) {
+    switch (w) {
+    case Wrap::repeat: return "repeat";
+    case Wrap::clamp: return "clamp";
+    case Wrap::mirror: return "mirror";
+    }
+    return "?";
+}
+
+} // namespace rt

@@ -1,0 +1,147 @@
+// Image files: EXR (float RGBA + AOVs) and PNG (8-bit sRGB) round trips, sRGB transfer functions, atomic
+// writes and their failures.
+#include "core/error.h"
+#include "core/image_io.h"
+#include "tests/core/temp_dir.h"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+using rt::test::TempDir;
+
+namespace {
+
+// A small image with values beyond [0, 1], a hole of alpha and three AOVs.
+rt::Image sample_image() {
+    rt::Image img(3, 2);
+    for (int y = 0; y < 2; ++y)
+        for (int x = 0; x < 3; ++x) img.at(x, y) = glm::vec4(0.1f * float(x), 2.5f - float(y), -0.25f, x == 1 ? 0.0f : 1.0f);
+    rt::Aov& depth = img.add_aov("depth", {"Z"});
+    for (std::size_t i = 0; i < depth.data.size(); ++i) depth.data[i] = 1.5f + float(i);
+    rt::Aov& normal = img.add_aov("normal", {"X", "Y", "Z"});
+    for (std::size_t i = 0; i < normal.data.size(); ++i) normal.data[i] = float(i % 3) - 1.0f + 0.125f * float(i);
+    rt::Aov& uv = img.add_aov("uv", {"V", "U"});  // deliberately not alphabetical
+    for (std::size_t i = 0; i < uv.data.size(); ++i) uv.data[i] = 0.01f * float(i);
+    return img;
+}
+
+} // namespace
+
+TEST_CASE("sRGB transfer functions match the standard's values", "[image_io]") {
+    CHECK(rt::srgb_to_linear(0.5f) == Approx(0.21404).epsilon(1e-4));
+    CHECK(rt::srgb_to_linear(0.0f) == 0.0f);
+    CHECK(rt::srgb_to_linear(1.0f) == Approx(1.0f));
+    CHECK(rt::srgb_to_linear(0.04045f) == Approx(0.0031308).epsilon(1e-3));  // the knee, both pieces agree
+    CHECK(rt::linear_to_srgb(0.21404f) == Approx(0.5).epsilon(1e-4));
+    CHECK(rt::linear_to_srgb(0.0031308f) == Approx(0.04045).epsilon(1e-3));
+    for (int i = 0; i <= 255; ++i) {
+        float c = float(i) / 255.0f;
+        CHECK(rt::linear_to_srgb(rt::srgb_to_linear(c)) == Approx(c).margin(1e-5));
+    }
+}
+
+TEST_CASE("EXR keeps float RGBA and every AOV exactly", "[image_io]") {
+    TempDir dir;
+    rt::Image img = sample_image();
+    std::string path = dir.file("out.exr");
+    rt::write_image(path, img);
+
+    for (rt::Decode decode : {rt::Decode::linear, rt::Decode::as_stored}) {
+        rt::Image back = rt::read_image(path, decode);  // float data: the same either way
+        REQUIRE(back.width == 3);
+        REQUIRE(back.height == 2);
+        for (std::size_t i = 0; i < img.pixel_count(); ++i) CHECK(back.rgba[i] == img.rgba[i]);
+        REQUIRE(back.aovs.size() == 3);
+        for (const auto& [name, aov] : img.aovs) {
+            REQUIRE(back.aovs.count(name) == 1);
+            CHECK(back.aovs[name].channel_names == aov.channel_names);
+            CHECK(back.aovs[name].data == aov.data);
+        }
+    }
+}
+
+TEST_CASE("PNG round trip is within 1/255 after sRGB encoding, clamped, opaque", "[image_io]") {
+    TempDir dir;
+    rt::Image img(4, 1);
+    img.at(0, 0) = {0.0f, 0.21404f, 1.0f, 1.0f};
+    img.at(1, 0) = {0.001f, 0.5f, 0.9f, 0.5f};
+    img.at(2, 0) = {2.0f, -1.0f, 0.05f, 0.0f};  // clamped to [0, 1]; colour kept where alpha is 0
+    img.at(3, 0) = {0.3f, 0.7f, 0.02f, 1.0f};
+    std::string path = dir.file("out.png");
+    rt::write_image(path, img);
+
+    rt::Image stored = rt::read_image(path, rt::Decode::as_stored);
+    rt::Image linear = rt::read_image(path, rt::Decode::linear);
+    for (int x = 0; x < 4; ++x) {
+        for (int c = 0; c < 3; ++c) {
+            float expected = rt::linear_to_srgb(std::clamp(img.at(x, 0)[c], 0.0f, 1.0f));
+            CHECK(stored.at(x, 0)[c] == Approx(expected).margin(0.5 / 255.0 + 1e-6));
+            CHECK(rt::linear_to_srgb(linear.at(x, 0)[c]) == Approx(expected).margin(1.0 / 255.0));
+        }
+        CHECK(stored.at(x, 0).a == 1.0f);  // PNG is for looking at: written opaque RGB
+    }
+    CHECK(stored.at(1, 0).g == Approx(188.0 / 255.0));  // linear 0.5 is sRGB 0.7354, stored as 188
+    CHECK(stored.at(2, 0).b > 0.0f);                    // colour kept where alpha is 0 (background shows)
+}
+
+TEST_CASE("Grey images become RGB with alpha 1, 8-bit data decoded from sRGB", "[image_io]") {
+    TempDir dir;
+    std::string path = dir.write("grey.pgm", "P2\n3 1\n255\n0 128 255\n");
+    rt::Image img = rt::read_image(path, rt::Decode::linear);
+    REQUIRE(img.width == 3);
+    CHECK(img.at(0, 0) == glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+    float mid = rt::srgb_to_linear(128.0f / 255.0f);
+    CHECK(img.at(1, 0).r == Approx(mid));
+    CHECK(img.at(1, 0).g == Approx(mid));
+    CHECK(img.at(1, 0).b == Approx(mid));
+    CHECK(img.at(1, 0).a == 1.0f);
+    CHECK(rt::read_image(path, rt::Decode::as_stored).at(1, 0).r == Approx(128.0f / 255.0f));
+}
+
+TEST_CASE("Writes are atomic and leave no temporary file", "[image_io]") {
+    TempDir dir;
+    rt::write_image(dir.file("a.png"), sample_image());
+    rt::write_image(dir.file("a.exr"), sample_image());
+    rt::write_file_atomic(dir.file("report.json"), "{\"ok\": true}\n");
+    rt::write_file_atomic(dir.file("report.json"), "{\"ok\": false}\n");  // replaces
+    CHECK(dir.entries() == std::vector<std::string>{"a.exr", "a.png", "report.json"});
+    std::ifstream in(dir.file("report.json"));
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    CHECK(text == "{\"ok\": false}\n");
+}
+
+TEST_CASE("A failed write throws InputError naming the file and leaves nothing behind", "[image_io]") {
+    TempDir dir;
+    dir.write("blocker", "a file where a directory would have to be");
+    for (const char* name : {"blocker/out.png", "blocker/out.exr", "blocker/report.txt"}) {
+        std::string path = dir.file(name);
+        try {
+            if (std::string(name).ends_with(".txt")) rt::write_file_atomic(path, "text");
+            else rt::write_image(path, sample_image());
+            FAIL("no exception for " << path);
+        } catch (const rt::InputError& e) {
+            CHECK(e.file == path);
+        }
+    }
+    // A target that cannot be replaced (a non-empty directory): the temporary file is removed again.
+    std::filesystem::create_directories(dir.file("taken/inside"));
+    CHECK_THROWS_AS(rt::write_file_atomic(dir.file("taken"), "text"), rt::InputError);
+    CHECK_THROWS_AS(rt::write_image(dir.file("taken.png/x"), sample_image()), rt::InputError);
+    CHECK(dir.entries() == std::vector<std::string>{"blocker", "taken"});
+}
+
+TEST_CASE("Unsupported extensions and missing files are the user's errors", "[image_io]") {
+    TempDir dir;
+    CHECK_THROWS_AS(rt::write_image(dir.file("out.jpg"), sample_image()), rt::InputError);
+    CHECK(dir.entries().empty());
+    try {
+        rt::read_image(dir.file("missing.png"));
+        FAIL("no exception");
+    } catch (const rt::InputError& e) {
+        CHECK(e.file == dir.file("missing.png"));
+        CHECK_THAT(e.what(), Catch::Contains("no such file"));
+    }
+    std::string junk = dir.write("junk.png", "not a png at all");
+    CHECK_THROWS_AS(rt::read_image(junk), rt::InputError);
+}

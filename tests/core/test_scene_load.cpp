@@ -1,0 +1,396 @@
+// Scene JSON: defaults, --set overrides, built-in shapes, transforms, and every kind of bad input with its
+// key path, message and line.
+#include "core/error.h"
+#include "core/scene_load.h"
+#include "tests/core/temp_dir.h"
+#include "tests/shared_data.h"
+
+#include <catch2/catch.hpp>
+
+#include <glm/geometric.hpp>
+
+#include <functional>
+
+using Catch::Contains;
+using rt::test::TempDir;
+
+namespace {
+
+rt::Scene load_text(const TempDir& dir, const std::string& text, const std::vector<std::string>& sets = {}) {
+    std::vector<rt::Override> overrides;
+    for (const std::string& s : sets) overrides.push_back(rt::parse_override(s));
+    return rt::load_scene(dir.write("scene.json", text), overrides);
+}
+
+rt::InputError input_error(const std::function<void()>& f) {
+    try {
+        f();
+    } catch (const rt::InputError& e) {
+        return e;
+    }
+    FAIL("expected an InputError");
+    throw std::logic_error("unreachable");
+}
+
+rt::InputError load_error(const TempDir& dir, const std::string& text, const std::vector<std::string>& sets = {}) {
+    return input_error([&] { load_text(dir, text, sets); });
+}
+
+// Front face normal of triangle t from its winding (counter-clockwise seen from the front).
+glm::vec3 winding_normal(const rt::Mesh& m, std::size_t t) {
+    glm::vec3 a = m.positions[m.indices[3 * t]], b = m.positions[m.indices[3 * t + 1]], c = m.positions[m.indices[3 * t + 2]];
+    return glm::normalize(glm::cross(b - a, c - a));
+}
+
+// Every triangle's winding agrees with its vertices' normals.
+void check_winding_matches_normals(const rt::Mesh& m) {
+    for (std::size_t t = 0; t < m.indices.size() / 3; ++t)
+        CHECK(glm::dot(winding_normal(m, t), m.normals[m.indices[3 * t]]) > 0.5f);
+}
+
+glm::vec3 centre(const rt::Mesh& m) {
+    glm::vec3 lo(1e30f), hi(-1e30f);
+    for (const glm::vec3& p : m.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+    return 0.5f * (lo + hi);
+}
+
+const char* shapes_scene = R"({
+  "objects": [
+    {"type": "plane", "size": [4, 2], "subdivisions": 2, "uv_scale": [2, 1]},
+    {"type": "box", "size": [1, 2, 3]},
+    {"type": "sphere", "radius": 2, "segments": 8, "rings": 4}
+  ]
+})";
+
+} // namespace
+
+TEST_CASE("An empty document gets every default", "[scene]") {
+    TempDir dir;
+    rt::Scene s = load_text(dir, "{}");
+    CHECK(s.name == "scene");  // the file's stem
+    CHECK(s.camera.width == 512);
+    CHECK(s.camera.height == 512);
+    CHECK(s.camera.fov_y_deg == 45.0f);
+    CHECK(s.camera.eye == glm::vec3(0, 1, 5));
+    CHECK(s.raster.interpolation == rt::Interpolation::perspective);
+    CHECK(s.raster.tile_size == 32);
+    CHECK(s.truth.max_depth == 1);
+    CHECK(s.compare.threshold == Approx(1e-3));
+    CHECK(s.ambient == glm::vec3(0.05f));
+    CHECK(s.meshes.empty());
+    CHECK(s.lights.empty());
+    CHECK(s.source_path == dir.file("scene.json"));
+    // The resolved document holds every key with its default.
+    CHECK(s.resolved["camera"]["width"] == 512);
+    CHECK(s.resolved["camera"]["near"] == 0.1);
+    CHECK(s.resolved["raster"]["interpolation"] == "perspective");
+    CHECK(s.resolved["compare"]["heatmap_max"] == 0.1);
+    CHECK(s.resolved["objects"] == nlohmann::json::array());
+}
+
+TEST_CASE("Defaults inside objects, materials, textures and lights", "[scene]") {
+    TempDir dir;
+    rt::Scene s = load_text(dir, R"({
+      "textures": [{"name": "c", "type": "checkerboard", "resolution": 16, "checks": 2, "color_a": [1, 0, 0], "color_b": [0, 0, 1]}],
+      "materials": [{"name": "m", "diffuse_texture": "c", "wrap_u": "clamp", "wrap_v": "mirror", "filter": "nearest"}],
+      "objects": [{"type": "box", "material": "m"}, {"type": "sphere", "name": "ball"}],
+      "lights": [{}, {"type": "spot", "direction": [0, 0, -2]}, {"type": "directional", "intensity": 3}]
+    })");
+    REQUIRE(s.textures.size() == 1);
+    REQUIRE(s.textures[0].levels[0].width == 16);
+    CHECK(s.textures[0].levels[0].texels[0] == glm::vec4(1, 0, 0, 1));   // texel (0, 0): color_a
+    CHECK(s.textures[0].levels[0].texels[8] == glm::vec4(0, 0, 1, 1));   // texel (8, 0): the next check
+    REQUIRE(s.materials.size() == 2);  // "m" and the default given to the sphere
+    CHECK(s.materials[0].diffuse_texture == 0);
+    CHECK(s.materials[0].sampler.filter == rt::Filter::nearest);
+    CHECK(s.materials[0].sampler.wrap_u == rt::Wrap::clamp);
+    CHECK(s.materials[0].sampler.wrap_v == rt::Wrap::mirror);
+    CHECK(s.materials[0].shininess == 32.0f);
+    CHECK(s.materials[1].name == "(default)");
+    CHECK(s.materials[1].diffuse_texture == -1);
+    REQUIRE(s.meshes.size() == 2);
+    CHECK(s.meshes[0].material == 0);
+    CHECK(s.meshes[1].material == 1);
+    CHECK(s.meshes[1].object_id == 1);
+    CHECK(s.object_names == std::vector<std::string>{"box_0", "ball"});
+    REQUIRE(s.lights.size() == 3);
+    CHECK(s.lights[0].type == rt::LightType::point);
+    CHECK(s.lights[0].name == "point_0");
+    CHECK(s.lights[0].position == glm::vec3(0, 5, 0));
+    CHECK(s.lights[0].intensity == 25.0f);
+    CHECK(s.lights[1].type == rt::LightType::spot);
+    CHECK(s.lights[1].direction == glm::vec3(0, 0, -1));  // normalised
+    CHECK(s.lights[1].outer_cone_deg == 45.0f);
+    CHECK(s.lights[2].type == rt::LightType::directional);
+    CHECK(s.lights[2].intensity == 3.0f);
+    CHECK(s.resolved["lights"][2]["direction"] == nlohmann::json({0.0, -1.0, 0.0}));
+}
+
+TEST_CASE("Overrides change the document before validation", "[scene][override]") {
+    TempDir dir;
+    rt::Scene s = load_text(dir, R"({"objects": [{"type": "box"}]})",
+                            {"camera.width=256", "raster.interpolation=affine", "objects.0.translate=[1,2,3]"});
+    CHECK(s.camera.width == 256);
+    CHECK(s.camera.height == 512);
+    CHECK(s.raster.interpolation == rt::Interpolation::affine);
+    REQUIRE(s.meshes.size() == 1);
+    CHECK(centre(s.meshes[0]).x == Approx(1.0f));
+    CHECK(centre(s.meshes[0]).y == Approx(2.0f));
+    CHECK(centre(s.meshes[0]).z == Approx(3.0f));
+    CHECK(s.resolved["camera"]["width"] == 256);
+    CHECK(s.resolved["raster"]["interpolation"] == "affine");
+    CHECK(s.resolved["objects"][0]["translate"] == nlohmann::json({1, 2, 3}));
+}
+
+TEST_CASE("parse_override splits at the first '=' and parses JSON when it can", "[override]") {
+    rt::Override o = rt::parse_override("camera.width=256");
+    CHECK(o.key_path == "camera.width");
+    CHECK(o.value == "256");
+    o = rt::parse_override(" name = a=b");
+    CHECK(o.key_path == "name");
+    CHECK(o.value == " a=b");
+    CHECK_THROWS_AS(rt::parse_override("camera.width"), rt::InputError);
+    CHECK_THROWS_AS(rt::parse_override("=3"), rt::InputError);
+
+    TempDir dir;
+    rt::Scene s = load_text(dir, "{}", {"name=fig 15.1"});
+    CHECK(s.name == "fig 15.1");  // not JSON: taken as a string
+}
+
+TEST_CASE("Built-in shapes: counts, normals, winding, uvs", "[scene][shapes]") {
+    TempDir dir;
+    rt::Scene s = load_text(dir, shapes_scene);
+    REQUIRE(s.meshes.size() == 3);
+    const rt::Mesh& plane = s.meshes[0];
+    CHECK(plane.positions.size() == 9);
+    CHECK(plane.indices.size() == 3 * 8);
+    for (const glm::vec3& n : plane.normals) CHECK(n == glm::vec3(0, 1, 0));
+    CHECK(plane.positions[0] == glm::vec3(-2, 0, -1));  // far-left corner (-x, -z) ...
+    CHECK(plane.uvs[0] == glm::vec2(0, 0));             // ... is the image's top-left
+    CHECK(plane.positions[8] == glm::vec3(2, 0, 1));
+    CHECK(plane.uvs[8] == glm::vec2(2, 1));             // times uv_scale
+    check_winding_matches_normals(plane);
+
+    const rt::Mesh& box = s.meshes[1];
+    CHECK(box.positions.size() == 24);
+    CHECK(box.indices.size() == 3 * 12);
+    for (std::size_t i = 0; i < box.positions.size(); ++i) {
+        CHECK(glm::length(box.normals[i]) == Approx(1.0f));
+        CHECK(glm::dot(box.normals[i], box.positions[i]) > 0.0f);  // outward
+        CHECK(box.uvs[i].x >= 0.0f);
+        CHECK(box.uvs[i].y <= 1.0f);
+    }
+    check_winding_matches_normals(box);
+    CHECK(box.positions[0] == glm::vec3(-0.5f, 1.0f, 1.5f));  // +z face: top-left seen from the front
+    CHECK(box.uvs[0] == glm::vec2(0, 0));
+
+    const rt::Mesh& sphere = s.meshes[2];
+    CHECK(sphere.positions.size() == 9 * 5);
+    CHECK(sphere.indices.size() == 3 * 2 * 8 * 3);
+    for (std::size_t i = 0; i < sphere.positions.size(); ++i) {
+        CHECK(glm::length(sphere.positions[i]) == Approx(2.0f));
+        CHECK(glm::distance(sphere.normals[i], sphere.positions[i] / 2.0f) == Approx(0.0f).margin(1e-5));
+    }
+    check_winding_matches_normals(sphere);
+    // u = 0.5, v = 0.5 (i = 4 of 8, j = 2 of 4) faces +z.
+    CHECK(sphere.uvs[2 * 9 + 4] == glm::vec2(0.5f, 0.5f));
+    CHECK(glm::distance(sphere.positions[2 * 9 + 4], glm::vec3(0, 0, 2)) == Approx(0.0f).margin(1e-5));
+    CHECK(glm::distance(sphere.positions[2 * 9 + 6], glm::vec3(2, 0, 0)) == Approx(0.0f).margin(1e-5));  // u = 0.75: +x
+}
+
+TEST_CASE("Object transform: scale, then rotate x, y, z, then translate; normals by the inverse transpose",
+          "[scene][shapes]") {
+    TempDir dir;
+    rt::Scene s = load_text(dir, R"({"objects": [
+        {"type": "box", "scale": [2, 1, 1], "rotate_deg": [0, 90, 0], "translate": [0, 0, 10]},
+        {"type": "sphere", "scale": [2, 1, 1], "segments": 16, "rings": 8},
+        {"type": "plane", "scale": [1, -1, 1]},
+        {"type": "box", "rotate_deg": [90, 90, 0]}
+    ]})");
+    REQUIRE(s.meshes.size() == 4);
+    glm::vec3 lo(1e30f), hi(-1e30f);
+    for (const glm::vec3& p : s.meshes[0].positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+    // x scaled to [-1, 1], then rotated +90 degrees about y: x -> -z.
+    CHECK(lo.x == Approx(-0.5f));
+    CHECK(hi.x == Approx(0.5f));
+    CHECK(lo.z == Approx(9.0f));
+    CHECK(hi.z == Approx(11.0f));
+    check_winding_matches_normals(s.meshes[0]);
+
+    // The ellipsoid x^2/4 + y^2 + z^2 = 1: its normal is along (x/4, y, z).
+    const rt::Mesh& e = s.meshes[1];
+    for (std::size_t i = 0; i < e.positions.size(); ++i) {
+        glm::vec3 p = e.positions[i];
+        glm::vec3 expected = glm::normalize(glm::vec3(p.x / 4.0f, p.y, p.z));
+        CHECK(glm::distance(e.normals[i], expected) == Approx(0.0f).margin(1e-4));
+    }
+    check_winding_matches_normals(e);
+
+    // A mirroring scale flips the normal and the winding together.
+    for (const glm::vec3& n : s.meshes[2].normals) CHECK(n == glm::vec3(0, -1, 0));
+    check_winding_matches_normals(s.meshes[2]);
+
+    // x first, then y: the +z face's normal goes (0,0,1) -> x 90 -> (0,-1,0) -> y 90 -> (0,-1,0);
+    // the +y face's normal goes (0,1,0) -> (0,0,1) -> (1,0,0).
+    const rt::Mesh& r = s.meshes[3];
+    CHECK(glm::distance(r.normals[0], glm::vec3(0, -1, 0)) == Approx(0.0f).margin(1e-5));
+    CHECK(glm::distance(r.normals[4 * 4], glm::vec3(1, 0, 0)) == Approx(0.0f).margin(1e-5));
+}
+
+TEST_CASE("The default scene of `rastertruth run` loads and is self-contained", "[scene]") {
+    rt::Scene s = rt::load_scene(rt::test::source_dir("scenes/fig15_1_basic_texturing.json"),
+                                 {rt::parse_override("camera.width=64"), rt::parse_override("camera.height=48")});
+    CHECK(s.name == "fig15_1_basic_texturing");
+    CHECK(s.camera.width == 64);
+    CHECK(s.camera.height == 48);
+    CHECK(s.meshes.size() >= 3);
+    CHECK(s.textures.size() >= 2);
+    CHECK(!s.lights.empty());
+    for (const rt::Mesh& m : s.meshes) {
+        CHECK(m.uvs.size() == m.positions.size());
+        CHECK(s.materials[std::size_t(m.material)].diffuse_texture >= 0);
+    }
+    CHECK(s.camera.eye.y < 1.5f);  // low camera: a grazing view of the ground
+}
+
+// --- bad input ---------------------------------------------------------------------------------------------
+
+TEST_CASE("A missing scene file", "[scene][errors]") {
+    TempDir dir;
+    rt::InputError e = input_error([&] { rt::load_scene(dir.file("nope.json")); });
+    CHECK(e.file == dir.file("nope.json"));
+    CHECK_THAT(e.what(), Contains("no such file"));
+}
+
+TEST_CASE("Malformed JSON names its line", "[scene][errors]") {
+    TempDir dir;
+    rt::InputError e = load_error(dir, "{\n  \"camera\": {\n    \"width\": 256,\n  },\n  \"ambient\": [0, 0, 0]\n}\n");
+    CHECK(e.file == dir.file("scene.json"));
+    CHECK(e.line == 4);  // the '}' after the trailing comma
+    CHECK_THAT(e.what(), Contains("malformed JSON"));
+    CHECK_THAT(e.what(), Contains("scene.json:4:"));
+
+    e = load_error(dir, "{\n\"name\": \"x\"\n\"camera\": {}}");
+    CHECK(e.line == 3);
+    e = load_error(dir, "[1, 2]");
+    CHECK_THAT(e.what(), Contains("expected the scene document"));
+}
+
+TEST_CASE("Comments are allowed in scene files", "[scene]") {
+    TempDir dir;
+    rt::Scene s = load_text(dir, "{\n  // the camera\n  \"camera\": {\"width\": 8} /* small */\n}\n");
+    CHECK(s.camera.width == 8);
+}
+
+TEST_CASE("Unknown keys name the key path, the line and the allowed keys", "[scene][errors]") {
+    TempDir dir;
+    rt::InputError e = load_error(dir, "{\n  \"camera\": {\n    \"widht\": 256\n  }\n}\n");
+    CHECK(e.key_path == "camera.widht");
+    CHECK(e.line == 3);
+    CHECK_THAT(e.what(), Contains("unknown key"));
+    CHECK_THAT(e.what(), Contains("fov_y_deg"));  // the allowed keys are listed
+
+    e = load_error(dir, "{\"objects\": [{\"type\": \"plane\"},\n {\"type\": \"sphere\",\n \"size\": [1, 1, 1]}]}");
+    CHECK(e.key_path == "objects.1.size");
+    CHECK(e.line == 3);
+    CHECK_THAT(e.what(), Contains("sphere object"));
+    CHECK_THAT(e.what(), Contains("radius"));
+
+    e = load_error(dir, "{\"shadows\": true}");
+    CHECK(e.key_path == "shadows");
+}
+
+TEST_CASE("Wrong types", "[scene][errors]") {
+    TempDir dir;
+    rt::InputError e = load_error(dir, "{\n\"camera\": {\"width\": \"abc\"}}");
+    CHECK(e.key_path == "camera.width");
+    CHECK(e.line == 2);
+    CHECK_THAT(e.what(), Contains("camera.width: expected a positive integer, got \"abc\""));
+    CHECK(load_error(dir, R"({"camera": {"width": 2.5}})").key_path == "camera.width");
+    CHECK(load_error(dir, R"({"camera": {"eye": [1, 2]}})").key_path == "camera.eye");
+    CHECK(load_error(dir, R"({"camera": []})").key_path == "camera");
+    CHECK(load_error(dir, R"({"objects": {}})").key_path == "objects");
+    CHECK(load_error(dir, R"({"materials": [{"name": "m", "double_sided": "yes"}]})").key_path == "materials.0.double_sided");
+    CHECK(load_error(dir, R"({"objects": [{}]})").key_path == "objects.0.type");  // required
+}
+
+TEST_CASE("Out-of-range values", "[scene][errors]") {
+    TempDir dir;
+    rt::InputError e = load_error(dir, R"({"camera": {"fov_y_deg": 200}})");
+    CHECK(e.key_path == "camera.fov_y_deg");
+    CHECK_THAT(e.what(), Contains("must be in (0, 180), got 200"));
+    CHECK(load_error(dir, R"({"camera": {"near": 0}})").key_path == "camera.near");
+    CHECK(load_error(dir, R"({"camera": {"near": 5, "far": 2}})").key_path == "camera.far");
+    CHECK(load_error(dir, R"({"camera": {"width": 0}})").key_path == "camera.width");
+    CHECK(load_error(dir, R"({"camera": {"height": 20000}})").key_path == "camera.height");
+    CHECK(load_error(dir, R"({"camera": {"eye": [0, 0, 0], "target": [0, 0, 0]}})").key_path == "camera.target");
+    CHECK(load_error(dir, R"({"camera": {"eye": [0, 5, 0]}})").key_path == "camera.up");  // parallel to the view
+    CHECK(load_error(dir, R"({"materials": [{"name": "m", "shininess": -1}]})").key_path == "materials.0.shininess");
+    CHECK(load_error(dir, R"({"ambient": [0, -1, 0]})").key_path == "ambient.1");
+    CHECK(load_error(dir, R"({"textures": [{"name": "t", "type": "checkerboard", "resolution": 0}]})").key_path ==
+          "textures.0.resolution");
+    CHECK(load_error(dir, R"({"objects": [{"type": "box", "scale": [1, 0, 1]}]})").key_path == "objects.0.scale.1");
+    CHECK(load_error(dir, R"({"lights": [{"type": "spot", "inner_cone_deg": 50, "outer_cone_deg": 40}]})").key_path ==
+          "lights.0.inner_cone_deg");
+}
+
+TEST_CASE("Unknown enum strings list the allowed values", "[scene][errors]") {
+    TempDir dir;
+    rt::InputError e = load_error(dir, R"({"materials": [{"name": "m", "filter": "cubic"}]})");
+    CHECK(e.key_path == "materials.0.filter");
+    CHECK_THAT(e.what(), Contains("unknown value \"cubic\"; allowed: trilinear, bilinear, nearest"));
+    e = load_error(dir, R"({"objects": [{"type": "cone"}]})");
+    CHECK(e.key_path == "objects.0.type");
+    CHECK_THAT(e.what(), Contains("plane, box, sphere, gltf"));
+    CHECK(load_error(dir, "{}", {"raster.interpolation=linear"}).key_path == "raster.interpolation");
+}
+
+TEST_CASE("References to unknown names", "[scene][errors]") {
+    TempDir dir;
+    rt::InputError e = load_error(dir, "{\"materials\": [{\"name\": \"floor\"}],\n"
+                                       " \"objects\": [{\"type\": \"box\", \"material\": \"floor\"},\n"
+                                       "   {\"type\": \"box\",\n    \"material\": \"nope\"}]}");
+    CHECK(e.key_path == "objects.1.material");
+    CHECK(e.line == 4);
+    CHECK_THAT(e.what(), Contains("unknown material \"nope\"; defined: floor"));
+    e = load_error(dir, R"({"materials": [{"name": "m", "diffuse_texture": "t"}]})");
+    CHECK(e.key_path == "materials.0.diffuse_texture");
+    e = load_error(dir, R"({"materials": [{"name": "m"}, {"name": "m"}]})");
+    CHECK(e.key_path == "materials.1.name");
+    CHECK_THAT(e.what(), Contains("duplicate"));
+}
+
+TEST_CASE("Overrides of unknown keys or indices are blamed on the override", "[scene][errors][override]") {
+    TempDir dir;
+    rt::InputError e = load_error(dir, R"({"objects": [{"type": "box"}]})", {"camera.widht=3"});
+    CHECK(e.key_path == "camera.widht");
+    CHECK(e.file.empty());
+    CHECK_THAT(e.what(), Contains("unknown key"));
+    CHECK_THAT(e.what(), Contains("--set camera.widht=3"));
+
+    e = load_error(dir, R"({"objects": [{"type": "box"}]})", {"objects.3.translate=[1,2,3]"});
+    CHECK(e.key_path == "objects.3");
+    CHECK_THAT(e.what(), Contains("out of range"));
+    e = load_error(dir, "{}", {"lights.0.intensity=2"});
+    CHECK(e.key_path == "lights.0");
+    e = load_error(dir, "{}", {"camera.width=abc"});
+    CHECK(e.key_path == "camera.width");
+    CHECK_THAT(e.what(), Contains("expected a positive integer, got \"abc\""));
+    e = load_error(dir, "{}", {"camera.width.x=1"});  // into a number
+    CHECK(e.key_path == "camera.width");
+    e = load_error(dir, "{}", {"shadow.map_size=2048"});
+    CHECK(e.key_path == "shadow");
+    CHECK_THAT(e.what(), Contains("unknown key"));
+}
+
+TEST_CASE("Missing texture and glTF files are named with the key that names them", "[scene][errors]") {
+    TempDir dir;
+    rt::InputError e = load_error(dir, "{\"textures\": [\n  {\"name\": \"logo\", \"type\": \"image\", \"file\": \"logo.png\"}]}");
+    CHECK(e.file == dir.file("scene.json"));
+    CHECK(e.key_path == "textures.0.file");
+    CHECK(e.line == 2);
+    CHECK_THAT(e.what(), Contains("logo.png"));
+    e = load_error(dir, R"({"objects": [{"type": "gltf", "file": "model.gltf"}]})");
+    CHECK(e.key_path == "objects.0.file");
+    CHECK_THAT(e.what(), Contains("model.gltf"));
+}

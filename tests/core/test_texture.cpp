@@ -1,0 +1,117 @@
+// Texture sampling shared by both renderers (section 15.1): values at known points, in closed form.
+#include "core/shading.h"
+#include "core/texture.h"
+
+#include <catch2/catch.hpp>
+
+using namespace rt;
+
+namespace {
+
+// A 4x2 texture whose red channel is the texel's column and green its row: bilinear results are then
+// the (wrapped) texel-space coordinates themselves, easy to state in closed form.
+Texture ramp_texture() {
+    Image img(4, 2);
+    for (int y = 0; y < 2; ++y)
+        for (int x = 0; x < 4; ++x) img.at(x, y) = glm::vec4(float(x), float(y), 0.0f, 1.0f);
+    return make_texture("ramp", img);
+}
+
+Sampler sampler(Filter f, Wrap w) {
+    return Sampler{f, w, w};
+}
+
+} // namespace
+
+TEST_CASE("bilinear sampling at texel centres and between them", "[core][texture]") {
+    Texture t = ramp_texture();
+    Sampler s = sampler(Filter::bilinear, Wrap::clamp);
+    // Texel (1, 0) has its centre at uv = (1.5/4, 0.5/2).
+    CHECK(sample(t, s, {1.5f / 4, 0.5f / 2}, 0).r == Approx(1.0f));
+    // Halfway between the centres of columns 1 and 2, a quarter of the way from row 0 to row 1.
+    glm::vec4 v = sample(t, s, {2.0f / 4, 0.75f / 2}, 0);
+    CHECK(v.r == Approx(1.5f));
+    CHECK(v.g == Approx(0.25f));
+    CHECK(v.a == Approx(1.0f));
+}
+
+TEST_CASE("wrap modes: repeat, clamp, mirror", "[core][texture]") {
+    CHECK(wrap_texel(-1, 4, Wrap::repeat) == 3);
+    CHECK(wrap_texel(5, 4, Wrap::repeat) == 1);
+    CHECK(wrap_texel(-1, 4, Wrap::clamp) == 0);
+    CHECK(wrap_texel(9, 4, Wrap::clamp) == 3);
+    CHECK(wrap_texel(-1, 4, Wrap::mirror) == 0);  // GL MIRRORED_REPEAT: ... 1 0 | 0 1 2 3 | 3 2 ...
+    CHECK(wrap_texel(4, 4, Wrap::mirror) == 3);
+    CHECK(wrap_texel(6, 4, Wrap::mirror) == 1);
+    CHECK(wrap_texel(8, 4, Wrap::mirror) == 0);
+
+    Texture t = ramp_texture();
+    // At u = 0 (the left edge), bilinear blends column 0 with its wrapped neighbour at column -1.
+    glm::vec2 edge{0.0f, 0.25f};
+    CHECK(sample(t, sampler(Filter::bilinear, Wrap::repeat), edge, 0).r == Approx(1.5f));  // (3 + 0) / 2
+    CHECK(sample(t, sampler(Filter::bilinear, Wrap::clamp), edge, 0).r == Approx(0.0f));
+    CHECK(sample(t, sampler(Filter::bilinear, Wrap::mirror), edge, 0).r == Approx(0.0f));
+    // u = 1.25 is texel-space x = 5.0, halfway between the centres of columns 4 and 5: repeat reads
+    // columns 0 and 1, mirror reads 3 and 2, clamp reads 3 twice.
+    CHECK(sample(t, sampler(Filter::bilinear, Wrap::repeat), {1.25f, 0.25f}, 0).r == Approx(0.5f));
+    CHECK(sample(t, sampler(Filter::bilinear, Wrap::mirror), {1.25f, 0.25f}, 0).r == Approx(2.5f));
+    CHECK(sample(t, sampler(Filter::bilinear, Wrap::clamp), {1.25f, 0.25f}, 0).r == Approx(3.0f));
+}
+
+TEST_CASE("nearest sampling picks the texel containing uv", "[core][texture]") {
+    Texture t = ramp_texture();
+    Sampler s = sampler(Filter::nearest, Wrap::repeat);
+    CHECK(sample(t, s, {0.49f, 0.9f}, 0) == glm::vec4(1, 1, 0, 1));
+    CHECK(sample(t, s, {0.51f, 0.1f}, 0) == glm::vec4(2, 0, 0, 1));
+}
+
+TEST_CASE("mip chain and trilinear blending", "[core][texture]") {
+    Texture t = ramp_texture();
+    REQUIRE(t.levels.size() == 3);  // 4x2, 2x1, 1x1
+    CHECK(t.levels[1].width == 2);
+    CHECK(t.levels[1].height == 1);
+    CHECK(t.levels[1].texels[0].r == Approx(0.5f));  // mean of columns 0 and 1
+    CHECK(t.levels[2].texels[0].r == Approx(1.5f));  // mean of all
+    CHECK(t.levels[2].texels[0].g == Approx(0.5f));
+    Sampler s = sampler(Filter::trilinear, Wrap::clamp);
+    glm::vec2 uv{0.25f, 0.5f};  // level 1 texel 0's centre
+    CHECK(sample(t, s, uv, 1.0f).r == Approx(0.5f));
+    CHECK(sample(t, s, uv, 2.0f).r == Approx(1.5f));
+    CHECK(sample(t, s, uv, 1.5f).r == Approx(1.0f));  // halfway between the two levels
+    CHECK(sample(t, s, uv, 99.0f).r == Approx(1.5f)); // clamped to the last level
+}
+
+TEST_CASE("texture_lod is log2 of the footprint in texels", "[core][texture]") {
+    Texture t = make_checkerboard("c", 256, 8, glm::vec4(1), glm::vec4(0));
+    CHECK(texture_lod(t, {1.0f / 256, 0}, {0, 1.0f / 256}) == Approx(0.0f));
+    CHECK(texture_lod(t, {2.0f / 256, 0}, {0, 1.0f / 256}) == Approx(1.0f));
+    CHECK(texture_lod(t, {0, 0}, {0, 0}) == 0.0f);
+    CHECK(t.levels.size() == 9);
+}
+
+TEST_CASE("non-finite uv never reads out of bounds", "[core][texture]") {
+    Texture t = ramp_texture();
+    glm::vec4 v = sample(t, sampler(Filter::trilinear, Wrap::repeat), {NAN, INFINITY}, NAN);
+    CHECK(std::isfinite(v.r));
+}
+
+TEST_CASE("shade: ambient plus Lambert plus Blinn-Phong in closed form", "[core][shading]") {
+    Scene scene;
+    scene.ambient = glm::vec3(0.1f);
+    Material m;
+    m.diffuse = glm::vec3(0.5f);
+    m.specular = glm::vec3(0.2f);
+    m.shininess = 1.0f;
+    scene.materials.push_back(m);
+    Light light;
+    light.position = {0.0f, 2.0f, 0.0f};  // straight above, distance 2
+    light.intensity = 8.0f;               // irradiance 8 / 2^2 = 2
+    scene.lights.push_back(light);
+    SurfacePoint p;
+    p.normal = {0.0f, 1.0f, 0.0f};
+    glm::vec3 eye{0.0f, 1.0f, 0.0f};  // v = l = n, so h = n and n.h = 1
+    glm::vec3 c = shade(scene, p, eye);
+    CHECK(c.r == Approx(0.1f * 0.5f + 2.0f * (0.5f * 1.0f + 0.2f * 1.0f)));
+    float visibility[] = {0.0f};
+    CHECK(shade(scene, p, eye, visibility).r == Approx(0.05f));  // a shadowed light leaves only ambient
+}

@@ -1,0 +1,64 @@
+// Varyings at a pixel (section 15.1, 13.3): screen-space barycentrics b_i = E_i / area, then either
+//   perspective-correct: interpolate attr/w and 1/w linearly in screen space and divide, i.e. weights
+//                        (b_i / w_i) / sum_j (b_j / w_j);
+//   affine:              the screen-space barycentrics themselves (the chapter's warning: wrong under perspective).
+// Texture derivatives come from 2x2 quads, as GPUs do: uv is evaluated at the four pixel centres of the quad
+// with the triangle's interpolation equations, also at helper pixels outside the triangle.
+#pragma once
+
+#include "core/scene.h"
+#include "raster/assembly.h"
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include <cstdint>
+
+namespace rt::raster {
+
+// The image's pixel grid (pixel centres at (x + 0.5, y + 0.5), core/camera_rays.h).
+struct PixelGrid {
+    int width = 0;
+    int height = 0;
+};
+
+// Screen-space barycentrics at the centre of pixel (x, y); negative outside the triangle. Coverage is decided
+// on the snapped fixed-point grid (setup.h), but varyings are interpolated from the corners' exact positions
+// in double, so the 1/256-pixel snap does not move texture coordinates (it would put an error of about 5e-5
+// of the uv range into every pixel, which is not the error of any technique this tool measures).
+glm::dvec3 screen_barycentrics(const TriangleRef& t, int x, int y, const PixelGrid& grid);
+
+// The same from the snapped vertices (the fall-back for a triangle degenerate in double).
+glm::dvec3 screen_barycentrics(const RasterTri& t, int x, int y);
+
+// 1/w of the triangle's three vertices (clip-space w: the eye-space distance along the view axis).
+glm::dvec3 inverse_w(const TriangleRef& t);
+
+// Weights of the vertices' varyings for screen barycentrics b. Perspective-correct weights fall back to b where
+// sum b_i / w_i <= 0 (a helper pixel beyond the plane's horizon).
+glm::dvec3 varying_weights(glm::dvec3 b, glm::dvec3 inv_w, Interpolation mode);
+
+// Eye-space distance along the view axis at screen barycentrics b: 1 / (sum b_i / w_i), exact for a plane.
+double eye_depth(glm::dvec3 b, glm::dvec3 inv_w);
+
+struct Varyings {
+    glm::vec3 world{0.0f};
+    glm::vec3 normal{0.0f};  // not normalised
+    glm::vec2 uv{0.0f};
+};
+
+Varyings interpolate(const TriangleRef& t, glm::dvec3 weights);
+
+// uv at the centre of pixel (x, y), inside the triangle or not (double precision, for differences).
+glm::dvec2 uv_at(const TriangleRef& t, int x, int y, const PixelGrid& grid, Interpolation mode);
+
+// Coarse derivatives of uv over the quad whose top-left pixel is (qx, qy): dx = uv(qx+1, qy) - uv(qx, qy),
+// dy = uv(qx, qy+1) - uv(qx, qy) (per pixel step right, and down). Zero where a value is not finite.
+struct UvDerivatives {
+    glm::vec2 dx{0.0f};
+    glm::vec2 dy{0.0f};
+};
+
+UvDerivatives quad_uv_derivatives(const TriangleRef& t, int qx, int qy, const PixelGrid& grid, Interpolation mode);
+
+} // namespace rt::raster

@@ -1,0 +1,24 @@
+// The rasterizer: the real-time side of chapter 15, on chapter 13's pipeline (raster/pipeline.h).
+#pragma once
+
+#include "core/effect_plan.h"
+#include "core/scene.h"
+
+namespace rt {
+
+// Renders the scene's main pass with the rasterizer (section 15.1 and chapter 13's pipeline) from
+// scene.camera, with scene.raster's interpolation and tile size. Times each pass, counts what it did.
+// Output: linear RGB in image.rgba (alpha 1 where covered; background colour with alpha 0 elsewhere), plus AOVs
+//   "depth"     (Z):       eye-space distance along the view axis, scene units; 0 for background
+//   "normal"    (X, Y, Z): world-space unit shading normal (facing the viewer for double-sided materials)
+//   "object_id" (id):      Mesh::object_id, -1 for background
+//   "uv"        (U, V):    interpolated texture coordinates
+// Rows top to bottom; pixel centres at (x + 0.5, y + 0.5) as in core/camera_rays.h.
+// Passes: {"main", ms}. Counters: "passes.main" (1), "triangles.submitted", "triangles.clipped" (triangles that
+// needed clipping and kept a part), "triangles.culled" (entirely outside the view volume),
+// "triangles.degenerate" (zero area after snapping), "fragments.rasterized" (covered pixel centres before the
+// depth test), "fragments.shaded" (shade() calls, one per covered pixel).
+// The output bits do not depend on the thread count.
+RenderResult render_raster(const Scene& scene, const EffectPlan& plan);
+
+} // namespace rt

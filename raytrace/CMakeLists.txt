@@ -1,0 +1,14 @@
+# raytrace: the ground truth. An Embree 3 scene built from the Scene's triangles, primary rays through the
+# shared pixel centres in coherent packets, ray differentials for the texture footprint, and the same shading.
+add_library(rt_raytrace STATIC
+  embree_scene.cpp
+  primary_rays.cpp
+  ray_differentials.cpp
+  hit.cpp
+  shade_hits.cpp
+  raytrace.cpp
+)
+target_include_directories(rt_raytrace PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(rt_raytrace
+  PUBLIC rt_core
+  PRIVATE embree TBB::tbb rastertruth_warnings)

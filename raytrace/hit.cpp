@@ -1,0 +1,89 @@
+#include "raytrace/hit.h"
+
+#include "core/error.h"
+
+#include <glm/geometric.hpp>
+
+namespace rt {
+
+namespace {
+
+// Embree's barycentric weights of the three vertices.
+glm::dvec3 weights(float u, float v) {
+    return {1.0 - double(u) - double(v), double(u), double(v)};
+}
+
+glm::dvec3 interpolate(const std::vector<glm::vec3>& a, const HitTriangle& tri, glm::dvec3 w) {
+    return w[0] * glm::dvec3(a[tri.vertex[0]]) + w[1] * glm::dvec3(a[tri.vertex[1]]) + w[2] * glm::dvec3(a[tri.vertex[2]]);
+}
+
+glm::dvec2 interpolate(const std::vector<glm::vec2>& a, const HitTriangle& tri, glm::dvec3 w) {
+    return w[0] * glm::dvec2(a[tri.vertex[0]]) + w[1] * glm::dvec2(a[tri.vertex[1]]) + w[2] * glm::dvec2(a[tri.vertex[2]]);
+}
+
+// Change of uv for a change (d_u, d_v) of the barycentrics of vertices 1 and 2.
+glm::dvec2 uv_delta(const HitTriangle& tri, glm::dvec2 dbary) {
+    const std::vector<glm::vec2>& uv = tri.mesh->uvs;
+    glm::dvec2 uv0(uv[tri.vertex[0]]), uv1(uv[tri.vertex[1]]), uv2(uv[tri.vertex[2]]);
+    return dbary.x * (uv1 - uv0) + dbary.y * (uv2 - uv0);
+}
+
+} // namespace
+
+HitTriangle hit_triangle(const Scene& scene, const RayHit& hit) {
+    RT_CHECK(hit.hit() && hit.mesh < scene.meshes.size());
+    HitTriangle tri;
+    tri.mesh = &scene.meshes[hit.mesh];
+    RT_CHECK(3 * std::size_t(hit.triangle) + 2 < tri.mesh->indices.size());
+    for (int i = 0; i < 3; ++i) {
+        tri.vertex[i] = tri.mesh->indices[3 * std::size_t(hit.triangle) + std::size_t(i)];
+        tri.p[i] = glm::dvec3(tri.mesh->positions[tri.vertex[i]]);
+    }
+    return tri;
+}
+
+glm::dvec3 geometric_normal(const HitTriangle& tri) {
+    return glm::normalize(glm::cross(tri.p[1] - tri.p[0], tri.p[2] - tri.p[0]));
+}
+
+glm::vec3 interpolate_normal(const HitTriangle& tri, float u, float v) {
+    if (tri.mesh->normals.empty()) return glm::vec3(geometric_normal(tri));
+    glm::dvec3 n = interpolate(tri.mesh->normals, tri, weights(u, v));
+    double length = glm::length(n);
+    if (!(length > 1e-12)) return glm::vec3(geometric_normal(tri));
+    return glm::vec3(n / length);
+}
+
+glm::vec2 interpolate_uv(const HitTriangle& tri, float u, float v) {
+    if (tri.mesh->uvs.empty()) return glm::vec2(0.0f);
+    return glm::vec2(interpolate(tri.mesh->uvs, tri, weights(u, v)));
+}
+
+UvDerivatives uv_derivatives(const HitTriangle& tri, const SurfaceDifferential& dP) {
+    if (tri.mesh->uvs.empty()) return {};
+    glm::dvec3 e1 = tri.p[1] - tri.p[0], e2 = tri.p[2] - tri.p[0];
+    return {glm::vec2(uv_delta(tri, barycentric_derivative(e1, e2, dP.dP_dx))),
+            glm::vec2(uv_delta(tri, barycentric_derivative(e1, e2, dP.dP_dy)))};
+}
+
+SurfacePoint surface_point(const Scene& scene, const TracedRay& ray, const RayHit& hit,
+                           const RayDifferential* differential) {
+    HitTriangle tri = hit_triangle(scene, hit);
+    const Material& material = scene.materials[std::size_t(tri.mesh->material)];
+    SurfacePoint p;
+    glm::dvec3 position = glm::dvec3(ray.origin) + double(hit.t) * glm::dvec3(ray.direction);
+    p.position = glm::vec3(position);
+    p.normal = interpolate_normal(tri, hit.u, hit.v);
+    if (material.double_sided) p.normal = face_forward(p.normal, p.position, ray.origin);
+    p.uv = interpolate_uv(tri, hit.u, hit.v);
+    if (differential) {
+        UvDerivatives d = uv_derivatives(tri, transfer_to_plane(*differential, tri.p[0], geometric_normal(tri)));
+        p.duv_dx = d.duv_dx;
+        p.duv_dy = d.duv_dy;
+    }
+    p.material = tri.mesh->material;
+    p.object_id = tri.mesh->object_id;
+    return p;
+}
+
+} // namespace rt

@@ -1,0 +1,51 @@
+// From an Embree hit to the SurfacePoint both renderers shade (core/shading.h): barycentric interpolation of
+// the hit triangle's vertex normals and uvs with Embree's weights (vertex 0: 1 - u - v, vertex 1: u,
+// vertex 2: v), the position on the traced ray in double, and the texture footprint from ray differentials.
+#pragma once
+
+#include "core/shading.h"
+#include "raytrace/embree_scene.h"
+#include "raytrace/primary_rays.h"
+#include "raytrace/ray_differentials.h"
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include <cstdint>
+
+namespace rt {
+
+// The hit triangle: its mesh, vertex indices, and world-space corners in double.
+struct HitTriangle {
+    const Mesh* mesh = nullptr;
+    std::uint32_t vertex[3] = {0, 0, 0};
+    glm::dvec3 p[3];
+};
+
+HitTriangle hit_triangle(const Scene& scene, const RayHit& hit);
+
+// Unit normal of the triangle's plane, (p1 - p0) x (p2 - p0): it points out of the counter-clockwise front.
+glm::dvec3 geometric_normal(const HitTriangle& tri);
+
+// Interpolated unit vertex normal at barycentrics (u, v); the geometric normal where the mesh has no normals
+// (or the interpolated normal vanishes). Not yet turned towards the viewer.
+glm::vec3 interpolate_normal(const HitTriangle& tri, float u, float v);
+
+// Interpolated uv (texture space of core/texture.h); 0 where the mesh has no uvs.
+glm::vec2 interpolate_uv(const HitTriangle& tri, float u, float v);
+
+// d(uv)/dx and d(uv)/dy per pixel step for the hit point's motion `dP` on the triangle's plane; 0 without uvs.
+struct UvDerivatives {
+    glm::vec2 duv_dx{0.0f};
+    glm::vec2 duv_dy{0.0f};
+};
+
+UvDerivatives uv_derivatives(const HitTriangle& tri, const SurfaceDifferential& dP);
+
+// The surface point of a primary hit: position = origin + t direction of the traced ray (in double), the
+// interpolated normal (turned towards the eye for double-sided materials), uv, material and object id, and,
+// when `differential` is not null, the footprint duv_dx, duv_dy (else 0: lod 0).
+SurfacePoint surface_point(const Scene& scene, const TracedRay& ray, const RayHit& hit,
+                           const RayDifferential* differential);
+
+} // namespace rt

@@ -1,0 +1,241 @@
+#include "raytrace/primary_rays.h"
+
+#include "core/error.h"
+
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <atomic>
+
+namespace rt {
+
+RayCamera make_ray_camera(const Camera& camera) {
+    RayCamera rc;
+    rc.camera = camera;
+    const glm::dmat4& m = rc.inverse_view_projection = glm::inverse(glm::dmat4(view_projection(camera)));
+    rc.near_terms = m[2] * -1.0 + m[3];
+    rc.far_terms = m[2] * 1.0 + m[3];
+    rc.view_axis = glm::normalize(glm::dvec3(camera.target) - glm::dvec3(camera.eye));
+    return rc;
+}
+
+// core/camera_rays.cpp's primary_ray() with its per-image terms hoisted. glm computes M * (x, y, z, 1) as
+// (M[0] x + M[1] y) + (M[2] z + M[3] 1); the second sum is near_terms / far_terms, so every rounding is the same.
+PrimaryRay pixel_ray(const RayCamera& camera, double px, double py) {
+    const Camera& c = camera.camera;
+    const glm::dmat4& m = camera.inverse_view_projection;
+    glm::dvec2 ndc = pixel_to_ndc(px, py, c.width, c.height);
+    glm::dvec4 xy = m[0] * ndc.x + m[1] * ndc.y;
+    glm::dvec4 on_near = xy + camera.near_terms, on_far = xy + camera.far_terms;
+    PrimaryRay ray;
+    ray.origin = glm::dvec3(c.eye);
+    ray.direction = glm::normalize(glm::dvec3(on_far) / on_far.w - glm::dvec3(on_near) / on_near.w);
+    double cos_angle = glm::dot(ray.direction, camera.view_axis);
+    ray.t_near = double(c.near) / cos_angle;
+    ray.t_far = double(c.far) / cos_angle;
+    return ray;
+}
+
+TracedRay to_traced(const PrimaryRay& ray) {
+    return {glm::vec3(ray.origin), glm::vec3(ray.direction), float(ray.t_near), float(ray.t_far)};
+}
+
+const char* to_string(TraceMode mode) {
+    switch (mode) {
+    case TraceMode::single: return "single (rtcIntersect1)";
+    case TraceMode::packet8: return "packet (rtcIntersect8, 4x2)";
+    case TraceMode::packet16: return "packet (rtcIntersect16, 4x4)";
+    case TraceMode::stream: return "stream (rtcIntersect1M, 8x8)";
+    }
+    return "?";
+}
+
+namespace {
+
+constexpr int max_block_rays = 64;
+
+struct BlockShape {
+    int w = 1;
+    int h = 1;
+};
+
+BlockShape block_shape(TraceMode mode) {
+    switch (mode) {
+    case TraceMode::single: return {1, 1};
+    case TraceMode::packet8: return {4, 2};
+    case TraceMode::packet16: return {4, 4};
+    case TraceMode::stream: return {8, 8};
+    }
+    return {1, 1};
+}
+
+// The rays of one pixel block clipped to the image, and where their hits go.
+struct BlockRays {
+    int count = 0;
+    int pixel[max_block_rays];  // y * width + x
+    TracedRay ray[max_block_rays];
+    RayHit hit[max_block_rays];
+};
+
+// Fills `block` with the rays of pixels [x0, x0 + shape.w) x [y0, y0 + shape.h) clipped to the image;
+// ray_of(x, y) supplies each pixel's ray.
+template <class RayOf>
+void gather_block(int width, int height, int x0, int y0, BlockShape shape, RayOf&& ray_of, BlockRays& block) {
+    block.count = 0;
+    for (int y = y0; y < std::min(y0 + shape.h, height); ++y) {
+        for (int x = x0; x < std::min(x0 + shape.w, width); ++x) {
+            block.pixel[block.count] = y * width + x;
+            block.ray[block.count] = ray_of(x, y);
+            ++block.count;
+        }
+    }
+}
+
+RayHit to_hit(float tfar, float u, float v, unsigned geom_id, unsigned prim_id) {
+    if (geom_id == RTC_INVALID_GEOMETRY_ID) return {};
+    return {tfar, u, v, geom_id, prim_id};
+}
+
+void set_ray(RTCRayHit& rh, const TracedRay& r) {
+    rh.ray.org_x = r.origin.x, rh.ray.org_y = r.origin.y, rh.ray.org_z = r.origin.z;
+    rh.ray.dir_x = r.direction.x, rh.ray.dir_y = r.direction.y, rh.ray.dir_z = r.direction.z;
+    rh.ray.tnear = r.t_near;
+    rh.ray.tfar = r.t_far;
+    rh.ray.time = 0.0f;
+    rh.ray.mask = ~0u;
+    rh.ray.id = 0;
+    rh.ray.flags = 0;
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+}
+
+RTCIntersectContext make_context(bool coherent) {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    if (coherent) context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    return context;
+}
+
+void trace_single(RTCScene scene, BlockRays& block) {
+    RTCIntersectContext context = make_context(false);
+    for (int i = 0; i < block.count; ++i) {
+        RTCRayHit rh;
+        set_ray(rh, block.ray[i]);
+        rtcIntersect1(scene, &context, &rh);
+        block.hit[i] = to_hit(rh.ray.tfar, rh.hit.u, rh.hit.v, rh.hit.geomID, rh.hit.primID);
+    }
+}
+
+void trace_stream(RTCScene scene, BlockRays& block) {
+    RTCIntersectContext context = make_context(true);
+    RTCRayHit rays[max_block_rays];
+    for (int i = 0; i < block.count; ++i) set_ray(rays[i], block.ray[i]);
+    rtcIntersect1M(scene, &context, rays, unsigned(block.count), sizeof(RTCRayHit));
+    for (int i = 0; i < block.count; ++i) {
+        const RTCRayHit& rh = rays[i];
+        block.hit[i] = to_hit(rh.ray.tfar, rh.hit.u, rh.hit.v, rh.hit.geomID, rh.hit.primID);
+    }
+}
+
+void intersect_packet(const int* valid, RTCScene s, RTCIntersectContext* c, RTCRayHit8* r) { rtcIntersect8(valid, s, c, r); }
+void intersect_packet(const int* valid, RTCScene s, RTCIntersectContext* c, RTCRayHit16* r) { rtcIntersect16(valid, s, c, r); }
+
+// Packets in SOA layout; lanes past block.count are invalid (valid = 0) and left untouched by Embree.
+template <class Packet, int N>
+void trace_packet(RTCScene scene, BlockRays& block) {
+    RTCIntersectContext context = make_context(true);
+    Packet p{};
+    alignas(64) int valid[N];
+    for (int i = 0; i < N; ++i) {
+        valid[i] = i < block.count ? -1 : 0;
+        const TracedRay& r = block.ray[std::min(i, block.count - 1)];
+        p.ray.org_x[i] = r.origin.x, p.ray.org_y[i] = r.origin.y, p.ray.org_z[i] = r.origin.z;
+        p.ray.dir_x[i] = r.direction.x, p.ray.dir_y[i] = r.direction.y, p.ray.dir_z[i] = r.direction.z;
+        p.ray.tnear[i] = r.t_near;
+        p.ray.tfar[i] = r.t_far;
+        p.ray.mask[i] = ~0u;
+        p.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+        p.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+    }
+    intersect_packet(valid, scene, &context, &p);
+    for (int i = 0; i < block.count; ++i)
+        block.hit[i] = to_hit(p.ray.tfar[i], p.hit.u[i], p.hit.v[i], p.hit.geomID[i], p.hit.primID[i]);
+}
+
+void trace_block(RTCScene scene, TraceMode mode, BlockRays& block) {
+    switch (mode) {
+    case TraceMode::single: trace_single(scene, block); break;
+    case TraceMode::packet8: trace_packet<RTCRayHit8, 8>(scene, block); break;
+    case TraceMode::packet16: trace_packet<RTCRayHit16, 16>(scene, block); break;
+    case TraceMode::stream: trace_stream(scene, block); break;
+    }
+}
+
+// Traces one tile block by block; returns its number of hits.
+template <class RayOf>
+std::uint64_t trace_tile(RTCScene scene, int width, int height, TraceMode mode, int tx0, int ty0, int tile_size,
+                         RayOf&& ray_of, RayHit* hits) {
+    BlockShape shape = block_shape(mode);
+    BlockRays block;
+    std::uint64_t hit_count = 0;
+    for (int y0 = ty0; y0 < std::min(ty0 + tile_size, height); y0 += shape.h) {
+        for (int x0 = tx0; x0 < std::min(tx0 + tile_size, width); x0 += shape.w) {
+            gather_block(width, height, x0, y0, shape, ray_of, block);
+            trace_block(scene, mode, block);
+            for (int i = 0; i < block.count; ++i) {
+                hit_count += block.hit[i].hit() ? 1 : 0;
+                if (hits) hits[block.pixel[i]] = block.hit[i];
+            }
+        }
+    }
+    return hit_count;
+}
+
+// Traces every pixel's ray, parallel over fixed tiles of the image.
+template <class RayOf>
+std::uint64_t trace_image(const EmbreeScene& scene, int width, int height, const TraceOptions& options,
+                          RayOf&& ray_of, std::vector<RayHit>* hits) {
+    RT_CHECK(width > 0 && height > 0);
+    RT_CHECK(options.tile_size > 0 && options.tile_size % 8 == 0);
+    if (hits) hits->assign(std::size_t(width) * std::size_t(height), RayHit{});
+    RayHit* out = hits ? hits->data() : nullptr;
+    int ts = options.tile_size;
+    int tiles_x = (width + ts - 1) / ts, tiles_y = (height + ts - 1) / ts;
+    std::atomic<std::uint64_t> hit_count{0};
+    tbb::parallel_for(0, tiles_x * tiles_y, [&](int tile) {
+        int tx0 = (tile % tiles_x) * ts, ty0 = (tile / tiles_x) * ts;
+        hit_count += trace_tile(scene.handle(), width, height, options.mode, tx0, ty0, ts, ray_of, out);
+    });
+    scene.device().check("tracing rays");
+    return hit_count;
+}
+
+} // namespace
+
+std::vector<TracedRay> generate_primary_rays(const RayCamera& camera) {
+    int width = camera.camera.width, height = camera.camera.height;
+    RT_CHECK(width > 0 && height > 0);
+    std::vector<TracedRay> rays(std::size_t(width) * std::size_t(height));
+    tbb::parallel_for(0, height, [&](int y) {
+        TracedRay* row = &rays[std::size_t(y) * std::size_t(width)];
+        for (int x = 0; x < width; ++x) row[x] = to_traced(pixel_center_ray(camera, x, y));
+    });
+    return rays;
+}
+
+std::uint64_t trace_rays(const EmbreeScene& scene, const std::vector<TracedRay>& rays, int width, int height,
+                         const TraceOptions& options, std::vector<RayHit>* hits) {
+    RT_CHECK(rays.size() == std::size_t(width) * std::size_t(height));
+    auto ray_of = [&](int x, int y) { return rays[std::size_t(y) * std::size_t(width) + std::size_t(x)]; };
+    return trace_image(scene, width, height, options, ray_of, hits);
+}
+
+std::uint64_t trace_primary(const EmbreeScene& scene, const RayCamera& camera, const TraceOptions& options,
+                            std::vector<RayHit>* hits) {
+    auto ray_of = [&](int x, int y) { return to_traced(pixel_center_ray(camera, x, y)); };
+    return trace_image(scene, camera.camera.width, camera.camera.height, options, ray_of, hits);
+}
+
+} // namespace rt

@@ -1,0 +1,84 @@
+// Primary rays of the ground truth: one through the centre of each pixel, by the convention of
+// core/camera_rays.h (pixel (x, y), y = 0 the top row, centre (x + 0.5, y + 0.5), unprojected through the inverse
+// of the rasterizer's view-projection). Rays are generated in double and traced in float by Embree, in coherent
+// groups over small pixel blocks.
+#pragma once
+
+#include "core/camera_rays.h"
+#include "raytrace/embree_scene.h"
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include <cstdint>
+#include <vector>
+
+namespace rt {
+
+// Per-image state of ray generation: the camera and the inverse of the very view-projection matrix the
+// rasterizer uses (the float matrix of view_projection(), inverted in double), with the parts of core's
+// primary_ray() that are the same for every pixel computed once (see pixel_ray).
+struct RayCamera {
+    Camera camera;
+    glm::dmat4 inverse_view_projection{1.0};
+    glm::dvec4 near_terms{0.0};  // inverse_view_projection's z and w columns at ndc z = -1: M[2] * -1 + M[3]
+    glm::dvec4 far_terms{0.0};   // ... at ndc z = +1: M[2] * 1 + M[3]
+    glm::dvec3 view_axis{0.0, 0.0, -1.0};  // unit, eye towards target
+};
+
+RayCamera make_ray_camera(const Camera& camera);
+
+// The primary ray through the image point (px, py), in pixels from the top-left corner of the image:
+// bit for bit the ray of core's primary_ray(camera, inverse_view_projection, pixel_to_ndc(px, py, w, h))
+// (tests/raytrace checks every pixel of several cameras), 3-4 times faster because the per-image terms above
+// are hoisted out, in the same order of floating-point operations as glm's matrix-vector product. Ray
+// generation in double otherwise costs more than Embree's tracing of the ray (bench/).
+PrimaryRay pixel_ray(const RayCamera& camera, double px, double py);
+
+// The primary ray through the centre of pixel (x, y).
+inline PrimaryRay pixel_center_ray(const RayCamera& camera, int x, int y) {
+    return pixel_ray(camera, double(x) + 0.5, double(y) + 0.5);
+}
+
+// The float ray Embree traces for a primary ray: direction rounded to float (not renormalised), tnear/tfar
+// = t_near/t_far. Hit distances t are in units of this direction.
+struct TracedRay {
+    glm::vec3 origin{0.0f};
+    glm::vec3 direction{0.0f, 0.0f, -1.0f};
+    float t_near = 0.0f;
+    float t_far = 0.0f;
+};
+
+TracedRay to_traced(const PrimaryRay& ray);
+
+// How rays reach Embree. All modes find the same closest hits up to Embree's float rounding; which one the
+// truth uses is fixed (see raytrace.h), so its bits never depend on the mode's internal grouping.
+enum class TraceMode {
+    single,    // rtcIntersect1, one ray at a time
+    packet8,   // rtcIntersect8 over 4x2 pixel blocks, coherent context
+    packet16,  // rtcIntersect16 over 4x4 pixel blocks, coherent context
+    stream,    // rtcIntersect1M over 8x8 pixel blocks, coherent context
+};
+
+const char* to_string(TraceMode mode);
+
+struct TraceOptions {
+    TraceMode mode = TraceMode::packet16;
+    int tile_size = 32;  // pixels per side of one TBB task; a positive multiple of 8 so blocks never straddle tiles
+};
+
+// The primary rays of every pixel of the camera's image, row-major, top row first, generated in parallel.
+std::vector<TracedRay> generate_primary_rays(const RayCamera& camera);
+
+// Traces one given ray per pixel of a width x height image (`rays` row-major, top row first) in parallel over
+// tiles and returns how many hit something. When `hits` is not null it is resized to width * height and
+// receives each pixel's closest hit. Which rays share a packet is fixed by the pixel grid alone, so the hits do
+// not depend on the thread count.
+std::uint64_t trace_rays(const EmbreeScene& scene, const std::vector<TracedRay>& rays, int width, int height,
+                         const TraceOptions& options = {}, std::vector<RayHit>* hits = nullptr);
+
+// As trace_rays, generating each block's primary rays just before tracing them (no ray buffer).
+std::uint64_t trace_primary(const EmbreeScene& scene, const RayCamera& camera, const TraceOptions& options = {},
+                            std::vector<RayHit>* hits = nullptr);
+
+} // namespace rt

@@ -1,0 +1,55 @@
+// Ray differentials (Igehy, "Tracing Ray Differentials", SIGGRAPH 1999): how a ray and the point it hits move
+// when the image point moves by one pixel, which gives the texture footprint of the truth.
+//
+// A ray is P(t) = O + t D with any parametrisation of D; its differential is (dO, dD) per pixel step in x and y.
+// For primary rays D is the direction scaled to unit length along the view axis; then D is an affine function of
+// the image point (the unprojection of a fixed-depth plane), so the difference of the rays through the pixel
+// centres one pixel right and one pixel down *is* its exact derivative dD/dx, dD/dy, the same at every pixel.
+// Transfer to the hit surface (Igehy eq. 10, with the surface's tangent plane) then gives the exact derivative
+// dP/dx of the hit point, not a one-pixel finite difference: the rasterizer's 2x2-quad forward differences differ
+// from it under perspective, and that difference is part of the approximation error the product measures.
+// Units: per pixel step; x to the right, y DOWN the image (image rows), as the rasterizer's quads count them.
+#pragma once
+
+#include "raytrace/primary_rays.h"
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+namespace rt {
+
+struct RayDifferential {
+    glm::dvec3 origin{0.0};
+    glm::dvec3 direction{0.0, 0.0, -1.0};  // not normalised; see dD_dx
+    glm::dvec3 dO_dx{0.0}, dO_dy{0.0};     // world units per pixel step
+    glm::dvec3 dD_dx{0.0}, dD_dy{0.0};     // derivative of `direction` per pixel step
+};
+
+// Per image: the view axis and the derivatives of the unit-depth primary direction per pixel step. They are the
+// same for every pixel (the direction is affine in the image point), and are taken from the rays through the
+// centre pixel and through the pixel centres one to its right and one below it.
+struct PrimaryDifferentials {
+    glm::dvec3 view_axis{0.0, 0.0, -1.0};  // unit
+    glm::dvec3 dD_dx{0.0}, dD_dy{0.0};
+};
+
+PrimaryDifferentials primary_differentials(const RayCamera& camera);
+
+// The differential of a traced primary ray (all primary rays start at the eye: dO = 0).
+RayDifferential primary_ray_differential(const PrimaryDifferentials& d, const TracedRay& ray);
+
+// dP/dx and dP/dy of the point where the ray meets the plane through `plane_point` with normal `plane_normal`
+// (world units per pixel step). It grows without bound as the ray grazes the plane (large footprint, coarse mip
+// level); a ray exactly parallel to the plane gives non-finite values, but such a ray never hits the plane.
+struct SurfaceDifferential {
+    glm::dvec3 dP_dx{0.0};
+    glm::dvec3 dP_dy{0.0};
+};
+
+SurfaceDifferential transfer_to_plane(const RayDifferential& ray, glm::dvec3 plane_point, glm::dvec3 plane_normal);
+
+// Derivatives (du, dv) of the barycentrics of a triangle with edges e1 = p1 - p0, e2 = p2 - p0 for an in-plane
+// displacement dP (the weights of vertex 1 and vertex 2; vertex 0's changes by -du - dv).
+glm::dvec2 barycentric_derivative(glm::dvec3 e1, glm::dvec3 e2, glm::dvec3 dP);
+
+} // namespace rt

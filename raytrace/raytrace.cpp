@@ -1,0 +1,61 @@
+#include "raytrace/raytrace.h"
+
+#include "core/error.h"
+#include "raytrace/embree_scene.h"
+#include "raytrace/primary_rays.h"
+#include "raytrace/shade_hits.h"
+
+#include <chrono>
+#include <memory>
+
+namespace rt {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+// Runs `step` and records its wall-clock time as pass `name`.
+template <class Step>
+void timed(RenderResult& result, const char* name, Step&& step) {
+    Clock::time_point start = Clock::now();
+    step();
+    result.passes.push_back({name, ms_since(start)});
+}
+
+// How the truth traces its primary rays: 4x4 packets (rtcIntersect16), the fastest mode in bench/ on a
+// 1M-triangle sphere and on the default scene.
+TraceOptions truth_trace_options() {
+    TraceOptions options;
+    options.mode = TraceMode::packet16;
+    return options;
+}
+
+} // namespace
+
+RenderResult render_truth(const Scene& scene, const EffectPlan& plan) {
+    RT_CHECK(scene.camera.width > 0 && scene.camera.height > 0);
+    Clock::time_point start = Clock::now();
+    RenderResult result;
+    std::unique_ptr<EmbreeScene> embree;
+    timed(result, "bvh_build", [&] { embree = std::make_unique<EmbreeScene>(scene); });
+    RayCamera camera = make_ray_camera(scene.camera);
+    std::vector<TracedRay> rays;
+    std::vector<RayHit> hits;
+    std::uint64_t hit_count = 0;
+    timed(result, "primary_rays", [&] {
+        rays = generate_primary_rays(camera);
+        hit_count = trace_rays(*embree, rays, scene.camera.width, scene.camera.height, truth_trace_options(), &hits);
+    });
+    TruthContext context{scene, plan, *embree, camera, primary_differentials(camera)};
+    timed(result, "shading", [&] { result.image = shade_primary_hits(context, rays, hits); });
+    result.counters["rays.primary"] = std::uint64_t(scene.camera.width) * std::uint64_t(scene.camera.height);
+    result.counters["rays.hit"] = hit_count;
+    result.total_ms = ms_since(start);
+    return result;
+}
+
+} // namespace rt

@@ -1,0 +1,24 @@
+// The ground truth of chapter 15's approximations (DESIGN.md): the scene ray traced with Embree 3 through the
+// same pixel centres as the rasterizer, shaded by the same core/shading.h at the exact hit.
+#pragma once
+
+#include "core/effect_plan.h"
+#include "core/scene.h"
+
+namespace rt {
+
+// Ground truth of the main pass: one ray through each pixel centre (core/camera_rays.h); the same shading at the
+// exact hit, with the texture footprint from ray differentials (raytrace/ray_differentials.h).
+// Output image: linear RGB, alpha 1 where a surface was hit, background = (scene.background, alpha 0).
+// AOVs: "depth"     (channel "Z": eye-space distance along the view axis, scene units; 0 for background),
+//       "normal"    ("X", "Y", "Z": unit world-space shading normal, facing the viewer for double-sided
+//                    materials; 0 for background),
+//       "object_id" ("id": Mesh::object_id; -1 for background),
+//       "uv"        ("U", "V": texture space of core/texture.h; 0 for background).
+// Passes timed: "bvh_build" (Embree device, scene and BVH), "primary_rays" (ray generation and tracing),
+// "shading" (surface points, ray differentials, shading, AOVs); total_ms covers all three.
+// Counters: "rays.primary" (= width * height), "rays.hit". Only rays the plan needs are cast.
+// The same bits for any thread count. Throws EmbreeError (raytrace/embree_scene.h) if Embree fails.
+RenderResult render_truth(const Scene& scene, const EffectPlan& plan);
+
+} // namespace rt

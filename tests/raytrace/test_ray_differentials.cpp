@@ -1,0 +1,138 @@
+// Ray differentials against closed forms: a plane perpendicular to the view with uv = world xy / size has
+// duv/dx = pixel size / size exactly; a 1-texel-per-pixel mapping has lod 0; on a tilted plane the transferred
+// derivative equals a central difference of the exact hit uv.
+#include "core/texture.h"
+#include "raytrace/hit.h"
+#include "raytrace/primary_rays.h"
+#include "raytrace/ray_differentials.h"
+#include "truth_scenes.h"
+
+#include <catch2/catch.hpp>
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+
+#include <cmath>
+
+using namespace rt;
+
+namespace {
+
+// World size of one pixel on the plane at distance d in front of the camera (square pixels).
+double pixel_world(const Camera& c, double d) {
+    return 2.0 * d * std::tan(glm::radians(double(c.fov_y_deg)) / 2.0) / double(c.height);
+}
+
+struct PlaneFixture {
+    Scene scene;
+    double distance = 4.0;
+    double size = 0.0;  // world units per uv unit
+    RayCamera camera;
+
+    PlaneFixture(int width, int height, double uv_size) : scene(test::camera_scene(width, height, 50.0f)), size(uv_size) {
+        double s = size;
+        // u to the right, v downwards in the image (texture space has v = 0 at the top row).
+        scene.meshes.push_back(test::square_z(100.0f, float(-distance), [s](float x, float y) {
+            return glm::vec2(float(double(x) / s), float(-double(y) / s));
+        }));
+        camera = make_ray_camera(scene.camera);
+    }
+
+    SurfacePoint at_pixel(const EmbreeScene& embree, int x, int y) const {
+        TracedRay ray = to_traced(pixel_center_ray(camera, x, y));
+        RayHit hit = intersect1(embree, ray.origin, ray.direction, ray.t_near, ray.t_far);
+        REQUIRE(hit.hit());
+        RayDifferential rd = primary_ray_differential(primary_differentials(camera), ray);
+        return surface_point(scene, ray, hit, &rd);
+    }
+};
+
+} // namespace
+
+TEST_CASE("duv/dx on a plane perpendicular to the view equals the per-pixel step", "[raytrace][differentials]") {
+    PlaneFixture f(81, 61, 2.5);
+    EmbreeScene embree(f.scene);
+    double step = pixel_world(f.scene.camera, f.distance) / f.size;  // uv per pixel
+    auto [x, y] = GENERATE(std::pair{40, 30}, std::pair{0, 0}, std::pair{80, 60}, std::pair{13, 47});
+    SurfacePoint p = f.at_pixel(embree, x, y);
+    CHECK(p.duv_dx.x == Approx(step).epsilon(1e-6));
+    CHECK(p.duv_dx.y == Approx(0.0).margin(1e-9));
+    CHECK(p.duv_dy.x == Approx(0.0).margin(1e-9));
+    CHECK(p.duv_dy.y == Approx(step).epsilon(1e-6));
+}
+
+TEST_CASE("A 1-texel-per-pixel mapping has lod 0, 2 texels per pixel lod 1", "[raytrace][differentials]") {
+    const int resolution = 64;
+    Texture tex = make_checkerboard("checks", resolution, 8, glm::vec4(1.0f), glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+    Scene probe = test::camera_scene(65, 65, 50.0f);
+    double texel_world = pixel_world(probe.camera, 4.0);
+    double texels_per_pixel = GENERATE(1.0, 2.0, 0.5);
+    // uv size of the texture in world units: `resolution` texels, each texel_world / texels_per_pixel wide.
+    PlaneFixture f(65, 65, double(resolution) * texel_world / texels_per_pixel);
+    EmbreeScene embree(f.scene);
+    SurfacePoint p = f.at_pixel(embree, 32, 32);
+    CHECK(texture_lod(tex, p.duv_dx, p.duv_dy) == Approx(std::log2(texels_per_pixel)).margin(1e-5));
+}
+
+TEST_CASE("On a tilted plane the transferred derivative is the exact derivative of the hit uv", "[raytrace][differentials]") {
+    // Plane through (0, 0, -4) tilted 60 degrees about x; uv = world (x, z) / 2. Perspective makes uv a
+    // non-affine function of the pixel position, so only the exact derivative matches a central difference.
+    Scene scene = test::camera_scene(64, 48, 50.0f);
+    Mesh m;
+    double angle = glm::radians(60.0);
+    glm::dvec3 n(0.0, std::cos(angle), std::sin(angle));  // normal, towards the camera
+    glm::dvec3 tu(1.0, 0.0, 0.0), tv = glm::cross(n, tu);
+    glm::dvec3 c(0.0, 0.0, -4.0);
+    for (auto [a, b] : {std::pair{-20.0, -20.0}, std::pair{20.0, -20.0}, std::pair{20.0, 20.0}, std::pair{-20.0, 20.0}}) {
+        glm::dvec3 p = c + a * tu + b * tv;
+        m.positions.push_back(glm::vec3(p));
+        m.uvs.push_back(glm::vec2(float(p.x / 2.0), float(p.z / 2.0)));
+    }
+    m.indices = {0, 1, 2, 0, 2, 3};
+    scene.meshes.push_back(m);
+    EmbreeScene embree(scene);
+    RayCamera camera = make_ray_camera(scene.camera);
+
+    // Exact uv of the point where the ray through image point (px, py) meets the plane, in double.
+    auto uv_at = [&](double px, double py) {
+        PrimaryRay r = pixel_ray(camera, px, py);
+        double t = glm::dot(n, c - r.origin) / glm::dot(n, r.direction);
+        glm::dvec3 p = r.origin + t * r.direction;
+        return glm::dvec2(p.x / 2.0, p.z / 2.0);
+    };
+    auto [x, y] = GENERATE(std::pair{32, 24}, std::pair{5, 40}, std::pair{60, 30});
+    TracedRay ray = to_traced(pixel_center_ray(camera, x, y));
+    RayHit hit = intersect1(embree, ray.origin, ray.direction, ray.t_near, ray.t_far);
+    REQUIRE(hit.hit());
+    RayDifferential rd = primary_ray_differential(primary_differentials(camera), ray);
+    SurfacePoint p = surface_point(scene, ray, hit, &rd);
+    const double h = 1e-3;
+    double px = x + 0.5, py = y + 0.5;
+    glm::dvec2 ddx = (uv_at(px + h, py) - uv_at(px - h, py)) / (2.0 * h);
+    glm::dvec2 ddy = (uv_at(px, py + h) - uv_at(px, py - h)) / (2.0 * h);
+    CHECK(p.duv_dx.x == Approx(ddx.x).epsilon(1e-4).margin(1e-8));
+    CHECK(p.duv_dx.y == Approx(ddx.y).epsilon(1e-4).margin(1e-8));
+    CHECK(p.duv_dy.x == Approx(ddy.x).epsilon(1e-4).margin(1e-8));
+    CHECK(p.duv_dy.y == Approx(ddy.y).epsilon(1e-4).margin(1e-8));
+    // ...and differs from the one-pixel forward difference the rasterizer's quads take (the measured error).
+    glm::dvec2 forward = uv_at(px, py + 1.0) - uv_at(px, py);
+    CHECK(std::abs(forward.y - double(p.duv_dy.y)) > 1e-3 * std::abs(forward.y));
+}
+
+TEST_CASE("The unit-depth primary direction is affine: its pixel-step derivative is the same everywhere", "[raytrace][differentials]") {
+    Scene s = test::camera_scene(97, 55, 70.0f);
+    s.camera.eye = {1.0f, 2.0f, 3.0f};
+    s.camera.target = {-0.5f, 0.2f, -1.0f};
+    RayCamera camera = make_ray_camera(s.camera);
+    PrimaryDifferentials d = primary_differentials(camera);
+    glm::dvec3 axis = glm::normalize(glm::dvec3(s.camera.target) - glm::dvec3(s.camera.eye));
+    auto unit_depth = [&](int x, int y) {
+        glm::dvec3 dir = pixel_center_ray(camera, x, y).direction;
+        return dir / glm::dot(dir, axis);
+    };
+    for (auto [x, y] : {std::pair{0, 0}, std::pair{96, 0}, std::pair{3, 54}, std::pair{95, 53}}) {
+        // float view-projection matrix: affine up to its rounding, ~1e-7 of a pixel step
+        CHECK(glm::length(unit_depth(x + 1, y) - unit_depth(x, y) - d.dD_dx) <= 1e-6 * glm::length(d.dD_dx));
+        CHECK(glm::length(unit_depth(x, y + 1) - unit_depth(x, y) - d.dD_dy) <= 1e-6 * glm::length(d.dD_dy));
+    }
+    CHECK(glm::dot(d.dD_dx, axis) == Approx(0.0).margin(1e-12));
+}

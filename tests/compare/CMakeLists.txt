@@ -1,0 +1,4 @@
+# tests of compare/: metrics against idiff's analytic case and closed forms, the error image, heat maps.
+rt_add_test(test_compare
+  SOURCES test_metrics.cpp test_error_image.cpp test_heatmap.cpp
+  LIBS rt_compare)

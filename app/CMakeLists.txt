@@ -1,0 +1,25 @@
+configure_file(build_info.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/app/build_info.h @ONLY)
+
+# Everything of the command but main(), so end-to-end tests can call it in-process too.
+add_library(rt_app STATIC
+  cli.cpp
+  cmd_run.cpp
+  cmd_render.cpp
+  cmd_compare.cpp
+  cmd_scenes.cpp
+  comparison.cpp
+  progress.cpp
+  report_html.cpp
+  report_json.cpp
+  run_outputs.cpp
+  scene_library.cpp
+  scene_options.cpp
+  threads.cpp
+)
+target_include_directories(rt_app PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(rt_app
+  PUBLIC rt_core rt_raster rt_raytrace rt_compare CLI11::CLI11 TBB::tbb
+  PRIVATE rastertruth_warnings OpenImageIO::OpenImageIO fmt::fmt)
+
+add_executable(rastertruth main.cpp)
+target_link_libraries(rastertruth PRIVATE rt_app rastertruth_warnings)

@@ -1,0 +1,29 @@
+// The subcommands of `rastertruth`, one file each (app/cmd_*.cpp). Each registers itself on the CLI11 app and,
+// when chosen, runs and stores its exit code (exit_codes.h) in `exit_code`. Errors are thrown, not printed:
+// cli.cpp turns them into a message and a code.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace rt {
+
+void add_run_command(CLI::App& app, int& exit_code);
+void add_render_command(CLI::App& app, int& exit_code);
+void add_compare_command(CLI::App& app, int& exit_code);
+void add_scenes_command(CLI::App& app, int& exit_code);
+
+// Options shared by the subcommands that load a scene.
+struct SceneOptions {
+    std::string scene;               // path or built-in scene name
+    std::vector<std::string> sets;   // --set key=value, in order
+    int threads = 0;                 // 0: all cores
+};
+
+// Adds --set and --threads to a subcommand.
+void add_scene_options(CLI::App& cmd, SceneOptions& options);
+
+} // namespace rt

@@ -1,0 +1,34 @@
+#include "app/comparison.h"
+
+#include "compare/error_image.h"
+#include "compare/heatmap.h"
+#include "raster/raster.h"
+#include "raytrace/raytrace.h"
+
+namespace rt {
+
+namespace {
+
+void announce(const StageCallback& on_stage, const char* stage) {
+    if (on_stage) on_stage(stage);
+}
+
+} // namespace
+
+Comparison run_comparison(const Scene& scene, const StageCallback& on_stage) {
+    Comparison c;
+    c.plan = plan_effects(scene);
+    announce(on_stage, "raster");
+    c.raster = render_raster(scene, c.plan);
+    announce(on_stage, "truth");
+    c.truth = render_truth(scene, c.plan);
+    announce(on_stage, "compare");
+    c.metrics = compute_metrics(c.truth.image, c.raster.image, scene.compare.threshold);
+    c.error = error_image(c.truth.image, c.raster.image);
+    c.heatmap_max = scene.compare.heatmap_max;
+    c.heatmap_map = "inferno";
+    c.heatmap = heatmap(c.error, c.heatmap_max, c.heatmap_map);
+    return c;
+}
+
+} // namespace rt

@@ -1,0 +1,135 @@
+#include "app/report_html.h"
+
+#include <OpenImageIO/strutil.h>
+#include <fmt/format.h>
+
+#include <map>
+
+namespace rt {
+
+namespace {
+
+// What each effect's approximation does and what its error map shows, for a reader of the report.
+const std::map<std::string, std::string>& effect_explanations() {
+    static const std::map<std::string, std::string> text = {
+        {"texture",
+         "<b>Texture mapping (section 15.1).</b> The rasterizer interpolates texture coordinates as varyings "
+         "across each triangle and filters the texture with a level of detail taken from 2x2 pixel quads; the "
+         "ray tracer evaluates the same texture at the exact hit point with a footprint from ray differentials. "
+         "With perspective-correct interpolation the two agree inside triangles; the error map then shows "
+         "silhouette pixels (one renderer covers a pixel centre the other misses) and the small difference "
+         "between quad derivatives and exact ones in the mip level. Set <code>raster.interpolation=affine</code> "
+         "and the checks of a receding plane bend: the chapter's warning about interpolating in screen space."},
+    };
+    return text;
+}
+
+std::string data_uri(const std::string& png) {
+    return "data:image/png;base64," + OIIO::Strutil::base64_encode(png);
+}
+
+std::string figure(const std::string& title, const std::string& png, const std::string& id) {
+    return fmt::format("<figure><img id=\"{}\" src=\"{}\" alt=\"{}\"><figcaption>{}</figcaption></figure>\n",
+                       id, data_uri(png), title, title);
+}
+
+std::string number(const nlohmann::json& v) {
+    if (v.is_null()) return "&infin;";
+    if (v.is_number_float()) return fmt::format("{:.6g}", v.get<double>());
+    return html_escape(v.dump());
+}
+
+std::string metrics_table(const nlohmann::json& m) {
+    std::string rows;
+    for (const char* key : {"mae", "rmse", "psnr", "max", "percent_over", "pixels_over", "nonfinite"}) {
+        if (m.contains(key)) rows += fmt::format("<tr><th>{}</th><td>{}</td></tr>\n", key, number(m[key]));
+    }
+    if (m.contains("max_at")) rows += fmt::format("<tr><th>max_at</th><td>{}</td></tr>\n", html_escape(m["max_at"].dump()));
+    return "<table class=\"kv\">\n" + rows + "</table>\n";
+}
+
+std::string timing_rows(const std::string& renderer, const nlohmann::json& r) {
+    std::string rows;
+    for (const auto& [pass, ms] : r["time_ms"]["passes"].items())
+        rows += fmt::format("<tr><td>{}</td><td>{}</td><td>{:.2f}</td></tr>\n", renderer, html_escape(pass), ms.get<double>());
+    rows += fmt::format("<tr class=\"total\"><td>{}</td><td>total</td><td>{:.2f}</td></tr>\n", renderer,
+                        r["time_ms"]["total"].get<double>());
+    return rows;
+}
+
+std::string counter_rows(const std::string& renderer, const nlohmann::json& r) {
+    std::string rows;
+    for (const auto& [name, value] : r["counters"].items())
+        rows += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td></tr>\n", renderer, html_escape(name), value.dump());
+    return rows;
+}
+
+std::string effects_section(const nlohmann::json& effects) {
+    if (effects.empty()) return "<p>The scene calls for none of chapter 15's effects: only shading is compared.</p>\n";
+    std::string out;
+    for (const auto& e : effects) {
+        auto it = effect_explanations().find(e.get<std::string>());
+        out += "<p>" + (it != effect_explanations().end() ? it->second : html_escape(e.get<std::string>())) + "</p>\n";
+    }
+    return out;
+}
+
+const char* style() {
+    return R"(body{font-family:sans-serif;margin:1.5em;max-width:1400px;color:#222}
+figure{display:inline-block;margin:0 1em 1em 0;vertical-align:top}
+figure img{max-width:420px;width:100%;image-rendering:pixelated;border:1px solid #ccc}
+figcaption{text-align:center;font-size:90%}
+table{border-collapse:collapse;margin:0.5em 0}td,th{border:1px solid #ddd;padding:2px 8px;text-align:left}
+tr.total td{font-weight:bold}.legend img{width:420px;height:16px;display:block}
+.legend span{display:inline-block;width:210px}.legend span+span{text-align:right}
+code,pre{background:#f4f4f4}pre{padding:0.5em;overflow:auto;max-height:20em})";
+}
+
+} // namespace
+
+std::string html_escape(const std::string& text) {
+    std::string out;
+    out.reserve(text.size());
+    for (char ch : text) {
+        switch (ch) {
+        case '&': out += "&amp;"; break;
+        case '<': out += "&lt;"; break;
+        case '>': out += "&gt;"; break;
+        case '"': out += "&quot;"; break;
+        case '\'': out += "&#39;"; break;
+        default: out += ch;
+        }
+    }
+    return out;
+}
+
+std::string report_html(const nlohmann::json& report, const ReportImages& images) {
+    const std::string scene = html_escape(report["scene"].get<std::string>());
+    const nlohmann::json& heat = report["heatmap"];
+    std::string html = fmt::format("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
+                                   "<title>rastertruth: {}</title><style>{}</style></head><body>\n",
+                                   scene, style());
+    html += fmt::format("<h1>rastertruth: {}</h1>\n<p>{} x {} pixels, {} triangles. Reference: the ray-traced truth.</p>\n",
+                        scene, report["width"].get<int>(), report["height"].get<int>(), report["triangles"].dump());
+    html += figure("raster (approximation)", images.raster_png, "raster");
+    html += figure("truth (ray traced)", images.truth_png, "truth");
+    html += figure("error |truth - raster|", images.error_png, "error");
+    html += fmt::format("<div class=\"legend\"><img src=\"{}\" alt=\"colour scale\"><span>0</span><span>{:.4g}</span>"
+                        "<p>Error map: {} on a fixed scale from 0 to {:.4g} ({}); larger errors saturate.</p></div>\n",
+                        data_uri(images.legend_png), heat["max"].get<double>(), html_escape(heat["map"].get<std::string>()),
+                        heat["max"].get<double>(), html_escape(heat["quantity"].get<std::string>()));
+    html += "<h2>Effects in the plan</h2>\n" + effects_section(report["effects"]);
+    html += "<h2>Metrics (all pixels, R, G, B)</h2>\n" + metrics_table(report["metrics"]["all"]);
+    html += "<h2>Timings (ms)</h2>\n<table><tr><th>renderer</th><th>pass</th><th>ms</th></tr>\n" +
+            timing_rows("raster", report["renderers"]["raster"]) + timing_rows("truth", report["renderers"]["truth"]) +
+            "</table>\n";
+    html += "<h2>Counters</h2>\n<table><tr><th>renderer</th><th>counter</th><th>value</th></tr>\n" +
+            counter_rows("raster", report["renderers"]["raster"]) + counter_rows("truth", report["renderers"]["truth"]) +
+            "</table>\n";
+    html += "<h2>Reproducibility</h2>\n<pre>" + html_escape(report["reproducibility"].dump(2)) + "</pre>\n";
+    html += "<details><summary>Resolved parameters</summary><pre>" + html_escape(report["parameters"].dump(2)) +
+            "</pre></details>\n</body></html>\n";
+    return html;
+}
+
+} // namespace rt

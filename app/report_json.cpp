@@ -1,0 +1,45 @@
+#include "app/report_json.h"
+
+#include "app/build_info.h"
+
+namespace rt {
+
+nlohmann::json timing_json(const RenderResult& r) {
+    nlohmann::json passes = nlohmann::json::object();
+    for (const PassTime& p : r.passes) passes[p.name] = p.ms;
+    return {{"total", r.total_ms}, {"passes", passes}};
+}
+
+nlohmann::json renderer_json(const RenderResult& r) {
+    return {{"time_ms", timing_json(r)}, {"counters", r.counters}};
+}
+
+nlohmann::json reproducibility_json(int threads) {
+    return {{"version", build_info::version},
+            {"commit", build_info::commit},
+            {"build_type", build_info::build_type},
+            {"threads", threads}};
+}
+
+nlohmann::json report_json(const Scene& scene, const Comparison& c, const RunInfo& info) {
+    nlohmann::json tool = reproducibility_json(info.threads);
+    tool["overrides"] = info.overrides;
+    return {
+        {"scene", scene.name},
+        {"scene_file", scene.source_path},
+        {"width", scene.camera.width},
+        {"height", scene.camera.height},
+        {"triangles", triangle_count(scene)},
+        {"effects", c.plan.names()},
+        {"renderers", {{"raster", renderer_json(c.raster)}, {"truth", renderer_json(c.truth)}}},
+        {"metrics", {{"reference", "truth"}, {"all", to_json(c.metrics)}}},
+        {"heatmap", {{"map", c.heatmap_map},
+                     {"min", 0.0},
+                     {"max", c.heatmap_max},
+                     {"quantity", "max over R,G,B of |truth - raster|, linear"}}},
+        {"reproducibility", tool},
+        {"parameters", scene.resolved},
+    };
+}
+
+} // namespace rt

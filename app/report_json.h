@@ -1,0 +1,31 @@
+// report.json: the machine-readable result of `rastertruth run` (every key documented in docs/report.md).
+#pragma once
+
+#include "app/comparison.h"
+#include "core/scene.h"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+namespace rt {
+
+// What the run was asked for, beyond the scene: recorded so the numbers can be reproduced.
+struct RunInfo {
+    std::vector<std::string> overrides;  // the --set arguments, as given
+    int threads = 0;                     // worker threads used by both renderers
+};
+
+// {"total": ms, "passes": {name: ms}}: wall-clock milliseconds.
+nlohmann::json timing_json(const RenderResult& r);
+
+// {"time_ms": ..., "counters": {...}}
+nlohmann::json renderer_json(const RenderResult& r);
+
+nlohmann::json report_json(const Scene& scene, const Comparison& c, const RunInfo& info);
+
+// The tool's version, commit and build type, and the thread count.
+nlohmann::json reproducibility_json(int threads);
+
+} // namespace rt

@@ -1,0 +1,17 @@
+// The files `rastertruth run` writes into its output folder, each atomically (temporary name, then rename):
+// raster.exr, truth.exr (linear, with AOVs), raster.png, truth.png (sRGB), error.png (heat map),
+// error_legend.png (its colour scale), report.json, report.html.
+#pragma once
+
+#include "app/comparison.h"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+namespace rt {
+
+// Writes every file; returns the path of report.html. Throws InputError when the folder can't be written.
+std::string write_run_outputs(const std::string& dir, const Comparison& c, const nlohmann::json& report);
+
+} // namespace rt

@@ -7,7 +7,9 @@
 #include "core/scene.h"
 
 #include <functional>
+#include <map>
 #include <string>
+#include <vector>
 
 namespace rt {
 
@@ -16,11 +18,19 @@ struct Comparison {
     RenderResult raster;  // the approximation
     RenderResult truth;   // the reference
     Metrics metrics;      // truth as reference, raster as test, over all pixels
+    std::map<std::string, Metrics> mask_metrics;  // the same over each per-effect mask the truth wrote
     Image error;          // per-pixel |truth - raster|, RGB
     Image heatmap;        // error mapped through the colour map on the fixed scale [0, scale_max]
     float heatmap_max = 0.0f;
     std::string heatmap_map;
 };
+
+// The per-effect masks (DESIGN.md) the truth may write as 1-channel AOVs, value 1 inside the mask: each one
+// present gets its own metrics in the report (metrics.masks.<name>).
+const std::vector<std::string>& mask_names();
+
+// Metrics over every mask AOV of `truth` whose name is in mask_names().
+std::map<std::string, Metrics> metrics_per_mask(const Image& truth, const Image& raster, float threshold);
 
 // Called before each stage with its name ("raster", "truth", "compare"), e.g. to show progress.
 using StageCallback = std::function<void(const std::string& stage)>;

@@ -21,6 +21,12 @@ nlohmann::json reproducibility_json(int threads) {
             {"threads", threads}};
 }
 
+nlohmann::json metrics_json(const Comparison& c) {
+    nlohmann::json masks = nlohmann::json::object();
+    for (const auto& [name, m] : c.mask_metrics) masks[name] = to_json(m);
+    return {{"reference", "truth"}, {"all", to_json(c.metrics)}, {"masks", masks}};
+}
+
 nlohmann::json report_json(const Scene& scene, const Comparison& c, const RunInfo& info) {
     nlohmann::json tool = reproducibility_json(info.threads);
     tool["overrides"] = info.overrides;
@@ -32,7 +38,7 @@ nlohmann::json report_json(const Scene& scene, const Comparison& c, const RunInf
         {"triangles", triangle_count(scene)},
         {"effects", c.plan.names()},
         {"renderers", {{"raster", renderer_json(c.raster)}, {"truth", renderer_json(c.truth)}}},
-        {"metrics", {{"reference", "truth"}, {"all", to_json(c.metrics)}}},
+        {"metrics", metrics_json(c)},
         {"heatmap", {{"map", c.heatmap_map},
                      {"min", 0.0},
                      {"max", c.heatmap_max},

@@ -23,6 +23,9 @@ nlohmann::json timing_json(const RenderResult& r);
 // {"time_ms": ..., "counters": {...}}
 nlohmann::json renderer_json(const RenderResult& r);
 
+// {"reference": "truth", "all": metrics, "masks": {name: metrics}}
+nlohmann::json metrics_json(const Comparison& c);
+
 nlohmann::json report_json(const Scene& scene, const Comparison& c, const RunInfo& info);
 
 // The tool's version, commit and build type, and the thread count.

@@ -52,6 +52,7 @@ TEST_CASE("run on the default scene writes every file and the documented keys", 
     }
     CHECK(report["renderers"]["raster"]["counters"]["passes.main"] == 1);
     CHECK(report["renderers"]["truth"]["counters"]["rays.primary"] == 48 * 40);
+    CHECK(report["metrics"]["masks"].is_object());
     for (const char* key : {"mae", "rmse", "psnr", "max", "max_at", "percent_over"})
         CHECK(report["metrics"]["all"].contains(key));
     CHECK(report["parameters"]["camera"]["width"] == 48);

@@ -79,14 +79,14 @@ struct BlockRays {
     RayHit hit[max_block_rays];
 };
 
-// Fills `block` with the rays of pixels [x0, x0 + shape.w) x [y0, y0 + shape.h) clipped to the image;
-// ray_of(x, y) supplies each pixel's ray.
+// Fills `block` with the rays of the pixels [x0, x0 + shape.w) x [y0, y0 + shape.h) inside `tile`;
+// ray_of(x, y) supplies each pixel's ray, `pixel` is tile-local.
 template <class RayOf>
-void gather_block(int width, int height, int x0, int y0, BlockShape shape, RayOf&& ray_of, BlockRays& block) {
+void gather_block(const Tile& tile, int x0, int y0, BlockShape shape, RayOf&& ray_of, BlockRays& block) {
     block.count = 0;
-    for (int y = y0; y < std::min(y0 + shape.h, height); ++y) {
-        for (int x = x0; x < std::min(x0 + shape.w, width); ++x) {
-            block.pixel[block.count] = y * width + x;
+    for (int y = y0; y < std::min(y0 + shape.h, tile.y0 + tile.height); ++y) {
+        for (int x = x0; x < std::min(x0 + shape.w, tile.x0 + tile.width); ++x) {
+            block.pixel[block.count] = (y - tile.y0) * tile.width + (x - tile.x0);
             block.ray[block.count] = ray_of(x, y);
             ++block.count;
         }
@@ -173,19 +173,20 @@ void trace_block(RTCScene scene, TraceMode mode, BlockRays& block) {
     }
 }
 
-// Traces one tile block by block; returns its number of hits.
+// Traces one tile block by block into tile-local arrays (either may be null); returns its number of hits.
 template <class RayOf>
-std::uint64_t trace_tile(RTCScene scene, int width, int height, TraceMode mode, int tx0, int ty0, int tile_size,
-                         RayOf&& ray_of, RayHit* hits) {
+std::uint64_t trace_tile(RTCScene scene, TraceMode mode, const Tile& tile, RayOf&& ray_of, TracedRay* rays,
+                         RayHit* hits) {
     BlockShape shape = block_shape(mode);
     BlockRays block;
     std::uint64_t hit_count = 0;
-    for (int y0 = ty0; y0 < std::min(ty0 + tile_size, height); y0 += shape.h) {
-        for (int x0 = tx0; x0 < std::min(tx0 + tile_size, width); x0 += shape.w) {
-            gather_block(width, height, x0, y0, shape, ray_of, block);
+    for (int y0 = tile.y0; y0 < tile.y0 + tile.height; y0 += shape.h) {
+        for (int x0 = tile.x0; x0 < tile.x0 + tile.width; x0 += shape.w) {
+            gather_block(tile, x0, y0, shape, ray_of, block);
             trace_block(scene, mode, block);
             for (int i = 0; i < block.count; ++i) {
                 hit_count += block.hit[i].hit() ? 1 : 0;
+                if (rays) rays[block.pixel[i]] = block.ray[i];
                 if (hits) hits[block.pixel[i]] = block.hit[i];
             }
         }
@@ -193,26 +194,47 @@ std::uint64_t trace_tile(RTCScene scene, int width, int height, TraceMode mode, 
     return hit_count;
 }
 
-// Traces every pixel's ray, parallel over fixed tiles of the image.
+// Traces every pixel's ray, parallel over image_tiles(); hits (if not null) receives them image-wide.
 template <class RayOf>
 std::uint64_t trace_image(const EmbreeScene& scene, int width, int height, const TraceOptions& options,
                           RayOf&& ray_of, std::vector<RayHit>* hits) {
-    RT_CHECK(width > 0 && height > 0);
-    RT_CHECK(options.tile_size > 0 && options.tile_size % 8 == 0);
+    std::vector<Tile> tiles = image_tiles(width, height, options.tile_size);
     if (hits) hits->assign(std::size_t(width) * std::size_t(height), RayHit{});
-    RayHit* out = hits ? hits->data() : nullptr;
-    int ts = options.tile_size;
-    int tiles_x = (width + ts - 1) / ts, tiles_y = (height + ts - 1) / ts;
     std::atomic<std::uint64_t> hit_count{0};
-    tbb::parallel_for(0, tiles_x * tiles_y, [&](int tile) {
-        int tx0 = (tile % tiles_x) * ts, ty0 = (tile / tiles_x) * ts;
-        hit_count += trace_tile(scene.handle(), width, height, options.mode, tx0, ty0, ts, ray_of, out);
+    tbb::parallel_for(std::size_t(0), tiles.size(), [&](std::size_t i) {
+        const Tile& tile = tiles[i];
+        std::vector<RayHit> tile_hits(hits ? std::size_t(tile.width) * std::size_t(tile.height) : 0);
+        hit_count += trace_tile(scene.handle(), options.mode, tile, ray_of, nullptr, hits ? tile_hits.data() : nullptr);
+        if (!hits) return;
+        for (int y = 0; y < tile.height; ++y)
+            std::copy_n(&tile_hits[std::size_t(y) * std::size_t(tile.width)], tile.width,
+                        &(*hits)[std::size_t(tile.y0 + y) * std::size_t(width) + std::size_t(tile.x0)]);
     });
     scene.device().check("tracing rays");
     return hit_count;
 }
 
 } // namespace
+
+std::vector<Tile> image_tiles(int width, int height, int tile_size) {
+    RT_CHECK(width > 0 && height > 0);
+    RT_CHECK(tile_size > 0 && tile_size % 8 == 0);
+    std::vector<Tile> tiles;
+    for (int y0 = 0; y0 < height; y0 += tile_size)
+        for (int x0 = 0; x0 < width; x0 += tile_size)
+            tiles.push_back({x0, y0, std::min(tile_size, width - x0), std::min(tile_size, height - y0)});
+    return tiles;
+}
+
+void trace_primary_tile(const EmbreeScene& scene, const RayCamera& camera, TraceMode mode, const Tile& tile,
+                        TileRays& out) {
+    RT_CHECK(tile.x0 % 8 == 0 && tile.y0 % 8 == 0);
+    std::size_t n = std::size_t(tile.width) * std::size_t(tile.height);
+    out.rays.resize(n);
+    out.hits.resize(n);
+    auto ray_of = [&](int x, int y) { return to_traced(pixel_center_ray(camera, x, y)); };
+    out.hit_count = trace_tile(scene.handle(), mode, tile, ray_of, out.rays.data(), out.hits.data());
+}
 
 std::vector<TracedRay> generate_primary_rays(const RayCamera& camera) {
     int width = camera.camera.width, height = camera.camera.height;

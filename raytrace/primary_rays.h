@@ -67,17 +67,39 @@ struct TraceOptions {
     int tile_size = 32;  // pixels per side of one TBB task; a positive multiple of 8 so blocks never straddle tiles
 };
 
+// A rectangle of pixels [x0, x0 + width) x [y0, y0 + height): the unit of parallel work.
+struct Tile {
+    int x0 = 0;
+    int y0 = 0;
+    int width = 0;
+    int height = 0;
+};
+
+// The image cut into tile_size x tile_size tiles (clipped at the right and bottom edges), row by row. The tiles,
+// and the pixel blocks traced together inside them, depend on the image alone, never on the thread count.
+std::vector<Tile> image_tiles(int width, int height, int tile_size);
+
+// The primary rays of one tile and what they hit, row-major within the tile (index (y - y0) * width + x - x0).
+struct TileRays {
+    std::vector<TracedRay> rays;
+    std::vector<RayHit> hits;
+    std::uint64_t hit_count = 0;
+};
+
+// Generates and traces the primary rays of one tile of the camera's image (tile.x0 and tile.y0 multiples of 8).
+void trace_primary_tile(const EmbreeScene& scene, const RayCamera& camera, TraceMode mode, const Tile& tile,
+                        TileRays& out);
+
 // The primary rays of every pixel of the camera's image, row-major, top row first, generated in parallel.
 std::vector<TracedRay> generate_primary_rays(const RayCamera& camera);
 
 // Traces one given ray per pixel of a width x height image (`rays` row-major, top row first) in parallel over
-// tiles and returns how many hit something. When `hits` is not null it is resized to width * height and
-// receives each pixel's closest hit. Which rays share a packet is fixed by the pixel grid alone, so the hits do
-// not depend on the thread count.
+// image_tiles() and returns how many hit something. When `hits` is not null it is resized to width * height and
+// receives each pixel's closest hit.
 std::uint64_t trace_rays(const EmbreeScene& scene, const std::vector<TracedRay>& rays, int width, int height,
                          const TraceOptions& options = {}, std::vector<RayHit>* hits = nullptr);
 
-// As trace_rays, generating each block's primary rays just before tracing them (no ray buffer).
+// As trace_rays for the camera's primary rays, generating each block's rays just before tracing them.
 std::uint64_t trace_primary(const EmbreeScene& scene, const RayCamera& camera, const TraceOptions& options = {},
                             std::vector<RayHit>* hits = nullptr);
 

@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <memory>
+#include <utility>
 
 namespace rt {
 
@@ -26,8 +27,8 @@ void timed(RenderResult& result, const char* name, Step&& step) {
     result.passes.push_back({name, ms_since(start)});
 }
 
-// How the truth traces its primary rays: 4x4 packets (rtcIntersect16), the fastest mode in bench/ on a
-// 1M-triangle sphere and on the default scene.
+// How the truth traces its primary rays: 4x4 packets (rtcIntersect16) in 32x32-pixel tiles, the fastest mode
+// in bench/ on a 1M-triangle sphere and on the default scene (rtcIntersect1M streams of 8x8 rays come close).
 TraceOptions truth_trace_options() {
     TraceOptions options;
     options.mode = TraceMode::packet16;
@@ -43,17 +44,12 @@ RenderResult render_truth(const Scene& scene, const EffectPlan& plan) {
     std::unique_ptr<EmbreeScene> embree;
     timed(result, "bvh_build", [&] { embree = std::make_unique<EmbreeScene>(scene); });
     RayCamera camera = make_ray_camera(scene.camera);
-    std::vector<TracedRay> rays;
-    std::vector<RayHit> hits;
-    std::uint64_t hit_count = 0;
-    timed(result, "primary_rays", [&] {
-        rays = generate_primary_rays(camera);
-        hit_count = trace_rays(*embree, rays, scene.camera.width, scene.camera.height, truth_trace_options(), &hits);
-    });
     TruthContext context{scene, plan, *embree, camera, primary_differentials(camera)};
-    timed(result, "shading", [&] { result.image = shade_primary_hits(context, rays, hits); });
+    PrimaryPass pass;
+    timed(result, "primary_rays", [&] { pass = render_primary_pass(context, truth_trace_options()); });
+    result.image = std::move(pass.image);
     result.counters["rays.primary"] = std::uint64_t(scene.camera.width) * std::uint64_t(scene.camera.height);
-    result.counters["rays.hit"] = hit_count;
+    result.counters["rays.hit"] = pass.hits;
     result.total_ms = ms_since(start);
     return result;
 }

@@ -15,8 +15,9 @@ namespace rt {
 //                    materials; 0 for background),
 //       "object_id" ("id": Mesh::object_id; -1 for background),
 //       "uv"        ("U", "V": texture space of core/texture.h; 0 for background).
-// Passes timed: "bvh_build" (Embree device, scene and BVH), "primary_rays" (ray generation and tracing),
-// "shading" (surface points, ray differentials, shading, AOVs); total_ms covers all three.
+// Passes timed: "bvh_build" (Embree device, scene and BVH), "primary_rays" (ray generation, tracing and, tile by
+// tile right after it, surface points, ray differentials, shading and AOVs); total_ms covers both and the
+// allocation of the image. (bench/ times tracing alone.)
 // Counters: "rays.primary" (= width * height), "rays.hit". Only rays the plan needs are cast.
 // The same bits for any thread count. Throws EmbreeError (raytrace/embree_scene.h) if Embree fails.
 RenderResult render_truth(const Scene& scene, const EffectPlan& plan);

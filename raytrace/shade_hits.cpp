@@ -6,10 +6,11 @@
 #include "raytrace/ray_differentials.h"
 
 #include <glm/geometric.hpp>
-#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <atomic>
 #include <optional>
+#include <vector>
 
 namespace rt {
 
@@ -85,20 +86,28 @@ PixelSample evaluate_pixel(const TruthContext& context, const TracedRay& ray, co
     return s;
 }
 
-Image shade_primary_hits(const TruthContext& context, const std::vector<TracedRay>& rays,
-                         const std::vector<RayHit>& hits) {
-    Image image = empty_truth_image(context.scene);
-    RT_CHECK(hits.size() == image.pixel_count() && rays.size() == image.pixel_count());
-    TruthTargets out = targets(image);
-    tbb::parallel_for(tbb::blocked_range<int>(0, image.height), [&](const tbb::blocked_range<int>& rows) {
-        for (int y = rows.begin(); y < rows.end(); ++y) {
-            for (int x = 0; x < image.width; ++x) {
-                std::size_t i = image.index(x, y);
-                write_sample(out, i, evaluate_pixel(context, rays[i], hits[i]));
+PrimaryPass render_primary_pass(const TruthContext& context, const TraceOptions& options) {
+    PrimaryPass pass{empty_truth_image(context.scene), 0};
+    const Image& image = pass.image;
+    TruthTargets out = targets(pass.image);
+    std::vector<Tile> tiles = image_tiles(image.width, image.height, options.tile_size);
+    std::atomic<std::uint64_t> hits{0};
+    tbb::parallel_for(std::size_t(0), tiles.size(), [&](std::size_t t) {
+        const Tile& tile = tiles[t];
+        TileRays traced;
+        trace_primary_tile(context.embree, context.camera, options.mode, tile, traced);
+        hits += traced.hit_count;
+        for (int y = 0; y < tile.height; ++y) {
+            for (int x = 0; x < tile.width; ++x) {
+                std::size_t i = std::size_t(y) * std::size_t(tile.width) + std::size_t(x);
+                PixelSample s = evaluate_pixel(context, traced.rays[i], traced.hits[i]);
+                write_sample(out, image.index(tile.x0 + x, tile.y0 + y), s);
             }
         }
     });
-    return image;
+    context.embree.device().check("tracing primary rays");
+    pass.hits = hits;
+    return pass;
 }
 
 } // namespace rt

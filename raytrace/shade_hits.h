@@ -1,6 +1,8 @@
-// Per-pixel evaluation of the ground truth: a primary hit becomes a SurfacePoint (raytrace/hit.h), shaded by
-// core's shade() with the truth's evaluator of each planned effect. Shadow rays (shadow_rays.cpp) and reflection
-// rays (reflection_rays.cpp) plug in here: they need the context below and return what shade() consumes.
+// The truth's main pass and its per-pixel evaluation: tile by tile, primary rays are traced and each hit becomes
+// a SurfacePoint (raytrace/hit.h), shaded by core's shade() with the truth's evaluator of each planned effect.
+// Shadow rays (shadow_rays.cpp) and reflection rays (reflection_rays.cpp) plug into evaluate_pixel (or, to trace
+// them in packets too, into the tile loop between tracing and evaluation): they need the context below and
+// return what shade() consumes (light_visibility, a reflected radiance).
 #pragma once
 
 #include "core/effect_plan.h"
@@ -14,7 +16,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
-#include <vector>
+#include <cstdint>
 
 namespace rt {
 
@@ -41,9 +43,13 @@ PixelSample background_sample(const Scene& scene);
 // The pixel whose primary ray `ray` found `hit` (background when it found nothing).
 PixelSample evaluate_pixel(const TruthContext& context, const TracedRay& ray, const RayHit& hit);
 
-// The image with its AOVs from each pixel's primary ray and hit (both row-major, top row first), parallel
-// over rows.
-Image shade_primary_hits(const TruthContext& context, const std::vector<TracedRay>& rays,
-                         const std::vector<RayHit>& hits);
+// The main pass of the truth: parallel over image_tiles(), each tile's primary rays are traced
+// (trace_primary_tile) and its pixels evaluated right away, so no image-sized ray or hit buffer is needed.
+struct PrimaryPass {
+    Image image;              // colour and AOVs (raytrace.h)
+    std::uint64_t hits = 0;   // primary rays that hit a surface
+};
+
+PrimaryPass render_primary_pass(const TruthContext& context, const TraceOptions& options);
 
 } // namespace rt

@@ -143,7 +143,7 @@ TEST_CASE("Counters: one primary ray per pixel, hits = pixels with an object id"
 
     std::set<std::string> passes;
     for (const PassTime& p : r.passes) passes.insert(p.name);
-    CHECK(passes == std::set<std::string>{"bvh_build", "primary_rays", "shading"});
+    CHECK(passes == std::set<std::string>{"bvh_build", "primary_rays"});
     CHECK(r.total_ms > 0.0);
 
     // Background pixels: scene.background with alpha 0, depth 0, id -1.

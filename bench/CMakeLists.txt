@@ -1,0 +1,15 @@
+# bench: rastertruth_bench, a benchmark executable (not a test): primary rays/s of the truth's trace modes on
+# the default scene and a generated 1M-triangle sphere, BVH build times, and full render times of both renderers.
+add_executable(rastertruth_bench
+  bench_main.cpp
+  bench_scenes.cpp
+  bench_timing.cpp
+)
+target_link_libraries(rastertruth_bench PRIVATE rt_raytrace embree TBB::tbb CLI11::CLI11 fmt::fmt rastertruth_warnings)
+target_compile_definitions(rastertruth_bench PRIVATE RT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The rasterizer's main pass is timed when raster/ provides render_raster() (raster/raster.h, target rt_raster);
+# re-run CMake once it lands.
+if(TARGET rt_raster AND EXISTS "${PROJECT_SOURCE_DIR}/raster/raster.h")
+  target_link_libraries(rastertruth_bench PRIVATE rt_raster)
+  target_compile_definitions(rastertruth_bench PRIVATE RT_BENCH_HAVE_RASTER=1)
+endif()

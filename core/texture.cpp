@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace rt {
 
@@ -134,7 +135,8 @@ float texture_lod(const Texture& tex, glm::vec2 duv_dx, glm::vec2 duv_dy) {
     const MipLevel& m = tex.levels.front();
     glm::vec2 size(float(m.width), float(m.height));
     float rho = std::max(glm::length(duv_dx * size), glm::length(duv_dy * size));
-    if (!(rho > 0.0f) || !std::isfinite(rho)) return 0.0f;
+    if (!(rho > 0.0f)) return 0.0f;  // zero or NaN footprint: the finest level
+    if (!std::isfinite(rho)) return std::numeric_limits<float>::max();  // unbounded: the coarsest level
     return std::log2(rho);
 }
 

@@ -59,7 +59,8 @@ glm::vec4 fetch(const Texture& tex, int level, int i, int j, const Sampler& s);
 glm::vec4 sample(const Texture& tex, const Sampler& s, glm::vec2 uv, float lod);
 
 // Level of detail from the screen-space derivatives of uv (per pixel), as GL's scale factor rho:
-// lod = log2(max(|duv/dx| , |duv/dy|) in level-0 texels). Returns 0 for a zero footprint.
+// lod = log2(max(|duv/dx| , |duv/dy|) in level-0 texels). Returns 0 for a zero or NaN footprint and the
+// largest float (sample() clamps it to the coarsest level) for an infinite one.
 float texture_lod(const Texture& tex, glm::vec2 duv_dx, glm::vec2 duv_dy);
 
 const char* to_string(Filter f);

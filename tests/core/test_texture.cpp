@@ -86,6 +86,8 @@ TEST_CASE("texture_lod is log2 of the footprint in texels", "[core][texture]") {
     CHECK(texture_lod(t, {1.0f / 256, 0}, {0, 1.0f / 256}) == Approx(0.0f));
     CHECK(texture_lod(t, {2.0f / 256, 0}, {0, 1.0f / 256}) == Approx(1.0f));
     CHECK(texture_lod(t, {0, 0}, {0, 0}) == 0.0f);
+    float unbounded = texture_lod(t, {INFINITY, 0}, {0, 0});
+    CHECK(sample(t, Sampler{}, {0.3f, 0.3f}, unbounded) == t.levels.back().texels[0]);  // the coarsest level
     CHECK(t.levels.size() == 9);
 }
 

@@ -16,10 +16,11 @@ const std::map<std::string, std::string>& effect_explanations() {
          "<b>Texture mapping (section 15.1).</b> The rasterizer interpolates texture coordinates as varyings "
          "across each triangle and filters the texture with a level of detail taken from 2x2 pixel quads; the "
          "ray tracer evaluates the same texture at the exact hit point with a footprint from ray differentials. "
-         "With perspective-correct interpolation the two agree inside triangles; the error map then shows "
-         "silhouette pixels (one renderer covers a pixel centre the other misses) and the small difference "
-         "between quad derivatives and exact ones in the mip level. Set <code>raster.interpolation=affine</code> "
-         "and the checks of a receding plane bend: the chapter's warning about interpolating in screen space."},
+         "With perspective-correct interpolation the two agree to float rounding: both sample the same pixel "
+         "centres, so even silhouettes rarely differ, and what the error map shows is the mip level, chosen "
+         "from one-pixel differences over 2x2 quads on one side and from exact derivatives on the other, "
+         "visible along the check edges of distant surfaces. Set <code>raster.interpolation=affine</code> and "
+         "the checks of a receding plane bend: the chapter's warning about interpolating in screen space."},
     };
     return text;
 }

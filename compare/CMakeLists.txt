@@ -1,10 +1,16 @@
 # compare: per-pixel error between a reference (the ray tracer) and a test image (the rasterizer):
-# idiff-compatible metrics, the absolute error image, and fixed-scale heat maps through OIIO's colour maps.
+# idiff-compatible metrics, the absolute error image, fixed-scale heat maps through OIIO's colour maps, SSIM,
+# LDR-FLIP, the shift-tolerant error, and pass/warn/fail thresholds.
 add_library(rt_compare STATIC
   size_mismatch.cpp
   metrics.cpp
   error_image.cpp
   heatmap.cpp
+  ssim.cpp
+  flip.cpp
+  shift_tolerant.cpp
+  pair_metrics.cpp
+  thresholds.cpp
 )
 target_include_directories(rt_compare PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rt_compare

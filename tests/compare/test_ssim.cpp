@@ -1,0 +1,29 @@
+// SSIM against scikit-image on its camera pair (../shared/data/oracles/EXPECTED.md) and closed forms.
+#include "compare/ssim.h"
+#include "core/image_io.h"
+#include "tests/shared_data.h"
+
+#include <catch2/catch.hpp>
+
+TEST_CASE("SSIM of an image with itself is 1", "[compare][ssim]") {
+    rt::Image a(20, 20, glm::vec4(0.2f, 0.4f, 0.6f, 1.0f));
+    for (int x = 0; x < 20; ++x) a.at(x, x) = glm::vec4(0.9f);
+    const std::vector<float> m = rt::ssim_map(a, a);
+    CHECK(rt::ssim_mean(m, 20, 20) == Approx(1.0));
+}
+
+TEST_CASE("SSIM of two flat images is the luminance term", "[compare][ssim]") {
+    // Constant images: variances 0, so SSIM = (2 ux uy + C1) / (ux^2 + uy^2 + C1), C1 = 0.01^2.
+    rt::Image a(16, 16, glm::vec4(0.2f, 0.2f, 0.2f, 1.0f)), b(16, 16, glm::vec4(0.4f, 0.4f, 0.4f, 1.0f));
+    const double c1 = 1e-4, expected = (2 * 0.2 * 0.4 + c1) / (0.04 + 0.16 + c1);
+    CHECK(rt::ssim_mean(rt::ssim_map(a, b), 16, 16) == Approx(expected).epsilon(1e-6));
+}
+
+TEST_CASE("SSIM matches scikit-image's Gaussian SSIM on the camera pair", "[compare][ssim][oracle]") {
+    if (!rt::test::have_shared_data("oracles/ssim/camera.png")) return;
+    const rt::Image a = rt::read_image(rt::test::shared_data("oracles/ssim/camera.png"), rt::Decode::as_stored);
+    const rt::Image b = rt::read_image(rt::test::shared_data("oracles/ssim/cam_noisy.png"), rt::Decode::as_stored);
+    const double s = rt::ssim_mean(rt::ssim_map(a, b), a.width, a.height);
+    INFO("ssim " << s);
+    CHECK(s == Approx(0.357959).margin(5e-4));  // EXPECTED.md gives 3 decimals: 0.358
+}

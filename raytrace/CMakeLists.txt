@@ -7,6 +7,7 @@ add_library(rt_raytrace STATIC
   hit.cpp
   shade_hits.cpp
   raytrace.cpp
+  silhouette_mask.cpp
 )
 target_include_directories(rt_raytrace PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rt_raytrace

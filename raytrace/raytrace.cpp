@@ -4,6 +4,7 @@
 #include "raytrace/embree_scene.h"
 #include "raytrace/primary_rays.h"
 #include "raytrace/shade_hits.h"
+#include "raytrace/silhouette_mask.h"
 
 #include <chrono>
 #include <memory>
@@ -48,6 +49,7 @@ RenderResult render_truth(const Scene& scene, const EffectPlan& plan) {
     PrimaryPass pass;
     timed(result, "primary_rays", [&] { pass = render_primary_pass(context, truth_trace_options()); });
     result.image = std::move(pass.image);
+    add_silhouette_mask(result.image);
     result.counters["rays.primary"] = std::uint64_t(scene.camera.width) * std::uint64_t(scene.camera.height);
     result.counters["rays.hit"] = pass.hits;
     result.total_ms = ms_since(start);

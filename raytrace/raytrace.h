@@ -14,7 +14,8 @@ namespace rt {
 //       "normal"    ("X", "Y", "Z": unit world-space shading normal, facing the viewer for double-sided
 //                    materials; 0 for background),
 //       "object_id" ("id": Mesh::object_id; -1 for background),
-//       "uv"        ("U", "V": texture space of core/texture.h; 0 for background).
+//       "uv"        ("U", "V": texture space of core/texture.h; 0 for background),
+//       "silhouette" ("mask": 1 where the object id changes within the 3 x 3 neighbourhood; silhouette_mask.h).
 // Passes timed: "bvh_build" (Embree device, scene and BVH), "primary_rays" (ray generation, tracing and, tile by
 // tile right after it, surface points, ray differentials, shading and AOVs); total_ms covers both and the
 // allocation of the image. (bench/ times tracing alone.)

@@ -1,12 +1,20 @@
-// `rastertruth compare REFERENCE TEST [--json FILE] [--map FILE]`: the metrics of any two images OpenImageIO
-// reads, on their stored values (as idiff compares them). Exit 2 when a pixel differs by more than
-// --threshold (idiff's -failthresh, default 1e-6), 3 when the sizes differ, 4 for a file error.
+// `rastertruth compare REFERENCE TEST [--json FILE] [--map FILE] [--csv FILE] [--mask FILE] [--channels LIST]
+// [--metric LIST] [--fail M=V]... [--warn M=V]... [--failpercent P] [--failthresh T]`: the metrics of any two
+// images OpenImageIO reads. Basic metrics on the stored values (as idiff compares them); SSIM and LDR-FLIP on
+// the display-encoded values (8-bit files as stored, float files clamped and sRGB-encoded). Exit codes are
+// idiff's: 2 when more than --failpercent (default 0) % of pixels differ by more than --failthresh (default
+// 1e-6), a --fail threshold is exceeded or a pixel is NaN / Inf; 1 for a --warn; 3 size mismatch; 4 file error.
 #include "app/commands.h"
+#include "app/compare_inputs.h"
 #include "app/exit_codes.h"
+#include "app/metric_flags.h"
 #include "app/report_json.h"
+#include "app/threshold_options.h"
 #include "compare/error_image.h"
+#include "compare/flip.h"
 #include "compare/heatmap.h"
 #include "compare/metrics.h"
+#include "compare/ssim.h"
 #include "core/image_io.h"
 
 #include <fmt/format.h>
@@ -20,32 +28,59 @@ struct CompareOptions {
     std::string test;
     std::string json_file;
     std::string map_file;
+    std::string flip_map_file;
+    std::string ssim_map_file;
+    std::string csv_file;
+    std::string mask_file;
+    std::string channels = "R,G,B";
     float threshold = 1e-6f;
     float heatmap_max = 0.1f;
+    MetricFlags metrics;
+    ThresholdOptions thresholds;
 };
 
-void print_metrics(const Metrics& m) {
+void print_metrics(const Metrics& m, const nlohmann::json& j) {
     fmt::print("  Mean error = {:.6g}\n  RMS error = {:.6g}\n  Peak SNR = {:.6g}\n", m.mae, m.rmse, m.psnr);
     fmt::print("  Max error  = {:.6g} @ ({}, {}, {})\n", m.max, m.max_x, m.max_y, channel_name(m.max_channel));
     fmt::print("  {} pixels ({:.3g}%) over {:g}\n", m.pixels_over, m.percent_over, m.threshold);
     if (m.nonfinite > 0) fmt::print("  {} pixels with NaN or Inf\n", m.nonfinite);
+    if (j.contains("ssim")) fmt::print("  SSIM = {:.6f}\n", j["ssim"].get<double>());
+    if (j.contains("flip_mean"))
+        fmt::print("  FLIP mean = {:.6f}, weighted median = {:.6f}, quartiles {:.6f} / {:.6f}, max = {:.6f}\n",
+                   j["flip_mean"].get<double>(), j["flip_weighted_median"].get<double>(), j["flip_q1"].get<double>(),
+                   j["flip_q3"].get<double>(), j["flip_max"].get<double>());
+}
+
+void write_maps(const CompareOptions& o, const ComparePair& p, const PairMaps& maps) {
+    if (!o.map_file.empty()) write_image(o.map_file, heatmap(error_image(p.reference, p.test), o.heatmap_max));
+    if (!o.flip_map_file.empty() && !maps.flip.empty())
+        write_image(o.flip_map_file, flip_magma(maps.flip, maps.width, maps.height));
+    if (!o.ssim_map_file.empty() && !maps.ssim.empty())
+        write_image(o.ssim_map_file, ssim_image(maps.ssim, maps.width, maps.height));
 }
 
 int compare(const CompareOptions& o) {
-    Image reference = read_image(o.reference, Decode::as_stored);
-    Image test = read_image(o.test, Decode::as_stored);
-    Metrics m = compute_metrics(reference, test, o.threshold);
+    const std::vector<Threshold> thresholds = thresholds_from(o.thresholds, 0.0);
+    MetricOptions mo = metric_options(o.metrics);
+    mo.threshold = o.threshold;
+    const ComparePair p = load_compare_pair(o.reference, o.test, o.channels, o.mask_file);
+    const float* mask = p.mask.empty() ? nullptr : p.mask.data();
+    const Metrics m = compute_metrics(p.reference, p.test, o.threshold, mask);
+    const PairMaps maps = compute_maps(p.reference, p.test, p.reference_display, p.test_display, mo);
+    const nlohmann::json all = pair_metrics_json(m, maps, mo, mask);
+    const Verdict verdict = evaluate_thresholds(thresholds, {{"all", all}, {"masks", nlohmann::json::object()}});
     fmt::print("Comparing \"{}\" and \"{}\"\n", o.reference, o.test);
-    print_metrics(m);
-    if (!o.map_file.empty()) write_image(o.map_file, heatmap(error_image(reference, test), o.heatmap_max));
+    print_metrics(m, all);
+    write_maps(o, p, maps);
     if (!o.json_file.empty()) {
-        nlohmann::json doc = {{"reference", o.reference}, {"test", o.test},
-                              {"metrics", {{"all", to_json(m)}}}, {"reproducibility", reproducibility_json(0)}};
+        nlohmann::json doc = {{"reference", o.reference}, {"test", o.test}, {"mask", o.mask_file},
+                              {"channels", o.channels}, {"flip_ppd", mo.ppd}, {"metrics", {{"all", all}}},
+                              {"check", to_json(verdict)}, {"reproducibility", reproducibility_json(0)}};
         write_file_atomic(o.json_file, doc.dump(2) + "\n");
     }
-    bool pass = m.pixels_over == 0 && m.nonfinite == 0;
-    fmt::print("{}\n", pass ? "PASS" : "FAILURE");
-    return pass ? exit_code::pass : exit_code::failure;
+    if (!o.csv_file.empty()) append_csv_row(o.csv_file, o.reference, o.test, o.mask_file, all, verdict);
+    print_verdict(verdict);
+    return verdict.exit_code;
 }
 
 } // namespace
@@ -55,15 +90,23 @@ void add_compare_command(CLI::App& app, int& exit_code) {
     CLI::App* cmd = app.add_subcommand("compare", "Compare two images (REFERENCE first), as idiff does");
     cmd->add_option("reference", options->reference, "Reference image")->required();
     cmd->add_option("test", options->test, "Test image")->required();
-    cmd->add_option("--json", options->json_file, "Write the metrics as JSON (metrics.all)");
+    cmd->add_option("--json", options->json_file, "Write the metrics as JSON (metrics.all, check)");
     cmd->add_option("--map", options->map_file, "Write the error heat map (.png or .exr)");
+    cmd->add_option("--flip-map", options->flip_map_file, "Write FLIP's magma error map (.png or .exr)");
+    cmd->add_option("--ssim-map", options->ssim_map_file, "Write the SSIM map as grey 1 - SSIM (.png or .exr)");
+    cmd->add_option("--csv", options->csv_file, "Append one row of metrics to this CSV file (header once)");
+    cmd->add_option("--mask", options->mask_file, "Compare only pixels whose mask image's first channel is > 0.5");
+    cmd->add_option("--channels", options->channels, "Three channels to compare (or one, as grey), e.g. diffuse.R,diffuse.G,diffuse.B")
+        ->capture_default_str();
     cmd->add_option("--threshold,--failthresh", options->threshold,
-                    "A pixel fails when any channel differs by more than this")
+                    "A pixel counts as over when any channel differs by more than this")
         ->check(CLI::NonNegativeNumber)
         ->capture_default_str();
     cmd->add_option("--heatmap-max", options->heatmap_max, "Error at the top of the heat map's fixed scale")
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
+    add_metric_flags(*cmd, options->metrics);
+    add_threshold_options(*cmd, options->thresholds);
     cmd->callback([options, &exit_code] { exit_code = compare(*options); });
 }
 

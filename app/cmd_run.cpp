@@ -1,13 +1,16 @@
-// `rastertruth run [SCENE] [-o DIR] [--set k=v]...`: load, plan, render both, compare, report.
+// `rastertruth run [SCENE] [-o DIR] [--set k=v]... [--fail M=V]... [--warn M=V]...`: load, plan, render both,
+// compare, report. Exit 0, or idiff's 1 (a warn threshold exceeded) / 2 (a fail threshold, or NaN / Inf pixels).
 #include "app/commands.h"
 #include "app/comparison.h"
 #include "app/exit_codes.h"
+#include "app/metric_flags.h"
 #include "app/progress.h"
 #include "app/report_json.h"
 #include "app/run_outputs.h"
 #include "app/scene_library.h"
 #include "app/scene_options.h"
 #include "app/threads.h"
+#include "app/threshold_options.h"
 
 #include <fmt/format.h>
 
@@ -20,6 +23,8 @@ namespace {
 struct RunOptions {
     SceneOptions scene;
     std::string out_dir;  // default: out/<scene name>
+    MetricFlags metrics;
+    ThresholdOptions thresholds;
 };
 
 void print_plan(const EffectPlan& plan) {
@@ -27,17 +32,21 @@ void print_plan(const EffectPlan& plan) {
     fmt::print("effects: {}\n", names.empty() ? "(none)" : fmt::format("{}", fmt::join(names, ", ")));
 }
 
-void print_summary(const Comparison& c, const std::string& html) {
+void print_summary(const Comparison& c, const nlohmann::json& all, const std::string& html) {
     const Metrics& m = c.metrics;
     fmt::print("raster: {:.1f} ms   truth: {:.1f} ms\n", c.raster.total_ms, c.truth.total_ms);
     fmt::print("error (truth vs raster, RGB): mae {:.6g}  rmse {:.6g}  psnr {:.2f} dB  max {:.4g} at ({}, {})  "
                "over {:g}: {:.2f}%\n",
                m.mae, m.rmse, m.psnr, m.max, m.max_x, m.max_y, m.threshold, m.percent_over);
-    fmt::print("error map: {} scale 0 .. {:g}\n", c.heatmap_map, c.heatmap_max);
+    if (all.contains("ssim")) fmt::print("ssim {:.4f}", all["ssim"].get<double>());
+    if (all.contains("flip_mean")) fmt::print("   flip mean {:.4f}  max {:.4f}", all["flip_mean"].get<double>(), all["flip_max"].get<double>());
+    if (all.contains("shift_mean")) fmt::print("   shift-tolerant (r = {}) max {:.4g}", all["shift_radius"].get<int>(), all["shift_max"].get<double>());
+    fmt::print("\nerror map: {} scale 0 .. {:g}\n", c.heatmap_map, c.heatmap_max);
     fmt::print("report: {}\n", html);
 }
 
 int run(const RunOptions& o) {
+    const std::vector<Threshold> thresholds = thresholds_from(o.thresholds);
     ThreadLimit limit(o.scene.threads);
     Scene scene = load_scene_from_options(o.scene);
     std::string dir = o.out_dir.empty() ? (std::filesystem::path("out") / scene.name).string() : o.out_dir;
@@ -46,12 +55,15 @@ int run(const RunOptions& o) {
     Comparison c;
     {
         ProgressLine progress;
-        c = run_comparison(scene, [&](const std::string& stage) { progress.stage(stage); });
+        c = run_comparison(scene, [&](const std::string& stage) { progress.stage(stage); }, metric_options(o.metrics));
     }
     print_plan(c.plan);
     nlohmann::json report = report_json(scene, c, RunInfo{o.scene.sets, limit.threads()});
-    print_summary(c, write_run_outputs(dir, c, report));
-    return exit_code::pass;
+    const Verdict verdict = evaluate_thresholds(thresholds, report["metrics"]);
+    report["check"] = to_json(verdict);
+    print_summary(c, report["metrics"]["all"], write_run_outputs(dir, c, report));
+    print_verdict(verdict);
+    return verdict.exit_code;
 }
 
 } // namespace
@@ -64,6 +76,8 @@ void add_run_command(CLI::App& app, int& exit_code) {
         ->capture_default_str();
     cmd->add_option("-o,--out", options->out_dir, "Output folder (default: out/<scene name>)");
     add_scene_options(*cmd, options->scene);
+    add_metric_flags(*cmd, options->metrics);
+    add_threshold_options(*cmd, options->thresholds);
     cmd->callback([options, &exit_code] { exit_code = run(*options); });
 }
 

@@ -1,7 +1,9 @@
 #include "app/comparison.h"
 
 #include "compare/error_image.h"
+#include "compare/flip.h"
 #include "compare/heatmap.h"
+#include "compare/ssim.h"
 #include "raster/raster.h"
 #include "raytrace/raytrace.h"
 
@@ -11,6 +13,15 @@ namespace {
 
 void announce(const StageCallback& on_stage, const char* stage) {
     if (on_stage) on_stage(stage);
+}
+
+// SSIM, FLIP and shift-tolerant maps and their images (truth as reference).
+void add_maps(Comparison& c) {
+    const Image& truth = c.truth.image;
+    const Image& raster = c.raster.image;
+    c.maps = compute_maps(truth, raster, display_encoded(truth), display_encoded(raster), c.metric_options);
+    if (!c.maps.ssim.empty()) c.ssim_image = ssim_image(c.maps.ssim, truth.width, truth.height);
+    if (!c.maps.flip.empty()) c.flip_image = flip_magma(c.maps.flip, truth.width, truth.height);
 }
 
 } // namespace
@@ -32,7 +43,14 @@ std::map<std::string, Metrics> metrics_per_mask(const Image& truth, const Image&
     return out;
 }
 
-Comparison run_comparison(const Scene& scene, const StageCallback& on_stage) {
+nlohmann::json comparison_metrics_json(const Comparison& c) {
+    nlohmann::json masks = nlohmann::json::object();
+    for (const auto& [name, m] : c.mask_metrics)
+        masks[name] = pair_metrics_json(m, c.maps, c.metric_options, c.truth.image.aovs.at(name).data.data());
+    return {{"all", pair_metrics_json(c.metrics, c.maps, c.metric_options)}, {"masks", masks}};
+}
+
+Comparison run_comparison(const Scene& scene, const StageCallback& on_stage, MetricOptions options) {
     Comparison c;
     c.plan = plan_effects(scene);
     announce(on_stage, "raster");
@@ -46,6 +64,9 @@ Comparison run_comparison(const Scene& scene, const StageCallback& on_stage) {
     c.heatmap_max = scene.compare.heatmap_max;
     c.heatmap_map = "inferno";
     c.heatmap = heatmap(c.error, c.heatmap_max, c.heatmap_map);
+    options.threshold = scene.compare.threshold;
+    c.metric_options = options;
+    add_maps(c);
     return c;
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "compare/metrics.h"
+#include "compare/pair_metrics.h"
 #include "core/effect_plan.h"
 #include "core/scene.h"
 
@@ -23,6 +24,10 @@ struct Comparison {
     Image heatmap;        // error mapped through the colour map on the fixed scale [0, scale_max]
     float heatmap_max = 0.0f;
     std::string heatmap_map;
+    MetricOptions metric_options;  // what was computed (threshold = scene.compare.threshold)
+    PairMaps maps;                 // per-pixel SSIM, FLIP and shift-tolerant error, truth as reference
+    Image ssim_image;              // 1 - SSIM as grey (ssim.h), empty when SSIM was not computed
+    Image flip_image;              // FLIP through magma (flip.h), empty when FLIP was not computed
 };
 
 // The per-effect masks (DESIGN.md) the truth may write as 1-channel AOVs, value 1 inside the mask: each one
@@ -35,6 +40,11 @@ std::map<std::string, Metrics> metrics_per_mask(const Image& truth, const Image&
 // Called before each stage with its name ("raster", "truth", "compare"), e.g. to show progress.
 using StageCallback = std::function<void(const std::string& stage)>;
 
-Comparison run_comparison(const Scene& scene, const StageCallback& on_stage = {});
+// `options.threshold` is replaced by scene.compare.threshold; the rest (metrics, ppd, shift radius) is used as given.
+Comparison run_comparison(const Scene& scene, const StageCallback& on_stage = {}, MetricOptions options = {});
+
+// {"all": pair metrics, "masks": {name: pair metrics over the mask}} (pair_metrics_json), every mask of
+// metrics_per_mask. SSIM and FLIP are computed on the clamped, sRGB-encoded images.
+nlohmann::json comparison_metrics_json(const Comparison& c);
 
 } // namespace rt

@@ -22,9 +22,12 @@ nlohmann::json reproducibility_json(int threads) {
 }
 
 nlohmann::json metrics_json(const Comparison& c) {
-    nlohmann::json masks = nlohmann::json::object();
-    for (const auto& [name, m] : c.mask_metrics) masks[name] = to_json(m);
-    return {{"reference", "truth"}, {"all", to_json(c.metrics)}, {"masks", masks}};
+    nlohmann::json m = comparison_metrics_json(c);
+    m["reference"] = "truth";
+    m["encoding"] = {{"basic", "linear RGB, unclamped"},
+                     {"ssim_flip", "clamped to [0, 1] and sRGB-encoded (LDR-FLIP's and SSIM's definition)"}};
+    m["flip_ppd"] = c.metric_options.ppd;
+    return m;
 }
 
 nlohmann::json report_json(const Scene& scene, const Comparison& c, const RunInfo& info) {

@@ -23,7 +23,7 @@ nlohmann::json timing_json(const RenderResult& r);
 // {"time_ms": ..., "counters": {...}}
 nlohmann::json renderer_json(const RenderResult& r);
 
-// {"reference": "truth", "all": metrics, "masks": {name: metrics}}
+// {"reference": "truth", "all": metrics, "masks": {name: metrics}, "encoding": {...}, "flip_ppd": ppd}
 nlohmann::json metrics_json(const Comparison& c);
 
 nlohmann::json report_json(const Scene& scene, const Comparison& c, const RunInfo& info);

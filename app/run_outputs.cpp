@@ -41,7 +41,15 @@ std::string write_run_outputs(const std::string& dir_name, const Comparison& c, 
     write_image((dir / "error_legend.png").string(), heatmap_legend(256, 16, c.heatmap_map));
     write_file_atomic((dir / "report.json").string(), report.dump(2) + "\n");
     ReportImages images{read_bytes(dir / "raster.png"), read_bytes(dir / "truth.png"), read_bytes(dir / "error.png"),
-                        read_bytes(dir / "error_legend.png")};
+                        read_bytes(dir / "error_legend.png"), "", ""};
+    if (c.ssim_image.width > 0) {
+        write_image((dir / "ssim.png").string(), c.ssim_image);
+        images.ssim_png = read_bytes(dir / "ssim.png");
+    }
+    if (c.flip_image.width > 0) {
+        write_image((dir / "flip.png").string(), c.flip_image);
+        images.flip_png = read_bytes(dir / "flip.png");
+    }
     const fs::path html = dir / "report.html";
     write_file_atomic(html.string(), report_html(report, images));
     return html.string();

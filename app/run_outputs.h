@@ -1,6 +1,7 @@
 // The files `rastertruth run` writes into its output folder, each atomically (temporary name, then rename):
 // raster.exr, truth.exr (linear, with AOVs), raster.png, truth.png (sRGB), error.png (heat map),
-// error_legend.png (its colour scale), report.json, report.html.
+// error_legend.png (its colour scale), ssim.png (1 - SSIM, grey) and flip.png (FLIP, magma) when computed,
+// report.json, report.html.
 #pragma once
 
 #include "app/comparison.h"

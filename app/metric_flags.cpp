@@ -1,0 +1,43 @@
+#include "app/metric_flags.h"
+
+#include <fmt/format.h>
+
+namespace rt {
+
+void add_metric_flags(CLI::App& cmd, MetricFlags& f) {
+    cmd.add_option("--metric", f.metric, "Metrics to compute: all, or a list of basic,ssim,flip,shift")
+        ->capture_default_str();
+    cmd.add_option("--ppd", f.ppd, "FLIP: pixels per degree (default from the viewing set-up: 67.02)")
+        ->check(CLI::PositiveNumber);
+    cmd.add_option("--viewing-distance", f.distance_m, "FLIP: observer to monitor, metres")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    cmd.add_option("--monitor-width", f.monitor_width_m, "FLIP: monitor width, metres")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    cmd.add_option("--monitor-resolution", f.monitor_pixels, "FLIP: monitor pixels across")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    cmd.add_option("--shift-radius", f.shift_radius, "Shift-tolerant error: search radius, pixels")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+}
+
+MetricOptions metric_options(const MetricFlags& f) {
+    MetricOptions o;
+    o.which = parse_metric_set(f.metric);
+    o.ppd = f.ppd ? *f.ppd : flip_ppd(f.distance_m, f.monitor_pixels, f.monitor_width_m);
+    o.shift_radius = f.shift_radius;
+    return o;
+}
+
+void print_verdict(const Verdict& v) {
+    for (const ThresholdResult& r : v.results) {
+        const char* kind = r.held ? "ok  " : r.threshold.severity == Severity::fail ? "FAIL" : "WARN";
+        if (!r.present) fmt::print("  {} {} (absent)\n", kind, r.threshold.metric);
+        else fmt::print("  {} {} = {:.6g} (limit {:g})\n", kind, r.threshold.metric, r.value, r.threshold.limit);
+    }
+    fmt::print("{}\n", v.exit_code == 0 ? "PASS" : v.exit_code == 1 ? "WARNING" : "FAILURE");
+}
+
+} // namespace rt

@@ -1,0 +1,29 @@
+// The threshold flags shared by `compare` and `run` (idiff's -fail / -warn / -failpercent, per metric and mask).
+#pragma once
+
+#include "compare/thresholds.h"
+
+#include <CLI/CLI.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace rt {
+
+struct ThresholdOptions {
+    std::vector<std::string> fail;     // --fail METRIC=VALUE, repeatable
+    std::vector<std::string> warn;     // --warn METRIC=VALUE, repeatable
+    std::optional<double> failpercent;  // --failpercent P: fail when more than P % of pixels exceed --failthresh
+    bool allow_nonfinite = false;       // --allow-nonfinite: NaN / Inf pixels do not fail the comparison
+};
+
+// Adds --fail, --warn, --failpercent and --allow-nonfinite to `cmd` (--failthresh is the command's own).
+void add_threshold_options(CLI::App& cmd, ThresholdOptions& options);
+
+// The thresholds the flags ask for, in order: nonfinite=0 (fail, unless allowed), percent_over=P (fail, when
+// --failpercent is given or `default_failpercent` is set), then each --fail and --warn. Throws InputError.
+std::vector<Threshold> thresholds_from(const ThresholdOptions& options,
+                                       std::optional<double> default_failpercent = std::nullopt);
+
+} // namespace rt

@@ -15,6 +15,12 @@ add_library(rt_app STATIC
   scene_library.cpp
   scene_options.cpp
   threads.cpp
+  threshold_options.cpp
+  metric_flags.cpp
+  compare_inputs.cpp
+  cmd_check.cpp
+  suite_load.cpp
+  junit.cpp
 )
 target_include_directories(rt_app PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(rt_app

@@ -6,11 +6,13 @@ set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD="${RASTERTRUTH_BUILD:-$ROOT/build}"
 
-# Every dependency, as DESIGN.md lists it, plus the toolchain and idiff (a cross-check for the metrics).
+# Every dependency, as DESIGN.md lists it, plus the toolchain, idiff (a cross-check for the metrics) and chromium
+# (headless, for the test that opens report.html; installed --no-install-recommends like the rest).
 PACKAGES=(
   build-essential cmake git pkg-config
   libembree-dev libopenimageio-dev openimageio-tools libopenexr-dev libglm-dev libtinygltf-dev
   catch2 libtbb-dev libcli11-dev nlohmann-json3-dev libfmt-dev
+  chromium
 )
 
 missing_packages() {

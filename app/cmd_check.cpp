@@ -1,0 +1,167 @@
+// `rastertruth check SUITE.json [--junit FILE] [-o DIR] [--set k=v]...`: runs every case of a CI suite
+// (app/suite_load.h), prints a table, writes a JUnit XML file and, with -o, each case's report and a summary
+// (DIR/<case>/report.{json,html}, DIR/summary.json, DIR/summary.html). --set applies to every case after its
+// own overrides (to try a change against the suite). Exit code: the worst case's (0, 1, 2; 4 for a case that
+// could not run).
+#include "app/commands.h"
+#include "app/comparison.h"
+#include "app/exit_codes.h"
+#include "app/junit.h"
+#include "app/report_html.h"
+#include "app/report_json.h"
+#include "app/run_outputs.h"
+#include "app/scene_library.h"
+#include "app/suite_load.h"
+#include "app/threads.h"
+#include "core/error.h"
+#include "core/image_io.h"
+#include "core/scene_load.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+
+namespace fs = std::filesystem;
+
+namespace rt {
+
+namespace {
+
+struct CheckOptions {
+    std::string suite;
+    std::string junit_file;
+    std::string out_dir;
+    std::vector<std::string> sets;
+    int threads = 0;
+};
+
+struct CaseOutcome {
+    JUnitCase junit;
+    nlohmann::json metrics = nlohmann::json::object();  // metrics.all of the case, {} when it could not run
+};
+
+std::string threshold_lines(const Verdict& v) {
+    std::string out;
+    for (const ThresholdResult& r : v.results)
+        out += fmt::format("{} {} {} {:g}: {}\n", r.held ? "ok" : "EXCEEDED", r.threshold.metric,
+                           r.threshold.severity == Severity::fail ? "fail" : "warn", r.threshold.limit,
+                           r.present ? fmt::format("{:.6g}", r.value) : std::string("absent"));
+    return out;
+}
+
+Scene case_scene(const SuiteCase& c, const std::vector<std::string>& extra) {
+    std::vector<Override> overrides;
+    for (const std::string& s : c.sets) overrides.push_back(parse_override(s));
+    for (const std::string& s : extra) overrides.push_back(parse_override(s));
+    return load_scene(resolve_scene(c.scene), overrides);
+}
+
+CaseOutcome run_case(const SuiteCase& c, const CheckOptions& o, int threads) {
+    const auto start = std::chrono::steady_clock::now();
+    CaseOutcome out{{c.name, 0.0, 0, ""}};
+    try {
+        Scene scene = case_scene(c, o.sets);
+        Comparison cmp = run_comparison(scene);
+        nlohmann::json report = report_json(scene, cmp, RunInfo{c.sets, threads});
+        const Verdict v = evaluate_thresholds(c.thresholds, report["metrics"]);
+        report["check"] = to_json(v);
+        if (!o.out_dir.empty()) write_run_outputs((fs::path(o.out_dir) / c.name).string(), cmp, report);
+        out.junit.exit_code = v.exit_code;
+        out.junit.details = threshold_lines(v);
+        out.metrics = report["metrics"]["all"];
+    } catch (const InputError& e) {
+        out.junit.exit_code = exit_code::input_error;
+        out.junit.details = e.what();
+    }
+    out.junit.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return out;
+}
+
+std::string cell(const nlohmann::json& m, const char* key) {
+    return m.contains(key) && m[key].is_number() ? fmt::format("{:.4f}", m[key].get<double>()) : "-";
+}
+
+const char* verdict_label(int code) {
+    return code == 0 ? "PASS" : code == 1 ? "WARN" : code == 2 ? "FAIL" : "ERROR";
+}
+
+void print_row(const CaseOutcome& c) {
+    fmt::print("{:<32} {:<6} {:>8} {:>9} {:>8} {:>8.2f}\n", c.junit.name, verdict_label(c.junit.exit_code),
+               cell(c.metrics, "ssim"), cell(c.metrics, "flip_mean"), cell(c.metrics, "rmse"), c.junit.seconds);
+    if (c.junit.exit_code != 0) fmt::print("{}", c.junit.details);
+}
+
+nlohmann::json summary_json(const Suite& s, const std::vector<CaseOutcome>& cases, int worst) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const CaseOutcome& c : cases)
+        list.push_back({{"name", c.junit.name}, {"verdict", verdict_label(c.junit.exit_code)},
+                        {"exit_code", c.junit.exit_code}, {"seconds", c.junit.seconds}, {"metrics", c.metrics},
+                        {"details", c.junit.details}});
+    return {{"suite", s.name}, {"suite_file", s.path}, {"exit_code", worst}, {"cases", list}};
+}
+
+std::string summary_html(const nlohmann::json& summary) {
+    std::string rows;
+    for (const auto& c : summary["cases"])
+        rows += fmt::format("<tr><td><a href=\"{0}/report.html\">{0}</a></td><td>{1}</td><td>{2}</td><td>{3}</td>"
+                            "<td>{4}</td><td><pre>{5}</pre></td></tr>\n",
+                            html_escape(c["name"].get<std::string>()), html_escape(c["verdict"].get<std::string>()),
+                            cell(c["metrics"], "ssim"), cell(c["metrics"], "flip_mean"), cell(c["metrics"], "rmse"),
+                            html_escape(c["details"].get<std::string>()));
+    return fmt::format("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>rastertruth check: {0}"
+                       "</title></head><body><h1>rastertruth check: {0}</h1>\n<table border=\"1\"><tr><th>case</th>"
+                       "<th>verdict</th><th>ssim</th><th>flip_mean</th><th>rmse</th><th>thresholds</th></tr>\n{1}"
+                       "</table></body></html>\n",
+                       html_escape(summary["suite"].get<std::string>()), rows);
+}
+
+void write_summary(const CheckOptions& o, const nlohmann::json& summary) {
+    if (o.out_dir.empty()) return;
+    fs::create_directories(o.out_dir);
+    write_file_atomic((fs::path(o.out_dir) / "summary.json").string(), summary.dump(2) + "\n");
+    write_file_atomic((fs::path(o.out_dir) / "summary.html").string(), summary_html(summary));
+}
+
+int check(const CheckOptions& o) {
+    const Suite suite = load_suite(o.suite);
+    for (const std::string& s : o.sets) parse_override(s);  // bad --set: exit 4 before any case runs
+    ThreadLimit limit(o.threads);
+    fmt::print("suite: {} ({} cases)\n{:<32} {:<6} {:>8} {:>9} {:>8} {:>8}\n", suite.name, suite.cases.size(), "case",
+               "result", "ssim", "flip_mean", "rmse", "seconds");
+    std::vector<CaseOutcome> outcomes;
+    int worst = 0;
+    for (const SuiteCase& c : suite.cases) {
+        outcomes.push_back(run_case(c, o, limit.threads()));
+        print_row(outcomes.back());
+        worst = std::max(worst, outcomes.back().junit.exit_code);
+    }
+    std::vector<JUnitCase> junit;
+    for (const CaseOutcome& c : outcomes) junit.push_back(c.junit);
+    if (!o.junit_file.empty()) {
+        const fs::path parent = fs::path(o.junit_file).parent_path();
+        if (!parent.empty()) fs::create_directories(parent);
+        write_file_atomic(o.junit_file, junit_xml(suite.name, junit));
+    }
+    write_summary(o, summary_json(suite, outcomes, worst));
+    fmt::print("{}\n", worst == 0 ? "PASS" : worst == 1 ? "WARNING" : worst == 2 ? "FAILURE" : "ERROR");
+    return worst;
+}
+
+} // namespace
+
+void add_check_command(CLI::App& app, int& exit_code) {
+    auto options = std::make_shared<CheckOptions>();
+    CLI::App* cmd = app.add_subcommand("check", "Run a CI suite of scenes and thresholds; exit with the worst case's code");
+    cmd->add_option("suite", options->suite, "Suite file (JSON), e.g. scenes/ci/suite.json")->required();
+    cmd->add_option("--junit", options->junit_file, "Write a JUnit XML file for CI dashboards");
+    cmd->add_option("-o,--out", options->out_dir, "Write each case's report and summary.{json,html} here");
+    cmd->add_option("--set", options->sets, "Override a scene parameter in every case, KEY=VALUE (repeatable)")
+        ->expected(1)
+        ->take_all();
+    cmd->add_option("--threads", options->threads, "Worker threads (0: all cores)")->capture_default_str();
+    cmd->callback([options, &exit_code] { exit_code = check(*options); });
+}
+
+} // namespace rt

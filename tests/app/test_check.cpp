@@ -1,0 +1,150 @@
+// Thresholds and CI end to end: compare's exit codes, CSV, NaN; `check` with passing, warning and failing cases.
+#include "tests/app/run_command.h"
+
+#include "core/image.h"
+#include "core/image_io.h"
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <limits>
+
+namespace fs = std::filesystem;
+using rt::test::run_rastertruth;
+using rt::test::slurp;
+using rt::test::temp_dir;
+
+namespace {
+
+struct Pair {
+    std::string a, b;
+};
+
+// Two 16 x 8 EXRs that differ by 0.5 in G at one pixel (0.78% of the pixels).
+Pair write_pair(const fs::path& dir) {
+    rt::Image a(16, 8, glm::vec4(0.1f, 0.1f, 0.1f, 1.0f)), b = a;
+    b.at(3, 2) = glm::vec4(0.1f, 0.6f, 0.1f, 1.0f);
+    rt::write_image((dir / "a.exr").string(), a);
+    rt::write_image((dir / "b.exr").string(), b);
+    return {(dir / "a.exr").string(), (dir / "b.exr").string()};
+}
+
+std::size_t count(const std::string& text, const std::string& what) {
+    std::size_t n = 0;
+    for (auto at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+    return n;
+}
+
+} // namespace
+
+TEST_CASE("compare: --fail --warn and --failpercent give idiff exit codes and the JSON names each", "[app][check]") {
+    const fs::path dir = temp_dir("thresholds");
+    const Pair p = write_pair(dir);
+    const std::string ab = "compare " + p.a + " " + p.b + " ";
+    CHECK(run_rastertruth(ab + "--failpercent 1", dir).exit_code == 0);  // 0.78% of pixels over
+    CHECK(run_rastertruth(ab + "--failpercent 0.5", dir).exit_code == 2);
+    CHECK(run_rastertruth(ab + "--failpercent 1 --warn max=0.4", dir).exit_code == 1);
+    CHECK(run_rastertruth(ab + "--failpercent 1 --warn max=0.6 --fail rmse=0.01", dir).exit_code == 2);
+    CHECK(run_rastertruth(ab + "--failpercent 1 --fail ssim=0.5", dir).exit_code == 0);
+    CHECK(run_rastertruth(ab + "--fail nosuch=1", dir).exit_code == 4);
+    auto r = run_rastertruth(ab + "--failpercent 1 --warn max=0.4 --json " + (dir / "m.json").string(), dir);
+    const auto check = nlohmann::json::parse(slurp(dir / "m.json"))["check"];
+    CHECK(check["verdict"] == "warning");
+    bool named = false;
+    for (const auto& t : check["thresholds"])
+        if (t["metric"] == "max")
+            named = t["held"] == false && t["kind"] == "warn" && t["value"].get<double>() == Approx(0.5);
+    CHECK(named);
+}
+
+TEST_CASE("compare: --csv appends one row per comparison and the header once", "[app][check]") {
+    const fs::path dir = temp_dir("csv");
+    const Pair p = write_pair(dir);
+    const std::string csv = (dir / "m.csv").string();
+    run_rastertruth("compare " + p.a + " " + p.b + " --csv " + csv, dir);
+    run_rastertruth("compare " + p.a + " " + p.a + " --csv " + csv, dir);
+    const std::string text = slurp(csv);
+    CHECK(count(text, "reference,test,mask,mae,rmse") == 1);
+    CHECK(count(text, "\n") == 3);
+    CHECK(text.find(",failure\n") != std::string::npos);
+    CHECK(text.find(",pass\n") != std::string::npos);
+}
+
+TEST_CASE("compare: a NaN pixel is counted and fails unless allowed", "[app][check]") {
+    const fs::path dir = temp_dir("nan");
+    rt::Image a(16, 16, glm::vec4(0.2f, 0.2f, 0.2f, 1.0f)), b = a;
+    b.at(5, 5).g = std::numeric_limits<float>::quiet_NaN();
+    rt::write_image((dir / "a.exr").string(), a);
+    rt::write_image((dir / "b.exr").string(), b);
+    const std::string ab = "compare " + (dir / "a.exr").string() + " " + (dir / "b.exr").string();
+    auto r = run_rastertruth(ab + " --json " + (dir / "m.json").string(), dir);
+    CHECK(r.exit_code == 2);
+    CHECK(r.out.find("1 pixels with NaN or Inf") != std::string::npos);
+    const auto m = nlohmann::json::parse(slurp(dir / "m.json"))["metrics"]["all"];
+    CHECK(m["nonfinite"] == 1);
+    CHECK(m["mae"] == 0.0);  // the other pixels agree: NaN is not averaged in
+    CHECK(run_rastertruth(ab + " --allow-nonfinite", dir).exit_code == 0);
+}
+
+TEST_CASE("compare: a mask image limits the metrics to its pixels", "[app][check]") {
+    const fs::path dir = temp_dir("maskfile");
+    const Pair p = write_pair(dir);
+    rt::Image mask(16, 8, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+    mask.at(0, 0) = glm::vec4(1.0f);  // a pixel where the images agree
+    rt::write_image((dir / "mask.exr").string(), mask);
+    auto r = run_rastertruth("compare " + p.a + " " + p.b + " --mask " + (dir / "mask.exr").string() + " --json " +
+                                 (dir / "m.json").string(),
+                             dir);
+    CHECK(r.exit_code == 0);
+    const auto m = nlohmann::json::parse(slurp(dir / "m.json"))["metrics"]["all"];
+    CHECK(m["pixels"] == 1);
+    CHECK(m["max"] == 0.0);
+}
+
+TEST_CASE("check: pass and warning and failure cases give the table and JUnit file and worst exit code", "[app][check]") {
+    const fs::path dir = temp_dir("check");
+    const std::string size = R"("set": ["camera.width=32", "camera.height=32"])";
+    std::ofstream(dir / "suite.json") << R"({"suite": "three", "cases": [
+  {"name": "passes", "scene": "fig15_1_basic_texturing", )" << size << R"(, "fail": {"rmse": 1.0, "ssim": 0.0}},
+  {"name": "warns", "scene": "fig15_1_basic_texturing", )" << size << R"(, "warn": {"max": 0.0}},
+  {"name": "fails", "scene": "fig15_1_basic_texturing", )" << size << R"(, "fail": {"ssim": 1.01}}
+]})";
+    auto r = run_rastertruth("check " + (dir / "suite.json").string() + " --junit " + (dir / "junit.xml").string() +
+                                 " -o " + (dir / "out").string(),
+                             dir);
+    INFO(r.out << r.err);
+    CHECK(r.exit_code == 2);
+    CHECK(r.out.find("passes") != std::string::npos);
+    CHECK(r.out.find("PASS") != std::string::npos);
+    CHECK(r.out.find("WARN") != std::string::npos);
+    CHECK(r.out.find("FAIL") != std::string::npos);
+    const std::string junit = slurp(dir / "junit.xml");
+    CHECK(junit.find("tests=\"3\" failures=\"1\" errors=\"0\"") != std::string::npos);
+    CHECK(count(junit, "<testcase ") == 3);
+    CHECK(count(junit, "<failure ") == 1);
+    CHECK(fs::exists(dir / "out" / "fails" / "report.html"));
+    const auto summary = nlohmann::json::parse(slurp(dir / "out" / "summary.json"));
+    CHECK(summary["cases"][1]["verdict"] == "WARN");
+    CHECK(summary["exit_code"] == 2);
+}
+
+TEST_CASE("check: a bad suite exits 4 naming the key", "[app][check]") {
+    const fs::path dir = temp_dir("badsuite");
+    std::ofstream(dir / "suite.json") << "{\"cases\": [\n {\"name\": \"x\", \"scene\": \"s\",\n  \"fail\": {\"rmsq\": 1}}]}";
+    auto r = run_rastertruth("check " + (dir / "suite.json").string(), dir);
+    CHECK(r.exit_code == 4);
+    CHECK(r.err.find("cases.0.fail.rmsq") != std::string::npos);
+    CHECK(r.err.find(":3:") != std::string::npos);
+}
+
+TEST_CASE("the shipped CI suite passes today and catches affine interpolation", "[app][check]") {
+    const fs::path dir = temp_dir("ci-suite");
+    const std::string suite = std::string(RT_SOURCE_DIR) + "/scenes/ci/suite.json";
+    auto ok = run_rastertruth("check " + suite, dir);
+    INFO(ok.out << ok.err);
+    CHECK(ok.exit_code == 0);
+    auto bad = run_rastertruth("check " + suite + " --set raster.interpolation=affine", dir);
+    INFO(bad.out);
+    CHECK(bad.exit_code == 2);
+}

@@ -41,7 +41,9 @@ std::string number(const nlohmann::json& v) {
 
 std::string metrics_table(const nlohmann::json& m) {
     std::string rows;
-    for (const char* key : {"mae", "rmse", "psnr", "max", "percent_over", "pixels_over", "nonfinite"}) {
+    for (const char* key : {"mae", "rmse", "psnr", "max", "percent_over", "pixels_over", "nonfinite", "ssim",
+                            "flip_mean", "flip_weighted_median", "flip_q1", "flip_q3", "flip_min", "flip_max",
+                            "shift_radius", "shift_mean", "shift_max", "shift_percent_over"}) {
         if (m.contains(key)) rows += fmt::format("<tr><th>{}</th><td>{}</td></tr>\n", key, number(m[key]));
     }
     if (m.contains("max_at")) rows += fmt::format("<tr><th>max_at</th><td>{}</td></tr>\n", html_escape(m["max_at"].dump()));
@@ -62,6 +64,69 @@ std::string counter_rows(const std::string& renderer, const nlohmann::json& r) {
     for (const auto& [name, value] : r["counters"].items())
         rows += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td></tr>\n", renderer, html_escape(name), value.dump());
     return rows;
+}
+
+// The raster image with a button (and hover) that swaps it in place for the truth, to flip between the two.
+std::string flip_control(const ReportImages& images) {
+    return fmt::format(
+        "<figure><img id=\"flip\" src=\"{0}\" data-raster=\"{0}\" data-truth=\"{1}\" alt=\"raster / truth\">"
+        "<figcaption><button id=\"flip-button\" type=\"button\">show truth</button> "
+        "<span id=\"flip-label\">raster</span> (or hover the image)</figcaption></figure>\n",
+        data_uri(images.raster_png), data_uri(images.truth_png));
+}
+
+const char* flip_script() {
+    return R"(<script>
+window.addEventListener('error', function () { document.title = 'rastertruth: script error'; });
+(function () {
+  var img = document.getElementById('flip'), button = document.getElementById('flip-button');
+  var label = document.getElementById('flip-label'), showingTruth = false;
+  function show(truth) {
+    showingTruth = truth;
+    img.src = truth ? img.dataset.truth : img.dataset.raster;
+    label.textContent = truth ? 'truth' : 'raster';
+    button.textContent = truth ? 'show raster' : 'show truth';
+  }
+  button.addEventListener('click', function () { show(!showingTruth); });
+  img.addEventListener('mouseenter', function () { show(true); });
+  img.addEventListener('mouseleave', function () { show(false); });
+  window.addEventListener('load', function () {
+    var images = document.images, ok = images.length > 0;
+    for (var i = 0; i < images.length; ++i) ok = ok && images[i].complete && images[i].naturalWidth > 0;
+    var status = document.getElementById('report-status');
+    status.textContent = ok ? 'images-ok ' + images.length : 'images-broken';
+    if (document.title.indexOf('script error') < 0) document.title = ok ? 'rastertruth: report ok' : 'rastertruth: images broken';
+  });
+})();
+</script>
+)";
+}
+
+std::string maps_section(const ReportImages& images) {
+    std::string out;
+    if (!images.ssim_png.empty()) out += figure("SSIM map (grey = 1 - SSIM, black: identical)", images.ssim_png, "ssim");
+    if (!images.flip_png.empty()) out += figure("LDR-FLIP map (magma, 0 .. 1)", images.flip_png, "flipmap");
+    if (out.empty()) return "";
+    return "<h2>Perceptual maps</h2>\n" + out +
+           "<p>SSIM and LDR-FLIP are computed on the images clamped to [0, 1] and sRGB-encoded, as they are defined; "
+           "the other metrics on the linear, unclamped values.</p>\n";
+}
+
+// One row per mask (and "all"), one column per metric present.
+std::string mask_table(const nlohmann::json& metrics) {
+    static const char* keys[] = {"pixels", "mae", "rmse", "psnr", "max", "percent_over", "ssim", "flip_mean",
+                                 "flip_weighted_median", "flip_max", "shift_max", "nonfinite"};
+    std::string head = "<tr><th>pixels of</th>", rows;
+    for (const char* k : keys) head += fmt::format("<th>{}</th>", k);
+    auto row = [&](const std::string& name, const nlohmann::json& m) {
+        std::string r = "<tr><td>" + html_escape(name) + "</td>";
+        for (const char* k : keys) r += "<td>" + (m.contains(k) ? number(m[k]) : std::string("-")) + "</td>";
+        return r + "</tr>\n";
+    };
+    rows += row("all", metrics["all"]);
+    if (metrics.contains("masks"))
+        for (const auto& [name, m] : metrics["masks"].items()) rows += row("mask " + name, m);
+    return "<table class=\"masks\">\n" + head + "</tr>\n" + rows + "</table>\n";
 }
 
 std::string effects_section(const nlohmann::json& effects) {
@@ -111,6 +176,7 @@ std::string report_html(const nlohmann::json& report, const ReportImages& images
                                    scene, style());
     html += fmt::format("<h1>rastertruth: {}</h1>\n<p>{} x {} pixels, {} triangles. Reference: the ray-traced truth.</p>\n",
                         scene, report["width"].get<int>(), report["height"].get<int>(), report["triangles"].dump());
+    html += "<div id=\"report-status\" hidden>loading</div>\n";
     html += figure("raster (approximation)", images.raster_png, "raster");
     html += figure("truth (ray traced)", images.truth_png, "truth");
     html += figure("error |truth - raster|", images.error_png, "error");
@@ -118,8 +184,12 @@ std::string report_html(const nlohmann::json& report, const ReportImages& images
                         "<p>Error map: {} on a fixed scale from 0 to {:.4g} ({}); larger errors saturate.</p></div>\n",
                         data_uri(images.legend_png), heat["max"].get<double>(), html_escape(heat["map"].get<std::string>()),
                         heat["max"].get<double>(), html_escape(heat["quantity"].get<std::string>()));
+    html += "<h2>Flip between raster and truth</h2>\n" + flip_control(images);
+    html += maps_section(images);
     html += "<h2>Effects in the plan</h2>\n" + effects_section(report["effects"]);
     html += "<h2>Metrics (all pixels, R, G, B)</h2>\n" + metrics_table(report["metrics"]["all"]);
+    html += "<h2>Metrics per effect mask</h2>\n" + mask_table(report["metrics"]);
+    if (report.contains("check")) html += "<h2>Thresholds</h2>\n<pre>" + html_escape(report["check"].dump(2)) + "</pre>\n";
     html += "<h2>Timings (ms)</h2>\n<table><tr><th>renderer</th><th>pass</th><th>ms</th></tr>\n" +
             timing_rows("raster", report["renderers"]["raster"]) + timing_rows("truth", report["renderers"]["truth"]) +
             "</table>\n";
@@ -128,7 +198,7 @@ std::string report_html(const nlohmann::json& report, const ReportImages& images
             "</table>\n";
     html += "<h2>Reproducibility</h2>\n<pre>" + html_escape(report["reproducibility"].dump(2)) + "</pre>\n";
     html += "<details><summary>Resolved parameters</summary><pre>" + html_escape(report["parameters"].dump(2)) +
-            "</pre></details>\n</body></html>\n";
+            "</pre></details>\n" + flip_script() + "</body></html>\n";
     return html;
 }
 

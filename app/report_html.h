@@ -14,6 +14,8 @@ struct ReportImages {
     std::string truth_png;
     std::string error_png;
     std::string legend_png;
+    std::string ssim_png;  // "" when SSIM was not computed
+    std::string flip_png;  // "" when FLIP was not computed
 };
 
 std::string html_escape(const std::string& text);

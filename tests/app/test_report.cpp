@@ -23,7 +23,7 @@ TEST_CASE("report.html embeds its images and escapes scene strings", "[app][repo
         {"reproducibility", {{"commit", "abc"}}},
         {"parameters", {{"name", "<x>"}}},
     };
-    std::string html = rt::report_html(report, {"PNG1", "PNG2", "PNG3", "PNG4"});
+    std::string html = rt::report_html(report, {"PNG1", "PNG2", "PNG3", "PNG4", "", ""});
     CHECK(html.find("<script>alert(1)</script>") == std::string::npos);
     CHECK(html.find("&lt;script&gt;alert(1)&lt;/script&gt;") != std::string::npos);
     CHECK(html.find("data:image/png;base64,UE5HMQ==") != std::string::npos);  // "PNG1" in base64

@@ -148,3 +148,20 @@ TEST_CASE("the shipped CI suite passes today and catches affine interpolation", 
     INFO(bad.out);
     CHECK(bad.exit_code == 2);
 }
+
+TEST_CASE("compare: --channels selects the channels of a multi-channel EXR", "[app][check]") {
+    const fs::path dir = temp_dir("channels");
+    rt::Image a(8, 8, glm::vec4(0.5f, 0.5f, 0.5f, 1.0f)), b = a;
+    a.add_aov("diffuse", {"R", "G", "B"}, 0.25f);
+    b.add_aov("diffuse", {"R", "G", "B"}, 0.25f).data[1] = 0.75f;  // pixel 0, G: differs by 0.5
+    rt::write_image((dir / "a.exr").string(), a);
+    rt::write_image((dir / "b.exr").string(), b);
+    const std::string ab = "compare " + (dir / "a.exr").string() + " " + (dir / "b.exr").string();
+    CHECK(run_rastertruth(ab, dir).exit_code == 0);  // R, G, B agree
+    auto r = run_rastertruth(ab + " --channels diffuse.R,diffuse.G,diffuse.B --json " + (dir / "m.json").string(), dir);
+    CHECK(r.exit_code == 2);
+    const auto m = nlohmann::json::parse(slurp(dir / "m.json"))["metrics"]["all"];
+    CHECK(m["max"].get<double>() == Approx(0.5));
+    CHECK(m["max_at"]["channel"] == "G");
+    CHECK(run_rastertruth(ab + " --channels diffuse.X,diffuse.G,diffuse.B", dir).exit_code == 4);
+}

@@ -5,6 +5,8 @@
 #include "raster/raster.h"
 #include "raytrace/raytrace.h"
 
+#include <utility>
+
 namespace rt {
 
 namespace {
@@ -32,14 +34,11 @@ std::map<std::string, Metrics> metrics_per_mask(const Image& truth, const Image&
     return out;
 }
 
-Comparison run_comparison(const Scene& scene, const StageCallback& on_stage) {
+Comparison compare_renders(const Scene& scene, const EffectPlan& plan, RenderResult raster, RenderResult truth) {
     Comparison c;
-    c.plan = plan_effects(scene);
-    announce(on_stage, "raster");
-    c.raster = render_raster(scene, c.plan);
-    announce(on_stage, "truth");
-    c.truth = render_truth(scene, c.plan);
-    announce(on_stage, "compare");
+    c.plan = plan;
+    c.raster = std::move(raster);
+    c.truth = std::move(truth);
     c.metrics = compute_metrics(c.truth.image, c.raster.image, scene.compare.threshold);
     c.mask_metrics = metrics_per_mask(c.truth.image, c.raster.image, scene.compare.threshold);
     c.error = error_image(c.truth.image, c.raster.image);
@@ -47,6 +46,16 @@ Comparison run_comparison(const Scene& scene, const StageCallback& on_stage) {
     c.heatmap_map = "inferno";
     c.heatmap = heatmap(c.error, c.heatmap_max, c.heatmap_map);
     return c;
+}
+
+Comparison run_comparison(const Scene& scene, const StageCallback& on_stage) {
+    EffectPlan plan = plan_effects(scene);
+    announce(on_stage, "raster");
+    RenderResult raster = render_raster(scene, plan);
+    announce(on_stage, "truth");
+    RenderResult truth = render_truth(scene, plan);
+    announce(on_stage, "compare");
+    return compare_renders(scene, plan, std::move(raster), std::move(truth));
 }
 
 } // namespace rt

@@ -37,4 +37,8 @@ using StageCallback = std::function<void(const std::string& stage)>;
 
 Comparison run_comparison(const Scene& scene, const StageCallback& on_stage = {});
 
+// The compare stage alone, on images already rendered (a sweep renders the truth once and reuses it): the plan,
+// metrics overall and per mask, error image and heat map of `scene.compare`.
+Comparison compare_renders(const Scene& scene, const EffectPlan& plan, RenderResult raster, RenderResult truth);
+
 } // namespace rt

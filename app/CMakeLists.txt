@@ -7,6 +7,8 @@ add_library(rt_app STATIC
   cmd_render.cpp
   cmd_compare.cpp
   cmd_scenes.cpp
+  cmd_sweep.cpp
+  cmd_sweep_merge.cpp
   comparison.cpp
   progress.cpp
   report_html.cpp
@@ -15,6 +17,17 @@ add_library(rt_app STATIC
   scene_library.cpp
   scene_options.cpp
   threads.cpp
+  # sweep/: plain data and free functions behind `sweep` and `sweep-merge` (docs/sweep.md)
+  sweep/machine.cpp
+  sweep/pareto.cpp
+  sweep/plot.cpp
+  sweep/sweep_merge.cpp
+  sweep/sweep_outputs.cpp
+  sweep/sweep_plots.cpp
+  sweep/sweep_run.cpp
+  sweep/sweep_spec.cpp
+  sweep/sweep_table.cpp
+  sweep/truth_config.cpp
 )
 target_include_directories(rt_app PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(rt_app

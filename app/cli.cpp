@@ -21,6 +21,8 @@ void build(CLI::App& app, int& exit_code) {
     add_render_command(app, exit_code);
     add_compare_command(app, exit_code);
     add_scenes_command(app, exit_code);
+    add_sweep_command(app, exit_code);
+    add_sweep_merge_command(app, exit_code);
 }
 
 int report(const char* kind, const std::exception& e, int code) {

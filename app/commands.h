@@ -15,6 +15,8 @@ void add_run_command(CLI::App& app, int& exit_code);
 void add_render_command(CLI::App& app, int& exit_code);
 void add_compare_command(CLI::App& app, int& exit_code);
 void add_scenes_command(CLI::App& app, int& exit_code);
+void add_sweep_command(CLI::App& app, int& exit_code);
+void add_sweep_merge_command(CLI::App& app, int& exit_code);
 
 // Options shared by the subcommands that load a scene.
 struct SceneOptions {

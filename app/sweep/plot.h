@@ -1,0 +1,53 @@
+// A small 2D plot as plain data, drawn as SVG text (axes, ticks, labels, legend) or rasterized into an Image
+// for PNG (the same geometry; no text: the SVG carries the labels). Written here rather than pulled in because
+// Debian 12 has no C++ plotting library that writes both SVG and PNG without a runtime tool (gnuplot, Python).
+#pragma once
+
+#include "core/image.h"
+
+#include <string>
+#include <vector>
+
+namespace rt {
+
+struct PlotPoint {
+    double x = 0.0;      // data units (for a categorical axis: the category's index)
+    double y = 0.0;
+    std::string label;   // shown beside the marker in the SVG; may be empty
+};
+
+struct PlotSeries {
+    std::string name;     // legend entry
+    std::string color;    // "#rrggbb", sRGB
+    std::vector<PlotPoint> points;
+    bool line = false;    // join the points in order
+    bool markers = true;  // a filled disc per point
+    bool ring = false;    // an open ring per point (drawn over other markers, e.g. to mark a front)
+};
+
+// A vertical line at x, dashed, e.g. the truth's time.
+struct PlotMarkLine {
+    double x = 0.0;
+    std::string label;
+    std::string color;
+};
+
+struct Plot {
+    std::string title, x_label, y_label;
+    bool log_x = false;                   // log10 x axis; needs x > 0
+    std::vector<std::string> categories;  // non-empty: x is categorical, point x = index into this
+    std::vector<PlotSeries> series;
+    std::vector<PlotMarkLine> mark_lines;
+    int width = 720, height = 420;        // pixels (SVG user units)
+};
+
+// An SVG document.
+std::string plot_svg(const Plot& plot);
+
+// The same plot drawn into a width x height image, linear RGB, white background.
+Image plot_image(const Plot& plot);
+
+// A palette colour for series i ("#rrggbb").
+std::string plot_color(std::size_t i);
+
+} // namespace rt

@@ -1,0 +1,153 @@
+// `rastertruth sweep` and `sweep-merge` end to end, at tiny resolutions.
+#include "tests/app/run_command.h"
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <sstream>
+
+namespace fs = std::filesystem;
+using rt::test::run_rastertruth;
+using rt::test::slurp;
+using rt::test::temp_dir;
+using json = nlohmann::json;
+
+namespace {
+
+const std::string two_by_two = "sweep --set camera.width=40 --set camera.height=32 --repeat 1 "
+                               "--vary raster.interpolation=perspective,affine --vary materials.0.filter=nearest,bilinear";
+
+std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
+    std::vector<std::vector<std::string>> rows;
+    std::stringstream lines(text);
+    for (std::string line; std::getline(lines, line);) {
+        rows.emplace_back();
+        std::stringstream cells(line);
+        for (std::string cell; std::getline(cells, cell, ',');) rows.back().push_back(cell);
+        if (!line.empty() && line.back() == ',') rows.back().push_back("");
+    }
+    return rows;
+}
+
+// The CSV without its time columns (names ending in _ms), the part that must not depend on the run.
+std::vector<std::vector<std::string>> untimed(const std::vector<std::vector<std::string>>& rows) {
+    std::vector<std::vector<std::string>> out(rows.size());
+    for (std::size_t c = 0; c < rows[0].size(); ++c) {
+        const std::string& name = rows[0][c];
+        if (name.size() > 3 && name.compare(name.size() - 3, 3, "_ms") == 0) continue;
+        for (std::size_t r = 0; r < rows.size(); ++r) out[r].push_back(rows[r][c]);
+    }
+    return out;
+}
+
+std::size_t column(const std::vector<std::string>& header, const std::string& name) {
+    for (std::size_t c = 0; c < header.size(); ++c)
+        if (header[c] == name) return c;
+    FAIL("no column " << name);
+    return 0;
+}
+
+json untimed_rows(const json& doc) {
+    json rows = doc.at("rows");
+    for (json& r : rows) r.erase("raster"), r.erase("truth");
+    return rows;
+}
+
+} // namespace
+
+TEST_CASE("a 2x2 sweep writes four rows with the documented columns, plots and index.html", "[sweep][e2e]") {
+    fs::path dir = temp_dir("sweep-2x2");
+    auto r = run_rastertruth(two_by_two + " -o " + (dir / "out").string(), dir);
+    INFO(r.out << r.err);
+    REQUIRE(r.exit_code == 0);
+    CHECK(r.err.find("point 4/4") != std::string::npos);
+    CHECK(r.err.find("left") != std::string::npos);
+
+    auto rows = csv_rows(slurp(dir / "out" / "sweep.csv"));
+    REQUIRE(rows.size() == 5);
+    const auto& h = rows[0];
+    for (const char* c : {"point", "raster.interpolation", "materials.0.filter", "truth_config", "raster.total_ms",
+                          "raster.main_ms", "truth.total_ms", "truth.primary_rays_ms", "all.rmse", "all.mae", "all.psnr"})
+        CHECK(column(h, c) < h.size());
+    CHECK(h[1] == "raster.interpolation");
+    CHECK(h[2] == "materials.0.filter");
+    std::size_t interp = column(h, "raster.interpolation"), filter = column(h, "materials.0.filter");
+    CHECK(rows[1][interp] == "perspective");
+    CHECK(rows[1][filter] == "nearest");
+    CHECK(rows[4][interp] == "affine");
+    CHECK(rows[4][filter] == "bilinear");
+
+    // The filter changes the truth (both renderers sample with it), the interpolation doesn't: two truths,
+    // each rendered once and shared (the same time) by both interpolations.
+    std::size_t config = column(h, "truth_config"), truth_ms = column(h, "truth.total_ms"), rmse = column(h, "all.rmse");
+    CHECK(rows[1][config] == "0");
+    CHECK(rows[2][config] == "1");
+    CHECK(rows[3][config] == "0");
+    CHECK(rows[1][truth_ms] == rows[3][truth_ms]);
+    CHECK(rows[2][truth_ms] == rows[4][truth_ms]);
+    // Affine interpolation bends the ground plane's checks: more error than perspective-correct, per filter.
+    CHECK(std::stod(rows[3][rmse]) > std::stod(rows[1][rmse]));
+    CHECK(std::stod(rows[4][rmse]) > std::stod(rows[2][rmse]));
+
+    json doc = json::parse(slurp(dir / "out" / "sweep.json"));
+    CHECK(doc["rows"].size() == 4);
+    CHECK(doc["points_total"] == 4);
+    CHECK(doc["truth_configs"] == 2);
+    CHECK(doc["machine"]["cpu"].is_string());
+    CHECK(doc["reproducibility"]["threads"].get<int>() >= 1);
+    CHECK(doc["reproducibility"]["build_type"].is_string());
+    CHECK(doc["pareto"]["all.rmse"].is_array());
+    CHECK_FALSE(doc["pareto"]["all.rmse"].empty());
+    for (const char* f : {"index.html", "time_vs_all.rmse.svg", "time_vs_all.rmse.png", "all.rmse_vs_raster.interpolation.svg",
+                          "all.rmse_vs_materials.0.filter.png"})
+        CHECK(fs::exists(dir / "out" / f));
+    CHECK(slurp(dir / "out" / "time_vs_all.rmse.svg").find("Pareto front") != std::string::npos);
+    CHECK(slurp(dir / "out" / "index.html").find("time_vs_all.rmse.svg") != std::string::npos);
+}
+
+TEST_CASE("sharded and merged equals unsharded, timings aside", "[sweep][e2e][merge]") {
+    fs::path dir = temp_dir("sweep-shards");
+    std::string whole = (dir / "whole").string(), a = (dir / "a").string(), b = (dir / "b").string(), m = (dir / "m").string();
+    REQUIRE(run_rastertruth(two_by_two + " -o " + whole, dir).exit_code == 0);
+    auto r0 = run_rastertruth(two_by_two + " --shard 0/2 -o " + a, dir);
+    auto r1 = run_rastertruth(two_by_two + " --shard 1/2 -o " + b, dir);
+    REQUIRE(r0.exit_code == 0);
+    REQUIRE(r1.exit_code == 0);
+    CHECK(csv_rows(slurp(fs::path(a) / "sweep.csv")).size() == 3);
+    auto merged = run_rastertruth("sweep-merge " + b + " " + a + " -o " + m, dir);
+    INFO(merged.out << merged.err);
+    REQUIRE(merged.exit_code == 0);
+
+    CHECK(untimed(csv_rows(slurp(fs::path(m) / "sweep.csv"))) == untimed(csv_rows(slurp(fs::path(whole) / "sweep.csv"))));
+    json jm = json::parse(slurp(fs::path(m) / "sweep.json")), jw = json::parse(slurp(fs::path(whole) / "sweep.json"));
+    CHECK(untimed_rows(jm) == untimed_rows(jw));
+    CHECK(jm["sweep"] == jw["sweep"]);
+    CHECK(jm["truth_configs"] == jw["truth_configs"]);
+    CHECK(fs::exists(fs::path(m) / "index.html"));
+
+    // A part missing: exit 4, naming the missing points.
+    auto partial = run_rastertruth("sweep-merge " + a + " -o " + (dir / "p").string(), dir);
+    CHECK(partial.exit_code == 4);
+    CHECK(partial.err.find("1, 3") != std::string::npos);
+}
+
+TEST_CASE("an unknown key or an unparsable value exits 4 naming it, before anything is written", "[sweep][e2e]") {
+    fs::path dir = temp_dir("sweep-bad");
+    struct Case {
+        std::string vary, named;
+    };
+    for (const Case& c : {Case{"materials.0.filtr=nearest,bilinear", "materials.0.filtr"},
+                          Case{"camera.width=32,abc", "camera.width"},
+                          Case{"raster.interpolation=perspective,diagonal", "raster.interpolation"},
+                          Case{"camera.width", "camera.width"}}) {
+        fs::path out = dir / "out";
+        auto r = run_rastertruth("sweep --set camera.width=16 --set camera.height=16 --vary " + c.vary + " -o " + out.string(), dir);
+        INFO(c.vary << ": " << r.err);
+        CHECK(r.exit_code == 4);
+        CHECK(r.err.find(c.named) != std::string::npos);
+        CHECK_FALSE(fs::exists(out / "sweep.csv"));
+    }
+    auto r = run_rastertruth("sweep --vary camera.width=16 --shard 2/2", dir);
+    CHECK(r.exit_code == 4);
+    CHECK(r.err.find("--shard") != std::string::npos);
+}

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace rt::test {
 
@@ -23,9 +24,10 @@ inline std::string slurp(const std::filesystem::path& p) {
     return s.str();
 }
 
-// A fresh, empty temporary folder named after the test.
+// A fresh, empty temporary folder named after the test and this process, so that test runs of other checkouts
+// on the same machine never share (and overwrite) it.
 inline std::filesystem::path temp_dir(const std::string& name) {
-    auto dir = std::filesystem::temp_directory_path() / ("rastertruth-test-" + name);
+    auto dir = std::filesystem::temp_directory_path() / ("rastertruth-test-" + name + "-" + std::to_string(::getpid()));
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     return dir;

@@ -49,18 +49,29 @@ RenderResult render_raster_timed(const Scene& scene, const EffectPlan& plan, int
     return r;
 }
 
+// Truth renders of this run by configuration, each kept until the last point that uses it is done.
+struct TruthCache {
+    std::map<int, RenderResult> truths;
+    std::map<int, int> uses_left;  // points of this shard still to run, per configuration
+    bool warmed = false;
+};
+
 // The truth of a configuration, rendered on first use. The very first truth render of a process pays Embree's
 // one-time start-up (about 10 ms here, against 1 ms for the next BVH build), so it is rendered twice and the
 // second one is kept.
-const RenderResult& cached_truth(std::map<int, RenderResult>& cache, int config, const Scene& scene,
-                                 const EffectPlan& plan) {
-    if (cache.empty()) render_truth(scene, plan);
-    auto it = cache.find(config);
-    if (it == cache.end()) it = cache.emplace(config, render_truth(scene, plan)).first;
+const RenderResult& cached_truth(TruthCache& cache, int config, const Scene& scene, const EffectPlan& plan) {
+    if (!cache.warmed) render_truth(scene, plan);
+    cache.warmed = true;
+    auto it = cache.truths.find(config);
+    if (it == cache.truths.end()) it = cache.truths.emplace(config, render_truth(scene, plan)).first;
     return it->second;
 }
 
-SweepRow run_point(const SweepSpec& spec, const SweepPoint& point, int config, std::map<int, RenderResult>& cache) {
+void release_truth(TruthCache& cache, int config) {
+    if (--cache.uses_left[config] <= 0) cache.truths.erase(config);
+}
+
+SweepRow run_point(const SweepSpec& spec, const SweepPoint& point, int config, TruthCache& cache) {
     Scene scene = load_point(spec, point);
     EffectPlan plan = plan_effects(scene);
     SweepRow row{point.index, point.values, config, {}, {}, {}};
@@ -68,6 +79,7 @@ SweepRow run_point(const SweepSpec& spec, const SweepPoint& point, int config, s
     const RenderResult& truth = cached_truth(cache, config, scene, plan);
     row.truth = timing_of(truth);
     row.metrics = metrics_json(compare_renders(scene, plan, std::move(raster), truth));
+    release_truth(cache, config);
     return row;
 }
 
@@ -105,7 +117,8 @@ SweepTable run_sweep(const SweepSpec& spec, const SweepProgress& on_point) {
     table.points_total = int(all.size());
     std::vector<int> configs = truth_configs_of(spec, all, table.truth_configs);
     std::vector<SweepPoint> mine = shard_points(all, spec.shard);
-    std::map<int, RenderResult> cache;
+    TruthCache cache;
+    for (const SweepPoint& p : mine) cache.uses_left[configs[std::size_t(p.index)]]++;
     for (const SweepPoint& p : mine) {
         table.rows.push_back(run_point(spec, p, configs[std::size_t(p.index)], cache));
         if (on_point) on_point(int(table.rows.size()), int(mine.size()), table.rows.back(), seconds_since(t0));

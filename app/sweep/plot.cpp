@@ -17,6 +17,7 @@ struct Frame {
     double x0 = 0, x1 = 1, y0 = 0, y1 = 1;  // data range (log10 of x when log_x)
     double left = 72, right = 0, top = 34, bottom = 0;
     bool log_x = false;
+    bool log_y = false;
 };
 
 struct Tick {
@@ -26,7 +27,8 @@ struct Tick {
 
 double x_data(const Frame& f, double x) { return f.log_x ? std::log10(x) : x; }
 double px(const Frame& f, double x) { return f.left + (x_data(f, x) - f.x0) / (f.x1 - f.x0) * (f.right - f.left); }
-double py(const Frame& f, double y) { return f.bottom - (y - f.y0) / (f.y1 - f.y0) * (f.bottom - f.top); }
+double y_data(const Frame& f, double y) { return f.log_y ? std::log10(y) : y; }
+double py(const Frame& f, double y) { return f.bottom - (y_data(f, y) - f.y0) / (f.y1 - f.y0) * (f.bottom - f.top); }
 
 void widen(double& lo, double& hi, double pad) {
     if (!(hi > lo)) {
@@ -44,8 +46,9 @@ Frame frame_of(const Plot& p) {
     f.right = p.width - 200.0;  // the legend lives right of the plot
     f.bottom = p.height - 56.0;
     f.log_x = p.log_x && p.categories.empty();
+    f.log_y = p.log_y;
     double inf = std::numeric_limits<double>::infinity();
-    double xl = inf, xh = -inf, yh = 0.0, yl = 0.0;
+    double xl = inf, xh = -inf, yh = 0.0, yl = 0.0, ylog_lo = inf, ylog_hi = -inf;
     auto take_x = [&](double x) {
         if (f.log_x && !(x > 0)) return;
         xl = std::min(xl, x_data(f, x));
@@ -53,16 +56,22 @@ Frame frame_of(const Plot& p) {
     };
     for (const PlotSeries& s : p.series)
         for (const PlotPoint& q : s.points) {
-            if (!std::isfinite(q.x) || !std::isfinite(q.y)) continue;
+            if (!std::isfinite(q.x) || !std::isfinite(q.y) || (f.log_y && !(q.y > 0))) continue;
             take_x(q.x);
             yh = std::max(yh, q.y);
             yl = std::min(yl, q.y);
+            ylog_lo = std::min(ylog_lo, q.y > 0 ? std::log10(q.y) : inf);
+            ylog_hi = std::max(ylog_hi, q.y > 0 ? std::log10(q.y) : -inf);
         }
     for (const PlotMarkLine& m : p.mark_lines) take_x(m.x);
     if (!p.categories.empty()) xl = -0.5, xh = double(p.categories.size()) - 0.5;
     if (!(xh >= xl)) xl = 0, xh = 1;
     if (p.categories.empty()) widen(xl, xh, 0.05);
     f.x0 = xl, f.x1 = xh, f.y0 = yl, f.y1 = yh > yl ? yh * 1.08 : yl + 1.0;
+    if (f.log_y && ylog_hi >= ylog_lo) {
+        f.y0 = ylog_lo, f.y1 = ylog_hi;
+        widen(f.y0, f.y1, 0.08);
+    }
     return f;
 }
 
@@ -99,8 +108,10 @@ std::vector<Tick> x_ticks(const Plot& p, const Frame& f) {
 }
 
 bool plottable(const Frame& f, const PlotPoint& q) {
-    return std::isfinite(q.x) && std::isfinite(q.y) && (!f.log_x || q.x > 0);
+    return std::isfinite(q.x) && std::isfinite(q.y) && (!f.log_x || q.x > 0) && (!f.log_y || q.y > 0);
 }
+
+std::vector<Tick> y_ticks(const Frame& f) { return f.log_y ? log_ticks(f.y0, f.y1) : linear_ticks(f.y0, f.y1); }
 
 // --- SVG ---------------------------------------------------------------------------------------------------
 
@@ -123,7 +134,7 @@ std::string svg_axes(const Plot& p, const Frame& f) {
         s += fmt::format("<line x1=\"{0:.1f}\" y1=\"{1:.1f}\" x2=\"{0:.1f}\" y2=\"{2:.1f}\" stroke=\"#ddd\"/>\n", x, f.top, f.bottom);
         s += svg_text(x, f.bottom + 16, t.label, "middle");
     }
-    for (const Tick& t : linear_ticks(f.y0, f.y1)) {
+    for (const Tick& t : y_ticks(f)) {
         double y = py(f, t.value);
         s += fmt::format("<line x1=\"{1:.1f}\" y1=\"{0:.1f}\" x2=\"{2:.1f}\" y2=\"{0:.1f}\" stroke=\"#ddd\"/>\n", y, f.left, f.right);
         s += svg_text(f.left - 6, y + 4, t.label, "end");
@@ -236,7 +247,7 @@ void raster_axes(Image& img, const Plot& p, const Frame& f) {
         draw_line(img, x, f.top, x, f.bottom, 1, grid);
         draw_line(img, x, f.bottom, x, f.bottom + 5, 1, black);
     }
-    for (const Tick& t : linear_ticks(f.y0, f.y1)) {
+    for (const Tick& t : y_ticks(f)) {
         draw_line(img, f.left, py(f, t.value), f.right, py(f, t.value), 1, grid);
         draw_line(img, f.left - 5, py(f, t.value), f.left, py(f, t.value), 1, black);
     }
@@ -277,6 +288,18 @@ void raster_legend(Image& img, const Plot& p, const Frame& f) {
 }
 
 } // namespace
+
+bool wants_log_y(const Plot& plot, double decades) {
+    double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
+    for (const PlotSeries& s : plot.series)
+        for (const PlotPoint& q : s.points) {
+            if (!std::isfinite(q.y)) continue;
+            if (q.y <= 0) return false;
+            lo = std::min(lo, q.y);
+            hi = std::max(hi, q.y);
+        }
+    return hi > 0 && std::log10(hi / lo) > decades;
+}
 
 std::string plot_color(std::size_t i) {
     static const char* colors[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#17becf"};

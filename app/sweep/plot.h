@@ -35,6 +35,7 @@ struct PlotMarkLine {
 struct Plot {
     std::string title, x_label, y_label;
     bool log_x = false;                   // log10 x axis; needs x > 0
+    bool log_y = false;                   // log10 y axis; points with y <= 0 are left out
     std::vector<std::string> categories;  // non-empty: x is categorical, point x = index into this
     std::vector<PlotSeries> series;
     std::vector<PlotMarkLine> mark_lines;
@@ -46,6 +47,10 @@ std::string plot_svg(const Plot& plot);
 
 // The same plot drawn into a width x height image, linear RGB, white background.
 Image plot_image(const Plot& plot);
+
+// True when the finite y values of the plot are all > 0 and span more than `decades` powers of ten: a linear
+// axis would flatten the small ones (e.g. perspective-correct against affine error).
+bool wants_log_y(const Plot& plot, double decades = 2.0);
 
 // A palette colour for series i ("#rrggbb").
 std::string plot_color(std::size_t i);

@@ -77,6 +77,8 @@ Plot time_plot(const SweepTable& t, const std::string& column) {
     p.series = series_by_first_key(t, column);
     p.series.push_back(front_series(t, column));
     p.mark_lines = truth_lines(t);
+    p.log_y = wants_log_y(p);
+    if (p.log_y) p.y_label += " (log scale)";
     return p;
 }
 
@@ -123,6 +125,8 @@ Plot parameter_plot(const SweepTable& t, const std::string& column, std::size_t 
     }
     for (PlotSeries& s : p.series)
         std::stable_sort(s.points.begin(), s.points.end(), [](const PlotPoint& a, const PlotPoint& b) { return a.x < b.x; });
+    p.log_y = wants_log_y(p);
+    if (p.log_y) p.y_label += " (log scale)";
     return p;
 }
 

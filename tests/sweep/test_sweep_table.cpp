@@ -80,3 +80,19 @@ TEST_CASE("merge_tables orders rows by point and refuses duplicates, gaps and ot
     other.spec.sets = {"camera.width=8"};
     CHECK_THROWS_AS(merge_tables({a, other}, {"a", "other"}), InputError);
 }
+
+TEST_CASE("plots switch to a log error axis when the errors span more than two decades", "[sweep][plots]") {
+    Plot p;
+    p.series = {{"a", "#000000", {{1, 0.001, ""}, {2, 0.4, ""}}, false, true, false}};
+    CHECK(wants_log_y(p));
+    p.series[0].points[0].y = 0.01;
+    CHECK_FALSE(wants_log_y(p));  // 1.6 decades
+    p.series[0].points[0].y = 0.0;
+    CHECK_FALSE(wants_log_y(p));  // a zero error can't be drawn on a log axis
+    // The hand-made table spans 0.05 .. 0.6: linear.
+    for (const NamedPlot& np : sweep_plots(table())) CHECK_FALSE(np.plot.log_y);
+    CHECK(plot_svg(p).find("<svg") == 0);
+    Image img = plot_image(p);
+    CHECK(img.width == p.width);
+    CHECK(img.height == p.height);
+}

@@ -7,6 +7,8 @@
 #include "raster/raster.h"
 #include "raytrace/raytrace.h"
 
+#include <utility>
+
 namespace rt {
 
 namespace {
@@ -50,14 +52,12 @@ nlohmann::json comparison_metrics_json(const Comparison& c) {
     return {{"all", pair_metrics_json(c.metrics, c.maps, c.metric_options)}, {"masks", masks}};
 }
 
-Comparison run_comparison(const Scene& scene, const StageCallback& on_stage, MetricOptions options) {
+Comparison compare_renders(const Scene& scene, const EffectPlan& plan, RenderResult raster, RenderResult truth,
+                           MetricOptions options) {
     Comparison c;
-    c.plan = plan_effects(scene);
-    announce(on_stage, "raster");
-    c.raster = render_raster(scene, c.plan);
-    announce(on_stage, "truth");
-    c.truth = render_truth(scene, c.plan);
-    announce(on_stage, "compare");
+    c.plan = plan;
+    c.raster = std::move(raster);
+    c.truth = std::move(truth);
     c.metrics = compute_metrics(c.truth.image, c.raster.image, scene.compare.threshold);
     c.mask_metrics = metrics_per_mask(c.truth.image, c.raster.image, scene.compare.threshold);
     c.error = error_image(c.truth.image, c.raster.image);
@@ -68,6 +68,16 @@ Comparison run_comparison(const Scene& scene, const StageCallback& on_stage, Met
     c.metric_options = options;
     add_maps(c);
     return c;
+}
+
+Comparison run_comparison(const Scene& scene, const StageCallback& on_stage, MetricOptions options) {
+    EffectPlan plan = plan_effects(scene);
+    announce(on_stage, "raster");
+    RenderResult raster = render_raster(scene, plan);
+    announce(on_stage, "truth");
+    RenderResult truth = render_truth(scene, plan);
+    announce(on_stage, "compare");
+    return compare_renders(scene, plan, std::move(raster), std::move(truth), std::move(options));
 }
 
 } // namespace rt

@@ -47,4 +47,9 @@ Comparison run_comparison(const Scene& scene, const StageCallback& on_stage = {}
 // metrics_per_mask. SSIM and FLIP are computed on the clamped, sRGB-encoded images.
 nlohmann::json comparison_metrics_json(const Comparison& c);
 
+// The compare stage alone, on images already rendered (a sweep renders the truth once and reuses it): the plan,
+// metrics overall and per mask, SSIM/FLIP maps per `options`, error image and heat map of `scene.compare`.
+Comparison compare_renders(const Scene& scene, const EffectPlan& plan, RenderResult raster, RenderResult truth,
+                           MetricOptions options = {});
+
 } // namespace rt

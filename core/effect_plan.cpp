@@ -12,17 +12,31 @@ bool uses_texture(const Scene& scene) {
     return false;
 }
 
+bool has_triangles(const Scene& scene) {
+    for (const Mesh& mesh : scene.meshes)
+        if (!mesh.indices.empty()) return true;
+    return false;
+}
+
+bool casts_shadows(const Scene& scene) {
+    for (const Light& light : scene.lights)
+        if (light.cast_shadows) return has_triangles(scene);
+    return false;
+}
+
 } // namespace
 
 std::vector<std::string> EffectPlan::names() const {
     std::vector<std::string> out;
     if (texture) out.push_back("texture");
+    if (shadow) out.push_back("shadow");
     return out;
 }
 
 EffectPlan plan_effects(const Scene& scene) {
     EffectPlan plan;
     plan.texture = uses_texture(scene);
+    plan.shadow = casts_shadows(scene);
     return plan;
 }
 

@@ -15,8 +15,9 @@ namespace rt {
 
 struct EffectPlan {
     bool texture = false;  // some visible material samples a texture (15.1)
+    bool shadow = false;   // some light casts shadows and there is geometry (15.5.2)
 
-    std::vector<std::string> names() const;  // e.g. {"texture"}; empty for an untextured scene
+    std::vector<std::string> names() const;  // e.g. {"texture", "shadow"}; empty when nothing is called for
 };
 
 EffectPlan plan_effects(const Scene& scene);
@@ -36,6 +37,9 @@ struct RenderResult {
     std::vector<PassTime> passes;
     double total_ms = 0.0;
     Counters counters;
+    // Intermediate images a reader may want to see, by name (e.g. "shadow_map_key": what light "key" saw);
+    // `rastertruth run` writes each as DIR/<name>.exr.
+    std::map<std::string, Image> side_images;
 };
 
 } // namespace rt

@@ -70,7 +70,10 @@ const char* type_name(LightType t) {
 }
 
 json light_json(const Light& l) {
-    json j = {{"name", l.name}, {"type", type_name(l.type)}, {"color", array_of(l.color)}, {"intensity", tidy(l.intensity)}};
+    // KHR_lights_punctual has no shadow flag; a glTF light casts shadows (as in three.js and Babylon samples
+    // such as ShadowsSpot), so that its scene exercises shadow mapping (15.5.2). The headlight does not.
+    json j = {{"name", l.name}, {"type", type_name(l.type)}, {"color", array_of(l.color)}, {"intensity", tidy(l.intensity)},
+              {"cast_shadows", true}};
     if (l.type != LightType::directional) j["position"] = array_of(l.position);
     if (l.type != LightType::point) j["direction"] = array_of(l.direction);
     if (l.type == LightType::spot) j["inner_cone_deg"] = tidy(l.inner_cone_deg), j["outer_cone_deg"] = tidy(l.outer_cone_deg);

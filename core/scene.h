@@ -57,6 +57,31 @@ struct Mesh {
 
 enum class LightType { point, spot, directional };  // KHR_lights_punctual's three kinds
 
+// How a shadow-map lookup turns depth comparisons into a visibility factor (15.5.2):
+//   none:     one comparison at the nearest texel (the chapter's hard test);
+//   pcf:      percentage-closer filtering: the mean of the nearest-texel comparisons over a
+//             (2 pcf_radius + 1)^2 block of texels;
+//   bilinear: as pcf, but each tap is the 2x2 bilinear-weighted comparison GPUs do (sampler2DShadow).
+enum class ShadowFilter { none, pcf, bilinear };
+
+// Parameters of one light's shadow map (15.5.2), per light (STYLE.md habit 2). Depths are linear distances along
+// the light's view axis, in scene units. A point is lit by the map when
+//   stored depth >= depth(p + n_offset) - tolerance,
+//   tolerance = bias + slope_bias * texel * min(tan(theta), 20) * reach,
+//   reach     = 1 (filter none), 1 + pcf_radius (pcf), 1.5 + pcf_radius (bilinear): how far the compared texels are,
+//   n_offset  = normal_offset * texel * n (n turned towards the light),
+// with theta the angle between the surface normal and the light direction and `texel` the world-space width of
+// one shadow-map texel at the point's depth.
+struct ShadowMapParams {
+    int map_size = 1024;          // texels per side of the depth map (of each cube face for a point light)
+    float bias = 0.002f;          // constant depth tolerance, scene units
+    float slope_bias = 1.0f;      // slope-scaled tolerance, in texels of depth per unit of tan(theta)
+    float normal_offset = 0.5f;   // lookup point moved along the normal, in texels
+    int pcf_radius = 1;           // pcf / bilinear: taps at -r..r texels in x and y
+    ShadowFilter filter = ShadowFilter::pcf;
+    float near = 0.0f;            // spot/point: near plane distance, scene units; 0 = fitted to the scene's bounds
+};
+
 // A punctual light (KHR_lights_punctual semantics). Irradiance at a point at distance d:
 //   point, spot:  intensity * color / d^2  (spot: times the glTF cone falloff between inner and outer angle)
 //   directional:  intensity * color, arriving along `direction`
@@ -69,7 +94,8 @@ struct Light {
     float intensity = 25.0f;                 // point/spot: candela-like (irradiance at distance 1); directional: lux-like
     float inner_cone_deg = 0.0f;             // spot: full intensity inside this angle from `direction`
     float outer_cone_deg = 45.0f;            // spot: zero outside this angle
-    bool cast_shadows = false;               // used once shadow mapping (15.5.2) lands
+    bool cast_shadows = false;               // shadow mapping (15.5.2) vs shadow rays for this light
+    ShadowMapParams shadow;                  // its shadow map, when cast_shadows
 };
 
 enum class Interpolation { perspective, affine };  // section 15.1 / 13.3: varyings in screen space

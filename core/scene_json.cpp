@@ -151,6 +151,24 @@ LightType light_type_of(const json& j) {
     return LightType::point;
 }
 
+ShadowFilter shadow_filter_of(const json& j) {
+    if (j == "none") return ShadowFilter::none;
+    if (j == "bilinear") return ShadowFilter::bilinear;
+    return ShadowFilter::pcf;
+}
+
+ShadowMapParams shadow_params_of(const json& s) {
+    ShadowMapParams p;
+    p.map_size = s["map_size"].get<int>();
+    p.bias = s["bias"].get<float>();
+    p.slope_bias = s["slope_bias"].get<float>();
+    p.normal_offset = s["normal_offset"].get<float>();
+    p.pcf_radius = s["pcf_radius"].get<int>();
+    p.filter = shadow_filter_of(s["filter"]);
+    p.near = s["near"].get<float>();
+    return p;
+}
+
 Light light_of(const json& l) {
     Light light;
     light.name = l["name"].get<std::string>();
@@ -162,6 +180,7 @@ Light light_of(const json& l) {
     if (l.contains("inner_cone_deg")) light.inner_cone_deg = l["inner_cone_deg"].get<float>();
     if (l.contains("outer_cone_deg")) light.outer_cone_deg = l["outer_cone_deg"].get<float>();
     light.cast_shadows = l["cast_shadows"].get<bool>();
+    light.shadow = shadow_params_of(l["shadow"]);
     return light;
 }
 

@@ -358,6 +358,18 @@ TypedList object_list() {
     return t;
 }
 
+Fields shadow_fields() {
+    return {
+        opt("map_size", 1024, integer(closed(16, 8192))),
+        opt("bias", 0.002, real(non_negative)),
+        opt("slope_bias", 1.0, real(non_negative)),
+        opt("normal_offset", 0.5, real(non_negative)),
+        opt("pcf_radius", 1, integer(closed(0, 8))),
+        opt("filter", "pcf", one_of({"pcf", "bilinear", "none"})),
+        opt("near", 0.0, real(non_negative)),
+    };
+}
+
 TypedList light_list() {
     TypedList t;
     t.what = "light";
@@ -368,6 +380,7 @@ TypedList light_list() {
         opt("color", {1.0, 1.0, 1.0}, color()),
         opt("intensity", 25.0, real(non_negative)),
         opt("cast_shadows", false, flag()),
+        opt("shadow", json::object(), section(shadow_fields(), "a light's shadow map")),
     };
     Field position = opt("position", {0.0, 5.0, 0.0}, vec3());
     Field dir = opt("direction", {0.0, -1.0, 0.0}, direction());

@@ -394,3 +394,34 @@ TEST_CASE("Missing texture and glTF files are named with the key that names them
     CHECK(e.key_path == "objects.0.file");
     CHECK_THAT(e.what(), Contains("model.gltf"));
 }
+
+TEST_CASE("A light's shadow map parameters: defaults, values, --set overrides and bad values", "[scene][shadow]") {
+    TempDir dir;
+    rt::Scene s = load_text(dir, R"({"lights": [{"cast_shadows": true},
+      {"type": "spot", "shadow": {"map_size": 512, "bias": 0.01, "slope_bias": 2, "normal_offset": 0,
+                                  "pcf_radius": 2, "filter": "bilinear", "near": 0.5}}]})",
+                            {"lights.0.shadow.map_size=2048", "lights.0.shadow.filter=none"});
+    REQUIRE(s.lights.size() == 2);
+    CHECK(s.lights[0].cast_shadows);
+    CHECK(s.lights[0].shadow.map_size == 2048);
+    CHECK(s.lights[0].shadow.filter == rt::ShadowFilter::none);
+    CHECK(s.lights[0].shadow.bias == 0.002f);  // defaults
+    CHECK(s.lights[0].shadow.slope_bias == 1.0f);
+    CHECK(s.lights[0].shadow.normal_offset == 0.5f);
+    CHECK(s.lights[0].shadow.pcf_radius == 1);
+    CHECK(s.lights[0].shadow.near == 0.0f);
+    CHECK_FALSE(s.lights[1].cast_shadows);
+    CHECK(s.lights[1].shadow.map_size == 512);
+    CHECK(s.lights[1].shadow.bias == 0.01f);
+    CHECK(s.lights[1].shadow.slope_bias == 2.0f);
+    CHECK(s.lights[1].shadow.normal_offset == 0.0f);
+    CHECK(s.lights[1].shadow.pcf_radius == 2);
+    CHECK(s.lights[1].shadow.filter == rt::ShadowFilter::bilinear);
+    CHECK(s.lights[1].shadow.near == 0.5f);
+    CHECK(s.resolved["lights"][0]["shadow"]["map_size"] == 2048);
+
+    CHECK(load_error(dir, R"({"lights": [{}]})", {"lights.0.shadow.map_size=3"}).key_path == "lights.0.shadow.map_size");
+    CHECK(load_error(dir, R"({"lights": [{"shadow": {"bias": -1}}]})").key_path == "lights.0.shadow.bias");
+    CHECK(load_error(dir, R"({"lights": [{"shadow": {"filter": "pcss"}}]})").key_path == "lights.0.shadow.filter");
+    CHECK(load_error(dir, R"({"lights": [{"shadow": {"size": 4}}]})").key_path == "lights.0.shadow.size");
+}

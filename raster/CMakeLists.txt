@@ -10,6 +10,7 @@ add_library(rt_raster STATIC
   rasterize.cpp
   interpolate.cpp
   fragment.cpp
+  shadow_map.cpp
   pipeline.cpp
   raster.cpp
 )

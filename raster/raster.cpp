@@ -1,6 +1,7 @@
 #include "raster/raster.h"
 
 #include "raster/pipeline.h"
+#include "raster/shadow_map.h"
 
 #include <chrono>
 
@@ -23,9 +24,28 @@ void add_counters(Counters& c, const raster::PassCounts& p) {
     c["fragments.shaded"] += p.fragments_shaded;
 }
 
-// The technique evaluators the plan calls for; none yet beyond 15.1's texturing, which shade() does itself.
-raster::FragmentHooks hooks_for(const EffectPlan& /*plan*/) {
-    return {};
+// The technique evaluators the plan calls for (15.1's texturing is shade()'s own): the shadow-map lookup of
+// 15.5.2 when the plan has shadows. `maps` must outlive the hooks.
+raster::FragmentHooks hooks_for(const Scene& scene, const EffectPlan& plan, const raster::ShadowMaps& maps) {
+    raster::FragmentHooks hooks;
+    if (plan.shadow)
+        hooks.light_visibility = [&scene, &maps](const raster::Fragment& f, std::span<float> visibility) {
+            raster::shadow_map_visibilities(maps, scene, f.point.position, f.point.normal, visibility);
+        };
+    return hooks;
+}
+
+// The depth passes of 15.5.2, timed as pass "shadow" (all lights together), counted as "passes.shadow", each
+// map kept as side image "shadow_map_<light name>".
+raster::ShadowMaps shadow_passes(const Scene& scene, const EffectPlan& plan, RenderResult& result) {
+    if (!plan.shadow) return {};
+    Clock::time_point start = Clock::now();
+    raster::ShadowMaps maps = raster::render_shadow_maps(scene, scene.raster.tile_size);
+    result.passes.push_back({"shadow", ms_since(start)});
+    result.counters["passes.shadow"] = maps.passes;
+    for (const raster::ShadowMap& map : maps.maps)
+        result.side_images["shadow_map_" + scene.lights[std::size_t(map.light)].name] = raster::shadow_map_image(map);
+    return maps;
 }
 
 } // namespace
@@ -33,9 +53,11 @@ raster::FragmentHooks hooks_for(const EffectPlan& /*plan*/) {
 RenderResult render_raster(const Scene& scene, const EffectPlan& plan) {
     Clock::time_point start = Clock::now();
     RenderResult result;
+    raster::ShadowMaps maps = shadow_passes(scene, plan, result);
+    raster::FragmentHooks hooks = hooks_for(scene, plan, maps);
     raster::PassCounts counts;
     Clock::time_point main_start = Clock::now();
-    result.image = raster::render_view(scene, raster::camera_view(scene.camera), scene.raster, hooks_for(plan), counts);
+    result.image = raster::render_view(scene, raster::camera_view(scene.camera), scene.raster, hooks, counts);
     result.passes.push_back({"main", ms_since(main_start)});
     result.counters["passes.main"] = 1;
     add_counters(result.counters, counts);

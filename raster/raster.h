@@ -14,7 +14,9 @@ namespace rt {
 //   "object_id" (id):      Mesh::object_id, -1 for background
 //   "uv"        (U, V):    interpolated texture coordinates
 // Rows top to bottom; pixel centres at (x + 0.5, y + 0.5) as in core/camera_rays.h.
-// Passes: {"main", ms}. Counters: "passes.main" (1), "triangles.submitted", "triangles.clipped" (triangles that
+// Passes: {"shadow", ms} when the plan has shadows (the depth passes of 15.5.2, raster/shadow_map.h), then
+// {"main", ms}. Counters: "passes.shadow" (depth passes: 6 per point light, 1 per spot or directional light;
+// absent without shadows); side_images "shadow_map_<light>" (raster/shadow_map.h shadow_map_image). Counters: "passes.main" (1), "triangles.submitted", "triangles.clipped" (triangles that
 // needed clipping and kept a part), "triangles.culled" (entirely outside the view volume),
 // "triangles.degenerate" (zero area after snapping), "fragments.rasterized" (covered pixel centres before the
 // depth test), "fragments.shaded" (shade() calls, one per covered pixel).

@@ -9,4 +9,5 @@ rt_add_test(test_raster
     test_lod.cpp
     test_threads.cpp
     test_counters.cpp
+    test_shadow_map.cpp
   LIBS rt_raster TBB::tbb)

@@ -1,0 +1,248 @@
+#include "raster/shadow_map.h"
+
+#include "core/shapes.h"
+#include "raster/pipeline.h"
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/trigonometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace rt::raster {
+
+namespace {
+
+constexpr float max_tan_theta = 20.0f;  // slope-scaled bias stops growing past ~87 degrees
+
+Bounds scene_bounds(const Scene& scene) {
+    Bounds b;
+    for (const Mesh& mesh : scene.meshes) extend(b, mesh);
+    if (b.empty()) b.lo = glm::vec3(-1.0f), b.hi = glm::vec3(1.0f);
+    return b;
+}
+
+// Any unit vector not parallel to `dir`, for lookAt.
+glm::vec3 up_for(glm::vec3 dir) {
+    return std::abs(dir.y) < 0.99f ? glm::vec3(0.0f, 1.0f, 0.0f) : glm::vec3(1.0f, 0.0f, 0.0f);
+}
+
+// Distance from p to the box (0 inside) and to its farthest corner.
+glm::vec2 distance_range(const Bounds& b, glm::vec3 p) {
+    glm::vec3 outside = glm::max(glm::max(b.lo - p, p - b.hi), glm::vec3(0.0f));
+    glm::vec3 far_corner = glm::max(glm::abs(b.lo - p), glm::abs(b.hi - p));
+    return {glm::length(outside), glm::length(far_corner)};
+}
+
+// near, far of a perspective light view covering the scene's bounds (near from the params when set).
+glm::vec2 perspective_range(const Bounds& b, const Light& light) {
+    glm::vec2 d = distance_range(b, light.position);
+    float far = std::max(d.y * 1.01f, 1e-3f);
+    float near = light.shadow.near > 0.0f ? light.shadow.near : std::max(0.99f * d.x, far * 1e-4f);
+    return {std::min(near, 0.5f * far), far};
+}
+
+ShadowView perspective_view(glm::vec3 eye, glm::vec3 dir, glm::vec3 up, float fov_deg, glm::vec2 range, int size) {
+    ShadowView v;
+    v.view = glm::lookAt(eye, eye + dir, up);
+    v.view_projection = glm::perspective(glm::radians(fov_deg), 1.0f, range.x, range.y) * v.view;
+    v.near = range.x, v.far = range.y;
+    v.texel_slope = 2.0f * std::tan(glm::radians(0.5f * fov_deg)) / float(size);
+    v.size = size;
+    return v;
+}
+
+std::vector<ShadowView> spot_views(const Bounds& b, const Light& light) {
+    float fov = std::min(2.0f * light.outer_cone_deg, 170.0f);
+    return {perspective_view(light.position, light.direction, up_for(light.direction), fov,
+                             perspective_range(b, light), light.shadow.map_size)};
+}
+
+// GL's cube-map faces: +x, -x, +y, -y, +z, -z with their conventional up vectors.
+std::vector<ShadowView> point_views(const Bounds& b, const Light& light) {
+    static const glm::vec3 dirs[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    static const glm::vec3 ups[6] = {{0, -1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}, {0, -1, 0}, {0, -1, 0}};
+    std::vector<ShadowView> views;
+    for (int f = 0; f < 6; ++f)
+        views.push_back(perspective_view(light.position, dirs[f], ups[f], 90.0f, perspective_range(b, light),
+                                         light.shadow.map_size));
+    return views;
+}
+
+// Orthographic along the light's direction, covering the bounding sphere (centre c, radius r).
+std::vector<ShadowView> directional_views(const Bounds& b, const Light& light) {
+    glm::vec3 c = 0.5f * (b.lo + b.hi);
+    float r = std::max(0.5f * glm::length(b.hi - b.lo), 1e-3f) * 1.01f;
+    ShadowView v;
+    glm::vec3 eye = c - 2.0f * r * light.direction;
+    v.view = glm::lookAt(eye, c, up_for(light.direction));
+    v.view_projection = glm::ortho(-r, r, -r, r, r, 3.0f * r) * v.view;
+    v.orthographic = true;
+    v.near = r, v.far = 3.0f * r;
+    v.size = light.shadow.map_size;
+    v.texel_slope = 2.0f * r / float(v.size);
+    return {v};
+}
+
+// Linear depth of a stored z_ndc (GL: [-1, 1] from near to far).
+float linear_depth(const ShadowView& v, float z_ndc) {
+    if (!std::isfinite(z_ndc)) return std::numeric_limits<float>::infinity();
+    double n = v.near, f = v.far, z = z_ndc;
+    if (v.orthographic) return float(n + 0.5 * (z + 1.0) * (f - n));
+    return float(2.0 * n * f / ((f + n) - z * (f - n)));
+}
+
+void render_face(const Scene& scene, const Light& light, ShadowView& face, int tile_size) {
+    View view{face.view_projection, face.size, face.size, light.position};
+    VisibilityPass pass = render_visibility(scene, view, tile_size);
+    face.depth.resize(pass.visibility.depth.size());
+    for (std::size_t i = 0; i < face.depth.size(); ++i) face.depth[i] = linear_depth(face, pass.visibility.depth[i]);
+}
+
+// The face of a point light's cube that sees direction d (its major axis), as GL selects cube faces.
+int cube_face(glm::vec3 d) {
+    glm::vec3 a = glm::abs(d);
+    if (a.x >= a.y && a.x >= a.z) return d.x >= 0.0f ? 0 : 1;
+    if (a.y >= a.z) return d.y >= 0.0f ? 2 : 3;
+    return d.z >= 0.0f ? 4 : 5;
+}
+
+// Where the point is in a face's image: texel coordinates (u, v) (texel centres at +0.5) and its depth.
+struct Projected {
+    bool inside = false;
+    float u = 0.0f, v = 0.0f;
+    float depth = 0.0f;
+};
+
+// 15.4's projection P_s M_s x, divided by w per fragment; outside the frustum's sides (or behind) = not inside.
+Projected project(const ShadowView& face, glm::vec3 p) {
+    glm::vec4 clip = face.view_projection * glm::vec4(p, 1.0f);
+    if (!(clip.w > 0.0f)) return {};
+    float x = clip.x / clip.w, y = clip.y / clip.w;
+    if (!(std::abs(x) <= 1.0f && std::abs(y) <= 1.0f)) return {};
+    return {true, 0.5f * (x + 1.0f) * float(face.size), 0.5f * (1.0f - y) * float(face.size), light_depth(face, p)};
+}
+
+// 1 when texel (i, j) (clamped to the image: cube seams and edges) does not occlude depth - tolerance.
+float compare(const ShadowView& face, int i, int j, float depth) {
+    i = std::clamp(i, 0, face.size - 1);
+    j = std::clamp(j, 0, face.size - 1);
+    return face.depth[std::size_t(j) * std::size_t(face.size) + std::size_t(i)] >= depth ? 1.0f : 0.0f;
+}
+
+// GPU-style 2x2 comparison: the four texels around (u, v), their results weighted bilinearly.
+float bilinear_compare(const ShadowView& face, float u, float v, float depth) {
+    float fu = u - 0.5f, fv = v - 0.5f;
+    int i = int(std::floor(fu)), j = int(std::floor(fv));
+    float a = fu - float(i), b = fv - float(j);
+    float top = (1.0f - a) * compare(face, i, j, depth) + a * compare(face, i + 1, j, depth);
+    float bottom = (1.0f - a) * compare(face, i, j + 1, depth) + a * compare(face, i + 1, j + 1, depth);
+    return (1.0f - b) * top + b * bottom;
+}
+
+// The filtered comparison over the (2r + 1)^2 taps; `depth` already has the tolerance subtracted.
+float filtered_compare(const ShadowView& face, const ShadowMapParams& params, Projected q, float depth) {
+    int r = params.filter == ShadowFilter::none ? 0 : params.pcf_radius;
+    float sum = 0.0f;
+    for (int dy = -r; dy <= r; ++dy)
+        for (int dx = -r; dx <= r; ++dx) {
+            if (params.filter == ShadowFilter::bilinear)
+                sum += bilinear_compare(face, q.u + float(dx), q.v + float(dy), depth);
+            else
+                sum += compare(face, int(std::floor(q.u)) + dx, int(std::floor(q.v)) + dy, depth);
+        }
+    return sum / float((2 * r + 1) * (2 * r + 1));
+}
+
+// How far (in texels, plus the half texel of the nearest lookup) the texels compared lie from the point: the
+// slope-scaled tolerance must cover a plane's depth change over that distance.
+float tap_reach(const ShadowMapParams& params) {
+    if (params.filter == ShadowFilter::none) return 1.0f;
+    return float(1 + params.pcf_radius) + (params.filter == ShadowFilter::bilinear ? 0.5f : 0.0f);
+}
+
+// Unit direction from the point towards the light.
+glm::vec3 towards_light(const Light& light, glm::vec3 p) {
+    if (light.type == LightType::directional) return -light.direction;
+    glm::vec3 d = light.position - p;
+    float len = glm::length(d);
+    return len > 0.0f ? d / len : glm::vec3(0.0f, 1.0f, 0.0f);
+}
+
+const ShadowView& face_for(const ShadowMap& map, const Light& light, glm::vec3 p) {
+    if (light.type != LightType::point) return map.faces[0];
+    return map.faces[std::size_t(cube_face(p - light.position))];
+}
+
+} // namespace
+
+std::vector<ShadowView> shadow_views(const Scene& scene, const Light& light) {
+    Bounds b = scene_bounds(scene);
+    switch (light.type) {
+    case LightType::spot: return spot_views(b, light);
+    case LightType::point: return point_views(b, light);
+    case LightType::directional: break;
+    }
+    return directional_views(b, light);
+}
+
+ShadowMaps render_shadow_maps(const Scene& scene, int tile_size) {
+    ShadowMaps maps;
+    maps.of_light.assign(scene.lights.size(), -1);
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        const Light& light = scene.lights[i];
+        if (!light.cast_shadows) continue;
+        ShadowMap map{int(i), shadow_views(scene, light)};
+        for (ShadowView& face : map.faces) render_face(scene, light, face, tile_size);
+        maps.passes += map.faces.size();
+        maps.of_light[i] = int(maps.maps.size());
+        maps.maps.push_back(std::move(map));
+    }
+    return maps;
+}
+
+float light_depth(const ShadowView& view, glm::vec3 position) {
+    return -(view.view * glm::vec4(position, 1.0f)).z;
+}
+
+float shadow_map_visibility(const ShadowMap& map, const Light& light, glm::vec3 position, glm::vec3 normal) {
+    const ShadowMapParams& params = light.shadow;
+    glm::vec3 l = towards_light(light, position);
+    glm::vec3 n = glm::dot(normal, l) < 0.0f ? -normal : normal;  // the side the light is on
+    const ShadowView& first = face_for(map, light, position);
+    float texel = first.texel_width(std::max(light_depth(first, position), 0.0f));
+    glm::vec3 q = position + params.normal_offset * texel * n;  // normal offset, in texels
+    const ShadowView& face = face_for(map, light, q);
+    Projected proj = project(face, q);
+    if (!proj.inside || proj.depth < face.near) return 1.0f;
+    float cos_theta = std::clamp(glm::dot(n, l), 1e-4f, 1.0f);
+    float tan_theta = std::min(std::sqrt(1.0f - cos_theta * cos_theta) / cos_theta, max_tan_theta);
+    float tolerance = params.bias + params.slope_bias * texel * tan_theta * tap_reach(params);
+    return filtered_compare(face, params, proj, proj.depth - tolerance);
+}
+
+void shadow_map_visibilities(const ShadowMaps& maps, const Scene& scene, glm::vec3 position, glm::vec3 normal,
+                             std::span<float> visibility) {
+    for (const ShadowMap& map : maps.maps)
+        visibility[std::size_t(map.light)] =
+            shadow_map_visibility(map, scene.lights[std::size_t(map.light)], position, normal);
+}
+
+Image shadow_map_image(const ShadowMap& map, int max_face_size) {
+    int size = map.faces.empty() ? 1 : map.faces[0].size;
+    int step = (size + max_face_size - 1) / max_face_size;  // every step-th texel, so a face fits max_face_size
+    int out = (size + step - 1) / step;
+    Image image(out * int(map.faces.size()), out, glm::vec4(0.0f));
+    for (std::size_t f = 0; f < map.faces.size(); ++f)
+        for (int j = 0; j < out; ++j)
+            for (int i = 0; i < out; ++i) {
+                float d = map.faces[f].depth[std::size_t(j * step) * std::size_t(size) + std::size_t(i * step)];
+                if (std::isfinite(d)) image.at(int(f) * out + i, j) = glm::vec4(d, d, d, 1.0f);
+            }
+    return image;
+}
+
+} // namespace rt::raster

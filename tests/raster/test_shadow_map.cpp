@@ -1,0 +1,108 @@
+// Shadow maps (15.5.2) on their own: the light views, the stored linear depth against closed forms, lookups at
+// cube-face seams and outside the frustum, and the depth-pass count per light type.
+#include "core/shapes.h"
+#include "raster/shadow_map.h"
+
+#include <catch2/catch.hpp>
+#include <glm/geometric.hpp>
+
+#include <cmath>
+
+using namespace rt;
+
+namespace {
+
+// A 20 x 20 ground plane at y = 0 and one shadow-casting light.
+Scene plane_scene(LightType type, glm::vec3 position, glm::vec3 direction) {
+    Scene s;
+    s.materials.push_back(Material{});
+    Mesh plane = make_plane({20.0f, 20.0f}, {1.0f, 1.0f}, 4);
+    s.meshes.push_back(plane);
+    Light l;
+    l.type = type;
+    l.position = position;
+    l.direction = glm::normalize(direction);
+    l.cast_shadows = true;
+    l.shadow.map_size = 256;
+    s.lights.push_back(l);
+    return s;
+}
+
+} // namespace
+
+TEST_CASE("shadow map: one view per spot and directional light, six 90-degree faces per point light",
+          "[shadow_map]") {
+    Scene spot = plane_scene(LightType::spot, {0, 2, 0}, {0, -1, 0});
+    CHECK(raster::shadow_views(spot, spot.lights[0]).size() == 1);
+    Scene point = plane_scene(LightType::point, {0, 2, 0}, {0, -1, 0});
+    std::vector<raster::ShadowView> faces = raster::shadow_views(point, point.lights[0]);
+    REQUIRE(faces.size() == 6);
+    // each face looks along its axis: the point 1 unit along it has light depth 1
+    glm::vec3 axes[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    for (int f = 0; f < 6; ++f) CHECK(raster::light_depth(faces[std::size_t(f)], point.lights[0].position + axes[f]) == Approx(1.0f));
+    Scene sun = plane_scene(LightType::directional, {}, {0, -1, 0});
+    std::vector<raster::ShadowView> ortho = raster::shadow_views(sun, sun.lights[0]);
+    REQUIRE(ortho.size() == 1);
+    CHECK(ortho[0].orthographic);
+}
+
+TEST_CASE("shadow map: stored depth is the linear distance along the light's axis", "[shadow_map]") {
+    for (LightType type : {LightType::spot, LightType::directional}) {
+        Scene s = plane_scene(type, {0.0f, 2.0f, 0.0f}, {0.0f, -1.0f, 0.0f});
+        raster::ShadowMaps maps = raster::render_shadow_maps(s, 32);
+        REQUIRE(maps.maps.size() == 1);
+        CHECK(maps.passes == 1);
+        const raster::ShadowView& v = maps.maps[0].faces[0];
+        // the plane y = 0 seen straight down: every texel stores the light depth of the plane
+        float expected = raster::light_depth(v, {0.0f, 0.0f, 0.0f});
+        int covered = 0;
+        for (float d : v.depth)
+            if (std::isfinite(d)) {
+                ++covered;
+                CHECK(d == Approx(expected).epsilon(1e-4));
+            }
+        CHECK(covered > 0);
+    }
+}
+
+TEST_CASE("shadow map: an unoccluded plane is lit everywhere, across cube seams and outside the frustum",
+          "[shadow_map]") {
+    Scene s = plane_scene(LightType::point, {0.0f, 1.0f, 0.0f}, {0.0f, -1.0f, 0.0f});
+    raster::ShadowMaps maps = raster::render_shadow_maps(s, 32);
+    CHECK(maps.passes == 6);
+    const Light& light = s.lights[0];
+    // points on the plane along the diagonals, where the -y face meets the side faces (|x| = 1 or |z| = 1)
+    for (float t = -6.0f; t <= 6.0f; t += 0.0625f)
+        for (glm::vec3 p : {glm::vec3(t, 0, t), glm::vec3(t, 0, -t), glm::vec3(1.0f, 0, t), glm::vec3(t, 0, 1.0f)}) {
+            float v = raster::shadow_map_visibility(maps.maps[0], light, p, {0.0f, 1.0f, 0.0f});
+            INFO("point " << p.x << ", " << p.z);
+            CHECK(v == 1.0f);
+        }
+    // a spot light's map: points outside its cone are not in its frustum, and are lit by the map
+    Scene spot = plane_scene(LightType::spot, {0.0f, 1.0f, 0.0f}, {0.0f, -1.0f, 0.0f});
+    spot.lights[0].outer_cone_deg = 10.0f;
+    raster::ShadowMaps spot_maps = raster::render_shadow_maps(spot, 32);
+    float outside = raster::shadow_map_visibility(spot_maps.maps[0], spot.lights[0], {5.0f, 0.0f, 0.0f}, {0, 1, 0});
+    float behind = raster::shadow_map_visibility(spot_maps.maps[0], spot.lights[0], {0.0f, 3.0f, 0.0f}, {0, 1, 0});
+    CHECK(outside == 1.0f);
+    CHECK(behind == 1.0f);
+}
+
+TEST_CASE("shadow map: a caster between light and plane shadows the plane under it", "[shadow_map]") {
+    Scene s = plane_scene(LightType::spot, {0.0f, 4.0f, 0.0f}, {0.0f, -1.0f, 0.0f});
+    Mesh box = make_box({1.0f, 0.2f, 1.0f}, {1.0f, 1.0f}, 1);
+    transform_mesh(box, object_matrix({0.0f, 2.0f, 0.0f}, glm::vec3(0.0f), glm::vec3(1.0f)));
+    s.meshes.push_back(box);
+    raster::ShadowMaps maps = raster::render_shadow_maps(s, 32);
+    const raster::ShadowMap& m = maps.maps[0];
+    // the box's shadow on y = 0 spans |x|, |z| < 0.5 * 4 / (4 - 2.1) = 1.05 (its top edge's projection)
+    CHECK(raster::shadow_map_visibility(m, s.lights[0], {0.0f, 0.0f, 0.0f}, {0, 1, 0}) == 0.0f);
+    CHECK(raster::shadow_map_visibility(m, s.lights[0], {0.8f, 0.0f, -0.8f}, {0, 1, 0}) == 0.0f);
+    CHECK(raster::shadow_map_visibility(m, s.lights[0], {1.2f, 0.0f, 0.0f}, {0, 1, 0}) == 1.0f);
+    // the box's lit top is not shadowed by itself
+    CHECK(raster::shadow_map_visibility(m, s.lights[0], {0.1f, 2.1f, 0.2f}, {0, 1, 0}) == 1.0f);
+    Image dump = raster::shadow_map_image(m, 128);
+    CHECK(dump.width == 128);
+    CHECK(dump.at(64, 64).a == 1.0f);
+    CHECK(dump.at(64, 64).r == Approx(1.9f).epsilon(1e-3));  // the box's top, 1.9 below the light
+}

@@ -6,6 +6,7 @@ add_library(rt_raytrace STATIC
   ray_differentials.cpp
   hit.cpp
   shade_hits.cpp
+  shadow_rays.cpp
   raytrace.cpp
 )
 target_include_directories(rt_raytrace PUBLIC ${PROJECT_SOURCE_DIR})

@@ -4,6 +4,7 @@
 #include "raytrace/embree_scene.h"
 #include "raytrace/primary_rays.h"
 #include "raytrace/shade_hits.h"
+#include "raytrace/shadow_rays.h"
 
 #include <chrono>
 #include <memory>
@@ -35,6 +36,18 @@ TraceOptions truth_trace_options() {
     return options;
 }
 
+// Shadow rays are cast inside the primary pass, pixel by pixel; their share of its thread time becomes pass
+// "shadow_rays" (taken out of "primary_rays", so the passes still add up). Adds counter "rays.shadow" and the
+// mask "shadow_boundary".
+void split_shadow_time(RenderResult& result, const PrimaryPass& pass) {
+    PassTime& primary = result.passes.back();
+    double shadow_ms = primary.ms * pass.shadow_share;
+    primary.ms -= shadow_ms;
+    result.passes.push_back({"shadow_rays", shadow_ms});
+    result.counters["rays.shadow"] = pass.shadow_rays;
+    add_shadow_boundary(result.image);
+}
+
 } // namespace
 
 RenderResult render_truth(const Scene& scene, const EffectPlan& plan) {
@@ -50,6 +63,7 @@ RenderResult render_truth(const Scene& scene, const EffectPlan& plan) {
     result.image = std::move(pass.image);
     result.counters["rays.primary"] = std::uint64_t(scene.camera.width) * std::uint64_t(scene.camera.height);
     result.counters["rays.hit"] = pass.hits;
+    if (plan.shadow) split_shadow_time(result, pass);
     result.total_ms = ms_since(start);
     return result;
 }

@@ -18,7 +18,12 @@ namespace rt {
 // Passes timed: "bvh_build" (Embree device, scene and BVH), "primary_rays" (ray generation, tracing and, tile by
 // tile right after it, surface points, ray differentials, shading and AOVs); total_ms covers both and the
 // allocation of the image. (bench/ times tracing alone.)
-// Counters: "rays.primary" (= width * height), "rays.hit". Only rays the plan needs are cast.
+// With shadows in the plan (15.5.2, raytrace/shadow_rays.h): AOVs "shadow" ("mask": 1 where some shadow-casting
+// light that faces the point, n.l > 0 and inside a spot's outer cone, is occluded; 0 elsewhere and on the
+// background) and "shadow_boundary" ("mask": covered pixels within 2 pixels of both shadow values); pass
+// "shadow_rays" (the share of the primary pass's time spent casting shadow rays, taken out of "primary_rays").
+// Counters: "rays.primary" (= width * height), "rays.hit", "rays.shadow" (with shadows: one per hit and
+// shadow-casting light that faces it). Only rays the plan needs are cast.
 // The same bits for any thread count. Throws EmbreeError (raytrace/embree_scene.h) if Embree fails.
 RenderResult render_truth(const Scene& scene, const EffectPlan& plan);
 

@@ -4,12 +4,19 @@
 #include "core/shading.h"
 #include "raytrace/hit.h"
 #include "raytrace/ray_differentials.h"
+#include "raytrace/shadow_rays.h"
 
 #include <glm/geometric.hpp>
 #include <tbb/parallel_for.h>
 
+#include <tbb/enumerable_thread_specific.h>
+
 #include <atomic>
+#include <chrono>
+#include <algorithm>
+#include <functional>
 #include <optional>
+#include <span>
 #include <vector>
 
 namespace rt {
@@ -36,11 +43,13 @@ struct TruthTargets {
     float* normal;
     float* object_id;
     float* uv;
+    float* shadow;  // null without shadows in the plan
 };
 
 TruthTargets targets(Image& image) {
     return {image.rgba.data(), image.aovs.at("depth").data.data(), image.aovs.at("normal").data.data(),
-            image.aovs.at("object_id").data.data(), image.aovs.at("uv").data.data()};
+            image.aovs.at("object_id").data.data(), image.aovs.at("uv").data.data(),
+            image.aovs.count("shadow") ? image.aovs.at("shadow").data.data() : nullptr};
 }
 
 void write_sample(const TruthTargets& t, std::size_t i, const PixelSample& s) {
@@ -52,16 +61,31 @@ void write_sample(const TruthTargets& t, std::size_t i, const PixelSample& s) {
     t.object_id[i] = s.object_id;
     t.uv[2 * i + 0] = s.uv.x;
     t.uv[2 * i + 1] = s.uv.y;
+    if (t.shadow) t.shadow[i] = s.shadow;
 }
 
-Image empty_truth_image(const Scene& scene) {
+Image empty_truth_image(const Scene& scene, const EffectPlan& plan) {
     const Camera& c = scene.camera;
     Image image(c.width, c.height, glm::vec4(scene.background, 0.0f));
     image.add_aov("depth", {"Z"}, 0.0f);
     image.add_aov("normal", {"X", "Y", "Z"}, 0.0f);
     image.add_aov("object_id", {"id"}, -1.0f);
     image.add_aov("uv", {"U", "V"}, 0.0f);
+    if (plan.shadow) image.add_aov("shadow", {"mask"}, 0.0f);
     return image;
+}
+
+using Clock = std::chrono::steady_clock;
+
+// Shadow rays from the hit (15.5.2's truth) into work.visibility; returns the mask value "shadow".
+float shadow_visibility(const TruthContext& context, const RayHit& hit, const SurfacePoint& p, PixelWork& work) {
+    Clock::time_point start = Clock::now();
+    work.visibility.assign(context.scene.lights.size(), 1.0f);
+    glm::vec3 ng(geometric_normal(hit_triangle(context.scene, hit)));
+    ShadowSample s = trace_shadow_rays(context.embree, context.scene, p.position, p.normal, ng, work.visibility);
+    work.shadow_rays += s.rays;
+    work.shadow_ns += std::chrono::duration<double, std::nano>(Clock::now() - start).count();
+    return s.occluded_any ? 1.0f : 0.0f;
 }
 
 } // namespace
@@ -72,13 +96,18 @@ PixelSample background_sample(const Scene& scene) {
     return s;
 }
 
-PixelSample evaluate_pixel(const TruthContext& context, const TracedRay& ray, const RayHit& hit) {
+PixelSample evaluate_pixel(const TruthContext& context, const TracedRay& ray, const RayHit& hit, PixelWork& work) {
     if (!hit.hit()) return background_sample(context.scene);
     std::optional<RayDifferential> differential;
     if (needs_footprint(context, hit)) differential = primary_ray_differential(context.differentials, ray);
     SurfacePoint p = surface_point(context.scene, ray, hit, differential ? &*differential : nullptr);
     PixelSample s;
-    s.rgba = glm::vec4(shade(context.scene, p, ray.origin), 1.0f);
+    std::span<const float> visibility;
+    if (context.plan.shadow) {
+        s.shadow = shadow_visibility(context, hit, p, work);
+        visibility = work.visibility;
+    }
+    s.rgba = glm::vec4(shade(context.scene, p, ray.origin, visibility), 1.0f);
     s.depth = view_depth(context.differentials.view_axis, ray, hit.t);
     s.normal = p.normal;
     s.object_id = float(p.object_id);
@@ -87,26 +116,34 @@ PixelSample evaluate_pixel(const TruthContext& context, const TracedRay& ray, co
 }
 
 PrimaryPass render_primary_pass(const TruthContext& context, const TraceOptions& options) {
-    PrimaryPass pass{empty_truth_image(context.scene), 0};
+    PrimaryPass pass{empty_truth_image(context.scene, context.plan), 0, 0, 0.0};
     const Image& image = pass.image;
     TruthTargets out = targets(pass.image);
     std::vector<Tile> tiles = image_tiles(image.width, image.height, options.tile_size);
     std::atomic<std::uint64_t> hits{0};
+    tbb::enumerable_thread_specific<PixelWork> works;
+    tbb::enumerable_thread_specific<double> tile_ns(0.0);
     tbb::parallel_for(std::size_t(0), tiles.size(), [&](std::size_t t) {
+        Clock::time_point start = Clock::now();
         const Tile& tile = tiles[t];
+        PixelWork& work = works.local();
         TileRays traced;
         trace_primary_tile(context.embree, context.camera, options.mode, tile, traced);
         hits += traced.hit_count;
         for (int y = 0; y < tile.height; ++y) {
             for (int x = 0; x < tile.width; ++x) {
                 std::size_t i = std::size_t(y) * std::size_t(tile.width) + std::size_t(x);
-                PixelSample s = evaluate_pixel(context, traced.rays[i], traced.hits[i]);
+                PixelSample s = evaluate_pixel(context, traced.rays[i], traced.hits[i], work);
                 write_sample(out, image.index(tile.x0 + x, tile.y0 + y), s);
             }
         }
+        tile_ns.local() += std::chrono::duration<double, std::nano>(Clock::now() - start).count();
     });
-    context.embree.device().check("tracing primary rays");
+    context.embree.device().check("tracing primary and shadow rays");
     pass.hits = hits;
+    double shadow_ns = 0.0, total_ns = tile_ns.combine(std::plus<double>());
+    for (const PixelWork& w : works) pass.shadow_rays += w.shadow_rays, shadow_ns += w.shadow_ns;
+    pass.shadow_share = total_ns > 0.0 ? std::min(1.0, shadow_ns / total_ns) : 0.0;
     return pass;
 }
 

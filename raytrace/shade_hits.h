@@ -17,6 +17,7 @@
 #include <glm/vec4.hpp>
 
 #include <cstdint>
+#include <vector>
 
 namespace rt {
 
@@ -36,18 +37,29 @@ struct PixelSample {
     glm::vec3 normal{0.0f};
     float object_id = -1.0f;
     glm::vec2 uv{0.0f};
+    float shadow = 0.0f;  // mask "shadow": 1 when a shadow-casting light that reaches the point is occluded
+};
+
+// One thread's scratch space and tallies for evaluate_pixel.
+struct PixelWork {
+    std::vector<float> visibility;  // one factor per scene light, refilled per pixel
+    std::uint64_t shadow_rays = 0;  // shadow rays cast
+    double shadow_ns = 0.0;         // thread time spent casting them, nanoseconds
 };
 
 PixelSample background_sample(const Scene& scene);
 
-// The pixel whose primary ray `ray` found `hit` (background when it found nothing).
-PixelSample evaluate_pixel(const TruthContext& context, const TracedRay& ray, const RayHit& hit);
+// The pixel whose primary ray `ray` found `hit` (background when it found nothing); with shadows in the plan,
+// shadow rays (raytrace/shadow_rays.h) give shade() its light visibility.
+PixelSample evaluate_pixel(const TruthContext& context, const TracedRay& ray, const RayHit& hit, PixelWork& work);
 
 // The main pass of the truth: parallel over image_tiles(), each tile's primary rays are traced
 // (trace_primary_tile) and its pixels evaluated right away, so no image-sized ray or hit buffer is needed.
 struct PrimaryPass {
-    Image image;              // colour and AOVs (raytrace.h)
+    Image image;              // colour and AOVs (raytrace.h); AOV "shadow" when the plan has shadows
     std::uint64_t hits = 0;   // primary rays that hit a surface
+    std::uint64_t shadow_rays = 0;
+    double shadow_share = 0.0;  // fraction of the tiles' thread time spent casting shadow rays, in [0, 1]
 };
 
 PrimaryPass render_primary_pass(const TruthContext& context, const TraceOptions& options);

@@ -20,6 +20,19 @@ const std::map<std::string, std::string>& effect_explanations() {
          "silhouette pixels (one renderer covers a pixel centre the other misses) and the small difference "
          "between quad derivatives and exact ones in the mip level. Set <code>raster.interpolation=affine</code> "
          "and the checks of a receding plane bend: the chapter's warning about interpolating in screen space."},
+        {"shadow",
+         "<b>Shadow mapping (section 15.5.2).</b> The rasterizer first renders the scene's depth from each "
+         "shadow-casting light into a depth map (a perspective frustum for a spot light, a cube of six 90-degree "
+         "frusta for a point light, an orthographic box fitted to the scene for a directional light; written as "
+         "<code>shadow_map_&lt;light&gt;.exr</code>). In the main pass each point is projected into the light's "
+         "image as a projector would be (15.4) and is lit when its light depth is within a tolerance (constant, "
+         "slope-scaled and normal-offset bias) of the stored depth, filtered over the texels around it "
+         "(percentage-closer filtering). The ray tracer casts a shadow ray from the exact hit point to each "
+         "light. The error map shows the approximation's errors in the <code>shadow_boundary</code> band: "
+         "blocky or blurred edges from the map's finite resolution and from filtering, shadow acne (false "
+         "self-shadowing) where the tolerance is too small, and light leaking at contact points "
+         "(peter-panning) where it is too large. The shadow pass time sits beside the truth's "
+         "<code>shadow_rays</code> time in the pass table: the cost of each answer."},
     };
     return text;
 }

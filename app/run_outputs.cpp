@@ -39,6 +39,7 @@ std::string write_run_outputs(const std::string& dir_name, const Comparison& c, 
     write_image((dir / "truth.png").string(), c.truth.image);
     write_image((dir / "error.png").string(), c.heatmap);
     write_image((dir / "error_legend.png").string(), heatmap_legend(256, 16, c.heatmap_map));
+    for (const auto& [name, image] : c.raster.side_images) write_image((dir / (name + ".exr")).string(), image);
     write_file_atomic((dir / "report.json").string(), report.dump(2) + "\n");
     ReportImages images{read_bytes(dir / "raster.png"), read_bytes(dir / "truth.png"), read_bytes(dir / "error.png"),
                         read_bytes(dir / "error_legend.png")};

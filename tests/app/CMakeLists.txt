@@ -1,5 +1,5 @@
 rt_add_test(test_app
-  SOURCES test_cli.cpp test_masks.cpp test_parity.cpp test_report.cpp
+  SOURCES test_cli.cpp test_masks.cpp test_parity.cpp test_report.cpp test_shadow.cpp
   LIBS rt_app)
 target_compile_definitions(test_app PRIVATE RT_BINARY="$<TARGET_FILE:rastertruth>")
 add_dependencies(test_app rastertruth)

@@ -252,6 +252,9 @@ Mesh convert_primitive(const Model& m, int mesh_index, int prim_index, const glm
     mesh.indices = triangles(vertex_order(m, p, mesh.positions.size(), where), mode);
     if (p.material >= 0) check_index(p.material, m.materials.size(), "material", where + ".material");
     mesh.material = p.material;
+    // Alpha-blended surfaces cast no shadow here (as in most engines' shadow passes): ShadowsSpot wraps its
+    // light in such a gizmo, which would otherwise block all of it.
+    if (p.material >= 0) mesh.casts_shadows = m.materials[std::size_t(p.material)].alphaMode != "BLEND";
     if (mesh.normals.empty()) make_flat_normals(mesh);
     transform_mesh(mesh, world);
     return mesh;

@@ -53,7 +53,10 @@ struct Mesh {
     std::vector<std::uint32_t> indices;  // 3 per triangle, counter-clockwise seen from the front
     int material = 0;                 // index into Scene::materials
     int object_id = 0;                // the scene object this mesh came from (AOV "object_id")
+    bool casts_shadows = true;        // false: invisible to shadow maps and shadow rays (glTF alpha-blended
+                                      // surfaces, e.g. a light's gizmo around the light itself)
 };
+
 
 enum class LightType { point, spot, directional };  // KHR_lights_punctual's three kinds
 
@@ -137,5 +140,10 @@ glm::mat4 projection_matrix(const Camera& c);
 inline glm::mat4 view_projection(const Camera& c) { return projection_matrix(c) * view_matrix(c); }
 
 std::size_t triangle_count(const Scene& s);
+
+// What a light's shadow map or shadow rays see: the scene's meshes that cast shadows (Mesh::casts_shadows),
+// the others emptied of triangles, with the materials; no textures, lights or resolved document.
+bool all_meshes_cast_shadows(const Scene& s);
+Scene shadow_casters(const Scene& s);
 
 } // namespace rt

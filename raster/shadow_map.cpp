@@ -189,11 +189,15 @@ std::vector<ShadowView> shadow_views(const Scene& scene, const Light& light) {
     return directional_views(b, light);
 }
 
-ShadowMaps render_shadow_maps(const Scene& scene, int tile_size) {
+ShadowMaps render_shadow_maps(const Scene& full_scene, int tile_size) {
+    Scene filtered;
+    bool all = all_meshes_cast_shadows(full_scene);
+    if (!all) filtered = shadow_casters(full_scene);
+    const Scene& scene = all ? full_scene : filtered;  // lights stay full_scene's
     ShadowMaps maps;
-    maps.of_light.assign(scene.lights.size(), -1);
-    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
-        const Light& light = scene.lights[i];
+    maps.of_light.assign(full_scene.lights.size(), -1);
+    for (std::size_t i = 0; i < full_scene.lights.size(); ++i) {
+        const Light& light = full_scene.lights[i];
         if (!light.cast_shadows) continue;
         ShadowMap map{int(i), shadow_views(scene, light)};
         for (ShadowView& face : map.faces) render_face(scene, light, face, tile_size);

@@ -54,10 +54,13 @@ RenderResult render_truth(const Scene& scene, const EffectPlan& plan) {
     RT_CHECK(scene.camera.width > 0 && scene.camera.height > 0);
     Clock::time_point start = Clock::now();
     RenderResult result;
-    std::unique_ptr<EmbreeScene> embree;
-    timed(result, "bvh_build", [&] { embree = std::make_unique<EmbreeScene>(scene); });
+    std::unique_ptr<EmbreeScene> embree, casters;
+    timed(result, "bvh_build", [&] {
+        embree = std::make_unique<EmbreeScene>(scene);
+        if (plan.shadow && !all_meshes_cast_shadows(scene)) casters = std::make_unique<EmbreeScene>(shadow_casters(scene));
+    });
     RayCamera camera = make_ray_camera(scene.camera);
-    TruthContext context{scene, plan, *embree, camera, primary_differentials(camera)};
+    TruthContext context{scene, plan, *embree, camera, primary_differentials(camera), casters.get()};
     PrimaryPass pass;
     timed(result, "primary_rays", [&] { pass = render_primary_pass(context, truth_trace_options()); });
     result.image = std::move(pass.image);

@@ -82,7 +82,8 @@ float shadow_visibility(const TruthContext& context, const RayHit& hit, const Su
     Clock::time_point start = Clock::now();
     work.visibility.assign(context.scene.lights.size(), 1.0f);
     glm::vec3 ng(geometric_normal(hit_triangle(context.scene, hit)));
-    ShadowSample s = trace_shadow_rays(context.embree, context.scene, p.position, p.normal, ng, work.visibility);
+    const EmbreeScene& casters = context.casters ? *context.casters : context.embree;
+    ShadowSample s = trace_shadow_rays(casters, context.scene, p.position, p.normal, ng, work.visibility);
     work.shadow_rays += s.rays;
     work.shadow_ns += std::chrono::duration<double, std::nano>(Clock::now() - start).count();
     return s.occluded_any ? 1.0f : 0.0f;

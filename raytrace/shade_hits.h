@@ -28,6 +28,7 @@ struct TruthContext {
     const EmbreeScene& embree;
     const RayCamera& camera;
     PrimaryDifferentials differentials;  // of the camera's primary rays
+    const EmbreeScene* casters = nullptr;  // what shadow rays see when some mesh casts no shadow; null: embree
 };
 
 // What the truth found at one pixel: the colour and the values of the AOVs (see raytrace.h).

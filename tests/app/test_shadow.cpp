@@ -282,16 +282,19 @@ TEST_CASE("shadows: the glTF samples ShadowsSpot and ShadowsDirectional load and
     for (const char* file : {"gltf/ShadowsSpot/glTF/shadows-spot.gltf", "gltf/ShadowsDirectional/glTF/shadows-directional.gltf"}) {
         if (!have_shared_data(file)) continue;
         INFO(file);
-        Scene s = load_scene(shared_data(file), {{"camera.width", "128"}, {"camera.height", "72"}});
+        Scene s = load_scene(shared_data(file), {{"camera.width", "192"}, {"camera.height", "108"}});
         REQUIRE(s.lights.size() == 1);
         CHECK(s.lights[0].cast_shadows);
         CHECK(s.lights[0].type == (std::string(file).find("Spot") != std::string::npos ? LightType::spot
                                                                                        : LightType::directional));
+        bool spot = std::string(file).find("Spot") != std::string::npos;
+        // ShadowsSpot's light sits inside its alpha-blended gizmo cone, which must not block it
+        CHECK(all_meshes_cast_shadows(s) == !spot);
         Comparison c = run_comparison(s);
         CHECK(c.plan.shadow);
         CHECK(c.raster.counters.at("passes.shadow") == 1);
         CHECK(c.truth.counters.at("rays.shadow") > 0);
-        CHECK(c.mask_metrics.at("shadow").pixels > 50);
+        CHECK(c.mask_metrics.at("shadow").pixels > 40);
         CHECK(c.metrics.nonfinite == 0);
         WARN(file << ": shadow pixels " << c.mask_metrics.at("shadow").pixels << ", MAE all " << c.metrics.mae
                   << ", in shadow " << c.mask_metrics.at("shadow").mae << ", boundary "

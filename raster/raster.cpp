@@ -35,17 +35,20 @@ raster::FragmentHooks hooks_for(const Scene& scene, const EffectPlan& plan, cons
     return hooks;
 }
 
-// The depth passes of 15.5.2, timed as pass "shadow" (all lights together), counted as "passes.shadow", each
-// map kept as side image "shadow_map_<light name>".
+// The depth passes of 15.5.2, timed as pass "shadow" (all lights together), counted as "passes.shadow".
 raster::ShadowMaps shadow_passes(const Scene& scene, const EffectPlan& plan, RenderResult& result) {
     if (!plan.shadow) return {};
     Clock::time_point start = Clock::now();
     raster::ShadowMaps maps = raster::render_shadow_maps(scene, scene.raster.tile_size);
     result.passes.push_back({"shadow", ms_since(start)});
     result.counters["passes.shadow"] = maps.passes;
+    return maps;
+}
+
+// Each shadow map as side image "shadow_map_<light name>", for a reader (not part of the rendering's time).
+void add_shadow_map_images(const Scene& scene, const raster::ShadowMaps& maps, RenderResult& result) {
     for (const raster::ShadowMap& map : maps.maps)
         result.side_images["shadow_map_" + scene.lights[std::size_t(map.light)].name] = raster::shadow_map_image(map);
-    return maps;
 }
 
 } // namespace
@@ -62,6 +65,7 @@ RenderResult render_raster(const Scene& scene, const EffectPlan& plan) {
     result.counters["passes.main"] = 1;
     add_counters(result.counters, counts);
     result.total_ms = ms_since(start);
+    add_shadow_map_images(scene, maps, result);
     return result;
 }
 

@@ -5,6 +5,7 @@
 #include "raytrace/primary_rays.h"
 #include "raytrace/shade_hits.h"
 #include "raytrace/silhouette_mask.h"
+#include "raytrace/shadow_rays.h"
 
 #include <chrono>
 #include <memory>
@@ -36,22 +37,38 @@ TraceOptions truth_trace_options() {
     return options;
 }
 
+// Shadow rays are cast inside the primary pass, pixel by pixel; their share of its thread time becomes pass
+// "shadow_rays" (taken out of "primary_rays", so the passes still add up). Adds counter "rays.shadow" and the
+// mask "shadow_boundary".
+void split_shadow_time(RenderResult& result, const PrimaryPass& pass) {
+    PassTime& primary = result.passes.back();
+    double shadow_ms = primary.ms * pass.shadow_share;
+    primary.ms -= shadow_ms;
+    result.passes.push_back({"shadow_rays", shadow_ms});
+    result.counters["rays.shadow"] = pass.shadow_rays;
+    add_shadow_boundary(result.image);
+}
+
 } // namespace
 
 RenderResult render_truth(const Scene& scene, const EffectPlan& plan) {
     RT_CHECK(scene.camera.width > 0 && scene.camera.height > 0);
     Clock::time_point start = Clock::now();
     RenderResult result;
-    std::unique_ptr<EmbreeScene> embree;
-    timed(result, "bvh_build", [&] { embree = std::make_unique<EmbreeScene>(scene); });
+    std::unique_ptr<EmbreeScene> embree, casters;
+    timed(result, "bvh_build", [&] {
+        embree = std::make_unique<EmbreeScene>(scene);
+        if (plan.shadow && !all_meshes_cast_shadows(scene)) casters = std::make_unique<EmbreeScene>(shadow_casters(scene));
+    });
     RayCamera camera = make_ray_camera(scene.camera);
-    TruthContext context{scene, plan, *embree, camera, primary_differentials(camera)};
+    TruthContext context{scene, plan, *embree, camera, primary_differentials(camera), casters.get()};
     PrimaryPass pass;
     timed(result, "primary_rays", [&] { pass = render_primary_pass(context, truth_trace_options()); });
     result.image = std::move(pass.image);
     add_silhouette_mask(result.image);
     result.counters["rays.primary"] = std::uint64_t(scene.camera.width) * std::uint64_t(scene.camera.height);
     result.counters["rays.hit"] = pass.hits;
+    if (plan.shadow) split_shadow_time(result, pass);
     result.total_ms = ms_since(start);
     return result;
 }

@@ -44,7 +44,8 @@ void erase_pattern(nlohmann::json& node, const std::vector<std::string>& pattern
 } // namespace
 
 const std::vector<std::string>& raster_only_keys() {
-    static const std::vector<std::string> keys = {};  // none yet: 15.1 has no raster-only technique parameter
+    // Shadow-map parameters (15.5.2) shape only the depth passes: the truth casts exact shadow rays.
+    static const std::vector<std::string> keys = {"lights.*.shadow"};
     return keys;
 }
 

@@ -70,6 +70,8 @@ TEST_CASE("truth-cache rule: raster.* and compare.* don't affect the truth, the 
     CHECK_FALSE(affects_truth("compare.threshold"));
     CHECK(affects_truth("materials.0.filter"));
     CHECK(affects_truth("camera.width"));
+    CHECK_FALSE(affects_truth("lights.0.shadow.map_size"));  // shadow maps are the raster's alone
+    CHECK(affects_truth("lights.0.cast_shadows"));           // but whether a light casts shadows is not
     CHECK(affects_truth("rasterize"));  // only the section "raster" itself is exempt
 
     nlohmann::json a = {{"camera", {{"width", 8}}}, {"raster", {{"interpolation", "affine"}}}, {"compare", {{"threshold", 0.1}}}};

@@ -43,7 +43,7 @@ void widen(double& lo, double& hi, double pad) {
 
 Frame frame_of(const Plot& p) {
     Frame f;
-    f.right = p.width - 200.0;  // the legend lives right of the plot
+    f.right = p.width - 300.0;  // the legend lives right of the plot (room for "lights.0.shadow.map_size = 2048")
     f.bottom = p.height - 56.0;
     f.log_x = p.log_x && p.categories.empty();
     f.log_y = p.log_y;

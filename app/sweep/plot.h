@@ -39,7 +39,7 @@ struct Plot {
     std::vector<std::string> categories;  // non-empty: x is categorical, point x = index into this
     std::vector<PlotSeries> series;
     std::vector<PlotMarkLine> mark_lines;
-    int width = 720, height = 420;        // pixels (SVG user units)
+    int width = 860, height = 420;        // pixels (SVG user units)
 };
 
 // An SVG document.

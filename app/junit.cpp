@@ -1,5 +1,7 @@
 #include "app/junit.h"
 
+#include "app/report_html.h"
+
 #include <fmt/format.h>
 
 namespace rt {
@@ -18,18 +20,7 @@ std::string testcase(const std::string& suite, const JUnitCase& c) {
 } // namespace
 
 std::string xml_escape(const std::string& text) {
-    std::string out;
-    for (char ch : text) {
-        switch (ch) {
-        case '&': out += "&amp;"; break;
-        case '<': out += "&lt;"; break;
-        case '>': out += "&gt;"; break;
-        case '"': out += "&quot;"; break;
-        case '\'': out += "&apos;"; break;
-        default: out += ch;
-        }
-    }
-    return out;
+    return html_escape(text);  // the same five entities: &#39; is a valid character reference in XML too
 }
 
 std::string junit_xml(const std::string& suite, const std::vector<JUnitCase>& cases) {

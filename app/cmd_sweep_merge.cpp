@@ -5,13 +5,12 @@
 #include "app/sweep/sweep_outputs.h"
 #include "app/sweep/sweep_table.h"
 #include "core/error.h"
+#include "core/image_io.h"
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 namespace rt {
 
@@ -23,11 +22,8 @@ struct MergeOptions {
 };
 
 nlohmann::json read_json(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path, "", "cannot read: is this the folder of a sweep?");
-    std::ostringstream s;
-    s << in.rdbuf();
-    nlohmann::json j = nlohmann::json::parse(s.str(), nullptr, false);
+    std::string text = read_file(path, "the sweep's sweep.json (is this the folder of a sweep?)");
+    nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
     if (j.is_discarded()) throw InputError(path, "", "malformed JSON");
     return j;
 }

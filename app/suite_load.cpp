@@ -1,14 +1,13 @@
 #include "app/suite_load.h"
 
 #include "core/error.h"
+#include "core/image_io.h"
 #include "core/json_lines.h"
 
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
-#include <fstream>
 #include <set>
-#include <sstream>
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -26,11 +25,7 @@ struct SuiteText {
 };
 
 std::string read_text(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(path, "", "cannot read suite file");
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
+    return read_file(path, "suite file");
 }
 
 json parse(const std::string& text, const std::string& path) {

@@ -41,11 +41,13 @@ void check_index(int index, std::size_t size, const std::string& what, const std
 
 // --- reading the file ----------------------------------------------------------------------------------
 
+// For locating a key's line in an error message: an unreadable file gives "" (line unknown), never a new error.
 std::string read_text(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
+    try {
+        return read_file(path, "glTF file");
+    } catch (const InputError&) {
+        return "";
+    }
 }
 
 bool is_binary_gltf(const std::string& path) {

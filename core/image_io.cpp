@@ -13,6 +13,7 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <sstream>
 #include <system_error>
 
 #include <unistd.h>
@@ -271,6 +272,15 @@ void write_image(const std::string& path, const Image& image) {
     if (ext == ".exr") write_exr(path, tmp, image);
     else write_png(path, tmp, image);
     commit_temp(tmp, path);
+}
+
+std::string read_file(const std::string& path, const std::string& what) {
+    if (!fs::is_regular_file(path)) throw InputError(path, "", "cannot read " + what + ": no such file");
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    if (!in) throw InputError(path, "", "cannot read " + what);
+    return s.str();
 }
 
 void write_file_atomic(const std::string& path, const std::string& bytes) {

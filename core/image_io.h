@@ -22,6 +22,10 @@ Image read_image(const std::string& path, Decode decode = Decode::linear);
 // Writes by extension: .exr (float32 RGBA with AOVs) or .png (sRGB 8-bit RGB). Other extensions throw InputError.
 void write_image(const std::string& path, const Image& image);
 
+// The whole content of a file. `what` names it for the message ("scene file", "suite file", ...): a missing
+// file throws InputError "cannot read <what>: no such file", an unreadable one "cannot read <what>".
+std::string read_file(const std::string& path, const std::string& what);
+
 // Writes `bytes` to `path` atomically (temporary name, then rename). Throws InputError on failure.
 void write_file_atomic(const std::string& path, const std::string& bytes);
 

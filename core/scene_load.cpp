@@ -5,6 +5,7 @@
 #include "core/error.h"
 #include "core/gltf_load.h"
 #include "core/gltf_scene.h"
+#include "core/image_io.h"
 #include "core/json_lines.h"
 #include "core/scene_json.h"
 #include "core/scene_schema.h"
@@ -12,7 +13,6 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 namespace rt {
@@ -25,12 +25,7 @@ using json = nlohmann::json;
 // --- reading ---------------------------------------------------------------------------------------------
 
 std::string read_text(const std::string& path) {
-    if (!fs::is_regular_file(path)) throw InputError(path, "", "cannot read scene file: no such file");
-    std::ifstream in(path, std::ios::binary);
-    std::ostringstream s;
-    s << in.rdbuf();
-    if (!in) throw InputError(path, "", "cannot read scene file");
-    return s.str();
+    return read_file(path, "scene file");
 }
 
 // "[json.exception.parse_error.101] parse error at line 3, column 5: syntax error ..." -> "syntax error ...".

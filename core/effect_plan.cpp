@@ -29,6 +29,10 @@ bool casts_shadows(const Scene& scene) {
 std::vector<std::string> EffectPlan::names() const {
     std::vector<std::string> out;
     if (texture) out.push_back("texture");
+    if (normal_map) out.push_back("normal_map");
+    if (environment) out.push_back("environment");
+    if (projector) out.push_back("projector");
+    if (reflection) out.push_back("reflection");
     if (shadow) out.push_back("shadow");
     return out;
 }

@@ -7,6 +7,7 @@
 // tracer see exactly the same triangles.
 #pragma once
 
+#include "core/cubemap.h"
 #include "core/texture.h"
 
 #include <glm/mat4x4.hpp>
@@ -41,7 +42,11 @@ struct Material {
     glm::vec3 specular{0.0f};
     float shininess = 32.0f;   // Blinn-Phong exponent, >= 0
     bool double_sided = true;  // back faces are shaded with the flipped normal
-    // Later issues add: mirror (15.5.1), normal_texture (15.2).
+    // A perfect mirror (15.3, 15.5.1): its colour is `reflectance` times the radiance seen along
+    // reflect(-v, n) (eq. 14.1); the raster side looks it up in a cube map, the truth traces the ray.
+    bool mirror = false;
+    glm::vec3 reflectance{1.0f};
+    // Later issues add: normal_texture (15.2).
 };
 
 // A triangle mesh in world space. normals and uvs are per vertex (same size as positions) or empty.
@@ -127,7 +132,8 @@ struct Scene {
     std::vector<std::string> object_names;  // by object_id
     std::vector<Light> lights;
     glm::vec3 ambient{0.05f};     // ambient light, linear RGB
-    glm::vec3 background{0.0f};  // colour of pixels that hit nothing
+    glm::vec3 background{0.0f};  // colour of pixels that hit nothing, when there is no environment
+    Environment environment;     // 15.3: an environment at infinity, or none (environment.present())
     RasterParams raster;
     TruthParams truth;
     CompareParams compare;

@@ -21,6 +21,22 @@ const std::map<std::string, std::string>& effect_explanations() {
          "from one-pixel differences over 2x2 quads on one side and from exact derivatives on the other, "
          "visible along the check edges of distant surfaces. Set <code>raster.interpolation=affine</code> and "
          "the checks of a receding plane bend: the chapter's warning about interpolating in screen space."},
+        {"projector",
+         "<b>Projector texture mapping (section 15.4).</b> A projector throws its image into the scene like a "
+         "slide projector: a point light at its position whose colour is its intensity times the projected "
+         "texel (bilinear, black outside the image), falling off as 1/d<sup>2</sup> and reflected diffusely, "
+         "k<sub>d</sub> max(0, n&middot;l) (Figure 15.4). The rasterizer computes "
+         "(x<sub>t</sub>w<sub>t</sub>, y<sub>t</sub>w<sub>t</sub>, z<sub>t</sub>w<sub>t</sub>, w<sub>t</sub>) = "
+         "B P<sub>s</sub> M<sub>s</sub> x at the vertices, interpolates it as a varying and divides by "
+         "w<sub>t</sub> per fragment (<code>texture2DProj</code>); points behind the projector "
+         "(w<sub>t</sub> &le; 0) get nothing. The ray tracer evaluates the same mapping at the exact hit point "
+         "and casts a visibility ray to the projector. Per-fragment division is exact, so the error map is dark "
+         "except where something stands between the projector and a surface (mask "
+         "<code>projector_occluded</code>): the rasterizer cannot see occluders and projects through them. "
+         "Set <code>projectors.0.divide=per_vertex</code> and the checks bend along the triangles' diagonals: "
+         "the chapter's warning against dividing before interpolating. "
+         "<code>projectors.0.back_projection=true</code> shows the unguarded shader's mirrored image behind "
+         "the projector."},
         {"shadow",
          "<b>Shadow mapping (section 15.5.2).</b> The rasterizer first renders the scene's depth from each "
          "shadow-casting light into a depth map (a perspective frustum for a spot light, a cube of six 90-degree "

@@ -13,6 +13,7 @@ add_library(rt_core STATIC
   gltf_scene.cpp
   shading.cpp
   effect_plan.cpp
+  projector.cpp
   camera_rays.cpp
 )
 target_include_directories(rt_core PUBLIC ${PROJECT_SOURCE_DIR})

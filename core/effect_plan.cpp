@@ -24,6 +24,13 @@ bool casts_shadows(const Scene& scene) {
     return false;
 }
 
+// 15.4: a projector that throws some light (intensity > 0) onto some geometry.
+bool projects(const Scene& scene) {
+    for (const Projector& p : scene.projectors)
+        if (p.intensity > 0.0f && p.image >= 0) return has_triangles(scene);
+    return false;
+}
+
 } // namespace
 
 std::vector<std::string> EffectPlan::names() const {
@@ -41,6 +48,7 @@ EffectPlan plan_effects(const Scene& scene) {
     EffectPlan plan;
     plan.texture = uses_texture(scene);
     plan.shadow = casts_shadows(scene);
+    plan.projector = projects(scene);
     return plan;
 }
 

@@ -106,6 +106,38 @@ struct Light {
     ShadowMapParams shadow;                  // its shadow map, when cast_shadows
 };
 
+// Projector texture mapping (section 15.4): a slide projector that throws `image` into the scene.
+// Its frame is a camera's (looks down -z from `position` towards `target`, `up` in the image's up direction),
+// with vertical field of view fov_y_deg and width / height = aspect. The chapter's mapping of a world point x:
+//   (x_t w_t, y_t w_t, z_t w_t, w_t) = B P_s M_s x,  B = translate(0.5) scale(0.5) (from [-1,1] to [0,1]),
+// (x_t, y_t) in [0,1]^2 inside the frustum (y_t = 1 at the image's top row; texture v = 1 - y_t); w_t > 0 in
+// front of the projector. Lighting (core/shading.h): the projector is a point light at `position` whose
+// radiant colour is intensity * texel(x_t, y_t) (linear RGB, bilinear at level 0, black outside [0,1]^2),
+// falling off as 1 / d^2 and diffusely reflected (k_d max(0, n.l)): Figure 15.4's "modulated by diffuse
+// lighting".
+enum class ProjectorDivide {
+    per_fragment,  // the chapter's texture2DProj: the vec4 varying is interpolated, then divided by w_t
+    per_vertex,    // the wrong method the chapter warns about: divided at the vertices, the quotient interpolated
+};
+
+struct Projector {
+    std::string name;
+    glm::vec3 position{0.0f, 4.0f, 4.0f};  // world space
+    glm::vec3 target{0.0f, 0.0f, 0.0f};    // world space, a point it looks at (never equal to position)
+    glm::vec3 up{0.0f, 1.0f, 0.0f};        // unit, world space, not parallel to target - position
+    float fov_y_deg = 30.0f;               // vertical field of view, degrees, in (0, 180)
+    float aspect = 1.0f;                   // width / height of the projected image, > 0
+    int image = -1;                        // index into Scene::textures
+    float intensity = 10.0f;               // radiant intensity per unit texel value (irradiance at distance 1)
+    ProjectorDivide divide = ProjectorDivide::per_fragment;  // raster side only
+    // Raster side only: true shows the unguarded shader's back-projection where w_t < 0 (the image seen
+    // through the projector's centre, mirrored); false (default) gives those points nothing, as the truth does.
+    bool back_projection = false;
+};
+
+// At most this many projectors per scene (the raster side keeps one projected colour per projector on the stack).
+constexpr std::size_t max_projectors = 8;
+
 enum class Interpolation { perspective, affine };  // section 15.1 / 13.3: varyings in screen space
 
 struct RasterParams {
@@ -131,6 +163,7 @@ struct Scene {
     std::vector<Mesh> meshes;
     std::vector<std::string> object_names;  // by object_id
     std::vector<Light> lights;
+    std::vector<Projector> projectors;  // 15.4
     glm::vec3 ambient{0.05f};     // ambient light, linear RGB
     glm::vec3 background{0.0f};  // colour of pixels that hit nothing, when there is no environment
     Environment environment;     // 15.3: an environment at infinity, or none (environment.present())

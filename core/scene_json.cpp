@@ -184,6 +184,21 @@ Light light_of(const json& l) {
     return light;
 }
 
+Projector projector_of(const json& p, const json& textures) {
+    Projector proj;
+    proj.name = p["name"].get<std::string>();
+    proj.position = vec3_of(p["position"]);
+    proj.target = p["direction"].is_null() ? vec3_of(p["target"]) : proj.position + glm::normalize(vec3_of(p["direction"]));
+    proj.up = glm::normalize(vec3_of(p["up"]));
+    proj.fov_y_deg = p["fov_y_deg"].get<float>();
+    proj.aspect = p["aspect"].get<float>();
+    proj.image = index_of_name(textures, p["image"]);
+    proj.intensity = p["intensity"].get<float>();
+    proj.divide = p["divide"] == "per_vertex" ? ProjectorDivide::per_vertex : ProjectorDivide::per_fragment;
+    proj.back_projection = p["back_projection"].get<bool>();
+    return proj;
+}
+
 void read_params(Scene& scene, const json& doc) {
     scene.raster.interpolation =
         doc["raster"]["interpolation"] == "affine" ? Interpolation::affine : Interpolation::perspective;
@@ -206,6 +221,7 @@ Scene build_scene(const nlohmann::json& doc, SceneSource& source) {
     for (const json& m : doc["materials"]) scene.materials.push_back(material_of(m, doc["textures"]));
     for (std::size_t i = 0; i < doc["objects"].size(); ++i) add_object(scene, doc, i, source);
     for (const json& l : doc["lights"]) scene.lights.push_back(light_of(l));
+    for (const json& p : doc["projectors"]) scene.projectors.push_back(projector_of(p, doc["textures"]));
     read_params(scene, doc);
     return scene;
 }

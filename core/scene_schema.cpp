@@ -398,6 +398,52 @@ TypedList light_list() {
     return t;
 }
 
+// Projectors (15.4): one kind today ("perspective", a slide projector), told apart by "type" for later kinds.
+TypedList projector_list() {
+    TypedList t;
+    t.what = "projector";
+    t.default_type = "perspective";
+    t.auto_name = true;
+    t.common = {
+        opt("name", nullptr, optional_name()),
+        opt("position", {0.0, 4.0, 4.0}, vec3()),
+        opt("target", {0.0, 0.0, 0.0}, vec3()),
+        opt("direction", nullptr, direction()),
+        opt("up", {0.0, 1.0, 0.0}, direction()),
+        opt("fov_y_deg", 30.0, real(Range{0.0, 180.0, true, true})),
+        opt("aspect", 1.0, real(positive)),
+        req("image", text()),
+        opt("intensity", 10.0, real(non_negative)),
+        opt("divide", "per_fragment", one_of({"per_fragment", "per_vertex"})),
+        opt("back_projection", false, flag()),
+    };
+    t.types = {{"perspective", {}}};
+    t.cross["perspective"] = [](const json& v, const std::string& path) {
+        double d[3], u[3], cross2 = 0.0;
+        for (std::size_t i = 0; i < 3; ++i) {
+            d[i] = v["direction"].is_null() ? v["target"][i].get<double>() - v["position"][i].get<double>()
+                                            : v["direction"][i].get<double>();
+            u[i] = v["up"][i].get<double>();
+        }
+        if (v["direction"].is_null() && same_vec3(v["position"], v["target"]))
+            fail(join(path, "target"), "must differ from position");
+        for (int i = 0; i < 3; ++i) {
+            double x = d[(i + 1) % 3] * u[(i + 2) % 3] - d[(i + 2) % 3] * u[(i + 1) % 3];
+            cross2 += x * x;
+        }
+        if (!(cross2 > 0.0)) fail(join(path, "up"), "must not be parallel to the projector's direction");
+    };
+    return t;
+}
+
+Check projectors_check() {
+    Check list = typed_list(projector_list());
+    return [list](json& v, const std::string& path) {
+        list(v, path);
+        if (v.size() > 8) fail(path, "at most 8 projectors, got " + std::to_string(v.size()));
+    };
+}
+
 Fields raster_fields() {
     return {
         opt("interpolation", "perspective", one_of({"perspective", "affine"})),
@@ -425,6 +471,7 @@ Fields document_fields(const std::string& default_name) {
         opt("materials", json::array(), section_list(material_fields(), "a material")),
         opt("objects", json::array(), typed_list(object_list())),
         opt("lights", json::array(), typed_list(light_list())),
+        opt("projectors", json::array(), projectors_check()),
         opt("raster", json::object(), section(raster_fields(), "raster")),
         opt("truth", json::object(), section(truth_fields(), "truth")),
         opt("compare", json::object(), section(compare_fields(), "compare")),
@@ -465,6 +512,9 @@ void check_references(const json& doc) {
     for (std::size_t i = 0; i < doc["objects"].size(); ++i)
         check_reference(doc["objects"][i]["material"], materials, "material",
                         "objects." + std::to_string(i) + ".material");
+    for (std::size_t i = 0; i < doc["projectors"].size(); ++i)
+        check_reference(doc["projectors"][i]["image"], textures, "texture", "projectors." + std::to_string(i) + ".image");
+    unique_names(doc, "projectors");
 }
 
 } // namespace

@@ -35,6 +35,20 @@ Incidence incidence(const Light& light, glm::vec3 position) {
     return {l, radiance * (falloff / dist2)};
 }
 
+// Diffuse light of the projectors (15.4): each a point light at its position with radiant colour
+// intensity * projected[j].
+glm::vec3 projector_light(const Scene& scene, const SurfacePoint& p, glm::vec3 kd, std::span<const glm::vec3> projected) {
+    glm::vec3 sum(0.0f);
+    for (std::size_t j = 0; j < projected.size() && j < scene.projectors.size(); ++j) {
+        if (projected[j] == glm::vec3(0.0f)) continue;
+        glm::vec3 d = scene.projectors[j].position - p.position;
+        float dist2 = std::max(glm::dot(d, d), 1e-12f);
+        float n_dot_l = glm::dot(p.normal, d) / std::sqrt(dist2);
+        if (n_dot_l > 0.0f) sum += (scene.projectors[j].intensity * n_dot_l / dist2) * projected[j];
+    }
+    return kd * sum;
+}
+
 } // namespace
 
 glm::vec3 diffuse_albedo(const Scene& scene, const SurfacePoint& p) {
@@ -49,7 +63,8 @@ glm::vec3 face_forward(glm::vec3 n, glm::vec3 position, glm::vec3 eye) {
     return glm::dot(n, eye - position) < 0.0f ? -n : n;
 }
 
-glm::vec3 shade(const Scene& scene, const SurfacePoint& p, glm::vec3 eye, std::span<const float> light_visibility) {
+glm::vec3 shade(const Scene& scene, const SurfacePoint& p, glm::vec3 eye, std::span<const float> light_visibility,
+                std::span<const glm::vec3> projected) {
     const Material& m = scene.materials[std::size_t(p.material)];
     glm::vec3 kd = diffuse_albedo(scene, p);
     glm::vec3 v = glm::normalize(eye - p.position);
@@ -64,6 +79,7 @@ glm::vec3 shade(const Scene& scene, const SurfacePoint& p, glm::vec3 eye, std::s
         float spec = std::pow(std::max(0.0f, glm::dot(p.normal, h)), m.shininess);
         color += visibility * in.E * (kd * n_dot_l + m.specular * spec);
     }
+    if (!projected.empty()) color += projector_light(scene, p, kd, projected);
     return color;
 }
 

@@ -2,6 +2,10 @@
 //   colour = ambient * k_d  +  sum over lights of  visibility * E * ( k_d max(0, n.l) + k_s max(0, n.h)^s [n.l > 0] )
 // with k_d = material diffuse times the texture at uv, E = intensity * colour / distance^2 (linear RGB),
 // h the half vector of l and v (Blinn-Phong). All vectors in world space, unit length.
+// Projectors (15.4) add, per projector j, the diffuse term of a point light at the projector's position:
+//   + k_d max(0, n.l_j) intensity_j / d_j^2 * projected_j
+// where projected_j is the projector image's linear RGB that reaches the point (core/projector.h), found by each
+// renderer's own technique (interpolated varying, or exact point and visibility ray); no specular term.
 #pragma once
 
 #include "core/scene.h"
@@ -32,8 +36,9 @@ glm::vec3 diffuse_albedo(const Scene& scene, const SurfacePoint& p);
 glm::vec3 face_forward(glm::vec3 n, glm::vec3 position, glm::vec3 eye);
 
 // Shaded linear RGB radiance seen from `eye`. light_visibility holds one factor in [0,1] per scene light
-// (1 = unoccluded); empty means every light is visible (no shadow effect in the plan).
+// (1 = unoccluded); empty means every light is visible (no shadow effect in the plan). projected holds one
+// colour per scene projector (above); empty means no projector light (no projector effect in the plan).
 glm::vec3 shade(const Scene& scene, const SurfacePoint& p, glm::vec3 eye,
-                std::span<const float> light_visibility = {});
+                std::span<const float> light_visibility = {}, std::span<const glm::vec3> projected = {});
 
 } // namespace rt

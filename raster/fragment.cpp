@@ -5,6 +5,7 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -94,7 +95,8 @@ Fragment make_fragment(const ShadeContext& ctx, TriangleId id, const TriangleRef
     const Mesh& mesh = ctx.scene.meshes[std::size_t(t.tri.mesh)];
     glm::dvec3 b = screen_barycentrics(t, x, y, {ctx.view.width, ctx.view.height});
     glm::dvec3 inv_w = inverse_w(t);
-    Varyings v = interpolate(t, varying_weights(b, inv_w, ctx.interpolation));
+    glm::dvec3 weights = varying_weights(b, inv_w, ctx.interpolation);
+    Varyings v = interpolate(t, weights);
     Fragment f;
     f.x = x, f.y = y;
     f.point.position = v.world;
@@ -107,6 +109,8 @@ Fragment make_fragment(const ShadeContext& ctx, TriangleId id, const TriangleRef
     f.eye_depth = float(eye_depth(b, inv_w));
     f.front_facing = t.tri.front_facing;
     f.triangle = id;
+    f.corners = &t;
+    f.weights = weights;
     return f;
 }
 
@@ -117,7 +121,15 @@ glm::vec3 shade_fragment(const ShadeContext& ctx, const Fragment& f, std::span<f
         ctx.hooks.light_visibility(f, visibility);
         lights = visibility;
     }
-    glm::vec3 c = shade(ctx.scene, f.point, ctx.view.eye, lights);
+    std::array<glm::vec3, max_projectors> projected;
+    std::span<const glm::vec3> projectors;
+    if (ctx.hooks.projector_light) {
+        std::span<glm::vec3> out(projected.data(), std::min(ctx.scene.projectors.size(), max_projectors));
+        std::fill(out.begin(), out.end(), glm::vec3(0.0f));
+        ctx.hooks.projector_light(f, out);
+        projectors = out;
+    }
+    glm::vec3 c = shade(ctx.scene, f.point, ctx.view.eye, lights, projectors);
     return ctx.hooks.radiance ? ctx.hooks.radiance(f, c) : c;
 }
 

@@ -25,6 +25,8 @@ struct Fragment {
     float eye_depth = 0.0f;    // distance from the eye along the view axis, scene units
     bool front_facing = true;  // GL's gl_FrontFacing: counter-clockwise as seen from the view
     TriangleId triangle = 0;   // the triangle seen (Geometry::triangle)
+    const TriangleRef* corners = nullptr;  // its corners and their varyings, valid while the fragment is shaded
+    glm::dvec3 weights{0.0};   // the corners' varying weights at the pixel (interpolate.h varying_weights)
 };
 
 // Per-fragment technique evaluators (chapter 15's later sections plug in here, one file each). Each is
@@ -34,6 +36,9 @@ struct FragmentHooks {
     std::function<void(const Fragment&, std::span<float> light_visibility)> light_visibility;
     // Reflection / environment / projector (15.3-15.5.1): returns the fragment's radiance given the shaded one.
     std::function<glm::vec3(const Fragment&, glm::vec3 shaded)> radiance;
+    // Projector texture mapping (15.4): fills one projected colour per scene projector (preset to 0), the
+    // projector image's linear RGB that shade() turns into diffuse light (core/shading.h).
+    std::function<void(const Fragment&, std::span<glm::vec3> projected)> projector_light;
 };
 
 // Everything the shading stage reads.

@@ -1,6 +1,7 @@
 #include "raster/raster.h"
 
 #include "raster/pipeline.h"
+#include "raster/projector.h"
 #include "raster/shadow_map.h"
 
 #include <chrono>
@@ -25,9 +26,15 @@ void add_counters(Counters& c, const raster::PassCounts& p) {
 }
 
 // The technique evaluators the plan calls for (15.1's texturing is shade()'s own): the shadow-map lookup of
-// 15.5.2 when the plan has shadows. `maps` must outlive the hooks.
-raster::FragmentHooks hooks_for(const Scene& scene, const EffectPlan& plan, const raster::ShadowMaps& maps) {
+// 15.5.2 when the plan has shadows, the projected varying of 15.4 when it has a projector. `maps` and
+// `projectors` must outlive the hooks.
+raster::FragmentHooks hooks_for(const Scene& scene, const EffectPlan& plan, const raster::ShadowMaps& maps,
+                                const raster::ProjectorStage& projectors) {
     raster::FragmentHooks hooks;
+    if (plan.projector)
+        hooks.projector_light = [&scene, &projectors](const raster::Fragment& f, std::span<glm::vec3> projected) {
+            raster::raster_projected_all(scene, projectors, f, projected);
+        };
     if (plan.shadow)
         hooks.light_visibility = [&scene, &maps](const raster::Fragment& f, std::span<float> visibility) {
             raster::shadow_map_visibilities(maps, scene, f.point.position, f.point.normal, visibility);
@@ -57,13 +64,15 @@ RenderResult render_raster(const Scene& scene, const EffectPlan& plan) {
     Clock::time_point start = Clock::now();
     RenderResult result;
     raster::ShadowMaps maps = shadow_passes(scene, plan, result);
-    raster::FragmentHooks hooks = hooks_for(scene, plan, maps);
+    raster::ProjectorStage projectors = plan.projector ? raster::setup_projectors(scene) : raster::ProjectorStage{};
+    raster::FragmentHooks hooks = hooks_for(scene, plan, maps, projectors);
     raster::PassCounts counts;
     Clock::time_point main_start = Clock::now();
     result.image = raster::render_view(scene, raster::camera_view(scene.camera), scene.raster, hooks, counts);
     result.passes.push_back({"main", ms_since(main_start)});
     result.counters["passes.main"] = 1;
     add_counters(result.counters, counts);
+    if (plan.projector) result.counters["fragments.projector"] = projectors.evaluations();
     result.total_ms = ms_since(start);
     add_shadow_map_images(scene, maps, result);
     return result;

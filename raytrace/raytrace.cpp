@@ -49,6 +49,17 @@ void split_shadow_time(RenderResult& result, const PrimaryPass& pass) {
     add_shadow_boundary(result.image);
 }
 
+// Projector rays (15.4) are cast inside the primary pass too; their share of its thread time becomes pass
+// "projector_rays" (taken out of "primary_rays"). Adds counter "rays.projector". Call after split_shadow_time
+// (both shares are of the primary pass's time before either split).
+void split_projector_time(RenderResult& result, const PrimaryPass& pass, double primary_ms) {
+    double projector_ms = primary_ms * pass.projector_share;
+    for (PassTime& t : result.passes)
+        if (t.name == "primary_rays") t.ms -= projector_ms;
+    result.passes.push_back({"projector_rays", projector_ms});
+    result.counters["rays.projector"] = pass.projector_rays;
+}
+
 } // namespace
 
 RenderResult render_truth(const Scene& scene, const EffectPlan& plan) {
@@ -58,7 +69,8 @@ RenderResult render_truth(const Scene& scene, const EffectPlan& plan) {
     std::unique_ptr<EmbreeScene> embree, casters;
     timed(result, "bvh_build", [&] {
         embree = std::make_unique<EmbreeScene>(scene);
-        if (plan.shadow && !all_meshes_cast_shadows(scene)) casters = std::make_unique<EmbreeScene>(shadow_casters(scene));
+        if ((plan.shadow || plan.projector) && !all_meshes_cast_shadows(scene))
+            casters = std::make_unique<EmbreeScene>(shadow_casters(scene));
     });
     RayCamera camera = make_ray_camera(scene.camera);
     TruthContext context{scene, plan, *embree, camera, primary_differentials(camera), casters.get()};
@@ -68,7 +80,9 @@ RenderResult render_truth(const Scene& scene, const EffectPlan& plan) {
     add_silhouette_mask(result.image);
     result.counters["rays.primary"] = std::uint64_t(scene.camera.width) * std::uint64_t(scene.camera.height);
     result.counters["rays.hit"] = pass.hits;
+    double primary_ms = result.passes.back().ms;
     if (plan.shadow) split_shadow_time(result, pass);
+    if (plan.projector) split_projector_time(result, pass, primary_ms);
     result.total_ms = ms_since(start);
     return result;
 }

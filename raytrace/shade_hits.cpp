@@ -3,6 +3,7 @@
 #include "core/error.h"
 #include "core/shading.h"
 #include "raytrace/hit.h"
+#include "raytrace/projector_rays.h"
 #include "raytrace/ray_differentials.h"
 #include "raytrace/shadow_rays.h"
 
@@ -14,6 +15,7 @@
 #include <atomic>
 #include <chrono>
 #include <algorithm>
+#include <array>
 #include <functional>
 #include <optional>
 #include <span>
@@ -44,12 +46,18 @@ struct TruthTargets {
     float* object_id;
     float* uv;
     float* shadow;  // null without shadows in the plan
+    float* projector_lit;       // null without a projector in the plan
+    float* projector_occluded;  // null without a projector in the plan
 };
+
+float* aov_or_null(Image& image, const char* name) {
+    return image.aovs.count(name) ? image.aovs.at(name).data.data() : nullptr;
+}
 
 TruthTargets targets(Image& image) {
     return {image.rgba.data(), image.aovs.at("depth").data.data(), image.aovs.at("normal").data.data(),
             image.aovs.at("object_id").data.data(), image.aovs.at("uv").data.data(),
-            image.aovs.count("shadow") ? image.aovs.at("shadow").data.data() : nullptr};
+            aov_or_null(image, "shadow"), aov_or_null(image, "projector_lit"), aov_or_null(image, "projector_occluded")};
 }
 
 void write_sample(const TruthTargets& t, std::size_t i, const PixelSample& s) {
@@ -62,6 +70,8 @@ void write_sample(const TruthTargets& t, std::size_t i, const PixelSample& s) {
     t.uv[2 * i + 0] = s.uv.x;
     t.uv[2 * i + 1] = s.uv.y;
     if (t.shadow) t.shadow[i] = s.shadow;
+    if (t.projector_lit) t.projector_lit[i] = s.projector_lit;
+    if (t.projector_occluded) t.projector_occluded[i] = s.projector_occluded;
 }
 
 Image empty_truth_image(const Scene& scene, const EffectPlan& plan) {
@@ -72,6 +82,10 @@ Image empty_truth_image(const Scene& scene, const EffectPlan& plan) {
     image.add_aov("object_id", {"id"}, -1.0f);
     image.add_aov("uv", {"U", "V"}, 0.0f);
     if (plan.shadow) image.add_aov("shadow", {"mask"}, 0.0f);
+    if (plan.projector) {
+        image.add_aov("projector_lit", {"mask"}, 0.0f);
+        image.add_aov("projector_occluded", {"mask"}, 0.0f);
+    }
     return image;
 }
 
@@ -87,6 +101,20 @@ float shadow_visibility(const TruthContext& context, const RayHit& hit, const Su
     work.shadow_rays += s.rays;
     work.shadow_ns += std::chrono::duration<double, std::nano>(Clock::now() - start).count();
     return s.occluded_any ? 1.0f : 0.0f;
+}
+
+// The projectors' light at the exact hit (15.4's truth) into `projected`; sets the sample's two masks.
+void projector_light(const TruthContext& context, const TracedRay& ray, const RayHit& hit, const SurfacePoint& p,
+                     std::span<glm::vec3> projected, PixelSample& s, PixelWork& work) {
+    Clock::time_point start = Clock::now();
+    glm::dvec3 exact = glm::dvec3(ray.origin) + double(hit.t) * glm::dvec3(ray.direction);
+    glm::vec3 ng(geometric_normal(hit_triangle(context.scene, hit)));
+    const EmbreeScene& scene = context.casters ? *context.casters : context.embree;
+    ProjectorSample r = trace_projector_rays(scene, context.scene, exact, p.normal, ng, projected);
+    s.projector_lit = r.lit_any ? 1.0f : 0.0f;
+    s.projector_occluded = r.occluded_any ? 1.0f : 0.0f;
+    work.projector_rays += r.rays;
+    work.projector_ns += std::chrono::duration<double, std::nano>(Clock::now() - start).count();
 }
 
 } // namespace
@@ -108,7 +136,14 @@ PixelSample evaluate_pixel(const TruthContext& context, const TracedRay& ray, co
         s.shadow = shadow_visibility(context, hit, p, work);
         visibility = work.visibility;
     }
-    s.rgba = glm::vec4(shade(context.scene, p, ray.origin, visibility), 1.0f);
+    std::array<glm::vec3, max_projectors> projected;
+    std::span<const glm::vec3> projectors;
+    if (context.plan.projector) {
+        std::span<glm::vec3> out(projected.data(), std::min(context.scene.projectors.size(), max_projectors));
+        projector_light(context, ray, hit, p, out, s, work);
+        projectors = out;
+    }
+    s.rgba = glm::vec4(shade(context.scene, p, ray.origin, visibility, projectors), 1.0f);
     s.depth = view_depth(context.differentials.view_axis, ray, hit.t);
     s.normal = p.normal;
     s.object_id = float(p.object_id);
@@ -117,7 +152,7 @@ PixelSample evaluate_pixel(const TruthContext& context, const TracedRay& ray, co
 }
 
 PrimaryPass render_primary_pass(const TruthContext& context, const TraceOptions& options) {
-    PrimaryPass pass{empty_truth_image(context.scene, context.plan), 0, 0, 0.0};
+    PrimaryPass pass{empty_truth_image(context.scene, context.plan), 0, 0, 0.0, 0, 0.0};
     const Image& image = pass.image;
     TruthTargets out = targets(pass.image);
     std::vector<Tile> tiles = image_tiles(image.width, image.height, options.tile_size);
@@ -142,9 +177,13 @@ PrimaryPass render_primary_pass(const TruthContext& context, const TraceOptions&
     });
     context.embree.device().check("tracing primary and shadow rays");
     pass.hits = hits;
-    double shadow_ns = 0.0, total_ns = tile_ns.combine(std::plus<double>());
-    for (const PixelWork& w : works) pass.shadow_rays += w.shadow_rays, shadow_ns += w.shadow_ns;
+    double shadow_ns = 0.0, projector_ns = 0.0, total_ns = tile_ns.combine(std::plus<double>());
+    for (const PixelWork& w : works) {
+        pass.shadow_rays += w.shadow_rays, shadow_ns += w.shadow_ns;
+        pass.projector_rays += w.projector_rays, projector_ns += w.projector_ns;
+    }
     pass.shadow_share = total_ns > 0.0 ? std::min(1.0, shadow_ns / total_ns) : 0.0;
+    pass.projector_share = total_ns > 0.0 ? std::min(1.0 - pass.shadow_share, projector_ns / total_ns) : 0.0;
     return pass;
 }
 

@@ -28,7 +28,8 @@ struct TruthContext {
     const EmbreeScene& embree;
     const RayCamera& camera;
     PrimaryDifferentials differentials;  // of the camera's primary rays
-    const EmbreeScene* casters = nullptr;  // what shadow rays see when some mesh casts no shadow; null: embree
+    const EmbreeScene* casters = nullptr;  // what shadow and projector rays see when some
+                                           // mesh casts no shadow; null: embree
 };
 
 // What the truth found at one pixel: the colour and the values of the AOVs (see raytrace.h).
@@ -39,6 +40,8 @@ struct PixelSample {
     float object_id = -1.0f;
     glm::vec2 uv{0.0f};
     float shadow = 0.0f;  // mask "shadow": 1 when a shadow-casting light that reaches the point is occluded
+    float projector_lit = 0.0f;       // mask "projector_lit" (raytrace/projector_rays.h)
+    float projector_occluded = 0.0f;  // mask "projector_occluded"
 };
 
 // One thread's scratch space and tallies for evaluate_pixel.
@@ -46,21 +49,27 @@ struct PixelWork {
     std::vector<float> visibility;  // one factor per scene light, refilled per pixel
     std::uint64_t shadow_rays = 0;  // shadow rays cast
     double shadow_ns = 0.0;         // thread time spent casting them, nanoseconds
+    std::uint64_t projector_rays = 0;  // projector visibility rays cast (15.4)
+    double projector_ns = 0.0;         // thread time spent on the projectors' mapping and rays, nanoseconds
 };
 
 PixelSample background_sample(const Scene& scene);
 
 // The pixel whose primary ray `ray` found `hit` (background when it found nothing); with shadows in the plan,
-// shadow rays (raytrace/shadow_rays.h) give shade() its light visibility.
+// shadow rays (raytrace/shadow_rays.h) give shade() its light visibility; with a projector, projector rays
+// (raytrace/projector_rays.h) its projected colours.
 PixelSample evaluate_pixel(const TruthContext& context, const TracedRay& ray, const RayHit& hit, PixelWork& work);
 
 // The main pass of the truth: parallel over image_tiles(), each tile's primary rays are traced
 // (trace_primary_tile) and its pixels evaluated right away, so no image-sized ray or hit buffer is needed.
 struct PrimaryPass {
-    Image image;              // colour and AOVs (raytrace.h); AOV "shadow" when the plan has shadows
+    Image image;              // colour and AOVs (raytrace.h); AOV "shadow" when the plan has shadows,
+                              // "projector_lit" and "projector_occluded" when it has a projector
     std::uint64_t hits = 0;   // primary rays that hit a surface
     std::uint64_t shadow_rays = 0;
     double shadow_share = 0.0;  // fraction of the tiles' thread time spent casting shadow rays, in [0, 1]
+    std::uint64_t projector_rays = 0;
+    double projector_share = 0.0;  // the same for the projectors' mapping and visibility rays
 };
 
 PrimaryPass render_primary_pass(const TruthContext& context, const TraceOptions& options);

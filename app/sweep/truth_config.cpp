@@ -45,7 +45,10 @@ void erase_pattern(nlohmann::json& node, const std::vector<std::string>& pattern
 
 const std::vector<std::string>& raster_only_keys() {
     // Shadow-map parameters (15.5.2) shape only the depth passes: the truth casts exact shadow rays.
-    static const std::vector<std::string> keys = {"lights.*.shadow"};
+    // A projector's divide mode and back-projection (15.4) are the raster shader's: the truth evaluates the
+    // mapping at the exact point and never back-projects.
+    static const std::vector<std::string> keys = {"lights.*.shadow", "projectors.*.divide",
+                                                  "projectors.*.back_projection"};
     return keys;
 }
 

@@ -425,3 +425,42 @@ TEST_CASE("A light's shadow map parameters: defaults, values, --set overrides an
     CHECK(load_error(dir, R"({"lights": [{"shadow": {"filter": "pcss"}}]})").key_path == "lights.0.shadow.filter");
     CHECK(load_error(dir, R"({"lights": [{"shadow": {"size": 4}}]})").key_path == "lights.0.shadow.size");
 }
+
+TEST_CASE("A projector: defaults, values, direction instead of target, --set overrides and bad values",
+          "[scene][projector]") {
+    TempDir dir;
+    const std::string textures = R"("textures": [{"name": "slide", "type": "checkerboard", "resolution": 16, "checks": 4}])";
+    rt::Scene s = load_text(dir, "{" + textures + R"(, "projectors": [{"image": "slide"},
+      {"name": "p", "position": [1, 2, 3], "direction": [0, 0, -2], "fov_y_deg": 60, "aspect": 2, "image": "slide",
+       "intensity": 3, "back_projection": true}]})",
+                            {"projectors.0.divide=per_vertex"});
+    REQUIRE(s.projectors.size() == 2);
+    CHECK(s.projectors[0].name == "perspective_0");
+    CHECK(s.projectors[0].image == 0);
+    CHECK(s.projectors[0].divide == rt::ProjectorDivide::per_vertex);
+    CHECK(s.projectors[0].position == glm::vec3(0.0f, 4.0f, 4.0f));  // defaults
+    CHECK(s.projectors[0].target == glm::vec3(0.0f));
+    CHECK(s.projectors[0].fov_y_deg == 30.0f);
+    CHECK(s.projectors[0].intensity == 10.0f);
+    CHECK_FALSE(s.projectors[0].back_projection);
+    CHECK(s.projectors[1].target == glm::vec3(1.0f, 2.0f, 2.0f));  // position + unit direction
+    CHECK(s.projectors[1].aspect == 2.0f);
+    CHECK(s.projectors[1].divide == rt::ProjectorDivide::per_fragment);
+    CHECK(s.projectors[1].back_projection);
+    CHECK(s.resolved["projectors"][0]["divide"] == "per_vertex");
+
+    auto bad = [&](const std::string& projector, const std::vector<std::string>& sets = {}) {
+        return load_error(dir, "{" + textures + R"(, "projectors": [)" + projector + "]}", sets).key_path;
+    };
+    CHECK(bad(R"({})") == "projectors.0.image");
+    CHECK(bad(R"({"image": "nope"})") == "projectors.0.image");
+    CHECK(bad(R"({"image": "slide", "fov_y_deg": 180})") == "projectors.0.fov_y_deg");
+    CHECK(bad(R"({"image": "slide", "aspect": 0})") == "projectors.0.aspect");
+    CHECK(bad(R"({"image": "slide", "intensity": -1})") == "projectors.0.intensity");
+    CHECK(bad(R"({"image": "slide"})", {"projectors.0.divide=per_pixel"}) == "projectors.0.divide");
+    CHECK(bad(R"({"image": "slide", "back_projection": 1})") == "projectors.0.back_projection");
+    CHECK(bad(R"({"image": "slide", "position": [0, 0, 0], "target": [0, 0, 0]})") == "projectors.0.target");
+    CHECK(bad(R"({"image": "slide", "direction": [0, 1, 0]})") == "projectors.0.up");
+    CHECK(bad(R"({"image": "slide", "direction": [0, 0, 0]})") == "projectors.0.direction");
+    CHECK(bad(R"({"image": "slide", "zoom": 2})") == "projectors.0.zoom");
+}

@@ -188,7 +188,8 @@ Projector projector_of(const json& p, const json& textures) {
     Projector proj;
     proj.name = p["name"].get<std::string>();
     proj.position = vec3_of(p["position"]);
-    proj.target = p["direction"].is_null() ? vec3_of(p["target"]) : proj.position + glm::normalize(vec3_of(p["direction"]));
+    bool aimed = p["direction"].is_null();  // at a target, else along a direction
+    proj.target = aimed ? vec3_of(p["target"]) : proj.position + glm::normalize(vec3_of(p["direction"]));
     proj.up = glm::normalize(vec3_of(p["up"]));
     proj.fov_y_deg = p["fov_y_deg"].get<float>();
     proj.aspect = p["aspect"].get<float>();

@@ -37,7 +37,8 @@ Incidence incidence(const Light& light, glm::vec3 position) {
 
 // Diffuse light of the projectors (15.4): each a point light at its position with radiant colour
 // intensity * projected[j].
-glm::vec3 projector_light(const Scene& scene, const SurfacePoint& p, glm::vec3 kd, std::span<const glm::vec3> projected) {
+glm::vec3 projector_light(const Scene& scene, const SurfacePoint& p, glm::vec3 kd,
+                          std::span<const glm::vec3> projected) {
     glm::vec3 sum(0.0f);
     for (std::size_t j = 0; j < projected.size() && j < scene.projectors.size(); ++j) {
         if (projected[j] == glm::vec3(0.0f)) continue;

@@ -27,7 +27,8 @@ namespace rt::raster {
 // The projectors' matrices, computed once per render, and the count of per-fragment evaluations.
 struct ProjectorStage {
     std::vector<glm::dmat4> matrices;  // B P_s M_s per scene projector (world -> q)
-    mutable tbb::enumerable_thread_specific<std::uint64_t> evaluated;  // fragment x projector lookups (value-initialised: 0)
+    // Fragment x projector lookups, per thread (value-initialised: 0).
+    mutable tbb::enumerable_thread_specific<std::uint64_t> evaluated;
 
     std::uint64_t evaluations() const;  // the sum over threads ("fragments.projector")
 };

@@ -9,6 +9,7 @@
 #include "core/scene.h"
 #include "raytrace/embree_scene.h"
 
+#include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
 #include <cstdint>
@@ -28,8 +29,9 @@ struct ProjectorSample {
 // scene projector j with intensity > 0. One ray per projector whose frustum holds the point and that the
 // surface faces (n.l > 0); elsewhere the light is 0 without a ray.
 // position: the exact hit point, world space, double; normal: unit shading normal (facing the viewer);
-// geometric_normal: unit normal of the hit triangle.
-ProjectorSample trace_projector_rays(const EmbreeScene& embree, const Scene& scene, glm::dvec3 position,
-                                     glm::vec3 normal, glm::vec3 geometric_normal, std::span<glm::vec3> projected);
+// geometric_normal: unit normal of the hit triangle; matrices: projector_matrix() of each scene projector.
+ProjectorSample trace_projector_rays(const EmbreeScene& embree, const Scene& scene,
+                                     std::span<const glm::dmat4> matrices, glm::dvec3 position, glm::vec3 normal,
+                                     glm::vec3 geometric_normal, std::span<glm::vec3> projected);
 
 } // namespace rt

@@ -1,6 +1,7 @@
 #include "raytrace/raytrace.h"
 
 #include "core/error.h"
+#include "core/projector.h"
 #include "raytrace/embree_scene.h"
 #include "raytrace/primary_rays.h"
 #include "raytrace/shade_hits.h"
@@ -73,7 +74,9 @@ RenderResult render_truth(const Scene& scene, const EffectPlan& plan) {
             casters = std::make_unique<EmbreeScene>(shadow_casters(scene));
     });
     RayCamera camera = make_ray_camera(scene.camera);
-    TruthContext context{scene, plan, *embree, camera, primary_differentials(camera), casters.get()};
+    TruthContext context{scene, plan, *embree, camera, primary_differentials(camera), casters.get(), {}};
+    if (plan.projector)
+        for (const Projector& p : scene.projectors) context.projector_matrices.push_back(projector_matrix(p));
     PrimaryPass pass;
     timed(result, "primary_rays", [&] { pass = render_primary_pass(context, truth_trace_options()); });
     result.image = std::move(pass.image);

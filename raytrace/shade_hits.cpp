@@ -110,7 +110,8 @@ void projector_light(const TruthContext& context, const TracedRay& ray, const Ra
     glm::dvec3 exact = glm::dvec3(ray.origin) + double(hit.t) * glm::dvec3(ray.direction);
     glm::vec3 ng(geometric_normal(hit_triangle(context.scene, hit)));
     const EmbreeScene& scene = context.casters ? *context.casters : context.embree;
-    ProjectorSample r = trace_projector_rays(scene, context.scene, exact, p.normal, ng, projected);
+    ProjectorSample r =
+        trace_projector_rays(scene, context.scene, context.projector_matrices, exact, p.normal, ng, projected);
     s.projector_lit = r.lit_any ? 1.0f : 0.0f;
     s.projector_occluded = r.occluded_any ? 1.0f : 0.0f;
     work.projector_rays += r.rays;

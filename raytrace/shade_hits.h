@@ -14,6 +14,7 @@
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <glm/mat4x4.hpp>
 #include <glm/vec4.hpp>
 
 #include <cstdint>
@@ -30,6 +31,7 @@ struct TruthContext {
     PrimaryDifferentials differentials;  // of the camera's primary rays
     const EmbreeScene* casters = nullptr;  // what shadow and projector rays see when some
                                            // mesh casts no shadow; null: embree
+    std::vector<glm::dmat4> projector_matrices;  // B P_s M_s per scene projector (core/projector.h), with a projector
 };
 
 // What the truth found at one pixel: the colour and the values of the AOVs (see raytrace.h).

@@ -81,7 +81,8 @@ Projector projector(glm::vec3 position, glm::vec3 target, float fov_deg, int ima
 Texture ramp_texture(int n) {
     Image img(n, n);
     for (int j = 0; j < n; ++j)
-        for (int i = 0; i < n; ++i) img.at(i, j) = glm::vec4((float(i) + 0.5f) / float(n), (float(j) + 0.5f) / float(n), 1.0f, 1.0f);
+        for (int i = 0; i < n; ++i)
+            img.at(i, j) = glm::vec4((float(i) + 0.5f) / float(n), (float(j) + 0.5f) / float(n), 1.0f, 1.0f);
     return make_texture("ramp", img);
 }
 

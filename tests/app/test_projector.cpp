@@ -8,6 +8,8 @@
 #include "core/scene_load.h"
 #include "raster/raster.h"
 #include "raytrace/raytrace.h"
+#include "app/sweep/truth_config.h"
+#include "tests/app/run_command.h"
 #include "tests/app/shadow_scenes.h"
 
 #include <catch2/catch.hpp>
@@ -317,4 +319,32 @@ TEST_CASE("projector: grazing projection and a projector inside an object stay f
     CHECK(mask_count(c.truth.image, "projector_lit") == 0);       // the box hides it from everything seen
     CHECK(mask_count(c.truth.image, "projector_occluded") > 100);
     check_thread_independence(inside);
+}
+
+TEST_CASE("projector: fig15_4 runs end to end with per_vertex and a bad divide mode exits 4 naming the key",
+          "[projector][e2e]") {
+    namespace fs = std::filesystem;
+    const fs::path dir = temp_dir("projector");
+    const std::string small = " --set camera.width=32 --set camera.height=32";
+    CommandResult r = run_rastertruth("run fig15_4_projector -o " + (dir / "out").string() + small +
+                                          " --set projectors.0.divide=per_vertex", dir);
+    INFO(r.out << r.err);
+    REQUIRE(r.exit_code == 0);
+    nlohmann::json report = nlohmann::json::parse(slurp(dir / "out" / "report.json"));
+    CHECK(report["effects"] == nlohmann::json::array({"projector"}));
+    CHECK(report["renderers"]["truth"]["counters"]["rays.projector"].get<int>() > 0);
+    CHECK(report["renderers"]["truth"]["time_ms"]["passes"].contains("projector_rays"));
+    CHECK(report["metrics"]["masks"].contains("projector_lit"));
+    CHECK(report["metrics"]["masks"]["projector_lit"]["rmse"].get<double>() > 0.01);  // per_vertex bends
+    CHECK(slurp(dir / "out" / "report.html").find("Projector texture mapping (section 15.4)") != std::string::npos);
+
+    CommandResult bad = run_rastertruth("run fig15_4_projector -o " + (dir / "bad").string() + small +
+                                            " --set projectors.0.divide=sideways", dir);
+    CHECK(bad.exit_code == 4);
+    CHECK(bad.err.find("projectors.0.divide") != std::string::npos);
+
+    CHECK_FALSE(affects_truth("projectors.0.divide"));  // sweeps over them reuse the truth
+    CHECK_FALSE(affects_truth("projectors.1.back_projection"));
+    CHECK(affects_truth("projectors.0.intensity"));
+    CHECK(affects_truth("projectors.0.position"));
 }

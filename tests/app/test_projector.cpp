@@ -277,6 +277,7 @@ TEST_CASE("projector: a vertex exactly on the projector's plane and triangles ac
         CHECK(std::abs(q.w) < 1e-12);  // the vertex row at z = 3 is on the plane w_t = 0
         Comparison c = run_comparison(s);
         CHECK(c.metrics.nonfinite == 0);
+        CHECK(mask_count(c.truth.image, "projector_lit") > 100);
         CHECK(masked_error(c, "projector_lit").rmse < 1e-4);
         CHECK(c.metrics.max < 0.05);  // nothing behind the projector is lit in either renderer
         Scene v = s;
@@ -305,6 +306,7 @@ TEST_CASE("projector: grazing projection and a projector inside an object stay f
     grazing.projectors[0].fov_y_deg = 60.0f;
     Comparison g = run_comparison(grazing);
     CHECK(g.metrics.nonfinite == 0);
+    CHECK(mask_count(g.truth.image, "projector_lit") > 100);
     CHECK(masked_error(g, "projector_lit").rmse < 1e-4);
     check_thread_independence(grazing);
 

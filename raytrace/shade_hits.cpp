@@ -57,7 +57,8 @@ float* aov_or_null(Image& image, const char* name) {
 TruthTargets targets(Image& image) {
     return {image.rgba.data(), image.aovs.at("depth").data.data(), image.aovs.at("normal").data.data(),
             image.aovs.at("object_id").data.data(), image.aovs.at("uv").data.data(),
-            aov_or_null(image, "shadow"), aov_or_null(image, "projector_lit"), aov_or_null(image, "projector_occluded")};
+            aov_or_null(image, "shadow"), aov_or_null(image, "projector_lit"),
+            aov_or_null(image, "projector_occluded")};
 }
 
 void write_sample(const TruthTargets& t, std::size_t i, const PixelSample& s) {
@@ -109,9 +110,9 @@ void projector_light(const TruthContext& context, const TracedRay& ray, const Ra
     Clock::time_point start = Clock::now();
     glm::dvec3 exact = glm::dvec3(ray.origin) + double(hit.t) * glm::dvec3(ray.direction);
     glm::vec3 ng(geometric_normal(hit_triangle(context.scene, hit)));
-    const EmbreeScene& scene = context.casters ? *context.casters : context.embree;
+    const EmbreeScene& occluders = context.casters ? *context.casters : context.embree;
     ProjectorSample r =
-        trace_projector_rays(scene, context.scene, context.projector_matrices, exact, p.normal, ng, projected);
+        trace_projector_rays(occluders, context.scene, context.projector_matrices, exact, p.normal, ng, projected);
     s.projector_lit = r.lit_any ? 1.0f : 0.0f;
     s.projector_occluded = r.occluded_any ? 1.0f : 0.0f;
     work.projector_rays += r.rays;

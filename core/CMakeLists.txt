@@ -3,6 +3,7 @@ add_library(rt_core STATIC
   image.cpp
   image_io.cpp
   texture.cpp
+  cubemap.cpp
   scene.cpp
   scene_load.cpp
   scene_schema.cpp

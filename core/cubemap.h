@@ -51,7 +51,15 @@ float cube_lod(const CubeMap& cube, float angle);
 // `size` texels per face.
 CubeMap cube_from_faces(const std::string& name, const std::array<Image, 6>& faces);
 CubeMap cube_from_strip(const std::string& name, const Image& strip);
+// The same resampled to `size` texels per face (the overload above keeps the strip's face size).
+CubeMap cube_from_strip(const std::string& name, const Image& strip, int size);
 CubeMap cube_from_latlong(const std::string& name, const Image& latlong, int size);
+// The same with the lat-long image's pixel convention made explicit: OpenEXR's (OpenImageIO reports
+// "oiio:sampleborder" = 1: the first row lies on the +y pole and the first and last columns both on
+// longitude +-pi) when `sample_border`, else pixel centres at ((i + 0.5) / width, (j + 0.5) / height), which
+// the overload above assumes. Directions follow OpenEXR's ImfEnvmap.h either way: +y at the top row, +z in the
+// middle column, +x a quarter of the way in from the left.
+CubeMap cube_from_latlong(const std::string& name, const Image& latlong, int size, bool sample_border);
 
 // An environment at infinity (15.3): seen as the background of both renderers and in mirrors.
 struct Environment {

@@ -4,6 +4,7 @@ add_library(rt_core STATIC
   image_io.cpp
   texture.cpp
   cubemap.cpp
+  environment_load.cpp
   scene.cpp
   scene_load.cpp
   scene_schema.cpp

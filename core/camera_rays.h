@@ -28,6 +28,11 @@ struct PrimaryRay {
 };
 
 // inverse_view_projection = inverse(view_projection(camera)), computed once per image in double precision.
+// Its direction is primary_direction(inverse_view_projection, ndc).
 PrimaryRay primary_ray(const Camera& camera, const glm::dmat4& inverse_view_projection, glm::dvec2 ndc);
+
+// The unit direction of the ray through the image point with NDC `ndc` of any view whose view-projection has
+// the inverse `inverse_view_projection`: from its point on the near plane to its point on the far plane.
+glm::dvec3 primary_direction(const glm::dmat4& inverse_view_projection, glm::dvec2 ndc);
 
 } // namespace rt

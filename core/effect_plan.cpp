@@ -24,6 +24,13 @@ bool casts_shadows(const Scene& scene) {
     return false;
 }
 
+// 15.3 / 15.5.1: some mesh with triangles is a mirror.
+bool has_mirrors(const Scene& scene) {
+    for (const Mesh& mesh : scene.meshes)
+        if (scene.materials[std::size_t(mesh.material)].mirror && !mesh.indices.empty()) return true;
+    return false;
+}
+
 } // namespace
 
 std::vector<std::string> EffectPlan::names() const {
@@ -41,6 +48,8 @@ EffectPlan plan_effects(const Scene& scene) {
     EffectPlan plan;
     plan.texture = uses_texture(scene);
     plan.shadow = casts_shadows(scene);
+    plan.environment = scene.environment.present();
+    plan.reflection = has_mirrors(scene);
     return plan;
 }
 

@@ -114,7 +114,9 @@ struct RasterParams {
 };
 
 struct TruthParams {
-    int max_depth = 1;  // ray recursion depth; 1 = primary rays only until reflections land
+    // Ray segments per path, the primary ray included: 1 = primary rays only, 4 = up to three mirror bounces
+    // (15.3 truth). A path still on a mirror after max_depth segments returns black.
+    int max_depth = 4;
 };
 
 struct CompareParams {

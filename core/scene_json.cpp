@@ -1,5 +1,6 @@
 #include "core/scene_json.h"
 
+#include "core/environment_load.h"
 #include "core/error.h"
 #include "core/image_io.h"
 #include "core/scene_schema.h"
@@ -74,6 +75,8 @@ Material material_of(const json& m, const json& textures) {
     mat.specular = vec3_of(m["specular"]);
     mat.shininess = m["shininess"].get<float>();
     mat.double_sided = m["double_sided"].get<bool>();
+    mat.mirror = m["mirror"].get<bool>();
+    mat.reflectance = vec3_of(m["reflectance"]);
     return mat;
 }
 
@@ -201,6 +204,7 @@ Scene build_scene(const nlohmann::json& doc, SceneSource& source) {
     scene.camera = camera_of(doc["camera"]);
     scene.ambient = vec3_of(doc["ambient"]);
     scene.background = vec3_of(doc["background"]);
+    if (!doc["environment"].is_null()) scene.environment = load_environment(doc["environment"], source.folder);
     for (std::size_t i = 0; i < doc["textures"].size(); ++i)
         scene.textures.push_back(texture_of(doc["textures"][i], at_index("textures", i), source));
     for (const json& m : doc["materials"]) scene.materials.push_back(material_of(m, doc["textures"]));

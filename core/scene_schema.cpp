@@ -332,6 +332,8 @@ Fields material_fields() {
         opt("specular", {0.0, 0.0, 0.0}, color()),
         opt("shininess", 32.0, real(non_negative)),
         opt("double_sided", true, flag()),
+        opt("mirror", false, flag()),
+        opt("reflectance", {1.0, 1.0, 1.0}, color()),
     };
 }
 
@@ -398,6 +400,26 @@ TypedList light_list() {
     return t;
 }
 
+// 15.3: an environment at infinity, from one image (OpenEXR cube strip or lat-long) or six face images.
+Fields environment_fields() {
+    return {
+        opt("image", nullptr, file_name()),
+        opt("faces", nullptr, [](json& v, const std::string& path) {
+            if (!v.is_array() || v.size() != 6) fail(path, "expected an array of 6 file names (+x, -x, +y, -y, +z, -z), got " + brief(v));
+            for (std::size_t i = 0; i < 6; ++i) file_name()(v[i], join(path, std::to_string(i)));
+        }),
+        opt("layout", "auto", one_of({"auto", "cube", "latlong"})),
+        opt("size", 0, integer(closed(0, 8192))),
+        opt("intensity", 1.0, real(non_negative)),
+        opt("filter", "bilinear", one_of({"bilinear", "nearest"})),
+    };
+}
+
+void check_environment(const json& e, const std::string& path) {
+    if (e["image"].is_null() == e["faces"].is_null())
+        fail(join(path, e["image"].is_null() ? "image" : "faces"), "give exactly one of image and faces");
+}
+
 Fields raster_fields() {
     return {
         opt("interpolation", "perspective", one_of({"perspective", "affine"})),
@@ -405,7 +427,7 @@ Fields raster_fields() {
     };
 }
 
-Fields truth_fields() { return {opt("max_depth", 1, integer(closed(1, 64)))}; }
+Fields truth_fields() { return {opt("max_depth", 4, integer(closed(1, 64)))}; }
 
 Fields compare_fields() {
     return {
@@ -421,6 +443,7 @@ Fields document_fields(const std::string& default_name) {
         opt("camera", json::object(), section(camera_fields(), "camera", check_camera)),
         opt("ambient", {0.05, 0.05, 0.05}, color()),
         opt("background", {0.0, 0.0, 0.0}, color()),
+        opt("environment", nullptr, section(environment_fields(), "environment", check_environment)),
         opt("textures", json::array(), typed_list(texture_list())),
         opt("materials", json::array(), section_list(material_fields(), "a material")),
         opt("objects", json::array(), typed_list(object_list())),

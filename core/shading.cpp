@@ -49,6 +49,12 @@ glm::vec3 face_forward(glm::vec3 n, glm::vec3 position, glm::vec3 eye) {
     return glm::dot(n, eye - position) < 0.0f ? -n : n;
 }
 
+glm::vec3 mirror_reflect(glm::vec3 d, glm::vec3 n) {
+    glm::vec3 r = d - 2.0f * glm::dot(d, n) * n;
+    float len = glm::length(r);
+    return (std::isfinite(len) && len > 0.0f) ? r / len : n;
+}
+
 glm::vec3 shade(const Scene& scene, const SurfacePoint& p, glm::vec3 eye, std::span<const float> light_visibility) {
     const Material& m = scene.materials[std::size_t(p.material)];
     glm::vec3 kd = diffuse_albedo(scene, p);

@@ -31,6 +31,11 @@ glm::vec3 diffuse_albedo(const Scene& scene, const SurfacePoint& p);
 // Flips a normal to face the viewer at `eye`; used for double-sided materials.
 glm::vec3 face_forward(glm::vec3 n, glm::vec3 position, glm::vec3 eye);
 
+// A mirror's reflected direction (15.3, eq. 14.1 for a perfect mirror): reflect(d, n) = d - 2 (d . n) n for the
+// incoming unit direction d (towards the surface; the chapter's -v) and unit normal n, renormalised so it stays
+// unit length under rounding. Both renderers call it; a non-finite or zero result gives n.
+glm::vec3 mirror_reflect(glm::vec3 d, glm::vec3 n);
+
 // Shaded linear RGB radiance seen from `eye`. light_visibility holds one factor in [0,1] per scene light
 // (1 = unoccluded); empty means every light is visible (no shadow effect in the plan).
 glm::vec3 shade(const Scene& scene, const SurfacePoint& p, glm::vec3 eye,

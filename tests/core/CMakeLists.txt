@@ -1,4 +1,4 @@
 # tests of core/: image I/O, scene loading (JSON, overrides, validation, built-in shapes), glTF, texture sampling.
 rt_add_test(test_core
-  SOURCES test_image_io.cpp test_scene_load.cpp test_gltf.cpp test_texture.cpp test_cubemap.cpp
+  SOURCES test_image_io.cpp test_scene_load.cpp test_gltf.cpp test_texture.cpp test_cubemap.cpp test_environment_load.cpp
   LIBS rt_core)

@@ -21,6 +21,17 @@ const std::map<std::string, std::string>& effect_explanations() {
          "from one-pixel differences over 2x2 quads on one side and from exact derivatives on the other, "
          "visible along the check edges of distant surfaces. Set <code>raster.interpolation=affine</code> and "
          "the checks of a receding plane bend: the chapter's warning about interpolating in screen space."},
+        {"environment",
+         "<b>Environment mapping (section 15.3).</b> The environment is a cube map at infinity (an OpenEXR "
+         "cube strip, six faces, or a latitude-longitude image resampled to a cube), looked up by direction "
+         "only. Both renderers show it as the background, along each uncovered pixel's primary ray. A mirror "
+         "is the chapter's shader: the rasterizer reflects the view vector about the interpolated normal and "
+         "reads <code>reflectance * textureCube(env, reflect(-v, n))</code> per fragment; the ray tracer traces "
+         "that reflected ray, recursively through mirrors up to <code>truth.max_depth</code> segments, and "
+         "reads the same cube map where it escapes (<code>rays.reflection</code>, pass "
+         "<code>reflection_rays</code>). For a mirror alone in its environment the two agree to float "
+         "rounding (mask <code>mirror</code>); what an environment map cannot show is everything near: "
+         "other objects, and the mirror itself, are missing from its reflection."},
         {"shadow",
          "<b>Shadow mapping (section 15.5.2).</b> The rasterizer first renders the scene's depth from each "
          "shadow-casting light into a depth map (a perspective frustum for a spot light, a cube of six 90-degree "

@@ -1,5 +1,7 @@
 #include "raster/pipeline.h"
 
+#include "raster/environment_map.h"
+
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/task_arena.h>
 
@@ -57,6 +59,7 @@ Image render_view(const Scene& scene, const View& view, const RasterParams& para
             tiles[std::size_t(tile)].shaded = shade_tile(ctx, rect, vis, out);
         });
     });
+    draw_environment_background(scene, view, image);  // 15.3: uncovered pixels see the environment
     counts = PassCounts{geometry.counts, 0, 0};
     add(counts, tiles);
     return image;

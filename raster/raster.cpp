@@ -1,5 +1,6 @@
 #include "raster/raster.h"
 
+#include "raster/environment_map.h"
 #include "raster/pipeline.h"
 #include "raster/shadow_map.h"
 
@@ -25,13 +26,16 @@ void add_counters(Counters& c, const raster::PassCounts& p) {
 }
 
 // The technique evaluators the plan calls for (15.1's texturing is shade()'s own): the shadow-map lookup of
-// 15.5.2 when the plan has shadows. `maps` must outlive the hooks.
-raster::FragmentHooks hooks_for(const Scene& scene, const EffectPlan& plan, const raster::ShadowMaps& maps) {
+// 15.5.2 when the plan has shadows; the mirror shader of 15.3 when it has mirrors, each mirror object reading
+// its entry of `mirrors`. `maps` and `mirrors` must outlive the hooks.
+raster::FragmentHooks hooks_for(const Scene& scene, const EffectPlan& plan, const raster::ShadowMaps& maps,
+                                const std::vector<raster::MirrorCube>& mirrors) {
     raster::FragmentHooks hooks;
     if (plan.shadow)
         hooks.light_visibility = [&scene, &maps](const raster::Fragment& f, std::span<float> visibility) {
             raster::shadow_map_visibilities(maps, scene, f.point.position, f.point.normal, visibility);
         };
+    if (plan.reflection) hooks.radiance = raster::mirror_hook(scene, mirrors, scene.camera.eye);
     return hooks;
 }
 
@@ -57,7 +61,8 @@ RenderResult render_raster(const Scene& scene, const EffectPlan& plan) {
     Clock::time_point start = Clock::now();
     RenderResult result;
     raster::ShadowMaps maps = shadow_passes(scene, plan, result);
-    raster::FragmentHooks hooks = hooks_for(scene, plan, maps);
+    std::vector<raster::MirrorCube> mirrors = raster::environment_mirror_cubes(scene);
+    raster::FragmentHooks hooks = hooks_for(scene, plan, maps, mirrors);
     raster::PassCounts counts;
     Clock::time_point main_start = Clock::now();
     result.image = raster::render_view(scene, raster::camera_view(scene.camera), scene.raster, hooks, counts);

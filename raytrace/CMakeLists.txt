@@ -7,6 +7,7 @@ add_library(rt_raytrace STATIC
   hit.cpp
   shade_hits.cpp
   shadow_rays.cpp
+  reflection_rays.cpp
   raytrace.cpp
   silhouette_mask.cpp
 )

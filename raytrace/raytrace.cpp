@@ -49,6 +49,17 @@ void split_shadow_time(RenderResult& result, const PrimaryPass& pass) {
     add_shadow_boundary(result.image);
 }
 
+// Reflected rays (15.3) are traced inside the primary pass too; their share of its thread time becomes pass
+// "reflection_rays", taken out of "primary_rays" (whose time before any split is `primary_ms`). Adds counter
+// "rays.reflection".
+void split_reflection_time(RenderResult& result, const PrimaryPass& pass, double primary_ms) {
+    double reflection_ms = primary_ms * pass.reflection_share;
+    for (PassTime& p : result.passes)
+        if (p.name == "primary_rays") p.ms -= reflection_ms;
+    result.passes.push_back({"reflection_rays", reflection_ms});
+    result.counters["rays.reflection"] = pass.reflection_rays;
+}
+
 } // namespace
 
 RenderResult render_truth(const Scene& scene, const EffectPlan& plan) {
@@ -68,7 +79,9 @@ RenderResult render_truth(const Scene& scene, const EffectPlan& plan) {
     add_silhouette_mask(result.image);
     result.counters["rays.primary"] = std::uint64_t(scene.camera.width) * std::uint64_t(scene.camera.height);
     result.counters["rays.hit"] = pass.hits;
+    double primary_ms = result.passes.back().ms;
     if (plan.shadow) split_shadow_time(result, pass);
+    if (plan.reflection) split_reflection_time(result, pass, primary_ms);
     result.total_ms = ms_since(start);
     return result;
 }

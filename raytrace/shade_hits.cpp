@@ -4,6 +4,7 @@
 #include "core/shading.h"
 #include "raytrace/hit.h"
 #include "raytrace/ray_differentials.h"
+#include "raytrace/reflection_rays.h"
 #include "raytrace/shadow_rays.h"
 
 #include <glm/geometric.hpp>
@@ -44,12 +45,14 @@ struct TruthTargets {
     float* object_id;
     float* uv;
     float* shadow;  // null without shadows in the plan
+    float* mirror;  // null without reflections in the plan
 };
 
 TruthTargets targets(Image& image) {
     return {image.rgba.data(), image.aovs.at("depth").data.data(), image.aovs.at("normal").data.data(),
             image.aovs.at("object_id").data.data(), image.aovs.at("uv").data.data(),
-            image.aovs.count("shadow") ? image.aovs.at("shadow").data.data() : nullptr};
+            image.aovs.count("shadow") ? image.aovs.at("shadow").data.data() : nullptr,
+            image.aovs.count("mirror") ? image.aovs.at("mirror").data.data() : nullptr};
 }
 
 void write_sample(const TruthTargets& t, std::size_t i, const PixelSample& s) {
@@ -62,6 +65,7 @@ void write_sample(const TruthTargets& t, std::size_t i, const PixelSample& s) {
     t.uv[2 * i + 0] = s.uv.x;
     t.uv[2 * i + 1] = s.uv.y;
     if (t.shadow) t.shadow[i] = s.shadow;
+    if (t.mirror) t.mirror[i] = s.mirror;
 }
 
 Image empty_truth_image(const Scene& scene, const EffectPlan& plan) {
@@ -72,6 +76,7 @@ Image empty_truth_image(const Scene& scene, const EffectPlan& plan) {
     image.add_aov("object_id", {"id"}, -1.0f);
     image.add_aov("uv", {"U", "V"}, 0.0f);
     if (plan.shadow) image.add_aov("shadow", {"mask"}, 0.0f);
+    if (plan.reflection) image.add_aov("mirror", {"mask"}, 0.0f);
     return image;
 }
 
@@ -89,26 +94,47 @@ float shadow_visibility(const TruthContext& context, const RayHit& hit, const Su
     return s.occluded_any ? 1.0f : 0.0f;
 }
 
+// A mirror's radiance by reflected rays (15.3's truth), tallied into `work`.
+glm::vec3 reflected_radiance(const TruthContext& context, const TracedRay& ray, const RayHit& hit,
+                             const SurfacePoint& p, PixelWork& work) {
+    Clock::time_point start = Clock::now();
+    ReflectionTally tally;
+    glm::vec3 c = mirror_radiance(context, hit, p, ray.direction, 1, work.visibility, tally);
+    work.reflection_rays += tally.rays;
+    work.shadow_rays += tally.shadow_rays;
+    work.reflection_ns += std::chrono::duration<double, std::nano>(Clock::now() - start).count();
+    return c;
+}
+
+bool is_mirror(const TruthContext& context, const SurfacePoint& p) {
+    return context.plan.reflection && context.scene.materials[std::size_t(p.material)].mirror;
+}
+
 } // namespace
 
-PixelSample background_sample(const Scene& scene) {
+PixelSample background_sample(const Scene& scene, glm::vec3 direction) {
     PixelSample s;
-    s.rgba = glm::vec4(scene.background, 0.0f);
+    s.rgba = glm::vec4(environment_radiance(scene, direction), 0.0f);
     return s;
 }
 
 PixelSample evaluate_pixel(const TruthContext& context, const TracedRay& ray, const RayHit& hit, PixelWork& work) {
-    if (!hit.hit()) return background_sample(context.scene);
+    if (!hit.hit()) return background_sample(context.scene, ray.direction);
     std::optional<RayDifferential> differential;
     if (needs_footprint(context, hit)) differential = primary_ray_differential(context.differentials, ray);
     SurfacePoint p = surface_point(context.scene, ray, hit, differential ? &*differential : nullptr);
     PixelSample s;
     std::span<const float> visibility;
-    if (context.plan.shadow) {
-        s.shadow = shadow_visibility(context, hit, p, work);
-        visibility = work.visibility;
+    if (is_mirror(context, p)) {
+        s.mirror = 1.0f;
+        s.rgba = glm::vec4(reflected_radiance(context, ray, hit, p, work), 1.0f);
+    } else {
+        if (context.plan.shadow) {
+            s.shadow = shadow_visibility(context, hit, p, work);
+            visibility = work.visibility;
+        }
+        s.rgba = glm::vec4(shade(context.scene, p, ray.origin, visibility), 1.0f);
     }
-    s.rgba = glm::vec4(shade(context.scene, p, ray.origin, visibility), 1.0f);
     s.depth = view_depth(context.differentials.view_axis, ray, hit.t);
     s.normal = p.normal;
     s.object_id = float(p.object_id);
@@ -117,7 +143,7 @@ PixelSample evaluate_pixel(const TruthContext& context, const TracedRay& ray, co
 }
 
 PrimaryPass render_primary_pass(const TruthContext& context, const TraceOptions& options) {
-    PrimaryPass pass{empty_truth_image(context.scene, context.plan), 0, 0, 0.0};
+    PrimaryPass pass{empty_truth_image(context.scene, context.plan), 0, 0, 0.0, 0, 0.0};
     const Image& image = pass.image;
     TruthTargets out = targets(pass.image);
     std::vector<Tile> tiles = image_tiles(image.width, image.height, options.tile_size);
@@ -142,9 +168,13 @@ PrimaryPass render_primary_pass(const TruthContext& context, const TraceOptions&
     });
     context.embree.device().check("tracing primary and shadow rays");
     pass.hits = hits;
-    double shadow_ns = 0.0, total_ns = tile_ns.combine(std::plus<double>());
-    for (const PixelWork& w : works) pass.shadow_rays += w.shadow_rays, shadow_ns += w.shadow_ns;
+    double shadow_ns = 0.0, reflection_ns = 0.0, total_ns = tile_ns.combine(std::plus<double>());
+    for (const PixelWork& w : works) {
+        pass.shadow_rays += w.shadow_rays, shadow_ns += w.shadow_ns;
+        pass.reflection_rays += w.reflection_rays, reflection_ns += w.reflection_ns;
+    }
     pass.shadow_share = total_ns > 0.0 ? std::min(1.0, shadow_ns / total_ns) : 0.0;
+    pass.reflection_share = total_ns > 0.0 ? std::min(1.0 - pass.shadow_share, reflection_ns / total_ns) : 0.0;
     return pass;
 }
 

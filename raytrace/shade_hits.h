@@ -39,6 +39,7 @@ struct PixelSample {
     float object_id = -1.0f;
     glm::vec2 uv{0.0f};
     float shadow = 0.0f;  // mask "shadow": 1 when a shadow-casting light that reaches the point is occluded
+    float mirror = 0.0f;  // mask "mirror": 1 when the primary hit is a mirror (15.3)
 };
 
 // One thread's scratch space and tallies for evaluate_pixel.
@@ -46,9 +47,13 @@ struct PixelWork {
     std::vector<float> visibility;  // one factor per scene light, refilled per pixel
     std::uint64_t shadow_rays = 0;  // shadow rays cast
     double shadow_ns = 0.0;         // thread time spent casting them, nanoseconds
+    std::uint64_t reflection_rays = 0;  // reflected rays traced from mirrors (reflection_rays.h)
+    double reflection_ns = 0.0;         // thread time spent on them (their secondary shadow rays included)
 };
 
-PixelSample background_sample(const Scene& scene);
+// What a primary ray that hits nothing sees along its `direction`: the environment (15.3) or the background
+// colour, with alpha 0.
+PixelSample background_sample(const Scene& scene, glm::vec3 direction);
 
 // The pixel whose primary ray `ray` found `hit` (background when it found nothing); with shadows in the plan,
 // shadow rays (raytrace/shadow_rays.h) give shade() its light visibility.
@@ -57,10 +62,13 @@ PixelSample evaluate_pixel(const TruthContext& context, const TracedRay& ray, co
 // The main pass of the truth: parallel over image_tiles(), each tile's primary rays are traced
 // (trace_primary_tile) and its pixels evaluated right away, so no image-sized ray or hit buffer is needed.
 struct PrimaryPass {
-    Image image;              // colour and AOVs (raytrace.h); AOV "shadow" when the plan has shadows
+    Image image;              // colour and AOVs (raytrace.h); AOV "shadow" when the plan has shadows, "mirror"
+                              // when it has reflections
     std::uint64_t hits = 0;   // primary rays that hit a surface
     std::uint64_t shadow_rays = 0;
     double shadow_share = 0.0;  // fraction of the tiles' thread time spent casting shadow rays, in [0, 1]
+    std::uint64_t reflection_rays = 0;
+    double reflection_share = 0.0;  // fraction spent on reflected rays (mirrors), in [0, 1]
 };
 
 PrimaryPass render_primary_pass(const TruthContext& context, const TraceOptions& options);

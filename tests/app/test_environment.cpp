@@ -300,3 +300,16 @@ TEST_CASE("fig15_3: raster and truth agree on the mirror sphere away from its si
     WARN("fig15_3 with WavyLinesCube at 128x128: max |truth - raster| " << worst_wavy);
     CHECK(worst_wavy < 1e-3f);
 }
+
+TEST_CASE("A mirror sphere in an environment renders the same bits with 1 and 2 threads", "[environment][mirror]") {
+    Scene s = mirror_sphere_scene(48, {0.9f, 0.9f, 0.9f});
+    s.environment.cube = direction_cube(16);
+    auto with_threads = [&](int threads) {
+        tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+        return render_both(s);
+    };
+    Renders one = with_threads(1), two = with_threads(2);
+    CHECK(same_bits(one.raster.image, two.raster.image));
+    CHECK(same_bits(one.truth.image, two.truth.image));
+    CHECK(counter(one.truth, "rays.reflection") == counter(two.truth, "rays.reflection"));
+}

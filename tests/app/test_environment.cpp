@@ -97,8 +97,10 @@ Renders render_both(const Scene& s) {
     return {render_raster(s, plan), render_truth(s, plan)};
 }
 
-// Largest |truth - raster| of any RGB channel over pixels inside the truth's mirror mask and outside its
-// silhouette mask, where both renderers saw the same object; `count` receives how many such pixels there are.
+// Largest |truth - raster| / max(1, |truth|) of any RGB channel (absolute below radiance 1, relative above:
+// an HDR map's sun reaches ~2000, where float spacing alone is 2.4e-4) over pixels inside the truth's mirror
+// mask and outside its silhouette mask, where both renderers saw the same object; `count` receives how many
+// such pixels there are.
 float mirror_interior_error(const Renders& r, std::size_t& count) {
     const Image& t = r.truth.image;
     const Image& a = r.raster.image;
@@ -108,7 +110,10 @@ float mirror_interior_error(const Renders& r, std::size_t& count) {
         if (mask_at(t, "mirror", i) < 0.5f || mask_at(t, "silhouette", i) > 0.5f) continue;
         if (t.aovs.at("object_id").data[i] != a.aovs.at("object_id").data[i]) continue;
         ++count;
-        for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(t.rgba[i][c] - a.rgba[i][c]));
+        for (int c = 0; c < 3; ++c) {
+            float e = std::abs(t.rgba[i][c] - a.rgba[i][c]) / std::max(1.0f, std::abs(t.rgba[i][c]));
+            worst = std::max(worst, e);
+        }
     }
     return worst;
 }
@@ -277,8 +282,9 @@ TEST_CASE("fig15_3: raster and truth agree on the mirror sphere away from its si
     // What remains: both renderers reflect the same interpolated normal about the same view direction and read
     // the same texels; they differ by float rounding of the position (interpolated vs. on the ray), the
     // normal's interpolation weights, and so the lookup coordinate, which bilinear filtering turns into a
-    // colour difference proportional to the local texel gradient (the sun reaches radiance ~50).
-    WARN("fig15_3 at 128x128: " << count << " interior mirror pixels, max |truth - raster| " << worst
+    // colour difference proportional to the local texel gradient (the sun reaches radiance ~2000). Measured:
+    // 5.8e-5 at 128x128 (1.1e-4 at 256x256); 1.7e-4 with WavyLinesCube's sharp lines (3.8e-4 at 256x256).
+    WARN("fig15_3 at 128x128: " << count << " interior mirror pixels, max |truth - raster| / max(1, truth) " << worst
                                 << ", rays.reflection " << counter(r.truth, "rays.reflection"));
     CHECK(count > 3000);
     CHECK(worst < 1e-3f);
@@ -297,7 +303,7 @@ TEST_CASE("fig15_3: raster and truth agree on the mirror sphere away from its si
     sets.push_back(parse_override("environment.size=0"));
     Renders wavy = render_both(load_scene(source_dir("scenes/fig15_3_environment_mirror.json"), sets));
     float worst_wavy = mirror_interior_error(wavy, count);
-    WARN("fig15_3 with WavyLinesCube at 128x128: max |truth - raster| " << worst_wavy);
+    WARN("fig15_3 with WavyLinesCube at 128x128: max |truth - raster| / max(1, truth) " << worst_wavy);
     CHECK(worst_wavy < 1e-3f);
 }
 

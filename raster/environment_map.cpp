@@ -10,10 +10,17 @@
 
 namespace rt::raster {
 
+namespace {
+
+MirrorCube scene_environment(const Scene& scene) {
+    if (!scene.environment.present()) return {};
+    return {&scene.environment.cube, scene.environment.intensity, scene.environment.filter};
+}
+
+} // namespace
+
 std::vector<MirrorCube> environment_mirror_cubes(const Scene& scene) {
-    MirrorCube env;
-    if (scene.environment.present()) env = {&scene.environment.cube, scene.environment.intensity, scene.environment.filter};
-    return std::vector<MirrorCube>(scene.object_names.size(), env);
+    return std::vector<MirrorCube>(scene.object_names.size(), scene_environment(scene));
 }
 
 glm::vec3 environment_radiance(const MirrorCube& source, glm::vec3 background, glm::vec3 direction) {
@@ -30,18 +37,19 @@ glm::vec3 mirror_direction(glm::vec3 position, glm::vec3 normal, glm::vec3 eye) 
 
 std::function<glm::vec3(const Fragment&, glm::vec3)> mirror_hook(const Scene& scene, const std::vector<MirrorCube>& cubes,
                                                                  glm::vec3 eye) {
-    return [&scene, &cubes, eye](const Fragment& f, glm::vec3 shaded) {
+    return [&scene, &cubes, eye, env = scene_environment(scene)](const Fragment& f, glm::vec3 shaded) {
         const Material& m = scene.materials[std::size_t(f.point.material)];
         if (!m.mirror) return shaded;
         glm::vec3 r = mirror_direction(f.point.position, f.point.normal, eye);
-        const MirrorCube& source = cubes.at(std::size_t(f.point.object_id));
+        auto id = std::size_t(f.point.object_id);
+        const MirrorCube& source = id < cubes.size() ? cubes[id] : env;  // objects without an entry: the environment
         return m.reflectance * environment_radiance(source, scene.background, r);
     };
 }
 
 void draw_environment_background(const Scene& scene, const View& view, Image& image) {
     if (!scene.environment.present()) return;
-    MirrorCube env{&scene.environment.cube, scene.environment.intensity, scene.environment.filter};
+    MirrorCube env = scene_environment(scene);
     glm::dmat4 inverse_vp = glm::inverse(glm::dmat4(view.view_projection));
     const float* object_id = image.aovs.at("object_id").data.data();
     tbb::parallel_for(0, image.height, [&](int y) {

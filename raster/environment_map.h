@@ -38,7 +38,8 @@ glm::vec3 environment_radiance(const MirrorCube& source, glm::vec3 background, g
 glm::vec3 mirror_direction(glm::vec3 position, glm::vec3 normal, glm::vec3 eye);
 
 // FragmentHooks::radiance for mirrors seen from `eye`: a fragment whose material is a mirror gets
-// reflectance * environment_radiance(cubes[object id], reflect(-v, n)); others keep their shaded colour.
+// reflectance * environment_radiance(cubes[object id], reflect(-v, n)) (the scene's environment for an id
+// beyond `cubes`); others keep their shaded colour.
 // `scene` and `cubes` must outlive the hook.
 std::function<glm::vec3(const Fragment&, glm::vec3)> mirror_hook(const Scene& scene, const std::vector<MirrorCube>& cubes,
                                                                  glm::vec3 eye);

@@ -3,6 +3,8 @@ add_library(rt_core STATIC
   image.cpp
   image_io.cpp
   texture.cpp
+  cubemap.cpp
+  environment_load.cpp
   scene.cpp
   scene_load.cpp
   scene_schema.cpp

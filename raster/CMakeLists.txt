@@ -12,6 +12,7 @@ add_library(rt_raster STATIC
   fragment.cpp
   shadow_map.cpp
   projector.cpp
+  environment_map.cpp
   pipeline.cpp
   raster.cpp
 )

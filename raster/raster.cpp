@@ -1,5 +1,6 @@
 #include "raster/raster.h"
 
+#include "raster/environment_map.h"
 #include "raster/pipeline.h"
 #include "raster/projector.h"
 #include "raster/shadow_map.h"
@@ -26,10 +27,12 @@ void add_counters(Counters& c, const raster::PassCounts& p) {
 }
 
 // The technique evaluators the plan calls for (15.1's texturing is shade()'s own): the shadow-map lookup of
-// 15.5.2 when the plan has shadows, the projected varying of 15.4 when it has a projector. `maps` and
-// `projectors` must outlive the hooks.
+// 15.5.2 when the plan has shadows, the projected varying of 15.4 when it has a projector, the mirror shader
+// of 15.3 when it has mirrors, each mirror object reading its entry of `mirrors`. `maps`, `projectors` and
+// `mirrors` must outlive the hooks.
 raster::FragmentHooks hooks_for(const Scene& scene, const EffectPlan& plan, const raster::ShadowMaps& maps,
-                                const raster::ProjectorStage& projectors) {
+                                const raster::ProjectorStage& projectors,
+                                const std::vector<raster::MirrorCube>& mirrors) {
     raster::FragmentHooks hooks;
     if (plan.projector)
         hooks.projector_light = [&scene, &projectors](const raster::Fragment& f, std::span<glm::vec3> projected) {
@@ -39,6 +42,7 @@ raster::FragmentHooks hooks_for(const Scene& scene, const EffectPlan& plan, cons
         hooks.light_visibility = [&scene, &maps](const raster::Fragment& f, std::span<float> visibility) {
             raster::shadow_map_visibilities(maps, scene, f.point.position, f.point.normal, visibility);
         };
+    if (plan.reflection) hooks.radiance = raster::mirror_hook(scene, mirrors, scene.camera.eye);
     return hooks;
 }
 
@@ -65,7 +69,8 @@ RenderResult render_raster(const Scene& scene, const EffectPlan& plan) {
     RenderResult result;
     raster::ShadowMaps maps = shadow_passes(scene, plan, result);
     raster::ProjectorStage projectors = plan.projector ? raster::setup_projectors(scene) : raster::ProjectorStage{};
-    raster::FragmentHooks hooks = hooks_for(scene, plan, maps, projectors);
+    std::vector<raster::MirrorCube> mirrors = raster::environment_mirror_cubes(scene);
+    raster::FragmentHooks hooks = hooks_for(scene, plan, maps, projectors, mirrors);
     raster::PassCounts counts;
     Clock::time_point main_start = Clock::now();
     result.image = raster::render_view(scene, raster::camera_view(scene.camera), scene.raster, hooks, counts);

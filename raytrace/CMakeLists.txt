@@ -8,6 +8,7 @@ add_library(rt_raytrace STATIC
   shade_hits.cpp
   shadow_rays.cpp
   projector_rays.cpp
+  reflection_rays.cpp
   raytrace.cpp
   silhouette_mask.cpp
 )

@@ -38,27 +38,17 @@ TraceOptions truth_trace_options() {
     return options;
 }
 
-// Shadow rays are cast inside the primary pass, pixel by pixel; their share of its thread time becomes pass
-// "shadow_rays" (taken out of "primary_rays", so the passes still add up). Adds counter "rays.shadow" and the
-// mask "shadow_boundary".
-void split_shadow_time(RenderResult& result, const PrimaryPass& pass) {
-    PassTime& primary = result.passes.back();
-    double shadow_ms = primary.ms * pass.shadow_share;
-    primary.ms -= shadow_ms;
-    result.passes.push_back({"shadow_rays", shadow_ms});
-    result.counters["rays.shadow"] = pass.shadow_rays;
-    add_shadow_boundary(result.image);
-}
-
-// Projector rays (15.4) are cast inside the primary pass too; their share of its thread time becomes pass
-// "projector_rays" (taken out of "primary_rays"). Adds counter "rays.projector". Call after split_shadow_time
-// (both shares are of the primary pass's time before either split).
-void split_projector_time(RenderResult& result, const PrimaryPass& pass, double primary_ms) {
-    double projector_ms = primary_ms * pass.projector_share;
+// Secondary rays (shadow 15.5.2, projector 15.4, reflection 15.3) are cast inside the primary pass, pixel by
+// pixel; each kind's share of its thread time becomes its own pass `name` ("shadow_rays", ...), taken out of
+// "primary_rays" (whose time before any split is `primary_ms`), so the passes still add up. Adds the kind's ray
+// counter.
+void split_secondary_time(RenderResult& result, const char* name, double share, double primary_ms,
+                          const char* counter, std::uint64_t rays) {
+    double ms = primary_ms * share;
     for (PassTime& t : result.passes)
-        if (t.name == "primary_rays") t.ms -= projector_ms;
-    result.passes.push_back({"projector_rays", projector_ms});
-    result.counters["rays.projector"] = pass.projector_rays;
+        if (t.name == "primary_rays") t.ms -= ms;
+    result.passes.push_back({name, ms});
+    result.counters[counter] = rays;
 }
 
 } // namespace
@@ -84,8 +74,16 @@ RenderResult render_truth(const Scene& scene, const EffectPlan& plan) {
     result.counters["rays.primary"] = std::uint64_t(scene.camera.width) * std::uint64_t(scene.camera.height);
     result.counters["rays.hit"] = pass.hits;
     double primary_ms = result.passes.back().ms;
-    if (plan.shadow) split_shadow_time(result, pass);
-    if (plan.projector) split_projector_time(result, pass, primary_ms);
+    if (plan.shadow) {
+        split_secondary_time(result, "shadow_rays", pass.shadow_share, primary_ms, "rays.shadow", pass.shadow_rays);
+        add_shadow_boundary(result.image);
+    }
+    if (plan.projector)
+        split_secondary_time(result, "projector_rays", pass.projector_share, primary_ms, "rays.projector",
+                             pass.projector_rays);
+    if (plan.reflection)
+        split_secondary_time(result, "reflection_rays", pass.reflection_share, primary_ms, "rays.reflection",
+                             pass.reflection_rays);
     result.total_ms = ms_since(start);
     return result;
 }

@@ -5,6 +5,7 @@
 #include "raytrace/hit.h"
 #include "raytrace/projector_rays.h"
 #include "raytrace/ray_differentials.h"
+#include "raytrace/reflection_rays.h"
 #include "raytrace/shadow_rays.h"
 
 #include <glm/geometric.hpp>
@@ -48,6 +49,7 @@ struct TruthTargets {
     float* shadow;  // null without shadows in the plan
     float* projector_lit;       // null without a projector in the plan
     float* projector_occluded;  // null without a projector in the plan
+    float* mirror;              // null without reflections in the plan
 };
 
 float* aov_or_null(Image& image, const char* name) {
@@ -58,7 +60,7 @@ TruthTargets targets(Image& image) {
     return {image.rgba.data(), image.aovs.at("depth").data.data(), image.aovs.at("normal").data.data(),
             image.aovs.at("object_id").data.data(), image.aovs.at("uv").data.data(),
             aov_or_null(image, "shadow"), aov_or_null(image, "projector_lit"),
-            aov_or_null(image, "projector_occluded")};
+            aov_or_null(image, "projector_occluded"), aov_or_null(image, "mirror")};
 }
 
 void write_sample(const TruthTargets& t, std::size_t i, const PixelSample& s) {
@@ -73,6 +75,7 @@ void write_sample(const TruthTargets& t, std::size_t i, const PixelSample& s) {
     if (t.shadow) t.shadow[i] = s.shadow;
     if (t.projector_lit) t.projector_lit[i] = s.projector_lit;
     if (t.projector_occluded) t.projector_occluded[i] = s.projector_occluded;
+    if (t.mirror) t.mirror[i] = s.mirror;
 }
 
 Image empty_truth_image(const Scene& scene, const EffectPlan& plan) {
@@ -87,6 +90,7 @@ Image empty_truth_image(const Scene& scene, const EffectPlan& plan) {
         image.add_aov("projector_lit", {"mask"}, 0.0f);
         image.add_aov("projector_occluded", {"mask"}, 0.0f);
     }
+    if (plan.reflection) image.add_aov("mirror", {"mask"}, 0.0f);
     return image;
 }
 
@@ -119,33 +123,54 @@ void projector_light(const TruthContext& context, const TracedRay& ray, const Ra
     work.projector_ns += std::chrono::duration<double, std::nano>(Clock::now() - start).count();
 }
 
+// A mirror's radiance by reflected rays (15.3's truth), tallied into `work`.
+glm::vec3 reflected_radiance(const TruthContext& context, const TracedRay& ray, const RayHit& hit,
+                             const SurfacePoint& p, PixelWork& work) {
+    Clock::time_point start = Clock::now();
+    ReflectionTally tally;
+    glm::vec3 c = mirror_radiance(context, hit, p, ray.direction, 1, work.visibility, tally);
+    work.reflection_rays += tally.rays;
+    work.shadow_rays += tally.shadow_rays;
+    work.reflection_ns += std::chrono::duration<double, std::nano>(Clock::now() - start).count();
+    return c;
+}
+
+bool is_mirror(const TruthContext& context, const SurfacePoint& p) {
+    return context.plan.reflection && context.scene.materials[std::size_t(p.material)].mirror;
+}
+
 } // namespace
 
-PixelSample background_sample(const Scene& scene) {
+PixelSample background_sample(const Scene& scene, glm::vec3 direction) {
     PixelSample s;
-    s.rgba = glm::vec4(scene.background, 0.0f);
+    s.rgba = glm::vec4(environment_radiance(scene, direction), 0.0f);
     return s;
 }
 
 PixelSample evaluate_pixel(const TruthContext& context, const TracedRay& ray, const RayHit& hit, PixelWork& work) {
-    if (!hit.hit()) return background_sample(context.scene);
+    if (!hit.hit()) return background_sample(context.scene, ray.direction);
     std::optional<RayDifferential> differential;
     if (needs_footprint(context, hit)) differential = primary_ray_differential(context.differentials, ray);
     SurfacePoint p = surface_point(context.scene, ray, hit, differential ? &*differential : nullptr);
     PixelSample s;
     std::span<const float> visibility;
-    if (context.plan.shadow) {
-        s.shadow = shadow_visibility(context, hit, p, work);
-        visibility = work.visibility;
+    if (is_mirror(context, p)) {
+        s.mirror = 1.0f;
+        s.rgba = glm::vec4(reflected_radiance(context, ray, hit, p, work), 1.0f);
+    } else {
+        if (context.plan.shadow) {
+            s.shadow = shadow_visibility(context, hit, p, work);
+            visibility = work.visibility;
+        }
+        std::array<glm::vec3, max_projectors> projected;
+        std::span<const glm::vec3> projectors;
+        if (context.plan.projector) {
+            std::span<glm::vec3> out(projected.data(), std::min(context.scene.projectors.size(), max_projectors));
+            projector_light(context, ray, hit, p, out, s, work);
+            projectors = out;
+        }
+        s.rgba = glm::vec4(shade(context.scene, p, ray.origin, visibility, projectors), 1.0f);
     }
-    std::array<glm::vec3, max_projectors> projected;
-    std::span<const glm::vec3> projectors;
-    if (context.plan.projector) {
-        std::span<glm::vec3> out(projected.data(), std::min(context.scene.projectors.size(), max_projectors));
-        projector_light(context, ray, hit, p, out, s, work);
-        projectors = out;
-    }
-    s.rgba = glm::vec4(shade(context.scene, p, ray.origin, visibility, projectors), 1.0f);
     s.depth = view_depth(context.differentials.view_axis, ray, hit.t);
     s.normal = p.normal;
     s.object_id = float(p.object_id);
@@ -154,7 +179,8 @@ PixelSample evaluate_pixel(const TruthContext& context, const TracedRay& ray, co
 }
 
 PrimaryPass render_primary_pass(const TruthContext& context, const TraceOptions& options) {
-    PrimaryPass pass{empty_truth_image(context.scene, context.plan), 0, 0, 0.0, 0, 0.0};
+    PrimaryPass pass;
+    pass.image = empty_truth_image(context.scene, context.plan);
     const Image& image = pass.image;
     TruthTargets out = targets(pass.image);
     std::vector<Tile> tiles = image_tiles(image.width, image.height, options.tile_size);
@@ -179,13 +205,17 @@ PrimaryPass render_primary_pass(const TruthContext& context, const TraceOptions&
     });
     context.embree.device().check("tracing primary and shadow rays");
     pass.hits = hits;
-    double shadow_ns = 0.0, projector_ns = 0.0, total_ns = tile_ns.combine(std::plus<double>());
+    double shadow_ns = 0.0, projector_ns = 0.0, reflection_ns = 0.0, total_ns = tile_ns.combine(std::plus<double>());
     for (const PixelWork& w : works) {
         pass.shadow_rays += w.shadow_rays, shadow_ns += w.shadow_ns;
         pass.projector_rays += w.projector_rays, projector_ns += w.projector_ns;
+        pass.reflection_rays += w.reflection_rays, reflection_ns += w.reflection_ns;
     }
-    pass.shadow_share = total_ns > 0.0 ? std::min(1.0, shadow_ns / total_ns) : 0.0;
-    pass.projector_share = total_ns > 0.0 ? std::min(1.0 - pass.shadow_share, projector_ns / total_ns) : 0.0;
+    // Each share is of the tiles' thread time; together they never exceed it.
+    auto share = [&](double ns, double taken) { return total_ns > 0.0 ? std::min(1.0 - taken, ns / total_ns) : 0.0; };
+    pass.shadow_share = share(shadow_ns, 0.0);
+    pass.projector_share = share(projector_ns, pass.shadow_share);
+    pass.reflection_share = share(reflection_ns, pass.shadow_share + pass.projector_share);
     return pass;
 }
 

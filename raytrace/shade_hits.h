@@ -44,6 +44,7 @@ struct PixelSample {
     float shadow = 0.0f;  // mask "shadow": 1 when a shadow-casting light that reaches the point is occluded
     float projector_lit = 0.0f;       // mask "projector_lit" (raytrace/projector_rays.h)
     float projector_occluded = 0.0f;  // mask "projector_occluded"
+    float mirror = 0.0f;  // mask "mirror": 1 when the primary hit is a mirror (15.3)
 };
 
 // One thread's scratch space and tallies for evaluate_pixel.
@@ -53,9 +54,13 @@ struct PixelWork {
     double shadow_ns = 0.0;         // thread time spent casting them, nanoseconds
     std::uint64_t projector_rays = 0;  // projector visibility rays cast (15.4)
     double projector_ns = 0.0;         // thread time spent on the projectors' mapping and rays, nanoseconds
+    std::uint64_t reflection_rays = 0;  // reflected rays traced from mirrors (reflection_rays.h)
+    double reflection_ns = 0.0;         // thread time spent on them (their secondary shadow rays included)
 };
 
-PixelSample background_sample(const Scene& scene);
+// What a primary ray that hits nothing sees along its `direction`: the environment (15.3) or the background
+// colour, with alpha 0.
+PixelSample background_sample(const Scene& scene, glm::vec3 direction);
 
 // The pixel whose primary ray `ray` found `hit` (background when it found nothing); with shadows in the plan,
 // shadow rays (raytrace/shadow_rays.h) give shade() its light visibility; with a projector, projector rays
@@ -66,12 +71,15 @@ PixelSample evaluate_pixel(const TruthContext& context, const TracedRay& ray, co
 // (trace_primary_tile) and its pixels evaluated right away, so no image-sized ray or hit buffer is needed.
 struct PrimaryPass {
     Image image;              // colour and AOVs (raytrace.h); AOV "shadow" when the plan has shadows,
-                              // "projector_lit" and "projector_occluded" when it has a projector
+                              // "projector_lit" and "projector_occluded" when it has a projector, "mirror"
+                              // when it has reflections
     std::uint64_t hits = 0;   // primary rays that hit a surface
     std::uint64_t shadow_rays = 0;
     double shadow_share = 0.0;  // fraction of the tiles' thread time spent casting shadow rays, in [0, 1]
     std::uint64_t projector_rays = 0;
     double projector_share = 0.0;  // the same for the projectors' mapping and visibility rays
+    std::uint64_t reflection_rays = 0;
+    double reflection_share = 0.0;  // the same for reflected rays (mirrors)
 };
 
 PrimaryPass render_primary_pass(const TruthContext& context, const TraceOptions& options);

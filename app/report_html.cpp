@@ -21,6 +21,18 @@ const std::map<std::string, std::string>& effect_explanations() {
          "from one-pixel differences over 2x2 quads on one side and from exact derivatives on the other, "
          "visible along the check edges of distant surfaces. Set <code>raster.interpolation=affine</code> and "
          "the checks of a receding plane bend: the chapter's warning about interpolating in screen space."},
+        {"normal_map",
+         "<b>Normal mapping (section 15.2).</b> The rasterizer shades a coarse mesh whose normals come from a "
+         "normal map: each texel's rgb, read without sRGB decoding, decodes to n = 2 rgb - 1 in the surface's "
+         "tangent frame (glTF's convention: x along the tangent, y along the bitangent cross(n, t) w, z along "
+         "the normal). For a height field the map is baked from the surface's exact gradient at "
+         "<code>normal_map.resolution</code> texels and quantised to <code>normal_map.bit_depth</code> bits, "
+         "and the ray tracer sees the fine displaced surface the map stands in for. The error map, strongest "
+         "in the <code>normal_mapped</code> and <code>silhouette</code> masks, shows what normal mapping "
+         "leaves out: the bumps' silhouettes stay flat, their parallax is missing (a bump's shading is drawn "
+         "where the flat surface is, not where the bump stands), and with shadows on they cast none; a coarse "
+         "or 8-bit map adds blur and banding of the shading. A normal-mapped glTF model has no finer geometry: "
+         "both renderers apply the same map, and their difference is only coverage and filtering."},
         {"shadow",
          "<b>Shadow mapping (section 15.5.2).</b> The rasterizer first renders the scene's depth from each "
          "shadow-casting light into a depth map (a perspective frustum for a spot light, a cube of six 90-degree "

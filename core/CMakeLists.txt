@@ -14,6 +14,9 @@ add_library(rt_core STATIC
   shading.cpp
   effect_plan.cpp
   camera_rays.cpp
+  tangents.cpp
+  normal_map.cpp
+  height_field.cpp
 )
 target_include_directories(rt_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rt_core

@@ -1,5 +1,7 @@
 #include "core/effect_plan.h"
 
+#include "core/normal_map.h"
+
 namespace rt {
 
 namespace {
@@ -8,6 +10,15 @@ bool uses_texture(const Scene& scene) {
     for (const Mesh& mesh : scene.meshes) {
         const Material& m = scene.materials[std::size_t(mesh.material)];
         if (m.diffuse_texture >= 0 && !mesh.uvs.empty() && !mesh.indices.empty()) return true;
+    }
+    return false;
+}
+
+// 15.2: a surface with a normal map, or a height field (its fine mesh for the truth, its baked map for the raster).
+bool uses_normal_map(const Scene& scene) {
+    for (const Mesh& mesh : scene.meshes) {
+        if (mesh.indices.empty()) continue;
+        if (mesh.use == MeshUse::truth_only || is_normal_mapped(scene, mesh)) return true;
     }
     return false;
 }
@@ -41,6 +52,7 @@ EffectPlan plan_effects(const Scene& scene) {
     EffectPlan plan;
     plan.texture = uses_texture(scene);
     plan.shadow = casts_shadows(scene);
+    plan.normal_map = uses_normal_map(scene);
     return plan;
 }
 

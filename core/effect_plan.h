@@ -17,7 +17,7 @@ struct EffectPlan {
     bool texture = false;  // some visible material samples a texture (15.1)
     bool shadow = false;   // some light casts shadows and there is geometry (15.5.2)
     // Set as their techniques land (issues 5 and 6):
-    bool normal_map = false;   // some visible surface is normal-mapped (15.2)
+    bool normal_map = false;   // some surface has a normal map or is a height field (15.2)
     bool environment = false;  // the scene has an environment map (15.3)
     bool projector = false;    // some projector lights the scene (15.4)
     bool reflection = false;   // some visible surface is a mirror (15.3 lookup / 15.5.1 reflection map)

@@ -157,6 +157,17 @@ std::vector<glm::vec3> read_vec3(const Model& m, int index, const std::string& w
     return out;
 }
 
+// TANGENT: a VEC4 of FLOAT, xyz the tangent, w = +1 or -1 the handedness (glTF 2.0, 3.7.2.1).
+std::vector<glm::vec4> read_tangents(const Model& m, int index, const std::string& where) {
+    AccessorData d = access(m, index, where);
+    if (d.components != 4 || d.component_type != TINYGLTF_COMPONENT_TYPE_FLOAT)
+        fail(where, "accessor " + std::to_string(index) + " must be a VEC4 of FLOAT (5126)");
+    std::vector<glm::vec4> out(d.count);
+    for (std::size_t i = 0; i < d.count; ++i)
+        out[i] = {component(d, i, 0), component(d, i, 1), component(d, i, 2), component(d, i, 3)};
+    return out;
+}
+
 bool is_uv_component(const AccessorData& d) {
     if (d.component_type == TINYGLTF_COMPONENT_TYPE_FLOAT) return true;
     return d.normalized && (d.component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
@@ -249,8 +260,11 @@ Mesh convert_primitive(const Model& m, int mesh_index, int prim_index, const glm
     mesh.positions = read_vec3(m, pos, where + ".attributes.POSITION");
     if (int n = attribute(p, "NORMAL"); n >= 0) mesh.normals = read_vec3(m, n, where + ".attributes.NORMAL");
     if (int t = attribute(p, "TEXCOORD_0"); t >= 0) mesh.uvs = read_uv(m, t, where + ".attributes.TEXCOORD_0");
+    if (int t = attribute(p, "TANGENT"); t >= 0 && !mesh.normals.empty())  // ignored without normals (glTF)
+        mesh.tangents = read_tangents(m, t, where + ".attributes.TANGENT");
     check_count(mesh.normals, mesh.positions.size(), where + ".attributes.NORMAL");
     check_count(mesh.uvs, mesh.positions.size(), where + ".attributes.TEXCOORD_0");
+    check_count(mesh.tangents, mesh.positions.size(), where + ".attributes.TANGENT");
     mesh.indices = triangles(vertex_order(m, p, mesh.positions.size(), where), mode);
     if (p.material >= 0) check_index(p.material, m.materials.size(), "material", where + ".material");
     mesh.material = p.material;
@@ -293,8 +307,9 @@ float image_channel(const tinygltf::Image& img, std::size_t i) {
     return float(img.image[i]) / 255.0f;
 }
 
-// A decoded glTF image (8 or 16 bits per channel) as a linear texture: colour from sRGB, alpha as is.
-Texture texture_of(const tinygltf::Image& img, const std::string& name, const std::string& where) {
+// A decoded glTF image (8 or 16 bits per channel) as a linear texture: colour from sRGB (srgb) or as stored
+// (data: normal maps), alpha as is.
+Texture texture_of(const tinygltf::Image& img, const std::string& name, bool srgb, const std::string& where) {
     std::size_t n = std::size_t(img.width) * std::size_t(img.height), comps = std::size_t(img.component);
     if (img.width <= 0 || img.height <= 0 || (img.bits != 8 && img.bits != 16) || comps < 1 || comps > 4 ||
         img.image.size() < n * comps * std::size_t(img.bits / 8))
@@ -304,7 +319,8 @@ Texture texture_of(const tinygltf::Image& img, const std::string& name, const st
         auto c = [&](std::size_t k) { return image_channel(img, i * comps + std::min(k, comps - 1)); };
         bool grey = comps <= 2;
         float a = (comps == 2 || comps == 4) ? c(comps - 1) : 1.0f;
-        out.rgba[i] = glm::vec4(srgb_to_linear(c(0)), srgb_to_linear(c(grey ? 0 : 1)), srgb_to_linear(c(grey ? 0 : 2)), a);
+        auto decode = [&](float x) { return srgb ? srgb_to_linear(x) : x; };
+        out.rgba[i] = glm::vec4(decode(c(0)), decode(c(grey ? 0 : 1)), decode(c(grey ? 0 : 2)), a);
     }
     return make_texture(name, out);
 }
@@ -315,21 +331,21 @@ std::string image_name(const tinygltf::Image& img, int index) {
     return "image_" + std::to_string(index);
 }
 
-// glTF image index -> index into GltfAsset::textures, filled as base colour textures are met.
-using ImageTable = std::map<int, int>;
+// (glTF image index, decoded from sRGB) -> index into GltfAsset::textures, filled as textures are met.
+using ImageTable = std::map<std::pair<int, bool>, int>;
 
 int texture_for(const Model& m, int texture_index, GltfAsset& asset, ImageTable& images, Sampler& sampler,
-                const std::string& where) {
+                const std::string& where, bool srgb = true) {
     check_index(texture_index, m.textures.size(), "texture", where);
     const tinygltf::Texture& t = m.textures[std::size_t(texture_index)];
     std::string tex_where = key("textures", texture_index);
     sampler = sampler_of(m, t.sampler, tex_where + ".sampler");
     if (t.source < 0) fail(tex_where + ".source", "the texture has no image");
     check_index(t.source, m.images.size(), "image", tex_where + ".source");
-    auto [it, added] = images.emplace(t.source, int(asset.textures.size()));
+    auto [it, added] = images.emplace(std::make_pair(t.source, srgb), int(asset.textures.size()));
     if (added) {
         const tinygltf::Image& img = m.images[std::size_t(t.source)];
-        asset.textures.push_back(texture_of(img, image_name(img, t.source), key("images", t.source)));
+        asset.textures.push_back(texture_of(img, image_name(img, t.source), srgb, key("images", t.source)));
     }
     return it->second;
 }
@@ -346,6 +362,10 @@ Material convert_material(const Model& m, int index, GltfAsset& asset, ImageTabl
     int tex = g.pbrMetallicRoughness.baseColorTexture.index;
     if (tex >= 0)
         mat.diffuse_texture = texture_for(m, tex, asset, images, mat.sampler, where + ".pbrMetallicRoughness.baseColorTexture");
+    if (int n = g.normalTexture.index; n >= 0) {  // 15.2: a tangent-space normal map, read as stored
+        mat.normal_texture = texture_for(m, n, asset, images, mat.normal_sampler, where + ".normalTexture", false);
+        mat.normal_scale = float(g.normalTexture.scale);
+    }
     return mat;
 }
 

@@ -4,8 +4,10 @@
 // and fans are converted; points and lines are rejected), POSITION, NORMAL (flat normals when absent, as glTF
 // asks), TEXCOORD_0; materials' pbrMetallicRoughness.baseColorFactor (rgb, linear) -> diffuse,
 // baseColorTexture -> diffuse_texture (8/16-bit images decoded from sRGB), its sampler's wrapS/wrapT/minFilter
-// -> Sampler, doubleSided; the first perspective camera met walking the scene; KHR_lights_punctual lights.
-// Everything else (PBR metal/roughness, normal maps, skins, morph targets, animations) is ignored for now.
+// -> Sampler, doubleSided; normalTexture (read as stored, no sRGB decoding) with its sampler and scale ->
+// normal_texture (15.2), TANGENT (ignored without NORMAL, as glTF asks); the first perspective camera met
+// walking the scene; KHR_lights_punctual lights. Everything else (PBR metal/roughness, occlusion, skins, morph
+// targets, animations, TEXCOORD_1) is ignored for now.
 // Accessors are checked to lie within their buffer views and buffers, indices within the vertex count; any
 // problem throws InputError naming the glTF file, the glTF key path ("meshes.0.primitives.0.indices") and,
 // for .gltf files, the line.
@@ -37,7 +39,7 @@ struct GltfAsset {
     std::string path;
     std::vector<Mesh> meshes;          // one per primitive; Mesh::material indexes `materials`, -1 for none
     std::vector<Material> materials;   // Material::diffuse_texture indexes `textures`
-    std::vector<Texture> textures;     // one per glTF image used as a base colour texture
+    std::vector<Texture> textures;     // one per glTF image used as a base colour or (as stored) normal texture
     std::vector<Light> lights;         // one per node carrying a KHR_lights_punctual light
     std::optional<GltfCamera> camera;  // the first perspective camera in depth-first node order
 };

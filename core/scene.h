@@ -12,7 +12,9 @@
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec2.hpp>
+#include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
@@ -32,6 +34,8 @@ struct Camera {
     int height = 512;
 };
 
+enum class NormalSpace { tangent, object };  // the frame a normal map's vectors are given in (15.2)
+
 // Chapter 14's material: diffuse k_d (times the texture, when there is one), Blinn-Phong specular k_s with
 // exponent `shininess`, ambient = ambient_light * k_d. Colours are linear RGB.
 struct Material {
@@ -46,20 +50,51 @@ struct Material {
     // reflect(-v, n) (eq. 14.1); the raster side looks it up in a cube map, the truth traces the ray.
     bool mirror = false;
     glm::vec3 reflectance{1.0f};
-    // Later issues add: normal_texture (15.2).
+    // Normal mapping (15.2, glTF 2.0 material.normalTexture): the texel's rgb, read as stored (no sRGB
+    // decoding), decodes to n = 2 rgb - 1; its x and y are multiplied by normal_scale and n is renormalised.
+    //   tangent: n is in the tangent frame (T, B, N) of the surface, T = Mesh::tangents.xyz,
+    //            B = cross(N, T) * tangents.w, N the interpolated normal (core/normal_map.h);
+    //   object:  n is in the object space of the mesh (Mesh::object_normal_matrix takes it to world space).
+    int normal_texture = -1;      // index into Scene::textures, -1 for none
+    Sampler normal_sampler;       // how normal_texture is filtered and wrapped
+    float normal_scale = 1.0f;    // glTF normalTexture.scale
+    NormalSpace normal_space = NormalSpace::tangent;
 };
 
-// A triangle mesh in world space. normals and uvs are per vertex (same size as positions) or empty.
+// Which renderer sees a mesh. A height field (15.2, docs/scene-format.md) becomes two meshes: the fine displaced
+// surface the normal map stands in for (truth_only: primary rays and shadow rays see it) and the coarse flat
+// mesh with the normal map baked from it (raster_only: the main pass and the shadow maps see it). Everything
+// else is `both`. Keeping this a plain field, filtered where each renderer gathers its geometry (raster
+// assembly, the Embree scene), leaves Scene plain data and both renderers reading the same Scene.
+enum class MeshUse { both, raster_only, truth_only };
+
+// A triangle mesh in world space. normals, uvs and tangents are per vertex (same size as positions) or empty.
 struct Mesh {
     std::string name;
     std::vector<glm::vec3> positions;
     std::vector<glm::vec3> normals;   // unit length, world space
     std::vector<glm::vec2> uvs;       // texture space of texture.h (v = 0 at the image's top row)
+    // glTF TANGENT: xyz the unit world-space direction of increasing u (dP/du made orthogonal to the normal),
+    // w = +1 or -1 the handedness: bitangent = cross(normal, xyz) * w points along -dP/dv (towards v = 0,
+    // the image's "up", glTF's green channel). Supplied by glTF or generated (core/tangents.h).
+    std::vector<glm::vec4> tangents;
     std::vector<std::uint32_t> indices;  // 3 per triangle, counter-clockwise seen from the front
     int material = 0;                 // index into Scene::materials
     int object_id = 0;                // the scene object this mesh came from (AOV "object_id")
     bool casts_shadows = true;        // false: invisible to shadow maps and shadow rays (glTF alpha-blended
                                       // surfaces, e.g. a light's gizmo around the light itself)
+    MeshUse use = MeshUse::both;
+    glm::mat3 object_normal_matrix{1.0f};  // object-space normals to world space (object-space normal maps)
+};
+
+// What building renderer-specific geometry cost at load time (15.2 height fields): each renderer reports its
+// share as a pass and a counter (raster: "normal_map_bake", normal_map.baked_texels; truth: "fine_mesh",
+// triangles.fine_mesh). Zero when the scene has no height field.
+struct GeometryBuild {
+    double normal_map_bake_ms = 0.0;
+    std::uint64_t baked_texels = 0;
+    double fine_mesh_ms = 0.0;
+    std::uint64_t fine_mesh_triangles = 0;
 };
 
 
@@ -134,6 +169,7 @@ struct Scene {
     glm::vec3 ambient{0.05f};     // ambient light, linear RGB
     glm::vec3 background{0.0f};  // colour of pixels that hit nothing, when there is no environment
     Environment environment;     // 15.3: an environment at infinity, or none (environment.present())
+    GeometryBuild built;         // 15.2: cost of the height fields' fine meshes and baked normal maps
     RasterParams raster;
     TruthParams truth;
     CompareParams compare;
@@ -148,7 +184,8 @@ inline glm::mat4 view_projection(const Camera& c) { return projection_matrix(c) 
 std::size_t triangle_count(const Scene& s);
 
 // What a light's shadow map or shadow rays see: the scene's meshes that cast shadows (Mesh::casts_shadows),
-// the others emptied of triangles, with the materials; no textures, lights or resolved document.
+// the others emptied of triangles, with the materials; no textures, lights or resolved document. Mesh::use is
+// kept, so shadow maps see the raster's coarse meshes and shadow rays the truth's fine ones.
 bool all_meshes_cast_shadows(const Scene& s);
 Scene shadow_casters(const Scene& s);
 

@@ -1,9 +1,13 @@
 #include "core/scene_json.h"
 
 #include "core/error.h"
+#include "core/height_field.h"
 #include "core/image_io.h"
 #include "core/scene_schema.h"
 #include "core/shapes.h"
+#include "core/tangents.h"
+
+#include <chrono>
 
 namespace rt {
 
@@ -35,7 +39,8 @@ std::string file_path(const SceneSource& source, const json& file) {
 
 Texture image_texture(const json& t, const std::string& where, const SceneSource& source) {
     try {
-        return make_texture(t["name"].get<std::string>(), read_image(file_path(source, t["file"]), Decode::linear));
+        Decode decode = t["color_space"] == "data" ? Decode::as_stored : Decode::linear;  // data: normal maps
+        return make_texture(t["name"].get<std::string>(), read_image(file_path(source, t["file"]), decode));
     } catch (const InputError& e) {
         throw KeyError(where + ".file", e.what());
     }
@@ -74,6 +79,10 @@ Material material_of(const json& m, const json& textures) {
     mat.specular = vec3_of(m["specular"]);
     mat.shininess = m["shininess"].get<float>();
     mat.double_sided = m["double_sided"].get<bool>();
+    mat.normal_texture = m["normal_texture"].is_null() ? -1 : index_of_name(textures, m["normal_texture"]);
+    mat.normal_sampler = mat.sampler;
+    mat.normal_scale = m["normal_scale"].get<float>();
+    mat.normal_space = m["normal_space"] == "object" ? NormalSpace::object : NormalSpace::tangent;
     return mat;
 }
 
@@ -113,6 +122,7 @@ int add_gltf_materials(Scene& scene, const GltfAsset& asset, const std::string& 
     for (Material m : asset.materials) {
         m.name = object_name + "/" + m.name;
         if (m.diffuse_texture >= 0) m.diffuse_texture += texture_base;
+        if (m.normal_texture >= 0) m.normal_texture += texture_base;
         scene.materials.push_back(m);
     }
     return material_base;
@@ -131,12 +141,68 @@ void add_gltf_object(Scene& scene, const json& o, int id, int override_material,
     }
 }
 
+HeightFieldParams height_field_of(const json& o) {
+    HeightFieldParams p;
+    p.size = vec2_of(o["size"]);
+    p.subdivisions = o["subdivisions"].get<int>();
+    p.pattern = o["pattern"] == "sinusoid" ? HeightPattern::sinusoid : HeightPattern::bumps;
+    p.amplitude = o["amplitude"].get<float>();
+    p.frequency = o["frequency"].get<float>();
+    p.fine_subdivisions = o["fine_subdivisions"].get<int>();
+    p.map_resolution = o["normal_map"]["resolution"].get<int>();
+    p.bit_depth = o["normal_map"]["bit_depth"].get<int>();
+    return p;
+}
+
+double ms_since(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+// The coarse flat mesh's material: the object's, with the baked map as its tangent-space normal texture.
+int baked_material(Scene& scene, int material, int texture, const json& o) {
+    Material m = scene.materials[std::size_t(material)];
+    m.name = o["name"].get<std::string>() + "/normal_mapped";
+    m.normal_texture = texture;
+    m.normal_sampler = Sampler{filter_of(o["normal_map"]["filter"]), Wrap::clamp, Wrap::clamp};
+    m.normal_scale = 1.0f;
+    m.normal_space = NormalSpace::tangent;
+    scene.materials.push_back(m);
+    return int(scene.materials.size() - 1);
+}
+
+// A height field (15.2): the fine displaced mesh for the truth, the coarse mesh with the baked normal map for
+// the raster (core/height_field.h); both timed into scene.built.
+void add_height_field(Scene& scene, const json& o, int id, int material) {
+    HeightFieldParams p = height_field_of(o);
+    glm::mat4 matrix = matrix_of(o);
+    auto start = std::chrono::steady_clock::now();
+    Mesh fine = make_fine_mesh(p);
+    transform_mesh(fine, matrix);
+    fine.name = o["name"].get<std::string>() + "/fine";
+    fine.material = material, fine.object_id = id, fine.use = MeshUse::truth_only;
+    scene.built.fine_mesh_triangles += fine.indices.size() / 3;
+    scene.meshes.push_back(std::move(fine));
+    scene.built.fine_mesh_ms += ms_since(start);
+    start = std::chrono::steady_clock::now();
+    scene.textures.push_back(bake_normal_map(p, o["name"].get<std::string>() + "/normal_map"));
+    Mesh coarse = make_plane(p.size, glm::vec2(1.0f), p.subdivisions);
+    coarse.tangents.assign(coarse.positions.size(), glm::vec4(1.0f, 0.0f, 0.0f, 1.0f));  // T = +x, B = -z (see height_field.h)
+    transform_mesh(coarse, matrix);
+    coarse.name = o["name"].get<std::string>() + "/coarse";
+    coarse.material = baked_material(scene, material, int(scene.textures.size() - 1), o);
+    coarse.object_id = id, coarse.use = MeshUse::raster_only;
+    scene.meshes.push_back(std::move(coarse));
+    scene.built.baked_texels += std::uint64_t(p.map_resolution) * std::uint64_t(p.map_resolution);
+    scene.built.normal_map_bake_ms += ms_since(start);
+}
+
 void add_object(Scene& scene, const json& doc, std::size_t i, SceneSource& source) {
     const json& o = doc["objects"][i];
     int id = int(i);
     scene.object_names.push_back(o["name"].get<std::string>());
     int material = o["material"].is_null() ? -1 : index_of_name(doc["materials"], o["material"]);
     if (o["type"] == "gltf") return add_gltf_object(scene, o, id, material, source);
+    if (o["type"] == "height_field") return add_height_field(scene, o, id, material >= 0 ? material : default_material(scene));
     Mesh mesh = builtin_mesh(o);
     mesh.name = o["name"].get<std::string>();
     transform_mesh(mesh, matrix_of(o));
@@ -206,6 +272,7 @@ Scene build_scene(const nlohmann::json& doc, SceneSource& source) {
     for (const json& m : doc["materials"]) scene.materials.push_back(material_of(m, doc["textures"]));
     for (std::size_t i = 0; i < doc["objects"].size(); ++i) add_object(scene, doc, i, source);
     for (const json& l : doc["lights"]) scene.lights.push_back(light_of(l));
+    generate_missing_tangents(scene);  // 15.2: tangent-space normal maps on meshes without TANGENT
     read_params(scene, doc);
     return scene;
 }

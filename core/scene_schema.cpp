@@ -312,7 +312,7 @@ TypedList texture_list() {
         {"checkerboard",
          {opt("resolution", 512, integer(closed(1, 16384))), opt("checks", 8, integer(closed(1, 16384))),
           opt("color_a", {0.9, 0.9, 0.9}, color()), opt("color_b", {0.1, 0.1, 0.1}, color())}},
-        {"image", {req("file", file_name())}},
+        {"image", {req("file", file_name()), opt("color_space", "srgb", one_of({"srgb", "data"}))}},
     };
     t.cross["checkerboard"] = [](const json& v, const std::string& path) {
         if (number_at(v, "checks") > number_at(v, "resolution"))
@@ -332,7 +332,24 @@ Fields material_fields() {
         opt("specular", {0.0, 0.0, 0.0}, color()),
         opt("shininess", 32.0, real(non_negative)),
         opt("double_sided", true, flag()),
+        opt("normal_texture", nullptr, optional_name()),
+        opt("normal_scale", 1.0, real(any_number)),
+        opt("normal_space", "tangent", one_of({"tangent", "object"})),
     };
+}
+
+// A height field's baked normal map (15.2): what the raster side gets instead of the fine mesh.
+Fields normal_map_fields() {
+    return {
+        opt("resolution", 256, integer(closed(1, 8192))),
+        opt("bit_depth", 8, integer(closed(8, 16))),
+        opt("filter", "bilinear", one_of({"trilinear", "bilinear", "nearest"})),
+    };
+}
+
+void check_bit_depth(const json& v, const std::string& path) {
+    long long b = v["normal_map"]["bit_depth"].get<long long>();
+    if (b != 8 && b != 16) fail(join(path, "normal_map.bit_depth"), "must be 8 or 16, got " + std::to_string(b));
 }
 
 TypedList object_list() {
@@ -354,7 +371,13 @@ TypedList object_list() {
         {"sphere", {opt("radius", 1.0, real(positive)), opt("segments", 64, integer(closed(3, 4096))),
                     opt("rings", 32, integer(closed(2, 4096))), uv_scale}},
         {"gltf", {req("file", file_name())}},
+        {"height_field", {opt("size", {4.0, 4.0}, positive_vec(2)), opt("subdivisions", 1, integer(closed(1, 1024))),
+                          opt("pattern", "bumps", one_of({"bumps", "sinusoid"})),
+                          opt("amplitude", 0.1, real(non_negative)), opt("frequency", 4.0, real(positive)),
+                          opt("fine_subdivisions", 256, integer(closed(1, 4096))),
+                          opt("normal_map", json::object(), section(normal_map_fields(), "a height field's normal map"))}},
     };
+    t.cross["height_field"] = check_bit_depth;
     return t;
 }
 
@@ -459,9 +482,12 @@ void check_reference(const json& v, const std::vector<std::string>& names, const
 void check_references(const json& doc) {
     std::vector<std::string> textures = unique_names(doc, "textures");
     std::vector<std::string> materials = unique_names(doc, "materials");
-    for (std::size_t i = 0; i < doc["materials"].size(); ++i)
+    for (std::size_t i = 0; i < doc["materials"].size(); ++i) {
         check_reference(doc["materials"][i]["diffuse_texture"], textures, "texture",
                         "materials." + std::to_string(i) + ".diffuse_texture");
+        check_reference(doc["materials"][i]["normal_texture"], textures, "texture",
+                        "materials." + std::to_string(i) + ".normal_texture");
+    }
     for (std::size_t i = 0; i < doc["objects"].size(); ++i)
         check_reference(doc["objects"][i]["material"], materials, "material",
                         "objects." + std::to_string(i) + ".material");

@@ -109,6 +109,15 @@ void transform_mesh(Mesh& mesh, const glm::mat4& m) {
         float len = glm::length(t);
         n = len > 0.0f ? t / len : n;
     }
+    // Tangents are directions along the surface: they transform with m itself. A mirror reverses the frame's
+    // handedness, so w flips and bitangent = cross(n, t) * w still points along the transformed -dP/dv.
+    float handedness = glm::determinant(linear) < 0.0f ? -1.0f : 1.0f;
+    for (glm::vec4& t : mesh.tangents) {
+        glm::vec3 d = linear * glm::vec3(t);
+        float len = glm::length(d);
+        t = glm::vec4(len > 0.0f ? d / len : glm::vec3(t), t.w * handedness);
+    }
+    mesh.object_normal_matrix = normal_matrix * mesh.object_normal_matrix;
     if (glm::determinant(linear) < 0.0f)
         for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) std::swap(mesh.indices[i + 1], mesh.indices[i + 2]);
 }
@@ -116,6 +125,8 @@ void transform_mesh(Mesh& mesh, const glm::mat4& m) {
 void make_flat_normals(Mesh& mesh) {
     Mesh flat;
     flat.name = mesh.name, flat.material = mesh.material, flat.object_id = mesh.object_id;
+    flat.casts_shadows = mesh.casts_shadows, flat.use = mesh.use, flat.object_normal_matrix = mesh.object_normal_matrix;
+    // Tangents are dropped: glTF 2.0 says supplied tangents are ignored when normals are absent.
     for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
         glm::vec3 p[3];
         for (int k = 0; k < 3; ++k) p[k] = mesh.positions[mesh.indices[i + std::size_t(k)]];

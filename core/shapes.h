@@ -33,9 +33,10 @@ Mesh make_sphere(float radius, int segments, int rings, glm::vec2 uv_scale);
 // Object to world: scale, then rotate about x, then y, then z (degrees, right-handed), then translate.
 glm::mat4 object_matrix(glm::vec3 translate, glm::vec3 rotate_deg, glm::vec3 scale);
 
-// Transforms positions by m and normals by the inverse transpose of its upper 3x3 (renormalised); when m
-// mirrors (negative determinant) the triangles' winding is reversed so that they stay counter-clockwise
-// seen from the front.
+// Transforms positions by m, normals by the inverse transpose of its upper 3x3 (renormalised), tangents by
+// the upper 3x3 (renormalised; w flipped when m mirrors, keeping the bitangent's meaning) and accumulates the
+// normal matrix into object_normal_matrix; when m mirrors (negative determinant) the triangles' winding is
+// reversed so that they stay counter-clockwise seen from the front.
 void transform_mesh(Mesh& mesh, const glm::mat4& m);
 
 // Gives a mesh without normals flat ones: each triangle gets its own three vertices with its face normal

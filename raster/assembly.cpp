@@ -24,6 +24,7 @@ std::vector<ChunkRange> make_chunks(const Scene& scene) {
     for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
         std::size_t n = scene.meshes[m].indices.size() / 3;
         RT_CHECK(n < piece_flag && scene.meshes[m].positions.size() < clipped_flag);
+        if (scene.meshes[m].use == MeshUse::truth_only) continue;  // a height field's fine mesh (15.2)
         for (std::size_t first = 0; first < n; first += chunk_triangles)
             chunks.push_back({int(m), first, std::min(n, first + chunk_triangles)});
     }

@@ -2,7 +2,7 @@
 // clipping of the rest, and setup. The result lists the triangles to rasterize in scene order, in the fixed
 // chunks they were assembled in. A whole (unclipped) triangle is kept as its index only and set up again where
 // it is needed, from the vertex stage's window positions (bit-identical every time); only the pieces of
-// clipped triangles are stored set up. At a million triangles, fresh memory is the main cost, so this matters.
+// clipped triangles are stored set up. Meshes for the truth only (Mesh::use) are left out. At a million triangles, fresh memory is the main cost, so this matters.
 #pragma once
 
 #include "core/scene.h"

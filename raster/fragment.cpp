@@ -1,5 +1,6 @@
 #include "raster/fragment.h"
 
+#include "core/normal_map.h"
 #include "raster/interpolate.h"
 
 #include <glm/geometric.hpp>
@@ -27,13 +28,15 @@ glm::vec3 face_normal(const ShadeContext& ctx, const TriangleRef& t, glm::vec3 p
     return normalize_or(front ? -n : n, front ? towards_eye : -towards_eye);
 }
 
-// Interpolated normal, normalised (the face normal for meshes without normals), facing the viewer when the
-// material is double-sided.
-glm::vec3 shading_normal(const ShadeContext& ctx, const TriangleRef& t, glm::vec3 interpolated, glm::vec3 position) {
+// Interpolated normal, normalised (the face normal for meshes without normals), normal-mapped (15.2) when
+// the material has a normal map, and facing the viewer when the material is double-sided: a back face flips
+// its whole frame, i.e. the mapped normal, as glTF viewers do.
+glm::vec3 shading_normal(const ShadeContext& ctx, const TriangleRef& t, const Varyings& v, const UvDerivatives& duv) {
     const Mesh& mesh = ctx.scene.meshes[std::size_t(t.tri.mesh)];
-    glm::vec3 n = normalize_or(interpolated, face_normal(ctx, t, position));
+    glm::vec3 n = normalize_or(v.normal, face_normal(ctx, t, v.world));
+    glm::vec3 mapped = mapped_normal(ctx.scene, mesh, {n, v.tangent, v.uv, duv.dx, duv.dy});
     bool double_sided = ctx.scene.materials[std::size_t(mesh.material)].double_sided;
-    return double_sided ? face_forward(n, position, ctx.view.eye) : n;
+    return double_sided && glm::dot(n, ctx.view.eye - v.world) < 0.0f ? -mapped : mapped;
 }
 
 void write(const OutputChannels& out, std::size_t i, const Fragment& f, glm::vec3 colour) {
@@ -98,7 +101,7 @@ Fragment make_fragment(const ShadeContext& ctx, TriangleId id, const TriangleRef
     Fragment f;
     f.x = x, f.y = y;
     f.point.position = v.world;
-    f.point.normal = shading_normal(ctx, t, v.normal, v.world);
+    f.point.normal = shading_normal(ctx, t, v, duv);
     f.point.uv = v.uv;
     f.point.duv_dx = duv.dx;
     f.point.duv_dy = duv.dy;

@@ -69,7 +69,8 @@ Varyings interpolate(const TriangleRef& t, glm::dvec3 w) {
     const ClipVertex& a = t.corner[0];
     const ClipVertex& b = t.corner[1];
     const ClipVertex& c = t.corner[2];
-    return {blend(a.world, b.world, c.world, w), blend(a.normal, b.normal, c.normal, w), blend(a.uv, b.uv, c.uv, w)};
+    return {blend(a.world, b.world, c.world, w), blend(a.normal, b.normal, c.normal, w), blend(a.uv, b.uv, c.uv, w),
+            blend(a.tangent, b.tangent, c.tangent, w)};
 }
 
 glm::dvec2 uv_at(const TriangleRef& t, int x, int y, const PixelGrid& grid, Interpolation mode) {

@@ -45,6 +45,7 @@ struct Varyings {
     glm::vec3 world{0.0f};
     glm::vec3 normal{0.0f};  // not normalised
     glm::vec2 uv{0.0f};
+    glm::vec4 tangent{0.0f};  // not normalised (15.2)
 };
 
 Varyings interpolate(const TriangleRef& t, glm::dvec3 weights);

@@ -56,6 +56,9 @@ void add_shadow_map_images(const Scene& scene, const raster::ShadowMaps& maps, R
 RenderResult render_raster(const Scene& scene, const EffectPlan& plan) {
     Clock::time_point start = Clock::now();
     RenderResult result;
+    // 15.2: the height fields' normal maps were baked at load time (Scene::built); their cost is the raster's.
+    if (scene.built.baked_texels > 0) result.passes.push_back({"normal_map_bake", scene.built.normal_map_bake_ms});
+    if (plan.normal_map) result.counters["normal_map.baked_texels"] = scene.built.baked_texels;
     raster::ShadowMaps maps = shadow_passes(scene, plan, result);
     raster::FragmentHooks hooks = hooks_for(scene, plan, maps);
     raster::PassCounts counts;
@@ -64,7 +67,7 @@ RenderResult render_raster(const Scene& scene, const EffectPlan& plan) {
     result.passes.push_back({"main", ms_since(main_start)});
     result.counters["passes.main"] = 1;
     add_counters(result.counters, counts);
-    result.total_ms = ms_since(start);
+    result.total_ms = ms_since(start) + scene.built.normal_map_bake_ms;
     add_shadow_map_images(scene, maps, result);
     return result;
 }

@@ -17,6 +17,7 @@ void check_mesh(const Scene& scene, const Mesh& mesh) {
     RT_CHECK(mesh.indices.size() % 3 == 0);
     RT_CHECK(mesh.normals.empty() || mesh.normals.size() == mesh.positions.size());
     RT_CHECK(mesh.uvs.empty() || mesh.uvs.size() == mesh.positions.size());
+    RT_CHECK(mesh.tangents.empty() || mesh.tangents.size() == mesh.positions.size());
     if (!mesh.indices.empty())
         RT_CHECK(*std::max_element(mesh.indices.begin(), mesh.indices.end()) < mesh.positions.size());
 }
@@ -48,7 +49,7 @@ void transform_mesh(const Mesh& mesh, const glm::mat4& vp, int width, int height
 
 ClipVertex lerp(const ClipVertex& a, const ClipVertex& b, float t) {
     return {a.clip + t * (b.clip - a.clip), a.world + t * (b.world - a.world),
-            a.normal + t * (b.normal - a.normal), a.uv + t * (b.uv - a.uv)};
+            a.normal + t * (b.normal - a.normal), a.uv + t * (b.uv - a.uv), a.tangent + t * (b.tangent - a.tangent)};
 }
 
 ClipVertex mesh_vertex(const Mesh& mesh, std::uint32_t i, const glm::vec4& clip) {
@@ -57,6 +58,7 @@ ClipVertex mesh_vertex(const Mesh& mesh, std::uint32_t i, const glm::vec4& clip)
     v.world = mesh.positions[i];
     if (!mesh.normals.empty()) v.normal = mesh.normals[i];
     if (!mesh.uvs.empty()) v.uv = mesh.uvs[i];
+    if (!mesh.tangents.empty()) v.tangent = mesh.tangents[i];
     return v;
 }
 
@@ -73,7 +75,7 @@ TransformedVertices transform_vertices(const Scene& scene, const glm::mat4& view
     out.outcode.resize(total);
     out.window.resize(total);
     for (std::size_t m = 0; m < scene.meshes.size(); ++m)
-        transform_mesh(scene.meshes[m], view_projection, width, height, out, out.mesh_base[m]);
+        if (scene.meshes[m].use != MeshUse::truth_only) transform_mesh(scene.meshes[m], view_projection, width, height, out, out.mesh_base[m]);
     return out;
 }
 

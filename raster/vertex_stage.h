@@ -22,6 +22,7 @@ struct ClipVertex {
     glm::vec3 world{0.0f};   // world-space position
     glm::vec3 normal{0.0f};  // world-space normal, not normalised; zero when the mesh has no normals
     glm::vec2 uv{0.0f};      // texture space (core/texture.h)
+    glm::vec4 tangent{0.0f}; // world-space tangent and handedness (15.2); zero when the mesh has none
 };
 
 // Linear interpolation of every component: a + t (b - a).
@@ -44,7 +45,8 @@ struct TransformedVertices {
 };
 
 // Runs the vertex stage over the scene for an image of width x height pixels (in parallel; the result does not
-// depend on the thread count).
+// depend on the thread count). Meshes for the truth only (MeshUse::truth_only) keep their slots but are not
+// transformed: assembly never reads them.
 TransformedVertices transform_vertices(const Scene& scene, const glm::mat4& view_projection, int width, int height);
 
 } // namespace rt::raster

@@ -67,7 +67,7 @@ struct BvhOptions {
 
 // The committed Embree scene of a Scene's meshes. Vertex and index data are copied into Embree-owned buffers
 // (Embree reads vertices with 16-byte loads and needs padding a std::vector<glm::vec3> does not have).
-// Meshes without triangles are not attached; their geomIDs stay unused.
+// Meshes without triangles and meshes for the raster only (Mesh::use) are not attached; their geomIDs stay unused.
 class EmbreeScene {
 public:
     explicit EmbreeScene(const Scene& scene, const BvhOptions& options = {});

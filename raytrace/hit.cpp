@@ -1,6 +1,7 @@
 #include "raytrace/hit.h"
 
 #include "core/error.h"
+#include "core/normal_map.h"
 
 #include <glm/geometric.hpp>
 
@@ -15,6 +16,10 @@ glm::dvec3 weights(float u, float v) {
 
 glm::dvec3 interpolate(const std::vector<glm::vec3>& a, const HitTriangle& tri, glm::dvec3 w) {
     return w[0] * glm::dvec3(a[tri.vertex[0]]) + w[1] * glm::dvec3(a[tri.vertex[1]]) + w[2] * glm::dvec3(a[tri.vertex[2]]);
+}
+
+glm::dvec4 interpolate(const std::vector<glm::vec4>& a, const HitTriangle& tri, glm::dvec3 w) {
+    return w[0] * glm::dvec4(a[tri.vertex[0]]) + w[1] * glm::dvec4(a[tri.vertex[1]]) + w[2] * glm::dvec4(a[tri.vertex[2]]);
 }
 
 glm::dvec2 interpolate(const std::vector<glm::vec2>& a, const HitTriangle& tri, glm::dvec3 w) {
@@ -59,6 +64,11 @@ glm::vec2 interpolate_uv(const HitTriangle& tri, float u, float v) {
     return glm::vec2(interpolate(tri.mesh->uvs, tri, weights(u, v)));
 }
 
+glm::vec4 interpolate_tangent(const HitTriangle& tri, float u, float v) {
+    if (tri.mesh->tangents.empty()) return glm::vec4(0.0f);
+    return glm::vec4(interpolate(tri.mesh->tangents, tri, weights(u, v)));
+}
+
 UvDerivatives uv_derivatives(const HitTriangle& tri, const SurfaceDifferential& dP) {
     if (tri.mesh->uvs.empty()) return {};
     glm::dvec3 e1 = tri.p[1] - tri.p[0], e2 = tri.p[2] - tri.p[0];
@@ -73,14 +83,16 @@ SurfacePoint surface_point(const Scene& scene, const TracedRay& ray, const RayHi
     SurfacePoint p;
     glm::dvec3 position = glm::dvec3(ray.origin) + double(hit.t) * glm::dvec3(ray.direction);
     p.position = glm::vec3(position);
-    p.normal = interpolate_normal(tri, hit.u, hit.v);
-    if (material.double_sided) p.normal = face_forward(p.normal, p.position, ray.origin);
+    glm::vec3 n = interpolate_normal(tri, hit.u, hit.v);
     p.uv = interpolate_uv(tri, hit.u, hit.v);
     if (differential) {
         UvDerivatives d = uv_derivatives(tri, transfer_to_plane(*differential, tri.p[0], geometric_normal(tri)));
         p.duv_dx = d.duv_dx;
         p.duv_dy = d.duv_dy;
     }
+    // 15.2: the normal map, as the raster applies it (core/normal_map.h); a back face flips the mapped normal.
+    glm::vec3 mapped = mapped_normal(scene, *tri.mesh, {n, interpolate_tangent(tri, hit.u, hit.v), p.uv, p.duv_dx, p.duv_dy});
+    p.normal = material.double_sided && glm::dot(n, ray.origin - p.position) < 0.0f ? -mapped : mapped;
     p.material = tri.mesh->material;
     p.object_id = tri.mesh->object_id;
     return p;

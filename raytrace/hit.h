@@ -31,6 +31,9 @@ glm::dvec3 geometric_normal(const HitTriangle& tri);
 // (or the interpolated normal vanishes). Not yet turned towards the viewer.
 glm::vec3 interpolate_normal(const HitTriangle& tri, float u, float v);
 
+// Interpolated tangent (xyz not normalised, w interpolated; 15.2); 0 where the mesh has no tangents.
+glm::vec4 interpolate_tangent(const HitTriangle& tri, float u, float v);
+
 // Interpolated uv (texture space of core/texture.h); 0 where the mesh has no uvs.
 glm::vec2 interpolate_uv(const HitTriangle& tri, float u, float v);
 
@@ -43,7 +46,8 @@ struct UvDerivatives {
 UvDerivatives uv_derivatives(const HitTriangle& tri, const SurfaceDifferential& dP);
 
 // The surface point of a primary hit: position = origin + t direction of the traced ray (in double), the
-// interpolated normal (turned towards the eye for double-sided materials), uv, material and object id, and,
+// interpolated normal, normal-mapped when the material has a normal map (core/normal_map.h), turned towards
+// the eye for double-sided materials, uv, material and object id, and,
 // when `differential` is not null, the footprint duv_dx, duv_dy (else 0: lod 0).
 SurfacePoint surface_point(const Scene& scene, const TracedRay& ray, const RayHit& hit,
                            const RayDifferential* differential);

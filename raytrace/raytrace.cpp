@@ -56,6 +56,9 @@ RenderResult render_truth(const Scene& scene, const EffectPlan& plan) {
     Clock::time_point start = Clock::now();
     RenderResult result;
     std::unique_ptr<EmbreeScene> embree, casters;
+    // 15.2: the height fields' fine meshes were built at load time (Scene::built); their cost is the truth's.
+    if (scene.built.fine_mesh_triangles > 0) result.passes.push_back({"fine_mesh", scene.built.fine_mesh_ms});
+    if (plan.normal_map) result.counters["triangles.fine_mesh"] = scene.built.fine_mesh_triangles;
     timed(result, "bvh_build", [&] {
         embree = std::make_unique<EmbreeScene>(scene);
         if (plan.shadow && !all_meshes_cast_shadows(scene)) casters = std::make_unique<EmbreeScene>(shadow_casters(scene));
@@ -69,7 +72,7 @@ RenderResult render_truth(const Scene& scene, const EffectPlan& plan) {
     result.counters["rays.primary"] = std::uint64_t(scene.camera.width) * std::uint64_t(scene.camera.height);
     result.counters["rays.hit"] = pass.hits;
     if (plan.shadow) split_shadow_time(result, pass);
-    result.total_ms = ms_since(start);
+    result.total_ms = ms_since(start) + scene.built.fine_mesh_ms;
     return result;
 }
 

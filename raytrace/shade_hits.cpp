@@ -1,6 +1,7 @@
 #include "raytrace/shade_hits.h"
 
 #include "core/error.h"
+#include "core/normal_map.h"
 #include "core/shading.h"
 #include "raytrace/hit.h"
 #include "raytrace/ray_differentials.h"
@@ -23,11 +24,18 @@ namespace rt {
 
 namespace {
 
-// Only a textured surface needs its footprint (the lod of its texture lookups).
+// Only a textured or normal-mapped surface needs its footprint (the lod of its texture lookups).
 bool needs_footprint(const TruthContext& context, const RayHit& hit) {
-    if (!context.plan.texture) return false;
+    if (!context.plan.texture && !context.plan.normal_map) return false;
     const Mesh& mesh = context.scene.meshes[hit.mesh];
-    return context.scene.materials[std::size_t(mesh.material)].diffuse_texture >= 0 && !mesh.uvs.empty();
+    const Material& m = context.scene.materials[std::size_t(mesh.material)];
+    return (m.diffuse_texture >= 0 || m.normal_texture >= 0) && !mesh.uvs.empty();
+}
+
+// Mask "normal_mapped" (15.2): the visible surface has a normal map or is a height field's fine mesh.
+float normal_mapped_mask(const Scene& scene, const RayHit& hit) {
+    const Mesh& mesh = scene.meshes[hit.mesh];
+    return mesh.use == MeshUse::truth_only || is_normal_mapped(scene, mesh) ? 1.0f : 0.0f;
 }
 
 // Eye-space depth: distance along the view axis.
@@ -44,12 +52,14 @@ struct TruthTargets {
     float* object_id;
     float* uv;
     float* shadow;  // null without shadows in the plan
+    float* normal_mapped;  // null without normal maps in the plan
 };
 
 TruthTargets targets(Image& image) {
     return {image.rgba.data(), image.aovs.at("depth").data.data(), image.aovs.at("normal").data.data(),
             image.aovs.at("object_id").data.data(), image.aovs.at("uv").data.data(),
-            image.aovs.count("shadow") ? image.aovs.at("shadow").data.data() : nullptr};
+            image.aovs.count("shadow") ? image.aovs.at("shadow").data.data() : nullptr,
+            image.aovs.count("normal_mapped") ? image.aovs.at("normal_mapped").data.data() : nullptr};
 }
 
 void write_sample(const TruthTargets& t, std::size_t i, const PixelSample& s) {
@@ -62,6 +72,7 @@ void write_sample(const TruthTargets& t, std::size_t i, const PixelSample& s) {
     t.uv[2 * i + 0] = s.uv.x;
     t.uv[2 * i + 1] = s.uv.y;
     if (t.shadow) t.shadow[i] = s.shadow;
+    if (t.normal_mapped) t.normal_mapped[i] = s.normal_mapped;
 }
 
 Image empty_truth_image(const Scene& scene, const EffectPlan& plan) {
@@ -72,6 +83,7 @@ Image empty_truth_image(const Scene& scene, const EffectPlan& plan) {
     image.add_aov("object_id", {"id"}, -1.0f);
     image.add_aov("uv", {"U", "V"}, 0.0f);
     if (plan.shadow) image.add_aov("shadow", {"mask"}, 0.0f);
+    if (plan.normal_map) image.add_aov("normal_mapped", {"mask"}, 0.0f);
     return image;
 }
 
@@ -113,6 +125,7 @@ PixelSample evaluate_pixel(const TruthContext& context, const TracedRay& ray, co
     s.normal = p.normal;
     s.object_id = float(p.object_id);
     s.uv = p.uv;
+    if (context.plan.normal_map) s.normal_mapped = normal_mapped_mask(context.scene, hit);
     return s;
 }
 

@@ -39,6 +39,7 @@ struct PixelSample {
     float object_id = -1.0f;
     glm::vec2 uv{0.0f};
     float shadow = 0.0f;  // mask "shadow": 1 when a shadow-casting light that reaches the point is occluded
+    float normal_mapped = 0.0f;  // mask "normal_mapped" (15.2): the surface is normal-mapped or a fine height field
 };
 
 // One thread's scratch space and tallies for evaluate_pixel.

@@ -45,7 +45,8 @@ void erase_pattern(nlohmann::json& node, const std::vector<std::string>& pattern
 
 const std::vector<std::string>& raster_only_keys() {
     // Shadow-map parameters (15.5.2) shape only the depth passes: the truth casts exact shadow rays.
-    static const std::vector<std::string> keys = {"lights.*.shadow"};
+    // A height field's baked normal map (15.2) is the raster's; the truth traces the fine mesh.
+    static const std::vector<std::string> keys = {"lights.*.shadow", "objects.*.normal_map"};
     return keys;
 }
 

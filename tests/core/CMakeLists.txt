@@ -1,4 +1,5 @@
-# tests of core/: image I/O, scene loading (JSON, overrides, validation, built-in shapes), glTF, texture sampling.
+# tests of core/: image I/O, scene loading (JSON, overrides, validation, built-in shapes), glTF, texture sampling,
+# normal mapping (decoding, tangents, baked height fields).
 rt_add_test(test_core
-  SOURCES test_image_io.cpp test_scene_load.cpp test_gltf.cpp test_texture.cpp
+  SOURCES test_image_io.cpp test_scene_load.cpp test_gltf.cpp test_texture.cpp test_normal_map.cpp
   LIBS rt_core)

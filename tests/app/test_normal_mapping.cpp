@@ -1,0 +1,218 @@
+// Normal mapping (15.2) against its ground truth, end to end: the plan and its counters, the fig15_2 height
+// field's error as the baked map's resolution and bit depth change, the error left at silhouettes, the glTF
+// NormalTangentTest's orientation (no flipped green channel) and raster/truth parity on it, and the same bits
+// with 1 and 2 threads. Images are small (<= 128 pixels); measured figures are printed with WARN.
+#include "app/comparison.h"
+#include "compare/metrics.h"
+#include "core/scene_load.h"
+#include "raster/raster.h"
+#include "raytrace/raytrace.h"
+#include "tests/shared_data.h"
+
+#include <catch2/catch.hpp>
+#include <glm/geometric.hpp>
+#include <tbb/global_control.h>
+
+#include <cstring>
+
+using namespace rt;
+using namespace rt::test;
+
+namespace {
+
+const std::string fig15_2 = "scenes/fig15_2_normal_mapping.json";
+
+Scene fig15_2_scene(int pixels, std::vector<Override> more = {}) {
+    std::vector<Override> o = {{"camera.width", std::to_string(pixels)}, {"camera.height", std::to_string(pixels)}};
+    o.insert(o.end(), more.begin(), more.end());
+    return load_scene(source_dir(fig15_2), o);
+}
+
+const float* mask(const Image& image, const std::string& name) {
+    auto it = image.aovs.find(name);
+    return it == image.aovs.end() ? nullptr : it->second.data.data();
+}
+
+// 1 where the truth's pixel is normal-mapped and away from silhouettes.
+std::vector<float> interior_mask(const Image& truth) {
+    const float* nm = mask(truth, "normal_mapped");
+    const float* sil = mask(truth, "silhouette");
+    std::vector<float> m(truth.pixel_count(), 0.0f);
+    for (std::size_t i = 0; i < m.size(); ++i) m[i] = nm[i] > 0.5f && sil[i] < 0.5f ? 1.0f : 0.0f;
+    return m;
+}
+
+bool has_pass(const RenderResult& r, const std::string& name) {
+    for (const PassTime& p : r.passes)
+        if (p.name == name) return true;
+    return false;
+}
+
+bool same_bits(const Image& a, const Image& b) {
+    return a.rgba.size() == b.rgba.size() &&
+           std::memcmp(a.rgba.data(), b.rgba.data(), a.rgba.size() * sizeof(glm::vec4)) == 0;
+}
+
+} // namespace
+
+TEST_CASE("a scene without normal maps bakes no texels and builds no fine mesh", "[app][normal_map]") {
+    Scene s = load_scene(source_dir("scenes/fig15_1_basic_texturing.json"), {{"camera.width", "32"}, {"camera.height", "32"}});
+    EffectPlan plan = plan_effects(s);
+    CHECK_FALSE(plan.normal_map);
+    RenderResult raster = render_raster(s, plan), truth = render_truth(s, plan);
+    CHECK(raster.counters.count("normal_map.baked_texels") == 0);
+    CHECK(truth.counters.count("triangles.fine_mesh") == 0);
+    CHECK_FALSE(has_pass(raster, "normal_map_bake"));
+    CHECK_FALSE(has_pass(truth, "fine_mesh"));
+    CHECK(truth.image.aovs.count("normal_mapped") == 0);
+    CHECK(s.built.baked_texels == 0);
+    CHECK(s.built.fine_mesh_triangles == 0);
+}
+
+TEST_CASE("a height field bakes resolution^2 texels for the raster and a fine mesh for the truth", "[app][normal_map]") {
+    Scene s = fig15_2_scene(32, {{"objects.0.normal_map.resolution", "100"}, {"objects.0.fine_subdivisions", "64"}});
+    EffectPlan plan = plan_effects(s);
+    CHECK(plan.normal_map);
+    RenderResult raster = render_raster(s, plan), truth = render_truth(s, plan);
+    CHECK(raster.counters.at("normal_map.baked_texels") == 100u * 100u);
+    CHECK(truth.counters.at("triangles.fine_mesh") == 2u * 64u * 64u);
+    CHECK(has_pass(raster, "normal_map_bake"));
+    CHECK(has_pass(truth, "fine_mesh"));
+    // Each renderer sees only its own mesh: the raster two triangles, the truth the fine mesh.
+    CHECK(raster.counters.at("triangles.submitted") == 2u);
+    CHECK(truth.image.aovs.count("normal_mapped") == 1);
+}
+
+// fig15_2 seen from straight above: parallax (which no map resolution removes) is smallest there, so what is
+// left of the error is the map's own: resolution and quantisation.
+const std::vector<Override> overhead = {{"camera.eye", "[0, 5, 0]"}, {"camera.target", "[0, 0, 0]"}, {"camera.up", "[0, 0, -1]"}};
+
+TEST_CASE("fig15_2 error on normal-mapped pixels falls with map resolution and bit depth", "[app][normal_map]") {
+    Scene base = fig15_2_scene(128, overhead);
+    EffectPlan plan = plan_effects(base);
+    RenderResult truth = render_truth(base, plan);  // the map's parameters do not change the truth
+    std::vector<float> interior = interior_mask(truth.image);
+    auto rmse = [&](int resolution, int bits) {
+        std::vector<Override> o = overhead;
+        o.push_back({"objects.0.normal_map.resolution", std::to_string(resolution)});
+        o.push_back({"objects.0.normal_map.bit_depth", std::to_string(bits)});
+        Scene s = fig15_2_scene(128, o);
+        RenderResult raster = render_raster(s, plan_effects(s));
+        return compute_metrics(truth.image, raster.image, 1e-3f, interior.data()).rmse;
+    };
+    double r8 = rmse(8, 8), r32 = rmse(32, 8), r128 = rmse(128, 8), r512 = rmse(512, 8), r512_16 = rmse(512, 16);
+    WARN("fig15_2 from above at 128x128, RMSE on normal_mapped minus silhouette: res 8: " << r8 << ", 32: " << r32 << ", 128: "
+         << r128 << ", 512 (8 bit): " << r512 << ", 512 (16 bit): " << r512_16);
+    // Measured: 0.142, 0.0188, 0.00965, 0.00951 and 0.00920 (16 bits); what stays is parallax off the centre.
+    CHECK(r8 > r32);
+    CHECK(r32 > r128);
+    CHECK(r128 > r512);
+    CHECK(r512_16 < r512);
+}
+
+TEST_CASE("fig15_2 error near silhouettes is what normal mapping leaves out", "[app][normal_map]") {
+    // A low view: the bumps near the far edge stand above the flat quad's edge against the sky. Those pixels
+    // are surface in the truth and background in the raster: no normal map can draw them.
+    Comparison c = run_comparison(fig15_2_scene(96, {{"camera.eye", "[0, 0.7, 3.4]"}, {"objects.0.amplitude", "0.1"}}));
+    REQUIRE(c.mask_metrics.count("silhouette") == 1);
+    std::vector<float> uncovered(c.truth.image.pixel_count(), 0.0f);
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < uncovered.size(); ++i)
+        if (c.truth.image.rgba[i].a > 0.5f && c.raster.image.rgba[i].a < 0.5f) uncovered[i] = 1.0f, ++count;
+    double sil = c.mask_metrics.at("silhouette").rmse;
+    double missing = compute_metrics(c.truth.image, c.raster.image, 1e-3f, uncovered.data()).rmse;
+    WARN("fig15_2 at 96x96 from a low view: " << count << " pixels of bumps above the flat edge (RMSE " << missing
+                                               << "), RMSE over the silhouette mask " << sil);
+    CHECK(count >= 20);
+    CHECK(missing > 0.2);  // the surface's colour against the sky's
+    CHECK(sil > 0.05);
+}
+
+TEST_CASE("fig15_2 renders the same bits with 1 and 2 threads", "[app][normal_map]") {
+    Scene s = fig15_2_scene(48, {{"objects.0.fine_subdivisions", "64"}});
+    EffectPlan plan = plan_effects(s);
+    auto render = [&](int threads) {
+        tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+        Scene again = fig15_2_scene(48, {{"objects.0.fine_subdivisions", "64"}});  // the bake runs on threads too
+        return std::make_pair(render_raster(again, plan), render_truth(again, plan));
+    };
+    auto one = render(1), two = render(2);
+    CHECK(same_bits(one.first.image, two.first.image));
+    CHECK(same_bits(one.second.image, two.second.image));
+}
+
+namespace {
+
+const std::string normal_tangent_test = "gltf/NormalTangentTest/glTF/NormalTangentTest.gltf";
+
+// NormalTangentTest lit from straight above the camera, so that a flipped green channel (n.y) would show.
+Scene normal_tangent_scene(int pixels) {
+    Scene s = load_scene(shared_data(normal_tangent_test),
+                         {{"camera.width", std::to_string(pixels)}, {"camera.height", std::to_string(pixels)}});
+    REQUIRE(s.lights.size() == 1);
+    float d = glm::length(s.camera.target - s.camera.eye);
+    s.lights[0].position = s.camera.eye + glm::vec3(0.0f, d, 0.0f);
+    return s;
+}
+
+// The best agreement, over horizontal shifts dx in [4, 0.15 w], of the normal AOV with itself shifted by dx: the
+// model's left cell of each pair is real geometry, its right cell the normal-mapped quad made to look the
+// same, so at the pair's offset the right cells' normals repeat the left cells'. Mean dot product over the
+// pixels covered at both ends.
+double best_pair_agreement(const Image& image, int& best_dx) {
+    const std::vector<float>& n = image.aovs.at("normal").data;
+    double best = -2.0;
+    for (int dx = 4; dx <= image.width * 3 / 20; ++dx) {  // the pair offset, not the 0.23 w between groups
+        double sum = 0.0;
+        std::size_t count = 0;
+        for (int y = 0; y < image.height; ++y)
+            for (int x = dx; x < image.width; ++x) {
+                std::size_t a = image.index(x, y), b = image.index(x - dx, y);
+                if (image.rgba[a].a < 0.5f || image.rgba[b].a < 0.5f) continue;
+                sum += double(n[3 * a] * n[3 * b] + n[3 * a + 1] * n[3 * b + 1] + n[3 * a + 2] * n[3 * b + 2]);
+                ++count;
+            }
+        if (count > 0 && sum / double(count) > best) best = sum / double(count), best_dx = dx;
+    }
+    return best;
+}
+
+void flip_green(Scene& s) {
+    for (const Material& m : s.materials)
+        if (m.normal_texture >= 0)
+            for (MipLevel& level : s.textures[std::size_t(m.normal_texture)].levels)
+                for (glm::vec4& t : level.texels) t.g = 1.0f - t.g;
+}
+
+} // namespace
+
+TEST_CASE("NormalTangentTest: normal-mapped cells repeat the real geometry beside them", "[app][normal_map][gltf]") {
+    if (!have_shared_data(normal_tangent_test)) return;
+    Scene s = normal_tangent_scene(160);
+    REQUIRE(plan_effects(s).normal_map);
+    Scene flipped = s;
+    flip_green(flipped);
+    int dx = 0, dx_flipped = 0;
+    double right = best_pair_agreement(render_raster(s, plan_effects(s)).image, dx);
+    double wrong = best_pair_agreement(render_raster(flipped, plan_effects(flipped)).image, dx_flipped);
+    WARN("NormalTangentTest at 160x160: normals repeat at a shift of " << dx << " px with mean dot " << right
+         << "; with the green channel flipped, best " << wrong << " at " << dx_flipped << " px");
+    // Measured: 0.948 at 15 px (the pair offset is not a whole number of pixels), flipped 0.887.
+    CHECK(right > wrong + 0.03);
+    CHECK(right > 0.93);
+}
+
+TEST_CASE("NormalTangentTest: raster and truth agree off silhouettes", "[app][normal_map][gltf]") {
+    if (!have_shared_data(normal_tangent_test)) return;
+    Scene s = normal_tangent_scene(128);
+    Comparison c = run_comparison(s);
+    const float* sil = mask(c.truth.image, "silhouette");
+    std::vector<float> off(c.truth.image.pixel_count(), 0.0f);
+    for (std::size_t i = 0; i < off.size(); ++i) off[i] = sil[i] < 0.5f && c.truth.image.rgba[i].a > 0.5f ? 1.0f : 0.0f;
+    Metrics m = compute_metrics(c.truth.image, c.raster.image, 1e-3f, off.data());
+    WARN("NormalTangentTest at 128x128 off silhouettes: RMSE " << m.rmse << ", max " << m.max << ", "
+         << m.percent_over << "% of pixels over 1e-3");
+    // Measured: the two differ only by the mip level of the maps (2x2 quads vs ray differentials).
+    CHECK(m.rmse < 0.01);
+    CHECK(m.max < 0.1);
+}

@@ -3,6 +3,8 @@
 // NormalTangentTest's orientation (no flipped green channel) and raster/truth parity on it, and the same bits
 // with 1 and 2 threads. Images are small (<= 128 pixels); measured figures are printed with WARN.
 #include "app/comparison.h"
+#include "app/sweep/truth_config.h"
+#include "core/error.h"
 #include "compare/metrics.h"
 #include "core/scene_load.h"
 #include "raster/raster.h"
@@ -144,10 +146,11 @@ TEST_CASE("fig15_2 renders the same bits with 1 and 2 threads", "[app][normal_ma
 namespace {
 
 const std::string normal_tangent_test = "gltf/NormalTangentTest/glTF/NormalTangentTest.gltf";
+const std::string normal_tangent_mirror_test = "gltf/NormalTangentMirrorTest/glTF/NormalTangentMirrorTest.gltf";
 
 // NormalTangentTest lit from straight above the camera, so that a flipped green channel (n.y) would show.
-Scene normal_tangent_scene(int pixels) {
-    Scene s = load_scene(shared_data(normal_tangent_test),
+Scene normal_tangent_scene(int pixels, const std::string& file = normal_tangent_test) {
+    Scene s = load_scene(shared_data(file),
                          {{"camera.width", std::to_string(pixels)}, {"camera.height", std::to_string(pixels)}});
     REQUIRE(s.lights.size() == 1);
     float d = glm::length(s.camera.target - s.camera.eye);
@@ -184,22 +187,43 @@ void flip_green(Scene& s) {
                 for (glm::vec4& t : level.texels) t.g = 1.0f - t.g;
 }
 
-} // namespace
-
-TEST_CASE("NormalTangentTest: normal-mapped cells repeat the real geometry beside them", "[app][normal_map][gltf]") {
-    if (!have_shared_data(normal_tangent_test)) return;
-    Scene s = normal_tangent_scene(160);
+// Renders `file` and its copy with the normal map's green channel flipped; returns their best pair agreements.
+std::pair<double, double> right_and_flipped(const std::string& file, int pixels) {
+    Scene s = normal_tangent_scene(pixels, file);
     REQUIRE(plan_effects(s).normal_map);
     Scene flipped = s;
     flip_green(flipped);
     int dx = 0, dx_flipped = 0;
     double right = best_pair_agreement(render_raster(s, plan_effects(s)).image, dx);
     double wrong = best_pair_agreement(render_raster(flipped, plan_effects(flipped)).image, dx_flipped);
-    WARN("NormalTangentTest at 160x160: normals repeat at a shift of " << dx << " px with mean dot " << right
-         << "; with the green channel flipped, best " << wrong << " at " << dx_flipped << " px");
+    WARN(file << " at " << pixels << "x" << pixels << ": normals repeat at a shift of " << dx << " px with mean dot "
+              << right << "; with the green channel flipped, best " << wrong << " at " << dx_flipped << " px");
+    return {right, wrong};
+}
+
+} // namespace
+
+TEST_CASE("NormalTangentTest: normal-mapped cells repeat the real geometry beside them", "[app][normal_map][gltf]") {
+    if (!have_shared_data(normal_tangent_test)) return;
+    auto [right, wrong] = right_and_flipped(normal_tangent_test, 160);  // generated tangents
     // Measured: 0.948 at 15 px (the pair offset is not a whole number of pixels), flipped 0.887.
     CHECK(right > wrong + 0.03);
     CHECK(right > 0.93);
+}
+
+TEST_CASE("NormalTangentMirrorTest: supplied and mirrored tangents repeat the real geometry", "[app][normal_map][gltf]") {
+    if (!have_shared_data(normal_tangent_mirror_test)) return;
+    auto [right, wrong] = right_and_flipped(normal_tangent_mirror_test, 160);  // TANGENT with w = -1 on mirrored cells
+    CHECK(right > wrong + 0.03);
+    CHECK(right > 0.93);
+}
+
+TEST_CASE("height field keys: bit depth 8 or 16 only and the map's keys do not change the truth", "[app][normal_map]") {
+    CHECK_THROWS_AS(fig15_2_scene(8, {{"objects.0.normal_map.bit_depth", "12"}}), InputError);
+    CHECK_THROWS_AS(fig15_2_scene(8, {{"objects.0.amplitude", "-1"}}), InputError);
+    CHECK_FALSE(affects_truth("objects.0.normal_map.resolution"));
+    CHECK_FALSE(affects_truth("objects.0.normal_map.bit_depth"));
+    CHECK(affects_truth("objects.0.amplitude"));
 }
 
 TEST_CASE("NormalTangentTest: raster and truth agree off silhouettes", "[app][normal_map][gltf]") {

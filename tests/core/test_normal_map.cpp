@@ -98,20 +98,26 @@ TEST_CASE("generated tangents of a plane are dP/du with the bitangent along -dP/
 TEST_CASE("generated tangents of a uv sphere follow the closed-form dP/du", "[core][normal_map]") {
     Mesh sphere = make_sphere(1.5f, 48, 24, {1.0f, 1.0f});
     generate_tangents(sphere);
-    double worst = 0.0;
+    double worst = 0.0, worst_seam = 0.0;
     for (std::size_t i = 0; i < sphere.positions.size(); ++i) {
         glm::vec3 p = sphere.positions[i] / 1.5f;
         glm::vec4 t = sphere.tangents[i];
         REQUIRE(unit_and_finite(glm::vec3(t)));
         CHECK(std::abs(glm::dot(glm::vec3(t), sphere.normals[i])) < 1e-5f);
-        if (std::abs(p.y) > 0.99f) continue;  // the poles: dP/du vanishes there
+        if (std::abs(p.y) > 0.9f) continue;  // near the poles dP/du vanishes and the caps' fans skew the sums
         // shapes.h: u = 0 at -z, 0.25 at -x, 0.5 at +z: u turns -z -> -x -> +z, so dP/du ~ (p.z, 0, -p.x).
         glm::vec3 du = glm::normalize(glm::vec3(p.z, 0.0f, -p.x));
-        worst = std::max(worst, double(glm::length(glm::vec3(t) - du)));
+        double e = glm::length(glm::vec3(t) - du);
+        bool seam = sphere.uvs[i].x == 0.0f || sphere.uvs[i].x == 1.0f;
+        (seam ? worst_seam : worst) = std::max(seam ? worst_seam : worst, e);
         CHECK(t.w == 1.0f);
     }
-    WARN("largest |T - dP/du| on the 48 x 24 sphere away from the poles: " << worst);
-    CHECK(worst < 0.02);  // angle-weighted averaging over a seam-free ring: exact up to rounding except at caps
+    WARN("largest |T - dP/du| on the 48 x 24 sphere within 64 degrees of the equator: " << worst
+         << " off the seam, " << worst_seam << " on it");
+    // Off the seam the chords on either side of a vertex tilt oppositely and cancel; on the seam (its vertices
+    // are split, their uvs differ) only one side's chord counts, tilted by half a segment: pi / 48 = 0.065.
+    CHECK(worst < 1e-5);  // measured 5.3e-7
+    CHECK(worst_seam < 0.07);
 }
 
 TEST_CASE("a mirroring transform keeps the bitangent meaning of w", "[core][normal_map]") {
@@ -208,4 +214,20 @@ TEST_CASE("the coarse mesh's mapped normal through the baked map is the fine sur
         worst = std::max(worst, glm::length(glm::dvec3(n) - exact));
     }
     CHECK(worst < 5e-3);  // bilinear interpolation between 512^2 texel centres
+}
+
+TEST_CASE("object-space normal maps turn with the object", "[core][normal_map]") {
+    // One texel encoding the object-space direction +x: (1, 0.5, 0.5).
+    Image texel(1, 1, glm::vec4(1.0f, 0.5f, 0.5f, 1.0f));
+    Scene scene;
+    scene.textures.push_back(make_texture("object_space", texel));
+    Material m;
+    m.normal_texture = 0;
+    m.normal_space = NormalSpace::object;
+    m.normal_sampler = Sampler{Filter::nearest, Wrap::clamp, Wrap::clamp};
+    scene.materials.push_back(m);
+    Mesh plane = make_plane({1.0f, 1.0f}, {1.0f, 1.0f}, 1);
+    transform_mesh(plane, object_matrix({0, 0, 0}, {0, 90, 0}, {1, 1, 1}));  // +x turns to -z
+    glm::vec3 n = mapped_normal(scene, plane, {{0, 1, 0}, {}, {0.5f, 0.5f}, {}, {}});
+    CHECK(glm::length(n - glm::vec3(0, 0, -1)) < 1e-5f);
 }

@@ -130,6 +130,17 @@ TEST_CASE("fig15_2 error near silhouettes is what normal mapping leaves out", "[
     CHECK(sil > 0.05);
 }
 
+TEST_CASE("fig15_2 with shadows: the bumps shadow each other only in the truth", "[app][normal_map]") {
+    // Slopes of 0.15 * pi * 5 / 4 = 0.59 (30 degrees) face away from a sun 17 degrees high: the fine mesh
+    // shadows itself; the raster's shadow map sees the flat quad, which shadows nothing.
+    Comparison c = run_comparison(fig15_2_scene(64, {{"lights.0.cast_shadows", "true"}, {"objects.0.amplitude", "0.15"}}));
+    REQUIRE(c.mask_metrics.count("shadow") == 1);
+    const Metrics& shadow = c.mask_metrics.at("shadow");
+    WARN("fig15_2 with shadows at 64x64: " << shadow.pixels << " self-shadowed pixels in the truth, RMSE " << shadow.rmse);
+    CHECK(shadow.pixels > 100);
+    CHECK(shadow.rmse > 0.1);
+}
+
 TEST_CASE("fig15_2 renders the same bits with 1 and 2 threads", "[app][normal_map]") {
     Scene s = fig15_2_scene(48, {{"objects.0.fine_subdivisions", "64"}});
     EffectPlan plan = plan_effects(s);

@@ -17,6 +17,9 @@ add_library(rt_core STATIC
   effect_plan.cpp
   projector.cpp
   camera_rays.cpp
+  tangents.cpp
+  normal_map.cpp
+  height_field.cpp
 )
 target_include_directories(rt_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rt_core

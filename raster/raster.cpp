@@ -67,6 +67,9 @@ void add_shadow_map_images(const Scene& scene, const raster::ShadowMaps& maps, R
 RenderResult render_raster(const Scene& scene, const EffectPlan& plan) {
     Clock::time_point start = Clock::now();
     RenderResult result;
+    // 15.2: the height fields' normal maps were baked at load time (Scene::built); their cost is the raster's.
+    if (scene.built.baked_texels > 0) result.passes.push_back({"normal_map_bake", scene.built.normal_map_bake_ms});
+    if (plan.normal_map) result.counters["normal_map.baked_texels"] = scene.built.baked_texels;
     raster::ShadowMaps maps = shadow_passes(scene, plan, result);
     raster::ProjectorStage projectors = plan.projector ? raster::setup_projectors(scene) : raster::ProjectorStage{};
     std::vector<raster::MirrorCube> mirrors = raster::environment_mirror_cubes(scene);
@@ -78,7 +81,7 @@ RenderResult render_raster(const Scene& scene, const EffectPlan& plan) {
     result.counters["passes.main"] = 1;
     add_counters(result.counters, counts);
     if (plan.projector) result.counters["fragments.projector"] = projectors.evaluations();
-    result.total_ms = ms_since(start);
+    result.total_ms = ms_since(start) + scene.built.normal_map_bake_ms;
     add_shadow_map_images(scene, maps, result);
     return result;
 }

@@ -58,6 +58,9 @@ RenderResult render_truth(const Scene& scene, const EffectPlan& plan) {
     Clock::time_point start = Clock::now();
     RenderResult result;
     std::unique_ptr<EmbreeScene> embree, casters;
+    // 15.2: the height fields' fine meshes were built at load time (Scene::built); their cost is the truth's.
+    if (scene.built.fine_mesh_triangles > 0) result.passes.push_back({"fine_mesh", scene.built.fine_mesh_ms});
+    if (plan.normal_map) result.counters["triangles.fine_mesh"] = scene.built.fine_mesh_triangles;
     timed(result, "bvh_build", [&] {
         embree = std::make_unique<EmbreeScene>(scene);
         if ((plan.shadow || plan.projector) && !all_meshes_cast_shadows(scene))
@@ -84,7 +87,7 @@ RenderResult render_truth(const Scene& scene, const EffectPlan& plan) {
     if (plan.reflection)
         split_secondary_time(result, "reflection_rays", pass.reflection_share, primary_ms, "rays.reflection",
                              pass.reflection_rays);
-    result.total_ms = ms_since(start);
+    result.total_ms = ms_since(start) + scene.built.fine_mesh_ms;
     return result;
 }
 

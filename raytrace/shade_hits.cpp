@@ -1,6 +1,7 @@
 #include "raytrace/shade_hits.h"
 
 #include "core/error.h"
+#include "core/normal_map.h"
 #include "core/shading.h"
 #include "raytrace/hit.h"
 #include "raytrace/projector_rays.h"
@@ -26,11 +27,18 @@ namespace rt {
 
 namespace {
 
-// Only a textured surface needs its footprint (the lod of its texture lookups).
+// Only a textured or normal-mapped surface needs its footprint (the lod of its texture lookups).
 bool needs_footprint(const TruthContext& context, const RayHit& hit) {
-    if (!context.plan.texture) return false;
+    if (!context.plan.texture && !context.plan.normal_map) return false;
     const Mesh& mesh = context.scene.meshes[hit.mesh];
-    return context.scene.materials[std::size_t(mesh.material)].diffuse_texture >= 0 && !mesh.uvs.empty();
+    const Material& m = context.scene.materials[std::size_t(mesh.material)];
+    return (m.diffuse_texture >= 0 || m.normal_texture >= 0) && !mesh.uvs.empty();
+}
+
+// Mask "normal_mapped" (15.2): the visible surface has a normal map or is a height field's fine mesh.
+float normal_mapped_mask(const Scene& scene, const RayHit& hit) {
+    const Mesh& mesh = scene.meshes[hit.mesh];
+    return mesh.use == MeshUse::truth_only || is_normal_mapped(scene, mesh) ? 1.0f : 0.0f;
 }
 
 // Eye-space depth: distance along the view axis.
@@ -50,6 +58,7 @@ struct TruthTargets {
     float* projector_lit;       // null without a projector in the plan
     float* projector_occluded;  // null without a projector in the plan
     float* mirror;              // null without reflections in the plan
+    float* normal_mapped;  // null without normal maps in the plan
 };
 
 float* aov_or_null(Image& image, const char* name) {
@@ -60,7 +69,8 @@ TruthTargets targets(Image& image) {
     return {image.rgba.data(), image.aovs.at("depth").data.data(), image.aovs.at("normal").data.data(),
             image.aovs.at("object_id").data.data(), image.aovs.at("uv").data.data(),
             aov_or_null(image, "shadow"), aov_or_null(image, "projector_lit"),
-            aov_or_null(image, "projector_occluded"), aov_or_null(image, "mirror")};
+            aov_or_null(image, "projector_occluded"), aov_or_null(image, "mirror"),
+            aov_or_null(image, "normal_mapped")};
 }
 
 void write_sample(const TruthTargets& t, std::size_t i, const PixelSample& s) {
@@ -76,6 +86,7 @@ void write_sample(const TruthTargets& t, std::size_t i, const PixelSample& s) {
     if (t.projector_lit) t.projector_lit[i] = s.projector_lit;
     if (t.projector_occluded) t.projector_occluded[i] = s.projector_occluded;
     if (t.mirror) t.mirror[i] = s.mirror;
+    if (t.normal_mapped) t.normal_mapped[i] = s.normal_mapped;
 }
 
 Image empty_truth_image(const Scene& scene, const EffectPlan& plan) {
@@ -91,6 +102,7 @@ Image empty_truth_image(const Scene& scene, const EffectPlan& plan) {
         image.add_aov("projector_occluded", {"mask"}, 0.0f);
     }
     if (plan.reflection) image.add_aov("mirror", {"mask"}, 0.0f);
+    if (plan.normal_map) image.add_aov("normal_mapped", {"mask"}, 0.0f);
     return image;
 }
 
@@ -175,6 +187,7 @@ PixelSample evaluate_pixel(const TruthContext& context, const TracedRay& ray, co
     s.normal = p.normal;
     s.object_id = float(p.object_id);
     s.uv = p.uv;
+    if (context.plan.normal_map) s.normal_mapped = normal_mapped_mask(context.scene, hit);
     return s;
 }
 

@@ -45,6 +45,7 @@ struct PixelSample {
     float projector_lit = 0.0f;       // mask "projector_lit" (raytrace/projector_rays.h)
     float projector_occluded = 0.0f;  // mask "projector_occluded"
     float mirror = 0.0f;  // mask "mirror": 1 when the primary hit is a mirror (15.3)
+    float normal_mapped = 0.0f;  // mask "normal_mapped" (15.2): the surface is normal-mapped or a fine height field
 };
 
 // One thread's scratch space and tallies for evaluate_pixel.

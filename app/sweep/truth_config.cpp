@@ -46,9 +46,10 @@ void erase_pattern(nlohmann::json& node, const std::vector<std::string>& pattern
 const std::vector<std::string>& raster_only_keys() {
     // Shadow-map parameters (15.5.2) shape only the depth passes: the truth casts exact shadow rays.
     // A projector's divide mode and back-projection (15.4) are the raster shader's: the truth evaluates the
-    // mapping at the exact point and never back-projects.
+    // mapping at the exact point and never back-projects. A height field's baked normal map (15.2) is the
+    // raster's; the truth traces the fine mesh.
     static const std::vector<std::string> keys = {"lights.*.shadow", "projectors.*.divide",
-                                                  "projectors.*.back_projection"};
+                                                  "projectors.*.back_projection", "objects.*.normal_map"};
     return keys;
 }
 

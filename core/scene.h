@@ -113,6 +113,24 @@ struct RasterParams {
     int tile_size = 32;  // pixels per side of a tile rendered by one task
 };
 
+// How a mirror's reflection map is made and looked up (section 15.5.1), scene-wide: every mirror object gets
+// its own cube map with these parameters. Positions are world space, lengths scene units.
+//   single_viewpoint: the chapter's lookup, the cube map read along B(v) = reflect(-v, n) as if every
+//                     mirror point sat at the probe (Figure 15.9's error);
+//   box_projected:    parallax-corrected (Lagarde and Zanuttini 2012): the reflected ray from the fragment's
+//                     position is intersected with the box proxy, and the map read along probe -> that point.
+enum class ReflectionMode { single_viewpoint, box_projected };
+
+struct ReflectionParams {
+    int cube_size = 256;           // texels per cube face side
+    float near = 0.01f;            // near plane of the six face views, scene units (> 0)
+    bool has_probe = false;        // false: the probe is the centre of the mirror object's world bounds
+    glm::vec3 probe{0.0f};         // the cube map's viewpoint when has_probe (every mirror uses it)
+    ReflectionMode mode = ReflectionMode::single_viewpoint;
+    bool has_proxy = false;        // false: the proxy box is the bounds of the scene's non-mirror geometry
+    glm::vec3 proxy_min{0.0f}, proxy_max{0.0f};  // box_projected: the box the reflected rays are clipped to
+};
+
 struct TruthParams {
     int max_depth = 1;  // ray recursion depth; 1 = primary rays only until reflections land
 };
@@ -135,6 +153,7 @@ struct Scene {
     glm::vec3 background{0.0f};  // colour of pixels that hit nothing, when there is no environment
     Environment environment;     // 15.3: an environment at infinity, or none (environment.present())
     RasterParams raster;
+    ReflectionParams reflection;  // 15.5.1, raster only
     TruthParams truth;
     CompareParams compare;
     nlohmann::json resolved;      // the fully resolved scene document (defaults and overrides), for reports

@@ -184,7 +184,20 @@ Light light_of(const json& l) {
     return light;
 }
 
+ReflectionParams reflection_params_of(const json& r) {
+    ReflectionParams p;
+    p.cube_size = r["cube_size"].get<int>();
+    p.near = r["near"].get<float>();
+    p.has_probe = !r["probe"].is_null();
+    if (p.has_probe) p.probe = vec3_of(r["probe"]);
+    p.mode = r["mode"] == "box_projected" ? ReflectionMode::box_projected : ReflectionMode::single_viewpoint;
+    p.has_proxy = !r["proxy_min"].is_null();
+    if (p.has_proxy) p.proxy_min = vec3_of(r["proxy_min"]), p.proxy_max = vec3_of(r["proxy_max"]);
+    return p;
+}
+
 void read_params(Scene& scene, const json& doc) {
+    scene.reflection = reflection_params_of(doc["reflection"]);
     scene.raster.interpolation =
         doc["raster"]["interpolation"] == "affine" ? Interpolation::affine : Interpolation::perspective;
     scene.raster.tile_size = doc["raster"]["tile_size"].get<int>();

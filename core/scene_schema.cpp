@@ -405,6 +405,31 @@ Fields raster_fields() {
     };
 }
 
+void check_reflection(const json& r, const std::string& path) {
+    if (r["proxy_min"].is_null() != r["proxy_max"].is_null())
+        fail(join(path, r["proxy_min"].is_null() ? "proxy_min" : "proxy_max"),
+             "proxy_min and proxy_max must be given together");
+    if (r["proxy_min"].is_null()) return;
+    for (std::size_t i = 0; i < 3; ++i)
+        if (!(r["proxy_max"][i].get<double>() > r["proxy_min"][i].get<double>()))
+            fail(join(path, "proxy_max." + std::to_string(i)),
+                 "must be greater than proxy_min." + std::to_string(i) + " (" +
+                     number_text(r["proxy_min"][i].get<double>()) + "), got " +
+                     number_text(r["proxy_max"][i].get<double>()));
+}
+
+// Reflection mapping (15.5.1), scene-wide; null probe / proxy = fitted (docs/scene-format.md).
+Fields reflection_fields() {
+    return {
+        opt("cube_size", 256, integer(closed(1, 4096))),
+        opt("near", 0.01, real(positive)),
+        opt("probe", nullptr, vec3()),
+        opt("mode", "single_viewpoint", one_of({"single_viewpoint", "box_projected"})),
+        opt("proxy_min", nullptr, vec3()),
+        opt("proxy_max", nullptr, vec3()),
+    };
+}
+
 Fields truth_fields() { return {opt("max_depth", 1, integer(closed(1, 64)))}; }
 
 Fields compare_fields() {
@@ -426,6 +451,7 @@ Fields document_fields(const std::string& default_name) {
         opt("objects", json::array(), typed_list(object_list())),
         opt("lights", json::array(), typed_list(light_list())),
         opt("raster", json::object(), section(raster_fields(), "raster")),
+        opt("reflection", json::object(), section(reflection_fields(), "reflection", check_reflection)),
         opt("truth", json::object(), section(truth_fields(), "truth")),
         opt("compare", json::object(), section(compare_fields(), "compare")),
     };

@@ -45,7 +45,8 @@ void erase_pattern(nlohmann::json& node, const std::vector<std::string>& pattern
 
 const std::vector<std::string>& raster_only_keys() {
     // Shadow-map parameters (15.5.2) shape only the depth passes: the truth casts exact shadow rays.
-    static const std::vector<std::string> keys = {"lights.*.shadow"};
+    // Reflection-map parameters (15.5.1) shape only the cube-map passes: the truth traces reflection rays.
+    static const std::vector<std::string> keys = {"lights.*.shadow", "reflection"};
     return keys;
 }
 

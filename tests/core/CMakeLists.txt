@@ -1,4 +1,5 @@
 # tests of core/: image I/O, scene loading (JSON, overrides, validation, built-in shapes), glTF, texture sampling.
 rt_add_test(test_core
   SOURCES test_image_io.cpp test_scene_load.cpp test_gltf.cpp test_texture.cpp test_cubemap.cpp
+          test_reflection_params.cpp
   LIBS rt_core)

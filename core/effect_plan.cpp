@@ -24,6 +24,12 @@ bool casts_shadows(const Scene& scene) {
     return false;
 }
 
+bool has_mirror(const Scene& scene) {
+    for (const Mesh& mesh : scene.meshes)
+        if (scene.materials[std::size_t(mesh.material)].mirror && !mesh.indices.empty()) return true;
+    return false;
+}
+
 } // namespace
 
 std::vector<std::string> EffectPlan::names() const {
@@ -41,6 +47,7 @@ EffectPlan plan_effects(const Scene& scene) {
     EffectPlan plan;
     plan.texture = uses_texture(scene);
     plan.shadow = casts_shadows(scene);
+    plan.reflection = has_mirror(scene);
     return plan;
 }
 

@@ -11,6 +11,7 @@ add_library(rt_raster STATIC
   interpolate.cpp
   fragment.cpp
   shadow_map.cpp
+  reflection_map.cpp
   pipeline.cpp
   raster.cpp
 )

@@ -19,9 +19,11 @@ struct ChunkRange {
     std::size_t first = 0, last = 0;  // triangle range of the mesh
 };
 
-std::vector<ChunkRange> make_chunks(const Scene& scene) {
+// Chunks of the meshes the view draws (all but those of view.hidden_object).
+std::vector<ChunkRange> make_chunks(const Scene& scene, const View& view) {
     std::vector<ChunkRange> chunks;
     for (std::size_t m = 0; m < scene.meshes.size(); ++m) {
+        if (scene.meshes[m].object_id == view.hidden_object) continue;
         std::size_t n = scene.meshes[m].indices.size() / 3;
         RT_CHECK(n < piece_flag && scene.meshes[m].positions.size() < clipped_flag);
         for (std::size_t first = 0; first < n; first += chunk_triangles)
@@ -137,7 +139,7 @@ Geometry assemble(const Scene& scene, const View& view) {
     g.width = view.width;
     g.height = view.height;
     g.vertices = transform_vertices(scene, view.view_projection, view.width, view.height);
-    std::vector<ChunkRange> ranges = make_chunks(scene);
+    std::vector<ChunkRange> ranges = make_chunks(scene, view);
     std::vector<AssemblyCounts> counts(ranges.size());
     g.chunks.resize(ranges.size());
     tbb::parallel_for(std::size_t(0), ranges.size(), [&](std::size_t c) {

@@ -1,6 +1,7 @@
 #include "raster/raster.h"
 
 #include "raster/pipeline.h"
+#include "raster/reflection_map.h"
 #include "raster/shadow_map.h"
 
 #include <chrono>
@@ -45,6 +46,42 @@ raster::ShadowMaps shadow_passes(const Scene& scene, const EffectPlan& plan, Ren
     return maps;
 }
 
+// The cube-map passes of 15.5.1 (6 colour passes per mirror that sees other geometry, shaded with the hooks
+// of the main pass so far), timed as pass "reflection", counted as "passes.reflection" (0 when every mirror
+// only sees the environment, which it then looks up directly, 15.3).
+raster::ReflectionMaps reflection_passes(const Scene& scene, const EffectPlan& plan, const raster::FragmentHooks& hooks,
+                                         RenderResult& result) {
+    if (!plan.reflection) return {};
+    Clock::time_point start = Clock::now();
+    raster::ReflectionMaps maps = raster::render_reflection_maps(scene, hooks);
+    if (maps.passes > 0) result.passes.push_back({"reflection", ms_since(start)});
+    result.counters["passes.reflection"] = maps.passes;
+    return maps;
+}
+
+// The main pass's hooks: `hooks` with mirrors that have a reflection map looking it up (15.5.1) instead of
+// whatever `hooks` does for them. `maps` must outlive the result.
+raster::FragmentHooks with_reflection_maps(const Scene& scene, raster::FragmentHooks hooks,
+                                           const raster::ReflectionMaps& maps) {
+    if (maps.probes.empty()) return hooks;
+    hooks.radiance = [&scene, &maps, base = hooks.radiance](const raster::Fragment& f, glm::vec3 shaded) {
+        const Material& m = scene.materials[std::size_t(f.point.material)];
+        const raster::ReflectionProbe* probe = m.mirror ? maps.probe_of(f.point.object_id) : nullptr;
+        if (probe)
+            return raster::reflection_radiance(*probe, scene.reflection, m, f.point.position, f.point.normal,
+                                               scene.camera.eye);
+        return base ? base(f, shaded) : shaded;
+    };
+    return hooks;
+}
+
+// Each reflection map as side image "reflection_map_<object name>" (the six faces side by side).
+void add_reflection_map_images(const Scene& scene, const raster::ReflectionMaps& maps, RenderResult& result) {
+    for (const raster::ReflectionProbe& probe : maps.probes)
+        result.side_images["reflection_map_" + scene.object_names[std::size_t(probe.object)]] =
+            raster::reflection_map_image(probe);
+}
+
 // Each shadow map as side image "shadow_map_<light name>", for a reader (not part of the rendering's time).
 void add_shadow_map_images(const Scene& scene, const raster::ShadowMaps& maps, RenderResult& result) {
     for (const raster::ShadowMap& map : maps.maps)
@@ -57,7 +94,9 @@ RenderResult render_raster(const Scene& scene, const EffectPlan& plan) {
     Clock::time_point start = Clock::now();
     RenderResult result;
     raster::ShadowMaps maps = shadow_passes(scene, plan, result);
-    raster::FragmentHooks hooks = hooks_for(scene, plan, maps);
+    raster::FragmentHooks face_hooks = hooks_for(scene, plan, maps);
+    raster::ReflectionMaps reflections = reflection_passes(scene, plan, face_hooks, result);
+    raster::FragmentHooks hooks = with_reflection_maps(scene, face_hooks, reflections);
     raster::PassCounts counts;
     Clock::time_point main_start = Clock::now();
     result.image = raster::render_view(scene, raster::camera_view(scene.camera), scene.raster, hooks, counts);
@@ -66,6 +105,7 @@ RenderResult render_raster(const Scene& scene, const EffectPlan& plan) {
     add_counters(result.counters, counts);
     result.total_ms = ms_since(start);
     add_shadow_map_images(scene, maps, result);
+    add_reflection_map_images(scene, reflections, result);
     return result;
 }
 

@@ -15,7 +15,10 @@ namespace rt {
 //   "uv"        (U, V):    interpolated texture coordinates
 // Rows top to bottom; pixel centres at (x + 0.5, y + 0.5) as in core/camera_rays.h.
 // Passes: {"shadow", ms} when the plan has shadows (the depth passes of 15.5.2, raster/shadow_map.h), then
-// {"main", ms}. Counters: "passes.shadow" (depth passes: 6 per point light, 1 per spot or directional light;
+// {"reflection", ms} when some mirror sees other geometry (the six cube-face colour passes per mirror of 15.5.1,
+// raster/reflection_map.h), then {"main", ms}. Counter "passes.reflection" (cube faces rendered; present when
+// the plan has reflection, 0 when every mirror only sees the environment); side images
+// "reflection_map_<object>" (raster/reflection_map.h reflection_map_image). Counters: "passes.shadow" (depth passes: 6 per point light, 1 per spot or directional light;
 // absent without shadows); side_images "shadow_map_<light>" (raster/shadow_map.h shadow_map_image). Counters: "passes.main" (1), "triangles.submitted", "triangles.clipped" (triangles that
 // needed clipping and kept a part), "triangles.culled" (entirely outside the view volume),
 // "triangles.degenerate" (zero area after snapping), "fragments.rasterized" (covered pixel centres before the

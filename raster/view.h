@@ -13,10 +13,11 @@ struct View {
     int width = 0;                    // image size in pixels
     int height = 0;
     glm::vec3 eye{0.0f};              // world-space viewpoint, for shading and facing normals to the viewer
+    int hidden_object = -1;           // meshes of this object_id are not drawn (a mirror's own cube map, 15.5.1)
 };
 
 inline View camera_view(const Camera& c) {
-    return {view_projection(c), c.width, c.height, c.eye};
+    return {view_projection(c), c.width, c.height, c.eye, -1};
 }
 
 } // namespace rt::raster

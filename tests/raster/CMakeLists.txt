@@ -10,4 +10,5 @@ rt_add_test(test_raster
     test_threads.cpp
     test_counters.cpp
     test_shadow_map.cpp
+    test_reflection_map.cpp
   LIBS rt_raster TBB::tbb)

@@ -1,0 +1,189 @@
+#include "raster/reflection_map.h"
+
+#include "core/shapes.h"
+#include "raster/pipeline.h"
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/trigonometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace rt::raster {
+
+namespace {
+
+// GL's cube faces +x, -x, +y, -y, +z, -z: the axis each view looks along and its up vector. With these ups a
+// right-handed view's image is table 8.19's face upside down (t grows upwards on screen), see cube_face_image.
+const glm::vec3 face_axis[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+const glm::vec3 face_up[6] = {{0, -1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}, {0, -1, 0}, {0, -1, 0}};
+
+bool is_mirror_mesh(const Scene& scene, const Mesh& mesh) {
+    return scene.materials[std::size_t(mesh.material)].mirror && !mesh.indices.empty();
+}
+
+Bounds object_bounds(const Scene& scene, int object) {
+    Bounds b;
+    for (const Mesh& mesh : scene.meshes)
+        if (mesh.object_id == object) extend(b, mesh);
+    return b;
+}
+
+Bounds scene_bounds(const Scene& scene) {
+    Bounds b;
+    for (const Mesh& mesh : scene.meshes) extend(b, mesh);
+    return b;
+}
+
+// Bounds of the geometry of every object that is not a mirror: the default proxy of box_projected.
+Bounds non_mirror_bounds(const Scene& scene, const std::vector<int>& mirrors) {
+    Bounds b;
+    for (const Mesh& mesh : scene.meshes)
+        if (!std::binary_search(mirrors.begin(), mirrors.end(), mesh.object_id)) extend(b, mesh);
+    return b;
+}
+
+glm::vec3 centre(const Bounds& b) { return 0.5f * (b.lo + b.hi); }
+
+// Far plane: just past the scene's farthest corner from the probe, and beyond the near plane.
+float far_plane(const Scene& scene, glm::vec3 probe, float near) {
+    Bounds b = scene_bounds(scene);
+    float far = b.empty() ? 1.0f : glm::length(glm::max(glm::abs(b.lo - probe), glm::abs(b.hi - probe))) * 1.01f;
+    return std::max(far, 2.0f * near);
+}
+
+// Radiance of the environment (15.3) along `d` over a footprint of `angle` radians, or the background colour.
+glm::vec3 environment_or_background(const Scene& scene, glm::vec3 d, float angle) {
+    const Environment& env = scene.environment;
+    if (!env.present()) return scene.background;
+    return env.intensity * glm::vec3(sample_cube(env.cube, d, env.filter, cube_lod(env.cube, angle)));
+}
+
+// A rendered face in cube-map orientation: rows flipped (table 8.19's t = 0 at the top), uncovered pixels
+// (alpha 0) filled with what lies beyond the scene along the face pixel's direction.
+Image cube_face_image(const Scene& scene, const Image& rendered, int face) {
+    int n = rendered.width;
+    Image out(n, n);
+    float texel_angle = 2.0f / float(n);  // angle a texel subtends at the face centre, radians
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+            glm::vec4 c = rendered.at(i, n - 1 - j);
+            if (c.a <= 0.0f) {
+                glm::vec2 uv((float(i) + 0.5f) / float(n), (float(j) + 0.5f) / float(n));
+                c = glm::vec4(environment_or_background(scene, cube_direction(face, uv), texel_angle), 1.0f);
+            }
+            out.at(i, j) = glm::vec4(glm::vec3(c), 1.0f);
+        }
+    return out;
+}
+
+ReflectionProbe render_probe(const Scene& scene, int object, const Bounds& proxy, const FragmentHooks& hooks) {
+    const ReflectionParams& params = scene.reflection;
+    ReflectionProbe probe;
+    probe.object = object;
+    probe.centre = params.has_probe ? params.probe : centre(object_bounds(scene, object));
+    probe.proxy_min = params.has_proxy ? params.proxy_min : proxy.lo;
+    probe.proxy_max = params.has_proxy ? params.proxy_max : proxy.hi;
+    float far = far_plane(scene, probe.centre, params.near);
+    std::array<Image, 6> faces;
+    for (int f = 0; f < 6; ++f) {
+        View view = cube_face_view(probe.centre, f, params.cube_size, params.near, far, object);
+        PassCounts counts;
+        faces[std::size_t(f)] = cube_face_image(scene, render_view(scene, view, scene.raster, hooks, counts), f);
+    }
+    probe.cube = cube_from_faces("reflection_" + scene.object_names[std::size_t(object)], faces);
+    return probe;
+}
+
+// Where the ray p + t r (t >= 0) leaves the box [lo, hi] containing p: the smallest exit distance over the axes.
+float exit_distance(glm::vec3 lo, glm::vec3 hi, glm::vec3 p, glm::vec3 r) {
+    float t = std::numeric_limits<float>::infinity();
+    for (int i = 0; i < 3; ++i) {
+        if (r[i] > 0.0f) t = std::min(t, (hi[i] - p[i]) / r[i]);
+        if (r[i] < 0.0f) t = std::min(t, (lo[i] - p[i]) / r[i]);
+    }
+    return t;
+}
+
+bool inside(glm::vec3 lo, glm::vec3 hi, glm::vec3 p) {
+    return glm::all(glm::greaterThanEqual(p, lo)) && glm::all(glm::lessThanEqual(p, hi));
+}
+
+} // namespace
+
+View cube_face_view(glm::vec3 probe, int face, int size, float near, float far, int hidden_object) {
+    glm::mat4 view = glm::lookAt(probe, probe + face_axis[face], face_up[face]);
+    glm::mat4 projection = glm::perspective(glm::radians(90.0f), 1.0f, near, far);
+    return {projection * view, size, size, probe, hidden_object};
+}
+
+const ReflectionProbe* ReflectionMaps::probe_of(int object) const {
+    for (const ReflectionProbe& p : probes)
+        if (p.object == object) return &p;
+    return nullptr;
+}
+
+std::vector<int> mirror_objects(const Scene& scene) {
+    std::vector<int> out;
+    for (const Mesh& mesh : scene.meshes)
+        if (is_mirror_mesh(scene, mesh)) out.push_back(mesh.object_id);
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+}
+
+bool sees_other_geometry(const Scene& scene, int object) {
+    for (const Mesh& mesh : scene.meshes)
+        if (mesh.object_id != object && !mesh.indices.empty()) return true;
+    return false;
+}
+
+ReflectionMaps render_reflection_maps(const Scene& scene, const FragmentHooks& face_hooks) {
+    ReflectionMaps maps;
+    std::vector<int> mirrors = mirror_objects(scene);
+    Bounds proxy = non_mirror_bounds(scene, mirrors);
+    for (int object : mirrors) {
+        if (!sees_other_geometry(scene, object)) continue;
+        maps.probes.push_back(render_probe(scene, object, proxy, face_hooks));
+        maps.passes += 6;
+    }
+    return maps;
+}
+
+glm::vec3 reflection_lookup_direction(const ReflectionProbe& probe, ReflectionMode mode, glm::vec3 position,
+                                      glm::vec3 r) {
+    if (mode == ReflectionMode::single_viewpoint || !inside(probe.proxy_min, probe.proxy_max, position)) return r;
+    float t = exit_distance(probe.proxy_min, probe.proxy_max, position, r);
+    if (!std::isfinite(t)) return r;
+    glm::vec3 d = position + t * r - probe.centre;
+    return glm::dot(d, d) > 1e-20f && std::isfinite(glm::dot(d, d)) ? d : r;
+}
+
+glm::vec3 reflection_radiance(const ReflectionProbe& probe, const ReflectionParams& params, const Material& material,
+                              glm::vec3 position, glm::vec3 normal, glm::vec3 eye) {
+    glm::vec3 v = eye - position;
+    float len = glm::length(v);
+    v = len > 0.0f && std::isfinite(len) ? v / len : normal;
+    glm::vec3 r = 2.0f * glm::dot(v, normal) * normal - v;  // B(v), eq. 14.1
+    glm::vec3 d = reflection_lookup_direction(probe, params.mode, position, r);
+    return material.reflectance * glm::vec3(sample_cube(probe.cube, d, Filter::bilinear, 0.0f));
+}
+
+Image reflection_map_image(const ReflectionProbe& probe, int max_face_size) {
+    int size = std::max(probe.cube.size, 1);
+    int step = (size + max_face_size - 1) / max_face_size;
+    int out = (size + step - 1) / step;
+    Image image(6 * out, out, glm::vec4(0.0f));
+    for (int f = 0; f < 6; ++f) {
+        const Texture& face = probe.cube.faces[std::size_t(f)];
+        for (int j = 0; j < out; ++j)
+            for (int i = 0; i < out; ++i)
+                image.at(f * out + i, j) = glm::vec4(glm::vec3(fetch(face, 0, i * step, j * step, Sampler{})), 1.0f);
+    }
+    return image;
+}
+
+} // namespace rt::raster

@@ -1,0 +1,250 @@
+// Reflection mapping (15.5.1) on the raster side: the six face views against core/cubemap.h's orientation
+// (what a face saw is what sample_cube reads back), box projection in closed form, the passes the plan calls
+// for, and the hard cases (1x1 faces, a probe inside geometry, a mirror that sees itself, thread count).
+#include "core/shapes.h"
+#include "raster/raster.h"
+#include "raster/reflection_map.h"
+
+#include <catch2/catch.hpp>
+#include <glm/geometric.hpp>
+#include <tbb/global_control.h>
+
+#include <cmath>
+#include <cstring>
+
+using namespace rt;
+
+namespace {
+
+// A material of colour `c` seen with ambient light 1 and no lights: shade() gives exactly c.
+int flat_material(Scene& s, glm::vec3 c, bool mirror = false) {
+    Material m;
+    m.name = "m";
+    m.name += std::to_string(s.materials.size());  // (not "m" + ...: GCC 12's false -Wrestrict)
+    m.diffuse = c;
+    m.mirror = mirror;
+    s.materials.push_back(m);
+    return int(s.materials.size() - 1);
+}
+
+void add_object(Scene& s, Mesh mesh, int material) {
+    mesh.material = material;
+    mesh.object_id = int(s.object_names.size());
+    s.object_names.push_back("object_" + std::to_string(mesh.object_id));
+    s.meshes.push_back(std::move(mesh));
+}
+
+Mesh box_at(glm::vec3 centre, glm::vec3 size) {
+    Mesh m = make_box(size, {1.0f, 1.0f}, 1);
+    transform_mesh(m, object_matrix(centre, glm::vec3(0.0f), glm::vec3(1.0f)));
+    return m;
+}
+
+// A grey room (box of side 8 around the origin, seen from inside) with a small mirror sphere at the origin
+// (object 1), ambient 1, no lights; the camera looks at the sphere from +z.
+Scene room_scene(int cube_size) {
+    Scene s;
+    s.ambient = glm::vec3(1.0f);
+    s.camera.eye = {0.0f, 0.0f, 3.0f};
+    s.camera.target = {0.0f, 0.0f, 0.0f};
+    s.camera.width = s.camera.height = 32;
+    add_object(s, box_at({0, 0, 0}, {8, 8, 8}), flat_material(s, glm::vec3(0.5f)));
+    add_object(s, make_sphere(0.5f, 24, 12, {1, 1}), flat_material(s, glm::vec3(0.0f), true));
+    s.reflection.cube_size = cube_size;
+    return s;
+}
+
+glm::vec3 rgb(glm::vec4 c) { return glm::vec3(c); }
+
+bool bitwise_equal(const Image& a, const Image& b) {
+    return a.width == b.width && a.height == b.height &&
+           std::memcmp(a.rgba.data(), b.rgba.data(), a.rgba.size() * sizeof(glm::vec4)) == 0;
+}
+
+bool all_finite(const Image& image) {
+    for (const glm::vec4& p : image.rgba)
+        if (!std::isfinite(p.r) || !std::isfinite(p.g) || !std::isfinite(p.b)) return false;
+    return true;
+}
+
+RenderResult render_with(const Scene& s, int threads) {
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+    return render_raster(s, plan_effects(s));
+}
+
+} // namespace
+
+TEST_CASE("reflection map: each face view looks along its axis with table 8.19's orientation",
+          "[reflection_map]") {
+    // The view of face f maps cube_direction(f, uv) to the window position of texel uv, rows flipped (GL ups).
+    for (int f = 0; f < 6; ++f)
+        for (glm::vec2 uv : {glm::vec2(0.5f), glm::vec2(0.2f, 0.7f), glm::vec2(0.9f, 0.1f)}) {
+            raster::View v = raster::cube_face_view({1, 2, 3}, f, 64, 0.1f, 10.0f, -1);
+            glm::vec4 clip = v.view_projection * glm::vec4(glm::vec3(1, 2, 3) + 2.0f * cube_direction(f, uv), 1.0f);
+            INFO("face " << f << " uv " << uv.x << ", " << uv.y);
+            REQUIRE(clip.w > 0.0f);
+            CHECK(0.5f * (clip.x / clip.w + 1.0f) == Approx(uv.x).margin(1e-5));
+            CHECK(0.5f * (clip.y / clip.w + 1.0f) == Approx(uv.y).margin(1e-5));  // t grows up the window
+        }
+}
+
+TEST_CASE("reflection map: sample_cube reads back what each face saw, with no flip", "[reflection_map]") {
+    // One small marker box per face at an asymmetric direction: the cube map shows the marker along that
+    // direction and the room along its mirror images (a flipped s or t would swap them).
+    Scene s = room_scene(64);
+    const glm::vec3 off[6] = {{3, 1, -1.5f}, {-3, -1.2f, 1}, {1.3f, 3, -1}, {-1, -3, 1.4f}, {1.2f, 0.9f, 3}, {-1.1f, 1.4f, -3}};
+    for (int f = 0; f < 6; ++f) add_object(s, box_at(off[f], glm::vec3(0.6f)), flat_material(s, {1, 0, 0}));
+    raster::ReflectionMaps maps = raster::render_reflection_maps(s, {});
+    REQUIRE(maps.probes.size() == 1);
+    CHECK(maps.passes == 6);
+    const raster::ReflectionProbe& probe = maps.probes[0];
+    CHECK(probe.object == 1);
+    CHECK(glm::length(probe.centre) < 1e-5f);  // the sphere's bounds centre
+    for (int f = 0; f < 6; ++f) {
+        INFO("face " << f);
+        glm::vec3 d = off[f];
+        CHECK(cube_coord(d).face == f);
+        CHECK(rgb(sample_cube(probe.cube, d, Filter::nearest, 0.0f)) == glm::vec3(1, 0, 0));
+        int major = f / 2;
+        for (int axis = 0; axis < 3; ++axis) {
+            if (axis == major) continue;
+            glm::vec3 mirrored = d;
+            mirrored[axis] = -mirrored[axis];
+            CHECK(rgb(sample_cube(probe.cube, mirrored, Filter::nearest, 0.0f)) == glm::vec3(0.5f));
+        }
+    }
+}
+
+TEST_CASE("reflection map: box projection reads the map towards where the reflected ray leaves the proxy",
+          "[reflection_map]") {
+    raster::ReflectionProbe probe;
+    probe.centre = {0.0f, 1.0f, 0.0f};
+    probe.proxy_min = {-10.0f, 0.0f, -10.0f};
+    probe.proxy_max = {10.0f, 10.0f, 10.0f};
+    glm::vec3 down(0.0f, -1.0f, 0.0f);
+    // single viewpoint: the reflected direction itself
+    CHECK(raster::reflection_lookup_direction(probe, ReflectionMode::single_viewpoint, {1, 1, 0}, down) == down);
+    // box projected: from (1, 1, 0) straight down the ray meets the floor at (1, 0, 0), seen from the probe
+    // along (1, -1, 0)
+    glm::vec3 d = raster::reflection_lookup_direction(probe, ReflectionMode::box_projected, {1, 1, 0}, down);
+    CHECK(glm::length(d - glm::vec3(1, -1, 0)) < 1e-5f);
+    // along +x from (0, 2, 3): the wall x = 10 at (10, 2, 3), from the probe (10, 1, 3)
+    d = raster::reflection_lookup_direction(probe, ReflectionMode::box_projected, {0, 2, 3}, {1, 0, 0});
+    CHECK(glm::length(d - glm::vec3(10, 1, 3)) < 1e-4f);
+    // a point outside the proxy falls back to the reflected direction
+    CHECK(raster::reflection_lookup_direction(probe, ReflectionMode::box_projected, {0, 20, 0}, down) == down);
+    // at the probe itself box projection changes nothing (up to scale)
+    d = raster::reflection_lookup_direction(probe, ReflectionMode::box_projected, probe.centre, glm::normalize(glm::vec3(1, 2, 3)));
+    CHECK(glm::length(glm::normalize(d) - glm::normalize(glm::vec3(1, 2, 3))) < 1e-5f);
+}
+
+TEST_CASE("reflection map: passes only for mirrors that see other geometry", "[reflection_map][counters]") {
+    // no mirror: no reflection in the plan, no pass, no counter
+    Scene plain = room_scene(8);
+    plain.materials[1].mirror = false;
+    RenderResult r0 = render_raster(plain, plan_effects(plain));
+    CHECK_FALSE(plan_effects(plain).reflection);
+    CHECK(r0.counters.count("passes.reflection") == 0);
+    for (const PassTime& p : r0.passes) CHECK(p.name != "reflection");
+
+    // one mirror in a room: exactly six faces, timed as "reflection", shown as reflection_map_<object>
+    Scene one = room_scene(8);
+    RenderResult r1 = render_raster(one, plan_effects(one));
+    CHECK(r1.counters.at("passes.reflection") == 6);
+    int reflection_passes = 0;
+    for (const PassTime& p : r1.passes) reflection_passes += p.name == "reflection" ? 1 : 0;
+    CHECK(reflection_passes == 1);
+    REQUIRE(r1.side_images.count("reflection_map_object_1") == 1);
+    CHECK(r1.side_images.at("reflection_map_object_1").width == 6 * 8);
+    CHECK(r1.side_images.at("reflection_map_object_1").height == 8);
+
+    // a mirror alone: it looks the environment (or background) up directly, no passes
+    Scene alone = room_scene(8);
+    alone.meshes.erase(alone.meshes.begin());
+    RenderResult r2 = render_raster(alone, plan_effects(alone));
+    CHECK(plan_effects(alone).reflection);
+    CHECK(r2.counters.at("passes.reflection") == 0);
+    CHECK(r2.side_images.empty());
+}
+
+TEST_CASE("reflection map: the mirror shows reflectance times the map", "[reflection_map]") {
+    // In a uniform grey room every direction of the map is 0.5: the mirror's pixels are reflectance * 0.5.
+    Scene s = room_scene(16);
+    s.materials[1].reflectance = {0.8f, 0.6f, 0.4f};
+    RenderResult r = render_raster(s, plan_effects(s));
+    const Aov& id = r.image.aovs.at("object_id");
+    int mirror_pixels = 0;
+    for (std::size_t i = 0; i < r.image.pixel_count(); ++i) {
+        if (id.data[i] != 1.0f) continue;
+        ++mirror_pixels;
+        CHECK(glm::length(rgb(r.image.rgba[i]) - glm::vec3(0.4f, 0.3f, 0.2f)) < 1e-5f);
+    }
+    CHECK(mirror_pixels > 20);
+}
+
+TEST_CASE("reflection map: hard cases stay finite and deterministic", "[reflection_map][hard]") {
+    SECTION("1x1 cube faces") {
+        Scene s = room_scene(1);
+        RenderResult r = render_raster(s, plan_effects(s));
+        CHECK(r.counters.at("passes.reflection") == 6);
+        CHECK(all_finite(r.image));
+    }
+    SECTION("a probe inside geometry") {
+        Scene s = room_scene(16);
+        add_object(s, box_at({2, 0, 0}, glm::vec3(1.0f)), flat_material(s, {0, 0, 1}));
+        s.reflection.has_probe = true;
+        s.reflection.probe = {2.0f, 0.0f, 0.0f};  // inside the blue box: every face sees its inside
+        raster::ReflectionMaps maps = raster::render_reflection_maps(s, {});
+        REQUIRE(maps.probes.size() == 1);
+        for (glm::vec3 d : {glm::vec3(1, 0, 0), glm::vec3(0, -1, 0), glm::vec3(0.3f, 0.2f, -1)})
+            CHECK(rgb(sample_cube(maps.probes[0].cube, d, Filter::bilinear, 0.0f)) == glm::vec3(0, 0, 1));
+        CHECK(all_finite(render_raster(s, plan_effects(s)).image));
+    }
+    SECTION("the camera inside the proxy box, box projected") {
+        Scene s = room_scene(16);
+        s.reflection.mode = ReflectionMode::box_projected;
+        s.reflection.has_proxy = true;
+        s.reflection.proxy_min = glm::vec3(-4.0f);
+        s.reflection.proxy_max = glm::vec3(4.0f);
+        RenderResult r = render_raster(s, plan_effects(s));
+        CHECK(all_finite(r.image));
+        // the room is uniform, so the correction changes nothing here
+        const Aov& id = r.image.aovs.at("object_id");
+        for (std::size_t i = 0; i < r.image.pixel_count(); ++i)
+            if (id.data[i] == 1.0f) CHECK(glm::length(rgb(r.image.rgba[i]) - glm::vec3(0.5f)) < 1e-5f);
+    }
+    SECTION("a mirror that sees itself: no inter-reflection") {
+        // one mirror object made of two facing walls: neither is in the object's own map
+        Scene s = room_scene(16);
+        Mesh walls = box_at({0, 0, -1.5f}, {3, 3, 0.1f});
+        Mesh other = box_at({0, 0, 1.5f}, {3, 3, 0.1f});
+        std::uint32_t base = std::uint32_t(walls.positions.size());
+        walls.positions.insert(walls.positions.end(), other.positions.begin(), other.positions.end());
+        walls.normals.insert(walls.normals.end(), other.normals.begin(), other.normals.end());
+        walls.uvs.insert(walls.uvs.end(), other.uvs.begin(), other.uvs.end());
+        for (std::uint32_t i : other.indices) walls.indices.push_back(base + i);
+        s.meshes[1] = walls;
+        s.meshes[1].material = 1;
+        s.meshes[1].object_id = 1;
+        s.camera.eye = {0.5f, 0.3f, 1.0f};
+        RenderResult r = render_raster(s, plan_effects(s));
+        CHECK(r.counters.at("passes.reflection") == 6);
+        CHECK(all_finite(r.image));
+        const Aov& id = r.image.aovs.at("object_id");
+        for (std::size_t i = 0; i < r.image.pixel_count(); ++i)
+            if (id.data[i] == 1.0f) CHECK(glm::length(rgb(r.image.rgba[i]) - glm::vec3(0.5f)) < 1e-5f);
+    }
+    SECTION("same bits with 1 and 2 threads") {
+        Scene s = room_scene(32);
+        const glm::vec3 off[3] = {{3, 1, -1.5f}, {-1, -3, 1.4f}, {1.2f, 0.9f, 3}};
+        for (glm::vec3 o : off) add_object(s, box_at(o, glm::vec3(0.6f)), flat_material(s, {1, 0.2f, 0}));
+        s.materials[0].specular = glm::vec3(0.3f);
+        Light light;
+        light.position = {1.0f, 2.0f, 1.5f};
+        s.lights.push_back(light);
+        s.camera.width = s.camera.height = 48;
+        RenderResult a = render_with(s, 1), b = render_with(s, 2);
+        CHECK(bitwise_equal(a.image, b.image));
+        CHECK(bitwise_equal(a.side_images.at("reflection_map_object_1"), b.side_images.at("reflection_map_object_1")));
+    }
+}

@@ -34,6 +34,23 @@ const std::map<std::string, std::string>& effect_explanations() {
          "self-shadowing) where the tolerance is too small, and light leaking at contact points "
          "(peter-panning) where it is too large. The shadow pass time sits beside the truth's "
          "<code>shadow_rays</code> time in the pass table: the cost of each answer."},
+        {"reflection",
+         "<b>Reflection mapping (section 15.5.1).</b> For each mirror the rasterizer first renders the scene "
+         "without the mirror into a cube map: six square 90-degree views from one probe point, the centre of the "
+         "mirror's bounds (written as <code>reflection_map_&lt;object&gt;.exr</code>, faces +x, -x, +y, -y, +z, "
+         "-z). The mirror's pixels then look that map up along the reflected view direction "
+         "<code>reflect(-v, n)</code>, as 15.3 looks up an environment; the ray tracer traces the reflected ray "
+         "from the exact surface point. The map is right only for rays leaving the probe: a mirror point away "
+         "from the centre sees the scene from elsewhere, so objects near the mirror (the blue cube of Figure "
+         "15.8) appear in the wrong place and size on it, while distant surroundings are nearly right (Figure "
+         "15.9); the error map on the <code>mirror</code> mask grows as objects come close. Neither inter-"
+         "reflection nor the mirror seeing itself is in the map. <code>reflection.mode=box_projected</code> "
+         "intersects the reflected ray with a box proxy (a room, or the ground plane as its floor) and looks up "
+         "the direction from the probe to that point: exact for surfaces lying on the box, still wrong for "
+         "objects inside it such as the cube, and slightly wrong for an environment at infinity seen through the "
+         "box's sides. A mirror with nothing else in the scene looks the environment up directly (15.3) and "
+         "costs no passes. The reflection pass time sits beside the truth's reflection rays: the cost of each "
+         "answer."},
     };
     return text;
 }

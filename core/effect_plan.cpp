@@ -24,7 +24,8 @@ bool casts_shadows(const Scene& scene) {
     return false;
 }
 
-bool has_mirror(const Scene& scene) {
+// 15.3 / 15.5.1: some mesh with triangles is a mirror.
+bool has_mirrors(const Scene& scene) {
     for (const Mesh& mesh : scene.meshes)
         if (scene.materials[std::size_t(mesh.material)].mirror && !mesh.indices.empty()) return true;
     return false;
@@ -47,7 +48,8 @@ EffectPlan plan_effects(const Scene& scene) {
     EffectPlan plan;
     plan.texture = uses_texture(scene);
     plan.shadow = casts_shadows(scene);
-    plan.reflection = has_mirror(scene);
+    plan.environment = scene.environment.present();
+    plan.reflection = has_mirrors(scene);
     return plan;
 }
 

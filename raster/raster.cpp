@@ -1,5 +1,6 @@
 #include "raster/raster.h"
 
+#include "raster/environment_map.h"
 #include "raster/pipeline.h"
 #include "raster/reflection_map.h"
 #include "raster/shadow_map.h"
@@ -26,13 +27,17 @@ void add_counters(Counters& c, const raster::PassCounts& p) {
 }
 
 // The technique evaluators the plan calls for (15.1's texturing is shade()'s own): the shadow-map lookup of
-// 15.5.2 when the plan has shadows. `maps` must outlive the hooks.
-raster::FragmentHooks hooks_for(const Scene& scene, const EffectPlan& plan, const raster::ShadowMaps& maps) {
+// 15.5.2 when the plan has shadows; the mirror shader of 15.3 when it has mirrors, each mirror object reading
+// its entry of `mirrors`, seen from `eye` (the camera's, or a reflection probe's for its cube faces). `maps` and
+// `mirrors` must outlive the hooks.
+raster::FragmentHooks hooks_for(const Scene& scene, const EffectPlan& plan, const raster::ShadowMaps& maps,
+                                const std::vector<raster::MirrorCube>& mirrors, glm::vec3 eye) {
     raster::FragmentHooks hooks;
     if (plan.shadow)
         hooks.light_visibility = [&scene, &maps](const raster::Fragment& f, std::span<float> visibility) {
             raster::shadow_map_visibilities(maps, scene, f.point.position, f.point.normal, visibility);
         };
+    if (plan.reflection) hooks.radiance = raster::mirror_hook(scene, mirrors, eye);
     return hooks;
 }
 
@@ -46,21 +51,22 @@ raster::ShadowMaps shadow_passes(const Scene& scene, const EffectPlan& plan, Ren
     return maps;
 }
 
-// The cube-map passes of 15.5.1 (6 colour passes per mirror that sees other geometry, shaded with the hooks
-// of the main pass so far), timed as pass "reflection", counted as "passes.reflection" (0 when every mirror
-// only sees the environment, which it then looks up directly, 15.3).
-raster::ReflectionMaps reflection_passes(const Scene& scene, const EffectPlan& plan, const raster::FragmentHooks& hooks,
+// The cube-map passes of 15.5.1 (6 colour passes per mirror that sees other geometry, shaded with the main
+// pass's hooks as seen from the probe), timed as pass "reflection", counted as "passes.reflection" (0 when
+// every mirror only sees the environment, which it then looks up directly, 15.3).
+raster::ReflectionMaps reflection_passes(const Scene& scene, const EffectPlan& plan, const raster::HooksFrom& hooks_from,
                                          RenderResult& result) {
     if (!plan.reflection) return {};
     Clock::time_point start = Clock::now();
-    raster::ReflectionMaps maps = raster::render_reflection_maps(scene, hooks);
+    raster::ReflectionMaps maps = raster::render_reflection_maps(scene, hooks_from);
     if (maps.passes > 0) result.passes.push_back({"reflection", ms_since(start)});
     result.counters["passes.reflection"] = maps.passes;
     return maps;
 }
 
-// The main pass's hooks: `hooks` with mirrors that have a reflection map looking it up (15.5.1) instead of
-// whatever `hooks` does for them. `maps` must outlive the result.
+// The main pass's hooks: `hooks` with mirrors that have a reflection map looking it up (15.5.1, single
+// viewpoint or box-projected, raster/reflection_map.h) instead of the environment (15.3, mirror_hook). `maps`
+// must outlive the result.
 raster::FragmentHooks with_reflection_maps(const Scene& scene, raster::FragmentHooks hooks,
                                            const raster::ReflectionMaps& maps) {
     if (maps.probes.empty()) return hooks;
@@ -94,9 +100,10 @@ RenderResult render_raster(const Scene& scene, const EffectPlan& plan) {
     Clock::time_point start = Clock::now();
     RenderResult result;
     raster::ShadowMaps maps = shadow_passes(scene, plan, result);
-    raster::FragmentHooks face_hooks = hooks_for(scene, plan, maps);
-    raster::ReflectionMaps reflections = reflection_passes(scene, plan, face_hooks, result);
-    raster::FragmentHooks hooks = with_reflection_maps(scene, face_hooks, reflections);
+    std::vector<raster::MirrorCube> mirrors = raster::environment_mirror_cubes(scene);
+    auto hooks_from = [&](glm::vec3 eye) { return hooks_for(scene, plan, maps, mirrors, eye); };
+    raster::ReflectionMaps reflections = reflection_passes(scene, plan, hooks_from, result);
+    raster::FragmentHooks hooks = with_reflection_maps(scene, hooks_from(scene.camera.eye), reflections);
     raster::PassCounts counts;
     Clock::time_point main_start = Clock::now();
     result.image = raster::render_view(scene, raster::camera_view(scene.camera), scene.raster, hooks, counts);

@@ -1,6 +1,7 @@
 #include "raster/reflection_map.h"
 
 #include "core/shapes.h"
+#include "raster/environment_map.h"
 #include "raster/pipeline.h"
 
 #include <glm/common.hpp>
@@ -55,32 +56,17 @@ float far_plane(const Scene& scene, glm::vec3 probe, float near) {
     return std::max(far, 2.0f * near);
 }
 
-// Radiance of the environment (15.3) along `d` over a footprint of `angle` radians, or the background colour.
-glm::vec3 environment_or_background(const Scene& scene, glm::vec3 d, float angle) {
-    const Environment& env = scene.environment;
-    if (!env.present()) return scene.background;
-    return env.intensity * glm::vec3(sample_cube(env.cube, d, env.filter, cube_lod(env.cube, angle)));
-}
-
-// A rendered face in cube-map orientation: rows flipped (table 8.19's t = 0 at the top), uncovered pixels
-// (alpha 0) filled with what lies beyond the scene along the face pixel's direction.
-Image cube_face_image(const Scene& scene, const Image& rendered, int face) {
+// A rendered face in cube-map orientation: rows flipped (table 8.19's t = 0 at the top), alpha 1 (render_view
+// left the environment or the background colour in uncovered pixels).
+Image cube_face_image(const Image& rendered) {
     int n = rendered.width;
     Image out(n, n);
-    float texel_angle = 2.0f / float(n);  // angle a texel subtends at the face centre, radians
     for (int j = 0; j < n; ++j)
-        for (int i = 0; i < n; ++i) {
-            glm::vec4 c = rendered.at(i, n - 1 - j);
-            if (c.a <= 0.0f) {
-                glm::vec2 uv((float(i) + 0.5f) / float(n), (float(j) + 0.5f) / float(n));
-                c = glm::vec4(environment_or_background(scene, cube_direction(face, uv), texel_angle), 1.0f);
-            }
-            out.at(i, j) = glm::vec4(glm::vec3(c), 1.0f);
-        }
+        for (int i = 0; i < n; ++i) out.at(i, j) = glm::vec4(glm::vec3(rendered.at(i, n - 1 - j)), 1.0f);
     return out;
 }
 
-ReflectionProbe render_probe(const Scene& scene, int object, const Bounds& proxy, const FragmentHooks& hooks) {
+ReflectionProbe render_probe(const Scene& scene, int object, const Bounds& proxy, const HooksFrom& hooks_from) {
     const ReflectionParams& params = scene.reflection;
     ReflectionProbe probe;
     probe.object = object;
@@ -88,11 +74,12 @@ ReflectionProbe render_probe(const Scene& scene, int object, const Bounds& proxy
     probe.proxy_min = params.has_proxy ? params.proxy_min : proxy.lo;
     probe.proxy_max = params.has_proxy ? params.proxy_max : proxy.hi;
     float far = far_plane(scene, probe.centre, params.near);
+    FragmentHooks hooks = hooks_from ? hooks_from(probe.centre) : FragmentHooks{};
     std::array<Image, 6> faces;
     for (int f = 0; f < 6; ++f) {
         View view = cube_face_view(probe.centre, f, params.cube_size, params.near, far, object);
         PassCounts counts;
-        faces[std::size_t(f)] = cube_face_image(scene, render_view(scene, view, scene.raster, hooks, counts), f);
+        faces[std::size_t(f)] = cube_face_image(render_view(scene, view, scene.raster, hooks, counts));
     }
     probe.cube = cube_from_faces("reflection_" + scene.object_names[std::size_t(object)], faces);
     return probe;
@@ -141,13 +128,13 @@ bool sees_other_geometry(const Scene& scene, int object) {
     return false;
 }
 
-ReflectionMaps render_reflection_maps(const Scene& scene, const FragmentHooks& face_hooks) {
+ReflectionMaps render_reflection_maps(const Scene& scene, const HooksFrom& hooks_from) {
     ReflectionMaps maps;
     std::vector<int> mirrors = mirror_objects(scene);
     Bounds proxy = non_mirror_bounds(scene, mirrors);
     for (int object : mirrors) {
         if (!sees_other_geometry(scene, object)) continue;
-        maps.probes.push_back(render_probe(scene, object, proxy, face_hooks));
+        maps.probes.push_back(render_probe(scene, object, proxy, hooks_from));
         maps.passes += 6;
     }
     return maps;
@@ -164,10 +151,7 @@ glm::vec3 reflection_lookup_direction(const ReflectionProbe& probe, ReflectionMo
 
 glm::vec3 reflection_radiance(const ReflectionProbe& probe, const ReflectionParams& params, const Material& material,
                               glm::vec3 position, glm::vec3 normal, glm::vec3 eye) {
-    glm::vec3 v = eye - position;
-    float len = glm::length(v);
-    v = len > 0.0f && std::isfinite(len) ? v / len : normal;
-    glm::vec3 r = 2.0f * glm::dot(v, normal) * normal - v;  // B(v), eq. 14.1
+    glm::vec3 r = mirror_direction(position, normal, eye);  // B(v) = reflect(-v, n), eq. 14.1
     glm::vec3 d = reflection_lookup_direction(probe, params.mode, position, r);
     return material.reflectance * glm::vec3(sample_cube(probe.cube, d, Filter::bilinear, 0.0f));
 }

@@ -9,7 +9,8 @@
 // rendered for direction d is stored so that cube_coord(d) / sample_cube read back what that view saw.
 // Faces are shaded exactly as the main pass (same FragmentHooks: textures, shadow-map visibility, other mirrors'
 // direct lookup), with the probe as the eye. Pixels no surface covers show the environment along the face
-// pixel's direction when the scene has one, else the background colour. Radiance is linear RGB.
+// pixel's direction when the scene has one, else the background colour (render_view's
+// draw_environment_background). Radiance is linear RGB.
 #pragma once
 
 #include "core/cubemap.h"
@@ -22,6 +23,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace rt::raster {
@@ -53,9 +55,13 @@ std::vector<int> mirror_objects(const Scene& scene);
 // the environment up directly (15.3) with no passes.
 bool sees_other_geometry(const Scene& scene, int object);
 
-// Renders one map per mirror that needs one (6 colour passes each, render_view with `face_hooks`: the main
-// pass's hooks without reflection maps, so mirrors seen in a map show no inter-reflection).
-ReflectionMaps render_reflection_maps(const Scene& scene, const FragmentHooks& face_hooks);
+// The main pass's hooks without reflection maps as seen from `eye` (shadow maps, other mirrors' direct
+// environment lookup, raster/environment_map.h).
+using HooksFrom = std::function<FragmentHooks(glm::vec3 eye)>;
+
+// Renders one map per mirror that needs one (6 colour passes each, render_view with hooks_from(probe); mirrors
+// seen in a map show their direct lookup, no inter-reflection). An empty hooks_from shades without hooks.
+ReflectionMaps render_reflection_maps(const Scene& scene, const HooksFrom& hooks_from);
 
 // The world direction to look the probe's cube map up along, for a mirror point at `position` whose reflected
 // direction is `r` (unit): r itself (single_viewpoint, the chapter's), or for box_projected the direction from

@@ -13,7 +13,9 @@ struct SceneEntry {
     std::string description;  // the scene's "description" key, or "" when it has none
 };
 
-inline constexpr const char* default_scene_name = "fig15_1_basic_texturing";
+// The scene `run` and `sweep` use without SCENE: reflection mapping with the cube near the mirror, the one that
+// shows Figure 15.9's single-viewpoint error best.
+inline constexpr const char* default_scene_name = "fig15_8_moved_cube";
 
 std::string scenes_directory();
 std::vector<SceneEntry> list_scenes();

@@ -31,9 +31,9 @@ std::string scene_json(const std::string& extra = "") {
 
 } // namespace
 
-TEST_CASE("run on the default scene writes every file and the documented keys", "[app][e2e]") {
+TEST_CASE("run writes every file and the documented keys", "[app][e2e]") {
     fs::path dir = temp_dir("run-default");
-    auto r = run_rastertruth(std::string("run -o ") + (dir / "out").string() + " " + small, dir);
+    auto r = run_rastertruth(std::string("run fig15_1_basic_texturing -o ") + (dir / "out").string() + " " + small, dir);
     INFO(r.out << r.err);
     REQUIRE(r.exit_code == 0);
     for (const char* f : {"raster.exr", "truth.exr", "raster.png", "truth.png", "error.png", "report.json", "report.html"})

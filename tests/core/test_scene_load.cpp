@@ -237,7 +237,7 @@ TEST_CASE("Object transform: scale, then rotate x, y, z, then translate; normals
     CHECK(glm::distance(r.normals[4 * 4], glm::vec3(1, 0, 0)) == Approx(0.0f).margin(1e-5));
 }
 
-TEST_CASE("The default scene of `rastertruth run` loads and is self-contained", "[scene]") {
+TEST_CASE("The basic texturing scene (fig15_1) loads and is self-contained", "[scene]") {
     rt::Scene s = rt::load_scene(rt::test::source_dir("scenes/fig15_1_basic_texturing.json"),
                                  {rt::parse_override("camera.width=64"), rt::parse_override("camera.height=48")});
     CHECK(s.name == "fig15_1_basic_texturing");

@@ -14,7 +14,7 @@ using json = nlohmann::json;
 
 namespace {
 
-const std::string two_by_two = "sweep --set camera.width=40 --set camera.height=32 --repeat 1 "
+const std::string two_by_two = "sweep fig15_1_basic_texturing --set camera.width=40 --set camera.height=32 --repeat 1 "
                                "--vary raster.interpolation=perspective,affine --vary materials.0.filter=nearest,bilinear";
 
 std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
@@ -141,7 +141,7 @@ TEST_CASE("an unknown key or an unparsable value exits 4 naming it, before anyth
                           Case{"raster.interpolation=perspective,diagonal", "raster.interpolation"},
                           Case{"camera.width", "camera.width"}}) {
         fs::path out = dir / "out";
-        auto r = run_rastertruth("sweep --set camera.width=16 --set camera.height=16 --vary " + c.vary + " -o " + out.string(), dir);
+        auto r = run_rastertruth("sweep fig15_1_basic_texturing --set camera.width=16 --set camera.height=16 --vary " + c.vary + " -o " + out.string(), dir);
         INFO(c.vary << ": " << r.err);
         CHECK(r.exit_code == 4);
         CHECK(r.err.find(c.named) != std::string::npos);

@@ -13,6 +13,7 @@ add_library(rt_raster STATIC
   shadow_map.cpp
   projector.cpp
   environment_map.cpp
+  reflection_map.cpp
   pipeline.cpp
   raster.cpp
 )

@@ -3,6 +3,7 @@
 #include "raster/environment_map.h"
 #include "raster/pipeline.h"
 #include "raster/projector.h"
+#include "raster/reflection_map.h"
 #include "raster/shadow_map.h"
 
 #include <chrono>
@@ -28,11 +29,12 @@ void add_counters(Counters& c, const raster::PassCounts& p) {
 
 // The technique evaluators the plan calls for (15.1's texturing is shade()'s own): the shadow-map lookup of
 // 15.5.2 when the plan has shadows, the projected varying of 15.4 when it has a projector, the mirror shader
-// of 15.3 when it has mirrors, each mirror object reading its entry of `mirrors`. `maps`, `projectors` and
-// `mirrors` must outlive the hooks.
+// of 15.3 when it has mirrors, each mirror object reading its entry of `mirrors`, seen from `eye` (the
+// camera's, or a reflection probe's for its cube faces). `maps`, `projectors` and `mirrors` must outlive the
+// hooks.
 raster::FragmentHooks hooks_for(const Scene& scene, const EffectPlan& plan, const raster::ShadowMaps& maps,
                                 const raster::ProjectorStage& projectors,
-                                const std::vector<raster::MirrorCube>& mirrors) {
+                                const std::vector<raster::MirrorCube>& mirrors, glm::vec3 eye) {
     raster::FragmentHooks hooks;
     if (plan.projector)
         hooks.projector_light = [&scene, &projectors](const raster::Fragment& f, std::span<glm::vec3> projected) {
@@ -42,7 +44,7 @@ raster::FragmentHooks hooks_for(const Scene& scene, const EffectPlan& plan, cons
         hooks.light_visibility = [&scene, &maps](const raster::Fragment& f, std::span<float> visibility) {
             raster::shadow_map_visibilities(maps, scene, f.point.position, f.point.normal, visibility);
         };
-    if (plan.reflection) hooks.radiance = raster::mirror_hook(scene, mirrors, scene.camera.eye);
+    if (plan.reflection) hooks.radiance = raster::mirror_hook(scene, mirrors, eye);
     return hooks;
 }
 
@@ -54,6 +56,43 @@ raster::ShadowMaps shadow_passes(const Scene& scene, const EffectPlan& plan, Ren
     result.passes.push_back({"shadow", ms_since(start)});
     result.counters["passes.shadow"] = maps.passes;
     return maps;
+}
+
+// The cube-map passes of 15.5.1 (6 colour passes per mirror that sees other geometry, shaded with the main
+// pass's hooks as seen from the probe), timed as pass "reflection", counted as "passes.reflection" (0 when
+// every mirror only sees the environment, which it then looks up directly, 15.3).
+raster::ReflectionMaps reflection_passes(const Scene& scene, const EffectPlan& plan, const raster::HooksFrom& hooks_from,
+                                         RenderResult& result) {
+    if (!plan.reflection) return {};
+    Clock::time_point start = Clock::now();
+    raster::ReflectionMaps maps = raster::render_reflection_maps(scene, hooks_from);
+    if (maps.passes > 0) result.passes.push_back({"reflection", ms_since(start)});
+    result.counters["passes.reflection"] = maps.passes;
+    return maps;
+}
+
+// The main pass's hooks: `hooks` with mirrors that have a reflection map looking it up (15.5.1, single
+// viewpoint or box-projected, raster/reflection_map.h) instead of the environment (15.3, mirror_hook). `maps`
+// must outlive the result.
+raster::FragmentHooks with_reflection_maps(const Scene& scene, raster::FragmentHooks hooks,
+                                           const raster::ReflectionMaps& maps) {
+    if (maps.probes.empty()) return hooks;
+    hooks.radiance = [&scene, &maps, base = hooks.radiance](const raster::Fragment& f, glm::vec3 shaded) {
+        const Material& m = scene.materials[std::size_t(f.point.material)];
+        const raster::ReflectionProbe* probe = m.mirror ? maps.probe_of(f.point.object_id) : nullptr;
+        if (probe)
+            return raster::reflection_radiance(*probe, scene.reflection, m, f.point.position, f.point.normal,
+                                               scene.camera.eye);
+        return base ? base(f, shaded) : shaded;
+    };
+    return hooks;
+}
+
+// Each reflection map as side image "reflection_map_<object name>" (the six faces side by side).
+void add_reflection_map_images(const Scene& scene, const raster::ReflectionMaps& maps, RenderResult& result) {
+    for (const raster::ReflectionProbe& probe : maps.probes)
+        result.side_images["reflection_map_" + scene.object_names[std::size_t(probe.object)]] =
+            raster::reflection_map_image(probe);
 }
 
 // Each shadow map as side image "shadow_map_<light name>", for a reader (not part of the rendering's time).
@@ -73,7 +112,9 @@ RenderResult render_raster(const Scene& scene, const EffectPlan& plan) {
     raster::ShadowMaps maps = shadow_passes(scene, plan, result);
     raster::ProjectorStage projectors = plan.projector ? raster::setup_projectors(scene) : raster::ProjectorStage{};
     std::vector<raster::MirrorCube> mirrors = raster::environment_mirror_cubes(scene);
-    raster::FragmentHooks hooks = hooks_for(scene, plan, maps, projectors, mirrors);
+    auto hooks_from = [&](glm::vec3 eye) { return hooks_for(scene, plan, maps, projectors, mirrors, eye); };
+    raster::ReflectionMaps reflections = reflection_passes(scene, plan, hooks_from, result);
+    raster::FragmentHooks hooks = with_reflection_maps(scene, hooks_from(scene.camera.eye), reflections);
     raster::PassCounts counts;
     Clock::time_point main_start = Clock::now();
     result.image = raster::render_view(scene, raster::camera_view(scene.camera), scene.raster, hooks, counts);
@@ -83,6 +124,7 @@ RenderResult render_raster(const Scene& scene, const EffectPlan& plan) {
     if (plan.projector) result.counters["fragments.projector"] = projectors.evaluations();
     result.total_ms = ms_since(start) + scene.built.normal_map_bake_ms;
     add_shadow_map_images(scene, maps, result);
+    add_reflection_map_images(scene, reflections, result);
     return result;
 }
 

@@ -48,8 +48,10 @@ const std::vector<std::string>& raster_only_keys() {
     // A projector's divide mode and back-projection (15.4) are the raster shader's: the truth evaluates the
     // mapping at the exact point and never back-projects. A height field's baked normal map (15.2) is the
     // raster's; the truth traces the fine mesh.
+    // Reflection-map parameters (15.5.1) shape only the cube-map passes: the truth traces reflection rays.
     static const std::vector<std::string> keys = {"lights.*.shadow", "projectors.*.divide",
-                                                  "projectors.*.back_projection", "objects.*.normal_map"};
+                                                  "projectors.*.back_projection", "objects.*.normal_map",
+                                                  "reflection"};
     return keys;
 }
 

@@ -28,6 +28,7 @@ namespace rt {
 struct ReflectionTally {
     std::uint64_t rays = 0;         // reflected rays traced
     std::uint64_t shadow_rays = 0;  // shadow rays cast at secondary hits
+    std::uint64_t projector_rays = 0;  // projector visibility rays cast at secondary hits (15.4)
 };
 
 // The radiance of the environment at infinity along world-space `direction` (any length): intensity times the

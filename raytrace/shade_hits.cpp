@@ -143,6 +143,7 @@ glm::vec3 reflected_radiance(const TruthContext& context, const TracedRay& ray, 
     glm::vec3 c = mirror_radiance(context, hit, p, ray.direction, 1, work.visibility, tally);
     work.reflection_rays += tally.rays;
     work.shadow_rays += tally.shadow_rays;
+    work.projector_rays += tally.projector_rays;
     work.reflection_ns += std::chrono::duration<double, std::nano>(Clock::now() - start).count();
     return c;
 }

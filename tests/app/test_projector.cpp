@@ -350,3 +350,25 @@ TEST_CASE("projector: fig15_4 runs end to end with per_vertex and a bad divide m
     CHECK(affects_truth("projectors.0.intensity"));
     CHECK(affects_truth("projectors.0.position"));
 }
+
+TEST_CASE("projector: a mirror shows the projected light in the truth too", "[projector][reflection][app]") {
+    // fig15_4 with its ground turned into a mirror: the cube's projector-lit faces are seen in it. The truth's
+    // reflected rays must shade what they hit with the projector's exact light (and cast its visibility rays),
+    // as the raster's cube-map faces do with the projected varying.
+    std::vector<Override> mirror_ground = {parse_override("materials.0.mirror=true"),
+                                           parse_override("truth.max_depth=3")};
+    Scene lit = builtin("fig15_4_projector", 64, mirror_ground);
+    mirror_ground.push_back(parse_override("projectors.0.intensity=0"));
+    Scene dark = builtin("fig15_4_projector", 64, mirror_ground);
+    RenderResult with = render_truth(lit, plan_effects(lit));
+    RenderResult without = render_truth(dark, plan_effects(dark));
+    const std::vector<float>& mirror = with.image.aovs.at("mirror").data;
+    int brighter = 0;
+    for (std::size_t i = 0; i < mirror.size(); ++i)
+        if (mirror[i] > 0.5f && with.image.rgba[i].r > without.image.rgba[i].r + 0.01f) ++brighter;
+    WARN(brighter << " mirror pixels show projected light; rays.projector " << with.counters.at("rays.projector"));
+    CHECK(brighter > 50);
+    // every lit primary hit casts one ray (nothing else projects here), so secondary hits add to the count
+    CHECK(with.counters.at("rays.projector") > with.counters.at("rays.hit") - std::uint64_t(std::count(
+                                                     mirror.begin(), mirror.end(), 1.0f)));
+}

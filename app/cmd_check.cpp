@@ -87,8 +87,15 @@ const char* verdict_label(int code) {
     return code == 0 ? "PASS" : code == 1 ? "WARN" : code == 2 ? "FAIL" : "ERROR";
 }
 
-void print_row(const CaseOutcome& c) {
-    fmt::print("{:<32} {:<6} {:>8} {:>9} {:>8} {:>8.2f}\n", c.junit.name, verdict_label(c.junit.exit_code),
+// Width of the table's first column: the longest case name (at least "case"), so every row lines up.
+std::size_t name_width(const Suite& suite) {
+    std::size_t w = 4;
+    for (const SuiteCase& c : suite.cases) w = std::max(w, c.name.size());
+    return w;
+}
+
+void print_row(const CaseOutcome& c, std::size_t width) {
+    fmt::print("{:<{}} {:<6} {:>8} {:>9} {:>8} {:>8.2f}\n", c.junit.name, width, verdict_label(c.junit.exit_code),
                cell(c.metrics, "ssim"), cell(c.metrics, "flip_mean"), cell(c.metrics, "rmse"), c.junit.seconds);
     if (c.junit.exit_code != 0) fmt::print("{}", c.junit.details);
 }
@@ -128,13 +135,14 @@ int check(const CheckOptions& o) {
     const Suite suite = load_suite(o.suite);
     for (const std::string& s : o.sets) parse_override(s);  // bad --set: exit 4 before any case runs
     ThreadLimit limit(o.threads);
-    fmt::print("suite: {} ({} cases)\n{:<32} {:<6} {:>8} {:>9} {:>8} {:>8}\n", suite.name, suite.cases.size(), "case",
-               "result", "ssim", "flip_mean", "rmse", "seconds");
+    const std::size_t width = name_width(suite);
+    fmt::print("suite: {} ({} cases)\n{:<{}} {:<6} {:>8} {:>9} {:>8} {:>8}\n", suite.name, suite.cases.size(), "case",
+               width, "result", "ssim", "flip_mean", "rmse", "seconds");
     std::vector<CaseOutcome> outcomes;
     int worst = 0;
     for (const SuiteCase& c : suite.cases) {
         outcomes.push_back(run_case(c, o, limit.threads()));
-        print_row(outcomes.back());
+        print_row(outcomes.back(), width);
         worst = std::max(worst, outcomes.back().junit.exit_code);
     }
     std::vector<JUnitCase> junit;

@@ -15,9 +15,48 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 
+// Catmull-Rom weights of the four samples around a point at fraction t in [0, 1] between samples 1 and 2,
+// and their derivatives d/dt.
+void catmull_rom(double t, double w[4], double dw[4]) {
+    double t2 = t * t, t3 = t2 * t;
+    w[0] = 0.5 * (-t3 + 2 * t2 - t), w[1] = 0.5 * (3 * t3 - 5 * t2 + 2);
+    w[2] = 0.5 * (-3 * t3 + 4 * t2 + t), w[3] = 0.5 * (t3 - t2);
+    dw[0] = 0.5 * (-3 * t2 + 4 * t - 1), dw[1] = 0.5 * (9 * t2 - 10 * t);
+    dw[2] = 0.5 * (-9 * t2 + 8 * t + 1), dw[3] = 0.5 * (3 * t2 - 2 * t);
+}
+
+struct ImageSample {
+    double value = 0.0;
+    glm::dvec2 d_uv{0.0};  // (dg/du, dg/dv)
+};
+
+// g and its uv gradient at uv: bicubic Catmull-Rom through the texel centres ((i + 0.5) / width, ...), indices
+// clamped at the borders.
+ImageSample sample_image(const HeightImage& img, glm::dvec2 uv) {
+    ImageSample s;
+    if (img.width <= 0 || img.height <= 0) return s;
+    double x = uv.x * img.width - 0.5, y = uv.y * img.height - 0.5;
+    double fx = std::floor(x), fy = std::floor(y);
+    double wx[4], dwx[4], wy[4], dwy[4];
+    catmull_rom(x - fx, wx, dwx);
+    catmull_rom(y - fy, wy, dwy);
+    for (int b = 0; b < 4; ++b) {
+        int j = std::clamp(int(fy) - 1 + b, 0, img.height - 1);
+        for (int a = 0; a < 4; ++a) {
+            int i = std::clamp(int(fx) - 1 + a, 0, img.width - 1);
+            double g = img.values[std::size_t(j) * std::size_t(img.width) + std::size_t(i)];
+            s.value += wx[a] * wy[b] * g;
+            s.d_uv.x += dwx[a] * wy[b] * g * img.width;   // dx/du = width
+            s.d_uv.y += wx[a] * dwy[b] * g * img.height;  // dy/dv = height
+        }
+    }
+    return s;
+}
+
 // (dh/du, dh/dv) of the pattern.
 glm::dvec2 uv_gradient(const HeightFieldParams& p, glm::dvec2 uv) {
     double A = p.amplitude, f = p.frequency;
+    if (p.pattern == HeightPattern::image) return A * sample_image(p.image, uv).d_uv;
     if (p.pattern == HeightPattern::sinusoid) {
         double su = std::sin(2 * pi * f * uv.x), sv = std::sin(2 * pi * f * uv.y);
         double cu = std::cos(2 * pi * f * uv.x), cv = std::cos(2 * pi * f * uv.y);
@@ -37,6 +76,7 @@ glm::vec3 tangent_space_normal(const HeightFieldParams& p, glm::dvec2 uv) {
 
 double height(const HeightFieldParams& p, glm::dvec2 uv) {
     double A = p.amplitude, f = p.frequency;
+    if (p.pattern == HeightPattern::image) return A * sample_image(p.image, uv).value;
     if (p.pattern == HeightPattern::sinusoid) return A * std::sin(2 * pi * f * uv.x) * std::sin(2 * pi * f * uv.y);
     double su = std::sin(pi * f * uv.x), sv = std::sin(pi * f * uv.y);
     return A * su * su * sv * sv;

@@ -19,18 +19,33 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+
+#include <vector>
+
 namespace rt {
 
 // h(u, v), scene units, with f = frequency and A = amplitude:
 //   sinusoid: A sin(2 pi f u) sin(2 pi f v)          (f periods per side, h in [-A, A])
 //   bumps:    A sin^2(pi f u) sin^2(pi f v)          (f x f smooth round bumps, h in [0, A])
-enum class HeightPattern { sinusoid, bumps };
+//   image:    A g(u, v), g the grey image (values as stored, usually [0, 1]) interpolated by Catmull-Rom
+//             splines through its texel centres (texture.h's uv convention, clamped at the borders): C1, so
+//             the fine mesh's normals and the baked map both come from an exact, continuous gradient
+//             (bilinear interpolation's gradient jumps at every texel edge)
+enum class HeightPattern { sinusoid, bumps, image };
+
+// A grey image as heights: width x height values, top row (v = 0) first.
+struct HeightImage {
+    int width = 0;
+    int height = 0;
+    std::vector<float> values;
+};
 
 struct HeightFieldParams {
     glm::vec2 size{4.0f, 4.0f};     // object space, scene units
     HeightPattern pattern = HeightPattern::bumps;
     float amplitude = 0.1f;         // scene units, >= 0
-    float frequency = 4.0f;         // per side of the rectangle, > 0
+    float frequency = 4.0f;         // per side of the rectangle, > 0 (sinusoid, bumps)
+    HeightImage image;              // pattern image: the grey heights g
     int subdivisions = 1;           // of the coarse (raster) mesh, per side
     int fine_subdivisions = 256;    // of the fine (truth) mesh, per side: 2 n^2 triangles
     int map_resolution = 256;       // texels per side of the baked normal map

@@ -144,11 +144,28 @@ void add_gltf_object(Scene& scene, const json& o, int id, int override_material,
     }
 }
 
-HeightFieldParams height_field_of(const json& o) {
+// A grey height image (15.2): the mean of its RGB as stored (no sRGB decoding: heights are data).
+HeightImage height_image_of(const json& o, const std::string& where, const SceneSource& source) {
+    Image image;
+    try {
+        image = read_image(file_path(source, o["image"]), Decode::as_stored);
+    } catch (const InputError& e) {
+        throw KeyError(where + ".image", e.what());
+    }
+    HeightImage h{image.width, image.height, {}};
+    h.values.reserve(image.rgba.size());
+    for (const glm::vec4& c : image.rgba) h.values.push_back((c.r + c.g + c.b) / 3.0f);
+    return h;
+}
+
+HeightFieldParams height_field_of(const json& o, const std::string& where, const SceneSource& source) {
     HeightFieldParams p;
     p.size = vec2_of(o["size"]);
     p.subdivisions = o["subdivisions"].get<int>();
-    p.pattern = o["pattern"] == "sinusoid" ? HeightPattern::sinusoid : HeightPattern::bumps;
+    p.pattern = o["pattern"] == "sinusoid" ? HeightPattern::sinusoid
+              : o["pattern"] == "image"    ? HeightPattern::image
+                                           : HeightPattern::bumps;
+    if (p.pattern == HeightPattern::image) p.image = height_image_of(o, where, source);
     p.amplitude = o["amplitude"].get<float>();
     p.frequency = o["frequency"].get<float>();
     p.fine_subdivisions = o["fine_subdivisions"].get<int>();
@@ -175,8 +192,9 @@ int baked_material(Scene& scene, int material, int texture, const json& o) {
 
 // A height field (15.2): the fine displaced mesh for the truth, the coarse mesh with the baked normal map for
 // the raster (core/height_field.h); both timed into scene.built.
-void add_height_field(Scene& scene, const json& o, int id, int material) {
-    HeightFieldParams p = height_field_of(o);
+void add_height_field(Scene& scene, const json& o, int id, int material, const std::string& where,
+                      const SceneSource& source) {
+    HeightFieldParams p = height_field_of(o, where, source);
     glm::mat4 matrix = matrix_of(o);
     auto start = std::chrono::steady_clock::now();
     Mesh fine = make_fine_mesh(p);
@@ -205,7 +223,9 @@ void add_object(Scene& scene, const json& doc, std::size_t i, SceneSource& sourc
     scene.object_names.push_back(o["name"].get<std::string>());
     int material = o["material"].is_null() ? -1 : index_of_name(doc["materials"], o["material"]);
     if (o["type"] == "gltf") return add_gltf_object(scene, o, id, material, source);
-    if (o["type"] == "height_field") return add_height_field(scene, o, id, material >= 0 ? material : default_material(scene));
+    if (o["type"] == "height_field")
+        return add_height_field(scene, o, id, material >= 0 ? material : default_material(scene),
+                                "objects." + std::to_string(i), source);
     Mesh mesh = builtin_mesh(o);
     mesh.name = o["name"].get<std::string>();
     transform_mesh(mesh, matrix_of(o));

@@ -349,9 +349,12 @@ Fields normal_map_fields() {
     };
 }
 
-void check_bit_depth(const json& v, const std::string& path) {
+void check_height_field(const json& v, const std::string& path) {
     long long b = v["normal_map"]["bit_depth"].get<long long>();
     if (b != 8 && b != 16) fail(join(path, "normal_map.bit_depth"), "must be 8 or 16, got " + std::to_string(b));
+    if ((v["pattern"] == "image") != !v["image"].is_null())
+        fail(join(path, v["image"].is_null() ? "pattern" : "image"),
+             "an image height field needs both \"pattern\": \"image\" and an \"image\" file");
 }
 
 TypedList object_list() {
@@ -374,12 +377,13 @@ TypedList object_list() {
                     opt("rings", 32, integer(closed(2, 4096))), uv_scale}},
         {"gltf", {req("file", file_name())}},
         {"height_field", {opt("size", {4.0, 4.0}, positive_vec(2)), opt("subdivisions", 1, integer(closed(1, 1024))),
-                          opt("pattern", "bumps", one_of({"bumps", "sinusoid"})),
+                          opt("pattern", "bumps", one_of({"bumps", "sinusoid", "image"})),
+                          opt("image", nullptr, file_name()),
                           opt("amplitude", 0.1, real(non_negative)), opt("frequency", 4.0, real(positive)),
                           opt("fine_subdivisions", 256, integer(closed(1, 4096))),
                           opt("normal_map", json::object(), section(normal_map_fields(), "a height field's normal map"))}},
     };
-    t.cross["height_field"] = check_bit_depth;
+    t.cross["height_field"] = check_height_field;
     return t;
 }
 

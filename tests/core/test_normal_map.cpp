@@ -231,3 +231,48 @@ TEST_CASE("object-space normal maps turn with the object", "[core][normal_map]")
     glm::vec3 n = mapped_normal(scene, plane, {{0, 1, 0}, {}, {0.5f, 0.5f}, {}, {}});
     CHECK(glm::length(n - glm::vec3(0, 0, -1)) < 1e-5f);
 }
+
+TEST_CASE("image height field: Catmull-Rom reproduces a ramp and its gradient in closed form", "[core][normal_map]") {
+    // g(i, j) = i / (W - 1) at the texel centres u_i = (i + 0.5) / W: a linear function of u, which Catmull-Rom
+    // splines reproduce exactly away from the clamped borders, so h = A (u W - 0.5) / (W - 1) and
+    // dh/du = A W / (W - 1), dh/dv = 0.
+    const int W = 16, H = 8;
+    HeightFieldParams p;
+    p.pattern = HeightPattern::image;
+    p.amplitude = 0.25f;
+    p.size = {2.0f, 1.0f};
+    p.image = {W, H, std::vector<float>(std::size_t(W * H))};
+    for (int j = 0; j < H; ++j)
+        for (int i = 0; i < W; ++i) p.image.values[std::size_t(j * W + i)] = float(i) / float(W - 1);
+    for (double u : {0.13, 0.31, 0.5, 0.77, 0.86}) {
+        for (double v : {0.05, 0.5, 0.95}) {
+            CHECK(height(p, {u, v}) == Approx(0.25 * (u * W - 0.5) / (W - 1)).margin(1e-12));
+            glm::dvec2 g = height_gradient(p, {u, v});  // per scene unit: d/dx = d/du / size.x
+            CHECK(g.x == Approx(0.25 * W / (W - 1) / 2.0).margin(1e-12));
+            CHECK(g.y == Approx(0.0).margin(1e-12));
+        }
+    }
+}
+
+TEST_CASE("image height field: the gradient is continuous across texel edges", "[core][normal_map]") {
+    // Bilinear heights would jump in gradient at every texel edge; Catmull-Rom's is C1 (to rounding).
+    HeightFieldParams p;
+    p.pattern = HeightPattern::image;
+    p.amplitude = 1.0f;
+    p.size = {1.0f, 1.0f};
+    p.image = {5, 5, {0.1f, 0.9f, 0.3f, 0.7f, 0.2f, 0.8f, 0.0f, 1.0f, 0.4f, 0.6f, 0.5f, 0.2f, 0.9f, 0.1f, 0.3f,
+                      0.6f, 0.4f, 0.8f, 0.2f, 0.7f, 0.3f, 0.5f, 0.1f, 0.9f, 0.0f}};
+    const double eps = 1e-9;
+    for (int edge = 1; edge < 4; ++edge) {
+        double u = (edge + 0.5) / 5.0;  // a texel centre is where the spline's pieces meet
+        for (double v : {0.33, 0.52, 0.71}) {
+            glm::dvec2 left = height_gradient(p, {u - eps, v}), right = height_gradient(p, {u + eps, v});
+            CHECK(std::abs(left.x - right.x) < 1e-6);
+            CHECK(std::abs(left.y - right.y) < 1e-6);
+            CHECK(std::isfinite(height(p, {u, v})));
+        }
+    }
+    // outside [0, 1]^2 (clamped indices): finite
+    CHECK(std::isfinite(height(p, {-0.5, 1.5})));
+    CHECK(std::isfinite(height_gradient(p, {1.5, -0.5}).x));
+}

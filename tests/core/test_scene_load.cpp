@@ -1,6 +1,7 @@
 // Scene JSON: defaults, --set overrides, built-in shapes, transforms, and every kind of bad input with its
 // key path, message and line.
 #include "core/error.h"
+#include "core/image_io.h"
 #include "core/scene_load.h"
 #include "tests/core/temp_dir.h"
 #include "tests/shared_data.h"
@@ -463,4 +464,29 @@ TEST_CASE("A projector: defaults, values, direction instead of target, --set ove
     CHECK(bad(R"({"image": "slide", "direction": [0, 1, 0]})") == "projectors.0.up");
     CHECK(bad(R"({"image": "slide", "direction": [0, 0, 0]})") == "projectors.0.direction");
     CHECK(bad(R"({"image": "slide", "zoom": 2})") == "projectors.0.zoom");
+}
+
+TEST_CASE("height field from an image: loaded as data and refused without its file", "[core][scene][normal_map]") {
+    TempDir dir;
+    rt::Image ramp(8, 4, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+    for (int j = 0; j < 4; ++j)
+        for (int i = 0; i < 8; ++i) ramp.rgba[ramp.index(i, j)] = glm::vec4(glm::vec3(float(i) / 7.0f), 1.0f);
+    rt::write_image(dir.file("heights.exr"), ramp);
+    const std::string object = R"({"camera": {"width": 8, "height": 8}, "objects": [{"type": "height_field", )"
+                               R"("size": [1, 1], "amplitude": 0.5, "fine_subdivisions": 8, )";
+    rt::Scene s = load_text(dir, object + R"("pattern": "image", "image": "heights.exr"}]})");
+    const rt::Mesh* fine = nullptr;
+    for (const rt::Mesh& m : s.meshes)
+        if (m.use == rt::MeshUse::truth_only) fine = &m;
+    REQUIRE(fine != nullptr);
+    // the fine mesh's vertices sit at h = 0.5 g(u): the ramp rises along +x. At the edge u = 0, half a texel
+    // outside the first centre, the clamped samples (0, 0, 0, 1/7) at t = 1/2 give Catmull-Rom's overshoot
+    // w3 / 7 = (1/2)(1/8 - 1/4) / 7, so h = -0.5 * 0.0625 / 7; symmetrically 0.5 + 0.5 * 0.0625 / 7 at u = 1.
+    float lowest = 1.0f, highest = -1.0f;
+    for (const glm::vec3& q : fine->positions) lowest = std::min(lowest, q.y), highest = std::max(highest, q.y);
+    CHECK(lowest == Approx(-0.5 * 0.0625 / 7.0).margin(1e-6));
+    CHECK(highest == Approx(0.5 + 0.5 * 0.0625 / 7.0).margin(1e-6));
+    CHECK(load_error(dir, object + R"("pattern": "image"}]})").key_path == "objects.0.pattern");
+    CHECK(load_error(dir, object + R"("image": "heights.exr"}]})").key_path == "objects.0.image");
+    CHECK(load_error(dir, object + R"("pattern": "image", "image": "missing.exr"}]})").key_path == "objects.0.image");
 }

@@ -152,7 +152,7 @@ int run(const BenchOptions& options) {
     if (auto scene = bench::load_bench_scene(options.scene_path, options.size, reason))
         bench_scene(*scene, options);
     else
-        fmt::print("\ndefault scene skipped: {}\n", reason);
+        fmt::print("\nscene {} skipped: {}\n", options.scene_path, reason);
     bench_scene(bench::sphere_scene(options.sphere_triangles, options.size), options);
     return 0;
 }

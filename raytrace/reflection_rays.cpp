@@ -1,43 +1,16 @@
 #include "raytrace/reflection_rays.h"
 
 #include "raytrace/hit.h"
-#include "raytrace/projector_rays.h"
 #include "raytrace/shadow_rays.h"
 
 #include <glm/geometric.hpp>
 
-#include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
 
 namespace rt {
 
 namespace {
-
-// Shades an ordinary (non-mirror) surface hit by a reflected ray from `origin`: shade() seen from the origin,
-// with shadow rays to the shadow-casting lights when the plan has shadows and the projectors' exact light
-// (15.4's truth, visibility rays included) when it has a projector, as a primary hit gets them.
-glm::vec3 shade_secondary(const TruthContext& context, const TracedRay& ray, const RayHit& hit,
-                          const SurfacePoint& p, std::vector<float>& visibility, ReflectionTally& tally) {
-    glm::vec3 ng(geometric_normal(hit_triangle(context.scene, hit)));
-    const EmbreeScene& occluders = context.casters ? *context.casters : context.embree;
-    std::span<const float> lights;
-    if (context.plan.shadow) {
-        visibility.assign(context.scene.lights.size(), 1.0f);
-        tally.shadow_rays += trace_shadow_rays(occluders, context.scene, p.position, p.normal, ng, visibility).rays;
-        lights = visibility;
-    }
-    std::array<glm::vec3, max_projectors> projected;
-    std::span<glm::vec3> projectors;
-    if (context.plan.projector) {
-        projectors = std::span<glm::vec3>(projected.data(), std::min(context.scene.projectors.size(), max_projectors));
-        glm::dvec3 exact = glm::dvec3(ray.origin) + double(hit.t) * glm::dvec3(ray.direction);
-        tally.projector_rays += trace_projector_rays(occluders, context.scene, context.projector_matrices, exact,
-                                                     p.normal, ng, projectors).rays;
-    }
-    return shade(context.scene, p, ray.origin, lights, projectors);
-}
 
 // The radiance arriving at `origin` along unit `direction`, the path's `depth`-th segment.
 glm::vec3 trace_reflected(const TruthContext& context, glm::vec3 origin, glm::vec3 direction, int depth,
@@ -50,7 +23,10 @@ glm::vec3 trace_reflected(const TruthContext& context, glm::vec3 origin, glm::ve
     SurfacePoint p = surface_point(context.scene, ray, hit, nullptr);
     if (context.scene.materials[std::size_t(p.material)].mirror)
         return mirror_radiance(context, hit, p, direction, depth, visibility, tally);
-    return shade_secondary(context, ray, hit, p, visibility, tally);
+    DirectLight d = direct_light(context, ray, hit, p, visibility);  // lit as a primary hit is
+    tally.shadow_rays += d.shadow_rays;
+    tally.projector_rays += d.projector_rays;
+    return d.radiance;
 }
 
 } // namespace

@@ -7,8 +7,9 @@
 // which bounds the error by reflectance^max_depth times the brightest radiance.
 // Origin offset: as shadow rays (shadow_rays.h), the hit point moves along the geometric normal, by
 // shadow_ray_offset(p), to the side the reflected ray leaves on.
-// Secondary hits on ordinary surfaces are shaded by core's shade() seen from the mirror point, with shadow rays
-// when the plan has shadows, and lod 0 for their textures (reflected rays carry no differentials).
+// Secondary hits on ordinary surfaces are lit as primary hits are, by direct_light() (shade_hits.h: shadow and
+// projector rays as the plan calls for them) seen from the mirror point, with lod 0 for their textures
+// (reflected rays carry no differentials).
 // Escaped rays read the environment with its filter at lod 0, as the raster does, or the background colour.
 #pragma once
 

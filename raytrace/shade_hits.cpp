@@ -108,31 +108,8 @@ Image empty_truth_image(const Scene& scene, const EffectPlan& plan) {
 
 using Clock = std::chrono::steady_clock;
 
-// Shadow rays from the hit (15.5.2's truth) into work.visibility; returns the mask value "shadow".
-float shadow_visibility(const TruthContext& context, const RayHit& hit, const SurfacePoint& p, PixelWork& work) {
-    Clock::time_point start = Clock::now();
-    work.visibility.assign(context.scene.lights.size(), 1.0f);
-    glm::vec3 ng(geometric_normal(hit_triangle(context.scene, hit)));
-    const EmbreeScene& casters = context.casters ? *context.casters : context.embree;
-    ShadowSample s = trace_shadow_rays(casters, context.scene, p.position, p.normal, ng, work.visibility);
-    work.shadow_rays += s.rays;
-    work.shadow_ns += std::chrono::duration<double, std::nano>(Clock::now() - start).count();
-    return s.occluded_any ? 1.0f : 0.0f;
-}
-
-// The projectors' light at the exact hit (15.4's truth) into `projected`; sets the sample's two masks.
-void projector_light(const TruthContext& context, const TracedRay& ray, const RayHit& hit, const SurfacePoint& p,
-                     std::span<glm::vec3> projected, PixelSample& s, PixelWork& work) {
-    Clock::time_point start = Clock::now();
-    glm::dvec3 exact = glm::dvec3(ray.origin) + double(hit.t) * glm::dvec3(ray.direction);
-    glm::vec3 ng(geometric_normal(hit_triangle(context.scene, hit)));
-    const EmbreeScene& occluders = context.casters ? *context.casters : context.embree;
-    ProjectorSample r =
-        trace_projector_rays(occluders, context.scene, context.projector_matrices, exact, p.normal, ng, projected);
-    s.projector_lit = r.lit_any ? 1.0f : 0.0f;
-    s.projector_occluded = r.occluded_any ? 1.0f : 0.0f;
-    work.projector_rays += r.rays;
-    work.projector_ns += std::chrono::duration<double, std::nano>(Clock::now() - start).count();
+double ns_since(Clock::time_point start) {
+    return std::chrono::duration<double, std::nano>(Clock::now() - start).count();
 }
 
 // A mirror's radiance by reflected rays (15.3's truth), tallied into `work`.
@@ -144,7 +121,7 @@ glm::vec3 reflected_radiance(const TruthContext& context, const TracedRay& ray, 
     work.reflection_rays += tally.rays;
     work.shadow_rays += tally.shadow_rays;
     work.projector_rays += tally.projector_rays;
-    work.reflection_ns += std::chrono::duration<double, std::nano>(Clock::now() - start).count();
+    work.reflection_ns += ns_since(start);
     return c;
 }
 
@@ -160,29 +137,53 @@ PixelSample background_sample(const Scene& scene, glm::vec3 direction) {
     return s;
 }
 
+DirectLight direct_light(const TruthContext& context, const TracedRay& ray, const RayHit& hit, const SurfacePoint& p,
+                         std::vector<float>& visibility) {
+    DirectLight d;
+    glm::vec3 ng(geometric_normal(hit_triangle(context.scene, hit)));
+    const EmbreeScene& occluders = context.casters ? *context.casters : context.embree;
+    std::span<const float> lights;
+    if (context.plan.shadow) {  // 15.5.2's truth
+        Clock::time_point start = Clock::now();
+        visibility.assign(context.scene.lights.size(), 1.0f);
+        ShadowSample s = trace_shadow_rays(occluders, context.scene, p.position, p.normal, ng, visibility);
+        d.shadow = s.occluded_any ? 1.0f : 0.0f;
+        d.shadow_rays = s.rays;
+        d.shadow_ns = ns_since(start);
+        lights = visibility;
+    }
+    std::array<glm::vec3, max_projectors> projected;
+    std::span<glm::vec3> projectors;
+    if (context.plan.projector) {  // 15.4's truth: the mapping at the exact hit, in double
+        Clock::time_point start = Clock::now();
+        projectors = std::span<glm::vec3>(projected.data(), std::min(context.scene.projectors.size(), max_projectors));
+        glm::dvec3 exact = glm::dvec3(ray.origin) + double(hit.t) * glm::dvec3(ray.direction);
+        ProjectorSample r = trace_projector_rays(occluders, context.scene, context.projector_matrices, exact,
+                                                 p.normal, ng, projectors);
+        d.projector_lit = r.lit_any ? 1.0f : 0.0f;
+        d.projector_occluded = r.occluded_any ? 1.0f : 0.0f;
+        d.projector_rays = r.rays;
+        d.projector_ns = ns_since(start);
+    }
+    d.radiance = shade(context.scene, p, ray.origin, lights, projectors);
+    return d;
+}
+
 PixelSample evaluate_pixel(const TruthContext& context, const TracedRay& ray, const RayHit& hit, PixelWork& work) {
     if (!hit.hit()) return background_sample(context.scene, ray.direction);
     std::optional<RayDifferential> differential;
     if (needs_footprint(context, hit)) differential = primary_ray_differential(context.differentials, ray);
     SurfacePoint p = surface_point(context.scene, ray, hit, differential ? &*differential : nullptr);
     PixelSample s;
-    std::span<const float> visibility;
     if (is_mirror(context, p)) {
         s.mirror = 1.0f;
         s.rgba = glm::vec4(reflected_radiance(context, ray, hit, p, work), 1.0f);
     } else {
-        if (context.plan.shadow) {
-            s.shadow = shadow_visibility(context, hit, p, work);
-            visibility = work.visibility;
-        }
-        std::array<glm::vec3, max_projectors> projected;
-        std::span<const glm::vec3> projectors;
-        if (context.plan.projector) {
-            std::span<glm::vec3> out(projected.data(), std::min(context.scene.projectors.size(), max_projectors));
-            projector_light(context, ray, hit, p, out, s, work);
-            projectors = out;
-        }
-        s.rgba = glm::vec4(shade(context.scene, p, ray.origin, visibility, projectors), 1.0f);
+        DirectLight d = direct_light(context, ray, hit, p, work.visibility);
+        s.rgba = glm::vec4(d.radiance, 1.0f);
+        s.shadow = d.shadow, s.projector_lit = d.projector_lit, s.projector_occluded = d.projector_occluded;
+        work.shadow_rays += d.shadow_rays, work.shadow_ns += d.shadow_ns;
+        work.projector_rays += d.projector_rays, work.projector_ns += d.projector_ns;
     }
     s.depth = view_depth(context.differentials.view_axis, ray, hit.t);
     s.normal = p.normal;

@@ -8,6 +8,7 @@
 #include "core/effect_plan.h"
 #include "core/image.h"
 #include "core/scene.h"
+#include "core/shading.h"
 #include "raytrace/embree_scene.h"
 #include "raytrace/primary_rays.h"
 #include "raytrace/ray_differentials.h"
@@ -62,6 +63,24 @@ struct PixelWork {
 // What a primary ray that hits nothing sees along its `direction`: the environment (15.3) or the background
 // colour, with alpha 0.
 PixelSample background_sample(const Scene& scene, glm::vec3 direction);
+
+// The direct light at an ordinary (non-mirror) surface point `p` that `ray` found at `hit`, and what it cost:
+// shade() seen from ray.origin, with shadow rays (raytrace/shadow_rays.h) giving its light visibility when the
+// plan has shadows and projector rays (raytrace/projector_rays.h) its projected colours when it has a projector.
+// Primary hits and the hits of reflected rays (raytrace/reflection_rays.h) are lit alike through it.
+struct DirectLight {
+    glm::vec3 radiance{0.0f};
+    float shadow = 0.0f;              // mask "shadow": some facing shadow-casting light is blocked
+    float projector_lit = 0.0f;       // mask "projector_lit"
+    float projector_occluded = 0.0f;  // mask "projector_occluded"
+    std::uint64_t shadow_rays = 0;
+    std::uint64_t projector_rays = 0;
+    double shadow_ns = 0.0;     // thread time of the shadow rays, nanoseconds
+    double projector_ns = 0.0;  // thread time of the projectors' mapping and rays, nanoseconds
+};
+// `visibility` is scratch space, one float per scene light.
+DirectLight direct_light(const TruthContext& context, const TracedRay& ray, const RayHit& hit, const SurfacePoint& p,
+                         std::vector<float>& visibility);
 
 // The pixel whose primary ray `ray` found `hit` (background when it found nothing); with shadows in the plan,
 // shadow rays (raytrace/shadow_rays.h) give shade() its light visibility; with a projector, projector rays

@@ -64,6 +64,12 @@ glm::vec3 face_forward(glm::vec3 n, glm::vec3 position, glm::vec3 eye) {
     return glm::dot(n, eye - position) < 0.0f ? -n : n;
 }
 
+glm::vec3 environment_radiance(const Scene& scene, glm::vec3 direction) {
+    const Environment& env = scene.environment;
+    if (!env.present()) return scene.background;
+    return env.intensity * glm::vec3(sample_cube(env.cube, direction, env.filter, 0.0f));
+}
+
 glm::vec3 mirror_reflect(glm::vec3 d, glm::vec3 n) {
     glm::vec3 r = d - 2.0f * glm::dot(d, n) * n;
     float len = glm::length(r);

@@ -40,6 +40,11 @@ glm::vec3 face_forward(glm::vec3 n, glm::vec3 position, glm::vec3 eye);
 // unit length under rounding. Both renderers call it; a non-finite or zero result gives n.
 glm::vec3 mirror_reflect(glm::vec3 d, glm::vec3 n);
 
+// The radiance of the scene's environment at infinity (15.3) along world-space `direction` (any length):
+// intensity times the cube-map lookup with the environment's filter at lod 0; the background colour without
+// an environment. What both renderers show where nothing is hit, and what their mirrors reflect of it.
+glm::vec3 environment_radiance(const Scene& scene, glm::vec3 direction);
+
 // Shaded linear RGB radiance seen from `eye`. light_visibility holds one factor in [0,1] per scene light
 // (1 = unoccluded); empty means every light is visible (no shadow effect in the plan). projected holds one
 // colour per scene projector (above); empty means no projector light (no projector effect in the plan).

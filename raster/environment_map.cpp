@@ -10,24 +10,6 @@
 
 namespace rt::raster {
 
-namespace {
-
-MirrorCube scene_environment(const Scene& scene) {
-    if (!scene.environment.present()) return {};
-    return {&scene.environment.cube, scene.environment.intensity, scene.environment.filter};
-}
-
-} // namespace
-
-std::vector<MirrorCube> environment_mirror_cubes(const Scene& scene) {
-    return std::vector<MirrorCube>(scene.object_names.size(), scene_environment(scene));
-}
-
-glm::vec3 environment_radiance(const MirrorCube& source, glm::vec3 background, glm::vec3 direction) {
-    if (!source.cube) return background;
-    return source.intensity * glm::vec3(sample_cube(*source.cube, direction, source.filter, 0.0f));
-}
-
 glm::vec3 mirror_direction(glm::vec3 position, glm::vec3 normal, glm::vec3 eye) {
     glm::vec3 to_eye = eye - position;
     float len = glm::length(to_eye);
@@ -35,21 +17,16 @@ glm::vec3 mirror_direction(glm::vec3 position, glm::vec3 normal, glm::vec3 eye) 
     return mirror_reflect(-v, normal);  // reflect(-v, n), core/shading.h
 }
 
-std::function<glm::vec3(const Fragment&, glm::vec3)> mirror_hook(const Scene& scene, const std::vector<MirrorCube>& cubes,
-                                                                 glm::vec3 eye) {
-    return [&scene, &cubes, eye, env = scene_environment(scene)](const Fragment& f, glm::vec3 shaded) {
+std::function<glm::vec3(const Fragment&, glm::vec3)> mirror_hook(const Scene& scene, glm::vec3 eye) {
+    return [&scene, eye](const Fragment& f, glm::vec3 shaded) {
         const Material& m = scene.materials[std::size_t(f.point.material)];
         if (!m.mirror) return shaded;
-        glm::vec3 r = mirror_direction(f.point.position, f.point.normal, eye);
-        auto id = std::size_t(f.point.object_id);
-        const MirrorCube& source = id < cubes.size() ? cubes[id] : env;  // objects without an entry: the environment
-        return m.reflectance * environment_radiance(source, scene.background, r);
+        return m.reflectance * environment_radiance(scene, mirror_direction(f.point.position, f.point.normal, eye));
     };
 }
 
 void draw_environment_background(const Scene& scene, const View& view, Image& image) {
     if (!scene.environment.present()) return;
-    MirrorCube env = scene_environment(scene);
     glm::dmat4 inverse_vp = glm::inverse(glm::dmat4(view.view_projection));
     const float* object_id = image.aovs.at("object_id").data.data();
     tbb::parallel_for(0, image.height, [&](int y) {
@@ -58,7 +35,7 @@ void draw_environment_background(const Scene& scene, const View& view, Image& im
             if (object_id[i] >= 0.0f) continue;
             glm::dvec2 ndc = pixel_to_ndc(double(x) + 0.5, double(y) + 0.5, image.width, image.height);
             glm::vec3 d(primary_direction(inverse_vp, ndc));
-            image.rgba[i] = glm::vec4(environment_radiance(env, scene.background, d), 0.0f);
+            image.rgba[i] = glm::vec4(environment_radiance(scene, d), 0.0f);
         }
     });
 }

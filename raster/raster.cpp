@@ -29,12 +29,10 @@ void add_counters(Counters& c, const raster::PassCounts& p) {
 
 // The technique evaluators the plan calls for (15.1's texturing is shade()'s own): the shadow-map lookup of
 // 15.5.2 when the plan has shadows, the projected varying of 15.4 when it has a projector, the mirror shader
-// of 15.3 when it has mirrors, each mirror object reading its entry of `mirrors`, seen from `eye` (the
-// camera's, or a reflection probe's for its cube faces). `maps`, `projectors` and `mirrors` must outlive the
-// hooks.
+// of 15.3 when it has mirrors, seen from `eye` (the camera's, or a reflection probe's for its cube faces).
+// `maps` and `projectors` must outlive the hooks.
 raster::FragmentHooks hooks_for(const Scene& scene, const EffectPlan& plan, const raster::ShadowMaps& maps,
-                                const raster::ProjectorStage& projectors,
-                                const std::vector<raster::MirrorCube>& mirrors, glm::vec3 eye) {
+                                const raster::ProjectorStage& projectors, glm::vec3 eye) {
     raster::FragmentHooks hooks;
     if (plan.projector)
         hooks.projector_light = [&scene, &projectors](const raster::Fragment& f, std::span<glm::vec3> projected) {
@@ -44,7 +42,7 @@ raster::FragmentHooks hooks_for(const Scene& scene, const EffectPlan& plan, cons
         hooks.light_visibility = [&scene, &maps](const raster::Fragment& f, std::span<float> visibility) {
             raster::shadow_map_visibilities(maps, scene, f.point.position, f.point.normal, visibility);
         };
-    if (plan.reflection) hooks.radiance = raster::mirror_hook(scene, mirrors, eye);
+    if (plan.reflection) hooks.radiance = raster::mirror_hook(scene, eye);
     return hooks;
 }
 
@@ -111,8 +109,7 @@ RenderResult render_raster(const Scene& scene, const EffectPlan& plan) {
     if (plan.normal_map) result.counters["normal_map.baked_texels"] = scene.built.baked_texels;
     raster::ShadowMaps maps = shadow_passes(scene, plan, result);
     raster::ProjectorStage projectors = plan.projector ? raster::setup_projectors(scene) : raster::ProjectorStage{};
-    std::vector<raster::MirrorCube> mirrors = raster::environment_mirror_cubes(scene);
-    auto hooks_from = [&](glm::vec3 eye) { return hooks_for(scene, plan, maps, projectors, mirrors, eye); };
+    auto hooks_from = [&](glm::vec3 eye) { return hooks_for(scene, plan, maps, projectors, eye); };
     raster::ReflectionMaps reflections = reflection_passes(scene, plan, hooks_from, result);
     raster::FragmentHooks hooks = with_reflection_maps(scene, hooks_from(scene.camera.eye), reflections);
     raster::PassCounts counts;

@@ -31,12 +31,6 @@ glm::vec3 trace_reflected(const TruthContext& context, glm::vec3 origin, glm::ve
 
 } // namespace
 
-glm::vec3 environment_radiance(const Scene& scene, glm::vec3 direction) {
-    const Environment& env = scene.environment;
-    if (!env.present()) return scene.background;
-    return env.intensity * glm::vec3(sample_cube(env.cube, direction, env.filter, 0.0f));
-}
-
 glm::vec3 mirror_radiance(const TruthContext& context, const RayHit& hit, const SurfacePoint& p, glm::vec3 d, int depth,
                           std::vector<float>& visibility, ReflectionTally& tally) {
     if (depth >= context.scene.truth.max_depth) return glm::vec3(0.0f);  // the path may not go on: black

@@ -32,10 +32,6 @@ struct ReflectionTally {
     std::uint64_t projector_rays = 0;  // projector visibility rays cast at secondary hits (15.4)
 };
 
-// The radiance of the environment at infinity along world-space `direction` (any length): intensity times the
-// cube-map lookup with the environment's filter, lod 0; the background colour without an environment.
-glm::vec3 environment_radiance(const Scene& scene, glm::vec3 direction);
-
 // The radiance a mirror at `p` (hit by `hit`, on a ray of direction `d`, the path's `depth`-th segment, 1 for
 // a primary ray) sends back along -d: reflectance times the radiance arriving along mirror_reflect(d, n)
 // (core/shading.h).

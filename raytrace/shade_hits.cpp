@@ -140,9 +140,15 @@ PixelSample background_sample(const Scene& scene, glm::vec3 direction) {
 DirectLight direct_light(const TruthContext& context, const TracedRay& ray, const RayHit& hit, const SurfacePoint& p,
                          std::vector<float>& visibility) {
     DirectLight d;
+    std::span<const float> lights;
+    std::span<glm::vec3> projectors;
+    std::array<glm::vec3, max_projectors> projected;
+    if (!context.plan.shadow && !context.plan.projector) {  // no secondary rays: shade() alone (15.1's hot path)
+        d.radiance = shade(context.scene, p, ray.origin, lights, projectors);
+        return d;
+    }
     glm::vec3 ng(geometric_normal(hit_triangle(context.scene, hit)));
     const EmbreeScene& occluders = context.casters ? *context.casters : context.embree;
-    std::span<const float> lights;
     if (context.plan.shadow) {  // 15.5.2's truth
         Clock::time_point start = Clock::now();
         visibility.assign(context.scene.lights.size(), 1.0f);
@@ -152,8 +158,6 @@ DirectLight direct_light(const TruthContext& context, const TracedRay& ray, cons
         d.shadow_ns = ns_since(start);
         lights = visibility;
     }
-    std::array<glm::vec3, max_projectors> projected;
-    std::span<glm::vec3> projectors;
     if (context.plan.projector) {  // 15.4's truth: the mapping at the exact hit, in double
         Clock::time_point start = Clock::now();
         projectors = std::span<glm::vec3>(projected.data(), std::min(context.scene.projectors.size(), max_projectors));

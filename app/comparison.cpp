@@ -1,6 +1,7 @@
 #include "app/comparison.h"
 
 #include "compare/error_image.h"
+#include "core/effects.h"
 #include "compare/flip.h"
 #include "compare/heatmap.h"
 #include "compare/ssim.h"
@@ -29,9 +30,7 @@ void add_maps(Comparison& c) {
 } // namespace
 
 const std::vector<std::string>& mask_names() {
-    static const std::vector<std::string> names = {"shadow",         "shadow_boundary",    "mirror",
-                                                   "projector_lit",  "projector_occluded", "normal_mapped",
-                                                   "silhouette"};
+    static const std::vector<std::string> names(all_mask_names().begin(), all_mask_names().end());
     return names;
 }
 

@@ -15,6 +15,7 @@ add_library(rt_core STATIC
   gltf_scene.cpp
   shading.cpp
   effect_plan.cpp
+  effects.cpp
   projector.cpp
   camera_rays.cpp
   tangents.cpp

@@ -1,5 +1,7 @@
 #include "core/effect_plan.h"
 
+#include "core/effects.h"
+
 #include "core/normal_map.h"
 
 namespace rt {
@@ -53,12 +55,8 @@ bool has_mirrors(const Scene& scene) {
 
 std::vector<std::string> EffectPlan::names() const {
     std::vector<std::string> out;
-    if (texture) out.push_back("texture");
-    if (normal_map) out.push_back("normal_map");
-    if (environment) out.push_back("environment");
-    if (projector) out.push_back("projector");
-    if (reflection) out.push_back("reflection");
-    if (shadow) out.push_back("shadow");
+    for (const EffectInfo& e : effect_table)
+        if (in_plan(*this, e.effect)) out.emplace_back(e.name);
     return out;
 }
 

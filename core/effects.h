@@ -1,0 +1,71 @@
+// The effect table: chapter 15's effects, one row each. Everything that lists effects (the plan's names, the
+// masks a comparison measures, the passes and counters that prove the plan, report prose) derives from it, so
+// adding an effect means adding a row here rather than editing parallel lists.
+//
+// Each effect has two evaluators: the real-time approximation (`approx`, the rasterizer's default) and what
+// it stands in for (`exact`, the truth's default). Scene key `effects.<name>.evaluator` chooses one per
+// renderer; mixing them isolates one technique's share of the error (attribution) and gives the hybrid
+// renderers engines ship (ray-traced shadows in a rasterized frame).
+#pragma once
+
+#include "core/effect_plan.h"
+
+#include <array>
+#include <optional>
+#include <span>
+#include <string_view>
+
+namespace rt {
+
+enum class Effect { texture, normal_map, environment, projector, reflection, shadow };
+
+enum class Evaluator { approx, exact };
+
+struct EffectInfo {
+    Effect effect;
+    std::string_view name;                   // "shadow": plan entry, key prefix effects.<name>.
+    std::string_view section;                // the chapter's section, "15.5.2"
+    std::string_view approx;                 // the approximation, as the raster evaluates it
+    std::string_view exact;                  // what it stands in for, as the truth evaluates it
+    std::array<std::string_view, 2> masks;   // truth mask AOVs ("mask" channel, 0/1) it defines; "" = none
+    std::string_view raster_pass;            // its pass in the raster's timings; "" = none of its own
+    std::string_view truth_pass;             // its pass in the truth's timings; "" = none of its own
+    std::string_view raster_counter;         // the counter that proves the raster did it; "" = none
+    std::string_view truth_counter;          // the counter that proves the truth did it; "" = none
+};
+
+// In the chapter's order, which is also the order of EffectPlan::names().
+inline constexpr std::array<EffectInfo, 6> effect_table = {{
+    {Effect::texture, "texture", "15.1", "interpolated uv varyings, texture2D with the raster's LOD",
+     "the texture at the exact hit, footprint from ray differentials", {"", ""}, "", "", "", ""},
+    {Effect::normal_map, "normal_map", "15.2", "normal map n = 2 rgb - 1 on the coarse surface",
+     "the fine geometry the map was baked from", {"normal_mapped", ""}, "normal_map_bake", "fine_mesh",
+     "normal_map.baked_texels", "triangles.fine_mesh"},
+    {Effect::environment, "environment", "15.3", "textureCube(env, reflect(-v, n))",
+     "the reflected direction looked up in the same environment", {"", ""}, "", "", "", ""},
+    {Effect::projector, "projector", "15.4", "P_s M_s x as a vec4 varying, divided by w per fragment",
+     "the exact mapping at the hit, with a visibility ray", {"projector_lit", "projector_occluded"}, "",
+     "projector_rays", "fragments.projector", "rays.projector"},
+    {Effect::reflection, "reflection", "15.5.1", "a cube map rendered from the mirror's centre",
+     "reflection rays from every surface point", {"mirror", ""}, "reflection", "reflection_rays",
+     "passes.reflection", "rays.reflection"},
+    {Effect::shadow, "shadow", "15.5.2", "a depth map from the light, compared with a tolerance",
+     "shadow rays to the light", {"shadow", "shadow_boundary"}, "shadow", "shadow_rays", "passes.shadow",
+     "rays.shadow"},
+}};
+
+// Masks that belong to no effect: where the geometry itself differs (edges against the background).
+inline constexpr std::array<std::string_view, 1> geometry_masks = {"silhouette"};
+
+inline const EffectInfo& effect_info(Effect e) { return effect_table[std::size_t(e)]; }
+
+// The row named `name`, or nullopt.
+std::optional<Effect> effect_named(std::string_view name);
+
+// Whether the plan calls for effect `e`.
+bool in_plan(const EffectPlan& plan, Effect e);
+
+// Every mask name a truth image may carry, effects' first (in table order), then geometry_masks.
+std::span<const std::string_view> all_mask_names();
+
+} // namespace rt

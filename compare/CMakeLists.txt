@@ -7,6 +7,7 @@ add_library(rt_compare STATIC
   error_image.cpp
   heatmap.cpp
   ssim.cpp
+  row_filter.cpp
   flip.cpp
   shift_tolerant.cpp
   pair_metrics.cpp
@@ -15,4 +16,7 @@ add_library(rt_compare STATIC
 target_include_directories(rt_compare PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rt_compare
   PUBLIC rt_core
-  PRIVATE rastertruth_warnings OpenImageIO::OpenImageIO fmt::fmt)
+  PRIVATE rastertruth_warnings OpenImageIO::OpenImageIO fmt::fmt TBB::tbb)
+# No fused multiply-add: every metric rounds each product and sum on its own, on every instruction set
+# (row_filter.cpp has AVX2 copies of its loops), so the values are the same bits everywhere.
+target_compile_options(rt_compare PRIVATE -ffp-contract=off)

@@ -1,13 +1,21 @@
 #include "compare/flip.h"
 
 #include "core/error.h"
+#include "compare/row_filter.h"
 #include "core/image_io.h"
 
 #include <glm/common.hpp>
 #include <glm/vec3.hpp>
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
+
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 namespace rt {
 namespace {
@@ -21,15 +29,6 @@ constexpr float gqc = 0.7f, gpc = 0.4f, gpt = 0.95f, gw = 0.082f, gqf = 0.5f;
 // (x in degrees); only the blue-yellow channel Cz has a second term.
 constexpr glm::vec3 a1{1.0f, 1.0f, 34.1f}, b1{0.0047f, 0.0053f, 0.04f};
 constexpr float a2_cz = 13.5f, b2_cz = 0.025f;
-
-// A single-channel float plane, width * height.
-struct Plane {
-    int w = 0, h = 0;
-    std::vector<float> v;
-    Plane(int w_, int h_) : w(w_), h(h_), v(std::size_t(w_) * std::size_t(h_), 0.0f) {}
-    float& at(int x, int y) { return v[std::size_t(y) * std::size_t(w) + std::size_t(x)]; }
-    float at(int x, int y) const { return v[std::size_t(y) * std::size_t(w) + std::size_t(x)]; }
-};
 
 // ---- colour spaces (D65) ----
 
@@ -86,35 +85,7 @@ float max_colour_distance() {
     return std::pow(hyab(g, b), gqc);
 }
 
-// ---- separable filtering, borders clamped to the edge ----
-
 using Kernel = std::vector<float>;  // 2r + 1 taps, centre at r
-
-Plane filter_x(const Plane& in, const Kernel& k) {
-    Plane out(in.w, in.h);
-    const int r = int(k.size() / 2);
-    for (int y = 0; y < in.h; ++y)
-        for (int x = 0; x < in.w; ++x) {
-            float s = 0.0f;
-            for (int i = -r; i <= r; ++i) s += k[std::size_t(i + r)] * in.at(std::clamp(x + i, 0, in.w - 1), y);
-            out.at(x, y) = s;
-        }
-    return out;
-}
-
-Plane filter_y(const Plane& in, const Kernel& k) {
-    Plane out(in.w, in.h);
-    const int r = int(k.size() / 2);
-    for (int y = 0; y < in.h; ++y)
-        for (int x = 0; x < in.w; ++x) {
-            float s = 0.0f;
-            for (int i = -r; i <= r; ++i) s += k[std::size_t(i + r)] * in.at(x, std::clamp(y + i, 0, in.h - 1));
-            out.at(x, y) = s;
-        }
-    return out;
-}
-
-Plane filter_xy(const Plane& in, const Kernel& kx, const Kernel& ky) { return filter_y(filter_x(in, kx), ky); }
 
 // ---- the colour pipeline ----
 
@@ -143,42 +114,26 @@ void scale(Kernel& k, float f) {
     for (float& v : k) v *= f;
 }
 
-// The three channels of an image in YCxCz, from display-encoded sRGB.
-std::vector<Plane> to_ycxcz(const Image& srgb) {
-    std::vector<Plane> p(3, Plane(srgb.width, srgb.height));
-    for (int y = 0; y < srgb.height; ++y)
-        for (int x = 0; x < srgb.width; ++x) {
-            const glm::vec4& c = srgb.at(x, y);
-            const glm::vec3 lin(srgb_decode(c.r), srgb_decode(c.g), srgb_decode(c.b));
-            const glm::vec3 v = xyz_to_ycxcz(linear_to_xyz(lin));
-            for (int ch = 0; ch < 3; ++ch) p[std::size_t(ch)].at(x, y) = v[ch];
-        }
-    return p;
-}
+// The contrast-sensitivity kernels, each 2D kernel normalised to sum 1 (for Cz, the sum of the two separable
+// terms, normalised together).
+struct ColourKernels {
+    Kernel y, cx, cz1, cz2;
+};
 
-// The channels filtered by the contrast-sensitivity functions, each 2D kernel normalised to sum 1 (for Cz,
-// the sum of the two separable terms, normalised together).
-std::vector<Plane> spatial_filter(const std::vector<Plane>& ycxcz, float ppd) {
+ColourKernels colour_kernels(float ppd) {
     const int r = spatial_radius(ppd);
-    std::vector<Plane> out;
-    for (int ch = 0; ch < 2; ++ch) {
-        Kernel k = gaussian_term(a1[ch], b1[ch], ppd, r);
-        scale(k, 1.0f / sum(k));
-        out.push_back(filter_xy(ycxcz[std::size_t(ch)], k, k));
-    }
-    Kernel k1 = gaussian_term(a1.z, b1.z, ppd, r), k2 = gaussian_term(a2_cz, b2_cz, ppd, r);
-    const float norm = 1.0f / std::sqrt(sum(k1) * sum(k1) + sum(k2) * sum(k2));
-    scale(k1, norm), scale(k2, norm);
-    Plane cz = filter_xy(ycxcz[2], k1, k1);
-    const Plane cz2 = filter_xy(ycxcz[2], k2, k2);
-    for (std::size_t i = 0; i < cz.v.size(); ++i) cz.v[i] += cz2.v[i];
-    out.push_back(std::move(cz));
-    return out;
+    ColourKernels c{gaussian_term(a1.x, b1.x, ppd, r), gaussian_term(a1.y, b1.y, ppd, r),
+                    gaussian_term(a1.z, b1.z, ppd, r), gaussian_term(a2_cz, b2_cz, ppd, r)};
+    scale(c.y, 1.0f / sum(c.y));
+    scale(c.cx, 1.0f / sum(c.cx));
+    const float norm = 1.0f / std::sqrt(sum(c.cz1) * sum(c.cz1) + sum(c.cz2) * sum(c.cz2));
+    scale(c.cz1, norm), scale(c.cz2, norm);
+    return c;
 }
 
 // A filtered YCxCz pixel back to linear RGB, clamped to [0, 1], then to Hunt-adjusted CIELab.
-glm::vec3 perceptual(const std::vector<Plane>& f, std::size_t i) {
-    const glm::vec3 rgb = glm::clamp(xyz_to_linear(ycxcz_to_xyz({f[0].v[i], f[1].v[i], f[2].v[i]})), 0.0f, 1.0f);
+glm::vec3 perceptual(glm::vec3 ycxcz) {
+    const glm::vec3 rgb = glm::clamp(xyz_to_linear(ycxcz_to_xyz(ycxcz)), 0.0f, 1.0f);
     return hunt(xyz_to_lab(linear_to_xyz(rgb)));
 }
 
@@ -187,15 +142,6 @@ float remap_colour(float d, float cmax) {
     const float pccmax = gpc * cmax;
     if (d < pccmax) return d * gpt / pccmax;
     return gpt + (d - pccmax) / (cmax - pccmax) * (1.0f - gpt);
-}
-
-std::vector<float> colour_difference(const std::vector<Plane>& ref, const std::vector<Plane>& test, float ppd) {
-    const std::vector<Plane> fr = spatial_filter(ref, ppd), ft = spatial_filter(test, ppd);
-    const float cmax = max_colour_distance();
-    std::vector<float> d(fr[0].v.size());
-    for (std::size_t i = 0; i < d.size(); ++i)
-        d[i] = remap_colour(std::pow(hyab(perceptual(fr, i), perceptual(ft, i)), gqc), cmax);
-    return d;
 }
 
 // ---- the feature pipeline ----
@@ -228,33 +174,148 @@ FeatureKernels feature_kernels(float ppd) {
     return f;
 }
 
-// Edge and point strength per pixel of the achromatic channel normalised to [0, 1], (Y + 16) / 116.
-struct Features {
-    Plane edge, point;
+// ---- both pipelines, one band of rows at a time ----
+//
+// Every filter is separable: a horizontal pass per source row into a ring of rows, then a vertical pass per
+// output row over the ring. Each output is the same sum in the same order as a direct 2D filter would make it.
+
+// The horizontal passes kept per source row: the colour channels under their kernels, and the normalised
+// achromatic channel under the feature kernels g, dg and ddg.
+enum Pass { pass_y, pass_cx, pass_cz1, pass_cz2, pass_g, pass_dg, pass_ddg, pass_count };
+
+struct FlipFilters {
+    ColourKernels colour;
+    FeatureKernels feature;
+    int radius = 0;  // the larger kernel radius: rows kept either side of an output row
 };
 
-Features features(const Plane& y_channel, const FeatureKernels& k) {
-    Plane yn = y_channel;
-    for (float& v : yn.v) v = (v + 16.0f) / 116.0f;
-    const Plane ex = filter_xy(yn, k.dg, k.g), ey = filter_xy(yn, k.g, k.dg);
-    const Plane px = filter_xy(yn, k.ddg, k.g), py = filter_xy(yn, k.g, k.ddg);
-    Features f{Plane(yn.w, yn.h), Plane(yn.w, yn.h)};
-    for (std::size_t i = 0; i < yn.v.size(); ++i) {
-        f.edge.v[i] = std::sqrt(ex.v[i] * ex.v[i] + ey.v[i] * ey.v[i]);
-        f.point.v[i] = std::sqrt(px.v[i] * px.v[i] + py.v[i] * py.v[i]);
-    }
+FlipFilters flip_filters(float ppd) {
+    FlipFilters f{colour_kernels(ppd), feature_kernels(ppd), 0};
+    f.radius = int(std::max(f.colour.y.size(), f.feature.g.size()) / 2);
     return f;
 }
 
-std::vector<float> feature_difference(const Plane& ref_y, const Plane& test_y, float ppd) {
-    const FeatureKernels k = feature_kernels(ppd);
-    const Features fr = features(ref_y, k), ft = features(test_y, k);
-    std::vector<float> d(fr.edge.v.size());
-    for (std::size_t i = 0; i < d.size(); ++i) {
-        const float e = std::abs(fr.edge.v[i] - ft.edge.v[i]), p = std::abs(fr.point.v[i] - ft.point.v[i]);
-        d[i] = std::pow(std::max(e, p) / std::sqrt(2.0f), gqf);
+// srgb_decode of 8-bit values, remembered: one entry per code, keyed by the exact float bits (a value that
+// is not what the entry holds is decoded and replaces it).
+class DecodeMemo {
+public:
+    DecodeMemo() { key_.fill(0xffffffffu); }  // a NaN's bits: never a value in [0, 1]
+
+    float operator()(float c) {
+        if (!(c >= 0.0f && c <= 1.0f)) return srgb_decode(c);
+        const std::size_t k = std::size_t(c * 255.0f + 0.5f);
+        const std::uint32_t bits = std::bit_cast<std::uint32_t>(c);
+        if (key_[k] != bits) key_[k] = bits, value_[k] = srgb_decode(c);
+        return value_[k];
     }
-    return d;
+
+private:
+    std::array<std::uint32_t, 256> key_;
+    std::array<float, 256> value_{};
+};
+
+// The horizontal passes of one image over the ring of 2 radius + 1 source rows (slot: row modulo the size).
+class RowRing {
+public:
+    RowRing(const Image& srgb, const FlipFilters& f)
+        : img_(srgb), f_(f), size_(2 * f.radius + 1), w_(srgb.width),
+          rows_(std::size_t(pass_count) * std::size_t(size_) * std::size_t(w_)) {}
+
+    const float* row(int pass, int y) const { return rows_.data() + slot(pass, y); }
+
+    // Fills the slots of source row y: YCxCz, then each horizontal pass, borders clamped to the edge.
+    void compute(int y) {
+        ycxcz_row(y);
+        const int r = f_.radius;
+        pad_row(cy_.data(), w_, r, clamp_to_edge, padded_);
+        filter_padded_row(padded_, r, f_.colour.y, rows_.data() + slot(pass_y, y), w_);
+        pad_row(cx_.data(), w_, r, clamp_to_edge, padded_);
+        filter_padded_row(padded_, r, f_.colour.cx, rows_.data() + slot(pass_cx, y), w_);
+        pad_row(cz_.data(), w_, r, clamp_to_edge, padded_);
+        filter_padded_row(padded_, r, f_.colour.cz1, rows_.data() + slot(pass_cz1, y), w_);
+        filter_padded_row(padded_, r, f_.colour.cz2, rows_.data() + slot(pass_cz2, y), w_);
+        pad_row(yn_.data(), w_, r, clamp_to_edge, padded_);
+        filter_padded_row(padded_, r, f_.feature.g, rows_.data() + slot(pass_g, y), w_);
+        filter_padded_row(padded_, r, f_.feature.dg, rows_.data() + slot(pass_dg, y), w_);
+        filter_padded_row(padded_, r, f_.feature.ddg, rows_.data() + slot(pass_ddg, y), w_);
+    }
+
+private:
+    std::size_t slot(int pass, int y) const {
+        return (std::size_t(pass) * std::size_t(size_) + std::size_t(y % size_)) * std::size_t(w_);
+    }
+
+    // Row y in YCxCz, and its achromatic channel normalised to [0, 1], (Y + 16) / 116.
+    void ycxcz_row(int y) {
+        cy_.resize(std::size_t(w_)), cx_.resize(std::size_t(w_)), cz_.resize(std::size_t(w_)), yn_.resize(std::size_t(w_));
+        for (int x = 0; x < w_; ++x) {
+            const glm::vec4& c = img_.at(x, y);
+            const glm::vec3 v = xyz_to_ycxcz(linear_to_xyz({decode_(c.r), decode_(c.g), decode_(c.b)}));
+            const std::size_t i = std::size_t(x);
+            cy_[i] = v.x, cx_[i] = v.y, cz_[i] = v.z, yn_[i] = (v.x + 16.0f) / 116.0f;
+        }
+    }
+
+    const Image& img_;
+    const FlipFilters& f_;
+    int size_, w_;
+    std::vector<float> rows_;
+    std::vector<float> cy_, cx_, cz_, yn_, padded_;
+    DecodeMemo decode_;
+};
+
+// The vertical passes of one image at output row y: the filtered colour channels and the feature responses.
+struct FilteredRow {
+    std::vector<float> y, cx, cz, cz2, ex, ey, px, py;
+};
+
+void vertical(const RowRing& ring, int pass, const Kernel& k, int y, int h, std::vector<float>& out, int w) {
+    const int r = int(k.size() / 2);
+    const float* src[64];
+    RT_CHECK(k.size() <= 64);
+    for (int t = 0; t < int(k.size()); ++t) src[t] = ring.row(pass, clamp_to_edge(y + t - r, h));
+    out.resize(std::size_t(w));
+    weighted_rows(src, k.data(), int(k.size()), out.data(), w);
+}
+
+void filtered_row(const RowRing& ring, const FlipFilters& f, int y, int h, int w, FilteredRow& o) {
+    vertical(ring, pass_y, f.colour.y, y, h, o.y, w);
+    vertical(ring, pass_cx, f.colour.cx, y, h, o.cx, w);
+    vertical(ring, pass_cz1, f.colour.cz1, y, h, o.cz, w);
+    vertical(ring, pass_cz2, f.colour.cz2, y, h, o.cz2, w);
+    for (int x = 0; x < w; ++x) o.cz[std::size_t(x)] += o.cz2[std::size_t(x)];
+    vertical(ring, pass_dg, f.feature.g, y, h, o.ex, w);
+    vertical(ring, pass_g, f.feature.dg, y, h, o.ey, w);
+    vertical(ring, pass_ddg, f.feature.g, y, h, o.px, w);
+    vertical(ring, pass_g, f.feature.ddg, y, h, o.py, w);
+}
+
+// Colour difference: HyAB of the two perceptual pixels to the power q_c, remapped.
+float colour_difference(const FilteredRow& r, const FilteredRow& t, std::size_t x, float cmax) {
+    const glm::vec3 pr = perceptual({r.y[x], r.cx[x], r.cz[x]}), pt = perceptual({t.y[x], t.cx[x], t.cz[x]});
+    return remap_colour(std::pow(hyab(pr, pt), gqc), cmax);
+}
+
+// Feature difference: the larger of the edge and point strength differences, normalised, to the power q_f.
+float feature_difference(const FilteredRow& r, const FilteredRow& t, std::size_t x) {
+    const float er = std::sqrt(r.ex[x] * r.ex[x] + r.ey[x] * r.ey[x]), et = std::sqrt(t.ex[x] * t.ex[x] + t.ey[x] * t.ey[x]);
+    const float pr = std::sqrt(r.px[x] * r.px[x] + r.py[x] * r.py[x]), pt = std::sqrt(t.px[x] * t.px[x] + t.py[x] * t.py[x]);
+    return std::pow(std::max(std::abs(er - et), std::abs(pr - pt)) / std::sqrt(2.0f), gqf);
+}
+
+// The error of rows [y0, y1), colour^(1 - feature) per pixel, into e (row-major).
+void flip_band(const Image& reference, const Image& test, const FlipFilters& f, int y0, int y1, float* e) {
+    const int w = reference.width, h = reference.height;
+    RowRing ring_r(reference, f), ring_t(test, f);
+    FilteredRow fr, ft;
+    const float cmax = max_colour_distance();
+    for (int y = y0, next = std::max(0, y0 - f.radius); y < y1; ++y) {
+        for (; next <= std::min(h - 1, y + f.radius); ++next) ring_r.compute(next), ring_t.compute(next);
+        filtered_row(ring_r, f, y, h, w, fr);
+        filtered_row(ring_t, f, y, h, w, ft);
+        for (std::size_t x = 0; x < std::size_t(w); ++x)
+            e[std::size_t(y) * std::size_t(w) + x] = std::pow(colour_difference(fr, ft, x, cmax), 1.0f - feature_difference(fr, ft, x));
+    }
 }
 
 // The k-th value (0-based) of FLIP's weighted percentile on ascending `sorted` values summing to `total`.
@@ -280,10 +341,12 @@ float flip_ppd(float distance_m, float resolution_x, float monitor_width_m) {
 std::vector<float> flip_error_map(const Image& reference, const Image& test, float ppd) {
     check_same_size(reference, test);
     RT_CHECK(ppd > 0.0f);
-    const std::vector<Plane> ref = to_ycxcz(reference), tst = to_ycxcz(test);
-    std::vector<float> e = colour_difference(ref, tst, ppd);
-    const std::vector<float> f = feature_difference(ref[0], tst[0], ppd);
-    for (std::size_t i = 0; i < e.size(); ++i) e[i] = std::pow(e[i], 1.0f - f[i]);
+    const FlipFilters f = flip_filters(ppd);
+    std::vector<float> e(reference.pixel_count());
+    constexpr int band_rows = 64;  // rows per task; the values do not depend on it
+    tbb::parallel_for(tbb::blocked_range<int>(0, reference.height, band_rows),
+                      [&](const tbb::blocked_range<int>& b) { flip_band(reference, test, f, b.begin(), b.end(), e.data()); },
+                      tbb::simple_partitioner());
     return e;
 }
 
@@ -295,7 +358,7 @@ FlipStats flip_stats(const std::vector<float>& error, const float* mask) {
     FlipStats s;
     s.pixels = v.size();
     if (v.empty()) return s;
-    std::sort(v.begin(), v.end());
+    tbb::parallel_sort(v.begin(), v.end());
     double total = 0.0;
     for (float x : v) total += x;
     s.mean = total / double(v.size());

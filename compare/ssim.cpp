@@ -1,5 +1,10 @@
 #include "compare/ssim.h"
 
+#include "compare/row_filter.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -8,8 +13,6 @@ namespace {
 
 constexpr double k1 = 0.01, k2 = 0.03, sigma = 1.5;
 constexpr int radius = 5;  // int(3.5 sigma + 0.5), scipy's truncate = 3.5
-
-using Plane = std::vector<double>;
 
 std::vector<double> gaussian_weights() {
     std::vector<double> w(2 * radius + 1);
@@ -25,61 +28,89 @@ int reflect(int i, int n) {
     return i;
 }
 
-// Separable Gaussian blur of a w x h plane.
-Plane blur(const Plane& in, int w, int h) {
-    static const std::vector<double> k = gaussian_weights();
-    Plane tmp(in.size()), out(in.size());
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            double s = 0.0;
-            for (int i = -radius; i <= radius; ++i) s += k[std::size_t(i + radius)] * in[std::size_t(y * w + reflect(x + i, w))];
-            tmp[std::size_t(y * w + x)] = s;
+// The five local statistics of one channel pair, each under the Gaussian window: means of x and y, of x^2,
+// y^2 and x y.
+enum Moment { mx, my, mxx, myy, mxy, moment_count };
+
+// Horizontal blurs of the five products of one channel, over a ring of 2 radius + 1 source rows (slot: row
+// modulo the size), borders reflected.
+class MomentRing {
+public:
+    MomentRing(const Image& a, const Image& b, int c)
+        : a_(a), b_(b), c_(c), w_(a.width), rows_(std::size_t(moment_count * size) * std::size_t(w_)) {}
+
+    const double* row(int moment, int y) const { return rows_.data() + slot(moment, y); }
+
+    void compute(int y) {
+        static const std::vector<double> k = gaussian_weights();
+        const std::size_t w = std::size_t(w_);
+        in_.resize(moment_count * w);
+        for (std::size_t x = 0; x < w; ++x) {
+            const double p = double(a_.rgba[std::size_t(y) * w + x][c_]), q = double(b_.rgba[std::size_t(y) * w + x][c_]);
+            in_[x] = p, in_[w + x] = q, in_[2 * w + x] = p * p, in_[3 * w + x] = q * q, in_[4 * w + x] = p * q;
         }
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            double s = 0.0;
-            for (int i = -radius; i <= radius; ++i) s += k[std::size_t(i + radius)] * tmp[std::size_t(reflect(y + i, h) * w + x)];
-            out[std::size_t(y * w + x)] = s;
+        for (int m = 0; m < moment_count; ++m) {
+            pad_row(in_.data() + std::size_t(m) * w, w_, radius, reflect, padded_);
+            filter_padded_row(padded_, radius, k, rows_.data() + slot(m, y), w_);
         }
-    return out;
-}
-
-Plane channel(const Image& img, int c) {
-    Plane p(img.pixel_count());
-    for (std::size_t i = 0; i < p.size(); ++i) p[i] = double(img.rgba[i][c]);
-    return p;
-}
-
-Plane product(const Plane& a, const Plane& b) {
-    Plane p(a.size());
-    for (std::size_t i = 0; i < p.size(); ++i) p[i] = a[i] * b[i];
-    return p;
-}
-
-// One channel's SSIM map, eq. (13) of the paper with local statistics from the Gaussian window.
-Plane channel_ssim(const Plane& x, const Plane& y, int w, int h) {
-    const double c1 = k1 * k1, c2 = k2 * k2;  // data range 1
-    const Plane ux = blur(x, w, h), uy = blur(y, w, h);
-    const Plane uxx = blur(product(x, x), w, h), uyy = blur(product(y, y), w, h), uxy = blur(product(x, y), w, h);
-    Plane s(x.size());
-    for (std::size_t i = 0; i < s.size(); ++i) {
-        const double vx = uxx[i] - ux[i] * ux[i], vy = uyy[i] - uy[i] * uy[i], vxy = uxy[i] - ux[i] * uy[i];
-        s[i] = ((2 * ux[i] * uy[i] + c1) * (2 * vxy + c2)) / ((ux[i] * ux[i] + uy[i] * uy[i] + c1) * (vx + vy + c2));
     }
-    return s;
+
+    static constexpr int size = 2 * radius + 1;
+
+private:
+    std::size_t slot(int moment, int y) const {
+        return (std::size_t(moment) * std::size_t(size) + std::size_t(y % size)) * std::size_t(w_);
+    }
+
+    const Image& a_;
+    const Image& b_;
+    int c_, w_;
+    std::vector<double> rows_, in_, padded_;
+};
+
+// The vertical blur of one moment at output row y.
+void vertical(const MomentRing& ring, int moment, int y, int h, std::vector<double>& out, int w) {
+    static const std::vector<double> k = gaussian_weights();
+    const double* src[2 * radius + 1];
+    for (int t = 0; t <= 2 * radius; ++t) src[t] = ring.row(moment, reflect(y + t - radius, h));
+    out.resize(std::size_t(w));
+    weighted_rows(src, k.data(), 2 * radius + 1, out.data(), w);
+}
+
+// Eq. (13) of the paper from the local statistics of one pixel.
+double ssim_from_moments(double ux, double uy, double uxx, double uyy, double uxy) {
+    const double c1 = k1 * k1, c2 = k2 * k2;  // data range 1
+    const double vx = uxx - ux * ux, vy = uyy - uy * uy, vxy = uxy - ux * uy;
+    return ((2 * ux * uy + c1) * (2 * vxy + c2)) / ((ux * ux + uy * uy + c1) * (vx + vy + c2));
+}
+
+// Adds channel c's SSIM / 3 of rows [y0, y1) to acc (the band's rows, row-major).
+void add_channel_band(const Image& a, const Image& b, int c, int y0, int y1, std::vector<double>& acc) {
+    const int w = a.width, h = a.height;
+    MomentRing ring(a, b, c);
+    std::vector<double> u[moment_count];
+    for (int y = y0, next = std::max(0, y0 - radius); y < y1; ++y) {
+        for (; next <= std::min(h - 1, y + radius); ++next) ring.compute(next);
+        for (int m = 0; m < moment_count; ++m) vertical(ring, m, y, h, u[m], w);
+        double* out = acc.data() + std::size_t(y - y0) * std::size_t(w);
+        for (std::size_t x = 0; x < std::size_t(w); ++x)
+            out[x] += ssim_from_moments(u[mx][x], u[my][x], u[mxx][x], u[myy][x], u[mxy][x]) / 3.0;
+    }
 }
 
 } // namespace
 
 std::vector<float> ssim_map(const Image& reference, const Image& test) {
     check_same_size(reference, test);
-    const int w = reference.width, h = reference.height;
-    std::vector<double> acc(reference.pixel_count(), 0.0);
-    for (int c = 0; c < 3; ++c) {
-        const Plane s = channel_ssim(channel(reference, c), channel(test, c), w, h);
-        for (std::size_t i = 0; i < acc.size(); ++i) acc[i] += s[i] / 3.0;
-    }
-    return std::vector<float>(acc.begin(), acc.end());
+    const int w = reference.width;
+    std::vector<float> map(reference.pixel_count());
+    constexpr int band_rows = 64;  // rows per task; the values do not depend on it
+    tbb::parallel_for(tbb::blocked_range<int>(0, reference.height, band_rows), [&](const tbb::blocked_range<int>& band) {
+        std::vector<double> acc(std::size_t(band.size()) * std::size_t(w), 0.0);
+        for (int c = 0; c < 3; ++c) add_channel_band(reference, test, c, band.begin(), band.end(), acc);
+        std::copy(acc.begin(), acc.end(), map.begin() + std::ptrdiff_t(band.begin()) * w);
+    }, tbb::simple_partitioner());
+    return map;
 }
 
 double ssim_mean(const std::vector<float>& map, int width, int height, const float* mask) {

@@ -6,6 +6,9 @@
 #include "core/image_io.h"
 
 #include <OpenImageIO/imageio.h>
+#include <tbb/parallel_invoke.h>
+
+#include <exception>
 
 #include <filesystem>
 #include <fstream>
@@ -43,9 +46,17 @@ std::vector<float> channel_values(const Image& img, const std::string& name, con
     throw InputError(file, "--channels", "no channel '" + name + "' in the image");
 }
 
-Image select_channels(const Image& img, const std::vector<std::string>& names, const std::string& file) {
+// The image's own R, G, B with alpha 1 and no AOVs: what the general path below makes of "R,G,B", in place.
+Image opaque_rgb(Image img) {
+    img.aovs.clear();
+    for (glm::vec4& v : img.rgba) v.a = 1.0f;
+    return img;
+}
+
+Image select_channels(Image img, const std::vector<std::string>& names, const std::string& file) {
     if (names.size() != 1 && names.size() != 3)
         throw InputError("", "--channels", "give 3 channels (or 1 for grey)");
+    if (names == std::vector<std::string>{"R", "G", "B"}) return opaque_rgb(std::move(img));
     Image out(img.width, img.height, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
     for (int c = 0; c < 3; ++c) {
         const std::vector<float> v = channel_values(img, names[names.size() == 1 ? 0 : std::size_t(c)], file);
@@ -76,15 +87,32 @@ std::string csv_text(const std::string& s) {
 
 } // namespace
 
+// One side of the pair: the selected channels and their display version. An input error is kept, not thrown,
+// so that the two sides load at the same time and the reference's error is still the one reported first.
+struct LoadedSide {
+    Image stored;
+    Image display;
+    std::exception_ptr error;
+};
+
+void load_side(const std::string& path, const std::vector<std::string>& names, LoadedSide& side) {
+    try {
+        side.stored = select_channels(read_image(path, Decode::as_stored), names, path);
+        side.display = display_version(side.stored, path);
+    } catch (...) {
+        side.error = std::current_exception();
+    }
+}
+
 ComparePair load_compare_pair(const std::string& reference, const std::string& test, const std::string& channels,
                               const std::string& mask) {
     const std::vector<std::string> names = split_list(channels);
-    ComparePair p;
-    p.reference = select_channels(read_image(reference, Decode::as_stored), names, reference);
-    p.test = select_channels(read_image(test, Decode::as_stored), names, test);
+    LoadedSide r, t;
+    tbb::parallel_invoke([&] { load_side(reference, names, r); }, [&] { load_side(test, names, t); });
+    if (r.error) std::rethrow_exception(r.error);
+    if (t.error) std::rethrow_exception(t.error);
+    ComparePair p{std::move(r.stored), std::move(t.stored), std::move(r.display), std::move(t.display), {}};
     check_same_size(p.reference, p.test);
-    p.reference_display = display_version(p.reference, reference);
-    p.test_display = display_version(p.test, test);
     if (!mask.empty()) {
         const Image m = read_image(mask, Decode::as_stored);
         check_same_size(p.reference, m);

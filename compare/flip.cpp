@@ -385,12 +385,14 @@ namespace {
 
 template <typename Encode>
 Image encoded_copy(const Image& in, Encode encode) {
-    Image out(in.width, in.height);
-    for (std::size_t i = 0; i < in.rgba.size(); ++i)
-        for (int c = 0; c < 4; ++c) {
-            const float v = in.rgba[i][c];
-            out.rgba[i][c] = c == 3 ? v : encode(std::isnan(v) ? 0.0f : std::clamp(v, 0.0f, 1.0f));
-        }
+    Image out;
+    out.width = in.width, out.height = in.height;
+    out.rgba.reserve(in.rgba.size());
+    for (const glm::vec4& p : in.rgba) {
+        glm::vec4 e;
+        for (int c = 0; c < 4; ++c) e[c] = c == 3 ? p[c] : encode(std::isnan(p[c]) ? 0.0f : std::clamp(p[c], 0.0f, 1.0f));
+        out.rgba.push_back(e);
+    }
     return out;
 }
 

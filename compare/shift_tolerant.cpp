@@ -1,5 +1,8 @@
 #include "compare/shift_tolerant.h"
 
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -30,9 +33,11 @@ float smallest_error(const Image& reference, const glm::vec4& t, int x, int y, i
 std::vector<float> shift_tolerant_error(const Image& reference, const Image& test, int radius) {
     check_same_size(reference, test);
     std::vector<float> e(reference.pixel_count());
-    for (int y = 0; y < reference.height; ++y)
-        for (int x = 0; x < reference.width; ++x)
-            e[reference.index(x, y)] = smallest_error(reference, test.at(x, y), x, y, std::max(0, radius));
+    tbb::parallel_for(tbb::blocked_range<int>(0, reference.height), [&](const tbb::blocked_range<int>& rows) {
+        for (int y = rows.begin(); y < rows.end(); ++y)
+            for (int x = 0; x < reference.width; ++x)
+                e[reference.index(x, y)] = smallest_error(reference, test.at(x, y), x, y, std::max(0, radius));
+    });
     return e;
 }
 

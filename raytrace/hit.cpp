@@ -76,17 +76,21 @@ UvDerivatives uv_derivatives(const HitTriangle& tri, const SurfaceDifferential& 
             glm::vec2(uv_delta(tri, barycentric_derivative(e1, e2, dP.dP_dy)))};
 }
 
-SurfacePoint surface_point(const Scene& scene, const TracedRay& ray, const RayHit& hit,
-                           const RayDifferential* differential) {
+SurfaceHit surface_hit(const Scene& scene, const TracedRay& ray, const RayHit& hit,
+                       const RayDifferential* differential, bool with_geometric_normal) {
     HitTriangle tri = hit_triangle(scene, hit);
     const Material& material = scene.materials[std::size_t(tri.mesh->material)];
-    SurfacePoint p;
+    SurfaceHit h{ray, hit, {}, glm::vec3(0.0f)};
+    SurfacePoint& p = h.point;
     glm::dvec3 position = glm::dvec3(ray.origin) + double(hit.t) * glm::dvec3(ray.direction);
     p.position = glm::vec3(position);
     glm::vec3 n = interpolate_normal(tri, hit.u, hit.v);
     p.uv = interpolate_uv(tri, hit.u, hit.v);
+    glm::dvec3 ng(0.0);
+    if (differential || with_geometric_normal) ng = geometric_normal(tri);
+    if (with_geometric_normal) h.geometric_normal = glm::vec3(ng);
     if (differential) {
-        UvDerivatives d = uv_derivatives(tri, transfer_to_plane(*differential, tri.p[0], geometric_normal(tri)));
+        UvDerivatives d = uv_derivatives(tri, transfer_to_plane(*differential, tri.p[0], ng));
         p.duv_dx = d.duv_dx;
         p.duv_dy = d.duv_dy;
     }
@@ -95,7 +99,12 @@ SurfacePoint surface_point(const Scene& scene, const TracedRay& ray, const RayHi
     p.normal = material.double_sided && glm::dot(n, ray.origin - p.position) < 0.0f ? -mapped : mapped;
     p.material = tri.mesh->material;
     p.object_id = tri.mesh->object_id;
-    return p;
+    return h;
+}
+
+SurfacePoint surface_point(const Scene& scene, const TracedRay& ray, const RayHit& hit,
+                           const RayDifferential* differential) {
+    return surface_hit(scene, ray, hit, differential, false).point;
 }
 
 } // namespace rt

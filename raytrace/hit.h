@@ -52,4 +52,18 @@ UvDerivatives uv_derivatives(const HitTriangle& tri, const SurfaceDifferential& 
 SurfacePoint surface_point(const Scene& scene, const TracedRay& ray, const RayHit& hit,
                            const RayDifferential* differential);
 
+// A hit made ready for the truth's evaluators, which take these in batches (a tile's primary hits, the hits
+// of a batch of reflected rays): the traced ray, its hit, the surface point, and the unit geometric normal of
+// the hit triangle (geometric_normal(), rounded to float) that secondary rays are offset along.
+struct SurfaceHit {
+    TracedRay ray;
+    RayHit hit;
+    SurfacePoint point;
+    glm::vec3 geometric_normal{0.0f};  // 0 unless asked for
+};
+
+// surface_point() with, when `with_geometric_normal`, the geometric normal (computed once for both).
+SurfaceHit surface_hit(const Scene& scene, const TracedRay& ray, const RayHit& hit,
+                       const RayDifferential* differential, bool with_geometric_normal);
+
 } // namespace rt

@@ -1,46 +1,60 @@
 #include "raytrace/projector_rays.h"
 
 #include "core/projector.h"
-#include "raytrace/shadow_rays.h"
 
 #include <glm/geometric.hpp>
+
+#include <algorithm>
 
 namespace rt {
 
 namespace {
 
-// Whether the segment from the (offset) point to the projector's centre is blocked.
-bool blocked(const EmbreeScene& embree, glm::vec3 p, glm::vec3 geometric_normal, glm::vec3 to_projector,
-             float distance) {
-    glm::vec3 offset = shadow_ray_offset(p) * geometric_normal;
-    glm::vec3 origin = p + (glm::dot(geometric_normal, to_projector) >= 0.0f ? offset : -offset);
-    return occluded1(embree, origin, to_projector, distance);
+glm::dvec3 exact_point(const SurfaceHit& h) {
+    return glm::dvec3(h.ray.origin) + double(h.hit.t) * glm::dvec3(h.ray.direction);
+}
+
+// Queues the visibility ray of hit i towards projector j when the point is in its light's reach.
+void queue_ray(const Scene& scene, const glm::dmat4& matrix, std::size_t j, const SurfaceHit& h, std::size_t i,
+               ProjectorBatch& out) {
+    const Projector& proj = scene.projectors[j];
+    glm::dvec3 position = exact_point(h);
+    glm::dvec4 q = matrix * glm::dvec4(position, 1.0);
+    if (!(proj.intensity > 0.0f) || !in_projector_frustum(q)) return;
+    glm::vec3 p(position);
+    glm::vec3 d = proj.position - p;
+    float distance = glm::length(d);
+    if (!(distance > 0.0f) || !(glm::dot(h.point.normal, d) > 0.0f)) return;
+    glm::vec3 l = d / distance;
+    out.queued.push_back({offset_origin(p, h.geometric_normal, l), l, distance});
+    out.slot.push_back(std::uint32_t(i * out.projectors + j));
+    out.mapped.push_back(q);
 }
 
 } // namespace
 
-ProjectorSample trace_projector_rays(const EmbreeScene& embree, const Scene& scene,
-                                     std::span<const glm::dmat4> matrices, glm::dvec3 position, glm::vec3 normal,
-                                     glm::vec3 geometric_normal, std::span<glm::vec3> projected) {
-    ProjectorSample s;
-    glm::vec3 p(position);
-    for (std::size_t j = 0; j < scene.projectors.size() && j < projected.size() && j < matrices.size(); ++j) {
-        const Projector& proj = scene.projectors[j];
-        projected[j] = glm::vec3(0.0f);
-        glm::dvec4 q = matrices[j] * glm::dvec4(position, 1.0);
-        if (!(proj.intensity > 0.0f) || !in_projector_frustum(q)) continue;
-        glm::vec3 d = proj.position - p;
-        float distance = glm::length(d);
-        if (!(distance > 0.0f) || !(glm::dot(normal, d) > 0.0f)) continue;
-        ++s.rays;
-        if (blocked(embree, p, geometric_normal, d / distance, distance)) {
-            s.occluded_any = true;
+void trace_projector_rays(const EmbreeScene& embree, const Scene& scene, std::span<const glm::dmat4> matrices,
+                          std::span<const SurfaceHit> hits, ProjectorBatch& out) {
+    out.projectors = std::min({scene.projectors.size(), max_projectors, matrices.size()});
+    out.projected.assign(hits.size() * out.projectors, glm::vec3(0.0f));
+    out.lit.assign(hits.size(), 0);
+    out.occluded.assign(hits.size(), 0);
+    out.queued.clear();
+    out.slot.clear();
+    out.mapped.clear();
+    for (std::size_t j = 0; j < out.projectors; ++j)  // projector by projector: coherent rays
+        for (std::size_t i = 0; i < hits.size(); ++i) queue_ray(scene, matrices[j], j, hits[i], i, out);
+    occluded_packets(embree, out.queued, out.blocked);
+    for (std::size_t k = 0; k < out.queued.size(); ++k) {
+        std::size_t i = out.slot[k] / out.projectors, j = out.slot[k] % out.projectors;
+        if (out.blocked[k]) {
+            out.occluded[i] = 1;
             continue;
         }
-        projected[j] = projected_texel(scene, proj, q);
-        s.lit_any = true;
+        out.projected[out.slot[k]] = projected_texel(scene, scene.projectors[j], out.mapped[k]);
+        out.lit[i] = 1;
     }
-    return s;
+    out.rays = out.queued.size();
 }
 
 } // namespace rt

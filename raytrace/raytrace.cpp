@@ -38,8 +38,8 @@ TraceOptions truth_trace_options() {
     return options;
 }
 
-// Secondary rays (shadow 15.5.2, projector 15.4, reflection 15.3) are cast inside the primary pass, pixel by
-// pixel; each kind's share of its thread time becomes its own pass `name` ("shadow_rays", ...), taken out of
+// Secondary rays (shadow 15.5.2, projector 15.4, reflection 15.3) are cast inside the primary pass, tile by
+// tile in batches; each kind's share of its thread time becomes its own pass `name` ("shadow_rays", ...), taken out of
 // "primary_rays" (whose time before any split is `primary_ms`), so the passes still add up. Adds the kind's ray
 // counter.
 void split_secondary_time(RenderResult& result, const char* name, double share, double primary_ms,
@@ -70,9 +70,9 @@ RenderResult render_truth(const Scene& scene, const EffectPlan& plan) {
     TruthContext context{scene, plan, *embree, camera, primary_differentials(camera), casters.get(), {}};
     if (plan.projector)
         for (const Projector& p : scene.projectors) context.projector_matrices.push_back(projector_matrix(p));
+    result.image = empty_truth_image(scene, plan);  // not timed as a pass: its first touch is not tracing
     PrimaryPass pass;
-    timed(result, "primary_rays", [&] { pass = render_primary_pass(context, truth_trace_options()); });
-    result.image = std::move(pass.image);
+    timed(result, "primary_rays", [&] { pass = render_primary_pass(context, truth_trace_options(), result.image); });
     add_silhouette_mask(result.image);
     result.counters["rays.primary"] = std::uint64_t(scene.camera.width) * std::uint64_t(scene.camera.height);
     result.counters["rays.hit"] = pass.hits;

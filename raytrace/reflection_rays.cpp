@@ -1,45 +1,67 @@
 #include "raytrace/reflection_rays.h"
 
-#include "raytrace/hit.h"
 #include "raytrace/shadow_rays.h"
 
 #include <glm/geometric.hpp>
 
-#include <cmath>
 #include <limits>
 
 namespace rt {
 
 namespace {
 
-// The radiance arriving at `origin` along unit `direction`, the path's `depth`-th segment.
-glm::vec3 trace_reflected(const TruthContext& context, glm::vec3 origin, glm::vec3 direction, int depth,
-                          std::vector<float>& visibility, ReflectionTally& tally) {
+bool is_mirror(const Scene& scene, const SurfaceHit& h) {
+    return scene.materials[std::size_t(h.point.material)].mirror;
+}
+
+// The hits of one batch of reflected rays, sorted into ordinary surfaces and mirrors; `*_of` give the index of
+// the mirror each came from.
+struct ReflectedHits {
+    std::vector<SurfaceHit> ordinary, mirrors;
+    std::vector<std::size_t> ordinary_of, mirror_of;
+};
+
+// Traces the reflected ray of mirror hit `h` (the path's depth-th segment): the environment's radiance goes to
+// `arriving` when it escapes, else its hit joins `next`.
+void trace_reflected(const TruthContext& context, const SurfaceHit& h, std::size_t i, glm::vec3& arriving,
+                     ReflectedHits& next) {
     constexpr float inf = std::numeric_limits<float>::infinity();
-    RayHit hit = intersect1(context.embree, origin, direction, 0.0f, inf);
-    ++tally.rays;
-    if (!hit.hit()) return environment_radiance(context.scene, direction);
-    TracedRay ray{origin, direction, 0.0f, inf};
-    SurfacePoint p = surface_point(context.scene, ray, hit, nullptr);
-    if (context.scene.materials[std::size_t(p.material)].mirror)
-        return mirror_radiance(context, hit, p, direction, depth, visibility, tally);
-    DirectLight d = direct_light(context, ray, hit, p, visibility);  // lit as a primary hit is
-    tally.shadow_rays += d.shadow_rays;
-    tally.projector_rays += d.projector_rays;
-    return d.radiance;
+    glm::vec3 r = mirror_reflect(glm::normalize(h.ray.direction), h.point.normal);
+    glm::vec3 origin = offset_origin(h.point.position, h.geometric_normal, r);
+    RayHit hit = intersect1(context.embree, origin, r, 0.0f, inf);
+    if (!hit.hit()) {
+        arriving = environment_radiance(context.scene, r);
+        return;
+    }
+    SurfaceHit s = surface_hit(context.scene, TracedRay{origin, r, 0.0f, inf}, hit, nullptr, true);
+    bool mirror = is_mirror(context.scene, s);
+    (mirror ? next.mirrors : next.ordinary).push_back(s);
+    (mirror ? next.mirror_of : next.ordinary_of).push_back(i);
 }
 
 } // namespace
 
-glm::vec3 mirror_radiance(const TruthContext& context, const RayHit& hit, const SurfacePoint& p, glm::vec3 d, int depth,
-                          std::vector<float>& visibility, ReflectionTally& tally) {
-    if (depth >= context.scene.truth.max_depth) return glm::vec3(0.0f);  // the path may not go on: black
-    glm::vec3 r = mirror_reflect(glm::normalize(d), p.normal);
-    glm::vec3 ng(geometric_normal(hit_triangle(context.scene, hit)));
-    glm::vec3 offset = shadow_ray_offset(p.position) * ng;
-    glm::vec3 origin = p.position + (glm::dot(ng, r) >= 0.0f ? offset : -offset);
-    const Material& m = context.scene.materials[std::size_t(p.material)];
-    return m.reflectance * trace_reflected(context, origin, r, depth + 1, visibility, tally);
+void mirror_radiance(const TruthContext& context, std::span<const SurfaceHit> mirrors, int depth,
+                     std::vector<glm::vec3>& out, EvaluatorTally& tally) {
+    out.assign(mirrors.size(), glm::vec3(0.0f));
+    if (depth >= context.scene.truth.max_depth || mirrors.empty()) return;  // the paths may not go on: black
+    std::vector<glm::vec3> arriving(mirrors.size(), glm::vec3(0.0f));
+    ReflectedHits next;
+    for (std::size_t i = 0; i < mirrors.size(); ++i) trace_reflected(context, mirrors[i], i, arriving[i], next);
+    tally.reflection_rays += mirrors.size();
+    LightScratch scratch;
+    std::vector<DirectLight> lit;
+    EvaluatorTally secondary;
+    direct_light(context, next.ordinary, scratch, lit, secondary);  // lit as primary hits are
+    for (std::size_t k = 0; k < lit.size(); ++k) arriving[next.ordinary_of[k]] = lit[k].radiance;
+    std::vector<glm::vec3> mirrored;
+    mirror_radiance(context, next.mirrors, depth + 1, mirrored, secondary);
+    for (std::size_t k = 0; k < mirrored.size(); ++k) arriving[next.mirror_of[k]] = mirrored[k];
+    tally.reflection_rays += secondary.reflection_rays;
+    tally.shadow_rays += secondary.shadow_rays;
+    tally.projector_rays += secondary.projector_rays;
+    for (std::size_t i = 0; i < mirrors.size(); ++i)
+        out[i] = context.scene.materials[std::size_t(mirrors[i].point.material)].reflectance * arriving[i];
 }
 
 } // namespace rt

@@ -1,7 +1,10 @@
 // The ground truth of environment-mapped mirrors (15.3) and of reflection maps (15.5.1): at a mirror hit, the
 // reflected ray reflect(d, n) is traced into the scene (rtcIntersect1), recursively through mirrors, beside
-// raster/environment_map.cpp.
+// raster/environment_map.cpp. The evaluator takes a batch of mirror hits (a tile's); the hits of its reflected
+// rays are lit as one batch, and the mirrors among them recurse as the next batch.
 //
+// Tracing: one rtcIntersect1 per reflected ray. Reflected rays from a curved mirror are incoherent, and a
+// closest hit found by packet traversal may differ from rtcIntersect1's where two triangles tie exactly.
 // Depth: a path has at most scene.truth.max_depth segments, the primary ray included (max_depth 1: primary rays
 // only). A mirror reached by the last allowed segment returns black: the light of the paths cut off is missing,
 // which bounds the error by reflectance^max_depth times the brightest radiance.
@@ -14,29 +17,21 @@
 #pragma once
 
 #include "core/scene.h"
-#include "core/shading.h"
-#include "raytrace/embree_scene.h"
+#include "raytrace/hit.h"
 #include "raytrace/shade_hits.h"
 
 #include <glm/vec3.hpp>
 
-#include <cstdint>
+#include <span>
 #include <vector>
 
 namespace rt {
 
-// What the rays traced for one pixel cost.
-struct ReflectionTally {
-    std::uint64_t rays = 0;         // reflected rays traced
-    std::uint64_t shadow_rays = 0;  // shadow rays cast at secondary hits
-    std::uint64_t projector_rays = 0;  // projector visibility rays cast at secondary hits (15.4)
-};
-
-// The radiance a mirror at `p` (hit by `hit`, on a ray of direction `d`, the path's `depth`-th segment, 1 for
-// a primary ray) sends back along -d: reflectance times the radiance arriving along mirror_reflect(d, n)
-// (core/shading.h).
-// `visibility` is scratch space for secondary shading, one float per light.
-glm::vec3 mirror_radiance(const TruthContext& context, const RayHit& hit, const SurfacePoint& p, glm::vec3 d, int depth,
-                          std::vector<float>& visibility, ReflectionTally& tally);
+// The radiance each mirror hit mirrors[i] (on a ray of direction d, the path's `depth`-th segment, 1 for a
+// primary ray) sends back along -d: reflectance times the radiance arriving along mirror_reflect(d, n)
+// (core/shading.h); out is resized to mirrors.size(). The hits' geometric normals must have been computed.
+// Adds the reflected rays, and the shadow and projector rays of their hits, to `tally` (not their times).
+void mirror_radiance(const TruthContext& context, std::span<const SurfaceHit> mirrors, int depth,
+                     std::vector<glm::vec3>& out, EvaluatorTally& tally);
 
 } // namespace rt

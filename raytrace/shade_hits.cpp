@@ -1,31 +1,34 @@
 #include "raytrace/shade_hits.h"
 
-#include "core/error.h"
 #include "core/normal_map.h"
 #include "core/shading.h"
-#include "raytrace/hit.h"
-#include "raytrace/projector_rays.h"
-#include "raytrace/ray_differentials.h"
 #include "raytrace/reflection_rays.h"
-#include "raytrace/shadow_rays.h"
 
 #include <glm/geometric.hpp>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
 
-#include <tbb/enumerable_thread_specific.h>
-
+#include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <algorithm>
-#include <array>
-#include <functional>
-#include <optional>
-#include <span>
-#include <vector>
 
 namespace rt {
 
 namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ns_since(Clock::time_point start) {
+    return std::chrono::duration<double, std::nano>(Clock::now() - start).count();
+}
+
+// Runs `step` and adds its thread time to `ns`.
+template <class Step>
+void timed_ns(double& ns, Step&& step) {
+    Clock::time_point start = Clock::now();
+    step();
+    ns += ns_since(start);
+}
 
 // Only a textured or normal-mapped surface needs its footprint (the lod of its texture lookups).
 bool needs_footprint(const TruthContext& context, const RayHit& hit) {
@@ -34,6 +37,9 @@ bool needs_footprint(const TruthContext& context, const RayHit& hit) {
     const Material& m = context.scene.materials[std::size_t(mesh.material)];
     return (m.diffuse_texture >= 0 || m.normal_texture >= 0) && !mesh.uvs.empty();
 }
+
+// Whether any evaluator casts rays from the hits (and so needs their geometric normals).
+bool casts_secondary_rays(const EffectPlan& plan) { return plan.shadow || plan.projector || plan.reflection; }
 
 // Mask "normal_mapped" (15.2): the visible surface has a normal map or is a height field's fine mesh.
 float normal_mapped_mask(const Scene& scene, const RayHit& hit) {
@@ -73,20 +79,111 @@ TruthTargets targets(Image& image) {
             aov_or_null(image, "normal_mapped")};
 }
 
-void write_sample(const TruthTargets& t, std::size_t i, const PixelSample& s) {
-    t.rgba[i] = s.rgba;
-    t.depth[i] = s.depth;
-    t.normal[3 * i + 0] = s.normal.x;
-    t.normal[3 * i + 1] = s.normal.y;
-    t.normal[3 * i + 2] = s.normal.z;
-    t.object_id[i] = s.object_id;
-    t.uv[2 * i + 0] = s.uv.x;
-    t.uv[2 * i + 1] = s.uv.y;
-    if (t.shadow) t.shadow[i] = s.shadow;
-    if (t.projector_lit) t.projector_lit[i] = s.projector_lit;
-    if (t.projector_occluded) t.projector_occluded[i] = s.projector_occluded;
-    if (t.mirror) t.mirror[i] = s.mirror;
-    if (t.normal_mapped) t.normal_mapped[i] = s.normal_mapped;
+// The surface AOVs of a hit pixel (its colour and masks are written by the evaluators' results).
+void write_surface(const TruthContext& context, const TruthTargets& t, std::size_t i, const SurfaceHit& h) {
+    t.depth[i] = view_depth(context.differentials.view_axis, h.ray, h.hit.t);
+    t.normal[3 * i + 0] = h.point.normal.x;
+    t.normal[3 * i + 1] = h.point.normal.y;
+    t.normal[3 * i + 2] = h.point.normal.z;
+    t.object_id[i] = float(h.point.object_id);
+    t.uv[2 * i + 0] = h.point.uv.x;
+    t.uv[2 * i + 1] = h.point.uv.y;
+    if (t.normal_mapped) t.normal_mapped[i] = normal_mapped_mask(context.scene, h.hit);
+}
+
+void write_light(const TruthTargets& t, std::size_t i, const DirectLight& d) {
+    t.rgba[i] = glm::vec4(d.radiance, 1.0f);
+    if (t.shadow) t.shadow[i] = d.shadow;
+    if (t.projector_lit) t.projector_lit[i] = d.projector_lit;
+    if (t.projector_occluded) t.projector_occluded[i] = d.projector_occluded;
+}
+
+// One thread's scratch space, reused from tile to tile, and its tallies.
+struct TileWork {
+    TileRays traced;
+    std::vector<SurfaceHit> ordinary, mirrors;  // the tile's hits, by kind
+    std::vector<std::size_t> ordinary_pixel, mirror_pixel;  // their image indices
+    std::vector<DirectLight> lit;
+    std::vector<glm::vec3> mirrored;
+    LightScratch scratch;
+    EvaluatorTally tally;
+    double ns = 0.0;  // thread time of the tiles
+};
+
+// Traces one tile, writes its background pixels and surface AOVs, and sorts its hits into `work`.
+void trace_tile_hits(const TruthContext& context, TraceMode mode, const Tile& tile, const TruthTargets& out,
+                     TileWork& work) {
+    trace_primary_tile(context.embree, context.camera, mode, tile, work.traced);
+    work.ordinary.clear(), work.mirrors.clear(), work.ordinary_pixel.clear(), work.mirror_pixel.clear();
+    bool with_ng = casts_secondary_rays(context.plan);
+    int width = context.camera.camera.width;
+    for (int y = 0; y < tile.height; ++y) {
+        for (int x = 0; x < tile.width; ++x) {
+            std::size_t k = std::size_t(y) * std::size_t(tile.width) + std::size_t(x);
+            std::size_t i = std::size_t(tile.y0 + y) * std::size_t(width) + std::size_t(tile.x0 + x);
+            const TracedRay& ray = work.traced.rays[k];
+            const RayHit& hit = work.traced.hits[k];
+            if (!hit.hit()) {
+                out.rgba[i] = glm::vec4(environment_radiance(context.scene, ray.direction), 0.0f);
+                continue;
+            }
+            RayDifferential differential;
+            bool footprint = needs_footprint(context, hit);
+            if (footprint) differential = primary_ray_differential(context.differentials, ray);
+            SurfaceHit h = surface_hit(context.scene, ray, hit, footprint ? &differential : nullptr, with_ng);
+            write_surface(context, out, i, h);
+            bool mirror = context.plan.reflection && context.scene.materials[std::size_t(h.point.material)].mirror;
+            (mirror ? work.mirrors : work.ordinary).push_back(h);
+            (mirror ? work.mirror_pixel : work.ordinary_pixel).push_back(i);
+        }
+    }
+}
+
+// Evaluates the sorted hits of one tile, batch by batch, and writes their colours and masks.
+void shade_tile_hits(const TruthContext& context, const TruthTargets& out, TileWork& work) {
+    direct_light(context, work.ordinary, work.scratch, work.lit, work.tally);
+    for (std::size_t k = 0; k < work.lit.size(); ++k) write_light(out, work.ordinary_pixel[k], work.lit[k]);
+    if (work.mirrors.empty()) return;
+    timed_ns(work.tally.reflection_ns, [&] { mirror_radiance(context, work.mirrors, 1, work.mirrored, work.tally); });
+    for (std::size_t k = 0; k < work.mirrored.size(); ++k) {
+        out.rgba[work.mirror_pixel[k]] = glm::vec4(work.mirrored[k], 1.0f);
+        out.mirror[work.mirror_pixel[k]] = 1.0f;
+    }
+}
+
+} // namespace
+
+void direct_light(const TruthContext& context, std::span<const SurfaceHit> hits, LightScratch& scratch,
+                  std::vector<DirectLight>& out, EvaluatorTally& tally) {
+    const Scene& scene = context.scene;
+    out.resize(hits.size());
+    const EmbreeScene& occluders = context.casters ? *context.casters : context.embree;
+    if (context.plan.shadow) {  // 15.5.2's truth
+        timed_ns(tally.shadow_ns, [&] { trace_shadow_rays(occluders, scene, hits, scratch.shadow); });
+        tally.shadow_rays += scratch.shadow.rays;
+    }
+    if (context.plan.projector) {  // 15.4's truth: the mapping at the exact hit, in double
+        timed_ns(tally.projector_ns, [&] {
+            trace_projector_rays(occluders, scene, context.projector_matrices, hits, scratch.projector);
+        });
+        tally.projector_rays += scratch.projector.rays;
+    }
+    std::size_t lights = scene.lights.size(), projectors = scratch.projector.projectors;
+    for (std::size_t i = 0; i < hits.size(); ++i) {
+        std::span<const float> visibility;
+        std::span<const glm::vec3> projected;
+        DirectLight& d = out[i];
+        if (context.plan.shadow) {
+            visibility = std::span<const float>(scratch.shadow.visibility).subspan(i * lights, lights);
+            d.shadow = scratch.shadow.shadowed[i] ? 1.0f : 0.0f;
+        }
+        if (context.plan.projector) {
+            projected = std::span<const glm::vec3>(scratch.projector.projected).subspan(i * projectors, projectors);
+            d.projector_lit = scratch.projector.lit[i] ? 1.0f : 0.0f;
+            d.projector_occluded = scratch.projector.occluded[i] ? 1.0f : 0.0f;
+        }
+        d.radiance = shade(scene, hits[i].point, hits[i].ray.origin, visibility, projected);
+    }
 }
 
 Image empty_truth_image(const Scene& scene, const EffectPlan& plan) {
@@ -106,135 +203,37 @@ Image empty_truth_image(const Scene& scene, const EffectPlan& plan) {
     return image;
 }
 
-using Clock = std::chrono::steady_clock;
-
-double ns_since(Clock::time_point start) {
-    return std::chrono::duration<double, std::nano>(Clock::now() - start).count();
-}
-
-// A mirror's radiance by reflected rays (15.3's truth), tallied into `work`.
-glm::vec3 reflected_radiance(const TruthContext& context, const TracedRay& ray, const RayHit& hit,
-                             const SurfacePoint& p, PixelWork& work) {
-    Clock::time_point start = Clock::now();
-    ReflectionTally tally;
-    glm::vec3 c = mirror_radiance(context, hit, p, ray.direction, 1, work.visibility, tally);
-    work.reflection_rays += tally.rays;
-    work.shadow_rays += tally.shadow_rays;
-    work.projector_rays += tally.projector_rays;
-    work.reflection_ns += ns_since(start);
-    return c;
-}
-
-bool is_mirror(const TruthContext& context, const SurfacePoint& p) {
-    return context.plan.reflection && context.scene.materials[std::size_t(p.material)].mirror;
-}
-
-} // namespace
-
-PixelSample background_sample(const Scene& scene, glm::vec3 direction) {
-    PixelSample s;
-    s.rgba = glm::vec4(environment_radiance(scene, direction), 0.0f);
-    return s;
-}
-
-DirectLight direct_light(const TruthContext& context, const TracedRay& ray, const RayHit& hit, const SurfacePoint& p,
-                         std::vector<float>& visibility) {
-    DirectLight d;
-    std::span<const float> lights;
-    std::span<glm::vec3> projectors;
-    std::array<glm::vec3, max_projectors> projected;
-    if (!context.plan.shadow && !context.plan.projector) {  // no secondary rays: shade() alone (15.1's hot path)
-        d.radiance = shade(context.scene, p, ray.origin, lights, projectors);
-        return d;
-    }
-    glm::vec3 ng(geometric_normal(hit_triangle(context.scene, hit)));
-    const EmbreeScene& occluders = context.casters ? *context.casters : context.embree;
-    if (context.plan.shadow) {  // 15.5.2's truth
-        Clock::time_point start = Clock::now();
-        visibility.assign(context.scene.lights.size(), 1.0f);
-        ShadowSample s = trace_shadow_rays(occluders, context.scene, p.position, p.normal, ng, visibility);
-        d.shadow = s.occluded_any ? 1.0f : 0.0f;
-        d.shadow_rays = s.rays;
-        d.shadow_ns = ns_since(start);
-        lights = visibility;
-    }
-    if (context.plan.projector) {  // 15.4's truth: the mapping at the exact hit, in double
-        Clock::time_point start = Clock::now();
-        projectors = std::span<glm::vec3>(projected.data(), std::min(context.scene.projectors.size(), max_projectors));
-        glm::dvec3 exact = glm::dvec3(ray.origin) + double(hit.t) * glm::dvec3(ray.direction);
-        ProjectorSample r = trace_projector_rays(occluders, context.scene, context.projector_matrices, exact,
-                                                 p.normal, ng, projectors);
-        d.projector_lit = r.lit_any ? 1.0f : 0.0f;
-        d.projector_occluded = r.occluded_any ? 1.0f : 0.0f;
-        d.projector_rays = r.rays;
-        d.projector_ns = ns_since(start);
-    }
-    d.radiance = shade(context.scene, p, ray.origin, lights, projectors);
-    return d;
-}
-
-PixelSample evaluate_pixel(const TruthContext& context, const TracedRay& ray, const RayHit& hit, PixelWork& work) {
-    if (!hit.hit()) return background_sample(context.scene, ray.direction);
-    std::optional<RayDifferential> differential;
-    if (needs_footprint(context, hit)) differential = primary_ray_differential(context.differentials, ray);
-    SurfacePoint p = surface_point(context.scene, ray, hit, differential ? &*differential : nullptr);
-    PixelSample s;
-    if (is_mirror(context, p)) {
-        s.mirror = 1.0f;
-        s.rgba = glm::vec4(reflected_radiance(context, ray, hit, p, work), 1.0f);
-    } else {
-        DirectLight d = direct_light(context, ray, hit, p, work.visibility);
-        s.rgba = glm::vec4(d.radiance, 1.0f);
-        s.shadow = d.shadow, s.projector_lit = d.projector_lit, s.projector_occluded = d.projector_occluded;
-        work.shadow_rays += d.shadow_rays, work.shadow_ns += d.shadow_ns;
-        work.projector_rays += d.projector_rays, work.projector_ns += d.projector_ns;
-    }
-    s.depth = view_depth(context.differentials.view_axis, ray, hit.t);
-    s.normal = p.normal;
-    s.object_id = float(p.object_id);
-    s.uv = p.uv;
-    if (context.plan.normal_map) s.normal_mapped = normal_mapped_mask(context.scene, hit);
-    return s;
-}
-
-PrimaryPass render_primary_pass(const TruthContext& context, const TraceOptions& options) {
-    PrimaryPass pass;
-    pass.image = empty_truth_image(context.scene, context.plan);
-    const Image& image = pass.image;
-    TruthTargets out = targets(pass.image);
+PrimaryPass render_primary_pass(const TruthContext& context, const TraceOptions& options, Image& image) {
+    TruthTargets out = targets(image);
     std::vector<Tile> tiles = image_tiles(image.width, image.height, options.tile_size);
     std::atomic<std::uint64_t> hits{0};
-    tbb::enumerable_thread_specific<PixelWork> works;
-    tbb::enumerable_thread_specific<double> tile_ns(0.0);
+    tbb::enumerable_thread_specific<TileWork> works;
     tbb::parallel_for(std::size_t(0), tiles.size(), [&](std::size_t t) {
-        Clock::time_point start = Clock::now();
-        const Tile& tile = tiles[t];
-        PixelWork& work = works.local();
-        TileRays traced;
-        trace_primary_tile(context.embree, context.camera, options.mode, tile, traced);
-        hits += traced.hit_count;
-        for (int y = 0; y < tile.height; ++y) {
-            for (int x = 0; x < tile.width; ++x) {
-                std::size_t i = std::size_t(y) * std::size_t(tile.width) + std::size_t(x);
-                PixelSample s = evaluate_pixel(context, traced.rays[i], traced.hits[i], work);
-                write_sample(out, image.index(tile.x0 + x, tile.y0 + y), s);
-            }
-        }
-        tile_ns.local() += std::chrono::duration<double, std::nano>(Clock::now() - start).count();
+        TileWork& work = works.local();
+        timed_ns(work.ns, [&] {
+            trace_tile_hits(context, options.mode, tiles[t], out, work);
+            shade_tile_hits(context, out, work);
+        });
+        hits += work.traced.hit_count;
     });
-    context.embree.device().check("tracing primary and shadow rays");
+    context.embree.device().check("tracing primary and secondary rays");
+    PrimaryPass pass;
     pass.hits = hits;
-    double shadow_ns = 0.0, projector_ns = 0.0, reflection_ns = 0.0, total_ns = tile_ns.combine(std::plus<double>());
-    for (const PixelWork& w : works) {
-        pass.shadow_rays += w.shadow_rays, shadow_ns += w.shadow_ns;
-        pass.projector_rays += w.projector_rays, projector_ns += w.projector_ns;
-        pass.reflection_rays += w.reflection_rays, reflection_ns += w.reflection_ns;
+    EvaluatorTally sum;
+    double total_ns = 0.0;
+    for (const TileWork& w : works) {
+        sum.shadow_rays += w.tally.shadow_rays, sum.shadow_ns += w.tally.shadow_ns;
+        sum.projector_rays += w.tally.projector_rays, sum.projector_ns += w.tally.projector_ns;
+        sum.reflection_rays += w.tally.reflection_rays, sum.reflection_ns += w.tally.reflection_ns;
+        total_ns += w.ns;
     }
+    pass.shadow_rays = sum.shadow_rays, pass.projector_rays = sum.projector_rays;
+    pass.reflection_rays = sum.reflection_rays;
     // Each share is of the tiles' thread time; together they never exceed it.
     auto share = [&](double ns, double taken) { return total_ns > 0.0 ? std::min(1.0 - taken, ns / total_ns) : 0.0; };
-    pass.shadow_share = share(shadow_ns, 0.0);
-    pass.projector_share = share(projector_ns, pass.shadow_share);
-    pass.reflection_share = share(reflection_ns, pass.shadow_share + pass.projector_share);
+    pass.shadow_share = share(sum.shadow_ns, 0.0);
+    pass.projector_share = share(sum.projector_ns, pass.shadow_share);
+    pass.reflection_share = share(sum.reflection_ns, pass.shadow_share + pass.projector_share);
     return pass;
 }
 

@@ -67,21 +67,60 @@ bool occluded1(const EmbreeScene& embree, glm::vec3 origin, glm::vec3 direction,
     return ray.tfar == -std::numeric_limits<float>::infinity();  // Embree marks a blocked ray with tfar = -inf
 }
 
-ShadowSample trace_shadow_rays(const EmbreeScene& embree, const Scene& scene, glm::vec3 position, glm::vec3 normal,
-                               glm::vec3 geometric_normal, std::span<float> visibility) {
-    ShadowSample s;
-    glm::vec3 scaled_offset = shadow_ray_offset(position) * geometric_normal;
-    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
-        const Light& light = scene.lights[i];
-        if (!light.cast_shadows || !light_reaches(light, position, normal)) continue;
-        ToLight t = to_light(light, position);
-        glm::vec3 origin = position + (glm::dot(geometric_normal, t.l) >= 0.0f ? scaled_offset : -scaled_offset);
-        bool blocked = occluded1(embree, origin, t.l, t.distance);
-        visibility[i] = blocked ? 0.0f : 1.0f;
-        s.occluded_any = s.occluded_any || blocked;
-        ++s.rays;
+glm::vec3 offset_origin(glm::vec3 p, glm::vec3 geometric_normal, glm::vec3 direction) {
+    glm::vec3 offset = shadow_ray_offset(p) * geometric_normal;
+    return p + (glm::dot(geometric_normal, direction) >= 0.0f ? offset : -offset);
+}
+
+void occluded_packets(const EmbreeScene& embree, std::span<const OcclusionRay> rays,
+                      std::vector<std::uint8_t>& blocked) {
+    blocked.resize(rays.size());
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+    for (std::size_t k0 = 0; k0 < rays.size(); k0 += 16) {
+        std::size_t n = std::min<std::size_t>(16, rays.size() - k0);
+        alignas(64) int valid[16];
+        alignas(64) RTCRay16 packet;
+        for (std::size_t i = 0; i < 16; ++i) {
+            const OcclusionRay& r = rays[k0 + std::min(i, n - 1)];
+            valid[i] = i < n ? -1 : 0;
+            packet.org_x[i] = r.origin.x, packet.org_y[i] = r.origin.y, packet.org_z[i] = r.origin.z;
+            packet.dir_x[i] = r.direction.x, packet.dir_y[i] = r.direction.y, packet.dir_z[i] = r.direction.z;
+            packet.tnear[i] = 0.0f, packet.tfar[i] = r.t_far, packet.time[i] = 0.0f;
+            packet.mask[i] = ~0u, packet.id[i] = 0, packet.flags[i] = 0;
+        }
+        rtcOccluded16(valid, embree.handle(), &context, &packet);
+        for (std::size_t i = 0; i < n; ++i)
+            blocked[k0 + i] = packet.tfar[i] == -std::numeric_limits<float>::infinity() ? 1 : 0;
     }
-    return s;
+}
+
+void trace_shadow_rays(const EmbreeScene& embree, const Scene& scene, std::span<const SurfaceHit> hits,
+                       ShadowBatch& out) {
+    std::size_t lights = scene.lights.size();
+    out.visibility.assign(hits.size() * lights, 1.0f);
+    out.shadowed.assign(hits.size(), 0);
+    out.queued.clear();
+    out.slot.clear();
+    for (std::size_t l = 0; l < lights; ++l) {  // light by light: the rays towards one light are coherent
+        const Light& light = scene.lights[l];
+        if (!light.cast_shadows) continue;
+        for (std::size_t i = 0; i < hits.size(); ++i) {
+            const SurfacePoint& p = hits[i].point;
+            if (!light_reaches(light, p.position, p.normal)) continue;
+            ToLight t = to_light(light, p.position);
+            out.queued.push_back({offset_origin(p.position, hits[i].geometric_normal, t.l), t.l, t.distance});
+            out.slot.push_back(std::uint32_t(i * lights + l));
+        }
+    }
+    occluded_packets(embree, out.queued, out.blocked);
+    for (std::size_t k = 0; k < out.queued.size(); ++k) {
+        if (!out.blocked[k]) continue;
+        out.visibility[out.slot[k]] = 0.0f;
+        out.shadowed[out.slot[k] / lights] = 1;
+    }
+    out.rays = out.queued.size();
 }
 
 void add_shadow_boundary(Image& image, int radius) {

@@ -1,5 +1,8 @@
 // The ground truth of shadow mapping (15.5.2): a shadow ray from the exact hit point to each shadow-casting
-// light (rtcOccluded1), beside raster/shadow_map.cpp.
+// light, beside raster/shadow_map.cpp. The evaluator takes a batch of hits (a tile's, or a batch of reflected
+// rays' hits) and traces their shadow rays light by light in packets of 16 (rtcOccluded16): the rays of
+// neighbouring pixels towards one light are coherent. Whether a ray is blocked does not depend on the packet
+// it travels in, so the result is the same for any batch and any thread count.
 //
 // Origin offset: the hit point is moved off its triangle along the geometric normal (turned to the light's
 // side) by shadow_ray_offset(p), a few float ulps of the point's largest coordinate (and at least an
@@ -10,13 +13,27 @@
 #include "core/image.h"
 #include "core/scene.h"
 #include "raytrace/embree_scene.h"
+#include "raytrace/hit.h"
 
 #include <glm/vec3.hpp>
 
 #include <cstdint>
 #include <span>
+#include <vector>
 
 namespace rt {
+
+// One occlusion ray (a shadow ray, or a projector's visibility ray): from `origin` along unit `direction` up to
+// distance t_far (infinity for a directional light).
+struct OcclusionRay {
+    glm::vec3 origin{0.0f};
+    glm::vec3 direction{0.0f, 0.0f, 1.0f};
+    float t_far = 0.0f;
+};
+
+// The origin of a secondary ray leaving the point p along `direction`: p moved by shadow_ray_offset(p) along
+// the unit geometric normal, to the side the ray leaves on.
+glm::vec3 offset_origin(glm::vec3 p, glm::vec3 geometric_normal, glm::vec3 direction);
 
 // Offset of a shadow ray's origin along the geometric normal, scene units: 32 ulps of max(|p_i|), at least
 // 1e-5 (so that a point at the origin is offset too).
@@ -26,20 +43,30 @@ float shadow_ray_offset(glm::vec3 p);
 // shadow ray worth casting, and only then can the point be "in shadow" of that light.
 bool light_reaches(const Light& light, glm::vec3 position, glm::vec3 normal);
 
-// What the shadow rays found at one point.
-struct ShadowSample {
-    bool occluded_any = false;  // some shadow-casting light that reaches the point is occluded (mask "shadow")
-    std::uint32_t rays = 0;     // shadow rays cast
+// The shadow rays of one batch of hits, and reusable scratch space (no allocation once it has grown).
+struct ShadowBatch {
+    std::vector<float> visibility;      // [i * lights + l]: 0 occluded, 1 visible (also where no ray was cast)
+    std::vector<std::uint8_t> shadowed;  // [i]: 1 when some shadow-casting light that reaches hit i is occluded
+                                         // (mask "shadow")
+    std::uint64_t rays = 0;              // shadow rays cast
+    std::vector<OcclusionRay> queued;    // scratch
+    std::vector<std::uint32_t> slot;     // scratch: the visibility entry of each queued ray
+    std::vector<std::uint8_t> blocked;   // scratch
 };
 
-// Fills visibility[i] (0 occluded, 1 visible) for every shadow-casting light i that reaches the point, by one
-// occlusion ray from the offset origin to the light (a directional light: to infinity against its direction).
-// position: world space; normal: unit shading normal; geometric_normal: unit normal of the hit triangle.
-ShadowSample trace_shadow_rays(const EmbreeScene& embree, const Scene& scene, glm::vec3 position, glm::vec3 normal,
-                               glm::vec3 geometric_normal, std::span<float> visibility);
+// Fills `out` for the batch: one occlusion ray from each hit's offset point to every shadow-casting light that
+// reaches it (light_reaches; a directional light: to infinity against its direction). The hits' geometric
+// normals must have been computed (surface_hit(..., true)).
+void trace_shadow_rays(const EmbreeScene& embree, const Scene& scene, std::span<const SurfaceHit> hits,
+                       ShadowBatch& out);
 
 // Whether the segment from `origin` along unit `direction` up to distance t_far is blocked (rtcOccluded1).
 bool occluded1(const EmbreeScene& embree, glm::vec3 origin, glm::vec3 direction, float t_far);
+
+// Traces `rays` 16 at a time (rtcOccluded16, coherent context; tnear 0): blocked[k] = 1 where rays[k] is
+// blocked, else 0. Each ray's answer is occluded1()'s. `blocked` is resized to rays.size().
+void occluded_packets(const EmbreeScene& embree, std::span<const OcclusionRay> rays,
+                      std::vector<std::uint8_t>& blocked);
 
 // The mask "shadow_boundary" of the mask "shadow" (1 channel, in the same image): 1 at every covered pixel
 // (alpha 1) within `radius` pixels (a (2 radius + 1)^2 window) of covered pixels of both shadow values, 0

@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -37,6 +38,13 @@ void build_mip_chain(Texture& tex) {
         tex.levels.push_back(downsample(tex.levels.back()));
 }
 
+// wrap_texel() of i and i + 1; inside [0, size) every wrap mode leaves both as they are, and the costly
+// integer remainders are skipped (bilinear lookups are the truth's and the raster's hot path).
+std::array<int, 2> wrap_pair(int i, int size, Wrap wrap) {
+    if (i >= 0 && i + 1 < size) return {i, i + 1};
+    return {wrap_texel(i, size, wrap), wrap_texel(i + 1, size, wrap)};
+}
+
 // Bilinear filter within one level. uv in texture space; texel centres at (i + 0.5) / size.
 glm::vec4 bilinear(const Texture& tex, int level, glm::vec2 uv, const Sampler& s) {
     const MipLevel& m = tex.levels[std::size_t(level)];
@@ -44,9 +52,10 @@ glm::vec4 bilinear(const Texture& tex, int level, glm::vec2 uv, const Sampler& s
     float y = uv.y * float(m.height) - 0.5f;
     float x0 = std::floor(x), y0 = std::floor(y);
     float fx = x - x0, fy = y - y0;
-    int i = int(x0), j = int(y0);
-    glm::vec4 top = glm::mix(fetch(tex, level, i, j, s), fetch(tex, level, i + 1, j, s), fx);
-    glm::vec4 bottom = glm::mix(fetch(tex, level, i, j + 1, s), fetch(tex, level, i + 1, j + 1, s), fx);
+    std::array<int, 2> i = wrap_pair(int(x0), m.width, s.wrap_u), j = wrap_pair(int(y0), m.height, s.wrap_v);
+    auto texel = [&](int x, int y) { return m.texels[std::size_t(y) * std::size_t(m.width) + std::size_t(x)]; };
+    glm::vec4 top = glm::mix(texel(i[0], j[0]), texel(i[1], j[0]), fx);
+    glm::vec4 bottom = glm::mix(texel(i[0], j[1]), texel(i[1], j[1]), fx);
     return glm::mix(top, bottom, fy);
 }
 

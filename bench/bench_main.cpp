@@ -1,11 +1,14 @@
 // rastertruth_bench: what the ground truth costs, and what the rasterizer costs on the same scenes.
 //   - primary rays/s of each trace mode (trace only, no shading) and BVH build time, per BVH configuration;
 //   - full render_truth time with its passes, and the rasterizer's main pass (render_raster) when it exists.
-// Each figure is the median of --runs runs after one warm-up run, with all TBB threads.
-// Prints a table to stdout; it is a benchmark, not a test (nothing is checked).
+// Each figure is the median of --runs runs after one warm-up run, with all TBB threads or --threads N.
+// Prints a table to stdout and, with --json FILE, writes every figure as data (bench_json.h); it is a
+// benchmark, not a test (nothing is checked). side_by_side.sh (../shared/perf) reads the text lines
+// `render_truth ... (last run: ... primary_rays X ...)` and `render_raster ... (shadow X main Y)`: keep their form.
 // Render times include the first touch of the output image's pages. On the team's VM a page fault costs ~11 us
 // (32 MB: ~90 ms), ~120 ms per 1024x1024 image with its AOVs, for both renderers; running with
 // GLIBC_TUNABLES=glibc.malloc.hugetlb=1 (transparent huge pages for malloc) removes most of it.
+#include "bench_json.h"
 #include "bench_scenes.h"
 #include "bench_timing.h"
 
@@ -19,22 +22,26 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
+#include <tbb/global_control.h>
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
 #include <atomic>
-
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace {
 
 using namespace rt;
+using nlohmann::json;
 
 struct BenchOptions {
     std::string scene_path = RT_SOURCE_DIR "/scenes/fig15_1_basic_texturing.json";
+    std::string json_path;  // empty: no JSON
+    int threads = 0;        // 0: all cores
     int size = 1024;
     int runs = 5;
     std::size_t sphere_triangles = 1'000'000;
@@ -59,38 +66,47 @@ void print_trace_header() {
                "packet8", "packet16", "stream", "hits %");
 }
 
-// M rays/s of each trace mode, for rays generated per block (what the truth pays) or pre-generated (Embree alone).
-void print_trace_row(const EmbreeScene& embree, const RayCamera& camera, const std::vector<TracedRay>* rays,
+// M rays/s of each trace mode, for rays generated per block (what the truth pays) or pre-generated (Embree alone);
+// returns {mode: M rays/s, ..., "hit_fraction"}.
+json print_trace_row(const EmbreeScene& embree, const RayCamera& camera, const std::vector<TracedRay>* rays,
                      int runs) {
     const Camera& c = camera.camera;
     double count = double(c.width) * double(c.height);
     std::uint64_t hits = 0;
+    json row;
     for (TraceMode mode : trace_modes) {
         TraceOptions options{mode, 32};
         double ms = bench::median_ms(runs, [&] {
             hits = rays ? trace_rays(embree, *rays, c.width, c.height, options) : trace_primary(embree, camera, options);
         });
         fmt::print(" {:>9.2f}", count / ms / 1e3);
+        row[to_string(mode)] = count / ms / 1e3;
     }
     fmt::print(" {:>7.1f}\n", 100.0 * double(hits) / count);
+    row["hit_fraction"] = double(hits) / count;
+    return row;
 }
 
 // BVH build time, then M primary rays/s per trace mode.
-void bench_bvh_config(const Scene& scene, const BvhConfig& config, const std::vector<TracedRay>& rays, int runs) {
+json bench_bvh_config(const Scene& scene, const BvhConfig& config, const std::vector<TracedRay>& rays, int runs) {
     std::unique_ptr<EmbreeScene> embree;
     double build_ms = bench::median_ms(runs, [&] {
         embree.reset();
         embree = std::make_unique<EmbreeScene>(scene, config.options);
     });
     RayCamera camera = make_ray_camera(scene.camera);
+    json figures{{"bvh", config.name}, {"build_quality", config.options.quality == RTC_BUILD_QUALITY_HIGH ? "high" : "medium"},
+                 {"robust", config.options.robust}, {"build_ms", build_ms}};
     fmt::print("  {:<22} {:>9.1f} {:<10}", config.name, build_ms, "gen+trace");
-    print_trace_row(*embree, camera, nullptr, runs);
+    figures["primary_mrays_per_s"]["gen+trace"] = print_trace_row(*embree, camera, nullptr, runs);
     fmt::print("  {:<22} {:>9} {:<10}", "", "", "pre-gen");
-    print_trace_row(*embree, camera, &rays, runs);
+    figures["primary_mrays_per_s"]["pre-gen"] = print_trace_row(*embree, camera, &rays, runs);
+    return figures;
 }
 
-// Ray generation alone: every pixel's pixel_ray(), rounded to float and summed (no stores, no allocation).
-void bench_ray_generation(const Scene& scene, int runs) {
+// Ray generation alone: every pixel's pixel_ray(), rounded to float and summed (no stores, no allocation);
+// returns M rays/s.
+double bench_ray_generation(const Scene& scene, int runs) {
     RayCamera camera = make_ray_camera(scene.camera);
     const Camera& c = scene.camera;
     std::atomic<double> sink{0.0};
@@ -103,18 +119,46 @@ void bench_ray_generation(const Scene& scene, int runs) {
     });
     double count = double(c.width) * double(c.height);
     fmt::print("  ray generation alone (pixel_ray(), double, all threads): {:.1f} M rays/s\n", count / ms / 1e3);
+    return count / ms / 1e3;
 }
 
-void bench_render_truth(const Scene& scene, int runs) {
+// A render's figures: {"median_ms", "last_run": {"total_ms", "passes": {name: ms}, "counters": {name: n}}}.
+json render_figures(double median_ms, const RenderResult& last) {
+    json passes = json::object(), counters = json::object();
+    for (const PassTime& p : last.passes) passes[p.name] = p.ms;
+    for (const auto& [name, n] : last.counters) counters[name] = n;
+    return {{"median_ms", median_ms}, {"last_run", {{"total_ms", last.total_ms}, {"passes", passes}, {"counters", counters}}}};
+}
+
+// The truth's rays of each kind per second of the pass that casts them (last run), M rays/s: the primary pass's
+// own rays ("rays.primary" over "primary_rays"), and "rays.<kind>" over "<kind>_rays" for secondary kinds.
+json truth_ray_rates(const RenderResult& last) {
+    json rates = json::object();
+    for (const PassTime& p : last.passes) {
+        std::string kind = p.name.size() > 5 && p.name.ends_with("_rays") ? p.name.substr(0, p.name.size() - 5) : "";
+        auto n = last.counters.find("rays." + kind);
+        if (kind.empty() || n == last.counters.end() || !(p.ms > 0.0)) continue;
+        rates[kind] = double(n->second) / p.ms / 1e3;
+    }
+    return rates;
+}
+
+json bench_render_truth(const Scene& scene, int runs) {
     EffectPlan plan = plan_effects(scene);
     RenderResult last;
     double ms = bench::median_ms(runs, [&] { last = render_truth(scene, plan); });
     std::string passes;
     for (const PassTime& p : last.passes) passes += fmt::format("  {} {:.1f}", p.name, p.ms);
     fmt::print("  render_truth     {:>8.1f} ms   (last run: total_ms {:.1f}:{})\n", ms, last.total_ms, passes);
+    json figures = render_figures(ms, last);
+    figures["mrays_per_s"] = truth_ray_rates(last);
+    std::string rates;
+    for (const auto& [kind, rate] : figures["mrays_per_s"].items()) rates += fmt::format("  {} {:.2f}", kind, rate.get<double>());
+    fmt::print("  truth M rays/s per pass (last run):{}\n", rates);
+    return figures;
 }
 
-void bench_render_raster(const Scene& scene, int runs) {
+json bench_render_raster(const Scene& scene, int runs) {
 #if RT_BENCH_HAVE_RASTER
     EffectPlan plan = plan_effects(scene);
     RenderResult last;
@@ -122,38 +166,54 @@ void bench_render_raster(const Scene& scene, int runs) {
     std::string passes;
     for (const PassTime& p : last.passes) passes += fmt::format("  {} {:.1f}", p.name, p.ms);
     fmt::print("  render_raster    {:>8.1f} ms   (last run: total_ms {:.1f}:{})\n", ms, last.total_ms, passes);
+    return render_figures(ms, last);
 #else
     // TODO(raster): time render_raster(scene, plan) here once raster/raster.h and target rt_raster exist
     // (bench/CMakeLists.txt then defines RT_BENCH_HAVE_RASTER; re-run CMake).
     (void)scene, (void)runs;
     fmt::print("  render_raster         n/a      (raster/raster.h not available when this was built)\n");
+    return nullptr;
 #endif
 }
 
-void bench_scene(const Scene& scene, const BenchOptions& options) {
+json bench_scene(const Scene& scene, const BenchOptions& options) {
     fmt::print("\n{}: {} triangles, {}x{}\n", scene.name, triangle_count(scene), scene.camera.width,
                scene.camera.height);
     fmt::print("  primary rays, no shading (M rays/s; gen+trace: rays generated per block, as the truth pays;\n"
                "  pre-gen: rays generated beforehand, Embree alone):\n");
     print_trace_header();
+    json figures{{"name", scene.name}, {"triangles", triangle_count(scene)}, {"width", scene.camera.width},
+                 {"height", scene.camera.height}, {"primary_trace", json::array()}};
     std::vector<TracedRay> rays = generate_primary_rays(make_ray_camera(scene.camera));
-    for (const BvhConfig& config : bvh_configs) bench_bvh_config(scene, config, rays, options.runs);
-    bench_ray_generation(scene, options.runs);
-    bench_render_truth(scene, options.runs);
-    bench_render_raster(scene, options.runs);
+    for (const BvhConfig& config : bvh_configs)
+        figures["primary_trace"].push_back(bench_bvh_config(scene, config, rays, options.runs));
+    figures["ray_generation_mrays_per_s"] = bench_ray_generation(scene, options.runs);
+    figures["render_truth"] = bench_render_truth(scene, options.runs);
+    figures["render_raster"] = bench_render_raster(scene, options.runs);
+    return figures;
+}
+
+// The document of --json: settings, machine and every scene's figures (bench_json.h).
+json bench_document(const BenchOptions& options, int threads, double device_ms) {
+    return {{"tool", "rastertruth_bench"}, {"embree", RTC_VERSION_STRING}, {"threads", threads},
+            {"runs", options.runs}, {"size", options.size}, {"machine", bench::machine_info()},
+            {"embree_device_ms", device_ms}, {"scenes", json::array()}};
 }
 
 int run(const BenchOptions& options) {
+    int threads = int(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
     fmt::print("rastertruth_bench: Embree {}, {} threads (TBB), median of {} runs after a warm-up\n",
-               RTC_VERSION_STRING, tbb::this_task_arena::max_concurrency(), options.runs);
+               RTC_VERSION_STRING, threads, options.runs);
     double device_ms = bench::median_ms(options.runs, [] { EmbreeDevice device; });
     fmt::print("Embree device creation: {:.2f} ms (included in 'build ms' and in bvh_build)\n", device_ms);
+    json doc = bench_document(options, threads, device_ms);
     std::string reason;
     if (auto scene = bench::load_bench_scene(options.scene_path, options.size, reason))
-        bench_scene(*scene, options);
+        doc["scenes"].push_back(bench_scene(*scene, options));
     else
         fmt::print("\nscene {} skipped: {}\n", options.scene_path, reason);
-    bench_scene(bench::sphere_scene(options.sphere_triangles, options.size), options);
+    doc["scenes"].push_back(bench_scene(bench::sphere_scene(options.sphere_triangles, options.size), options));
+    if (!options.json_path.empty()) bench::write_json(options.json_path, doc);
     return 0;
 }
 
@@ -163,10 +223,15 @@ int main(int argc, char** argv) {
     BenchOptions options;
     CLI::App app{"rastertruth_bench: primary rays/s, BVH build and render times of the ground truth"};
     app.add_option("--scene", options.scene_path, "scene file to benchmark besides the sphere");
+    app.add_option("--json", options.json_path, "also write every figure to this JSON file");
+    app.add_option("--threads", options.threads, "worker threads (0: all cores)")->check(CLI::NonNegativeNumber);
     app.add_option("--size", options.size, "image width and height in pixels")->check(CLI::PositiveNumber);
     app.add_option("--runs", options.runs, "timed runs per figure (median)")->check(CLI::PositiveNumber);
     app.add_option("--sphere-triangles", options.sphere_triangles, "triangles of the generated sphere");
     CLI11_PARSE(app, argc, argv);
+    std::optional<tbb::global_control> threads;
+    if (options.threads > 0)
+        threads.emplace(tbb::global_control::max_allowed_parallelism, std::size_t(options.threads));
     try {
         return run(options);
     } catch (const std::exception& e) {

@@ -11,5 +11,6 @@ target_compile_definitions(rastertruth_bench PRIVATE RT_SOURCE_DIR="${PROJECT_SO
 # re-run CMake once it lands.
 if(TARGET rt_raster AND EXISTS "${PROJECT_SOURCE_DIR}/raster/raster.h")
   target_link_libraries(rastertruth_bench PRIVATE rt_raster)
+  target_sources(rastertruth_bench PRIVATE bench_raster_scaling.cpp)
   target_compile_definitions(rastertruth_bench PRIVATE RT_BENCH_HAVE_RASTER=1)
 endif()

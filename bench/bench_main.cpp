@@ -15,6 +15,7 @@
 #include "raytrace/raytrace.h"
 #if RT_BENCH_HAVE_RASTER
 #include "raster/raster.h"
+#include "bench_raster_scaling.h"
 #endif
 
 #include <CLI/CLI.hpp>
@@ -38,6 +39,7 @@ struct BenchOptions {
     int size = 1024;
     int runs = 5;
     std::size_t sphere_triangles = 1'000'000;
+    bool raster_scaling = false;
 };
 
 struct BvhConfig {
@@ -144,6 +146,12 @@ void bench_scene(const Scene& scene, const BenchOptions& options) {
 }
 
 int run(const BenchOptions& options) {
+#if RT_BENCH_HAVE_RASTER
+    if (options.raster_scaling) {
+        bench::bench_raster_scaling(options.scene_path, options.size, options.runs);
+        return 0;
+    }
+#endif
     fmt::print("rastertruth_bench: Embree {}, {} threads (TBB), median of {} runs after a warm-up\n",
                RTC_VERSION_STRING, tbb::this_task_arena::max_concurrency(), options.runs);
     double device_ms = bench::median_ms(options.runs, [] { EmbreeDevice device; });
@@ -166,6 +174,8 @@ int main(int argc, char** argv) {
     app.add_option("--size", options.size, "image width and height in pixels")->check(CLI::PositiveNumber);
     app.add_option("--runs", options.runs, "timed runs per figure (median)")->check(CLI::PositiveNumber);
     app.add_option("--sphere-triangles", options.sphere_triangles, "triangles of the generated sphere");
+    app.add_flag("--raster-scaling", options.raster_scaling,
+                 "only the rasterizer: the scene's passes, then main-pass time against triangles and pixels");
     CLI11_PARSE(app, argc, argv);
     try {
         return run(options);

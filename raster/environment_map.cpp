@@ -17,12 +17,31 @@ glm::vec3 mirror_direction(glm::vec3 position, glm::vec3 normal, glm::vec3 eye) 
     return mirror_reflect(-v, normal);  // reflect(-v, n), core/shading.h
 }
 
-std::function<glm::vec3(const Fragment&, glm::vec3)> mirror_hook(const Scene& scene, glm::vec3 eye) {
-    return [&scene, eye](const Fragment& f, glm::vec3 shaded) {
-        const Material& m = scene.materials[std::size_t(f.point.material)];
-        if (!m.mirror) return shaded;
-        return m.reflectance * environment_radiance(scene, mirror_direction(f.point.position, f.point.normal, eye));
-    };
+glm::vec3 environment_mirror_radiance(const Scene& scene, const Material& m, glm::vec3 position, glm::vec3 normal,
+                                      glm::vec3 eye) {
+    return m.reflectance * environment_radiance(scene, mirror_direction(position, normal, eye));
+}
+
+namespace {
+
+struct MirrorView {
+    const Scene* scene = nullptr;
+    glm::vec3 eye{0.0f};
+};
+
+void environment_mirrors(const MirrorView& v, const FragmentBatch& batch, RadianceOut out) {
+    for (std::size_t k = 0; k < batch.size(); ++k) {
+        const Material& m = v.scene->materials[std::size_t(batch.material[k])];
+        if (!m.mirror) continue;
+        out.radiance[k] = environment_mirror_radiance(*v.scene, m, batch.position[k], batch.normal[k], v.eye);
+        out.override[k] = 1;
+    }
+}
+
+} // namespace
+
+BatchEvaluator<RadianceOut> environment_mirror_evaluator(const Scene& scene, glm::vec3 eye) {
+    return make_evaluator<RadianceOut>(MirrorView{&scene, eye}, &environment_mirrors);
 }
 
 void draw_environment_background(const Scene& scene, const View& view, Image& image) {

@@ -1,5 +1,5 @@
 // Environment mapping (section 15.3) on the raster side: the environment as the background of a view, and the
-// chapter's mirror shader  color = reflectance * textureCube(env, reflect(-v, n))  as a FragmentHooks::radiance.
+// chapter's mirror shader  color = reflectance * textureCube(env, reflect(-v, n))  as the mirror radiance evaluator (fragment.h).
 // The ray-traced truth of both is raytrace/reflection_rays.cpp.
 #pragma once
 
@@ -11,7 +11,6 @@
 
 #include <glm/vec3.hpp>
 
-#include <functional>
 #include <vector>
 
 namespace rt::raster {
@@ -20,11 +19,15 @@ namespace rt::raster {
 // (viewer-facing) normal. Unit length whenever n is; a point at the eye (no v) reflects along n.
 glm::vec3 mirror_direction(glm::vec3 position, glm::vec3 normal, glm::vec3 eye);
 
-// FragmentHooks::radiance for mirrors seen from `eye`: a fragment whose material is a mirror gets
-// reflectance * environment_radiance(scene, reflect(-v, n)) (core/shading.h); others keep their shaded colour.
-// Mirrors with a reflection map read it instead (raster/reflection_map.h, wrapped around this hook in
-// raster.cpp). `scene` must outlive the hook.
-std::function<glm::vec3(const Fragment&, glm::vec3)> mirror_hook(const Scene& scene, glm::vec3 eye);
+// The radiance a mirror of material m at (position, unit viewer-facing normal) seen from `eye` reflects:
+// reflectance * environment_radiance(scene, reflect(-v, n)) (core/shading.h).
+glm::vec3 environment_mirror_radiance(const Scene& scene, const Material& m, glm::vec3 position, glm::vec3 normal,
+                                      glm::vec3 eye);
+
+// EffectEvaluators::radiance for mirrors seen from `eye` (15.3): every fragment whose material is a mirror gets
+// environment_mirror_radiance; others are left to shade(). Mirrors with a reflection map read it instead
+// (raster/reflection_map.h reflection_map_evaluator). `scene` must outlive the evaluator.
+BatchEvaluator<RadianceOut> environment_mirror_evaluator(const Scene& scene, glm::vec3 eye);
 
 // Fills every pixel of `image` that no triangle covers (AOV object_id -1) with the scene environment's
 // radiance along that pixel's primary ray (core/camera_rays.h, through the inverse of view.view_projection:

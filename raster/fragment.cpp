@@ -51,32 +51,41 @@ void write(const OutputChannels& out, std::size_t i, const Fragment& f, glm::vec
 
 } // namespace
 
-const QuadCache::Entry& QuadCache::get(const ShadeContext& ctx, TriangleId id, int qx, int qy) {
+const QuadCache::Entry& QuadCache::get(const ShadeContext& ctx, FragmentBatch& batch, TriangleId id, int qx, int qy) {
     for (int i = 0; i < count; ++i)
         if (entries[i].id == id) return entries[i];
     Entry& e = entries[count++];
     e.id = id;
-    e.ref = ctx.geometry.ref(id);
-    e.duv = quad_uv_derivatives(e.ref, qx, qy, {ctx.view.width, ctx.view.height}, ctx.interpolation);
+    e.batch_index = std::uint32_t(batch.triangles.size());
+    batch.triangles.push_back(ctx.geometry.ref(id));
+    const TriangleRef& ref = batch.triangles.back();
+    e.setup = triangle_setup(ref);
+    e.duv = quad_uv_derivatives(e.setup, ref, qx, qy, {ctx.view.width, ctx.view.height}, ctx.interpolation);
     return e;
 }
 
-// Shades the covered pixels of the quad at (qx, qy) that lie in `rect`; returns how many.
-std::uint64_t shade_quad(const ShadeContext& ctx, const PixelRect& rect, const VisibilityBuffer& vis,
-                         const OutputChannels& out, int qx, int qy, QuadCache& quad, std::span<float> visibility) {
-    quad.count = 0;
-    std::uint64_t shaded = 0;
-    for (int k = 0; k < 4; ++k) {
-        int x = qx + (k & 1), y = qy + (k >> 1);
-        if (x < rect.x0 || x > rect.x1 || y < rect.y0 || y > rect.y1) continue;
-        TriangleId id = vis.triangle[vis.index(x, y)];
-        if (id == VisibilityBuffer::none) continue;
-        const QuadCache::Entry& e = quad.get(ctx, id, qx, qy);
-        Fragment f = make_fragment(ctx, id, e.ref, x, y, e.duv);
-        write(out, std::size_t(y) * std::size_t(out.width) + std::size_t(x), f, shade_fragment(ctx, f, visibility));
-        ++shaded;
-    }
-    return shaded;
+void FragmentBatch::clear() {
+    for (auto* v : {&x, &y, &material, &object_id}) v->clear();
+    for (auto* v : {&position, &normal}) v->clear();
+    for (auto* v : {&uv, &duv_dx, &duv_dy}) v->clear();
+    eye_depth.clear(), front_facing.clear(), triangle.clear(), corners.clear(), weights.clear(), triangles.clear();
+}
+
+void FragmentBatch::push(const Fragment& f, std::uint32_t corners_index) {
+    x.push_back(f.x), y.push_back(f.y);
+    position.push_back(f.point.position), normal.push_back(f.point.normal);
+    uv.push_back(f.point.uv), duv_dx.push_back(f.point.duv_dx), duv_dy.push_back(f.point.duv_dy);
+    material.push_back(f.point.material), object_id.push_back(f.point.object_id);
+    eye_depth.push_back(f.eye_depth), front_facing.push_back(f.front_facing ? 1 : 0);
+    triangle.push_back(f.triangle), corners.push_back(corners_index), weights.push_back(f.weights);
+}
+
+SurfacePoint FragmentBatch::point(std::size_t k) const {
+    return {position[k], normal[k], uv[k], duv_dx[k], duv_dy[k], material[k], object_id[k]};
+}
+
+Fragment FragmentBatch::fragment(std::size_t k) const {
+    return {x[k], y[k], point(k), eye_depth[k], front_facing[k] != 0, triangle[k], &triangles[corners[k]], weights[k]};
 }
 
 Image make_output_image(int width, int height, glm::vec3 background) {
@@ -93,12 +102,11 @@ OutputChannels output_channels(Image& image) {
             image.aovs.at("object_id").data.data(), image.aovs.at("uv").data.data()};
 }
 
-Fragment make_fragment(const ShadeContext& ctx, TriangleId id, const TriangleRef& t, int x, int y,
-                       const UvDerivatives& duv) {
+Fragment make_fragment(const ShadeContext& ctx, TriangleId id, const TriangleRef& t, const TriangleSetup& setup, int x,
+                       int y, const UvDerivatives& duv) {
     const Mesh& mesh = ctx.scene.meshes[std::size_t(t.tri.mesh)];
-    glm::dvec3 b = screen_barycentrics(t, x, y, {ctx.view.width, ctx.view.height});
-    glm::dvec3 inv_w = inverse_w(t);
-    glm::dvec3 weights = varying_weights(b, inv_w, ctx.interpolation);
+    glm::dvec3 b = screen_barycentrics(setup, t, x, y, {ctx.view.width, ctx.view.height});
+    glm::dvec3 weights = varying_weights(b, setup.inv_w, ctx.interpolation);
     Varyings v = interpolate(t, weights);
     Fragment f;
     f.x = x, f.y = y;
@@ -109,7 +117,7 @@ Fragment make_fragment(const ShadeContext& ctx, TriangleId id, const TriangleRef
     f.point.duv_dy = duv.dy;
     f.point.material = mesh.material;
     f.point.object_id = mesh.object_id;
-    f.eye_depth = float(eye_depth(b, inv_w));
+    f.eye_depth = float(eye_depth(b, setup.inv_w));
     f.front_facing = t.tri.front_facing;
     f.triangle = id;
     f.corners = &t;
@@ -117,34 +125,75 @@ Fragment make_fragment(const ShadeContext& ctx, TriangleId id, const TriangleRef
     return f;
 }
 
-glm::vec3 shade_fragment(const ShadeContext& ctx, const Fragment& f, std::span<float> visibility) {
-    std::span<const float> lights;
-    if (ctx.hooks.light_visibility) {
-        std::fill(visibility.begin(), visibility.end(), 1.0f);
-        ctx.hooks.light_visibility(f, visibility);
-        lights = visibility;
+namespace {
+
+// Adds the covered pixels of the quad at (qx, qy) that lie in `rect` to the batch.
+void gather_quad(const ShadeContext& ctx, const PixelRect& rect, const VisibilityBuffer& vis, int qx, int qy,
+                 QuadCache& quad, FragmentBatch& batch) {
+    quad.count = 0;
+    for (int k = 0; k < 4; ++k) {
+        int x = qx + (k & 1), y = qy + (k >> 1);
+        if (x < rect.x0 || x > rect.x1 || y < rect.y0 || y > rect.y1) continue;
+        TriangleId id = vis.triangle[vis.index(x, y)];
+        if (id == VisibilityBuffer::none) continue;
+        const QuadCache::Entry& e = quad.get(ctx, batch, id, qx, qy);
+        const TriangleRef& t = batch.triangles[e.batch_index];
+        batch.push(make_fragment(ctx, id, t, e.setup, x, y, e.duv), e.batch_index);
     }
-    std::array<glm::vec3, max_projectors> projected;
-    std::span<const glm::vec3> projectors;
-    if (ctx.hooks.projector_light) {
-        std::span<glm::vec3> out(projected.data(), std::min(ctx.scene.projectors.size(), max_projectors));
-        std::fill(out.begin(), out.end(), glm::vec3(0.0f));
-        ctx.hooks.projector_light(f, out);
-        projectors = out;
+}
+
+// Runs the plan's evaluators over the batch into the scratch's outputs (presets first).
+void evaluate(const ShadeContext& ctx, ShadeScratch& s, std::size_t lights) {
+    std::size_t n = s.batch.size();
+    const EffectEvaluators& ev = ctx.evaluators;
+    if (ev.light_visibility) {
+        s.visibility.assign(n * lights, 1.0f);
+        ev.light_visibility(s.batch, s.visibility);
     }
-    glm::vec3 c = shade(ctx.scene, f.point, ctx.view.eye, lights, projectors);
-    return ctx.hooks.radiance ? ctx.hooks.radiance(f, c) : c;
+    if (ev.projector_light) {
+        s.projected.assign(n * max_projectors, glm::vec3(0.0f));
+        ev.projector_light(s.batch, s.projected);
+    }
+    s.override.assign(n, 0);
+    if (ev.radiance) {
+        s.radiance.assign(n, glm::vec3(0.0f));
+        ev.radiance(s.batch, {s.radiance, s.override});
+    }
+}
+
+} // namespace
+
+void gather_tile(const ShadeContext& ctx, const PixelRect& rect, const VisibilityBuffer& vis, FragmentBatch& batch) {
+    batch.clear();
+    QuadCache quad;
+    for (int qy = rect.y0 & ~1; qy <= rect.y1; qy += 2)
+        for (int qx = rect.x0 & ~1; qx <= rect.x1; qx += 2) gather_quad(ctx, rect, vis, qx, qy, quad, batch);
+}
+
+std::uint64_t shade_batch(const ShadeContext& ctx, const OutputChannels& out, ShadeScratch& s) {
+    std::size_t lights = ctx.scene.lights.size();
+    std::size_t projectors = std::min(ctx.scene.projectors.size(), max_projectors);
+    evaluate(ctx, s, lights);
+    const EffectEvaluators& ev = ctx.evaluators;
+    for (std::size_t k = 0; k < s.batch.size(); ++k) {
+        Fragment f = s.batch.fragment(k);
+        glm::vec3 c = s.override[k] ? s.radiance[k] : glm::vec3(0.0f);
+        if (!s.override[k]) {
+            std::span<const float> vis;
+            if (ev.light_visibility) vis = std::span<const float>(s.visibility).subspan(k * lights, lights);
+            std::span<const glm::vec3> proj;
+            if (ev.projector_light) proj = std::span<const glm::vec3>(s.projected).subspan(k * max_projectors, projectors);
+            c = shade(ctx.scene, f.point, ctx.view.eye, vis, proj);
+        }
+        write(out, std::size_t(f.y) * std::size_t(out.width) + std::size_t(f.x), f, c);
+    }
+    return s.batch.size();
 }
 
 std::uint64_t shade_tile(const ShadeContext& ctx, const PixelRect& rect, const VisibilityBuffer& vis,
-                         const OutputChannels& out) {
-    std::vector<float> visibility(ctx.scene.lights.size(), 1.0f);
-    QuadCache quad;
-    std::uint64_t shaded = 0;
-    for (int qy = rect.y0 & ~1; qy <= rect.y1; qy += 2)
-        for (int qx = rect.x0 & ~1; qx <= rect.x1; qx += 2)
-            shaded += shade_quad(ctx, rect, vis, out, qx, qy, quad, visibility);
-    return shaded;
+                         const OutputChannels& out, ShadeScratch& scratch) {
+    gather_tile(ctx, rect, vis, scratch.batch);
+    return shade_batch(ctx, out, scratch);
 }
 
 } // namespace rt::raster

@@ -1,5 +1,6 @@
-// The shading stage of the main pass: a visible fragment becomes a SurfacePoint, technique evaluators plug in
-// through FragmentHooks, and core's shade() gives its colour (one call per covered pixel).
+// The shading stage of the main pass: the visible fragments of a tile are gathered into a FragmentBatch, the
+// technique evaluators (EffectEvaluators) run once over the batch, and core's shade() gives each fragment's
+// colour (one call per covered pixel that no evaluator overrides).
 #pragma once
 
 #include "core/image.h"
@@ -13,8 +14,10 @@
 #include <glm/vec4.hpp>
 
 #include <cstdint>
-#include <functional>
+#include <memory>
 #include <span>
+#include <utility>
+#include <vector>
 
 namespace rt::raster {
 
@@ -29,17 +32,79 @@ struct Fragment {
     glm::dvec3 weights{0.0};   // the corners' varying weights at the pixel (interpolate.h varying_weights)
 };
 
-// Per-fragment technique evaluators (chapter 15's later sections plug in here, one file each). Each is
-// optional; an empty function means the effect is not in the plan.
-struct FragmentHooks {
-    // Shadow mapping (15.5.2): fills one visibility factor in [0,1] per scene light (preset to 1).
-    std::function<void(const Fragment&, std::span<float> light_visibility)> light_visibility;
-    // Reflection / environment / projector (15.3-15.5.1): returns the fragment's radiance given the shaded one.
-    std::function<glm::vec3(const Fragment&, glm::vec3 shaded)> radiance;
-    // Projector texture mapping (15.4): fills one projected colour per scene projector (preset to 0), the
-    // projector image's linear RGB that shade() turns into diffuse light (core/shading.h).
-    std::function<void(const Fragment&, std::span<glm::vec3> projected)> projector_light;
+// The visible fragments of one tile, gathered before shading, structure of arrays: fragment k is entry k of
+// every array, in the tile's quad order (quads row by row, then the quad's pixels top-left, top-right,
+// bottom-left, bottom-right). Spaces and units are Fragment's. corners[k] points into `triangles`, the tile's
+// triangles set up once each, valid while the batch is evaluated and shaded.
+struct FragmentBatch {
+    std::vector<int> x, y;
+    std::vector<glm::vec3> position, normal;
+    std::vector<glm::vec2> uv, duv_dx, duv_dy;
+    std::vector<int> material, object_id;
+    std::vector<float> eye_depth;
+    std::vector<std::uint8_t> front_facing;
+    std::vector<TriangleId> triangle;
+    std::vector<std::uint32_t> corners;  // index into `triangles`
+    std::vector<glm::dvec3> weights;
+    std::vector<TriangleRef> triangles;
+
+    std::size_t size() const { return x.size(); }
+    void clear();
+    void push(const Fragment& f, std::uint32_t corners_index);
+    // Fragment k as one struct (its `corners` points into `triangles`).
+    Fragment fragment(std::size_t k) const;
+    SurfacePoint point(std::size_t k) const;
 };
+
+// One effect's evaluator over a batch: evaluate(context, batch, out) fills out for every fragment of the batch,
+// one plain call per batch. `context` holds what the evaluator reads (maps, matrices, the scene); the evaluator
+// set owns it.
+template <class Out> struct BatchEvaluator {
+    void (*evaluate)(const void* context, const FragmentBatch& batch, Out out) = nullptr;
+    std::shared_ptr<const void> context;
+
+    explicit operator bool() const { return evaluate != nullptr; }
+    void operator()(const FragmentBatch& batch, Out out) const { evaluate(context.get(), batch, out); }
+};
+
+// What the radiance evaluator writes per fragment k: override[k] = 1 and radiance[k] (linear RGB) where the
+// fragment's colour is its own (a mirror's reflection, 15.3-15.5.1) instead of shade()'s; untouched elsewhere
+// (preset to 0 and black).
+struct RadianceOut {
+    std::span<glm::vec3> radiance;
+    std::span<std::uint8_t> override;
+};
+
+// The technique evaluators of the shading stage, one per effect, each empty when the effect is not in the
+// plan. The shading stage runs them once per tile on the tile's batch, in this order, then shades every
+// fragment without an override with shade() (core/shading.h). An approximate evaluator (shadow-map lookup,
+// cube-map lookup, the projector's varying) and an exact one (rays) have the same signature, so either can be
+// dropped in per effect.
+struct EffectEvaluators {
+    // Shadow visibility (15.5.2): out[k * lights + i] in [0, 1] for fragment k and scene light i, preset to 1.
+    BatchEvaluator<std::span<float>> light_visibility;
+    // Projector light (15.4): out[k * max_projectors + j] the projected linear RGB of scene projector j at
+    // fragment k, preset to 0, which shade() turns into diffuse light.
+    BatchEvaluator<std::span<glm::vec3>> projector_light;
+    // Mirror radiance (environment 15.3, reflection map 15.5.1): RadianceOut.
+    BatchEvaluator<RadianceOut> radiance;
+};
+
+// A BatchEvaluator from a context object and a function f(const Context&, const FragmentBatch&, Out).
+template <class Out, class Context>
+BatchEvaluator<Out> make_evaluator(Context context, void (*f)(const Context&, const FragmentBatch&, Out)) {
+    struct Holder {
+        Context context;
+        void (*f)(const Context&, const FragmentBatch&, Out);
+    };
+    BatchEvaluator<Out> e;
+    e.context = std::make_shared<const Holder>(Holder{std::move(context), f});
+    e.evaluate = [](const void* h, const FragmentBatch& batch, Out out) {
+        const Holder& holder = *static_cast<const Holder*>(h);
+        holder.f(holder.context, batch, out);
+    };
+    return e;
+}
 
 // Everything the shading stage reads.
 struct ShadeContext {
@@ -47,7 +112,7 @@ struct ShadeContext {
     const Geometry& geometry;
     const View& view;
     Interpolation interpolation = Interpolation::perspective;
-    const FragmentHooks& hooks;
+    const EffectEvaluators& evaluators;
 };
 
 // Where the shading stage writes: the image's RGBA and its AOVs (core/image.h), one slot per pixel.
@@ -64,33 +129,44 @@ struct OutputChannels {
 Image make_output_image(int width, int height, glm::vec3 background);
 OutputChannels output_channels(Image& image);
 
-// The fragment of triangle `id` (corners `t`) at pixel (x, y), with the uv derivatives of its quad.
-Fragment make_fragment(const ShadeContext& ctx, TriangleId id, const TriangleRef& t, int x, int y,
-                       const UvDerivatives& duv);
-
-// shade() with the hooks' light visibility and radiance; `visibility` is scratch space, one float per light.
-glm::vec3 shade_fragment(const ShadeContext& ctx, const Fragment& f, std::span<float> visibility);
+// The fragment of triangle `id` (corners `t`, set up as `setup`) at pixel (x, y), with the uv derivatives of
+// its quad.
+Fragment make_fragment(const ShadeContext& ctx, TriangleId id, const TriangleRef& t, const TriangleSetup& setup, int x,
+                       int y, const UvDerivatives& duv);
 
 // The triangles seen in one 2x2 quad, each set up once with its corners and its uv derivatives over the quad
-// (helper pixels included), as a GPU runs one quad per triangle.
+// (helper pixels included), as a GPU runs one quad per triangle. `batch_index` is its slot in the batch's
+// triangles.
 struct QuadCache {
     struct Entry {
         TriangleId id = 0;
-        TriangleRef ref;
+        std::uint32_t batch_index = 0;
+        TriangleSetup setup;
         UvDerivatives duv;
     };
     Entry entries[4];
     int count = 0;
 
-    const Entry& get(const ShadeContext& ctx, TriangleId id, int qx, int qy);
+    const Entry& get(const ShadeContext& ctx, FragmentBatch& batch, TriangleId id, int qx, int qy);
 };
 
-// Shades the covered pixels of `rect` in the 2x2 quad whose top-left pixel is (qx, qy). Returns how many.
-std::uint64_t shade_quad(const ShadeContext& ctx, const PixelRect& rect, const VisibilityBuffer& vis,
-                         const OutputChannels& out, int qx, int qy, QuadCache& quad, std::span<float> visibility);
+// Scratch space of the shading stage, reused from tile to tile by one thread.
+struct ShadeScratch {
+    FragmentBatch batch;
+    std::vector<float> visibility;     // batch.size() * lights
+    std::vector<glm::vec3> projected;  // batch.size() * max_projectors
+    std::vector<glm::vec3> radiance;   // batch.size()
+    std::vector<std::uint8_t> override;
+};
 
-// Shades every covered pixel of `rect` once, quad by quad. Returns the number of shade() calls.
+// Gathers the covered pixels of `rect` into scratch.batch (cleared first), quad by quad.
+void gather_tile(const ShadeContext& ctx, const PixelRect& rect, const VisibilityBuffer& vis, FragmentBatch& batch);
+
+// Runs the evaluators over scratch.batch, then shades and writes every fragment. Returns the number shaded.
+std::uint64_t shade_batch(const ShadeContext& ctx, const OutputChannels& out, ShadeScratch& scratch);
+
+// Shades every covered pixel of `rect` once: gather_tile, then shade_batch. Returns the number of fragments.
 std::uint64_t shade_tile(const ShadeContext& ctx, const PixelRect& rect, const VisibilityBuffer& vis,
-                         const OutputChannels& out);
+                         const OutputChannels& out, ShadeScratch& scratch);
 
 } // namespace rt::raster

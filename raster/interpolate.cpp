@@ -35,12 +35,23 @@ double edge(glm::dvec2 a, glm::dvec2 b, glm::dvec2 p) {
 
 } // namespace
 
-glm::dvec3 screen_barycentrics(const TriangleRef& t, int x, int y, const PixelGrid& grid) {
+TriangleSetup triangle_setup(const TriangleRef& t) {
+    TriangleSetup s;
+    for (int i = 0; i < 3; ++i) s.ndc[i] = corner_ndc(t.corner[i]);
+    s.area = edge(s.ndc[0], s.ndc[1], s.ndc[2]);
+    s.inv_w = inverse_w(t);
+    return s;
+}
+
+glm::dvec3 screen_barycentrics(const TriangleSetup& s, const TriangleRef& t, int x, int y, const PixelGrid& grid) {
+    if (s.area == 0.0 || !std::isfinite(s.area)) return screen_barycentrics(t.tri, x, y);
     glm::dvec2 p = pixel_to_ndc(double(x) + 0.5, double(y) + 0.5, grid.width, grid.height);
-    glm::dvec2 a = corner_ndc(t.corner[0]), b = corner_ndc(t.corner[1]), c = corner_ndc(t.corner[2]);
-    double area = edge(a, b, c);
-    if (area == 0.0 || !std::isfinite(area)) return screen_barycentrics(t.tri, x, y);
-    return {edge(b, c, p) / area, edge(c, a, p) / area, edge(a, b, p) / area};
+    const glm::dvec2 &a = s.ndc[0], &b = s.ndc[1], &c = s.ndc[2];
+    return {edge(b, c, p) / s.area, edge(c, a, p) / s.area, edge(a, b, p) / s.area};
+}
+
+glm::dvec3 screen_barycentrics(const TriangleRef& t, int x, int y, const PixelGrid& grid) {
+    return screen_barycentrics(triangle_setup(t), t, x, y, grid);
 }
 
 glm::dvec3 screen_barycentrics(const RasterTri& t, int x, int y) {
@@ -74,14 +85,24 @@ Varyings interpolate(const TriangleRef& t, glm::dvec3 w) {
 }
 
 glm::dvec2 uv_at(const TriangleRef& t, int x, int y, const PixelGrid& grid, Interpolation mode) {
-    glm::dvec3 w = varying_weights(screen_barycentrics(t, x, y, grid), inverse_w(t), mode);
+    return uv_at(triangle_setup(t), t, x, y, grid, mode);
+}
+
+glm::dvec2 uv_at(const TriangleSetup& s, const TriangleRef& t, int x, int y, const PixelGrid& grid,
+                 Interpolation mode) {
+    glm::dvec3 w = varying_weights(screen_barycentrics(s, t, x, y, grid), s.inv_w, mode);
     return w.x * glm::dvec2(t.corner[0].uv) + w.y * glm::dvec2(t.corner[1].uv) + w.z * glm::dvec2(t.corner[2].uv);
 }
 
 UvDerivatives quad_uv_derivatives(const TriangleRef& t, int qx, int qy, const PixelGrid& grid, Interpolation mode) {
-    glm::dvec2 uv00 = uv_at(t, qx, qy, grid, mode);
-    glm::dvec2 uv10 = uv_at(t, qx + 1, qy, grid, mode);
-    glm::dvec2 uv01 = uv_at(t, qx, qy + 1, grid, mode);
+    return quad_uv_derivatives(triangle_setup(t), t, qx, qy, grid, mode);
+}
+
+UvDerivatives quad_uv_derivatives(const TriangleSetup& s, const TriangleRef& t, int qx, int qy, const PixelGrid& grid,
+                                  Interpolation mode) {
+    glm::dvec2 uv00 = uv_at(s, t, qx, qy, grid, mode);
+    glm::dvec2 uv10 = uv_at(s, t, qx + 1, qy, grid, mode);
+    glm::dvec2 uv01 = uv_at(s, t, qx, qy + 1, grid, mode);
     return {finite_or_zero(uv10 - uv00), finite_or_zero(uv01 - uv00)};
 }
 

@@ -22,11 +22,22 @@ struct PixelGrid {
     int height = 0;
 };
 
+// What the per-pixel interpolation needs of a triangle, computed once per triangle: the corners' NDC (x, y) in
+// double (the divide by w without the snap of setup), twice their signed area, and 1/w per corner.
+struct TriangleSetup {
+    glm::dvec2 ndc[3];
+    double area = 0.0;           // edge(ndc[0], ndc[1], ndc[2]); 0 or not finite: use the snapped vertices
+    glm::dvec3 inv_w{1.0};       // inverse_w below
+};
+
+TriangleSetup triangle_setup(const TriangleRef& t);
+
 // Screen-space barycentrics at the centre of pixel (x, y); negative outside the triangle. Coverage is decided
 // on the snapped fixed-point grid (setup.h), but varyings are interpolated from the corners' exact positions
 // in double, so the 1/256-pixel snap does not move texture coordinates (it would put an error of about 5e-5
 // of the uv range into every pixel, which is not the error of any technique this tool measures).
 glm::dvec3 screen_barycentrics(const TriangleRef& t, int x, int y, const PixelGrid& grid);
+glm::dvec3 screen_barycentrics(const TriangleSetup& s, const TriangleRef& t, int x, int y, const PixelGrid& grid);
 
 // The same from the snapped vertices (the fall-back for a triangle degenerate in double).
 glm::dvec3 screen_barycentrics(const RasterTri& t, int x, int y);
@@ -52,6 +63,8 @@ Varyings interpolate(const TriangleRef& t, glm::dvec3 weights);
 
 // uv at the centre of pixel (x, y), inside the triangle or not (double precision, for differences).
 glm::dvec2 uv_at(const TriangleRef& t, int x, int y, const PixelGrid& grid, Interpolation mode);
+glm::dvec2 uv_at(const TriangleSetup& s, const TriangleRef& t, int x, int y, const PixelGrid& grid,
+                 Interpolation mode);
 
 // Coarse derivatives of uv over the quad whose top-left pixel is (qx, qy): dx = uv(qx+1, qy) - uv(qx, qy),
 // dy = uv(qx, qy+1) - uv(qx, qy) (per pixel step right, and down). Zero where a value is not finite.
@@ -61,5 +74,7 @@ struct UvDerivatives {
 };
 
 UvDerivatives quad_uv_derivatives(const TriangleRef& t, int qx, int qy, const PixelGrid& grid, Interpolation mode);
+UvDerivatives quad_uv_derivatives(const TriangleSetup& s, const TriangleRef& t, int qx, int qy, const PixelGrid& grid,
+                                  Interpolation mode);
 
 } // namespace rt::raster

@@ -5,6 +5,7 @@
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/task_arena.h>
 
+#include <utility>
 #include <vector>
 
 namespace rt::raster {
@@ -38,25 +39,26 @@ VisibilityPass render_visibility(const Scene& scene, const View& view, int tile_
     return pass;
 }
 
-Image render_view(const Scene& scene, const View& view, const RasterParams& params, const FragmentHooks& hooks,
-                  PassCounts& counts) {
+Image render_view(const Scene& scene, const View& view, const RasterParams& params,
+                  const EffectEvaluators& evaluators, PassCounts& counts) {
     Geometry geometry = assemble(scene, view);
     TileGrid grid = make_tile_grid(view.width, view.height, params.tile_size);
     TileBins bins = bin_triangles(grid, geometry);
     Image image = make_output_image(view.width, view.height, scene.background);
     OutputChannels out = output_channels(image);
-    ShadeContext ctx{scene, geometry, view, params.interpolation, hooks};
-    tbb::enumerable_thread_specific<VisibilityBuffer> buffers;  // one tile's visibility, reused by each thread
+    ShadeContext ctx{scene, geometry, view, params.interpolation, evaluators};
+    // One tile's visibility and shading scratch, reused by each thread.
+    tbb::enumerable_thread_specific<std::pair<VisibilityBuffer, ShadeScratch>> buffers;
     std::vector<TileCounts> tiles(std::size_t(grid.count()));
     for_each_tile(grid, [&](int tile) {
-        // Isolated: should a hook run parallel work, this thread must not pick up another tile meanwhile, which
+        // Isolated: should an evaluator run parallel work, this thread must not pick up another tile meanwhile, which
         // would reuse its buffer.
         tbb::this_task_arena::isolate([&] {
             PixelRect rect = grid.rect(tile);
-            VisibilityBuffer& vis = buffers.local();
+            auto& [vis, scratch] = buffers.local();
             vis.reset(rect);
             tiles[std::size_t(tile)].rasterized = rasterize_tile(geometry, bins.of(tile), rect, vis);
-            tiles[std::size_t(tile)].shaded = shade_tile(ctx, rect, vis, out);
+            tiles[std::size_t(tile)].shaded = shade_tile(ctx, rect, vis, out, scratch);
         });
     });
     draw_environment_background(scene, view, image);  // 15.3: uncovered pixels see the environment

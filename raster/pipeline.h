@@ -1,7 +1,7 @@
 // A rasterizer pass from one view (chapter 13's pipeline): vertex stage and primitive assembly with clipping,
 // binning to tiles, then per tile (in parallel) visibility with the depth test and, for a colour pass, shading
 // of what survived. A depth-only pass (shadow maps, 15.5.2) keeps the whole image's visibility; a colour pass
-// (the main view, cube-map faces of 15.5.1) keeps only a tile's at a time and shades it with its FragmentHooks.
+// (the main view, cube-map faces of 15.5.1) keeps only a tile's at a time and shades it with its EffectEvaluators.
 #pragma once
 
 #include "core/image.h"
@@ -19,7 +19,7 @@ namespace rt::raster {
 struct PassCounts {
     AssemblyCounts assembly;
     std::uint64_t fragments_rasterized = 0;  // covered pixel centres, before the depth test
-    std::uint64_t fragments_shaded = 0;      // shade() calls: one per covered pixel
+    std::uint64_t fragments_shaded = 0;      // one per covered pixel: shade(), or an evaluator's own radiance
 };
 
 // The geometry of a view and the nearest triangle per pixel over the whole image.
@@ -34,7 +34,7 @@ VisibilityPass render_visibility(const Scene& scene, const View& view, int tile_
 
 // Colour pass from `view` with the scene's raster parameters: every covered pixel shaded once, into a new image
 // with its AOVs (fragment.h).
-Image render_view(const Scene& scene, const View& view, const RasterParams& params, const FragmentHooks& hooks,
-                  PassCounts& counts);
+Image render_view(const Scene& scene, const View& view, const RasterParams& params,
+                  const EffectEvaluators& evaluators, PassCounts& counts);
 
 } // namespace rt::raster

@@ -2,6 +2,7 @@
 
 #include "core/projector.h"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 
@@ -41,11 +42,27 @@ glm::vec3 raster_projected(const Scene& scene, const Projector& p, const glm::dm
     return projector_texel(scene, p, per_vertex_st(m, *f.corners, f.weights));
 }
 
-void raster_projected_all(const Scene& scene, const ProjectorStage& stage, const Fragment& f,
-                          std::span<glm::vec3> projected) {
-    for (std::size_t j = 0; j < projected.size(); ++j)
-        projected[j] = raster_projected(scene, scene.projectors[j], stage.matrices[j], f);
-    stage.evaluated.local() += projected.size();
+namespace {
+
+struct ProjectorContext {
+    const Scene* scene = nullptr;
+    const ProjectorStage* stage = nullptr;
+};
+
+void projected_batch(const ProjectorContext& c, const FragmentBatch& batch, std::span<glm::vec3> out) {
+    std::size_t n = std::min(c.scene->projectors.size(), max_projectors);
+    for (std::size_t k = 0; k < batch.size(); ++k) {
+        Fragment f = batch.fragment(k);
+        for (std::size_t j = 0; j < n; ++j)
+            out[k * max_projectors + j] = raster_projected(*c.scene, c.scene->projectors[j], c.stage->matrices[j], f);
+    }
+    c.stage->evaluated.local() += batch.size() * n;
+}
+
+} // namespace
+
+BatchEvaluator<std::span<glm::vec3>> projector_evaluator(const Scene& scene, const ProjectorStage& stage) {
+    return make_evaluator<std::span<glm::vec3>>(ProjectorContext{&scene, &stage}, &projected_batch);
 }
 
 } // namespace rt::raster

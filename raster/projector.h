@@ -45,8 +45,8 @@ glm::dvec2 per_vertex_st(const glm::dmat4& m, const TriangleRef& t, glm::dvec3 w
 // border says so).
 glm::vec3 raster_projected(const Scene& scene, const Projector& p, const glm::dmat4& m, const Fragment& f);
 
-// Fills projected[j] for every projector j (the FragmentHooks::projector_light hook).
-void raster_projected_all(const Scene& scene, const ProjectorStage& stage, const Fragment& f,
-                          std::span<glm::vec3> projected);
+// EffectEvaluators::projector_light (15.4): raster_projected of every projector at every fragment of the batch,
+// counted in stage.evaluated. `scene` and `stage` must outlive the evaluator.
+BatchEvaluator<std::span<glm::vec3>> projector_evaluator(const Scene& scene, const ProjectorStage& stage);
 
 } // namespace rt::raster

@@ -30,20 +30,14 @@ void add_counters(Counters& c, const raster::PassCounts& p) {
 // The technique evaluators the plan calls for (15.1's texturing is shade()'s own): the shadow-map lookup of
 // 15.5.2 when the plan has shadows, the projected varying of 15.4 when it has a projector, the mirror shader
 // of 15.3 when it has mirrors, seen from `eye` (the camera's, or a reflection probe's for its cube faces).
-// `maps` and `projectors` must outlive the hooks.
-raster::FragmentHooks hooks_for(const Scene& scene, const EffectPlan& plan, const raster::ShadowMaps& maps,
-                                const raster::ProjectorStage& projectors, glm::vec3 eye) {
-    raster::FragmentHooks hooks;
-    if (plan.projector)
-        hooks.projector_light = [&scene, &projectors](const raster::Fragment& f, std::span<glm::vec3> projected) {
-            raster::raster_projected_all(scene, projectors, f, projected);
-        };
-    if (plan.shadow)
-        hooks.light_visibility = [&scene, &maps](const raster::Fragment& f, std::span<float> visibility) {
-            raster::shadow_map_visibilities(maps, scene, f.point.position, f.point.normal, visibility);
-        };
-    if (plan.reflection) hooks.radiance = raster::mirror_hook(scene, eye);
-    return hooks;
+// `maps` and `projectors` must outlive the evaluators.
+raster::EffectEvaluators evaluators_for(const Scene& scene, const EffectPlan& plan, const raster::ShadowMaps& maps,
+                                        const raster::ProjectorStage& projectors, glm::vec3 eye) {
+    raster::EffectEvaluators evaluators;
+    if (plan.projector) evaluators.projector_light = raster::projector_evaluator(scene, projectors);
+    if (plan.shadow) evaluators.light_visibility = raster::shadow_map_evaluator(maps, scene);
+    if (plan.reflection) evaluators.radiance = raster::environment_mirror_evaluator(scene, eye);
+    return evaluators;
 }
 
 // The depth passes of 15.5.2, timed as pass "shadow" (all lights together), counted as "passes.shadow".
@@ -57,33 +51,25 @@ raster::ShadowMaps shadow_passes(const Scene& scene, const EffectPlan& plan, Ren
 }
 
 // The cube-map passes of 15.5.1 (6 colour passes per mirror that sees other geometry, shaded with the main
-// pass's hooks as seen from the probe), timed as pass "reflection", counted as "passes.reflection" (0 when
+// pass's evaluators as seen from the probe), timed as pass "reflection", counted as "passes.reflection" (0 when
 // every mirror only sees the environment, which it then looks up directly, 15.3).
-raster::ReflectionMaps reflection_passes(const Scene& scene, const EffectPlan& plan, const raster::HooksFrom& hooks_from,
-                                         RenderResult& result) {
+raster::ReflectionMaps reflection_passes(const Scene& scene, const EffectPlan& plan,
+                                         const raster::EvaluatorsFrom& evaluators_from, RenderResult& result) {
     if (!plan.reflection) return {};
     Clock::time_point start = Clock::now();
-    raster::ReflectionMaps maps = raster::render_reflection_maps(scene, hooks_from);
+    raster::ReflectionMaps maps = raster::render_reflection_maps(scene, evaluators_from);
     if (maps.passes > 0) result.passes.push_back({"reflection", ms_since(start)});
     result.counters["passes.reflection"] = maps.passes;
     return maps;
 }
 
-// The main pass's hooks: `hooks` with mirrors that have a reflection map looking it up (15.5.1, single
-// viewpoint or box-projected, raster/reflection_map.h) instead of the environment (15.3, mirror_hook). `maps`
-// must outlive the result.
-raster::FragmentHooks with_reflection_maps(const Scene& scene, raster::FragmentHooks hooks,
-                                           const raster::ReflectionMaps& maps) {
-    if (maps.probes.empty()) return hooks;
-    hooks.radiance = [&scene, &maps, base = hooks.radiance](const raster::Fragment& f, glm::vec3 shaded) {
-        const Material& m = scene.materials[std::size_t(f.point.material)];
-        const raster::ReflectionProbe* probe = m.mirror ? maps.probe_of(f.point.object_id) : nullptr;
-        if (probe)
-            return raster::reflection_radiance(*probe, scene.reflection, m, f.point.position, f.point.normal,
-                                               scene.camera.eye);
-        return base ? base(f, shaded) : shaded;
-    };
-    return hooks;
+// The main pass's evaluators: `evaluators` with mirrors that have a reflection map looking it up (15.5.1,
+// single viewpoint or box-projected, raster/reflection_map.h) instead of the environment (15.3). `maps` must
+// outlive the result.
+raster::EffectEvaluators with_reflection_maps(const Scene& scene, raster::EffectEvaluators evaluators,
+                                              const raster::ReflectionMaps& maps) {
+    if (!maps.probes.empty()) evaluators.radiance = raster::reflection_map_evaluator(scene, maps);
+    return evaluators;
 }
 
 // Each reflection map as side image "reflection_map_<object name>" (the six faces side by side).
@@ -109,12 +95,12 @@ RenderResult render_raster(const Scene& scene, const EffectPlan& plan) {
     if (plan.normal_map) result.counters["normal_map.baked_texels"] = scene.built.baked_texels;
     raster::ShadowMaps maps = shadow_passes(scene, plan, result);
     raster::ProjectorStage projectors = plan.projector ? raster::setup_projectors(scene) : raster::ProjectorStage{};
-    auto hooks_from = [&](glm::vec3 eye) { return hooks_for(scene, plan, maps, projectors, eye); };
-    raster::ReflectionMaps reflections = reflection_passes(scene, plan, hooks_from, result);
-    raster::FragmentHooks hooks = with_reflection_maps(scene, hooks_from(scene.camera.eye), reflections);
+    auto evaluators_from = [&](glm::vec3 eye) { return evaluators_for(scene, plan, maps, projectors, eye); };
+    raster::ReflectionMaps reflections = reflection_passes(scene, plan, evaluators_from, result);
+    raster::EffectEvaluators evaluators = with_reflection_maps(scene, evaluators_from(scene.camera.eye), reflections);
     raster::PassCounts counts;
     Clock::time_point main_start = Clock::now();
-    result.image = raster::render_view(scene, raster::camera_view(scene.camera), scene.raster, hooks, counts);
+    result.image = raster::render_view(scene, raster::camera_view(scene.camera), scene.raster, evaluators, counts);
     result.passes.push_back({"main", ms_since(main_start)});
     result.counters["passes.main"] = 1;
     add_counters(result.counters, counts);

@@ -66,7 +66,7 @@ Image cube_face_image(const Image& rendered) {
     return out;
 }
 
-ReflectionProbe render_probe(const Scene& scene, int object, const Bounds& proxy, const HooksFrom& hooks_from) {
+ReflectionProbe render_probe(const Scene& scene, int object, const Bounds& proxy, const EvaluatorsFrom& evaluators_from) {
     const ReflectionParams& params = scene.reflection;
     ReflectionProbe probe;
     probe.object = object;
@@ -74,12 +74,12 @@ ReflectionProbe render_probe(const Scene& scene, int object, const Bounds& proxy
     probe.proxy_min = params.has_proxy ? params.proxy_min : proxy.lo;
     probe.proxy_max = params.has_proxy ? params.proxy_max : proxy.hi;
     float far = far_plane(scene, probe.centre, params.near);
-    FragmentHooks hooks = hooks_from ? hooks_from(probe.centre) : FragmentHooks{};
+    EffectEvaluators evaluators = evaluators_from ? evaluators_from(probe.centre) : EffectEvaluators{};
     std::array<Image, 6> faces;
     for (int f = 0; f < 6; ++f) {
         View view = cube_face_view(probe.centre, f, params.cube_size, params.near, far, object);
         PassCounts counts;
-        faces[std::size_t(f)] = cube_face_image(render_view(scene, view, scene.raster, hooks, counts));
+        faces[std::size_t(f)] = cube_face_image(render_view(scene, view, scene.raster, evaluators, counts));
     }
     probe.cube = cube_from_faces("reflection_" + scene.object_names[std::size_t(object)], faces);
     return probe;
@@ -128,13 +128,13 @@ bool sees_other_geometry(const Scene& scene, int object) {
     return false;
 }
 
-ReflectionMaps render_reflection_maps(const Scene& scene, const HooksFrom& hooks_from) {
+ReflectionMaps render_reflection_maps(const Scene& scene, const EvaluatorsFrom& evaluators_from) {
     ReflectionMaps maps;
     std::vector<int> mirrors = mirror_objects(scene);
     Bounds proxy = non_mirror_bounds(scene, mirrors);
     for (int object : mirrors) {
         if (!sees_other_geometry(scene, object)) continue;
-        maps.probes.push_back(render_probe(scene, object, proxy, hooks_from));
+        maps.probes.push_back(render_probe(scene, object, proxy, evaluators_from));
         maps.passes += 6;
     }
     return maps;
@@ -168,6 +168,36 @@ Image reflection_map_image(const ReflectionProbe& probe, int max_face_size) {
                 image.at(f * out + i, j) = glm::vec4(glm::vec3(fetch(face, 0, i * step, j * step, Sampler{})), 1.0f);
     }
     return image;
+}
+
+} // namespace rt::raster
+
+namespace rt::raster {
+
+namespace {
+
+struct ReflectionView {
+    const Scene* scene = nullptr;
+    const ReflectionMaps* maps = nullptr;
+};
+
+void reflection_mirrors(const ReflectionView& v, const FragmentBatch& batch, RadianceOut out) {
+    const Scene& scene = *v.scene;
+    for (std::size_t k = 0; k < batch.size(); ++k) {
+        const Material& m = scene.materials[std::size_t(batch.material[k])];
+        if (!m.mirror) continue;
+        const ReflectionProbe* probe = v.maps->probe_of(batch.object_id[k]);
+        glm::vec3 p = batch.position[k], n = batch.normal[k], eye = scene.camera.eye;
+        out.radiance[k] = probe ? reflection_radiance(*probe, scene.reflection, m, p, n, eye)
+                                : environment_mirror_radiance(scene, m, p, n, eye);
+        out.override[k] = 1;
+    }
+}
+
+} // namespace
+
+BatchEvaluator<RadianceOut> reflection_map_evaluator(const Scene& scene, const ReflectionMaps& maps) {
+    return make_evaluator<RadianceOut>(ReflectionView{&scene, &maps}, &reflection_mirrors);
 }
 
 } // namespace rt::raster

@@ -7,7 +7,7 @@
 //
 // Faces follow core/cubemap.h (GL's order +x, -x, +y, -y, +z, -z and table 8.19's orientation): the face
 // rendered for direction d is stored so that cube_coord(d) / sample_cube read back what that view saw.
-// Faces are shaded exactly as the main pass (same FragmentHooks: textures, shadow-map visibility, other mirrors'
+// Faces are shaded exactly as the main pass (same EffectEvaluators: textures, shadow-map visibility, other mirrors'
 // direct lookup), with the probe as the eye. Pixels no surface covers show the environment along the face
 // pixel's direction when the scene has one, else the background colour (render_view's
 // draw_environment_background). Radiance is linear RGB.
@@ -55,13 +55,19 @@ std::vector<int> mirror_objects(const Scene& scene);
 // the environment up directly (15.3) with no passes.
 bool sees_other_geometry(const Scene& scene, int object);
 
-// The main pass's hooks without reflection maps as seen from `eye` (shadow maps, other mirrors' direct
+// The main pass's evaluators without reflection maps as seen from `eye` (shadow maps, other mirrors' direct
 // environment lookup, raster/environment_map.h).
-using HooksFrom = std::function<FragmentHooks(glm::vec3 eye)>;
+using EvaluatorsFrom = std::function<EffectEvaluators(glm::vec3 eye)>;
 
-// Renders one map per mirror that needs one (6 colour passes each, render_view with hooks_from(probe); mirrors
-// seen in a map show their direct lookup, no inter-reflection). An empty hooks_from shades without hooks.
-ReflectionMaps render_reflection_maps(const Scene& scene, const HooksFrom& hooks_from);
+// Renders one map per mirror that needs one (6 colour passes each, render_view with evaluators_from(probe);
+// mirrors seen in a map show their direct lookup, no inter-reflection). An empty evaluators_from shades
+// without evaluators.
+ReflectionMaps render_reflection_maps(const Scene& scene, const EvaluatorsFrom& evaluators_from);
+
+// EffectEvaluators::radiance of the main pass with reflection maps (15.5.1): a mirror fragment whose object has
+// a probe in `maps` gets reflection_radiance seen from scene.camera.eye, other mirrors their environment lookup
+// (environment_map.h). `scene` and `maps` must outlive the evaluator.
+BatchEvaluator<RadianceOut> reflection_map_evaluator(const Scene& scene, const ReflectionMaps& maps);
 
 // The world direction to look the probe's cube map up along, for a mirror point at `position` whose reflected
 // direction is `r` (unit): r itself (single_viewpoint, the chapter's), or for box_projected the direction from

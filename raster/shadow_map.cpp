@@ -235,6 +235,25 @@ void shadow_map_visibilities(const ShadowMaps& maps, const Scene& scene, glm::ve
             shadow_map_visibility(map, scene.lights[std::size_t(map.light)], position, normal);
 }
 
+namespace {
+
+struct ShadowContext {
+    const ShadowMaps* maps = nullptr;
+    const Scene* scene = nullptr;
+};
+
+void shadow_batch(const ShadowContext& c, const FragmentBatch& batch, std::span<float> out) {
+    std::size_t lights = c.scene->lights.size();
+    for (std::size_t k = 0; k < batch.size(); ++k)
+        shadow_map_visibilities(*c.maps, *c.scene, batch.position[k], batch.normal[k], out.subspan(k * lights, lights));
+}
+
+} // namespace
+
+BatchEvaluator<std::span<float>> shadow_map_evaluator(const ShadowMaps& maps, const Scene& scene) {
+    return make_evaluator<std::span<float>>(ShadowContext{&maps, &scene}, &shadow_batch);
+}
+
 Image shadow_map_image(const ShadowMap& map, int max_face_size) {
     int size = map.faces.empty() ? 1 : map.faces[0].size;
     int step = (size + max_face_size - 1) / max_face_size;  // every step-th texel, so a face fits max_face_size

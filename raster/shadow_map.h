@@ -13,6 +13,7 @@
 
 #include "core/image.h"
 #include "core/scene.h"
+#include "raster/fragment.h"
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
@@ -64,6 +65,10 @@ float shadow_map_visibility(const ShadowMap& map, const Light& light, glm::vec3 
 // Fills visibility[i] for every shadow-casting light i (others are left as they are).
 void shadow_map_visibilities(const ShadowMaps& maps, const Scene& scene, glm::vec3 position, glm::vec3 normal,
                              std::span<float> visibility);
+
+// EffectEvaluators::light_visibility (15.5.2): shadow_map_visibilities at every fragment of the batch.
+// `maps` and `scene` must outlive the evaluator.
+BatchEvaluator<std::span<float>> shadow_map_evaluator(const ShadowMaps& maps, const Scene& scene);
 
 // The map as an image a reader can look at (Figure 15.11, left): the faces side by side, linear depth in
 // R = G = B (scene units), alpha 1 where the light saw a surface, 0 (and depth 0) where it saw nothing. Faces

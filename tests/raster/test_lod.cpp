@@ -5,6 +5,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <functional>
 #include <vector>
 
 using namespace rt;
@@ -33,16 +34,27 @@ void add_mapped(Scene& s, const std::vector<glm::vec3>& p) {
     test::add_mesh(s, p, 1, uv);
 }
 
-// The LOD shade() sees at each pixel (NaN where nothing is shaded), via the main pass's per-fragment hook.
+// An evaluator set whose radiance evaluator only calls record(batch, k) for each fragment (and overrides none).
+using Record = std::function<void(const FragmentBatch&, std::size_t)>;
+
+void record_all(const Record& record, const FragmentBatch& batch, RadianceOut) {
+    for (std::size_t k = 0; k < batch.size(); ++k) record(batch, k);
+}
+
+EffectEvaluators recording(Record record) {
+    EffectEvaluators e;
+    e.radiance = make_evaluator<RadianceOut>(std::move(record), &record_all);
+    return e;
+}
+
+// The LOD shade() sees at each pixel (NaN where nothing is shaded), via the main pass's radiance evaluator.
 std::vector<float> lods(const Scene& s) {
     std::vector<float> lod(std::size_t(size * size), std::nanf(""));
-    FragmentHooks hooks;
-    hooks.radiance = [&](const Fragment& f, glm::vec3 c) {
-        lod[std::size_t(f.y * size + f.x)] = texture_lod(s.textures[0], f.point.duv_dx, f.point.duv_dy);
-        return c;
-    };
+    EffectEvaluators evaluators = recording([&](const FragmentBatch& b, std::size_t k) {
+        lod[std::size_t(b.y[k] * size + b.x[k])] = texture_lod(s.textures[0], b.duv_dx[k], b.duv_dy[k]);
+    });
     PassCounts counts;
-    render_view(s, camera_view(s.camera), s.raster, hooks, counts);
+    render_view(s, camera_view(s.camera), s.raster, evaluators, counts);
     return lod;
 }
 
@@ -73,13 +85,11 @@ TEST_CASE("uv derivatives are per pixel step, right and down", "[raster][lod]") 
     Scene s = textured(size);
     add_mapped(s, {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, -1, 0}, {1, 1, 0}, {-1, 1, 0}});
     glm::vec2 dx{0.0f}, dy{0.0f};
-    FragmentHooks hooks;
-    hooks.radiance = [&](const Fragment& f, glm::vec3 col) {
-        if (f.x == 10 && f.y == 10) dx = f.point.duv_dx, dy = f.point.duv_dy;
-        return col;
-    };
+    EffectEvaluators evaluators = recording([&](const FragmentBatch& b, std::size_t k) {
+        if (b.x[k] == 10 && b.y[k] == 10) dx = b.duv_dx[k], dy = b.duv_dy[k];
+    });
     PassCounts counts;
-    render_view(s, camera_view(s.camera), s.raster, hooks, counts);
+    render_view(s, camera_view(s.camera), s.raster, evaluators, counts);
     CHECK(dx.x == Approx(1.0f / size));
     CHECK(dx.y == Approx(0.0f).margin(1e-6));
     CHECK(dy.x == Approx(0.0f).margin(1e-6));

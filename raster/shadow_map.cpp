@@ -133,26 +133,55 @@ float compare(const ShadowView& face, int i, int j, float depth) {
     return face.depth[std::size_t(j) * std::size_t(face.size) + std::size_t(i)] >= depth ? 1.0f : 0.0f;
 }
 
+// The comparisons of a square window of texels [i0, i0 + n) x [j0, j0 + n), each made once for all the taps of
+// one lookup that read it; texels outside the window are compared directly.
+struct CompareWindow {
+    static constexpr int max_side = 8;
+    const ShadowView* face = nullptr;
+    float depth = 0.0f;
+    int i0 = 0, j0 = 0, n = 0;
+    float result[max_side][max_side];
+
+    CompareWindow(const ShadowView& f, int i_first, int j_first, int side, float d)
+        : face(&f), depth(d), i0(i_first), j0(j_first), n(std::min(side, max_side)) {
+        for (int j = 0; j < n; ++j)
+            for (int i = 0; i < n; ++i) result[j][i] = compare(f, i0 + i, j0 + j, d);
+    }
+    float at(int i, int j) const {
+        int di = i - i0, dj = j - j0;
+        if (di >= 0 && di < n && dj >= 0 && dj < n) return result[dj][di];
+        return compare(*face, i, j, depth);
+    }
+};
+
 // GPU-style 2x2 comparison: the four texels around (u, v), their results weighted bilinearly.
-float bilinear_compare(const ShadowView& face, float u, float v, float depth) {
+float bilinear_compare(const CompareWindow& w, float u, float v) {
     float fu = u - 0.5f, fv = v - 0.5f;
     int i = int(std::floor(fu)), j = int(std::floor(fv));
     float a = fu - float(i), b = fv - float(j);
-    float top = (1.0f - a) * compare(face, i, j, depth) + a * compare(face, i + 1, j, depth);
-    float bottom = (1.0f - a) * compare(face, i, j + 1, depth) + a * compare(face, i + 1, j + 1, depth);
+    float top = (1.0f - a) * w.at(i, j) + a * w.at(i + 1, j);
+    float bottom = (1.0f - a) * w.at(i, j + 1) + a * w.at(i + 1, j + 1);
     return (1.0f - b) * top + b * bottom;
+}
+
+// The window of texels the taps at -r..r around (u, v) read (nearest: r..r from floor(u); bilinear: one more).
+CompareWindow tap_window(const ShadowView& face, ShadowFilter filter, int r, Projected q, float depth) {
+    float shift = filter == ShadowFilter::bilinear ? 0.5f : 0.0f;
+    int i = int(std::floor(q.u - shift)) - r, j = int(std::floor(q.v - shift)) - r;
+    return CompareWindow(face, i, j, 2 * r + 1 + (filter == ShadowFilter::bilinear ? 1 : 0), depth);
 }
 
 // The filtered comparison over the (2r + 1)^2 taps; `depth` already has the tolerance subtracted.
 float filtered_compare(const ShadowView& face, const ShadowMapParams& params, Projected q, float depth) {
     int r = params.filter == ShadowFilter::none ? 0 : params.pcf_radius;
+    CompareWindow w = tap_window(face, params.filter, r, q, depth);
     float sum = 0.0f;
     for (int dy = -r; dy <= r; ++dy)
         for (int dx = -r; dx <= r; ++dx) {
             if (params.filter == ShadowFilter::bilinear)
-                sum += bilinear_compare(face, q.u + float(dx), q.v + float(dy), depth);
+                sum += bilinear_compare(w, q.u + float(dx), q.v + float(dy));
             else
-                sum += compare(face, int(std::floor(q.u)) + dx, int(std::floor(q.v)) + dy, depth);
+                sum += w.at(int(std::floor(q.u)) + dx, int(std::floor(q.v)) + dy);
         }
     return sum / float((2 * r + 1) * (2 * r + 1));
 }

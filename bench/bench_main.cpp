@@ -16,9 +16,8 @@
 #include "raytrace/embree_scene.h"
 #include "raytrace/primary_rays.h"
 #include "raytrace/raytrace.h"
-#if RT_BENCH_HAVE_RASTER
+#include "bench_raster_scaling.h"
 #include "raster/raster.h"
-#endif
 
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
@@ -45,6 +44,7 @@ struct BenchOptions {
     int size = 1024;
     int runs = 5;
     std::size_t sphere_triangles = 1'000'000;
+    bool raster_scaling = false;
 };
 
 struct BvhConfig {
@@ -159,7 +159,6 @@ json bench_render_truth(const Scene& scene, int runs) {
 }
 
 json bench_render_raster(const Scene& scene, int runs) {
-#if RT_BENCH_HAVE_RASTER
     EffectPlan plan = plan_effects(scene);
     RenderResult last;
     double ms = bench::median_ms(runs, [&] { last = render_raster(scene, plan); });
@@ -167,13 +166,6 @@ json bench_render_raster(const Scene& scene, int runs) {
     for (const PassTime& p : last.passes) passes += fmt::format("  {} {:.1f}", p.name, p.ms);
     fmt::print("  render_raster    {:>8.1f} ms   (last run: total_ms {:.1f}:{})\n", ms, last.total_ms, passes);
     return render_figures(ms, last);
-#else
-    // TODO(raster): time render_raster(scene, plan) here once raster/raster.h and target rt_raster exist
-    // (bench/CMakeLists.txt then defines RT_BENCH_HAVE_RASTER; re-run CMake).
-    (void)scene, (void)runs;
-    fmt::print("  render_raster         n/a      (raster/raster.h not available when this was built)\n");
-    return nullptr;
-#endif
 }
 
 json bench_scene(const Scene& scene, const BenchOptions& options) {
@@ -201,6 +193,10 @@ json bench_document(const BenchOptions& options, int threads, double device_ms) 
 }
 
 int run(const BenchOptions& options) {
+    if (options.raster_scaling) {
+        bench::bench_raster_scaling(options.scene_path, options.size, options.runs);
+        return 0;
+    }
     int threads = int(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
     fmt::print("rastertruth_bench: Embree {}, {} threads (TBB), median of {} runs after a warm-up\n",
                RTC_VERSION_STRING, threads, options.runs);
@@ -228,6 +224,8 @@ int main(int argc, char** argv) {
     app.add_option("--size", options.size, "image width and height in pixels")->check(CLI::PositiveNumber);
     app.add_option("--runs", options.runs, "timed runs per figure (median)")->check(CLI::PositiveNumber);
     app.add_option("--sphere-triangles", options.sphere_triangles, "triangles of the generated sphere");
+    app.add_flag("--raster-scaling", options.raster_scaling,
+                 "only the rasterizer: the scene's passes, then main-pass time against triangles and pixels");
     CLI11_PARSE(app, argc, argv);
     std::optional<tbb::global_control> threads;
     if (options.threads > 0)

@@ -20,6 +20,7 @@ add_library(rt_core STATIC
   tangents.cpp
   normal_map.cpp
   height_field.cpp
+  timing.cpp
 )
 target_include_directories(rt_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rt_core

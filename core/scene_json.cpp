@@ -7,8 +7,7 @@
 #include "core/scene_schema.h"
 #include "core/shapes.h"
 #include "core/tangents.h"
-
-#include <chrono>
+#include "core/timing.h"
 
 namespace rt {
 
@@ -174,10 +173,6 @@ HeightFieldParams height_field_of(const json& o, const std::string& where, const
     return p;
 }
 
-double ms_since(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-}
-
 // The coarse flat mesh's material: the object's, with the baked map as its tangent-space normal texture.
 int baked_material(Scene& scene, int material, int texture, const json& o) {
     Material m = scene.materials[std::size_t(material)];
@@ -196,7 +191,7 @@ void add_height_field(Scene& scene, const json& o, int id, int material, const s
                       const SceneSource& source) {
     HeightFieldParams p = height_field_of(o, where, source);
     glm::mat4 matrix = matrix_of(o);
-    auto start = std::chrono::steady_clock::now();
+    auto start = Clock::now();
     Mesh fine = make_fine_mesh(p);
     transform_mesh(fine, matrix);
     fine.name = o["name"].get<std::string>() + "/fine";
@@ -204,7 +199,7 @@ void add_height_field(Scene& scene, const json& o, int id, int material, const s
     scene.built.fine_mesh_triangles += fine.indices.size() / 3;
     scene.meshes.push_back(std::move(fine));
     scene.built.fine_mesh_ms += ms_since(start);
-    start = std::chrono::steady_clock::now();
+    start = Clock::now();
     scene.textures.push_back(bake_normal_map(p, o["name"].get<std::string>() + "/normal_map"));
     Mesh coarse = make_plane(p.size, glm::vec2(1.0f), p.subdivisions);
     coarse.tangents.assign(coarse.positions.size(), glm::vec4(1.0f, 0.0f, 0.0f, 1.0f));  // T = +x, B = -z (see height_field.h)

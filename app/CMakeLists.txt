@@ -23,6 +23,7 @@ add_library(rt_app STATIC
   cmd_check.cpp
   suite_load.cpp
   junit.cpp
+  gl_renderer.cpp
   # sweep/: plain data and free functions behind `sweep` and `sweep-merge` (docs/sweep.md)
   sweep/machine.cpp
   sweep/pareto.cpp
@@ -37,7 +38,7 @@ add_library(rt_app STATIC
 )
 target_include_directories(rt_app PUBLIC ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(rt_app
-  PUBLIC rt_core rt_raster rt_raytrace rt_compare CLI11::CLI11 TBB::tbb
+  PUBLIC rt_core rt_raster rt_raytrace rt_gl rt_compare CLI11::CLI11 TBB::tbb
   PRIVATE rastertruth_warnings OpenImageIO::OpenImageIO fmt::fmt)
 
 add_executable(rastertruth main.cpp)

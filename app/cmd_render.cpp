@@ -1,7 +1,8 @@
-// `rastertruth render SCENE --renderer raster|truth -o FILE`: one renderer's image, .exr (linear, with AOVs)
+// `rastertruth render SCENE --renderer raster|truth|gl -o FILE`: one renderer's image, .exr (linear, with AOVs)
 // or .png (sRGB).
 #include "app/commands.h"
 #include "app/exit_codes.h"
+#include "app/gl_renderer.h"
 #include "app/progress.h"
 #include "app/scene_options.h"
 #include "app/threads.h"
@@ -20,6 +21,7 @@ struct RenderOptions {
     SceneOptions scene;
     std::string renderer = "raster";
     std::string out_file;
+    std::string gl_device = "auto";
 };
 
 int render(const RenderOptions& o) {
@@ -30,7 +32,8 @@ int render(const RenderOptions& o) {
     {
         ProgressLine progress;
         progress.stage(o.renderer);
-        result = o.renderer == "truth" ? render_truth(scene, plan) : render_raster(scene, plan);
+        if (o.renderer == "gl") result = render_gl(scene, plan, o.gl_device);
+        else result = o.renderer == "truth" ? render_truth(scene, plan) : render_raster(scene, plan);
     }
     write_image(o.out_file, result.image);
     fmt::print("{}: {} ({} x {}) in {:.1f} ms\n", o.renderer, o.out_file, scene.camera.width, scene.camera.height,
@@ -45,9 +48,10 @@ void add_render_command(CLI::App& app, int& exit_code) {
     CLI::App* cmd = app.add_subcommand("render", "Render SCENE with one renderer into an image file");
     cmd->add_option("scene", options->scene.scene, "Scene file (JSON or glTF) or built-in scene name")->required();
     cmd->add_option("--renderer", options->renderer, "Which renderer")
-        ->check(CLI::IsMember({"raster", "truth"}))
+        ->check(CLI::IsMember({"raster", "truth", "gl"}))
         ->capture_default_str();
     cmd->add_option("-o,--out", options->out_file, "Output image (.exr or .png)")->required();
+    add_gl_device_option(*cmd, options->gl_device);
     add_scene_options(*cmd, options->scene);
     cmd->callback([options, &exit_code] { exit_code = render(*options); });
 }

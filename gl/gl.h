@@ -1,0 +1,32 @@
+// The gl renderer: chapter 15's techniques as GLSL (gl/shaders/, one file per technique) through OpenGL 3.3
+// core on EGL without a window; Mesa's llvmpipe where there is no GPU (DESIGN.md, "Three renderers").
+// It renders the same Scene with the same EffectPlan, matrices and pixel centres as render_raster
+// (raster/raster.h); only the GPU's rasterization rules, derivatives, mip selection and filtering differ.
+#pragma once
+
+#include "gl/context.h"
+
+#include "core/effect_plan.h"
+#include "core/scene.h"
+
+#include <string>
+
+namespace rt {
+
+// Renders `scene` on the GL context of `device` (gl/context.h: "auto" or an EGL device index).
+// Output as render_raster: linear RGB in image.rgba (alpha 1 where covered, 0 for background) and the AOVs
+// "depth", "normal", "object_id", "uv"; rows top to bottom (flipped on readback, gl/resources.h read_back).
+// Passes, each the wall-clock time around glFinish: {"shadow"} (the depth passes of 15.5.2, all lights), then
+// {"reflection"} (six cube faces per mirror that sees geometry, 15.5.1), then {"main"}; only those the plan
+// calls for. Counters: "passes.main", "passes.shadow", "passes.reflection" as render_raster's,
+// "triangles.submitted" (main pass), "gl.gpu_us.<pass>" (GL_TIME_ELAPSED of the pass, microseconds), and
+// "gl.upload_us", "gl.compile_us", "gl.readback_us" (not part of any pass; compile is 0 when the programs
+// were already built in this process). total_ms covers everything, uploads, compilation and readback included.
+// Throws InputError when no context can be made (key "--gl-device") or a size exceeds the GL's limits
+// (naming the scene key), std::logic_error with the info log when a shader does not compile.
+RenderResult render_gl(const Scene& scene, const EffectPlan& plan, const std::string& device = "auto");
+
+// The context `device` runs on (made on first use), for reports.
+const gl::GlInfo& gl_info(const std::string& device = "auto");
+
+} // namespace rt

@@ -1,0 +1,292 @@
+#include "gl/gl.h"
+
+#include "gl/draw.h"
+#include "gl/program.h"
+#include "gl/resources.h"
+#include "gl/shader_source.h"
+
+#include "core/error.h"
+#include "core/shapes.h"
+#include "raster/reflection_map.h"
+#include "raster/shadow_map.h"
+
+#include <fmt/format.h>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <map>
+
+namespace rt {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+std::uint64_t us(double ms) { return std::uint64_t(ms * 1000.0 + 0.5); }
+
+// One timed pass: GL_TIME_ELAPSED around its commands, wall clock until glFinish returns.
+struct PassTimer {
+    Clock::time_point start = Clock::now();
+    GLuint query = 0;
+
+    PassTimer() {
+        glGenQueries(1, &query);
+        glBeginQuery(GL_TIME_ELAPSED, query);
+    }
+    void stop(const std::string& name, RenderResult& result) {
+        glEndQuery(GL_TIME_ELAPSED);
+        glFinish();
+        result.passes.push_back({name, ms_since(start)});
+        GLuint64 ns = 0;
+        glGetQueryObjectui64v(query, GL_QUERY_RESULT, &ns);
+        result.counters["gl.gpu_us." + name] = (ns + 500) / 1000;
+        glDeleteQueries(1, &query);
+    }
+    void discard() {
+        glEndQuery(GL_TIME_ELAPSED);
+        glDeleteQueries(1, &query);
+    }
+};
+
+// Programs built in this process, by source (the context lives as long as the process).
+GLuint program(const std::string& name, const gl::ProgramSource& source, double& compile_ms) {
+    static std::map<std::string, GLuint> built;
+    std::string key = source.vertex + '\0' + source.fragment;
+    auto it = built.find(key);
+    if (it != built.end()) return it->second;
+    Clock::time_point start = Clock::now();
+    GLuint p = gl::link_program(name, source.vertex, source.fragment);
+    compile_ms += ms_since(start);
+    return built.emplace(key, p).first->second;
+}
+
+struct Programs {
+    GLuint shading = 0, background = 0, depth = 0;
+};
+
+// Fills the colour target with the environment along each pixel's primary ray (15.3), when there is one.
+void draw_background(const Scene& scene, GLuint background, const glm::mat4& view_projection, int width, int height) {
+    if (!scene.environment.present()) return;
+    glUseProgram(background);
+    gl::set(background, "uInverseViewProjection", glm::inverse(view_projection));
+    glUniform2f(glGetUniformLocation(background, "uViewportSize"), float(width), float(height));
+    glDisable(GL_DEPTH_TEST);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    glEnable(GL_DEPTH_TEST);
+}
+
+void clear_targets(const Scene& scene, int buffers) {
+    const float colour[4] = {scene.background.x, scene.background.y, scene.background.z, 0.0f};
+    const float aux[4] = {0.0f, -1.0f, 0.0f, 0.0f}, zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+    glClearBufferfv(GL_COLOR, 0, colour);
+    if (buffers > 1) glClearBufferfv(GL_COLOR, 1, aux);
+    if (buffers > 2) glClearBufferfv(GL_COLOR, 2, zero);
+    glClear(GL_DEPTH_BUFFER_BIT);
+}
+
+// ---- 15.5.2: depth passes -------------------------------------------------------------------------------
+
+gl::GlShadowView gl_view(const raster::ShadowView& v) {
+    return {v.view, v.view_projection, v.near, v.far, v.texel_slope, v.size, v.orthographic};
+}
+
+void render_depth_face(const Scene& casters, const gl::GpuScene& gpu, GLuint depth, GLenum face, GLuint texture,
+                       const gl::GlShadowView& view) {
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, face, texture, 0);
+    glViewport(0, 0, view.size, view.size);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    gl::set(depth, "uViewProjection", view.view_projection);
+    gl::draw_shadow_casters(casters, gpu);
+}
+
+gl::GlShadows shadow_passes(const Scene& scene, const EffectPlan& plan, const gl::GlInfo& info,
+                            const gl::GpuScene& gpu, GLuint depth, RenderResult& result) {
+    gl::GlShadows shadows;
+    shadows.first_view.assign(scene.lights.size(), -1);
+    shadows.textures.assign(scene.lights.size(), 0);
+    if (!plan.shadow) return shadows;
+    Scene casters = all_meshes_cast_shadows(scene) ? Scene{} : shadow_casters(scene);
+    const Scene& seen = all_meshes_cast_shadows(scene) ? scene : casters;
+    gl::Target target = gl::make_depth_target();
+    glUseProgram(depth);
+    PassTimer timer;
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        const Light& light = scene.lights[i];
+        if (!light.cast_shadows) continue;
+        if (light.shadow.map_size > info.max_texture_size)
+            throw InputError("", fmt::format("lights.{}.shadow.map_size", i),
+                             fmt::format("{} texels is more than this GL's limit of {}", light.shadow.map_size, info.max_texture_size));
+        bool cube = light.type == LightType::point;
+        shadows.first_view[i] = int(shadows.views.size());
+        shadows.textures[i] = gl::make_shadow_texture(light.shadow.map_size, cube, light.shadow.filter == ShadowFilter::bilinear);
+        glBindFramebuffer(GL_FRAMEBUFFER, target.fbo);
+        std::vector<raster::ShadowView> views = raster::shadow_views(seen, light);
+        for (std::size_t f = 0; f < views.size(); ++f) {
+            shadows.views.push_back(gl_view(views[f]));
+            GLenum face = cube ? GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f) : GL_TEXTURE_2D;
+            render_depth_face(seen, gpu, depth, face, shadows.textures[i], shadows.views.back());
+        }
+        result.counters["passes.shadow"] += views.size();
+    }
+    timer.stop("shadow", result);
+    gl::release(target);
+    return shadows;
+}
+
+// ---- 15.5.1: reflection cube maps -----------------------------------------------------------------------
+
+Bounds bounds_of(const Scene& scene, bool (*keep)(const Scene&, const Mesh&, int), int object) {
+    Bounds b;
+    for (const Mesh& mesh : scene.meshes)
+        if (keep(scene, mesh, object)) extend(b, mesh);
+    return b;
+}
+
+bool of_object(const Scene&, const Mesh& m, int object) { return m.object_id == object; }
+bool any_mesh(const Scene&, const Mesh&, int) { return true; }
+bool not_mirror(const Scene& s, const Mesh& m, int) {
+    std::vector<int> mirrors = raster::mirror_objects(s);
+    return !std::binary_search(mirrors.begin(), mirrors.end(), m.object_id);
+}
+
+// The probe of raster/reflection_map.cpp: viewpoint, proxy box and far plane of mirror `object`.
+gl::GlProbe probe_for(const Scene& scene, int object, float& far) {
+    const ReflectionParams& params = scene.reflection;
+    Bounds ob = bounds_of(scene, of_object, object), proxy = bounds_of(scene, not_mirror, -1);
+    gl::GlProbe probe;
+    probe.object = object;
+    probe.centre = params.has_probe ? params.probe : 0.5f * (ob.lo + ob.hi);
+    probe.proxy_min = params.has_proxy ? params.proxy_min : proxy.lo;
+    probe.proxy_max = params.has_proxy ? params.proxy_max : proxy.hi;
+    Bounds all = bounds_of(scene, any_mesh, -1);
+    far = all.empty() ? 1.0f : glm::length(glm::max(glm::abs(all.lo - probe.centre), glm::abs(all.hi - probe.centre))) * 1.01f;
+    far = std::max(far, 2.0f * params.near);
+    return probe;
+}
+
+void render_probe(const Scene& scene, const gl::GpuScene& gpu, const Programs& programs, gl::GlProbe& probe,
+                  float far, gl::Target& target) {
+    int size = scene.reflection.cube_size;
+    probe.cube = gl::make_colour_cube(size);
+    glBindFramebuffer(GL_FRAMEBUFFER, target.fbo);
+    glViewport(0, 0, size, size);
+    for (int f = 0; f < 6; ++f) {
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f), probe.cube, 0);
+        raster::View view = raster::cube_face_view(probe.centre, f, size, scene.reflection.near, far, probe.object);
+        clear_targets(scene, 1);
+        draw_background(scene, programs.background, view.view_projection, size, size);
+        glUseProgram(programs.shading);
+        gl::set_view_uniforms(programs.shading, glm::mat4(1.0f), view.view_projection, probe.centre);
+        gl::draw_meshes(programs.shading, scene, gpu, probe.object, {});
+    }
+}
+
+std::vector<gl::GlProbe> reflection_passes(const Scene& scene, const EffectPlan& plan, const gl::GlInfo& info,
+                                           const gl::GpuScene& gpu, const Programs& programs, RenderResult& result) {
+    std::vector<gl::GlProbe> probes;
+    if (!plan.reflection) return probes;
+    if (scene.reflection.cube_size > info.max_cube_map_size)
+        throw InputError("", "reflection.cube_size", fmt::format("{} texels is more than this GL's cube map limit of {}",
+                                                                 scene.reflection.cube_size, info.max_cube_map_size));
+    gl::Target target = gl::make_face_target(scene.reflection.cube_size);
+    PassTimer timer;
+    for (int object : raster::mirror_objects(scene)) {
+        if (!raster::sees_other_geometry(scene, object)) continue;
+        float far = 0.0f;
+        probes.push_back(probe_for(scene, object, far));
+        render_probe(scene, gpu, programs, probes.back(), far, target);
+    }
+    result.counters["passes.reflection"] = 6 * probes.size();
+    if (probes.empty()) timer.discard();
+    else timer.stop("reflection", result);
+    gl::release(target);
+    return probes;
+}
+
+// ---- the main pass --------------------------------------------------------------------------------------
+
+gl::Target main_pass(const Scene& scene, const gl::GlInfo& info, const gl::GpuScene& gpu, const Programs& programs,
+                     const std::vector<gl::GlProbe>& probes, RenderResult& result) {
+    const Camera& c = scene.camera;
+    if (std::max(c.width, c.height) > info.max_renderbuffer_size)
+        throw InputError("", "camera.width", fmt::format("{} x {} pixels is more than this GL's limit of {}", c.width,
+                                                         c.height, info.max_renderbuffer_size));
+    gl::Target target = gl::make_main_target(c.width, c.height);
+    PassTimer timer;
+    glViewport(0, 0, c.width, c.height);
+    clear_targets(scene, 3);
+    draw_background(scene, programs.background, view_projection(c), c.width, c.height);
+    glUseProgram(programs.shading);
+    gl::set_view_uniforms(programs.shading, view_matrix(c), view_projection(c), c.eye);
+    result.counters["triangles.submitted"] = gl::draw_meshes(programs.shading, scene, gpu, -1, probes);
+    timer.stop("main", result);
+    result.counters["passes.main"] = 1;
+    return target;
+}
+
+int shadow_view_count(const Scene& scene, const EffectPlan& plan) {
+    int n = 0;
+    for (const Light& l : scene.lights)
+        if (plan.shadow && l.cast_shadows) n += l.type == LightType::point ? 6 : 1;
+    return n;
+}
+
+Programs build_programs(const Scene& scene, const EffectPlan& plan, double& compile_ms) {
+    Programs p;
+    p.shading = program("shading", gl::shading_program(scene, plan, shadow_view_count(scene, plan)), compile_ms);
+    p.background = program("background", gl::background_program(scene), compile_ms);
+    p.depth = program("depth", gl::depth_program(), compile_ms);
+    return p;
+}
+
+void set_state() {
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_CULL_FACE);
+    glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+}
+
+void release(std::vector<gl::GlProbe>& probes, gl::GlShadows& shadows) {
+    for (gl::GlProbe& p : probes) glDeleteTextures(1, &p.cube);
+    for (GLuint t : shadows.textures) glDeleteTextures(1, &t);
+}
+
+} // namespace
+
+const gl::GlInfo& gl_info(const std::string& device) { return gl::make_current(device); }
+
+RenderResult render_gl(const Scene& scene, const EffectPlan& plan, const std::string& device) {
+    Clock::time_point start = Clock::now();
+    const gl::GlInfo& info = gl::make_current(device);
+    RenderResult result;
+    set_state();
+    double compile_ms = 0.0;
+    Programs programs = build_programs(scene, plan, compile_ms);
+    Clock::time_point upload_start = Clock::now();
+    gl::GpuScene gpu = gl::upload_scene(scene, info);
+    glFinish();
+    result.counters["gl.upload_us"] = us(ms_since(upload_start));
+    result.counters["gl.compile_us"] = us(compile_ms);
+    gl::GlShadows shadows = shadow_passes(scene, plan, info, gpu, programs.depth, result);
+    glUseProgram(programs.shading);
+    gl::set_scene_uniforms(programs.shading, scene, gpu, shadows);
+    glUseProgram(programs.background);
+    gl::set_scene_uniforms(programs.background, scene, gpu, shadows);
+    std::vector<gl::GlProbe> probes = reflection_passes(scene, plan, info, gpu, programs, result);
+    gl::Target target = main_pass(scene, info, gpu, programs, probes, result);
+    Clock::time_point read_start = Clock::now();
+    result.image = gl::read_back(target);
+    result.counters["gl.readback_us"] = us(ms_since(read_start));
+    gl::release(target);
+    release(probes, shadows);
+    gl::release(gpu);
+    result.total_ms = ms_since(start);
+    return result;
+}
+
+} // namespace rt

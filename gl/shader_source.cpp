@@ -1,0 +1,109 @@
+#include "gl/shader_source.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <map>
+#include <stdexcept>
+
+namespace rt::gl {
+
+namespace {
+
+const std::map<std::string, std::string>& files() {
+    static const std::map<std::string, std::string> embedded = {
+#include "shaders.inc"
+    };
+    return embedded;
+}
+
+bool point_light(const Light& l) { return l.type == LightType::point; }
+
+// #version and the plan's switches. INTERP: `noperspective` for affine interpolation (13.3).
+std::string preamble(const Scene& scene, const EffectPlan& plan, int shadow_views, const char* stage) {
+    std::string s = "#version 330 core\n";
+    s += fmt::format("#define {}\n", stage);
+    bool affine = scene.raster.interpolation == Interpolation::affine;
+    s += fmt::format("#define INTERP {}\n", affine ? "noperspective" : "");
+    s += fmt::format("#define NUM_LIGHTS {}\n", std::max<std::size_t>(1, scene.lights.size()));
+    s += fmt::format("#define NUM_PROJECTORS {}\n", plan.projector ? scene.projectors.size() : 0);
+    s += fmt::format("#define NUM_SHADOW_VIEWS {}\n", std::max(1, shadow_views));
+    if (plan.normal_map) s += "#define HAS_NORMAL_MAP\n";
+    if (plan.reflection) s += "#define HAS_REFLECTION\n";
+    if (plan.shadow) s += "#define HAS_SHADOW\n";
+    return s;
+}
+
+// light_visibility(i, p, n): each shadow-casting light's own sampler (GLSL 3.30 indexes sampler arrays by
+// constants only, so the dispatch is written out per light).
+std::string visibility_glue(const Scene& scene, const EffectPlan& plan) {
+    std::string decl, body;
+    for (std::size_t i = 0; plan.shadow && i < scene.lights.size(); ++i) {
+        const Light& l = scene.lights[i];
+        if (!l.cast_shadows) continue;
+        decl += fmt::format("uniform {} uShadowMap{};\n", point_light(l) ? "samplerCubeShadow" : "sampler2DShadow", i);
+        body += fmt::format("    if (i == {0}) return {1}(uShadowMap{0}, i, p, n);\n", i,
+                            point_light(l) ? "shadow_cube" : "shadow_2d");
+    }
+    return decl + "float light_visibility(int i, vec3 p, vec3 n) {\n" + body + "    return 1.0;\n}\n";
+}
+
+// all_projector_light(p, n, kd): the sum of 15.4's projector lights, one sampler per projector.
+std::string projector_glue(const Scene& scene, const EffectPlan& plan) {
+    std::string s = "vec3 all_projector_light(vec3 p, vec3 n, vec3 kd) {\n    vec3 sum = vec3(0.0);\n";
+    for (std::size_t j = 0; plan.projector && j < scene.projectors.size(); ++j)
+        s += fmt::format(
+            "    sum += projector_light(p, n, kd, projected_texel(uProjectorImage[{0}], vProjected[{0}], "
+            "vProjectedST[{0}], uProjectorPerVertex[{0}], uProjectorBackProjection[{0}]), {0});\n", j);
+    return s + "    return sum;\n}\n";
+}
+
+std::string projector_inputs(const Scene& scene, const EffectPlan& plan) {
+    if (!plan.projector || scene.projectors.empty()) return "";
+    return "INTERP in vec4 vProjected[NUM_PROJECTORS];\nINTERP in vec2 vProjectedST[NUM_PROJECTORS];\n";
+}
+
+} // namespace
+
+const std::string& shader_file(const std::string& name) {
+    auto it = files().find(name);
+    if (it == files().end()) throw std::logic_error("no embedded shader " + name);
+    return it->second;
+}
+
+const std::vector<TechniqueShader>& technique_shaders() {
+    static const std::vector<TechniqueShader> table = {
+        {"texture", "texture_15_1.glsl"},         {"normal_map", "normal_map_15_2.glsl"},
+        {"environment", "environment_15_3.glsl"}, {"projector", "projector_15_4.glsl"},
+        {"reflection", "reflection_15_5_1.glsl"}, {"shadow", "shadow_15_5_2.glsl"},
+    };
+    return table;
+}
+
+ProgramSource shading_program(const Scene& scene, const EffectPlan& plan, int shadow_views) {
+    ProgramSource p;
+    p.vertex = preamble(scene, plan, shadow_views, "VERTEX") + shader_file("vertex.glsl");
+    std::string f = preamble(scene, plan, shadow_views, "FRAGMENT") + projector_inputs(scene, plan);
+    f += shader_file("shading_ch14.glsl") + shader_file("texture_15_1.glsl") + shader_file("environment_15_3.glsl");
+    if (plan.normal_map) f += shader_file("normal_map_15_2.glsl");
+    if (plan.projector && !scene.projectors.empty()) f += shader_file("projector_15_4.glsl");
+    if (plan.reflection) f += shader_file("reflection_15_5_1.glsl");
+    if (plan.shadow) f += shader_file("shadow_15_5_2.glsl");
+    f += visibility_glue(scene, plan) + projector_glue(scene, plan) + shader_file("main_fragment.glsl");
+    p.fragment = std::move(f);
+    return p;
+}
+
+ProgramSource background_program(const Scene& scene) {
+    EffectPlan none;
+    std::string env = shader_file("environment_15_3.glsl");
+    return {preamble(scene, none, 0, "VERTEX") + shader_file("background.glsl"),
+            preamble(scene, none, 0, "FRAGMENT") + env + shader_file("background.glsl")};
+}
+
+ProgramSource depth_program() {
+    return {"#version 330 core\n#define VERTEX\n" + shader_file("depth.glsl"),
+            "#version 330 core\n#define FRAGMENT\n" + shader_file("depth.glsl")};
+}
+
+} // namespace rt::gl

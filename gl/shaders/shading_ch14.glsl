@@ -1,0 +1,47 @@
+// Chapter 14's shading (core/shading.h): ambient k_d plus, per light, visibility * E * (k_d max(0, n.l)
+// + k_s max(0, n.h)^s), E = intensity * colour / d^2 (spot: times glTF's cone falloff). The chapter's listings
+// return the texture colour alone; Figure 15.4's "diffuse lighting equation added to the fragment shader" is
+// this function. light_visibility() is 15.5.2's shadow lookup, or 1 without shadows.
+uniform int uLightType[NUM_LIGHTS];        // 0 point, 1 spot, 2 directional
+uniform vec3 uLightPosition[NUM_LIGHTS];   // world space
+uniform vec3 uLightDirection[NUM_LIGHTS];  // unit, the way the light travels
+uniform vec3 uLightRadiance[NUM_LIGHTS];   // intensity * colour, linear RGB
+uniform vec2 uLightCones[NUM_LIGHTS];      // cos(outer), cos(inner)
+uniform int uLightCount;
+uniform vec3 uAmbient;
+uniform vec3 uSpecular;
+uniform float uShininess;
+
+float light_visibility(int i, vec3 p, vec3 n);
+
+float spot_factor(int i, vec3 l) {
+    float cd = dot(-l, uLightDirection[i]);
+    float t = clamp((cd - uLightCones[i].x) / max(uLightCones[i].y - uLightCones[i].x, 1e-4), 0.0, 1.0);
+    return t * t;
+}
+
+// Unit direction towards light i in .xyz, its irradiance factor (falloff / d^2) in .w.
+vec4 incidence(int i, vec3 p) {
+    if (uLightType[i] == 2) return vec4(-uLightDirection[i], 1.0);
+    vec3 d = uLightPosition[i] - p;
+    float dist2 = max(dot(d, d), 1e-12);
+    vec3 l = d / sqrt(dist2);
+    float falloff = uLightType[i] == 1 ? spot_factor(i, l) : 1.0;
+    return vec4(l, falloff / dist2);
+}
+
+vec3 shade(vec3 p, vec3 n, vec3 kd, vec3 eye) {
+    vec3 v = normalize(eye - p);
+    vec3 colour = uAmbient * kd;
+    for (int i = 0; i < uLightCount; ++i) {
+        float visibility = light_visibility(i, p, n);
+        if (visibility <= 0.0) continue;
+        vec4 in_l = incidence(i, p);
+        float n_dot_l = dot(n, in_l.xyz);
+        if (n_dot_l <= 0.0) continue;
+        vec3 h = normalize(in_l.xyz + v);
+        float spec = pow(max(0.0, dot(n, h)), uShininess);
+        colour += visibility * uLightRadiance[i] * in_l.w * (kd * n_dot_l + uSpecular * spec);
+    }
+    return colour;
+}

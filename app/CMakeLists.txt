@@ -24,6 +24,7 @@ add_library(rt_app STATIC
   suite_load.cpp
   junit.cpp
   gl_renderer.cpp
+  gl_run.cpp
   # sweep/: plain data and free functions behind `sweep` and `sweep-merge` (docs/sweep.md)
   sweep/machine.cpp
   sweep/pareto.cpp

@@ -3,6 +3,8 @@
 #include "app/commands.h"
 #include "app/comparison.h"
 #include "app/exit_codes.h"
+#include "app/gl_renderer.h"
+#include "app/gl_run.h"
 #include "app/metric_flags.h"
 #include "app/progress.h"
 #include "app/report_json.h"
@@ -25,6 +27,8 @@ struct RunOptions {
     std::string out_dir;  // default: out/<scene name>
     MetricFlags metrics;
     ThresholdOptions thresholds;
+    std::vector<std::string> renderers{"raster"};
+    std::string gl_device = "auto";
 };
 
 void print_plan(const EffectPlan& plan) {
@@ -47,6 +51,8 @@ void print_summary(const Comparison& c, const nlohmann::json& all, const std::st
 
 int run(const RunOptions& o) {
     const std::vector<Threshold> thresholds = thresholds_from(o.thresholds);
+    const bool gl = wants_gl(o.renderers);
+    if (gl) gl_info(o.gl_device);  // no EGL display: exit 4 before anything is rendered
     ThreadLimit limit(o.scene.threads);
     Scene scene = load_scene_from_options(o.scene);
     std::string dir = o.out_dir.empty() ? (std::filesystem::path("out") / scene.name).string() : o.out_dir;
@@ -59,6 +65,7 @@ int run(const RunOptions& o) {
     }
     print_plan(c.plan);
     nlohmann::json report = report_json(scene, c, RunInfo{o.scene.sets, limit.threads()});
+    if (gl) add_gl_run(scene, c, o.gl_device, dir, report);
     const Verdict verdict = evaluate_thresholds(thresholds, report["metrics"]);
     report["check"] = to_json(verdict);
     print_summary(c, report["metrics"]["all"], write_run_outputs(dir, c, report));
@@ -75,6 +82,10 @@ void add_run_command(CLI::App& app, int& exit_code) {
     cmd->add_option("scene", options->scene.scene, "Scene file (JSON or glTF) or built-in scene name")
         ->capture_default_str();
     cmd->add_option("-o,--out", options->out_dir, "Output folder (default: out/<scene name>)");
+    cmd->add_option("--renderers", options->renderers, "Approximations to compare with the truth: raster, gl")
+        ->delimiter(',')
+        ->capture_default_str();
+    add_gl_device_option(*cmd, options->gl_device);
     add_scene_options(*cmd, options->scene);
     add_metric_flags(*cmd, options->metrics);
     add_threshold_options(*cmd, options->thresholds);

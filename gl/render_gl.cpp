@@ -31,20 +31,25 @@ std::uint64_t us(double ms) { return std::uint64_t(ms * 1000.0 + 0.5); }
 
 // One timed pass: GL_TIME_ELAPSED around its commands, wall clock until glFinish returns.
 struct PassTimer {
-    Clock::time_point start = Clock::now();
+    Clock::time_point start;
     GLuint query = 0;
 
     PassTimer() {
+        glFinish();  // earlier work (uploads, allocation) is not the pass's
+        start = Clock::now();
         glGenQueries(1, &query);
         glBeginQuery(GL_TIME_ELAPSED, query);
     }
     void stop(const std::string& name, RenderResult& result) {
         glEndQuery(GL_TIME_ELAPSED);
         glFinish();
-        result.passes.push_back({name, ms_since(start)});
+        double wall_ms = ms_since(start);
+        result.passes.push_back({name, wall_ms});
         GLuint64 ns = 0;
         glGetQueryObjectui64v(query, GL_QUERY_RESULT, &ns);
-        result.counters["gl.gpu_us." + name] = (ns + 500) / 1000;
+        // llvmpipe (Mesa 22.3) returns nonsense (~ the time since boot) for depth-only passes: a GPU time
+        // longer than the wall clock around it is no measurement and is left out.
+        if (double(ns) <= wall_ms * 1e6) result.counters["gl.gpu_us." + name] = (ns + 500) / 1000;
         glDeleteQueries(1, &query);
     }
     void discard() {
@@ -104,34 +109,44 @@ void render_depth_face(const Scene& casters, const gl::GpuScene& gpu, GLuint dep
     gl::draw_shadow_casters(casters, gpu);
 }
 
-gl::GlShadows shadow_passes(const Scene& scene, const EffectPlan& plan, const gl::GlInfo& info,
-                            const gl::GpuScene& gpu, GLuint depth, RenderResult& result) {
+// The depth textures and views of every shadow-casting light (allocated before the pass is timed).
+gl::GlShadows shadow_maps(const Scene& scene, const Scene& seen, const gl::GlInfo& info) {
     gl::GlShadows shadows;
     shadows.first_view.assign(scene.lights.size(), -1);
     shadows.textures.assign(scene.lights.size(), 0);
-    if (!plan.shadow) return shadows;
-    Scene casters = all_meshes_cast_shadows(scene) ? Scene{} : shadow_casters(scene);
-    const Scene& seen = all_meshes_cast_shadows(scene) ? scene : casters;
-    gl::Target target = gl::make_depth_target();
-    glUseProgram(depth);
-    PassTimer timer;
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
         const Light& light = scene.lights[i];
         if (!light.cast_shadows) continue;
         if (light.shadow.map_size > info.max_texture_size)
             throw InputError("", fmt::format("lights.{}.shadow.map_size", i),
-                             fmt::format("{} texels is more than this GL's limit of {}", light.shadow.map_size, info.max_texture_size));
-        bool cube = light.type == LightType::point;
+                             fmt::format("{} texels is more than this GL's limit of {}", light.shadow.map_size,
+                                         info.max_texture_size));
+        bool cube = light.type == LightType::point, linear = light.shadow.filter == ShadowFilter::bilinear;
         shadows.first_view[i] = int(shadows.views.size());
-        shadows.textures[i] = gl::make_shadow_texture(light.shadow.map_size, cube, light.shadow.filter == ShadowFilter::bilinear);
-        glBindFramebuffer(GL_FRAMEBUFFER, target.fbo);
-        std::vector<raster::ShadowView> views = raster::shadow_views(seen, light);
-        for (std::size_t f = 0; f < views.size(); ++f) {
-            shadows.views.push_back(gl_view(views[f]));
+        shadows.textures[i] = gl::make_shadow_texture(light.shadow.map_size, cube, linear);
+        for (const raster::ShadowView& v : raster::shadow_views(seen, light)) shadows.views.push_back(gl_view(v));
+    }
+    return shadows;
+}
+
+gl::GlShadows shadow_passes(const Scene& scene, const EffectPlan& plan, const gl::GlInfo& info,
+                            const gl::GpuScene& gpu, GLuint depth, RenderResult& result) {
+    if (!plan.shadow) return shadow_maps(Scene{}, Scene{}, info);
+    Scene casters = all_meshes_cast_shadows(scene) ? Scene{} : shadow_casters(scene);
+    const Scene& seen = all_meshes_cast_shadows(scene) ? scene : casters;
+    gl::GlShadows shadows = shadow_maps(scene, seen, info);
+    gl::Target target = gl::make_depth_target();
+    glUseProgram(depth);
+    PassTimer timer;
+    for (std::size_t i = 0; i < scene.lights.size(); ++i) {
+        if (shadows.first_view[i] < 0) continue;
+        bool cube = scene.lights[i].type == LightType::point;
+        for (int f = 0; f < (cube ? 6 : 1); ++f) {
             GLenum face = cube ? GLenum(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f) : GL_TEXTURE_2D;
-            render_depth_face(seen, gpu, depth, face, shadows.textures[i], shadows.views.back());
+            render_depth_face(seen, gpu, depth, face, shadows.textures[i],
+                              shadows.views[std::size_t(shadows.first_view[i] + f)]);
         }
-        result.counters["passes.shadow"] += views.size();
+        result.counters["passes.shadow"] += cube ? 6 : 1;
     }
     timer.stop("shadow", result);
     gl::release(target);

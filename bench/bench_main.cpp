@@ -28,6 +28,7 @@
 
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -120,7 +121,7 @@ void bench_render_raster(const Scene& scene, int runs) {
 #if RT_BENCH_HAVE_RASTER
     EffectPlan plan = plan_effects(scene);
     RenderResult last;
-    double ms = bench::median_ms(runs, [&] { last = render_raster(scene, plan); });
+    double ms = bench::median_ms(runs, [&] { last = render_raster(scene, plan, std::move(last)); });
     std::string passes;
     for (const PassTime& p : last.passes) passes += fmt::format("  {} {:.1f}", p.name, p.ms);
     fmt::print("  render_raster    {:>8.1f} ms   (last run: total_ms {:.1f}:{})\n", ms, last.total_ms, passes);

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace rt::bench {
@@ -36,7 +37,7 @@ RasterTime time_raster(const Scene& scene, int runs) {
     std::vector<double> main;
     t.last = render_raster(scene, plan);
     for (int i = 0; i < runs; ++i) {
-        t.last = render_raster(scene, plan);
+        t.last = render_raster(scene, plan, std::move(t.last));
         main.push_back(pass_ms(t.last, "main"));
     }
     std::sort(main.begin(), main.end());

@@ -88,7 +88,25 @@ Fragment FragmentBatch::fragment(std::size_t k) const {
     return {x[k], y[k], point(k), eye_depth[k], front_facing[k] != 0, triangle[k], &triangles[corners[k]], weights[k]};
 }
 
-Image make_output_image(int width, int height, glm::vec3 background) {
+namespace {
+
+// Whether `image` is an output image of this size (make_output_image's AOVs).
+bool is_output_image(const Image& image, int width, int height) {
+    if (image.width != width || image.height != height || image.aovs.size() != 4) return false;
+    for (const char* name : {"depth", "normal", "object_id", "uv"})
+        if (!image.aovs.count(name)) return false;
+    return true;
+}
+
+} // namespace
+
+Image make_output_image(int width, int height, glm::vec3 background, Image recycled) {
+    if (is_output_image(recycled, width, height)) {
+        std::fill(recycled.rgba.begin(), recycled.rgba.end(), glm::vec4(background, 0.0f));
+        for (auto& [name, aov] : recycled.aovs)
+            std::fill(aov.data.begin(), aov.data.end(), name == "object_id" ? -1.0f : 0.0f);
+        return recycled;
+    }
     Image image(width, height, glm::vec4(background, 0.0f));
     image.add_aov("depth", {"Z"}, 0.0f);
     image.add_aov("normal", {"X", "Y", "Z"}, 0.0f);

@@ -125,8 +125,10 @@ struct OutputChannels {
     float* uv = nullptr;        // "uv" U, V
 };
 
-// The output image: background colour with alpha 0, AOVs depth 0, normal 0, object_id -1, uv 0.
-Image make_output_image(int width, int height, glm::vec3 background);
+// The output image: background colour with alpha 0, AOVs depth 0, normal 0, object_id -1, uv 0. It reuses the
+// memory of `recycled` (a previous output image) when that has the same size and AOVs, so a pass repeated
+// into the same target writes memory that is already mapped, as a GPU's framebuffer is.
+Image make_output_image(int width, int height, glm::vec3 background, Image recycled = {});
 OutputChannels output_channels(Image& image);
 
 // The fragment of triangle `id` (corners `t`, set up as `setup`) at pixel (x, y), with the uv derivatives of

@@ -26,8 +26,8 @@ void add(PassCounts& pass, const std::vector<TileCounts>& tiles) {
 
 } // namespace
 
-VisibilityPass render_visibility(const Scene& scene, const View& view, int tile_size) {
-    VisibilityPass pass{assemble(scene, view), VisibilityBuffer({0, 0, view.width - 1, view.height - 1}), {}};
+VisibilityPass render_visibility(const Scene& scene, const View& view, int tile_size, bool triangles) {
+    VisibilityPass pass{assemble(scene, view), VisibilityBuffer({0, 0, view.width - 1, view.height - 1}, triangles), {}};
     pass.counts.assembly = pass.geometry.counts;
     TileGrid grid = make_tile_grid(view.width, view.height, tile_size);
     TileBins bins = bin_triangles(grid, pass.geometry);
@@ -40,11 +40,11 @@ VisibilityPass render_visibility(const Scene& scene, const View& view, int tile_
 }
 
 Image render_view(const Scene& scene, const View& view, const RasterParams& params,
-                  const EffectEvaluators& evaluators, PassCounts& counts) {
+                  const EffectEvaluators& evaluators, PassCounts& counts, Image target) {
     Geometry geometry = assemble(scene, view);
     TileGrid grid = make_tile_grid(view.width, view.height, params.tile_size);
     TileBins bins = bin_triangles(grid, geometry);
-    Image image = make_output_image(view.width, view.height, scene.background);
+    Image image = make_output_image(view.width, view.height, scene.background, std::move(target));
     OutputChannels out = output_channels(image);
     ShadeContext ctx{scene, geometry, view, params.interpolation, evaluators};
     // One tile's visibility and shading scratch, reused by each thread.

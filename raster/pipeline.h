@@ -29,12 +29,12 @@ struct VisibilityPass {
     PassCounts counts;
 };
 
-// Depth-only pass from `view`, tiles in parallel.
-VisibilityPass render_visibility(const Scene& scene, const View& view, int tile_size);
+// Depth-only pass from `view`, tiles in parallel; with `triangles` false the buffer keeps depth alone.
+VisibilityPass render_visibility(const Scene& scene, const View& view, int tile_size, bool triangles = true);
 
-// Colour pass from `view` with the scene's raster parameters: every covered pixel shaded once, into a new image
-// with its AOVs (fragment.h).
+// Colour pass from `view` with the scene's raster parameters: every covered pixel shaded once, into an image
+// with its AOVs (fragment.h make_output_image, reusing `target`'s memory when it fits).
 Image render_view(const Scene& scene, const View& view, const RasterParams& params,
-                  const EffectEvaluators& evaluators, PassCounts& counts);
+                  const EffectEvaluators& evaluators, PassCounts& counts, Image target = {});
 
 } // namespace rt::raster

@@ -7,6 +7,7 @@
 #include "raster/shadow_map.h"
 
 #include <chrono>
+#include <utility>
 
 namespace rt {
 
@@ -88,6 +89,10 @@ void add_shadow_map_images(const Scene& scene, const raster::ShadowMaps& maps, R
 } // namespace
 
 RenderResult render_raster(const Scene& scene, const EffectPlan& plan) {
+    return render_raster(scene, plan, RenderResult{});
+}
+
+RenderResult render_raster(const Scene& scene, const EffectPlan& plan, RenderResult previous) {
     Clock::time_point start = Clock::now();
     RenderResult result;
     // 15.2: the height fields' normal maps were baked at load time (Scene::built); their cost is the raster's.
@@ -100,7 +105,8 @@ RenderResult render_raster(const Scene& scene, const EffectPlan& plan) {
     raster::EffectEvaluators evaluators = with_reflection_maps(scene, evaluators_from(scene.camera.eye), reflections);
     raster::PassCounts counts;
     Clock::time_point main_start = Clock::now();
-    result.image = raster::render_view(scene, raster::camera_view(scene.camera), scene.raster, evaluators, counts);
+    result.image = raster::render_view(scene, raster::camera_view(scene.camera), scene.raster, evaluators,
+                                        counts, std::move(previous.image));
     result.passes.push_back({"main", ms_since(main_start)});
     result.counters["passes.main"] = 1;
     add_counters(result.counters, counts);

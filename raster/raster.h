@@ -26,4 +26,8 @@ namespace rt {
 // The output bits do not depend on the thread count.
 RenderResult render_raster(const Scene& scene, const EffectPlan& plan);
 
+// The same, rendering the main pass into the memory of `previous.image` when it fits (a repeated render, as a
+// benchmark or a sweep runs one: the pass then writes pages that are already mapped); the result is the same.
+RenderResult render_raster(const Scene& scene, const EffectPlan& plan, RenderResult previous);
+
 } // namespace rt

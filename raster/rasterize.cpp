@@ -33,17 +33,18 @@ float depth_at(const RasterTri& t, const std::int64_t (&e)[3]) {
     return float(z / double(t.area));
 }
 
-void VisibilityBuffer::reset(const PixelRect& r) {
+void VisibilityBuffer::reset(const PixelRect& r, bool triangles) {
     rect = r;
     width = r.empty() ? 0 : r.x1 - r.x0 + 1;
     std::size_t n = r.empty() ? 0 : std::size_t(width) * std::size_t(r.y1 - r.y0 + 1);
     depth.assign(n, std::numeric_limits<float>::infinity());
-    triangle.assign(n, none);
+    triangle.assign(triangles ? n : 0, none);
 }
 
 std::uint64_t rasterize_tile(const Geometry& geometry, std::span<const TriangleId> ids, const PixelRect& rect,
                              VisibilityBuffer& vis) {
     std::uint64_t fragments = 0;
+    bool triangles = !vis.triangle.empty();
     for (TriangleId id : ids) {
         RasterTri t = geometry.triangle(id);
         PixelRect r = intersect(t.bounds, rect);
@@ -54,7 +55,7 @@ std::uint64_t rasterize_tile(const Geometry& geometry, std::span<const TriangleI
             std::size_t i = vis.index(x, y);
             if (z < vis.depth[i]) {  // false for NaN: never written
                 vis.depth[i] = z;
-                vis.triangle[i] = id;
+                if (triangles) vis.triangle[i] = id;
             }
         });
     }

@@ -77,11 +77,12 @@ struct VisibilityBuffer {
     PixelRect rect;                    // the pixels held
     int width = 0;                     // rect's width
     std::vector<float> depth;          // cleared to +infinity
-    std::vector<TriangleId> triangle;  // cleared to `none`
+    std::vector<TriangleId> triangle;  // cleared to `none`; empty for a depth-only buffer
 
     VisibilityBuffer() = default;
-    explicit VisibilityBuffer(const PixelRect& r) { reset(r); }
-    void reset(const PixelRect& r);  // holds `r`, cleared (reuses the memory)
+    explicit VisibilityBuffer(const PixelRect& r, bool triangles = true) { reset(r, triangles); }
+    // Holds `r`, cleared (reuses the memory); without triangles, only depth is kept.
+    void reset(const PixelRect& r, bool triangles = true);
     std::size_t index(int x, int y) const {
         return std::size_t(y - rect.y0) * std::size_t(width) + std::size_t(x - rect.x0);
     }

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace rt::raster {
 
@@ -97,9 +98,9 @@ float linear_depth(const ShadowView& v, float z_ndc) {
 
 void render_face(const Scene& scene, const Light& light, ShadowView& face, int tile_size) {
     View view{face.view_projection, face.size, face.size, light.position};
-    VisibilityPass pass = render_visibility(scene, view, tile_size);
-    face.depth.resize(pass.visibility.depth.size());
-    for (std::size_t i = 0; i < face.depth.size(); ++i) face.depth[i] = linear_depth(face, pass.visibility.depth[i]);
+    VisibilityPass pass = render_visibility(scene, view, tile_size, false);
+    face.depth = std::move(pass.visibility.depth);  // z_ndc, made linear in place
+    for (float& d : face.depth) d = linear_depth(face, d);
 }
 
 // The face of a point light's cube that sees direction d (its major axis), as GL selects cube faces.

@@ -30,6 +30,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -161,7 +162,7 @@ json bench_render_truth(const Scene& scene, int runs) {
 json bench_render_raster(const Scene& scene, int runs) {
     EffectPlan plan = plan_effects(scene);
     RenderResult last;
-    double ms = bench::median_ms(runs, [&] { last = render_raster(scene, plan); });
+    double ms = bench::median_ms(runs, [&] { last = render_raster(scene, plan, std::move(last)); });
     std::string passes;
     for (const PassTime& p : last.passes) passes += fmt::format("  {} {:.1f}", p.name, p.ms);
     fmt::print("  render_raster    {:>8.1f} ms   (last run: total_ms {:.1f}:{})\n", ms, last.total_ms, passes);

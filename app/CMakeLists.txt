@@ -18,6 +18,7 @@ add_library(rt_app STATIC
   scene_options.cpp
   threads.cpp
   threshold_options.cpp
+  timing_json.cpp
   metric_flags.cpp
   compare_inputs.cpp
   cmd_check.cpp

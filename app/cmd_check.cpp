@@ -1,8 +1,9 @@
-// `rastertruth check SUITE.json [--junit FILE] [-o DIR] [--set k=v]...`: runs every case of a CI suite
-// (app/suite_load.h), prints a table, writes a JUnit XML file and, with -o, each case's report and a summary
+// `rastertruth check SUITE.json [--junit FILE] [-o DIR] [--set k=v]... [--repeat N]`: runs every case of a CI
+// suite (app/suite_load.h), prints a table, writes a JUnit XML file and, with -o, each case's report and a summary
 // (DIR/<case>/report.{json,html}, DIR/summary.json, DIR/summary.html). --set applies to every case after its
-// own overrides (to try a change against the suite). Exit code: the worst case's (0, 1, 2; 4 for a case that
-// could not run).
+// own overrides (to try a change against the suite). Each renderer warms up once and is timed N times per case;
+// the table's seconds are the medians (raster's plus truth's), JUnit's the case's whole wall-clock time.
+// Exit code: the worst case's (0, 1, 2; 4 for a case that could not run).
 #include "app/commands.h"
 #include "app/comparison.h"
 #include "app/exit_codes.h"
@@ -16,11 +17,11 @@
 #include "core/error.h"
 #include "core/image_io.h"
 #include "core/scene_load.h"
+#include "core/timing.h"
 
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <chrono>
 #include <filesystem>
 
 namespace fs = std::filesystem;
@@ -35,11 +36,13 @@ struct CheckOptions {
     std::string out_dir;
     std::vector<std::string> sets;
     int threads = 0;
+    int repeat = default_repeat;
 };
 
 struct CaseOutcome {
-    JUnitCase junit;
+    JUnitCase junit;  // seconds: the case's wall-clock time, repeats, comparison and files included
     nlohmann::json metrics = nlohmann::json::object();  // metrics.all of the case, {} when it could not run
+    double median_seconds = 0.0;  // median render time, raster's plus truth's; 0 when it could not run
 };
 
 std::string threshold_lines(const Verdict& v) {
@@ -59,11 +62,12 @@ Scene case_scene(const SuiteCase& c, const std::vector<std::string>& extra) {
 }
 
 CaseOutcome run_case(const SuiteCase& c, const CheckOptions& o, int threads) {
-    const auto start = std::chrono::steady_clock::now();
+    const Clock::time_point start = Clock::now();
     CaseOutcome out{{c.name, 0.0, 0, ""}};
     try {
         Scene scene = case_scene(c, o.sets);
-        Comparison cmp = run_comparison(scene);
+        Comparison cmp = run_comparison(scene, {}, {}, o.repeat);
+        out.median_seconds = (cmp.raster_timing.total.median + cmp.truth_timing.total.median) / 1000.0;
         nlohmann::json report = report_json(scene, cmp, RunInfo{c.sets, threads});
         const Verdict v = evaluate_thresholds(c.thresholds, report["metrics"]);
         report["check"] = to_json(v);
@@ -75,7 +79,7 @@ CaseOutcome run_case(const SuiteCase& c, const CheckOptions& o, int threads) {
         out.junit.exit_code = exit_code::input_error;
         out.junit.details = e.what();
     }
-    out.junit.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    out.junit.seconds = ms_since(start) / 1000.0;
     return out;
 }
 
@@ -96,7 +100,7 @@ std::size_t name_width(const Suite& suite) {
 
 void print_row(const CaseOutcome& c, std::size_t width) {
     fmt::print("{:<{}} {:<6} {:>8} {:>9} {:>8} {:>8.2f}\n", c.junit.name, width, verdict_label(c.junit.exit_code),
-               cell(c.metrics, "ssim"), cell(c.metrics, "flip_mean"), cell(c.metrics, "rmse"), c.junit.seconds);
+               cell(c.metrics, "ssim"), cell(c.metrics, "flip_mean"), cell(c.metrics, "rmse"), c.median_seconds);
     if (c.junit.exit_code != 0) fmt::print("{}", c.junit.details);
 }
 
@@ -104,7 +108,8 @@ nlohmann::json summary_json(const Suite& s, const std::vector<CaseOutcome>& case
     nlohmann::json list = nlohmann::json::array();
     for (const CaseOutcome& c : cases)
         list.push_back({{"name", c.junit.name}, {"verdict", verdict_label(c.junit.exit_code)},
-                        {"exit_code", c.junit.exit_code}, {"seconds", c.junit.seconds}, {"metrics", c.metrics},
+                        {"exit_code", c.junit.exit_code}, {"seconds", c.junit.seconds},
+                        {"median_seconds", c.median_seconds}, {"metrics", c.metrics},
                         {"details", c.junit.details}});
     return {{"suite", s.name}, {"suite_file", s.path}, {"exit_code", worst}, {"cases", list}};
 }
@@ -169,6 +174,7 @@ void add_check_command(CLI::App& app, int& exit_code) {
         ->expected(1)
         ->take_all();
     cmd->add_option("--threads", options->threads, "Worker threads (0: all cores)")->capture_default_str();
+    add_repeat_option(*cmd, options->repeat);
     cmd->callback([options, &exit_code] { exit_code = check(*options); });
 }
 

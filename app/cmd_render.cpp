@@ -1,12 +1,14 @@
-// `rastertruth render SCENE --renderer raster|truth -o FILE`: one renderer's image, .exr (linear, with AOVs)
-// or .png (sRGB).
+// `rastertruth render SCENE --renderer raster|truth -o FILE [--repeat N]`: one renderer's image, .exr (linear,
+// with AOVs) or .png (sRGB), from the warm-up run of N + 1 (core/timing.h repeat_render); prints the spread.
 #include "app/commands.h"
 #include "app/exit_codes.h"
 #include "app/progress.h"
 #include "app/scene_options.h"
 #include "app/threads.h"
+#include "app/timing_json.h"
 #include "core/effect_plan.h"
 #include "core/image_io.h"
+#include "core/timing.h"
 #include "raster/raster.h"
 #include "raytrace/raytrace.h"
 
@@ -20,21 +22,23 @@ struct RenderOptions {
     SceneOptions scene;
     std::string renderer = "raster";
     std::string out_file;
+    int repeat = default_repeat;
 };
 
 int render(const RenderOptions& o) {
     ThreadLimit limit(o.scene.threads);
     Scene scene = load_scene_from_options(o.scene);
     EffectPlan plan = plan_effects(scene);
-    RenderResult result;
+    TimedRender timed;
     {
         ProgressLine progress;
-        progress.stage(o.renderer);
-        result = o.renderer == "truth" ? render_truth(scene, plan) : render_raster(scene, plan);
+        auto render_once = [&] { return o.renderer == "truth" ? render_truth(scene, plan) : render_raster(scene, plan); };
+        timed = repeat_render(render_once, o.repeat,
+                              [&](int run, int runs) { progress.stage(fmt::format("{} {}/{}", o.renderer, run + 1, runs)); });
     }
-    write_image(o.out_file, result.image);
-    fmt::print("{}: {} ({} x {}) in {:.1f} ms\n", o.renderer, o.out_file, scene.camera.width, scene.camera.height,
-               result.total_ms);
+    write_image(o.out_file, timed.result.image);
+    fmt::print("{}: {} ({} x {}) in {}\n", o.renderer, o.out_file, scene.camera.width, scene.camera.height,
+               spread_text(timed.timing.total));
     return exit_code::pass;
 }
 
@@ -49,6 +53,7 @@ void add_render_command(CLI::App& app, int& exit_code) {
         ->capture_default_str();
     cmd->add_option("-o,--out", options->out_file, "Output image (.exr or .png)")->required();
     add_scene_options(*cmd, options->scene);
+    add_repeat_option(*cmd, options->repeat);
     cmd->callback([options, &exit_code] { exit_code = render(*options); });
 }
 

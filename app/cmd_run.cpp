@@ -1,5 +1,5 @@
-// `rastertruth run [SCENE] [-o DIR] [--set k=v]... [--fail M=V]... [--warn M=V]...`: load, plan, render both,
-// compare, report. Exit 0, or idiff's 1 (a warn threshold exceeded) / 2 (a fail threshold, or NaN / Inf pixels).
+// `rastertruth run [SCENE] [-o DIR] [--set k=v]... [--fail M=V]... [--warn M=V]... [--repeat N]`: load, plan,
+// render both (each warmed up once, then timed N times), compare, report. Exit 0, or idiff's 1 (a warn threshold exceeded) / 2 (a fail threshold, or NaN / Inf pixels).
 #include "app/commands.h"
 #include "app/comparison.h"
 #include "app/exit_codes.h"
@@ -11,6 +11,7 @@
 #include "app/scene_options.h"
 #include "app/threads.h"
 #include "app/threshold_options.h"
+#include "app/timing_json.h"
 
 #include <fmt/format.h>
 
@@ -25,6 +26,7 @@ struct RunOptions {
     std::string out_dir;  // default: out/<scene name>
     MetricFlags metrics;
     ThresholdOptions thresholds;
+    int repeat = default_repeat;
 };
 
 void print_plan(const EffectPlan& plan) {
@@ -34,7 +36,7 @@ void print_plan(const EffectPlan& plan) {
 
 void print_summary(const Comparison& c, const nlohmann::json& all, const std::string& html) {
     const Metrics& m = c.metrics;
-    fmt::print("raster: {:.1f} ms   truth: {:.1f} ms\n", c.raster.total_ms, c.truth.total_ms);
+    fmt::print("raster: {}\ntruth: {}\n", spread_text(c.raster_timing.total), spread_text(c.truth_timing.total));
     fmt::print("error (truth vs raster, RGB): mae {:.6g}  rmse {:.6g}  psnr {:.2f} dB  max {:.4g} at ({}, {})  "
                "over {:g}: {:.2f}%\n",
                m.mae, m.rmse, m.psnr, m.max, m.max_x, m.max_y, m.threshold, m.percent_over);
@@ -55,7 +57,8 @@ int run(const RunOptions& o) {
     Comparison c;
     {
         ProgressLine progress;
-        c = run_comparison(scene, [&](const std::string& stage) { progress.stage(stage); }, metric_options(o.metrics));
+        c = run_comparison(scene, [&](const std::string& stage) { progress.stage(stage); }, metric_options(o.metrics),
+                           o.repeat);
     }
     print_plan(c.plan);
     nlohmann::json report = report_json(scene, c, RunInfo{o.scene.sets, limit.threads()});
@@ -78,6 +81,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
     add_scene_options(*cmd, options->scene);
     add_metric_flags(*cmd, options->metrics);
     add_threshold_options(*cmd, options->thresholds);
+    add_repeat_option(*cmd, options->repeat);
     cmd->callback([options, &exit_code] { exit_code = run(*options); });
 }
 

@@ -29,4 +29,7 @@ struct SceneOptions {
 // Adds --set and --threads to a subcommand.
 void add_scene_options(CLI::App& cmd, SceneOptions& options);
 
+// Adds --repeat N (N >= 1): timed runs of each renderer after one warm-up (core/timing.h repeat_render).
+void add_repeat_option(CLI::App& cmd, int& repeat);
+
 } // namespace rt

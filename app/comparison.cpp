@@ -7,6 +7,8 @@
 #include "raster/raster.h"
 #include "raytrace/raytrace.h"
 
+#include <fmt/format.h>
+
 #include <utility>
 
 namespace rt {
@@ -15,6 +17,18 @@ namespace {
 
 void announce(const StageCallback& on_stage, const char* stage) {
     if (on_stage) on_stage(stage);
+}
+
+// `render` warmed up and repeated, each run announced as "<stage> <run>/<runs>"; with repeat 0, run once.
+TimedRender timed_stage(const StageCallback& on_stage, const char* stage, int repeat,
+                        const std::function<RenderResult()>& render) {
+    if (repeat == 0) {
+        announce(on_stage, stage);
+        return {render(), {}};
+    }
+    return repeat_render(render, repeat, [&](int run, int runs) {
+        if (on_stage) on_stage(fmt::format("{} {}/{}", stage, run + 1, runs));
+    });
 }
 
 // SSIM, FLIP and shift-tolerant maps and their images (truth as reference).
@@ -70,14 +84,15 @@ Comparison compare_renders(const Scene& scene, const EffectPlan& plan, RenderRes
     return c;
 }
 
-Comparison run_comparison(const Scene& scene, const StageCallback& on_stage, MetricOptions options) {
+Comparison run_comparison(const Scene& scene, const StageCallback& on_stage, MetricOptions options, int repeat) {
     EffectPlan plan = plan_effects(scene);
-    announce(on_stage, "raster");
-    RenderResult raster = render_raster(scene, plan);
-    announce(on_stage, "truth");
-    RenderResult truth = render_truth(scene, plan);
+    TimedRender raster = timed_stage(on_stage, "raster", repeat, [&] { return render_raster(scene, plan); });
+    TimedRender truth = timed_stage(on_stage, "truth", repeat, [&] { return render_truth(scene, plan); });
     announce(on_stage, "compare");
-    return compare_renders(scene, plan, std::move(raster), std::move(truth), std::move(options));
+    Comparison c = compare_renders(scene, plan, std::move(raster.result), std::move(truth.result), std::move(options));
+    c.raster_timing = std::move(raster.timing);
+    c.truth_timing = std::move(truth.timing);
+    return c;
 }
 
 } // namespace rt

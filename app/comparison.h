@@ -6,6 +6,7 @@
 #include "compare/pair_metrics.h"
 #include "core/effect_plan.h"
 #include "core/scene.h"
+#include "core/timing.h"
 
 #include <functional>
 #include <map>
@@ -16,8 +17,10 @@ namespace rt {
 
 struct Comparison {
     EffectPlan plan;
-    RenderResult raster;  // the approximation
-    RenderResult truth;   // the reference
+    RenderResult raster;  // the approximation (times: medians of the timed runs, core/timing.h repeat_render)
+    RenderResult truth;   // the reference (likewise)
+    RenderTiming raster_timing;  // every run's times; repeat 0 when the renders were not repeated here
+    RenderTiming truth_timing;
     Metrics metrics;      // truth as reference, raster as test, over all pixels
     std::map<std::string, Metrics> mask_metrics;  // the same over each per-effect mask the truth wrote
     Image error;          // per-pixel |truth - raster|, RGB
@@ -37,11 +40,16 @@ const std::vector<std::string>& mask_names();
 // Metrics over every mask AOV of `truth` whose name is in mask_names().
 std::map<std::string, Metrics> metrics_per_mask(const Image& truth, const Image& raster, float threshold);
 
-// Called before each stage with its name ("raster", "truth", "compare"), e.g. to show progress.
+// Called before each stage with its name ("raster 1/4" ... "raster 4/4", "truth 1/4" ..., "compare": each
+// renderer's warm-up and timed runs), e.g. to show progress.
 using StageCallback = std::function<void(const std::string& stage)>;
 
-// `options.threshold` is replaced by scene.compare.threshold; the rest (metrics, ppd, shift radius) is used as given.
-Comparison run_comparison(const Scene& scene, const StageCallback& on_stage = {}, MetricOptions options = {});
+// With repeat >= 1 each renderer runs once to warm up and then `repeat` timed times (core/timing.h
+// repeat_render); the images are the warm-up run's (renders are deterministic). With repeat 0 (for callers that
+// want only the images) each runs once and raster_timing / truth_timing stay empty. `options.threshold` is
+// replaced by scene.compare.threshold; the rest (metrics, ppd, shift radius) is used as given.
+Comparison run_comparison(const Scene& scene, const StageCallback& on_stage = {}, MetricOptions options = {},
+                          int repeat = 0);
 
 // {"all": pair metrics, "masks": {name: pair metrics over the mask}} (pair_metrics_json), every mask of
 // metrics_per_mask. SSIM and FLIP are computed on the clamped, sRGB-encoded images.

@@ -72,7 +72,8 @@ const std::map<std::string, std::string>& effect_explanations() {
          "blocky or blurred edges from the map's finite resolution and from filtering, shadow acne (false "
          "self-shadowing) where the tolerance is too small, and light leaking at contact points "
          "(peter-panning) where it is too large. The shadow pass time sits beside the truth's "
-         "<code>shadow_rays</code> time in the pass table: the cost of each answer."},
+         "<code>shadow_rays</code> time in the pass table (an estimate: a share of the primary pass's thread "
+         "time): the cost of each answer."},
         {"reflection",
          "<b>Reflection mapping (section 15.5.1).</b> For each mirror the rasterizer first renders the scene "
          "without the mirror into a cube map: six square 90-degree views from one probe point, the centre of the "
@@ -88,8 +89,8 @@ const std::map<std::string, std::string>& effect_explanations() {
          "the direction from the probe to that point: exact for surfaces lying on the box, still wrong for "
          "objects inside it such as the cube, and slightly wrong for an environment at infinity seen through the "
          "box's sides. A mirror with nothing else in the scene looks the environment up directly (15.3) and "
-         "costs no passes. The reflection pass time sits beside the truth's reflection rays: the cost of each "
-         "answer."},
+         "costs no passes. The reflection pass time sits beside the truth's reflection rays (an estimate: a share "
+         "of the primary pass's thread time): the cost of each answer."},
     };
     return text;
 }
@@ -120,13 +121,43 @@ std::string metrics_table(const nlohmann::json& m) {
     return "<table class=\"kv\">\n" + rows + "</table>\n";
 }
 
+// The spread cells of one time (time_stats, docs/report.md); blank cells when the report has none.
+std::string spread_cells(const nlohmann::json* stats) {
+    if (!stats) return "<td></td><td></td><td></td><td></td><td></td>";
+    const nlohmann::json& s = *stats;
+    std::string note = s.contains("note") ? html_escape(s["note"].get<std::string>()) : "";
+    if (s.value("estimate", false)) note = "<strong>estimate</strong>: " + note.substr(note.find(':') + 1);
+    return fmt::format("<td>{:.2f} .. {:.2f}</td><td>{:.2f} .. {:.2f}</td><td>{:.2f}</td><td>{}</td><td>{}</td>",
+                       s["q1"].get<double>(), s["q3"].get<double>(), s["min"].get<double>(), s["max"].get<double>(),
+                       s["cold"].get<double>(), s["samples"].size(), note);
+}
+
+const nlohmann::json* stats_of(const nlohmann::json& r, const std::string& pass) {
+    if (!r.contains("time_stats")) return nullptr;
+    const nlohmann::json& t = r["time_stats"];
+    if (pass.empty()) return &t["total"];
+    return t["passes"].contains(pass) ? &t["passes"][pass] : nullptr;
+}
+
 std::string timing_rows(const std::string& renderer, const nlohmann::json& r) {
     std::string rows;
     for (const auto& [pass, ms] : r["time_ms"]["passes"].items())
-        rows += fmt::format("<tr><td>{}</td><td>{}</td><td>{:.2f}</td></tr>\n", renderer, html_escape(pass), ms.get<double>());
-    rows += fmt::format("<tr class=\"total\"><td>{}</td><td>total</td><td>{:.2f}</td></tr>\n", renderer,
-                        r["time_ms"]["total"].get<double>());
+        rows += fmt::format("<tr><td>{}</td><td>{}</td><td>{:.2f}</td>{}</tr>\n", renderer, html_escape(pass),
+                            ms.get<double>(), spread_cells(stats_of(r, pass)));
+    rows += fmt::format("<tr class=\"total\"><td>{}</td><td>total</td><td>{:.2f}</td>{}</tr>\n", renderer,
+                        r["time_ms"]["total"].get<double>(), spread_cells(stats_of(r, "")));
     return rows;
+}
+
+// The timing table's caption: how many runs, and what the columns are.
+std::string timing_caption(const nlohmann::json& renderers) {
+    const nlohmann::json& r = renderers["raster"];
+    if (!r.contains("time_stats")) return "<p>One run per renderer.</p>\n";
+    return fmt::format("<p>Each renderer ran once to warm up (<em>cold</em>), then {} timed times: <em>median</em>, "
+                       "<em>q1 .. q3</em> (quartiles, {}) and <em>min .. max</em> are over the timed runs. Rows "
+                       "marked <strong>estimate</strong> are shares of another pass's thread time, not measured "
+                       "intervals.</p>\n",
+                       r["time_stats"]["repeat"].get<int>(), html_escape(r["time_stats"]["quantiles"].get<std::string>()));
 }
 
 std::string counter_rows(const std::string& renderer, const nlohmann::json& r) {
@@ -260,7 +291,9 @@ std::string report_html(const nlohmann::json& report, const ReportImages& images
     html += "<h2>Metrics (all pixels, R, G, B)</h2>\n" + metrics_table(report["metrics"]["all"]);
     html += "<h2>Metrics per effect mask</h2>\n" + mask_table(report["metrics"]);
     if (report.contains("check")) html += "<h2>Thresholds</h2>\n<pre>" + html_escape(report["check"].dump(2)) + "</pre>\n";
-    html += "<h2>Timings (ms)</h2>\n<table><tr><th>renderer</th><th>pass</th><th>ms</th></tr>\n" +
+    html += "<h2>Timings (ms)</h2>\n" + timing_caption(report["renderers"]) +
+            "<table><tr><th>renderer</th><th>pass</th><th>median</th><th>q1 .. q3</th><th>min .. max</th><th>cold</th>"
+            "<th>runs</th><th>note</th></tr>\n" +
             timing_rows("raster", report["renderers"]["raster"]) + timing_rows("truth", report["renderers"]["truth"]) +
             "</table>\n";
     html += "<h2>Counters</h2>\n<table><tr><th>renderer</th><th>counter</th><th>value</th></tr>\n" +

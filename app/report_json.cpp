@@ -1,6 +1,7 @@
 #include "app/report_json.h"
 
 #include "app/build_info.h"
+#include "app/timing_json.h"
 
 namespace rt {
 
@@ -10,8 +11,10 @@ nlohmann::json timing_json(const RenderResult& r) {
     return {{"total", r.total_ms}, {"passes", passes}};
 }
 
-nlohmann::json renderer_json(const RenderResult& r) {
-    return {{"time_ms", timing_json(r)}, {"counters", r.counters}};
+nlohmann::json renderer_json(const RenderResult& r, const RenderTiming& t) {
+    nlohmann::json j = {{"time_ms", timing_json(r)}, {"counters", r.counters}};
+    if (t.repeat > 0) j["time_stats"] = render_timing_json(t);
+    return j;
 }
 
 nlohmann::json reproducibility_json(int threads) {
@@ -40,7 +43,7 @@ nlohmann::json report_json(const Scene& scene, const Comparison& c, const RunInf
         {"height", scene.camera.height},
         {"triangles", triangle_count(scene)},
         {"effects", c.plan.names()},
-        {"renderers", {{"raster", renderer_json(c.raster)}, {"truth", renderer_json(c.truth)}}},
+        {"renderers", {{"raster", renderer_json(c.raster, c.raster_timing)}, {"truth", renderer_json(c.truth, c.truth_timing)}}},
         {"metrics", metrics_json(c)},
         {"heatmap", {{"map", c.heatmap_map},
                      {"min", 0.0},

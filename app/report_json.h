@@ -17,11 +17,12 @@ struct RunInfo {
     int threads = 0;                     // worker threads used by both renderers
 };
 
-// {"total": ms, "passes": {name: ms}}: wall-clock milliseconds.
+// {"total": ms, "passes": {name: ms}}: wall-clock milliseconds (after repeat_render: the medians).
 nlohmann::json timing_json(const RenderResult& r);
 
-// {"time_ms": ..., "counters": {...}}
-nlohmann::json renderer_json(const RenderResult& r);
+// {"time_ms": ..., "time_stats": render_timing_json(t) (app/timing_json.h), "counters": {...}}; time_stats is
+// left out when `t` holds no repeated runs (repeat 0).
+nlohmann::json renderer_json(const RenderResult& r, const RenderTiming& t);
 
 // {"reference": "truth", "all": metrics, "masks": {name: metrics}, "encoding": {...}, "flip_ppd": ppd}
 nlohmann::json metrics_json(const Comparison& c);

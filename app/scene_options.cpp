@@ -13,6 +13,13 @@ void add_scene_options(CLI::App& cmd, SceneOptions& options) {
         ->capture_default_str();
 }
 
+void add_repeat_option(CLI::App& cmd, int& repeat) {
+    cmd.add_option("--repeat", repeat, "Timed runs of each renderer after one warm-up; reports keep every time, "
+                                       "the median and the quartiles (docs/report.md)")
+        ->check(CLI::Range(1, 1000))
+        ->capture_default_str();
+}
+
 Scene load_scene_from_options(const SceneOptions& options) {
     std::vector<Override> overrides;
     for (const std::string& s : options.sets) overrides.push_back(parse_override(s));

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace fs = std::filesystem;
@@ -111,7 +112,7 @@ TEST_CASE("check: pass and warning and failure cases give the table and JUnit fi
   {"name": "fails", "scene": "fig15_1_basic_texturing", )" << size << R"(, "fail": {"ssim": 1.01}}
 ]})";
     auto r = run_rastertruth("check " + (dir / "suite.json").string() + " --junit " + (dir / "junit.xml").string() +
-                                 " -o " + (dir / "out").string(),
+                                 " -o " + (dir / "out").string() + " --repeat 2",
                              dir);
     INFO(r.out << r.err);
     CHECK(r.exit_code == 2);
@@ -127,6 +128,17 @@ TEST_CASE("check: pass and warning and failure cases give the table and JUnit fi
     const auto summary = nlohmann::json::parse(slurp(dir / "out" / "summary.json"));
     CHECK(summary["cases"][1]["verdict"] == "WARN");
     CHECK(summary["exit_code"] == 2);
+    // The table's seconds are the median render times of the repeated runs, each case's report has them all.
+    const auto report = nlohmann::json::parse(slurp(dir / "out" / "passes" / "report.json"));
+    const auto& raster = report["renderers"]["raster"]["time_stats"]["total"];
+    const auto& truth = report["renderers"]["truth"]["time_stats"]["total"];
+    CHECK(raster["samples"].size() == 2);
+    CHECK(truth["samples"].size() == 2);
+    CHECK(summary["cases"][0]["median_seconds"].get<double>() ==
+          Approx((raster["median"].get<double>() + truth["median"].get<double>()) / 1000.0));
+    char seconds[32];
+    std::snprintf(seconds, sizeof seconds, "%.2f\n", summary["cases"][0]["median_seconds"].get<double>());
+    CHECK(r.out.find(seconds) != std::string::npos);
 }
 
 TEST_CASE("check: a bad suite exits 4 naming the key", "[app][check]") {
@@ -141,10 +153,10 @@ TEST_CASE("check: a bad suite exits 4 naming the key", "[app][check]") {
 TEST_CASE("the shipped CI suite passes today and catches affine interpolation", "[app][check]") {
     const fs::path dir = temp_dir("ci-suite");
     const std::string suite = std::string(RT_SOURCE_DIR) + "/scenes/ci/suite.json";
-    auto ok = run_rastertruth("check " + suite, dir);
+    auto ok = run_rastertruth("check " + suite + " --repeat 1", dir);
     INFO(ok.out << ok.err);
     CHECK(ok.exit_code == 0);
-    auto bad = run_rastertruth("check " + suite + " --set raster.interpolation=affine", dir);
+    auto bad = run_rastertruth("check " + suite + " --repeat 1 --set raster.interpolation=affine", dir);
     INFO(bad.out);
     CHECK(bad.exit_code == 2);
 }

@@ -30,7 +30,7 @@ TEST_CASE("report.html renders its images without script errors in headless Chro
         return;
     }
     const fs::path dir = temp_dir("chromium");
-    auto run = run_rastertruth("run fig15_1_basic_texturing -o " + (dir / "out").string() + " --set camera.width=64 --set camera.height=48", dir);
+    auto run = run_rastertruth("run fig15_1_basic_texturing -o " + (dir / "out").string() + " --set camera.width=64 --set camera.height=48 --repeat 1", dir);
     REQUIRE(run.exit_code == 0);
     const fs::path html = dir / "out" / "report.html";
     const std::string shot = "--screenshot=" + (dir / "shot.png").string();

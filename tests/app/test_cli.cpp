@@ -29,11 +29,36 @@ std::string scene_json(const std::string& extra = "") {
   "lights": [{"type": "point", "position": [2, 3, 4], "intensity": 20}])" + extra + "\n}\n";
 }
 
+// Every time of a renderer in report.json: the medians in time_ms and, per pass and in total, the seven fields
+// of time_stats with `repeat` samples, ordered min <= q1 <= median <= q3 <= max.
+void check_time_stats(const nlohmann::json& renderer, int repeat) {
+    const auto& medians = renderer["time_ms"];
+    const auto& stats = renderer["time_stats"];
+    CHECK(stats["repeat"] == repeat);
+    CHECK(stats["quantiles"].get<std::string>().find("type 7") != std::string::npos);
+    std::vector<std::pair<nlohmann::json, nlohmann::json>> times = {{medians["total"], stats["total"]}};
+    REQUIRE(stats["passes"].size() == medians["passes"].size());
+    for (const auto& [pass, ms] : medians["passes"].items()) times.emplace_back(ms, stats["passes"][pass]);
+    for (const auto& [median, s] : times) {
+        INFO(s.dump());
+        for (const char* key : {"median", "min", "max", "q1", "q3", "samples", "cold"}) REQUIRE(s.contains(key));
+        CHECK(s["samples"].size() == std::size_t(repeat));
+        CHECK(s["median"] == median);
+        CHECK(s["min"].get<double>() <= s["q1"].get<double>());
+        CHECK(s["q1"].get<double>() <= s["median"].get<double>());
+        CHECK(s["median"].get<double>() <= s["q3"].get<double>());
+        CHECK(s["q3"].get<double>() <= s["max"].get<double>());
+        CHECK(s["cold"].get<double>() >= 0.0);
+    }
+}
+
 } // namespace
 
 TEST_CASE("run writes every file and the documented keys", "[app][e2e]") {
     fs::path dir = temp_dir("run-default");
-    auto r = run_rastertruth(std::string("run fig15_1_basic_texturing -o ") + (dir / "out").string() + " " + small, dir);
+    auto r = run_rastertruth(std::string("run fig15_1_basic_texturing -o ") + (dir / "out").string() + " " + small +
+                                 " --repeat 2",
+                             dir);
     INFO(r.out << r.err);
     REQUIRE(r.exit_code == 0);
     for (const char* f : {"raster.exr", "truth.exr", "raster.png", "truth.png", "error.png", "report.json", "report.html"})
@@ -49,7 +74,9 @@ TEST_CASE("run writes every file and the documented keys", "[app][e2e]") {
         const auto& t = report["renderers"][renderer]["time_ms"];
         CHECK(t["total"].get<double>() > 0.0);
         CHECK_FALSE(t["passes"].empty());
+        check_time_stats(report["renderers"][renderer], 2);
     }
+    CHECK(r.out.find("2 runs") != std::string::npos);
     CHECK(report["renderers"]["raster"]["counters"]["passes.main"] == 1);
     CHECK(report["renderers"]["truth"]["counters"]["rays.primary"] == 48 * 40);
     CHECK(report["metrics"]["masks"].is_object());
@@ -68,15 +95,25 @@ TEST_CASE("run writes every file and the documented keys", "[app][e2e]") {
     CHECK(truth.width == 48);
 }
 
+TEST_CASE("--repeat below 1 exits with a message naming it, before anything is written", "[app][e2e][timing]") {
+    fs::path dir = temp_dir("run-repeat");
+    auto bad = run_rastertruth("run --repeat 0 -o " + (dir / "bad").string(), dir);
+    CHECK(bad.exit_code != 0);
+    CHECK(bad.err.find("--repeat") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "bad"));
+}
+
 TEST_CASE("render writes one renderer's image", "[app][e2e]") {
     fs::path dir = temp_dir("render");
     for (const char* renderer : {"raster", "truth"}) {
         fs::path file = dir / (std::string(renderer) + ".png");
         auto r = run_rastertruth(std::string("render fig15_1_basic_texturing --renderer ") + renderer + " -o " +
-                                     file.string() + " " + small,
+                                     file.string() + " " + small + " --repeat 2",
                                  dir);
         INFO(r.err);
         REQUIRE(r.exit_code == 0);
+        CHECK(r.out.find("median") != std::string::npos);
+        CHECK(r.out.find("2 runs") != std::string::npos);
         rt::Image img = rt::read_image(file.string());
         CHECK(img.width == 48);
         CHECK(img.height == 40);

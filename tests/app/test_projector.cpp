@@ -329,7 +329,7 @@ TEST_CASE("projector: fig15_4 runs end to end with per_vertex and a bad divide m
     const fs::path dir = temp_dir("projector");
     const std::string small = " --set camera.width=32 --set camera.height=32";
     CommandResult r = run_rastertruth("run fig15_4_projector -o " + (dir / "out").string() + small +
-                                          " --set projectors.0.divide=per_vertex", dir);
+                                          " --set projectors.0.divide=per_vertex --repeat 1", dir);
     INFO(r.out << r.err);
     REQUIRE(r.exit_code == 0);
     nlohmann::json report = nlohmann::json::parse(slurp(dir / "out" / "report.json"));

@@ -90,7 +90,7 @@ TEST_CASE("reflection: the default scene is fig15_8 and writes its reflection ma
           "[reflection][app][e2e]") {
     fs::path dir = temp_dir("reflection-e2e");
     CommandResult r = run_rastertruth("run -o " + (dir / "out").string() +
-                                          " --set camera.width=64 --set camera.height=64 --set reflection.cube_size=32",
+                                          " --set camera.width=64 --set camera.height=64 --set reflection.cube_size=32 --repeat 1",
                                       dir);
     INFO(r.out << r.err);
     REQUIRE(r.exit_code == 0);

@@ -1,5 +1,6 @@
 // report.html: self-contained and escaped.
 #include "app/report_html.h"
+#include "app/timing_json.h"
 
 #include <catch2/catch.hpp>
 
@@ -30,4 +31,32 @@ TEST_CASE("report.html embeds its images and escapes scene strings", "[app][repo
     CHECK(html.find("section 15.1") != std::string::npos);
     CHECK(html.find("primary_rays") != std::string::npos);
     CHECK(html.find("&infin;") != std::string::npos);  // an infinite PSNR shows as infinity
+    CHECK(html.find("One run per renderer") != std::string::npos);  // no time_stats: no spread columns filled
+}
+
+TEST_CASE("report.html shows each time's spread and labels estimates", "[app][report]") {
+    rt::RenderTiming truth{2, rt::summarize(std::vector<double>{2.0, 4.0}, 9.0),
+                           {{"primary_rays", rt::summarize(std::vector<double>{1.5, 2.5}, 7.0)},
+                            {"shadow_rays", rt::summarize(std::vector<double>{0.5, 1.5}, 2.0)}}};
+    nlohmann::json t = rt::render_timing_json(truth);
+    CHECK(t["passes"]["shadow_rays"]["estimate"] == true);
+    CHECK_FALSE(t["passes"]["primary_rays"].contains("estimate"));
+    nlohmann::json report = {
+        {"scene", "s"}, {"width", 4}, {"height", 2}, {"triangles", 12}, {"effects", {"shadow"}},
+        {"metrics", {{"all", {{"mae", 0.5}}}}},
+        {"heatmap", {{"map", "inferno"}, {"max", 0.1}, {"quantity", "q"}}},
+        {"renderers",
+         {{"raster", {{"time_ms", {{"total", 1.0}, {"passes", {{"main", 1.0}}}}}, {"counters", nlohmann::json::object()},
+                      {"time_stats", rt::render_timing_json({2, rt::summarize(std::vector<double>{1.0, 1.0}, 3.0),
+                                                             {{"main", rt::summarize(std::vector<double>{1.0, 1.0}, 3.0)}}})}}},
+          {"truth", {{"time_ms", rt::median_times_json(truth)}, {"counters", nlohmann::json::object()}, {"time_stats", t}}}}},
+        {"reproducibility", {{"commit", "abc"}}},
+        {"parameters", nlohmann::json::object()},
+    };
+    std::string html = rt::report_html(report, {"PNG1", "PNG2", "PNG3", "PNG4", "", ""});
+    CHECK(html.find("then 2 timed times") != std::string::npos);
+    CHECK(html.find("<td>truth</td><td>total</td><td>3.00</td><td>2.50 .. 3.50</td><td>2.00 .. 4.00</td><td>9.00</td><td>2</td>") !=
+          std::string::npos);
+    CHECK(html.find("<td>shadow_rays</td><td>1.00</td><td>0.75 .. 1.25</td><td>0.50 .. 1.50</td><td>2.00</td><td>2</td><td>"
+                    "<strong>estimate</strong>") != std::string::npos);
 }

@@ -309,7 +309,7 @@ TEST_CASE("shadows: fig15_11 runs end to end, writes the shadow map, and a bad m
     fs::path dir = temp_dir("shadow-e2e");
     CommandResult r = run_rastertruth("run fig15_11_shadow_mapping -o " + (dir / "out").string() +
                                           " --set camera.width=96 --set camera.height=96"
-                                          " --set lights.0.shadow.map_size=256",
+                                          " --set lights.0.shadow.map_size=256 --repeat 2",
                                       dir);
     INFO(r.out << r.err);
     REQUIRE(r.exit_code == 0);
@@ -319,6 +319,13 @@ TEST_CASE("shadows: fig15_11 runs end to end, writes the shadow map, and a bad m
     CHECK(report.find("\"rays.shadow\"") != std::string::npos);
     CHECK(report.find("\"shadow_boundary\"") != std::string::npos);
     CHECK(slurp(dir / "out" / "report.html").find("Shadow mapping (section 15.5.2)") != std::string::npos);
+    // The truth's shadow_rays time is a share of the primary pass's thread time: labelled so in JSON and HTML.
+    const nlohmann::json shadow_rays =
+        nlohmann::json::parse(report)["renderers"]["truth"]["time_stats"]["passes"]["shadow_rays"];
+    CHECK(shadow_rays["estimate"] == true);
+    CHECK(shadow_rays["note"].get<std::string>().find("primary_rays") != std::string::npos);
+    CHECK(shadow_rays["samples"].size() == 2);
+    CHECK(slurp(dir / "out" / "report.html").find("<strong>estimate</strong>") != std::string::npos);
 
     CommandResult bad = run_rastertruth("run fig15_11_shadow_mapping -o " + (dir / "bad").string() +
                                             " --set lights.0.shadow.map_size=3",

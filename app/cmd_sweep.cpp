@@ -20,7 +20,7 @@ namespace {
 struct SweepOptions {
     SceneOptions scene;
     std::vector<std::string> vary;  // --vary KEY=V1,V2,...
-    int repeat = 3;
+    int repeat = default_repeat;
     std::string shard = "0/1";
     std::string out_dir;  // default: out/sweep-<scene name>
 };
@@ -39,8 +39,8 @@ SweepSpec spec_of(const SweepOptions& o) {
 void print_progress(int done, int total, const SweepRow& row, double elapsed_s) {
     double left_s = elapsed_s / done * (total - done);
     std::fprintf(stderr, "%s", fmt::format("[sweep] point {}/{} ({}): raster {:.3g} ms, truth {:.3g} ms; about {:.0f} s left\n",
-                                           done, total, fmt::join(row.values, ", "), row.raster.total_ms,
-                                           row.truth.total_ms, left_s).c_str());
+                                           done, total, fmt::join(row.values, ", "), row.raster.total.median,
+                                           row.truth.total.median, left_s).c_str());
 }
 
 std::string default_dir(const SweepSpec& spec) {
@@ -69,7 +69,9 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
         ->expected(1)
         ->take_all()
         ->required();
-    cmd->add_option("--repeat", o->repeat, "Timed raster renders per point after one warm-up (the median is kept)")
+    cmd->add_option("--repeat", o->repeat,
+                    "Timed renders per point (raster) and per truth configuration, after one warm-up; sweep.json "
+                    "keeps every time, sweep.csv the median and quartiles")
         ->capture_default_str();
     cmd->add_option("--shard", o->shard, "I/N: run only the points p with p % N == I (0 <= I < N)")->capture_default_str();
     cmd->add_option("-o,--out", o->out_dir, "Output folder (default: out/sweep-<scene>)");

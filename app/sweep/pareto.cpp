@@ -9,9 +9,10 @@ namespace {
 
 bool finite(const CostError& p) { return std::isfinite(p.cost) && std::isfinite(p.error); }
 
-bool dominates(const CostError& a, const CostError& b) {
-    return a.cost <= b.cost && a.error <= b.error && (a.cost < b.cost || a.error < b.error);
-}
+double low(const CostError& p) { return std::isfinite(p.cost_q1) ? p.cost_q1 : p.cost; }
+double high(const CostError& p) { return std::isfinite(p.cost_q3) ? p.cost_q3 : p.cost; }
+
+bool dominates(const CostError& a, const CostError& b) { return high(a) < low(b) && a.error <= b.error; }
 
 bool dominated(const std::vector<CostError>& points, std::size_t i) {
     for (const CostError& q : points)

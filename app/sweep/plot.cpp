@@ -58,6 +58,10 @@ Frame frame_of(const Plot& p) {
         for (const PlotPoint& q : s.points) {
             if (!std::isfinite(q.x) || !std::isfinite(q.y) || (f.log_y && !(q.y > 0))) continue;
             take_x(q.x);
+            if (std::isfinite(q.x_lo) && std::isfinite(q.x_hi)) {
+                take_x(q.x_lo);
+                take_x(q.x_hi);
+            }
             yh = std::max(yh, q.y);
             yl = std::min(yl, q.y);
             ylog_lo = std::min(ylog_lo, q.y > 0 ? std::log10(q.y) : inf);
@@ -149,6 +153,21 @@ double point_x(const Plot& p, const Frame& f, double x) {
     return p.categories.empty() ? px(f, x) : f.left + (x - f.x0) / (f.x1 - f.x0) * (f.right - f.left);
 }
 
+// The whisker's ends in pixels, when the point has one that the x axis can show.
+bool whisker_ends(const Plot& p, const Frame& f, const PlotPoint& q, double& a, double& b) {
+    if (!std::isfinite(q.x_lo) || !std::isfinite(q.x_hi) || (f.log_x && !(q.x_lo > 0))) return false;
+    a = point_x(p, f, q.x_lo);
+    b = point_x(p, f, q.x_hi);
+    return true;
+}
+
+std::string svg_whisker(const Plot& p, const Frame& f, const PlotPoint& q, const std::string& color) {
+    double a = 0, b = 0, y = py(f, q.y);
+    if (!whisker_ends(p, f, q, a, b)) return "";
+    return fmt::format("<path d=\"M{0:.1f},{2:.1f}H{1:.1f}M{0:.1f},{3:.1f}V{4:.1f}M{1:.1f},{3:.1f}V{4:.1f}\" "
+                       "fill=\"none\" stroke=\"{5}\" stroke-width=\"1.5\"/>\n", a, b, y, y - 4, y + 4, color);
+}
+
 std::string svg_series(const Plot& p, const Frame& f, const PlotSeries& s) {
     std::string out, path;
     for (const PlotPoint& q : s.points)
@@ -158,6 +177,7 @@ std::string svg_series(const Plot& p, const Frame& f, const PlotSeries& s) {
     for (const PlotPoint& q : s.points) {
         if (!plottable(f, q)) continue;
         double x = point_x(p, f, q.x), y = py(f, q.y);
+        out += svg_whisker(p, f, q, s.color);
         if (s.markers) out += fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"4\" fill=\"{}\"/>\n", x, y, s.color);
         if (s.ring)
             out += fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"8\" fill=\"none\" stroke=\"{}\" stroke-width=\"2\"/>\n", x, y, s.color);
@@ -257,6 +277,14 @@ void raster_axes(Image& img, const Plot& p, const Frame& f) {
     draw_line(img, f.right, f.top, f.right, f.bottom, 1, black);
 }
 
+void raster_whisker(Image& img, const Plot& p, const Frame& f, const PlotPoint& q, glm::vec4 c) {
+    double a = 0, b = 0, y = py(f, q.y);
+    if (!whisker_ends(p, f, q, a, b)) return;
+    draw_line(img, a, y, b, y, 1.5, c);
+    draw_line(img, a, y - 4, a, y + 4, 1.5, c);
+    draw_line(img, b, y - 4, b, y + 4, 1.5, c);
+}
+
 void raster_series(Image& img, const Plot& p, const Frame& f, const PlotSeries& s) {
     glm::vec4 c = linear_color(s.color);
     const PlotPoint* prev = nullptr;
@@ -267,6 +295,7 @@ void raster_series(Image& img, const Plot& p, const Frame& f, const PlotSeries& 
     }
     for (const PlotPoint& q : s.points) {
         if (!plottable(f, q)) continue;
+        raster_whisker(img, p, f, q, c);
         if (s.markers) draw_disc(img, point_x(p, f, q.x), py(f, q.y), 4, c, false);
         if (s.ring) draw_disc(img, point_x(p, f, q.x), py(f, q.y), 8, c, true);
     }

@@ -5,6 +5,7 @@
 
 #include "core/image.h"
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,9 @@ struct PlotPoint {
     double x = 0.0;      // data units (for a categorical axis: the category's index)
     double y = 0.0;
     std::string label;   // shown beside the marker in the SVG; may be empty
+    // A horizontal whisker from x_lo to x_hi with end caps (e.g. a time's q1 .. q3), data units; NaN: none.
+    double x_lo = std::numeric_limits<double>::quiet_NaN();
+    double x_hi = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct PlotSeries {

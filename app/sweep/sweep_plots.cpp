@@ -9,6 +9,7 @@
 #include <limits>
 #include <map>
 #include <set>
+#include <utility>
 
 namespace rt {
 
@@ -31,10 +32,20 @@ double number_cell(const SweepTable& t, const SweepRow& r, const std::string& co
 
 std::string point_label(const SweepRow& r) { return fmt::format("{}", fmt::join(r.values, " / ")); }
 
+// Each row's raster time (median, with its q1 .. q3 interval) and its error in `column`.
 std::vector<CostError> cost_errors(const SweepTable& t, const std::string& column) {
     std::vector<CostError> out;
-    for (const SweepRow& r : t.rows) out.push_back({r.raster.total_ms, number_cell(t, r, column)});
+    for (const SweepRow& r : t.rows) {
+        const TimeStats& time = r.raster.total;
+        out.push_back({time.median, number_cell(t, r, column), time.q1, time.q3});
+    }
     return out;
+}
+
+// A row's point: its median raster time, its error, its label and its q1 .. q3 whisker.
+PlotPoint time_point(const SweepTable& t, const SweepRow& r, const std::string& column, std::string label) {
+    const TimeStats& time = r.raster.total;
+    return {time.median, number_cell(t, r, column), std::move(label), time.q1, time.q3};
 }
 
 // One series per value of the first varied key, each point labelled with all its values.
@@ -44,7 +55,7 @@ std::vector<PlotSeries> series_by_first_key(const SweepTable& t, const std::stri
     for (std::size_t v = 0; v < first.values.size(); ++v) {
         PlotSeries s{first.key + " = " + first.values[v], plot_color(v), {}, false, true, false};
         for (const SweepRow& r : t.rows)
-            if (r.values[0] == first.values[v]) s.points.push_back({r.raster.total_ms, number_cell(t, r, column), point_label(r)});
+            if (r.values[0] == first.values[v]) s.points.push_back(time_point(t, r, column, point_label(r)));
         out.push_back(s);
     }
     return out;
@@ -60,7 +71,7 @@ PlotSeries front_series(const SweepTable& t, const std::string& column) {
 // The truth's time of each distinct configuration among the rows (the same configuration keeps its first time).
 std::vector<PlotMarkLine> truth_lines(const SweepTable& t) {
     std::map<int, double> ms;
-    for (const SweepRow& r : t.rows) ms.emplace(r.truth_config, r.truth.total_ms);
+    for (const SweepRow& r : t.rows) ms.emplace(r.truth_config, r.truth.total.median);
     std::vector<PlotMarkLine> out;
     for (const auto& [config, time] : ms)
         out.push_back({time, ms.size() == 1 ? fmt::format("truth {:.3g} ms", time) : fmt::format("truth #{} {:.3g} ms", config, time),
@@ -71,7 +82,7 @@ std::vector<PlotMarkLine> truth_lines(const SweepTable& t) {
 Plot time_plot(const SweepTable& t, const std::string& column) {
     Plot p;
     p.title = column + " against raster time";
-    p.x_label = "raster time, ms (median; log scale); dashed: truth render time";
+    p.x_label = "raster time, ms (median, whiskers q1 .. q3; log scale); dashed: truth render time (median)";
     p.y_label = column;
     p.log_x = true;
     p.series = series_by_first_key(t, column);

@@ -24,7 +24,8 @@ struct NamedPlot {
 
 std::vector<NamedPlot> sweep_plots(const SweepTable& table);
 
-// For each error column: the points on the front of (raster.total_ms, error), by increasing time:
+// For each error column: the points on the front of (raster time, error), by increasing median time, a point
+// dominated only when its q1 .. q3 interval lies entirely above another's (app/sweep/pareto.h):
 // {"all.rmse": [point, ...]}.
 nlohmann::json pareto_json(const SweepTable& table);
 

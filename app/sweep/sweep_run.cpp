@@ -7,19 +7,9 @@
 #include "raster/raster.h"
 #include "raytrace/raytrace.h"
 
-#include <algorithm>
-#include <chrono>
-
 namespace rt {
 
 namespace {
-
-SweepTiming timing_of(const RenderResult& r) {
-    SweepTiming t;
-    t.total_ms = r.total_ms;
-    for (const PassTime& p : r.passes) t.passes_ms[p.name] += p.ms;
-    return t;
-}
 
 Scene load_point(const SweepSpec& spec, const SweepPoint& point) {
     return load_scene(resolve_scene(spec.scene), point_overrides(spec, point));
@@ -37,33 +27,18 @@ std::vector<int> truth_configs_of(const SweepSpec& spec, const std::vector<Sweep
     return out;
 }
 
-// One warm-up render (thread pool, caches), then `repeat` timed ones; returns the last render with the median timings.
-RenderResult render_raster_timed(const Scene& scene, const EffectPlan& plan, int repeat, SweepTiming& timing) {
-    RenderResult r = render_raster(scene, plan);
-    std::vector<SweepTiming> runs;
-    for (int i = 0; i < repeat; ++i) {
-        r = render_raster(scene, plan);
-        runs.push_back(timing_of(r));
-    }
-    timing = median_timing(runs);
-    return r;
-}
-
 // Truth renders of this run by configuration, each kept until the last point that uses it is done.
 struct TruthCache {
-    std::map<int, RenderResult> truths;
+    std::map<int, TimedRender> truths;
     std::map<int, int> uses_left;  // points of this shard still to run, per configuration
-    bool warmed = false;
 };
 
-// The truth of a configuration, rendered on first use. The very first truth render of a process pays Embree's
-// one-time start-up (about 10 ms here, against 1 ms for the next BVH build), so it is rendered twice and the
-// second one is kept.
-const RenderResult& cached_truth(TruthCache& cache, int config, const Scene& scene, const EffectPlan& plan) {
-    if (!cache.warmed) render_truth(scene, plan);
-    cache.warmed = true;
+// The truth of a configuration, warmed up and timed `repeat` times on first use. The very first truth render of
+// a process also pays Embree's one-time start-up: that is in the first configuration's cold time.
+const TimedRender& cached_truth(TruthCache& cache, int config, const Scene& scene, const EffectPlan& plan, int repeat) {
     auto it = cache.truths.find(config);
-    if (it == cache.truths.end()) it = cache.truths.emplace(config, render_truth(scene, plan)).first;
+    if (it == cache.truths.end())
+        it = cache.truths.emplace(config, repeat_render([&] { return render_truth(scene, plan); }, repeat)).first;
     return it->second;
 }
 
@@ -75,43 +50,20 @@ SweepRow run_point(const SweepSpec& spec, const SweepPoint& point, int config, T
     Scene scene = load_point(spec, point);
     EffectPlan plan = plan_effects(scene);
     SweepRow row{point.index, point.values, config, {}, {}, {}};
-    RenderResult raster = render_raster_timed(scene, plan, spec.repeat, row.raster);
-    const RenderResult& truth = cached_truth(cache, config, scene, plan);
-    row.truth = timing_of(truth);
-    row.metrics = metrics_json(compare_renders(scene, plan, std::move(raster), truth));
+    TimedRender raster = repeat_render([&] { return render_raster(scene, plan); }, spec.repeat);
+    row.raster = std::move(raster.timing);
+    const TimedRender& truth = cached_truth(cache, config, scene, plan, spec.repeat);
+    row.truth = truth.timing;
+    row.metrics = metrics_json(compare_renders(scene, plan, std::move(raster.result), truth.result));
     release_truth(cache, config);
     return row;
 }
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 } // namespace
-
-double median(std::vector<double> values) {
-    if (values.empty()) return 0.0;
-    std::sort(values.begin(), values.end());
-    std::size_t n = values.size();
-    return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
-
-SweepTiming median_timing(const std::vector<SweepTiming>& runs) {
-    std::vector<double> totals;
-    std::map<std::string, std::vector<double>> passes;
-    for (const SweepTiming& r : runs) {
-        totals.push_back(r.total_ms);
-        for (const auto& [name, ms] : r.passes_ms) passes[name].push_back(ms);
-    }
-    SweepTiming t;
-    t.total_ms = median(totals);
-    for (auto& [name, ms] : passes) t.passes_ms[name] = median(ms);
-    return t;
-}
 
 SweepTable run_sweep(const SweepSpec& spec, const SweepProgress& on_point) {
     validate_spec(spec);
-    auto t0 = std::chrono::steady_clock::now();
+    const Clock::time_point t0 = Clock::now();
     SweepTable table{spec, 0, 0, {}};
     std::vector<SweepPoint> all = expand_points(spec);
     table.points_total = int(all.size());
@@ -121,7 +73,7 @@ SweepTable run_sweep(const SweepSpec& spec, const SweepProgress& on_point) {
     for (const SweepPoint& p : mine) cache.uses_left[configs[std::size_t(p.index)]]++;
     for (const SweepPoint& p : mine) {
         table.rows.push_back(run_point(spec, p, configs[std::size_t(p.index)], cache));
-        if (on_point) on_point(int(table.rows.size()), int(mine.size()), table.rows.back(), seconds_since(t0));
+        if (on_point) on_point(int(table.rows.size()), int(mine.size()), table.rows.back(), ms_since(t0) / 1000.0);
     }
     return table;
 }

@@ -1,9 +1,10 @@
-// Running a sweep: each point renders the raster side (one warm-up, then the median of SweepSpec::repeat timed
-// renders) and compares it with the truth, which is rendered once per distinct truth configuration
-// (truth_config.h), cached and timed.
+// Running a sweep: each point renders the raster side (one warm-up, then SweepSpec::repeat timed renders,
+// core/timing.h repeat_render) and compares it with the truth, which is rendered (warmed up and timed the same
+// way) once per distinct truth configuration (truth_config.h) and cached.
 #pragma once
 
 #include "app/sweep/sweep_spec.h"
+#include "core/timing.h"
 
 #include <nlohmann/json.hpp>
 
@@ -14,19 +15,13 @@
 
 namespace rt {
 
-// Wall-clock times of one renderer, milliseconds.
-struct SweepTiming {
-    double total_ms = 0.0;
-    std::map<std::string, double> passes_ms;  // pass name -> ms
-};
-
 // One row of sweep.csv / sweep.json.
 struct SweepRow {
     int point = 0;                    // SweepPoint::index in the full product
     std::vector<std::string> values;  // one per varied key, as given
     int truth_config = 0;             // index of the point's truth configuration, in order of first appearance
-    SweepTiming raster;               // median of the timed renders (per pass and total, each its own median)
-    SweepTiming truth;                // the one render of the point's truth configuration
+    RenderTiming raster;              // every timed render of this point, per pass and total
+    RenderTiming truth;               // the timed renders of the point's truth configuration
     nlohmann::json metrics;           // {"reference", "all": {...}, "masks": {name: {...}}} as in report.json
 };
 
@@ -43,11 +38,5 @@ using SweepProgress = std::function<void(int done, int total, const SweepRow& ro
 // Validates every point of the product first (a bad key or value throws InputError before anything renders),
 // then renders this shard's points.
 SweepTable run_sweep(const SweepSpec& spec, const SweepProgress& on_point = {});
-
-// Median of `values` (mean of the middle two for an even count); 0 for none.
-double median(std::vector<double> values);
-
-// Per-pass and total medians of several renders' timings.
-SweepTiming median_timing(const std::vector<SweepTiming>& runs);
 
 } // namespace rt

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/scene_load.h"
+#include "core/timing.h"
 
 #include <string>
 #include <vector>
@@ -25,7 +26,7 @@ struct SweepSpec {
     std::string scene;                  // scene file path (resolved) or built-in name
     std::vector<std::string> sets;      // --set key=value, applied before the varied keys
     std::vector<VaryKey> vary;          // in command-line order; the first varies slowest
-    int repeat = 3;                     // timed raster renders per point, after one warm-up; the median is kept
+    int repeat = default_repeat;        // timed renders of each renderer after one warm-up (core/timing.h)
     Shard shard;
 };
 

@@ -1,5 +1,6 @@
 #include "app/sweep/sweep_table.h"
 
+#include "app/timing_json.h"
 #include "core/error.h"
 
 #include <set>
@@ -19,9 +20,16 @@ void flatten_into(const json& j, const std::string& prefix, Cells& out) {
     for (auto it = j.begin(); it != j.end(); ++it) flatten_into(it.value(), prefix.empty() ? it.key() : prefix + "." + it.key(), out);
 }
 
-void add_timing(const std::string& renderer, const SweepTiming& t, Cells& out) {
-    out.emplace_back(renderer + ".total_ms", t.total_ms);
-    for (const auto& [pass, ms] : t.passes_ms) out.emplace_back(renderer + "." + pass + "_ms", ms);
+// "<renderer>.<name>_ms" (the median), "<renderer>.<name>_q1_ms" and "<renderer>.<name>_q3_ms".
+void add_time(const std::string& column, const TimeStats& s, Cells& out) {
+    out.emplace_back(column + "_ms", s.median);
+    out.emplace_back(column + "_q1_ms", s.q1);
+    out.emplace_back(column + "_q3_ms", s.q3);
+}
+
+void add_timing(const std::string& renderer, const RenderTiming& t, Cells& out) {
+    add_time(renderer + ".total", t.total, out);
+    for (const auto& [pass, stats] : t.passes) add_time(renderer + "." + pass, stats, out);
 }
 
 json metric_leaves(const json& metrics) {
@@ -50,11 +58,13 @@ std::string csv_field(const json& v) {
     return q;
 }
 
-json sweep_timing_json(const SweepTiming& t) { return {{"total_ms", t.total_ms}, {"passes_ms", t.passes_ms}}; }
-
-SweepTiming timing_from(const json& j) {
-    return {j.at("total_ms").get<double>(), j.at("passes_ms").get<std::map<std::string, double>>()};
+// {"total_ms": median, "passes_ms": {pass: median}, "time_stats": render_timing_json}.
+json sweep_timing_json(const RenderTiming& t) {
+    json medians = median_times_json(t);
+    return {{"total_ms", medians["total"]}, {"passes_ms", medians["passes"]}, {"time_stats", render_timing_json(t)}};
 }
+
+RenderTiming timing_from(const json& j) { return render_timing_from(j.at("time_stats")); }
 
 json row_json(const SweepSpec& spec, const SweepRow& r) {
     json values = json::object();

@@ -1,4 +1,4 @@
-// --vary and --shard parsing, the cartesian product, shards, medians and the truth-cache rule.
+// --vary and --shard parsing, the cartesian product, shards and the truth-cache rule.
 #include "app/sweep/sweep_spec.h"
 #include "app/sweep/sweep_run.h"
 #include "app/sweep/truth_config.h"
@@ -54,15 +54,6 @@ TEST_CASE("validate_spec refuses no key, a key twice, repeat < 1", "[sweep][spec
     spec.vary = {{"a", {"1"}}};
     spec.repeat = 0;
     CHECK_THROWS_AS(validate_spec(spec), InputError);
-}
-
-TEST_CASE("median of timings, per pass", "[sweep][timing]") {
-    CHECK(median({}) == 0.0);
-    CHECK(median({5.0, 1.0, 3.0}) == 3.0);
-    CHECK(median({4.0, 1.0, 3.0, 2.0}) == 2.5);
-    SweepTiming t = median_timing({{10, {{"main", 9}}}, {30, {{"main", 1}}}, {20, {{"main", 5}}}});
-    CHECK(t.total_ms == 20.0);
-    CHECK(t.passes_ms.at("main") == 5.0);
 }
 
 TEST_CASE("truth-cache rule: raster.* and compare.* don't affect the truth, the rest does", "[sweep][truth]") {

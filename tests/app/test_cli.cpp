@@ -95,7 +95,7 @@ TEST_CASE("run writes every file and the documented keys", "[app][e2e]") {
     CHECK(truth.width == 48);
 }
 
-TEST_CASE("--repeat below 1 exits with a message naming it, before anything is written", "[app][e2e][timing]") {
+TEST_CASE("run refuses a --repeat below 1 with a message naming it, before anything is written", "[app][e2e][timing]") {
     fs::path dir = temp_dir("run-repeat");
     auto bad = run_rastertruth("run --repeat 0 -o " + (dir / "bad").string(), dir);
     CHECK(bad.exit_code != 0);

@@ -1,13 +1,16 @@
-// `rastertruth render SCENE --renderer raster|truth|gl -o FILE`: one renderer's image, .exr (linear, with AOVs)
-// or .png (sRGB).
+// `rastertruth render SCENE --renderer raster|truth|gl -o FILE [--repeat N]`: one renderer's image, .exr
+// (linear, with AOVs) or .png (sRGB), from the warm-up run of N + 1 (core/timing.h repeat_render); prints the
+// spread.
 #include "app/commands.h"
 #include "app/exit_codes.h"
 #include "app/gl_renderer.h"
 #include "app/progress.h"
 #include "app/scene_options.h"
 #include "app/threads.h"
+#include "app/timing_json.h"
 #include "core/effect_plan.h"
 #include "core/image_io.h"
+#include "core/timing.h"
 #include "raster/raster.h"
 #include "raytrace/raytrace.h"
 
@@ -22,22 +25,26 @@ struct RenderOptions {
     std::string renderer = "raster";
     std::string out_file;
     std::string gl_device = "auto";
+    int repeat = default_repeat;
 };
 
 int render(const RenderOptions& o) {
     ThreadLimit limit(o.scene.threads);
     Scene scene = load_scene_from_options(o.scene);
     EffectPlan plan = plan_effects(scene);
-    RenderResult result;
+    TimedRender timed;
     {
         ProgressLine progress;
-        progress.stage(o.renderer);
-        if (o.renderer == "gl") result = render_gl(scene, plan, o.gl_device);
-        else result = o.renderer == "truth" ? render_truth(scene, plan) : render_raster(scene, plan);
+        auto render_once = [&] {
+            if (o.renderer == "gl") return render_gl(scene, plan, o.gl_device);
+            return o.renderer == "truth" ? render_truth(scene, plan) : render_raster(scene, plan);
+        };
+        timed = repeat_render(render_once, o.repeat,
+                              [&](int run, int runs) { progress.stage(fmt::format("{} {}/{}", o.renderer, run + 1, runs)); });
     }
-    write_image(o.out_file, result.image);
-    fmt::print("{}: {} ({} x {}) in {:.1f} ms\n", o.renderer, o.out_file, scene.camera.width, scene.camera.height,
-               result.total_ms);
+    write_image(o.out_file, timed.result.image);
+    fmt::print("{}: {} ({} x {}) in {}\n", o.renderer, o.out_file, scene.camera.width, scene.camera.height,
+               spread_text(timed.timing.total));
     return exit_code::pass;
 }
 
@@ -53,6 +60,7 @@ void add_render_command(CLI::App& app, int& exit_code) {
     cmd->add_option("-o,--out", options->out_file, "Output image (.exr or .png)")->required();
     add_gl_device_option(*cmd, options->gl_device);
     add_scene_options(*cmd, options->scene);
+    add_repeat_option(*cmd, options->repeat);
     cmd->callback([options, &exit_code] { exit_code = render(*options); });
 }
 

@@ -4,6 +4,7 @@
 #include "app/report_json.h"
 #include "core/error.h"
 #include "core/image_io.h"
+#include "core/timing.h"
 
 #include <filesystem>
 
@@ -47,11 +48,13 @@ bool wants_gl(const std::vector<std::string>& renderers) {
     return gl;
 }
 
-void add_gl_run(const Scene& scene, const Comparison& c, const std::string& device, const std::string& dir,
-                nlohmann::json& report) {
-    RenderResult gl = render_gl(scene, c.plan, device);
+void add_gl_run(const Scene& scene, const Comparison& c, const std::string& device, int repeat,
+                const std::string& dir, nlohmann::json& report) {
+    auto render_once = [&] { return render_gl(scene, c.plan, device); };
+    TimedRender timed = repeat > 0 ? repeat_render(render_once, repeat) : TimedRender{render_once(), {}};
+    const RenderResult& gl = timed.result;
     Comparison g = compare_renders(scene, c.plan, gl, c.truth, c.metric_options);
-    nlohmann::json r = renderer_json(gl);
+    nlohmann::json r = renderer_json(gl, timed.timing);
     r["context"] = gl_context_json(device);
     report["renderers"]["gl"] = r;
     report["metrics"]["gl"] = comparison_metrics_json(g);

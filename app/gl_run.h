@@ -18,8 +18,9 @@ namespace rt {
 // Throws InputError (key "--renderers") for other names.
 bool wants_gl(const std::vector<std::string>& renderers);
 
-// Renders `scene` with gl on `device` and adds its results to `report` and `dir` (above).
-void add_gl_run(const Scene& scene, const Comparison& c, const std::string& device, const std::string& dir,
-                nlohmann::json& report);
+// Renders `scene` with gl on `device`, warmed up and timed `repeat` times as the other renderers are
+// (core/timing.h repeat_render; 0: once, without spread), and adds its results to `report` and `dir` (above).
+void add_gl_run(const Scene& scene, const Comparison& c, const std::string& device, int repeat,
+                const std::string& dir, nlohmann::json& report);
 
 } // namespace rt

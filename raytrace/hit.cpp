@@ -72,8 +72,9 @@ glm::vec4 interpolate_tangent(const HitTriangle& tri, float u, float v) {
 UvDerivatives uv_derivatives(const HitTriangle& tri, const SurfaceDifferential& dP) {
     if (tri.mesh->uvs.empty()) return {};
     glm::dvec3 e1 = tri.p[1] - tri.p[0], e2 = tri.p[2] - tri.p[0];
-    return {glm::vec2(uv_delta(tri, barycentric_derivative(e1, e2, dP.dP_dx))),
-            glm::vec2(uv_delta(tri, barycentric_derivative(e1, e2, dP.dP_dy)))};
+    EdgeGram gram = edge_gram(e1, e2);
+    return {glm::vec2(uv_delta(tri, barycentric_derivative(gram, dP.dP_dx))),
+            glm::vec2(uv_delta(tri, barycentric_derivative(gram, dP.dP_dy)))};
 }
 
 SurfaceHit surface_hit(const Scene& scene, const TracedRay& ray, const RayHit& hit,

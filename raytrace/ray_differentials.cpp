@@ -45,13 +45,21 @@ SurfaceDifferential transfer_to_plane(const RayDifferential& ray, glm::dvec3 pla
             transfer(ray.dO_dy, ray.dD_dy, t, ray.direction, plane_normal)};
 }
 
-glm::dvec2 barycentric_derivative(glm::dvec3 e1, glm::dvec3 e2, glm::dvec3 dP) {
+EdgeGram edge_gram(glm::dvec3 e1, glm::dvec3 e2) {
+    EdgeGram g{e1, e2, glm::dot(e1, e1), glm::dot(e1, e2), glm::dot(e2, e2), 0.0};
+    g.det = g.a11 * g.a22 - g.a12 * g.a12;
+    return g;
+}
+
+glm::dvec2 barycentric_derivative(const EdgeGram& g, glm::dvec3 dP) {
     // Solve dP = du e1 + dv e2 in the least-squares sense (exact for in-plane dP): the 2x2 Gram system.
-    double a11 = glm::dot(e1, e1), a12 = glm::dot(e1, e2), a22 = glm::dot(e2, e2);
-    double b1 = glm::dot(dP, e1), b2 = glm::dot(dP, e2);
-    double det = a11 * a22 - a12 * a12;
-    if (!(det > 0.0)) return glm::dvec2(0.0);  // degenerate triangle: Embree never reports a hit on one
-    return {(a22 * b1 - a12 * b2) / det, (a11 * b2 - a12 * b1) / det};
+    double b1 = glm::dot(dP, g.e1), b2 = glm::dot(dP, g.e2);
+    if (!(g.det > 0.0)) return glm::dvec2(0.0);  // degenerate triangle: Embree never reports a hit on one
+    return {(g.a22 * b1 - g.a12 * b2) / g.det, (g.a11 * b2 - g.a12 * b1) / g.det};
+}
+
+glm::dvec2 barycentric_derivative(glm::dvec3 e1, glm::dvec3 e2, glm::dvec3 dP) {
+    return barycentric_derivative(edge_gram(e1, e2), dP);
 }
 
 } // namespace rt

@@ -52,4 +52,14 @@ SurfaceDifferential transfer_to_plane(const RayDifferential& ray, glm::dvec3 pla
 // displacement dP (the weights of vertex 1 and vertex 2; vertex 0's changes by -du - dv).
 glm::dvec2 barycentric_derivative(glm::dvec3 e1, glm::dvec3 e2, glm::dvec3 dP);
 
+// The same for several dP on one triangle: its edges' Gram matrix [e1.e1 e1.e2; e1.e2 e2.e2] and determinant,
+// computed once.
+struct EdgeGram {
+    glm::dvec3 e1{0.0}, e2{0.0};
+    double a11 = 0.0, a12 = 0.0, a22 = 0.0, det = 0.0;
+};
+
+EdgeGram edge_gram(glm::dvec3 e1, glm::dvec3 e2);
+glm::dvec2 barycentric_derivative(const EdgeGram& gram, glm::dvec3 dP);
+
 } // namespace rt

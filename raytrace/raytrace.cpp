@@ -39,9 +39,9 @@ TraceOptions truth_trace_options() {
 }
 
 // Secondary rays (shadow 15.5.2, projector 15.4, reflection 15.3) are cast inside the primary pass, tile by
-// tile in batches; each kind's share of its thread time becomes its own pass `name` ("shadow_rays", ...), taken out of
-// "primary_rays" (whose time before any split is `primary_ms`), so the passes still add up. Adds the kind's ray
-// counter.
+// tile in batches; each kind's share of its thread time becomes its own pass `name` ("shadow_rays", ...), taken
+// out of "primary_rays" (whose time before any split is `primary_ms`), so the passes still add up. Adds the
+// kind's ray counter.
 void split_secondary_time(RenderResult& result, const char* name, double share, double primary_ms,
                           const char* counter, std::uint64_t rays) {
     double ms = primary_ms * share;

@@ -40,6 +40,14 @@ bool mixed_window(const Image& image, const Aov& mask, int x, int y, int radius)
     return lit && dark;
 }
 
+// light_reaches() for the direction `t` to the light; cos_outer: cos(radians(outer_cone_deg)) of a spot.
+bool reaches(const Light& light, const ToLight& t, glm::vec3 normal, float cos_outer) {
+    if (!(glm::dot(normal, t.l) > 0.0f)) return false;
+    return light.type != LightType::spot || glm::dot(-t.l, light.direction) > cos_outer;
+}
+
+float cos_outer_cone(const Light& light) { return std::cos(glm::radians(light.outer_cone_deg)); }
+
 } // namespace
 
 float shadow_ray_offset(glm::vec3 p) {
@@ -48,10 +56,7 @@ float shadow_ray_offset(glm::vec3 p) {
 }
 
 bool light_reaches(const Light& light, glm::vec3 position, glm::vec3 normal) {
-    ToLight t = to_light(light, position);
-    if (!(glm::dot(normal, t.l) > 0.0f)) return false;
-    if (light.type != LightType::spot) return true;
-    return glm::dot(-t.l, light.direction) > std::cos(glm::radians(light.outer_cone_deg));
+    return reaches(light, to_light(light, position), normal, cos_outer_cone(light));
 }
 
 bool occluded1(const EmbreeScene& embree, glm::vec3 origin, glm::vec3 direction, float t_far) {
@@ -106,20 +111,21 @@ void trace_shadow_rays(const EmbreeScene& embree, const Scene& scene, std::span<
     for (std::size_t l = 0; l < lights; ++l) {  // light by light: the rays towards one light are coherent
         const Light& light = scene.lights[l];
         if (!light.cast_shadows) continue;
+        float cos_outer = cos_outer_cone(light);
         for (std::size_t i = 0; i < hits.size(); ++i) {
             const SurfacePoint& p = hits[i].point;
-            if (!light_reaches(light, p.position, p.normal)) continue;
             ToLight t = to_light(light, p.position);
+            if (!reaches(light, t, p.normal, cos_outer)) continue;
             out.queued.push_back({offset_origin(p.position, hits[i].geometric_normal, t.l), t.l, t.distance});
             out.slot.push_back(std::uint32_t(i * lights + l));
         }
     }
     occluded_packets(embree, out.queued, out.blocked);
-    for (std::size_t k = 0; k < out.queued.size(); ++k) {
-        if (!out.blocked[k]) continue;
-        out.visibility[out.slot[k]] = 0.0f;
-        out.shadowed[out.slot[k] / lights] = 1;
-    }
+    for (std::size_t k = 0; k < out.queued.size(); ++k)
+        if (out.blocked[k]) out.visibility[out.slot[k]] = 0.0f;
+    for (std::size_t i = 0; i < hits.size(); ++i)  // only a blocked ray sets a light's visibility to 0
+        for (std::size_t l = 0; l < lights; ++l)
+            if (out.visibility[i * lights + l] == 0.0f) out.shadowed[i] = 1;
     out.rays = out.queued.size();
 }
 

@@ -95,8 +95,9 @@ json bench_bvh_config(const Scene& scene, const BvhConfig& config, const std::ve
         embree = std::make_unique<EmbreeScene>(scene, config.options);
     });
     RayCamera camera = make_ray_camera(scene.camera);
-    json figures{{"bvh", config.name}, {"build_quality", config.options.quality == RTC_BUILD_QUALITY_HIGH ? "high" : "medium"},
-                 {"robust", config.options.robust}, {"build_ms", build_ms}};
+    const char* quality = config.options.quality == RTC_BUILD_QUALITY_HIGH ? "high" : "medium";
+    json figures{{"bvh", config.name}, {"build_quality", quality}, {"robust", config.options.robust},
+                 {"build_ms", build_ms}};
     fmt::print("  {:<22} {:>9.1f} {:<10}", config.name, build_ms, "gen+trace");
     figures["primary_mrays_per_s"]["gen+trace"] = print_trace_row(*embree, camera, nullptr, runs);
     fmt::print("  {:<22} {:>9} {:<10}", "", "", "pre-gen");
@@ -127,7 +128,8 @@ json render_figures(double median_ms, const RenderResult& last) {
     json passes = json::object(), counters = json::object();
     for (const PassTime& p : last.passes) passes[p.name] = p.ms;
     for (const auto& [name, n] : last.counters) counters[name] = n;
-    return {{"median_ms", median_ms}, {"last_run", {{"total_ms", last.total_ms}, {"passes", passes}, {"counters", counters}}}};
+    json last_run{{"total_ms", last.total_ms}, {"passes", passes}, {"counters", counters}};
+    return {{"median_ms", median_ms}, {"last_run", last_run}};
 }
 
 // The truth's rays of each kind per second of the pass that casts them (last run), M rays/s: the primary pass's
@@ -153,7 +155,8 @@ json bench_render_truth(const Scene& scene, int runs) {
     json figures = render_figures(ms, last);
     figures["mrays_per_s"] = truth_ray_rates(last);
     std::string rates;
-    for (const auto& [kind, rate] : figures["mrays_per_s"].items()) rates += fmt::format("  {} {:.2f}", kind, rate.get<double>());
+    for (const auto& [kind, rate] : figures["mrays_per_s"].items())
+        rates += fmt::format("  {} {:.2f}", kind, rate.get<double>());
     fmt::print("  truth M rays/s per pass (last run):{}\n", rates);
     return figures;
 }

@@ -4,6 +4,8 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include <fstream>
+#include <functional>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -129,6 +131,26 @@ TEST_CASE("sharded and merged equals unsharded, timings aside", "[sweep][e2e][me
     auto partial = run_rastertruth("sweep-merge " + a + " -o " + (dir / "p").string(), dir);
     CHECK(partial.exit_code == 4);
     CHECK(partial.err.find("1, 3") != std::string::npos);
+
+    // A part whose point numbers were changed: part 0/2 holds points 0 and 2.
+    auto tampered = [&](const std::string& name, const std::function<void(json&)>& edit) {
+        const fs::path t = dir / name;
+        fs::create_directories(t);
+        json doc = json::parse(slurp(fs::path(a) / "sweep.json"));
+        edit(doc["rows"]);
+        std::ofstream(t / "sweep.json") << doc.dump(2);
+        return run_rastertruth("sweep-merge " + t.string() + " " + b + " -o " + (dir / ("m-" + name)).string(), dir);
+    };
+    auto outside = tampered("outside", [](json& rows) { rows[1]["point"] = 5; });  // 0, 1, 3, 5: four points
+    CHECK(outside.exit_code == 4);
+    CHECK(outside.err.find("point 5 is outside") != std::string::npos);
+    auto not_owned = tampered("not-owned", [](json& rows) { rows[1]["point"] = 3; });
+    CHECK(not_owned.exit_code == 4);
+    CHECK(not_owned.err.find("point 3 is not of this part's shard 0/2") != std::string::npos);
+    auto swapped = tampered("swapped", [](json& rows) { rows[0]["point"] = 2, rows[1]["point"] = 0; });
+    CHECK(swapped.exit_code == 4);
+    CHECK(swapped.err.find("values are not those") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "m-swapped" / "sweep.json"));
 }
 
 TEST_CASE("an unknown key or an unparsable value exits 4 naming it, before anything is written", "[sweep][e2e]") {

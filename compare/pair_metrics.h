@@ -45,7 +45,7 @@ PairMaps compute_maps(const Image& reference, const Image& test, const Image& re
                       const Image& test_display, const MetricOptions& options);
 
 // to_json(basic) plus, for the maps present, pooled over the pixels with mask > 0.5 (all without a mask):
-// ssim; flip_mean, flip_weighted_median, flip_q1, flip_q3, flip_min, flip_max; shift_radius, shift_mean,
+// ssim (null when no pixel is counted); flip_mean, flip_weighted_median, flip_q1, flip_q3, flip_min, flip_max; shift_radius, shift_mean,
 // shift_max, shift_percent_over.
 nlohmann::json pair_metrics_json(const Metrics& basic, const PairMaps& maps, const MetricOptions& options,
                                  const float* mask = nullptr);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace rt {
 namespace {
@@ -83,16 +84,17 @@ std::vector<float> ssim_map(const Image& reference, const Image& test) {
 }
 
 double ssim_mean(const std::vector<float>& map, int width, int height, const float* mask) {
+    const int bx = ssim_crop(width), by = ssim_crop(height);
     double sum = 0.0;
     std::size_t n = 0;
-    for (int y = ssim_border; y < height - ssim_border; ++y)
-        for (int x = ssim_border; x < width - ssim_border; ++x) {
+    for (int y = by; y < height - by; ++y)
+        for (int x = bx; x < width - bx; ++x) {
             const std::size_t i = std::size_t(y) * std::size_t(width) + std::size_t(x);
             if (mask && !(mask[i] > 0.5f)) continue;
             sum += double(map[i]);
             ++n;
         }
-    return n > 0 ? sum / double(n) : 1.0;
+    return n > 0 ? sum / double(n) : std::numeric_limits<double>::quiet_NaN();
 }
 
 Image ssim_image(const std::vector<float>& map, int width, int height) {

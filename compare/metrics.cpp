@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -16,6 +17,7 @@ struct Sums {
     double abs_error = 0.0;
     double sqr_error = 0.0;
     std::uint64_t finite_pixels = 0;
+    double peak = 1.0;  // idiff's PSNR peak: 1, or the largest |value| seen
 };
 
 bool finite_rgb(const glm::vec4& p) {
@@ -33,6 +35,7 @@ void add_pixel(Metrics& m, Sums& s, const glm::vec4& a, const glm::vec4& b, int 
     bool over = false;
     for (int c = 0; c < 3; ++c) {
         const double e = std::abs(double(a[c]) - double(b[c]));
+        s.peak = std::max({s.peak, std::abs(double(a[c])), std::abs(double(b[c]))});
         s.abs_error += e;
         s.sqr_error += e * e;
         over = over || e > m.threshold;
@@ -47,12 +50,19 @@ void add_pixel(Metrics& m, Sums& s, const glm::vec4& a, const glm::vec4& b, int 
     ++s.finite_pixels;
 }
 
+// Peak signal-to-noise ratio in dB; +inf for rmse == 0.
+double psnr(double peak, double rmse) {
+    return rmse > 0 ? 20.0 * std::log10(peak / rmse) : std::numeric_limits<double>::infinity();
+}
+
 // Turns the sums into means, RMS, PSNR and the percentage.
 void finish(Metrics& m, const Sums& s) {
     const double values = 3.0 * double(s.finite_pixels);
     m.mae = values > 0 ? s.abs_error / values : 0.0;
     m.rmse = values > 0 ? std::sqrt(s.sqr_error / values) : 0.0;
-    m.psnr = m.rmse > 0 ? 20.0 * std::log10(1.0 / m.rmse) : std::numeric_limits<double>::infinity();
+    m.peak = s.peak;
+    m.psnr = psnr(m.peak, m.rmse);
+    m.psnr_peak1 = psnr(1.0, m.rmse);
     m.percent_over = m.pixels > 0 ? 100.0 * double(m.pixels_over) / double(m.pixels) : 0.0;
 }
 
@@ -104,6 +114,8 @@ nlohmann::json to_json(const Metrics& m) {
         {"mae", m.mae},
         {"rmse", m.rmse},
         {"psnr", finite_or_null(m.psnr)},
+        {"psnr_peak", m.peak},
+        {"psnr_peak1", finite_or_null(m.psnr_peak1)},
         {"max", m.max},
         {"max_at", position_json(m)},
         {"percent_over", m.percent_over},

@@ -20,7 +20,9 @@ namespace rt {
 struct Metrics {
     double mae = 0.0;    // mean of |a - b| over the RGB channels of the finite counted pixels
     double rmse = 0.0;   // sqrt(mean of (a - b)^2) over the same values
-    double psnr = 0.0;   // 20 log10(1 / rmse) in dB (peak 1.0); +inf when rmse == 0 (JSON null)
+    double psnr = 0.0;   // 20 log10(peak / rmse) in dB, as idiff; +inf when rmse == 0 (JSON null)
+    double peak = 1.0;   // idiff's peak: max(1, largest |value| of either image's RGB over the finite counted pixels)
+    double psnr_peak1 = 0.0;  // 20 log10(1 / rmse) in dB (peak 1.0, for display-range images); +inf when rmse == 0
     double max = 0.0;    // largest |a - b|
     int max_x = -1;      // pixel of `max`, x in [0, width), first in scan order on ties; -1 if none
     int max_y = -1;      // y in [0, height), y = 0 is the top row; -1 if none
@@ -42,7 +44,7 @@ Metrics compute_metrics(const Image& reference, const Image& test, float thresho
 // "R", "G", "B" for 0, 1, 2; "" otherwise.
 const char* channel_name(int channel);
 
-// JSON object with keys: mae, rmse, psnr, max, max_at {x, y, channel}, percent_over, pixels_over, pixels,
+// JSON object with keys: mae, rmse, psnr, psnr_peak, psnr_peak1, max, max_at {x, y, channel}, percent_over, pixels_over, pixels,
 // nonfinite, threshold. Non-finite numbers (psnr of identical images) and absent positions are null;
 // channel is "R", "G" or "B".
 nlohmann::json to_json(const Metrics& metrics);

@@ -2,6 +2,8 @@
 // "Basic statistics") and against closed-form values.
 #include "compare/metrics.h"
 
+#include <glm/glm.hpp>
+
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -103,7 +105,7 @@ TEST_CASE("JSON has exactly the documented keys", "[compare][metrics]") {
     for (const auto& item : j.items()) keys.push_back(item.key());
     std::sort(keys.begin(), keys.end());
     CHECK(keys == std::vector<std::string>{"mae", "max", "max_at", "nonfinite", "percent_over", "pixels",
-                                           "pixels_over", "psnr", "rmse", "threshold"});
+                                           "pixels_over", "psnr", "psnr_peak", "psnr_peak1", "rmse", "threshold"});
     CHECK(j["max_at"] == nlohmann::json{{"x", 5}, {"y", 17}, {"channel", "G"}});
     CHECK(j["threshold"] == 0.004);  // the decimal the user gave, not 0.004000000189989805
     CHECK(j["pixels_over"] == 121);
@@ -116,4 +118,31 @@ TEST_CASE("an empty mask gives zero pixels and no position", "[compare][metrics]
     CHECK(m.mae == 0.0);
     CHECK(m.percent_over == 0.0);
     CHECK(rt::to_json(m)["max_at"]["x"].is_null());
+}
+
+// PSNR as idiff defines it: 20 log10(peak / rmse), peak = max(1, largest |value| of either image). The values are
+// what the installed idiff (OpenImageIO 2.4.7, Debian 12's openimageio-tools) printed as "Peak SNR" for 8x8
+// float EXRs of these constants (oiiotool --pattern constant:color=...); tests/app/test_false_pass.cpp checks the
+// live idiff too when it is installed.
+TEST_CASE("PSNR on HDR values is idiff's; psnr_peak1 keeps peak 1.0", "[compare][metrics][oracle]") {
+    struct Case {
+        glm::vec3 a, b;
+        double idiff_psnr, peak;
+    };
+    const Case c = GENERATE(Case{{3.0f, 3.0f, 3.0f}, {3.1f, 3.1f, 3.1f}, 29.8272, 3.1},   // the issue's example
+                            Case{{3.0f, 2.0f, 0.5f}, {3.1f, 3.1f, 3.1f}, 5.57842, 3.1},
+                            Case{{-5.0f, -5.0f, -5.0f}, {-4.0f, -4.0f, -4.0f}, 13.9794, 5.0},  // |value|
+                            Case{{0.2f, 0.2f, 0.2f}, {0.3f, 0.3f, 0.3f}, 20.0, 1.0});          // peak at least 1
+    const rt::Image a(8, 8, glm::vec4(c.a, 1.0f)), b(8, 8, glm::vec4(c.b, 1.0f));
+    const rt::Metrics m = rt::compute_metrics(a, b, 1e-6f);
+    CHECK(m.peak == Approx(c.peak).epsilon(1e-6));
+    CHECK(m.psnr == Approx(c.idiff_psnr).epsilon(1e-5));
+    CHECK(m.psnr_peak1 == Approx(20.0 * std::log10(1.0 / m.rmse)));
+    CHECK(rt::to_json(m)["psnr"].get<double>() == Approx(c.idiff_psnr).epsilon(1e-5));
+}
+
+TEST_CASE("idiff's analytic case keeps PSNR 26.0876 (peak 1)", "[compare][metrics][oracle]") {
+    const rt::Metrics m = rt::compute_metrics(idiff_img1(), idiff_img2(), 0.004f);
+    CHECK(m.psnr == Approx(26.0876).epsilon(1e-5));
+    CHECK(m.psnr_peak1 == m.psnr);
 }

@@ -45,9 +45,9 @@ struct CaseOutcome {
 std::string threshold_lines(const Verdict& v) {
     std::string out;
     for (const ThresholdResult& r : v.results)
-        out += fmt::format("{} {} {} {:g}: {}\n", r.held ? "ok" : "EXCEEDED", r.threshold.metric,
+        out += fmt::format("{} {} {} {:g}: {}\n", r.held ? "ok" : "EXCEEDED", threshold_key(r.threshold),
                            r.threshold.severity == Severity::fail ? "fail" : "warn", r.threshold.limit,
-                           r.present ? fmt::format("{:.6g}", r.value) : std::string("absent"));
+                           r.present ? fmt::format("{:.6g}", r.value) : std::string("absent (optional)"));
     return out;
 }
 

@@ -1,9 +1,12 @@
-// `rastertruth compare REFERENCE TEST [--json FILE] [--map FILE] [--csv FILE] [--mask FILE] [--channels LIST]
-// [--metric LIST] [--fail M=V]... [--warn M=V]... [--failpercent P] [--failthresh T]`: the metrics of any two
-// images OpenImageIO reads. Basic metrics on the stored values (as idiff compares them); SSIM and LDR-FLIP on
-// the display-encoded values (8-bit files as stored, float files clamped and sRGB-encoded). Exit codes are
-// idiff's: 2 when more than --failpercent (default 0) % of pixels differ by more than --failthresh (default
-// 1e-6), a --fail threshold is exceeded or a pixel is NaN / Inf; 1 for a --warn; 3 size mismatch; 4 file error.
+// `rastertruth compare REFERENCE TEST [--json FILE] [--map FILE] [--csv FILE] [--mask FILE [--mask-channel C]]
+// [--channels LIST[:LIST]] [--ignore-alpha] [--metric LIST] [--fail M=V]... [--warn M=V]... [--failpercent P]
+// [--failthresh T]`: the metrics of any two images OpenImageIO reads. Basic metrics on the stored values (as
+// idiff compares them); SSIM and LDR-FLIP on the display-encoded values (8-bit files as stored, float files
+// clamped and sRGB-encoded). Exit codes are idiff's: 2 when a pixel is NaN / Inf, alpha differs by more than
+// --failthresh (unless --ignore-alpha), a --fail threshold is exceeded, or the implicit pixel test fails: more
+// than --failpercent (default 0) % of pixels differ by more than --failthresh (default 1e-6); that test is off
+// when --fail / --warn are given without --failthresh or --failpercent. 1 for a --warn; 3 size mismatch; 4 input
+// error (a file, a channel that does not match, a threshold on a metric that was not computed).
 #include "app/commands.h"
 #include "app/compare_inputs.h"
 #include "app/exit_codes.h"
@@ -18,6 +21,7 @@
 #include "core/image_io.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 namespace rt {
 
@@ -32,7 +36,9 @@ struct CompareOptions {
     std::string ssim_map_file;
     std::string csv_file;
     std::string mask_file;
-    std::string channels = "R,G,B";
+    std::string mask_channel;
+    std::string channels;  // "": R,G,B (or grey) of each file, see compare_inputs.h
+    bool ignore_alpha = false;
     float threshold = 1e-6f;
     float heatmap_max = 0.1f;
     MetricFlags metrics;
@@ -44,7 +50,8 @@ void print_metrics(const Metrics& m, const nlohmann::json& j) {
     fmt::print("  Max error  = {:.6g} @ ({}, {}, {})\n", m.max, m.max_x, m.max_y, channel_name(m.max_channel));
     fmt::print("  {} pixels ({:.3g}%) over {:g}\n", m.pixels_over, m.percent_over, m.threshold);
     if (m.nonfinite > 0) fmt::print("  {} pixels with NaN or Inf\n", m.nonfinite);
-    if (j.contains("ssim")) fmt::print("  SSIM = {:.6f}\n", j["ssim"].get<double>());
+    if (j.contains("ssim") && j["ssim"].is_null()) fmt::print("  SSIM = null (no pixel counted)\n");
+    else if (j.contains("ssim")) fmt::print("  SSIM = {:.6f}\n", j["ssim"].get<double>());
     if (j.contains("flip_mean"))
         fmt::print("  FLIP mean = {:.6f}, weighted median = {:.6f}, quartiles {:.6f} / {:.6f}, max = {:.6f}\n",
                    j["flip_mean"].get<double>(), j["flip_weighted_median"].get<double>(), j["flip_q1"].get<double>(),
@@ -59,22 +66,36 @@ void write_maps(const CompareOptions& o, const ComparePair& p, const PairMaps& m
         write_image(o.ssim_map_file, ssim_image(maps.ssim, maps.width, maps.height));
 }
 
+// The flags' thresholds, then alpha_max <= --failthresh (fail) unless --ignore-alpha.
+std::vector<Threshold> compare_thresholds(const CompareOptions& o) {
+    std::vector<Threshold> t = thresholds_from(o.thresholds, {}, 0.0);
+    if (!o.ignore_alpha) t.push_back({"alpha_max", double(o.threshold), Severity::fail});
+    return t;
+}
+
+void print_channels(const ComparePair& p) {
+    fmt::print("  Channels: {} vs {}\n", fmt::join(p.reference_channels, ","), fmt::join(p.test_channels, ","));
+    if (!p.unmatched.empty()) fmt::print("  Not compared: {}\n", fmt::join(p.unmatched, ", "));
+}
+
 int compare(const CompareOptions& o) {
-    const std::vector<Threshold> thresholds = thresholds_from(o.thresholds, 0.0);
+    const std::vector<Threshold> thresholds = compare_thresholds(o);
     MetricOptions mo = metric_options(o.metrics);
     mo.threshold = o.threshold;
-    const ComparePair p = load_compare_pair(o.reference, o.test, o.channels, o.mask_file);
+    const ComparePair p = load_compare_pair({o.reference, o.test, o.channels, o.mask_file, o.mask_channel});
     const float* mask = p.mask.empty() ? nullptr : p.mask.data();
     const Metrics m = compute_metrics(p.reference, p.test, o.threshold, mask);
     const PairMaps maps = compute_maps(p.reference, p.test, p.reference_display, p.test_display, mo);
-    const nlohmann::json all = pair_metrics_json(m, maps, mo, mask);
+    nlohmann::json all = pair_metrics_json(m, maps, mo, mask);
+    all["alpha_max"] = alpha_max(p);
     const Verdict verdict = evaluate_thresholds(thresholds, {{"all", all}, {"masks", nlohmann::json::object()}});
     fmt::print("Comparing \"{}\" and \"{}\"\n", o.reference, o.test);
+    print_channels(p);
     print_metrics(m, all);
     write_maps(o, p, maps);
     if (!o.json_file.empty()) {
         nlohmann::json doc = {{"reference", o.reference}, {"test", o.test}, {"mask", o.mask_file},
-                              {"channels", o.channels}, {"flip_ppd", mo.ppd}, {"metrics", {{"all", all}}},
+                              {"channels", {{"reference", p.reference_channels}, {"test", p.test_channels}}}, {"flip_ppd", mo.ppd}, {"metrics", {{"all", all}}},
                               {"check", to_json(verdict)}, {"reproducibility", reproducibility_json(0)}};
         write_file_atomic(o.json_file, doc.dump(2) + "\n");
     }
@@ -95,19 +116,27 @@ void add_compare_command(CLI::App& app, int& exit_code) {
     cmd->add_option("--flip-map", options->flip_map_file, "Write FLIP's magma error map (.png or .exr)");
     cmd->add_option("--ssim-map", options->ssim_map_file, "Write the SSIM map as grey 1 - SSIM (.png or .exr)");
     cmd->add_option("--csv", options->csv_file, "Append one row of metrics to this CSV file (header once)");
-    cmd->add_option("--mask", options->mask_file, "Compare only pixels whose mask image's first channel is > 0.5");
-    cmd->add_option("--channels", options->channels, "Three channels to compare (or one, as grey), e.g. diffuse.R,diffuse.G,diffuse.B")
-        ->capture_default_str();
-    cmd->add_option("--threshold,--failthresh", options->threshold,
-                    "A pixel counts as over when any channel differs by more than this")
-        ->check(CLI::NonNegativeNumber)
-        ->capture_default_str();
+    cmd->add_option("--mask", options->mask_file, "Compare only pixels whose mask image's value is > 0.5");
+    cmd->add_option("--mask-channel", options->mask_channel,
+                    "The mask image's channel (default: its only channel, or R), e.g. shadow_boundary.mask");
+    cmd->add_option("--channels", options->channels,
+                    "Channels to compare: 3 (or 1, as grey) in both files, e.g. diffuse.R,diffuse.G,diffuse.B, or "
+                    "REF_LIST:TEST_LIST (default: R,G,B, or a grey file's channel)");
+    cmd->add_flag("--ignore-alpha", options->ignore_alpha, "Do not fail when the alpha channels differ");
+    CLI::Option* failthresh =
+        cmd->add_option("--threshold,--failthresh", options->threshold,
+                        "A pixel counts as over when any channel differs by more than this")
+            ->check(CLI::NonNegativeNumber)
+            ->capture_default_str();
     cmd->add_option("--heatmap-max", options->heatmap_max, "Error at the top of the heat map's fixed scale")
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
     add_metric_flags(*cmd, options->metrics);
     add_threshold_options(*cmd, options->thresholds);
-    cmd->callback([options, &exit_code] { exit_code = compare(*options); });
+    cmd->callback([options, failthresh, &exit_code] {
+        options->thresholds.failthresh_given = failthresh->count() > 0;
+        exit_code = compare(*options);
+    });
 }
 
 } // namespace rt

@@ -38,7 +38,7 @@ void print_summary(const Comparison& c, const nlohmann::json& all, const std::st
     fmt::print("error (truth vs raster, RGB): mae {:.6g}  rmse {:.6g}  psnr {:.2f} dB  max {:.4g} at ({}, {})  "
                "over {:g}: {:.2f}%\n",
                m.mae, m.rmse, m.psnr, m.max, m.max_x, m.max_y, m.threshold, m.percent_over);
-    if (all.contains("ssim")) fmt::print("ssim {:.4f}", all["ssim"].get<double>());
+    if (all.contains("ssim") && all["ssim"].is_number()) fmt::print("ssim {:.4f}", all["ssim"].get<double>());
     if (all.contains("flip_mean")) fmt::print("   flip mean {:.4f}  max {:.4f}", all["flip_mean"].get<double>(), all["flip_max"].get<double>());
     if (all.contains("shift_mean")) fmt::print("   shift-tolerant (r = {}) max {:.4g}", all["shift_radius"].get<int>(), all["shift_max"].get<double>());
     fmt::print("\nerror map: {} scale 0 .. {:g}\n", c.heatmap_map, c.heatmap_max);
@@ -46,7 +46,7 @@ void print_summary(const Comparison& c, const nlohmann::json& all, const std::st
 }
 
 int run(const RunOptions& o) {
-    const std::vector<Threshold> thresholds = thresholds_from(o.thresholds);
+    const std::vector<Threshold> thresholds = thresholds_from(o.thresholds, mask_names());
     ThreadLimit limit(o.scene.threads);
     Scene scene = load_scene_from_options(o.scene);
     std::string dir = o.out_dir.empty() ? (std::filesystem::path("out") / scene.name).string() : o.out_dir;

@@ -34,8 +34,9 @@ MetricOptions metric_options(const MetricFlags& f) {
 void print_verdict(const Verdict& v) {
     for (const ThresholdResult& r : v.results) {
         const char* kind = r.held ? "ok  " : r.threshold.severity == Severity::fail ? "FAIL" : "WARN";
-        if (!r.present) fmt::print("  {} {} (absent)\n", kind, r.threshold.metric);
-        else fmt::print("  {} {} = {:.6g} (limit {:g})\n", kind, r.threshold.metric, r.value, r.threshold.limit);
+        const std::string key = threshold_key(r.threshold);
+        if (!r.present) fmt::print("  {} {} (absent, optional)\n", kind, key);
+        else fmt::print("  {} {} = {:.6g} (limit {:g})\n", kind, key, r.value, r.threshold.limit);
     }
     fmt::print("{}\n", v.exit_code == 0 ? "PASS" : v.exit_code == 1 ? "WARNING" : "FAILURE");
 }

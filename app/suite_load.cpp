@@ -1,5 +1,7 @@
 #include "app/suite_load.h"
 
+#include "app/comparison.h"
+
 #include "core/error.h"
 #include "core/image_io.h"
 #include "core/json_lines.h"
@@ -68,10 +70,11 @@ void add_thresholds(const json& c, const std::string& kind, Severity severity, c
     if (!c[kind].is_object()) t.fail(where, "must be an object of METRIC: VALUE");
     for (const auto& [metric, value] : c[kind].items()) {
         if (!value.is_number()) t.fail(join_key(where, metric), "must be a number");
+        const std::string key = join_key(where, metric);
         try {
-            out.push_back(parse_threshold(metric + "=" + value.dump(), severity, join_key(where, metric)));
+            out.push_back(parse_threshold(metric + "=" + value.dump(), severity, key, mask_names()));
         } catch (const InputError& e) {
-            t.fail(join_key(where, metric), "unknown metric (METRIC or masks.NAME.METRIC)");
+            t.fail(key, std::string(e.what()).substr(key.size() + 2));  // the message without its "key: "
         }
     }
 }

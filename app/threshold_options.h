@@ -16,14 +16,17 @@ struct ThresholdOptions {
     std::vector<std::string> warn;     // --warn METRIC=VALUE, repeatable
     std::optional<double> failpercent;  // --failpercent P: fail when more than P % of pixels exceed --failthresh
     bool allow_nonfinite = false;       // --allow-nonfinite: NaN / Inf pixels do not fail the comparison
+    bool failthresh_given = false;      // the command's --failthresh was on the command line (set by the command)
 };
 
 // Adds --fail, --warn, --failpercent and --allow-nonfinite to `cmd` (--failthresh is the command's own).
 void add_threshold_options(CLI::App& cmd, ThresholdOptions& options);
 
-// The thresholds the flags ask for, in order: nonfinite=0 (fail, unless allowed), percent_over=P (fail, when
-// --failpercent is given or `default_failpercent` is set), then each --fail and --warn. Throws InputError.
-std::vector<Threshold> thresholds_from(const ThresholdOptions& options,
-                                       std::optional<double> default_failpercent = std::nullopt);
+// The thresholds the flags ask for, in order: nonfinite=0 (fail, unless allowed), percent_over=P (fail), then
+// each --fail and --warn. P is --failpercent when given; else `implicit_failpercent` (compare's implicit pixel
+// test, idiff's default 0) when set and either no --fail / --warn is given or --failthresh is. `masks`: the
+// mask names the command's comparisons can have (parse_threshold). Throws InputError.
+std::vector<Threshold> thresholds_from(const ThresholdOptions& options, const std::vector<std::string>& masks,
+                                       std::optional<double> implicit_failpercent = std::nullopt);
 
 } // namespace rt

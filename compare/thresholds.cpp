@@ -9,7 +9,17 @@
 namespace rt {
 namespace {
 
-bool higher_is_better(const std::string& name) { return name == "ssim" || name == "psnr"; }
+bool higher_is_better(const std::string& name) { return name == "ssim" || name == "psnr" || name == "psnr_peak1"; }
+
+bool contains(const std::vector<std::string>& list, const std::string& name) {
+    return std::find(list.begin(), list.end(), name) != list.end();
+}
+
+std::string joined(const std::vector<std::string>& names) {
+    std::string out;
+    for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+    return out.empty() ? "none" : out;
+}
 
 // The last dotted component is the metric; "masks.NAME." before it selects a mask.
 std::string metric_name(const std::string& path) {
@@ -17,30 +27,99 @@ std::string metric_name(const std::string& path) {
     return dot == std::string::npos ? path : path.substr(dot + 1);
 }
 
-bool valid_path(const std::string& path) {
-    if (path.find('.') == std::string::npos) return true;
-    if (path.rfind("masks.", 0) != 0) return false;
-    const std::string rest = path.substr(6);
-    const auto dot = rest.find('.');
-    return dot != std::string::npos && dot > 0 && rest.find('.', dot + 1) == std::string::npos;
+// The mask a path names ("" for metrics.all).
+std::string mask_name(const std::string& path) {
+    return path.find('.') == std::string::npos ? "" : path.substr(6, path.rfind('.') - 6);
 }
 
-// The metrics object a path selects, or nullptr when the mask is absent.
-const nlohmann::json* metrics_object(const std::string& path, const nlohmann::json& metrics) {
-    if (path.find('.') == std::string::npos) return metrics.contains("all") ? &metrics["all"] : nullptr;
-    const std::string mask = path.substr(6, path.rfind('.') - 6);
-    if (!metrics.contains("masks") || !metrics["masks"].contains(mask)) return nullptr;
-    return &metrics["masks"][mask];
+// Splits "masks.NAME?.METRIC" into the path without '?' and whether it was there; throws for other shapes.
+void parse_path(Threshold& t, const std::string& key, const std::string& option) {
+    t.metric = key;
+    if (key.find('.') == std::string::npos) return;
+    const std::string rest = key.rfind("masks.", 0) == 0 ? key.substr(6) : "";
+    const auto dot = rest.find('.');
+    if (dot == std::string::npos || dot == 0 || rest.find('.', dot + 1) != std::string::npos)
+        throw InputError("", option, "'" + key + "' is not METRIC, masks.NAME.METRIC or masks.NAME?.METRIC");
+    t.optional = rest[dot - 1] == '?';
+    t.metric = "masks." + rest.substr(0, t.optional ? dot - 1 : dot) + rest.substr(dot);
+}
+
+void check_names(const Threshold& t, const std::string& key, const std::string& option,
+                 const std::vector<std::string>& masks) {
+    const std::string mask = mask_name(t.metric);
+    if (!mask.empty() && masks.empty())
+        throw InputError("", option, "'" + key + "': this command has no masks (masks.* thresholds are for run and check)");
+    if (!mask.empty() && !contains(masks, mask))
+        throw InputError("", option, "unknown mask '" + mask + "' in '" + key + "' (masks: " + joined(masks) + ")");
+    if (!contains(threshold_metrics(), metric_name(t.metric)))
+        throw InputError("", option, "unknown metric '" + metric_name(t.metric) + "' in '" + key + "' (metrics: " +
+                                         joined(threshold_metrics()) + ")");
+}
+
+double parse_limit(const std::string& text, const std::string& option) {
+    try {
+        std::size_t used = 0;
+        const double v = std::stod(text, &used);
+        if (used != text.size() || !std::isfinite(v)) throw std::invalid_argument("");
+        return v;
+    } catch (const std::exception&) {
+        throw InputError("", option, "'" + text + "' is not a finite number");
+    }
+}
+
+// The numeric keys of a metrics object that thresholds may name, in threshold_metrics() order.
+std::vector<std::string> computed(const nlohmann::json& obj) {
+    std::vector<std::string> out;
+    for (const std::string& n : threshold_metrics())
+        if (obj.contains(n)) out.push_back(n);
+    return out;
+}
+
+std::vector<std::string> mask_keys(const nlohmann::json& metrics) {
+    std::vector<std::string> out;
+    if (metrics.contains("masks"))
+        for (const auto& [name, value] : metrics["masks"].items()) out.push_back(name);
+    return out;
+}
+
+bool counts_no_pixel(const nlohmann::json& obj) {
+    return obj.contains("pixels") && obj["pixels"].is_number() && obj["pixels"].get<double>() == 0.0;
+}
+
+// The metrics object a threshold selects; nullptr for an absent (or empty) optional mask. Throws otherwise.
+const nlohmann::json* metrics_object(const Threshold& t, const nlohmann::json& metrics) {
+    const std::string mask = mask_name(t.metric), key = threshold_key(t);
+    if (mask.empty()) {
+        if (!metrics.contains("all")) throw InputError("", key, "no metrics were computed");
+        if (counts_no_pixel(metrics["all"])) throw InputError("", key, "no pixel is compared (the mask selects none)");
+        return &metrics["all"];
+    }
+    const bool present = metrics.contains("masks") && metrics["masks"].contains(mask);
+    if (present && !counts_no_pixel(metrics["masks"][mask])) return &metrics["masks"][mask];
+    if (t.optional) return nullptr;
+    throw InputError("", key, (present ? "mask '" + mask + "' covers no pixel in this comparison"
+                                       : "this comparison has no mask '" + mask + "' (its masks: " +
+                                             joined(mask_keys(metrics)) + ")") +
+                                  "; write masks." + mask + "?." + metric_name(t.metric) + " where it may be absent");
+}
+
+// psnr's null is +inf (identical images); any other null (ssim of nothing) is NaN, which holds no threshold.
+double metric_value(const nlohmann::json& v, const std::string& name) {
+    if (!v.is_null()) return v.get<double>();
+    return higher_is_better(name) && name != "ssim" ? std::numeric_limits<double>::infinity()
+                                                    : std::numeric_limits<double>::quiet_NaN();
 }
 
 ThresholdResult evaluate(const Threshold& t, const nlohmann::json& metrics) {
     ThresholdResult r{t, false, 0.0, true};
-    const nlohmann::json* obj = metrics_object(t.metric, metrics);
+    const nlohmann::json* obj = metrics_object(t, metrics);
+    if (!obj) return r;
     const std::string name = metric_name(t.metric);
-    if (!obj || !obj->contains(name)) return r;
-    const nlohmann::json& v = (*obj)[name];
+    if (!obj->contains(name))
+        throw InputError("", threshold_key(t), "metric '" + name + "' was not computed (computed: " +
+                                                   joined(computed(*obj)) + "; see --metric)");
     r.present = true;
-    r.value = v.is_null() ? std::numeric_limits<double>::infinity() : v.get<double>();
+    r.value = metric_value((*obj)[name], name);
     r.held = higher_is_better(name) ? r.value >= t.limit : r.value <= t.limit;
     return r;
 }
@@ -51,28 +130,27 @@ nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::js
 
 const std::vector<std::string>& threshold_metrics() {
     static const std::vector<std::string> names = {
-        "mae",     "rmse",      "psnr",       "max",     "percent_over", "pixels_over",          "nonfinite",
-        "ssim",    "flip_mean", "flip_weighted_median",  "flip_q1",      "flip_q3",              "flip_min",
-        "flip_max", "shift_mean", "shift_max", "shift_percent_over"};
+        "mae",      "rmse",      "psnr",       "psnr_peak1", "max",     "percent_over", "pixels_over",
+        "nonfinite", "alpha_max", "ssim",      "flip_mean",  "flip_weighted_median",    "flip_q1",
+        "flip_q3",  "flip_min",  "flip_max",   "shift_mean", "shift_max", "shift_percent_over"};
     return names;
 }
 
-Threshold parse_threshold(const std::string& text, Severity severity, const std::string& option) {
+Threshold parse_threshold(const std::string& text, Severity severity, const std::string& option,
+                          const std::vector<std::string>& masks) {
     const auto eq = text.find('=');
     if (eq == std::string::npos) throw InputError("", option, "expected METRIC=VALUE, got '" + text + "'");
-    Threshold t{text.substr(0, eq), 0.0, severity};
-    const std::string name = metric_name(t.metric);
-    const auto& known = threshold_metrics();
-    if (!valid_path(t.metric) || std::find(known.begin(), known.end(), name) == known.end())
-        throw InputError("", option, "unknown metric '" + t.metric + "' (METRIC or masks.NAME.METRIC)");
-    try {
-        std::size_t used = 0;
-        t.limit = std::stod(text.substr(eq + 1), &used);
-        if (used != text.size() - eq - 1 || !std::isfinite(t.limit)) throw std::invalid_argument("");
-    } catch (const std::exception&) {
-        throw InputError("", option, "'" + text.substr(eq + 1) + "' is not a finite number");
-    }
+    Threshold t{"", 0.0, severity, false};
+    parse_path(t, text.substr(0, eq), option);
+    check_names(t, text.substr(0, eq), option, masks);
+    t.limit = parse_limit(text.substr(eq + 1), option);
     return t;
+}
+
+std::string threshold_key(const Threshold& t) {
+    if (!t.optional) return t.metric;
+    const auto dot = t.metric.rfind('.');
+    return t.metric.substr(0, dot) + "?" + t.metric.substr(dot);
 }
 
 Verdict evaluate_thresholds(const std::vector<Threshold>& thresholds, const nlohmann::json& metrics) {
@@ -91,11 +169,12 @@ const char* verdict_name(int exit_code) {
 nlohmann::json to_json(const Verdict& v) {
     nlohmann::json list = nlohmann::json::array();
     for (const ThresholdResult& r : v.results)
-        list.push_back({{"metric", r.threshold.metric},
+        list.push_back({{"metric", threshold_key(r.threshold)},
                         {"kind", r.threshold.severity == Severity::fail ? "fail" : "warn"},
                         {"limit", r.threshold.limit},
                         {"value", r.present ? number_or_null(r.value) : nlohmann::json(nullptr)},
                         {"present", r.present},
+                        {"optional", r.threshold.optional},
                         {"held", r.held}});
     return {{"verdict", verdict_name(v.exit_code)}, {"exit_code", v.exit_code}, {"thresholds", list}};
 }

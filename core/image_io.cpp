@@ -82,7 +82,15 @@ struct ColourChannels {
     int r = -1, g = -1, b = -1, a = -1;
 };
 
-ColourChannels colour_channels(const ImageSpec& spec) {
+std::string channel_list(const ImageSpec& spec) {
+    std::string out;
+    for (const std::string& n : spec.channelnames) out += (out.empty() ? "" : ", ") + n;
+    return out;
+}
+
+// R, G, B by name; else the undotted non-alpha channels by position (3 or more: the first three, 1: grey).
+// Throws for 0 or 2 of them: an image's colour is never filled in with zeros.
+ColourChannels colour_channels(const ImageSpec& spec, const std::string& path) {
     ColourChannels m;
     m.a = spec.alpha_channel >= 0 ? spec.alpha_channel : channel_index(spec, "A");
     m.r = channel_index(spec, "R"), m.g = channel_index(spec, "G"), m.b = channel_index(spec, "B");
@@ -91,8 +99,10 @@ ColourChannels colour_channels(const ImageSpec& spec) {
     for (int c = 0; c < spec.nchannels; ++c)
         if (c != m.a && !is_aov_channel(spec.channelnames[std::size_t(c)])) plain.push_back(c);
     if (plain.size() >= 3) m.r = plain[0], m.g = plain[1], m.b = plain[2];
-    else if (!plain.empty()) m.r = m.g = m.b = plain[0];
-    else m.r = m.g = m.b = -1;
+    else if (plain.size() == 1) m.r = m.g = m.b = plain[0];
+    else
+        throw InputError(path, "", "no colour channels to read (channels: " + channel_list(spec) +
+                                       "); an image needs R, G, B, three unnamed channels or one grey channel");
     return m;
 }
 
@@ -157,6 +167,15 @@ std::unique_ptr<ImageInput> open_input(const std::string& path) {
     auto in = ImageInput::open(path, &config);
     if (!in) throw InputError(path, "", "cannot read image: " + OIIO::geterror());
     return in;
+}
+
+// Every channel of the first subimage as float, interleaved.
+std::vector<float> read_pixels(ImageInput& in, const std::string& path) {
+    const ImageSpec& spec = in.spec();
+    std::vector<float> px(std::size_t(spec.width) * std::size_t(spec.height) * std::size_t(spec.nchannels));
+    if (!in.read_image(0, 0, 0, spec.nchannels, TypeDesc::FLOAT, px.data()))
+        throw InputError(path, "", "cannot read image: " + in.geterror());
+    return px;
 }
 
 // --- writing ---------------------------------------------------------------------------------------------
@@ -253,13 +272,26 @@ float linear_to_srgb(float c) {
 Image read_image(const std::string& path, Decode decode) {
     auto in = open_input(path);
     const ImageSpec& spec = in->spec();
-    std::vector<float> px(std::size_t(spec.width) * std::size_t(spec.height) * std::size_t(spec.nchannels));
-    if (!in->read_image(0, 0, 0, spec.nchannels, TypeDesc::FLOAT, px.data()))
-        throw InputError(path, "", "cannot read image: " + in->geterror());
+    const std::vector<float> px = read_pixels(*in, path);
     Image img(spec.width, spec.height);
-    fill_rgba(img, px, spec.nchannels, colour_channels(spec), decodes_srgb(spec, decode));
+    fill_rgba(img, px, spec.nchannels, colour_channels(spec, path), decodes_srgb(spec, decode));
     fill_aovs(img, spec, px);
     return img;
+}
+
+int ChannelImage::find(const std::string& name) const {
+    for (std::size_t c = 0; c < names.size(); ++c)
+        if (names[c] == name) return int(c);
+    return -1;
+}
+
+ChannelImage read_channels(const std::string& path) {
+    auto in = open_input(path);
+    const ImageSpec& spec = in->spec();
+    ChannelImage c{spec.width, spec.height, spec.channelnames, read_pixels(*in, path), -1,
+                   spec.format.is_floating_point()};
+    c.alpha = spec.alpha_channel >= 0 ? spec.alpha_channel : c.find("A");
+    return c;
 }
 
 void write_image(const std::string& path, const Image& image) {

@@ -8,6 +8,7 @@
 #include "core/image.h"
 
 #include <string>
+#include <vector>
 
 namespace rt {
 
@@ -16,8 +17,27 @@ enum class Decode {
     as_stored,  // comparison: the file's values as stored (as idiff reads them), scaled to [0,1] for integers
 };
 
-// Reads the first subimage. Missing channels: grey becomes RGB, missing alpha is 1.
+// Reads the first subimage. Colour is R, G, B when the file has channels of those names, else its first three
+// undotted non-alpha channels, else its only undotted non-alpha channel as grey; missing alpha is 1. A file with
+// no such channels (only layered "layer.R" names) or with two throws InputError listing its channels: a colour
+// is never made up. Dotted channels become AOVs.
 Image read_image(const std::string& path, Decode decode = Decode::linear);
+
+// A file's first subimage with every channel as stored (integers scaled to [0,1], nothing decoded).
+struct ChannelImage {
+    int width = 0;
+    int height = 0;
+    std::vector<std::string> names;  // in file order
+    std::vector<float> values;       // width * height * names.size(), interleaved, top row first
+    int alpha = -1;                  // index of the alpha channel (the file's, or the one named "A"), -1: none
+    bool floating = false;           // stored as float or half (EXR, HDR), not integers
+
+    // Index of the channel called `name`, -1 when there is none.
+    int find(const std::string& name) const;
+};
+
+// Throws InputError naming the file when it cannot be read.
+ChannelImage read_channels(const std::string& path);
 
 // Writes by extension: .exr (float32 RGBA with AOVs) or .png (sRGB 8-bit RGB). Other extensions throw InputError.
 void write_image(const std::string& path, const Image& image);

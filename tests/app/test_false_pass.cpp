@@ -164,7 +164,7 @@ TEST_CASE("compare: a threshold on a mask or on a metric not computed is exit 4 
     CHECK_THAT(typo.err, Contains("rmsee") && Contains("flip_mean"));
 }
 
-TEST_CASE("check: unknown and absent masks are exit 4 naming them; masks.NAME?.METRIC may be absent",
+TEST_CASE("check: unknown and absent masks are exit 4 naming them, masks.NAME?.METRIC may be absent",
           "[app][false_pass]") {
     const fs::path dir = temp_dir("suitemasks");
     auto suite = [&](const std::string& name, const std::string& fail) {

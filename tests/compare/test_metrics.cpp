@@ -124,7 +124,7 @@ TEST_CASE("an empty mask gives zero pixels and no position", "[compare][metrics]
 // what the installed idiff (OpenImageIO 2.4.7, Debian 12's openimageio-tools) printed as "Peak SNR" for 8x8
 // float EXRs of these constants (oiiotool --pattern constant:color=...); tests/app/test_false_pass.cpp checks the
 // live idiff too when it is installed.
-TEST_CASE("PSNR on HDR values is idiff's; psnr_peak1 keeps peak 1.0", "[compare][metrics][oracle]") {
+TEST_CASE("PSNR on HDR values is idiff's, psnr_peak1 keeps peak 1.0", "[compare][metrics][oracle]") {
     struct Case {
         glm::vec3 a, b;
         double idiff_psnr, peak;

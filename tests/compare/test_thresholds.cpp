@@ -100,7 +100,7 @@ TEST_CASE("a threshold that would check nothing is an InputError naming the key"
     CHECK(rt::evaluate_thresholds({{"masks.shadow.rmse", 0.1, rt::Severity::fail, true}}, empty_mask).exit_code == 0);
 }
 
-TEST_CASE("a null SSIM (nothing counted) fails its threshold; a null PSNR is +inf", "[compare][thresholds]") {
+TEST_CASE("a null SSIM (nothing counted) fails its threshold, a null PSNR is +inf", "[compare][thresholds]") {
     const nlohmann::json m = {{"all", {{"ssim", nullptr}, {"psnr", nullptr}, {"psnr_peak1", nullptr}}}};
     CHECK(rt::evaluate_thresholds({{"ssim", 0.0, rt::Severity::fail}}, m).exit_code == 2);
     CHECK(rt::evaluate_thresholds({{"psnr", 99.0, rt::Severity::fail}}, m).exit_code == 0);

@@ -261,7 +261,7 @@ Programs build_programs(const Scene& scene, const EffectPlan& plan, double& comp
 
 void set_state() {
     glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
+    glDepthFunc(GL_LESS);  // the raster's z < stored: the first of two equal depths stays
     glDisable(GL_CULL_FACE);
     glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
 }

@@ -1,0 +1,9 @@
+# tests of gl/: every shipped scene under gl against the software raster, each technique's own effect, thread
+# independence on llvmpipe, and the exit codes of a missing display and of sizes beyond the GL's limits. Each
+# test skips with a WARN when no EGL display can be made.
+rt_add_test(test_gl
+  SOURCES test_gl_parity.cpp test_gl_techniques.cpp test_gl_command.cpp
+  LIBS rt_gl rt_raster rt_raytrace rt_compare)
+target_include_directories(test_gl PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/tests/app)
+target_compile_definitions(test_gl PRIVATE RT_BINARY="$<TARGET_FILE:rastertruth>")
+add_dependencies(test_gl rastertruth)

@@ -1,0 +1,88 @@
+// The command with the gl renderer: the same bits from llvmpipe with 1 and 2 threads; sizes beyond the GL's
+// limits exit 4 naming the key; without an EGL vendor, gl exits 4 with the EGL error and raster still works.
+#include "gl_scenes.h"
+#include "run_command.h"
+
+#include "core/image_io.h"
+
+#include <nlohmann/json.hpp>
+
+#include <fstream>
+
+#include <cstring>
+
+using namespace rt;
+
+namespace {
+
+std::string scene_file(const std::string& name) { return test::source_dir("scenes/" + name + ".json"); }
+
+const std::string small = " --set camera.width=100 --set camera.height=75";
+
+} // namespace
+
+TEST_CASE("gl renders the same bits with LP_NUM_THREADS=1 and 2", "[gl]") {
+    if (!test::have_gl()) return;
+    auto dir = test::temp_dir("gl-threads");
+    for (const char* n : {"1", "2"}) {
+        (void)setenv("LP_NUM_THREADS", n, 1);
+        std::string out = (dir / (std::string("t") + n + ".exr")).string();
+        auto r = test::run_rastertruth(std::string("render ") + scene_file("fig15_11_shadow_mapping") +
+                                           " --renderer gl -o " + out + small,
+                                       dir);
+        REQUIRE(r.exit_code == 0);
+    }
+    (void)unsetenv("LP_NUM_THREADS");
+    Image one = read_image((dir / "t1.exr").string()), two = read_image((dir / "t2.exr").string());
+    REQUIRE(one.rgba.size() == two.rgba.size());
+    CHECK(std::memcmp(one.rgba.data(), two.rgba.data(), one.rgba.size() * sizeof(glm::vec4)) == 0);
+}
+
+TEST_CASE("sizes beyond the GL's limits exit 4 naming the key", "[gl]") {
+    if (!test::have_gl()) return;
+    auto dir = test::temp_dir("gl-limits");
+    struct Case {
+        const char* scene;
+        const char* set;
+        const char* key;
+    };
+    Case c = GENERATE(Case{"fig15_11_shadow_mapping", "lights.0.shadow.map_size=65536", "lights.0.shadow.map_size"},
+                      Case{"fig15_7_reflection_mapping", "reflection.cube_size=65536", "reflection.cube_size"});
+    auto r = test::run_rastertruth("render " + scene_file(c.scene) + " --renderer gl -o " + (dir / "x.exr").string() +
+                                       small + " --set " + c.set,
+                                   dir);
+    CAPTURE(r.err);
+    CHECK(r.exit_code == 4);
+    CHECK(r.err.find(c.key) != std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(dir / "x.exr"));
+}
+
+TEST_CASE("a texture wider than GL_MAX_TEXTURE_SIZE exits 4 naming it", "[gl]") {
+    if (!test::have_gl()) return;
+    auto dir = test::temp_dir("gl-wide-texture");
+    int width = gl_info().max_texture_size + 1;
+    write_image((dir / "wide.png").string(), Image(width, 1, glm::vec4(0.5f, 0.5f, 0.5f, 1.0f)));
+    std::ifstream in(scene_file("fig15_4_projector"));
+    nlohmann::json scene = nlohmann::json::parse(in);
+    scene["textures"][0] = {{"name", "slide"}, {"type", "image"}, {"file", (dir / "wide.png").string()}};
+    std::ofstream((dir / "wide.json").string()) << scene.dump(2);
+    auto r = test::run_rastertruth("render " + (dir / "wide.json").string() + " --renderer gl -o " +
+                                       (dir / "x.exr").string() + small,
+                                   dir);
+    CAPTURE(r.err);
+    CHECK(r.exit_code == 4);
+    CHECK(r.err.find("textures.0") != std::string::npos);
+    CHECK(r.err.find("slide") != std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(dir / "x.exr"));
+}
+
+TEST_CASE("without an EGL vendor, gl exits 4 with the EGL error and raster still renders", "[gl]") {
+    auto dir = test::temp_dir("gl-none");
+    std::string env = "__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json ";
+    std::string args = "render " + scene_file("fig15_1_basic_texturing") + small + " -o " + (dir / "x.exr").string();
+    int gl = std::system((env + RT_BINARY + " " + args + " --renderer gl 2>" + (dir / "err.txt").string()).c_str());
+    CHECK(WEXITSTATUS(gl) == 4);
+    CHECK(test::slurp(dir / "err.txt").find("EGL") != std::string::npos);
+    int raster = std::system((env + RT_BINARY + " " + args + " --renderer raster >/dev/null").c_str());
+    CHECK(WEXITSTATUS(raster) == 0);
+}

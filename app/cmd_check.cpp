@@ -6,6 +6,8 @@
 #include "app/commands.h"
 #include "app/comparison.h"
 #include "app/exit_codes.h"
+#include "app/gl_renderer.h"
+#include "app/gl_run.h"
 #include "app/junit.h"
 #include "app/report_html.h"
 #include "app/report_json.h"
@@ -35,6 +37,8 @@ struct CheckOptions {
     std::string out_dir;
     std::vector<std::string> sets;
     int threads = 0;
+    std::string renderer = "raster";  // the approximation each case compares with the truth
+    std::string gl_device = "auto";
 };
 
 struct CaseOutcome {
@@ -63,8 +67,9 @@ CaseOutcome run_case(const SuiteCase& c, const CheckOptions& o, int threads) {
     CaseOutcome out{{c.name, 0.0, 0, ""}};
     try {
         Scene scene = case_scene(c, o.sets);
-        Comparison cmp = run_comparison(scene);
+        Comparison cmp = run_comparison_with(o.renderer, scene, o.gl_device);
         nlohmann::json report = report_json(scene, cmp, RunInfo{c.sets, threads});
+        label_approximation(report, o.renderer, o.gl_device);
         const Verdict v = evaluate_thresholds(c.thresholds, report["metrics"]);
         report["check"] = to_json(v);
         if (!o.out_dir.empty()) write_run_outputs((fs::path(o.out_dir) / c.name).string(), cmp, report);
@@ -168,6 +173,10 @@ void add_check_command(CLI::App& app, int& exit_code) {
     cmd->add_option("--set", options->sets, "Override a scene parameter in every case, KEY=VALUE (repeatable)")
         ->expected(1)
         ->take_all();
+    cmd->add_option("--renderer", options->renderer, "The approximation each case compares with the truth")
+        ->check(CLI::IsMember({"raster", "gl"}))
+        ->capture_default_str();
+    add_gl_device_option(*cmd, options->gl_device);
     cmd->add_option("--threads", options->threads, "Worker threads (0: all cores)")->capture_default_str();
     cmd->callback([options, &exit_code] { exit_code = check(*options); });
 }

@@ -21,6 +21,7 @@ struct SweepOptions {
     SceneOptions scene;
     std::vector<std::string> vary;  // --vary KEY=V1,V2,...
     int repeat = 3;
+    std::string renderer = "raster";
     std::string shard = "0/1";
     std::string out_dir;  // default: out/sweep-<scene name>
 };
@@ -32,6 +33,7 @@ SweepSpec spec_of(const SweepOptions& o) {
     for (const std::string& v : o.vary) spec.vary.push_back(parse_vary(v));
     spec.repeat = o.repeat;
     spec.shard = parse_shard(o.shard);
+    spec.renderer = o.renderer;
     return spec;
 }
 
@@ -52,7 +54,9 @@ int run(const SweepOptions& o) {
     SweepSpec spec = spec_of(o);
     SweepTable table = run_sweep(spec, print_progress);
     std::string dir = o.out_dir.empty() ? default_dir(spec) : o.out_dir;
-    std::string html = write_sweep_outputs(dir, table, sweep_extra_json(table, limit.threads()));
+    nlohmann::json extra = sweep_extra_json(table, limit.threads());
+    extra["renderer"] = spec.renderer;
+    std::string html = write_sweep_outputs(dir, table, extra);
     fmt::print("sweep: {} of {} points, {} truth configuration(s)\nreport: {}\n", table.rows.size(), table.points_total,
                table.truth_configs, html);
     return exit_code::pass;
@@ -73,6 +77,9 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
         ->capture_default_str();
     cmd->add_option("--shard", o->shard, "I/N: run only the points p with p % N == I (0 <= I < N)")->capture_default_str();
     cmd->add_option("-o,--out", o->out_dir, "Output folder (default: out/sweep-<scene>)");
+    cmd->add_option("--renderer", o->renderer, "The approximation swept against the truth (its times and errors fill the raster columns)")
+        ->check(CLI::IsMember({"raster", "gl"}))
+        ->capture_default_str();
     add_scene_options(*cmd, o->scene);
     cmd->callback([o, &exit_code] { exit_code = run(*o); });
 }

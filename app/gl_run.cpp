@@ -4,6 +4,8 @@
 #include "app/report_json.h"
 #include "core/error.h"
 #include "core/image_io.h"
+#include "raster/raster.h"
+#include "raytrace/raytrace.h"
 
 #include <filesystem>
 
@@ -57,6 +59,28 @@ void add_gl_run(const Scene& scene, const Comparison& c, const std::string& devi
     report["metrics"]["gl"] = comparison_metrics_json(g);
     report["parity"]["gl_vs_raster"] = parity_json(scene, c, gl);
     write_gl_images(dir, g);
+}
+
+RenderResult render_approximation(const std::string& renderer, const Scene& scene, const EffectPlan& plan,
+                                  const std::string& gl_device) {
+    if (renderer == "gl") return render_gl(scene, plan, gl_device);
+    if (renderer != "raster") throw InputError("", "--renderer", "unknown renderer '" + renderer + "' (allowed: raster, gl)");
+    return render_raster(scene, plan);
+}
+
+Comparison run_comparison_with(const std::string& renderer, const Scene& scene, const std::string& gl_device) {
+    if (renderer == "raster") return run_comparison(scene);
+    EffectPlan plan = plan_effects(scene);
+    RenderResult approximation = render_approximation(renderer, scene, plan, gl_device);
+    return compare_renders(scene, plan, std::move(approximation), render_truth(scene, plan));
+}
+
+void label_approximation(nlohmann::json& report, const std::string& renderer, const std::string& gl_device) {
+    report["approximation"] = renderer;
+    if (renderer != "gl") return;
+    report["renderers"]["gl"] = report["renderers"]["raster"];
+    report["renderers"]["gl"]["context"] = gl_context_json(gl_device);
+    report["renderers"].erase("raster");
 }
 
 } // namespace rt

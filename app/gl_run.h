@@ -22,4 +22,16 @@ bool wants_gl(const std::vector<std::string>& renderers);
 void add_gl_run(const Scene& scene, const Comparison& c, const std::string& device, const std::string& dir,
                 nlohmann::json& report);
 
+// `check --renderer` and `sweep --renderer`: the approximation compared with the truth, "raster" or "gl".
+// Throws InputError (key "--renderer") for another name.
+RenderResult render_approximation(const std::string& renderer, const Scene& scene, const EffectPlan& plan,
+                                  const std::string& gl_device = "auto");
+
+// run_comparison with `renderer` as the approximation (Comparison::raster holds its render).
+Comparison run_comparison_with(const std::string& renderer, const Scene& scene, const std::string& gl_device = "auto");
+
+// Names the approximation in a report made by report_json: with "gl", renderers.raster becomes renderers.gl
+// (with its context), and "approximation" says which renderer metrics.all and metrics.masks measure.
+void label_approximation(nlohmann::json& report, const std::string& renderer, const std::string& gl_device = "auto");
+
 } // namespace rt

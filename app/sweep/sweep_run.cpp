@@ -1,6 +1,7 @@
 #include "app/sweep/sweep_run.h"
 
 #include "app/comparison.h"
+#include "app/gl_run.h"
 #include "app/report_json.h"
 #include "app/scene_library.h"
 #include "app/sweep/truth_config.h"
@@ -38,11 +39,12 @@ std::vector<int> truth_configs_of(const SweepSpec& spec, const std::vector<Sweep
 }
 
 // One warm-up render (thread pool, caches), then `repeat` timed ones; returns the last render with the median timings.
-RenderResult render_raster_timed(const Scene& scene, const EffectPlan& plan, int repeat, SweepTiming& timing) {
-    RenderResult r = render_raster(scene, plan);
+RenderResult render_raster_timed(const std::string& renderer, const Scene& scene, const EffectPlan& plan, int repeat,
+                                 SweepTiming& timing) {
+    RenderResult r = render_approximation(renderer, scene, plan);
     std::vector<SweepTiming> runs;
     for (int i = 0; i < repeat; ++i) {
-        r = render_raster(scene, plan);
+        r = render_approximation(renderer, scene, plan);
         runs.push_back(timing_of(r));
     }
     timing = median_timing(runs);
@@ -75,7 +77,7 @@ SweepRow run_point(const SweepSpec& spec, const SweepPoint& point, int config, T
     Scene scene = load_point(spec, point);
     EffectPlan plan = plan_effects(scene);
     SweepRow row{point.index, point.values, config, {}, {}, {}};
-    RenderResult raster = render_raster_timed(scene, plan, spec.repeat, row.raster);
+    RenderResult raster = render_raster_timed(spec.renderer, scene, plan, spec.repeat, row.raster);
     const RenderResult& truth = cached_truth(cache, config, scene, plan);
     row.truth = timing_of(truth);
     row.metrics = metrics_json(compare_renders(scene, plan, std::move(raster), truth));

@@ -27,6 +27,7 @@ struct SweepSpec {
     std::vector<VaryKey> vary;          // in command-line order; the first varies slowest
     int repeat = 3;                     // timed raster renders per point, after one warm-up; the median is kept
     Shard shard;
+    std::string renderer = "raster";    // the approximation swept: raster or gl (its figures fill the raster columns)
 };
 
 // One point of the product: its index in the full (unsharded) product and one value per varied key.

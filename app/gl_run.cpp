@@ -6,6 +6,10 @@
 #include "core/image_io.h"
 #include "core/timing.h"
 
+#include <functional>
+#include "raster/raster.h"
+#include "raytrace/raytrace.h"
+
 #include <filesystem>
 
 namespace rt {
@@ -36,6 +40,12 @@ void write_gl_images(const std::string& dir, const Comparison& g) {
     write_image((d / "gl_error.png").string(), g.heatmap);
 }
 
+// `render` warmed up and timed `repeat` times (core/timing.h repeat_render), or run once without spread when
+// repeat is 0.
+TimedRender timed_or_once(const std::function<RenderResult()>& render, int repeat) {
+    return repeat > 0 ? repeat_render(render, repeat) : TimedRender{render(), {}};
+}
+
 } // namespace
 
 bool wants_gl(const std::vector<std::string>& renderers) {
@@ -50,8 +60,7 @@ bool wants_gl(const std::vector<std::string>& renderers) {
 
 void add_gl_run(const Scene& scene, const Comparison& c, const std::string& device, int repeat,
                 const std::string& dir, nlohmann::json& report) {
-    auto render_once = [&] { return render_gl(scene, c.plan, device); };
-    TimedRender timed = repeat > 0 ? repeat_render(render_once, repeat) : TimedRender{render_once(), {}};
+    TimedRender timed = timed_or_once([&] { return render_gl(scene, c.plan, device); }, repeat);
     const RenderResult& gl = timed.result;
     Comparison g = compare_renders(scene, c.plan, gl, c.truth, c.metric_options);
     nlohmann::json r = renderer_json(gl, timed.timing);
@@ -60,6 +69,33 @@ void add_gl_run(const Scene& scene, const Comparison& c, const std::string& devi
     report["metrics"]["gl"] = comparison_metrics_json(g);
     report["parity"]["gl_vs_raster"] = parity_json(scene, c, gl);
     write_gl_images(dir, g);
+}
+
+RenderResult render_approximation(const std::string& renderer, const Scene& scene, const EffectPlan& plan,
+                                  const std::string& gl_device) {
+    if (renderer == "gl") return render_gl(scene, plan, gl_device);
+    if (renderer != "raster") throw InputError("", "--renderer", "unknown renderer '" + renderer + "' (allowed: raster, gl)");
+    return render_raster(scene, plan);
+}
+
+Comparison run_comparison_with(const std::string& renderer, const Scene& scene, const std::string& gl_device,
+                               int repeat) {
+    if (renderer == "raster") return run_comparison(scene, {}, {}, repeat);
+    EffectPlan plan = plan_effects(scene);
+    TimedRender approximation = timed_or_once([&] { return render_approximation(renderer, scene, plan, gl_device); }, repeat);
+    TimedRender truth = timed_or_once([&] { return render_truth(scene, plan); }, repeat);
+    Comparison c = compare_renders(scene, plan, std::move(approximation.result), std::move(truth.result));
+    c.raster_timing = std::move(approximation.timing);
+    c.truth_timing = std::move(truth.timing);
+    return c;
+}
+
+void label_approximation(nlohmann::json& report, const std::string& renderer, const std::string& gl_device) {
+    report["approximation"] = renderer;
+    if (renderer != "gl") return;
+    report["renderers"]["gl"] = report["renderers"]["raster"];
+    report["renderers"]["gl"]["context"] = gl_context_json(gl_device);
+    report["renderers"].erase("raster");
 }
 
 } // namespace rt

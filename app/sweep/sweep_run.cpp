@@ -1,6 +1,7 @@
 #include "app/sweep/sweep_run.h"
 
 #include "app/comparison.h"
+#include "app/gl_run.h"
 #include "app/report_json.h"
 #include "app/scene_library.h"
 #include "app/sweep/truth_config.h"
@@ -50,7 +51,7 @@ SweepRow run_point(const SweepSpec& spec, const SweepPoint& point, int config, T
     Scene scene = load_point(spec, point);
     EffectPlan plan = plan_effects(scene);
     SweepRow row{point.index, point.values, config, {}, {}, {}};
-    TimedRender raster = repeat_render([&] { return render_raster(scene, plan); }, spec.repeat);
+    TimedRender raster = repeat_render([&] { return render_approximation(spec.renderer, scene, plan); }, spec.repeat);
     row.raster = std::move(raster.timing);
     const TimedRender& truth = cached_truth(cache, config, scene, plan, spec.repeat);
     row.truth = truth.timing;

@@ -4,8 +4,9 @@ add_executable(rastertruth_bench
   bench_main.cpp
   bench_scenes.cpp
   bench_timing.cpp
+  bench_compare.cpp
 )
-target_link_libraries(rastertruth_bench PRIVATE rt_raytrace embree TBB::tbb CLI11::CLI11 fmt::fmt rastertruth_warnings)
+target_link_libraries(rastertruth_bench PRIVATE rt_raytrace rt_compare embree TBB::tbb CLI11::CLI11 fmt::fmt rastertruth_warnings)
 target_compile_definitions(rastertruth_bench PRIVATE RT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # The rasterizer's main pass is timed when raster/ provides render_raster() (raster/raster.h, target rt_raster);
 # re-run CMake once it lands.

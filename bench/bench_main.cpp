@@ -6,6 +6,7 @@
 // Render times include the first touch of the output image's pages. On the team's VM a page fault costs ~11 us
 // (32 MB: ~90 ms), ~120 ms per 1024x1024 image with its AOVs, for both renderers; running with
 // GLIBC_TUNABLES=glibc.malloc.hugetlb=1 (transparent huge pages for malloc) removes most of it.
+#include "bench_compare.h"
 #include "bench_scenes.h"
 #include "bench_timing.h"
 
@@ -154,6 +155,7 @@ int run(const BenchOptions& options) {
     else
         fmt::print("\nscene {} skipped: {}\n", options.scene_path, reason);
     bench_scene(bench::sphere_scene(options.sphere_triangles, options.size), options);
+    bench::bench_compare(options.runs);
     return 0;
 }
 

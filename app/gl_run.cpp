@@ -5,12 +5,11 @@
 #include "core/error.h"
 #include "core/image_io.h"
 #include "core/timing.h"
-
-#include <functional>
 #include "raster/raster.h"
 #include "raytrace/raytrace.h"
 
 #include <filesystem>
+#include <functional>
 
 namespace rt {
 

@@ -80,8 +80,12 @@ void draw_background(const Scene& scene, GLuint background, const glm::mat4& vie
     glUseProgram(background);
     gl::set(background, "uInverseViewProjection", glm::inverse(view_projection));
     glUniform2f(glGetUniformLocation(background, "uViewportSize"), float(width), float(height));
+    static GLuint empty_vao = 0;  // core profile draws need a vertex array object, even one without attributes
+    if (!empty_vao) glGenVertexArrays(1, &empty_vao);
+    glBindVertexArray(empty_vao);
     glDisable(GL_DEPTH_TEST);
     glDrawArrays(GL_TRIANGLES, 0, 3);
+    glBindVertexArray(0);
     glEnable(GL_DEPTH_TEST);
 }
 

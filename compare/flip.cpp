@@ -387,12 +387,9 @@ template <typename Encode>
 Image encoded_copy(const Image& in, Encode encode) {
     Image out;
     out.width = in.width, out.height = in.height;
-    out.rgba.reserve(in.rgba.size());
-    for (const glm::vec4& p : in.rgba) {
-        glm::vec4 e;
-        for (int c = 0; c < 4; ++c) e[c] = c == 3 ? p[c] : encode(std::isnan(p[c]) ? 0.0f : std::clamp(p[c], 0.0f, 1.0f));
-        out.rgba.push_back(e);
-    }
+    out.rgba = in.rgba;
+    for (glm::vec4& p : out.rgba)
+        for (int c = 0; c < 3; ++c) p[c] = encode(std::isnan(p[c]) ? 0.0f : std::clamp(p[c], 0.0f, 1.0f));
     return out;
 }
 

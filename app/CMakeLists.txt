@@ -14,6 +14,7 @@ add_library(rt_app STATIC
   report_html.cpp
   report_json.cpp
   run_outputs.cpp
+  output_lock.cpp
   scene_library.cpp
   scene_options.cpp
   threads.cpp

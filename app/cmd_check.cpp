@@ -74,6 +74,12 @@ CaseOutcome run_case(const SuiteCase& c, const CheckOptions& o, int threads) {
     } catch (const InputError& e) {
         out.junit.exit_code = exit_code::input_error;
         out.junit.details = e.what();
+    } catch (const std::exception& e) {  // a bug in this case: reported as its <error>, the others still run
+        out.junit.exit_code = exit_code::internal_error;
+        out.junit.details = std::string("internal error: ") + e.what();
+    } catch (...) {
+        out.junit.exit_code = exit_code::internal_error;
+        out.junit.details = "internal error: an unknown exception";
     }
     out.junit.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return out;
@@ -164,7 +170,7 @@ void add_check_command(CLI::App& app, int& exit_code) {
     CLI::App* cmd = app.add_subcommand("check", "Run a CI suite of scenes and thresholds; exit with the worst case's code");
     cmd->add_option("suite", options->suite, "Suite file (JSON), e.g. scenes/ci/suite.json")->required();
     cmd->add_option("--junit", options->junit_file, "Write a JUnit XML file for CI dashboards");
-    cmd->add_option("-o,--out", options->out_dir, "Write each case's report and summary.{json,html} here");
+    cmd->add_option("-o,--out", options->out_dir, "Write each case's report and summary.{json,html} here")->check(non_empty_path());
     cmd->add_option("--set", options->sets, "Override a scene parameter in every case, KEY=VALUE (repeatable)")
         ->expected(1)
         ->take_all();

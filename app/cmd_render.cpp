@@ -47,7 +47,7 @@ void add_render_command(CLI::App& app, int& exit_code) {
     cmd->add_option("--renderer", options->renderer, "Which renderer")
         ->check(CLI::IsMember({"raster", "truth"}))
         ->capture_default_str();
-    cmd->add_option("-o,--out", options->out_file, "Output image (.exr or .png)")->required();
+    cmd->add_option("-o,--out", options->out_file, "Output image (.exr or .png)")->check(non_empty_path())->required();
     add_scene_options(*cmd, options->scene);
     cmd->callback([options, &exit_code] { exit_code = render(*options); });
 }

@@ -74,7 +74,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
     CLI::App* cmd = app.add_subcommand("run", "Render SCENE with both renderers, compare them, write the report");
     cmd->add_option("scene", options->scene.scene, "Scene file (JSON or glTF) or built-in scene name")
         ->capture_default_str();
-    cmd->add_option("-o,--out", options->out_dir, "Output folder (default: out/<scene name>)");
+    cmd->add_option("-o,--out", options->out_dir, "Output folder (default: out/<scene name>)")->check(non_empty_path());
     add_scene_options(*cmd, options->scene);
     add_metric_flags(*cmd, options->metrics);
     add_threshold_options(*cmd, options->thresholds);

@@ -72,7 +72,7 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
     cmd->add_option("--repeat", o->repeat, "Timed raster renders per point after one warm-up (the median is kept)")
         ->capture_default_str();
     cmd->add_option("--shard", o->shard, "I/N: run only the points p with p % N == I (0 <= I < N)")->capture_default_str();
-    cmd->add_option("-o,--out", o->out_dir, "Output folder (default: out/sweep-<scene>)");
+    cmd->add_option("-o,--out", o->out_dir, "Output folder (default: out/sweep-<scene>)")->check(non_empty_path());
     add_scene_options(*cmd, o->scene);
     cmd->callback([o, &exit_code] { exit_code = run(*o); });
 }

@@ -63,7 +63,7 @@ void add_sweep_merge_command(CLI::App& app, int& exit_code) {
     auto o = std::make_shared<MergeOptions>();
     CLI::App* cmd = app.add_subcommand("sweep-merge", "Join the folders of a sharded sweep into one sweep's outputs");
     cmd->add_option("dirs", o->dirs, "Folders written by `rastertruth sweep --shard I/N`")->required();
-    cmd->add_option("-o,--out", o->out_dir, "Output folder")->required();
+    cmd->add_option("-o,--out", o->out_dir, "Output folder")->check(non_empty_path())->required();
     cmd->callback([o, &exit_code] { exit_code = run(*o); });
 }
 

@@ -19,6 +19,12 @@ void add_check_command(CLI::App& app, int& exit_code);
 void add_sweep_command(CLI::App& app, int& exit_code);
 void add_sweep_merge_command(CLI::App& app, int& exit_code);
 
+// Rejects an empty path ("-o ''" would silently mean the current folder or a default).
+inline CLI::Validator non_empty_path() {
+    return CLI::Validator([](std::string& s) { return s.empty() ? std::string("must not be empty") : std::string(); },
+                          "PATH", "non-empty");
+}
+
 // Options shared by the subcommands that load a scene.
 struct SceneOptions {
     std::string scene;               // path or built-in scene name

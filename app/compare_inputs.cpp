@@ -101,12 +101,14 @@ const std::vector<std::string>& csv_columns() {
     return c;
 }
 
+// The file is rewritten whole through write_file_atomic (checked writes, then rename): a full disk leaves the
+// earlier rows as they were, never a torn last line.
 void append_csv_row(const std::string& path, const std::string& reference, const std::string& test,
                     const std::string& mask, const nlohmann::json& all, const Verdict& verdict) {
     std::error_code ec;
     const bool fresh = !std::filesystem::exists(path) || std::filesystem::file_size(path, ec) == 0;
-    std::ofstream out(path, std::ios::app);
-    if (!out) throw InputError(path, "", "cannot append to the CSV file");
+    std::ostringstream out;
+    if (!fresh) out << read_file(path, "CSV file");
     if (fresh) {
         out << "reference,test,mask";
         for (const std::string& c : csv_columns()) out << "," << c;
@@ -115,7 +117,7 @@ void append_csv_row(const std::string& path, const std::string& reference, const
     out << csv_text(reference) << "," << csv_text(test) << "," << csv_text(mask);
     for (const std::string& c : csv_columns()) out << "," << csv_value(all, c);
     out << "," << verdict_name(verdict.exit_code) << "\n";
-    if (!out) throw InputError(path, "", "cannot append to the CSV file");
+    write_file_atomic(path, out.str());
 }
 
 } // namespace rt

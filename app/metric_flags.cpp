@@ -1,5 +1,7 @@
 #include "app/metric_flags.h"
 
+#include "core/error.h"
+
 #include <fmt/format.h>
 
 namespace rt {
@@ -7,8 +9,10 @@ namespace rt {
 void add_metric_flags(CLI::App& cmd, MetricFlags& f) {
     cmd.add_option("--metric", f.metric, "Metrics to compute: all, or a list of basic,ssim,flip,shift")
         ->capture_default_str();
-    cmd.add_option("--ppd", f.ppd, "FLIP: pixels per degree (default from the viewing set-up: 67.02)")
-        ->check(CLI::PositiveNumber);
+    cmd.add_option("--ppd", f.ppd, fmt::format("FLIP: pixels per degree, at most {:g} (default from the viewing "
+                                               "set-up: 67.02)", max_flip_ppd))
+        ->check(CLI::PositiveNumber)
+        ->check(CLI::Range(0.0, double(max_flip_ppd)));
     cmd.add_option("--viewing-distance", f.distance_m, "FLIP: observer to monitor, metres")
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
@@ -27,6 +31,9 @@ MetricOptions metric_options(const MetricFlags& f) {
     MetricOptions o;
     o.which = parse_metric_set(f.metric);
     o.ppd = f.ppd ? *f.ppd : flip_ppd(f.distance_m, f.monitor_pixels, f.monitor_width_m);
+    if (!(o.ppd <= max_flip_ppd))
+        throw InputError("", "--viewing-distance", fmt::format("the viewing set-up gives {:g} pixels per degree, more "
+                                                               "than FLIP's limit of {:g} (--ppd)", o.ppd, max_flip_ppd));
     o.shift_radius = f.shift_radius;
     return o;
 }

@@ -64,7 +64,7 @@ const std::map<std::string, std::string>& effect_explanations() {
          "<b>Shadow mapping (section 15.5.2).</b> The rasterizer first renders the scene's depth from each "
          "shadow-casting light into a depth map (a perspective frustum for a spot light, a cube of six 90-degree "
          "frusta for a point light, an orthographic box fitted to the scene for a directional light; written as "
-         "<code>shadow_map_&lt;light&gt;.exr</code>). In the main pass each point is projected into the light's "
+         "<code>shadow_map_&lt;index&gt;_&lt;light&gt;.exr</code>). In the main pass each point is projected into the light's "
          "image as a projector would be (15.4) and is lit when its light depth is within a tolerance (constant, "
          "slope-scaled and normal-offset bias) of the stored depth, filtered over the texels around it "
          "(percentage-closer filtering). The ray tracer casts a shadow ray from the exact hit point to each "
@@ -76,7 +76,7 @@ const std::map<std::string, std::string>& effect_explanations() {
         {"reflection",
          "<b>Reflection mapping (section 15.5.1).</b> For each mirror the rasterizer first renders the scene "
          "without the mirror into a cube map: six square 90-degree views from one probe point, the centre of the "
-         "mirror's bounds (written as <code>reflection_map_&lt;object&gt;.exr</code>, faces +x, -x, +y, -y, +z, "
+         "mirror's bounds (written as <code>reflection_map_&lt;index&gt;_&lt;object&gt;.exr</code>, faces +x, -x, +y, -y, +z, "
          "-z). The mirror's pixels then look that map up along the reflected view direction "
          "<code>reflect(-v, n)</code>, as 15.3 looks up an environment; the ray tracer traces the reflected ray "
          "from the exact surface point. The map is right only for rays leaving the probe: a mirror point away "

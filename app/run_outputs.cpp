@@ -1,11 +1,14 @@
 #include "app/run_outputs.h"
 
+#include "app/output_lock.h"
 #include "app/report_html.h"
 #include "compare/heatmap.h"
 #include "core/error.h"
 #include "core/image_io.h"
 
+#include <algorithm>
 #include <filesystem>
+#include <set>
 
 namespace fs = std::filesystem;
 
@@ -17,6 +20,7 @@ void make_directory(const fs::path& dir) {
     std::error_code ec;
     fs::create_directories(dir, ec);
     if (ec) throw InputError(dir.string(), "", "cannot create the output folder: " + ec.message());
+    if (!fs::is_directory(dir, ec)) throw InputError(dir.string(), "", "cannot create the output folder: not a folder");
 }
 
 // Writes `image` as DIR/name (sRGB PNG) and returns the file's bytes, for embedding in report.html.
@@ -26,11 +30,44 @@ std::string png(const fs::path& dir, const std::string& name, const Image& image
     return read_file(path, name);
 }
 
+// The names of the files this run writes, in the order they are written.
+std::vector<std::string> output_files(const Comparison& c) {
+    std::vector<std::string> files{"raster.exr", "truth.exr"};
+    for (const auto& [name, image] : c.raster.side_images) files.push_back(name + ".exr");
+    for (const char* f : {"report.json", "raster.png", "truth.png", "error.png", "error_legend.png"}) files.push_back(f);
+    if (c.ssim_image.width > 0) files.push_back("ssim.png");
+    if (c.flip_image.width > 0) files.push_back("flip.png");
+    files.push_back("report.html");
+    return files;
+}
+
+// A file an earlier run may have written that this one would not overwrite: a map of a light or mirror
+// the scene no longer has, or an SSIM / FLIP image of a metric not computed now.
+bool is_run_output(const std::string& name) {
+    auto starts = [&](const char* p) { return name.rfind(p, 0) == 0; };
+    bool exr = name.size() > 4 && name.compare(name.size() - 4, 4, ".exr") == 0;
+    return ((starts("shadow_map_") || starts("reflection_map_")) && exr) || name == "ssim.png" || name == "flip.png";
+}
+
+void remove_stale_outputs(const fs::path& dir, const std::vector<std::string>& written) {
+    std::set<std::string> keep(written.begin(), written.end());
+    std::error_code ec;
+    for (const fs::directory_entry& e : fs::directory_iterator(dir, ec)) {
+        const std::string name = e.path().filename().string();
+        if (is_run_output(name) && !keep.count(name) && e.is_regular_file(ec)) fs::remove(e.path(), ec);
+    }
+}
+
 } // namespace
 
-std::string write_run_outputs(const std::string& dir_name, const Comparison& c, const nlohmann::json& report) {
+std::string write_run_outputs(const std::string& dir_name, const Comparison& c, const nlohmann::json& report_in) {
     const fs::path dir(dir_name);
     make_directory(dir);
+    OutputLock lock(dir_name);
+    const std::vector<std::string> files = output_files(c);
+    nlohmann::json report = report_in;
+    report["files"] = files;
+    remove_stale_outputs(dir, files);
     write_image((dir / "raster.exr").string(), c.raster.image);
     write_image((dir / "truth.exr").string(), c.truth.image);
     for (const auto& [name, image] : c.raster.side_images) write_image((dir / (name + ".exr")).string(), image);

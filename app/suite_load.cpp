@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "core/image_io.h"
+#include "core/input_limits.h"
 #include "core/json_lines.h"
 
 #include <nlohmann/json.hpp>
@@ -29,11 +30,16 @@ std::string read_text(const std::string& path) {
 }
 
 json parse(const std::string& text, const std::string& path) {
+    if (json_nesting_depth(text) > max_nesting_depth)
+        throw InputError(path, "", "the JSON nests arrays and objects deeper than " + std::to_string(max_nesting_depth) +
+                                       " levels");
     try {
         return json::parse(text, nullptr, true, /*ignore_comments=*/true);
     } catch (const json::parse_error& e) {
         const TextPosition at = position_of(text, e.byte > 0 ? e.byte - 1 : 0);
         throw InputError(path, "", "malformed JSON (column " + std::to_string(at.column) + ")", at.line);
+    } catch (const json::exception& e) {  // e.g. 1e400: a number out of range
+        throw InputError(path, "", std::string("malformed JSON: ") + e.what());
     }
 }
 

@@ -17,6 +17,10 @@ float flip_ppd(float distance_m, float resolution_x, float monitor_width_m);
 
 inline float flip_default_ppd() { return flip_ppd(0.7f, 3840.0f, 0.7f); }
 
+// The largest pixels per degree accepted: FLIP's filters grow linearly with ppd (about 0.14 ppd pixels of
+// radius), so 1000 ppd (a 3840-pixel, 0.7 m monitor seen from 10 m) already needs 270-tap kernels.
+inline constexpr float max_flip_ppd = 1000.0f;
+
 // The per-pixel LDR-FLIP error, width * height values in [0, 1], row-major, top row first.
 // Inputs: display-encoded (sRGB) R, G, B in [0, 1] (see display_encoded()); alpha is ignored.
 // `ppd` > 0. Borders are clamped to the edge, as FLIP does. Throws SizeMismatch when the sizes differ.

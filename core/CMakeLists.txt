@@ -20,6 +20,9 @@ add_library(rt_core STATIC
   tangents.cpp
   normal_map.cpp
   height_field.cpp
+  input_limits.cpp
+  file_names.cpp
+  temp_files.cpp
 )
 target_include_directories(rt_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rt_core

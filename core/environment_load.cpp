@@ -1,6 +1,7 @@
 #include "core/environment_load.h"
 
 #include "core/error.h"
+#include "core/input_limits.h"
 #include "core/image_io.h"
 #include "core/scene_schema.h"
 
@@ -24,6 +25,7 @@ struct EnvImageInfo {
 
 EnvImageInfo image_info(const std::string& path) {
     EnvImageInfo info;
+    if (not_a_regular_file(path)) return info;  // read_image() reports the problem
     auto in = OIIO::ImageInput::open(path);
     if (!in) return info;  // read_image() reports the problem
     const OIIO::ImageSpec& spec = in->spec();

@@ -4,6 +4,7 @@
 
 #include "core/error.h"
 #include "core/image_io.h"
+#include "core/input_limits.h"
 #include "core/json_lines.h"
 #include "core/scene_schema.h"
 #include "core/shapes.h"
@@ -65,13 +66,43 @@ std::string one_line(std::string s) {
     return s;
 }
 
+// Buffers and images a .gltf names by URI are regular files only: a FIFO or /dev/zero would never end.
+bool read_regular_file(std::vector<unsigned char>* out, std::string* err, const std::string& path, void* user) {
+    if (auto why = not_a_regular_file(path)) {
+        if (err) *err += "cannot read " + path + ": " + *why;
+        return false;
+    }
+    return tinygltf::ReadWholeFile(out, err, path, user);
+}
+
+tinygltf::FsCallbacks regular_files_only() {
+    return {&tinygltf::FileExists, &tinygltf::ExpandFilePath, &read_regular_file, &tinygltf::WriteWholeFile, nullptr};
+}
+
+// The JSON text of a .gltf, or of a .glb's first chunk (12-byte header, then chunk length, type, data).
+std::string json_part(const std::string& bytes, bool binary) {
+    if (!binary) return bytes;
+    if (bytes.size() < 20) return "";
+    std::uint32_t length = 0;
+    std::memcpy(&length, bytes.data() + 12, 4);
+    return bytes.substr(20, std::min<std::size_t>(length, bytes.size() - 20));
+}
+
+void check_nesting(const std::string& path, bool binary) {
+    int depth = json_nesting_depth(json_part(read_file(path, "glTF file"), binary));
+    if (depth > max_nesting_depth)
+        throw InputError(path, "", "the JSON nests deeper than " + std::to_string(max_nesting_depth) + " levels");
+}
+
 Model read_model(const std::string& path) {
-    if (!fs::exists(path)) throw InputError(path, "", "cannot read glTF file: no such file");
+    if (auto why = not_a_regular_file(path)) throw InputError(path, "", "cannot read glTF file: " + *why);
+    bool binary = is_binary_gltf(path);
+    check_nesting(path, binary);
     Model model;
     tinygltf::TinyGLTF loader;
+    loader.SetFsCallbacks(regular_files_only());
     std::string err, warn;
-    bool ok = is_binary_gltf(path) ? loader.LoadBinaryFromFile(&model, &err, &warn, path)
-                                   : loader.LoadASCIIFromFile(&model, &err, &warn, path);
+    bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, path) : loader.LoadASCIIFromFile(&model, &err, &warn, path);
     if (!ok) throw InputError(path, "", "cannot load glTF: " + one_line(err.empty() ? warn : err));
     return model;
 }
@@ -88,18 +119,36 @@ struct AccessorData {
     bool normalized = false;
 };
 
+// a + b and a * b, false when the result does not fit in std::size_t (hostile offsets near 2^64).
+bool add(std::size_t a, std::size_t b, std::size_t& out) { return !__builtin_add_overflow(a, b, &out); }
+bool mul(std::size_t a, std::size_t b, std::size_t& out) { return !__builtin_mul_overflow(a, b, &out); }
+
 // The bytes [offset, offset + length) of a buffer view, checked against its buffer.
 const unsigned char* view_bytes(const Model& m, int view_index, const std::string& accessor, const std::string& where) {
     check_index(view_index, m.bufferViews.size(), "bufferView", where);
     const tinygltf::BufferView& view = m.bufferViews[std::size_t(view_index)];
     check_index(view.buffer, m.buffers.size(), "buffer", where);
     const tinygltf::Buffer& buffer = m.buffers[std::size_t(view.buffer)];
-    if (view.byteOffset + view.byteLength > buffer.data.size())
+    std::size_t end = 0;
+    if (!add(view.byteOffset, view.byteLength, end) || end > buffer.data.size())
         fail(where, accessor + " reads past the end of buffer " + std::to_string(view.buffer) + " (bufferView " +
-                        std::to_string(view_index) + " spans bytes [" + std::to_string(view.byteOffset) + ", " +
-                        std::to_string(view.byteOffset + view.byteLength) + "), the buffer has " +
-                        std::to_string(buffer.data.size()) + ")");
+                        std::to_string(view_index) + " has byteOffset " + std::to_string(view.byteOffset) +
+                        " and byteLength " + std::to_string(view.byteLength) + ", the buffer has " +
+                        std::to_string(buffer.data.size()) + " bytes)");
     return buffer.data.data() + view.byteOffset;
+}
+
+// Bytes an accessor spans in its view: byteOffset + stride * (count - 1) + element; false on overflow.
+bool accessor_span(std::size_t offset, std::size_t stride, std::size_t count, std::size_t element, std::size_t& out) {
+    if (count == 0) return out = 0, true;
+    std::size_t steps = 0, start = 0;
+    return mul(stride, count - 1, steps) && add(offset, steps, start) && add(start, element, out);
+}
+
+// The decoded elements must fit in the memory budget (an accessor without a bufferView is zeros of any count).
+void check_count_budget(std::size_t count, const std::string& name, const std::string& where) {
+    if (auto why = over_memory_budget(double(count) * 16.0, std::to_string(count) + " elements"))
+        fail(where, name + " " + *why);
 }
 
 AccessorData access(const Model& m, int index, const std::string& where) {
@@ -113,14 +162,18 @@ AccessorData access(const Model& m, int index, const std::string& where) {
     int component_size = tinygltf::GetComponentSizeInBytes(std::uint32_t(a.componentType));
     if (d.components <= 0 || component_size <= 0) fail(where, name + " has an invalid type or componentType");
     std::size_t element = std::size_t(d.components * component_size);
-    if (a.bufferView < 0) return d;  // no buffer view: zeros (glTF 2.0, 3.6.2.1)
+    if (a.bufferView < 0) {  // no buffer view: zeros (glTF 2.0, 3.6.2.1), of a count only the budget bounds
+        check_count_budget(d.count, name, where);
+        return d;
+    }
     const unsigned char* bytes = view_bytes(m, a.bufferView, name, where);
     const tinygltf::BufferView& view = m.bufferViews[std::size_t(a.bufferView)];
     d.stride = view.byteStride ? view.byteStride : element;
-    std::size_t needed = d.count == 0 ? 0 : a.byteOffset + d.stride * (d.count - 1) + element;
-    if (d.stride < element || needed > view.byteLength)
-        fail(where, name + " reads past the end of its bufferView " + std::to_string(a.bufferView) + " (needs " +
-                        std::to_string(needed) + " bytes, the view has " + std::to_string(view.byteLength) + ")");
+    std::size_t needed = 0;
+    if (d.stride < element || !accessor_span(a.byteOffset, d.stride, d.count, element, needed) || needed > view.byteLength)
+        fail(where, name + " reads past the end of its bufferView " + std::to_string(a.bufferView) + " (byteOffset " +
+                        std::to_string(a.byteOffset) + ", count " + std::to_string(d.count) + ", stride " +
+                        std::to_string(d.stride) + ", the view has " + std::to_string(view.byteLength) + " bytes)");
     d.data = bytes + a.byteOffset;
     return d;
 }
@@ -459,6 +512,8 @@ void visit(const Model& m, int index, const glm::mat4& parent, GltfAsset& asset,
     std::string where = key("nodes", index);
     if (std::find(path.begin(), path.end(), index) != path.end())
         fail(where + ".children", "the node hierarchy has a cycle through node " + std::to_string(index));
+    if (path.size() >= std::size_t(max_nesting_depth))
+        fail(where, "the node hierarchy is deeper than " + std::to_string(max_nesting_depth) + " levels");
     const tinygltf::Node& n = m.nodes[std::size_t(index)];
     glm::mat4 world = parent * local_matrix(n);
     if (n.mesh >= 0) add_node_mesh(m, n, world, asset, where);

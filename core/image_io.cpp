@@ -3,7 +3,10 @@
 #include "core/image_io.h"
 
 #include "core/error.h"
+#include "core/input_limits.h"
+#include "core/temp_files.h"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include <algorithm>
@@ -16,6 +19,10 @@
 #include <sstream>
 #include <system_error>
 
+#include <cerrno>
+#include <cstring>
+
+#include <fcntl.h>
 #include <unistd.h>
 
 namespace rt {
@@ -45,6 +52,34 @@ std::string temp_path(const std::string& path) { return path + ".tmp-" + std::to
 void remove_quietly(const std::string& path) {
     std::error_code ec;
     fs::remove(path, ec);
+}
+
+// "No space left on device (ENOSPC)": the reason and the errno's name, which scripts grep for.
+std::string errno_text(int err) {
+    const char* name = strerrorname_np(err);
+    return std::string(std::strerror(err)) + (name ? std::string(" (") + name + ")" : std::string());
+}
+
+[[noreturn]] void write_failed(const std::string& tmp, const std::string& path, int err) {
+    remove_quietly(tmp);
+    throw InputError(path, "", "cannot write: " + errno_text(err));
+}
+
+// Creates `tmp` and writes all of `bytes`, checking every write(2) and the close(2).
+void write_all(const std::string& tmp, const std::string& path, const std::string& bytes) {
+    int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+    if (fd < 0) throw InputError(path, "", "cannot write: " + errno_text(errno));
+    for (std::size_t done = 0; done < bytes.size();) {
+        ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) {
+            int err = n < 0 ? errno : ENOSPC;
+            ::close(fd);
+            write_failed(tmp, path, err);
+        }
+        done += std::size_t(n);
+    }
+    if (::close(fd) != 0) write_failed(tmp, path, errno);
 }
 
 // Renames the finished temporary file over `path`; removes it and throws when that fails.
@@ -150,12 +185,24 @@ void fill_aovs(Image& img, const ImageSpec& spec, const std::vector<float>& px) 
     }
 }
 
+// The pixels read_image will hold for this header: the file's channels as float, then RGBA and AOVs again.
+void check_image_budget(const std::string& path, const ImageSpec& spec) {
+    double pixels = double(spec.width) * double(spec.height) * double(std::max(spec.depth, 1));
+    double bytes = pixels * (8.0 * double(std::max(spec.nchannels, 0)) + 16.0);
+    std::string what = "a " + std::to_string(spec.width) + " x " + std::to_string(spec.height) + " image of " +
+                       std::to_string(spec.nchannels) + " channels";
+    if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
+        throw InputError(path, "", "cannot read image: the header gives no pixels (" + what + ")");
+    if (auto why = over_memory_budget(bytes, what)) throw InputError(path, "", "cannot read image: " + *why);
+}
+
 std::unique_ptr<ImageInput> open_input(const std::string& path) {
-    if (!fs::exists(path)) throw InputError(path, "", "cannot read image: no such file");
+    if (auto why = not_a_regular_file(path)) throw InputError(path, "", "cannot read image: " + *why);
     ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);  // PNG: colour as stored, not multiplied by alpha
     auto in = ImageInput::open(path, &config);
     if (!in) throw InputError(path, "", "cannot read image: " + OIIO::geterror());
+    check_image_budget(path, in->spec());
     return in;
 }
 
@@ -210,19 +257,28 @@ void check_aovs(const Image& image) {
     }
 }
 
-// Opens the format plugin chosen by the TARGET's extension on the temporary file, writes, closes.
-void write_pixels(const std::string& path, const std::string& tmp, const ImageSpec& spec, const void* data) {
+// Encodes the image in memory with the format plugin chosen by the path's extension; the bytes are then
+// written by write_file_atomic, which checks every write and the close (libpng ignores a full disk).
+std::string encode_pixels(const std::string& path, const ImageSpec& spec, const void* data) {
     auto out = ImageOutput::create(path);
     if (!out) throw InputError(path, "", "cannot write: " + OIIO::geterror());
-    bool ok = out->open(tmp, spec) && out->write_image(spec.format, data) && out->close();
-    if (ok) return;
-    std::string why = out->geterror();
+    RT_CHECK(out->supports("ioproxy"));
+    std::vector<unsigned char> bytes;
+    OIIO::Filesystem::IOVecOutput proxy(bytes);
+    bool ok = out->set_ioproxy(&proxy) && out->open(path, spec) && out->write_image(spec.format, data) && out->close();
+    if (!ok) {
+        std::string why = out->geterror();
+        throw InputError(path, "", "cannot write: " + (why.empty() ? std::string("unknown error") : why));
+    }
     out.reset();
-    remove_quietly(tmp);
-    throw InputError(path, "", "cannot write: " + (why.empty() ? std::string("unknown error") : why));
+    return std::string(bytes.begin(), bytes.end());
 }
 
-void write_exr(const std::string& path, const std::string& tmp, const Image& image) {
+void write_pixels(const std::string& path, const ImageSpec& spec, const void* data) {
+    write_file_atomic(path, encode_pixels(path, spec, data));
+}
+
+void write_exr(const std::string& path, const Image& image) {
     std::vector<std::string> names = exr_channel_names(image);
     ImageSpec spec(image.width, image.height, int(names.size()), TypeDesc::FLOAT);
     spec.channelnames = names;
@@ -230,14 +286,14 @@ void write_exr(const std::string& path, const std::string& tmp, const Image& ima
     spec.attribute("compression", "zip");
     spec.attribute(aov_order_attribute, aov_order(image));
     std::vector<float> px = exr_pixels(image, spec.nchannels);
-    write_pixels(path, tmp, spec, px.data());
+    write_pixels(path, spec, px.data());
 }
 
-void write_png(const std::string& path, const std::string& tmp, const Image& image) {
+void write_png(const std::string& path, const Image& image) {
     ImageSpec spec(image.width, image.height, 3, TypeDesc::UINT8);
     spec.attribute("oiio:ColorSpace", "sRGB");
     std::vector<unsigned char> px = png_pixels(image);
-    write_pixels(path, tmp, spec, px.data());
+    write_pixels(path, spec, px.data());
 }
 
 } // namespace
@@ -268,14 +324,12 @@ void write_image(const std::string& path, const Image& image) {
         throw InputError(path, "", "cannot write '" + ext + "' images; use .exr or .png");
     RT_CHECK(image.width > 0 && image.height > 0 && image.pixel_count() == std::size_t(image.width) * std::size_t(image.height));
     check_aovs(image);
-    std::string tmp = temp_path(path);
-    if (ext == ".exr") write_exr(path, tmp, image);
-    else write_png(path, tmp, image);
-    commit_temp(tmp, path);
+    if (ext == ".exr") write_exr(path, image);
+    else write_png(path, image);
 }
 
 std::string read_file(const std::string& path, const std::string& what) {
-    if (!fs::is_regular_file(path)) throw InputError(path, "", "cannot read " + what + ": no such file");
+    if (auto why = not_a_regular_file(path)) throw InputError(path, "", "cannot read " + what + ": " + *why);
     std::ifstream in(path, std::ios::binary);
     std::ostringstream s;
     s << in.rdbuf();
@@ -285,16 +339,15 @@ std::string read_file(const std::string& path, const std::string& what) {
 
 void write_file_atomic(const std::string& path, const std::string& bytes) {
     std::string tmp = temp_path(path);
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        out.write(bytes.data(), std::streamsize(bytes.size()));
-        out.close();
-        if (!out) {
-            remove_quietly(tmp);
-            throw InputError(path, "", "cannot write: the file (or its temporary " + tmp + ") cannot be written");
-        }
+    int slot = remember_temp_file(tmp);
+    try {
+        write_all(tmp, path, bytes);
+        commit_temp(tmp, path);
+    } catch (...) {
+        forget_temp_file(slot);
+        throw;
     }
-    commit_temp(tmp, path);
+    forget_temp_file(slot);
 }
 
 } // namespace rt

@@ -6,6 +6,7 @@
 #include "core/gltf_load.h"
 #include "core/gltf_scene.h"
 #include "core/image_io.h"
+#include "core/input_limits.h"
 #include "core/json_lines.h"
 #include "core/scene_json.h"
 #include "core/scene_schema.h"
@@ -34,13 +35,22 @@ std::string parse_error_reason(const std::string& what) {
     return colon == std::string::npos ? what : what.substr(colon + 2);
 }
 
+void check_nesting(const std::string& text, const std::string& path) {
+    if (json_nesting_depth(text) > max_nesting_depth)
+        throw InputError(path, "", "the JSON nests arrays and objects deeper than " + std::to_string(max_nesting_depth) +
+                                       " levels");
+}
+
 json parse_json(const std::string& text, const std::string& path) {
+    check_nesting(text, path);
     try {
         return json::parse(text, nullptr, true, /*ignore_comments=*/true);
     } catch (const json::parse_error& e) {
         TextPosition at = position_of(text, e.byte > 0 ? e.byte - 1 : 0);
         throw InputError(path, "", "malformed JSON (column " + std::to_string(at.column) + "): " + parse_error_reason(e.what()),
                          at.line);
+    } catch (const json::exception& e) {  // e.g. 1e400: a number out of range
+        throw InputError(path, "", "malformed JSON: " + parse_error_reason(e.what()));
     }
 }
 
@@ -65,6 +75,8 @@ bool is_index(const std::string& s) {
 }
 
 json override_value(const std::string& text) {
+    if (json_nesting_depth(text) > max_nesting_depth)
+        throw KeyError("", "the value nests arrays and objects deeper than " + std::to_string(max_nesting_depth) + " levels");
     json v = json::parse(text, nullptr, /*allow_exceptions=*/false);
     return v.is_discarded() ? json(text) : v;
 }
@@ -130,7 +142,8 @@ void apply_overrides(json& doc, const std::vector<Override>& overrides) {
         try {
             apply_override(doc, ov);
         } catch (const KeyError& e) {
-            throw InputError("", e.key_path, e.message + " (from --set " + override_text(ov) + ")");
+            std::string at = e.key_path.empty() ? ov.key_path : e.key_path;
+            throw InputError("", at, e.message + " (from --set " + override_text(ov) + ")");
         }
     }
 }

@@ -2,6 +2,9 @@
 // document against them and fills in the defaults. docs/scene-format.md documents the same tables.
 #include "core/scene_schema.h"
 
+#include "core/input_limits.h"
+
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -276,19 +279,85 @@ bool same_vec3(const json& a, const json& b) {
     return true;
 }
 
-void check_camera(const json& c, const std::string& path) {
-    if (!(number_at(c, "far") > number_at(c, "near")))
-        fail(join(path, "far"), "must be greater than near (" + number_text(number_at(c, "near")) + "), got " +
-                                    number_text(number_at(c, "far")));
-    if (same_vec3(c["eye"], c["target"])) fail(join(path, "target"), "must differ from eye");
-    double d[3], u[3], cross2 = 0.0;
+// --- memory: what a key's value will allocate, checked against the budget before anything is ------------
+
+// Fails at `path` when `bytes` exceed the memory budget (core/input_limits.h).
+void check_memory(double bytes, const std::string& what, const std::string& path) {
+    if (auto why = over_memory_budget(bytes, what)) fail(path, *why);
+}
+
+std::string square_text(double n) { return number_text(n) + " x " + number_text(n); }
+
+// A texture of n x n RGBA float texels: the image, its copy as level 0 and the mip chain (1/3 more).
+constexpr double texture_bytes_per_texel = 16.0 * (2.0 + 1.0 / 3.0);
+// A camera pixel: raster and truth RGBA with their AOVs, error, SSIM and FLIP images, PNG copies.
+constexpr double camera_bytes_per_pixel = 256.0;
+
+void check_camera_memory(const json& c, const std::string& path) {
+    double pixels = number_at(c, "width") * number_at(c, "height");
+    check_memory(pixels * camera_bytes_per_pixel,
+                 "a " + c["width"].dump() + " x " + c["height"].dump() + " image and its AOVs", join(path, "width"));
+}
+
+// Limits within which the camera's float matrices (shared by both renderers) still give finite rays:
+// a larger far / near ratio makes the projection's depth row lose the far plane (w = 0), a target closer
+// to the eye than this (relative to their size) or an up closer to the view direction has no float basis.
+constexpr double max_far_over_near = 1e6;
+constexpr double max_camera_coordinate = 1e6;
+constexpr double min_eye_target_distance = 1e-4;  // times max(1, |eye|, |target|)
+constexpr double min_up_view_sine = 1e-3;
+
+double length_of(const double v[3]) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
+
+// near at least this times max(1, |eye|): closer, the near plane is not distinguishable from the eye in float.
+constexpr double min_near_over_eye = 1e-5;
+constexpr double max_near = 1e6;
+
+void check_clip_planes(const json& c, const std::string& path) {
+    double near = number_at(c, "near"), far = number_at(c, "far"), e[3];
+    for (std::size_t i = 0; i < 3; ++i) e[i] = c["eye"][i].get<double>();
+    double least = min_near_over_eye * std::max(1.0, length_of(e));
+    if (!(near >= least && near <= max_near))
+        fail(join(path, "near"), "must be in [" + number_text(least) + ", 1e6] (at least 1e-5 x max(1, |eye|)), got " +
+                                     number_text(near));
+    if (!(far > near))
+        fail(join(path, "far"), "must be greater than near (" + number_text(near) + "), got " + number_text(far));
+    if (!(far <= near * max_far_over_near))
+        fail(join(path, "far"), "must be at most " + number_text(max_far_over_near) + " times near (" + number_text(near) +
+                                    "), got " + number_text(far) + ": float depth cannot resolve a wider range");
+}
+
+void check_coordinates(const json& v, const std::string& path) {
     for (std::size_t i = 0; i < 3; ++i)
-        d[i] = c["target"][i].get<double>() - c["eye"][i].get<double>(), u[i] = c["up"][i].get<double>();
+        if (!(std::abs(v[i].get<double>()) <= max_camera_coordinate))
+            fail(join(path, std::to_string(i)), "must be in [-1e6, 1e6], got " + number_text(v[i].get<double>()));
+}
+
+void check_eye_target(const json& c, const std::string& path, double d[3]) {
+    check_coordinates(c["eye"], join(path, "eye"));
+    check_coordinates(c["target"], join(path, "target"));
+    double e[3], t[3];
+    for (std::size_t i = 0; i < 3; ++i)
+        e[i] = c["eye"][i].get<double>(), t[i] = c["target"][i].get<double>(), d[i] = t[i] - e[i];
+    double scale = std::max({1.0, length_of(e), length_of(t)});
+    if (!(length_of(d) >= min_eye_target_distance * scale))
+        fail(join(path, "target"), "must be at least " + number_text(min_eye_target_distance) + " x max(1, |eye|, |target|) = " +
+                                       number_text(min_eye_target_distance * scale) + " from eye, got " + number_text(length_of(d)));
+}
+
+void check_camera(const json& c, const std::string& path) {
+    check_camera_memory(c, path);
+    double d[3], u[3], cross2 = 0.0;
+    check_eye_target(c, path, d);
+    check_clip_planes(c, path);
+    for (std::size_t i = 0; i < 3; ++i) u[i] = c["up"][i].get<double>();
     for (int i = 0; i < 3; ++i) {
         double x = d[(i + 1) % 3] * u[(i + 2) % 3] - d[(i + 2) % 3] * u[(i + 1) % 3];
         cross2 += x * x;
     }
-    if (!(cross2 > 0.0)) fail(join(path, "up"), "must not be parallel to the view direction (target - eye)");
+    if (!(std::sqrt(cross2) >= min_up_view_sine * length_of(d) * length_of(u)))
+        fail(join(path, "up"), "must not be parallel to the view direction (target - eye): the angle between them "
+                               "must be at least 0.06 degrees");
 }
 
 Fields camera_fields() {
@@ -296,7 +365,7 @@ Fields camera_fields() {
         opt("eye", {0.0, 1.0, 5.0}, vec3()),
         opt("target", {0.0, 0.0, 0.0}, vec3()),
         opt("up", {0.0, 1.0, 0.0}, direction()),
-        opt("fov_y_deg", 45.0, real(Range{0.0, 180.0, true, true})),
+        opt("fov_y_deg", 45.0, real(closed(0.01, 179.0))),
         opt("near", 0.1, real(positive)),
         opt("far", 100.0, real(positive)),
         opt("width", 512, integer(closed(1, 16384))),
@@ -317,6 +386,9 @@ TypedList texture_list() {
     t.cross["checkerboard"] = [](const json& v, const std::string& path) {
         if (number_at(v, "checks") > number_at(v, "resolution"))
             fail(join(path, "checks"), "must be <= resolution (" + v["resolution"].dump() + "), got " + v["checks"].dump());
+        double n = number_at(v, "resolution");
+        check_memory(n * n * texture_bytes_per_texel, "a " + square_text(n) + " texture with its mipmaps",
+                     join(path, "resolution"));
     };
     return t;
 }
@@ -399,6 +471,12 @@ Fields shadow_fields() {
     };
 }
 
+// A point light's cube shadow map: six faces of float depth, and the image written of them.
+void check_shadow_memory(const json& v, const std::string& path) {
+    double n = number_at(v, "map_size");
+    check_memory(6.0 * n * n * 8.0, "six " + square_text(n) + " shadow-map faces", join(path, "map_size"));
+}
+
 TypedList light_list() {
     TypedList t;
     t.what = "light";
@@ -409,7 +487,7 @@ TypedList light_list() {
         opt("color", {1.0, 1.0, 1.0}, color()),
         opt("intensity", 25.0, real(non_negative)),
         opt("cast_shadows", false, flag()),
-        opt("shadow", json::object(), section(shadow_fields(), "a light's shadow map")),
+        opt("shadow", json::object(), section(shadow_fields(), "a light's shadow map", check_shadow_memory)),
     };
     Field position = opt("position", {0.0, 5.0, 0.0}, vec3());
     Field dir = opt("direction", {0.0, -1.0, 0.0}, direction());
@@ -491,6 +569,9 @@ Fields environment_fields() {
 void check_environment(const json& e, const std::string& path) {
     if (e["image"].is_null() == e["faces"].is_null())
         fail(join(path, e["image"].is_null() ? "image" : "faces"), "give exactly one of image and faces");
+    double n = number_at(e, "size");
+    check_memory(6.0 * n * n * texture_bytes_per_texel, "six " + square_text(n) + " cube faces with their mipmaps",
+                 join(path, "size"));
 }
 
 Fields raster_fields() {
@@ -501,6 +582,9 @@ Fields raster_fields() {
 }
 
 void check_reflection(const json& r, const std::string& path) {
+    double n = number_at(r, "cube_size");
+    check_memory(6.0 * n * n * texture_bytes_per_texel, "a mirror's six " + square_text(n) + " cube faces",
+                 join(path, "cube_size"));
     if (r["proxy_min"].is_null() != r["proxy_max"].is_null())
         fail(join(path, r["proxy_min"].is_null() ? "proxy_min" : "proxy_max"),
              "proxy_min and proxy_max must be given together");

@@ -1,5 +1,7 @@
 #include "raster/raster.h"
 
+#include "core/file_names.h"
+
 #include "raster/environment_map.h"
 #include "raster/pipeline.h"
 #include "raster/projector.h"
@@ -86,17 +88,21 @@ raster::FragmentHooks with_reflection_maps(const Scene& scene, raster::FragmentH
     return hooks;
 }
 
-// Each reflection map as side image "reflection_map_<object name>" (the six faces side by side).
+// Each reflection map as side image "reflection_map_<object index>_<object name>" (the six faces side by side;
+// the name made safe for a file name, core/file_names.h).
 void add_reflection_map_images(const Scene& scene, const raster::ReflectionMaps& maps, RenderResult& result) {
     for (const raster::ReflectionProbe& probe : maps.probes)
-        result.side_images["reflection_map_" + scene.object_names[std::size_t(probe.object)]] =
+        result.side_images["reflection_map_" + file_name_part(std::size_t(probe.object),
+                                                              scene.object_names[std::size_t(probe.object)])] =
             raster::reflection_map_image(probe);
 }
 
-// Each shadow map as side image "shadow_map_<light name>", for a reader (not part of the rendering's time).
+// Each shadow map as side image "shadow_map_<light index>_<light name>", for a reader (not part of the
+// rendering's time).
 void add_shadow_map_images(const Scene& scene, const raster::ShadowMaps& maps, RenderResult& result) {
     for (const raster::ShadowMap& map : maps.maps)
-        result.side_images["shadow_map_" + scene.lights[std::size_t(map.light)].name] = raster::shadow_map_image(map);
+        result.side_images["shadow_map_" + file_name_part(std::size_t(map.light), scene.lights[std::size_t(map.light)].name)] =
+            raster::shadow_map_image(map);
 }
 
 } // namespace

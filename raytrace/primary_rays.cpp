@@ -7,6 +7,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <cmath>
 #include <atomic>
 
 namespace rt {
@@ -38,8 +39,18 @@ PrimaryRay pixel_ray(const RayCamera& camera, double px, double py) {
     return ray;
 }
 
+// What Embree requires of a ray (its ray.valid()): finite origin and direction, 0 <= t_near <= t_far. The
+// scene schema's camera limits guarantee it; a violation is our bug, never an abort inside Embree.
+bool embree_valid(const TracedRay& r) {
+    bool finite = std::isfinite(r.origin.x) && std::isfinite(r.origin.y) && std::isfinite(r.origin.z) &&
+                  std::isfinite(r.direction.x) && std::isfinite(r.direction.y) && std::isfinite(r.direction.z);
+    return finite && r.t_near >= 0.0f && r.t_near <= r.t_far && !std::isnan(r.t_far);
+}
+
 TracedRay to_traced(const PrimaryRay& ray) {
-    return {glm::vec3(ray.origin), glm::vec3(ray.direction), float(ray.t_near), float(ray.t_far)};
+    TracedRay r{glm::vec3(ray.origin), glm::vec3(ray.direction), float(ray.t_near), float(ray.t_far)};
+    RT_CHECK(embree_valid(r));
+    return r;
 }
 
 const char* to_string(TraceMode mode) {

@@ -94,7 +94,7 @@ TEST_CASE("reflection: the default scene is fig15_8 and writes its reflection ma
                                       dir);
     INFO(r.out << r.err);
     REQUIRE(r.exit_code == 0);
-    CHECK(fs::exists(dir / "out" / "reflection_map_sphere.exr"));
+    CHECK(fs::exists(dir / "out" / "reflection_map_1_sphere.exr"));
     nlohmann::json report = nlohmann::json::parse(slurp(dir / "out" / "report.json"));
     CHECK(report["scene"] == "fig15_8_moved_cube");
     CHECK(report["renderers"]["raster"]["counters"]["passes.reflection"] == 6);

@@ -104,7 +104,7 @@ TEST_CASE("shadows: a scene without shadow-casting lights runs no shadow pass an
     CHECK(d.raster.counters.at("passes.shadow") == 6);
     CHECK(d.truth.counters.at("rays.shadow") > 0);
     CHECK(d.truth.counters.at("rays.shadow") <= d.truth.counters.at("rays.hit"));
-    CHECK(d.raster.side_images.at("shadow_map_sun").width == 6 * 1024);  // faces side by side
+    CHECK(d.raster.side_images.at("shadow_map_0_sun").width == 6 * 1024);  // faces side by side
     CHECK(d.mask_metrics.count("shadow") == 1);
     CHECK(d.mask_metrics.count("shadow_boundary") == 1);
 }
@@ -313,7 +313,7 @@ TEST_CASE("shadows: fig15_11 runs end to end, writes the shadow map, and a bad m
                                       dir);
     INFO(r.out << r.err);
     REQUIRE(r.exit_code == 0);
-    CHECK(fs::exists(dir / "out" / "shadow_map_lamp.exr"));
+    CHECK(fs::exists(dir / "out" / "shadow_map_0_lamp.exr"));
     std::string report = slurp(dir / "out" / "report.json");
     CHECK(report.find("\"passes.shadow\": 6") != std::string::npos);
     CHECK(report.find("\"rays.shadow\"") != std::string::npos);

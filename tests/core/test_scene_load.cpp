@@ -319,7 +319,7 @@ TEST_CASE("Out-of-range values", "[scene][errors]") {
     TempDir dir;
     rt::InputError e = load_error(dir, R"({"camera": {"fov_y_deg": 200}})");
     CHECK(e.key_path == "camera.fov_y_deg");
-    CHECK_THAT(e.what(), Contains("must be in (0, 180), got 200"));
+    CHECK_THAT(e.what(), Contains("must be in [0.01, 179], got 200"));
     CHECK(load_error(dir, R"({"camera": {"near": 0}})").key_path == "camera.near");
     CHECK(load_error(dir, R"({"camera": {"near": 5, "far": 2}})").key_path == "camera.far");
     CHECK(load_error(dir, R"({"camera": {"width": 0}})").key_path == "camera.width");

@@ -154,9 +154,9 @@ TEST_CASE("reflection map: passes only for mirrors that see other geometry", "[r
     int reflection_passes = 0;
     for (const PassTime& p : r1.passes) reflection_passes += p.name == "reflection" ? 1 : 0;
     CHECK(reflection_passes == 1);
-    REQUIRE(r1.side_images.count("reflection_map_object_1") == 1);
-    CHECK(r1.side_images.at("reflection_map_object_1").width == 6 * 8);
-    CHECK(r1.side_images.at("reflection_map_object_1").height == 8);
+    REQUIRE(r1.side_images.count("reflection_map_1_object_1") == 1);
+    CHECK(r1.side_images.at("reflection_map_1_object_1").width == 6 * 8);
+    CHECK(r1.side_images.at("reflection_map_1_object_1").height == 8);
 
     // a mirror alone: it looks the environment (or background) up directly, no passes
     Scene alone = room_scene(8);
@@ -245,6 +245,6 @@ TEST_CASE("reflection map: hard cases stay finite and deterministic", "[reflecti
         s.camera.width = s.camera.height = 48;
         RenderResult a = render_with(s, 1), b = render_with(s, 2);
         CHECK(bitwise_equal(a.image, b.image));
-        CHECK(bitwise_equal(a.side_images.at("reflection_map_object_1"), b.side_images.at("reflection_map_object_1")));
+        CHECK(bitwise_equal(a.side_images.at("reflection_map_1_object_1"), b.side_images.at("reflection_map_1_object_1")));
     }
 }

@@ -1,0 +1,245 @@
+// The bad-input catalogue (issue 14): hostile files, keys and faults, each ending in exit 4 with a message that
+// names the file or key, and nothing written where the output would go.
+#include "app/output_lock.h"
+#include "core/error.h"
+#include "core/temp_files.h"
+#include "run_command.h"
+
+#include <catch2/catch.hpp>
+
+#include <array>
+#include <filesystem>
+#include <fstream>
+
+#include <sys/stat.h>
+
+namespace fs = std::filesystem;
+using Catch::Matchers::Contains;
+using rt::test::run_rastertruth;
+using rt::test::temp_dir;
+
+namespace {
+
+void write_text(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+
+const std::string small_scene_body = R"("objects": [{"type": "sphere"}], "lights": [{"type": "point"}])";
+
+std::string scene_with_camera(const std::string& camera) {
+    return R"({"camera": {"width": 16, "height": 16, )" + camera + "}, " + small_scene_body + "}";
+}
+
+// Runs `run SCENE -o DIR/out ARGS`; checks exit 4, that stderr names `key`, and that DIR/out holds nothing.
+void expect_input_error(const fs::path& dir, const std::string& scene, const std::string& key,
+                        const std::string& args = "") {
+    auto r = run_rastertruth("run " + scene + " -o " + (dir / "out").string() + " " + args, dir);
+    INFO(r.err);
+    CHECK(r.exit_code == 4);
+    CHECK_THAT(r.err, Contains(key));
+    CHECK_FALSE(fs::exists(dir / "out"));
+}
+
+// A minimal glTF with one triangle whose POSITION accessor and bufferView take the given fields.
+std::string gltf_triangle(const std::string& accessor_extra, const std::string& view_extra) {
+    // 36 bytes: three vec3 of float, base64 of zeros
+    return R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+      "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
+      "buffers": [{"byteLength": 36, "uri": "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAA"}],
+      "bufferViews": [{"buffer": 0, )" + view_extra + R"(}],
+      "accessors": [{"bufferView": 0, "componentType": 5126, "type": "VEC3", )" + accessor_extra + "}]}";
+}
+
+std::uint32_t crc32(const std::string& bytes) {
+    std::uint32_t c = 0xffffffffu;
+    for (unsigned char b : bytes) {
+        c ^= b;
+        for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xedb88320u & (0u - (c & 1u)));
+    }
+    return ~c;
+}
+
+std::string be32(std::uint32_t v) {
+    return {char(v >> 24), char(v >> 16), char(v >> 8), char(v)};
+}
+
+std::string png_chunk(const std::string& type, const std::string& data) {
+    return be32(std::uint32_t(data.size())) + type + data + be32(crc32(type + data));
+}
+
+// A PNG of a few dozen bytes whose header claims `size` x `size` RGB pixels (no pixel data follows).
+std::string png_header_only(std::uint32_t size) {
+    std::string ihdr = be32(size) + be32(size) + std::string{8, 2, 0, 0, 0};
+    const std::string idat("\x78\x9c\x63\x00\x00\x00\x01\x00\x01", 9);  // zlib of one zero byte
+    return std::string("\x89PNG\r\n\x1a\n", 8) + png_chunk("IHDR", ihdr) + png_chunk("IDAT", idat) + png_chunk("IEND", "");
+}
+
+} // namespace
+
+TEST_CASE("glTF offsets near 2^64 are an input error, not a read outside the buffer", "[hostile]") {
+    auto dir = temp_dir("hostile-gltf-overflow");
+    write_text(dir / "view.gltf", gltf_triangle(R"("count": 3)", R"("byteOffset": 18446744073709551600, "byteLength": 36)"));
+    expect_input_error(dir, (dir / "view.gltf").string(), "meshes.0.primitives.0.attributes.POSITION");
+    write_text(dir / "acc.gltf", gltf_triangle(R"("count": 3, "byteOffset": 18446744073709551604)", R"("byteLength": 36)"));
+    expect_input_error(dir, (dir / "acc.gltf").string(), "reads past the end of its bufferView");
+    write_text(dir / "count.gltf", gltf_triangle(R"("count": 768614336404564650)", R"("byteLength": 36)"));
+    expect_input_error(dir, (dir / "count.gltf").string(), "reads past the end of its bufferView");
+    write_text(dir / "huge.gltf", gltf_triangle(R"("count": 4611686018427387904)", R"("byteLength": 36)"));
+    expect_input_error(dir, (dir / "huge.gltf").string(), "reads past the end of its bufferView");
+    std::string zeros = gltf_triangle(R"("count": 4611686018427387904)", R"("byteLength": 36)");
+    zeros.replace(zeros.find(R"("bufferView": 0, )"), 17, "");  // an accessor of zeros: only the budget bounds it
+    write_text(dir / "zeros.gltf", zeros);
+    expect_input_error(dir, (dir / "zeros.gltf").string(), "memory budget");
+}
+
+TEST_CASE("camera values that would give Embree invalid rays are rejected naming the key", "[hostile]") {
+    auto dir = temp_dir("hostile-camera");
+    const std::array<std::pair<const char*, const char*>, 7> cases{{
+        {R"("near": 1e-6)", "camera.near"},
+        {R"("near": 1e-5, "far": 1, "eye": [0, 0, 1e6])", "camera.near"},
+        {R"("far": 1e8)", "camera.far"},
+        {R"("fov_y_deg": 179.9999)", "camera.fov_y_deg"},
+        {R"("eye": [0, 0, 1e-30])", "camera.target"},
+        {R"("eye": [0, 0, 5], "up": [0, 1e-9, 1])", "camera.up"},
+        {R"("eye": [0, 0, 1e30])", "camera.eye.2"},
+    }};
+    for (const auto& [camera, key] : cases) {
+        write_text(dir / "cam.json", scene_with_camera(camera));
+        expect_input_error(dir, (dir / "cam.json").string(), key);
+    }
+}
+
+TEST_CASE("the widest accepted camera renders with finite rays", "[hostile]") {
+    auto dir = temp_dir("hostile-camera-ok");
+    write_text(dir / "cam.json", scene_with_camera(R"("near": 1, "far": 1e6, "fov_y_deg": 179)"));
+    auto r = run_rastertruth("run " + (dir / "cam.json").string() + " -o " + (dir / "out").string(), dir);
+    INFO(r.err);
+    CHECK(r.exit_code <= 2);
+    CHECK(fs::exists(dir / "out" / "truth.exr"));
+}
+
+TEST_CASE("nesting deeper than 256 levels is an input error, in a scene, a --set value and a glTF", "[hostile]") {
+    auto dir = temp_dir("hostile-depth");
+    const std::size_t deep = 100000;
+    write_text(dir / "deep.json", std::string(deep, '[') + std::string(deep, ']'));
+    expect_input_error(dir, (dir / "deep.json").string(), "deeper than 256");
+    write_text(dir / "ok.json", scene_with_camera(R"("near": 0.1)"));
+    const std::size_t deep_arg = 30000;  // one argument is at most 128 KiB (MAX_ARG_STRLEN)
+    write_text(dir / "set.txt", "camera.eye=" + std::string(deep_arg, '[') + std::string(deep_arg, ']'));
+    expect_input_error(dir, (dir / "ok.json").string(), "camera.eye", "--set \"$(cat " + (dir / "set.txt").string() + ")\"");
+    std::string nodes;
+    for (std::size_t i = 0; i < deep; ++i) nodes += (i ? ",{\"children\":[" : "{\"children\":[") + std::to_string(i + 1) + "]}";
+    nodes += ",{}";
+    write_text(dir / "chain.gltf", R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [)" + nodes + "]}");
+    expect_input_error(dir, (dir / "chain.gltf").string(), "deeper than 256");
+}
+
+TEST_CASE("devices, FIFOs and folders are not read as inputs", "[hostile]") {
+    auto dir = temp_dir("hostile-files");
+    REQUIRE(::mkfifo((dir / "fifo.png").c_str(), 0600) == 0);
+    auto texture = [&](const std::string& file) {
+        return R"({"camera": {"width": 16, "height": 16}, "textures": [{"name": "t", "type": "image", "file": ")" + file +
+               R"("}], "materials": [{"name": "m", "diffuse_texture": "t"}], "objects": [{"type": "sphere", "material": "m"}]})";
+    };
+    write_text(dir / "zero.json", texture("/dev/zero"));
+    expect_input_error(dir, (dir / "zero.json").string(), "textures.0.file");
+    write_text(dir / "fifo.json", texture("fifo.png"));
+    expect_input_error(dir, (dir / "fifo.json").string(), "not a regular file");
+    write_text(dir / "env.json", R"({"camera": {"width": 16, "height": 16}, "environment": {"image": "fifo.png"}})");
+    expect_input_error(dir, (dir / "env.json").string(), "not a regular file");
+    fs::create_directories(dir / "x.gltf");
+    expect_input_error(dir, (dir / "x.gltf").string(), "is a directory");
+    auto r = run_rastertruth("compare /dev/zero " + (dir / "fifo.png").string(), dir);
+    CHECK(r.exit_code == 4);
+    CHECK_THAT(r.err, Contains("/dev/zero") && Contains("not a regular file"));
+}
+
+TEST_CASE("sizes over the memory budget are refused before anything is allocated", "[hostile]") {
+    auto dir = temp_dir("hostile-memory");
+    write_text(dir / "big.png", png_header_only(20000));
+    CHECK(fs::file_size(dir / "big.png") < 80);
+    auto r = run_rastertruth("compare " + (dir / "big.png").string() + " " + (dir / "big.png").string() + " --max-memory 1G", dir);
+    CHECK(r.exit_code == 4);
+    CHECK_THAT(r.err, Contains("big.png") && Contains("memory budget"));
+    write_text(dir / "huge.png", png_header_only(100000));
+    r = run_rastertruth("compare " + (dir / "huge.png").string() + " " + (dir / "huge.png").string(), dir);
+    CHECK(r.exit_code == 4);
+    write_text(dir / "tex.json", R"({"textures": [{"name": "t", "type": "checkerboard", "resolution": 16384}]})");
+    expect_input_error(dir, (dir / "tex.json").string(), "textures.0.resolution", "--max-memory 4G");
+    write_text(dir / "env.json", R"({"environment": {"image": "x.exr", "size": 8192}})");
+    expect_input_error(dir, (dir / "env.json").string(), "environment.size", "--max-memory 4G");
+    expect_input_error(dir, (dir / "env.json").string(), "--max-memory", "--max-memory 12X");
+}
+
+TEST_CASE("input errors that used to be reported as internal exit 4", "[hostile]") {
+    auto dir = temp_dir("hostile-exit4");
+    write_text(dir / "big.json", R"({"camera": {"near": 1e400}})");
+    expect_input_error(dir, (dir / "big.json").string(), "big.json");
+    write_text(dir / "a.png", png_header_only(16));
+    auto r = run_rastertruth("compare " + (dir / "a.png").string() + " " + (dir / "a.png").string() + " --ppd 1e10", dir);
+    CHECK(r.exit_code == 4);
+    CHECK_THAT(r.err, Contains("--ppd"));
+    expect_input_error(dir, "fig15_1_basic_texturing", "-o", "-o ''");
+}
+
+TEST_CASE("light and mirror names never reach file names raw", "[hostile]") {
+    auto dir = temp_dir("hostile-names");
+    fs::create_directories(dir / "x");
+    write_text(dir / "names.json", R"({"camera": {"width": 16, "height": 16}, "objects": [{"type": "plane"}],
+      "lights": [{"name": "x/../..", "type": "spot", "position": [0, 3, 0], "cast_shadows": true, "shadow": {"map_size": 16}},
+                 {"name": "x/../..", "type": "spot", "position": [1, 3, 0], "cast_shadows": true, "shadow": {"map_size": 16}}]})");
+    auto r = run_rastertruth("run " + (dir / "names.json").string() + " -o " + (dir / "out").string(), dir);
+    INFO(r.err);
+    REQUIRE(r.exit_code <= 2);
+    CHECK(fs::exists(dir / "out" / "shadow_map_0_x______.exr"));
+    CHECK(fs::exists(dir / "out" / "shadow_map_1_x______.exr"));
+    int outside = 0;
+    for (const auto& e : fs::directory_iterator(dir)) outside += e.path().extension() == ".exr";
+    CHECK(outside == 0);
+}
+
+TEST_CASE("a full file system is exit 4 naming the file, with no file half written", "[hostile]") {
+    auto dir = temp_dir("hostile-full");
+    write_text(dir / "s.json", scene_with_camera(R"("near": 0.1)"));
+    // RLIMIT_FSIZE of 8 KiB: every larger write(2) fails (EFBIG), as on a full disk (ENOSPC)
+    std::string cmd = "ulimit -f 8; " RT_BINARY " run " + (dir / "s.json").string() + " -o " + (dir / "out").string() +
+                      " >" + (dir / "o.txt").string() + " 2>" + (dir / "e.txt").string();
+    fs::remove_all(dir / "out");
+    int status = std::system(("bash -c '" + cmd + "'").c_str());
+    std::string err = rt::test::slurp(dir / "e.txt");
+    INFO(err);
+    CHECK(WEXITSTATUS(status) == 4);
+    CHECK_THAT(err, Contains("cannot write") && Contains("(EFBIG)") && Contains(dir.string()));
+    for (const auto& e : fs::directory_iterator(dir / "out")) {
+        INFO(e.path());
+        CHECK(e.path().string().find(".tmp-") == std::string::npos);
+        CHECK((e.path().filename() == ".rastertruth.lock" || fs::file_size(e.path()) > 0));
+    }
+}
+
+TEST_CASE("a second run into a locked output folder is refused", "[hostile]") {
+    auto dir = temp_dir("hostile-lock");
+    rt::OutputLock held(dir.string());
+    CHECK_THROWS_AS(rt::OutputLock(dir.string()), rt::InputError);
+}
+
+TEST_CASE("maps an earlier run left in the folder are removed and report.json lists this run's files", "[hostile]") {
+    auto dir = temp_dir("hostile-stale");
+    fs::create_directories(dir / "out");
+    write_text(dir / "out" / "reflection_map_sphere.exr", "stale");
+    write_text(dir / "out" / "notes.txt", "mine");
+    write_text(dir / "s.json", scene_with_camera(R"("near": 0.1)"));
+    auto r = run_rastertruth("run " + (dir / "s.json").string() + " -o " + (dir / "out").string(), dir);
+    REQUIRE(r.exit_code <= 2);
+    CHECK_FALSE(fs::exists(dir / "out" / "reflection_map_sphere.exr"));
+    CHECK(fs::exists(dir / "out" / "notes.txt"));
+    CHECK_THAT(rt::test::slurp(dir / "out" / "report.json"), Contains("\"files\"") && Contains("\"truth.exr\""));
+}
+
+TEST_CASE("temporary files are removed when a signal ends the run", "[hostile]") {
+    auto dir = temp_dir("hostile-temp");
+    write_text(dir / "a.tmp-1", "partial");
+    int slot = rt::remember_temp_file((dir / "a.tmp-1").string());
+    REQUIRE(slot >= 0);
+    rt::remove_temp_files_now();
+    rt::forget_temp_file(slot);
+    CHECK_FALSE(fs::exists(dir / "a.tmp-1"));
+}

@@ -28,6 +28,21 @@ find_package(Catch2 2 REQUIRED)
 add_library(rastertruth_warnings INTERFACE)
 target_compile_options(rastertruth_warnings INTERFACE -Wall -Wextra)
 
+# -DRASTERTRUTH_SANITIZE=address,undefined: every target (tests included) built with those sanitizers, for
+# `scripts/test.sh --sanitize` (its own build folder). Errors abort, so CTest counts them as failures.
+set(RASTERTRUTH_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined (empty: none)")
+if(RASTERTRUTH_SANITIZE)
+  add_compile_options(-fsanitize=${RASTERTRUTH_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=${RASTERTRUTH_SANITIZE})
+endif()
+
+# -DRASTERTRUTH_FUZZ=ON (with clang++): libFuzzer targets in fuzz/, run by scripts/fuzz.sh.
+option(RASTERTRUTH_FUZZ "Build the libFuzzer targets (needs clang++)" OFF)
+if(RASTERTRUTH_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Version and commit, recorded in every report for reproducibility.
 execute_process(COMMAND git rev-parse --short=12 HEAD
                 WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
@@ -44,5 +59,9 @@ add_subdirectory(compare)
 add_subdirectory(app)
 add_subdirectory(bench)
 
-enable_testing()
-add_subdirectory(tests)
+if(RASTERTRUTH_FUZZ)
+  add_subdirectory(fuzz)
+else()
+  enable_testing()
+  add_subdirectory(tests)
+endif()

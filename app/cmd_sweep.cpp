@@ -78,7 +78,7 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
                     "keeps every time, sweep.csv the median and quartiles")
         ->capture_default_str();
     cmd->add_option("--shard", o->shard, "I/N: run only the points p with p % N == I (0 <= I < N)")->capture_default_str();
-    cmd->add_option("-o,--out", o->out_dir, "Output folder (default: out/sweep-<scene>)");
+    cmd->add_option("-o,--out", o->out_dir, "Output folder (default: out/sweep-<scene>)")->check(non_empty_path());
     cmd->add_option("--renderer", o->renderer, "The approximation swept against the truth (its times and errors fill the raster columns)")
         ->check(CLI::IsMember({"raster", "gl"}))
         ->capture_default_str();

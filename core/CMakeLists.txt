@@ -22,6 +22,9 @@ add_library(rt_core STATIC
   normal_map.cpp
   height_field.cpp
   timing.cpp
+  input_limits.cpp
+  file_names.cpp
+  temp_files.cpp
 )
 target_include_directories(rt_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rt_core

@@ -30,9 +30,14 @@ std::string png(const fs::path& dir, const std::string& name, const Image& image
     return read_file(path, name);
 }
 
+// The gl renderer's images (app/gl_run.h), written by add_gl_run before the rest when the run has gl.
+const std::vector<std::string> gl_files = {"gl.exr", "gl.png", "gl_error.png"};
+
 // The names of the files this run writes, in the order they are written.
-std::vector<std::string> output_files(const Comparison& c) {
+std::vector<std::string> output_files(const Comparison& c, const nlohmann::json& report) {
     std::vector<std::string> files{"raster.exr", "truth.exr"};
+    if (report.contains("metrics") && report["metrics"].contains("gl"))
+        files.insert(files.end(), gl_files.begin(), gl_files.end());
     for (const auto& [name, image] : c.raster.side_images) files.push_back(name + ".exr");
     for (const char* f : {"report.json", "raster.png", "truth.png", "error.png", "error_legend.png"}) files.push_back(f);
     if (c.ssim_image.width > 0) files.push_back("ssim.png");
@@ -46,7 +51,8 @@ std::vector<std::string> output_files(const Comparison& c) {
 bool is_run_output(const std::string& name) {
     auto starts = [&](const char* p) { return name.rfind(p, 0) == 0; };
     bool exr = name.size() > 4 && name.compare(name.size() - 4, 4, ".exr") == 0;
-    return ((starts("shadow_map_") || starts("reflection_map_")) && exr) || name == "ssim.png" || name == "flip.png";
+    bool gl = std::find(gl_files.begin(), gl_files.end(), name) != gl_files.end();
+    return ((starts("shadow_map_") || starts("reflection_map_")) && exr) || name == "ssim.png" || name == "flip.png" || gl;
 }
 
 void remove_stale_outputs(const fs::path& dir, const std::vector<std::string>& written) {
@@ -64,7 +70,7 @@ std::string write_run_outputs(const std::string& dir_name, const Comparison& c, 
     const fs::path dir(dir_name);
     make_directory(dir);
     OutputLock lock(dir_name);
-    const std::vector<std::string> files = output_files(c);
+    const std::vector<std::string> files = output_files(c, report_in);
     nlohmann::json report = report_in;
     report["files"] = files;
     remove_stale_outputs(dir, files);

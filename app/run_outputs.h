@@ -3,7 +3,8 @@
 // error_legend.png (its colour scale), ssim.png (1 - SSIM, grey) and flip.png (FLIP, magma) when computed,
 // report.json, report.html, shadow_map_<i>_<light>.exr and reflection_map_<i>_<object>.exr. The folder is
 // locked while they are written (app/output_lock.h); maps and SSIM / FLIP images an earlier run left there
-// that this run does not write are removed, and report.json lists this run's files under "files".
+// (and gl.exr, gl.png, gl_error.png of a run with gl) that this run does not write are removed, and
+// report.json lists this run's files under "files".
 #pragma once
 
 #include "app/comparison.h"

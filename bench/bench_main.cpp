@@ -1,19 +1,19 @@
 // rastertruth_bench: what the ground truth costs, and what the rasterizer costs on the same scenes.
 //   - primary rays/s of each trace mode (trace only, no shading) and BVH build time, per BVH configuration;
-//   - full render_truth time with its passes, and the rasterizer's main pass (render_raster) when it exists.
+//   - full render_truth and render_raster times with their passes.
 // Each figure is the median of --runs runs after one warm-up run, with all TBB threads or --threads N.
 // Prints a table to stdout and, with --json FILE, writes every figure as data (bench_json.h); it is a
 // benchmark, not a test (nothing is checked). side_by_side.sh (../shared/perf) reads the text lines
 // `render_truth ... (last run: ... primary_rays X ...)` and `render_raster ... (shadow X main Y)`: keep their form.
-// Render times include the first touch of the output image's pages. On the team's VM a page fault costs ~11 us
-// (32 MB: ~90 ms), ~120 ms per 1024x1024 image with its AOVs, for both renderers; running with
-// GLIBC_TUNABLES=glibc.malloc.hugetlb=1 (transparent huge pages for malloc) removes most of it.
+// Freed render targets stay in the heap (core/memory_reuse.h), so the timed runs after the warm-up do not pay
+// the first touch of their pages (~11 us a page on the team's VM), as a GPU driver's frames do not.
 #include "bench_compare.h"
 #include "bench_json.h"
 #include "bench_scenes.h"
 #include "bench_timing.h"
 
 #include "core/effect_plan.h"
+#include "core/memory_reuse.h"
 #include "raytrace/embree_scene.h"
 #include "raytrace/primary_rays.h"
 #include "raytrace/raytrace.h"
@@ -222,6 +222,7 @@ int run(const BenchOptions& options) {
 } // namespace
 
 int main(int argc, char** argv) {
+    rt::keep_freed_memory_for_reuse();
     BenchOptions options;
     CLI::App app{"rastertruth_bench: primary rays/s, BVH build and render times of the ground truth"};
     app.add_option("--scene", options.scene_path, "scene file to benchmark besides the sphere");

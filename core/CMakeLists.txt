@@ -16,6 +16,7 @@ add_library(rt_core STATIC
   shading.cpp
   effect_plan.cpp
   effects.cpp
+  memory_reuse.cpp
   projector.cpp
   camera_rays.cpp
   tangents.cpp

@@ -86,7 +86,7 @@ TEST_CASE("reflection: box projection on a ground-plane proxy fixes the ground b
     CHECK(near_projected < near_single);
 }
 
-TEST_CASE("reflection: the default scene is fig15_8 and writes its reflection map; bad values exit 4",
+TEST_CASE("reflection: the default scene is fig15_8 and writes its reflection map, and bad values exit 4",
           "[reflection][app][e2e]") {
     fs::path dir = temp_dir("reflection-e2e");
     CommandResult r = run_rastertruth("run -o " + (dir / "out").string() +

@@ -199,7 +199,7 @@ TEST_CASE("Built-in shapes: counts, normals, winding, uvs", "[scene][shapes]") {
     CHECK(glm::distance(sphere.positions[2 * 9 + 6], glm::vec3(2, 0, 0)) == Approx(0.0f).margin(1e-5));  // u = 0.75: +x
 }
 
-TEST_CASE("Object transform: scale, then rotate x, y, z, then translate; normals by the inverse transpose",
+TEST_CASE("Object transform: scale, then rotate x, y, z, then translate, normals by the inverse transpose",
           "[scene][shapes]") {
     TempDir dir;
     rt::Scene s = load_text(dir, R"({"objects": [

@@ -79,7 +79,7 @@ Errors measure(const Scene& s, const Image& img) {
 
 } // namespace
 
-TEST_CASE("perspective-correct uv equals the exact hit point's; affine uv is the screen-linear value", "[raster][interpolation]") {
+TEST_CASE("perspective-correct uv equals the exact hit point's, affine uv is the screen-linear value", "[raster][interpolation]") {
     Scene persp = receding_floor(Interpolation::perspective);
     Scene affine = receding_floor(Interpolation::affine);
     Image ip = render_raster(persp, plan_effects(persp)).image;

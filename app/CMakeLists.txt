@@ -28,7 +28,6 @@ add_library(rt_app STATIC
   gl_renderer.cpp
   gl_run.cpp
   # sweep/: plain data and free functions behind `sweep` and `sweep-merge` (docs/sweep.md)
-  sweep/machine.cpp
   sweep/pareto.cpp
   sweep/plot.cpp
   sweep/sweep_merge.cpp

@@ -2,7 +2,6 @@
 # the default scene and a generated 1M-triangle sphere, BVH build times, and full render times of both renderers.
 add_executable(rastertruth_bench
   bench_main.cpp
-  bench_json.cpp
   bench_scenes.cpp
   bench_timing.cpp
   bench_raster_scaling.cpp

@@ -2,23 +2,24 @@
 //   - primary rays/s of each trace mode (trace only, no shading) and BVH build time, per BVH configuration;
 //   - full render_truth and render_raster times with their passes.
 // Each figure is the median of --runs runs after one warm-up run, with all TBB threads or --threads N.
-// Prints a table to stdout and, with --json FILE, writes every figure as data (bench_json.h); it is a
-// benchmark, not a test (nothing is checked). side_by_side.sh (../shared/perf) reads the text lines
+// Prints a table to stdout and, with --json FILE, writes every figure as data with the machine (core/machine.h);
+// it is a benchmark, not a test (nothing is checked). side_by_side.sh (../shared/perf) reads the text lines
 // `render_truth ... (last run: ... primary_rays X ...)` and `render_raster ... (shadow X main Y)`: keep their form.
 // Freed render targets stay in the heap (core/memory_reuse.h), so the timed runs after the warm-up do not pay
 // the first touch of their pages (~11 us a page on the team's VM), as a GPU driver's frames do not.
 #include "bench_compare.h"
-#include "bench_json.h"
+#include "bench_raster_scaling.h"
 #include "bench_scenes.h"
 #include "bench_timing.h"
 
 #include "core/effect_plan.h"
+#include "core/image_io.h"
+#include "core/machine.h"
 #include "core/memory_reuse.h"
 #include "raytrace/embree_scene.h"
 #include "raytrace/primary_rays.h"
-#include "raytrace/raytrace.h"
-#include "bench_raster_scaling.h"
 #include "raster/raster.h"
+#include "raytrace/raytrace.h"
 
 #include <CLI/CLI.hpp>
 #include <fmt/core.h>
@@ -190,10 +191,10 @@ json bench_scene(const Scene& scene, const BenchOptions& options) {
     return figures;
 }
 
-// The document of --json: settings, machine and every scene's figures (bench_json.h).
+// The document of --json: settings, machine and every scene's figures (its machine from core/machine.h).
 json bench_document(const BenchOptions& options, int threads, double device_ms) {
     return {{"tool", "rastertruth_bench"}, {"embree", RTC_VERSION_STRING}, {"threads", threads},
-            {"runs", options.runs}, {"size", options.size}, {"machine", bench::machine_info()},
+            {"runs", options.runs}, {"size", options.size}, {"machine", machine_json()},
             {"embree_device_ms", device_ms}, {"scenes", json::array()}};
 }
 
@@ -215,7 +216,7 @@ int run(const BenchOptions& options) {
         fmt::print("\nscene {} skipped: {}\n", options.scene_path, reason);
     doc["scenes"].push_back(bench_scene(bench::sphere_scene(options.sphere_triangles, options.size), options));
     bench::bench_compare(options.runs);
-    if (!options.json_path.empty()) bench::write_json(options.json_path, doc);
+    if (!options.json_path.empty()) write_file_atomic(options.json_path, doc.dump(2) + "\n");
     return 0;
 }
 

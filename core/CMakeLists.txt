@@ -17,6 +17,7 @@ add_library(rt_core STATIC
   effect_plan.cpp
   effects.cpp
   memory_reuse.cpp
+  machine.cpp
   projector.cpp
   camera_rays.cpp
   tangents.cpp

@@ -2,7 +2,7 @@
 
 #include "app/report_html.h"
 #include "app/report_json.h"
-#include "app/sweep/machine.h"
+#include "core/machine.h"
 #include "app/sweep/sweep_plots.h"
 #include "app/sweep/sweep_table.h"
 #include "core/error.h"

@@ -10,7 +10,7 @@
 
 namespace rt {
 
-// What sweep.json records beside the table: machine (machine.h), reproducibility (version, commit, build type,
+// What sweep.json records beside the table: machine (core/machine.h), reproducibility (version, commit, build type,
 // threads) and the Pareto fronts.
 nlohmann::json sweep_extra_json(const SweepTable& table, int threads);
 

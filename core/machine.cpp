@@ -1,4 +1,4 @@
-#include "app/sweep/machine.h"
+#include "core/machine.h"
 
 #include <fstream>
 #include <string>
@@ -20,6 +20,14 @@ std::string cpu_model() {
     return "";
 }
 
+nlohmann::json load_average() {
+    std::ifstream in("/proc/loadavg");
+    nlohmann::json loads = nlohmann::json::array();
+    double l = 0.0;
+    for (int i = 0; i < 3 && (in >> l); ++i) loads.push_back(l);
+    return loads;
+}
+
 } // namespace
 
 nlohmann::json machine_json() {
@@ -28,7 +36,8 @@ nlohmann::json machine_json() {
     return {{"os", ok ? std::string(u.sysname) + " " + u.release : ""},
             {"arch", ok ? std::string(u.machine) : ""},
             {"cpu", cpu_model()},
-            {"logical_cpus", std::thread::hardware_concurrency()}};
+            {"logical_cpus", std::thread::hardware_concurrency()},
+            {"load_average", load_average()}};
 }
 
 } // namespace rt

@@ -7,6 +7,7 @@
 
 #include "core/error.h"
 #include "core/shapes.h"
+#include "core/timing.h"
 #include "raster/reflection_map.h"
 #include "raster/shadow_map.h"
 
@@ -20,12 +21,6 @@
 namespace rt {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double ms_since(Clock::time_point start) {
-    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 std::uint64_t us(double ms) { return std::uint64_t(ms * 1000.0 + 0.5); }
 

@@ -1,6 +1,7 @@
 #include "raster/raster.h"
 
 #include "core/file_names.h"
+#include "core/timing.h"
 
 #include "raster/environment_map.h"
 #include "raster/pipeline.h"
@@ -14,12 +15,6 @@
 namespace rt {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double ms_since(Clock::time_point start) {
-    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 void add_counters(Counters& c, const raster::PassCounts& p) {
     c["triangles.submitted"] += p.assembly.submitted;

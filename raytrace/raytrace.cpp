@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "core/projector.h"
+#include "core/timing.h"
 #include "raytrace/embree_scene.h"
 #include "raytrace/primary_rays.h"
 #include "raytrace/shade_hits.h"
@@ -15,12 +16,6 @@
 namespace rt {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double ms_since(Clock::time_point start) {
-    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 // Runs `step` and records its wall-clock time as pass `name`.
 template <class Step>

@@ -2,6 +2,7 @@
 
 #include "core/normal_map.h"
 #include "core/shading.h"
+#include "core/timing.h"
 #include "raytrace/reflection_rays.h"
 
 #include <glm/geometric.hpp>
@@ -15,8 +16,6 @@
 namespace rt {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 double ns_since(Clock::time_point start) {
     return std::chrono::duration<double, std::nano>(Clock::now() - start).count();

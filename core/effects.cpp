@@ -22,6 +22,13 @@ bool in_plan(const EffectPlan& plan, Effect e) {
     return false;
 }
 
+std::string mixable_effect_names() {
+    std::string out;
+    for (const EffectInfo& e : effect_table)
+        if (e.mixable) out += (out.empty() ? "" : ", ") + std::string(e.name);
+    return out;
+}
+
 std::span<const std::string_view> all_mask_names() {
     static const std::vector<std::string_view> names = [] {
         std::vector<std::string_view> out;

@@ -8,18 +8,16 @@
 // renderers engines ship (ray-traced shadows in a rasterized frame).
 #pragma once
 
+#include "core/effect_kind.h"
 #include "core/effect_plan.h"
 
 #include <array>
 #include <optional>
 #include <span>
+#include <string>
 #include <string_view>
 
 namespace rt {
-
-enum class Effect { texture, normal_map, environment, projector, reflection, shadow };
-
-enum class Evaluator { approx, exact };
 
 struct EffectInfo {
     Effect effect;
@@ -32,10 +30,13 @@ struct EffectInfo {
     std::string_view truth_pass;             // its pass in the truth's timings; "" = none of its own
     std::string_view raster_counter;         // the counter that proves the raster did it; "" = none
     std::string_view truth_counter;          // the counter that proves the truth did it; "" = none
+    bool mixable = false;                    // both evaluators exist in both renderers (core/evaluators.h):
+                                             // effects.<name>.evaluator may be exact in the raster, and
+                                             // attribution (app/attribution.h) gives this effect its variants
 };
 
 // In the chapter's order, which is also the order of EffectPlan::names().
-inline constexpr std::array<EffectInfo, 6> effect_table = {{
+inline constexpr std::array<EffectInfo, effect_count> effect_table = {{
     {Effect::texture, "texture", "15.1", "interpolated uv varyings, texture2D with the raster's LOD",
      "the texture at the exact hit, footprint from ray differentials", {"", ""}, "", "", "", ""},
     {Effect::normal_map, "normal_map", "15.2", "normal map n = 2 rgb - 1 on the coarse surface",
@@ -51,7 +52,7 @@ inline constexpr std::array<EffectInfo, 6> effect_table = {{
      "passes.reflection", "rays.reflection"},
     {Effect::shadow, "shadow", "15.5.2", "a depth map from the light, compared with a tolerance",
      "shadow rays to the light", {"shadow", "shadow_boundary"}, "shadow", "shadow_rays", "passes.shadow",
-     "rays.shadow"},
+     "rays.shadow", true},
 }};
 
 // Masks that belong to no effect: where the geometry itself differs (edges against the background).
@@ -64,6 +65,9 @@ std::optional<Effect> effect_named(std::string_view name);
 
 // Whether the plan calls for effect `e`.
 bool in_plan(const EffectPlan& plan, Effect e);
+
+// The names of the mixable effects, "shadow" or "shadow, reflection", for messages.
+std::string mixable_effect_names();
 
 // Every mask name a truth image may carry, effects' first (in table order), then geometry_masks.
 std::span<const std::string_view> all_mask_names();

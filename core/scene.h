@@ -8,6 +8,7 @@
 #pragma once
 
 #include "core/cubemap.h"
+#include "core/effect_kind.h"
 #include "core/texture.h"
 
 #include <glm/mat4x4.hpp>
@@ -224,6 +225,8 @@ struct Scene {
     Environment environment;     // 15.3: an environment at infinity, or none (environment.present())
     GeometryBuild built;         // 15.2: cost of the height fields' fine meshes and baked normal maps
     RasterParams raster;
+    EvaluatorChoice raster_evaluators;  // effects.<name>.evaluator: the raster's evaluator per effect (approx
+                                        // by default; exact only for EffectInfo::mixable effects)
     ReflectionParams reflection;  // 15.5.1, raster only
     TruthParams truth;
     CompareParams compare;

@@ -1,5 +1,6 @@
 #include "core/scene_json.h"
 
+#include "core/effects.h"
 #include "core/environment_load.h"
 #include "core/error.h"
 #include "core/height_field.h"
@@ -301,6 +302,9 @@ void read_params(Scene& scene, const json& doc) {
     scene.raster.interpolation =
         doc["raster"]["interpolation"] == "affine" ? Interpolation::affine : Interpolation::perspective;
     scene.raster.tile_size = doc["raster"]["tile_size"].get<int>();
+    for (const EffectInfo& e : effect_table)
+        scene.raster_evaluators[e.effect] =
+            doc["effects"][std::string(e.name)]["evaluator"] == "exact" ? Evaluator::exact : Evaluator::approx;
     scene.truth.max_depth = doc["truth"]["max_depth"].get<int>();
     scene.compare.threshold = doc["compare"]["threshold"].get<float>();
     scene.compare.heatmap_max = doc["compare"]["heatmap_max"].get<float>();

@@ -2,6 +2,7 @@
 // document against them and fills in the defaults. docs/scene-format.md documents the same tables.
 #include "core/scene_schema.h"
 
+#include "core/effects.h"
 #include "core/input_limits.h"
 
 #include <algorithm>
@@ -581,6 +582,27 @@ Fields raster_fields() {
     };
 }
 
+// effects.<name>.evaluator: which evaluator the raster uses per effect (DESIGN.md), approx by default; exact
+// makes the raster a hybrid (ray-traced shadows in a rasterized frame). The truth always uses exact ones; only
+// attribution (run --attribute) mixes them in the truth. Exact is offered where both renderers have both
+// evaluators (EffectInfo::mixable).
+Fields effects_fields() {
+    Fields fields;
+    for (const EffectInfo& e : effect_table) {
+        std::string name(e.name);
+        bool mixable = e.mixable;
+        CrossCheck available = [name, mixable](const json& v, const std::string& path) {
+            if (!mixable && v["evaluator"] == "exact")
+                fail(join(path, "evaluator"), "\"exact\" is not available for " + name +
+                                                  " in the raster yet; it is for: " + mixable_effect_names());
+        };
+        fields.push_back(opt(name, json::object(),
+                             section({opt("evaluator", "approx", one_of({"approx", "exact"}))},
+                                     "effect " + name, available)));
+    }
+    return fields;
+}
+
 void check_reflection(const json& r, const std::string& path) {
     double n = number_at(r, "cube_size");
     check_memory(6.0 * n * n * texture_bytes_per_texel, "a mirror's six " + square_text(n) + " cube faces",
@@ -632,6 +654,7 @@ Fields document_fields(const std::string& default_name) {
         opt("lights", json::array(), typed_list(light_list())),
         opt("projectors", json::array(), projectors_check()),
         opt("raster", json::object(), section(raster_fields(), "raster")),
+        opt("effects", json::object(), section(effects_fields(), "effects")),
         opt("reflection", json::object(), section(reflection_fields(), "reflection", check_reflection)),
         opt("truth", json::object(), section(truth_fields(), "truth")),
         opt("compare", json::object(), section(compare_fields(), "compare")),

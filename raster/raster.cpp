@@ -25,22 +25,37 @@ void add_counters(Counters& c, const raster::PassCounts& p) {
     c["fragments.shaded"] += p.fragments_shaded;
 }
 
+// A lent shadow evaluator over the fragments of a batch: their positions and interpolated normals (which stand
+// in for the geometric normal the rays are offset along).
+void lent_shadow_batch(const ShadowVisibility& lent, const raster::FragmentBatch& batch, std::span<float> out) {
+    lent(PointBatch{batch.position, batch.normal, batch.normal}, out);
+}
+
+raster::BatchEvaluator<std::span<float>> lent_shadow_evaluator(const ShadowVisibility& lent) {
+    return raster::make_evaluator<std::span<float>>(lent, &lent_shadow_batch);
+}
+
 // The technique evaluators the plan calls for (15.1's texturing is shade()'s own): the shadow-map lookup of
 // 15.5.2 when the plan has shadows, the projected varying of 15.4 when it has a projector, the mirror shader
 // of 15.3 when it has mirrors, seen from `eye` (the camera's, or a reflection probe's for its cube faces).
 // `maps` and `projectors` must outlive the evaluators.
 raster::EffectEvaluators evaluators_for(const Scene& scene, const EffectPlan& plan, const raster::ShadowMaps& maps,
-                                        const raster::ProjectorStage& projectors, glm::vec3 eye) {
+                                        const raster::ProjectorStage& projectors, glm::vec3 eye,
+                                        const LentEvaluators& lent) {
     raster::EffectEvaluators evaluators;
     if (plan.projector) evaluators.projector_light = raster::projector_evaluator(scene, projectors);
-    if (plan.shadow) evaluators.light_visibility = raster::shadow_map_evaluator(maps, scene);
+    if (plan.shadow)
+        evaluators.light_visibility =
+            lent.shadow ? lent_shadow_evaluator(lent.shadow) : raster::shadow_map_evaluator(maps, scene);
     if (plan.reflection) evaluators.radiance = raster::environment_mirror_evaluator(scene, eye);
     return evaluators;
 }
 
-// The depth passes of 15.5.2, timed as pass "shadow" (all lights together), counted as "passes.shadow".
-raster::ShadowMaps shadow_passes(const Scene& scene, const EffectPlan& plan, RenderResult& result) {
-    if (!plan.shadow) return {};
+// The depth passes of 15.5.2, timed as pass "shadow" (all lights together), counted as "passes.shadow"; none
+// when shadows are lent.
+raster::ShadowMaps shadow_passes(const Scene& scene, const EffectPlan& plan, const LentEvaluators& lent,
+                                 RenderResult& result) {
+    if (!plan.shadow || lent.shadow) return {};
     Clock::time_point start = Clock::now();
     raster::ShadowMaps maps = raster::render_shadow_maps(scene, scene.raster.tile_size);
     result.passes.push_back({"shadow", ms_since(start)});
@@ -94,14 +109,19 @@ RenderResult render_raster(const Scene& scene, const EffectPlan& plan) {
 }
 
 RenderResult render_raster(const Scene& scene, const EffectPlan& plan, RenderResult previous) {
+    return render_raster(scene, plan, std::move(previous), LentEvaluators{});
+}
+
+RenderResult render_raster(const Scene& scene, const EffectPlan& plan, RenderResult previous,
+                           const LentEvaluators& lent) {
     Clock::time_point start = Clock::now();
     RenderResult result;
     // 15.2: the height fields' normal maps were baked at load time (Scene::built); their cost is the raster's.
     if (scene.built.baked_texels > 0) result.passes.push_back({"normal_map_bake", scene.built.normal_map_bake_ms});
     if (plan.normal_map) result.counters["normal_map.baked_texels"] = scene.built.baked_texels;
-    raster::ShadowMaps maps = shadow_passes(scene, plan, result);
+    raster::ShadowMaps maps = shadow_passes(scene, plan, lent, result);
     raster::ProjectorStage projectors = plan.projector ? raster::setup_projectors(scene) : raster::ProjectorStage{};
-    auto evaluators_from = [&](glm::vec3 eye) { return evaluators_for(scene, plan, maps, projectors, eye); };
+    auto evaluators_from = [&](glm::vec3 eye) { return evaluators_for(scene, plan, maps, projectors, eye, lent); };
     raster::ReflectionMaps reflections = reflection_passes(scene, plan, evaluators_from, result);
     raster::EffectEvaluators evaluators = with_reflection_maps(scene, evaluators_from(scene.camera.eye), reflections);
     raster::PassCounts counts;

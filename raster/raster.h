@@ -2,6 +2,7 @@
 #pragma once
 
 #include "core/effect_plan.h"
+#include "core/evaluators.h"
 #include "core/scene.h"
 
 namespace rt {
@@ -29,5 +30,17 @@ RenderResult render_raster(const Scene& scene, const EffectPlan& plan);
 // The same, rendering the main pass into the memory of `previous.image` when it fits (a repeated render, as a
 // benchmark or a sweep runs one: the pass then writes pages that are already mapped); the result is the same.
 RenderResult render_raster(const Scene& scene, const EffectPlan& plan, RenderResult previous);
+
+// Evaluators lent by another renderer (core/evaluators.h) that replace the raster's own; empty ones keep it.
+struct LentEvaluators {
+    // Shadow visibility (15.5.2) in place of the shadow maps: no depth pass is rendered (no "shadow" pass, no
+    // passes.shadow, no shadow_map side image). The main pass and the cube faces (15.5.1) hand it their
+    // fragments, with the interpolated normal standing in for the geometric one.
+    ShadowVisibility shadow;
+};
+
+// The same, with some evaluators lent (a hybrid renderer: ray-traced shadows in a rasterized frame).
+RenderResult render_raster(const Scene& scene, const EffectPlan& plan, RenderResult previous,
+                           const LentEvaluators& lent);
 
 } // namespace rt

@@ -298,4 +298,29 @@ Image shadow_map_image(const ShadowMap& map, int max_face_size) {
     return image;
 }
 
+namespace {
+
+struct LentShadowMaps {
+    ShadowMaps maps;
+    const Scene* scene = nullptr;
+};
+
+void shadow_maps_at_points(const LentShadowMaps& c, const PointBatch& batch, std::span<float> out) {
+    std::size_t lights = c.scene->lights.size();
+    for (std::size_t k = 0; k < batch.position.size(); ++k)
+        shadow_map_visibilities(c.maps, *c.scene, batch.position[k], batch.normal[k], out.subspan(k * lights, lights));
+}
+
+} // namespace
+
+ShadowMapEvaluator shadow_map_point_evaluator(const Scene& scene) {
+    auto context = std::make_shared<LentShadowMaps>();
+    context->scene = &scene;
+    context->maps = render_shadow_maps(scene, scene.raster.tile_size);
+    ShadowMapEvaluator e;
+    e.passes = context->maps.passes;
+    e.visibility = make_point_evaluator<std::span<float>, LentShadowMaps>(context, &shadow_maps_at_points);
+    return e;
+}
+
 } // namespace rt::raster

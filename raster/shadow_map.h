@@ -11,6 +11,7 @@
 // pass.
 #pragma once
 
+#include "core/evaluators.h"
 #include "core/image.h"
 #include "core/scene.h"
 #include "raster/fragment.h"
@@ -69,6 +70,18 @@ void shadow_map_visibilities(const ShadowMaps& maps, const Scene& scene, glm::ve
 // EffectEvaluators::light_visibility (15.5.2): shadow_map_visibilities at every fragment of the batch.
 // `maps` and `scene` must outlive the evaluator.
 BatchEvaluator<std::span<float>> shadow_map_evaluator(const ShadowMaps& maps, const Scene& scene);
+
+// The raster's shadow maps lent to another renderer (core/evaluators.h): the truth's hits then see 15.5.2's
+// approximation while every other effect stays exact, which is the shadow map's error alone (attribution).
+// Renders the depth passes of every shadow-casting light now; each point's visibility is
+// shadow_map_visibilities()'s.
+struct ShadowMapEvaluator {
+    ShadowVisibility visibility;
+    std::uint64_t passes = 0;   // depth passes rendered
+};
+
+// `scene` must outlive the evaluator.
+ShadowMapEvaluator shadow_map_point_evaluator(const Scene& scene);
 
 // The map as an image a reader can look at (Figure 15.11, left): the faces side by side, linear depth in
 // R = G = B (scene units), alpha 1 where the light saw a surface, 0 (and depth 0) where it saw nothing. Faces

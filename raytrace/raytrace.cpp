@@ -48,7 +48,9 @@ void split_secondary_time(RenderResult& result, const char* name, double share, 
 
 } // namespace
 
-RenderResult render_truth(const Scene& scene, const EffectPlan& plan) {
+RenderResult render_truth(const Scene& scene, const EffectPlan& plan) { return render_truth(scene, plan, {}); }
+
+RenderResult render_truth(const Scene& scene, const EffectPlan& plan, const LentToTruth& lent) {
     RT_CHECK(scene.camera.width > 0 && scene.camera.height > 0);
     Clock::time_point start = Clock::now();
     RenderResult result;
@@ -58,11 +60,12 @@ RenderResult render_truth(const Scene& scene, const EffectPlan& plan) {
     if (plan.normal_map) result.counters["triangles.fine_mesh"] = scene.built.fine_mesh_triangles;
     timed(result, "bvh_build", [&] {
         embree = std::make_unique<EmbreeScene>(scene);
-        if ((plan.shadow || plan.projector) && !all_meshes_cast_shadows(scene))
+        bool shadow_rays = plan.shadow && !lent.shadow;
+        if ((shadow_rays || plan.projector) && !all_meshes_cast_shadows(scene))
             casters = std::make_unique<EmbreeScene>(shadow_casters(scene));
     });
     RayCamera camera = make_ray_camera(scene.camera);
-    TruthContext context{scene, plan, *embree, camera, primary_differentials(camera), casters.get(), {}};
+    TruthContext context{scene, plan, *embree, camera, primary_differentials(camera), casters.get(), {}, lent.shadow};
     if (plan.projector)
         for (const Projector& p : scene.projectors) context.projector_matrices.push_back(projector_matrix(p));
     result.image = empty_truth_image(scene, plan);  // not timed as a pass: its first touch is not tracing
@@ -72,10 +75,9 @@ RenderResult render_truth(const Scene& scene, const EffectPlan& plan) {
     result.counters["rays.primary"] = std::uint64_t(scene.camera.width) * std::uint64_t(scene.camera.height);
     result.counters["rays.hit"] = pass.hits;
     double primary_ms = result.passes.back().ms;
-    if (plan.shadow) {
+    if (plan.shadow && !lent.shadow)
         split_secondary_time(result, "shadow_rays", pass.shadow_share, primary_ms, "rays.shadow", pass.shadow_rays);
-        add_shadow_boundary(result.image);
-    }
+    if (plan.shadow) add_shadow_boundary(result.image);
     if (plan.projector)
         split_secondary_time(result, "projector_rays", pass.projector_share, primary_ms, "rays.projector",
                              pass.projector_rays);

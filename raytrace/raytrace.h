@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/effect_plan.h"
+#include "core/evaluators.h"
 #include "core/scene.h"
 
 namespace rt {
@@ -27,5 +28,15 @@ namespace rt {
 // shadow-casting light that faces it). Only rays the plan needs are cast.
 // The same bits for any thread count. Throws EmbreeError (raytrace/embree_scene.h) if Embree fails.
 RenderResult render_truth(const Scene& scene, const EffectPlan& plan);
+
+// Evaluators lent by another renderer (core/evaluators.h) that replace the truth's own; empty ones keep it.
+struct LentToTruth {
+    // Shadow visibility (15.5.2) in place of shadow rays, at primary hits and at reflected rays' hits: no
+    // "shadow_rays" pass and no rays.shadow counter; the "shadow" mask is where it lets less than half through.
+    ShadowVisibility shadow;
+};
+
+// The same, with some evaluators lent: the truth with one approximation in it, that approximation's error alone.
+RenderResult render_truth(const Scene& scene, const EffectPlan& plan, const LentToTruth& lent);
 
 } // namespace rt

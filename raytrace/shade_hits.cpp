@@ -150,6 +150,26 @@ void shade_tile_hits(const TruthContext& context, const TruthTargets& out, TileW
     }
 }
 
+// The lent shadow evaluator on the hits: scratch.shadow's visibility (preset 1) and its mask "shadow" where a
+// shadow-casting light reaches less than half.
+void lent_shadow_visibility(const TruthContext& context, std::span<const SurfaceHit> hits, LightScratch& scratch) {
+    std::size_t lights = context.scene.lights.size();
+    scratch.position.clear(), scratch.normal.clear(), scratch.geometric_normal.clear();
+    for (const SurfaceHit& h : hits) {
+        scratch.position.push_back(h.point.position);
+        scratch.normal.push_back(h.point.normal);
+        scratch.geometric_normal.push_back(h.geometric_normal);
+    }
+    ShadowBatch& out = scratch.shadow;
+    out.visibility.assign(hits.size() * lights, 1.0f);
+    out.shadowed.assign(hits.size(), 0);
+    out.rays = 0;
+    context.lent_shadow(PointBatch{scratch.position, scratch.normal, scratch.geometric_normal}, out.visibility);
+    for (std::size_t i = 0; i < hits.size(); ++i)
+        for (std::size_t l = 0; l < lights; ++l)
+            if (out.visibility[i * lights + l] < 0.5f) out.shadowed[i] = 1;
+}
+
 } // namespace
 
 void direct_light(const TruthContext& context, std::span<const SurfaceHit> hits, LightScratch& scratch,
@@ -157,7 +177,9 @@ void direct_light(const TruthContext& context, std::span<const SurfaceHit> hits,
     const Scene& scene = context.scene;
     out.resize(hits.size());
     const EmbreeScene& occluders = context.casters ? *context.casters : context.embree;
-    if (context.plan.shadow) {  // 15.5.2's truth
+    if (context.plan.shadow && context.lent_shadow) {  // 15.5.2's approximation, lent (attribution)
+        timed_ns(tally.shadow_ns, [&] { lent_shadow_visibility(context, hits, scratch); });
+    } else if (context.plan.shadow) {  // 15.5.2's truth
         timed_ns(tally.shadow_ns, [&] { trace_shadow_rays(occluders, scene, hits, scratch.shadow); });
         tally.shadow_rays += scratch.shadow.rays;
     }

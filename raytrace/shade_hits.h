@@ -5,6 +5,7 @@
 #pragma once
 
 #include "core/effect_plan.h"
+#include "core/evaluators.h"
 #include "core/image.h"
 #include "core/scene.h"
 #include "core/shading.h"
@@ -36,6 +37,8 @@ struct TruthContext {
     const EmbreeScene* casters = nullptr;  // what shadow and projector rays see when some
                                            // mesh casts no shadow; null: embree
     std::vector<glm::dmat4> projector_matrices;  // B P_s M_s per scene projector (core/projector.h), with a projector
+    ShadowVisibility lent_shadow;  // when set, the shadow visibility of every hit instead of shadow rays
+                                   // (render_truth's LentEvaluators)
 };
 
 // What the truth's evaluators cost, tallied per thread.
@@ -52,6 +55,7 @@ struct EvaluatorTally {
 struct LightScratch {
     ShadowBatch shadow;
     ProjectorBatch projector;
+    std::vector<glm::vec3> position, normal, geometric_normal;  // the hits as a PointBatch, for lent evaluators
 };
 
 // The direct light at an ordinary (non-mirror) surface hit: shade() seen from the hit's ray origin, with the

@@ -1,10 +1,16 @@
 #include "raytrace/shadow_rays.h"
 
+#include "core/timing.h"
+
 #include <glm/common.hpp>
+#include <tbb/enumerable_thread_specific.h>
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
 #include <algorithm>
+#include <atomic>
+#include <memory>
+#include <tuple>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -101,32 +107,90 @@ void occluded_packets(const EmbreeScene& embree, std::span<const OcclusionRay> r
     }
 }
 
-void trace_shadow_rays(const EmbreeScene& embree, const Scene& scene, std::span<const SurfaceHit> hits,
-                       ShadowBatch& out) {
+namespace {
+
+// trace_shadow_rays over n points, point i given by at(i) as (position, shading normal, geometric normal).
+template <class PointAt>
+void trace_shadow_rays_at(const EmbreeScene& embree, const Scene& scene, std::size_t n, PointAt at,
+                          ShadowBatch& out) {
     std::size_t lights = scene.lights.size();
-    out.visibility.assign(hits.size() * lights, 1.0f);
-    out.shadowed.assign(hits.size(), 0);
+    out.visibility.assign(n * lights, 1.0f);
+    out.shadowed.assign(n, 0);
     out.queued.clear();
     out.slot.clear();
     for (std::size_t l = 0; l < lights; ++l) {  // light by light: the rays towards one light are coherent
         const Light& light = scene.lights[l];
         if (!light.cast_shadows) continue;
         float cos_outer = cos_outer_cone(light);
-        for (std::size_t i = 0; i < hits.size(); ++i) {
-            const SurfacePoint& p = hits[i].point;
-            ToLight t = to_light(light, p.position);
-            if (!reaches(light, t, p.normal, cos_outer)) continue;
-            out.queued.push_back({offset_origin(p.position, hits[i].geometric_normal, t.l), t.l, t.distance});
+        for (std::size_t i = 0; i < n; ++i) {
+            auto [position, normal, geometric_normal] = at(i);
+            ToLight t = to_light(light, position);
+            if (!reaches(light, t, normal, cos_outer)) continue;
+            out.queued.push_back({offset_origin(position, geometric_normal, t.l), t.l, t.distance});
             out.slot.push_back(std::uint32_t(i * lights + l));
         }
     }
     occluded_packets(embree, out.queued, out.blocked);
     for (std::size_t k = 0; k < out.queued.size(); ++k)
         if (out.blocked[k]) out.visibility[out.slot[k]] = 0.0f;
-    for (std::size_t i = 0; i < hits.size(); ++i)  // only a blocked ray sets a light's visibility to 0
+    for (std::size_t i = 0; i < n; ++i)  // only a blocked ray sets a light's visibility to 0
         for (std::size_t l = 0; l < lights; ++l)
             if (out.visibility[i * lights + l] == 0.0f) out.shadowed[i] = 1;
     out.rays = out.queued.size();
+}
+
+// What the raster draws that casts shadows: a height field's coarse mesh (15.2) instead of the truth's fine one.
+Scene raster_shadow_casters(const Scene& scene) {
+    Scene casters = shadow_casters(scene);
+    for (Mesh& m : casters.meshes) {
+        if (m.use == MeshUse::truth_only) m.indices.clear();
+        m.use = MeshUse::both;
+    }
+    return casters;
+}
+
+struct ShadowRayContext {
+    const Scene* scene = nullptr;
+    std::unique_ptr<EmbreeScene> embree;
+    std::shared_ptr<std::atomic<std::uint64_t>> rays;
+    mutable tbb::enumerable_thread_specific<ShadowBatch> scratch;
+};
+
+void shadow_rays_of_points(const ShadowRayContext& c, const PointBatch& batch, std::span<float> out) {
+    ShadowBatch& work = c.scratch.local();
+    auto at = [&](std::size_t i) {
+        return std::tuple<glm::vec3, glm::vec3, glm::vec3>(batch.position[i], batch.normal[i],
+                                                          batch.geometric_normal[i]);
+    };
+    trace_shadow_rays_at(*c.embree, *c.scene, batch.position.size(), at, work);
+    std::size_t lights = c.scene->lights.size();
+    for (std::size_t k = 0; k < work.visibility.size(); ++k)  // only shadow-casting lights were traced
+        if (c.scene->lights[k % lights].cast_shadows) out[k] = work.visibility[k];
+    *c.rays += work.rays;
+}
+
+} // namespace
+
+void trace_shadow_rays(const EmbreeScene& embree, const Scene& scene, std::span<const SurfaceHit> hits,
+                       ShadowBatch& out) {
+    auto at = [&](std::size_t i) {
+        return std::tuple<glm::vec3, glm::vec3, glm::vec3>(hits[i].point.position, hits[i].point.normal,
+                                                          hits[i].geometric_normal);
+    };
+    trace_shadow_rays_at(embree, scene, hits.size(), at, out);
+}
+
+ShadowRayEvaluator shadow_ray_evaluator(const Scene& scene) {
+    Clock::time_point start = Clock::now();
+    auto context = std::make_shared<ShadowRayContext>();
+    context->scene = &scene;
+    context->embree = std::make_unique<EmbreeScene>(raster_shadow_casters(scene));
+    context->rays = std::make_shared<std::atomic<std::uint64_t>>(0);
+    ShadowRayEvaluator e;
+    e.rays = context->rays;
+    e.bvh_ms = ms_since(start);
+    e.visibility = make_point_evaluator<std::span<float>, ShadowRayContext>(context, &shadow_rays_of_points);
+    return e;
 }
 
 void add_shadow_boundary(Image& image, int radius) {

@@ -10,6 +10,7 @@
 // scene translated by 1e4), starts inside it: float spacing grows with |p|, and so does the offset.
 #pragma once
 
+#include "core/evaluators.h"
 #include "core/image.h"
 #include "core/scene.h"
 #include "raytrace/embree_scene.h"
@@ -17,7 +18,9 @@
 
 #include <glm/vec3.hpp>
 
+#include <atomic>
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -59,6 +62,19 @@ struct ShadowBatch {
 // normals must have been computed (surface_hit(..., true)).
 void trace_shadow_rays(const EmbreeScene& embree, const Scene& scene, std::span<const SurfaceHit> hits,
                        ShadowBatch& out);
+
+// The truth's shadow rays lent to another renderer (core/evaluators.h): the raster's fragments then get exact
+// shadows in a rasterized frame, the hybrid renderer engines ship. The occluders are what the raster draws that
+// casts shadows (a height field's coarse mesh, not the truth's fine one), in their own Embree scene. Each point's
+// rays are trace_shadow_rays()'s, offset along the batch's geometric normals.
+struct ShadowRayEvaluator {
+    ShadowVisibility visibility;                        // 0 or 1 per point and shadow-casting light
+    std::shared_ptr<std::atomic<std::uint64_t>> rays;   // shadow rays cast so far, by every thread
+    double bvh_ms = 0.0;                                // building the occluders' Embree scene, milliseconds
+};
+
+// `scene` must outlive the evaluator.
+ShadowRayEvaluator shadow_ray_evaluator(const Scene& scene);
 
 // Whether the segment from `origin` along unit `direction` up to distance t_far is blocked (rtcOccluded1).
 bool occluded1(const EmbreeScene& embree, glm::vec3 origin, glm::vec3 direction, float t_far);

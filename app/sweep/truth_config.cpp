@@ -49,9 +49,10 @@ const std::vector<std::string>& raster_only_keys() {
     // mapping at the exact point and never back-projects. A height field's baked normal map (15.2) is the
     // raster's; the truth traces the fine mesh.
     // Reflection-map parameters (15.5.1) shape only the cube-map passes: the truth traces reflection rays.
+    // effects.<name>.evaluator chooses the raster's evaluators; the truth's are always exact.
     static const std::vector<std::string> keys = {"lights.*.shadow", "projectors.*.divide",
                                                   "projectors.*.back_projection", "objects.*.normal_map",
-                                                  "reflection"};
+                                                  "reflection", "effects"};
     return keys;
 }
 

@@ -10,6 +10,8 @@ add_library(rt_app STATIC
   cmd_sweep.cpp
   cmd_sweep_merge.cpp
   comparison.cpp
+  mixed_render.cpp
+  attribution.cpp
   progress.cpp
   report_html.cpp
   report_json.cpp

@@ -4,6 +4,7 @@
 #include "app/commands.h"
 #include "app/exit_codes.h"
 #include "app/gl_renderer.h"
+#include "app/gl_run.h"
 #include "app/progress.h"
 #include "app/scene_options.h"
 #include "app/threads.h"
@@ -36,8 +37,8 @@ int render(const RenderOptions& o) {
     {
         ProgressLine progress;
         auto render_once = [&] {
-            if (o.renderer == "gl") return render_gl(scene, plan, o.gl_device);
-            return o.renderer == "truth" ? render_truth(scene, plan) : render_raster(scene, plan);
+            if (o.renderer == "truth") return render_truth(scene, plan);
+            return render_approximation(o.renderer, scene, plan, o.gl_device);
         };
         timed = repeat_render(render_once, o.repeat,
                               [&](int run, int runs) { progress.stage(fmt::format("{} {}/{}", o.renderer, run + 1, runs)); });

@@ -1,5 +1,7 @@
 #include "app/comparison.h"
 
+#include "app/mixed_render.h"
+
 #include "compare/error_image.h"
 #include "core/effects.h"
 #include "compare/flip.h"
@@ -85,7 +87,8 @@ Comparison compare_renders(const Scene& scene, const EffectPlan& plan, RenderRes
 
 Comparison run_comparison(const Scene& scene, const StageCallback& on_stage, MetricOptions options, int repeat) {
     EffectPlan plan = plan_effects(scene);
-    TimedRender raster = timed_stage(on_stage, "raster", repeat, [&] { return render_raster(scene, plan); });
+    TimedRender raster =
+        timed_stage(on_stage, "raster", repeat, [&] { return render_raster_with(scene, plan, scene.raster_evaluators); });
     TimedRender truth = timed_stage(on_stage, "truth", repeat, [&] { return render_truth(scene, plan); });
     announce(on_stage, "compare");
     Comparison c = compare_renders(scene, plan, std::move(raster.result), std::move(truth.result), std::move(options));

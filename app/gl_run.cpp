@@ -1,6 +1,7 @@
 #include "app/gl_run.h"
 
 #include "app/gl_renderer.h"
+#include "app/mixed_render.h"
 #include "app/report_json.h"
 #include "core/error.h"
 #include "core/image_io.h"
@@ -72,9 +73,12 @@ void add_gl_run(const Scene& scene, const Comparison& c, const std::string& devi
 
 RenderResult render_approximation(const std::string& renderer, const Scene& scene, const EffectPlan& plan,
                                   const std::string& gl_device) {
-    if (renderer == "gl") return render_gl(scene, plan, gl_device);
+    if (renderer == "gl") {
+        require_all_approx(scene, scene.raster_evaluators, "gl");
+        return render_gl(scene, plan, gl_device);
+    }
     if (renderer != "raster") throw InputError("", "--renderer", "unknown renderer '" + renderer + "' (allowed: raster, gl)");
-    return render_raster(scene, plan);
+    return render_raster_with(scene, plan, scene.raster_evaluators);
 }
 
 Comparison run_comparison_with(const std::string& renderer, const Scene& scene, const std::string& gl_device,

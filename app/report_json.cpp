@@ -1,6 +1,7 @@
 #include "app/report_json.h"
 
 #include "app/build_info.h"
+#include "app/mixed_render.h"
 #include "app/timing_json.h"
 
 namespace rt {
@@ -44,6 +45,8 @@ nlohmann::json report_json(const Scene& scene, const Comparison& c, const RunInf
         {"triangles", triangle_count(scene)},
         {"effects", c.plan.names()},
         {"renderers", {{"raster", renderer_json(c.raster, c.raster_timing)}, {"truth", renderer_json(c.truth, c.truth_timing)}}},
+        {"evaluators", {{"raster", evaluators_json(c.plan, scene.raster_evaluators)},
+                        {"truth", evaluators_json(c.plan, truth_default_evaluators())}}},
         {"metrics", metrics_json(c)},
         {"heatmap", {{"map", c.heatmap_map},
                      {"min", 0.0},

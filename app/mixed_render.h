@@ -1,0 +1,39 @@
+// Renders with an evaluator chosen per effect (DESIGN.md: either renderer may use either evaluator of an
+// effect). This is where one renderer lends the other an evaluator (core/evaluators.h), so that raster/ and
+// raytrace/ never reach into each other:
+//   - the raster with an effect exact is the hybrid renderer engines ship (ray-traced shadows in a rasterized
+//     frame): the raster's pass of that effect is replaced by the truth's rays;
+//   - the truth with an effect approximate isolates that approximation's error (attribution, app/attribution.h).
+// Only effects marked mixable in the effect table (core/effects.h) can be switched; asking for another throws
+// InputError naming effects.<name>.evaluator.
+#pragma once
+
+#include "core/effect_kind.h"
+#include "core/effect_plan.h"
+#include "core/scene.h"
+
+#include <string>
+
+namespace rt {
+
+// The raster's default (every effect approx) and the truth's (every effect exact).
+inline EvaluatorChoice raster_default_evaluators() { return EvaluatorChoice::all(Evaluator::approx); }
+inline EvaluatorChoice truth_default_evaluators() { return EvaluatorChoice::all(Evaluator::exact); }
+
+// The raster with `choice`: an exact shadow (15.5.2) traces shadow rays from its fragments (passes
+// "shadow_bvh_build" and no "shadow"; counter rays.shadow, no passes.shadow). With every effect approx it is
+// render_raster(), bit for bit.
+RenderResult render_raster_with(const Scene& scene, const EffectPlan& plan, const EvaluatorChoice& choice);
+
+// The truth with `choice`: an approximate shadow looks its hits up in the raster's shadow maps (pass "shadow",
+// counter passes.shadow; no "shadow_rays", no rays.shadow). With every effect exact it is render_truth().
+RenderResult render_truth_with(const Scene& scene, const EffectPlan& plan, const EvaluatorChoice& choice);
+
+// The evaluator of every effect in the plan, {"shadow": "exact", ...}, for report.json.
+nlohmann::json evaluators_json(const EffectPlan& plan, const EvaluatorChoice& choice);
+
+// Throws InputError (effects.<name>.evaluator) when `choice` has an effect exact that `renderer` (e.g. "gl")
+// cannot lend itself.
+void require_all_approx(const Scene& scene, const EvaluatorChoice& choice, const std::string& renderer);
+
+} // namespace rt

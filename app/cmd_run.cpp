@@ -1,6 +1,7 @@
 // `rastertruth run [SCENE] [-o DIR] [--set k=v]... [--fail M=V]... [--warn M=V]... [--repeat N]`: load, plan,
 // render both (each warmed up once, then timed N times), compare, report. Exit 0, or idiff's 1 (a warn threshold exceeded) / 2 (a fail threshold, or NaN / Inf pixels).
 #include "app/commands.h"
+#include "app/attribution.h"
 #include "app/comparison.h"
 #include "app/exit_codes.h"
 #include "app/gl_renderer.h"
@@ -14,6 +15,7 @@
 #include "app/threads.h"
 #include "app/threshold_options.h"
 #include "app/timing_json.h"
+#include "core/effects.h"
 
 #include <fmt/format.h>
 
@@ -31,6 +33,7 @@ struct RunOptions {
     std::vector<std::string> renderers{"raster"};
     std::string gl_device = "auto";
     int repeat = default_repeat;
+    bool attribute = false;  // --attribute: each effect's share of the error (app/attribution.h)
 };
 
 void print_plan(const EffectPlan& plan) {
@@ -51,6 +54,19 @@ void print_summary(const Comparison& c, const nlohmann::json& all, const std::st
     fmt::print("report: {}\n", html);
 }
 
+// One line per attributed effect: its error alone and what making it exact removes (RMSE, all pixels).
+void print_attribution(const nlohmann::json& a) {
+    for (const EffectInfo& info : effect_table) {
+        std::string name(info.name);
+        if (!a.contains(name)) continue;
+        const nlohmann::json& e = a[name];
+        fmt::print("attribution {}: rmse alone {:.6g}, removed by exact {:.6g}\n", name,
+                   e["alone"]["all"]["rmse"].get<double>(), e["removed_by_exact"]["all"]["rmse"].get<double>());
+    }
+    if (!a["not_attributed"].empty())
+        fmt::print("attribution: no variants yet for {}\n", fmt::join(a["not_attributed"].get<std::vector<std::string>>(), ", "));
+}
+
 int run(const RunOptions& o) {
     const std::vector<Threshold> thresholds = thresholds_from(o.thresholds, mask_names());
     const bool gl = wants_gl(o.renderers);
@@ -68,6 +84,15 @@ int run(const RunOptions& o) {
     }
     print_plan(c.plan);
     nlohmann::json report = report_json(scene, c, RunInfo{o.scene.sets, limit.threads()});
+    if (o.attribute) {
+        Attribution a;
+        {
+            ProgressLine progress;
+            a = run_attribution(scene, c, o.repeat, [&](const std::string& stage) { progress.stage(stage); });
+        }
+        report["attribution"] = attribution_json(c, a);
+        print_attribution(report["attribution"]);
+    }
     if (gl) add_gl_run(scene, c, o.gl_device, o.repeat, dir, report);
     const Verdict verdict = evaluate_thresholds(thresholds, report["metrics"]);
     report["check"] = to_json(verdict);
@@ -93,6 +118,9 @@ void add_run_command(CLI::App& app, int& exit_code) {
     add_metric_flags(*cmd, options->metrics);
     add_threshold_options(*cmd, options->thresholds);
     add_repeat_option(*cmd, options->repeat);
+    cmd->add_flag("--attribute", options->attribute,
+                  "Also split the error between the effects: each one alone approximated, each one alone exact "
+                  "(report.json \"attribution\")");
     cmd->callback([options, &exit_code] { exit_code = run(*options); });
 }
 

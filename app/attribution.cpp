@@ -1,0 +1,126 @@
+#include "app/attribution.h"
+
+#include "app/mixed_render.h"
+#include "core/effects.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <utility>
+
+namespace rt {
+
+namespace {
+
+using nlohmann::json;
+
+// The decomposed metrics of one metrics object (pair_metrics_json): null where it lacks one.
+json decomposed(const json& metrics) {
+    json out = json::object();
+    for (const std::string& name : decomposed_metrics()) {
+        if (name == "mse") {
+            out[name] = metrics["rmse"].get<double>() * metrics["rmse"].get<double>();
+        } else if (name == "dssim") {
+            out[name] = metrics.contains("ssim") && metrics["ssim"].is_number() ? json(1.0 - metrics["ssim"].get<double>())
+                                                                               : json(nullptr);
+        } else {
+            out[name] = metrics.contains(name) && metrics[name].is_number() ? metrics[name] : json(nullptr);
+        }
+    }
+    return out;
+}
+
+// a - b per decomposed metric (null where either is null).
+json difference(const json& a, const json& b) {
+    json out = json::object();
+    for (auto& [name, value] : a.items())
+        out[name] = value.is_number() && b[name].is_number() ? json(value.get<double>() - b[name].get<double>())
+                                                             : json(nullptr);
+    return out;
+}
+
+// {all, masks: {name: ...}} of decomposed metrics, from comparison_metrics_json's {all, masks}.
+json decomposed_all_and_masks(const json& m) {
+    json masks = json::object();
+    for (auto& [name, value] : m["masks"].items()) masks[name] = decomposed(value);
+    return {{"all", decomposed(m["all"])}, {"masks", masks}};
+}
+
+json difference_all_and_masks(const json& a, const json& b) {
+    json masks = json::object();
+    for (auto& [name, value] : a["masks"].items()) masks[name] = difference(value, b["masks"][name]);
+    return {{"all", difference(a["all"], b["all"])}, {"masks", masks}};
+}
+
+TimedRender timed(const StageCallback& on_stage, const std::string& stage, int repeat,
+                  const std::function<RenderResult()>& render) {
+    if (on_stage) on_stage(stage);
+    if (repeat == 0) return {render(), {}};
+    return repeat_render(render, repeat);
+}
+
+json median_ms(const RenderTiming& t) {
+    return t.total.samples.empty() ? json(nullptr) : json(t.total.median);
+}
+
+} // namespace
+
+const std::vector<std::string>& decomposed_metrics() {
+    static const std::vector<std::string> names = {"mae", "mse", "rmse", "percent_over", "flip_mean", "dssim"};
+    return names;
+}
+
+Attribution run_attribution(const Scene& scene, const Comparison& total, int repeat, const StageCallback& on_stage) {
+    Attribution a;
+    for (const EffectInfo& e : effect_table) {
+        if (!in_plan(total.plan, e.effect)) continue;
+        if (!e.mixable) {
+            a.not_attributed.emplace_back(e.name);
+            continue;
+        }
+        EvaluatorChoice only_approx = truth_default_evaluators();
+        only_approx[e.effect] = Evaluator::approx;
+        EvaluatorChoice only_exact = raster_default_evaluators();
+        only_exact[e.effect] = Evaluator::exact;
+        std::string name(e.name);
+        TimedRender alone = timed(on_stage, "attribution " + name + " alone", repeat,
+                                  [&] { return render_truth_with(scene, total.plan, only_approx); });
+        TimedRender exact = timed(on_stage, "attribution " + name + " exact", repeat,
+                                  [&] { return render_raster_with(scene, total.plan, only_exact); });
+        AttributionVariant v;
+        v.effect = name;
+        v.alone = compare_renders(scene, total.plan, std::move(alone.result), total.truth, total.metric_options);
+        v.with_exact = compare_renders(scene, total.plan, std::move(exact.result), total.truth, total.metric_options);
+        v.alone_timing = std::move(alone.timing);
+        v.exact_timing = std::move(exact.timing);
+        a.variants.push_back(std::move(v));
+    }
+    return a;
+}
+
+json attribution_json(const Comparison& total, const Attribution& a) {
+    json out = json::object();
+    json total_metrics = comparison_metrics_json(total);
+    json total_parts = decomposed_all_and_masks(total_metrics);
+    json remainder = total_parts;
+    for (const AttributionVariant& v : a.variants) {
+        json alone = comparison_metrics_json(v.alone), exact = comparison_metrics_json(v.with_exact);
+        json alone_parts = decomposed_all_and_masks(alone);
+        remainder = difference_all_and_masks(remainder, alone_parts);
+        out[v.effect] = {
+            {"alone", alone},
+            {"alone_decomposed", alone_parts},
+            {"with_exact", exact},
+            {"removed_by_exact", difference_all_and_masks(total_parts, decomposed_all_and_masks(exact))},
+            {"time_ms", {{"alone", median_ms(v.alone_timing)}, {"with_exact", median_ms(v.exact_timing)}}},
+            {"counters", {{"alone", v.alone.raster.counters}, {"with_exact", v.with_exact.raster.counters}}},
+        };
+    }
+    out["total"] = total_parts;
+    out["remainder"] = remainder;
+    out["decomposed_metrics"] = decomposed_metrics();
+    out["not_attributed"] = a.not_attributed;
+    return out;
+}
+
+} // namespace rt

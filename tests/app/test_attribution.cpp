@@ -1,0 +1,159 @@
+// Mixing evaluators (app/mixed_render.h) and attribution (app/attribution.h), issue 13: the hybrid raster with
+// ray-traced shadows, the truth with shadow maps, and the error split that follows. The claims are checked on
+// the shipped scenes at small sizes: with shadows exact the raster matches the truth on the shadow masks; with
+// only shadows approximated the truth's error is the shadow map's, including in the mirror; the parts and the
+// remainder add up to the total; the counters prove which evaluator ran.
+#include "app/attribution.h"
+#include "app/comparison.h"
+#include "app/mixed_render.h"
+#include "core/effects.h"
+#include "core/error.h"
+#include "core/scene_load.h"
+#include "raster/raster.h"
+#include "tests/app/run_command.h"
+#include "tests/shared_data.h"
+
+#include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+using namespace rt;
+using namespace rt::test;
+
+namespace {
+
+Scene shipped(const std::string& name, std::vector<Override> overrides = {}) {
+    overrides.push_back({"camera.width", "96"});
+    overrides.push_back({"camera.height", "72"});
+    return load_scene(source_dir("scenes/" + name + ".json"), overrides);
+}
+
+bool has_pass(const RenderResult& r, const std::string& name) {
+    for (const PassTime& p : r.passes)
+        if (p.name == name) return true;
+    return false;
+}
+
+double mask_rmse(const Comparison& c, const std::string& mask) { return c.mask_metrics.at(mask).rmse; }
+
+} // namespace
+
+TEST_CASE("the raster with exact shadows (a hybrid frame) matches the truth on the shadow masks", "[attribution]") {
+    Scene scene = shipped("fig15_11_shadow_mapping");
+    EffectPlan plan = plan_effects(scene);
+    REQUIRE(plan.shadow);
+    Comparison approx = run_comparison(scene);
+    EvaluatorChoice exact_shadow = raster_default_evaluators();
+    exact_shadow[Effect::shadow] = Evaluator::exact;
+    RenderResult hybrid = render_raster_with(scene, plan, exact_shadow);
+    // The shadow rays replace the depth passes: counters prove which evaluator ran.
+    CHECK(hybrid.counters.count("passes.shadow") == 0);
+    CHECK_FALSE(has_pass(hybrid, "shadow"));
+    CHECK(hybrid.counters.at("rays.shadow") > 0);
+    CHECK(hybrid.side_images.empty());
+    Comparison c = compare_renders(scene, plan, std::move(hybrid), approx.truth);
+    double approx_boundary = mask_rmse(approx, "shadow_boundary"), hybrid_boundary = mask_rmse(c, "shadow_boundary");
+    WARN("fig15_11 96x72 shadow_boundary rmse: shadow map " << approx_boundary << ", shadow rays " << hybrid_boundary);
+    CHECK(approx_boundary > 0.03);   // the shadow map's error (measured 0.06)
+    CHECK(hybrid_boundary < 1e-3);   // what is left: the raster's own sampling of the same surfaces
+    CHECK(c.metrics.rmse < 0.1 * approx.metrics.rmse);
+}
+
+TEST_CASE("the truth with shadow maps carries the shadow map's error alone", "[attribution]") {
+    Scene scene = shipped("fig15_11_shadow_mapping");
+    Comparison total = run_comparison(scene);
+    Attribution a = run_attribution(scene, total, 0);
+    REQUIRE(a.variants.size() == 1);
+    const AttributionVariant& v = a.variants[0];
+    CHECK(v.effect == "shadow");
+    CHECK(a.not_attributed.empty());  // shadow is the scene's only effect
+    // The shadow maps replace the shadow rays.
+    CHECK(v.alone.raster.counters.at("passes.shadow") == 6);  // the lamp is a point light: six faces
+    CHECK(v.alone.raster.counters.count("rays.shadow") == 0);
+    CHECK_FALSE(has_pass(v.alone.raster, "shadow_rays"));
+    // With shadows the only effect, its error alone is the whole error (the geometry is the truth's in both).
+    double total_rmse = mask_rmse(total, "shadow_boundary"), alone_rmse = mask_rmse(v.alone, "shadow_boundary");
+    WARN("fig15_11 96x72 shadow_boundary rmse: raster " << total_rmse << ", truth with shadow maps " << alone_rmse);
+    CHECK(alone_rmse == Approx(total_rmse).epsilon(0.02));
+    CHECK(mask_rmse(v.with_exact, "shadow_boundary") < 1e-3);
+}
+
+TEST_CASE("attribution separates the shadow error seen in a mirror from the mirror's own", "[attribution]") {
+    Scene scene = shipped("fig15_8_moved_cube", {{"lights.0.cast_shadows", "true"}});
+    Comparison total = run_comparison(scene);
+    REQUIRE(total.plan.shadow);
+    REQUIRE(total.plan.reflection);
+    Attribution a = run_attribution(scene, total, 0);
+    REQUIRE(a.variants.size() == 1);
+    CHECK(a.not_attributed == std::vector<std::string>{"texture", "reflection"});
+    const AttributionVariant& shadow = a.variants[0];
+    double mirror_total = mask_rmse(total, "mirror"), mirror_shadow = mask_rmse(shadow.alone, "mirror");
+    WARN("fig15_8 with shadows, mirror mask rmse: total " << mirror_total << ", shadow map alone " << mirror_shadow);
+    CHECK(mirror_shadow > 1e-3);                // the shadow map's error reaches the mirror's reflected hits...
+    CHECK(mirror_shadow < 0.2 * mirror_total);  // ...and is a small part of the mirror's error
+    // Making shadows exact leaves the mirror's single-viewpoint error (15.5.1) in place.
+    CHECK(mask_rmse(shadow.with_exact, "mirror") == Approx(mirror_total).epsilon(0.05));
+
+    nlohmann::json j = attribution_json(total, a);
+    for (const std::string& m : decomposed_metrics()) {
+        INFO(m);
+        const nlohmann::json& t = j["total"]["all"][m];
+        if (t.is_null()) continue;
+        double parts = j["shadow"]["alone_decomposed"]["all"][m].get<double>() +
+                       j["remainder"]["all"][m].get<double>();
+        CHECK(parts == Approx(t.get<double>()).margin(1e-12));  // total = parts + remainder
+        double removed = j["shadow"]["removed_by_exact"]["all"][m].get<double>();
+        CHECK(std::isfinite(removed));
+    }
+    double mse_total = j["total"]["all"]["mse"].get<double>();
+    CHECK(mse_total == Approx(total.metrics.rmse * total.metrics.rmse));
+}
+
+TEST_CASE("a scene without a mixable effect gets no variants and no shadow work", "[attribution]") {
+    Scene scene = shipped("fig15_1_basic_texturing");
+    Comparison total = run_comparison(scene);
+    Attribution a = run_attribution(scene, total, 0);
+    CHECK(a.variants.empty());
+    CHECK(a.not_attributed == std::vector<std::string>{"texture"});
+    nlohmann::json j = attribution_json(total, a);
+    for (const EffectInfo& e : effect_table) CHECK_FALSE(j.contains(std::string(e.name)));
+    CHECK(j["remainder"] == j["total"]);
+}
+
+TEST_CASE("effects.<name>.evaluator: exact only where both evaluators exist", "[attribution]") {
+    Scene hybrid = shipped("fig15_11_shadow_mapping", {{"effects.shadow.evaluator", "exact"}});
+    CHECK(hybrid.raster_evaluators[Effect::shadow] == Evaluator::exact);
+    CHECK(shipped("fig15_11_shadow_mapping").raster_evaluators == raster_default_evaluators());
+    try {
+        shipped("fig15_8_moved_cube", {{"effects.reflection.evaluator", "exact"}});
+        FAIL("effects.reflection.evaluator=exact was accepted");
+    } catch (const InputError& e) {
+        CHECK(e.key_path == "effects.reflection.evaluator");
+        CHECK(std::string(e.what()).find("it is for: shadow") != std::string::npos);
+    }
+    CHECK_THROWS_AS(shipped("fig15_11_shadow_mapping", {{"effects.shadow.evaluator", "rays"}}), InputError);
+    CHECK_THROWS_AS(require_all_approx(hybrid, hybrid.raster_evaluators, "gl"), InputError);
+}
+
+TEST_CASE("run --attribute writes the attribution and the evaluators into report.json", "[attribution]") {
+    std::filesystem::path dir = temp_dir("attribute");
+    CommandResult r = run_rastertruth("run " + source_dir("scenes/fig15_11_shadow_mapping.json") + " -o " + (dir / "out").string() +
+                                          " --set camera.width=48 --set camera.height=36 --repeat 1 --attribute",
+                                      dir);
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    CHECK(r.out.find("attribution shadow: rmse alone") != std::string::npos);
+    nlohmann::json report = nlohmann::json::parse(slurp(dir / "out" / "report.json"));
+    CHECK(report["evaluators"]["raster"]["shadow"] == "approx");
+    CHECK(report["evaluators"]["truth"]["shadow"] == "exact");
+    const nlohmann::json& shadow = report["attribution"]["shadow"];
+    CHECK(shadow["time_ms"]["alone"].get<double>() > 0.0);
+    CHECK(shadow["time_ms"]["with_exact"].get<double>() > 0.0);
+    CHECK(shadow["alone"]["masks"].contains("shadow_boundary"));
+    CHECK(shadow["counters"]["with_exact"]["rays.shadow"].get<int>() > 0);
+    std::filesystem::remove_all(dir);
+}

@@ -84,8 +84,8 @@ int run(const RunOptions& o) {
     }
     print_plan(c.plan);
     nlohmann::json report = report_json(scene, c, RunInfo{o.scene.sets, limit.threads()});
+    Attribution a;
     if (o.attribute) {
-        Attribution a;
         {
             ProgressLine progress;
             a = run_attribution(scene, c, o.repeat, [&](const std::string& stage) { progress.stage(stage); });
@@ -96,7 +96,7 @@ int run(const RunOptions& o) {
     if (gl) add_gl_run(scene, c, o.gl_device, o.repeat, dir, report);
     const Verdict verdict = evaluate_thresholds(thresholds, report["metrics"]);
     report["check"] = to_json(verdict);
-    print_summary(c, report["metrics"]["all"], write_run_outputs(dir, c, report));
+    print_summary(c, report["metrics"]["all"], write_run_outputs(dir, c, report, o.attribute ? &a : nullptr));
     print_verdict(verdict);
     return verdict.exit_code;
 }

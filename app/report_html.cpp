@@ -3,6 +3,7 @@
 #include <OpenImageIO/strutil.h>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <map>
 
 namespace rt {
@@ -240,6 +241,43 @@ std::string effects_section(const nlohmann::json& effects) {
     return out;
 }
 
+// The error budget of run --attribute (app/attribution.h): one row per attributed effect with its error alone
+// and what making it exact removes, as MSE (which adds up) with a bar of its share of the total, the RMSE, the
+// variants' times, then the remainder; and each effect's two error maps.
+std::string attribution_section(const nlohmann::json& a, const ReportImages& images) {
+    const double total = a["total"]["all"]["mse"].get<double>();
+    auto bar = [&](const nlohmann::json& mse) {
+        if (!mse.is_number() || !(total > 0.0)) return std::string("-");
+        double share = std::clamp(mse.get<double>() / total, 0.0, 1.0);
+        return fmt::format("<span class=\"bar\" style=\"width:{:.0f}px\"></span> {:.1f}%", 200.0 * share, 100.0 * share);
+    };
+    std::string rows;
+    for (const ReportImages::AttributionMaps& maps : images.attribution) {
+        const nlohmann::json& e = a[maps.effect];
+        const nlohmann::json& alone = e["alone_decomposed"]["all"];
+        const nlohmann::json& removed = e["removed_by_exact"]["all"];
+        rows += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+                            html_escape(maps.effect), number(alone["mse"]), bar(alone["mse"]), number(alone["rmse"]),
+                            number(removed["mse"]), bar(removed["mse"]), number(e["time_ms"]["alone"]),
+                            number(e["time_ms"]["with_exact"]));
+    }
+    const nlohmann::json& rest = a["remainder"]["all"];
+    rows += fmt::format("<tr><td>remainder</td><td>{}</td><td>{}</td><td>{}</td><td colspan=\"4\">interactions, and "
+                        "effects without variants{}</td></tr>\n",
+                        number(rest["mse"]), bar(rest["mse"]), number(rest["rmse"]),
+                        a["not_attributed"].empty() ? std::string()
+                                                    : ": " + html_escape(fmt::format("{}", fmt::join(a["not_attributed"].get<std::vector<std::string>>(), ", "))));
+    std::string out = "<h2>Error budget (run --attribute)</h2>\n<p>Each effect alone approximated (the truth with only "
+                      "it approximated) and each effect alone made exact (the raster with only it exact), against the "
+                      "truth. Shares are of the total MSE, " + number(a["total"]["all"]["mse"]) + ".</p>\n"
+                      "<table id=\"attribution\"><tr><th>effect</th><th>MSE alone</th><th>share</th><th>RMSE alone</th>"
+                      "<th>MSE removed by exact</th><th>share</th><th>ms alone</th><th>ms exact</th></tr>\n" + rows + "</table>\n";
+    for (const ReportImages::AttributionMaps& maps : images.attribution)
+        out += figure(html_escape(maps.effect) + " alone approximated: error", maps.alone_png, "attribution-" + html_escape(maps.effect) + "-alone") +
+               figure(html_escape(maps.effect) + " alone exact: error", maps.exact_png, "attribution-" + html_escape(maps.effect) + "-exact");
+    return out;
+}
+
 const char* style() {
     return R"(body{font-family:sans-serif;margin:1.5em;max-width:1400px;color:#222}
 figure{display:inline-block;margin:0 1em 1em 0;vertical-align:top}
@@ -248,7 +286,8 @@ figcaption{text-align:center;font-size:90%}
 table{border-collapse:collapse;margin:0.5em 0}td,th{border:1px solid #ddd;padding:2px 8px;text-align:left}
 tr.total td{font-weight:bold}.legend img{width:420px;height:16px;display:block}
 .legend span{display:inline-block;width:210px}.legend span+span{text-align:right}
-code,pre{background:#f4f4f4}pre{padding:0.5em;overflow:auto;max-height:20em})";
+code,pre{background:#f4f4f4}pre{padding:0.5em;overflow:auto;max-height:20em}
+.bar{display:inline-block;height:0.8em;background:#c0392b;vertical-align:middle})";
 }
 
 } // namespace
@@ -290,6 +329,7 @@ std::string report_html(const nlohmann::json& report, const ReportImages& images
     html += "<h2>Effects in the plan</h2>\n" + effects_section(report["effects"]);
     html += "<h2>Metrics (all pixels, R, G, B)</h2>\n" + metrics_table(report["metrics"]["all"]);
     html += "<h2>Metrics per effect mask</h2>\n" + mask_table(report["metrics"]);
+    if (report.contains("attribution")) html += attribution_section(report["attribution"], images);
     if (report.contains("check")) html += "<h2>Thresholds</h2>\n<pre>" + html_escape(report["check"].dump(2)) + "</pre>\n";
     html += "<h2>Timings (ms)</h2>\n" + timing_caption(report["renderers"]) +
             "<table><tr><th>renderer</th><th>pass</th><th>median</th><th>q1 .. q3</th><th>min .. max</th><th>cold</th>"

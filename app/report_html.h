@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include <string>
+#include <vector>
 
 namespace rt {
 
@@ -16,6 +17,12 @@ struct ReportImages {
     std::string legend_png;
     std::string ssim_png;  // "" when SSIM was not computed
     std::string flip_png;  // "" when FLIP was not computed
+    struct AttributionMaps {
+        std::string effect;
+        std::string alone_png;  // error map of the truth with only `effect` approximated
+        std::string exact_png;  // error map of the raster with only `effect` exact
+    };
+    std::vector<AttributionMaps> attribution;  // with run --attribute, in report["attribution"]'s order
 };
 
 std::string html_escape(const std::string& text);

@@ -34,7 +34,11 @@ std::string png(const fs::path& dir, const std::string& name, const Image& image
 const std::vector<std::string> gl_files = {"gl.exr", "gl.png", "gl_error.png"};
 
 // The names of the files this run writes, in the order they are written.
-std::vector<std::string> output_files(const Comparison& c, const nlohmann::json& report) {
+std::string attribution_png(const std::string& effect, const char* variant) {
+    return "attribution_" + effect + "_" + variant + ".png";
+}
+
+std::vector<std::string> output_files(const Comparison& c, const nlohmann::json& report, const Attribution* attribution) {
     std::vector<std::string> files{"raster.exr", "truth.exr"};
     if (report.contains("metrics") && report["metrics"].contains("gl"))
         files.insert(files.end(), gl_files.begin(), gl_files.end());
@@ -42,6 +46,9 @@ std::vector<std::string> output_files(const Comparison& c, const nlohmann::json&
     for (const char* f : {"report.json", "raster.png", "truth.png", "error.png", "error_legend.png"}) files.push_back(f);
     if (c.ssim_image.width > 0) files.push_back("ssim.png");
     if (c.flip_image.width > 0) files.push_back("flip.png");
+    if (attribution)
+        for (const AttributionVariant& v : attribution->variants)
+            for (const char* variant : {"alone", "exact"}) files.push_back(attribution_png(v.effect, variant));
     files.push_back("report.html");
     return files;
 }
@@ -52,7 +59,9 @@ bool is_run_output(const std::string& name) {
     auto starts = [&](const char* p) { return name.rfind(p, 0) == 0; };
     bool exr = name.size() > 4 && name.compare(name.size() - 4, 4, ".exr") == 0;
     bool gl = std::find(gl_files.begin(), gl_files.end(), name) != gl_files.end();
-    return ((starts("shadow_map_") || starts("reflection_map_")) && exr) || name == "ssim.png" || name == "flip.png" || gl;
+    bool png = name.size() > 4 && name.compare(name.size() - 4, 4, ".png") == 0;
+    return ((starts("shadow_map_") || starts("reflection_map_")) && exr) || (starts("attribution_") && png) ||
+           name == "ssim.png" || name == "flip.png" || gl;
 }
 
 void remove_stale_outputs(const fs::path& dir, const std::vector<std::string>& written) {
@@ -66,11 +75,12 @@ void remove_stale_outputs(const fs::path& dir, const std::vector<std::string>& w
 
 } // namespace
 
-std::string write_run_outputs(const std::string& dir_name, const Comparison& c, const nlohmann::json& report_in) {
+std::string write_run_outputs(const std::string& dir_name, const Comparison& c, const nlohmann::json& report_in,
+                              const Attribution* attribution) {
     const fs::path dir(dir_name);
     make_directory(dir);
     OutputLock lock(dir_name);
-    const std::vector<std::string> files = output_files(c, report_in);
+    const std::vector<std::string> files = output_files(c, report_in, attribution);
     nlohmann::json report = report_in;
     report["files"] = files;
     remove_stale_outputs(dir, files);
@@ -80,9 +90,13 @@ std::string write_run_outputs(const std::string& dir_name, const Comparison& c, 
     write_file_atomic((dir / "report.json").string(), report.dump(2) + "\n");
     ReportImages images{png(dir, "raster.png", c.raster.image), png(dir, "truth.png", c.truth.image),
                         png(dir, "error.png", c.heatmap), png(dir, "error_legend.png", heatmap_legend(256, 16, c.heatmap_map)),
-                        "", ""};
+                        "", "", {}};
     if (c.ssim_image.width > 0) images.ssim_png = png(dir, "ssim.png", c.ssim_image);
     if (c.flip_image.width > 0) images.flip_png = png(dir, "flip.png", c.flip_image);
+    if (attribution)
+        for (const AttributionVariant& v : attribution->variants)
+            images.attribution.push_back({v.effect, png(dir, attribution_png(v.effect, "alone"), v.alone.heatmap),
+                                          png(dir, attribution_png(v.effect, "exact"), v.with_exact.heatmap)});
     const fs::path html = dir / "report.html";
     write_file_atomic(html.string(), report_html(report, images));
     return html.string();

@@ -155,5 +155,17 @@ TEST_CASE("run --attribute writes the attribution and the evaluators into report
     CHECK(shadow["time_ms"]["with_exact"].get<double>() > 0.0);
     CHECK(shadow["alone"]["masks"].contains("shadow_boundary"));
     CHECK(shadow["counters"]["with_exact"]["rays.shadow"].get<int>() > 0);
+    // The error budget in report.html, with each variant's error map written beside it.
+    std::string html = slurp(dir / "out" / "report.html");
+    CHECK(html.find("<table id=\"attribution\">") != std::string::npos);
+    CHECK(html.find("id=\"attribution-shadow-alone\"") != std::string::npos);
+    CHECK(std::filesystem::is_regular_file(dir / "out" / "attribution_shadow_alone.png"));
+    CHECK(std::filesystem::is_regular_file(dir / "out" / "attribution_shadow_exact.png"));
+    // A run without --attribute into the same folder removes them and has no budget.
+    REQUIRE(run_rastertruth("run " + source_dir("scenes/fig15_11_shadow_mapping.json") + " -o " + (dir / "out").string() +
+                                " --set camera.width=48 --set camera.height=36 --repeat 1",
+                            dir).exit_code == 0);
+    CHECK_FALSE(std::filesystem::exists(dir / "out" / "attribution_shadow_alone.png"));
+    CHECK(slurp(dir / "out" / "report.html").find("<table id=\"attribution\">") == std::string::npos);
     std::filesystem::remove_all(dir);
 }

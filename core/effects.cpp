@@ -33,8 +33,9 @@ std::span<const std::string_view> all_mask_names() {
     static const std::vector<std::string_view> names = [] {
         std::vector<std::string_view> out;
         for (const EffectInfo& e : effect_table)
-            for (std::string_view m : e.masks)
-                if (!m.empty()) out.push_back(m);
+            for (const auto& masks : {e.masks, e.mirror_masks})
+                for (std::string_view m : masks)
+                    if (!m.empty()) out.push_back(m);
         out.insert(out.end(), geometry_masks.begin(), geometry_masks.end());
         return out;
     }();

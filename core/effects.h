@@ -33,26 +33,30 @@ struct EffectInfo {
     bool mixable = false;                    // both evaluators exist in both renderers (core/evaluators.h):
                                              // effects.<name>.evaluator may be exact in the raster, and
                                              // attribution (app/attribution.h) gives this effect its variants
+    std::array<std::string_view, 2> mirror_masks;  // the same masks for what mirrors show (the surface a mirror
+                                                   // pixel's reflected path reaches), when the plan also has
+                                                   // reflection; "" = none
 };
 
 // In the chapter's order, which is also the order of EffectPlan::names().
 inline constexpr std::array<EffectInfo, effect_count> effect_table = {{
     {Effect::texture, "texture", "15.1", "interpolated uv varyings, texture2D with the raster's LOD",
-     "the texture at the exact hit, footprint from ray differentials", {"", ""}, "", "", "", ""},
+     "the texture at the exact hit, footprint from ray differentials", {"", ""}, "", "", "", "", false, {"", ""}},
     {Effect::normal_map, "normal_map", "15.2", "normal map n = 2 rgb - 1 on the coarse surface",
      "the fine geometry the map was baked from", {"normal_mapped", ""}, "normal_map_bake", "fine_mesh",
-     "normal_map.baked_texels", "triangles.fine_mesh"},
+     "normal_map.baked_texels", "triangles.fine_mesh", false, {"", ""}},
     {Effect::environment, "environment", "15.3", "textureCube(env, reflect(-v, n))",
-     "the reflected direction looked up in the same environment", {"", ""}, "", "", "", ""},
+     "the reflected direction looked up in the same environment", {"", ""}, "", "", "", "", false, {"", ""}},
     {Effect::projector, "projector", "15.4", "P_s M_s x as a vec4 varying, divided by w per fragment",
      "the exact mapping at the hit, with a visibility ray", {"projector_lit", "projector_occluded"}, "",
-     "projector_rays", "fragments.projector", "rays.projector"},
+     "projector_rays", "fragments.projector", "rays.projector", false,
+     {"mirror_projector_lit", "mirror_projector_occluded"}},
     {Effect::reflection, "reflection", "15.5.1", "a cube map rendered from the mirror's centre",
      "reflection rays from every surface point", {"mirror", ""}, "reflection", "reflection_rays",
-     "passes.reflection", "rays.reflection"},
+     "passes.reflection", "rays.reflection", false, {"", ""}},
     {Effect::shadow, "shadow", "15.5.2", "a depth map from the light, compared with a tolerance",
      "shadow rays to the light", {"shadow", "shadow_boundary"}, "shadow", "shadow_rays", "passes.shadow",
-     "rays.shadow", true},
+     "rays.shadow", true, {"mirror_shadow", "mirror_shadow_boundary"}},
 }};
 
 // Masks that belong to no effect: where the geometry itself differs (edges against the background).
@@ -69,7 +73,8 @@ bool in_plan(const EffectPlan& plan, Effect e);
 // The names of the mixable effects, "shadow" or "shadow, reflection", for messages.
 std::string mixable_effect_names();
 
-// Every mask name a truth image may carry, effects' first (in table order), then geometry_masks.
+// Every mask name a truth image may carry, effects' first (in table order, each effect's masks then its mirror
+// masks), then geometry_masks.
 std::span<const std::string_view> all_mask_names();
 
 } // namespace rt

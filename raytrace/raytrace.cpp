@@ -78,6 +78,7 @@ RenderResult render_truth(const Scene& scene, const EffectPlan& plan, const Lent
     if (plan.shadow && !lent.shadow)
         split_secondary_time(result, "shadow_rays", pass.shadow_share, primary_ms, "rays.shadow", pass.shadow_rays);
     if (plan.shadow) add_shadow_boundary(result.image);
+    if (plan.shadow && plan.reflection) add_mirror_shadow_boundary(result.image);
     if (plan.projector)
         split_secondary_time(result, "projector_rays", pass.projector_share, primary_ms, "rays.projector",
                              pass.projector_rays);

@@ -24,6 +24,10 @@ namespace rt {
 // light that faces the point, n.l > 0 and inside a spot's outer cone, is occluded; 0 elsewhere and on the
 // background) and "shadow_boundary" ("mask": covered pixels within 2 pixels of both shadow values); pass
 // "shadow_rays" (the share of the primary pass's time spent casting shadow rays, taken out of "primary_rays").
+// With mirrors too (15.5.1): "mirror_shadow" (mirror pixels whose reflected path reaches a surface in shadow)
+// and "mirror_shadow_boundary" (mirror pixels within 2 pixels of mirror pixels of both mirror_shadow values):
+// the shadow error a mirror shows, told apart from the mirror's own. Likewise "mirror_projector_lit" and
+// "mirror_projector_occluded" with a projector and mirrors.
 // Counters: "rays.primary" (= width * height), "rays.hit", "rays.shadow" (with shadows: one per hit and
 // shadow-casting light that faces it). Only rays the plan needs are cast.
 // The same bits for any thread count. Throws EmbreeError (raytrace/embree_scene.h) if Embree fails.

@@ -42,8 +42,9 @@ void trace_reflected(const TruthContext& context, const SurfaceHit& h, std::size
 } // namespace
 
 void mirror_radiance(const TruthContext& context, std::span<const SurfaceHit> mirrors, int depth,
-                     std::vector<glm::vec3>& out, EvaluatorTally& tally) {
+                     std::vector<glm::vec3>& out, EvaluatorTally& tally, std::vector<DirectLight>* seen) {
     out.assign(mirrors.size(), glm::vec3(0.0f));
+    if (seen) seen->assign(mirrors.size(), DirectLight{});
     if (depth >= context.scene.truth.max_depth || mirrors.empty()) return;  // the paths may not go on: black
     std::vector<glm::vec3> arriving(mirrors.size(), glm::vec3(0.0f));
     ReflectedHits next;
@@ -54,9 +55,14 @@ void mirror_radiance(const TruthContext& context, std::span<const SurfaceHit> mi
     EvaluatorTally secondary;
     direct_light(context, next.ordinary, scratch, lit, secondary);  // lit as primary hits are
     for (std::size_t k = 0; k < lit.size(); ++k) arriving[next.ordinary_of[k]] = lit[k].radiance;
+    if (seen)
+        for (std::size_t k = 0; k < lit.size(); ++k) (*seen)[next.ordinary_of[k]] = lit[k];
     std::vector<glm::vec3> mirrored;
-    mirror_radiance(context, next.mirrors, depth + 1, mirrored, secondary);
+    std::vector<DirectLight> seen_further;
+    mirror_radiance(context, next.mirrors, depth + 1, mirrored, secondary, seen ? &seen_further : nullptr);
     for (std::size_t k = 0; k < mirrored.size(); ++k) arriving[next.mirror_of[k]] = mirrored[k];
+    if (seen)
+        for (std::size_t k = 0; k < seen_further.size(); ++k) (*seen)[next.mirror_of[k]] = seen_further[k];
     tally.reflection_rays += secondary.reflection_rays;
     tally.shadow_rays += secondary.shadow_rays;
     tally.projector_rays += secondary.projector_rays;

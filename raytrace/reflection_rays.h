@@ -31,7 +31,9 @@ namespace rt {
 // primary ray) sends back along -d: reflectance times the radiance arriving along mirror_reflect(d, n)
 // (core/shading.h); out is resized to mirrors.size(). The hits' geometric normals must have been computed.
 // Adds the reflected rays, and the shadow and projector rays of their hits, to `tally` (not their times).
+// With `seen`, also (*seen)[i]: the masks of the ordinary surface mirrors[i]'s reflected path reaches (its
+// "shadow", "projector_lit", "projector_occluded"; radiance unused), all 0 where the path escapes or is cut off.
 void mirror_radiance(const TruthContext& context, std::span<const SurfaceHit> mirrors, int depth,
-                     std::vector<glm::vec3>& out, EvaluatorTally& tally);
+                     std::vector<glm::vec3>& out, EvaluatorTally& tally, std::vector<DirectLight>* seen = nullptr);
 
 } // namespace rt

@@ -64,6 +64,9 @@ struct TruthTargets {
     float* projector_occluded;  // null without a projector in the plan
     float* mirror;              // null without reflections in the plan
     float* normal_mapped;  // null without normal maps in the plan
+    float* mirror_shadow;              // null without both reflections and shadows in the plan
+    float* mirror_projector_lit;       // null without both reflections and a projector in the plan
+    float* mirror_projector_occluded;  // likewise
 };
 
 float* aov_or_null(Image& image, const char* name) {
@@ -75,7 +78,8 @@ TruthTargets targets(Image& image) {
             image.aovs.at("object_id").data.data(), image.aovs.at("uv").data.data(),
             aov_or_null(image, "shadow"), aov_or_null(image, "projector_lit"),
             aov_or_null(image, "projector_occluded"), aov_or_null(image, "mirror"),
-            aov_or_null(image, "normal_mapped")};
+            aov_or_null(image, "normal_mapped"), aov_or_null(image, "mirror_shadow"),
+            aov_or_null(image, "mirror_projector_lit"), aov_or_null(image, "mirror_projector_occluded")};
 }
 
 // The surface AOVs of a hit pixel (its colour and masks are written by the evaluators' results).
@@ -104,6 +108,7 @@ struct TileWork {
     std::vector<std::size_t> ordinary_pixel, mirror_pixel;  // their image indices
     std::vector<DirectLight> lit;
     std::vector<glm::vec3> mirrored;
+    std::vector<DirectLight> seen;  // what the mirrors show (its masks)
     LightScratch scratch;
     EvaluatorTally tally;
     double ns = 0.0;  // thread time of the tiles
@@ -143,10 +148,19 @@ void shade_tile_hits(const TruthContext& context, const TruthTargets& out, TileW
     direct_light(context, work.ordinary, work.scratch, work.lit, work.tally);
     for (std::size_t k = 0; k < work.lit.size(); ++k) write_light(out, work.ordinary_pixel[k], work.lit[k]);
     if (work.mirrors.empty()) return;
-    timed_ns(work.tally.reflection_ns, [&] { mirror_radiance(context, work.mirrors, 1, work.mirrored, work.tally); });
+    bool masks_seen = out.mirror_shadow || out.mirror_projector_lit;
+    timed_ns(work.tally.reflection_ns, [&] {
+        mirror_radiance(context, work.mirrors, 1, work.mirrored, work.tally, masks_seen ? &work.seen : nullptr);
+    });
     for (std::size_t k = 0; k < work.mirrored.size(); ++k) {
-        out.rgba[work.mirror_pixel[k]] = glm::vec4(work.mirrored[k], 1.0f);
-        out.mirror[work.mirror_pixel[k]] = 1.0f;
+        std::size_t i = work.mirror_pixel[k];
+        out.rgba[i] = glm::vec4(work.mirrored[k], 1.0f);
+        out.mirror[i] = 1.0f;
+        if (out.mirror_shadow) out.mirror_shadow[i] = work.seen[k].shadow;
+        if (out.mirror_projector_lit) {
+            out.mirror_projector_lit[i] = work.seen[k].projector_lit;
+            out.mirror_projector_occluded[i] = work.seen[k].projector_occluded;
+        }
     }
 }
 
@@ -220,6 +234,11 @@ Image empty_truth_image(const Scene& scene, const EffectPlan& plan) {
         image.add_aov("projector_occluded", {"mask"}, 0.0f);
     }
     if (plan.reflection) image.add_aov("mirror", {"mask"}, 0.0f);
+    if (plan.reflection && plan.shadow) image.add_aov("mirror_shadow", {"mask"}, 0.0f);
+    if (plan.reflection && plan.projector) {
+        image.add_aov("mirror_projector_lit", {"mask"}, 0.0f);
+        image.add_aov("mirror_projector_occluded", {"mask"}, 0.0f);
+    }
     if (plan.normal_map) image.add_aov("normal_mapped", {"mask"}, 0.0f);
     return image;
 }

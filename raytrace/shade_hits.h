@@ -81,7 +81,9 @@ Image empty_truth_image(const Scene& scene, const EffectPlan& plan);
 // The main pass of the truth into `image` (from empty_truth_image): parallel over image_tiles(), each tile's
 // primary rays are traced (trace_primary_tile) and its hits evaluated right away, batch by batch, so no
 // image-sized ray or hit buffer is needed. Writes AOV "shadow" when the plan has shadows, "projector_lit" and
-// "projector_occluded" when it has a projector, "mirror" when it has reflections, "normal_mapped" with normal maps.
+// "projector_occluded" when it has a projector, "mirror" when it has reflections, "normal_mapped" with normal maps,
+// and with reflections, the masks of what each mirror pixel shows: "mirror_shadow" with shadows,
+// "mirror_projector_lit" and "mirror_projector_occluded" with a projector.
 struct PrimaryPass {
     std::uint64_t hits = 0;   // primary rays that hit a surface
     std::uint64_t shadow_rays = 0;

@@ -32,18 +32,40 @@ ToLight to_light(const Light& light, glm::vec3 p) {
     return {len > 0.0f ? d / len : glm::vec3(0.0f, 1.0f, 0.0f), len};
 }
 
-float shadow_mask_at(const Aov& mask, std::size_t i) { return mask.data[i]; }
+// The pixels a boundary mask is drawn in: where `inside` (a mask) is set, or, with inside null, the covered
+// pixels (alpha 1) where `outside` (a mask, may be null) is not set.
+struct Region {
+    const Aov* inside = nullptr;
+    const Aov* outside = nullptr;
+};
 
-// Whether the covered pixels of the window around (x, y) have both shadow values.
-bool mixed_window(const Image& image, const Aov& mask, int x, int y, int radius) {
+bool in_region(const Image& image, const Region& region, std::size_t k) {
+    if (region.inside) return region.inside->data[k] > 0.5f;
+    return image.rgba[k].a == 1.0f && !(region.outside && region.outside->data[k] > 0.5f);
+}
+
+// Whether the region's pixels of the window around (x, y) have both values of `mask`.
+bool mixed_window(const Image& image, const Aov& mask, const Region& region, int x, int y, int radius) {
     bool lit = false, dark = false;
     for (int j = std::max(0, y - radius); j <= std::min(image.height - 1, y + radius); ++j)
         for (int i = std::max(0, x - radius); i <= std::min(image.width - 1, x + radius); ++i) {
             std::size_t k = image.index(i, j);
-            if (image.rgba[k].a != 1.0f) continue;
-            (shadow_mask_at(mask, k) > 0.5f ? dark : lit) = true;
+            if (!in_region(image, region, k)) continue;
+            (mask.data[k] > 0.5f ? dark : lit) = true;
         }
     return lit && dark;
+}
+
+// Mask `out` of mask `source`: 1 at every pixel of the region within `radius` pixels of region pixels of both
+// values of `source`.
+void add_boundary(Image& image, const char* source, const Region& region, const char* out, int radius) {
+    const Aov& mask = image.aovs.at(source);
+    std::vector<float> band(image.pixel_count(), 0.0f);
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x)
+            if (in_region(image, region, image.index(x, y)) && mixed_window(image, mask, region, x, y, radius))
+                band[image.index(x, y)] = 1.0f;
+    image.add_aov(out, {"mask"}, 0.0f).data = std::move(band);
 }
 
 // light_reaches() for the direction `t` to the light; cos_outer: cos(radians(outer_cone_deg)) of a spot.
@@ -193,14 +215,17 @@ ShadowRayEvaluator shadow_ray_evaluator(const Scene& scene) {
     return e;
 }
 
+const Aov* aov_or_null(const Image& image, const char* name) {
+    auto it = image.aovs.find(name);
+    return it == image.aovs.end() ? nullptr : &it->second;
+}
+
 void add_shadow_boundary(Image& image, int radius) {
-    const Aov& mask = image.aovs.at("shadow");
-    std::vector<float> band(image.pixel_count(), 0.0f);
-    for (int y = 0; y < image.height; ++y)
-        for (int x = 0; x < image.width; ++x)
-            if (image.rgba[image.index(x, y)].a == 1.0f && mixed_window(image, mask, x, y, radius))
-                band[image.index(x, y)] = 1.0f;
-    image.add_aov("shadow_boundary", {"mask"}, 0.0f).data = std::move(band);
+    add_boundary(image, "shadow", Region{nullptr, aov_or_null(image, "mirror")}, "shadow_boundary", radius);
+}
+
+void add_mirror_shadow_boundary(Image& image, int radius) {
+    add_boundary(image, "mirror_shadow", Region{aov_or_null(image, "mirror"), nullptr}, "mirror_shadow_boundary", radius);
 }
 
 } // namespace rt

@@ -86,7 +86,13 @@ void occluded_packets(const EmbreeScene& embree, std::span<const OcclusionRay> r
 
 // The mask "shadow_boundary" of the mask "shadow" (1 channel, in the same image): 1 at every covered pixel
 // (alpha 1) within `radius` pixels (a (2 radius + 1)^2 window) of covered pixels of both shadow values, 0
-// elsewhere. Silhouettes against the background are not shadow boundaries.
+// elsewhere. Silhouettes against the background are not shadow boundaries, and mirror pixels (mask "mirror")
+// are left out: what they show has its own masks (add_mirror_shadow_boundary).
 void add_shadow_boundary(Image& image, int radius = 2);
+
+// The same for what mirrors show: mask "mirror_shadow_boundary", 1 at mirror pixels (mask "mirror") within
+// `radius` pixels of mirror pixels of both values of mask "mirror_shadow" (where the surface a mirror pixel's
+// reflected path reaches is in shadow). The shadow boundaries seen in a mirror.
+void add_mirror_shadow_boundary(Image& image, int radius = 2);
 
 } // namespace rt

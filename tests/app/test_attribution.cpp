@@ -95,6 +95,12 @@ TEST_CASE("attribution separates the shadow error seen in a mirror from the mirr
     WARN("fig15_8 with shadows, mirror mask rmse: total " << mirror_total << ", shadow map alone " << mirror_shadow);
     CHECK(mirror_shadow > 1e-3);                // the shadow map's error reaches the mirror's reflected hits...
     CHECK(mirror_shadow < 0.2 * mirror_total);  // ...and is a small part of the mirror's error
+    // Masks that follow the reflection: the shadow error seen in the mirror concentrates where the mirror shows
+    // a shadow boundary.
+    double seen_boundary = mask_rmse(shadow.alone, "mirror_shadow_boundary");
+    WARN("shadow map alone, rmse on mirror_shadow_boundary " << seen_boundary);
+    CHECK(total.mask_metrics.at("mirror_shadow_boundary").pixels > 0);
+    CHECK(seen_boundary > 2.0 * mirror_shadow);
     // Making shadows exact leaves the mirror's single-viewpoint error (15.5.1) in place.
     CHECK(mask_rmse(shadow.with_exact, "mirror") == Approx(mirror_total).epsilon(0.05));
 

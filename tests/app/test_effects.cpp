@@ -30,8 +30,9 @@ std::set<std::string> expected_masks(const EffectPlan& plan) {
     std::set<std::string> out(geometry_masks.begin(), geometry_masks.end());
     for (const EffectInfo& e : effect_table)
         if (in_plan(plan, e.effect))
-            for (std::string_view m : e.masks)
-                if (!m.empty()) out.emplace(m);
+            for (const auto& masks : {e.masks, plan.reflection ? e.mirror_masks : decltype(e.masks){}})
+                for (std::string_view m : masks)
+                    if (!m.empty()) out.emplace(m);
     return out;
 }
 

@@ -178,7 +178,7 @@ TEST_CASE("check: unknown and absent masks are exit 4 naming them, masks.NAME?.M
     const auto typo = run_rastertruth("check " + suite("typo", "\"masks.shadw_boundary.rmse\": 0.3"), dir);
     CHECK(typo.exit_code == 4);
     CHECK_THAT(typo.err, Contains("cases.0.fail.masks.shadw_boundary.rmse") && Contains("unknown mask") &&
-                             Contains("mirror, shadow, shadow_boundary, silhouette"));
+                             Contains("mirror, shadow, shadow_boundary, mirror_shadow, mirror_shadow_boundary, silhouette"));
     // fig15_1 has no shadow: a required shadow threshold cannot be checked.
     const auto absent = run_rastertruth("check " + suite("absent", "\"rmse\": 1, \"masks.shadow.rmse\": 0.3"), dir);
     CHECK(absent.exit_code == 4);

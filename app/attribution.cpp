@@ -123,4 +123,16 @@ json attribution_json(const Comparison& total, const Attribution& a) {
     return out;
 }
 
+json attribution_summary_json(const Comparison& total, const Attribution& a) {
+    json full = attribution_json(total, a);
+    json out = json::object();
+    for (const AttributionVariant& v : a.variants) {
+        const json& e = full[v.effect];
+        out[v.effect] = {{"alone", e["alone_decomposed"]}, {"removed_by_exact", e["removed_by_exact"]},
+                         {"time_ms", e["time_ms"]}};
+    }
+    out["remainder"] = full["remainder"];
+    return out;
+}
+
 } // namespace rt

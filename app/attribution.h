@@ -45,4 +45,8 @@ Attribution run_attribution(const Scene& scene, const Comparison& total, int rep
 // {all, masks} = total - sum of alone, "decomposed_metrics", "not_attributed".
 nlohmann::json attribution_json(const Comparison& total, const Attribution& a);
 
+// The same in the decomposed metrics only, for a sweep's row: per effect {alone, removed_by_exact: {all,
+// masks}, time_ms}, and remainder {all, masks}. A sweep's CSV gets one column per leaf.
+nlohmann::json attribution_summary_json(const Comparison& total, const Attribution& a);
+
 } // namespace rt

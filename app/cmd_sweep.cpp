@@ -23,6 +23,7 @@ struct SweepOptions {
     int repeat = default_repeat;
     std::string renderer = "raster";
     std::string shard = "0/1";
+    bool attribute = false;
     std::string out_dir;  // default: out/sweep-<scene name>
 };
 
@@ -34,6 +35,7 @@ SweepSpec spec_of(const SweepOptions& o) {
     spec.repeat = o.repeat;
     spec.shard = parse_shard(o.shard);
     spec.renderer = o.renderer;
+    spec.attribute = o.attribute;
     return spec;
 }
 
@@ -73,6 +75,9 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
         ->expected(1)
         ->take_all()
         ->required();
+    cmd->add_flag("--attribute", o->attribute,
+                  "Also split each point's error per effect (columns attribution.<effect>.alone.*, "
+                  ".removed_by_exact.*, attribution.remainder.*; see run --attribute)");
     cmd->add_option("--repeat", o->repeat,
                     "Timed renders per point (raster) and per truth configuration, after one warm-up; sweep.json "
                     "keeps every time, sweep.csv the median and quartiles")

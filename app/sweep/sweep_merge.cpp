@@ -18,7 +18,7 @@ bool same_vary(const std::vector<VaryKey>& a, const std::vector<VaryKey>& b) {
 
 bool same_sweep(const SweepTable& a, const SweepTable& b) {
     return a.spec.scene == b.spec.scene && a.spec.sets == b.spec.sets && same_vary(a.spec.vary, b.spec.vary) &&
-           a.spec.repeat == b.spec.repeat && a.points_total == b.points_total;
+           a.spec.repeat == b.spec.repeat && a.spec.attribute == b.spec.attribute && a.points_total == b.points_total;
 }
 
 std::string missing_points(const std::set<int>& have, int total) {

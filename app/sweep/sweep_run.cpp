@@ -1,5 +1,6 @@
 #include "app/sweep/sweep_run.h"
 
+#include "app/attribution.h"
 #include "app/comparison.h"
 #include "app/gl_run.h"
 #include "app/report_json.h"
@@ -55,7 +56,9 @@ SweepRow run_point(const SweepSpec& spec, const SweepPoint& point, int config, T
     row.raster = std::move(raster.timing);
     const TimedRender& truth = cached_truth(cache, config, scene, plan, spec.repeat);
     row.truth = truth.timing;
-    row.metrics = metrics_json(compare_renders(scene, plan, std::move(raster.result), truth.result));
+    Comparison c = compare_renders(scene, plan, std::move(raster.result), truth.result);
+    row.metrics = metrics_json(c);
+    if (spec.attribute) row.metrics["attribution"] = attribution_summary_json(c, run_attribution(scene, c, spec.repeat));
     release_truth(cache, config);
     return row;
 }

@@ -57,6 +57,8 @@ Shard parse_shard(const std::string& text) {
 void validate_spec(const SweepSpec& spec) {
     if (spec.vary.empty()) throw InputError("", "--vary", "a sweep needs at least one --vary KEY=V1,V2,...");
     if (spec.repeat < 1) throw InputError("", "--repeat", "must be at least 1");
+    if (spec.attribute && spec.renderer != "raster")
+        throw InputError("", "--attribute", "splits the raster's error; it cannot be used with --renderer " + spec.renderer);
     std::set<std::string> seen;
     for (const VaryKey& v : spec.vary)
         if (!seen.insert(v.key).second) throw InputError("", v.key, "is varied twice");

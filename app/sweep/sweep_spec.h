@@ -29,6 +29,7 @@ struct SweepSpec {
     int repeat = default_repeat;        // timed renders of each renderer after one warm-up (core/timing.h)
     Shard shard;
     std::string renderer = "raster";    // the approximation swept: raster or gl (its figures fill the raster columns)
+    bool attribute = false;             // --attribute: each point's error split per effect (app/attribution.h)
 };
 
 // One point of the product: its index in the full (unsharded) product and one value per varied key.
@@ -44,7 +45,8 @@ VaryKey parse_vary(const std::string& text);
 // "I/N" with 0 <= I < N. Throws InputError otherwise.
 Shard parse_shard(const std::string& text);
 
-// Throws InputError for no varied key, a key varied twice, or repeat < 1.
+// Throws InputError for no varied key, a key varied twice, repeat < 1, or --attribute with another renderer than
+// raster (attribution's variants are the raster's and the truth's).
 void validate_spec(const SweepSpec& spec);
 
 // Every point of the cartesian product, the last varied key fastest; index = position in that order.

@@ -88,7 +88,7 @@ json spec_json(const SweepSpec& s) {
     json vary = json::array();
     for (const VaryKey& v : s.vary) vary.push_back({{"key", v.key}, {"values", v.values}});
     return {{"scene", s.scene}, {"sets", s.sets}, {"vary", vary}, {"repeat", s.repeat},
-            {"shard", {{"index", s.shard.index}, {"count", s.shard.count}}}};
+            {"shard", {{"index", s.shard.index}, {"count", s.shard.count}}}, {"attribute", s.attribute}};
 }
 
 SweepSpec spec_from(const json& j) {
@@ -98,6 +98,7 @@ SweepSpec spec_from(const json& j) {
     for (const json& v : j.at("vary")) s.vary.push_back({v.at("key").get<std::string>(), v.at("values").get<std::vector<std::string>>()});
     s.repeat = j.at("repeat").get<int>();
     s.shard = {j.at("shard").at("index").get<int>(), j.at("shard").at("count").get<int>()};
+    s.attribute = j.value("attribute", false);
     return s;
 }
 

@@ -173,3 +173,34 @@ TEST_CASE("an unknown key or an unparsable value exits 4 naming it, before anyth
     CHECK(r.exit_code == 4);
     CHECK(r.err.find("--shard") != std::string::npos);
 }
+
+TEST_CASE("sweep --attribute adds each point's error split per effect to the CSV", "[sweep][e2e][attribution]") {
+    fs::path dir = temp_dir("sweep-attribute");
+    auto r = run_rastertruth("sweep fig15_11_shadow_mapping --set camera.width=48 --set camera.height=36 --repeat 1 "
+                             "--vary lights.0.shadow.map_size=128,1024 --attribute -o " + (dir / "out").string(),
+                             dir);
+    INFO(r.out << r.err);
+    REQUIRE(r.exit_code == 0);
+    auto rows = csv_rows(slurp(dir / "out" / "sweep.csv"));
+    REQUIRE(rows.size() == 3);
+    const auto& h = rows[0];
+    std::size_t rmse = column(h, "all.rmse"), alone = column(h, "attribution.shadow.alone.all.mse");
+    std::size_t remainder = column(h, "attribution.remainder.all.mse");
+    std::size_t removed = column(h, "attribution.shadow.removed_by_exact.masks.shadow_boundary.rmse");
+    CHECK(column(h, "attribution.shadow.time_ms.alone") < h.size());
+    for (std::size_t p = 1; p <= 2; ++p) {
+        // total MSE = the shadow map's alone + the remainder.
+        double total = std::stod(rows[p][rmse]);
+        CHECK(std::stod(rows[p][alone]) + std::stod(rows[p][remainder]) == Approx(total * total).margin(1e-12));
+    }
+    // A 128² map misses more of the boundary than a 1024² one: fixing it removes more.
+    CHECK(std::stod(rows[1][removed]) > std::stod(rows[2][removed]));
+
+    auto gl = run_rastertruth("sweep fig15_11_shadow_mapping --renderer gl --attribute --vary camera.width=8,16 -o " +
+                                  (dir / "gl").string(),
+                              dir);
+    CHECK(gl.exit_code == 4);
+    CHECK(gl.err.find("--attribute") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "gl"));
+    fs::remove_all(dir);
+}

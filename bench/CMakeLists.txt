@@ -6,7 +6,8 @@ add_executable(rastertruth_bench
   bench_timing.cpp
   bench_raster_scaling.cpp
   bench_compare.cpp
+  bench_gl.cpp
 )
-target_link_libraries(rastertruth_bench PRIVATE rt_raster rt_raytrace rt_compare embree TBB::tbb CLI11::CLI11 fmt::fmt
+target_link_libraries(rastertruth_bench PRIVATE rt_raster rt_raytrace rt_gl rt_compare embree TBB::tbb CLI11::CLI11 fmt::fmt
                       rastertruth_warnings)
 target_compile_definitions(rastertruth_bench PRIVATE RT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

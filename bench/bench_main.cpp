@@ -5,9 +5,11 @@
 // Prints a table to stdout and, with --json FILE, writes every figure as data with the machine (core/machine.h);
 // it is a benchmark, not a test (nothing is checked). side_by_side.sh (../shared/perf) reads the text lines
 // `render_truth ... (last run: ... primary_rays X ...)` and `render_raster ... (shadow X main Y)`: keep their form.
+// --gl prints only the gl renderer's pass medians (bench/gl_vs_llvmpipe.sh reads its `render_gl` line).
 // Freed render targets stay in the heap (core/memory_reuse.h), so the timed runs after the warm-up do not pay
 // the first touch of their pages (~11 us a page on the team's VM), as a GPU driver's frames do not.
 #include "bench_compare.h"
+#include "bench_gl.h"
 #include "bench_raster_scaling.h"
 #include "bench_scenes.h"
 #include "bench_timing.h"
@@ -48,6 +50,8 @@ struct BenchOptions {
     int runs = 5;
     std::size_t sphere_triangles = 1'000'000;
     bool raster_scaling = false;
+    bool gl = false;
+    std::vector<std::string> sets;  // --set key=value, for --gl
 };
 
 struct BvhConfig {
@@ -199,6 +203,7 @@ json bench_document(const BenchOptions& options, int threads, double device_ms) 
 }
 
 int run(const BenchOptions& options) {
+    if (options.gl) return bench::bench_gl_passes(options.scene_path, options.size, options.runs, options.sets);
     if (options.raster_scaling) {
         bench::bench_raster_scaling(options.scene_path, options.size, options.runs);
         return 0;
@@ -234,6 +239,10 @@ int main(int argc, char** argv) {
     app.add_option("--sphere-triangles", options.sphere_triangles, "triangles of the generated sphere");
     app.add_flag("--raster-scaling", options.raster_scaling,
                  "only the rasterizer: the scene's passes, then main-pass time against triangles and pixels");
+    app.add_flag("--gl", options.gl,
+                 "only the gl renderer (llvmpipe where there is no GPU): the scene's pass medians, wall clock and "
+                 "GL_TIME_ELAPSED");
+    app.add_option("--set", options.sets, "with --gl: override a scene key, key=value (repeatable)");
     CLI11_PARSE(app, argc, argv);
     std::optional<tbb::global_control> threads;
     if (options.threads > 0)

@@ -10,14 +10,17 @@
 
 namespace rt::bench {
 
-std::optional<Scene> load_bench_scene(const std::string& path, int size, std::string& reason) {
+std::optional<Scene> load_bench_scene(const std::string& path, int size, std::string& reason,
+                                      const std::vector<std::string>& sets) {
     if (!std::filesystem::exists(path)) {
         reason = path + " is absent";
         return std::nullopt;
     }
     try {
         std::string s = std::to_string(size);
-        return load_scene(path, {{"camera.width", s}, {"camera.height", s}});
+        std::vector<Override> overrides = {{"camera.width", s}, {"camera.height", s}};
+        for (const std::string& set : sets) overrides.push_back(parse_override(set));
+        return load_scene(path, overrides);
     } catch (const std::exception& e) {
         reason = e.what();
         return std::nullopt;

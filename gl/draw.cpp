@@ -16,7 +16,6 @@ namespace {
 std::string at(const char* name, std::size_t i) { return fmt::format("{}[{}]", name, i); }
 
 void set_lights(GLuint p, const Scene& scene) {
-    set(p, "uLightCount", int(scene.lights.size()));
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
         const Light& l = scene.lights[i];
         int type = l.type == LightType::point ? 0 : l.type == LightType::spot ? 1 : 2;
@@ -31,7 +30,6 @@ void set_lights(GLuint p, const Scene& scene) {
 }
 
 void set_environment(GLuint p, const Scene& scene, const GpuScene& gpu) {
-    set(p, "uHasEnvironment", gpu.environment ? 1 : 0);
     set(p, "uEnvironmentIntensity", scene.environment.intensity);
     set(p, "uBackground", scene.background);
     set(p, "uEnvironment", unit::environment);
@@ -45,8 +43,6 @@ void set_projectors(GLuint p, const Scene& scene, const GpuScene& gpu) {
         set(p, at("uProjectorMatrix", j).c_str(), glm::mat4(projector_matrix(pr)));
         set(p, at("uProjectorPosition", j).c_str(), pr.position);
         set(p, at("uProjectorIntensity", j).c_str(), pr.intensity);
-        set(p, at("uProjectorPerVertex", j).c_str(), pr.divide == ProjectorDivide::per_vertex ? 1 : 0);
-        set(p, at("uProjectorBackProjection", j).c_str(), pr.back_projection ? 1 : 0);
         int u = unit::projectors + int(j);
         set(p, at("uProjectorImage", j).c_str(), u);
         glActiveTexture(GLenum(GL_TEXTURE0 + u));
@@ -77,10 +73,7 @@ void set_shadows(GLuint p, const Scene& scene, const GlShadows& shadows) {
     for (std::size_t i = 0; i < shadows.first_view.size(); ++i) {
         if (shadows.first_view[i] < 0) continue;
         const ShadowMapParams& s = scene.lights[i].shadow;
-        set(p, at("uShadowFirstView", i).c_str(), shadows.first_view[i]);
         set(p, at("uShadowParams", i).c_str(), glm::vec4(s.bias, s.slope_bias, s.normal_offset, tap_reach(s)));
-        set(p, at("uShadowRadius", i).c_str(), s.filter == ShadowFilter::none ? 0 : s.pcf_radius);
-        set(p, at("uShadowLinear", i).c_str(), s.filter == ShadowFilter::bilinear ? 1 : 0);
         int u = unit::shadows + int(i);
         set(p, fmt::format("uShadowMap{}", i).c_str(), u);
         glActiveTexture(GLenum(GL_TEXTURE0 + u));
@@ -98,30 +91,26 @@ void set_material(GLuint p, const Scene& scene, const GpuScene& gpu, const Mesh&
     std::size_t mi = std::size_t(mesh.material);
     const Material& m = scene.materials[mi];
     set(p, "uDiffuse", m.diffuse);
-    set(p, "uHasDiffuseTexture", m.diffuse_texture >= 0 ? 1 : 0);
     if (m.diffuse_texture >= 0) bind_texture(unit::diffuse, gpu.textures[std::size_t(m.diffuse_texture)], gpu.diffuse_samplers[mi]);
     set(p, "uSpecular", m.specular);
     set(p, "uShininess", m.shininess);
-    set(p, "uDoubleSided", m.double_sided ? 1 : 0);
-    set(p, "uMirror", m.mirror ? 1 : 0);
     set(p, "uReflectance", m.reflectance);
     bool mapped = m.normal_texture >= 0 && !mesh.uvs.empty();
-    set(p, "uHasNormalTexture", mapped ? 1 : 0);
     if (mapped) bind_texture(unit::normal, gpu.textures[std::size_t(m.normal_texture)], gpu.normal_samplers[mi]);
     set(p, "uNormalScale", m.normal_scale);
-    set(p, "uNormalSpace", m.normal_space == NormalSpace::tangent ? 0 : 1);
     set(p, "uObjectNormalMatrix", mesh.object_normal_matrix);
-    set(p, "uHasNormals", mesh.normals.empty() ? 0 : 1);
     set(p, "uObjectId", float(mesh.object_id));
 }
 
-void set_probe(GLuint p, const Scene& scene, const std::vector<GlProbe>& probes, int object) {
+const GlProbe* probe_of(const std::vector<GlProbe>& probes, int object) {
     const GlProbe* probe = nullptr;
     for (const GlProbe& g : probes)
         if (g.object == object) probe = &g;
-    set(p, "uHasReflectionMap", probe ? 1 : 0);
+    return probe;
+}
+
+void set_probe(GLuint p, const GlProbe* probe) {
     if (!probe) return;
-    set(p, "uBoxProjected", scene.reflection.mode == ReflectionMode::box_projected ? 1 : 0);
     set(p, "uProbeCentre", probe->centre);
     set(p, "uProxyMin", probe->proxy_min);
     set(p, "uProxyMax", probe->proxy_max);
@@ -142,20 +131,29 @@ void set_scene_uniforms(GLuint p, const Scene& scene, const GpuScene& gpu, const
     set_shadows(p, scene, shadows);
 }
 
-void set_view_uniforms(GLuint p, const glm::mat4& view, const glm::mat4& view_projection, glm::vec3 eye) {
-    set(p, "uView", view);
-    set(p, "uViewProjection", view_projection);
-    set(p, "uEye", eye);
+void set_view_uniforms(const ShadingPrograms& programs, const glm::mat4& view, const glm::mat4& view_projection,
+                       glm::vec3 eye) {
+    for (const auto& [variant, p] : programs) {
+        glUseProgram(p);
+        set(p, "uView", view);
+        set(p, "uViewProjection", view_projection);
+        set(p, "uEye", eye);
+    }
 }
 
-std::uint64_t draw_meshes(GLuint p, const Scene& scene, const GpuScene& gpu, int hidden_object,
-                          const std::vector<GlProbe>& probes) {
+std::uint64_t draw_meshes(const ShadingPrograms& programs, const Scene& scene, const EffectPlan& plan,
+                          const GpuScene& gpu, int hidden_object, const std::vector<GlProbe>& probes) {
     std::uint64_t triangles = 0;
+    GLuint current = 0;
     for (const GpuMesh& g : gpu.meshes) {
         const Mesh& mesh = scene.meshes[std::size_t(g.mesh)];
         if (mesh.object_id == hidden_object) continue;
+        const GlProbe* probe = probe_of(probes, mesh.object_id);
+        GLuint p = programs.at(material_variant(scene, plan, mesh, probe != nullptr));
+        if (p != current) glUseProgram(p);
+        current = p;
         set_material(p, scene, gpu, mesh);
-        set_probe(p, scene, probes, mesh.object_id);
+        set_probe(p, probe);
         glBindVertexArray(g.vao);
         glDrawElements(GL_TRIANGLES, g.index_count, GL_UNSIGNED_INT, nullptr);
         triangles += std::uint64_t(g.index_count / 3);

@@ -3,12 +3,15 @@
 #pragma once
 
 #include "gl/resources.h"
+#include "gl/shader_source.h"
 
+#include "core/effect_plan.h"
 #include "core/scene.h"
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
+#include <map>
 #include <vector>
 
 namespace rt::gl {
@@ -39,14 +42,19 @@ struct GlProbe {
     glm::vec3 centre{0.0f}, proxy_min{0.0f}, proxy_max{0.0f};
 };
 
+// The shading programs of one render, one per material variant it draws (gl/shader_source.h).
+using ShadingPrograms = std::map<MaterialVariant, GLuint>;
+
 // Uniforms that do not change between the draws of one pass, and the textures they name.
 void set_scene_uniforms(GLuint program, const Scene& scene, const GpuScene& gpu, const GlShadows& shadows);
-void set_view_uniforms(GLuint program, const glm::mat4& view, const glm::mat4& view_projection, glm::vec3 eye);
+// The view's uniforms, on every program of `programs` (leaves the last one in use).
+void set_view_uniforms(const ShadingPrograms& programs, const glm::mat4& view, const glm::mat4& view_projection,
+                       glm::vec3 eye);
 
-// Draws every mesh (except `hidden_object`'s) with its material; mirrors with a probe in `probes` read it.
-// Returns the number of triangles submitted.
-std::uint64_t draw_meshes(GLuint program, const Scene& scene, const GpuScene& gpu, int hidden_object,
-                          const std::vector<GlProbe>& probes);
+// Draws every mesh (except `hidden_object`'s) with its material's program; mirrors with a probe in `probes`
+// read it. Returns the number of triangles submitted.
+std::uint64_t draw_meshes(const ShadingPrograms& programs, const Scene& scene, const EffectPlan& plan,
+                          const GpuScene& gpu, int hidden_object, const std::vector<GlProbe>& probes);
 
 // Depth-only draw of the meshes that cast shadows (the program has only uViewProjection).
 void draw_shadow_casters(const Scene& scene, const GpuScene& gpu);

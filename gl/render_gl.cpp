@@ -66,7 +66,8 @@ GLuint program(const std::string& name, const gl::ProgramSource& source, double&
 }
 
 struct Programs {
-    GLuint shading = 0, background = 0, depth = 0;
+    gl::ShadingPrograms shading;
+    GLuint background = 0, depth = 0;
 };
 
 // Fills the colour target with the environment along each pixel's primary ray (15.3), when there is one.
@@ -183,8 +184,8 @@ gl::GlProbe probe_for(const Scene& scene, int object, float& far) {
     return probe;
 }
 
-void render_probe(const Scene& scene, const gl::GpuScene& gpu, const Programs& programs, gl::GlProbe& probe,
-                  float far, gl::Target& target) {
+void render_probe(const Scene& scene, const EffectPlan& plan, const gl::GpuScene& gpu, const Programs& programs,
+                  gl::GlProbe& probe, float far, gl::Target& target) {
     int size = scene.reflection.cube_size;
     probe.cube = gl::make_colour_cube(size);
     glBindFramebuffer(GL_FRAMEBUFFER, target.fbo);
@@ -194,9 +195,8 @@ void render_probe(const Scene& scene, const gl::GpuScene& gpu, const Programs& p
         raster::View view = raster::cube_face_view(probe.centre, f, size, scene.reflection.near, far, probe.object);
         clear_targets(scene, 1);
         draw_background(scene, programs.background, view.view_projection, size, size);
-        glUseProgram(programs.shading);
         gl::set_view_uniforms(programs.shading, glm::mat4(1.0f), view.view_projection, probe.centre);
-        gl::draw_meshes(programs.shading, scene, gpu, probe.object, {});
+        gl::draw_meshes(programs.shading, scene, plan, gpu, probe.object, {});
     }
 }
 
@@ -213,7 +213,7 @@ std::vector<gl::GlProbe> reflection_passes(const Scene& scene, const EffectPlan&
         if (!raster::sees_other_geometry(scene, object)) continue;
         float far = 0.0f;
         probes.push_back(probe_for(scene, object, far));
-        render_probe(scene, gpu, programs, probes.back(), far, target);
+        render_probe(scene, plan, gpu, programs, probes.back(), far, target);
     }
     result.counters["passes.reflection"] = 6 * probes.size();
     if (probes.empty()) timer.discard();
@@ -224,8 +224,8 @@ std::vector<gl::GlProbe> reflection_passes(const Scene& scene, const EffectPlan&
 
 // ---- the main pass --------------------------------------------------------------------------------------
 
-gl::Target main_pass(const Scene& scene, const gl::GlInfo& info, const gl::GpuScene& gpu, const Programs& programs,
-                     const std::vector<gl::GlProbe>& probes, RenderResult& result) {
+gl::Target main_pass(const Scene& scene, const EffectPlan& plan, const gl::GlInfo& info, const gl::GpuScene& gpu,
+                     const Programs& programs, const std::vector<gl::GlProbe>& probes, RenderResult& result) {
     const Camera& c = scene.camera;
     if (std::max(c.width, c.height) > info.max_renderbuffer_size)
         throw InputError("", "camera.width", fmt::format("{} x {} pixels is more than this GL's limit of {}", c.width,
@@ -235,24 +235,22 @@ gl::Target main_pass(const Scene& scene, const gl::GlInfo& info, const gl::GpuSc
     glViewport(0, 0, c.width, c.height);
     clear_targets(scene, 3);
     draw_background(scene, programs.background, view_projection(c), c.width, c.height);
-    glUseProgram(programs.shading);
     gl::set_view_uniforms(programs.shading, view_matrix(c), view_projection(c), c.eye);
-    result.counters["triangles.submitted"] = gl::draw_meshes(programs.shading, scene, gpu, -1, probes);
+    result.counters["triangles.submitted"] = gl::draw_meshes(programs.shading, scene, plan, gpu, -1, probes);
     timer.stop("main", result);
     result.counters["passes.main"] = 1;
     return target;
 }
 
-int shadow_view_count(const Scene& scene, const EffectPlan& plan) {
-    int n = 0;
-    for (const Light& l : scene.lights)
-        if (plan.shadow && l.cast_shadows) n += l.type == LightType::point ? 6 : 1;
-    return n;
-}
-
-Programs build_programs(const Scene& scene, const EffectPlan& plan, double& compile_ms) {
+// The programs of every material variant the passes draw: each mesh's material, and for a mirror both with its
+// reflection map (main pass) and without (other mirrors' cube faces).
+Programs build_programs(const Scene& scene, const EffectPlan& plan, const gl::GpuScene& gpu, double& compile_ms) {
     Programs p;
-    p.shading = program("shading", gl::shading_program(scene, plan, shadow_view_count(scene, plan)), compile_ms);
+    for (const gl::GpuMesh& g : gpu.meshes)
+        for (bool reflection_map : {false, true}) {
+            gl::MaterialVariant v = gl::material_variant(scene, plan, scene.meshes[std::size_t(g.mesh)], reflection_map);
+            if (!p.shading.count(v)) p.shading[v] = program("shading", gl::shading_program(scene, plan, v), compile_ms);
+        }
     p.background = program("background", gl::background_program(scene), compile_ms);
     p.depth = program("depth", gl::depth_program(), compile_ms);
     return p;
@@ -279,20 +277,22 @@ RenderResult render_gl(const Scene& scene, const EffectPlan& plan, const std::st
     const gl::GlInfo& info = gl::make_current(device);
     RenderResult result;
     set_state();
-    double compile_ms = 0.0;
-    Programs programs = build_programs(scene, plan, compile_ms);
     Clock::time_point upload_start = Clock::now();
     gl::GpuScene gpu = gl::upload_scene(scene, info);
     glFinish();
     result.counters["gl.upload_us"] = us(ms_since(upload_start));
+    double compile_ms = 0.0;
+    Programs programs = build_programs(scene, plan, gpu, compile_ms);
     result.counters["gl.compile_us"] = us(compile_ms);
     gl::GlShadows shadows = shadow_passes(scene, plan, info, gpu, programs.depth, result);
-    glUseProgram(programs.shading);
-    gl::set_scene_uniforms(programs.shading, scene, gpu, shadows);
+    for (const auto& [variant, p] : programs.shading) {
+        glUseProgram(p);
+        gl::set_scene_uniforms(p, scene, gpu, shadows);
+    }
     glUseProgram(programs.background);
     gl::set_scene_uniforms(programs.background, scene, gpu, shadows);
     std::vector<gl::GlProbe> probes = reflection_passes(scene, plan, info, gpu, programs, result);
-    gl::Target target = main_pass(scene, info, gpu, programs, probes, result);
+    gl::Target target = main_pass(scene, plan, info, gpu, programs, probes, result);
     Clock::time_point read_start = Clock::now();
     result.image = gl::read_back(target);
     result.counters["gl.readback_us"] = us(ms_since(read_start));

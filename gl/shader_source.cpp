@@ -19,31 +19,58 @@ const std::map<std::string, std::string>& files() {
 
 bool point_light(const Light& l) { return l.type == LightType::point; }
 
-// #version and the plan's switches. INTERP: `noperspective` for affine interpolation (13.3).
-std::string preamble(const Scene& scene, const EffectPlan& plan, int shadow_views, const char* stage) {
+const char* glsl_bool(bool b) { return b ? "true" : "false"; }
+
+// The depth views all shadow-casting lights have together (six per point light), in light order.
+int shadow_view_count(const Scene& scene, const EffectPlan& plan) {
+    int n = 0;
+    for (const Light& l : scene.lights)
+        if (plan.shadow && l.cast_shadows) n += point_light(l) ? 6 : 1;
+    return n;
+}
+
+// #version and the scene's and plan's switches. INTERP: `noperspective` for affine interpolation (13.3).
+std::string preamble(const Scene& scene, const EffectPlan& plan, const char* stage) {
     std::string s = "#version 330 core\n";
     s += fmt::format("#define {}\n", stage);
     bool affine = scene.raster.interpolation == Interpolation::affine;
     s += fmt::format("#define INTERP {}\n", affine ? "noperspective" : "");
+    s += fmt::format("#define LIGHT_COUNT {}\n", scene.lights.size());
     s += fmt::format("#define NUM_LIGHTS {}\n", std::max<std::size_t>(1, scene.lights.size()));
     s += fmt::format("#define NUM_PROJECTORS {}\n", plan.projector ? scene.projectors.size() : 0);
-    s += fmt::format("#define NUM_SHADOW_VIEWS {}\n", std::max(1, shadow_views));
+    s += fmt::format("#define NUM_SHADOW_VIEWS {}\n", std::max(1, shadow_view_count(scene, plan)));
+    s += fmt::format("#define HAS_ENVIRONMENT {}\n", glsl_bool(scene.environment.present()));
+    s += fmt::format("#define BOX_PROJECTED {}\n", glsl_bool(scene.reflection.mode == ReflectionMode::box_projected));
     if (plan.normal_map) s += "#define HAS_NORMAL_MAP\n";
     if (plan.reflection) s += "#define HAS_REFLECTION\n";
     if (plan.shadow) s += "#define HAS_SHADOW\n";
     return s;
 }
 
-// light_visibility(i, p, n): each shadow-casting light's own sampler (GLSL 3.30 indexes sampler arrays by
-// constants only, so the dispatch is written out per light).
+std::string material_defines(const MaterialVariant& m) {
+    return fmt::format("#define MAT_DIFFUSE_TEXTURE {}\n#define MAT_NORMAL_TEXTURE {}\n#define MAT_OBJECT_SPACE_NORMALS {}\n"
+                       "#define MAT_VERTEX_NORMALS {}\n#define MAT_DOUBLE_SIDED {}\n#define MAT_MIRROR {}\n"
+                       "#define MAT_REFLECTION_MAP {}\n",
+                       glsl_bool(m.diffuse_texture), glsl_bool(m.normal_texture), glsl_bool(m.object_space_normals),
+                       glsl_bool(m.vertex_normals), glsl_bool(m.double_sided), glsl_bool(m.mirror),
+                       glsl_bool(m.reflection_map));
+}
+
+// light_visibility(i, p, n): each shadow-casting light's own sampler, first view, radius and tap kind as
+// constants (GLSL 3.30 indexes sampler arrays by constants only, so the dispatch is written out per light).
+// Views are numbered as gl/gl.h's shadow pass lays them out: lights in order, six per point light.
 std::string visibility_glue(const Scene& scene, const EffectPlan& plan) {
     std::string decl, body;
+    int first_view = 0;
     for (std::size_t i = 0; plan.shadow && i < scene.lights.size(); ++i) {
         const Light& l = scene.lights[i];
         if (!l.cast_shadows) continue;
+        int radius = l.shadow.filter == ShadowFilter::none ? 0 : l.shadow.pcf_radius;
+        bool linear = l.shadow.filter == ShadowFilter::bilinear;
         decl += fmt::format("uniform {} uShadowMap{};\n", point_light(l) ? "samplerCubeShadow" : "sampler2DShadow", i);
-        body += fmt::format("    if (i == {0}) return {1}(uShadowMap{0}, i, p, n);\n", i,
-                            point_light(l) ? "shadow_cube" : "shadow_2d");
+        body += fmt::format("    if (i == {0}) return {1}(uShadowMap{0}, {0}, {2}, {3}, {4}, p, n);\n", i,
+                            point_light(l) ? "shadow_cube" : "shadow_2d", first_view, radius, glsl_bool(linear));
+        first_view += point_light(l) ? 6 : 1;
     }
     return decl + "float light_visibility(int i, vec3 p, vec3 n) {\n" + body + "    return 1.0;\n}\n";
 }
@@ -51,10 +78,13 @@ std::string visibility_glue(const Scene& scene, const EffectPlan& plan) {
 // all_projector_light(p, n, kd): the sum of 15.4's projector lights, one sampler per projector.
 std::string projector_glue(const Scene& scene, const EffectPlan& plan) {
     std::string s = "vec3 all_projector_light(vec3 p, vec3 n, vec3 kd) {\n    vec3 sum = vec3(0.0);\n";
-    for (std::size_t j = 0; plan.projector && j < scene.projectors.size(); ++j)
+    for (std::size_t j = 0; plan.projector && j < scene.projectors.size(); ++j) {
+        const Projector& pr = scene.projectors[j];
         s += fmt::format(
             "    sum += projector_light(p, n, kd, projected_texel(uProjectorImage[{0}], vProjected[{0}], "
-            "vProjectedST[{0}], uProjectorPerVertex[{0}], uProjectorBackProjection[{0}]), {0});\n", j);
+            "vProjectedST[{0}], {1}, {2}), {0});\n",
+            j, glsl_bool(pr.divide == ProjectorDivide::per_vertex), glsl_bool(pr.back_projection));
+    }
     return s + "    return sum;\n}\n";
 }
 
@@ -80,10 +110,23 @@ const std::vector<TechniqueShader>& technique_shaders() {
     return table;
 }
 
-ProgramSource shading_program(const Scene& scene, const EffectPlan& plan, int shadow_views) {
+MaterialVariant material_variant(const Scene& scene, const EffectPlan& plan, const Mesh& mesh, bool reflection_map) {
+    const Material& m = scene.materials[std::size_t(mesh.material)];
+    MaterialVariant v;
+    v.diffuse_texture = m.diffuse_texture >= 0;
+    v.normal_texture = plan.normal_map && m.normal_texture >= 0 && !mesh.uvs.empty();
+    v.object_space_normals = v.normal_texture && m.normal_space == NormalSpace::object;
+    v.vertex_normals = !mesh.normals.empty();
+    v.double_sided = m.double_sided;
+    v.mirror = m.mirror;
+    v.reflection_map = plan.reflection && v.mirror && reflection_map;
+    return v;
+}
+
+ProgramSource shading_program(const Scene& scene, const EffectPlan& plan, const MaterialVariant& material) {
     ProgramSource p;
-    p.vertex = preamble(scene, plan, shadow_views, "VERTEX") + shader_file("vertex.glsl");
-    std::string f = preamble(scene, plan, shadow_views, "FRAGMENT") + projector_inputs(scene, plan);
+    p.vertex = preamble(scene, plan, "VERTEX") + shader_file("vertex.glsl");
+    std::string f = preamble(scene, plan, "FRAGMENT") + material_defines(material) + projector_inputs(scene, plan);
     f += shader_file("shading_ch14.glsl") + shader_file("texture_15_1.glsl") + shader_file("environment_15_3.glsl");
     if (plan.normal_map) f += shader_file("normal_map_15_2.glsl");
     if (plan.projector && !scene.projectors.empty()) f += shader_file("projector_15_4.glsl");
@@ -97,8 +140,8 @@ ProgramSource shading_program(const Scene& scene, const EffectPlan& plan, int sh
 ProgramSource background_program(const Scene& scene) {
     EffectPlan none;
     std::string env = shader_file("environment_15_3.glsl");
-    return {preamble(scene, none, 0, "VERTEX") + shader_file("background.glsl"),
-            preamble(scene, none, 0, "FRAGMENT") + env + shader_file("background.glsl")};
+    return {preamble(scene, none, "VERTEX") + shader_file("background.glsl"),
+            preamble(scene, none, "FRAGMENT") + env + shader_file("background.glsl")};
 }
 
 ProgramSource depth_program() {

@@ -1,5 +1,8 @@
 // The GLSL of the gl renderer (gl/shaders/*.glsl, embedded at build time), assembled per pass from the plan:
-// only the techniques the plan calls for are compiled in, each from its own file.
+// only the techniques the plan calls for are compiled in, each from its own file. What is fixed for a whole
+// scene (its lights, shadow views and projectors) or for a material (MaterialVariant) is compiled in as
+// constants rather than read from uniforms: llvmpipe runs both sides of a branch on a uniform and reads a
+// uniform array at a varying index lane by lane, so a switch left to a uniform costs every fragment.
 #pragma once
 
 #include "core/effect_plan.h"
@@ -20,13 +23,27 @@ struct TechniqueShader {
 };
 const std::vector<TechniqueShader>& technique_shaders();
 
-// The shading program's sources for `scene` and `plan` (vertex.glsl and main_fragment.glsl with the technique
-// files); `shadow_views` is the number of depth views all shadow-casting lights have together.
+// The switches of one draw fixed by its material and mesh (the MAT_* constants of main_fragment.glsl); one
+// shading program per variant a scene draws.
+struct MaterialVariant {
+    bool diffuse_texture = false;       // 15.1: the material has a diffuse texture
+    bool normal_texture = false;        // 15.2: the plan maps normals, the material has a map, the mesh has uvs
+    bool object_space_normals = false;  // 15.2: the map's vectors are in object space (else tangent space)
+    bool vertex_normals = false;        // the mesh has per-vertex normals (else the face normal)
+    bool double_sided = false;          // back faces shaded with the flipped normal
+    bool mirror = false;                // 15.3: the colour is the reflectance times the reflected radiance
+    bool reflection_map = false;        // 15.5.1: a mirror reading its reflection map in this pass
+    auto operator<=>(const MaterialVariant&) const = default;
+};
+MaterialVariant material_variant(const Scene& scene, const EffectPlan& plan, const Mesh& mesh, bool reflection_map);
+
+// The shading program's sources for `scene`, `plan` and one material variant (vertex.glsl and
+// main_fragment.glsl with the technique files).
 struct ProgramSource {
     std::string vertex;
     std::string fragment;
 };
-ProgramSource shading_program(const Scene& scene, const EffectPlan& plan, int shadow_views);
+ProgramSource shading_program(const Scene& scene, const EffectPlan& plan, const MaterialVariant& material);
 ProgramSource background_program(const Scene& scene);
 ProgramSource depth_program();
 

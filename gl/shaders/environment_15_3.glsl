@@ -4,13 +4,13 @@
 // I - 2 (N.I) N takes the incident direction I = -w, so reflect(-v, n) here is the chapter's reflect(v, n).
 // We shade in world space (the chapter in eye space), so v = normalize(eye - p). texture() replaces
 // textureCube(); the lookup reads level 0 (textureLod) with the environment's filter, scaled by its intensity.
+// HAS_ENVIRONMENT (true or false) is the scene's, compiled in.
 uniform samplerCube uEnvironment;
 uniform float uEnvironmentIntensity;
-uniform int uHasEnvironment;
 uniform vec3 uBackground;
 
 vec3 environment_radiance(vec3 direction) {
-    if (uHasEnvironment == 0) return uBackground;
+    if (!HAS_ENVIRONMENT) return uBackground;
     return uEnvironmentIntensity * textureLod(uEnvironment, direction, 0.0).rgb;
 }
 

@@ -1,7 +1,9 @@
 // The fragment stage of the main pass and of the reflection cube faces: the shading normal (interpolated,
 // normal-mapped, facing the viewer for double-sided materials), chapter 14's shading with the plan's
 // techniques, mirrors reflecting the environment (15.3) or their reflection map (15.5.1). Writes linear RGB
-// with alpha 1, and the AOVs eye depth, object id, uv and the world normal (RGBA32F targets).
+// with alpha 1, and the AOVs eye depth, object id, uv and the world normal (RGBA32F targets). The MAT_*
+// switches (true or false) are the drawn material's, compiled in (gl/shader_source.h MaterialVariant): llvmpipe
+// runs both sides of a branch on a uniform, so a switch left to a uniform would cost every fragment both paths.
 INTERP in vec3 vWorld;
 INTERP in vec3 vNormal;
 INTERP in vec2 vTexCoord;
@@ -9,9 +11,6 @@ INTERP in vec4 vTangent;
 
 uniform vec3 uEye;
 uniform mat4 uView;
-uniform int uHasNormals;
-uniform int uDoubleSided;
-uniform int uMirror;
 uniform vec3 uReflectance;
 uniform float uObjectId;
 
@@ -32,19 +31,19 @@ vec3 face_normal(vec3 p) {
 }
 
 vec3 shading_normal(vec3 p) {
-    vec3 n = uHasNormals != 0 ? normalize_or(vNormal, face_normal(p)) : face_normal(p);
+    vec3 n = MAT_VERTEX_NORMALS ? normalize_or(vNormal, face_normal(p)) : face_normal(p);
 #ifdef HAS_NORMAL_MAP
     vec3 mapped = mapped_normal(n, vTangent, vTexCoord);
 #else
     vec3 mapped = n;
 #endif
-    return uDoubleSided != 0 && dot(n, uEye - p) < 0.0 ? -mapped : mapped;
+    return MAT_DOUBLE_SIDED && dot(n, uEye - p) < 0.0 ? -mapped : mapped;
 }
 
 vec3 mirror_radiance(vec3 p, vec3 n) {
     vec3 r = mirror_direction(p, n, uEye);
 #ifdef HAS_REFLECTION
-    if (uHasReflectionMap != 0) return uReflectance * reflection_map_radiance(p, r);
+    if (MAT_REFLECTION_MAP) return uReflectance * reflection_map_radiance(p, r);
 #endif
     return uReflectance * environment_radiance(r);
 }
@@ -52,9 +51,13 @@ vec3 mirror_radiance(vec3 p, vec3 n) {
 void main() {
     vec3 p = vWorld;
     vec3 n = shading_normal(p);
-    vec3 kd = diffuse_albedo(vTexCoord);
-    vec3 colour = shade(p, n, kd, uEye) + all_projector_light(p, n, kd);
-    if (uMirror != 0) colour = mirror_radiance(p, n);
+    vec3 colour;
+    if (MAT_MIRROR) {
+        colour = mirror_radiance(p, n);
+    } else {
+        vec3 kd = diffuse_albedo(vTexCoord);
+        colour = shade(p, n, kd, uEye) + all_projector_light(p, n, kd);
+    }
     oColour = vec4(colour, 1.0);
     oAux = vec4(-(uView * vec4(p, 1.0)).z, uObjectId, vTexCoord);
     oNormal = vec4(n, 0.0);

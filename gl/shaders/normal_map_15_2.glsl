@@ -1,10 +1,9 @@
 // 15.2 normal mapping: the texel's r, g, b read as the normal's coordinates, n = 2 rgb - 1 (glTF's
 // normalTexture; the chapter gives no listing). Tangent space: x along T, y along B = cross(N, T) w, z along
 // N (core/normal_map.h); object space: the mesh's normal matrix. The map is sampled as stored, not sRGB-decoded.
-uniform int uHasNormalTexture;
+// MAT_NORMAL_TEXTURE and MAT_OBJECT_SPACE_NORMALS (true or false) are the material's, compiled in.
 uniform sampler2D uNormalTexture;
 uniform float uNormalScale;
-uniform int uNormalSpace;           // 0 tangent, 1 object
 uniform mat3 uObjectNormalMatrix;   // object space -> world space
 
 bool usable(vec3 v) { float l2 = dot(v, v); return l2 > 1e-12 && !isinf(l2) && !isnan(l2); }
@@ -23,12 +22,12 @@ vec3 tangent_to_world(vec3 n, vec4 t, vec3 m) {
 }
 
 vec3 mapped_normal(vec3 n, vec4 tangent, vec2 uv) {
-    if (uHasNormalTexture == 0) return n;
+    if (!MAT_NORMAL_TEXTURE) return n;
     vec3 m = 2.0 * texture(uNormalTexture, uv).rgb - 1.0;
     m.xy *= uNormalScale;
     if (!usable(m)) return n;
     m = normalize(m);
-    if (uNormalSpace == 0) return tangent_to_world(n, tangent, m);
+    if (!MAT_OBJECT_SPACE_NORMALS) return tangent_to_world(n, tangent, m);
     vec3 r = uObjectNormalMatrix * m;
     return usable(r) ? normalize(r) : n;
 }

@@ -5,18 +5,17 @@
 // top); points with w_t <= 0 get nothing unless back_projection; outside [0,1]^2 is black (a black border,
 // core/projector.h). per_vertex divides at the vertices (vertex.glsl) and interpolates the quotient, the error
 // the chapter warns about. The colour feeds chapter 14's diffuse term of a point light at the projector.
+// per_vertex and back_projection are the projector's settings, passed as constants (gl/shader_source.cpp).
 uniform sampler2D uProjectorImage[NUM_PROJECTORS];
 uniform vec3 uProjectorPosition[NUM_PROJECTORS];
 uniform float uProjectorIntensity[NUM_PROJECTORS];
-uniform int uProjectorPerVertex[NUM_PROJECTORS];
-uniform int uProjectorBackProjection[NUM_PROJECTORS];
 
 float inside_unit_square(vec2 st) { return all(greaterThanEqual(st, vec2(0.0))) && all(lessThanEqual(st, vec2(1.0))) ? 1.0 : 0.0; }
 
-vec3 projected_texel(sampler2D image, vec4 q, vec2 st_per_vertex, int per_vertex, int back_projection) {
-    if (!(q.w > 0.0) && !(back_projection != 0 && q.w != 0.0)) return vec3(0.0);
-    vec2 st = per_vertex != 0 ? st_per_vertex : q.xy / q.w;
-    if (per_vertex != 0) return inside_unit_square(st) * textureLod(image, vec2(st.x, 1.0 - st.y), 0.0).rgb;
+vec3 projected_texel(sampler2D image, vec4 q, vec2 st_per_vertex, bool per_vertex, bool back_projection) {
+    if (!(q.w > 0.0) && !(back_projection && q.w != 0.0)) return vec3(0.0);
+    vec2 st = per_vertex ? st_per_vertex : q.xy / q.w;
+    if (per_vertex) return inside_unit_square(st) * textureLod(image, vec2(st.x, 1.0 - st.y), 0.0).rgb;
     return inside_unit_square(st) * textureProj(image, vec3(q.x, q.w - q.y, q.w)).rgb;
 }
 

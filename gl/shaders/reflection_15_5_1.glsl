@@ -2,16 +2,15 @@
 // the mirror left out), then looked up as 15.3's environment: textureCube(texUnit0, reflect(...)). Differences
 // from the chapter's 15.3 listing: see environment_15_3.glsl (GLSL's reflect(I, N) with I = -v); box_projected
 // intersects the reflected ray from the fragment with the proxy box and looks up probe -> that point instead
-// (raster/reflection_map.h). Bilinear at level 0, one sample per pixel.
+// (raster/reflection_map.h). Bilinear at level 0, one sample per pixel. BOX_PROJECTED (true or false) is the
+// scene's, compiled in.
 uniform samplerCube uReflectionMap;
-uniform int uHasReflectionMap;
-uniform int uBoxProjected;
 uniform vec3 uProbeCentre;
 uniform vec3 uProxyMin;
 uniform vec3 uProxyMax;
 
 vec3 reflection_lookup_direction(vec3 p, vec3 r) {
-    if (uBoxProjected == 0) return r;
+    if (!BOX_PROJECTED) return r;
     if (any(lessThan(p, uProxyMin)) || any(greaterThan(p, uProxyMax))) return r;
     float t = 1.0 / 0.0;
     for (int i = 0; i < 3; ++i) {

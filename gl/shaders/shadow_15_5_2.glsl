@@ -5,16 +5,15 @@
 // a reference depth. The tolerance and normal offset are ShadowMapParams' (core/scene.h), applied to the linear
 // depth and turned back into window depth, so each tap compares exactly what raster/shadow_map.cpp compares.
 // Filters: none = one GL_NEAREST tap; pcf = (2r+1)^2 GL_NEAREST taps; bilinear = (2r+1)^2 GL_LINEAR taps
-// (the GPU's 2x2 weighted comparison).
+// (the GPU's 2x2 weighted comparison). The light's first view, its radius r and whether its taps are bilinear
+// come as constants from light_visibility() (gl/shader_source.cpp), so the tap loops unroll and the view's
+// uniforms are read at a constant index (llvmpipe reads a uniform array at a varying index lane by lane).
 uniform mat4 uShadowView[NUM_SHADOW_VIEWS];            // M_s per view
 uniform mat4 uShadowViewProjection[NUM_SHADOW_VIEWS];  // P_s M_s per view
 uniform mat4 uShadowInverse[NUM_SHADOW_VIEWS];         // (P_s M_s)^-1, for a cube map's tap directions
 uniform vec4 uShadowFrustum[NUM_SHADOW_VIEWS];         // near, far, texel_slope, size
 uniform int uShadowOrtho[NUM_SHADOW_VIEWS];
-uniform int uShadowFirstView[NUM_LIGHTS];              // index of the light's first view
 uniform vec4 uShadowParams[NUM_LIGHTS];                // bias, slope_bias, normal_offset, tap reach
-uniform int uShadowRadius[NUM_LIGHTS];                 // taps at -r..r (0 for filter none)
-uniform int uShadowLinear[NUM_LIGHTS];                 // 1: bilinear taps
 
 float light_depth(int v, vec3 p) { return -(uShadowView[v] * vec4(p, 1.0)).z; }
 
@@ -44,60 +43,62 @@ vec3 towards_light(int i, vec3 p) {
     return len > 0.0 ? d / len : vec3(0.0, 1.0, 0.0);
 }
 
-int view_for(int i, vec3 p) {
-    return uShadowFirstView[i] + (uLightType[i] == 0 ? cube_face(p - uLightPosition[i]) : 0);
+// The view of light i (first view `first`; six for a point light, `cube`) that sees p.
+int view_for(int i, int first, bool cube, vec3 p) {
+    return cube ? first + cube_face(p - uLightPosition[i]) : first;
 }
 
 // The lookup of light i at p: view index, the projected point in .xy (NDC) and the reference window depth
-// in .z; .w = 0 when the point is outside every view (lit).
+// in .z; .w = 0 when the point is outside every view (lit). Written without early returns (a select at the
+// end), which llvmpipe runs faster than masked returns.
 struct ShadowLookup { int view; vec4 q; };
 
-ShadowLookup shadow_lookup(int i, vec3 p, vec3 normal) {
+ShadowLookup shadow_lookup(int i, int first_view, bool cube, vec3 p, vec3 normal) {
     vec3 l = towards_light(i, p);
     vec3 n = dot(normal, l) < 0.0 ? -normal : normal;
-    int first = view_for(i, p);
+    int first = view_for(i, first_view, cube, p);
     float texel = texel_width(first, max(light_depth(first, p), 0.0));
     vec3 q = p + uShadowParams[i].z * texel * n;
-    int v = view_for(i, q);
+    int v = view_for(i, first_view, cube, q);
     vec4 clip = uShadowViewProjection[v] * vec4(q, 1.0);
-    if (!(clip.w > 0.0)) return ShadowLookup(v, vec4(0.0));
     vec2 xy = clip.xy / clip.w;
     float d = light_depth(v, q);
-    if (!(abs(xy.x) <= 1.0 && abs(xy.y) <= 1.0) || d < uShadowFrustum[v].x) return ShadowLookup(v, vec4(0.0));
+    bool outside = !(clip.w > 0.0) || !(abs(xy.x) <= 1.0 && abs(xy.y) <= 1.0) || d < uShadowFrustum[v].x;
     float cos_theta = clamp(dot(n, l), 1e-4, 1.0);
     float tan_theta = min(sqrt(1.0 - cos_theta * cos_theta) / cos_theta, 20.0);
     float tolerance = uShadowParams[i].x + uShadowParams[i].y * texel * tan_theta * uShadowParams[i].w;
-    return ShadowLookup(v, vec4(xy, window_depth(v, d - tolerance), 1.0));
+    return ShadowLookup(v, outside ? vec4(0.0) : vec4(xy, window_depth(v, d - tolerance), 1.0));
 }
 
 // Texture coordinate of tap (dx, dy) texels from the point: GL_NEAREST taps at the centres of the texels
 // raster/shadow_map.cpp reads (floor of the texel position, counted from the top row), GL_LINEAR taps offset.
-vec2 tap_st(vec2 xy, float size, int dx, int dy, int linear) {
+vec2 tap_st(vec2 xy, float size, int dx, int dy, bool linear) {
     vec2 texel = vec2(0.5 * (xy.x + 1.0), 0.5 * (1.0 - xy.y)) * size;
-    vec2 t = linear != 0 ? texel + vec2(dx, dy) : floor(texel) + vec2(dx, dy) + 0.5;
+    vec2 t = linear ? texel + vec2(dx, dy) : floor(texel) + vec2(dx, dy) + 0.5;
     return vec2(t.x / size, 1.0 - t.y / size);
 }
 
-float shadow_2d(sampler2DShadow map, int i, vec3 p, vec3 normal) {
-    ShadowLookup s = shadow_lookup(i, p, normal);
+// Light i's visibility at p (spot, directional): its view `view`, taps at -r..r, bilinear when `linear`.
+float shadow_2d(sampler2DShadow map, int i, int view, int r, bool linear, vec3 p, vec3 normal) {
+    ShadowLookup s = shadow_lookup(i, view, false, p, normal);
     if (s.q.w == 0.0) return 1.0;
-    int r = uShadowRadius[i];
     float sum = 0.0;
     for (int dy = -r; dy <= r; ++dy)
         for (int dx = -r; dx <= r; ++dx)
-            sum += texture(map, vec3(tap_st(s.q.xy, uShadowFrustum[s.view].w, dx, dy, uShadowLinear[i]), s.q.z));
+            sum += texture(map, vec3(tap_st(s.q.xy, uShadowFrustum[view].w, dx, dy, linear), s.q.z));
     return sum / float((2 * r + 1) * (2 * r + 1));
 }
 
-float shadow_cube(samplerCubeShadow map, int i, vec3 p, vec3 normal) {
-    ShadowLookup s = shadow_lookup(i, p, normal);
+// Light i's visibility at p (point): six views from `first_view`, taps at -r..r, bilinear when `linear`.
+float shadow_cube(samplerCubeShadow map, int i, int first_view, int r, bool linear, vec3 p, vec3 normal) {
+    ShadowLookup s = shadow_lookup(i, first_view, true, p, normal);
     if (s.q.w == 0.0) return 1.0;
-    int r = uShadowRadius[i];
+    mat4 inverse = uShadowInverse[s.view];  // read once: the face index varies per fragment
     float sum = 0.0;
     for (int dy = -r; dy <= r; ++dy)
         for (int dx = -r; dx <= r; ++dx) {
-            vec2 st = tap_st(s.q.xy, uShadowFrustum[s.view].w, dx, dy, uShadowLinear[i]);
-            vec4 world = uShadowInverse[s.view] * vec4(2.0 * st - 1.0, 0.0, 1.0);
+            vec2 st = tap_st(s.q.xy, uShadowFrustum[first_view].w, dx, dy, linear);
+            vec4 world = inverse * vec4(2.0 * st - 1.0, 0.0, 1.0);
             sum += texture(map, vec4(world.xyz / world.w - uLightPosition[i], s.q.z));
         }
     return sum / float((2 * r + 1) * (2 * r + 1));

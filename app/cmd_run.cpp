@@ -72,6 +72,7 @@ int run(const RunOptions& o) {
     const Verdict verdict = evaluate_thresholds(thresholds, report["metrics"]);
     report["check"] = to_json(verdict);
     print_summary(c, report["metrics"]["all"], write_run_outputs(dir, c, report));
+    if (gl) print_gl_summary(report);
     print_verdict(verdict);
     return verdict.exit_code;
 }

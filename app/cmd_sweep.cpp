@@ -37,11 +37,11 @@ SweepSpec spec_of(const SweepOptions& o) {
     return spec;
 }
 
-// "[sweep] point 3/6 (nearest, affine): raster 12.3 ms; about 8 s left" on stderr.
-void print_progress(int done, int total, const SweepRow& row, double elapsed_s) {
+// "[sweep] point 3/6 (nearest, affine): raster 12.3 ms; about 8 s left" on stderr (gl's time named gl).
+void print_progress(const std::string& renderer, int done, int total, const SweepRow& row, double elapsed_s) {
     double left_s = elapsed_s / done * (total - done);
-    std::fprintf(stderr, "%s", fmt::format("[sweep] point {}/{} ({}): raster {:.3g} ms, truth {:.3g} ms; about {:.0f} s left\n",
-                                           done, total, fmt::join(row.values, ", "), row.raster.total.median,
+    std::fprintf(stderr, "%s", fmt::format("[sweep] point {}/{} ({}): {} {:.3g} ms, truth {:.3g} ms; about {:.0f} s left\n",
+                                           done, total, fmt::join(row.values, ", "), renderer, row.raster.total.median,
                                            row.truth.total.median, left_s).c_str());
 }
 
@@ -52,7 +52,9 @@ std::string default_dir(const SweepSpec& spec) {
 int run(const SweepOptions& o) {
     ThreadLimit limit(o.scene.threads);
     SweepSpec spec = spec_of(o);
-    SweepTable table = run_sweep(spec, print_progress);
+    SweepTable table = run_sweep(spec, [&](int done, int total, const SweepRow& row, double elapsed_s) {
+        print_progress(spec.renderer, done, total, row, elapsed_s);
+    });
     std::string dir = o.out_dir.empty() ? default_dir(spec) : o.out_dir;
     nlohmann::json extra = sweep_extra_json(table, limit.threads());
     extra["renderer"] = spec.renderer;
@@ -79,7 +81,7 @@ void add_sweep_command(CLI::App& app, int& exit_code) {
         ->capture_default_str();
     cmd->add_option("--shard", o->shard, "I/N: run only the points p with p % N == I (0 <= I < N)")->capture_default_str();
     cmd->add_option("-o,--out", o->out_dir, "Output folder (default: out/sweep-<scene>)")->check(non_empty_path());
-    cmd->add_option("--renderer", o->renderer, "The approximation swept against the truth (its times and errors fill the raster columns)")
+    cmd->add_option("--renderer", o->renderer, "The approximation swept against the truth (its time columns are named after it: raster.*, gl.*)")
         ->check(CLI::IsMember({"raster", "gl"}))
         ->capture_default_str();
     add_scene_options(*cmd, o->scene);

@@ -8,6 +8,8 @@
 #include "raster/raster.h"
 #include "raytrace/raytrace.h"
 
+#include <fmt/format.h>
+
 #include <filesystem>
 #include <functional>
 
@@ -68,6 +70,17 @@ void add_gl_run(const Scene& scene, const Comparison& c, const std::string& devi
     report["metrics"]["gl"] = comparison_metrics_json(g);
     report["parity"]["gl_vs_raster"] = parity_json(scene, c, gl);
     write_gl_images(dir, g);
+}
+
+void print_gl_summary(const nlohmann::json& report) {
+    const nlohmann::json& gl = report["renderers"]["gl"];
+    std::string passes;
+    for (const auto& [name, ms] : gl["time_ms"]["passes"].items()) passes += fmt::format(", {} {:.2f}", name, ms.get<double>());
+    fmt::print("gl: {:.2f} ms median total{} (ms) on {}\n", gl["time_ms"]["total"].get<double>(), passes,
+               gl["context"]["GL_RENDERER"].get<std::string>());
+    auto rmse = [](const nlohmann::json& m) { return m["all"].contains("rmse") ? m["all"]["rmse"].dump() : "-"; };
+    fmt::print("error (truth vs gl, RGB): rmse {}   gl vs raster: rmse {}\n", rmse(report["metrics"]["gl"]),
+               rmse(report["parity"]["gl_vs_raster"]));
 }
 
 RenderResult render_approximation(const std::string& renderer, const Scene& scene, const EffectPlan& plan,

@@ -23,6 +23,10 @@ bool wants_gl(const std::vector<std::string>& renderers);
 void add_gl_run(const Scene& scene, const Comparison& c, const std::string& device, int repeat,
                 const std::string& dir, nlohmann::json& report);
 
+// Prints gl's line of the run's summary from what add_gl_run put into `report`: its median total and pass
+// times (ms) with the driver, its RMSE against the truth and against the raster.
+void print_gl_summary(const nlohmann::json& report);
+
 // `check --renderer` and `sweep --renderer`: the approximation compared with the truth, "raster" or "gl".
 // Throws InputError (key "--renderer") for another name.
 RenderResult render_approximation(const std::string& renderer, const Scene& scene, const EffectPlan& plan,

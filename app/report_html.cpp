@@ -3,7 +3,10 @@
 #include <OpenImageIO/strutil.h>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <map>
+#include <utility>
+#include <vector>
 
 namespace rt {
 
@@ -240,6 +243,88 @@ std::string effects_section(const nlohmann::json& effects) {
     return out;
 }
 
+// m[key], or null (shown as "-" by value_or_dash) when absent.
+nlohmann::json field(const nlohmann::json& m, const char* key) { return m.contains(key) ? m[key] : nlohmann::json(); }
+std::string value_or_dash(const nlohmann::json& m, const char* key) { return m.contains(key) ? number(m[key]) : "-"; }
+
+// Masks of parity.gl_vs_raster, largest RMSE first, as rows; the whole image first.
+std::string parity_rows(const nlohmann::json& parity) {
+    auto row = [](const std::string& name, const nlohmann::json& m) {
+        return fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+                           html_escape(name), value_or_dash(m, "pixels"), value_or_dash(m, "rmse"),
+                           value_or_dash(m, "max"), value_or_dash(m, "percent_over"), value_or_dash(m, "ssim"));
+    };
+    std::vector<std::pair<double, std::string>> order;
+    if (parity.contains("masks"))
+        for (const auto& [name, m] : parity["masks"].items())
+            order.push_back({field(m, "rmse").is_number() ? m["rmse"].get<double>() : 0.0, name});
+    std::sort(order.rbegin(), order.rend());
+    std::string rows = row("all", parity["all"]);
+    for (const auto& [rmse, name] : order) rows += row("mask " + name, parity["masks"][name]);
+    return rows;
+}
+
+// The mask where gl and raster parted most (largest RMSE), or "" when the report has no masks.
+std::string largest_parity_mask(const nlohmann::json& parity) {
+    std::string best;
+    double most = -1.0;
+    if (parity.contains("masks"))
+        for (const auto& [name, m] : parity["masks"].items())
+            if (field(m, "rmse").is_number() && m["rmse"].get<double>() > most) most = m["rmse"].get<double>(), best = name;
+    return best;
+}
+
+std::string parity_sentence(const nlohmann::json& parity) {
+    std::string out = fmt::format(
+        "<p>The gl renderer runs the same techniques as GLSL on a real OpenGL driver. A GPU's filtering and "
+        "rasterization rules may differ from ours: its fill rule and clipping, the derivatives and level-of-detail "
+        "approximation it picks mip levels with (llvmpipe approximates the LOD per 2x2 quad), its fixed-point texel "
+        "addressing and its depth comparison. On this scene gl and our raster differ by RMSE {} over all pixels "
+        "(largest difference {}, {}% of pixels over the threshold)",
+        value_or_dash(parity["all"], "rmse"), value_or_dash(parity["all"], "max"),
+        value_or_dash(parity["all"], "percent_over"));
+    std::string mask = largest_parity_mask(parity);
+    if (!mask.empty())
+        out += fmt::format("; most in the <code>{}</code> mask (RMSE {})", html_escape(mask),
+                           value_or_dash(parity["masks"][mask], "rmse"));
+    return out + ". The table lists every mask, reference: our raster.</p>\n";
+}
+
+std::string glsl_listings(const std::vector<TechniqueGlsl>& glsl) {
+    std::string out;
+    for (const TechniqueGlsl& t : glsl)
+        out += fmt::format("<details class=\"glsl\" data-effect=\"{0}\"><summary>{0}: <code>{1}</code></summary><pre>{2}</pre>"
+                           "</details>\n",
+                           html_escape(t.effect), html_escape(t.file), html_escape(t.source));
+    return out.empty() ? "<p>The plan calls for none of chapter 15's techniques: only chapter 14's shading ran.</p>\n" : out;
+}
+
+std::string context_text(const nlohmann::json& gl) {
+    if (!gl.contains("context")) return "";
+    const nlohmann::json& c = gl["context"];
+    return fmt::format(" on {} ({}, EGL {})", html_escape(c.value("GL_RENDERER", "")), html_escape(c.value("GL_VERSION", "")),
+                       html_escape(c.value("device", "")));
+}
+
+// The gl renderer's section: image, error map, GLSL of the plan's techniques, parity with our raster.
+std::string gl_section(const nlohmann::json& report, const ReportImages& images, const std::vector<TechniqueGlsl>& glsl) {
+    std::string out = "<section id=\"gl-section\">\n<h2>The gl renderer" + context_text(report["renderers"]["gl"]) + "</h2>\n";
+    out += figure("gl (OpenGL approximation)", images.gl_png, "gl");
+    out += figure("error |truth - gl| (same scale)", images.gl_error_png, "gl-error");
+    out += "<h3>Metrics against the truth</h3>\n" + mask_table(report["metrics"]["gl"]);
+    const nlohmann::json& parity = report["parity"]["gl_vs_raster"];
+    out += "<h3>Where gl and our raster differ</h3>\n" + parity_sentence(parity);
+    out += "<table id=\"gl-parity\"><tr><th>pixels of</th><th>pixels</th><th>rmse</th><th>max</th><th>percent_over</th>"
+           "<th>ssim</th></tr>\n" + parity_rows(parity) + "</table>\n";
+    out += "<h3>GLSL of each technique in the plan</h3>\n" + glsl_listings(glsl);
+    return out + "</section>\n";
+}
+
+bool has_gl(const nlohmann::json& report) {
+    return report.contains("metrics") && report["metrics"].contains("gl") && report.contains("renderers") &&
+           report["renderers"].contains("gl");
+}
+
 const char* style() {
     return R"(body{font-family:sans-serif;margin:1.5em;max-width:1400px;color:#222}
 figure{display:inline-block;margin:0 1em 1em 0;vertical-align:top}
@@ -269,7 +354,9 @@ std::string html_escape(const std::string& text) {
     return out;
 }
 
-std::string report_html(const nlohmann::json& report, const ReportImages& images) {
+std::string report_html(const nlohmann::json& report, const ReportImages& images,
+                        const std::vector<TechniqueGlsl>& glsl) {
+    const bool gl = has_gl(report);
     const std::string scene = html_escape(report["scene"].get<std::string>());
     const nlohmann::json& heat = report["heatmap"];
     std::string html = fmt::format("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
@@ -290,15 +377,16 @@ std::string report_html(const nlohmann::json& report, const ReportImages& images
     html += "<h2>Effects in the plan</h2>\n" + effects_section(report["effects"]);
     html += "<h2>Metrics (all pixels, R, G, B)</h2>\n" + metrics_table(report["metrics"]["all"]);
     html += "<h2>Metrics per effect mask</h2>\n" + mask_table(report["metrics"]);
+    if (gl) html += gl_section(report, images, glsl);
     if (report.contains("check")) html += "<h2>Thresholds</h2>\n<pre>" + html_escape(report["check"].dump(2)) + "</pre>\n";
     html += "<h2>Timings (ms)</h2>\n" + timing_caption(report["renderers"]) +
             "<table><tr><th>renderer</th><th>pass</th><th>median</th><th>q1 .. q3</th><th>min .. max</th><th>cold</th>"
             "<th>runs</th><th>note</th></tr>\n" +
             timing_rows("raster", report["renderers"]["raster"]) + timing_rows("truth", report["renderers"]["truth"]) +
-            "</table>\n";
+            (gl ? timing_rows("gl", report["renderers"]["gl"]) : "") + "</table>\n";
     html += "<h2>Counters</h2>\n<table><tr><th>renderer</th><th>counter</th><th>value</th></tr>\n" +
             counter_rows("raster", report["renderers"]["raster"]) + counter_rows("truth", report["renderers"]["truth"]) +
-            "</table>\n";
+            (gl ? counter_rows("gl", report["renderers"]["gl"]) : "") + "</table>\n";
     html += "<h2>Reproducibility</h2>\n<pre>" + html_escape(report["reproducibility"].dump(2)) + "</pre>\n";
     html += "<details><summary>Resolved parameters</summary><pre>" + html_escape(report["parameters"].dump(2)) +
             "</pre></details>\n" + flip_script() + "</body></html>\n";

@@ -1,10 +1,13 @@
-// report.html: raster, truth and error map side by side with the metrics and timings. Self-contained: the
-// images are embedded as data URIs, every string that comes from a scene is HTML-escaped.
+// report.html: raster, truth and error map side by side with the metrics and timings, and, when the run had
+// the gl renderer (report.json's metrics.gl), its image, error map, each planned technique's GLSL and where
+// it parted from our raster (parity.gl_vs_raster). Self-contained: the images are embedded as data URIs, every
+// string that comes from a scene or a shader is HTML-escaped.
 #pragma once
 
 #include <nlohmann/json.hpp>
 
 #include <string>
+#include <vector>
 
 namespace rt {
 
@@ -16,11 +19,22 @@ struct ReportImages {
     std::string legend_png;
     std::string ssim_png;  // "" when SSIM was not computed
     std::string flip_png;  // "" when FLIP was not computed
+    std::string gl_png;        // "" when gl did not run
+    std::string gl_error_png;  // |truth - gl| on the run's heat-map scale
+};
+
+// One technique's GLSL as the gl renderer compiled it in (gl/shader_source.h technique_shaders).
+struct TechniqueGlsl {
+    std::string effect;  // EffectPlan name
+    std::string file;    // e.g. shadow_15_5_2.glsl
+    std::string source;
 };
 
 std::string html_escape(const std::string& text);
 
 // `report` is the object report_json() returns.
-std::string report_html(const nlohmann::json& report, const ReportImages& images);
+// `glsl`: the techniques of the plan that gl ran (shown only when the report has metrics.gl).
+std::string report_html(const nlohmann::json& report, const ReportImages& images,
+                        const std::vector<TechniqueGlsl>& glsl = {});
 
 } // namespace rt

@@ -5,6 +5,7 @@
 #include "compare/heatmap.h"
 #include "core/error.h"
 #include "core/image_io.h"
+#include "gl/shader_source.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -64,6 +65,18 @@ void remove_stale_outputs(const fs::path& dir, const std::vector<std::string>& w
     }
 }
 
+bool ran_gl(const nlohmann::json& report) { return report.contains("metrics") && report["metrics"].contains("gl"); }
+
+// The GLSL file of each technique in the run's plan (report.json's effects), in the chapter's order.
+std::vector<TechniqueGlsl> planned_glsl(const nlohmann::json& report) {
+    std::vector<TechniqueGlsl> out;
+    const nlohmann::json& effects = report["effects"];
+    for (const gl::TechniqueShader& t : gl::technique_shaders())
+        if (std::find(effects.begin(), effects.end(), t.effect) != effects.end())
+            out.push_back({t.effect, t.file, gl::shader_file(t.file)});
+    return out;
+}
+
 } // namespace
 
 std::string write_run_outputs(const std::string& dir_name, const Comparison& c, const nlohmann::json& report_in) {
@@ -80,11 +93,17 @@ std::string write_run_outputs(const std::string& dir_name, const Comparison& c, 
     write_file_atomic((dir / "report.json").string(), report.dump(2) + "\n");
     ReportImages images{png(dir, "raster.png", c.raster.image), png(dir, "truth.png", c.truth.image),
                         png(dir, "error.png", c.heatmap), png(dir, "error_legend.png", heatmap_legend(256, 16, c.heatmap_map)),
-                        "", ""};
+                        "", "", "", ""};
     if (c.ssim_image.width > 0) images.ssim_png = png(dir, "ssim.png", c.ssim_image);
     if (c.flip_image.width > 0) images.flip_png = png(dir, "flip.png", c.flip_image);
+    std::vector<TechniqueGlsl> glsl;
+    if (ran_gl(report)) {  // gl.png and gl_error.png were written by add_gl_run (app/gl_run.h)
+        images.gl_png = read_file((dir / "gl.png").string(), "gl.png");
+        images.gl_error_png = read_file((dir / "gl_error.png").string(), "gl_error.png");
+        glsl = planned_glsl(report);
+    }
     const fs::path html = dir / "report.html";
-    write_file_atomic(html.string(), report_html(report, images));
+    write_file_atomic(html.string(), report_html(report, images, glsl));
     return html.string();
 }
 

@@ -81,8 +81,8 @@ std::vector<PlotMarkLine> truth_lines(const SweepTable& t) {
 
 Plot time_plot(const SweepTable& t, const std::string& column) {
     Plot p;
-    p.title = column + " against raster time";
-    p.x_label = "raster time, ms (median, whiskers q1 .. q3; log scale); dashed: truth render time (median)";
+    p.title = column + " against " + t.spec.renderer + " time";
+    p.x_label = t.spec.renderer + " time, ms (median, whiskers q1 .. q3; log scale); dashed: truth render time (median)";
     p.y_label = column;
     p.log_x = true;
     p.series = series_by_first_key(t, column);

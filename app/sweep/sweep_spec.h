@@ -28,7 +28,7 @@ struct SweepSpec {
     std::vector<VaryKey> vary;          // in command-line order; the first varies slowest
     int repeat = default_repeat;        // timed renders of each renderer after one warm-up (core/timing.h)
     Shard shard;
-    std::string renderer = "raster";    // the approximation swept: raster or gl (its figures fill the raster columns)
+    std::string renderer = "raster";    // the approximation swept: raster or gl (SweepRow::raster holds its times; its columns are named after it)
 };
 
 // One point of the product: its index in the full (unsharded) product and one value per varied key.

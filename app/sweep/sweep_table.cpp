@@ -38,9 +38,9 @@ json metric_leaves(const json& metrics) {
     return m;
 }
 
-// Column groups, in the order they appear: identity, raster times, truth times, metrics.
-int group_of(const std::string& column) {
-    if (column.rfind("raster.", 0) == 0) return 1;
+// Column groups, in the order they appear: identity, the approximation's times (`renderer`), truth times, metrics.
+int group_of(const std::string& column, const std::string& renderer) {
+    if (column.rfind(renderer + ".", 0) == 0) return 1;
     if (column.rfind("truth.", 0) == 0) return 2;
     return 3;
 }
@@ -70,7 +70,7 @@ json row_json(const SweepSpec& spec, const SweepRow& r) {
     json values = json::object();
     for (std::size_t k = 0; k < spec.vary.size(); ++k) values[spec.vary[k].key] = r.values[k];
     return {{"point", r.point}, {"values", values}, {"truth_config", r.truth_config},
-            {"raster", sweep_timing_json(r.raster)}, {"truth", sweep_timing_json(r.truth)}, {"metrics", r.metrics}};
+            {spec.renderer, sweep_timing_json(r.raster)}, {"truth", sweep_timing_json(r.truth)}, {"metrics", r.metrics}};
 }
 
 SweepRow row_from(const SweepSpec& spec, const json& j) {
@@ -78,7 +78,7 @@ SweepRow row_from(const SweepSpec& spec, const json& j) {
     r.point = j.at("point").get<int>();
     for (const VaryKey& v : spec.vary) r.values.push_back(j.at("values").at(v.key).get<std::string>());
     r.truth_config = j.at("truth_config").get<int>();
-    r.raster = timing_from(j.at("raster"));
+    r.raster = timing_from(j.at(spec.renderer));
     r.truth = timing_from(j.at("truth"));
     r.metrics = j.at("metrics");
     return r;
@@ -87,7 +87,7 @@ SweepRow row_from(const SweepSpec& spec, const json& j) {
 json spec_json(const SweepSpec& s) {
     json vary = json::array();
     for (const VaryKey& v : s.vary) vary.push_back({{"key", v.key}, {"values", v.values}});
-    return {{"scene", s.scene}, {"sets", s.sets}, {"vary", vary}, {"repeat", s.repeat},
+    return {{"scene", s.scene}, {"sets", s.sets}, {"vary", vary}, {"repeat", s.repeat}, {"renderer", s.renderer},
             {"shard", {{"index", s.shard.index}, {"count", s.shard.count}}}};
 }
 
@@ -97,6 +97,7 @@ SweepSpec spec_from(const json& j) {
     s.sets = j.at("sets").get<std::vector<std::string>>();
     for (const json& v : j.at("vary")) s.vary.push_back({v.at("key").get<std::string>(), v.at("values").get<std::vector<std::string>>()});
     s.repeat = j.at("repeat").get<int>();
+    s.renderer = j.value("renderer", "raster");
     s.shard = {j.at("shard").at("index").get<int>(), j.at("shard").at("count").get<int>()};
     return s;
 }
@@ -113,7 +114,7 @@ Cells row_cells(const SweepSpec& spec, const SweepRow& row) {
     Cells out{{"point", row.point}};
     for (std::size_t k = 0; k < spec.vary.size(); ++k) out.emplace_back(spec.vary[k].key, row.values[k]);
     out.emplace_back("truth_config", row.truth_config);
-    add_timing("raster", row.raster, out);
+    add_timing(spec.renderer, row.raster, out);
     add_timing("truth", row.truth, out);
     for (auto& cell : flatten_json(metric_leaves(row.metrics))) out.push_back(std::move(cell));
     return out;
@@ -127,7 +128,7 @@ std::vector<std::string> csv_columns(const SweepTable& table) {
     std::vector<std::set<std::string>> groups(4);
     for (const SweepRow& r : table.rows)
         for (const auto& [name, value] : row_cells(table.spec, r))
-            if (!seen.count(name)) groups[std::size_t(group_of(name))].insert(name);
+            if (!seen.count(name)) groups[std::size_t(group_of(name, table.spec.renderer))].insert(name);
     for (const auto& g : groups) fixed.insert(fixed.end(), g.begin(), g.end());
     return fixed;
 }

@@ -18,7 +18,8 @@ std::vector<std::pair<std::string, nlohmann::json>> flatten_json(const nlohmann:
 
 // One row's cells by column name: "point", each varied key, "truth_config", "raster.total_ms",
 // "raster.<pass>_ms", "truth.total_ms", "truth.<pass>_ms" (medians), each time also with its quartiles
-// ("raster.total_q1_ms", "raster.total_q3_ms", ...), then "all.<metric>" and "masks.<mask>.<metric>".
+// ("raster.total_q1_ms", "raster.total_q3_ms", ...), then "all.<metric>" and "masks.<mask>.<metric>". The
+// approximation's columns are named after spec.renderer: "gl.total_ms", "gl.main_ms", ... for `--renderer gl`.
 std::vector<std::pair<std::string, nlohmann::json>> row_cells(const SweepSpec& spec, const SweepRow& row);
 
 // The union of every row's columns: point, varied keys, truth_config, times (raster then truth), metrics.

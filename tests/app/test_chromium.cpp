@@ -1,5 +1,6 @@
 // report.html in a real browser: headless Chromium loads it, takes a screenshot, and the page's own script
 // reports that every image decoded and no script error happened (it sets the title and a status element).
+// The gl renderer's section (its image, error map, GLSL and parity with the raster) is there only when gl ran.
 #include "tests/app/run_command.h"
 
 #include <catch2/catch.hpp>
@@ -21,6 +22,21 @@ std::string chromium_command(const fs::path& profile, const std::string& mode, c
            " --disable-component-update --disable-sync --user-data-dir=" + profile.string() +
            " --window-size=1400,1000 --virtual-time-budget=5000 " + mode + " file://" + html.string();
 }
+
+// The DOM of `html` after Chromium ran its scripts.
+std::string dump_dom(const fs::path& dir, const fs::path& html) {
+    const std::string dom = (dir / "dom.html").string();
+    std::system((chromium_command(dir / "profile-dom", "--dump-dom", html) + " >" + dom + " 2>/dev/null").c_str());
+    return slurp(dom);
+}
+
+// N of the page's "images-ok N" status, or -1.
+int images_ok(const std::string& dom) {
+    std::size_t at = dom.find("images-ok ");
+    return at == std::string::npos ? -1 : std::atoi(dom.c_str() + at + 10);
+}
+
+const std::string small = " --set camera.width=64 --set camera.height=48 --repeat 1";
 
 } // namespace
 
@@ -44,4 +60,44 @@ TEST_CASE("report.html renders its images without script errors in headless Chro
     CHECK(text.find("<title>rastertruth: report ok</title>") != std::string::npos);
     CHECK(text.find("images-ok") != std::string::npos);
     CHECK(text.find("<title>rastertruth: script error") == std::string::npos);
+    CHECK(text.find("id=\"gl-section\"") == std::string::npos);  // gl did not run
+    CHECK(text.find("class=\"glsl\"") == std::string::npos);
+}
+
+TEST_CASE("report.html shows the gl image, error map, GLSL and parity only when gl ran", "[app][chromium][gl]") {
+    if (!fs::exists(chromium)) {
+        WARN("skipped: " << chromium << " is absent (install Debian's chromium; scripts/setup.sh does)");
+        return;
+    }
+    const fs::path dir = temp_dir("chromium-gl");
+    auto plain = run_rastertruth("run fig15_11_shadow_mapping -o " + (dir / "plain").string() + small, dir);
+    REQUIRE(plain.exit_code == 0);
+    auto run = run_rastertruth("run fig15_11_shadow_mapping --renderers raster,gl -o " + (dir / "gl").string() + small, dir);
+    if (run.exit_code == 4) {
+        WARN("skipped: no EGL display for the gl renderer: " << run.err);
+        return;
+    }
+    REQUIRE(run.exit_code == 0);
+    const std::string without = dump_dom(dir / "plain", dir / "plain" / "report.html");
+    const std::string with = dump_dom(dir / "gl", dir / "gl" / "report.html");
+    INFO(with.substr(0, 400));
+    CHECK(with.find("<title>rastertruth: report ok</title>") != std::string::npos);
+    CHECK(without.find("id=\"gl-section\"") == std::string::npos);
+    CHECK(with.find("id=\"gl-section\"") != std::string::npos);
+    // the gl image and its error map, decoded, besides the images both pages have
+    CHECK(images_ok(with) == images_ok(without) + 2);
+    CHECK(with.find("id=\"gl-error\"") != std::string::npos);
+    // GLSL of the plan's one technique (shadow), escaped, and of no other
+    CHECK(with.find("data-effect=\"shadow\"") != std::string::npos);
+    CHECK(with.find("sampler2DShadow") != std::string::npos);
+    CHECK(with.find("data-effect=\"reflection\"") == std::string::npos);
+    CHECK(with.find("data-effect=\"texture\"") == std::string::npos);
+    const std::string file = slurp(dir / "gl" / "report.html");  // as written, before the browser parses it
+    CHECK(file.find("light&#39;s image") != std::string::npos);       // the shader's text escaped
+    CHECK(file.find("dy &lt;= r") != std::string::npos);
+    CHECK(file.find("dy <= r") == std::string::npos);
+    // the sentence on the driver's rules with this run's parity numbers
+    CHECK(with.find("filtering and rasterization rules may differ") != std::string::npos);
+    CHECK(with.find("id=\"gl-parity\"") != std::string::npos);
+    CHECK(with.find("mask shadow_boundary") != std::string::npos);
 }

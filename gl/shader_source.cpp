@@ -3,6 +3,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <stdexcept>
 
@@ -95,10 +99,14 @@ std::string projector_inputs(const Scene& scene, const EffectPlan& plan) {
 
 } // namespace
 
-const std::string& shader_file(const std::string& name) {
+std::string shader_file(const std::string& name) {
     auto it = files().find(name);
     if (it == files().end()) throw std::logic_error("no embedded shader " + name);
-    return it->second;
+    const char* dir = std::getenv("RASTERTRUTH_GL_SHADERS");
+    if (!dir || !*dir) return it->second;
+    std::ifstream in(std::filesystem::path(dir) / name, std::ios::binary);
+    if (!in) return it->second;
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
 const std::vector<TechniqueShader>& technique_shaders() {

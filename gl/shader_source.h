@@ -13,8 +13,11 @@
 
 namespace rt::gl {
 
-// The text of one embedded shader file, e.g. "shadow_15_5_2.glsl"; throws std::logic_error for an unknown name.
-const std::string& shader_file(const std::string& name);
+// The text of one shader file, e.g. "shadow_15_5_2.glsl": the embedded copy, or, when the environment
+// variable RASTERTRUTH_GL_SHADERS names a folder holding a file of that name, that file (to try a shader
+// without rebuilding; a shader that does not compile is then reported like a bug of ours, exit 5 with the
+// driver's info log). Throws std::logic_error for a name that is not embedded.
+std::string shader_file(const std::string& name);
 
 // The technique files and what they implement, in the chapter's order: {effect name, file name}.
 struct TechniqueShader {

@@ -1,5 +1,7 @@
 // The command with the gl renderer: the same bits from llvmpipe with 1 and 2 threads; sizes beyond the GL's
-// limits exit 4 naming the key; without an EGL vendor, gl exits 4 with the EGL error and raster still works.
+// limits exit 4 naming the key; without an EGL vendor, or with a GL below 3.3, gl exits 4 with the EGL error and
+// raster still works; a shader that does not compile exits 5 with the driver's info log; sweep --renderer gl
+// names its time columns after gl.
 #include "gl_scenes.h"
 #include "run_command.h"
 
@@ -7,6 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cstdlib>
 #include <fstream>
 
 #include <cstring>
@@ -23,12 +27,14 @@ const std::string small = " --set camera.width=100 --set camera.height=75";
 
 TEST_CASE("gl renders the same bits with LP_NUM_THREADS=1 and 2", "[gl]") {
     if (!test::have_gl()) return;
-    auto dir = test::temp_dir("gl-threads");
+    // point-light shadows (cube, pcf); a reflection map with a trilinear ground
+    std::string name = GENERATE("fig15_11_shadow_mapping", "fig15_7_reflection_mapping");
+    CAPTURE(name);
+    auto dir = test::temp_dir("gl-threads-" + name);
     for (const char* n : {"1", "2"}) {
         (void)setenv("LP_NUM_THREADS", n, 1);
         std::string out = (dir / (std::string("t") + n + ".exr")).string();
-        auto r = test::run_rastertruth(std::string("render ") + scene_file("fig15_11_shadow_mapping") +
-                                           " --renderer gl -o " + out + small,
+        auto r = test::run_rastertruth(std::string("render ") + scene_file(name) + " --renderer gl -o " + out + small,
                                        dir);
         REQUIRE(r.exit_code == 0);
     }
@@ -85,4 +91,58 @@ TEST_CASE("without an EGL vendor, gl exits 4 with the EGL error and raster still
     CHECK(test::slurp(dir / "err.txt").find("EGL") != std::string::npos);
     int raster = std::system((env + RT_BINARY + " " + args + " --renderer raster >/dev/null").c_str());
     CHECK(WEXITSTATUS(raster) == 0);
+}
+
+TEST_CASE("with a GL below 3.3, gl exits 4 with the GL error and raster still renders", "[gl]") {
+    if (!test::have_gl()) return;
+    auto dir = test::temp_dir("gl-old");
+    std::string env = "MESA_GL_VERSION_OVERRIDE=3.2 ";  // Mesa then offers no 3.3 core context
+    std::string args = "render " + scene_file("fig15_1_basic_texturing") + small + " -o " + (dir / "x.exr").string();
+    int gl = std::system((env + RT_BINARY + " " + args + " --renderer gl 2>" + (dir / "err.txt").string()).c_str());
+    if (WEXITSTATUS(gl) == 0) {
+        WARN("skipped: the driver ignores MESA_GL_VERSION_OVERRIDE (not Mesa)");
+        return;
+    }
+    std::string err = test::slurp(dir / "err.txt");
+    CAPTURE(err);
+    CHECK(WEXITSTATUS(gl) == 4);
+    CHECK(err.find("3.3") != std::string::npos);
+    CHECK(err.find("EGL error") != std::string::npos);
+    CHECK_FALSE(std::filesystem::exists(dir / "x.exr"));
+    int raster = std::system((env + RT_BINARY + " " + args + " --renderer raster >/dev/null").c_str());
+    CHECK(WEXITSTATUS(raster) == 0);
+}
+
+TEST_CASE("a shader that does not compile exits 5 with the driver's info log", "[gl]") {
+    if (!test::have_gl()) return;
+    auto dir = test::temp_dir("gl-bad-shader");
+    std::filesystem::create_directories(dir / "shaders");
+    std::ofstream(dir / "shaders" / "texture_15_1.glsl") << "vec3 diffuse_albedo(vec2 uv) { return undeclared_name; }\n";
+    std::string env = "RASTERTRUTH_GL_SHADERS=" + (dir / "shaders").string() + " ";
+    std::string args = "render " + scene_file("fig15_1_basic_texturing") + small + " -o " + (dir / "x.exr").string();
+    int gl = std::system((env + RT_BINARY + " " + args + " --renderer gl 2>" + (dir / "err.txt").string()).c_str());
+    std::string err = test::slurp(dir / "err.txt");
+    CAPTURE(err);
+    CHECK(WEXITSTATUS(gl) == 5);
+    CHECK(err.find("does not compile") != std::string::npos);
+    CHECK(err.find("undeclared_name") != std::string::npos);  // the info log names it
+    CHECK_FALSE(std::filesystem::exists(dir / "x.exr"));
+}
+
+TEST_CASE("sweep --renderer gl names its time columns after gl", "[gl]") {
+    if (!test::have_gl()) return;
+    auto dir = test::temp_dir("gl-sweep");
+    auto r = test::run_rastertruth("sweep " + scene_file("fig15_1_basic_texturing") +
+                                       " --renderer gl --set camera.width=48 --set camera.height=36 --repeat 1"
+                                       " --vary materials.0.filter=nearest,bilinear -o " + (dir / "s").string(),
+                                   dir);
+    REQUIRE(r.exit_code == 0);
+    std::string csv = test::slurp(dir / "s" / "sweep.csv");
+    std::string header = csv.substr(0, csv.find('\n'));
+    CAPTURE(header);
+    CHECK(header.find("gl.total_ms") != std::string::npos);
+    CHECK(header.find("gl.main_ms") != std::string::npos);
+    CHECK(header.find("raster.total_ms") == std::string::npos);
+    CHECK(header.find("truth.total_ms") != std::string::npos);
+    CHECK(std::count(csv.begin(), csv.end(), '\n') == 3);  // header and two points
 }

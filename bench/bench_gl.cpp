@@ -38,7 +38,7 @@ int bench_gl_passes(const std::string& scene_path, int size, int runs, const std
         fmt::print("render_gl on {} ({}), {}x{}, median of {} runs after a warm-up\n", info.renderer, info.version,
                    scene->camera.width, scene->camera.height, runs);
         render_gl(*scene, plan);  // warm-up: compilation, llvmpipe's shader variants
-        std::map<std::string, std::vector<double>> wall, gpu;
+        std::map<std::string, std::vector<double>> wall, gpu, cpu;
         std::vector<double> total;
         for (int i = 0; i < runs; ++i) {
             RenderResult r = render_gl(*scene, plan);
@@ -47,13 +47,17 @@ int bench_gl_passes(const std::string& scene_path, int size, int runs, const std
                 wall[p.name].push_back(p.ms);
                 auto g = r.counters.find("gl.gpu_us." + p.name);
                 if (g != r.counters.end()) gpu[p.name].push_back(double(g->second) / 1000.0);
+                auto c = r.counters.find("gl.cpu_us." + p.name);
+                if (c != r.counters.end()) cpu[p.name].push_back(double(c->second) / 1000.0);
             }
         }
-        std::string passes, queries;
+        std::string passes, queries, cpu_ms;
+        for (const auto& [name, ms] : cpu) cpu_ms += fmt::format("  {} {:.2f}", name, median_of(ms));
         for (const auto& [name, ms] : wall) passes += fmt::format("  {} {:.2f}", name, median_of(ms));
         for (const auto& [name, ms] : gpu) queries += fmt::format("  {} {:.2f}", name, median_of(ms));
         fmt::print("  render_gl        {:>8.1f} ms   (passes:{})\n", median_of(total), passes);
         fmt::print("  GL_TIME_ELAPSED  (passes:{})\n", queries.empty() ? " none reported" : queries);
+        fmt::print("  process CPU ms   (passes:{})\n", cpu_ms);
     } catch (const InputError& e) {
         fmt::print("render_gl: {}\n", e.what());
         return 4;

@@ -18,8 +18,6 @@ std::string at(const char* name, std::size_t i) { return fmt::format("{}[{}]", n
 void set_lights(GLuint p, const Scene& scene) {
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
         const Light& l = scene.lights[i];
-        int type = l.type == LightType::point ? 0 : l.type == LightType::spot ? 1 : 2;
-        set(p, at("uLightType", i).c_str(), type);
         set(p, at("uLightPosition", i).c_str(), l.position);
         set(p, at("uLightDirection", i).c_str(), l.direction);
         set(p, at("uLightRadiance", i).c_str(), l.intensity * l.color);

@@ -20,7 +20,8 @@ namespace rt {
 // {"reflection"} (six cube faces per mirror that sees geometry, 15.5.1), then {"main"}; only those the plan
 // calls for. Counters: "passes.main", "passes.shadow", "passes.reflection" as render_raster's,
 // "triangles.submitted" (main pass), "gl.gpu_us.<pass>" (GL_TIME_ELAPSED of the pass, microseconds; absent when the
-// driver reports more than the wall clock, as llvmpipe does for depth-only passes), and
+// driver reports more than the wall clock, as llvmpipe does for depth-only passes), "gl.cpu_us.<pass>" (the
+// process's CPU time during the pass, the driver's threads included: on llvmpipe the pass's work), and
 // "gl.upload_us", "gl.compile_us", "gl.readback_us" (not part of any pass; compile is 0 when the programs
 // were already built in this process). total_ms covers everything, uploads, compilation and readback included.
 // Throws InputError when no context can be made (key "--gl-device") or a size exceeds the GL's limits

@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <map>
 
 namespace rt {
@@ -24,14 +25,24 @@ namespace {
 
 std::uint64_t us(double ms) { return std::uint64_t(ms * 1000.0 + 0.5); }
 
-// One timed pass: GL_TIME_ELAPSED around its commands, wall clock until glFinish returns.
+// CPU time of the whole process (the driver's worker threads included), microseconds.
+double process_cpu_us() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return double(t.tv_sec) * 1e6 + double(t.tv_nsec) / 1e3;
+}
+
+// One timed pass: GL_TIME_ELAPSED around its commands, wall clock until glFinish returns, and the process's
+// CPU time meanwhile (on llvmpipe the pass's work; unlike the wall clock it does not grow with the machine's load).
 struct PassTimer {
     Clock::time_point start;
+    double cpu_start = 0.0;
     GLuint query = 0;
 
     PassTimer() {
         glFinish();  // earlier work (uploads, allocation) is not the pass's
         start = Clock::now();
+        cpu_start = process_cpu_us();
         glGenQueries(1, &query);
         glBeginQuery(GL_TIME_ELAPSED, query);
     }
@@ -40,6 +51,7 @@ struct PassTimer {
         glFinish();
         double wall_ms = ms_since(start);
         result.passes.push_back({name, wall_ms});
+        result.counters["gl.cpu_us." + name] = std::uint64_t(process_cpu_us() - cpu_start + 0.5);
         GLuint64 ns = 0;
         glGetQueryObjectui64v(query, GL_QUERY_RESULT, &ns);
         // llvmpipe (Mesa 22.3) returns nonsense (~ the time since boot) for depth-only passes: a GPU time

@@ -33,6 +33,14 @@ int shadow_view_count(const Scene& scene, const EffectPlan& plan) {
     return n;
 }
 
+// Each light's type as GLSL (0 point, 1 spot, 2 directional), comma-separated; "0" for a scene without lights.
+std::string light_types(const Scene& scene) {
+    std::string s;
+    for (const Light& l : scene.lights)
+        s += fmt::format("{}{}", s.empty() ? "" : ", ", l.type == LightType::point ? 0 : l.type == LightType::spot ? 1 : 2);
+    return s.empty() ? "0" : s;
+}
+
 // #version and the scene's and plan's switches. INTERP: `noperspective` for affine interpolation (13.3).
 std::string preamble(const Scene& scene, const EffectPlan& plan, const char* stage) {
     std::string s = "#version 330 core\n";
@@ -41,6 +49,7 @@ std::string preamble(const Scene& scene, const EffectPlan& plan, const char* sta
     s += fmt::format("#define INTERP {}\n", affine ? "noperspective" : "");
     s += fmt::format("#define LIGHT_COUNT {}\n", scene.lights.size());
     s += fmt::format("#define NUM_LIGHTS {}\n", std::max<std::size_t>(1, scene.lights.size()));
+    s += "#define LIGHT_TYPES int[NUM_LIGHTS](" + light_types(scene) + ")\n";
     s += fmt::format("#define NUM_PROJECTORS {}\n", plan.projector ? scene.projectors.size() : 0);
     s += fmt::format("#define NUM_SHADOW_VIEWS {}\n", std::max(1, shadow_view_count(scene, plan)));
     s += fmt::format("#define HAS_ENVIRONMENT {}\n", glsl_bool(scene.environment.present()));

@@ -2,11 +2,10 @@
 // + k_s max(0, n.h)^s), E = intensity * colour / d^2 (spot: times glTF's cone falloff). The chapter's listings
 // return the texture colour alone; Figure 15.4's "diffuse lighting equation added to the fragment shader" is
 // this function. light_visibility() is 15.5.2's shadow lookup, or 1 without shadows. LIGHT_COUNT is the scene's
-// number of lights, compiled in, so that the loop unrolls and every light's uniforms are read at a constant index
+// number of lights and LIGHT_TYPES[i] each one's type (0 point, 1 spot, 2 directional), compiled in, so that the loop unrolls and every light's uniforms are read at a constant index
 // (llvmpipe reads a uniform array at a varying index lane by lane). A light that does not reach the point adds
 // nothing through a select rather than a `continue`: llvmpipe runs every fragment through both anyway, and the
 // masked control flow costs it more than the select.
-uniform int uLightType[NUM_LIGHTS];        // 0 point, 1 spot, 2 directional
 uniform vec3 uLightPosition[NUM_LIGHTS];   // world space
 uniform vec3 uLightDirection[NUM_LIGHTS];  // unit, the way the light travels
 uniform vec3 uLightRadiance[NUM_LIGHTS];   // intensity * colour, linear RGB
@@ -25,11 +24,11 @@ float spot_factor(int i, vec3 l) {
 
 // Unit direction towards light i in .xyz, its irradiance factor (falloff / d^2) in .w.
 vec4 incidence(int i, vec3 p) {
-    if (uLightType[i] == 2) return vec4(-uLightDirection[i], 1.0);
+    if (LIGHT_TYPES[i] == 2) return vec4(-uLightDirection[i], 1.0);
     vec3 d = uLightPosition[i] - p;
     float dist2 = max(dot(d, d), 1e-12);
     vec3 l = d / sqrt(dist2);
-    float falloff = uLightType[i] == 1 ? spot_factor(i, l) : 1.0;
+    float falloff = LIGHT_TYPES[i] == 1 ? spot_factor(i, l) : 1.0;
     return vec4(l, falloff / dist2);
 }
 

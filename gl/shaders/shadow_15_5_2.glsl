@@ -37,7 +37,7 @@ int cube_face(vec3 d) {
 }
 
 vec3 towards_light(int i, vec3 p) {
-    if (uLightType[i] == 2) return -uLightDirection[i];
+    if (LIGHT_TYPES[i] == 2) return -uLightDirection[i];
     vec3 d = uLightPosition[i] - p;
     float len = length(d);
     return len > 0.0 ? d / len : vec3(0.0, 1.0, 0.0);

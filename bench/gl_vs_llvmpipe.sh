@@ -5,7 +5,9 @@
 # Each rep runs gl_bench -frames 10, then rastertruth_bench --gl twice: with the scene as it is (its shadow
 # filter is bilinear with pcf_radius 1: 3x3 taps of the hardware's 2x2 comparison) and with pcf_radius=0 (one
 # such tap, the filter gl_bench's shader uses). Prints the median of the reps per pass and the ratio
-# rastertruth gl / gl_bench (below 1 = ours faster), with the load average.
+# rastertruth gl / gl_bench (below 1 = ours faster), with the load average. CPU time, which does not grow
+# with the machine's load as the wall clock does: ours per pass (gl.cpu_us.<pass>, the process with llvmpipe's
+# threads), gl_bench's per frame (shadow + main) from /usr/bin/time of -frames 30 minus -frames 10, over 20.
 set -u
 HERE=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 BUILD=${1:?usage: gl_vs_llvmpipe.sh BUILD_DIR [REPS]}; REPS=${2:-5}; T=${THREADS:-2}
@@ -21,6 +23,9 @@ fi
 med() { sort -g | awk '{a[NR]=$1} END{if(NR==0){print "nan"} else if(NR%2){print a[(NR+1)/2]} else {print (a[NR/2]+a[NR/2+1])/2}}'; }
 num() { grep -o "$1=[0-9.]*" | head -n 1 | cut -d= -f2; }
 pass() { grep 'render_gl  ' | grep -o " $1 [0-9.]*" | awk '{print $2}'; }
+cpu() { grep 'process CPU' | grep -o " $1 [0-9.]*" | awk '{print $2}'; }
+# user + system seconds of one gl_bench run with $1 frames
+bench_cpu() { LP_NUM_THREADS=$T /usr/bin/time -f "%U %S" "$GLB" -frames "$1" 2>&1 >/dev/null | tail -n 1 | awk '{print $1 + $2}'; }
 declare -A S
 add() { S[$1]+="$2"$'\n'; }
 load0=$(cut -d' ' -f1-3 /proc/loadavg)
@@ -29,13 +34,24 @@ for r in $(seq 1 "$REPS"); do
   add llvmpipe.shadow "$(echo "$o" | num shadow_ms)"; add llvmpipe.main "$(echo "$o" | num main_ms)"
   b=$(LP_NUM_THREADS=$T "$BENCH" --gl --scene "$PERF/glscene.json" --size 1024 --runs 5)
   add gl.shadow "$(echo "$b" | pass shadow)"; add gl.main "$(echo "$b" | pass main)"
+  add gl.cpu "$(echo "$b" | cpu shadow) $(echo "$b" | cpu main)"
   b=$(LP_NUM_THREADS=$T "$BENCH" --gl --scene "$PERF/glscene.json" --size 1024 --runs 5 --set lights.0.shadow.pcf_radius=0)
   add gl1.shadow "$(echo "$b" | pass shadow)"; add gl1.main "$(echo "$b" | pass main)"
+  add gl1.cpu "$(echo "$b" | cpu shadow) $(echo "$b" | cpu main)"
+  if [ -x /usr/bin/time ]; then
+    c10=$(bench_cpu 10); c30=$(bench_cpu 30)
+    add llvmpipe.cpu "$(awk -v a="$c10" -v b="$c30" 'BEGIN{printf "%.2f", (b - a) / 20 * 1000}')"
+  fi
 done
 m() { printf '%s' "${S[$1]:-}" | grep -v '^$' | med; }
+msum() { printf '%s' "${S[$1]:-}" | grep -v '^$' | awk '{print $1 + $2}' | med; }
 ratio() { awk -v a="$1" -v b="$2" 'BEGIN{ if (b+0 > 0 && a+0 > 0) printf "%.2f", a/b; else print "nan" }'; }
 echo "machine: $(nproc) cpus, LP_NUM_THREADS $T, reps $REPS, load before $load0, after $(cut -d' ' -f1-3 /proc/loadavg)"
 for p in shadow main; do
   echo "gl $p pass (scene: 3x3 bilinear taps)   rastertruth $(m gl.$p) ms   gl_bench $(m llvmpipe.$p) ms   ratio $(ratio "$(m gl.$p)" "$(m llvmpipe.$p)")"
   echo "gl $p pass (pcf_radius=0: one tap)      rastertruth $(m gl1.$p) ms   gl_bench $(m llvmpipe.$p) ms   ratio $(ratio "$(m gl1.$p)" "$(m llvmpipe.$p)")"
 done
+if [ -n "${S[llvmpipe.cpu]:-}" ]; then
+  echo "CPU ms, shadow + main (scene)             rastertruth $(msum gl.cpu)   gl_bench $(m llvmpipe.cpu) per frame   ratio $(ratio "$(msum gl.cpu)" "$(m llvmpipe.cpu)")"
+  echo "CPU ms, shadow + main (pcf_radius=0)      rastertruth $(msum gl1.cpu)   gl_bench $(m llvmpipe.cpu) per frame   ratio $(ratio "$(msum gl1.cpu)" "$(m llvmpipe.cpu)")"
+fi

@@ -153,7 +153,27 @@ struct CompareWindow {
         if (di >= 0 && di < n && dj >= 0 && dj < n) return result[dj][di];
         return compare(*face, i, j, depth);
     }
+    // Whether texels [i_lo, i_hi] x [j_lo, j_hi] lie in the window and all compare alike (then *value is theirs).
+    bool uniform(int i_lo, int i_hi, int j_lo, int j_hi, float* value) const {
+        if (i_lo < i0 || j_lo < j0 || i_hi >= i0 + n || j_hi >= j0 + n) return false;
+        float first = result[j_lo - j0][i_lo - i0];
+        for (int j = j_lo - j0; j <= j_hi - j0; ++j)
+            for (int i = i_lo - i0; i <= i_hi - i0; ++i)
+                if (result[j][i] != first) return false;
+        *value = first;
+        return true;
+    }
 };
+
+// The texels the taps -r..r read along one axis at texel coordinate u: [lo, hi]. Each tap's floor is taken of
+// the same float expression as the tap itself computes, and float addition is monotonic, so the outer taps
+// bound the others.
+std::pair<int, int> tap_span(ShadowFilter filter, int r, float u) {
+    if (filter == ShadowFilter::bilinear)
+        return {int(std::floor((u + float(-r)) - 0.5f)), int(std::floor((u + float(r)) - 0.5f)) + 1};
+    int i = int(std::floor(u));
+    return {i - r, i + r};
+}
 
 // GPU-style 2x2 comparison: the four texels around (u, v), their results weighted bilinearly.
 float bilinear_compare(const CompareWindow& w, float u, float v) {
@@ -176,6 +196,13 @@ CompareWindow tap_window(const ShadowView& face, ShadowFilter filter, int r, Pro
 float filtered_compare(const ShadowView& face, const ShadowMapParams& params, Projected q, float depth) {
     int r = params.filter == ShadowFilter::none ? 0 : params.pcf_radius;
     CompareWindow w = tap_window(face, params.filter, r, q, depth);
+    // Every tap reading texels that all compare alike gives that result exactly: a bilinear tap's weights sum
+    // to exactly 1 in float ((1 - a) + a == 1 for every float a in [0, 1), checked exhaustively), and a sum
+    // of n ones divided by n is 1. So the taps are skipped, as a GPU skips a lit or shadowed quad's PCF.
+    auto [i_lo, i_hi] = tap_span(params.filter, r, q.u);
+    auto [j_lo, j_hi] = tap_span(params.filter, r, q.v);
+    float all = 0.0f;
+    if (w.uniform(i_lo, i_hi, j_lo, j_hi, &all)) return all;
     float sum = 0.0f;
     for (int dy = -r; dy <= r; ++dy)
         for (int dx = -r; dx <= r; ++dx) {

@@ -106,3 +106,30 @@ TEST_CASE("shadow map: a caster between light and plane shadows the plane under 
     CHECK(dump.at(64, 64).a == 1.0f);
     CHECK(dump.at(64, 64).r == Approx(1.9f).epsilon(1e-3));  // the box's top, 1.9 below the light
 }
+
+TEST_CASE("shadow map: filtered lookups are exactly 0 or 1 away from a shadow's edge and step between at it",
+          "[shadow_map]") {
+    Scene s = plane_scene(LightType::spot, {0.0f, 4.0f, 0.0f}, {0.0f, -1.0f, 0.0f});
+    Mesh box = make_box({1.0f, 0.2f, 1.0f}, {1.0f, 1.0f}, 1);
+    transform_mesh(box, object_matrix({0.0f, 2.0f, 0.0f}, glm::vec3(0.0f), glm::vec3(1.0f)));
+    s.meshes.push_back(box);
+    for (ShadowFilter filter : {ShadowFilter::none, ShadowFilter::pcf, ShadowFilter::bilinear})
+        for (int radius : {0, 1, 2, 5}) {  // 5: wider than the comparison window, some taps read the map directly
+            s.lights[0].shadow.filter = filter;
+            s.lights[0].shadow.pcf_radius = radius;
+            raster::ShadowMaps maps = raster::render_shadow_maps(s, 32);
+            INFO("filter " << int(filter) << ", radius " << radius);
+            // along x across the shadow's edge near x = 1.05: shadowed, then a ramp (the filter's taps), then lit
+            float previous = 0.0f;
+            int between = 0;
+            for (float x = 0.0f; x <= 2.0f; x += 1.0f / 256.0f) {
+                float v = raster::shadow_map_visibility(maps.maps[0], s.lights[0], {x, 0.0f, 0.3f}, {0, 1, 0});
+                CHECK(v >= previous - 1e-6f);
+                if (x < 0.5f) CHECK(v == 0.0f);
+                if (x > 1.7f) CHECK(v == 1.0f);
+                if (v > 0.0f && v < 1.0f) ++between;
+                previous = v;
+            }
+            if (filter != ShadowFilter::none && radius > 0) CHECK(between > 0);
+        }
+}

@@ -48,6 +48,7 @@ struct BenchOptions {
     int runs = 5;
     std::size_t sphere_triangles = 1'000'000;
     bool raster_scaling = false;
+    bool raster_passes = false;
 };
 
 struct BvhConfig {
@@ -199,8 +200,8 @@ json bench_document(const BenchOptions& options, int threads, double device_ms) 
 }
 
 int run(const BenchOptions& options) {
-    if (options.raster_scaling) {
-        bench::bench_raster_scaling(options.scene_path, options.size, options.runs);
+    if (options.raster_scaling || options.raster_passes) {
+        bench::bench_raster_scaling(options.scene_path, options.size, options.runs, options.raster_scaling);
         return 0;
     }
     int threads = int(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
@@ -234,6 +235,8 @@ int main(int argc, char** argv) {
     app.add_option("--sphere-triangles", options.sphere_triangles, "triangles of the generated sphere");
     app.add_flag("--raster-scaling", options.raster_scaling,
                  "only the rasterizer: the scene's passes, then main-pass time against triangles and pixels");
+    app.add_flag("--raster-passes", options.raster_passes,
+                 "only the rasterizer's passes on the scene (--raster-scaling without its table)");
     CLI11_PARSE(app, argc, argv);
     std::optional<tbb::global_control> threads;
     if (options.threads > 0)

@@ -20,7 +20,7 @@ namespace {
 
 struct RasterTime {
     double ms = 0.0;          // median main-pass time
-    double shadow_ms = 0.0;   // the last run's shadow pass (0 without shadows)
+    double shadow_ms = 0.0;   // median shadow pass (0 without shadows)
     RenderResult last;
 };
 
@@ -30,19 +30,24 @@ double pass_ms(const RenderResult& r, const char* name) {
     return 0.0;
 }
 
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+}
+
 // Median of the main pass's own time (not the whole render) over `runs` runs after a warm-up.
 RasterTime time_raster(const Scene& scene, int runs) {
     EffectPlan plan = plan_effects(scene);
     RasterTime t;
-    std::vector<double> main;
+    std::vector<double> main, shadow;
     t.last = render_raster(scene, plan);
     for (int i = 0; i < runs; ++i) {
         t.last = render_raster(scene, plan, std::move(t.last));
         main.push_back(pass_ms(t.last, "main"));
+        shadow.push_back(pass_ms(t.last, "shadow"));
     }
-    std::sort(main.begin(), main.end());
-    t.ms = main[main.size() / 2];
-    t.shadow_ms = pass_ms(t.last, "shadow");
+    t.ms = median(main);
+    t.shadow_ms = median(shadow);
     return t;
 }
 
@@ -59,8 +64,8 @@ void print_scene_passes(const std::string& path, int size, int runs) {
         return;
     }
     RasterTime t = time_raster(*scene, runs);
-    fmt::print("{}: {}x{}, raster shadow {:.1f} ms (last run), main {:.1f} ms (median of {})\n", scene->name, size,
-               size, t.shadow_ms, t.ms, runs);
+    fmt::print("{}: {}x{}, raster shadow {:.1f} ms, main {:.1f} ms (medians of {})\n", scene->name, size, size,
+               t.shadow_ms, t.ms, runs);
 }
 
 void print_row(std::size_t triangles, int size, int runs) {
@@ -74,8 +79,9 @@ void print_row(std::size_t triangles, int size, int runs) {
 
 } // namespace
 
-void bench_raster_scaling(const std::string& scene_path, int size, int runs) {
+void bench_raster_scaling(const std::string& scene_path, int size, int runs, bool table) {
     print_scene_passes(scene_path, size, runs);
+    if (!table) return;
     fmt::print("raster main pass against triangles and pixels (generated sphere, median of {} runs):\n", runs);
     fmt::print("  {:>10} {:>6} {:>10} {:>12} {:>12}\n", "triangles", "size", "main ms", "ns/triangle", "ns/pixel");
     for (std::size_t triangles : {1'000u, 10'000u, 100'000u, 1'000'000u})

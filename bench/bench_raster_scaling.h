@@ -9,6 +9,7 @@ namespace rt::bench {
 // Prints the raster passes of the scene at `scene_path` (size^2, skipped when it does not load), then the
 // scaling table: per (triangles, pixels) the median main-pass time in ms over `runs` runs after a warm-up, and
 // the time per triangle submitted (ns) and per pixel shaded (ns), so that linear growth shows as flat columns.
-void bench_raster_scaling(const std::string& scene_path, int size, int runs);
+// With `table` false, only the scene's passes (a quick figure to compare two builds by).
+void bench_raster_scaling(const std::string& scene_path, int size, int runs, bool table = true);
 
 } // namespace rt::bench

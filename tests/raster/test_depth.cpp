@@ -5,6 +5,10 @@
 
 #include <catch2/catch.hpp>
 
+#include <cstdint>
+#include <cstring>
+#include <vector>
+
 using namespace rt;
 
 namespace {
@@ -80,4 +84,57 @@ TEST_CASE("the depth-only pass stores z_ndc of the nearest surface over the whol
             REQUIRE(pass.visibility.depth[i] == Approx(expected).epsilon(1e-6));
         }
     CHECK(pass.counts.assembly.submitted == 2);
+}
+
+TEST_CASE("rasterize_tile keeps, per pixel, the first nearest of the covered triangles the quad traversal finds",
+          "[raster][depth]") {
+    // Random triangles in front of and across the near plane, large and sliver-thin, many overlapping with
+    // equal depths (the first submitted must stay), against a reference built from for_each_covered_pixel and
+    // depth_at, the definitions of coverage and depth, bit for bit.
+    Scene s = test::flat_scene(61);  // odd: tiles and quads cut by the image's edge
+    std::uint32_t seed = 12345;
+    auto next = [&] { seed = seed * 1664525u + 1013904223u; return float(seed >> 8) / float(1u << 24); };
+    std::vector<glm::vec3> positions;
+    for (int i = 0; i < 300; ++i) {
+        float z = (i % 3 == 0) ? 0.25f : -2.0f + 2.9f * next();
+        glm::vec3 a(-1.5f + 3.0f * next(), -1.5f + 3.0f * next(), z);
+        float size = (i % 5 == 0) ? 2.0f : 0.3f;
+        glm::vec3 b = a + size * glm::vec3(next() - 0.5f, next() - 0.5f, (i % 3 == 0) ? 0.0f : next() - 0.5f);
+        glm::vec3 c = (i % 7 == 0) ? a + 0.999f * (b - a) + glm::vec3(0.0f, 0.01f * next(), 0.0f)
+                                   : a + size * glm::vec3(next() - 0.5f, next() - 0.5f, 0.0f);
+        positions.insert(positions.end(), {a, b, c});
+    }
+    test::add_mesh(s, positions, 1);
+    raster::Geometry g = raster::assemble(s, raster::camera_view(s.camera));
+    std::vector<raster::TriangleId> ids;
+    raster::for_each_triangle(g, [&](raster::TriangleId id, const raster::RasterTri&) { ids.push_back(id); });
+    REQUIRE(ids.size() > 150);
+    for (raster::PixelRect rect : {raster::PixelRect{0, 0, 60, 60}, raster::PixelRect{13, 7, 44, 38},
+                                   raster::PixelRect{32, 32, 60, 60}})
+        for (bool triangles : {true, false}) {
+            raster::VisibilityBuffer vis(rect, triangles), ref(rect, true);
+            std::uint64_t fragments = raster::rasterize_tile(g, ids, rect, vis);
+            std::uint64_t expected = 0;
+            for (raster::TriangleId id : ids) {
+                raster::RasterTri t = g.triangle(id);
+                raster::PixelRect r = raster::intersect(t.bounds, rect);
+                if (r.empty()) continue;
+                raster::for_each_covered_pixel(t, r, [&](int x, int y, const std::int64_t (&e)[3]) {
+                    ++expected;
+                    float z = raster::depth_at(t, e);
+                    std::size_t i = ref.index(x, y);
+                    if (z < ref.depth[i]) ref.depth[i] = z, ref.triangle[i] = id;
+                });
+            }
+            CHECK(fragments == expected);
+            CHECK(expected > 500);
+            std::size_t differ = 0, covered = 0;
+            for (std::size_t i = 0; i < ref.depth.size(); ++i) {
+                if (std::memcmp(&ref.depth[i], &vis.depth[i], sizeof(float)) != 0) ++differ;
+                if (triangles && ref.triangle[i] != vis.triangle[i]) ++differ;
+                covered += ref.triangle[i] != raster::VisibilityBuffer::none;
+            }
+            CHECK(differ == 0);
+            CHECK(covered > 0);
+        }
 }

@@ -7,6 +7,8 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/trigonometric.hpp>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
@@ -99,8 +101,11 @@ float linear_depth(const ShadowView& v, float z_ndc) {
 void render_face(const Scene& scene, const Light& light, ShadowView& face, int tile_size) {
     View view{face.view_projection, face.size, face.size, light.position};
     VisibilityPass pass = render_visibility(scene, view, tile_size, false);
-    face.depth = std::move(pass.visibility.depth);  // z_ndc, made linear in place
-    for (float& d : face.depth) d = linear_depth(face, d);
+    face.depth = std::move(pass.visibility.depth);  // z_ndc, made linear in place, rows in parallel
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, face.depth.size(), std::size_t(face.size) * 16),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                          for (std::size_t i = r.begin(); i != r.end(); ++i) face.depth[i] = linear_depth(face, face.depth[i]);
+                      });
 }
 
 // The face of a point light's cube that sees direction d (its major axis), as GL selects cube faces.

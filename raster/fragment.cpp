@@ -34,7 +34,9 @@ glm::vec3 face_normal(const ShadeContext& ctx, const TriangleRef& t, glm::vec3 p
 // its whole frame, i.e. the mapped normal, as glTF viewers do.
 glm::vec3 shading_normal(const ShadeContext& ctx, const TriangleRef& t, const Varyings& v, const UvDerivatives& duv) {
     const Mesh& mesh = ctx.scene.meshes[std::size_t(t.tri.mesh)];
-    glm::vec3 n = normalize_or(v.normal, face_normal(ctx, t, v.world));
+    // The face normal only where the interpolated one has no usable length (normalize_or's fallback).
+    float len2 = glm::dot(v.normal, v.normal);
+    glm::vec3 n = (len2 > 1e-30f && std::isfinite(len2)) ? v.normal / std::sqrt(len2) : face_normal(ctx, t, v.world);
     glm::vec3 mapped = mapped_normal(ctx.scene, mesh, {n, v.tangent, v.uv, duv.dx, duv.dy});
     bool double_sided = ctx.scene.materials[std::size_t(mesh.material)].double_sided;
     return double_sided && glm::dot(n, ctx.view.eye - v.world) < 0.0f ? -mapped : mapped;

@@ -6,12 +6,15 @@
 // with the triangle's interpolation equations, also at helper pixels outside the triangle.
 #pragma once
 
+#include "core/camera_rays.h"
 #include "core/scene.h"
 #include "raster/assembly.h"
 
+#include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include <cmath>
 #include <cstdint>
 
 namespace rt::raster {
@@ -37,20 +40,42 @@ TriangleSetup triangle_setup(const TriangleRef& t);
 // in double, so the 1/256-pixel snap does not move texture coordinates (it would put an error of about 5e-5
 // of the uv range into every pixel, which is not the error of any technique this tool measures).
 glm::dvec3 screen_barycentrics(const TriangleRef& t, int x, int y, const PixelGrid& grid);
-glm::dvec3 screen_barycentrics(const TriangleSetup& s, const TriangleRef& t, int x, int y, const PixelGrid& grid);
+inline glm::dvec3 screen_barycentrics(const TriangleSetup& s, const TriangleRef& t, int x, int y,
+                                      const PixelGrid& grid);
 
 // The same from the snapped vertices (the fall-back for a triangle degenerate in double).
 glm::dvec3 screen_barycentrics(const RasterTri& t, int x, int y);
+
+// Twice the signed area of (a, b, p), NDC, in double.
+inline double ndc_edge(glm::dvec2 a, glm::dvec2 b, glm::dvec2 p) {
+    return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
+}
+
+// Inline: called per fragment and per quad.
+inline glm::dvec3 screen_barycentrics(const TriangleSetup& s, const TriangleRef& t, int x, int y,
+                                      const PixelGrid& grid) {
+    if (s.area == 0.0 || !std::isfinite(s.area)) return screen_barycentrics(t.tri, x, y);
+    glm::dvec2 p = pixel_to_ndc(double(x) + 0.5, double(y) + 0.5, grid.width, grid.height);
+    const glm::dvec2 &a = s.ndc[0], &b = s.ndc[1], &c = s.ndc[2];
+    return {ndc_edge(b, c, p) / s.area, ndc_edge(c, a, p) / s.area, ndc_edge(a, b, p) / s.area};
+}
 
 // 1/w of the triangle's three vertices (clip-space w: the eye-space distance along the view axis).
 glm::dvec3 inverse_w(const TriangleRef& t);
 
 // Weights of the vertices' varyings for screen barycentrics b. Perspective-correct weights fall back to b where
 // sum b_i / w_i <= 0 (a helper pixel beyond the plane's horizon).
-glm::dvec3 varying_weights(glm::dvec3 b, glm::dvec3 inv_w, Interpolation mode);
+inline glm::dvec3 varying_weights(glm::dvec3 b, glm::dvec3 inv_w, Interpolation mode) {
+    if (mode == Interpolation::affine) return b;
+    glm::dvec3 q = b * inv_w;
+    double sum = q.x + q.y + q.z;
+    return sum > 0.0 ? q / sum : b;
+}
 
 // Eye-space distance along the view axis at screen barycentrics b: 1 / (sum b_i / w_i), exact for a plane.
-double eye_depth(glm::dvec3 b, glm::dvec3 inv_w);
+inline double eye_depth(glm::dvec3 b, glm::dvec3 inv_w) {
+    return 1.0 / glm::dot(b, inv_w);
+}
 
 struct Varyings {
     glm::vec3 world{0.0f};
@@ -59,7 +84,15 @@ struct Varyings {
     glm::vec4 tangent{0.0f};  // not normalised (15.2)
 };
 
-Varyings interpolate(const TriangleRef& t, glm::dvec3 weights);
+// Inline: called per fragment. Each varying is blended in float with the weights rounded to float.
+inline Varyings interpolate(const TriangleRef& t, glm::dvec3 w) {
+    auto blend = [&](const auto& a, const auto& b, const auto& c) {
+        return float(w.x) * a + float(w.y) * b + float(w.z) * c;
+    };
+    const ClipVertex &a = t.corner[0], &b = t.corner[1], &c = t.corner[2];
+    return {blend(a.world, b.world, c.world), blend(a.normal, b.normal, c.normal), blend(a.uv, b.uv, c.uv),
+            blend(a.tangent, b.tangent, c.tangent)};
+}
 
 // uv at the centre of pixel (x, y), inside the triangle or not (double precision, for differences).
 glm::dvec2 uv_at(const TriangleRef& t, int x, int y, const PixelGrid& grid, Interpolation mode);

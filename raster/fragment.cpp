@@ -53,16 +53,35 @@ void write(const OutputChannels& out, std::size_t i, const Fragment& f, glm::vec
 
 } // namespace
 
+void QuadCache::begin_quad(bool new_tile) {
+    count = 0;
+    if (new_tile) recent_count = 0, recent_next = 0;
+}
+
+const QuadCache::Recent& QuadCache::set_up(const ShadeContext& ctx, FragmentBatch& batch, TriangleId id) {
+    for (int i = 0; i < recent_count; ++i)
+        if (recent[i].id == id) return recent[i];
+    Recent& r = recent[recent_next];
+    recent_next = (recent_next + 1) % recent_size;
+    recent_count = std::min(recent_count + 1, recent_size);
+    r.id = id;
+    r.batch_index = std::uint32_t(batch.triangles.size());
+    batch.triangles.push_back(ctx.geometry.ref(id));
+    r.setup = triangle_setup(batch.triangles.back());
+    return r;
+}
+
 const QuadCache::Entry& QuadCache::get(const ShadeContext& ctx, FragmentBatch& batch, TriangleId id, int qx, int qy) {
     for (int i = 0; i < count; ++i)
         if (entries[i].id == id) return entries[i];
+    const Recent& r = set_up(ctx, batch, id);
     Entry& e = entries[count++];
     e.id = id;
-    e.batch_index = std::uint32_t(batch.triangles.size());
-    batch.triangles.push_back(ctx.geometry.ref(id));
-    const TriangleRef& ref = batch.triangles.back();
-    e.setup = triangle_setup(ref);
-    e.duv = quad_uv_derivatives(e.setup, ref, qx, qy, {ctx.view.width, ctx.view.height}, ctx.interpolation);
+    e.batch_index = r.batch_index;
+    e.setup = r.setup;
+    const TriangleRef& ref = batch.triangles[r.batch_index];
+    e.weights = quad_weights(r.setup, ref, qx, qy, {ctx.view.width, ctx.view.height}, ctx.interpolation);
+    e.duv = quad_uv_derivatives(e.weights, ref);
     return e;
 }
 
@@ -124,9 +143,13 @@ OutputChannels output_channels(Image& image) {
 
 Fragment make_fragment(const ShadeContext& ctx, TriangleId id, const TriangleRef& t, const TriangleSetup& setup, int x,
                        int y, const UvDerivatives& duv) {
-    const Mesh& mesh = ctx.scene.meshes[std::size_t(t.tri.mesh)];
     glm::dvec3 b = screen_barycentrics(setup, t, x, y, {ctx.view.width, ctx.view.height});
-    glm::dvec3 weights = varying_weights(b, setup.inv_w, ctx.interpolation);
+    return make_fragment(ctx, id, t, setup, x, y, duv, b, varying_weights(b, setup.inv_w, ctx.interpolation));
+}
+
+Fragment make_fragment(const ShadeContext& ctx, TriangleId id, const TriangleRef& t, const TriangleSetup& setup, int x,
+                       int y, const UvDerivatives& duv, glm::dvec3 b, glm::dvec3 weights) {
+    const Mesh& mesh = ctx.scene.meshes[std::size_t(t.tri.mesh)];
     Varyings v = interpolate(t, weights);
     Fragment f;
     f.x = x, f.y = y;
@@ -150,7 +173,7 @@ namespace {
 // Adds the covered pixels of the quad at (qx, qy) that lie in `rect` to the batch.
 void gather_quad(const ShadeContext& ctx, const PixelRect& rect, const VisibilityBuffer& vis, int qx, int qy,
                  QuadCache& quad, FragmentBatch& batch) {
-    quad.count = 0;
+    quad.begin_quad();
     for (int k = 0; k < 4; ++k) {
         int x = qx + (k & 1), y = qy + (k >> 1);
         if (x < rect.x0 || x > rect.x1 || y < rect.y0 || y > rect.y1) continue;
@@ -158,7 +181,10 @@ void gather_quad(const ShadeContext& ctx, const PixelRect& rect, const Visibilit
         if (id == VisibilityBuffer::none) continue;
         const QuadCache::Entry& e = quad.get(ctx, batch, id, qx, qy);
         const TriangleRef& t = batch.triangles[e.batch_index];
-        batch.push(make_fragment(ctx, id, t, e.setup, x, y, e.duv), e.batch_index);
+        if (k < 3)
+            batch.push(make_fragment(ctx, id, t, e.setup, x, y, e.duv, e.weights.b[k], e.weights.w[k]), e.batch_index);
+        else
+            batch.push(make_fragment(ctx, id, t, e.setup, x, y, e.duv), e.batch_index);
     }
 }
 
@@ -186,6 +212,7 @@ void evaluate(const ShadeContext& ctx, ShadeScratch& s, std::size_t lights) {
 void gather_tile(const ShadeContext& ctx, const PixelRect& rect, const VisibilityBuffer& vis, FragmentBatch& batch) {
     batch.clear();
     QuadCache quad;
+    quad.begin_quad(true);
     for (int qy = rect.y0 & ~1; qy <= rect.y1; qy += 2)
         for (int qx = rect.x0 & ~1; qx <= rect.x1; qx += 2) gather_quad(ctx, rect, vis, qx, qy, quad, batch);
 }

@@ -135,21 +135,39 @@ OutputChannels output_channels(Image& image);
 // its quad.
 Fragment make_fragment(const ShadeContext& ctx, TriangleId id, const TriangleRef& t, const TriangleSetup& setup, int x,
                        int y, const UvDerivatives& duv);
+// The same from the pixel's screen barycentrics b and varying weights w (interpolate.h), computed beforehand.
+Fragment make_fragment(const ShadeContext& ctx, TriangleId id, const TriangleRef& t, const TriangleSetup& setup, int x,
+                       int y, const UvDerivatives& duv, glm::dvec3 b, glm::dvec3 weights);
 
-// The triangles seen in one 2x2 quad, each set up once with its corners and its uv derivatives over the quad
-// (helper pixels included), as a GPU runs one quad per triangle. `batch_index` is its slot in the batch's
-// triangles.
+// The triangles seen in one 2x2 quad, each with its uv derivatives over the quad (helper pixels included) and
+// the weights of the quad's pixels, as a GPU runs one quad per triangle. The triangles' setup and their slot
+// in the batch's triangles (`batch_index`) are kept over the quads of a tile for the last `recent` triangles
+// seen, so a triangle that covers many quads is copied into the batch and set up once.
 struct QuadCache {
     struct Entry {
         TriangleId id = 0;
         std::uint32_t batch_index = 0;
-        TriangleSetup setup;
+        TriangleSetup setup;  // a copy: the recent slot it came from may be reused within the quad
+        QuadWeights weights;
         UvDerivatives duv;
     };
+    struct Recent {
+        TriangleId id = 0;
+        std::uint32_t batch_index = 0;
+        TriangleSetup setup;
+    };
+    static constexpr int recent_size = 8;
     Entry entries[4];
-    int count = 0;
+    int count = 0;               // entries of the current quad
+    Recent recent[recent_size];  // round robin
+    int recent_count = 0, recent_next = 0;
 
+    // Starts a quad; `new_tile` also forgets the recent triangles (a new batch).
+    void begin_quad(bool new_tile = false);
     const Entry& get(const ShadeContext& ctx, FragmentBatch& batch, TriangleId id, int qx, int qy);
+
+private:
+    const Recent& set_up(const ShadeContext& ctx, FragmentBatch& batch, TriangleId id);
 };
 
 // Scratch space of the shading stage, reused from tile to tile by one thread.

@@ -21,6 +21,11 @@ glm::dvec2 corner_ndc(const ClipVertex& c) {
     return glm::dvec2(c.clip.x, c.clip.y) / double(c.clip.w);
 }
 
+// uv of weights w, in double.
+glm::dvec2 uv_of(const TriangleRef& t, glm::dvec3 w) {
+    return w.x * glm::dvec2(t.corner[0].uv) + w.y * glm::dvec2(t.corner[1].uv) + w.z * glm::dvec2(t.corner[2].uv);
+}
+
 } // namespace
 
 TriangleSetup triangle_setup(const TriangleRef& t) {
@@ -52,8 +57,7 @@ glm::dvec2 uv_at(const TriangleRef& t, int x, int y, const PixelGrid& grid, Inte
 
 glm::dvec2 uv_at(const TriangleSetup& s, const TriangleRef& t, int x, int y, const PixelGrid& grid,
                  Interpolation mode) {
-    glm::dvec3 w = varying_weights(screen_barycentrics(s, t, x, y, grid), s.inv_w, mode);
-    return w.x * glm::dvec2(t.corner[0].uv) + w.y * glm::dvec2(t.corner[1].uv) + w.z * glm::dvec2(t.corner[2].uv);
+    return uv_of(t, varying_weights(screen_barycentrics(s, t, x, y, grid), s.inv_w, mode));
 }
 
 UvDerivatives quad_uv_derivatives(const TriangleRef& t, int qx, int qy, const PixelGrid& grid, Interpolation mode) {
@@ -65,6 +69,21 @@ UvDerivatives quad_uv_derivatives(const TriangleSetup& s, const TriangleRef& t, 
     glm::dvec2 uv00 = uv_at(s, t, qx, qy, grid, mode);
     glm::dvec2 uv10 = uv_at(s, t, qx + 1, qy, grid, mode);
     glm::dvec2 uv01 = uv_at(s, t, qx, qy + 1, grid, mode);
+    return {finite_or_zero(uv10 - uv00), finite_or_zero(uv01 - uv00)};
+}
+
+QuadWeights quad_weights(const TriangleSetup& s, const TriangleRef& t, int qx, int qy, const PixelGrid& grid,
+                         Interpolation mode) {
+    QuadWeights q;
+    for (int k = 0; k < 3; ++k) {
+        q.b[k] = screen_barycentrics(s, t, qx + (k & 1), qy + (k >> 1), grid);
+        q.w[k] = varying_weights(q.b[k], s.inv_w, mode);
+    }
+    return q;
+}
+
+UvDerivatives quad_uv_derivatives(const QuadWeights& q, const TriangleRef& t) {
+    glm::dvec2 uv00 = uv_of(t, q.w[0]), uv10 = uv_of(t, q.w[1]), uv01 = uv_of(t, q.w[2]);
     return {finite_or_zero(uv10 - uv00), finite_or_zero(uv01 - uv00)};
 }
 

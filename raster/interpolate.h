@@ -110,4 +110,18 @@ UvDerivatives quad_uv_derivatives(const TriangleRef& t, int qx, int qy, const Pi
 UvDerivatives quad_uv_derivatives(const TriangleSetup& s, const TriangleRef& t, int qx, int qy, const PixelGrid& grid,
                                   Interpolation mode);
 
+// Screen barycentrics b and varying weights w at the three pixel centres of a quad that its derivatives read:
+// k = 0 (qx, qy), 1 (qx + 1, qy), 2 (qx, qy + 1). Computed once per quad and triangle, they serve both the
+// derivatives and those pixels' fragments (the same values as screen_barycentrics and varying_weights there).
+struct QuadWeights {
+    glm::dvec3 b[3];
+    glm::dvec3 w[3];
+};
+
+QuadWeights quad_weights(const TriangleSetup& s, const TriangleRef& t, int qx, int qy, const PixelGrid& grid,
+                         Interpolation mode);
+
+// quad_uv_derivatives from the quad's weights: the same result.
+UvDerivatives quad_uv_derivatives(const QuadWeights& q, const TriangleRef& t);
+
 } // namespace rt::raster

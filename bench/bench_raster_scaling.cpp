@@ -21,6 +21,7 @@ namespace {
 struct RasterTime {
     double ms = 0.0;          // median main-pass time
     double shadow_ms = 0.0;   // median shadow pass (0 without shadows)
+    double reflection_ms = 0.0;  // median reflection pass: the cube faces of 15.5.1 (0 without)
     RenderResult last;
 };
 
@@ -39,15 +40,17 @@ double median(std::vector<double> v) {
 RasterTime time_raster(const Scene& scene, int runs) {
     EffectPlan plan = plan_effects(scene);
     RasterTime t;
-    std::vector<double> main, shadow;
+    std::vector<double> main, shadow, reflection;
     t.last = render_raster(scene, plan);
     for (int i = 0; i < runs; ++i) {
         t.last = render_raster(scene, plan, std::move(t.last));
         main.push_back(pass_ms(t.last, "main"));
         shadow.push_back(pass_ms(t.last, "shadow"));
+        reflection.push_back(pass_ms(t.last, "reflection"));
     }
     t.ms = median(main);
     t.shadow_ms = median(shadow);
+    t.reflection_ms = median(reflection);
     return t;
 }
 
@@ -64,8 +67,9 @@ void print_scene_passes(const std::string& path, int size, int runs) {
         return;
     }
     RasterTime t = time_raster(*scene, runs);
-    fmt::print("{}: {}x{}, raster shadow {:.1f} ms, main {:.1f} ms (medians of {})\n", scene->name, size, size,
-               t.shadow_ms, t.ms, runs);
+    fmt::print("{}: {}x{}, raster shadow {:.1f} ms, reflection {:.1f} ms ({} cube faces), main {:.1f} ms (medians of "
+               "{})\n",
+               scene->name, size, size, t.shadow_ms, t.reflection_ms, counter(t.last, "passes.reflection"), t.ms, runs);
 }
 
 void print_row(std::size_t triangles, int size, int runs) {

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace rt::raster {
 
@@ -76,10 +77,12 @@ ReflectionProbe render_probe(const Scene& scene, int object, const Bounds& proxy
     float far = far_plane(scene, probe.centre, params.near);
     EffectEvaluators evaluators = evaluators_from ? evaluators_from(probe.centre) : EffectEvaluators{};
     std::array<Image, 6> faces;
+    Image target;  // one render target for the six faces (render_view refills it), as a GPU reuses its FBO
     for (int f = 0; f < 6; ++f) {
         View view = cube_face_view(probe.centre, f, params.cube_size, params.near, far, object);
         PassCounts counts;
-        faces[std::size_t(f)] = cube_face_image(render_view(scene, view, scene.raster, evaluators, counts));
+        target = render_view(scene, view, scene.raster, evaluators, counts, std::move(target));
+        faces[std::size_t(f)] = cube_face_image(target);
     }
     probe.cube = cube_from_faces("reflection_" + scene.object_names[std::size_t(object)], faces);
     return probe;

@@ -147,11 +147,23 @@ struct CompareWindow {
     float depth = 0.0f;
     int i0 = 0, j0 = 0, n = 0;
     float result[max_side][max_side];
+    int lit_count = 0;  // results that are 1
 
     CompareWindow(const ShadowView& f, int i_first, int j_first, int side, float d)
         : face(&f), depth(d), i0(i_first), j0(j_first), n(std::min(side, max_side)) {
-        for (int j = 0; j < n; ++j)
-            for (int i = 0; i < n; ++i) result[j][i] = compare(f, i0 + i, j0 + j, d);
+        if (i0 < 0 || j0 < 0 || i0 + n > f.size || j0 + n > f.size) {  // at the map's edge: clamped
+            for (int j = 0; j < n; ++j)
+                for (int i = 0; i < n; ++i) lit_count += int(result[j][i] = compare(f, i0 + i, j0 + j, d));
+            return;
+        }
+        for (int j = 0; j < n; ++j) {  // inside: compare()'s clamps do nothing, read the rows directly
+            const float* row = f.depth.data() + std::size_t(j0 + j) * std::size_t(f.size) + std::size_t(i0);
+            for (int i = 0; i < n; ++i) {
+                bool lit = row[i] >= d;
+                result[j][i] = lit ? 1.0f : 0.0f;
+                lit_count += lit ? 1 : 0;
+            }
+        }
     }
     float at(int i, int j) const {
         int di = i - i0, dj = j - j0;
@@ -161,6 +173,11 @@ struct CompareWindow {
     // Whether texels [i_lo, i_hi] x [j_lo, j_hi] lie in the window and all compare alike (then *value is theirs).
     bool uniform(int i_lo, int i_hi, int j_lo, int j_hi, float* value) const {
         if (i_lo < i0 || j_lo < j0 || i_hi >= i0 + n || j_hi >= j0 + n) return false;
+        if (i_lo == i0 && j_lo == j0 && i_hi == i0 + n - 1 && j_hi == j0 + n - 1) {  // the whole window
+            if (lit_count != 0 && lit_count != n * n) return false;
+            *value = lit_count == 0 ? 0.0f : 1.0f;
+            return true;
+        }
         float first = result[j_lo - j0][i_lo - i0];
         for (int j = j_lo - j0; j <= j_hi - j0; ++j)
             for (int i = i_lo - i0; i <= i_hi - i0; ++i)

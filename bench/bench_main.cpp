@@ -52,6 +52,7 @@ struct BenchOptions {
     bool raster_scaling = false;
     bool gl = false;
     std::vector<std::string> sets;  // --set key=value, for --gl
+    bool raster_passes = false;
 };
 
 struct BvhConfig {
@@ -204,8 +205,8 @@ json bench_document(const BenchOptions& options, int threads, double device_ms) 
 
 int run(const BenchOptions& options) {
     if (options.gl) return bench::bench_gl_passes(options.scene_path, options.size, options.runs, options.sets);
-    if (options.raster_scaling) {
-        bench::bench_raster_scaling(options.scene_path, options.size, options.runs);
+    if (options.raster_scaling || options.raster_passes) {
+        bench::bench_raster_scaling(options.scene_path, options.size, options.runs, options.raster_scaling);
         return 0;
     }
     int threads = int(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
@@ -243,6 +244,8 @@ int main(int argc, char** argv) {
                  "only the gl renderer (llvmpipe where there is no GPU): the scene's pass medians, wall clock and "
                  "GL_TIME_ELAPSED");
     app.add_option("--set", options.sets, "with --gl: override a scene key, key=value (repeatable)");
+    app.add_flag("--raster-passes", options.raster_passes,
+                 "only the rasterizer's passes on the scene (--raster-scaling without its table)");
     CLI11_PARSE(app, argc, argv);
     std::optional<tbb::global_control> threads;
     if (options.threads > 0)

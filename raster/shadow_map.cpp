@@ -7,6 +7,8 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/trigonometric.hpp>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
@@ -99,8 +101,11 @@ float linear_depth(const ShadowView& v, float z_ndc) {
 void render_face(const Scene& scene, const Light& light, ShadowView& face, int tile_size) {
     View view{face.view_projection, face.size, face.size, light.position};
     VisibilityPass pass = render_visibility(scene, view, tile_size, false);
-    face.depth = std::move(pass.visibility.depth);  // z_ndc, made linear in place
-    for (float& d : face.depth) d = linear_depth(face, d);
+    face.depth = std::move(pass.visibility.depth);  // z_ndc, made linear in place, rows in parallel
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, face.depth.size(), std::size_t(face.size) * 16),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                          for (std::size_t i = r.begin(); i != r.end(); ++i) face.depth[i] = linear_depth(face, face.depth[i]);
+                      });
 }
 
 // The face of a point light's cube that sees direction d (its major axis), as GL selects cube faces.
@@ -142,18 +147,55 @@ struct CompareWindow {
     float depth = 0.0f;
     int i0 = 0, j0 = 0, n = 0;
     float result[max_side][max_side];
+    int lit_count = 0;  // results that are 1
 
     CompareWindow(const ShadowView& f, int i_first, int j_first, int side, float d)
         : face(&f), depth(d), i0(i_first), j0(j_first), n(std::min(side, max_side)) {
-        for (int j = 0; j < n; ++j)
-            for (int i = 0; i < n; ++i) result[j][i] = compare(f, i0 + i, j0 + j, d);
+        if (i0 < 0 || j0 < 0 || i0 + n > f.size || j0 + n > f.size) {  // at the map's edge: clamped
+            for (int j = 0; j < n; ++j)
+                for (int i = 0; i < n; ++i) lit_count += int(result[j][i] = compare(f, i0 + i, j0 + j, d));
+            return;
+        }
+        for (int j = 0; j < n; ++j) {  // inside: compare()'s clamps do nothing, read the rows directly
+            const float* row = f.depth.data() + std::size_t(j0 + j) * std::size_t(f.size) + std::size_t(i0);
+            for (int i = 0; i < n; ++i) {
+                bool lit = row[i] >= d;
+                result[j][i] = lit ? 1.0f : 0.0f;
+                lit_count += lit ? 1 : 0;
+            }
+        }
     }
     float at(int i, int j) const {
         int di = i - i0, dj = j - j0;
         if (di >= 0 && di < n && dj >= 0 && dj < n) return result[dj][di];
         return compare(*face, i, j, depth);
     }
+    // Whether texels [i_lo, i_hi] x [j_lo, j_hi] lie in the window and all compare alike (then *value is theirs).
+    bool uniform(int i_lo, int i_hi, int j_lo, int j_hi, float* value) const {
+        if (i_lo < i0 || j_lo < j0 || i_hi >= i0 + n || j_hi >= j0 + n) return false;
+        if (i_lo == i0 && j_lo == j0 && i_hi == i0 + n - 1 && j_hi == j0 + n - 1) {  // the whole window
+            if (lit_count != 0 && lit_count != n * n) return false;
+            *value = lit_count == 0 ? 0.0f : 1.0f;
+            return true;
+        }
+        float first = result[j_lo - j0][i_lo - i0];
+        for (int j = j_lo - j0; j <= j_hi - j0; ++j)
+            for (int i = i_lo - i0; i <= i_hi - i0; ++i)
+                if (result[j][i] != first) return false;
+        *value = first;
+        return true;
+    }
 };
+
+// The texels the taps -r..r read along one axis at texel coordinate u: [lo, hi]. Each tap's floor is taken of
+// the same float expression as the tap itself computes, and float addition is monotonic, so the outer taps
+// bound the others.
+std::pair<int, int> tap_span(ShadowFilter filter, int r, float u) {
+    if (filter == ShadowFilter::bilinear)
+        return {int(std::floor((u + float(-r)) - 0.5f)), int(std::floor((u + float(r)) - 0.5f)) + 1};
+    int i = int(std::floor(u));
+    return {i - r, i + r};
+}
 
 // GPU-style 2x2 comparison: the four texels around (u, v), their results weighted bilinearly.
 float bilinear_compare(const CompareWindow& w, float u, float v) {
@@ -176,6 +218,13 @@ CompareWindow tap_window(const ShadowView& face, ShadowFilter filter, int r, Pro
 float filtered_compare(const ShadowView& face, const ShadowMapParams& params, Projected q, float depth) {
     int r = params.filter == ShadowFilter::none ? 0 : params.pcf_radius;
     CompareWindow w = tap_window(face, params.filter, r, q, depth);
+    // Every tap reading texels that all compare alike gives that result exactly: a bilinear tap's weights sum
+    // to exactly 1 in float ((1 - a) + a == 1 for every float a in [0, 1), checked exhaustively), and a sum
+    // of n ones divided by n is 1. So the taps are skipped, as a GPU skips a lit or shadowed quad's PCF.
+    auto [i_lo, i_hi] = tap_span(params.filter, r, q.u);
+    auto [j_lo, j_hi] = tap_span(params.filter, r, q.v);
+    float all = 0.0f;
+    if (w.uniform(i_lo, i_hi, j_lo, j_hi, &all)) return all;
     float sum = 0.0f;
     for (int dy = -r; dy <= r; ++dy)
         for (int dx = -r; dx <= r; ++dx) {

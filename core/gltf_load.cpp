@@ -79,6 +79,35 @@ tinygltf::FsCallbacks regular_files_only() {
     return {&tinygltf::FileExists, &tinygltf::ExpandFilePath, &read_regular_file, &tinygltf::WriteWholeFile, nullptr};
 }
 
+// glTF 2.0 images are PNG or JPEG (3.8.1): the extension OpenImageIO's header reader needs, "" for others.
+std::string image_extension(const unsigned char* bytes, int size) {
+    if (size >= 8 && std::memcmp(bytes, "\x89PNG\r\n\x1a\n", 8) == 0) return ".png";
+    if (size >= 3 && std::memcmp(bytes, "\xff\xd8\xff", 3) == 0) return ".jpg";
+    return "";
+}
+
+// Why an image's bytes must not be decoded: not PNG or JPEG, an unreadable header, or a size over the memory
+// budget. The decoded RGBA (up to 16 bits), tinygltf's copy of it and our float texture with its mipmaps come
+// to about 48 bytes a pixel.
+std::optional<std::string> image_refusal(const unsigned char* bytes, int size) {
+    const std::string ext = image_extension(bytes, size);
+    if (ext.empty()) return "is neither PNG nor JPEG (glTF 2.0 images are image/png or image/jpeg)";
+    const std::optional<ImageHeader> h = read_image_header(bytes, std::size_t(size), ext);
+    if (!h || h->width <= 0 || h->height <= 0) return "has no readable " + ext.substr(1) + " header";
+    return over_memory_budget(double(h->width) * double(h->height) * 48.0,
+                              "a " + std::to_string(h->width) + " x " + std::to_string(h->height) + " image");
+}
+
+// tinygltf's image decoder (stb_image), called only once the header is known to fit the memory budget.
+bool load_image_within_budget(tinygltf::Image* image, const int index, std::string* err, std::string* warn,
+                              int width, int height, const unsigned char* bytes, int size, void*) {
+    if (auto why = image_refusal(bytes, size)) {
+        if (err) *err += "images." + std::to_string(index) + ": the image " + *why;
+        return false;
+    }
+    return tinygltf::LoadImageData(image, index, err, warn, width, height, bytes, size, nullptr);
+}
+
 // The JSON text of a .gltf, or of a .glb's first chunk (12-byte header, then chunk length, type, data).
 std::string json_part(const std::string& bytes, bool binary) {
     if (!binary) return bytes;
@@ -101,6 +130,7 @@ Model read_model(const std::string& path) {
     Model model;
     tinygltf::TinyGLTF loader;
     loader.SetFsCallbacks(regular_files_only());
+    loader.SetImageLoader(&load_image_within_budget, nullptr);
     std::string err, warn;
     bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, path) : loader.LoadASCIIFromFile(&model, &err, &warn, path);
     if (!ok) throw InputError(path, "", "cannot load glTF: " + one_line(err.empty() ? warn : err));

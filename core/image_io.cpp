@@ -216,6 +216,21 @@ std::unique_ptr<ImageInput> open_input(const std::string& path) {
     return in;
 }
 
+} // namespace
+
+std::optional<ImageHeader> read_image_header(const unsigned char* bytes, std::size_t size, const std::string& extension) {
+    OIIO::Filesystem::IOMemReader proxy(bytes, size);
+    auto in = ImageInput::open("header" + extension, nullptr, &proxy);
+    if (!in) {
+        OIIO::geterror();  // consumed: the caller words the message
+        return std::nullopt;
+    }
+    const ImageSpec& spec = in->spec();
+    return ImageHeader{spec.width, spec.height, spec.nchannels};
+}
+
+namespace {
+
 // Every channel of the first subimage as float, interleaved.
 std::vector<float> read_pixels(ImageInput& in, const std::string& path) {
     const ImageSpec& spec = in.spec();

@@ -7,6 +7,7 @@
 
 #include "core/image.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,15 @@ struct ChannelImage {
 
 // Throws InputError naming the file when it cannot be read.
 ChannelImage read_channels(const std::string& path);
+
+// The size of an encoded image held in memory (a PNG or JPEG inside a glTF), from its header alone: nothing is
+// decoded. `extension` (".png", ".jpg") picks the reader. Nothing when the header cannot be read.
+struct ImageHeader {
+    int width = 0;
+    int height = 0;
+    int channels = 0;
+};
+std::optional<ImageHeader> read_image_header(const unsigned char* bytes, std::size_t size, const std::string& extension);
 
 // Writes by extension: .exr (float32 RGBA with AOVs) or .png (sRGB 8-bit RGB). Other extensions throw InputError.
 void write_image(const std::string& path, const Image& image);

@@ -25,6 +25,7 @@ add_library(rt_app STATIC
   cmd_check.cpp
   suite_load.cpp
   junit.cpp
+  isolated.cpp
   gl_renderer.cpp
   gl_run.cpp
   # sweep/: plain data and free functions behind `sweep` and `sweep-merge` (docs/sweep.md)

@@ -3,12 +3,15 @@
 // (DIR/<case>/report.{json,html}, DIR/summary.json, DIR/summary.html). --set applies to every case after its
 // own overrides (to try a change against the suite). Each renderer warms up once and is timed N times per case;
 // the table's seconds are the medians (raster's plus truth's), JUnit's the case's whole wall-clock time.
-// Exit code: the worst case's (0, 1, 2; 4 for a case that could not run).
+// Each case runs in a child process of its own (app/isolated.h): a case that crashes is its JUnit <error> (exit
+// code 5) and the other cases still run. A case ended by SIGINT or SIGTERM ends the whole check the same way.
+// Exit code: the worst case's (0, 1, 2; 4 for a case that could not run, 5 for one that crashed).
 #include "app/commands.h"
 #include "app/comparison.h"
 #include "app/exit_codes.h"
 #include "app/gl_renderer.h"
 #include "app/gl_run.h"
+#include "app/isolated.h"
 #include "app/junit.h"
 #include "app/report_html.h"
 #include "app/report_json.h"
@@ -24,6 +27,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <csignal>
 #include <filesystem>
 
 namespace fs = std::filesystem;
@@ -94,6 +98,32 @@ CaseOutcome run_case(const SuiteCase& c, const CheckOptions& o, int threads) {
     return out;
 }
 
+nlohmann::json outcome_json(const CaseOutcome& c) {
+    return {{"exit_code", c.junit.exit_code}, {"details", c.junit.details}, {"metrics", c.metrics},
+            {"median_seconds", c.median_seconds}};
+}
+
+// The case in a child process; its outcome comes back as JSON. A child that died is an internal error naming
+// how it died; one ended by SIGINT or SIGTERM (the user's ^C reaches the whole process group) ends the check.
+CaseOutcome run_case_isolated(const SuiteCase& c, const CheckOptions& o, int threads) {
+    const Clock::time_point start = Clock::now();
+    IsolatedResult r = run_isolated([&] { return outcome_json(run_case(c, o, threads)).dump(); });
+    if (r.signal == SIGINT || r.signal == SIGTERM) std::raise(r.signal);
+    CaseOutcome out{{c.name, 0.0, exit_code::internal_error, ""}};
+    if (r.finished) {
+        const nlohmann::json j = nlohmann::json::parse(r.output);
+        out.junit.exit_code = j["exit_code"].get<int>();
+        out.junit.details = j["details"].get<std::string>();
+        out.metrics = j["metrics"];
+        out.median_seconds = j["median_seconds"].get<double>();
+    } else {
+        out.junit.details = "internal error: the case ended without a result, " + r.failure +
+                            " (a bug: please report it); the other cases still ran\n";
+    }
+    out.junit.seconds = ms_since(start) / 1000.0;
+    return out;
+}
+
 std::string cell(const nlohmann::json& m, const char* key) {
     return m.contains(key) && m[key].is_number() ? fmt::format("{:.4f}", m[key].get<double>()) : "-";
 }
@@ -112,7 +142,9 @@ std::size_t name_width(const Suite& suite) {
 void print_row(const CaseOutcome& c, std::size_t width) {
     fmt::print("{:<{}} {:<6} {:>8} {:>9} {:>8} {:>8.2f}\n", c.junit.name, width, verdict_label(c.junit.exit_code),
                cell(c.metrics, "ssim"), cell(c.metrics, "flip_mean"), cell(c.metrics, "rmse"), c.median_seconds);
-    if (c.junit.exit_code != 0) fmt::print("{}", c.junit.details);
+    if (c.junit.exit_code == 0) return;
+    fmt::print("{}", c.junit.details);
+    if (!c.junit.details.empty() && c.junit.details.back() != '\n') fmt::print("\n");
 }
 
 nlohmann::json summary_json(const Suite& s, const std::vector<CaseOutcome>& cases, int worst) {
@@ -157,7 +189,7 @@ int check(const CheckOptions& o) {
     std::vector<CaseOutcome> outcomes;
     int worst = 0;
     for (const SuiteCase& c : suite.cases) {
-        outcomes.push_back(run_case(c, o, limit.threads()));
+        outcomes.push_back(run_case_isolated(c, o, limit.threads()));
         print_row(outcomes.back(), width);
         worst = std::max(worst, outcomes.back().junit.exit_code);
     }

@@ -1,5 +1,6 @@
 // The bad-input catalogue (issue 14): hostile files, keys and faults, each ending in exit 4 with a message that
 // names the file or key, and nothing written where the output would go.
+#include "app/isolated.h"
 #include "app/output_lock.h"
 #include "core/error.h"
 #include "core/temp_files.h"
@@ -8,10 +9,17 @@
 #include <catch2/catch.hpp>
 
 #include <array>
+#include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
+#include <poll.h>
+#include <spawn.h>
+#include <sys/inotify.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 
 namespace fs = std::filesystem;
 using Catch::Matchers::Contains;
@@ -70,6 +78,45 @@ std::string png_header_only(std::uint32_t size) {
     std::string ihdr = be32(size) + be32(size) + std::string{8, 2, 0, 0, 0};
     const std::string idat("\x78\x9c\x63\x00\x00\x00\x01\x00\x01", 9);  // zlib of one zero byte
     return std::string("\x89PNG\r\n\x1a\n", 8) + png_chunk("IHDR", ihdr) + png_chunk("IDAT", idat) + png_chunk("IEND", "");
+}
+
+std::string base64(const std::string& bytes) {
+    static const char* digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    for (std::size_t i = 0; i < bytes.size(); i += 3) {
+        std::uint32_t v = std::uint32_t(std::uint8_t(bytes[i])) << 16;
+        if (i + 1 < bytes.size()) v |= std::uint32_t(std::uint8_t(bytes[i + 1])) << 8;
+        if (i + 2 < bytes.size()) v |= std::uint8_t(bytes[i + 2]);
+        for (std::size_t k = 0; k < 4; ++k) out += i + k <= bytes.size() ? digits[(v >> (18 - 6 * k)) & 63] : '=';
+    }
+    return out;
+}
+
+// `rastertruth ARGS` started in the background (stdout and stderr into DIR/o.txt and DIR/e.txt); its pid.
+pid_t spawn_rastertruth(const std::string& args, const fs::path& dir) {
+    const std::string cmd = "exec " RT_BINARY " " + args + " >" + (dir / "o.txt").string() + " 2>" +
+                            (dir / "e.txt").string() + " </dev/null";
+    const char* argv[] = {"/bin/sh", "-c", cmd.c_str(), nullptr};
+    pid_t pid = 0;
+    REQUIRE(::posix_spawn(&pid, "/bin/sh", nullptr, nullptr, const_cast<char**>(argv), environ) == 0);
+    return pid;
+}
+
+// The first child process of `pid` (waiting up to a minute for one), or 0.
+pid_t first_child(pid_t pid) {
+    const fs::path list = "/proc/" + std::to_string(pid) + "/task/" + std::to_string(pid) + "/children";
+    for (int i = 0; i < 60000; ++i) {
+        long child = 0;
+        if (std::ifstream(list) >> child) return pid_t(child);
+        std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    return 0;
+}
+
+int wait_status(pid_t pid) {
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    return status;
 }
 
 } // namespace
@@ -169,6 +216,26 @@ TEST_CASE("sizes over the memory budget are refused before anything is allocated
     expect_input_error(dir, (dir / "env.json").string(), "--max-memory", "--max-memory 12X");
 }
 
+TEST_CASE("an image inside a glTF is checked against the memory budget before it is decoded", "[hostile]") {
+    auto dir = temp_dir("hostile-gltf-image");
+    auto gltf = [](const std::string& mime, const std::string& bytes) {
+        return R"({"asset": {"version": "2.0"}, "images": [{"uri": "data:)" + mime + ";base64," + base64(bytes) + R"("}],
+          "textures": [{"source": 0}], "materials": [{"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}]})";
+    };
+    write_text(dir / "big.gltf", gltf("image/png", png_header_only(20000)));
+    CHECK(fs::file_size(dir / "big.gltf") < 400);
+    // 20000 x 20000 x 48 bytes = 19.2 GB to decode and convert: refused under any budget below that
+    expect_input_error(dir, (dir / "big.gltf").string(), "images.0", "--max-memory 8G");
+    expect_input_error(dir, (dir / "big.gltf").string(), "memory budget", "--max-memory 8G");
+    write_text(dir / "bmp.gltf", gltf("image/bmp", "BM" + std::string(60, '\0')));
+    expect_input_error(dir, (dir / "bmp.gltf").string(), "neither PNG nor JPEG");
+    write_text(dir / "small.gltf", gltf("image/png", png_header_only(16)));  // a header that fits, bad data
+    auto r = run_rastertruth("run " + (dir / "small.gltf").string() + " -o " + (dir / "out").string(), dir);
+    INFO(r.err);
+    CHECK(r.exit_code == 4);
+    CHECK_THAT(r.err, !Contains("memory budget"));
+}
+
 TEST_CASE("input errors that used to be reported as internal exit 4", "[hostile]") {
     auto dir = temp_dir("hostile-exit4");
     write_text(dir / "big.json", R"({"camera": {"near": 1e400}})");
@@ -242,4 +309,112 @@ TEST_CASE("temporary files are removed when a signal ends the run", "[hostile]")
     rt::remove_temp_files_now();
     rt::forget_temp_file(slot);
     CHECK_FALSE(fs::exists(dir / "a.tmp-1"));
+}
+
+TEST_CASE("a real SIGINT in the middle of writing leaves no temporary file and ends the run by SIGINT", "[hostile]") {
+    auto dir = temp_dir("hostile-sigint");
+    write_text(dir / "s.json", R"({"camera": {"width": 1024, "height": 1024}, )" + small_scene_body + "}");
+    fs::create_directories(dir / "out");
+    int watch = ::inotify_init1(IN_CLOEXEC);
+    REQUIRE(watch >= 0);
+    REQUIRE(::inotify_add_watch(watch, (dir / "out").c_str(), IN_CREATE) >= 0);
+    pid_t pid = spawn_rastertruth("run " + (dir / "s.json").string() + " -o " + (dir / "out").string() + " --repeat 1", dir);
+    // The signal goes out as soon as the first temporary of an atomic write appears, while it is being written.
+    bool seen = false;
+    alignas(inotify_event) char buf[4096];
+    pollfd p{watch, POLLIN, 0};
+    while (!seen && ::poll(&p, 1, 120000) > 0) {
+        ssize_t n = ::read(watch, buf, sizeof buf);
+        for (ssize_t at = 0; at < n && !seen;) {
+            const auto* e = reinterpret_cast<const inotify_event*>(buf + at);
+            seen = e->len > 0 && std::string(e->name).find(".tmp-") != std::string::npos;
+            at += ssize_t(sizeof(inotify_event) + e->len);
+        }
+    }
+    ::close(watch);
+    REQUIRE(seen);
+    ::kill(pid, SIGINT);
+    int status = wait_status(pid);
+    INFO(rt::test::slurp(dir / "e.txt"));
+    CHECK(WIFSIGNALED(status));
+    CHECK(WTERMSIG(status) == SIGINT);
+    for (const auto& e : fs::directory_iterator(dir / "out")) {
+        INFO(e.path());
+        CHECK(e.path().string().find(".tmp-") == std::string::npos);
+    }
+}
+
+TEST_CASE("a full tmpfs (ENOSPC) is exit 4 naming the file, with no file half written", "[hostile]") {
+    auto dir = temp_dir("hostile-enospc");
+    write_text(dir / "s.json", scene_with_camera(R"("near": 0.1)"));
+    // A 16 KiB tmpfs mounted in a user and mount namespace of its own: no root needed, gone when the run ends,
+    // so the listing is taken inside it.
+    const fs::path mnt = dir / "mnt";
+    fs::create_directories(mnt);
+    write_text(dir / "full.sh", "mount -t tmpfs -o size=16k tmpfs " + mnt.string() + " || exit 99\n" + "touch " +
+                                    (dir / "mounted").string() + "\n" RT_BINARY " run " + (dir / "s.json").string() +
+                                    " -o " + (mnt / "out").string() + " >" + (dir / "o.txt").string() + " 2>" +
+                                    (dir / "e.txt").string() + "\nrc=$?\nfind " + mnt.string() +
+                                    " -type f -printf '%s %p\\n' >" + (dir / "ls.txt").string() + "\nexit $rc\n");
+    int status = std::system(("unshare --user --map-root-user --mount sh " + (dir / "full.sh").string()).c_str());
+    if (!fs::exists(dir / "mounted")) {
+        WARN("no user namespaces here (unshare or mount failed): the tmpfs ENOSPC case did not run");
+        return;
+    }
+    std::string err = rt::test::slurp(dir / "e.txt");
+    INFO(err);
+    CHECK(WEXITSTATUS(status) == 4);
+    CHECK_THAT(err, Contains("cannot write") && Contains("(ENOSPC)") && Contains((dir / "mnt" / "out").string()));
+    std::istringstream listing(rt::test::slurp(dir / "ls.txt"));
+    std::size_t size = 0;
+    std::string path;
+    int files = 0;
+    while (listing >> size >> path) {
+        INFO(path);
+        ++files;
+        CHECK(path.find(".tmp-") == std::string::npos);
+        CHECK((fs::path(path).filename() == ".rastertruth.lock" || size > 0));
+    }
+    CHECK(files >= 1);
+}
+
+TEST_CASE("a child's crash is reported as how it died, and its result otherwise", "[hostile]") {
+    rt::IsolatedResult ok = rt::run_isolated([] { return std::string("result"); });
+    CHECK(ok.finished);
+    CHECK(ok.output == "result");
+    rt::IsolatedResult crash = rt::run_isolated([]() -> std::string {
+        std::signal(SIGSEGV, SIG_DFL);  // Catch's own handler would report the crash as this test's failure
+        std::raise(SIGSEGV);
+        return "never";
+    });
+    CHECK_FALSE(crash.finished);
+    CHECK(crash.signal == SIGSEGV);
+    CHECK(crash.failure == "killed by signal 11 (SIGSEGV)");
+    CHECK(crash.output.empty());
+    rt::IsolatedResult thrown = rt::run_isolated([]() -> std::string { throw 42; });
+    CHECK_FALSE(thrown.finished);
+    CHECK_THAT(thrown.failure, Contains("exited with status 70"));
+}
+
+TEST_CASE("a check case that crashes is a JUnit <error> and the other cases still run", "[hostile]") {
+    auto dir = temp_dir("hostile-check-crash");
+    write_text(dir / "suite.json", R"({"suite": "crash", "cases": [
+      {"name": "crashes", "scene": "fig15_1_basic_texturing", "set": ["camera.width=512", "camera.height=512"]},
+      {"name": "runs", "scene": "fig15_1_basic_texturing", "set": ["camera.width=32", "camera.height=32"]}]})");
+    pid_t pid = spawn_rastertruth("check " + (dir / "suite.json").string() + " --junit " + (dir / "junit.xml").string() +
+                                      " --repeat 3",
+                                  dir);
+    pid_t child = first_child(pid);  // the first case's process: crashed from outside, as a segfault would
+    REQUIRE(child > 0);
+    ::kill(child, SIGSEGV);
+    int status = wait_status(pid);
+    const std::string out = rt::test::slurp(dir / "o.txt");
+    INFO(out << rt::test::slurp(dir / "e.txt"));
+    REQUIRE(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 5);
+    CHECK_THAT(out, Contains("killed by signal 11 (SIGSEGV)"));
+    const std::string junit = rt::test::slurp(dir / "junit.xml");
+    CHECK_THAT(junit, Contains("tests=\"2\" failures=\"0\" errors=\"1\""));
+    CHECK_THAT(junit, Contains("name=\"crashes\"") && Contains("<error "));
+    CHECK_THAT(junit, Contains("name=\"runs\"") && Contains("<system-out>"));
 }

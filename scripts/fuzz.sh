@@ -2,17 +2,22 @@
 # Builds the libFuzzer targets with clang++ (ASan + UBSan) in build-fuzz/ and runs each for MINUTES minutes
 # (default 5), seeded from scenes/, tests/ and ../shared/data (read in place, never copied into the repo).
 # Corpora grow in build-fuzz/corpus/<target>; crashes land in build-fuzz/crashes/<target>/ and make the
-# script exit 1. Usage: scripts/fuzz.sh [MINUTES] [TARGET...]
+# script exit 1. Usage: scripts/fuzz.sh [--no-build] [MINUTES] [TARGET...]; RASTERTRUTH_DATA names another shared
+# data folder. Each run appends "target seconds executions date" to build-fuzz/runs.txt (the README's totals).
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD="${RASTERTRUTH_FUZZ_BUILD:-$ROOT/build-fuzz}"
-DATA="$ROOT/../shared/data"
+DATA="${RASTERTRUTH_DATA:-$ROOT/../shared/data}"
+BUILD_FIRST=1
+if [ "${1:-}" = "--no-build" ]; then BUILD_FIRST=0; shift; fi
 MINUTES="${1:-5}"; shift || true
 TARGETS=("${@:-fuzz_scene fuzz_gltf fuzz_suite fuzz_compare}")
 read -r -a TARGETS <<< "${TARGETS[*]}"
 
-cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DRASTERTRUTH_FUZZ=ON >/dev/null
-cmake --build "$BUILD" -j2 --target "${TARGETS[@]}"
+if [ "$BUILD_FIRST" = 1 ]; then
+  cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ -DRASTERTRUTH_FUZZ=ON >/dev/null
+  cmake --build "$BUILD" -j2 --target "${TARGETS[@]}"
+fi
 
 # Seed folders per target (files found by extension; missing folders are skipped).
 seeds() {
@@ -29,14 +34,44 @@ seeds() {
   done
 }
 
+# A .gltf whose buffers and images are files next to it, made self-contained (data: URIs) as a .gltf and as a
+# .glb holding only its JSON chunk (the fuzzer's bytes live in /dev/shm, where relative URIs resolve to nothing);
+# skipped when over the fuzzer's 64 KiB input limit.
+embed_gltf() {
+  python3 - "$1" "$2" <<'PY'
+import base64, json, os, struct, sys
+src, out = sys.argv[1], sys.argv[2]
+doc = json.load(open(src))
+for kind, mime in (("buffers", "application/octet-stream"), ("images", "image/png")):
+    for item in doc.get(kind, []):
+        uri = item.get("uri", "")
+        if uri and not uri.startswith("data:"):
+            data = open(os.path.join(os.path.dirname(src), uri), "rb").read()
+            item["uri"] = "data:%s;base64,%s" % (item.get("mimeType", mime), base64.b64encode(data).decode())
+text = json.dumps(doc, separators=(",", ":")).encode()
+text += b" " * (-len(text) % 4)
+if len(text) + 20 > 65536:
+    sys.exit(0)  # over the fuzzer's -max_len: it would only see a truncated file
+open(out + ".gltf", "wb").write(text)
+open(out + ".glb", "wb").write(b"glTF" + struct.pack("<II", 2, 20 + len(text)) + struct.pack("<I", len(text)) + b"JSON" + text)
+PY
+}
+
 status=0
 for t in "${TARGETS[@]}"; do
   corpus="$BUILD/corpus/$t"; crashes="$BUILD/crashes/$t"; seed="$BUILD/seed/$t"
   mkdir -p "$corpus" "$crashes" "$seed"
-  seeds "$t" | while read -r f; do ln -sf "$f" "$seed/$(echo "$f" | md5sum | cut -c1-16)"; done
+  seeds "$t" | while read -r f; do
+    name="$seed/$(echo "$f" | md5sum | cut -c1-16)"
+    if [ "$t" = fuzz_gltf ] && [ "${f##*.}" = gltf ]; then embed_gltf "$f" "$name" || true; else ln -sf "$f" "$name"; fi
+  done
   echo "== $t: $MINUTES min"
   if ! "$BUILD/fuzz/$t" "$corpus" "$seed" -max_total_time=$((MINUTES * 60)) -max_len=65536 -rss_limit_mb=2048 \
       -timeout=20 -artifact_prefix="$crashes/" -print_final_stats=1 2>&1 | tee "$BUILD/$t.log" | grep -E "^#[0-9]+.*DONE|stat::number_of_executed_units|ERROR|SUMMARY"; then :; fi
+  # libFuzzer's last line: "Done 123456 runs in 1800 second(s)" (absent after a crash)
+  done_line=$(grep -o 'Done [0-9]* runs in [0-9]* second' "$BUILD/$t.log" | tail -n 1 || true)
+  read -r _ execs _ _ secs _ <<< "${done_line:-Done 0 runs in 0 second}"
+  echo "$t $secs $execs $(date -u +%FT%TZ)" >> "$BUILD/runs.txt"
   if ls "$crashes" | grep -q .; then echo "$t: crash inputs in $crashes"; status=1; fi
 done
 exit $status

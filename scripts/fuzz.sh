@@ -57,6 +57,9 @@ open(out + ".glb", "wb").write(b"glTF" + struct.pack("<II", 2, 20 + len(text)) +
 PY
 }
 
+# Leaks inside dependencies (OpenImageIO), one function each, with why: fuzz/lsan.supp.
+export LSAN_OPTIONS="suppressions=$ROOT/fuzz/lsan.supp:${LSAN_OPTIONS:-}"
+
 status=0
 for t in "${TARGETS[@]}"; do
   corpus="$BUILD/corpus/$t"; crashes="$BUILD/crashes/$t"; seed="$BUILD/seed/$t"

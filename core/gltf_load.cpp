@@ -17,6 +17,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
+#include <climits>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -98,10 +99,30 @@ std::optional<std::string> image_refusal(const unsigned char* bytes, int size) {
                               "a " + std::to_string(h->width) + " x " + std::to_string(h->height) + " image");
 }
 
-// tinygltf's image decoder (stb_image), called only once the header is known to fit the memory budget.
+// tinygltf hands an image stored in a bufferView over as &buffer.data[byteOffset] and byteLength, unchecked:
+// the view must lie inside its buffer (sum checked for overflow) before a byte of it is read.
+std::optional<std::string> image_view_refusal(const tinygltf::Image& image, const Model& m) {
+    if (image.bufferView < 0) return std::nullopt;
+    if (std::size_t(image.bufferView) >= m.bufferViews.size()) return "names a bufferView that does not exist";
+    const tinygltf::BufferView& view = m.bufferViews[std::size_t(image.bufferView)];
+    if (view.buffer < 0 || std::size_t(view.buffer) >= m.buffers.size()) return "names a buffer that does not exist";
+    const std::size_t size = m.buffers[std::size_t(view.buffer)].data.size();
+    std::size_t end = 0;
+    if (__builtin_add_overflow(view.byteOffset, view.byteLength, &end) || end > size || view.byteLength > INT_MAX)
+        return "reads past the end of buffer " + std::to_string(view.buffer) + " (bufferView " +
+               std::to_string(image.bufferView) + " has byteOffset " + std::to_string(view.byteOffset) +
+               " and byteLength " + std::to_string(view.byteLength) + ", the buffer has " + std::to_string(size) +
+               " bytes)";
+    return std::nullopt;
+}
+
+// tinygltf's image decoder (stb_image), called only once the bytes are known to be inside their buffer and the
+// header to fit the memory budget. `model`: the Model being loaded, whose buffers hold bufferView images.
 bool load_image_within_budget(tinygltf::Image* image, const int index, std::string* err, std::string* warn,
-                              int width, int height, const unsigned char* bytes, int size, void*) {
-    if (auto why = image_refusal(bytes, size)) {
+                              int width, int height, const unsigned char* bytes, int size, void* model) {
+    std::optional<std::string> why = image_view_refusal(*image, *static_cast<const Model*>(model));
+    if (!why) why = image_refusal(bytes, size);
+    if (why) {
         if (err) *err += "images." + std::to_string(index) + ": the image " + *why;
         return false;
     }
@@ -130,7 +151,7 @@ Model read_model(const std::string& path) {
     Model model;
     tinygltf::TinyGLTF loader;
     loader.SetFsCallbacks(regular_files_only());
-    loader.SetImageLoader(&load_image_within_budget, nullptr);
+    loader.SetImageLoader(&load_image_within_budget, &model);
     std::string err, warn;
     bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, path) : loader.LoadASCIIFromFile(&model, &err, &warn, path);
     if (!ok) throw InputError(path, "", "cannot load glTF: " + one_line(err.empty() ? warn : err));

@@ -3,10 +3,12 @@
 #include "app/isolated.h"
 #include "app/output_lock.h"
 #include "core/error.h"
+#include "core/image_io.h"
 #include "core/temp_files.h"
 #include "run_command.h"
 
 #include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 
 #include <array>
 #include <chrono>
@@ -229,6 +231,13 @@ TEST_CASE("an image inside a glTF is checked against the memory budget before it
     expect_input_error(dir, (dir / "big.gltf").string(), "memory budget", "--max-memory 8G");
     write_text(dir / "bmp.gltf", gltf("image/bmp", "BM" + std::string(60, '\0')));
     expect_input_error(dir, (dir / "bmp.gltf").string(), "neither PNG nor JPEG");
+    write_text(dir / "cut.gltf", gltf("image/png", png_header_only(16).substr(0, 20)));  // cut inside IHDR
+    expect_input_error(dir, (dir / "cut.gltf").string(), "no readable png header");
+    // an image in a bufferView far past its 36-byte buffer: tinygltf would hand over that pointer unchecked
+    write_text(dir / "view.gltf", R"({"asset": {"version": "2.0"}, "images": [{"bufferView": 0, "mimeType": "image/png"}],
+      "buffers": [{"byteLength": 36, "uri": "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAAA"}],
+      "bufferViews": [{"buffer": 0, "byteOffset": 1000000000000, "byteLength": 64}]})");
+    expect_input_error(dir, (dir / "view.gltf").string(), "reads past the end of buffer 0");
     write_text(dir / "small.gltf", gltf("image/png", png_header_only(16)));  // a header that fits, bad data
     auto r = run_rastertruth("run " + (dir / "small.gltf").string() + " -o " + (dir / "out").string(), dir);
     INFO(r.err);
@@ -278,14 +287,21 @@ TEST_CASE("a full file system is exit 4 naming the file, with no file half writt
     for (const auto& e : fs::directory_iterator(dir / "out")) {
         INFO(e.path());
         CHECK(e.path().string().find(".tmp-") == std::string::npos);
-        CHECK((e.path().filename() == ".rastertruth.lock" || fs::file_size(e.path()) > 0));
+        CHECK(e.path().filename() != ".rastertruth.lock");
+        CHECK(fs::file_size(e.path()) > 0);
     }
 }
 
 TEST_CASE("a second run into a locked output folder is refused", "[hostile]") {
     auto dir = temp_dir("hostile-lock");
-    rt::OutputLock held(dir.string());
-    CHECK_THROWS_AS(rt::OutputLock(dir.string()), rt::InputError);
+    {
+        rt::OutputLock held(dir.string());
+        CHECK(fs::exists(dir / ".rastertruth.lock"));
+        CHECK_THROWS_AS(rt::OutputLock(dir.string()), rt::InputError);
+    }
+    CHECK_FALSE(fs::exists(dir / ".rastertruth.lock"));  // removed when the run ends
+    rt::OutputLock later(dir.string());
+    CHECK(fs::exists(dir / ".rastertruth.lock"));
 }
 
 TEST_CASE("maps an earlier run left in the folder are removed and report.json lists this run's files", "[hostile]") {
@@ -298,6 +314,7 @@ TEST_CASE("maps an earlier run left in the folder are removed and report.json li
     REQUIRE(r.exit_code <= 2);
     CHECK_FALSE(fs::exists(dir / "out" / "reflection_map_sphere.exr"));
     CHECK(fs::exists(dir / "out" / "notes.txt"));
+    CHECK_FALSE(fs::exists(dir / "out" / ".rastertruth.lock"));
     CHECK_THAT(rt::test::slurp(dir / "out" / "report.json"), Contains("\"files\"") && Contains("\"truth.exr\""));
 }
 
@@ -336,11 +353,15 @@ TEST_CASE("a real SIGINT in the middle of writing leaves no temporary file and e
     ::kill(pid, SIGINT);
     int status = wait_status(pid);
     INFO(rt::test::slurp(dir / "e.txt"));
-    CHECK(WIFSIGNALED(status));
+    CHECK(WIFSIGNALED(status));  // the documented end of an interrupted run: by SIGINT (a shell shows 130)
     CHECK(WTERMSIG(status) == SIGINT);
-    for (const auto& e : fs::directory_iterator(dir / "out")) {
+    for (const auto& e : fs::directory_iterator(dir / "out")) {  // only complete files under final names
         INFO(e.path());
         CHECK(e.path().string().find(".tmp-") == std::string::npos);
+        CHECK(e.path().filename() != ".rastertruth.lock");
+        const std::string ext = e.path().extension().string();
+        if (ext == ".exr" || ext == ".png") CHECK_NOTHROW(rt::read_image(e.path().string()));
+        if (ext == ".json") CHECK_NOTHROW(nlohmann::json::parse(rt::test::slurp(e.path())));
     }
 }
 
@@ -373,9 +394,10 @@ TEST_CASE("a full tmpfs (ENOSPC) is exit 4 naming the file, with no file half wr
         INFO(path);
         ++files;
         CHECK(path.find(".tmp-") == std::string::npos);
-        CHECK((fs::path(path).filename() == ".rastertruth.lock" || size > 0));
+        CHECK(fs::path(path).filename() != ".rastertruth.lock");
+        CHECK(size > 0);
     }
-    CHECK(files >= 1);
+    CHECK(files >= 1);  // the files written before the disk filled, each complete
 }
 
 TEST_CASE("a child's crash is reported as how it died, and its result otherwise", "[hostile]") {

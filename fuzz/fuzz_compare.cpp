@@ -18,7 +18,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::size_t split = bytes.size() * data[0] / 255;
     try {
         rt::fuzz::TempInput a(bytes.substr(0, split), "-a.png"), b(bytes.substr(split), "-b.exr");
-        rt::ComparePair p = rt::load_compare_pair(a.path, b.path, "R,G,B", "");
+        rt::ComparePair p = rt::load_compare_pair(rt::CompareInputs{a.path, b.path, "", "", ""});
         rt::MetricOptions mo;
         mo.which = rt::parse_metric_set("all");
         rt::Metrics m = rt::compute_metrics(p.reference, p.test, mo.threshold, nullptr);

@@ -32,7 +32,8 @@ target_compile_options(rastertruth_warnings INTERFACE -Wall -Wextra)
 # `scripts/test.sh --sanitize` (its own build folder). Errors abort, so CTest counts them as failures.
 set(RASTERTRUTH_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined (empty: none)")
 if(RASTERTRUTH_SANITIZE)
-  add_compile_options(-fsanitize=${RASTERTRUTH_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  # -g1: line tables, all a sanitizer report needs for file:line, at a fraction of -g's compile time
+  add_compile_options(-fsanitize=${RASTERTRUTH_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer -g1)
   add_link_options(-fsanitize=${RASTERTRUTH_SANITIZE})
 endif()
 

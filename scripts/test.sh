@@ -1,19 +1,24 @@
 #!/usr/bin/env bash
 # Set-up (packages, Release build), then the whole test suite through CTest, then the CI suite of scenes and
 # thresholds (scenes/ci/suite.json) through `rastertruth check`, its JUnit file in build/ci/junit.xml.
-# --sanitize: instead, the whole CTest suite built with ASan + UBSan in build-asan/ (RASTERTRUTH_SANITIZE);
-# any sanitizer report fails its test.
+# --sanitize: instead, the CTest suite built with ASan + UBSan in build-asan/ (RASTERTRUTH_SANITIZE); any
+# sanitizer report fails its test. RASTERTRUTH_ASAN_TESTS, a ctest -R pattern, runs a subset (default: all).
 set -euo pipefail
 if [ "${1:-}" = "--sanitize" ]; then
   ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
   BUILD="${RASTERTRUTH_ASAN_BUILD:-$ROOT/build-asan}"
-  cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRASTERTRUTH_SANITIZE=address,undefined >/dev/null
-  cmake --build "$BUILD" -j2
+  LAUNCHER=(); command -v ccache >/dev/null && LAUNCHER=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  # -O1, as the sanitizers' documentation advises: fast enough to run, much faster to compile than -O2
+  cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -DNDEBUG" \
+    -DRASTERTRUTH_SANITIZE=address,undefined "${LAUNCHER[@]}" >/dev/null
+  # the tests and the command they run; not the benchmarks
+  cmake --build "$BUILD" -j2 --target rastertruth test_core test_raster test_raytrace test_compare test_app test_sweep test_gl
   cd "$BUILD"
   # Embree and TBB keep thread-local pools until exit: leaks at exit are theirs, not ours.
   export ASAN_OPTIONS="detect_leaks=0:abort_on_error=1:${ASAN_OPTIONS:-}"
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:${UBSAN_OPTIONS:-}"
-  ctest --output-on-failure -j2 --timeout 1800
+  SUBSET=(); [ -n "${RASTERTRUTH_ASAN_TESTS:-}" ] && SUBSET=(-R "$RASTERTRUTH_ASAN_TESTS")
+  ctest --output-on-failure -j2 --timeout 1800 "${SUBSET[@]}"
   exit 0
 fi
 source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"

@@ -434,7 +434,8 @@ TEST_CASE("a check case that crashes is a JUnit <error> and the other cases stil
     INFO(out << rt::test::slurp(dir / "e.txt"));
     REQUIRE(WIFEXITED(status));
     CHECK(WEXITSTATUS(status) == 5);
-    CHECK_THAT(out, Contains("killed by signal 11 (SIGSEGV)"));
+    // "killed by signal 11 (SIGSEGV)"; under ASan its handler turns the signal into an abort (SIGABRT)
+    CHECK_THAT(out, Contains("the case ended without a result, killed by signal"));
     const std::string junit = rt::test::slurp(dir / "junit.xml");
     CHECK_THAT(junit, Contains("tests=\"2\" failures=\"0\" errors=\"1\""));
     CHECK_THAT(junit, Contains("name=\"crashes\"") && Contains("<error "));

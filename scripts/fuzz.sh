@@ -60,11 +60,35 @@ PY
 # Leaks inside dependencies (OpenImageIO), one function each, with why: fuzz/lsan.supp.
 export LSAN_OPTIONS="suppressions=$ROOT/fuzz/lsan.supp:${LSAN_OPTIONS:-}"
 
+# fuzz_compare's seeds: pairs of 16x16 images made from the seed images (as PNG and as float EXR), in the
+# target's format: the first file's length as 4 little-endian bytes, then both files. Reads paths on stdin.
+compare_seeds() {
+  local tmp i=0 f
+  tmp=$(mktemp -d)
+  while read -r f; do
+    [ "$i" -lt 12 ] || break
+    oiiotool "$f" --ch R,G,B --resize 16x16 -o "$tmp/$i.png" >/dev/null 2>&1 &&
+      oiiotool "$tmp/$i.png" -d float -o "$tmp/$i.exr" >/dev/null 2>&1 && i=$((i + 1))
+  done
+  python3 - "$tmp" "$1" <<'PY'
+import glob, os, struct, sys
+tmp, out = sys.argv[1], sys.argv[2]
+files = sorted(glob.glob(tmp + "/*"))
+for k, a in enumerate(files):
+    for b in {a, files[(k + 1) % len(files)], files[(k + 2) % len(files)]}:
+        x, y = open(a, "rb").read(), open(b, "rb").read()
+        name = "pair-%s-%s" % (os.path.basename(a), os.path.basename(b))
+        open(os.path.join(out, name), "wb").write(struct.pack("<I", len(x)) + x + y)
+PY
+  rm -rf "$tmp"
+}
+
 status=0
 for t in "${TARGETS[@]}"; do
   corpus="$BUILD/corpus/$t"; crashes="$BUILD/crashes/$t"; seed="$BUILD/seed/$t"
   mkdir -p "$corpus" "$crashes" "$seed"
-  seeds "$t" | while read -r f; do
+  if [ "$t" = fuzz_compare ]; then seeds "$t" | compare_seeds "$seed"; fi
+  [ "$t" = fuzz_compare ] || seeds "$t" | while read -r f; do
     name="$seed/$(echo "$f" | md5sum | cut -c1-16)"
     if [ "$t" = fuzz_gltf ] && [ "${f##*.}" = gltf ]; then embed_gltf "$f" "$name" || true; else ln -sf "$f" "$name"; fi
   done
@@ -75,6 +99,7 @@ for t in "${TARGETS[@]}"; do
   done_line=$(grep -o 'Done [0-9]* runs in [0-9]* second' "$BUILD/$t.log" | tail -n 1 || true)
   read -r _ execs _ _ secs _ <<< "${done_line:-Done 0 runs in 0 second}"
   echo "$t $secs $execs $(date -u +%FT%TZ)" >> "$BUILD/runs.txt"
-  if ls "$crashes" | grep -q .; then echo "$t: crash inputs in $crashes"; status=1; fi
+  # slow-unit-* files are reports (a unit over 10 s), not findings that stop the run
+  if ls "$crashes" | grep -qv '^slow-unit-'; then echo "$t: crash inputs in $crashes"; status=1; fi
 done
 exit $status

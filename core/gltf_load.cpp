@@ -17,6 +17,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
+#include <climits>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -79,6 +80,55 @@ tinygltf::FsCallbacks regular_files_only() {
     return {&tinygltf::FileExists, &tinygltf::ExpandFilePath, &read_regular_file, &tinygltf::WriteWholeFile, nullptr};
 }
 
+// glTF 2.0 images are PNG or JPEG (3.8.1): the extension OpenImageIO's header reader needs, "" for others.
+std::string image_extension(const unsigned char* bytes, int size) {
+    if (size >= 8 && std::memcmp(bytes, "\x89PNG\r\n\x1a\n", 8) == 0) return ".png";
+    if (size >= 3 && std::memcmp(bytes, "\xff\xd8\xff", 3) == 0) return ".jpg";
+    return "";
+}
+
+// Why an image's bytes must not be decoded: not PNG or JPEG, an unreadable header, or a size over the memory
+// budget. The decoded RGBA (up to 16 bits), tinygltf's copy of it and our float texture with its mipmaps come
+// to about 48 bytes a pixel.
+std::optional<std::string> image_refusal(const unsigned char* bytes, int size) {
+    const std::string ext = image_extension(bytes, size);
+    if (ext.empty()) return "is neither PNG nor JPEG (glTF 2.0 images are image/png or image/jpeg)";
+    const std::optional<ImageHeader> h = read_image_header(bytes, std::size_t(size), ext);
+    if (!h || h->width <= 0 || h->height <= 0) return "has no readable " + ext.substr(1) + " header";
+    return over_memory_budget(double(h->width) * double(h->height) * 48.0,
+                              "a " + std::to_string(h->width) + " x " + std::to_string(h->height) + " image");
+}
+
+// tinygltf hands an image stored in a bufferView over as &buffer.data[byteOffset] and byteLength, unchecked:
+// the view must lie inside its buffer (sum checked for overflow) before a byte of it is read.
+std::optional<std::string> image_view_refusal(const tinygltf::Image& image, const Model& m) {
+    if (image.bufferView < 0) return std::nullopt;
+    if (std::size_t(image.bufferView) >= m.bufferViews.size()) return "names a bufferView that does not exist";
+    const tinygltf::BufferView& view = m.bufferViews[std::size_t(image.bufferView)];
+    if (view.buffer < 0 || std::size_t(view.buffer) >= m.buffers.size()) return "names a buffer that does not exist";
+    const std::size_t size = m.buffers[std::size_t(view.buffer)].data.size();
+    std::size_t end = 0;
+    if (__builtin_add_overflow(view.byteOffset, view.byteLength, &end) || end > size || view.byteLength > INT_MAX)
+        return "reads past the end of buffer " + std::to_string(view.buffer) + " (bufferView " +
+               std::to_string(image.bufferView) + " has byteOffset " + std::to_string(view.byteOffset) +
+               " and byteLength " + std::to_string(view.byteLength) + ", the buffer has " + std::to_string(size) +
+               " bytes)";
+    return std::nullopt;
+}
+
+// tinygltf's image decoder (stb_image), called only once the bytes are known to be inside their buffer and the
+// header to fit the memory budget. `model`: the Model being loaded, whose buffers hold bufferView images.
+bool load_image_within_budget(tinygltf::Image* image, const int index, std::string* err, std::string* warn,
+                              int width, int height, const unsigned char* bytes, int size, void* model) {
+    std::optional<std::string> why = image_view_refusal(*image, *static_cast<const Model*>(model));
+    if (!why) why = image_refusal(bytes, size);
+    if (why) {
+        if (err) *err += "images." + std::to_string(index) + ": the image " + *why;
+        return false;
+    }
+    return tinygltf::LoadImageData(image, index, err, warn, width, height, bytes, size, nullptr);
+}
+
 // The JSON text of a .gltf, or of a .glb's first chunk (12-byte header, then chunk length, type, data).
 std::string json_part(const std::string& bytes, bool binary) {
     if (!binary) return bytes;
@@ -101,6 +151,7 @@ Model read_model(const std::string& path) {
     Model model;
     tinygltf::TinyGLTF loader;
     loader.SetFsCallbacks(regular_files_only());
+    loader.SetImageLoader(&load_image_within_budget, &model);
     std::string err, warn;
     bool ok = binary ? loader.LoadBinaryFromFile(&model, &err, &warn, path) : loader.LoadASCIIFromFile(&model, &err, &warn, path);
     if (!ok) throw InputError(path, "", "cannot load glTF: " + one_line(err.empty() ? warn : err));

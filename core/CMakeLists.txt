@@ -2,6 +2,7 @@ add_library(rt_core STATIC
   error.cpp
   image.cpp
   image_io.cpp
+  exr_header.cpp
   texture.cpp
   cubemap.cpp
   environment_load.cpp

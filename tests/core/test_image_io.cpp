@@ -1,12 +1,15 @@
 // Image files: EXR (float RGBA + AOVs) and PNG (8-bit sRGB) round trips, sRGB transfer functions, atomic
 // writes and their failures.
 #include "core/error.h"
+#include "core/exr_header.h"
 #include "core/image_io.h"
 #include "tests/core/temp_dir.h"
 
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <cstdint>
+#include <fstream>
 
 using rt::test::TempDir;
 
@@ -144,4 +147,73 @@ TEST_CASE("Unsupported extensions and missing files are the user's errors", "[im
     }
     std::string junk = dir.write("junk.png", "not a png at all");
     CHECK_THROWS_AS(rt::read_image(junk), rt::InputError);
+}
+
+namespace {
+
+std::string read_bytes(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// Overwrites the little-endian int32 at `offset` of `bytes`.
+void put_int32(std::string& bytes, std::size_t offset, std::uint32_t value) {
+    for (int i = 0; i < 4; ++i) bytes[offset + std::size_t(i)] = char((value >> (8 * i)) & 0xff);
+}
+
+// Offset of the value of the attribute named `name` (after "name\0type\0" and its int32 size).
+std::size_t attribute_value(const std::string& bytes, const std::string& name, const std::string& type) {
+    std::size_t at = bytes.find(name + std::string(1, '\0') + type + std::string(1, '\0'));
+    REQUIRE(at != std::string::npos);
+    return at + name.size() + type.size() + 2 + 4;
+}
+
+// Reads `bytes` as an EXR; the InputError's message, or "" when it reads.
+std::string read_error(const TempDir& dir, const std::string& bytes) {
+    std::string path = dir.write("hostile.exr", bytes);
+    try {
+        rt::read_image(path);
+        return "";
+    } catch (const rt::InputError& e) {
+        CHECK(e.file == path);
+        return e.what();
+    }
+}
+
+} // namespace
+
+TEST_CASE("EXR headers that declare more than the file holds are refused before OpenEXR allocates it", "[image_io]") {
+    TempDir dir;
+    rt::write_image(dir.file("valid.exr"), sample_image());
+    const std::string valid = read_bytes(dir.file("valid.exr"));
+    REQUIRE_FALSE(rt::exr_header_problem(dir.file("valid.exr")));
+    REQUIRE(rt::has_exr_magic(dir.file("valid.exr")));
+
+    SECTION("an attribute whose size field exceeds the file (the fuzzer's 1.4 KB file that took 1.5 GB)") {
+        std::string bytes = valid;
+        put_int32(bytes, attribute_value(bytes, "compression", "compression") - 4, 1392509134u);
+        CHECK_THAT(read_error(dir, bytes), Catch::Contains("attribute \"compression\" declares 1392509134 bytes"));
+    }
+    SECTION("a negative attribute size") {
+        std::string bytes = valid;
+        put_int32(bytes, attribute_value(bytes, "dataWindow", "box2i") - 4, 0xfffffff0u);
+        CHECK_THAT(read_error(dir, bytes), Catch::Contains("declares -16 bytes"));
+    }
+    SECTION("a data window of 2^30 rows, whose chunk-offset table alone would be gigabytes") {
+        std::string bytes = valid;
+        put_int32(bytes, attribute_value(bytes, "dataWindow", "box2i") + 12, 1u << 30);
+        CHECK_THAT(read_error(dir, bytes), Catch::Contains("chunk-offset table of"));
+    }
+    SECTION("a file cut inside its header") {
+        CHECK_THAT(read_error(dir, valid.substr(0, attribute_value(valid, "dataWindow", "box2i") - 2)),
+                   Catch::Contains("OpenEXR header"));
+    }
+    SECTION("a name longer than 255 bytes") {
+        CHECK_THAT(read_error(dir, valid.substr(0, 8) + std::string(300, 'n')), Catch::Contains("longer than 255"));
+    }
+    SECTION("a PNG is not checked as an EXR") {
+        rt::write_image(dir.file("a.png"), sample_image());
+        CHECK_FALSE(rt::has_exr_magic(dir.file("a.png")));
+        CHECK_FALSE(rt::exr_header_problem(dir.file("a.png")));
+    }
 }

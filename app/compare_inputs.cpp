@@ -1,6 +1,7 @@
 #include "app/compare_inputs.h"
 
 #include "compare/flip.h"
+#include "compare/metric_table.h"
 #include "compare/size_mismatch.h"
 #include "core/error.h"
 #include "core/image_io.h"
@@ -198,10 +199,7 @@ double alpha_max(const ComparePair& p) {
 }
 
 const std::vector<std::string>& csv_columns() {
-    static const std::vector<std::string> c = {
-        "mae", "rmse", "psnr", "psnr_peak1", "max", "percent_over", "pixels_over", "pixels", "nonfinite", "threshold", "ssim",
-        "flip_mean", "flip_weighted_median", "flip_q1", "flip_q3", "flip_min", "flip_max", "shift_radius",
-        "shift_mean", "shift_max", "shift_percent_over"};
+    static const std::vector<std::string> c = metric_keys(&MetricInfo::csv);
     return c;
 }
 

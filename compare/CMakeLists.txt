@@ -12,6 +12,7 @@ add_library(rt_compare STATIC
   shift_tolerant.cpp
   pair_metrics.cpp
   thresholds.cpp
+  metric_table.cpp
 )
 target_include_directories(rt_compare PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rt_compare

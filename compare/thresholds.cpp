@@ -1,5 +1,6 @@
 #include "compare/thresholds.h"
 
+#include "compare/metric_table.h"
 #include "core/error.h"
 
 #include <algorithm>
@@ -9,7 +10,10 @@
 namespace rt {
 namespace {
 
-bool higher_is_better(const std::string& name) { return name == "ssim" || name == "psnr" || name == "psnr_peak1"; }
+bool higher_is_better(const std::string& name) {
+    const MetricInfo* m = find_metric(name);
+    return m && m->better == Better::higher;
+}
 
 bool contains(const std::vector<std::string>& list, const std::string& name) {
     return std::find(list.begin(), list.end(), name) != list.end();
@@ -129,10 +133,7 @@ nlohmann::json number_or_null(double v) { return std::isfinite(v) ? nlohmann::js
 } // namespace
 
 const std::vector<std::string>& threshold_metrics() {
-    static const std::vector<std::string> names = {
-        "mae",      "rmse",      "psnr",       "psnr_peak1", "max",     "percent_over", "pixels_over",
-        "nonfinite", "alpha_max", "ssim",      "flip_mean",  "flip_weighted_median",    "flip_q1",
-        "flip_q3",  "flip_min",  "flip_max",   "shift_mean", "shift_max", "shift_percent_over"};
+    static const std::vector<std::string> names = metric_keys(&MetricInfo::threshold);
     return names;
 }
 

@@ -24,7 +24,7 @@ struct Threshold {
     bool optional = false;  // "masks.NAME?.METRIC": holds when this comparison has no mask NAME
 };
 
-// The metric names a threshold may name (the numeric keys of pair_metrics_json()).
+// The metric names a threshold may name: metric_table()'s rows marked `threshold`.
 const std::vector<std::string>& threshold_metrics();
 
 // Parses "METRIC=VALUE", "masks.NAME.METRIC=VALUE" or "masks.NAME?.METRIC=VALUE". `masks` are the mask names

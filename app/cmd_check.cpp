@@ -1,11 +1,14 @@
-// `rastertruth check SUITE.json [--junit FILE] [-o DIR] [--set k=v]... [--repeat N]`: runs every case of a CI
+// `rastertruth check SUITE.json [--junit FILE] [-o DIR] [--set k=v]... [--repeat N] [--attribute]`: runs every case of a CI
 // suite (app/suite_load.h), prints a table, writes a JUnit XML file and, with -o, each case's report and a summary
 // (DIR/<case>/report.{json,html}, DIR/summary.json, DIR/summary.html). --set applies to every case after its
 // own overrides (to try a change against the suite). Each renderer warms up once and is timed N times per case;
 // the table's seconds are the medians (raster's plus truth's), JUnit's the case's whole wall-clock time.
+// --attribute splits each case's error between its effects as run --attribute does (app/attribution.h): in each
+// report.json, in summary.json's "attribution" per case, and one console line per effect.
 // Each case runs in a child process of its own (app/isolated.h): a case that crashes is its JUnit <error> (exit
 // code 5) and the other cases still run. A case ended by SIGINT or SIGTERM ends the whole check the same way.
 // Exit code: the worst case's (0, 1, 2; 4 for a case that could not run, 5 for one that crashed).
+#include "app/attribution.h"
 #include "app/commands.h"
 #include "app/comparison.h"
 #include "app/exit_codes.h"
@@ -45,12 +48,14 @@ struct CheckOptions {
     int repeat = default_repeat;
     std::string renderer = "raster";  // the approximation each case compares with the truth
     std::string gl_device = "auto";
+    bool attribute = false;  // --attribute: each effect's share of every case's error
 };
 
 struct CaseOutcome {
     JUnitCase junit;  // seconds: the case's wall-clock time, repeats, comparison and files included
     nlohmann::json metrics = nlohmann::json::object();  // metrics.all of the case, {} when it could not run
     double median_seconds = 0.0;  // median render time, raster's plus truth's; 0 when it could not run
+    nlohmann::json attribution = nullptr;  // attribution_summary_json with --attribute, else null
 };
 
 std::string threshold_lines(const Verdict& v) {
@@ -78,9 +83,16 @@ CaseOutcome run_case(const SuiteCase& c, const CheckOptions& o, int threads) {
         out.median_seconds = (cmp.raster_timing.total.median + cmp.truth_timing.total.median) / 1000.0;
         nlohmann::json report = report_json(scene, cmp, RunInfo{c.sets, threads});
         label_approximation(report, o.renderer, o.gl_device);
+        Attribution a;
+        if (o.attribute) {
+            a = run_attribution(scene, cmp, o.repeat, {});
+            report["attribution"] = attribution_json(cmp, a);
+            out.attribution = attribution_summary_json(cmp, a);
+        }
         const Verdict v = evaluate_thresholds(c.thresholds, report["metrics"]);
         report["check"] = to_json(v);
-        if (!o.out_dir.empty()) write_run_outputs((fs::path(o.out_dir) / c.name).string(), cmp, report);
+        if (!o.out_dir.empty())
+            write_run_outputs((fs::path(o.out_dir) / c.name).string(), cmp, report, o.attribute ? &a : nullptr);
         out.junit.exit_code = v.exit_code;
         out.junit.details = threshold_lines(v);
         out.metrics = report["metrics"]["all"];
@@ -100,7 +112,7 @@ CaseOutcome run_case(const SuiteCase& c, const CheckOptions& o, int threads) {
 
 nlohmann::json outcome_json(const CaseOutcome& c) {
     return {{"exit_code", c.junit.exit_code}, {"details", c.junit.details}, {"metrics", c.metrics},
-            {"median_seconds", c.median_seconds}};
+            {"median_seconds", c.median_seconds}, {"attribution", c.attribution}};
 }
 
 // The case in a child process; its outcome comes back as JSON. A child that died is an internal error naming
@@ -116,6 +128,7 @@ CaseOutcome run_case_isolated(const SuiteCase& c, const CheckOptions& o, int thr
         out.junit.details = j["details"].get<std::string>();
         out.metrics = j["metrics"];
         out.median_seconds = j["median_seconds"].get<double>();
+        out.attribution = j["attribution"];
     } else {
         out.junit.details = "internal error: the case ended without a result, " + r.failure +
                             " (a bug: please report it); the other cases still ran\n";
@@ -139,9 +152,20 @@ std::size_t name_width(const Suite& suite) {
     return w;
 }
 
+// With --attribute, one line per attributed effect under the case's row: its RMSE alone and what exact removes.
+void print_attribution(const nlohmann::json& a) {
+    if (!a.is_object()) return;
+    for (const auto& [effect, e] : a.items()) {
+        if (effect == "remainder") continue;
+        fmt::print("  attribution {}: rmse alone {:.6g}, removed by exact {:.6g}\n", effect,
+                   e["alone"]["all"]["rmse"].get<double>(), e["removed_by_exact"]["all"]["rmse"].get<double>());
+    }
+}
+
 void print_row(const CaseOutcome& c, std::size_t width) {
     fmt::print("{:<{}} {:<6} {:>8} {:>9} {:>8} {:>8.2f}\n", c.junit.name, width, verdict_label(c.junit.exit_code),
                cell(c.metrics, "ssim"), cell(c.metrics, "flip_mean"), cell(c.metrics, "rmse"), c.median_seconds);
+    print_attribution(c.attribution);
     if (c.junit.exit_code == 0) return;
     fmt::print("{}", c.junit.details);
     if (!c.junit.details.empty() && c.junit.details.back() != '\n') fmt::print("\n");
@@ -154,6 +178,8 @@ nlohmann::json summary_json(const Suite& s, const std::vector<CaseOutcome>& case
                         {"exit_code", c.junit.exit_code}, {"seconds", c.junit.seconds},
                         {"median_seconds", c.median_seconds}, {"metrics", c.metrics},
                         {"details", c.junit.details}});
+    for (std::size_t i = 0; i < cases.size(); ++i)
+        if (!cases[i].attribution.is_null()) list[i]["attribution"] = cases[i].attribution;
     return {{"suite", s.name}, {"suite_file", s.path}, {"exit_code", worst}, {"cases", list}};
 }
 
@@ -180,6 +206,9 @@ void write_summary(const CheckOptions& o, const nlohmann::json& summary) {
 }
 
 int check(const CheckOptions& o) {
+    if (o.attribute && o.renderer != "raster")
+        throw InputError("", "--attribute", "attribution splits the raster's error between its effects; it cannot "
+                                            "be used with --renderer " + o.renderer);
     const Suite suite = load_suite(o.suite);
     for (const std::string& s : o.sets) parse_override(s);  // bad --set: exit 4 before any case runs
     ThreadLimit limit(o.threads);
@@ -222,6 +251,9 @@ void add_check_command(CLI::App& app, int& exit_code) {
     add_gl_device_option(*cmd, options->gl_device);
     cmd->add_option("--threads", options->threads, "Worker threads (0: all cores)")->capture_default_str();
     add_repeat_option(*cmd, options->repeat);
+    cmd->add_flag("--attribute", options->attribute,
+                  "Also split each case's error between its effects (report.json and summary.json \"attribution\"; "
+                  "see run --attribute)");
     cmd->callback([options, &exit_code] { exit_code = check(*options); });
 }
 

@@ -18,6 +18,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -173,5 +174,35 @@ TEST_CASE("run --attribute writes the attribution and the evaluators into report
                             dir).exit_code == 0);
     CHECK_FALSE(std::filesystem::exists(dir / "out" / "attribution_shadow_alone.png"));
     CHECK(slurp(dir / "out" / "report.html").find("<table id=\"attribution\">") == std::string::npos);
+    std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("check --attribute splits each case's error, and is refused with --renderer gl", "[attribution][check]") {
+    std::filesystem::path dir = temp_dir("check-attribute");
+    std::ofstream(dir / "suite.json") << R"({"suite": "budget", "cases": [
+      {"name": "shadows", "scene": ")" + source_dir("scenes/fig15_11_shadow_mapping.json") + R"(",
+       "set": ["camera.width=48", "camera.height=36"], "fail": {"rmse": 1}},
+      {"name": "plain", "scene": ")" + source_dir("scenes/fig15_1_basic_texturing.json") + R"(",
+       "set": ["camera.width=32", "camera.height=32"], "fail": {"rmse": 1}}]})";
+    CommandResult r = run_rastertruth("check " + (dir / "suite.json").string() + " --repeat 1 --attribute -o " +
+                                          (dir / "out").string(), dir);
+    INFO(r.out << r.err);
+    REQUIRE(r.exit_code == 0);
+    CHECK(r.out.find("  attribution shadow: rmse alone") != std::string::npos);
+    nlohmann::json summary = nlohmann::json::parse(slurp(dir / "out" / "summary.json"));
+    const nlohmann::json& shadows = summary["cases"][0]["attribution"];
+    // The shadow map is the only approximation of fig15_11 that has variants: alone it gives an error, and
+    // making it exact removes error from the shadow boundary.
+    CHECK(shadows["shadow"]["alone"]["all"]["rmse"].get<double>() > 0.0);
+    CHECK(shadows["shadow"]["removed_by_exact"]["masks"]["shadow_boundary"]["mse"].get<double>() > 0.0);
+    // fig15_1 has no effect with variants: its attribution lists nothing, and no shadow variant ran.
+    CHECK_FALSE(summary["cases"][1]["attribution"].contains("shadow"));
+    nlohmann::json report = nlohmann::json::parse(slurp(dir / "out" / "shadows" / "report.json"));
+    CHECK(report["attribution"]["shadow"]["counters"]["with_exact"]["rays.shadow"].get<int>() > 0);
+    CHECK(report["attribution"]["not_attributed"].empty());
+
+    CommandResult gl = run_rastertruth("check " + (dir / "suite.json").string() + " --attribute --renderer gl", dir);
+    CHECK(gl.exit_code == 4);
+    CHECK(gl.err.find("--attribute") != std::string::npos);
     std::filesystem::remove_all(dir);
 }

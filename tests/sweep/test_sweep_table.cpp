@@ -126,6 +126,16 @@ TEST_CASE("merge_tables orders rows by point and refuses duplicates, gaps and ot
     SweepTable other = b;
     other.spec.sets = {"camera.width=8"};
     CHECK_THROWS_AS(merge_tables({a, other}, {"a", "other"}), InputError);
+    // A part whose point number was changed to one of the other shard's (issue 14: the merge used to lack it).
+    SweepTable forged = a;
+    forged.rows[1].point = 3;
+    try {
+        merge_tables({forged, b}, {"forged", "b"});
+        FAIL("a point outside its part's shard was merged");
+    } catch (const InputError& e) {
+        CHECK(e.file == "forged");
+        CHECK_THAT(e.what(), Catch::Contains("is not of this part's shard 0/2"));
+    }
 }
 
 TEST_CASE("plots switch to a log error axis when the errors span more than two decades", "[sweep][plots]") {

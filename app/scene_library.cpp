@@ -42,9 +42,10 @@ std::vector<SceneEntry> list_scenes() {
 }
 
 std::string resolve_scene(const std::string& name_or_path) {
-    if (fs::exists(name_or_path)) return name_or_path;
+    std::error_code ec;  // a name too long for the system is no file, not an exception
+    if (fs::exists(name_or_path, ec)) return name_or_path;
     fs::path builtin = fs::path(scenes_directory()) / (name_or_path + ".json");
-    if (fs::exists(builtin)) return builtin.string();
+    if (fs::exists(builtin, ec)) return builtin.string();
     throw InputError(name_or_path, "", "no such file, and no built-in scene of that name (see `rastertruth scenes`)");
 }
 

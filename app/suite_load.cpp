@@ -95,7 +95,8 @@ bool valid_name(const std::string& name) {
 // A scene path relative to the suite's folder when that file exists; otherwise as written (a built-in name).
 std::string resolve_relative(const std::string& scene, const std::string& suite_path) {
     const fs::path p = fs::path(suite_path).parent_path() / scene;
-    return fs::path(scene).is_relative() && fs::exists(p) ? p.string() : scene;
+    std::error_code ec;  // a name too long for the system is no file, not an exception
+    return fs::path(scene).is_relative() && fs::exists(p, ec) ? p.string() : scene;
 }
 
 SuiteCase load_case(const json& c, const std::string& at, const SuiteText& t) {
@@ -113,7 +114,7 @@ SuiteCase load_case(const json& c, const std::string& at, const SuiteText& t) {
 } // namespace
 
 Suite load_suite(const std::string& path) {
-    if (!fs::exists(path)) throw InputError(path, "", "cannot read suite file: no such file");
+    if (auto why = not_a_regular_file(path)) throw InputError(path, "", "cannot read suite file: " + *why);
     const std::string text = read_text(path);
     const json doc = parse(text, path);
     const SuiteText t{path, json_key_lines(text)};

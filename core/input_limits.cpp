@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
 #include <cstdio>
 #include <filesystem>
 
@@ -53,7 +54,9 @@ int json_nesting_depth(const std::string& text, int limit) {
 
 std::optional<std::string> not_a_regular_file(const std::string& path) {
     struct stat st {};
-    if (path.empty() || ::stat(path.c_str(), &st) != 0) return std::string("no such file");
+    if (path.empty()) return std::string("no such file");
+    if (::stat(path.c_str(), &st) != 0)
+        return std::string(errno == ENAMETOOLONG ? "no such file (the name is longer than the system allows)" : "no such file");
     if (S_ISDIR(st.st_mode)) return std::string("is a directory, not a file");
     if (!S_ISREG(st.st_mode)) return std::string("is not a regular file (a FIFO, device or socket); only regular files are read");
     return std::nullopt;

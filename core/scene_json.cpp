@@ -1,9 +1,11 @@
 #include "core/scene_json.h"
 
 #include "core/effects.h"
+#include "core/enum_names.h"
 #include "core/environment_load.h"
 #include "core/error.h"
 #include "core/height_field.h"
+#include "core/input_limits.h"
 #include "core/image_io.h"
 #include "core/scene_schema.h"
 #include "core/shapes.h"
@@ -53,16 +55,10 @@ Texture texture_of(const json& t, const std::string& where, const SceneSource& s
     return make_checkerboard(t["name"].get<std::string>(), t["resolution"].get<int>(), t["checks"].get<int>(), a, b);
 }
 
-Filter filter_of(const json& j) {
-    if (j == "nearest") return Filter::nearest;
-    if (j == "bilinear") return Filter::bilinear;
-    return Filter::trilinear;
-}
-
-Wrap wrap_of(const json& j) {
-    if (j == "clamp") return Wrap::clamp;
-    if (j == "mirror") return Wrap::mirror;
-    return Wrap::repeat;
+// The enum value a validated scene names: core/enum_names.h's `table`.
+template <class Table>
+auto named(const Table& table, const json& j) {
+    return enum_of(table, j.get<std::string>());
 }
 
 int index_of_name(const json& list, const json& name) {
@@ -76,7 +72,7 @@ Material material_of(const json& m, const json& textures) {
     mat.name = m["name"].get<std::string>();
     mat.diffuse = vec3_of(m["diffuse"]);
     mat.diffuse_texture = m["diffuse_texture"].is_null() ? -1 : index_of_name(textures, m["diffuse_texture"]);
-    mat.sampler = Sampler{filter_of(m["filter"]), wrap_of(m["wrap_u"]), wrap_of(m["wrap_v"])};
+    mat.sampler = Sampler{named(filter_names, m["filter"]), named(wrap_names, m["wrap_u"]), named(wrap_names, m["wrap_v"])};
     mat.specular = vec3_of(m["specular"]);
     mat.shininess = m["shininess"].get<float>();
     mat.double_sided = m["double_sided"].get<bool>();
@@ -85,7 +81,7 @@ Material material_of(const json& m, const json& textures) {
     mat.normal_texture = m["normal_texture"].is_null() ? -1 : index_of_name(textures, m["normal_texture"]);
     mat.normal_sampler = mat.sampler;
     mat.normal_scale = m["normal_scale"].get<float>();
-    mat.normal_space = m["normal_space"] == "object" ? NormalSpace::object : NormalSpace::tangent;
+    mat.normal_space = named(normal_space_names, m["normal_space"]);
     return mat;
 }
 
@@ -114,7 +110,7 @@ const GltfAsset& gltf_asset(const json& o, const std::string& where, SceneSource
     std::string path = fs::absolute(file_path(source, o["file"])).lexically_normal().string();
     auto it = source.gltf_cache.find(path);
     if (it != source.gltf_cache.end()) return it->second;
-    if (!fs::is_regular_file(path)) throw KeyError(where + ".file", "cannot read glTF file " + path + ": no such file");
+    if (auto why = not_a_regular_file(path)) throw KeyError(where + ".file", "cannot read glTF file " + path + ": " + *why);
     return source.gltf_cache.emplace(path, load_gltf(path)).first->second;
 }
 
@@ -162,9 +158,7 @@ HeightFieldParams height_field_of(const json& o, const std::string& where, const
     HeightFieldParams p;
     p.size = vec2_of(o["size"]);
     p.subdivisions = o["subdivisions"].get<int>();
-    p.pattern = o["pattern"] == "sinusoid" ? HeightPattern::sinusoid
-              : o["pattern"] == "image"    ? HeightPattern::image
-                                           : HeightPattern::bumps;
+    p.pattern = named(height_pattern_names, o["pattern"]);
     if (p.pattern == HeightPattern::image) p.image = height_image_of(o, where, source);
     p.amplitude = o["amplitude"].get<float>();
     p.frequency = o["frequency"].get<float>();
@@ -179,7 +173,7 @@ int baked_material(Scene& scene, int material, int texture, const json& o) {
     Material m = scene.materials[std::size_t(material)];
     m.name = o["name"].get<std::string>() + "/normal_mapped";
     m.normal_texture = texture;
-    m.normal_sampler = Sampler{filter_of(o["normal_map"]["filter"]), Wrap::clamp, Wrap::clamp};
+    m.normal_sampler = Sampler{named(filter_names, o["normal_map"]["filter"]), Wrap::clamp, Wrap::clamp};
     m.normal_scale = 1.0f;
     m.normal_space = NormalSpace::tangent;
     scene.materials.push_back(m);
@@ -230,18 +224,6 @@ void add_object(Scene& scene, const json& doc, std::size_t i, SceneSource& sourc
     scene.meshes.push_back(std::move(mesh));
 }
 
-LightType light_type_of(const json& j) {
-    if (j == "spot") return LightType::spot;
-    if (j == "directional") return LightType::directional;
-    return LightType::point;
-}
-
-ShadowFilter shadow_filter_of(const json& j) {
-    if (j == "none") return ShadowFilter::none;
-    if (j == "bilinear") return ShadowFilter::bilinear;
-    return ShadowFilter::pcf;
-}
-
 ShadowMapParams shadow_params_of(const json& s) {
     ShadowMapParams p;
     p.map_size = s["map_size"].get<int>();
@@ -249,7 +231,7 @@ ShadowMapParams shadow_params_of(const json& s) {
     p.slope_bias = s["slope_bias"].get<float>();
     p.normal_offset = s["normal_offset"].get<float>();
     p.pcf_radius = s["pcf_radius"].get<int>();
-    p.filter = shadow_filter_of(s["filter"]);
+    p.filter = named(shadow_filter_names, s["filter"]);
     p.near = s["near"].get<float>();
     return p;
 }
@@ -257,7 +239,7 @@ ShadowMapParams shadow_params_of(const json& s) {
 Light light_of(const json& l) {
     Light light;
     light.name = l["name"].get<std::string>();
-    light.type = light_type_of(l["type"]);
+    light.type = named(light_type_names, l["type"]);
     if (l.contains("position")) light.position = vec3_of(l["position"]);
     if (l.contains("direction")) light.direction = glm::normalize(vec3_of(l["direction"]));
     light.color = vec3_of(l["color"]);
@@ -280,7 +262,7 @@ Projector projector_of(const json& p, const json& textures) {
     proj.aspect = p["aspect"].get<float>();
     proj.image = index_of_name(textures, p["image"]);
     proj.intensity = p["intensity"].get<float>();
-    proj.divide = p["divide"] == "per_vertex" ? ProjectorDivide::per_vertex : ProjectorDivide::per_fragment;
+    proj.divide = named(projector_divide_names, p["divide"]);
     proj.back_projection = p["back_projection"].get<bool>();
     return proj;
 }
@@ -291,7 +273,7 @@ ReflectionParams reflection_params_of(const json& r) {
     p.near = r["near"].get<float>();
     p.has_probe = !r["probe"].is_null();
     if (p.has_probe) p.probe = vec3_of(r["probe"]);
-    p.mode = r["mode"] == "box_projected" ? ReflectionMode::box_projected : ReflectionMode::single_viewpoint;
+    p.mode = named(reflection_mode_names, r["mode"]);
     p.has_proxy = !r["proxy_min"].is_null();
     if (p.has_proxy) p.proxy_min = vec3_of(r["proxy_min"]), p.proxy_max = vec3_of(r["proxy_max"]);
     return p;
@@ -299,12 +281,10 @@ ReflectionParams reflection_params_of(const json& r) {
 
 void read_params(Scene& scene, const json& doc) {
     scene.reflection = reflection_params_of(doc["reflection"]);
-    scene.raster.interpolation =
-        doc["raster"]["interpolation"] == "affine" ? Interpolation::affine : Interpolation::perspective;
+    scene.raster.interpolation = named(interpolation_names, doc["raster"]["interpolation"]);
     scene.raster.tile_size = doc["raster"]["tile_size"].get<int>();
     for (const EffectInfo& e : effect_table)
-        scene.raster_evaluators[e.effect] =
-            doc["effects"][std::string(e.name)]["evaluator"] == "exact" ? Evaluator::exact : Evaluator::approx;
+        scene.raster_evaluators[e.effect] = named(evaluator_names, doc["effects"][std::string(e.name)]["evaluator"]);
     scene.truth.max_depth = doc["truth"]["max_depth"].get<int>();
     scene.compare.threshold = doc["compare"]["threshold"].get<float>();
     scene.compare.heatmap_max = doc["compare"]["heatmap_max"].get<float>();

@@ -201,6 +201,24 @@ TEST_CASE("devices, FIFOs and folders are not read as inputs", "[hostile]") {
     CHECK_THAT(r.err, Contains("/dev/zero") && Contains("not a regular file"));
 }
 
+TEST_CASE("names longer than the system allows are no such file, not an internal error", "[hostile]") {
+    // fuzz_suite's crash: a case's scene of 900 characters made std::filesystem::exists throw (ENAMETOOLONG).
+    auto dir = temp_dir("hostile-long-names");
+    const std::string long_name(900, 's');
+    write_text(dir / "suite.json", R"({"cases": [{"name": "long", "scene": ")" + long_name + R"(", "fail": {"rmse": 1}}]})");
+    auto r = run_rastertruth("check " + (dir / "suite.json").string() + " --junit " + (dir / "junit.xml").string(), dir);
+    CHECK(r.exit_code == 4);
+    CHECK_THAT(r.out, Contains("no such file"));
+    CHECK(fs::exists(dir / "junit.xml"));
+    expect_input_error(dir, long_name, "no built-in scene");
+    write_text(dir / "gltf.json", R"({"camera": {"width": 16, "height": 16}, "objects": [{"type": "gltf", "file": ")" +
+                                      long_name + R"(.gltf"}]})");
+    expect_input_error(dir, (dir / "gltf.json").string(), "objects.0.file");
+    r = run_rastertruth("check " + long_name + ".json", dir);
+    CHECK(r.exit_code == 4);
+    CHECK_THAT(r.err, Contains("cannot read suite file"));
+}
+
 TEST_CASE("sizes over the memory budget are refused before anything is allocated", "[hostile]") {
     auto dir = temp_dir("hostile-memory");
     write_text(dir / "big.png", png_header_only(20000));

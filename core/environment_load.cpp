@@ -1,5 +1,6 @@
 #include "core/environment_load.h"
 
+#include "core/enum_names.h"
 #include "core/error.h"
 #include "core/input_limits.h"
 #include "core/image_io.h"
@@ -87,11 +88,6 @@ CubeMap cube_of_faces(const json& e, const fs::path& folder) {
     return cube_from_faces(path_of(folder, e["faces"][0]), faces);
 }
 
-Filter filter_named(const json& j) {
-    if (j == "nearest") return Filter::nearest;
-    if (j == "trilinear") return Filter::trilinear;
-    return Filter::bilinear;
-}
 
 } // namespace
 
@@ -107,7 +103,7 @@ Environment load_environment(const nlohmann::json& section, const std::filesyste
     Environment env;
     env.cube = section["image"].is_null() ? cube_of_faces(section, folder) : cube_of_image(section, folder);
     env.intensity = section["intensity"].get<float>();
-    env.filter = filter_named(section["filter"]);
+    env.filter = enum_of(environment_filter_names, section["filter"].get<std::string>());
     return env;
 }
 

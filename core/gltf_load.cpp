@@ -2,6 +2,7 @@
 // accessors, indices and references and the conversion to plain data are ours.
 #include "core/gltf_load.h"
 
+#include "core/enum_names.h"
 #include "core/error.h"
 #include "core/image_io.h"
 #include "core/input_limits.h"
@@ -506,9 +507,7 @@ glm::vec3 world_direction(const glm::mat4& w, glm::vec3 local) {
 }
 
 LightType light_type(const std::string& type, const std::string& where) {
-    if (type == "point") return LightType::point;
-    if (type == "spot") return LightType::spot;
-    if (type == "directional") return LightType::directional;
+    if (std::optional<LightType> t = find_enum(light_type_names, type)) return *t;
     fail(where + ".type", "unknown light type \"" + type + "\"; allowed: point, spot, directional");
 }
 

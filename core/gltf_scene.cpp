@@ -1,5 +1,6 @@
 #include "core/gltf_scene.h"
 
+#include "core/enum_names.h"
 #include "core/shapes.h"
 
 #include <fmt/format.h>
@@ -60,19 +61,10 @@ json framing_camera(const Bounds& b) {
     return camera_json(eye, centre, {0.0f, 1.0f, 0.0f}, 45.0f, 0.5f * (distance - radius), 2.0f * (distance + radius), 512);
 }
 
-const char* type_name(LightType t) {
-    switch (t) {
-    case LightType::spot: return "spot";
-    case LightType::directional: return "directional";
-    case LightType::point: break;
-    }
-    return "point";
-}
-
 json light_json(const Light& l) {
     // KHR_lights_punctual has no shadow flag; a glTF light casts shadows (as in three.js and Babylon samples
     // such as ShadowsSpot), so that its scene exercises shadow mapping (15.5.2). The headlight does not.
-    json j = {{"name", l.name}, {"type", type_name(l.type)}, {"color", array_of(l.color)}, {"intensity", tidy(l.intensity)},
+    json j = {{"name", l.name}, {"type", name_of(light_type_names, l.type)}, {"color", array_of(l.color)}, {"intensity", tidy(l.intensity)},
               {"cast_shadows", true}};
     if (l.type != LightType::directional) j["position"] = array_of(l.position);
     if (l.type != LightType::point) j["direction"] = array_of(l.direction);

@@ -3,6 +3,7 @@
 #include "core/scene_schema.h"
 
 #include "core/effects.h"
+#include "core/enum_names.h"
 #include "core/input_limits.h"
 
 #include <algorithm>
@@ -399,9 +400,9 @@ Fields material_fields() {
         req("name", text()),
         opt("diffuse", {0.8, 0.8, 0.8}, color()),
         opt("diffuse_texture", nullptr, optional_name()),
-        opt("filter", "trilinear", one_of({"trilinear", "bilinear", "nearest"})),
-        opt("wrap_u", "repeat", one_of({"repeat", "clamp", "mirror"})),
-        opt("wrap_v", "repeat", one_of({"repeat", "clamp", "mirror"})),
+        opt("filter", "trilinear", one_of(names_of(filter_names))),
+        opt("wrap_u", "repeat", one_of(names_of(wrap_names))),
+        opt("wrap_v", "repeat", one_of(names_of(wrap_names))),
         opt("specular", {0.0, 0.0, 0.0}, color()),
         opt("shininess", 32.0, real(non_negative)),
         opt("double_sided", true, flag()),
@@ -409,7 +410,7 @@ Fields material_fields() {
         opt("reflectance", {1.0, 1.0, 1.0}, color()),
         opt("normal_texture", nullptr, optional_name()),
         opt("normal_scale", 1.0, real(any_number)),
-        opt("normal_space", "tangent", one_of({"tangent", "object"})),
+        opt("normal_space", "tangent", one_of(names_of(normal_space_names))),
     };
 }
 
@@ -418,7 +419,7 @@ Fields normal_map_fields() {
     return {
         opt("resolution", 256, integer(closed(1, 8192))),
         opt("bit_depth", 8, integer(closed(8, 16))),
-        opt("filter", "bilinear", one_of({"trilinear", "bilinear", "nearest"})),
+        opt("filter", "bilinear", one_of(names_of(filter_names))),
     };
 }
 
@@ -450,7 +451,7 @@ TypedList object_list() {
                     opt("rings", 32, integer(closed(2, 4096))), uv_scale}},
         {"gltf", {req("file", file_name())}},
         {"height_field", {opt("size", {4.0, 4.0}, positive_vec(2)), opt("subdivisions", 1, integer(closed(1, 1024))),
-                          opt("pattern", "bumps", one_of({"bumps", "sinusoid", "image"})),
+                          opt("pattern", "bumps", one_of(names_of(height_pattern_names))),
                           opt("image", nullptr, file_name()),
                           opt("amplitude", 0.1, real(non_negative)), opt("frequency", 4.0, real(positive)),
                           opt("fine_subdivisions", 256, integer(closed(1, 4096))),
@@ -467,7 +468,7 @@ Fields shadow_fields() {
         opt("slope_bias", 1.0, real(non_negative)),
         opt("normal_offset", 0.5, real(non_negative)),
         opt("pcf_radius", 1, integer(closed(0, 8))),
-        opt("filter", "pcf", one_of({"pcf", "bilinear", "none"})),
+        opt("filter", "pcf", one_of(names_of(shadow_filter_names))),
         opt("near", 0.0, real(non_negative)),
     };
 }
@@ -522,7 +523,7 @@ TypedList projector_list() {
         opt("aspect", 1.0, real(positive)),
         req("image", text()),
         opt("intensity", 10.0, real(non_negative)),
-        opt("divide", "per_fragment", one_of({"per_fragment", "per_vertex"})),
+        opt("divide", "per_fragment", one_of(names_of(projector_divide_names))),
         opt("back_projection", false, flag()),
     };
     t.types = {{"perspective", {}}};
@@ -563,7 +564,7 @@ Fields environment_fields() {
         opt("layout", "auto", one_of({"auto", "cube", "latlong"})),
         opt("size", 0, integer(closed(0, 8192))),
         opt("intensity", 1.0, real(non_negative)),
-        opt("filter", "bilinear", one_of({"bilinear", "nearest"})),
+        opt("filter", "bilinear", one_of(names_of(environment_filter_names))),
     };
 }
 
@@ -577,7 +578,7 @@ void check_environment(const json& e, const std::string& path) {
 
 Fields raster_fields() {
     return {
-        opt("interpolation", "perspective", one_of({"perspective", "affine"})),
+        opt("interpolation", "perspective", one_of(names_of(interpolation_names))),
         opt("tile_size", 32, integer(closed(1, 4096))),
     };
 }
@@ -597,7 +598,7 @@ Fields effects_fields() {
                                                   " in the raster yet; it is for: " + mixable_effect_names());
         };
         fields.push_back(opt(name, json::object(),
-                             section({opt("evaluator", "approx", one_of({"approx", "exact"}))},
+                             section({opt("evaluator", "approx", one_of(names_of(evaluator_names)))},
                                      "effect " + name, available)));
     }
     return fields;
@@ -625,7 +626,7 @@ Fields reflection_fields() {
         opt("cube_size", 256, integer(closed(1, 4096))),
         opt("near", 0.01, real(positive)),
         opt("probe", nullptr, vec3()),
-        opt("mode", "single_viewpoint", one_of({"single_viewpoint", "box_projected"})),
+        opt("mode", "single_viewpoint", one_of(names_of(reflection_mode_names))),
         opt("proxy_min", nullptr, vec3()),
         opt("proxy_max", nullptr, vec3()),
     };

@@ -149,22 +149,4 @@ float texture_lod(const Texture& tex, glm::vec2 duv_dx, glm::vec2 duv_dy) {
     return std::log2(rho);
 }
 
-const char* to_string(Filter f) {
-    switch (f) {
-    case Filter::nearest: return "nearest";
-    case Filter::bilinear: return "bilinear";
-    case Filter::trilinear: return "trilinear";
-    }
-    return "?";
-}
-
-const char* to_string(Wrap w) {
-    switch (w) {
-    case Wrap::repeat: return "repeat";
-    case Wrap::clamp: return "clamp";
-    case Wrap::mirror: return "mirror";
-    }
-    return "?";
-}
-
 } // namespace rt

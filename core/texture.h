@@ -63,7 +63,4 @@ glm::vec4 sample(const Texture& tex, const Sampler& s, glm::vec2 uv, float lod);
 // largest float (sample() clamps it to the coarsest level) for an infinite one.
 float texture_lod(const Texture& tex, glm::vec2 duv_dx, glm::vec2 duv_dy);
 
-const char* to_string(Filter f);
-const char* to_string(Wrap w);
-
 } // namespace rt

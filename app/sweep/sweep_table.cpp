@@ -177,8 +177,4 @@ SweepTable table_from_json(const json& j, const std::string& file) {
     }
 }
 
-bool is_time_column(const std::string& column) {
-    return column.size() > 3 && column.compare(column.size() - 3, 3, "_ms") == 0;
-}
-
 } // namespace rt

@@ -34,7 +34,4 @@ nlohmann::json sweep_json(const SweepTable& table, const nlohmann::json& extra =
 // The table back from sweep_json's output. Throws InputError (naming `file`) for a malformed document.
 SweepTable table_from_json(const nlohmann::json& j, const std::string& file);
 
-// True for columns that hold times (they end in "_ms").
-bool is_time_column(const std::string& column);
-
 } // namespace rt

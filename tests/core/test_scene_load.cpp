@@ -1,5 +1,6 @@
 // Scene JSON: defaults, --set overrides, built-in shapes, transforms, and every kind of bad input with its
 // key path, message and line.
+#include "core/enum_names.h"
 #include "core/error.h"
 #include "core/image_io.h"
 #include "core/scene_load.h"
@@ -489,4 +490,29 @@ TEST_CASE("height field from an image: loaded as data and refused without its fi
     CHECK(load_error(dir, object + R"("pattern": "image"}]})").key_path == "objects.0.pattern");
     CHECK(load_error(dir, object + R"("image": "heights.exr"}]})").key_path == "objects.0.image");
     CHECK(load_error(dir, object + R"("pattern": "image", "image": "missing.exr"}]})").key_path == "objects.0.image");
+}
+
+TEST_CASE("Every enum a scene names reads back as the value its name table gives, and the schema allows exactly those names", "[scene][enums]") {
+    TempDir dir;
+    for (const auto& [value, name] : rt::wrap_names) {
+        INFO(name);
+        rt::Scene s = load_text(dir, std::string(R"({"materials": [{"name": "m", "wrap_u": ")") + name + R"("}]})");
+        CHECK(s.materials[0].sampler.wrap_u == value);
+        CHECK(std::string(rt::name_of(rt::wrap_names, value)) == name);
+    }
+    for (const auto& [value, name] : rt::shadow_filter_names) {
+        INFO(name);
+        rt::Scene s = load_text(dir, std::string(R"({"lights": [{"type": "point", "shadow": {"filter": ")") + name + R"("}}]})");
+        CHECK(s.lights[0].shadow.filter == value);
+    }
+    for (const auto& [value, name] : rt::interpolation_names) {
+        INFO(name);
+        CHECK(load_text(dir, "{}", {std::string("raster.interpolation=") + name}).raster.interpolation == value);
+    }
+    // The allowed values in a message are the table's, in its order.
+    CHECK_THAT(load_error(dir, R"({"reflection": {"mode": "none"}})").what(),
+               Contains("allowed: single_viewpoint, box_projected"));
+    // A name the schema let through but no table has is a bug (exit 5), never a silent default.
+    CHECK_THROWS_AS(rt::enum_of(rt::filter_names, "cubic"), std::logic_error);
+    CHECK_FALSE(rt::find_enum(rt::light_type_names, "area").has_value());
 }

@@ -196,10 +196,13 @@ void fill_aovs(Image& img, const ImageSpec& spec, const std::vector<float>& px) 
     }
 }
 
-// The pixels read_image will hold for this header: the file's channels as float, then RGBA and AOVs again.
+// The pixels read_image will hold for this header: the file's channels as float, then RGBA and AOVs again,
+// plus OpenImageIO's band buffer: it reads scanline files 256 rows at a time as float, even when the image has
+// fewer (fuzz_compare's 983056 x 1 EXR of 745 bytes made it allocate 3 GB).
 void check_image_budget(const std::string& path, const ImageSpec& spec) {
     double pixels = double(spec.width) * double(spec.height) * double(std::max(spec.depth, 1));
-    double bytes = pixels * (8.0 * double(std::max(spec.nchannels, 0)) + 16.0);
+    double band = double(spec.width) * 256.0 * 4.0 * double(std::max(spec.nchannels, 0));
+    double bytes = pixels * (8.0 * double(std::max(spec.nchannels, 0)) + 16.0) + band;
     std::string what = "a " + std::to_string(spec.width) + " x " + std::to_string(spec.height) + " image of " +
                        std::to_string(spec.nchannels) + " channels";
     if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)

@@ -3,6 +3,7 @@
 #include "core/error.h"
 #include "core/exr_header.h"
 #include "core/image_io.h"
+#include "core/input_limits.h"
 #include "tests/core/temp_dir.h"
 
 #include <catch2/catch.hpp>
@@ -216,4 +217,17 @@ TEST_CASE("EXR headers that declare more than the file holds are refused before 
         CHECK_FALSE(rt::has_exr_magic(dir.file("a.png")));
         CHECK_FALSE(rt::exr_header_problem(dir.file("a.png")));
     }
+}
+
+TEST_CASE("A wide one-row EXR is checked against the budget with OpenImageIO's 256-row read buffer", "[image_io]") {
+    // fuzz_compare's finding: 983056 x 1 pixels passed the budget, and OpenImageIO then allocated 256 rows.
+    TempDir dir;
+    rt::Image wide(65536, 1);
+    rt::write_image(dir.file("wide.exr"), wide);
+    const std::uint64_t saved = rt::memory_budget();
+    rt::set_memory_budget(std::uint64_t(64) << 20);  // 64 MiB: the rows are 2.6 MB, the band 256 MB
+    CHECK_THROWS_WITH(rt::read_image(dir.file("wide.exr")), Catch::Contains("memory budget"));
+    rt::set_memory_budget(std::uint64_t(1) << 30);
+    CHECK(rt::read_image(dir.file("wide.exr")).width == 65536);
+    rt::set_memory_budget(saved);
 }

@@ -4,8 +4,9 @@
 // hardware's: sampler2DShadow (spot, directional) or samplerCubeShadow (point, six faces), GL_LEQUAL against
 // a reference depth. The tolerance and normal offset are ShadowMapParams' (core/scene.h), applied to the linear
 // depth and turned back into window depth, so each tap compares exactly what raster/shadow_map.cpp compares.
-// Filters: none = one GL_NEAREST tap; pcf = (2r+1)^2 GL_NEAREST taps; bilinear = (2r+1)^2 GL_LINEAR taps
-// (the GPU's 2x2 weighted comparison). The light's first view, its radius r and whether its taps are bilinear
+// Filters: none = one GL_NEAREST tap; pcf = (2r+1)^2 GL_NEAREST taps; bilinear = the mean of (2r+1)^2 GL_LINEAR
+// taps (the GPU's 2x2 weighted comparison) one texel apart, which a 2D map takes in (r+1)^2 GL_LINEAR taps
+// (linear_pcf_2d below; a point light's cube map keeps the (2r+1)^2, whose taps may cross onto other faces). The light's first view, its radius r and whether its taps are bilinear
 // come as constants from light_visibility() (gl/shader_source.cpp), so the tap loops unroll and the view's
 // uniforms are read at a constant index (llvmpipe reads a uniform array at a varying index lane by lane).
 uniform mat4 uShadowView[NUM_SHADOW_VIEWS];            // M_s per view
@@ -78,14 +79,40 @@ vec2 tap_st(vec2 xy, float size, int dx, int dy, bool linear) {
     return vec2(t.x / size, 1.0 - t.y / size);
 }
 
+// One axis of the (2r+1) GL_LINEAR taps one texel apart from texel position t (texel centres at k + 0.5): together
+// they weigh the 2r+2 texels from b - r (b = floor(t - 0.5), f = t - 0.5 - b) by 1 - f, 1, ..., 1, f. Pair k of
+// them (texels b - r + 2k and the next) is one GL_LINEAR tap at b - r + 2k + 0.5 + a with a = w1 / (w0 + w1),
+// weighted w0 + w1. Returns that tap's position in .x and its weight in .y.
+vec2 linear_pair(float t, int r, int k) {
+    float b = floor(t - 0.5), f = t - 0.5 - b;
+    float w0 = k == 0 ? 1.0 - f : 1.0, w1 = k == r ? f : 1.0;
+    return vec2(b - float(r) + float(2 * k) + 0.5 + w1 / (w0 + w1), w0 + w1);
+}
+
+// The mean of the (2r+1)^2 GL_LINEAR taps of tap_st(..., true) in (r+1)^2 GL_LINEAR taps (linear_pair): the same
+// texels with the same weights, up to the hardware's rounding of its filter weights.
+float linear_pcf_2d(sampler2DShadow map, vec2 xy, float size, int r, float reference) {
+    vec2 texel = vec2(0.5 * (xy.x + 1.0), 0.5 * (1.0 - xy.y)) * size;
+    float sum = 0.0;
+    for (int ky = 0; ky <= r; ++ky) {
+        vec2 y = linear_pair(texel.y, r, ky);
+        for (int kx = 0; kx <= r; ++kx) {
+            vec2 x = linear_pair(texel.x, r, kx);
+            sum += x.y * y.y * texture(map, vec3(x.x / size, 1.0 - y.x / size, reference));
+        }
+    }
+    return sum / float((2 * r + 1) * (2 * r + 1));
+}
+
 // Light i's visibility at p (spot, directional): its view `view`, taps at -r..r, bilinear when `linear`.
 float shadow_2d(sampler2DShadow map, int i, int view, int r, bool linear, vec3 p, vec3 normal) {
     ShadowLookup s = shadow_lookup(i, view, false, p, normal);
     if (s.q.w == 0.0) return 1.0;
+    if (linear) return linear_pcf_2d(map, s.q.xy, uShadowFrustum[view].w, r, s.q.z);
     float sum = 0.0;
     for (int dy = -r; dy <= r; ++dy)
         for (int dx = -r; dx <= r; ++dx)
-            sum += texture(map, vec3(tap_st(s.q.xy, uShadowFrustum[view].w, dx, dy, linear), s.q.z));
+            sum += texture(map, vec3(tap_st(s.q.xy, uShadowFrustum[view].w, dx, dy, false), s.q.z));
     return sum / float((2 * r + 1) * (2 * r + 1));
 }
 

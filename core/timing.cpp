@@ -120,7 +120,9 @@ TimedRender repeat_render(const std::function<RenderResult()>& render, int repea
     std::vector<RenderResult> runs{times_of(out.result)};
     for (int i = 1; i <= repeat; ++i) {
         if (on_run) on_run(i, repeat + 1);
-        runs.push_back(times_of(render()));
+        RenderResult r = render();
+        runs.push_back(times_of(r));
+        out.result.counters = std::move(r.counters);
     }
     out.timing = aggregate_runs(runs);
     out.result.passes = median_passes(out.result, out.timing);

@@ -58,8 +58,10 @@ struct PassNote {
 // and normal_map_bake are load-time work timed once). nullptr for a pass measured on its own every run.
 const PassNote* pass_note(std::string_view pass);
 
-// The result of repeat_render: the warm-up run's images and counters, with `passes` (one entry per name, in
-// the warm-up's order) and `total_ms` replaced by the medians of the timed runs, and the full statistics.
+// The result of repeat_render: the warm-up run's images, the last timed run's counters (a counter measured
+// during the run, such as gl's CPU time per pass, then describes a timed run, not the warm-up; counts of work
+// are the same in every run), `passes` (one entry per name, in the warm-up's order) and `total_ms` replaced by
+// the medians of the timed runs, and the full statistics.
 struct TimedRender {
     RenderResult result;
     RenderTiming timing;

@@ -4,11 +4,13 @@
 
 #include <catch2/catch.hpp>
 
+#include <cstdint>
 #include <vector>
 
 namespace {
 
-// A renderer whose pass times follow a script: run i reports main = main_ms[i], shadow = 1 + i.
+// A renderer whose pass times follow a script: run i reports main = main_ms[i], shadow = 1 + i, and the counter
+// "run" = i (a counter measured during the run, as gl's CPU time per pass).
 struct ScriptedRenderer {
     std::vector<double> main_ms;
     int runs = 0;
@@ -20,6 +22,7 @@ struct ScriptedRenderer {
         r.passes = {{"shadow", shadow}, {"main", main}};
         r.total_ms = main + shadow;
         r.counters["passes.main"] = 1;
+        r.counters["run"] = std::uint64_t(runs);
         ++runs;
         return r;
     }
@@ -96,9 +99,10 @@ TEST_CASE("repeat_render: one warm-up, then repeat timed runs aggregated per pas
     CHECK(shadow.samples == std::vector<double>{2.0, 3.0, 4.0});
     CHECK(t.timing.total.samples == std::vector<double>{32.0, 13.0, 24.0});
     CHECK(t.timing.total.cold == 101.0);
-    // The result is the warm-up run's (its image and counters) with the medians as its times.
+    // The result has the warm-up run's image, the last timed run's counters and the medians as its times.
     CHECK(t.result.image.at(0, 0).r == 0.0f);
     CHECK(t.result.counters.at("passes.main") == 1);
+    CHECK(t.result.counters.at("run") == 3);
     REQUIRE(t.result.passes.size() == 2);
     CHECK(t.result.passes[0].name == "shadow");
     CHECK(t.result.passes[0].ms == 3.0);

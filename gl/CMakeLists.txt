@@ -15,6 +15,7 @@ add_custom_command(
 
 add_library(rt_gl STATIC
   context.cpp
+  limits.cpp
   program.cpp
   shader_source.cpp
   resources.cpp

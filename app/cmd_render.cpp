@@ -38,7 +38,7 @@ int render(const RenderOptions& o) {
         ProgressLine progress;
         auto render_once = [&] {
             if (o.renderer == "truth") return render_truth(scene, plan);
-            return render_approximation(o.renderer, scene, plan, o.gl_device);
+            return render_approximation(o.renderer, scene, plan, o.gl_device, true);
         };
         timed = repeat_render(render_once, o.repeat,
                               [&](int run, int runs) { progress.stage(fmt::format("{} {}/{}", o.renderer, run + 1, runs)); });

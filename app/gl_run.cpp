@@ -62,7 +62,7 @@ bool wants_gl(const std::vector<std::string>& renderers) {
 
 void add_gl_run(const Scene& scene, const Comparison& c, const std::string& device, int repeat,
                 const std::string& dir, nlohmann::json& report) {
-    TimedRender timed = timed_or_once([&] { return render_gl(scene, c.plan, device); }, repeat);
+    TimedRender timed = timed_or_once([&] { return render_gl(scene, c.plan, device, false); }, repeat);
     const RenderResult& gl = timed.result;
     Comparison g = compare_renders(scene, c.plan, gl, c.truth, c.metric_options);
     nlohmann::json r = renderer_json(gl, timed.timing);
@@ -85,10 +85,10 @@ void print_gl_summary(const nlohmann::json& report) {
 }
 
 RenderResult render_approximation(const std::string& renderer, const Scene& scene, const EffectPlan& plan,
-                                  const std::string& gl_device) {
+                                  const std::string& gl_device, bool aovs) {
     if (renderer == "gl") {
         require_all_approx(scene, scene.raster_evaluators, "gl");
-        return render_gl(scene, plan, gl_device);
+        return render_gl(scene, plan, gl_device, aovs);
     }
     if (renderer != "raster") throw InputError("", "--renderer", "unknown renderer '" + renderer + "' (allowed: raster, gl)");
     return render_raster_with(scene, plan, scene.raster_evaluators);
@@ -98,7 +98,8 @@ Comparison run_comparison_with(const std::string& renderer, const Scene& scene, 
                                int repeat) {
     if (renderer == "raster") return run_comparison(scene, {}, {}, repeat);
     EffectPlan plan = plan_effects(scene);
-    TimedRender approximation = timed_or_once([&] { return render_approximation(renderer, scene, plan, gl_device); }, repeat);
+    TimedRender approximation =
+        timed_or_once([&] { return render_approximation(renderer, scene, plan, gl_device, false); }, repeat);
     TimedRender truth = timed_or_once([&] { return render_truth(scene, plan); }, repeat);
     Comparison c = compare_renders(scene, plan, std::move(approximation.result), std::move(truth.result));
     c.raster_timing = std::move(approximation.timing);

@@ -1,8 +1,9 @@
 // `run --renderers raster,gl`: the gl renderer (gl/gl.h) beside the raster, compared with the same truth.
 // Adds to report.json renderers.gl {time_ms, counters, context {GL_RENDERER, GL_VERSION, device}},
 // metrics.gl {all, masks} (truth as reference, as metrics.all / metrics.masks are for the raster) and
-// parity.gl_vs_raster {all, masks} (the raster as reference, over the truth's masks), and writes gl.exr,
-// gl.png and gl_error.png (|truth - gl| on the run's heat-map scale) into DIR.
+// parity.gl_vs_raster {all, masks} (the raster as reference, over the truth's masks), and writes gl.exr (colour
+// and alpha; gl renders no AOVs here, as nothing compares them: `render --renderer gl` writes them), gl.png and
+// gl_error.png (|truth - gl| on the run's heat-map scale) into DIR.
 #pragma once
 
 #include "app/comparison.h"
@@ -27,10 +28,10 @@ void add_gl_run(const Scene& scene, const Comparison& c, const std::string& devi
 // times (ms) with the driver, its RMSE against the truth and against the raster.
 void print_gl_summary(const nlohmann::json& report);
 
-// `check --renderer` and `sweep --renderer`: the approximation compared with the truth, "raster" or "gl".
-// Throws InputError (key "--renderer") for another name.
+// `check --renderer`, `sweep --renderer` and `render --renderer`: the approximation, "raster" or "gl" (`aovs`:
+// gl also renders the AOVs, gl/gl.h; the raster always does). Throws InputError (key "--renderer") for another name.
 RenderResult render_approximation(const std::string& renderer, const Scene& scene, const EffectPlan& plan,
-                                  const std::string& gl_device = "auto");
+                                  const std::string& gl_device, bool aovs);
 
 // run_comparison with `renderer` as the approximation (Comparison::raster holds its render).
 Comparison run_comparison_with(const std::string& renderer, const Scene& scene, const std::string& gl_device = "auto",

@@ -35,13 +35,14 @@ int bench_gl_passes(const std::string& scene_path, int size, int runs, const std
     EffectPlan plan = plan_effects(*scene);
     try {
         const gl::GlInfo& info = gl_info();
-        fmt::print("render_gl on {} ({}), {}x{}, median of {} runs after a warm-up\n", info.renderer, info.version,
-                   scene->camera.width, scene->camera.height, runs);
-        render_gl(*scene, plan);  // warm-up: compilation, llvmpipe's shader variants
+        fmt::print("render_gl on {} ({}), {}x{}, median of {} runs after a warm-up, without AOVs as run renders\n",
+                   info.renderer, info.version, scene->camera.width, scene->camera.height, runs);
+        const bool aovs = false;
+        render_gl(*scene, plan, "auto", aovs);  // warm-up: compilation, llvmpipe's shader variants
         std::map<std::string, std::vector<double>> wall, gpu, cpu;
         std::vector<double> total;
         for (int i = 0; i < runs; ++i) {
-            RenderResult r = render_gl(*scene, plan);
+            RenderResult r = render_gl(*scene, plan, "auto", aovs);
             total.push_back(r.total_ms);
             for (const PassTime& p : r.passes) {
                 wall[p.name].push_back(p.ms);

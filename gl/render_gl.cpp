@@ -1,17 +1,16 @@
 #include "gl/gl.h"
 
 #include "gl/draw.h"
+#include "gl/limits.h"
 #include "gl/program.h"
 #include "gl/resources.h"
 #include "gl/shader_source.h"
 
-#include "core/error.h"
 #include "core/shapes.h"
 #include "core/timing.h"
 #include "raster/reflection_map.h"
 #include "raster/shadow_map.h"
 
-#include <fmt/format.h>
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
@@ -65,16 +64,25 @@ struct PassTimer {
     }
 };
 
-// Programs built in this process, by source (the context lives as long as the process).
+// A program built in this process, with the milliseconds its compilation and link took.
+struct BuiltProgram {
+    GLuint name = 0;
+    double compile_ms = 0.0;
+};
+
+// The program of `source`, built on first use in this process (the context lives as long as the process);
+// adds its build time to `compile_ms` on every use, so that every render reports what its programs cost.
 GLuint program(const std::string& name, const gl::ProgramSource& source, double& compile_ms) {
-    static std::map<std::string, GLuint> built;
+    static std::map<std::string, BuiltProgram> built;
     std::string key = source.vertex + '\0' + source.fragment;
     auto it = built.find(key);
-    if (it != built.end()) return it->second;
-    Clock::time_point start = Clock::now();
-    GLuint p = gl::link_program(name, source.vertex, source.fragment);
-    compile_ms += ms_since(start);
-    return built.emplace(key, p).first->second;
+    if (it == built.end()) {
+        Clock::time_point start = Clock::now();
+        GLuint p = gl::link_program(name, source.vertex, source.fragment);
+        it = built.emplace(key, BuiltProgram{p, ms_since(start)}).first;
+    }
+    compile_ms += it->second.compile_ms;
+    return it->second.name;
 }
 
 struct Programs {
@@ -122,17 +130,13 @@ void render_depth_face(const Scene& casters, const gl::GpuScene& gpu, GLuint dep
 }
 
 // The depth textures and views of every shadow-casting light (allocated before the pass is timed).
-gl::GlShadows shadow_maps(const Scene& scene, const Scene& seen, const gl::GlInfo& info) {
+gl::GlShadows shadow_maps(const Scene& scene, const Scene& seen) {
     gl::GlShadows shadows;
     shadows.first_view.assign(scene.lights.size(), -1);
     shadows.textures.assign(scene.lights.size(), 0);
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
         const Light& light = scene.lights[i];
         if (!light.cast_shadows) continue;
-        if (light.shadow.map_size > info.max_texture_size)
-            throw InputError("", fmt::format("lights.{}.shadow.map_size", i),
-                             fmt::format("{} texels is more than this GL's limit of {}", light.shadow.map_size,
-                                         info.max_texture_size));
         bool cube = light.type == LightType::point, linear = light.shadow.filter == ShadowFilter::bilinear;
         shadows.first_view[i] = int(shadows.views.size());
         shadows.textures[i] = gl::make_shadow_texture(light.shadow.map_size, cube, linear);
@@ -141,12 +145,12 @@ gl::GlShadows shadow_maps(const Scene& scene, const Scene& seen, const gl::GlInf
     return shadows;
 }
 
-gl::GlShadows shadow_passes(const Scene& scene, const EffectPlan& plan, const gl::GlInfo& info,
-                            const gl::GpuScene& gpu, GLuint depth, RenderResult& result) {
-    if (!plan.shadow) return shadow_maps(Scene{}, Scene{}, info);
+gl::GlShadows shadow_passes(const Scene& scene, const EffectPlan& plan, const gl::GpuScene& gpu, GLuint depth,
+                            RenderResult& result) {
+    if (!plan.shadow) return shadow_maps(Scene{}, Scene{});
     Scene casters = all_meshes_cast_shadows(scene) ? Scene{} : shadow_casters(scene);
     const Scene& seen = all_meshes_cast_shadows(scene) ? scene : casters;
-    gl::GlShadows shadows = shadow_maps(scene, seen, info);
+    gl::GlShadows shadows = shadow_maps(scene, seen);
     gl::Target target = gl::make_depth_target();
     glUseProgram(depth);
     PassTimer timer;
@@ -212,13 +216,10 @@ void render_probe(const Scene& scene, const EffectPlan& plan, const gl::GpuScene
     }
 }
 
-std::vector<gl::GlProbe> reflection_passes(const Scene& scene, const EffectPlan& plan, const gl::GlInfo& info,
-                                           const gl::GpuScene& gpu, const Programs& programs, RenderResult& result) {
+std::vector<gl::GlProbe> reflection_passes(const Scene& scene, const EffectPlan& plan, const gl::GpuScene& gpu,
+                                           const Programs& programs, RenderResult& result) {
     std::vector<gl::GlProbe> probes;
     if (!plan.reflection) return probes;
-    if (scene.reflection.cube_size > info.max_cube_map_size)
-        throw InputError("", "reflection.cube_size", fmt::format("{} texels is more than this GL's cube map limit of {}",
-                                                                 scene.reflection.cube_size, info.max_cube_map_size));
     gl::Target target = gl::make_face_target(scene.reflection.cube_size);
     PassTimer timer;
     for (int object : raster::mirror_objects(scene)) {
@@ -236,16 +237,14 @@ std::vector<gl::GlProbe> reflection_passes(const Scene& scene, const EffectPlan&
 
 // ---- the main pass --------------------------------------------------------------------------------------
 
-gl::Target main_pass(const Scene& scene, const EffectPlan& plan, const gl::GlInfo& info, const gl::GpuScene& gpu,
-                     const Programs& programs, const std::vector<gl::GlProbe>& probes, RenderResult& result) {
+// The main pass into `targets` colour targets (gl/resources.h make_main_target).
+gl::Target main_pass(const Scene& scene, const EffectPlan& plan, const gl::GpuScene& gpu, const Programs& programs,
+                     const std::vector<gl::GlProbe>& probes, int targets, RenderResult& result) {
     const Camera& c = scene.camera;
-    if (std::max(c.width, c.height) > info.max_renderbuffer_size)
-        throw InputError("", "camera.width", fmt::format("{} x {} pixels is more than this GL's limit of {}", c.width,
-                                                         c.height, info.max_renderbuffer_size));
-    gl::Target target = gl::make_main_target(c.width, c.height);
+    gl::Target target = gl::make_main_target(c.width, c.height, targets);
     PassTimer timer;
     glViewport(0, 0, c.width, c.height);
-    clear_targets(scene, 3);
+    clear_targets(scene, targets);
     draw_background(scene, programs.background, view_projection(c), c.width, c.height);
     gl::set_view_uniforms(programs.shading, view_matrix(c), view_projection(c), c.eye);
     result.counters["triangles.submitted"] = gl::draw_meshes(programs.shading, scene, plan, gpu, -1, probes);
@@ -256,14 +255,15 @@ gl::Target main_pass(const Scene& scene, const EffectPlan& plan, const gl::GlInf
 
 // The programs of every material variant the passes draw: each mesh's material, and for a mirror both with its
 // reflection map (main pass) and without (other mirrors' cube faces).
-Programs build_programs(const Scene& scene, const EffectPlan& plan, const gl::GpuScene& gpu, double& compile_ms) {
+Programs build_programs(const Scene& scene, const EffectPlan& plan, const gl::GpuScene& gpu, bool aovs,
+                        double& compile_ms) {
     Programs p;
     for (const gl::GpuMesh& g : gpu.meshes)
         for (bool reflection_map : {false, true}) {
             gl::MaterialVariant v = gl::material_variant(scene, plan, scene.meshes[std::size_t(g.mesh)], reflection_map);
-            if (!p.shading.count(v)) p.shading[v] = program("shading", gl::shading_program(scene, plan, v), compile_ms);
+            if (!p.shading.count(v)) p.shading[v] = program("shading", gl::shading_program(scene, plan, v, aovs), compile_ms);
         }
-    p.background = program("background", gl::background_program(scene), compile_ms);
+    p.background = program("background", gl::background_program(scene, aovs), compile_ms);
     p.depth = program("depth", gl::depth_program(), compile_ms);
     return p;
 }
@@ -284,27 +284,28 @@ void release(std::vector<gl::GlProbe>& probes, gl::GlShadows& shadows) {
 
 const gl::GlInfo& gl_info(const std::string& device) { return gl::make_current(device); }
 
-RenderResult render_gl(const Scene& scene, const EffectPlan& plan, const std::string& device) {
+RenderResult render_gl(const Scene& scene, const EffectPlan& plan, const std::string& device, bool aovs) {
     Clock::time_point start = Clock::now();
     const gl::GlInfo& info = gl::make_current(device);
+    gl::check_limits(scene, plan, info);
     RenderResult result;
     set_state();
     Clock::time_point upload_start = Clock::now();
-    gl::GpuScene gpu = gl::upload_scene(scene, info);
+    gl::GpuScene gpu = gl::upload_scene(scene);
     glFinish();
     result.counters["gl.upload_us"] = us(ms_since(upload_start));
     double compile_ms = 0.0;
-    Programs programs = build_programs(scene, plan, gpu, compile_ms);
+    Programs programs = build_programs(scene, plan, gpu, aovs, compile_ms);
     result.counters["gl.compile_us"] = us(compile_ms);
-    gl::GlShadows shadows = shadow_passes(scene, plan, info, gpu, programs.depth, result);
+    gl::GlShadows shadows = shadow_passes(scene, plan, gpu, programs.depth, result);
     for (const auto& [variant, p] : programs.shading) {
         glUseProgram(p);
         gl::set_scene_uniforms(p, scene, gpu, shadows);
     }
     glUseProgram(programs.background);
     gl::set_scene_uniforms(programs.background, scene, gpu, shadows);
-    std::vector<gl::GlProbe> probes = reflection_passes(scene, plan, info, gpu, programs, result);
-    gl::Target target = main_pass(scene, plan, info, gpu, programs, probes, result);
+    std::vector<gl::GlProbe> probes = reflection_passes(scene, plan, gpu, programs, result);
+    gl::Target target = main_pass(scene, plan, gpu, programs, probes, aovs ? 3 : 1, result);
     Clock::time_point read_start = Clock::now();
     result.image = gl::read_back(target);
     result.counters["gl.readback_us"] = us(ms_since(read_start));

@@ -1,19 +1,12 @@
 #include "gl/resources.h"
 
-#include "core/error.h"
 
-#include <fmt/format.h>
 
 #include <cstring>
 
 namespace rt::gl {
 
 namespace {
-
-void check_size(int size, int limit, const std::string& key, const std::string& what) {
-    if (size > limit)
-        throw InputError("", key, fmt::format("{} is {} texels, more than this GL's limit of {}", what, size, limit));
-}
 
 GLuint upload_texture(const Texture& tex) {
     GLuint name = 0;
@@ -109,24 +102,16 @@ GpuMesh upload_mesh(const Mesh& mesh, int index) {
     return g;
 }
 
-void upload_textures(const Scene& scene, const GlInfo& info, GpuScene& gpu) {
-    for (std::size_t i = 0; i < scene.textures.size(); ++i) {
-        const Texture& t = scene.textures[i];
-        int size = t.levels.empty() ? 0 : std::max(t.levels[0].width, t.levels[0].height);
-        check_size(size, info.max_texture_size, fmt::format("textures.{}", i), "texture '" + t.name + "'");
-        gpu.textures.push_back(t.levels.empty() ? 0 : upload_texture(t));
-    }
+void upload_textures(const Scene& scene, GpuScene& gpu) {
+    for (const Texture& t : scene.textures) gpu.textures.push_back(t.levels.empty() ? 0 : upload_texture(t));
 }
 
 } // namespace
 
-GpuScene upload_scene(const Scene& scene, const GlInfo& info) {
+GpuScene upload_scene(const Scene& scene) {
     GpuScene gpu;
-    upload_textures(scene, info, gpu);
-    if (scene.environment.present()) {
-        check_size(scene.environment.cube.size, info.max_cube_map_size, "environment", "the environment cube map");
-        gpu.environment = upload_cube(scene.environment.cube, scene.environment.filter);
-    }
+    upload_textures(scene, gpu);
+    if (scene.environment.present()) gpu.environment = upload_cube(scene.environment.cube, scene.environment.filter);
     for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
         const Mesh& m = scene.meshes[i];
         if (m.use != MeshUse::truth_only && !m.indices.empty()) gpu.meshes.push_back(upload_mesh(m, int(i)));
@@ -182,13 +167,13 @@ GLuint make_shadow_texture(int size, bool cube, bool linear) {
     return name;
 }
 
-Target make_main_target(int width, int height) {
+Target make_main_target(int width, int height, int targets) {
     Target t{};
-    t.width = width, t.height = height;
+    t.width = width, t.height = height, t.targets = targets;
     glGenFramebuffers(1, &t.fbo);
     glBindFramebuffer(GL_FRAMEBUFFER, t.fbo);
-    glGenRenderbuffers(3, t.colour);
-    for (int i = 0; i < 3; ++i) {
+    glGenRenderbuffers(targets, t.colour);
+    for (int i = 0; i < targets; ++i) {
         glBindRenderbuffer(GL_RENDERBUFFER, t.colour[i]);
         glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA32F, width, height);
         glFramebufferRenderbuffer(GL_FRAMEBUFFER, GLenum(GL_COLOR_ATTACHMENT0 + i), GL_RENDERBUFFER, t.colour[i]);
@@ -198,7 +183,7 @@ Target make_main_target(int width, int height) {
     glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, width, height);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, t.depth);
     const GLenum buffers[3] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
-    glDrawBuffers(3, buffers);
+    glDrawBuffers(targets, buffers);
     return t;
 }
 
@@ -252,6 +237,7 @@ Image read_back(const Target& t) {
     glBindFramebuffer(GL_READ_FRAMEBUFFER, t.fbo);
     Image image(t.width, t.height);
     image.rgba = read_flipped(t, 0);
+    if (t.targets < 3) return image;
     std::vector<glm::vec4> aux = read_flipped(t, 1), normal = read_flipped(t, 2);
     float* depth = image.add_aov("depth", {"Z"}).data.data();
     float* n = image.add_aov("normal", {"X", "Y", "Z"}).data.data();

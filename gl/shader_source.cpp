@@ -42,9 +42,10 @@ std::string light_types(const Scene& scene) {
 }
 
 // #version and the scene's and plan's switches. INTERP: `noperspective` for affine interpolation (13.3).
-std::string preamble(const Scene& scene, const EffectPlan& plan, const char* stage) {
+std::string preamble(const Scene& scene, const EffectPlan& plan, const char* stage, bool aovs) {
     std::string s = "#version 330 core\n";
     s += fmt::format("#define {}\n", stage);
+    if (aovs) s += "#define WRITE_AOVS\n";
     bool affine = scene.raster.interpolation == Interpolation::affine;
     s += fmt::format("#define INTERP {}\n", affine ? "noperspective" : "");
     s += fmt::format("#define LIGHT_COUNT {}\n", scene.lights.size());
@@ -140,10 +141,10 @@ MaterialVariant material_variant(const Scene& scene, const EffectPlan& plan, con
     return v;
 }
 
-ProgramSource shading_program(const Scene& scene, const EffectPlan& plan, const MaterialVariant& material) {
+ProgramSource shading_program(const Scene& scene, const EffectPlan& plan, const MaterialVariant& material, bool aovs) {
     ProgramSource p;
-    p.vertex = preamble(scene, plan, "VERTEX") + shader_file("vertex.glsl");
-    std::string f = preamble(scene, plan, "FRAGMENT") + material_defines(material) + projector_inputs(scene, plan);
+    p.vertex = preamble(scene, plan, "VERTEX", aovs) + shader_file("vertex.glsl");
+    std::string f = preamble(scene, plan, "FRAGMENT", aovs) + material_defines(material) + projector_inputs(scene, plan);
     f += shader_file("shading_ch14.glsl") + shader_file("texture_15_1.glsl") + shader_file("environment_15_3.glsl");
     if (plan.normal_map) f += shader_file("normal_map_15_2.glsl");
     if (plan.projector && !scene.projectors.empty()) f += shader_file("projector_15_4.glsl");
@@ -154,11 +155,11 @@ ProgramSource shading_program(const Scene& scene, const EffectPlan& plan, const 
     return p;
 }
 
-ProgramSource background_program(const Scene& scene) {
+ProgramSource background_program(const Scene& scene, bool aovs) {
     EffectPlan none;
     std::string env = shader_file("environment_15_3.glsl");
-    return {preamble(scene, none, "VERTEX") + shader_file("background.glsl"),
-            preamble(scene, none, "FRAGMENT") + env + shader_file("background.glsl")};
+    return {preamble(scene, none, "VERTEX", aovs) + shader_file("background.glsl"),
+            preamble(scene, none, "FRAGMENT", aovs) + env + shader_file("background.glsl")};
 }
 
 ProgramSource depth_program() {

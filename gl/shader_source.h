@@ -41,13 +41,14 @@ struct MaterialVariant {
 MaterialVariant material_variant(const Scene& scene, const EffectPlan& plan, const Mesh& mesh, bool reflection_map);
 
 // The shading program's sources for `scene`, `plan` and one material variant (vertex.glsl and
-// main_fragment.glsl with the technique files).
+// main_fragment.glsl with the technique files); `aovs`: the fragment stage also writes the AOV targets
+// (WRITE_AOVS), else the colour alone.
 struct ProgramSource {
     std::string vertex;
     std::string fragment;
 };
-ProgramSource shading_program(const Scene& scene, const EffectPlan& plan, const MaterialVariant& material);
-ProgramSource background_program(const Scene& scene);
+ProgramSource shading_program(const Scene& scene, const EffectPlan& plan, const MaterialVariant& material, bool aovs);
+ProgramSource background_program(const Scene& scene, bool aovs);
 ProgramSource depth_program();
 
 } // namespace rt::gl

@@ -1,7 +1,7 @@
 // The fragment stage of the main pass and of the reflection cube faces: the shading normal (interpolated,
 // normal-mapped, facing the viewer for double-sided materials), chapter 14's shading with the plan's
 // techniques, mirrors reflecting the environment (15.3) or their reflection map (15.5.1). Writes linear RGB
-// with alpha 1, and the AOVs eye depth, object id, uv and the world normal (RGBA32F targets). The MAT_*
+// with alpha 1, and with WRITE_AOVS the AOVs eye depth, object id, uv and the world normal (RGBA32F targets). The MAT_*
 // switches (true or false) are the drawn material's, compiled in (gl/shader_source.h MaterialVariant): llvmpipe
 // runs both sides of a branch on a uniform, so a switch left to a uniform would cost every fragment both paths.
 INTERP in vec3 vWorld;
@@ -15,8 +15,10 @@ uniform vec3 uReflectance;
 uniform float uObjectId;
 
 layout(location = 0) out vec4 oColour;
+#ifdef WRITE_AOVS
 layout(location = 1) out vec4 oAux;     // eye depth, object id, u, v
 layout(location = 2) out vec4 oNormal;  // world normal xyz
+#endif
 
 vec3 normalize_or(vec3 v, vec3 fallback) {
     float l2 = dot(v, v);
@@ -59,6 +61,8 @@ void main() {
         colour = shade(p, n, kd, uEye) + all_projector_light(p, n, kd);
     }
     oColour = vec4(colour, 1.0);
+#ifdef WRITE_AOVS
     oAux = vec4(-(uView * vec4(p, 1.0)).z, uObjectId, vTexCoord);
     oNormal = vec4(n, 0.0);
+#endif
 }

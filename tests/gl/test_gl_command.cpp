@@ -1,7 +1,7 @@
 // The command with the gl renderer: the same bits from llvmpipe with 1 and 2 threads; sizes beyond the GL's
 // limits exit 4 naming the key; without an EGL vendor, or with a GL below 3.3, gl exits 4 with the EGL error and
-// raster still works; a shader that does not compile exits 5 with the driver's info log; sweep --renderer gl
-// names its time columns after gl.
+// raster still works; a shader that does not compile or a program that does not link exits 5 with the driver's
+// info log; run reports gl's counters and renders no AOVs; sweep --renderer gl names its time columns after gl.
 #include "gl_scenes.h"
 #include "run_command.h"
 
@@ -127,6 +127,43 @@ TEST_CASE("a shader that does not compile exits 5 with the driver's info log", "
     CHECK(err.find("does not compile") != std::string::npos);
     CHECK(err.find("undeclared_name") != std::string::npos);  // the info log names it
     CHECK_FALSE(std::filesystem::exists(dir / "x.exr"));
+}
+
+TEST_CASE("a program that does not link exits 5 with the driver's info log", "[gl]") {
+    if (!test::have_gl()) return;
+    auto dir = test::temp_dir("gl-bad-link");
+    std::filesystem::create_directories(dir / "shaders");
+    // Compiles (a declared function may be defined in another shader of the program), but nothing defines it.
+    std::ofstream(dir / "shaders" / "texture_15_1.glsl")
+        << "vec3 albedo_defined_nowhere(vec2 uv);\nvec3 diffuse_albedo(vec2 uv) { return albedo_defined_nowhere(uv); }\n";
+    std::string env = "RASTERTRUTH_GL_SHADERS=" + (dir / "shaders").string() + " ";
+    std::string args = "render " + scene_file("fig15_1_basic_texturing") + small + " -o " + (dir / "x.exr").string();
+    int gl = std::system((env + RT_BINARY + " " + args + " --renderer gl 2>" + (dir / "err.txt").string()).c_str());
+    std::string err = test::slurp(dir / "err.txt");
+    CAPTURE(err);
+    CHECK(WEXITSTATUS(gl) == 5);
+    CHECK(err.find("does not link") != std::string::npos);
+    CHECK(err.find("albedo_defined_nowhere") != std::string::npos);  // the info log names it
+    CHECK_FALSE(std::filesystem::exists(dir / "x.exr"));
+}
+
+TEST_CASE("run reports gl's counters with its programs' compile time, and renders no AOVs", "[gl]") {
+    if (!test::have_gl()) return;
+    auto dir = test::temp_dir("gl-counters");
+    auto r = test::run_rastertruth("run " + scene_file("fig15_11_shadow_mapping") + small +
+                                       " --renderers raster,gl --repeat 2 -o " + (dir / "out").string(),
+                                   dir);
+    REQUIRE(r.exit_code == 0);
+    std::ifstream in(dir / "out" / "report.json");
+    nlohmann::json counters = nlohmann::json::parse(in)["renderers"]["gl"]["counters"];
+    CAPTURE(counters.dump());
+    CHECK(counters["passes.shadow"] == 6);
+    CHECK(counters["passes.main"] == 1);
+    // built in the warm-up, reused by the timed runs, reported by each
+    CHECK(counters["gl.compile_us"].get<std::uint64_t>() > 0);
+    CHECK(counters["gl.cpu_us.main"].get<std::uint64_t>() > 0);
+    Image gl = read_image((dir / "out" / "gl.exr").string());
+    CHECK(gl.aovs.empty());  // nothing compares gl's AOVs: run renders none
 }
 
 TEST_CASE("sweep --renderer gl names its time columns after gl", "[gl]") {

@@ -1,7 +1,8 @@
 // The gl renderer's passes (gl/gl.h), for comparing with llvmpipe's own figures (gl_bench.c in ../shared/perf,
 // bench/gl_vs_llvmpipe.sh): each pass's median wall-clock time (glFinish to glFinish) over `runs` renders after
-// one warm-up render, rendered as `run` renders gl (without AOVs: one colour target), its GL_TIME_ELAPSED median where the driver reports one, and the process's CPU time
-// during the pass (llvmpipe's threads included; on a loaded machine the steadier figure).
+// one warm-up render, rendered as `run` renders gl (without AOVs: one colour target), its GL_TIME_ELAPSED
+// median where the driver reports one, and the process's CPU time during the pass (llvmpipe's threads included;
+// on a loaded machine the steadier figure).
 #pragma once
 
 #include <string>

@@ -25,7 +25,8 @@ namespace rt {
 // driver reports more than the wall clock, as llvmpipe does for depth-only passes), "gl.cpu_us.<pass>" (the
 // process's CPU time during the pass, the driver's threads included: on llvmpipe the pass's work), and
 // "gl.upload_us", "gl.compile_us", "gl.readback_us" (not part of any pass; compile is the time the render's
-// programs took to compile and link when this process first built them: a later render reuses them). total_ms covers everything, uploads, compilation and readback included.
+// programs took to compile and link when this process first built them: a later render reuses them).
+// total_ms covers everything, uploads, compilation and readback included.
 // Throws InputError when no context can be made (key "--gl-device") or a size exceeds the GL's limits
 // (naming the scene key), std::logic_error with the info log when a shader does not compile.
 RenderResult render_gl(const Scene& scene, const EffectPlan& plan, const std::string& device = "auto",

@@ -32,14 +32,16 @@ void check_shadow_maps(const Scene& scene, const EffectPlan& plan, const GlInfo&
         if (!l.cast_shadows) continue;
         std::string key = fmt::format("lights.{}.shadow.map_size", i);
         if (l.type == LightType::point)
-            check(l.shadow.map_size, info.max_cube_map_size, key, "the shadow cube map", "GL_MAX_CUBE_MAP_TEXTURE_SIZE");
+            check(l.shadow.map_size, info.max_cube_map_size, key, "the shadow cube map",
+                  "GL_MAX_CUBE_MAP_TEXTURE_SIZE");
         else
             check(l.shadow.map_size, info.max_texture_size, key, "the shadow map", "GL_MAX_TEXTURE_SIZE");
     }
 }
 
 void check_camera(const Camera& c, const GlInfo& info) {
-    check(c.width, info.max_renderbuffer_size, "camera.width", "the image's width", "GL_MAX_RENDERBUFFER_SIZE", "pixels");
+    check(c.width, info.max_renderbuffer_size, "camera.width", "the image's width", "GL_MAX_RENDERBUFFER_SIZE",
+          "pixels");
     check(c.height, info.max_renderbuffer_size, "camera.height", "the image's height", "GL_MAX_RENDERBUFFER_SIZE",
           "pixels");
 }

@@ -261,7 +261,8 @@ Programs build_programs(const Scene& scene, const EffectPlan& plan, const gl::Gp
     for (const gl::GpuMesh& g : gpu.meshes)
         for (bool reflection_map : {false, true}) {
             gl::MaterialVariant v = gl::material_variant(scene, plan, scene.meshes[std::size_t(g.mesh)], reflection_map);
-            if (!p.shading.count(v)) p.shading[v] = program("shading", gl::shading_program(scene, plan, v, aovs), compile_ms);
+            if (!p.shading.count(v))
+                p.shading[v] = program("shading", gl::shading_program(scene, plan, v, aovs), compile_ms);
         }
     p.background = program("background", gl::background_program(scene, aovs), compile_ms);
     p.depth = program("depth", gl::depth_program(), compile_ms);

@@ -141,10 +141,12 @@ MaterialVariant material_variant(const Scene& scene, const EffectPlan& plan, con
     return v;
 }
 
-ProgramSource shading_program(const Scene& scene, const EffectPlan& plan, const MaterialVariant& material, bool aovs) {
+ProgramSource shading_program(const Scene& scene, const EffectPlan& plan, const MaterialVariant& material,
+                             bool aovs) {
     ProgramSource p;
     p.vertex = preamble(scene, plan, "VERTEX", aovs) + shader_file("vertex.glsl");
-    std::string f = preamble(scene, plan, "FRAGMENT", aovs) + material_defines(material) + projector_inputs(scene, plan);
+    std::string f =
+        preamble(scene, plan, "FRAGMENT", aovs) + material_defines(material) + projector_inputs(scene, plan);
     f += shader_file("shading_ch14.glsl") + shader_file("texture_15_1.glsl") + shader_file("environment_15_3.glsl");
     if (plan.normal_map) f += shader_file("normal_map_15_2.glsl");
     if (plan.projector && !scene.projectors.empty()) f += shader_file("projector_15_4.glsl");

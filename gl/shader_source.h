@@ -47,7 +47,8 @@ struct ProgramSource {
     std::string vertex;
     std::string fragment;
 };
-ProgramSource shading_program(const Scene& scene, const EffectPlan& plan, const MaterialVariant& material, bool aovs);
+ProgramSource shading_program(const Scene& scene, const EffectPlan& plan, const MaterialVariant& material,
+                             bool aovs);
 ProgramSource background_program(const Scene& scene, bool aovs);
 ProgramSource depth_program();
 

@@ -52,7 +52,8 @@ SweepRow run_point(const SweepSpec& spec, const SweepPoint& point, int config, T
     Scene scene = load_point(spec, point);
     EffectPlan plan = plan_effects(scene);
     SweepRow row{point.index, point.values, config, {}, {}, {}};
-    TimedRender raster = repeat_render([&] { return render_approximation(spec.renderer, scene, plan, "auto", false); }, spec.repeat);
+    TimedRender raster =
+        repeat_render([&] { return render_approximation(spec.renderer, scene, plan, "auto", false); }, spec.repeat);
     row.raster = std::move(raster.timing);
     const TimedRender& truth = cached_truth(cache, config, scene, plan, spec.repeat);
     row.truth = truth.timing;

@@ -1,6 +1,7 @@
 // The background of a view (raster/environment_map.h draw_environment_background): a full-screen triangle
 // whose pixels show the environment along their primary ray, found through the inverse of the view's
-// P M at the pixel centre (gl_FragCoord, GL's window space), or the background colour. Alpha 0; with WRITE_AOVS object id -1.
+// P M at the pixel centre (gl_FragCoord, GL's window space), or the background colour. Alpha 0; with WRITE_AOVS
+// object id -1.
 #ifdef VERTEX
 void main() {
     vec2 corner = vec2(float((gl_VertexID & 1) << 2) - 1.0, float((gl_VertexID & 2) << 1) - 1.0);

@@ -6,9 +6,10 @@
 // depth and turned back into window depth, so each tap compares exactly what raster/shadow_map.cpp compares.
 // Filters: none = one GL_NEAREST tap; pcf = (2r+1)^2 GL_NEAREST taps; bilinear = the mean of (2r+1)^2 GL_LINEAR
 // taps (the GPU's 2x2 weighted comparison) one texel apart, which a 2D map takes in (r+1)^2 GL_LINEAR taps
-// (linear_pcf_2d below; a point light's cube map keeps the (2r+1)^2, whose taps may cross onto other faces). The light's first view, its radius r and whether its taps are bilinear
-// come as constants from light_visibility() (gl/shader_source.cpp), so the tap loops unroll and the view's
-// uniforms are read at a constant index (llvmpipe reads a uniform array at a varying index lane by lane).
+// (linear_pcf_2d below; a point light's cube map keeps the (2r+1)^2, whose taps may cross onto other faces).
+// The light's first view, its radius r and whether its taps are bilinear come as constants from
+// light_visibility() (gl/shader_source.cpp), so the tap loops unroll and the view's uniforms are read at a
+// constant index (llvmpipe reads a uniform array at a varying index lane by lane).
 uniform mat4 uShadowView[NUM_SHADOW_VIEWS];            // M_s per view
 uniform mat4 uShadowViewProjection[NUM_SHADOW_VIEWS];  // P_s M_s per view
 uniform mat4 uShadowInverse[NUM_SHADOW_VIEWS];         // (P_s M_s)^-1, for a cube map's tap directions

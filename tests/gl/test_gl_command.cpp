@@ -135,7 +135,8 @@ TEST_CASE("a program that does not link exits 5 with the driver's info log", "[g
     std::filesystem::create_directories(dir / "shaders");
     // Compiles (a declared function may be defined in another shader of the program), but nothing defines it.
     std::ofstream(dir / "shaders" / "texture_15_1.glsl")
-        << "vec3 albedo_defined_nowhere(vec2 uv);\nvec3 diffuse_albedo(vec2 uv) { return albedo_defined_nowhere(uv); }\n";
+        << "vec3 albedo_defined_nowhere(vec2 uv);\n"
+           "vec3 diffuse_albedo(vec2 uv) { return albedo_defined_nowhere(uv); }\n";
     std::string env = "RASTERTRUTH_GL_SHADERS=" + (dir / "shaders").string() + " ";
     std::string args = "render " + scene_file("fig15_1_basic_texturing") + small + " -o " + (dir / "x.exr").string();
     int gl = std::system((env + RT_BINARY + " " + args + " --renderer gl 2>" + (dir / "err.txt").string()).c_str());

@@ -38,15 +38,26 @@ void build_mip_chain(Texture& tex) {
         tex.levels.push_back(downsample(tex.levels.back()));
 }
 
+// i modulo size in [0, size) (wrap_texel's repeat) and the same of i + 1, with one remainder, or none for a
+// power-of-two size, where the low bits of two's complement are the remainder.
+std::array<int, 2> repeat_pair(int i, int size) {
+    int k = (size & (size - 1)) == 0 ? i & (size - 1) : i % size;
+    if (k < 0) k += size;
+    return {k, k + 1 == size ? 0 : k + 1};
+}
+
 // wrap_texel() of i and i + 1; inside [0, size) every wrap mode leaves both as they are, and the costly
 // integer remainders are skipped (bilinear lookups are the truth's and the raster's hot path).
 std::array<int, 2> wrap_pair(int i, int size, Wrap wrap) {
     if (i >= 0 && i + 1 < size) return {i, i + 1};
+    if (wrap == Wrap::repeat) return repeat_pair(i, size);
     return {wrap_texel(i, size, wrap), wrap_texel(i + 1, size, wrap)};
 }
 
-// Bilinear filter within one level. uv in texture space; texel centres at (i + 0.5) / size.
-glm::vec4 bilinear(const Texture& tex, int level, glm::vec2 uv, const Sampler& s) {
+// Bilinear filter within one level. uv in texture space; texel centres at (i + 0.5) / size. Always inlined:
+// returned through a call, the vec4 goes through memory in two halves that the caller reloads as one, a stall
+// that cost more than the filter's arithmetic.
+[[gnu::always_inline]] inline glm::vec4 bilinear(const Texture& tex, int level, glm::vec2 uv, const Sampler& s) {
     const MipLevel& m = tex.levels[std::size_t(level)];
     float x = uv.x * float(m.width) - 0.5f;
     float y = uv.y * float(m.height) - 0.5f;

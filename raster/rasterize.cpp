@@ -43,40 +43,94 @@ void VisibilityBuffer::reset(const PixelRect& r, bool triangles) {
 
 namespace {
 
+// Four pixels of a row at once, in GCC's vector extensions: each lane does the scalar loop's double and float
+// operations in the same order, so the bits are the same; baseline x86-64 runs a 4-lane double operation as two
+// SSE2 ones, the AVX2 build of rasterize_tile's loops as one.
+using f64x4 = double [[gnu::vector_size(32)]];
+using i64x4 = std::int64_t [[gnu::vector_size(32)]];
+using f32x4 = float [[gnu::vector_size(16)]];
+using i32x4 = std::int32_t [[gnu::vector_size(16)]];
+using u32x4 = std::uint32_t [[gnu::vector_size(16)]];
+
+// A row's edge functions and depth plane.
+struct RowEquations {
+    double r0, r1, r2;     // E_i at the row's first pixel
+    double dx0, dx1, dx2;  // per pixel step
+    double b0, b1, b2;     // fill-rule bias
+    double z0, z1, z2, area;
+};
+
+// Pixels k .. k + 3 of a row (`lanes` of them used, 1 to 4) held in `depth` / `ids`: the depth test with the
+// triangle's depth, writing the nearer; returns how many of the used lanes are covered.
+template <bool with_ids>
+[[gnu::always_inline]] inline int rasterize_lanes(const RowEquations& q, int k, int lanes, float* depth,
+                                                  TriangleId* ids, TriangleId id) {
+    const f64x4 lane = {0.0, 1.0, 2.0, 3.0};
+    const i32x4 lane_index = {0, 1, 2, 3};
+    f64x4 kd = double(k) + lane;  // exact: small integers
+    f64x4 e0 = q.r0 + kd * q.dx0, e1 = q.r1 + kd * q.dx1, e2 = q.r2 + kd * q.dx2;
+    i64x4 in64 = (e0 >= q.b0) & (e1 >= q.b1) & (e2 >= q.b2);
+    i32x4 in = __builtin_convertvector(in64, i32x4) & (lane_index < lanes);
+    f32x4 z = __builtin_convertvector((e0 * q.z0 + e1 * q.z1 + e2 * q.z2) / q.area, f32x4);  // depth_at
+    f32x4 old;
+    __builtin_memcpy(&old, depth, sizeof old);
+    i32x4 nearer = in & (z < old);  // false for NaN: never written
+    f32x4 kept = nearer ? z : old;
+    __builtin_memcpy(depth, &kept, sizeof kept);
+    if constexpr (with_ids) {
+        u32x4 old_ids;
+        __builtin_memcpy(&old_ids, ids, sizeof old_ids);
+        u32x4 kept_ids = nearer ? u32x4{id, id, id, id} : old_ids;
+        __builtin_memcpy(ids, &kept_ids, sizeof kept_ids);
+    }
+    return -(in[0] + in[1] + in[2] + in[3]);
+}
+
+// The last 1 to 3 pixels of a row, through a 4-lane copy so that no lane reads or writes past the row.
+template <bool with_ids>
+[[gnu::always_inline]] inline int rasterize_tail(const RowEquations& q, int k, int lanes, float* depth,
+                                                 TriangleId* ids, TriangleId id) {
+    float d[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+    TriangleId t[4] = {0, 0, 0, 0};
+    for (int i = 0; i < lanes; ++i) d[i] = depth[i];
+    if constexpr (with_ids)
+        for (int i = 0; i < lanes; ++i) t[i] = ids[i];
+    int covered = rasterize_lanes<with_ids>(q, k, lanes, d, t, id);
+    for (int i = 0; i < lanes; ++i) depth[i] = d[i];
+    if constexpr (with_ids)
+        for (int i = 0; i < lanes; ++i) ids[i] = t[i];
+    return covered;
+}
+
 // One triangle inside r (within vis.rect), a row at a time. The edge functions are integers below 2^50 (setup.h
 // bounds the fixed-point coordinates to 2^24), so in double they and every step of them are exact: E_i at
 // pixel k of a row is row_i + k * dx_i, computed per pixel independently, and the coverage test E_i >= bias_i
-// and depth_at's arithmetic give the same results as the quad traversal in 64-bit integers. Each pixel's lanes
-// are independent, so the compiler vectorises the row.
+// and depth_at's arithmetic give the same results as the quad traversal in 64-bit integers.
 template <bool with_ids>
-std::uint64_t rasterize_triangle(const RasterTri& t, TriangleId id, const PixelRect& r, VisibilityBuffer& vis) {
+[[gnu::always_inline]] inline std::uint64_t rasterize_triangle(const RasterTri& t, TriangleId id, const PixelRect& r,
+                                                               VisibilityBuffer& vis) {
     EdgeEquations eq = edge_equations(t, r.x0, r.y0);
-    const double z0 = t.p[0].z, z1 = t.p[1].z, z2 = t.p[2].z, area = double(t.area);
-    const double dx0 = double(eq.dx[0]), dx1 = double(eq.dx[1]), dx2 = double(eq.dx[2]);
-    const double b0 = double(eq.bias[0]), b1 = double(eq.bias[1]), b2 = double(eq.bias[2]);
+    RowEquations q{0.0, 0.0, 0.0, double(eq.dx[0]), double(eq.dx[1]), double(eq.dx[2]), double(eq.bias[0]),
+                   double(eq.bias[1]), double(eq.bias[2]), t.p[0].z, t.p[1].z, t.p[2].z, double(t.area)};
     const int n = r.x1 - r.x0 + 1;
     std::uint64_t covered = 0;
     for (int y = r.y0; y <= r.y1; ++y) {
         std::int64_t dy = y - r.y0;
-        const double r0 = double(eq.e[0] + dy * eq.dy[0]), r1 = double(eq.e[1] + dy * eq.dy[1]),
-                     r2 = double(eq.e[2] + dy * eq.dy[2]);
+        q.r0 = double(eq.e[0] + dy * eq.dy[0]), q.r1 = double(eq.e[1] + dy * eq.dy[1]),
+        q.r2 = double(eq.e[2] + dy * eq.dy[2]);
         float* depth = vis.depth.data() + vis.index(r.x0, y);
         TriangleId* ids = with_ids ? vis.triangle.data() + vis.index(r.x0, y) : nullptr;
-        for (int k = 0; k < n; ++k) {
-            double e0 = r0 + double(k) * dx0, e1 = r1 + double(k) * dx1, e2 = r2 + double(k) * dx2;
-            bool in = (e0 >= b0) & (e1 >= b1) & (e2 >= b2);  // & not &&: no branch in the loop
-            float z = float((e0 * z0 + e1 * z1 + e2 * z2) / area);  // depth_at
-            bool nearer = in & (z < depth[k]);                       // false for NaN: never written
-            covered += in ? 1 : 0;
-            depth[k] = nearer ? z : depth[k];
-            if constexpr (with_ids) ids[k] = nearer ? id : ids[k];
-        }
+        int k = 0;
+        for (; k + 4 <= n; k += 4)
+            covered += std::uint64_t(rasterize_lanes<with_ids>(q, k, 4, depth + k, with_ids ? ids + k : nullptr, id));
+        if (k < n)
+            covered += std::uint64_t(rasterize_tail<with_ids>(q, k, n - k, depth + k, with_ids ? ids + k : nullptr, id));
     }
     return covered;
 }
 
 template <bool with_ids>
-std::uint64_t rasterize_all(const Geometry& geometry, std::span<const TriangleId> ids, const PixelRect& rect,
+[[gnu::always_inline]] inline std::uint64_t rasterize_all(const Geometry& geometry, std::span<const TriangleId> ids, const PixelRect& rect,
                             VisibilityBuffer& vis) {
     std::uint64_t fragments = 0;
     for (TriangleId id : ids) {
@@ -87,12 +141,26 @@ std::uint64_t rasterize_all(const Geometry& geometry, std::span<const TriangleId
     return fragments;
 }
 
+// The loops built twice, for AVX2 and for baseline x86-64, picked at load time by the CPU (AVX2 without FMA: no
+// operation is contracted, both builds give the same bits).
+[[gnu::target_clones("avx2", "default")]] std::uint64_t rasterize_depths(const Geometry& geometry,
+                                                                        std::span<const TriangleId> ids,
+                                                                        const PixelRect& rect, VisibilityBuffer& vis) {
+    return rasterize_all<false>(geometry, ids, rect, vis);
+}
+
+[[gnu::target_clones("avx2", "default")]] std::uint64_t rasterize_ids(const Geometry& geometry,
+                                                                     std::span<const TriangleId> ids,
+                                                                     const PixelRect& rect, VisibilityBuffer& vis) {
+    return rasterize_all<true>(geometry, ids, rect, vis);
+}
+
 } // namespace
 
 std::uint64_t rasterize_tile(const Geometry& geometry, std::span<const TriangleId> ids, const PixelRect& rect,
                              VisibilityBuffer& vis) {
-    if (vis.triangle.empty()) return rasterize_all<false>(geometry, ids, rect, vis);
-    return rasterize_all<true>(geometry, ids, rect, vis);
+    if (vis.triangle.empty()) return rasterize_depths(geometry, ids, rect, vis);
+    return rasterize_ids(geometry, ids, rect, vis);
 }
 
 } // namespace rt::raster

@@ -98,13 +98,38 @@ float linear_depth(const ShadowView& v, float z_ndc) {
     return float(2.0 * n * f / ((f + n) - z * (f - n)));
 }
 
+// Four depths at once in GCC's vector extensions, each lane doing linear_depth's double operations in the same
+// order (the same bits).
+using f64x4 = double [[gnu::vector_size(32)]];
+using f32x4 = float [[gnu::vector_size(16)]];
+using i32x4 = std::int32_t [[gnu::vector_size(16)]];
+
+// linear_depth of depth[0 .. count), in place. Built for AVX2 (no FMA) and for baseline x86-64, picked at load
+// time by the CPU.
+[[gnu::target_clones("avx2", "default")]] void linear_depths(const ShadowView& v, float* depth, std::size_t count) {
+    const double n = v.near, f = v.far;
+    const f32x4 infinity = {std::numeric_limits<float>::infinity(), std::numeric_limits<float>::infinity(),
+                            std::numeric_limits<float>::infinity(), std::numeric_limits<float>::infinity()};
+    std::size_t i = 0;
+    for (; i + 4 <= count; i += 4) {
+        f32x4 z_ndc;
+        __builtin_memcpy(&z_ndc, depth + i, sizeof z_ndc);
+        f64x4 z = __builtin_convertvector(z_ndc, f64x4);
+        f64x4 linear = v.orthographic ? n + 0.5 * (z + 1.0) * (f - n) : 2.0 * n * f / ((f + n) - z * (f - n));
+        i32x4 finite = (z_ndc - z_ndc) == 0.0f;  // false for infinities and NaN
+        f32x4 out = finite ? __builtin_convertvector(linear, f32x4) : infinity;
+        __builtin_memcpy(depth + i, &out, sizeof out);
+    }
+    for (; i < count; ++i) depth[i] = linear_depth(v, depth[i]);
+}
+
 void render_face(const Scene& scene, const Light& light, ShadowView& face, int tile_size) {
     View view{face.view_projection, face.size, face.size, light.position};
     VisibilityPass pass = render_visibility(scene, view, tile_size, false);
     face.depth = std::move(pass.visibility.depth);  // z_ndc, made linear in place, rows in parallel
     tbb::parallel_for(tbb::blocked_range<std::size_t>(0, face.depth.size(), std::size_t(face.size) * 16),
                       [&](const tbb::blocked_range<std::size_t>& r) {
-                          for (std::size_t i = r.begin(); i != r.end(); ++i) face.depth[i] = linear_depth(face, face.depth[i]);
+                          linear_depths(face, face.depth.data() + r.begin(), r.size());
                       });
 }
 

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <utility>
 
 namespace rt {
 
@@ -213,13 +214,13 @@ float cube_lod(const CubeMap& cube, float angle) {
     return std::log2(footprint);
 }
 
-CubeMap cube_from_faces(const std::string& name, const std::array<Image, 6>& faces) {
+CubeMap cube_from_faces(const std::string& name, std::array<Image, 6> faces) {
     CubeMap cube;
     cube.name = name;
     cube.size = faces[0].width;
     for (std::size_t f = 0; f < 6; ++f) {
         RT_CHECK(faces[f].width == cube.size && faces[f].height == cube.size && cube.size > 0);
-        cube.faces[f] = make_texture(name + ".face" + std::to_string(f), faces[f]);
+        cube.faces[f] = make_texture(name + ".face" + std::to_string(f), std::move(faces[f]));
     }
     return cube;
 }
@@ -239,7 +240,7 @@ CubeMap cube_from_strip(const std::string& name, const Image& strip, int size) {
             return strip_face_bilinear(strip, c.face, sof, exr_strip_position(c.face, d, sof));
         });
     }
-    return cube_from_faces(name, faces);
+    return cube_from_faces(name, std::move(faces));
 }
 
 // OpenEXR's latitude-longitude map (ImfEnvmap.h, "ENVMAP_LATLONG"): latitude +pi/2 (+y) at the top row,
@@ -262,7 +263,7 @@ CubeMap cube_from_latlong(const std::string& name, const Image& latlong, int siz
             return image_bilinear(latlong, x * w - 0.5f, y * h - 0.5f, period);
         });
     }
-    return cube_from_faces(name, faces);
+    return cube_from_faces(name, std::move(faces));
 }
 
 CubeMap cube_from_latlong(const std::string& name, const Image& latlong, int size) {

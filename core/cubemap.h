@@ -49,7 +49,7 @@ float cube_lod(const CubeMap& cube, float angle);
 // Builders: from six face images in GL order; from OpenEXR's one-strip cube layout (OpenImageIO reports
 // "oiio:updirection"/"textureformat" = "CubeFace Environment"); from a latitude-longitude image resampled to
 // `size` texels per face.
-CubeMap cube_from_faces(const std::string& name, const std::array<Image, 6>& faces);
+CubeMap cube_from_faces(const std::string& name, std::array<Image, 6> faces);
 CubeMap cube_from_strip(const std::string& name, const Image& strip);
 // The same resampled to `size` texels per face (the overload above keeps the strip's face size).
 CubeMap cube_from_strip(const std::string& name, const Image& strip, int size);

@@ -10,6 +10,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace rt {
 
@@ -48,7 +49,7 @@ std::array<int, 2> repeat_pair(int i, int size) {
 
 // wrap_texel() of i and i + 1; inside [0, size) every wrap mode leaves both as they are, and the costly
 // integer remainders are skipped (bilinear lookups are the truth's and the raster's hot path).
-std::array<int, 2> wrap_pair(int i, int size, Wrap wrap) {
+[[gnu::always_inline]] inline std::array<int, 2> wrap_pair(int i, int size, Wrap wrap) {
     if (i >= 0 && i + 1 < size) return {i, i + 1};
     if (wrap == Wrap::repeat) return repeat_pair(i, size);
     return {wrap_texel(i, size, wrap), wrap_texel(i + 1, size, wrap)};
@@ -86,11 +87,11 @@ glm::vec2 sanitize_uv(glm::vec2 uv) {
 
 } // namespace
 
-Texture make_texture(const std::string& name, const Image& image) {
+Texture make_texture(const std::string& name, Image image) {
     RT_CHECK(image.width > 0 && image.height > 0);
     Texture tex;
     tex.name = name;
-    tex.levels.push_back(MipLevel{image.width, image.height, image.rgba});
+    tex.levels.push_back(MipLevel{image.width, image.height, std::move(image.rgba)});
     build_mip_chain(tex);
     return tex;
 }

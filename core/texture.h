@@ -40,8 +40,8 @@ struct Texture {
     std::vector<MipLevel> levels;
 };
 
-// Builds a texture and its mip chain from an image's RGBA.
-Texture make_texture(const std::string& name, const Image& image);
+// Builds a texture and its mip chain from an image's RGBA (moved into level 0 when the image is an rvalue).
+Texture make_texture(const std::string& name, Image image);
 
 // A procedural checkerboard baked into an image of `resolution` x `resolution` texels with `checks` squares
 // per side; baking it makes both renderers filter the very same texels.

@@ -84,7 +84,7 @@ ReflectionProbe render_probe(const Scene& scene, int object, const Bounds& proxy
         target = render_view(scene, view, scene.raster, evaluators, counts, std::move(target));
         faces[std::size_t(f)] = cube_face_image(target);
     }
-    probe.cube = cube_from_faces("reflection_" + scene.object_names[std::size_t(object)], faces);
+    probe.cube = cube_from_faces("reflection_" + scene.object_names[std::size_t(object)], std::move(faces));
     return probe;
 }
 
@@ -168,7 +168,9 @@ Image reflection_map_image(const ReflectionProbe& probe, int max_face_size) {
         const Texture& face = probe.cube.faces[std::size_t(f)];
         for (int j = 0; j < out; ++j)
             for (int i = 0; i < out; ++i)
-                image.at(f * out + i, j) = glm::vec4(glm::vec3(fetch(face, 0, i * step, j * step, Sampler{})), 1.0f);
+                image.at(f * out + i, j) = glm::vec4(glm::vec3(face.levels[0].texels[std::size_t(j * step) * std::size_t(size) +
+                                                                                    std::size_t(i * step)]),
+                                                     1.0f);
     }
     return image;
 }

@@ -92,6 +92,14 @@ void FragmentBatch::clear() {
     eye_depth.clear(), front_facing.clear(), triangle.clear(), corners.clear(), weights.clear(), triangles.clear();
 }
 
+void FragmentBatch::reserve(std::size_t n) {
+    for (auto* v : {&x, &y, &material, &object_id}) v->reserve(n);
+    for (auto* v : {&position, &normal}) v->reserve(n);
+    for (auto* v : {&uv, &duv_dx, &duv_dy}) v->reserve(n);
+    eye_depth.reserve(n), front_facing.reserve(n), triangle.reserve(n), corners.reserve(n), weights.reserve(n);
+    triangles.reserve(n);
+}
+
 void FragmentBatch::push(const Fragment& f, std::uint32_t corners_index) {
     x.push_back(f.x), y.push_back(f.y);
     position.push_back(f.point.position), normal.push_back(f.point.normal);
@@ -211,6 +219,7 @@ void evaluate(const ShadeContext& ctx, ShadeScratch& s, std::size_t lights) {
 
 void gather_tile(const ShadeContext& ctx, const PixelRect& rect, const VisibilityBuffer& vis, FragmentBatch& batch) {
     batch.clear();
+    batch.reserve(rect.empty() ? 0 : std::size_t(rect.x1 - rect.x0 + 1) * std::size_t(rect.y1 - rect.y0 + 1));
     QuadCache quad;
     quad.begin_quad(true);
     for (int qy = rect.y0 & ~1; qy <= rect.y1; qy += 2)

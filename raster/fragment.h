@@ -50,6 +50,7 @@ struct FragmentBatch {
 
     std::size_t size() const { return x.size(); }
     void clear();
+    void reserve(std::size_t fragments);  // room for a whole tile, so that gathering it does not reallocate
     void push(const Fragment& f, std::uint32_t corners_index);
     // Fragment k as one struct (its `corners` points into `triangles`).
     Fragment fragment(std::size_t k) const;

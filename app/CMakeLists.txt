@@ -10,10 +10,12 @@ add_library(rt_app STATIC
   cmd_sweep.cpp
   cmd_sweep_merge.cpp
   comparison.cpp
+  mirror_reach.cpp
   mixed_render.cpp
   attribution.cpp
   progress.cpp
   report_html.cpp
+  report_prose.cpp
   report_json.cpp
   run_outputs.cpp
   output_lock.cpp

@@ -1,5 +1,7 @@
 #include "app/report_html.h"
 
+#include "app/report_prose.h"
+
 #include <OpenImageIO/strutil.h>
 #include <fmt/format.h>
 
@@ -11,92 +13,6 @@
 namespace rt {
 
 namespace {
-
-// What each effect's approximation does and what its error map shows, for a reader of the report.
-const std::map<std::string, std::string>& effect_explanations() {
-    static const std::map<std::string, std::string> text = {
-        {"texture",
-         "<b>Texture mapping (section 15.1).</b> The rasterizer interpolates texture coordinates as varyings "
-         "across each triangle and filters the texture with a level of detail taken from 2x2 pixel quads; the "
-         "ray tracer evaluates the same texture at the exact hit point with a footprint from ray differentials. "
-         "With perspective-correct interpolation the two agree to float rounding: both sample the same pixel "
-         "centres, so even silhouettes rarely differ, and what the error map shows is the mip level, chosen "
-         "from one-pixel differences over 2x2 quads on one side and from exact derivatives on the other, "
-         "visible along the check edges of distant surfaces. Set <code>raster.interpolation=affine</code> and "
-         "the checks of a receding plane bend: the chapter's warning about interpolating in screen space."},
-        {"projector",
-         "<b>Projector texture mapping (section 15.4).</b> A projector throws its image into the scene like a "
-         "slide projector: a point light at its position whose colour is its intensity times the projected "
-         "texel (bilinear, black outside the image), falling off as 1/d<sup>2</sup> and reflected diffusely, "
-         "k<sub>d</sub> max(0, n&middot;l) (Figure 15.4). The rasterizer computes "
-         "(x<sub>t</sub>w<sub>t</sub>, y<sub>t</sub>w<sub>t</sub>, z<sub>t</sub>w<sub>t</sub>, w<sub>t</sub>) = "
-         "B P<sub>s</sub> M<sub>s</sub> x at the vertices, interpolates it as a varying and divides by "
-         "w<sub>t</sub> per fragment (<code>texture2DProj</code>); points behind the projector "
-         "(w<sub>t</sub> &le; 0) get nothing. The ray tracer evaluates the same mapping at the exact hit point "
-         "and casts a visibility ray to the projector. Per-fragment division is exact, so the error map is dark "
-         "except where something stands between the projector and a surface (mask "
-         "<code>projector_occluded</code>): the rasterizer cannot see occluders and projects through them. "
-         "Set <code>projectors.0.divide=per_vertex</code> and the checks bend along the triangles' diagonals: "
-         "the chapter's warning against dividing before interpolating. "
-         "<code>projectors.0.back_projection=true</code> shows the unguarded shader's mirrored image behind "
-         "the projector."},
-        {"environment",
-         "<b>Environment mapping (section 15.3).</b> The environment is a cube map at infinity (an OpenEXR "
-         "cube strip, six faces, or a latitude-longitude image resampled to a cube), looked up by direction "
-         "only. Both renderers show it as the background, along each uncovered pixel's primary ray. A mirror "
-         "is the chapter's shader: the rasterizer reflects the view vector about the interpolated normal and "
-         "reads <code>reflectance * textureCube(env, reflect(-v, n))</code> per fragment; the ray tracer traces "
-         "that reflected ray, recursively through mirrors up to <code>truth.max_depth</code> segments, and "
-         "reads the same cube map where it escapes (<code>rays.reflection</code>, pass "
-         "<code>reflection_rays</code>). For a mirror alone in its environment the two agree to float "
-         "rounding (mask <code>mirror</code>); what an environment map cannot show is everything near: "
-         "other objects, and the mirror itself, are missing from its reflection."},
-        {"normal_map",
-         "<b>Normal mapping (section 15.2).</b> The rasterizer shades a coarse mesh whose normals come from a "
-         "normal map: each texel's rgb, read without sRGB decoding, decodes to n = 2 rgb - 1 in the surface's "
-         "tangent frame (glTF's convention: x along the tangent, y along the bitangent cross(n, t) w, z along "
-         "the normal). For a height field the map is baked from the surface's exact gradient at "
-         "<code>normal_map.resolution</code> texels and quantised to <code>normal_map.bit_depth</code> bits, "
-         "and the ray tracer sees the fine displaced surface the map stands in for. The error map, strongest "
-         "in the <code>normal_mapped</code> and <code>silhouette</code> masks, shows what normal mapping "
-         "leaves out: the bumps' silhouettes stay flat, their parallax is missing (a bump's shading is drawn "
-         "where the flat surface is, not where the bump stands), and with shadows on they cast none; a coarse "
-         "or 8-bit map adds blur and banding of the shading. A normal-mapped glTF model has no finer geometry: "
-         "both renderers apply the same map, and their difference is only coverage and filtering."},
-        {"shadow",
-         "<b>Shadow mapping (section 15.5.2).</b> The rasterizer first renders the scene's depth from each "
-         "shadow-casting light into a depth map (a perspective frustum for a spot light, a cube of six 90-degree "
-         "frusta for a point light, an orthographic box fitted to the scene for a directional light; written as "
-         "<code>shadow_map_&lt;index&gt;_&lt;light&gt;.exr</code>). In the main pass each point is projected into the light's "
-         "image as a projector would be (15.4) and is lit when its light depth is within a tolerance (constant, "
-         "slope-scaled and normal-offset bias) of the stored depth, filtered over the texels around it "
-         "(percentage-closer filtering). The ray tracer casts a shadow ray from the exact hit point to each "
-         "light. The error map shows the approximation's errors in the <code>shadow_boundary</code> band: "
-         "blocky or blurred edges from the map's finite resolution and from filtering, shadow acne (false "
-         "self-shadowing) where the tolerance is too small, and light leaking at contact points "
-         "(peter-panning) where it is too large. The shadow pass time sits beside the truth's "
-         "<code>shadow_rays</code> time in the pass table (an estimate: a share of the primary pass's thread "
-         "time): the cost of each answer."},
-        {"reflection",
-         "<b>Reflection mapping (section 15.5.1).</b> For each mirror the rasterizer first renders the scene "
-         "without the mirror into a cube map: six square 90-degree views from one probe point, the centre of the "
-         "mirror's bounds (written as <code>reflection_map_&lt;index&gt;_&lt;object&gt;.exr</code>, faces +x, -x, +y, -y, +z, "
-         "-z). The mirror's pixels then look that map up along the reflected view direction "
-         "<code>reflect(-v, n)</code>, as 15.3 looks up an environment; the ray tracer traces the reflected ray "
-         "from the exact surface point. The map is right only for rays leaving the probe: a mirror point away "
-         "from the centre sees the scene from elsewhere, so objects near the mirror (the blue cube of Figure "
-         "15.8) appear in the wrong place and size on it, while distant surroundings are nearly right (Figure "
-         "15.9); the error map on the <code>mirror</code> mask grows as objects come close. Neither inter-"
-         "reflection nor the mirror seeing itself is in the map. <code>reflection.mode=box_projected</code> "
-         "intersects the reflected ray with a box proxy (a room, or the ground plane as its floor) and looks up "
-         "the direction from the probe to that point: exact for surfaces lying on the box, still wrong for "
-         "objects inside it such as the cube, and slightly wrong for an environment at infinity seen through the "
-         "box's sides. A mirror with nothing else in the scene looks the environment up directly (15.3) and "
-         "costs no passes. The reflection pass time sits beside the truth's reflection rays (an estimate: a share "
-         "of the primary pass's thread time): the cost of each answer."},
-    };
-    return text;
-}
 
 std::string data_uri(const std::string& png) {
     return "data:image/png;base64," + OIIO::Strutil::base64_encode(png);
@@ -233,13 +149,11 @@ std::string mask_table(const nlohmann::json& metrics) {
     return "<table class=\"masks\">\n" + head + "</tr>\n" + rows + "</table>\n";
 }
 
-std::string effects_section(const nlohmann::json& effects) {
-    if (effects.empty()) return "<p>The scene calls for none of chapter 15's effects: only shading is compared.</p>\n";
+std::string effects_section(const nlohmann::json& report) {
+    if (report["effects"].empty())
+        return "<p>The scene calls for none of chapter 15's effects: only chapter 14's shading is compared.</p>\n";
     std::string out;
-    for (const auto& e : effects) {
-        auto it = effect_explanations().find(e.get<std::string>());
-        out += "<p>" + (it != effect_explanations().end() ? it->second : html_escape(e.get<std::string>())) + "</p>\n";
-    }
+    for (const EffectParagraph& p : effect_paragraphs(report)) out += p.html;
     return out;
 }
 
@@ -412,7 +326,7 @@ std::string report_html(const nlohmann::json& report, const ReportImages& images
                         heat["max"].get<double>(), html_escape(heat["quantity"].get<std::string>()));
     html += "<h2>Flip between raster and truth</h2>\n" + flip_control(images);
     html += maps_section(images);
-    html += "<h2>Effects in the plan</h2>\n" + effects_section(report["effects"]);
+    html += "<h2>Effects in the plan</h2>\n" + effects_section(report);
     html += "<h2>Metrics (all pixels, R, G, B)</h2>\n" + metrics_table(report["metrics"]["all"]);
     html += "<h2>Metrics per effect mask</h2>\n" + mask_table(report["metrics"]);
     if (report.contains("attribution")) html += attribution_section(report["attribution"], images);

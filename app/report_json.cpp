@@ -1,6 +1,7 @@
 #include "app/report_json.h"
 
 #include "app/build_info.h"
+#include "app/mirror_reach.h"
 #include "app/mixed_render.h"
 #include "app/timing_json.h"
 
@@ -37,7 +38,7 @@ nlohmann::json metrics_json(const Comparison& c) {
 nlohmann::json report_json(const Scene& scene, const Comparison& c, const RunInfo& info) {
     nlohmann::json tool = reproducibility_json(info.threads);
     tool["overrides"] = info.overrides;
-    return {
+    nlohmann::json report = {
         {"scene", scene.name},
         {"scene_file", scene.source_path},
         {"width", scene.camera.width},
@@ -55,6 +56,9 @@ nlohmann::json report_json(const Scene& scene, const Comparison& c, const RunInf
         {"reproducibility", tool},
         {"parameters", scene.resolved},
     };
+    nlohmann::json reaches = mirror_reach_json(scene, c);
+    if (!reaches.empty()) report["mirror_reaches"] = reaches;
+    return report;
 }
 
 } // namespace rt

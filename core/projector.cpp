@@ -21,7 +21,7 @@ const Sampler projector_sampler{Filter::bilinear, Wrap::clamp, Wrap::clamp};
 glm::dmat4 projector_matrix(const Projector& p) {
     glm::dmat4 view = glm::lookAt(glm::dvec3(p.position), glm::dvec3(p.target), glm::dvec3(p.up));
     glm::dmat4 projection = glm::perspective(glm::radians(double(p.fov_y_deg)), double(p.aspect), 0.05, 1e4);
-    glm::dmat4 bias = glm::scale(glm::translate(glm::dmat4(1.0), glm::dvec3(0.5)), glm::dvec3(0.5));
+    glm::dmat4 bias = glm::scale(glm::translate(glm::dmat4(1.0), glm::dvec3(0.5)), glm::dvec3(0.5, 0.5, 1.0));
     return bias * projection * view;
 }
 

@@ -16,7 +16,8 @@ namespace rt {
 
 // B P_s M_s in double: world space -> (x_t w_t, y_t w_t, z_t w_t, w_t). M_s is the projector's view matrix
 // (glm::lookAt), P_s a GL perspective with fov_y_deg and aspect (near 0.05, far 1e4: z_t is not used),
-// B = translate(0.5) scale(0.5). w_t is the distance in front of the projector along its axis, scene units.
+// B = translate(0.5, 0.5, 0.5) scale(0.5, 0.5, 1), the chapter's makeTranslation(Cvec3(0.5,0.5,0.5)) *
+// makeScale(Cvec3(0.5,0.5,1)). w_t is the distance in front of the projector along its axis, scene units.
 glm::dmat4 projector_matrix(const Projector& p);
 
 // The projector image's linear RGB at image coordinates (x_t, y_t) ([0,1]^2, y_t = 1 the top row): bilinear at

@@ -70,7 +70,13 @@ RenderResult render_truth(const Scene& scene, const EffectPlan& plan, const Lent
         for (const Projector& p : scene.projectors) context.projector_matrices.push_back(projector_matrix(p));
     result.image = empty_truth_image(scene, plan);  // not timed as a pass: its first touch is not tracing
     PrimaryPass pass;
-    timed(result, "primary_rays", [&] { pass = render_primary_pass(context, truth_trace_options(), result.image); });
+    float* reaches = nullptr;
+    if (plan.reflection) {
+        Image& r = result.side_images["mirror_reaches"] = Image(scene.camera.width, scene.camera.height);
+        r.add_aov("object_id", {"id"}, -1.0f);
+        reaches = r.aovs.at("object_id").data.data();
+    }
+    timed(result, "primary_rays", [&] { pass = render_primary_pass(context, truth_trace_options(), result.image, reaches); });
     add_silhouette_mask(result.image);
     result.counters["rays.primary"] = std::uint64_t(scene.camera.width) * std::uint64_t(scene.camera.height);
     result.counters["rays.hit"] = pass.hits;

@@ -28,6 +28,9 @@ namespace rt {
 // and "mirror_shadow_boundary" (mirror pixels within 2 pixels of mirror pixels of both mirror_shadow values):
 // the shadow error a mirror shows, told apart from the mirror's own. Likewise "mirror_projector_lit" and
 // "mirror_projector_occluded" with a projector and mirrors.
+// With mirrors, side image "mirror_reaches" (not written by `run`; for the report): its AOV "object_id" ("id")
+// holds, at each mirror pixel, the object id of the ordinary surface the reflected path reaches, -1 where the
+// path escapes into the environment (or ends black at truth.max_depth) and off the mirrors.
 // Counters: "rays.primary" (= width * height), "rays.hit", "rays.shadow" (with shadows: one per hit and
 // shadow-casting light that faces it). Only rays the plan needs are cast.
 // The same bits for any thread count. Throws EmbreeError (raytrace/embree_scene.h) if Embree fails.

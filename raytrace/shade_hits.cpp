@@ -67,6 +67,7 @@ struct TruthTargets {
     float* mirror_shadow;              // null without both reflections and shadows in the plan
     float* mirror_projector_lit;       // null without both reflections and a projector in the plan
     float* mirror_projector_occluded;  // likewise
+    float* mirror_reaches = nullptr;   // optional: the object id each mirror pixel's reflected path reaches
 };
 
 float* aov_or_null(Image& image, const char* name) {
@@ -148,7 +149,7 @@ void shade_tile_hits(const TruthContext& context, const TruthTargets& out, TileW
     direct_light(context, work.ordinary, work.scratch, work.lit, work.tally);
     for (std::size_t k = 0; k < work.lit.size(); ++k) write_light(out, work.ordinary_pixel[k], work.lit[k]);
     if (work.mirrors.empty()) return;
-    bool masks_seen = out.mirror_shadow || out.mirror_projector_lit;
+    bool masks_seen = out.mirror_shadow || out.mirror_projector_lit || out.mirror_reaches;
     timed_ns(work.tally.reflection_ns, [&] {
         mirror_radiance(context, work.mirrors, 1, work.mirrored, work.tally, masks_seen ? &work.seen : nullptr);
     });
@@ -157,6 +158,7 @@ void shade_tile_hits(const TruthContext& context, const TruthTargets& out, TileW
         out.rgba[i] = glm::vec4(work.mirrored[k], 1.0f);
         out.mirror[i] = 1.0f;
         if (out.mirror_shadow) out.mirror_shadow[i] = work.seen[k].shadow;
+        if (out.mirror_reaches) out.mirror_reaches[i] = work.seen[k].object;
         if (out.mirror_projector_lit) {
             out.mirror_projector_lit[i] = work.seen[k].projector_lit;
             out.mirror_projector_occluded[i] = work.seen[k].projector_occluded;
@@ -217,6 +219,7 @@ void direct_light(const TruthContext& context, std::span<const SurfaceHit> hits,
             d.projector_lit = scratch.projector.lit[i] ? 1.0f : 0.0f;
             d.projector_occluded = scratch.projector.occluded[i] ? 1.0f : 0.0f;
         }
+        d.object = float(hits[i].point.object_id);
         d.radiance = shade(scene, hits[i].point, hits[i].ray.origin, visibility, projected);
     }
 }
@@ -243,8 +246,10 @@ Image empty_truth_image(const Scene& scene, const EffectPlan& plan) {
     return image;
 }
 
-PrimaryPass render_primary_pass(const TruthContext& context, const TraceOptions& options, Image& image) {
+PrimaryPass render_primary_pass(const TruthContext& context, const TraceOptions& options, Image& image,
+                                float* mirror_reaches) {
     TruthTargets out = targets(image);
+    out.mirror_reaches = mirror_reaches;
     std::vector<Tile> tiles = image_tiles(image.width, image.height, options.tile_size);
     std::atomic<std::uint64_t> hits{0};
     tbb::enumerable_thread_specific<TileWork> works;

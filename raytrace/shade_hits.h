@@ -66,6 +66,7 @@ struct DirectLight {
     float shadow = 0.0f;              // mask "shadow": some facing shadow-casting light is blocked
     float projector_lit = 0.0f;       // mask "projector_lit"
     float projector_occluded = 0.0f;  // mask "projector_occluded"
+    float object = -1.0f;             // the lit surface's Mesh::object_id; -1 for none (a path that escaped)
 };
 
 // Lights a batch of ordinary hits (primary hits, or the hits of reflected rays) alike: out[i] for hits[i] (out is
@@ -94,6 +95,9 @@ struct PrimaryPass {
     double reflection_share = 0.0;  // the same for reflected rays (mirrors)
 };
 
-PrimaryPass render_primary_pass(const TruthContext& context, const TraceOptions& options, Image& image);
+// With `mirror_reaches` (width * height floats, preset -1), also, at each mirror pixel, the object id of the
+// ordinary surface its reflected path reaches (-1 when it escapes into the environment or ends black).
+PrimaryPass render_primary_pass(const TruthContext& context, const TraceOptions& options, Image& image,
+                                float* mirror_reaches = nullptr);
 
 } // namespace rt

@@ -14,6 +14,7 @@
 
 #include <catch2/catch.hpp>
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
 #include <glm/trigonometric.hpp>
 #include <tbb/global_control.h>
 
@@ -338,7 +339,7 @@ TEST_CASE("projector: fig15_4 runs end to end with per_vertex and a bad divide m
     CHECK(report["renderers"]["truth"]["time_ms"]["passes"].contains("projector_rays"));
     CHECK(report["metrics"]["masks"].contains("projector_lit"));
     CHECK(report["metrics"]["masks"]["projector_lit"]["rmse"].get<double>() > 0.01);  // per_vertex bends
-    CHECK(slurp(dir / "out" / "report.html").find("Projector texture mapping (section 15.4)") != std::string::npos);
+    CHECK(slurp(dir / "out" / "report.html").find("Projector texture mapping (section 15.4") != std::string::npos);
 
     CommandResult bad = run_rastertruth("run fig15_4_projector -o " + (dir / "bad").string() + small +
                                             " --set projectors.0.divide=sideways", dir);
@@ -371,4 +372,20 @@ TEST_CASE("projector: a mirror shows the projected light in the truth too", "[pr
     // every lit primary hit casts one ray (nothing else projects here), so secondary hits add to the count
     CHECK(with.counters.at("rays.projector") > with.counters.at("rays.hit") - std::uint64_t(std::count(
                                                      mirror.begin(), mirror.end(), 1.0f)));
+}
+
+TEST_CASE("projector: B is the chapter's makeTranslation(0.5, 0.5, 0.5) * makeScale(0.5, 0.5, 1)", "[projector]") {
+    Projector p;
+    p.position = {1.0f, 2.0f, 3.0f};
+    p.target = {0.0f, 0.0f, 0.0f};
+    glm::dmat4 view = glm::lookAt(glm::dvec3(p.position), glm::dvec3(p.target), glm::dvec3(p.up));
+    glm::dmat4 projection = glm::perspective(glm::radians(double(p.fov_y_deg)), double(p.aspect), 0.05, 1e4);
+    glm::dmat4 pv = projection * view, b = projector_matrix(p);
+    for (int c = 0; c < 4; ++c) {
+        // x_t w_t = (x_c + w_c) / 2, y_t w_t likewise, z_t w_t = z_c + w_c / 2 (z unscaled), w_t = w_c
+        CHECK(b[c][0] == Approx(0.5 * pv[c][0] + 0.5 * pv[c][3]));
+        CHECK(b[c][1] == Approx(0.5 * pv[c][1] + 0.5 * pv[c][3]));
+        CHECK(b[c][2] == Approx(pv[c][2] + 0.5 * pv[c][3]));
+        CHECK(b[c][3] == Approx(pv[c][3]));
+    }
 }

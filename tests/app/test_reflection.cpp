@@ -100,7 +100,7 @@ TEST_CASE("reflection: the default scene is fig15_8 and writes its reflection ma
     CHECK(report["renderers"]["raster"]["counters"]["passes.reflection"] == 6);
     CHECK(report["renderers"]["raster"]["time_ms"]["passes"].contains("reflection"));
     CHECK(report["metrics"]["masks"].contains("mirror"));
-    CHECK(slurp(dir / "out" / "report.html").find("Reflection mapping (section 15.5.1)") != std::string::npos);
+    CHECK(slurp(dir / "out" / "report.html").find("Reflection mapping (section 15.5.1") != std::string::npos);
 
     CommandResult bad = run_rastertruth("run fig15_7_reflection_mapping -o " + (dir / "bad").string() +
                                             " --set reflection.mode=parallax",

@@ -318,7 +318,7 @@ TEST_CASE("shadows: fig15_11 runs end to end, writes the shadow map, and a bad m
     CHECK(report.find("\"passes.shadow\": 6") != std::string::npos);
     CHECK(report.find("\"rays.shadow\"") != std::string::npos);
     CHECK(report.find("\"shadow_boundary\"") != std::string::npos);
-    CHECK(slurp(dir / "out" / "report.html").find("Shadow mapping (section 15.5.2)") != std::string::npos);
+    CHECK(slurp(dir / "out" / "report.html").find("Shadow mapping (section 15.5.2") != std::string::npos);
     // The truth's shadow_rays time is a share of the primary pass's thread time: labelled so in JSON and HTML.
     const nlohmann::json shadow_rays =
         nlohmann::json::parse(report)["renderers"]["truth"]["time_stats"]["passes"]["shadow_rays"];

@@ -16,6 +16,7 @@ add_library(rt_app STATIC
   progress.cpp
   report_html.cpp
   report_prose.cpp
+  report_products.cpp
   report_json.cpp
   run_outputs.cpp
   output_lock.cpp

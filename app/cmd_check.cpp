@@ -80,7 +80,7 @@ CaseOutcome run_case(const SuiteCase& c, const CheckOptions& o, int threads) {
         label_approximation(report, o.renderer, o.gl_device);
         const Verdict v = evaluate_thresholds(c.thresholds, report["metrics"]);
         report["check"] = to_json(v);
-        if (!o.out_dir.empty()) write_run_outputs((fs::path(o.out_dir) / c.name).string(), cmp, report);
+        if (!o.out_dir.empty()) write_run_outputs((fs::path(o.out_dir) / c.name).string(), cmp, report, nullptr, &scene);
         out.junit.exit_code = v.exit_code;
         out.junit.details = threshold_lines(v);
         out.metrics = report["metrics"]["all"];

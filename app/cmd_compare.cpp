@@ -41,6 +41,7 @@ struct CompareOptions {
     bool ignore_alpha = false;
     float threshold = 1e-6f;
     float heatmap_max = 0.1f;
+    HeatmapScale heatmap_scale = HeatmapScale::linear;
     MetricFlags metrics;
     ThresholdOptions thresholds;
 };
@@ -59,7 +60,7 @@ void print_metrics(const Metrics& m, const nlohmann::json& j) {
 }
 
 void write_maps(const CompareOptions& o, const ComparePair& p, const PairMaps& maps) {
-    if (!o.map_file.empty()) write_image(o.map_file, heatmap(error_image(p.reference, p.test), o.heatmap_max));
+    if (!o.map_file.empty()) write_image(o.map_file, heatmap(error_image(p.reference, p.test), o.heatmap_max, "inferno", o.heatmap_scale));
     if (!o.flip_map_file.empty() && !maps.flip.empty())
         write_image(o.flip_map_file, flip_magma(maps.flip, maps.width, maps.height));
     if (!o.ssim_map_file.empty() && !maps.ssim.empty())
@@ -131,6 +132,7 @@ void add_compare_command(CLI::App& app, int& exit_code) {
     cmd->add_option("--heatmap-max", options->heatmap_max, "Error at the top of the heat map's fixed scale")
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
+    add_heatmap_scale_option(*cmd, options->heatmap_scale);
     add_metric_flags(*cmd, options->metrics);
     add_threshold_options(*cmd, options->thresholds);
     cmd->callback([options, failthresh, &exit_code] {

@@ -15,6 +15,7 @@
 #include "app/threads.h"
 #include "app/threshold_options.h"
 #include "app/timing_json.h"
+#include "compare/heatmap.h"
 #include "core/effects.h"
 
 #include <fmt/format.h>
@@ -34,6 +35,7 @@ struct RunOptions {
     std::string gl_device = "auto";
     int repeat = default_repeat;
     bool attribute = false;  // --attribute: each effect's share of the error (app/attribution.h)
+    HeatmapScale heatmap_scale = HeatmapScale::linear;  // --heatmap-scale
 };
 
 void print_plan(const EffectPlan& plan) {
@@ -50,7 +52,10 @@ void print_summary(const Comparison& c, const nlohmann::json& all, const std::st
     if (all.contains("ssim") && all["ssim"].is_number()) fmt::print("ssim {:.4f}", all["ssim"].get<double>());
     if (all.contains("flip_mean")) fmt::print("   flip mean {:.4f}  max {:.4f}", all["flip_mean"].get<double>(), all["flip_max"].get<double>());
     if (all.contains("shift_mean")) fmt::print("   shift-tolerant (r = {}) max {:.4g}", all["shift_radius"].get<int>(), all["shift_max"].get<double>());
-    fmt::print("\nerror map: {} scale 0 .. {:g}\n", c.heatmap_map, c.heatmap_max);
+    if (c.heatmap_scale == HeatmapScale::log)
+        fmt::print("\nerror map: {} log scale {:g} .. {:g}\n", c.heatmap_map, heatmap_log_min, heatmap_log_max);
+    else
+        fmt::print("\nerror map: {} scale 0 .. {:g}\n", c.heatmap_map, c.heatmap_max);
     fmt::print("report: {}\n", html);
 }
 
@@ -73,6 +78,7 @@ int run(const RunOptions& o) {
     if (gl) gl_info(o.gl_device);  // no EGL display: exit 4 before anything is rendered
     ThreadLimit limit(o.scene.threads);
     Scene scene = load_scene_from_options(o.scene);
+    scene.compare.heatmap_scale = o.heatmap_scale;
     std::string dir = o.out_dir.empty() ? (std::filesystem::path("out") / scene.name).string() : o.out_dir;
     fmt::print("scene: {} ({} x {}, {} triangles)\n", scene.name, scene.camera.width, scene.camera.height,
                triangle_count(scene));
@@ -96,7 +102,7 @@ int run(const RunOptions& o) {
     if (gl) add_gl_run(scene, c, o.gl_device, o.repeat, dir, report);
     const Verdict verdict = evaluate_thresholds(thresholds, report["metrics"]);
     report["check"] = to_json(verdict);
-    print_summary(c, report["metrics"]["all"], write_run_outputs(dir, c, report, o.attribute ? &a : nullptr));
+    print_summary(c, report["metrics"]["all"], write_run_outputs(dir, c, report, o.attribute ? &a : nullptr, &scene));
     if (gl) print_gl_summary(report);
     print_verdict(verdict);
     return verdict.exit_code;
@@ -122,6 +128,7 @@ void add_run_command(CLI::App& app, int& exit_code) {
     cmd->add_flag("--attribute", options->attribute,
                   "Also split the error between the effects: each one alone approximated, each one alone exact "
                   "(report.json \"attribution\")");
+    add_heatmap_scale_option(*cmd, options->heatmap_scale);
     cmd->callback([options, &exit_code] { exit_code = run(*options); });
 }
 

@@ -3,6 +3,8 @@
 // cli.cpp turns them into a message and a code.
 #pragma once
 
+#include "core/scene.h"
+
 #include <CLI/CLI.hpp>
 
 #include <memory>
@@ -37,5 +39,8 @@ void add_scene_options(CLI::App& cmd, SceneOptions& options);
 
 // Adds --repeat N (N >= 1): timed runs of each renderer after one warm-up (core/timing.h repeat_render).
 void add_repeat_option(CLI::App& cmd, int& repeat);
+
+// Adds --heatmap-scale linear|log: the error map's scale (compare/heatmap.h; log over [1e-4, 1]).
+void add_heatmap_scale_option(CLI::App& cmd, HeatmapScale& scale);
 
 } // namespace rt

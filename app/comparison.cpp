@@ -78,7 +78,8 @@ Comparison compare_renders(const Scene& scene, const EffectPlan& plan, RenderRes
     c.error = error_image(c.truth.image, c.raster.image);
     c.heatmap_max = scene.compare.heatmap_max;
     c.heatmap_map = "inferno";
-    c.heatmap = heatmap(c.error, c.heatmap_max, c.heatmap_map);
+    c.heatmap_scale = scene.compare.heatmap_scale;
+    c.heatmap = heatmap(c.error, c.heatmap_max, c.heatmap_map, c.heatmap_scale);
     options.threshold = scene.compare.threshold;
     c.metric_options = options;
     add_maps(c);

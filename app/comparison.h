@@ -27,6 +27,7 @@ struct Comparison {
     Image heatmap;        // error mapped through the colour map on the fixed scale [0, scale_max]
     float heatmap_max = 0.0f;
     std::string heatmap_map;
+    HeatmapScale heatmap_scale = HeatmapScale::linear;  // scene.compare.heatmap_scale
     MetricOptions metric_options;  // what was computed (threshold = scene.compare.threshold)
     PairMaps maps;                 // per-pixel SSIM, FLIP and shift-tolerant error, truth as reference
     Image ssim_image;              // 1 - SSIM as grey (ssim.h), empty when SSIM was not computed

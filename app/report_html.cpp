@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <utility>
 #include <vector>
@@ -86,6 +87,106 @@ std::string counter_rows(const std::string& renderer, const nlohmann::json& r) {
     return rows;
 }
 
+// One of the three main images, linked to its full-size file, with every mask's overlay stacked on it (hidden
+// until its toggle is ticked).
+std::string stacked_figure(const std::string& title, const std::string& png, const std::string& id,
+                           const std::string& file, const ReportImages& images, const std::string& extra = "") {
+    std::string overlays = extra;
+    for (const ReportImages::Overlay& o : images.overlays)
+        overlays += fmt::format("<img class=\"overlay\" data-mask=\"{0}\" src=\"{1}\" alt=\"mask {0}\" hidden>",
+                                html_escape(o.mask), data_uri(o.png));
+    return fmt::format("<figure><div class=\"stack\"><a href=\"{0}\" target=\"_blank\" title=\"open {0} full size\">"
+                       "<img id=\"{1}\" src=\"{2}\" alt=\"{3}\"></a>{4}</div><figcaption>{3}</figcaption></figure>\n",
+                       file, id, data_uri(png), title, overlays);
+}
+
+// A checkbox per mask that shows its overlay on the raster, truth and error images.
+std::string mask_toggles(const ReportImages& images) {
+    if (images.overlays.empty() && images.frusta_svg.empty()) return "";
+    std::string out = "<p id=\"mask-toggles\">Show the truth's mask over the images: ";
+    if (!images.frusta_svg.empty())
+        out += "<label><input type=\"checkbox\" class=\"mask-toggle\" id=\"toggle-projector_frustum\" "
+               "data-mask=\"projector_frustum\"> projector frustum (yellow, on the raster)</label> ";
+    for (const ReportImages::Overlay& o : images.overlays)
+        out += fmt::format("<label><input type=\"checkbox\" class=\"mask-toggle\" id=\"toggle-{0}\" data-mask=\"{0}\"> "
+                           "<code>{0}</code></label> ", html_escape(o.mask));
+    return out + "(cyan; click an image to open it full size).</p>\n";
+}
+
+// Tick labels under the colour bar: five evenly spaced values, linear or log10.
+std::string legend_ticks(const nlohmann::json& heat) {
+    const bool log = heat.value("scale", "linear") == "log";
+    const double lo = heat.value("min", 0.0), hi = heat["max"].get<double>();
+    std::string out = "<div class=\"ticks\">";
+    for (int k = 0; k <= 4; ++k) {
+        double v = log ? std::pow(10.0, std::log10(lo) + (std::log10(hi) - std::log10(lo)) * k / 4.0) : lo + (hi - lo) * k / 4.0;
+        out += fmt::format("<span class=\"tick\" style=\"left:{}px\">{:.3g}</span>", 105 * k, v);
+    }
+    return out + "</div>";
+}
+
+std::string legend(const nlohmann::json& heat, const ReportImages& images) {
+    const bool log = heat.value("scale", "linear") == "log";
+    return fmt::format("<div class=\"legend\" id=\"legend\"><img src=\"{}\" alt=\"colour scale\">{}"
+                       "<p>Error map: {} on a fixed {} scale from {:.4g} to {:.4g} ({}); larger errors saturate{}.</p></div>\n",
+                       data_uri(images.legend_png), legend_ticks(heat), html_escape(heat["map"].get<std::string>()),
+                       log ? "log10" : "linear", heat.value("min", 0.0), heat["max"].get<double>(),
+                       html_escape(heat["quantity"].get<std::string>()),
+                       log ? ", smaller ones take the first colour" : " (<code>--heatmap-scale log</code> spreads 1e-4 .. 1)");
+}
+
+// Pixel counts per error bin, all pixels and each mask, as bars of each row's share.
+std::string histogram_section(const nlohmann::json& h) {
+    const nlohmann::json& e = h["edges"];
+    std::string head = "<tr><th>pixels of</th>";
+    for (std::size_t b = 0; b + 1 < e.size(); ++b)
+        head += fmt::format("<th>{} .. {}</th>", e[b].dump(), e[b + 1].is_null() ? "&infin;" : e[b + 1].dump());
+    auto row = [&](const std::string& name, const nlohmann::json& counts) {
+        double total = 0.0;
+        for (const auto& n : counts) total += n.get<double>();
+        std::string r = "<tr><td>" + html_escape(name) + "</td>";
+        for (const auto& n : counts)
+            r += fmt::format("<td><span class=\"bar\" style=\"width:{:.0f}px\"></span> {}</td>",
+                             total > 0 ? 60.0 * n.get<double>() / total : 0.0, n.dump());
+        return r + "</tr>\n";
+    };
+    std::string rows = row("all", h["all"]);
+    for (const auto& [name, counts] : h["masks"].items()) rows += row("mask " + name, counts);
+    return "<h2>Error histogram per mask</h2>\n<p>Pixels by their error (max over R, G, B of |truth - raster|, "
+           "linear), bins by decade.</p>\n<table id=\"histogram\">" + head + "</tr>\n" + rows + "</table>\n";
+}
+
+std::string product_figures(const std::vector<ReportImages::Product>& products, const char* id_prefix) {
+    std::string out;
+    for (const ReportImages::Product& p : products)
+        out += fmt::format("<figure class=\"product\"><a href=\"{0}\" target=\"_blank\"><img id=\"{1}{0}\" src=\"{2}\" "
+                           "alt=\"{0}\"></a><figcaption>{3}</figcaption></figure>\n",
+                           p.file, id_prefix, data_uri(p.png), p.caption);
+    return out;
+}
+
+// The intermediate products: shadow maps (15.5.2) and reflection cube maps (15.5.1).
+std::string products_section(const ReportImages& images) {
+    if (images.shadow_maps.empty() && images.reflection_maps.empty() && images.slides.empty()) return "";
+    std::string out = "<h2 id=\"products\">What the techniques computed</h2>\n";
+    const char* cross = "A cube's six faces are laid out as a cross: +y above; -x, +z, +x, -z across; -y below.";
+    if (!images.shadow_maps.empty())
+        out += fmt::format("<h3>Shadow maps as the light saw them (15.5.2, Figure 15.11 left)</h3>\n<p>Linear depth along "
+                           "the light's view axis as grey, nearest light grey. {}</p>\n", cross) +
+               product_figures(images.shadow_maps, "img-") +
+               fmt::format("<div class=\"legend\"><img id=\"depth-legend\" src=\"{}\" alt=\"depth scale\"><span>near</span>"
+                           "<span>far</span></div>\n", data_uri(images.depth_legend_png));
+    if (!images.reflection_maps.empty())
+        out += fmt::format("<h3>Reflection cube maps (15.5.1, Figure 15.7)</h3>\n<p>Each mirror's map, rendered from its "
+                           "probe (the centre of the mirror's bounds, or <code>reflection.probe</code>) without the mirror. {}</p>\n",
+                           cross) +
+               product_figures(images.reflection_maps, "img-");
+    if (!images.slides.empty())
+        out += "<h3>Projector slides (15.4, Figure 15.4)</h3>\n<p>The image each projector throws (its frustum: the "
+               "<em>projector frustum</em> toggle above).</p>\n" + product_figures(images.slides, "img-");
+    return out;
+}
+
 // The raster image with a button (and hover) that swaps it in place for the truth, to flip between the two.
 std::string flip_control(const ReportImages& images) {
     return fmt::format(
@@ -108,6 +209,20 @@ window.addEventListener('error', function () { document.title = 'rastertruth: sc
     button.textContent = truth ? 'show raster' : 'show truth';
   }
   button.addEventListener('click', function () { show(!showingTruth); });
+  var toggles = document.querySelectorAll('.mask-toggle');
+  toggles.forEach(function (box) {
+    box.addEventListener('change', function () {
+      document.querySelectorAll('.overlay[data-mask="' + box.dataset.mask + '"]').forEach(function (o) {
+        o.hidden = !box.checked;
+        if (o.tagName.toLowerCase() === 'svg') o.style.display = box.checked ? '' : 'none';
+      });
+      document.body.dataset.masks = Array.prototype.filter.call(toggles, function (b) { return b.checked; })
+        .map(function (b) { return b.dataset.mask; }).join(' ');
+    });
+  });
+  // #show=mask1,mask2 ticks those toggles as a click would (for links and tests).
+  var shown = /show=([^&]*)/.exec(location.hash);
+  if (shown) shown[1].split(',').forEach(function (m) { var b = document.getElementById('toggle-' + m); if (b) b.click(); });
   img.addEventListener('mouseenter', function () { show(true); });
   img.addEventListener('mouseleave', function () { show(false); });
   window.addEventListener('load', function () {
@@ -285,7 +400,13 @@ table{border-collapse:collapse;margin:0.5em 0}td,th{border:1px solid #ddd;paddin
 tr.total td{font-weight:bold}.legend img{width:420px;height:16px;display:block}
 .legend span{display:inline-block;width:210px}.legend span+span{text-align:right}
 code,pre{background:#f4f4f4}pre{padding:0.5em;overflow:auto;max-height:20em}
-.bar{display:inline-block;height:0.8em;background:#c0392b;vertical-align:middle})";
+.bar{display:inline-block;height:0.8em;background:#c0392b;vertical-align:middle}
+.stack{position:relative;display:block;width:420px;max-width:100%}.stack img{width:100%;display:block}
+.stack svg.overlay{position:absolute;left:0;top:0;width:100%;height:100%;pointer-events:none}
+.stack img.overlay{position:absolute;left:0;top:0;border-color:transparent;pointer-events:none;
+mix-blend-mode:screen;opacity:0.8}.stack img.overlay[hidden]{display:none}.ticks{position:relative;height:1.2em;width:440px;font-size:80%}
+.legend span.tick{position:absolute;width:auto;transform:translateX(-50%)}.legend span.tick:first-child{transform:none}.legend span.tick:last-child{transform:translateX(-100%)}
+figure.product img{max-width:640px})";
 }
 
 } // namespace
@@ -317,18 +438,18 @@ std::string report_html(const nlohmann::json& report, const ReportImages& images
     html += fmt::format("<h1>rastertruth: {}</h1>\n<p>{} x {} pixels, {} triangles. Reference: the ray-traced truth.</p>\n",
                         scene, report["width"].get<int>(), report["height"].get<int>(), report["triangles"].dump());
     html += "<div id=\"report-status\" hidden>loading</div>\n";
-    html += figure("raster (approximation)", images.raster_png, "raster");
-    html += figure("truth (ray traced)", images.truth_png, "truth");
-    html += figure("error |truth - raster|", images.error_png, "error");
-    html += fmt::format("<div class=\"legend\"><img src=\"{}\" alt=\"colour scale\"><span>0</span><span>{:.4g}</span>"
-                        "<p>Error map: {} on a fixed scale from 0 to {:.4g} ({}); larger errors saturate.</p></div>\n",
-                        data_uri(images.legend_png), heat["max"].get<double>(), html_escape(heat["map"].get<std::string>()),
-                        heat["max"].get<double>(), html_escape(heat["quantity"].get<std::string>()));
+    html += mask_toggles(images);
+    html += stacked_figure("raster (approximation)", images.raster_png, "raster", "raster.png", images, images.frusta_svg);
+    html += stacked_figure("truth (ray traced)", images.truth_png, "truth", "truth.png", images);
+    html += stacked_figure("error |truth - raster|", images.error_png, "error", "error.png", images);
+    html += legend(heat, images);
     html += "<h2>Flip between raster and truth</h2>\n" + flip_control(images);
+    html += products_section(images);
     html += maps_section(images);
     html += "<h2>Effects in the plan</h2>\n" + effects_section(report);
     html += "<h2>Metrics (all pixels, R, G, B)</h2>\n" + metrics_table(report["metrics"]["all"]);
     html += "<h2>Metrics per effect mask</h2>\n" + mask_table(report["metrics"]);
+    if (report.contains("error_histogram")) html += histogram_section(report["error_histogram"]);
     if (report.contains("attribution")) html += attribution_section(report["attribution"], images);
     if (gl) html += gl_section(report, images, glsl);
     if (report.contains("check")) html += "<h2>Thresholds</h2>\n<pre>" + html_escape(report["check"].dump(2)) + "</pre>\n";

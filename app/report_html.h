@@ -27,6 +27,22 @@ struct ReportImages {
         std::string exact_png;  // error map of the raster with only `effect` exact
     };
     std::vector<AttributionMaps> attribution;  // with run --attribute, in report["attribution"]'s order
+    // What a technique computed (app/report_products.h), each written as DIR/<file>.
+    struct Product {
+        std::string file;     // e.g. shadow_map_0_lamp.png
+        std::string caption;  // HTML
+        std::string png;
+    };
+    std::vector<Product> shadow_maps;      // depth as grey, a point light's six faces as a cross
+    std::vector<Product> reflection_maps;  // each mirror's six faces as a cross
+    std::string depth_legend_png;          // the grey ramp of the shadow maps; "" without shadow maps
+    struct Overlay {
+        std::string mask;
+        std::string png;  // the mask in colour on black, shown with mix-blend-mode: screen
+    };
+    std::vector<Overlay> overlays;  // one per truth mask, in mask_names() order
+    std::vector<Product> slides;    // each projector's image (15.4)
+    std::string frusta_svg;         // the projectors' frusta over the raster image (app/report_products.h); ""
 };
 
 // One technique's GLSL as the gl renderer compiled it in (gl/shader_source.h technique_shaders).

@@ -2,8 +2,10 @@
 
 #include "app/build_info.h"
 #include "app/mirror_reach.h"
+#include "app/report_products.h"
 #include "app/mixed_render.h"
 #include "app/timing_json.h"
+#include "compare/heatmap.h"
 
 namespace rt {
 
@@ -50,12 +52,14 @@ nlohmann::json report_json(const Scene& scene, const Comparison& c, const RunInf
                         {"truth", evaluators_json(c.plan, truth_default_evaluators())}}},
         {"metrics", metrics_json(c)},
         {"heatmap", {{"map", c.heatmap_map},
-                     {"min", 0.0},
-                     {"max", c.heatmap_max},
+                     {"scale", heatmap_scale_name(c.heatmap_scale)},
+                     {"min", c.heatmap_scale == HeatmapScale::log ? double(heatmap_log_min) : 0.0},
+                     {"max", c.heatmap_scale == HeatmapScale::log ? double(heatmap_log_max) : double(c.heatmap_max)},
                      {"quantity", "max over R,G,B of |truth - raster|, linear"}}},
         {"reproducibility", tool},
         {"parameters", scene.resolved},
     };
+    report["error_histogram"] = error_histogram_json(c);
     nlohmann::json reaches = mirror_reach_json(scene, c);
     if (!reaches.empty()) report["mirror_reaches"] = reaches;
     return report;

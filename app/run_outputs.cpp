@@ -2,10 +2,14 @@
 
 #include "app/output_lock.h"
 #include "app/report_html.h"
+#include "app/report_products.h"
 #include "compare/heatmap.h"
 #include "core/error.h"
+#include "core/file_names.h"
 #include "core/image_io.h"
 #include "gl/shader_source.h"
+
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -31,6 +35,22 @@ std::string png(const fs::path& dir, const std::string& name, const Image& image
     return read_file(path, name);
 }
 
+bool is_shadow_map(const std::string& name) { return name.rfind("shadow_map_", 0) == 0; }
+
+bool has_shadow_maps(const Comparison& c) {
+    for (const auto& [name, image] : c.raster.side_images)
+        if (is_shadow_map(name)) return true;
+    return false;
+}
+
+// The truth's masks, in mask_names() order.
+std::vector<std::string> overlay_masks(const Comparison& c) {
+    std::vector<std::string> out;
+    for (const std::string& m : mask_names())
+        if (c.truth.image.aovs.count(m)) out.push_back(m);
+    return out;
+}
+
 // The gl renderer's images (app/gl_run.h), written by add_gl_run before the rest when the run has gl.
 const std::vector<std::string> gl_files = {"gl.exr", "gl.png", "gl_error.png"};
 
@@ -39,12 +59,23 @@ std::string attribution_png(const std::string& effect, const char* variant) {
     return "attribution_" + effect + "_" + variant + ".png";
 }
 
-std::vector<std::string> output_files(const Comparison& c, const nlohmann::json& report, const Attribution* attribution) {
+std::string slide_file(const Scene& scene, std::size_t i) {
+    return "projector_slide_" + file_name_part(i, scene.projectors[i].name) + ".png";
+}
+
+std::vector<std::string> output_files(const Comparison& c, const nlohmann::json& report, const Attribution* attribution,
+                                      const Scene* scene) {
     std::vector<std::string> files{"raster.exr", "truth.exr"};
     if (report.contains("metrics") && report["metrics"].contains("gl"))
         files.insert(files.end(), gl_files.begin(), gl_files.end());
     for (const auto& [name, image] : c.raster.side_images) files.push_back(name + ".exr");
     for (const char* f : {"report.json", "raster.png", "truth.png", "error.png", "error_legend.png"}) files.push_back(f);
+    for (const auto& [name, image] : c.raster.side_images) files.push_back(name + ".png");
+    if (has_shadow_maps(c)) files.push_back("shadow_map_legend.png");
+    for (const std::string& mask : overlay_masks(c)) files.push_back("mask_" + mask + ".png");
+    if (scene)
+        for (std::size_t i = 0; i < scene->projectors.size(); ++i)
+            if (scene->projectors[i].image >= 0) files.push_back(slide_file(*scene, i));
     if (c.ssim_image.width > 0) files.push_back("ssim.png");
     if (c.flip_image.width > 0) files.push_back("flip.png");
     if (attribution)
@@ -61,7 +92,8 @@ bool is_run_output(const std::string& name) {
     bool exr = name.size() > 4 && name.compare(name.size() - 4, 4, ".exr") == 0;
     bool gl = std::find(gl_files.begin(), gl_files.end(), name) != gl_files.end();
     bool png = name.size() > 4 && name.compare(name.size() - 4, 4, ".png") == 0;
-    return ((starts("shadow_map_") || starts("reflection_map_")) && exr) || (starts("attribution_") && png) ||
+    return ((starts("shadow_map_") || starts("reflection_map_")) && (exr || png)) ||
+           ((starts("attribution_") || starts("mask_") || starts("projector_slide_")) && png) ||
            name == "ssim.png" || name == "flip.png" || gl;
 }
 
@@ -86,14 +118,49 @@ std::vector<TechniqueGlsl> planned_glsl(const nlohmann::json& report) {
     return out;
 }
 
+std::string depth_caption(const std::string& name, float near, float far) {
+    return fmt::format("{}: light depth, light grey {:.3g} to black {:.3g} (scene units), blue where the light saw nothing",
+                       html_escape(name), near, far);
+}
+
+// The side images as PNGs a reader can look at: shadow maps as grey depth, cube faces as crosses.
+void add_products(const fs::path& dir, const Comparison& c, ReportImages& images) {
+    for (const auto& [name, image] : c.raster.side_images) {
+        const std::string file = name + ".png";
+        if (is_shadow_map(name)) {
+            float near = 0.0f, far = 0.0f;
+            Image grey = cube_cross(depth_grey(image, near, far));
+            images.shadow_maps.push_back({file, depth_caption(name, near, far), png(dir, file, grey)});
+        } else {
+            images.reflection_maps.push_back({file, html_escape(name) + ": the six faces the probe saw",
+                                              png(dir, file, cube_cross(image))});
+        }
+    }
+    if (has_shadow_maps(c)) images.depth_legend_png = png(dir, "shadow_map_legend.png", depth_legend(256, 16));
+    for (const std::string& mask : overlay_masks(c))
+        images.overlays.push_back({mask, png(dir, "mask_" + mask + ".png", mask_overlay(c.truth.image, mask))});
+}
+
+// Each projector's slide, and the frusta to draw over the raster image.
+void add_projector_products(const fs::path& dir, const Scene& scene, ReportImages& images) {
+    for (std::size_t i = 0; i < scene.projectors.size(); ++i) {
+        const Projector& p = scene.projectors[i];
+        if (p.image < 0) continue;
+        const std::string file = slide_file(scene, i);
+        images.slides.push_back({file, fmt::format("{}: the slide, thrown with a {:g}-degree vertical field of view", html_escape(p.name), p.fov_y_deg),
+                                 png(dir, file, projector_slide(scene, p))});
+    }
+    images.frusta_svg = projector_frusta_svg(scene, "display:none");
+}
+
 } // namespace
 
 std::string write_run_outputs(const std::string& dir_name, const Comparison& c, const nlohmann::json& report_in,
-                              const Attribution* attribution) {
+                              const Attribution* attribution, const Scene* scene) {
     const fs::path dir(dir_name);
     make_directory(dir);
     OutputLock lock(dir_name);
-    const std::vector<std::string> files = output_files(c, report_in, attribution);
+    const std::vector<std::string> files = output_files(c, report_in, attribution, scene);
     nlohmann::json report = report_in;
     report["files"] = files;
     remove_stale_outputs(dir, files);
@@ -101,9 +168,13 @@ std::string write_run_outputs(const std::string& dir_name, const Comparison& c, 
     write_image((dir / "truth.exr").string(), c.truth.image);
     for (const auto& [name, image] : c.raster.side_images) write_image((dir / (name + ".exr")).string(), image);
     write_file_atomic((dir / "report.json").string(), report.dump(2) + "\n");
-    ReportImages images{png(dir, "raster.png", c.raster.image), png(dir, "truth.png", c.truth.image),
-                        png(dir, "error.png", c.heatmap), png(dir, "error_legend.png", heatmap_legend(256, 16, c.heatmap_map)),
-                        "", "", "", "", {}};
+    ReportImages images;
+    images.raster_png = png(dir, "raster.png", c.raster.image);
+    images.truth_png = png(dir, "truth.png", c.truth.image);
+    images.error_png = png(dir, "error.png", c.heatmap);
+    images.legend_png = png(dir, "error_legend.png", heatmap_legend(256, 16, c.heatmap_map));
+    add_products(dir, c, images);
+    if (scene) add_projector_products(dir, *scene, images);
     if (c.ssim_image.width > 0) images.ssim_png = png(dir, "ssim.png", c.ssim_image);
     if (c.flip_image.width > 0) images.flip_png = png(dir, "flip.png", c.flip_image);
     std::vector<TechniqueGlsl> glsl;

@@ -20,6 +20,13 @@ void add_repeat_option(CLI::App& cmd, int& repeat) {
         ->capture_default_str();
 }
 
+void add_heatmap_scale_option(CLI::App& cmd, HeatmapScale& scale) {
+    const std::map<std::string, HeatmapScale> names{{"linear", HeatmapScale::linear}, {"log", HeatmapScale::log}};
+    cmd.add_option("--heatmap-scale", scale, "Error map scale: linear (0 .. heatmap max) or log (1e-4 .. 1)")
+        ->transform(CLI::CheckedTransformer(names, CLI::ignore_case))
+        ->capture_default_str();
+}
+
 Scene load_scene_from_options(const SceneOptions& options) {
     std::vector<Override> overrides;
     for (const std::string& s : options.sets) overrides.push_back(parse_override(s));

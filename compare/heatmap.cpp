@@ -29,16 +29,20 @@ void check_scale(float scale_max) {
 }
 
 // Position on the colour map in [0, 1] of one error pixel; non-finite errors go to the top.
-float map_position(const glm::vec4& e, float scale_max) {
+float map_position(const glm::vec4& e, float scale_max, HeatmapScale scale) {
     if (!std::isfinite(e.r) || !std::isfinite(e.g) || !std::isfinite(e.b)) return 1.0f;
-    return std::clamp(std::max({e.r, e.g, e.b}) / scale_max, 0.0f, 1.0f);
+    const float v = std::max({e.r, e.g, e.b});
+    if (scale == HeatmapScale::linear) return std::clamp(v / scale_max, 0.0f, 1.0f);
+    if (!(v > heatmap_log_min)) return 0.0f;
+    const float decades = std::log10(heatmap_log_max / heatmap_log_min);
+    return std::clamp(std::log10(v / heatmap_log_min) / decades, 0.0f, 1.0f);
 }
 
 // One float channel holding map_position() of every pixel, top row first.
-OIIO::ImageBuf position_buffer(const Image& error, float scale_max) {
+OIIO::ImageBuf position_buffer(const Image& error, float scale_max, HeatmapScale scale) {
     OIIO::ImageBuf buf(OIIO::ImageSpec(error.width, error.height, 1, OIIO::TypeDesc::FLOAT));
     std::vector<float> t(error.pixel_count());
-    for (std::size_t i = 0; i < t.size(); ++i) t[i] = map_position(error.rgba[i], scale_max);
+    for (std::size_t i = 0; i < t.size(); ++i) t[i] = map_position(error.rgba[i], scale_max, scale);
     buf.set_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, t.data());
     return buf;
 }
@@ -64,11 +68,13 @@ const std::vector<std::string>& heatmap_maps() {
     return maps;
 }
 
-Image heatmap(const Image& error, float scale_max, const std::string& map) {
+const char* heatmap_scale_name(HeatmapScale scale) { return scale == HeatmapScale::log ? "log" : "linear"; }
+
+Image heatmap(const Image& error, float scale_max, const std::string& map, HeatmapScale scale) {
     check_map(map);
     check_scale(scale_max);
     if (error.pixel_count() == 0) return Image(error.width, error.height);
-    const OIIO::ImageBuf rgb = OIIO::ImageBufAlgo::color_map(position_buffer(error, scale_max), 0, map);
+    const OIIO::ImageBuf rgb = OIIO::ImageBufAlgo::color_map(position_buffer(error, scale_max, scale), 0, map);
     if (rgb.has_error()) throw std::runtime_error("OpenImageIO color_map: " + rgb.geterror());
     return image_from_rgb(rgb, error.width, error.height);
 }

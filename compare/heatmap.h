@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/image.h"
+#include "core/scene.h"
 
 #include <string>
 #include <vector>
@@ -19,7 +20,17 @@ const std::vector<std::string>& heatmap_maps();
 // Output: linear RGB in [0, 1], alpha 1: OIIO's map tables are linear already (converted by OIIO from the
 // published sRGB tables), so written as sRGB PNG by rt's writer the map shows its published colours.
 // Throws InputError for an unknown map or a scale_max that is not a positive finite number.
-Image heatmap(const Image& error, float scale_max, const std::string& map = "inferno");
+// With HeatmapScale::log, t = log10(v / 1e-4) / 4 clamped to [0, 1] instead (error 1e-4 and below: the first
+// colour; 1 and above: the last; scale_max is then only checked): small and large errors on one map.
+Image heatmap(const Image& error, float scale_max, const std::string& map = "inferno",
+              HeatmapScale scale = HeatmapScale::linear);
+
+// The log scale's range, errors in the error image's units.
+inline constexpr float heatmap_log_min = 1e-4f;
+inline constexpr float heatmap_log_max = 1.0f;
+
+// "linear" or "log".
+const char* heatmap_scale_name(HeatmapScale scale);
 
 // A colour bar `width` x `height` pixels (both > 0) for the report's legend: column x shows
 // t = x / (width - 1), so the left column is error 0 and the right column is scale_max; every row is the

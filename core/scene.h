@@ -205,9 +205,13 @@ struct TruthParams {
     int max_depth = 4;
 };
 
+// How an error maps onto the heat map's colour scale: linear over [0, heatmap_max], or log10 over [1e-4, 1].
+enum class HeatmapScale { linear, log };
+
 struct CompareParams {
     float threshold = 1e-3f;    // a pixel is "over" when any RGB channel's |error| exceeds this (idiff's failthresh)
     float heatmap_max = 0.1f;   // error mapped to the top of the heat map's colour scale, fixed per run
+    HeatmapScale heatmap_scale = HeatmapScale::linear;  // `run --heatmap-scale`; log ignores heatmap_max
 };
 
 struct Scene {

@@ -24,7 +24,7 @@ TEST_CASE("report.html embeds its images and escapes scene strings", "[app][repo
         {"reproducibility", {{"commit", "abc"}}},
         {"parameters", {{"name", "<x>"}}},
     };
-    std::string html = rt::report_html(report, {"PNG1", "PNG2", "PNG3", "PNG4", "", "", "", "", {}});
+    std::string html = rt::report_html(report, {"PNG1", "PNG2", "PNG3", "PNG4", "", "", "", "", {}, {}, {}, "", {}, {}, ""});
     CHECK(html.find("<script>alert(1)</script>") == std::string::npos);
     CHECK(html.find("&lt;script&gt;alert(1)&lt;/script&gt;") != std::string::npos);
     CHECK(html.find("data:image/png;base64,UE5HMQ==") != std::string::npos);  // "PNG1" in base64
@@ -53,7 +53,7 @@ TEST_CASE("report.html shows each time's spread and labels estimates", "[app][re
         {"reproducibility", {{"commit", "abc"}}},
         {"parameters", nlohmann::json::object()},
     };
-    std::string html = rt::report_html(report, {"PNG1", "PNG2", "PNG3", "PNG4", "", "", "", "", {}});
+    std::string html = rt::report_html(report, {"PNG1", "PNG2", "PNG3", "PNG4", "", "", "", "", {}, {}, {}, "", {}, {}, ""});
     CHECK(html.find("then 2 timed times") != std::string::npos);
     CHECK(html.find("<td>truth</td><td>total</td><td>3.00</td><td>2.50 .. 3.50</td><td>2.00 .. 4.00</td><td>9.00</td><td>2</td>") !=
           std::string::npos);

@@ -97,7 +97,7 @@ TEST_CASE("report.html explains exactly the effects of the run's plan, with the 
         INFO("case " << k.name);
         Comparison c = run_comparison(k.scene);
         nlohmann::json report = report_json(k.scene, c, {});
-        const std::string html = report_html(report, {"P", "P", "P", "P", "", "", "", "", {}});
+        const std::string html = report_html(report, {"P", "P", "P", "P", "", "", "", "", {}, {}, {}, "", {}, {}, ""});
         const std::vector<std::string> names = c.plan.names();
         CHECK(paragraph_effects(html) == std::set<std::string>(names.begin(), names.end()));
         for (const EffectInfo& e : effect_table) {

@@ -76,3 +76,21 @@ TEST_CASE("legend runs from the map's first colour (left) to its last (right)", 
     check_colour(encoded(legend.at(63, 0)), inferno_last);
     CHECK(legend.at(30, 0) == legend.at(30, 7));
 }
+
+TEST_CASE("log heat map: 1e-4 and below the first colour, 1 and above the last, 1e-2 the middle",
+          "[compare][heatmap]") {
+    rt::Image error(5, 1, glm::vec4(0, 0, 0, 1));
+    error.at(1, 0) = {1e-4f, 0, 0, 1};
+    error.at(2, 0) = {0, 1.0f, 0, 1};
+    error.at(3, 0) = {0, 0, 1e-2f, 1};  // two of the four decades: t = 0.5
+    error.at(4, 0) = {0, 0, 3.0f, 1};
+    const rt::Image h = rt::heatmap(error, 0.1f, "inferno", rt::HeatmapScale::log);
+    check_colour(encoded(h.at(0, 0)), inferno_first);
+    check_colour(encoded(h.at(1, 0)), inferno_first);
+    check_colour(encoded(h.at(2, 0)), inferno_last);
+    check_colour(encoded(h.at(4, 0)), inferno_last);
+    // the legend's middle column is t = 0.5 too
+    const rt::Image bar = rt::heatmap_legend(3, 1);
+    check_colour(encoded(h.at(3, 0)), encoded(bar.at(1, 0)));
+    CHECK(std::string(rt::heatmap_scale_name(rt::HeatmapScale::log)) == "log");
+}

@@ -9,6 +9,8 @@ add_library(rt_app STATIC
   cmd_scenes.cpp
   cmd_sweep.cpp
   cmd_sweep_merge.cpp
+  cmd_figures.cpp
+  figure_gallery.cpp
   comparison.cpp
   mirror_reach.cpp
   mixed_render.cpp

@@ -180,12 +180,14 @@ const std::vector<FigureSpec>& figure_specs() {
         {"15.9", "fig15_9", "fig15_8_moved_cube",
          {"reflection.mode=box_projected", "reflection.proxy_min=[-20,0,-20]", "reflection.proxy_max=[20,20,20]"},
          "A mirror's true reflected rays start at every point of it, not at one centre. Here 15.8's scene with the "
-         "reflected ray intersected with a box whose floor is the ground (not in the chapter): right for the "
-         "ground, still wrong for the cube inside the box."},
+         "reflected ray intersected with a box whose floor is the ground (not in the chapter): the ground's "
+         "reflection comes much nearer the truth, the cube's, inside the box, stays wrong (compare the mirror's "
+         "error split with 15.8's)."},
         {"15.10", "fig15_10", "fig15_11_shadow_mapping",
          {"lights.0.shadow.bias=0", "lights.0.shadow.slope_bias=0", "lights.0.shadow.normal_offset=0"},
          "Each point the eye sees is lit when its depth from the light agrees with the depth the light stored, "
-         "within a small tolerance. Here the tolerance is zero: lit surfaces shadow themselves in places (acne)."},
+         "within a small tolerance. Here the tolerance is zero: lit surfaces shadow themselves (acne; compare the whole image's error "
+         "with 15.11's)."},
         {"15.11", "fig15_11", "fig15_11_shadow_mapping", {},
          "The scene is rendered from the light into a depth map, which the second pass uses to decide what is "
          "lit. Here a point light's six depth maps (in the full report) and the shadows of a box, a sphere, a "

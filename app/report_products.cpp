@@ -1,6 +1,7 @@
 #include "app/report_products.h"
 
 #include <fmt/format.h>
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
@@ -71,6 +72,15 @@ std::string svg_line(const glm::dmat4& vp, const Camera& camera, glm::dvec3 a, g
 }
 
 } // namespace
+
+glm::vec3 reflection_probe(const Scene& scene, int object) {
+    if (scene.reflection.has_probe) return scene.reflection.probe;
+    glm::vec3 lo(std::numeric_limits<float>::infinity()), hi(-std::numeric_limits<float>::infinity());
+    for (const Mesh& mesh : scene.meshes)
+        if (mesh.object_id == object)
+            for (const glm::vec3& p : mesh.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+    return 0.5f * (lo + hi);
+}
 
 Image projector_slide(const Scene& scene, const Projector& p) {
     if (p.image < 0) return Image();

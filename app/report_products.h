@@ -28,6 +28,10 @@ Image depth_legend(int width, int height);
 // A mask AOV of `truth` as a colour on black (meant to be shown with CSS mix-blend-mode: screen over an image).
 Image mask_overlay(const Image& truth, const std::string& mask);
 
+// The viewpoint of mirror object `object`'s cube map (15.5.1), as raster/reflection_map.h chooses it:
+// reflection.probe when set, else the centre of the object's world bounds (world space).
+glm::vec3 reflection_probe(const Scene& scene, int object);
+
 // Projector `p`'s slide (its texture's level 0, linear RGB, top row first) as an image.
 Image projector_slide(const Scene& scene, const Projector& p);
 

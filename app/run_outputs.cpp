@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <set>
 
@@ -151,6 +152,11 @@ void add_projector_products(const fs::path& dir, const Scene& scene, ReportImage
                                  png(dir, file, projector_slide(scene, p))});
     }
     images.frusta_svg = projector_frusta_svg(scene, "display:none");
+    for (ReportImages::Product& p : images.reflection_maps) {  // reflection_map_<object index>_<name>.png
+        const int object = std::atoi(p.file.c_str() + std::string("reflection_map_").size());
+        const glm::vec3 c = reflection_probe(scene, object);
+        p.caption += fmt::format(", from the probe at ({:.3g}, {:.3g}, {:.3g})", c.x, c.y, c.z);
+    }
 }
 
 } // namespace

@@ -132,6 +132,7 @@ TEST_CASE("report.html shows the shadow map, the cube map and the masks, and a t
         CHECK(fs::exists(dir / "out" / file));
     CHECK(plain.find("href=\"raster.png\"") != std::string::npos);  // a click opens the full-size image
     CHECK(plain.find("id=\"histogram\"") != std::string::npos);
+    CHECK(plain.find("from the probe at (0, 1, 0)") != std::string::npos);
     CHECK(plain.find("log10 scale from 0.0001 to 1") != std::string::npos);
     // one overlay per mask on each of raster, truth, error; all hidden until toggled
     CHECK(occurrences(plain, "class=\"overlay\" data-mask=\"mirror\"") == 3);

@@ -90,3 +90,14 @@ TEST_CASE("the projector's frustum is drawn from its position in the camera's pi
     Image slide = projector_slide(s, s.projectors[0]);
     CHECK(slide.width == 256);  // the scene's checkerboard slide
 }
+
+TEST_CASE("the reflection probe is the mirror's bounds centre, or reflection.probe when set", "[app][report]") {
+    Scene s = shipped("fig15_8_moved_cube");  // the sphere, object 1: radius 1 at (0, 1, 0)
+    glm::vec3 c = reflection_probe(s, 1);
+    CHECK(c.x == Approx(0.0f).margin(1e-5));
+    CHECK(c.y == Approx(1.0f).margin(1e-5));
+    CHECK(c.z == Approx(0.0f).margin(1e-5));
+    s.reflection.has_probe = true;
+    s.reflection.probe = {0.5f, 2.0f, -1.0f};
+    CHECK(reflection_probe(s, 1) == glm::vec3(0.5f, 2.0f, -1.0f));
+}

@@ -9,11 +9,16 @@ add_library(rt_app STATIC
   cmd_scenes.cpp
   cmd_sweep.cpp
   cmd_sweep_merge.cpp
+  cmd_figures.cpp
+  figure_gallery.cpp
   comparison.cpp
+  mirror_reach.cpp
   mixed_render.cpp
   attribution.cpp
   progress.cpp
   report_html.cpp
+  report_prose.cpp
+  report_products.cpp
   report_json.cpp
   run_outputs.cpp
   output_lock.cpp

@@ -92,7 +92,7 @@ CaseOutcome run_case(const SuiteCase& c, const CheckOptions& o, int threads) {
         const Verdict v = evaluate_thresholds(c.thresholds, report["metrics"]);
         report["check"] = to_json(v);
         if (!o.out_dir.empty())
-            write_run_outputs((fs::path(o.out_dir) / c.name).string(), cmp, report, o.attribute ? &a : nullptr);
+            write_run_outputs((fs::path(o.out_dir) / c.name).string(), cmp, report, o.attribute ? &a : nullptr, &scene);
         out.junit.exit_code = v.exit_code;
         out.junit.details = threshold_lines(v);
         out.metrics = report["metrics"]["all"];

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <fstream>
+#include <utility>
 
 #include <cstring>
 
@@ -113,39 +114,41 @@ TEST_CASE("with a GL below 3.3, gl exits 4 with the GL error and raster still re
     CHECK(WEXITSTATUS(raster) == 0);
 }
 
-TEST_CASE("a shader that does not compile exits 5 with the driver's info log", "[gl]") {
-    if (!test::have_gl()) return;
-    auto dir = test::temp_dir("gl-bad-shader");
+namespace {
+
+// `render --renderer gl` of fig15_1 with its 15.1 shader file replaced by `texture_glsl`
+// (RASTERTRUTH_GL_SHADERS): the exit code and stderr; checks that no image was written.
+std::pair<int, std::string> render_with_texture_shader(const std::string& folder, const std::string& texture_glsl) {
+    auto dir = test::temp_dir(folder);
     std::filesystem::create_directories(dir / "shaders");
-    std::ofstream(dir / "shaders" / "texture_15_1.glsl") << "vec3 diffuse_albedo(vec2 uv) { return undeclared_name; }\n";
+    std::ofstream(dir / "shaders" / "texture_15_1.glsl") << texture_glsl;
     std::string env = "RASTERTRUTH_GL_SHADERS=" + (dir / "shaders").string() + " ";
     std::string args = "render " + scene_file("fig15_1_basic_texturing") + small + " -o " + (dir / "x.exr").string();
     int gl = std::system((env + RT_BINARY + " " + args + " --renderer gl 2>" + (dir / "err.txt").string()).c_str());
-    std::string err = test::slurp(dir / "err.txt");
+    CHECK_FALSE(std::filesystem::exists(dir / "x.exr"));
+    return {WEXITSTATUS(gl), test::slurp(dir / "err.txt")};
+}
+
+} // namespace
+
+TEST_CASE("a shader that does not compile exits 5 with the driver's info log", "[gl]") {
+    if (!test::have_gl()) return;
+    auto [code, err] = render_with_texture_shader("gl-bad-shader", "vec3 diffuse_albedo(vec2 uv) { return undeclared_name; }\n");
     CAPTURE(err);
-    CHECK(WEXITSTATUS(gl) == 5);
+    CHECK(code == 5);
     CHECK(err.find("does not compile") != std::string::npos);
     CHECK(err.find("undeclared_name") != std::string::npos);  // the info log names it
-    CHECK_FALSE(std::filesystem::exists(dir / "x.exr"));
 }
 
 TEST_CASE("a program that does not link exits 5 with the driver's info log", "[gl]") {
     if (!test::have_gl()) return;
-    auto dir = test::temp_dir("gl-bad-link");
-    std::filesystem::create_directories(dir / "shaders");
     // Compiles (a declared function may be defined in another shader of the program), but nothing defines it.
-    std::ofstream(dir / "shaders" / "texture_15_1.glsl")
-        << "vec3 albedo_defined_nowhere(vec2 uv);\n"
-           "vec3 diffuse_albedo(vec2 uv) { return albedo_defined_nowhere(uv); }\n";
-    std::string env = "RASTERTRUTH_GL_SHADERS=" + (dir / "shaders").string() + " ";
-    std::string args = "render " + scene_file("fig15_1_basic_texturing") + small + " -o " + (dir / "x.exr").string();
-    int gl = std::system((env + RT_BINARY + " " + args + " --renderer gl 2>" + (dir / "err.txt").string()).c_str());
-    std::string err = test::slurp(dir / "err.txt");
+    auto [code, err] = render_with_texture_shader("gl-bad-link", "vec3 albedo_defined_nowhere(vec2 uv);\n"
+                                                                 "vec3 diffuse_albedo(vec2 uv) { return albedo_defined_nowhere(uv); }\n");
     CAPTURE(err);
-    CHECK(WEXITSTATUS(gl) == 5);
+    CHECK(code == 5);
     CHECK(err.find("does not link") != std::string::npos);
     CHECK(err.find("albedo_defined_nowhere") != std::string::npos);  // the info log names it
-    CHECK_FALSE(std::filesystem::exists(dir / "x.exr"));
 }
 
 TEST_CASE("run reports gl's counters with its programs' compile time, and renders no AOVs", "[gl]") {

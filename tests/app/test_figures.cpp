@@ -5,7 +5,6 @@
 
 #include <catch2/catch.hpp>
 
-#include <regex>
 #include <set>
 
 namespace fs = std::filesystem;
@@ -18,9 +17,13 @@ namespace {
 // The src and href targets of a page that are local files (not data: URIs, not anchors).
 std::vector<std::string> local_links(const std::string& html) {
     std::vector<std::string> out;
-    std::regex link("(?:src|href)=\"([^\"#:]+)\"");
-    for (auto it = std::sregex_iterator(html.begin(), html.end(), link); it != std::sregex_iterator(); ++it)
-        out.push_back((*it)[1].str());
+    for (const std::string attribute : {"src=\"", "href=\""})
+        for (auto at = html.find(attribute); at != std::string::npos; at = html.find(attribute, at + 1)) {
+            const auto begin = at + attribute.size(), end = html.find('"', begin);
+            const std::string target = html.substr(begin, end - begin);
+            if (end != std::string::npos && !target.empty() && target.find_first_of("#:") == std::string::npos)
+                out.push_back(target);
+        }
     return out;
 }
 

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Set-up (packages, Release build), then the whole test suite through CTest, then the CI suite of scenes and
 # thresholds (scenes/ci/suite.json) through `rastertruth check`, its JUnit file in build/ci/junit.xml.
-# --sanitize: instead, the CTest suite built with ASan + UBSan in build-asan/ (RASTERTRUTH_SANITIZE); any
-# sanitizer report fails its test. RASTERTRUTH_ASAN_TESTS, a ctest -R pattern, runs a subset (default: all).
+# --sanitize [TEST...]: instead, the CTest suite built with ASan + UBSan in build-asan/ (RASTERTRUTH_SANITIZE);
+# any sanitizer report fails its test. Naming test binaries (test_core test_compare ...) builds and runs only
+# those, as .ci/run does; without names, all of them.
 set -euo pipefail
 if [ "${1:-}" = "--sanitize" ]; then
   ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -11,14 +12,16 @@ if [ "${1:-}" = "--sanitize" ]; then
   # -O1, as the sanitizers' documentation advises: fast enough to run, much faster to compile than -O2
   cmake -S "$ROOT" -B "$BUILD" -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -DNDEBUG" \
     -DRASTERTRUTH_SANITIZE=address,undefined "${LAUNCHER[@]}" >/dev/null
+  shift
+  TESTS=("$@"); [ ${#TESTS[@]} -eq 0 ] && TESTS=(test_core test_raster test_raytrace test_compare test_app test_sweep test_gl)
   # the tests and the command they run; not the benchmarks
-  cmake --build "$BUILD" -j2 --target rastertruth test_core test_raster test_raytrace test_compare test_app test_sweep test_gl
+  cmake --build "$BUILD" -j2 --target rastertruth "${TESTS[@]}"
   cd "$BUILD"
   # Embree and TBB keep thread-local pools until exit: leaks at exit are theirs, not ours.
   export ASAN_OPTIONS="detect_leaks=0:abort_on_error=1:${ASAN_OPTIONS:-}"
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:${UBSAN_OPTIONS:-}"
-  SUBSET=(); [ -n "${RASTERTRUTH_ASAN_TESTS:-}" ] && SUBSET=(-R "$RASTERTRUTH_ASAN_TESTS")
-  ctest --output-on-failure -j2 --timeout 1800 "${SUBSET[@]}"
+  PATTERN="^($(IFS='|'; echo "${TESTS[*]}")):"  # CTest names each case "test_core:<Catch2 name>"
+  ctest --output-on-failure -j2 --timeout 1800 -R "$PATTERN"
   exit 0
 fi
 source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"

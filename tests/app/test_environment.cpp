@@ -13,6 +13,8 @@
 #include "tests/app/shadow_scenes.h"
 #include "tests/shared_data.h"
 
+#include "tests/app/test_cubes.h"
+
 #include <catch2/catch.hpp>
 #include <glm/geometric.hpp>
 #include <tbb/global_control.h>
@@ -48,20 +50,6 @@ CubeMap face_coloured_cube(Colour colour) {
     std::array<Image, 6> faces;
     for (int f = 0; f < 6; ++f) faces[std::size_t(f)] = Image(4, 4, glm::vec4(colour(f), 1.0f));
     return cube_from_faces("test", faces);
-}
-
-// A cube map whose texels vary smoothly with direction (red, green, blue = direction's x, y, z mapped to [0, 1]).
-CubeMap direction_cube(int size) {
-    std::array<Image, 6> faces;
-    for (int f = 0; f < 6; ++f) {
-        faces[std::size_t(f)] = Image(size, size);
-        for (int j = 0; j < size; ++j)
-            for (int i = 0; i < size; ++i) {
-                glm::vec3 d = cube_direction(f, {(float(i) + 0.5f) / float(size), (float(j) + 0.5f) / float(size)});
-                faces[std::size_t(f)].at(i, j) = glm::vec4(0.5f * d + 0.5f, 1.0f);
-            }
-    }
-    return cube_from_faces("directions", faces);
 }
 
 Material mirror_material(glm::vec3 reflectance) {

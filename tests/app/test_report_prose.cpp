@@ -10,6 +10,8 @@
 #include "core/effects.h"
 #include "core/scene_load.h"
 
+#include "tests/app/test_cubes.h"
+
 #include <catch2/catch.hpp>
 #include <fmt/format.h>
 
@@ -18,6 +20,7 @@
 #include <set>
 
 using namespace rt;
+using rt::test::direction_cube;
 
 namespace {
 
@@ -28,20 +31,6 @@ Scene shipped(const std::string& name, std::vector<Override> overrides = {}) {
         if (e.name == name) return load_scene(e.path, overrides);
     FAIL("no shipped scene " << name);
     return {};
-}
-
-// A smooth cube map (colour = direction mapped to [0, 1]).
-CubeMap direction_cube(int size) {
-    std::array<Image, 6> faces;
-    for (int f = 0; f < 6; ++f) {
-        faces[std::size_t(f)] = Image(size, size);
-        for (int j = 0; j < size; ++j)
-            for (int i = 0; i < size; ++i) {
-                glm::vec3 d = cube_direction(f, {(float(i) + 0.5f) / float(size), (float(j) + 0.5f) / float(size)});
-                faces[std::size_t(f)].at(i, j) = glm::vec4(0.5f * d + 0.5f, 1.0f);
-            }
-    }
-    return cube_from_faces("directions", faces);
 }
 
 // fig15_8 with only its mirror left (it sees nothing but the environment), in an environment.

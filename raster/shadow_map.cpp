@@ -100,9 +100,9 @@ float linear_depth(const ShadowView& v, float z_ndc) {
 
 // Four depths at once in GCC's vector extensions, each lane doing linear_depth's double operations in the same
 // order (the same bits).
-using f64x4 = double [[gnu::vector_size(32)]];
-using f32x4 = float [[gnu::vector_size(16)]];
-using i32x4 = std::int32_t [[gnu::vector_size(16)]];
+using f64x4 = double __attribute__((vector_size(32)));
+using f32x4 = float __attribute__((vector_size(16)));
+using i32x4 = std::int32_t __attribute__((vector_size(16)));
 
 // linear_depth of depth[0 .. count), in place. Built for AVX2 (no FMA) and for baseline x86-64, picked at load
 // time by the CPU.

@@ -32,6 +32,8 @@ add_library(rt_app STATIC
   cmd_check.cpp
   suite_load.cpp
   junit.cpp
+  baseline.cpp
+  gates.cpp
   isolated.cpp
   gl_renderer.cpp
   gl_run.cpp

@@ -1,17 +1,25 @@
-// `rastertruth check SUITE.json [--junit FILE] [-o DIR] [--set k=v]... [--repeat N] [--attribute]`: runs every case of a CI
-// suite (app/suite_load.h), prints a table, writes a JUnit XML file and, with -o, each case's report and a summary
-// (DIR/<case>/report.{json,html}, DIR/summary.json, DIR/summary.html). --set applies to every case after its
-// own overrides (to try a change against the suite). Each renderer warms up once and is timed N times per case;
-// the table's seconds are the medians (raster's plus truth's), JUnit's the case's whole wall-clock time.
+// `rastertruth check SUITE.json [--junit FILE] [-o DIR] [--set k=v]... [--repeat N] [--attribute] [--case GLOB]...
+// [--fail K=V]... [--warn K=V]... [--baseline DIR [--update-baseline]]`: runs every case of a CI suite
+// (app/suite_load.h), or those whose name matches a --case glob, prints a table and a totals line, writes a JUnit
+// XML file (app/junit.h; also when the suite itself is invalid, as one <error> case) and, with -o, each case's
+// report and a summary (DIR/<case>/report.{json,html}, DIR/summary.json, DIR/summary.html). --set applies to
+// every case after its own overrides (to try a change against the suite); --fail / --warn add thresholds and
+// gates (app/gates.h) to every case. Each renderer warms up once and is timed N times per case; the table's
+// seconds are the medians (raster's plus truth's), JUnit's the case's whole wall-clock time.
+// --baseline DIR compares each case with its golden baseline (app/baseline.h): report.json gets "baseline" with
+// the image metrics against it, and baseline.* / time.* gates are evaluated; --update-baseline writes the
+// baseline instead (gates that compare with it are then not evaluated). Rules: docs/ci.md.
 // --attribute splits each case's error between its effects as run --attribute does (app/attribution.h): in each
 // report.json, in summary.json's "attribution" per case, and one console line per effect.
 // Each case runs in a child process of its own (app/isolated.h): a case that crashes is its JUnit <error> (exit
 // code 5) and the other cases still run. A case ended by SIGINT or SIGTERM ends the whole check the same way.
 // Exit code: the worst case's (0, 1, 2; 4 for a case that could not run, 5 for one that crashed).
 #include "app/attribution.h"
+#include "app/baseline.h"
 #include "app/commands.h"
 #include "app/comparison.h"
 #include "app/exit_codes.h"
+#include "app/gates.h"
 #include "app/gl_renderer.h"
 #include "app/gl_run.h"
 #include "app/isolated.h"
@@ -31,7 +39,9 @@
 
 #include <algorithm>
 #include <csignal>
+#include <fnmatch.h>
 #include <filesystem>
+#include <tuple>
 
 namespace fs = std::filesystem;
 
@@ -49,6 +59,10 @@ struct CheckOptions {
     std::string renderer = "raster";  // the approximation each case compares with the truth
     std::string gl_device = "auto";
     bool attribute = false;  // --attribute: each effect's share of every case's error
+    std::vector<std::string> case_globs;  // --case: run only the cases whose name matches one (fnmatch)
+    std::vector<std::string> fail, warn;  // --fail / --warn: thresholds and gates added to every case
+    std::string baseline_dir;             // --baseline
+    bool update_baseline = false;         // --update-baseline: write the baseline instead of comparing with it
 };
 
 struct CaseOutcome {
@@ -67,6 +81,45 @@ std::string threshold_lines(const Verdict& v) {
     return out;
 }
 
+std::string gate_lines(const std::vector<GateResult>& gates) {
+    std::string out;
+    for (const GateResult& g : gates) out += gate_line(g);
+    return out;
+}
+
+// The case's gates, evaluated against its baseline (read here, in the case's own process). With
+// --update-baseline the gates that compare with the baseline are left out: it is being written.
+std::vector<GateResult> evaluate_gates(const SuiteCase& c, const CheckOptions& o, const Comparison& cmp,
+                                       nlohmann::json& report) {
+    nlohmann::json baseline_report, images;
+    GateInputs in{&report, nullptr, nullptr};
+    if (!o.baseline_dir.empty() && !o.update_baseline) {
+        const Baseline b = read_baseline(o.baseline_dir, c.name, o.renderer);
+        images = baseline_image_metrics(b, o.renderer, cmp, cmp.metric_options.threshold);
+        report["baseline"] = {{"dir", b.dir}, {"images", images}};
+        baseline_report = b.report;
+        in = {&report, &baseline_report, &images};
+    }
+    std::vector<GateResult> out;
+    for (const Gate& g : c.gates)
+        if (!(o.update_baseline && needs_baseline(g))) out.push_back(evaluate_gate(g, in));
+    return out;
+}
+
+int gates_exit_code(const std::vector<GateResult>& gates) {
+    int code = 0;
+    for (const GateResult& g : gates)
+        if (!g.held) code = std::max(code, g.gate.severity == Severity::fail ? 2 : 1);
+    return code;
+}
+
+// The images a dashboard shows beside a case that warned or failed (with -o): its error map and both renders.
+std::vector<std::string> attachments(const SuiteCase& c, const CheckOptions& o, int exit_code) {
+    if (o.out_dir.empty() || exit_code < 1 || exit_code > 2) return {};
+    const fs::path dir = fs::path(o.out_dir) / c.name;
+    return {(dir / "error.png").string(), (dir / "raster.png").string(), (dir / "truth.png").string()};
+}
+
 Scene case_scene(const SuiteCase& c, const std::vector<std::string>& extra) {
     std::vector<Override> overrides;
     for (const std::string& s : c.sets) overrides.push_back(parse_override(s));
@@ -76,7 +129,7 @@ Scene case_scene(const SuiteCase& c, const std::vector<std::string>& extra) {
 
 CaseOutcome run_case(const SuiteCase& c, const CheckOptions& o, int threads) {
     const Clock::time_point start = Clock::now();
-    CaseOutcome out{{c.name, 0.0, 0, ""}};
+    CaseOutcome out{{c.name, 0.0, 0, "", {}}};
     try {
         Scene scene = case_scene(c, o.sets);
         Comparison cmp = run_comparison_with(o.renderer, scene, o.gl_device, o.repeat);
@@ -90,11 +143,17 @@ CaseOutcome run_case(const SuiteCase& c, const CheckOptions& o, int threads) {
             out.attribution = attribution_summary_json(cmp, a);
         }
         const Verdict v = evaluate_thresholds(c.thresholds, report["metrics"]);
+        const std::vector<GateResult> gates = evaluate_gates(c, o, cmp, report);
         report["check"] = to_json(v);
+        for (const GateResult& g : gates) report["check"]["gates"].push_back(to_json(g));
+        out.junit.exit_code = std::max(v.exit_code, gates_exit_code(gates));
+        report["check"]["exit_code"] = out.junit.exit_code;
+        report["check"]["verdict"] = verdict_name(out.junit.exit_code);
         if (!o.out_dir.empty())
             write_run_outputs((fs::path(o.out_dir) / c.name).string(), cmp, report, o.attribute ? &a : nullptr, &scene);
-        out.junit.exit_code = v.exit_code;
-        out.junit.details = threshold_lines(v);
+        if (o.update_baseline) write_baseline(o.baseline_dir, c.name, o.renderer, cmp, report);
+        out.junit.details = threshold_lines(v) + gate_lines(gates);
+        out.junit.attachments = attachments(c, o, out.junit.exit_code);
         out.metrics = report["metrics"]["all"];
     } catch (const InputError& e) {
         out.junit.exit_code = exit_code::input_error;
@@ -112,7 +171,8 @@ CaseOutcome run_case(const SuiteCase& c, const CheckOptions& o, int threads) {
 
 nlohmann::json outcome_json(const CaseOutcome& c) {
     return {{"exit_code", c.junit.exit_code}, {"details", c.junit.details}, {"metrics", c.metrics},
-            {"median_seconds", c.median_seconds}, {"attribution", c.attribution}};
+            {"median_seconds", c.median_seconds}, {"attribution", c.attribution},
+            {"attachments", c.junit.attachments}};
 }
 
 // The case in a child process; its outcome comes back as JSON. A child that died is an internal error naming
@@ -121,7 +181,7 @@ CaseOutcome run_case_isolated(const SuiteCase& c, const CheckOptions& o, int thr
     const Clock::time_point start = Clock::now();
     IsolatedResult r = run_isolated([&] { return outcome_json(run_case(c, o, threads)).dump(); });
     if (r.signal == SIGINT || r.signal == SIGTERM) std::raise(r.signal);
-    CaseOutcome out{{c.name, 0.0, exit_code::internal_error, ""}};
+    CaseOutcome out{{c.name, 0.0, exit_code::internal_error, "", {}}};
     if (r.finished) {
         const nlohmann::json j = nlohmann::json::parse(r.output);
         out.junit.exit_code = j["exit_code"].get<int>();
@@ -129,6 +189,7 @@ CaseOutcome run_case_isolated(const SuiteCase& c, const CheckOptions& o, int thr
         out.metrics = j["metrics"];
         out.median_seconds = j["median_seconds"].get<double>();
         out.attribution = j["attribution"];
+        out.junit.attachments = j["attachments"].get<std::vector<std::string>>();
     } else {
         out.junit.details = "internal error: the case ended without a result, " + r.failure +
                             " (a bug: please report it); the other cases still ran\n";
@@ -205,12 +266,87 @@ void write_summary(const CheckOptions& o, const nlohmann::json& summary) {
     write_file_atomic((fs::path(o.out_dir) / "summary.html").string(), summary_html(summary));
 }
 
+void write_junit(const CheckOptions& o, const std::string& suite, const std::vector<JUnitCase>& cases) {
+    if (o.junit_file.empty()) return;
+    const fs::path parent = fs::path(o.junit_file).parent_path();
+    if (!parent.empty()) fs::create_directories(parent);
+    write_file_atomic(o.junit_file, junit_xml(suite, cases));
+}
+
+// The suite, or, when it cannot be read, a JUnit file with the reason as its one <error> case (so that a
+// dashboard shows a broken suite rather than nothing) before the error goes on to exit 4.
+Suite load_suite_for_junit(const CheckOptions& o) {
+    try {
+        return load_suite(o.suite);
+    } catch (const InputError& e) {
+        write_junit(o, fs::path(o.suite).stem().string(),
+                    {JUnitCase{"suite", 0.0, exit_code::input_error, std::string(e.what()) + "\n", {}}});
+        throw;
+    }
+}
+
+// --fail and --warn, parsed once (a bad one is exit 4 before any case runs) and added to every case.
+void add_command_line_thresholds(Suite& suite, const CheckOptions& o) {
+    SuiteCase extra;
+    for (const auto& [texts, severity, option] : {std::tuple{&o.fail, Severity::fail, "--fail"},
+                                                  std::tuple{&o.warn, Severity::warn, "--warn"}})
+        for (const std::string& text : *texts) {
+            const auto [key, value] = split_threshold_text(text, option);
+            if (is_gate_key(key)) extra.gates.push_back(parse_gate(key, value, severity, option));
+            else extra.thresholds.push_back(parse_threshold(key + "=" + value, severity, option, mask_names()));
+        }
+    for (SuiteCase& c : suite.cases) {
+        c.thresholds.insert(c.thresholds.end(), extra.thresholds.begin(), extra.thresholds.end());
+        c.gates.insert(c.gates.end(), extra.gates.begin(), extra.gates.end());
+    }
+}
+
+bool matches_any(const std::string& name, const std::vector<std::string>& globs) {
+    for (const std::string& g : globs)
+        if (fnmatch(g.c_str(), name.c_str(), 0) == 0) return true;
+    return false;
+}
+
+// Keeps the cases --case selects (all without --case); none selected is an input error listing the names.
+void select_cases(Suite& suite, const CheckOptions& o) {
+    if (o.case_globs.empty()) return;
+    std::string names;
+    for (const SuiteCase& c : suite.cases) names += (names.empty() ? "" : ", ") + c.name;
+    std::erase_if(suite.cases, [&](const SuiteCase& c) { return !matches_any(c.name, o.case_globs); });
+    if (suite.cases.empty()) throw InputError(suite.path, "--case", "no case matches (cases: " + names + ")");
+}
+
+// A gate that compares with a baseline needs --baseline: exit 4 before any case runs.
+void require_baseline(const Suite& suite, const CheckOptions& o) {
+    if (!o.baseline_dir.empty()) return;
+    for (const SuiteCase& c : suite.cases)
+        for (const Gate& g : c.gates)
+            if (needs_baseline(g))
+                throw InputError(suite.path, g.key, "case '" + c.name + "' compares with a baseline: give --baseline DIR "
+                                                    "(write one with --baseline DIR --update-baseline)");
+}
+
+// "6 cases in 12.3 s: 5 passed, 1 warned, 0 failed, 0 errors"
+void print_totals(const std::vector<CaseOutcome>& cases) {
+    int by_code[4] = {0, 0, 0, 0};
+    double seconds = 0.0;
+    for (const CaseOutcome& c : cases) {
+        ++by_code[std::min(c.junit.exit_code, 3)];
+        seconds += c.junit.seconds;
+    }
+    fmt::print("{} case{} in {:.1f} s: {} passed, {} warned, {} failed, {} errors\n", cases.size(),
+               cases.size() == 1 ? "" : "s", seconds, by_code[0], by_code[1], by_code[2], by_code[3]);
+}
+
 int check(const CheckOptions& o) {
     if (o.attribute && o.renderer != "raster")
         throw InputError("", "--attribute", "attribution splits the raster's error between its effects; it cannot "
                                             "be used with --renderer " + o.renderer);
-    const Suite suite = load_suite(o.suite);
+    Suite suite = load_suite_for_junit(o);
     for (const std::string& s : o.sets) parse_override(s);  // bad --set: exit 4 before any case runs
+    add_command_line_thresholds(suite, o);
+    select_cases(suite, o);
+    require_baseline(suite, o);
     ThreadLimit limit(o.threads);
     const std::size_t width = name_width(suite);
     fmt::print("suite: {} ({} cases)\n{:<{}} {:<6} {:>8} {:>9} {:>8} {:>8}\n", suite.name, suite.cases.size(), "case",
@@ -224,12 +360,10 @@ int check(const CheckOptions& o) {
     }
     std::vector<JUnitCase> junit;
     for (const CaseOutcome& c : outcomes) junit.push_back(c.junit);
-    if (!o.junit_file.empty()) {
-        const fs::path parent = fs::path(o.junit_file).parent_path();
-        if (!parent.empty()) fs::create_directories(parent);
-        write_file_atomic(o.junit_file, junit_xml(suite.name, junit));
-    }
+    write_junit(o, suite.name, junit);
     write_summary(o, summary_json(suite, outcomes, worst));
+    if (o.update_baseline) fmt::print("baseline written to {}\n", o.baseline_dir);
+    print_totals(outcomes);
     fmt::print("{}\n", worst == 0 ? "PASS" : worst == 1 ? "WARNING" : worst == 2 ? "FAILURE" : "ERROR");
     return worst;
 }
@@ -254,6 +388,22 @@ void add_check_command(CLI::App& app, int& exit_code) {
     cmd->add_flag("--attribute", options->attribute,
                   "Also split each case's error between its effects (report.json and summary.json \"attribution\"; "
                   "see run --attribute)");
+    cmd->add_option("--case", options->case_globs, "Run only the cases whose name matches this glob (repeatable)")
+        ->expected(1)
+        ->take_all();
+    cmd->add_option("--fail", options->fail,
+                    "Add a fail threshold or gate to every case: METRIC=V, masks.NAME.METRIC=V, baseline.*, time.* "
+                    "(docs/ci.md)")
+        ->expected(1)
+        ->take_all();
+    cmd->add_option("--warn", options->warn, "Add a warn threshold or gate to every case; keys as --fail")
+        ->expected(1)
+        ->take_all();
+    auto* baseline = cmd->add_option("--baseline", options->baseline_dir,
+                                     "Compare each case with its golden baseline in DIR/<case>/ (docs/ci.md)")
+                         ->check(non_empty_path());
+    cmd->add_flag("--update-baseline", options->update_baseline, "Write each case's baseline into --baseline DIR")
+        ->needs(baseline);
     cmd->callback([options, &exit_code] { exit_code = check(*options); });
 }
 

@@ -69,17 +69,27 @@ std::vector<std::string> sets_at(const json& c, const std::string& at, const Sui
     return out;
 }
 
+// A threshold's value as text: a number, or a string such as "1.3x" (a gate's ratio).
+std::string value_text(const json& value, const std::string& key, const SuiteText& t) {
+    if (value.is_number()) return value.dump();
+    if (value.is_string()) return value.get<std::string>();
+    t.fail(key, "must be a number (or, for baseline.* and time.* keys, a ratio string such as \"1.3x\")");
+}
+
 void add_thresholds(const json& c, const std::string& kind, Severity severity, const std::string& at,
-                    const SuiteText& t, std::vector<Threshold>& out) {
+                    const SuiteText& t, SuiteCase& out) {
     if (!c.contains(kind)) return;
     const std::string where = join_key(at, kind);
     if (!c[kind].is_object()) t.fail(where, "must be an object of METRIC: VALUE");
     for (const auto& [metric, value] : c[kind].items()) {
-        if (!value.is_number()) t.fail(join_key(where, metric), "must be a number");
         const std::string key = join_key(where, metric);
+        const std::string text = value_text(value, key, t);
         try {
-            out.push_back(parse_threshold(metric + "=" + value.dump(), severity, key, mask_names()));
+            if (is_gate_key(metric)) out.gates.push_back(parse_gate(metric, text, severity, key));
+            else if (!value.is_number()) t.fail(key, "must be a number");
+            else out.thresholds.push_back(parse_threshold(metric + "=" + text, severity, key, mask_names()));
         } catch (const InputError& e) {
+            if (!e.file.empty()) throw;  // already located (t.fail above)
             t.fail(key, std::string(e.what()).substr(key.size() + 2));  // the message without its "key: "
         }
     }
@@ -106,8 +116,8 @@ SuiteCase load_case(const json& c, const std::string& at, const SuiteText& t) {
     if (!valid_name(sc.name)) t.fail(join_key(at, "name"), "use letters, digits, '_', '-' or '.' only");
     sc.scene = resolve_relative(string_at(c, "scene", at, t), t.path);
     sc.sets = sets_at(c, at, t);
-    add_thresholds(c, "fail", Severity::fail, at, t, sc.thresholds);
-    add_thresholds(c, "warn", Severity::warn, at, t, sc.thresholds);
+    add_thresholds(c, "fail", Severity::fail, at, t, sc);
+    add_thresholds(c, "warn", Severity::warn, at, t, sc);
     return sc;
 }
 

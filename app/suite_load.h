@@ -4,9 +4,11 @@
 //     "set": ["camera.width=96"], "fail": {"ssim": 0.9, "masks.silhouette.rmse": 0.3}, "warn": {"rmse": 0.02}}]}
 //
 // "scene" is a path relative to the suite file, an absolute path, or a built-in scene name. Thresholds are
-// those of --fail / --warn (compare/thresholds.h). Format: docs/report.md.
+// those of --fail / --warn (compare/thresholds.h); keys that start with "baseline." or "time." are gates
+// (app/gates.h), whose value may also be a ratio string such as "1.3x". Format: docs/report.md, docs/ci.md.
 #pragma once
 
+#include "app/gates.h"
 #include "compare/thresholds.h"
 
 #include <string>
@@ -19,6 +21,7 @@ struct SuiteCase {
     std::string scene;                // resolved: a path that exists, or a built-in scene name
     std::vector<std::string> sets;    // KEY=VALUE overrides, in order
     std::vector<Threshold> thresholds;
+    std::vector<Gate> gates;  // baseline.* and time.* keys
 };
 
 struct Suite {

@@ -1,0 +1,72 @@
+// Thresholds beyond one comparison's metrics, for `check` (docs/ci.md): how far a case moved from its stored
+// golden baseline (app/baseline.h), and how long its passes took. Keys, in a suite's "fail" / "warn" objects or
+// in check's --fail / --warn (KEY=VALUE or KEY<=VALUE; a ratio is written "1.3x", a string in JSON):
+//   baseline.IMAGE.METRIC=V     IMAGE is the approximation ("raster", or "gl" with --renderer gl) or "truth":
+//                               METRIC (a basic metric of compare/metrics.h, e.g. rmse, max) between this run's
+//                               image and the baseline's; V absolute, e.g. baseline.truth.rmse=1e-6
+//   baseline.metrics.KEY<=Rx    KEY a threshold key (rmse, masks.shadow.rmse, ssim): this run's value at most R
+//                               times the baseline's (at least 1/R times for ssim and psnr, where higher is better)
+//   time.RENDERER.PASS<=Rx      RENDERER a key of report.json's "renderers", PASS "total" or one of its passes:
+//                               exceeded only when this run's first quartile of the timed runs lies above R times
+//                               the baseline's third quartile, so noise inside both spreads never fails a build
+//   time.RENDERER.PASS=MS       the pass's median at most MS milliseconds (no baseline needed)
+#pragma once
+
+#include "compare/thresholds.h"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+namespace rt {
+
+enum class GateKind { baseline_image, baseline_metric, time_ratio, time_limit };
+
+struct Gate {
+    std::string key;    // as written, e.g. "time.raster.total"
+    GateKind kind = GateKind::time_limit;
+    std::string first;  // the image (baseline_image) or renderer (time_*); "" for baseline_metric
+    std::string rest;   // the metric, the threshold key (baseline_metric) or the pass ("total" or a pass name)
+    double limit = 0.0;  // absolute (units of the metric, or ms), or the ratio R of "Rx"
+    Severity severity = Severity::fail;
+};
+
+// Whether `key` is a gate's ("baseline." or "time." first) rather than a metric threshold's.
+bool is_gate_key(const std::string& key);
+
+// Parses KEY and VALUE (a number, or "Rx"). Throws InputError (key path `option`) for an unknown shape, a
+// ratio where an absolute value is needed or the other way round, or a value that is not a finite number >= 0.
+Gate parse_gate(const std::string& key, const std::string& value, Severity severity, const std::string& option);
+
+// "KEY=VALUE" or "KEY<=VALUE" split into its two halves; throws InputError (key path `option`) without '='.
+std::pair<std::string, std::string> split_threshold_text(const std::string& text, const std::string& option);
+
+// Whether the gate compares with a baseline (every kind but time_limit).
+bool needs_baseline(const Gate& gate);
+
+// What a case's gates are evaluated on.
+struct GateInputs {
+    const nlohmann::json* report = nullptr;           // this run's report.json
+    const nlohmann::json* baseline_report = nullptr;  // the baseline's, or nullptr without a baseline
+    const nlohmann::json* image_metrics = nullptr;    // {IMAGE: to_json(Metrics)} of this run against the baseline
+};
+
+struct GateResult {
+    Gate gate;
+    double value = 0.0;  // the metric, the ratio to the baseline, or the median in ms
+    bool held = true;
+    std::string detail;  // how it was decided, e.g. "q1 12.1 ms vs 1.3 x baseline q3 9.2 ms"
+};
+
+// Throws InputError (key path = the gate's key) when what it names is not in the inputs: no baseline, an
+// unknown renderer, pass, image or metric (naming the valid ones).
+GateResult evaluate_gate(const Gate& gate, const GateInputs& inputs);
+
+// One console line: "ok time.raster.total fail 1.3x: 1.02x (q1 ... )".
+std::string gate_line(const GateResult& result);
+
+// {"key", "kind": "fail"|"warn", "limit", "ratio", "value", "held", "detail"}.
+nlohmann::json to_json(const GateResult& result);
+
+} // namespace rt

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Set-up (packages, Release build), then the whole test suite through CTest, then the CI suite of scenes and
-# thresholds (scenes/ci/suite.json) through `rastertruth check`, its JUnit file in build/ci/junit.xml.
+# thresholds (scenes/ci/suite.json) through `rastertruth check` against its golden baseline (scenes/ci/baseline,
+# docs/ci.md), its JUnit file in build/ci/junit.xml.
 # --sanitize [TEST...]: instead, the CTest suite built with ASan + UBSan in build-asan/ (RASTERTRUTH_SANITIZE);
 # any sanitizer report fails its test. Naming test binaries (test_core test_compare ...) builds and runs only
 # those, as .ci/run does; without names, all of them.
@@ -27,4 +28,5 @@ fi
 source "$(dirname "${BASH_SOURCE[0]}")/setup.sh"
 cd "$BUILD"
 ctest --output-on-failure -j2 --timeout 600
-"$BUILD/app/rastertruth" check "$ROOT/scenes/ci/suite.json" --junit "$BUILD/ci/junit.xml" -o "$BUILD/ci"
+"$BUILD/app/rastertruth" check "$ROOT/scenes/ci/suite.json" --junit "$BUILD/ci/junit.xml" -o "$BUILD/ci" \
+  --baseline "$ROOT/scenes/ci/baseline" --fail baseline.raster.rmse=1e-5 --fail baseline.truth.rmse=1e-5

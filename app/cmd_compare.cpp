@@ -1,12 +1,14 @@
-// `rastertruth compare REFERENCE TEST [--json FILE] [--map FILE] [--csv FILE] [--mask FILE [--mask-channel C]]
-// [--channels LIST[:LIST]] [--ignore-alpha] [--metric LIST] [--fail M=V]... [--warn M=V]... [--failpercent P]
-// [--failthresh T]`: the metrics of any two images OpenImageIO reads. Basic metrics on the stored values (as
+// `rastertruth compare REFERENCE TEST [--json FILE|-] [--map FILE] [--diff FILE [--diff-scale S]] [--csv FILE]
+// [--mask FILE [--mask-channel C]] [--channels LIST[:LIST]] [--ignore-alpha] [--metric LIST] [--fail M=V]...
+// [--warn M=V]... [--failpercent P] [--warnpercent P] [--hardfail T] [--failthresh T]`: the metrics of any two
+// images OpenImageIO reads (idiff's flags and ours side by side: docs/metrics.md, "idiff's flags"). Basic metrics on the stored values (as
 // idiff compares them); SSIM and LDR-FLIP on the display-encoded values (8-bit files as stored, float files
 // clamped and sRGB-encoded). Exit codes are idiff's: 2 when a pixel is NaN / Inf, alpha differs by more than
 // --failthresh (unless --ignore-alpha), a --fail threshold is exceeded, or the implicit pixel test fails: more
 // than --failpercent (default 0) % of pixels differ by more than --failthresh (default 1e-6); that test is off
 // when --fail / --warn are given without --failthresh or --failpercent. 1 for a --warn; 3 size mismatch; 4 input
 // error (a file, a channel that does not match, a threshold on a metric that was not computed).
+// `--json -` writes the JSON to stdout, and the text that is otherwise on stdout to stderr.
 #include "app/commands.h"
 #include "app/compare_inputs.h"
 #include "app/exit_codes.h"
@@ -23,6 +25,9 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <cstdio>
+#include <optional>
+
 namespace rt {
 
 namespace {
@@ -32,6 +37,8 @@ struct CompareOptions {
     std::string test;
     std::string json_file;
     std::string map_file;
+    std::string diff_file;    // --diff: |reference - test| as float RGB, idiff -o -abs
+    float diff_scale = 1.0f;  // --diff-scale: the difference multiplied by this, idiff -scale
     std::string flip_map_file;
     std::string ssim_map_file;
     std::string csv_file;
@@ -40,26 +47,36 @@ struct CompareOptions {
     std::string channels;  // "": R,G,B (or grey) of each file, see compare_inputs.h
     bool ignore_alpha = false;
     float threshold = 1e-6f;
+    std::optional<double> hardfail;     // --hardfail T: fail when any pixel's error exceeds T (idiff -hardfail)
+    std::optional<double> warnpercent;  // --warnpercent P: warn when over P % of pixels exceed --failthresh
     float heatmap_max = 0.1f;
     HeatmapScale heatmap_scale = HeatmapScale::linear;
     MetricFlags metrics;
     ThresholdOptions thresholds;
 };
 
-void print_metrics(const Metrics& m, const nlohmann::json& j) {
-    fmt::print("  Mean error = {:.6g}\n  RMS error = {:.6g}\n  Peak SNR = {:.6g}\n", m.mae, m.rmse, m.psnr);
-    fmt::print("  Max error  = {:.6g} @ ({}, {}, {})\n", m.max, m.max_x, m.max_y, channel_name(m.max_channel));
-    fmt::print("  {} pixels ({:.3g}%) over {:g}\n", m.pixels_over, m.percent_over, m.threshold);
-    if (m.nonfinite > 0) fmt::print("  {} pixels with NaN or Inf\n", m.nonfinite);
-    if (j.contains("ssim") && j["ssim"].is_null()) fmt::print("  SSIM = null (no pixel counted)\n");
-    else if (j.contains("ssim")) fmt::print("  SSIM = {:.6f}\n", j["ssim"].get<double>());
+void print_metrics(std::FILE* out, const Metrics& m, const nlohmann::json& j) {
+    fmt::print(out, "  Mean error = {:.6g}\n  RMS error = {:.6g}\n  Peak SNR = {:.6g}\n", m.mae, m.rmse, m.psnr);
+    fmt::print(out, "  Max error  = {:.6g} @ ({}, {}, {})\n", m.max, m.max_x, m.max_y, channel_name(m.max_channel));
+    fmt::print(out, "  {} pixels ({:.3g}%) over {:g}\n", m.pixels_over, m.percent_over, m.threshold);
+    if (m.nonfinite > 0) fmt::print(out, "  {} pixels with NaN or Inf\n", m.nonfinite);
+    if (j.contains("ssim") && j["ssim"].is_null()) fmt::print(out, "  SSIM = null (no pixel counted)\n");
+    else if (j.contains("ssim")) fmt::print(out, "  SSIM = {:.6f}\n", j["ssim"].get<double>());
     if (j.contains("flip_mean"))
-        fmt::print("  FLIP mean = {:.6f}, weighted median = {:.6f}, quartiles {:.6f} / {:.6f}, max = {:.6f}\n",
+        fmt::print(out, "  FLIP mean = {:.6f}, weighted median = {:.6f}, quartiles {:.6f} / {:.6f}, max = {:.6f}\n",
                    j["flip_mean"].get<double>(), j["flip_weighted_median"].get<double>(), j["flip_q1"].get<double>(),
                    j["flip_q3"].get<double>(), j["flip_max"].get<double>());
 }
 
+// |reference - test| times --diff-scale, RGB as float, alpha 1.
+Image scaled_difference(const ComparePair& p, float scale) {
+    Image d = error_image(p.reference, p.test);
+    for (glm::vec4& px : d.rgba) px = glm::vec4(glm::vec3(px) * scale, 1.0f);
+    return d;
+}
+
 void write_maps(const CompareOptions& o, const ComparePair& p, const PairMaps& maps) {
+    if (!o.diff_file.empty()) write_image(o.diff_file, scaled_difference(p, o.diff_scale));
     if (!o.map_file.empty()) write_image(o.map_file, heatmap(error_image(p.reference, p.test), o.heatmap_max, "inferno", o.heatmap_scale));
     if (!o.flip_map_file.empty() && !maps.flip.empty())
         write_image(o.flip_map_file, flip_magma(maps.flip, maps.width, maps.height));
@@ -67,16 +84,19 @@ void write_maps(const CompareOptions& o, const ComparePair& p, const PairMaps& m
         write_image(o.ssim_map_file, ssim_image(maps.ssim, maps.width, maps.height));
 }
 
-// The flags' thresholds, then alpha_max <= --failthresh (fail) unless --ignore-alpha.
+// The flags' thresholds, then alpha_max <= --failthresh (fail) unless --ignore-alpha, then idiff's
+// -hardfail (max, fail) and -warnpercent (percent_over, warn).
 std::vector<Threshold> compare_thresholds(const CompareOptions& o) {
     std::vector<Threshold> t = thresholds_from(o.thresholds, {}, 0.0);
     if (!o.ignore_alpha) t.push_back({"alpha_max", double(o.threshold), Severity::fail});
+    if (o.hardfail) t.push_back({"max", *o.hardfail, Severity::fail});
+    if (o.warnpercent) t.push_back({"percent_over", *o.warnpercent, Severity::warn});
     return t;
 }
 
-void print_channels(const ComparePair& p) {
-    fmt::print("  Channels: {} vs {}\n", fmt::join(p.reference_channels, ","), fmt::join(p.test_channels, ","));
-    if (!p.unmatched.empty()) fmt::print("  Not compared: {}\n", fmt::join(p.unmatched, ", "));
+void print_channels(std::FILE* out, const ComparePair& p) {
+    fmt::print(out, "  Channels: {} vs {}\n", fmt::join(p.reference_channels, ","), fmt::join(p.test_channels, ","));
+    if (!p.unmatched.empty()) fmt::print(out, "  Not compared: {}\n", fmt::join(p.unmatched, ", "));
 }
 
 int compare(const CompareOptions& o) {
@@ -90,18 +110,21 @@ int compare(const CompareOptions& o) {
     nlohmann::json all = pair_metrics_json(m, maps, mo, mask);
     all["alpha_max"] = alpha_max(p);
     const Verdict verdict = evaluate_thresholds(thresholds, {{"all", all}, {"masks", nlohmann::json::object()}});
-    fmt::print("Comparing \"{}\" and \"{}\"\n", o.reference, o.test);
-    print_channels(p);
-    print_metrics(m, all);
+    const bool json_to_stdout = o.json_file == "-";
+    std::FILE* text = json_to_stdout ? stderr : stdout;
+    fmt::print(text, "Comparing \"{}\" and \"{}\"\n", o.reference, o.test);
+    print_channels(text, p);
+    print_metrics(text, m, all);
     write_maps(o, p, maps);
     if (!o.json_file.empty()) {
         nlohmann::json doc = {{"reference", o.reference}, {"test", o.test}, {"mask", o.mask_file},
                               {"channels", {{"reference", p.reference_channels}, {"test", p.test_channels}}}, {"flip_ppd", mo.ppd}, {"metrics", {{"all", all}}},
                               {"check", to_json(verdict)}, {"reproducibility", reproducibility_json(0)}};
-        write_file_atomic(o.json_file, doc.dump(2) + "\n");
+        if (json_to_stdout) fmt::print("{}\n", doc.dump(2));
+        else write_file_atomic(o.json_file, doc.dump(2) + "\n");
     }
     if (!o.csv_file.empty()) append_csv_row(o.csv_file, o.reference, o.test, o.mask_file, all, verdict);
-    print_verdict(verdict);
+    print_verdict(verdict, text);
     return verdict.exit_code;
 }
 
@@ -112,8 +135,17 @@ void add_compare_command(CLI::App& app, int& exit_code) {
     CLI::App* cmd = app.add_subcommand("compare", "Compare two images (REFERENCE first), as idiff does");
     cmd->add_option("reference", options->reference, "Reference image")->required();
     cmd->add_option("test", options->test, "Test image")->required();
-    cmd->add_option("--json", options->json_file, "Write the metrics as JSON (metrics.all, check)");
+    cmd->add_option("--json", options->json_file, "Write the metrics as JSON (metrics.all, check); - for stdout");
     cmd->add_option("--map", options->map_file, "Write the error heat map (.png or .exr)");
+    cmd->add_option("--diff", options->diff_file, "Write |reference - test| as float RGB (.exr), as idiff -o -abs");
+    cmd->add_option("--diff-scale", options->diff_scale, "Multiply the --diff image by this, as idiff -scale")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    cmd->add_option("--hardfail", options->hardfail, "Fail when any pixel's error exceeds this, as idiff -hardfail")
+        ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--warnpercent", options->warnpercent,
+                    "Warn when more than this percentage of pixels exceed --failthresh, as idiff -warnpercent")
+        ->check(CLI::Range(0.0, 100.0));
     cmd->add_option("--flip-map", options->flip_map_file, "Write FLIP's magma error map (.png or .exr)");
     cmd->add_option("--ssim-map", options->ssim_map_file, "Write the SSIM map as grey 1 - SSIM (.png or .exr)");
     cmd->add_option("--csv", options->csv_file, "Append one row of metrics to this CSV file (header once)");

@@ -38,14 +38,14 @@ MetricOptions metric_options(const MetricFlags& f) {
     return o;
 }
 
-void print_verdict(const Verdict& v) {
+void print_verdict(const Verdict& v, std::FILE* out) {
     for (const ThresholdResult& r : v.results) {
         const char* kind = r.held ? "ok  " : r.threshold.severity == Severity::fail ? "FAIL" : "WARN";
         const std::string key = threshold_key(r.threshold);
-        if (!r.present) fmt::print("  {} {} (absent, optional)\n", kind, key);
-        else fmt::print("  {} {} = {:.6g} (limit {:g})\n", kind, key, r.value, r.threshold.limit);
+        if (!r.present) fmt::print(out, "  {} {} (absent, optional)\n", kind, key);
+        else fmt::print(out, "  {} {} = {:.6g} (limit {:g})\n", kind, key, r.value, r.threshold.limit);
     }
-    fmt::print("{}\n", v.exit_code == 0 ? "PASS" : v.exit_code == 1 ? "WARNING" : "FAILURE");
+    fmt::print(out, "{}\n", v.exit_code == 0 ? "PASS" : v.exit_code == 1 ? "WARNING" : "FAILURE");
 }
 
 } // namespace rt

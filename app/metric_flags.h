@@ -7,6 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cstdio>
 #include <optional>
 #include <string>
 
@@ -28,6 +29,6 @@ void add_metric_flags(CLI::App& cmd, MetricFlags& flags);
 MetricOptions metric_options(const MetricFlags& flags);
 
 // One line per threshold ("FAIL masks.shadow.rmse = 0.031 > 0.02") and the verdict, on stdout.
-void print_verdict(const Verdict& verdict);
+void print_verdict(const Verdict& verdict, std::FILE* out = stdout);
 
 } // namespace rt

@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -176,4 +177,66 @@ TEST_CASE("compare: --channels selects the channels of a multi-channel EXR", "[a
     CHECK(m["max"].get<double>() == Approx(0.5));
     CHECK(m["max_at"]["channel"] == "G");
     CHECK(run_rastertruth(ab + " --channels diffuse.X,diffuse.G,diffuse.B", dir).exit_code == 4);
+}
+
+// idiff's flags mapped to ours (docs/metrics.md, "idiff's flags"), on the 16 x 8 pair with one pixel 0.5 apart
+// (0.78 % of the pixels). The exit codes are those OpenImageIO 2.4.7's idiff gives with the flags in the left
+// column (recorded here), checked live too when idiff is installed. idiff warns by default when any pixel
+// exceeds its -warn threshold (-warnpercent 0); ours warns only when --warnpercent is given, so it is given.
+TEST_CASE("compare: --hardfail and --warnpercent give idiff's exit codes", "[app][check]") {
+    const fs::path dir = temp_dir("idiff-flags");
+    const Pair p = write_pair(dir);
+    struct Case {
+        const char* idiff;
+        const char* ours;
+        int exit_code;
+    };
+    const Case cases[] = {{"-failpercent 1 -hardfail 0.4", "--failpercent 1 --warnpercent 0 --hardfail 0.4", 2},
+                          {"-failpercent 1 -hardfail 0.6", "--failpercent 1 --warnpercent 0 --hardfail 0.6", 1},
+                          {"-failpercent 1 -warnpercent 0.5", "--failpercent 1 --warnpercent 0.5", 1},
+                          {"-failpercent 1 -warnpercent 1", "--failpercent 1 --warnpercent 1", 0}};
+    const bool live = fs::exists("/usr/bin/idiff");
+    if (!live) WARN("skipped the live idiff check: /usr/bin/idiff is absent (Debian's openimageio-tools)");
+    for (const Case& c : cases) {
+        INFO(c.ours);
+        CHECK(run_rastertruth("compare " + p.a + " " + p.b + " " + c.ours, dir).exit_code == c.exit_code);
+        if (!live) continue;
+        const int status = std::system(("/usr/bin/idiff " + std::string(c.idiff) + " " + p.a + " " + p.b +
+                                        " >/dev/null 2>&1").c_str());
+        CHECK(WEXITSTATUS(status) == c.exit_code);
+    }
+}
+
+TEST_CASE("compare: --diff writes |a - b| scaled as float, as idiff -o -abs -scale", "[app][check]") {
+    const fs::path dir = temp_dir("diff-image");
+    const Pair p = write_pair(dir);
+    const fs::path diff = dir / "diff.exr";
+    auto r = run_rastertruth("compare " + p.a + " " + p.b + " --diff " + diff.string() + " --diff-scale 2", dir);
+    CHECK(r.exit_code == 2);  // the implicit pixel test: one pixel differs
+    const rt::Image d = rt::read_image(diff.string());
+    REQUIRE(d.width == 16);
+    CHECK(d.at(3, 2).g == 1.0f);  // 2 x 0.5
+    float elsewhere = 0.0f;
+    for (int y = 0; y < d.height; ++y)
+        for (int x = 0; x < d.width; ++x)
+            if (x != 3 || y != 2) elsewhere = std::max({elsewhere, d.at(x, y).r, d.at(x, y).g, d.at(x, y).b});
+    CHECK(elsewhere == 0.0f);
+    CHECK(d.at(3, 2).r == 0.0f);
+    if (!fs::exists("/usr/bin/idiff")) return;
+    std::system(("/usr/bin/idiff -o " + (dir / "idiff.exr").string() + " -abs -scale 2 " + p.a + " " + p.b +
+                 " >/dev/null 2>&1").c_str());
+    CHECK(run_rastertruth("compare " + (dir / "idiff.exr").string() + " " + diff.string() + " --ignore-alpha", dir)
+              .exit_code == 0);  // the same bits as idiff's own difference image
+}
+
+TEST_CASE("compare: --json - writes the JSON alone on stdout and the text on stderr", "[app][check]") {
+    const fs::path dir = temp_dir("json-stdout");
+    const Pair p = write_pair(dir);
+    auto r = run_rastertruth("compare " + p.a + " " + p.b + " --json -", dir);
+    CHECK(r.exit_code == 2);
+    const auto doc = nlohmann::json::parse(r.out);  // throws unless stdout is the JSON and nothing else
+    CHECK(doc["metrics"]["all"]["max"].get<double>() == Approx(0.5));
+    CHECK(r.err.find("Comparing") != std::string::npos);
+    CHECK(r.err.find("FAILURE") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "-"));
 }

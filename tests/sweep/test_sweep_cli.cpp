@@ -7,6 +7,7 @@
 #include <fstream>
 #include <functional>
 #include <sstream>
+#include <sys/wait.h>
 
 namespace fs = std::filesystem;
 using rt::test::run_rastertruth;
@@ -151,6 +152,31 @@ TEST_CASE("sharded and merged equals unsharded, timings aside", "[sweep][e2e][me
     CHECK(swapped.exit_code == 4);
     CHECK(swapped.err.find("values are not those") != std::string::npos);
     CHECK_FALSE(fs::exists(dir / "m-swapped" / "sweep.json"));
+}
+
+// README's GNU parallel recipe (Debian's `parallel`, which scripts/setup.sh installs), with the test's binary.
+TEST_CASE("sharded with GNU parallel and merged equals unsharded, timings aside", "[sweep][e2e][merge]") {
+    if (std::system("command -v parallel >/dev/null 2>&1") != 0) {
+        WARN("skipped: GNU parallel is not installed (Debian package parallel; scripts/setup.sh installs it)");
+        return;
+    }
+    const fs::path dir = temp_dir("sweep-parallel");
+    const std::string whole = (dir / "whole").string(), parts = (dir / "parts").string();
+    REQUIRE(run_rastertruth(two_by_two + " -o " + whole, dir).exit_code == 0);
+    const std::string command = "parallel --will-cite --halt now,fail=1 " + std::string(RT_BINARY) + " " + two_by_two +
+                                " --threads 1 --shard {}/3 -o " + parts + "/{} ::: 0 1 2 >" + (dir / "p.txt").string() +
+                                " 2>&1";
+    const int status = std::system(command.c_str());
+    INFO(slurp(dir / "p.txt"));
+    REQUIRE(WIFEXITED(status));
+    REQUIRE(WEXITSTATUS(status) == 0);
+    auto merged = run_rastertruth("sweep-merge " + parts + "/0 " + parts + "/1 " + parts + "/2 -o " +
+                                      (dir / "m").string(), dir);
+    INFO(merged.out << merged.err);
+    REQUIRE(merged.exit_code == 0);
+    CHECK(untimed(csv_rows(slurp(dir / "m" / "sweep.csv"))) == untimed(csv_rows(slurp(fs::path(whole) / "sweep.csv"))));
+    CHECK(untimed_rows(json::parse(slurp(dir / "m" / "sweep.json"))) ==
+          untimed_rows(json::parse(slurp(fs::path(whole) / "sweep.json"))));
 }
 
 TEST_CASE("an unknown key or an unparsable value exits 4 naming it, before anything is written", "[sweep][e2e]") {

@@ -19,6 +19,7 @@ get_target_property(_oiio_includes OpenImageIO::OpenImageIO INTERFACE_INCLUDE_DI
 list(FILTER _oiio_includes EXCLUDE REGEX "opencv4")
 set_target_properties(OpenImageIO::OpenImageIO PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_oiio_includes}")
 find_package(TinyGLTF REQUIRED)
+find_package(tinyobjloader REQUIRED)  # Debian libtinyobjloader-dev: OBJ files as objects and scenes
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(CLI11 REQUIRED)

@@ -14,6 +14,7 @@ add_library(rt_core STATIC
   shapes.cpp
   gltf_load.cpp
   gltf_scene.cpp
+  obj_load.cpp
   shading.cpp
   effect_plan.cpp
   effects.cpp
@@ -32,4 +33,4 @@ add_library(rt_core STATIC
 target_include_directories(rt_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rt_core
   PUBLIC glm::glm nlohmann_json::nlohmann_json
-  PRIVATE rastertruth_warnings OpenImageIO::OpenImageIO TinyGLTF::TinyGLTF fmt::fmt TBB::tbb)
+  PRIVATE rastertruth_warnings OpenImageIO::OpenImageIO TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader fmt::fmt TBB::tbb)

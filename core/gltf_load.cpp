@@ -1,4 +1,4 @@
-// glTF 2.0 -> GltfAsset (see gltf_load.h). tinygltf parses the file and decodes its images; the checks of
+// glTF 2.0 -> ModelAsset (see gltf_load.h). tinygltf parses the file and decodes its images; the checks of
 // accessors, indices and references and the conversion to plain data are ours.
 #include "core/gltf_load.h"
 
@@ -436,10 +436,10 @@ std::string image_name(const tinygltf::Image& img, int index) {
     return "image_" + std::to_string(index);
 }
 
-// (glTF image index, decoded from sRGB) -> index into GltfAsset::textures, filled as textures are met.
+// (glTF image index, decoded from sRGB) -> index into ModelAsset::textures, filled as textures are met.
 using ImageTable = std::map<std::pair<int, bool>, int>;
 
-int texture_for(const Model& m, int texture_index, GltfAsset& asset, ImageTable& images, Sampler& sampler,
+int texture_for(const Model& m, int texture_index, ModelAsset& asset, ImageTable& images, Sampler& sampler,
                 const std::string& where, bool srgb = true) {
     check_index(texture_index, m.textures.size(), "texture", where);
     const tinygltf::Texture& t = m.textures[std::size_t(texture_index)];
@@ -455,7 +455,7 @@ int texture_for(const Model& m, int texture_index, GltfAsset& asset, ImageTable&
     return it->second;
 }
 
-Material convert_material(const Model& m, int index, GltfAsset& asset, ImageTable& images) {
+Material convert_material(const Model& m, int index, ModelAsset& asset, ImageTable& images) {
     const tinygltf::Material& g = m.materials[std::size_t(index)];
     std::string where = key("materials", index);
     Material mat;
@@ -526,11 +526,11 @@ Light convert_light(const Model& m, int index, const glm::mat4& world, const std
     return l;
 }
 
-std::optional<GltfCamera> convert_camera(const Model& m, int index, const glm::mat4& world, const std::string& where) {
+std::optional<ModelCamera> convert_camera(const Model& m, int index, const glm::mat4& world, const std::string& where) {
     check_index(index, m.cameras.size(), "camera", where);
     const tinygltf::Camera& g = m.cameras[std::size_t(index)];
     if (g.type != "perspective") return std::nullopt;
-    GltfCamera c;
+    ModelCamera c;
     c.eye = world_point(world);
     c.forward = world_direction(world, {0.0f, 0.0f, -1.0f});
     c.up = world_direction(world, {0.0f, 1.0f, 0.0f});
@@ -547,7 +547,7 @@ std::string mesh_name(const Model& m, const tinygltf::Node& n, int mesh_index, i
     return mesh.primitives.size() > 1 ? name + "." + std::to_string(prim_index) : name;
 }
 
-void add_node_mesh(const Model& m, const tinygltf::Node& n, const glm::mat4& world, GltfAsset& asset,
+void add_node_mesh(const Model& m, const tinygltf::Node& n, const glm::mat4& world, ModelAsset& asset,
                    const std::string& where) {
     check_index(n.mesh, m.meshes.size(), "mesh", where + ".mesh");
     const tinygltf::Mesh& mesh = m.meshes[std::size_t(n.mesh)];
@@ -558,7 +558,7 @@ void add_node_mesh(const Model& m, const tinygltf::Node& n, const glm::mat4& wor
 }
 
 // Depth-first walk from node `index`; `path` holds the nodes above it, to catch cycles.
-void visit(const Model& m, int index, const glm::mat4& parent, GltfAsset& asset, std::vector<int>& path) {
+void visit(const Model& m, int index, const glm::mat4& parent, ModelAsset& asset, std::vector<int>& path) {
     std::string where = key("nodes", index);
     if (std::find(path.begin(), path.end(), index) != path.end())
         fail(where + ".children", "the node hierarchy has a cycle through node " + std::to_string(index));
@@ -596,8 +596,8 @@ std::vector<int> root_nodes(const Model& m) {
     return roots;
 }
 
-GltfAsset convert(const Model& m, const std::string& path) {
-    GltfAsset asset;
+ModelAsset convert(const Model& m, const std::string& path) {
+    ModelAsset asset;
     asset.path = path;
     ImageTable images;
     for (int i = 0; i < int(m.materials.size()); ++i) asset.materials.push_back(convert_material(m, i, asset, images));
@@ -613,7 +613,7 @@ int line_in_file(const std::string& path, const std::string& key_path) {
 
 } // namespace
 
-GltfAsset load_gltf(const std::string& path) {
+ModelAsset load_gltf(const std::string& path) {
     Model model = read_model(path);
     try {
         return convert(model, path);

@@ -22,7 +22,7 @@ using json = nlohmann::json;
 double tidy(float x) { return std::stod(fmt::format("{}", x)); }
 json array_of(glm::vec3 v) { return json::array({tidy(v.x), tidy(v.y), tidy(v.z)}); }
 
-Bounds bounds_of(const GltfAsset& asset) {
+Bounds bounds_of(const ModelAsset& asset) {
     Bounds b;
     for (const Mesh& m : asset.meshes) extend(b, m);
     if (b.empty()) b.lo = glm::vec3(-1.0f), b.hi = glm::vec3(1.0f);
@@ -43,7 +43,7 @@ json camera_json(glm::vec3 eye, glm::vec3 target, glm::vec3 up, float fov, float
             {"near", tidy(near)},   {"far", tidy(far)},           {"width", 512},        {"height", height}};
 }
 
-json file_camera(const GltfCamera& c, const Bounds& b) {
+json file_camera(const ModelCamera& c, const Bounds& b) {
     glm::vec3 centre = 0.5f * (b.lo + b.hi);
     float distance = std::max(glm::length(centre - c.eye), 1e-3f);
     float near = c.znear > 0.0f ? c.znear : 0.1f;
@@ -81,17 +81,18 @@ json headlight(const json& camera) {
 
 } // namespace
 
-nlohmann::json gltf_scene_document(const GltfAsset& asset, const std::string& file_name) {
+nlohmann::json model_scene_document(const ModelAsset& asset, const std::string& file_name,
+                                    const std::string& object_type, const std::string& format) {
     std::string stem = std::filesystem::path(file_name).stem().string();
     Bounds b = bounds_of(asset);
     json doc;
     doc["name"] = stem;
-    doc["description"] = "the glTF file " + file_name + " as a scene";
+    doc["description"] = "the " + format + " file " + file_name + " as a scene";
     doc["camera"] = asset.camera ? file_camera(*asset.camera, b) : framing_camera(b);
     doc["lights"] = json::array();
     for (const Light& l : asset.lights) doc["lights"].push_back(light_json(l));
     if (asset.lights.empty()) doc["lights"].push_back(headlight(doc["camera"]));
-    json object = {{"name", stem}, {"type", "gltf"}, {"file", file_name}};
+    json object = {{"name", stem}, {"type", object_type}, {"file", file_name}};
     doc["objects"] = json::array({object});
     return doc;
 }

@@ -4,9 +4,11 @@
 #include "core/enum_names.h"
 #include "core/environment_load.h"
 #include "core/error.h"
+#include "core/gltf_load.h"
 #include "core/height_field.h"
 #include "core/input_limits.h"
 #include "core/image_io.h"
+#include "core/obj_load.h"
 #include "core/scene_schema.h"
 #include "core/shapes.h"
 #include "core/tangents.h"
@@ -106,16 +108,19 @@ glm::mat4 matrix_of(const json& o) {
     return object_matrix(vec3_of(o["translate"]), vec3_of(o["rotate_deg"]), vec3_of(o["scale"]));
 }
 
-const GltfAsset& gltf_asset(const json& o, const std::string& where, SceneSource& source) {
+// The object's model file (type gltf or obj), loaded once per path.
+const ModelAsset& model_asset(const json& o, const std::string& where, SceneSource& source) {
     std::string path = fs::absolute(file_path(source, o["file"])).lexically_normal().string();
-    auto it = source.gltf_cache.find(path);
-    if (it != source.gltf_cache.end()) return it->second;
-    if (auto why = not_a_regular_file(path)) throw KeyError(where + ".file", "cannot read glTF file " + path + ": " + *why);
-    return source.gltf_cache.emplace(path, load_gltf(path)).first->second;
+    auto it = source.model_cache.find(path);
+    if (it != source.model_cache.end()) return it->second;
+    const bool obj = o["type"] == "obj";
+    if (auto why = not_a_regular_file(path))
+        throw KeyError(where + ".file", std::string("cannot read ") + (obj ? "OBJ" : "glTF") + " file " + path + ": " + *why);
+    return source.model_cache.emplace(path, obj ? load_obj(path) : load_gltf(path)).first->second;
 }
 
 // Appends the asset's textures and materials (named "<object>/<material>"); returns the first material's index.
-int add_gltf_materials(Scene& scene, const GltfAsset& asset, const std::string& object_name) {
+int add_model_materials(Scene& scene, const ModelAsset& asset, const std::string& object_name) {
     int texture_base = int(scene.textures.size()), material_base = int(scene.materials.size());
     scene.textures.insert(scene.textures.end(), asset.textures.begin(), asset.textures.end());
     for (Material m : asset.materials) {
@@ -127,9 +132,9 @@ int add_gltf_materials(Scene& scene, const GltfAsset& asset, const std::string& 
     return material_base;
 }
 
-void add_gltf_object(Scene& scene, const json& o, int id, int override_material, SceneSource& source) {
-    const GltfAsset& asset = gltf_asset(o, at_index("objects", std::size_t(id)), source);
-    int base = override_material >= 0 ? 0 : add_gltf_materials(scene, asset, o["name"].get<std::string>());
+void add_model_object(Scene& scene, const json& o, int id, int override_material, SceneSource& source) {
+    const ModelAsset& asset = model_asset(o, at_index("objects", std::size_t(id)), source);
+    int base = override_material >= 0 ? 0 : add_model_materials(scene, asset, o["name"].get<std::string>());
     glm::mat4 m = matrix_of(o);
     for (Mesh mesh : asset.meshes) {
         transform_mesh(mesh, m);
@@ -212,7 +217,7 @@ void add_object(Scene& scene, const json& doc, std::size_t i, SceneSource& sourc
     int id = int(i);
     scene.object_names.push_back(o["name"].get<std::string>());
     int material = o["material"].is_null() ? -1 : index_of_name(doc["materials"], o["material"]);
-    if (o["type"] == "gltf") return add_gltf_object(scene, o, id, material, source);
+    if (o["type"] == "gltf" || o["type"] == "obj") return add_model_object(scene, o, id, material, source);
     if (o["type"] == "height_field")
         return add_height_field(scene, o, id, material >= 0 ? material : default_material(scene),
                                 "objects." + std::to_string(i), source);

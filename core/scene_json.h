@@ -1,8 +1,8 @@
 // The resolved scene document (scene_schema.h) -> Scene: textures baked or read, materials linked by index,
-// built-in shapes tessellated and glTF files loaded, all transformed to world space.
+// built-in shapes tessellated and glTF and OBJ files loaded, all transformed to world space.
 #pragma once
 
-#include "core/gltf_load.h"
+#include "core/model_asset.h"
 #include "core/scene.h"
 
 #include <nlohmann/json.hpp>
@@ -16,12 +16,12 @@ namespace rt {
 // Where the document came from: relative file names resolve against `folder`.
 struct SceneSource {
     std::filesystem::path folder;
-    std::map<std::string, GltfAsset> gltf_cache;  // glTF files already loaded, by normalised absolute path
+    std::map<std::string, ModelAsset> model_cache;  // glTF and OBJ files already loaded, by normalised absolute path
 };
 
 // Builds the scene from a document that resolve_scene_document() accepted. Problems of the document itself
-// (a texture or glTF file missing or unreadable) throw KeyError at the key naming the file; problems inside
-// a glTF file throw InputError naming that file.
+// (a texture, glTF or OBJ file missing or unreadable) throw KeyError at the key naming the file; problems inside
+// a glTF or OBJ file throw InputError naming that file.
 Scene build_scene(const nlohmann::json& doc, SceneSource& source);
 
 // The name of the material given to objects without one (light grey, as Material's defaults).

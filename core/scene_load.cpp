@@ -5,6 +5,7 @@
 #include "core/error.h"
 #include "core/gltf_load.h"
 #include "core/gltf_scene.h"
+#include "core/obj_load.h"
 #include "core/image_io.h"
 #include "core/input_limits.h"
 #include "core/json_lines.h"
@@ -54,10 +55,28 @@ json parse_json(const std::string& text, const std::string& path) {
     }
 }
 
-bool is_gltf_file(const std::string& path) {
+enum class SceneFormat { json, gltf, obj };
+
+// By the file's extension (any case): .gltf / .glb, .obj, and .json or none for a scene file. Anything else is
+// an input error that says which formats are read (a PLY or FBX file would otherwise be "malformed JSON").
+SceneFormat scene_format(const std::string& path) {
     std::string ext = fs::path(path).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-    return ext == ".gltf" || ext == ".glb";
+    if (ext == ".gltf" || ext == ".glb") return SceneFormat::gltf;
+    if (ext == ".obj") return SceneFormat::obj;
+    if (ext == ".json" || ext.empty()) return SceneFormat::json;
+    throw InputError(path, "", "unknown scene format '" + ext + "': rastertruth reads JSON scenes (.json), glTF 2.0 "
+                               "(.gltf, .glb) and Wavefront OBJ (.obj)");
+}
+
+// A model file as the whole scene: its document, its asset kept for build_scene.
+json model_document(const std::string& path, SceneFormat format, SceneSource& source) {
+    ModelAsset asset = format == SceneFormat::obj ? load_obj(path) : load_gltf(path);
+    const std::string name = fs::path(path).filename().string();
+    json doc = format == SceneFormat::obj ? model_scene_document(asset, name, "obj", "OBJ")
+                                          : model_scene_document(asset, name, "gltf", "glTF");
+    source.model_cache.emplace(fs::absolute(path).lexically_normal().string(), std::move(asset));
+    return doc;
 }
 
 // --- overrides ------------------------------------------------------------------------------------------
@@ -179,10 +198,9 @@ Scene load_scene(const std::string& path, const std::vector<Override>& overrides
     source.folder = fs::path(path).parent_path();
     std::string text;
     json doc;
-    if (is_gltf_file(path)) {
-        GltfAsset asset = load_gltf(path);
-        doc = gltf_scene_document(asset, fs::path(path).filename().string());
-        source.gltf_cache.emplace(fs::absolute(path).lexically_normal().string(), std::move(asset));
+    const SceneFormat format = scene_format(path);
+    if (format != SceneFormat::json) {
+        doc = model_document(path, format, source);
     } else {
         text = read_text(path);
         doc = parse_json(text, path);

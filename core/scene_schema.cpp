@@ -450,6 +450,7 @@ TypedList object_list() {
         {"sphere", {opt("radius", 1.0, real(positive)), opt("segments", 64, integer(closed(3, 4096))),
                     opt("rings", 32, integer(closed(2, 4096))), uv_scale}},
         {"gltf", {req("file", file_name())}},
+        {"obj", {req("file", file_name())}},
         {"height_field", {opt("size", {4.0, 4.0}, positive_vec(2)), opt("subdivisions", 1, integer(closed(1, 1024))),
                           opt("pattern", "bumps", one_of(names_of(height_pattern_names))),
                           opt("image", nullptr, file_name()),

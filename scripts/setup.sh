@@ -11,7 +11,7 @@ BUILD="${RASTERTRUTH_BUILD:-$ROOT/build}"
 # (for the test of the README's sharded-sweep recipe), and EGL with Mesa (llvmpipe) for the gl renderer.
 PACKAGES=(
   build-essential cmake git pkg-config
-  libembree-dev libopenimageio-dev openimageio-tools libopenexr-dev libglm-dev libtinygltf-dev
+  libembree-dev libopenimageio-dev openimageio-tools libopenexr-dev libglm-dev libtinygltf-dev libtinyobjloader-dev
   catch2 libtbb-dev libcli11-dev nlohmann-json3-dev libfmt-dev
   libegl-dev libgl-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri
   chromium parallel

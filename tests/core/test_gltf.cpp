@@ -19,7 +19,7 @@ using rt::test::TempDir;
 
 namespace {
 
-const rt::Mesh& mesh_named(const rt::GltfAsset& a, const std::string& name) {
+const rt::Mesh& mesh_named(const rt::ModelAsset& a, const std::string& name) {
     for (const rt::Mesh& m : a.meshes)
         if (m.name == name) return m;
     FAIL("no mesh named " << name);
@@ -45,7 +45,7 @@ glm::vec2 uv_near(const rt::Mesh& m, glm::vec3 p) {
     return m.uvs[best];
 }
 
-std::size_t triangles(const rt::GltfAsset& a) {
+std::size_t triangles(const rt::ModelAsset& a) {
     std::size_t n = 0;
     for (const rt::Mesh& m : a.meshes) n += m.indices.size() / 3;
     return n;
@@ -103,7 +103,7 @@ rt::InputError gltf_error(const std::string& path) {
 TEST_CASE("BoxTextured: counts, node matrix, uvs, texture and sampler", "[gltf]") {
     const std::string file = "gltf/BoxTextured/glTF/BoxTextured.gltf";
     if (!rt::test::have_shared_data(file)) return;
-    rt::GltfAsset a = rt::load_gltf(rt::test::shared_data(file));
+    rt::ModelAsset a = rt::load_gltf(rt::test::shared_data(file));
     REQUIRE(a.meshes.size() == 1);
     const rt::Mesh& m = a.meshes[0];
     CHECK(m.positions.size() == 24);
@@ -149,7 +149,7 @@ TEST_CASE("BoxTextured: counts, node matrix, uvs, texture and sampler", "[gltf]"
 TEST_CASE("TextureCoordinateTest: uv (0, 0) is the image's top-left", "[gltf]") {
     const std::string file = "gltf/TextureCoordinateTest/glTF/TextureCoordinateTest.gltf";
     if (!rt::test::have_shared_data(file)) return;
-    rt::GltfAsset a = rt::load_gltf(rt::test::shared_data(file));
+    rt::ModelAsset a = rt::load_gltf(rt::test::shared_data(file));
     CHECK(a.meshes.size() == 5);
     CHECK(triangles(a) == 10);
     const rt::Mesh& top_left = mesh_named(a, "TopLeftObj");
@@ -182,7 +182,7 @@ TEST_CASE("TextureCoordinateTest: uv (0, 0) is the image's top-left", "[gltf]") 
 TEST_CASE("OrientationTest: quaternion and matrix nodes turn each arrow to its target", "[gltf]") {
     const std::string file = "gltf/OrientationTest/glTF/OrientationTest.gltf";
     if (!rt::test::have_shared_data(file)) return;
-    rt::GltfAsset a = rt::load_gltf(rt::test::shared_data(file));
+    rt::ModelAsset a = rt::load_gltf(rt::test::shared_data(file));
     CHECK(a.meshes.size() == 13);
     CHECK(triangles(a) == 524);
     Box3 cube = bounds(mesh_named(a, "BaseCube"));
@@ -399,7 +399,7 @@ TEST_CASE("glTF references, modes and files that do not exist", "[gltf][errors]"
 TEST_CASE("NegativeScaleTest: mirroring nodes keep front faces counter-clockwise", "[gltf]") {
     const std::string file = "gltf/NegativeScaleTest/glTF/NegativeScaleTest.gltf";
     if (!rt::test::have_shared_data(file)) return;
-    rt::GltfAsset a = rt::load_gltf(rt::test::shared_data(file));
+    rt::ModelAsset a = rt::load_gltf(rt::test::shared_data(file));
     REQUIRE(!a.meshes.empty());
     std::size_t agree = 0, total = 0;
     for (const rt::Mesh& m : a.meshes) {
@@ -430,7 +430,7 @@ TEST_CASE("A binary .glb file loads like its .gltf", "[gltf]") {
     auto u32 = [](std::uint32_t v) { return std::string(reinterpret_cast<const char*>(&v), 4); };
     std::string glb = "glTF" + u32(2) + u32(std::uint32_t(12 + 8 + json.size() + 8 + bin.size())) +
                       u32(std::uint32_t(json.size())) + "JSON" + json + u32(std::uint32_t(bin.size())) + std::string("BIN\0", 4) + bin;
-    rt::GltfAsset a = rt::load_gltf(dir.write("tri.glb", glb));
+    rt::ModelAsset a = rt::load_gltf(dir.write("tri.glb", glb));
     REQUIRE(a.meshes.size() == 1);
     CHECK(a.meshes[0].indices.size() == 3);
     CHECK(a.meshes[0].positions[1] == glm::vec3(2, 0, 0));

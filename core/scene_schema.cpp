@@ -12,6 +12,7 @@
 #include <limits>
 #include <map>
 #include <set>
+#include <type_traits>
 #include <vector>
 
 namespace rt {
@@ -61,14 +62,32 @@ void check_range(double x, const Range& r, const std::string& path) {
 
 // --- checks of one value -----------------------------------------------------------------------------------
 
-// Checks (and may normalise) the value at `path`; throws KeyError.
-using Check = std::function<void(json& value, const std::string& path)>;
+// Checks (and may normalise) the value at `path`, throwing KeyError; `schema` says the same, as far as JSON
+// Schema (draft 2020-12) can, for scene_json_schema(): types, ranges, enums and keys, not the checks across keys.
+struct Check {
+    std::function<void(json& value, const std::string& path)> run;
+    json schema = json::object();  // {} accepts any value
+
+    Check() = default;
+    template <class F>
+        requires(!std::is_same_v<std::decay_t<F>, Check>)
+    Check(F f, json schema_ = json::object()) : run(std::move(f)), schema(std::move(schema_)) {}
+    void operator()(json& value, const std::string& path) const { run(value, path); }
+};
+
+// The range's bounds as JSON Schema keywords.
+json range_schema(json schema, const Range& r) {
+    if (r.lo != -inf) schema[r.lo_open ? "exclusiveMinimum" : "minimum"] = r.lo;
+    if (r.hi != inf) schema[r.hi_open ? "exclusiveMaximum" : "maximum"] = r.hi;
+    return schema;
+}
 
 Check real(Range r) {
-    return [r](json& v, const std::string& path) {
-        if (!v.is_number()) fail(path, "expected a number, got " + brief(v));
-        check_range(v.get<double>(), r, path);
-    };
+    return {[r](json& v, const std::string& path) {
+                if (!v.is_number()) fail(path, "expected a number, got " + brief(v));
+                check_range(v.get<double>(), r, path);
+            },
+            range_schema({{"type", "number"}}, r)};
 }
 
 std::string integer_noun(const Range& r) {
@@ -85,16 +104,18 @@ bool is_integral(const json& v) {
 }
 
 Check integer(Range r) {
-    return [r](json& v, const std::string& path) {
-        if (!is_integral(v)) fail(path, "expected " + integer_noun(r) + ", got " + brief(v));
-        v = v.get<long long>();  // 256.0 -> 256
-        check_range(double(v.get<long long>()), r, path);
-    };
+    return {[r](json& v, const std::string& path) {
+                if (!is_integral(v)) fail(path, "expected " + integer_noun(r) + ", got " + brief(v));
+                v = v.get<long long>();  // 256.0 -> 256
+                check_range(double(v.get<long long>()), r, path);
+            },
+            range_schema({{"type", "integer"}}, r)};  // JSON Schema's integer includes 256.0, as ours does
 }
 
 // A fixed-size array of numbers, each within `r`; `nonzero` rejects the zero vector (directions).
 Check vector_of(std::size_t n, Range r, bool nonzero = false) {
-    return [=](json& v, const std::string& path) {
+    const json schema = {{"type", "array"}, {"items", range_schema({{"type", "number"}}, r)}, {"minItems", n}, {"maxItems", n}};
+    return {[=](json& v, const std::string& path) {
         bool numbers = v.is_array() && v.size() == n;
         for (std::size_t i = 0; numbers && i < n; ++i) numbers = v[i].is_number();
         if (!numbers) fail(path, "expected an array of " + std::to_string(n) + " numbers, got " + brief(v));
@@ -104,7 +125,8 @@ Check vector_of(std::size_t n, Range r, bool nonzero = false) {
             length2 += v[i].get<double>() * v[i].get<double>();
         }
         if (nonzero && !(length2 > 0.0)) fail(path, "must not be the zero vector");
-    };
+    },
+            schema};
 }
 
 Check vec3() { return vector_of(3, any_number); }
@@ -114,36 +136,43 @@ Check positive_vec(std::size_t n) { return vector_of(n, positive); }
 
 // Scale factors: any sign (a negative one mirrors), never 0.
 Check scale_factors() {
-    return [](json& v, const std::string& path) {
-        vector_of(3, any_number)(v, path);
-        for (std::size_t i = 0; i < 3; ++i)
-            if (v[i].get<double>() == 0.0) fail(join(path, std::to_string(i)), "must not be 0");
-    };
+    json schema = vector_of(3, any_number).schema;
+    schema["items"]["not"] = {{"const", 0}};
+    return {[](json& v, const std::string& path) {
+                vector_of(3, any_number)(v, path);
+                for (std::size_t i = 0; i < 3; ++i)
+                    if (v[i].get<double>() == 0.0) fail(join(path, std::to_string(i)), "must not be 0");
+            },
+            schema};
 }
 
 Check text() {
-    return [](json& v, const std::string& path) {
-        if (!v.is_string()) fail(path, "expected a string, got " + brief(v));
-    };
+    return {[](json& v, const std::string& path) {
+                if (!v.is_string()) fail(path, "expected a string, got " + brief(v));
+            },
+            {{"type", "string"}}};
 }
 
 Check file_name() {
-    return [](json& v, const std::string& path) {
-        if (!v.is_string() || v.get<std::string>().empty()) fail(path, "expected a file name, got " + brief(v));
-    };
+    return {[](json& v, const std::string& path) {
+                if (!v.is_string() || v.get<std::string>().empty()) fail(path, "expected a file name, got " + brief(v));
+            },
+            {{"type", "string"}, {"minLength", 1}}};
 }
 
 // A name referring to another entry (checked later by check_references), or null for none.
 Check optional_name() {
-    return [](json& v, const std::string& path) {
-        if (!v.is_null() && !v.is_string()) fail(path, "expected a name (string) or null, got " + brief(v));
-    };
+    return {[](json& v, const std::string& path) {
+                if (!v.is_null() && !v.is_string()) fail(path, "expected a name (string) or null, got " + brief(v));
+            },
+            {{"type", {"string", "null"}}}};
 }
 
 Check flag() {
-    return [](json& v, const std::string& path) {
-        if (!v.is_boolean()) fail(path, "expected true or false, got " + brief(v));
-    };
+    return {[](json& v, const std::string& path) {
+                if (!v.is_boolean()) fail(path, "expected true or false, got " + brief(v));
+            },
+            {{"type", "boolean"}}};
 }
 
 std::string list(const std::vector<std::string>& items) {
@@ -153,12 +182,13 @@ std::string list(const std::vector<std::string>& items) {
 }
 
 Check one_of(std::vector<std::string> allowed) {
-    return [allowed](json& v, const std::string& path) {
-        if (!v.is_string()) fail(path, "expected one of " + list(allowed) + ", got " + brief(v));
-        for (const std::string& a : allowed)
-            if (v.get<std::string>() == a) return;
-        fail(path, "unknown value " + brief(v) + "; allowed: " + list(allowed));
-    };
+    return {[allowed](json& v, const std::string& path) {
+                if (!v.is_string()) fail(path, "expected one of " + list(allowed) + ", got " + brief(v));
+                for (const std::string& a : allowed)
+                    if (v.get<std::string>() == a) return;
+                fail(path, "unknown value " + brief(v) + "; allowed: " + list(allowed));
+            },
+            {{"enum", allowed}}};
 }
 
 // --- sections ------------------------------------------------------------------------------------------
@@ -208,14 +238,35 @@ void resolve_fields(json& obj, const Fields& fields, const std::string& path, co
     for (const Field& f : fields) resolve_field(obj, f, path);
 }
 
+// A field's value in JSON Schema, its default included; a field whose default is null may also be null.
+json field_schema(const Field& f) {
+    json schema = f.check.schema;
+    if (!f.required && f.fallback.is_null()) schema = {{"anyOf", {schema, {{"type", "null"}}}}};
+    if (!f.required) schema["default"] = f.fallback;
+    return schema;
+}
+
+// An object with exactly these keys: {"type": "object", "properties", "required", "additionalProperties": false}.
+json object_schema(const Fields& fields, const std::string& what) {
+    json properties = json::object(), required = json::array();
+    for (const Field& f : fields) {
+        properties[f.key] = field_schema(f);
+        if (f.required) required.push_back(f.key);
+    }
+    json schema = {{"type", "object"}, {"description", what}, {"properties", properties}, {"additionalProperties", false}};
+    if (!required.empty()) schema["required"] = required;
+    return schema;
+}
+
 // Checks across the keys of one section, run after its fields are resolved.
 using CrossCheck = std::function<void(const json& obj, const std::string& path)>;
 
 Check section(Fields fields, std::string what, CrossCheck cross = {}) {
-    return [=](json& v, const std::string& path) {
-        resolve_fields(v, fields, path, what);
-        if (cross) cross(v, path);
-    };
+    return {[=](json& v, const std::string& path) {
+                resolve_fields(v, fields, path, what);
+                if (cross) cross(v, path);
+            },
+            object_schema(fields, what)};
 }
 
 // An array whose elements are objects of several kinds told apart by their "type" key.
@@ -256,19 +307,38 @@ void resolve_typed(json& v, const TypedList& t, std::size_t index, const std::st
     if (t.auto_name && v["name"].is_null()) v["name"] = type + "_" + std::to_string(index);
 }
 
-Check array_of(std::function<void(json&, std::size_t, const std::string&)> element) {
-    return [element](json& v, const std::string& path) {
-        if (!v.is_array()) fail(path, "expected an array, got " + brief(v));
-        for (std::size_t i = 0; i < v.size(); ++i) element(v[i], i, join(path, std::to_string(i)));
-    };
+Check array_of(std::function<void(json&, std::size_t, const std::string&)> element, json items) {
+    return {[element](json& v, const std::string& path) {
+                if (!v.is_array()) fail(path, "expected an array, got " + brief(v));
+                for (std::size_t i = 0; i < v.size(); ++i) element(v[i], i, join(path, std::to_string(i)));
+            },
+            {{"type", "array"}, {"items", std::move(items)}}};
+}
+
+// One object schema per type, told apart by "type" (const); the default type's may leave "type" out.
+json typed_schema(const TypedList& t) {
+    json variants = json::array();
+    for (const auto& [name, own] : t.types) {
+        json v = object_schema(fields_of_type(t, name), "a " + name + " " + t.what);
+        v["properties"]["type"] = {{"const", name}};
+        if (name != t.default_type) {
+            v["required"] = v.value("required", json::array());
+            if (std::find(v["required"].begin(), v["required"].end(), "type") == v["required"].end())
+                v["required"].push_back("type");
+        }
+        variants.push_back(v);
+    }
+    return {{"anyOf", variants}};
 }
 
 Check typed_list(TypedList t) {
-    return array_of([t](json& v, std::size_t i, const std::string& p) { resolve_typed(v, t, i, p); });
+    json items = typed_schema(t);
+    return array_of([t](json& v, std::size_t i, const std::string& p) { resolve_typed(v, t, i, p); }, items);
 }
 
 Check section_list(Fields fields, std::string what) {
-    return array_of([=](json& v, std::size_t, const std::string& p) { resolve_fields(v, fields, p, what); });
+    json items = object_schema(fields, what);
+    return array_of([=](json& v, std::size_t, const std::string& p) { resolve_fields(v, fields, p, what); }, items);
 }
 
 // --- the tables ----------------------------------------------------------------------------------------
@@ -548,20 +618,24 @@ TypedList projector_list() {
 
 Check projectors_check() {
     Check list = typed_list(projector_list());
-    return [list](json& v, const std::string& path) {
-        list(v, path);
-        if (v.size() > 8) fail(path, "at most 8 projectors, got " + std::to_string(v.size()));
-    };
+    json schema = list.schema;
+    schema["maxItems"] = 8;
+    return {[list](json& v, const std::string& path) {
+                list(v, path);
+                if (v.size() > 8) fail(path, "at most 8 projectors, got " + std::to_string(v.size()));
+            },
+            schema};
 }
 
 // 15.3: an environment at infinity, from one image (OpenEXR cube strip or lat-long) or six face images.
 Fields environment_fields() {
     return {
         opt("image", nullptr, file_name()),
-        opt("faces", nullptr, [](json& v, const std::string& path) {
-            if (!v.is_array() || v.size() != 6) fail(path, "expected an array of 6 file names (+x, -x, +y, -y, +z, -z), got " + brief(v));
-            for (std::size_t i = 0; i < 6; ++i) file_name()(v[i], join(path, std::to_string(i)));
-        }),
+        opt("faces", nullptr,
+            Check([](json& v, const std::string& path) {
+                if (!v.is_array() || v.size() != 6) fail(path, "expected an array of 6 file names (+x, -x, +y, -y, +z, -z), got " + brief(v));
+                for (std::size_t i = 0; i < 6; ++i) file_name()(v[i], join(path, std::to_string(i)));
+            }, {{"type", "array"}, {"items", file_name().schema}, {"minItems", 6}, {"maxItems", 6}})),
         opt("layout", "auto", one_of({"auto", "cube", "latlong"})),
         opt("size", 0, integer(closed(0, 8192))),
         opt("intensity", 1.0, real(non_negative)),
@@ -710,6 +784,17 @@ void check_references(const json& doc) {
 std::string brief(const nlohmann::json& value) {
     std::string s = value.dump();
     return s.size() > 60 ? s.substr(0, 57) + "..." : s;
+}
+
+nlohmann::json scene_json_schema() {
+    json schema = object_schema(document_fields("(the file's name)"), "a rastertruth scene (docs/scene-format.md)");
+    schema["$schema"] = "https://json-schema.org/draft/2020-12/schema";
+    schema["$id"] = "https://rastertruth.invalid/schema/scene.json";
+    schema["title"] = "rastertruth scene";
+    schema["$comment"] = "Generated from core/scene_schema.cpp (rastertruth schema scene). It checks keys, types, "
+                         "ranges and names of values; the checks across keys (camera clip planes, names that refer "
+                         "to other entries, memory) are rastertruth's own.";
+    return schema;
 }
 
 void resolve_scene_document(nlohmann::json& doc, const std::string& default_name) {

@@ -28,6 +28,11 @@ struct KeyError : std::runtime_error {
 // Throws KeyError at the first problem.
 void resolve_scene_document(nlohmann::json& doc, const std::string& default_name);
 
+// The same tables as JSON Schema (draft 2020-12): every key with its type, range, enum and default; a
+// document it rejects, resolve_scene_document rejects too (not the other way round: the checks across keys are
+// not in it). `rastertruth schema scene` prints it; docs/schema/scene.json is a copy a test keeps in step.
+nlohmann::json scene_json_schema();
+
 // A JSON value as it appears in a message: strings quoted, long values shortened.
 std::string brief(const nlohmann::json& value);
 

@@ -1,4 +1,10 @@
 configure_file(build_info.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/app/build_info.h @ONLY)
+# The suite and report schemas, embedded for `rastertruth schema`; CMake re-runs when either file changes.
+file(READ ${PROJECT_SOURCE_DIR}/docs/schema/suite.json RASTERTRUTH_SUITE_SCHEMA)
+file(READ ${PROJECT_SOURCE_DIR}/docs/schema/report.json RASTERTRUTH_REPORT_SCHEMA)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/docs/schema/suite.json ${PROJECT_SOURCE_DIR}/docs/schema/report.json)
+configure_file(schemas.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/app/schemas.h @ONLY)
 
 # Everything of the command but main(), so end-to-end tests can call it in-process too.
 add_library(rt_app STATIC
@@ -10,6 +16,7 @@ add_library(rt_app STATIC
   cmd_sweep.cpp
   cmd_sweep_merge.cpp
   cmd_figures.cpp
+  cmd_schema.cpp
   figure_gallery.cpp
   comparison.cpp
   mirror_reach.cpp

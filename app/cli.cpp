@@ -56,6 +56,7 @@ void build(CLI::App& app, int& exit_code) {
     add_sweep_command(app, exit_code);
     add_sweep_merge_command(app, exit_code);
     add_figures_command(app, exit_code);
+    add_schema_command(app, exit_code);
 }
 
 int report(const char* kind, const std::exception& e, int code) {

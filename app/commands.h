@@ -21,6 +21,7 @@ void add_check_command(CLI::App& app, int& exit_code);
 void add_sweep_command(CLI::App& app, int& exit_code);
 void add_sweep_merge_command(CLI::App& app, int& exit_code);
 void add_figures_command(CLI::App& app, int& exit_code);
+void add_schema_command(CLI::App& app, int& exit_code);
 
 // Rejects an empty path ("-o ''" would silently mean the current folder or a default).
 inline CLI::Validator non_empty_path() {

@@ -41,6 +41,7 @@ nlohmann::json report_json(const Scene& scene, const Comparison& c, const RunInf
     nlohmann::json tool = reproducibility_json(info.threads);
     tool["overrides"] = info.overrides;
     nlohmann::json report = {
+        {"schema_version", report_schema_version},
         {"scene", scene.name},
         {"scene_file", scene.source_path},
         {"width", scene.camera.width},

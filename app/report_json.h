@@ -27,6 +27,10 @@ nlohmann::json renderer_json(const RenderResult& r, const RenderTiming& t);
 // {"reference": "truth", "all": metrics, "masks": {name: metrics}, "encoding": {...}, "flip_ppd": ppd}
 nlohmann::json metrics_json(const Comparison& c);
 
+// report.json's "schema_version" (docs/schema/report.json): raised when a key changes meaning or goes away,
+// not when one is added.
+inline constexpr int report_schema_version = 1;
+
 nlohmann::json report_json(const Scene& scene, const Comparison& c, const RunInfo& info);
 
 // The tool's version, commit and build type, and the thread count.

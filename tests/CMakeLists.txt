@@ -23,3 +23,17 @@ add_subdirectory(compare)
 add_subdirectory(app)
 add_subdirectory(sweep)
 add_subdirectory(gl)
+
+# docs/schema/*.json against every shipped scene and suite and a fresh report, with Debian's python3 and its
+# python3-jsonschema (skipped, exit 77, when the module is missing).
+if(NOT DEFINED Python3_ROOT_DIR)
+  set(Python3_ROOT_DIR /usr)  # Debian's interpreter, where python3-jsonschema is installed, before any other
+endif()
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME "schemas: docs/schema validates every shipped scene, suite and a fresh report"
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/schema/validate_schemas.py
+                   $<TARGET_FILE:rastertruth> ${PROJECT_SOURCE_DIR})
+  set_tests_properties("schemas: docs/schema validates every shipped scene, suite and a fresh report"
+                       PROPERTIES SKIP_RETURN_CODE 77)
+endif()

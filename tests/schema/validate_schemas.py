@@ -1,12 +1,14 @@
 """docs/schema/*.json against what rastertruth reads and writes, with a JSON Schema validator (Debian's
 python3-jsonschema): every shipped scene and suite validates, a fresh report.json validates (its resolved
-"parameters" against the scene schema), broken documents do not, and docs/schema/scene.json is what
-`rastertruth schema scene` prints (the schema tables and the file in step).
+"parameters" against the scene schema), broken documents do not, docs/schema/scene.json is what
+`rastertruth schema scene` prints (the schema tables and the file in step), and docs/scene-format.md's tables
+name every key of the scene schema with its default (the prose and the tables in step).
 
 Usage: validate_schemas.py RASTERTRUTH_BINARY SOURCE_DIR. Exit 77 (CTest's skip) without jsonschema."""
 import glob
 import json
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -68,6 +70,47 @@ expect("suite", {"cases": [{"name": "a b", "scene": "s"}]}, False, "a case name 
 expect("suite", {"cases": [{"name": "a", "scene": "s", "fail": {"rmse": "0.1"}}]}, False, "a metric threshold as text")
 expect("suite", {"cases": [{"name": "a", "scene": "s", "fail": {"time.raster.total": "1.3x"}}]}, True, "a ratio gate")
 
+
+def rendered(value):
+    """A default as docs/scene-format.md writes it in backticks: 0.1, 512, "bilinear", [0, 1, 5], true, null."""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, (int, float)):
+        return str(int(value)) if float(value).is_integer() else repr(float(value))
+    if isinstance(value, str):
+        return f'"{value}"'
+    if isinstance(value, list):
+        return "[" + ", ".join(rendered(v) for v in value) + "]"
+    return "null" if value is None else None
+
+
+def schema_keys(schema, path):
+    """(key path, property schema) of every property, into objects, arrays (N) and typed variants."""
+    for variant in schema.get("anyOf", []):
+        yield from schema_keys(variant, path)
+    for key, prop in schema.get("properties", {}).items():
+        if not (key == "type" and "const" in prop):
+            yield path + [key], prop
+        yield from schema_keys(prop, path + [key])
+    if isinstance(schema.get("items"), dict):
+        yield from schema_keys(schema["items"], path + ["N"])
+
+
+table_rows = [line for line in open(os.path.join(source, "docs", "scene-format.md")) if line.startswith("|")]
+checked_keys = 0
+for path, prop in schema_keys(schemas["scene"], []):
+    key = re.escape(path[-1])
+    # `key`, `section.key`, `.key.` (a row naming several) or `key.sub` (a nested section's own rows)
+    pattern = re.compile(rf"`([\w.]*\.)?{key}(\.[\w.]*)?`")
+    rows = [r for r in table_rows if pattern.search(r)]
+    checked_keys += 1
+    if not rows:
+        failures.append(f"docs/scene-format.md has no table row for {'.'.join(path)}")
+        continue
+    default = rendered(prop.get("default")) if "default" in prop and path != ["name"] else None
+    if default is not None and not isinstance(prop["default"], dict) and not any(f"`{default}`" in r for r in rows):
+        failures.append(f"docs/scene-format.md: the row of {'.'.join(path)} does not give its default `{default}`")
+
 with tempfile.TemporaryDirectory() as out:
     subprocess.run([binary, "run", "fig15_11_shadow_mapping", "--set", "camera.width=48", "--set", "camera.height=32",
                     "--repeat", "1", "-o", out], check=True, capture_output=True)
@@ -82,5 +125,6 @@ with tempfile.TemporaryDirectory() as out:
 
 for f in failures:
     print("FAIL:", f)
-print(f"{len(scenes)} scenes, {len(suites)} suites and one report checked; {len(failures)} failures")
+print(f"{len(scenes)} scenes, {len(suites)} suites, one report and {checked_keys} documented keys checked; "
+      f"{len(failures)} failures")
 sys.exit(1 if failures else 0)

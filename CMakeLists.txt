@@ -54,6 +54,22 @@ if(NOT RASTERTRUTH_COMMIT)
   set(RASTERTRUTH_COMMIT "unknown")
 endif()
 
+# The Python module (python/, docs/python.md) links the same static libraries as the command, so they are built
+# as position-independent code; -fno-semantic-interposition lets GCC inline and call within them as it does in a
+# PIE build. Not with the fuzzers' or sanitizers' builds (a sanitized module cannot be loaded by python3).
+option(RASTERTRUTH_PYTHON "Build the rastertruth Python module (pybind11-dev, python3-dev)" ON)
+if(RASTERTRUTH_PYTHON AND NOT RASTERTRUTH_FUZZ AND NOT RASTERTRUTH_SANITIZE)
+  if(NOT DEFINED Python3_ROOT_DIR)
+    set(Python3_ROOT_DIR /usr)  # Debian's python3, where python3-numpy and python3-pytest are installed
+  endif()
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 CONFIG REQUIRED)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
+  set(RASTERTRUTH_WITH_PYTHON ON)
+endif()
+
 add_subdirectory(core)
 add_subdirectory(raster)
 add_subdirectory(raytrace)
@@ -61,6 +77,9 @@ add_subdirectory(gl)
 add_subdirectory(compare)
 add_subdirectory(app)
 add_subdirectory(bench)
+if(RASTERTRUTH_WITH_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(RASTERTRUTH_FUZZ)
   add_subdirectory(fuzz)

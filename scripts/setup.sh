@@ -8,14 +8,15 @@ BUILD="${RASTERTRUTH_BUILD:-$ROOT/build}"
 
 # Every dependency, as DESIGN.md lists it, plus the toolchain, idiff (a cross-check for the metrics) and chromium
 # (headless, for the test that opens report.html; installed --no-install-recommends like the rest), GNU parallel
-# (for the test of the README's sharded-sweep recipe), python3-jsonschema (for the test of docs/schema), and EGL
-# with Mesa (llvmpipe) for the gl renderer.
+# (for the test of the README's sharded-sweep recipe), python3-jsonschema (for the test of docs/schema), pybind11
+# with Debian's python3, numpy and pytest for the Python module, and EGL with Mesa (llvmpipe) for the gl renderer.
 PACKAGES=(
   build-essential cmake git pkg-config
   libembree-dev libopenimageio-dev openimageio-tools libopenexr-dev libglm-dev libtinygltf-dev libtinyobjloader-dev
   catch2 libtbb-dev libcli11-dev nlohmann-json3-dev libfmt-dev
   libegl-dev libgl-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri
   chromium parallel python3-jsonschema
+  pybind11-dev python3-dev python3-numpy python3-pytest
 )
 
 missing_packages() {

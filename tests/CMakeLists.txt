@@ -37,3 +37,13 @@ if(Python3_Interpreter_FOUND)
   set_tests_properties("schemas: docs/schema validates every shipped scene, suite and a fresh report"
                        PROPERTIES SKIP_RETURN_CODE 77)
 endif()
+
+# The Python module (python/) with Debian's pytest: its numbers against the command's report.json, its errors,
+# the GIL, and examples/notebook.py.
+if(TARGET rastertruth_python)
+  add_test(NAME "python: the module gives the command's numbers and messages, and the notebook example runs"
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties("python: the module gives the command's numbers and messages, and the notebook example runs"
+                       PROPERTIES ENVIRONMENT
+                       "PYTHONPATH=$<TARGET_FILE_DIR:rastertruth_python>;RT_BINARY=$<TARGET_FILE:rastertruth>;RT_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endif()

@@ -9,6 +9,7 @@ add_library(rt_raster STATIC
   tiles.cpp
   rasterize.cpp
   interpolate.cpp
+  quad_fragments.cpp
   fragment.cpp
   shadow_map.cpp
   projector.cpp

@@ -2,6 +2,7 @@
 
 #include "core/normal_map.h"
 #include "raster/interpolate.h"
+#include "raster/quad_fragments.h"
 
 #include <glm/geometric.hpp>
 
@@ -178,10 +179,55 @@ Fragment make_fragment(const ShadeContext& ctx, TriangleId id, const TriangleRef
 
 namespace {
 
+// Whether one triangle covers the four pixels of the quad at (qx, qy), all in `rect`; *id is then the triangle.
+bool covered_by_one(const PixelRect& rect, const VisibilityBuffer& vis, int qx, int qy, TriangleId* id) {
+    if (qx < rect.x0 || qx + 1 > rect.x1 || qy < rect.y0 || qy + 1 > rect.y1) return false;
+    std::size_t i = vis.index(qx, qy), below = i + std::size_t(vis.width);
+    *id = vis.triangle[i];
+    return *id != VisibilityBuffer::none && vis.triangle[i + 1] == *id && vis.triangle[below] == *id &&
+           vis.triangle[below + 1] == *id;
+}
+
+// The fragment of lane k of a quad (quad_fragments.h), as make_fragment makes it.
+Fragment lane_fragment(const ShadeContext& ctx, TriangleId id, const TriangleRef& t, const QuadLanes& q, int k,
+                       int qx, int qy, const UvDerivatives& duv) {
+    const Mesh& mesh = ctx.scene.meshes[std::size_t(t.tri.mesh)];
+    Fragment f;
+    f.x = qx + (k & 1), f.y = qy + (k >> 1);
+    f.point = {q.world[k], q.normal[k], q.uv[k], duv.dx, duv.dy, mesh.material, mesh.object_id};
+    f.eye_depth = q.eye_depth[k];
+    f.front_facing = t.tri.front_facing;
+    f.triangle = id;
+    f.corners = &t;
+    f.weights = q.w[k];
+    return f;
+}
+
+// A quad that one triangle of a mesh without a normal map covers entirely, its four fragments computed at once
+// (quad_fragments.h). Returns false, having added nothing, for any other quad.
+bool gather_whole_quad(const ShadeContext& ctx, const PixelRect& rect, const VisibilityBuffer& vis, int qx, int qy,
+                       QuadCache& quad, FragmentBatch& batch) {
+    TriangleId id = 0;
+    if (!covered_by_one(rect, vis, qx, qy, &id)) return false;
+    const QuadCache::Recent& r = quad.set_up(ctx, batch, id);  // as get() would for the quad's first pixel
+    const TriangleRef& t = batch.triangles[r.batch_index];
+    const Mesh& mesh = ctx.scene.meshes[std::size_t(t.tri.mesh)];
+    if (is_normal_mapped(ctx.scene, mesh)) return false;
+    bool double_sided = ctx.scene.materials[std::size_t(mesh.material)].double_sided;
+    QuadLanes q;
+    if (!quad_lanes(r.setup, t, qx, qy, {ctx.view.width, ctx.view.height}, ctx.interpolation, ctx.view.eye,
+                    double_sided, q))
+        return false;
+    UvDerivatives duv = quad_uv_derivatives(QuadWeights{{q.b[0], q.b[1], q.b[2]}, {q.w[0], q.w[1], q.w[2]}}, t);
+    for (int k = 0; k < 4; ++k) batch.push(lane_fragment(ctx, id, t, q, k, qx, qy, duv), r.batch_index);
+    return true;
+}
+
 // Adds the covered pixels of the quad at (qx, qy) that lie in `rect` to the batch.
 void gather_quad(const ShadeContext& ctx, const PixelRect& rect, const VisibilityBuffer& vis, int qx, int qy,
                  QuadCache& quad, FragmentBatch& batch) {
     quad.begin_quad();
+    if (gather_whole_quad(ctx, rect, vis, qx, qy, quad, batch)) return;
     for (int k = 0; k < 4; ++k) {
         int x = qx + (k & 1), y = qy + (k >> 1);
         if (x < rect.x0 || x > rect.x1 || y < rect.y0 || y > rect.y1) continue;

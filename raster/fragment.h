@@ -166,8 +166,7 @@ struct QuadCache {
     // Starts a quad; `new_tile` also forgets the recent triangles (a new batch).
     void begin_quad(bool new_tile = false);
     const Entry& get(const ShadeContext& ctx, FragmentBatch& batch, TriangleId id, int qx, int qy);
-
-private:
+    // Triangle `id` copied into the batch and set up, or found among the recent ones.
     const Recent& set_up(const ShadeContext& ctx, FragmentBatch& batch, TriangleId id);
 };
 

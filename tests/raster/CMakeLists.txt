@@ -1,5 +1,5 @@
 # tests of raster/: clipping, perspective-correct and affine varyings against closed forms, the fill rule,
-# the depth test, texture LOD from quads, thread independence, counters and hard cases.
+# the depth test, texture LOD from quads, quads four lanes at once, thread independence, counters and hard cases.
 rt_add_test(test_raster
   SOURCES
     test_clip.cpp
@@ -11,4 +11,5 @@ rt_add_test(test_raster
     test_counters.cpp
     test_shadow_map.cpp
     test_reflection_map.cpp
+    test_quad_fragments.cpp
   LIBS rt_raster TBB::tbb)

@@ -1,0 +1,100 @@
+#include "raster/quad_fragments.h"
+
+#include <cmath>
+#include <cstdint>
+
+namespace rt::raster {
+
+namespace {
+
+// Four lanes in GCC's vector extensions; baseline x86-64 runs a 4-lane double operation as two SSE2 ones, the AVX2
+// build of quad_lanes as one (AVX2 without FMA: no operation is contracted, both builds give the same bits).
+using f64x4 = double [[gnu::vector_size(32)]];
+using i64x4 = std::int64_t [[gnu::vector_size(32)]];
+using f32x4 = float [[gnu::vector_size(16)]];
+using i32x4 = std::int32_t [[gnu::vector_size(16)]];
+
+struct Vec3x4 {
+    f32x4 x, y, z;
+};
+
+// interpolate.h ndc_edge(a, b, p) / area per lane (by reference: 32-byte vectors are not passed in registers by
+// the baseline build).
+[[gnu::always_inline]] inline void barycentric(glm::dvec2 a, glm::dvec2 b, const f64x4& px, const f64x4& py,
+                                               double area, f64x4& out) {
+    out = ((b.x - a.x) * (py - a.y) - (b.y - a.y) * (px - a.x)) / area;
+}
+
+// interpolate.h interpolate's blend of one varying's component: weights rounded to float, summed left to right.
+[[gnu::always_inline]] inline f32x4 blend(const f32x4 (&w)[3], float a, float b, float c) {
+    return w[0] * a + w[1] * b + w[2] * c;
+}
+
+[[gnu::always_inline]] inline Vec3x4 blend(const f32x4 (&w)[3], glm::vec3 a, glm::vec3 b, glm::vec3 c) {
+    return {blend(w, a.x, b.x, c.x), blend(w, a.y, b.y, c.y), blend(w, a.z, b.z, c.z)};
+}
+
+// glm::dot(a, b) of vec3 per lane: (x + y) + z.
+[[gnu::always_inline]] inline f32x4 dot(const Vec3x4& a, const Vec3x4& b) {
+    return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+
+// fragment.cpp shading_normal without a normal map: n / sqrt(len2), turned towards the eye for a double-sided
+// material. False where a lane's len2 is not above 1e-30 or not finite.
+[[gnu::always_inline]] inline bool unit_normal(Vec3x4& n, const Vec3x4& world, glm::vec3 eye, bool double_sided) {
+    f32x4 len2 = dot(n, n);
+    i32x4 usable = (len2 > 1e-30f) & ((len2 - len2) == 0.0f);  // the difference is NaN for infinities and NaN
+    if (!(usable[0] && usable[1] && usable[2] && usable[3])) return false;
+    f32x4 len;
+    for (int k = 0; k < 4; ++k) len[k] = std::sqrt(len2[k]);
+    n = {n.x / len, n.y / len, n.z / len};
+    if (!double_sided) return true;
+    Vec3x4 to_eye{eye.x - world.x, eye.y - world.y, eye.z - world.z};
+    i32x4 away = dot(n, to_eye) < 0.0f;
+    n = {away ? -n.x : n.x, away ? -n.y : n.y, away ? -n.z : n.z};
+    return true;
+}
+
+} // namespace
+
+[[gnu::target_clones("avx2", "default")]] bool quad_lanes(const TriangleSetup& s, const TriangleRef& t, int qx, int qy,
+                                                          const PixelGrid& grid, Interpolation mode, glm::vec3 eye,
+                                                          bool double_sided, QuadLanes& out) {
+    if (s.area == 0.0 || !std::isfinite(s.area)) return false;
+    // core/camera_rays.h pixel_to_ndc at the centres (the lane offsets added to qx, qy exactly).
+    f64x4 px = (double(qx) + f64x4{0.0, 1.0, 0.0, 1.0}) + 0.5;
+    f64x4 py = (double(qy) + f64x4{0.0, 0.0, 1.0, 1.0}) + 0.5;
+    f64x4 nx = 2.0 * px / double(grid.width) - 1.0, ny = 1.0 - 2.0 * py / double(grid.height);
+    const glm::dvec2 &a = s.ndc[0], &b = s.ndc[1], &c = s.ndc[2];
+    f64x4 bary[3];
+    barycentric(b, c, nx, ny, s.area, bary[0]);
+    barycentric(c, a, nx, ny, s.area, bary[1]);
+    barycentric(a, b, nx, ny, s.area, bary[2]);
+    // varying_weights and eye_depth: sum b_i / w_i is also dot(b, inv_w).
+    f64x4 q[3] = {bary[0] * s.inv_w.x, bary[1] * s.inv_w.y, bary[2] * s.inv_w.z};
+    f64x4 sum = q[0] + q[1] + q[2];
+    f64x4 w[3] = {bary[0], bary[1], bary[2]};
+    if (mode == Interpolation::perspective) {
+        i64x4 ahead = sum > 0.0;
+        for (int i = 0; i < 3; ++i) w[i] = ahead ? q[i] / sum : bary[i];
+    }
+    f32x4 depth = __builtin_convertvector(1.0 / sum, f32x4);
+    f32x4 fw[3] = {__builtin_convertvector(w[0], f32x4), __builtin_convertvector(w[1], f32x4),
+                   __builtin_convertvector(w[2], f32x4)};
+    const ClipVertex &v0 = t.corner[0], &v1 = t.corner[1], &v2 = t.corner[2];
+    Vec3x4 world = blend(fw, v0.world, v1.world, v2.world);
+    Vec3x4 normal = blend(fw, v0.normal, v1.normal, v2.normal);
+    if (!unit_normal(normal, world, eye, double_sided)) return false;
+    f32x4 u = blend(fw, v0.uv.x, v1.uv.x, v2.uv.x), v = blend(fw, v0.uv.y, v1.uv.y, v2.uv.y);
+    for (int k = 0; k < 4; ++k) {
+        out.b[k] = {bary[0][k], bary[1][k], bary[2][k]};
+        out.w[k] = {w[0][k], w[1][k], w[2][k]};
+        out.eye_depth[k] = depth[k];
+        out.world[k] = {world.x[k], world.y[k], world.z[k]};
+        out.normal[k] = {normal.x[k], normal.y[k], normal.z[k]};
+        out.uv[k] = {u[k], v[k]};
+    }
+    return true;
+}
+
+} // namespace rt::raster

@@ -346,10 +346,108 @@ struct ShadowContext {
     const Scene* scene = nullptr;
 };
 
+// shadow_map_visibility for four points at once, lights with one face (spot, directional): the arithmetic up to the
+// comparisons in 4-lane vectors (GCC's vector extensions, each lane doing the scalar code's float operations in the
+// same order, so the same bits), then each lane's filtered comparison.
+struct Vec3x4 {
+    f32x4 x, y, z;
+};
+
+[[gnu::always_inline]] inline f32x4 splat(float v) { return f32x4{v, v, v, v}; }
+
+[[gnu::always_inline]] inline f32x4 dot(const Vec3x4& a, const Vec3x4& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+
+[[gnu::always_inline]] inline Vec3x4 select(const i32x4& m, const Vec3x4& a, const Vec3x4& b) {
+    return {m ? a.x : b.x, m ? a.y : b.y, m ? a.z : b.z};
+}
+
+// Row j of glm's m * vec4(p, 1): (m0 x + m1 y) + (m2 z + m3 * 1).
+[[gnu::always_inline]] inline f32x4 transform_row(const glm::mat4& m, int j, const Vec3x4& p) {
+    return (m[0][j] * p.x + m[1][j] * p.y) + (m[2][j] * p.z + m[3][j]);
+}
+
+// towards_light per lane.
+[[gnu::always_inline]] inline Vec3x4 towards_light(const Light& light, const Vec3x4& p) {
+    if (light.type == LightType::directional) {
+        glm::vec3 l = -light.direction;
+        return {splat(l.x), splat(l.y), splat(l.z)};
+    }
+    Vec3x4 d{light.position.x - p.x, light.position.y - p.y, light.position.z - p.z};
+    f32x4 len2 = dot(d, d), len;
+    for (int k = 0; k < 4; ++k) len[k] = std::sqrt(len2[k]);
+    i32x4 some = len > 0.0f;
+    Vec3x4 up{splat(0.0f), splat(1.0f), splat(0.0f)};
+    return select(some, Vec3x4{d.x / len, d.y / len, d.z / len}, up);
+}
+
+// Where the lanes' lookups fall: `lit` where shadow_map_visibility returns 1 before comparing, else the texel
+// coordinates and the depth less the tolerance that filtered_compare takes.
+struct LookupLanes {
+    i32x4 lit;
+    f32x4 u, v, depth;
+};
+
+[[gnu::always_inline]] inline LookupLanes lookup_lanes(const ShadowView& face, const Light& light, const Vec3x4& p,
+                                                       const Vec3x4& normal) {
+    const ShadowMapParams& params = light.shadow;
+    Vec3x4 l = towards_light(light, p);
+    Vec3x4 n = select(dot(normal, l) < 0.0f, Vec3x4{-normal.x, -normal.y, -normal.z}, normal);
+    f32x4 texel = splat(face.texel_slope);
+    if (!face.orthographic) {
+        f32x4 depth = -transform_row(face.view, 2, p);
+        texel = face.texel_slope * (depth < 0.0f ? splat(0.0f) : depth);  // texel_width(std::max(depth, 0))
+    }
+    f32x4 offset = params.normal_offset * texel;
+    Vec3x4 q{p.x + offset * n.x, p.y + offset * n.y, p.z + offset * n.z};
+    f32x4 w = transform_row(face.view_projection, 3, q);
+    f32x4 x = transform_row(face.view_projection, 0, q) / w, y = transform_row(face.view_projection, 1, q) / w;
+    LookupLanes out;
+    out.u = 0.5f * (x + 1.0f) * float(face.size);
+    out.v = 0.5f * (1.0f - y) * float(face.size);
+    f32x4 depth = -transform_row(face.view, 2, q);  // light_depth
+    f32x4 ax = x < 0.0f ? -x : x, ay = y < 0.0f ? -y : y;
+    out.lit = ~((w > 0.0f) & (ax <= 1.0f) & (ay <= 1.0f)) | (depth < face.near);
+    f32x4 c = dot(n, l);
+    c = c < 1e-4f ? splat(1e-4f) : (1.0f < c ? splat(1.0f) : c);  // std::clamp
+    f32x4 root;
+    f32x4 s2 = 1.0f - c * c;
+    for (int k = 0; k < 4; ++k) root[k] = std::sqrt(s2[k]);
+    f32x4 tan_theta = root / c;
+    tan_theta = max_tan_theta < tan_theta ? splat(max_tan_theta) : tan_theta;  // std::min
+    out.depth = depth - (params.bias + params.slope_bias * texel * tan_theta * tap_reach(params));
+    return out;
+}
+
+// Visibility of light `light` (one face) at points [first, first + 4) of the batch into out[k * lights + light].
+[[gnu::target_clones("avx2", "default")]] void visibility_lanes(const ShadowView& face, const Light& light,
+                                                                std::size_t index, const FragmentBatch& batch,
+                                                                std::size_t first, std::size_t lights,
+                                                                std::span<float> out) {
+    Vec3x4 p, n;
+    for (int k = 0; k < 4; ++k) {
+        glm::vec3 a = batch.position[first + std::size_t(k)], b = batch.normal[first + std::size_t(k)];
+        p.x[k] = a.x, p.y[k] = a.y, p.z[k] = a.z, n.x[k] = b.x, n.y[k] = b.y, n.z[k] = b.z;
+    }
+    LookupLanes q = lookup_lanes(face, light, p, n);
+    for (int k = 0; k < 4; ++k)
+        out[(first + std::size_t(k)) * lights + index] =
+            q.lit[k] ? 1.0f : filtered_compare(face, light.shadow, {true, q.u[k], q.v[k], 0.0f}, q.depth[k]);
+}
+
+// One light's visibility over the batch: four points at a time where the light has one face.
+void light_visibilities(const ShadowMap& map, const Light& light, const FragmentBatch& batch, std::size_t lights,
+                        std::span<float> out) {
+    std::size_t index = std::size_t(map.light), k = 0;
+    if (light.type != LightType::point)
+        for (; k + 4 <= batch.size(); k += 4) visibility_lanes(map.faces[0], light, index, batch, k, lights, out);
+    for (; k < batch.size(); ++k)
+        out[k * lights + index] = shadow_map_visibility(map, light, batch.position[k], batch.normal[k]);
+}
+
 void shadow_batch(const ShadowContext& c, const FragmentBatch& batch, std::span<float> out) {
     std::size_t lights = c.scene->lights.size();
-    for (std::size_t k = 0; k < batch.size(); ++k)
-        shadow_map_visibilities(*c.maps, *c.scene, batch.position[k], batch.normal[k], out.subspan(k * lights, lights));
+    for (const ShadowMap& map : c.maps->maps)
+        light_visibilities(map, c.scene->lights[std::size_t(map.light)], batch, lights, out);
 }
 
 } // namespace

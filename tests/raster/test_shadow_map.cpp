@@ -7,6 +7,8 @@
 #include <glm/geometric.hpp>
 
 #include <cmath>
+#include <cstring>
+#include <vector>
 
 using namespace rt;
 
@@ -132,4 +134,33 @@ TEST_CASE("shadow map: filtered lookups are exactly 0 or 1 away from a shadow's 
             }
             if (filter != ShadowFilter::none && radius > 0) CHECK(between > 0);
         }
+}
+
+TEST_CASE("shadow map: the batch evaluator gives shadow_map_visibility's bits at every point", "[shadow_map]") {
+    // spot and directional lights take four points at a time (point lights call shadow_map_visibility itself).
+    LightType type = GENERATE(LightType::spot, LightType::directional);
+    ShadowFilter filter = GENERATE(ShadowFilter::none, ShadowFilter::bilinear);
+    Scene s = plane_scene(type, {0.5f, 4.0f, -0.3f}, {-0.2f, -1.0f, 0.1f});
+    s.lights[0].shadow.filter = filter;
+    Mesh box = make_box({1.0f, 0.2f, 1.0f}, {1.0f, 1.0f}, 1);
+    transform_mesh(box, object_matrix({0.0f, 2.0f, 0.0f}, glm::vec3(0.3f), glm::vec3(1.0f)));
+    s.meshes.push_back(box);
+    raster::ShadowMaps maps = raster::render_shadow_maps(s, 32);
+    raster::FragmentBatch batch;
+    for (int i = 0; i < 1027; ++i) {  // a grid across the box's shadow, points a little below or above the plane
+        float t = float(i);
+        batch.position.push_back({-2.0f + 0.125f * float(i % 32), 0.05f * std::sin(t), -2.0f + 0.125f * float(i / 32)});
+        batch.normal.push_back(glm::normalize(glm::vec3(0.3f * std::sin(17.0f * t), std::cos(5.0f * t), 0.3f)));
+        batch.x.push_back(0);  // batch.size() counts x
+    }
+    std::vector<float> out(batch.size(), -1.0f);
+    raster::shadow_map_evaluator(maps, s)(batch, out);
+    int differ = 0, shadowed = 0;
+    for (std::size_t k = 0; k < batch.size(); ++k) {
+        float v = raster::shadow_map_visibility(maps.maps[0], s.lights[0], batch.position[k], batch.normal[k]);
+        differ += std::memcmp(&v, &out[k], sizeof v) == 0 ? 0 : 1;
+        shadowed += v < 1.0f ? 1 : 0;
+    }
+    CHECK(differ == 0);
+    CHECK(shadowed > 20);
 }

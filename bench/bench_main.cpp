@@ -1,6 +1,7 @@
 // rastertruth_bench: what the ground truth costs, and what the rasterizer costs on the same scenes.
 //   - primary rays/s of each trace mode (trace only, no shading) and BVH build time, per BVH configuration;
-//   - full render_truth and render_raster times with their passes.
+//   - full render_truth and render_raster times with their passes (the raster's image without AOVs: its colour
+//     alone, as gl_bench.c's main pass writes one colour target).
 // Each figure is the median of --runs runs after one warm-up run, with all TBB threads or --threads N.
 // Prints a table to stdout and, with --json FILE, writes every figure as data with the machine (core/machine.h);
 // it is a benchmark, not a test (nothing is checked). side_by_side.sh (../shared/perf) reads the text lines
@@ -172,7 +173,7 @@ json bench_render_truth(const Scene& scene, int runs) {
 json bench_render_raster(const Scene& scene, int runs) {
     EffectPlan plan = plan_effects(scene);
     RenderResult last;
-    double ms = bench::median_ms(runs, [&] { last = render_raster(scene, plan, std::move(last)); });
+    double ms = bench::median_ms(runs, [&] { last = render_raster(scene, plan, std::move(last), {}, false); });
     std::string passes;
     for (const PassTime& p : last.passes) passes += fmt::format("  {} {:.1f}", p.name, p.ms);
     fmt::print("  render_raster    {:>8.1f} ms   (last run: total_ms {:.1f}:{})\n", ms, last.total_ms, passes);

@@ -36,14 +36,15 @@ double median(std::vector<double> v) {
     return v[v.size() / 2];
 }
 
-// Median of the main pass's own time (not the whole render) over `runs` runs after a warm-up.
+// Median of the main pass's own time (not the whole render) over `runs` runs after a warm-up, the image without
+// AOVs (its colour alone, as llvmpipe's main pass in gl_bench.c).
 RasterTime time_raster(const Scene& scene, int runs) {
     EffectPlan plan = plan_effects(scene);
     RasterTime t;
     std::vector<double> main, shadow, reflection;
-    t.last = render_raster(scene, plan);
+    t.last = render_raster(scene, plan, RenderResult{}, {}, false);
     for (int i = 0; i < runs; ++i) {
-        t.last = render_raster(scene, plan, std::move(t.last));
+        t.last = render_raster(scene, plan, std::move(t.last), {}, false);
         main.push_back(pass_ms(t.last, "main"));
         shadow.push_back(pass_ms(t.last, "shadow"));
         reflection.push_back(pass_ms(t.last, "reflection"));

@@ -47,11 +47,12 @@ BatchEvaluator<RadianceOut> environment_mirror_evaluator(const Scene& scene, glm
 void draw_environment_background(const Scene& scene, const View& view, Image& image) {
     if (!scene.environment.present()) return;
     glm::dmat4 inverse_vp = glm::inverse(glm::dmat4(view.view_projection));
-    const float* object_id = image.aovs.at("object_id").data.data();
+    auto it = image.aovs.find("object_id");
+    const float* object_id = it == image.aovs.end() ? nullptr : it->second.data.data();
     tbb::parallel_for(0, image.height, [&](int y) {
         for (int x = 0; x < image.width; ++x) {
             std::size_t i = image.index(x, y);
-            if (object_id[i] >= 0.0f) continue;
+            if (object_id ? object_id[i] >= 0.0f : image.rgba[i].a != 0.0f) continue;
             glm::dvec2 ndc = pixel_to_ndc(double(x) + 0.5, double(y) + 0.5, image.width, image.height);
             glm::vec3 d(primary_direction(inverse_vp, ndc));
             image.rgba[i] = glm::vec4(environment_radiance(scene, d), 0.0f);

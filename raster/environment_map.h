@@ -29,7 +29,7 @@ glm::vec3 environment_mirror_radiance(const Scene& scene, const Material& m, glm
 // (raster/reflection_map.h reflection_map_evaluator). `scene` must outlive the evaluator.
 BatchEvaluator<RadianceOut> environment_mirror_evaluator(const Scene& scene, glm::vec3 eye);
 
-// Fills every pixel of `image` that no triangle covers (AOV object_id -1) with the scene environment's
+// Fills every pixel of `image` that no triangle covers (AOV object_id -1; alpha 0 in an image without AOVs) with the scene environment's
 // radiance along that pixel's primary ray (core/camera_rays.h, through the inverse of view.view_projection:
 // the truth's primary ray direction, bit for bit, for the main camera). Alpha stays 0. No-op without an
 // environment.

@@ -45,6 +45,7 @@ glm::vec3 shading_normal(const ShadeContext& ctx, const TriangleRef& t, const Va
 
 void write(const OutputChannels& out, std::size_t i, const Fragment& f, glm::vec3 colour) {
     out.rgba[i] = glm::vec4(colour, 1.0f);
+    if (!out.depth) return;
     out.depth[i] = f.eye_depth;
     for (int c = 0; c < 3; ++c) out.normal[3 * i + std::size_t(c)] = f.point.normal[c];
     out.object_id[i] = float(f.point.object_id);
@@ -120,9 +121,9 @@ Fragment FragmentBatch::fragment(std::size_t k) const {
 
 namespace {
 
-// Whether `image` is an output image of this size (make_output_image's AOVs).
-bool is_output_image(const Image& image, int width, int height) {
-    if (image.width != width || image.height != height || image.aovs.size() != 4) return false;
+// Whether `image` is an output image of this size (make_output_image's AOVs, or none).
+bool is_output_image(const Image& image, int width, int height, bool aovs) {
+    if (image.width != width || image.height != height || image.aovs.size() != (aovs ? 4u : 0u)) return false;
     for (const char* name : {"depth", "normal", "object_id", "uv"})
         if (!image.aovs.count(name)) return false;
     return true;
@@ -130,14 +131,15 @@ bool is_output_image(const Image& image, int width, int height) {
 
 } // namespace
 
-Image make_output_image(int width, int height, glm::vec3 background, Image recycled) {
-    if (is_output_image(recycled, width, height)) {
+Image make_output_image(int width, int height, glm::vec3 background, Image recycled, bool aovs) {
+    if (is_output_image(recycled, width, height, aovs)) {
         std::fill(recycled.rgba.begin(), recycled.rgba.end(), glm::vec4(background, 0.0f));
         for (auto& [name, aov] : recycled.aovs)
             std::fill(aov.data.begin(), aov.data.end(), name == "object_id" ? -1.0f : 0.0f);
         return recycled;
     }
     Image image(width, height, glm::vec4(background, 0.0f));
+    if (!aovs) return image;
     image.add_aov("depth", {"Z"}, 0.0f);
     image.add_aov("normal", {"X", "Y", "Z"}, 0.0f);
     image.add_aov("object_id", {"id"}, -1.0f);
@@ -146,6 +148,7 @@ Image make_output_image(int width, int height, glm::vec3 background, Image recyc
 }
 
 OutputChannels output_channels(Image& image) {
+    if (image.aovs.empty()) return {image.width, image.rgba.data()};
     return {image.width, image.rgba.data(), image.aovs.at("depth").data.data(), image.aovs.at("normal").data.data(),
             image.aovs.at("object_id").data.data(), image.aovs.at("uv").data.data()};
 }

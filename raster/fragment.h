@@ -116,7 +116,8 @@ struct ShadeContext {
     const EffectEvaluators& evaluators;
 };
 
-// Where the shading stage writes: the image's RGBA and its AOVs (core/image.h), one slot per pixel.
+// Where the shading stage writes: the image's RGBA and its AOVs (core/image.h), one slot per pixel. The AOV
+// pointers are all set or all null (an image without AOVs).
 struct OutputChannels {
     int width = 0;              // image width: pixel (x, y) is slot y * width + x
     glm::vec4* rgba = nullptr;  // linear RGB, alpha 1
@@ -126,10 +127,11 @@ struct OutputChannels {
     float* uv = nullptr;        // "uv" U, V
 };
 
-// The output image: background colour with alpha 0, AOVs depth 0, normal 0, object_id -1, uv 0. It reuses the
-// memory of `recycled` (a previous output image) when that has the same size and AOVs, so a pass repeated
-// into the same target writes memory that is already mapped, as a GPU's framebuffer is.
-Image make_output_image(int width, int height, glm::vec3 background, Image recycled = {});
+// The output image: background colour with alpha 0 and, with `aovs`, AOVs depth 0, normal 0, object_id -1, uv 0
+// (without, none: a pass whose consumers read the colour alone, as a cube-map face's). It reuses the memory of
+// `recycled` (a previous output image) when that has the same size and AOVs, so a pass repeated into the same
+// target writes memory that is already mapped, as a GPU's framebuffer is.
+Image make_output_image(int width, int height, glm::vec3 background, Image recycled = {}, bool aovs = true);
 OutputChannels output_channels(Image& image);
 
 // The fragment of triangle `id` (corners `t`, set up as `setup`) at pixel (x, y), with the uv derivatives of

@@ -40,11 +40,11 @@ VisibilityPass render_visibility(const Scene& scene, const View& view, int tile_
 }
 
 Image render_view(const Scene& scene, const View& view, const RasterParams& params,
-                  const EffectEvaluators& evaluators, PassCounts& counts, Image target) {
+                  const EffectEvaluators& evaluators, PassCounts& counts, Image target, bool aovs) {
     Geometry geometry = assemble(scene, view);
     TileGrid grid = make_tile_grid(view.width, view.height, params.tile_size);
     TileBins bins = bin_triangles(grid, geometry);
-    Image image = make_output_image(view.width, view.height, scene.background, std::move(target));
+    Image image = make_output_image(view.width, view.height, scene.background, std::move(target), aovs);
     OutputChannels out = output_channels(image);
     ShadeContext ctx{scene, geometry, view, params.interpolation, evaluators};
     // One tile's visibility and shading scratch, reused by each thread.

@@ -33,8 +33,8 @@ struct VisibilityPass {
 VisibilityPass render_visibility(const Scene& scene, const View& view, int tile_size, bool triangles = true);
 
 // Colour pass from `view` with the scene's raster parameters: every covered pixel shaded once, into an image
-// with its AOVs (fragment.h make_output_image, reusing `target`'s memory when it fits).
+// with its AOVs when `aovs` (fragment.h make_output_image, reusing `target`'s memory when it fits).
 Image render_view(const Scene& scene, const View& view, const RasterParams& params,
-                  const EffectEvaluators& evaluators, PassCounts& counts, Image target = {});
+                  const EffectEvaluators& evaluators, PassCounts& counts, Image target = {}, bool aovs = true);
 
 } // namespace rt::raster

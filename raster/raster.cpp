@@ -113,7 +113,7 @@ RenderResult render_raster(const Scene& scene, const EffectPlan& plan, RenderRes
 }
 
 RenderResult render_raster(const Scene& scene, const EffectPlan& plan, RenderResult previous,
-                           const LentEvaluators& lent) {
+                           const LentEvaluators& lent, bool aovs) {
     Clock::time_point start = Clock::now();
     RenderResult result;
     // 15.2: the height fields' normal maps were baked at load time (Scene::built); their cost is the raster's.
@@ -127,7 +127,7 @@ RenderResult render_raster(const Scene& scene, const EffectPlan& plan, RenderRes
     raster::PassCounts counts;
     Clock::time_point main_start = Clock::now();
     result.image = raster::render_view(scene, raster::camera_view(scene.camera), scene.raster, evaluators,
-                                        counts, std::move(previous.image));
+                                        counts, std::move(previous.image), aovs);
     result.passes.push_back({"main", ms_since(main_start)});
     result.counters["passes.main"] = 1;
     add_counters(result.counters, counts);

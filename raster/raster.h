@@ -39,8 +39,10 @@ struct LentEvaluators {
     ShadowVisibility shadow;
 };
 
-// The same, with some evaluators lent (a hybrid renderer: ray-traced shadows in a rasterized frame).
+// The same, with some evaluators lent (a hybrid renderer: ray-traced shadows in a rasterized frame). Without
+// `aovs` the image has no AOVs, only its colour (as gl/gl.h's render_gl without them), for a caller that reads the
+// colour alone: the main pass then writes a quarter of the memory.
 RenderResult render_raster(const Scene& scene, const EffectPlan& plan, RenderResult previous,
-                           const LentEvaluators& lent);
+                           const LentEvaluators& lent, bool aovs = true);
 
 } // namespace rt

@@ -81,7 +81,7 @@ ReflectionProbe render_probe(const Scene& scene, int object, const Bounds& proxy
     for (int f = 0; f < 6; ++f) {
         View view = cube_face_view(probe.centre, f, params.cube_size, params.near, far, object);
         PassCounts counts;
-        target = render_view(scene, view, scene.raster, evaluators, counts, std::move(target));
+        target = render_view(scene, view, scene.raster, evaluators, counts, std::move(target), false);  // colour alone
         faces[std::size_t(f)] = cube_face_image(target);
     }
     probe.cube = cube_from_faces("reflection_" + scene.object_names[std::size_t(object)], std::move(faces));

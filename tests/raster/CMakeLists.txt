@@ -12,4 +12,5 @@ rt_add_test(test_raster
     test_shadow_map.cpp
     test_reflection_map.cpp
     test_quad_fragments.cpp
+    test_output_image.cpp
   LIBS rt_raster TBB::tbb)

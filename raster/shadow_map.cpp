@@ -158,7 +158,7 @@ Projected project(const ShadowView& face, glm::vec3 p) {
 }
 
 // 1 when texel (i, j) (clamped to the image: cube seams and edges) does not occlude depth - tolerance.
-float compare(const ShadowView& face, int i, int j, float depth) {
+[[gnu::always_inline]] inline float compare(const ShadowView& face, int i, int j, float depth) {
     i = std::clamp(i, 0, face.size - 1);
     j = std::clamp(j, 0, face.size - 1);
     return face.depth[std::size_t(j) * std::size_t(face.size) + std::size_t(i)] >= depth ? 1.0f : 0.0f;
@@ -174,7 +174,7 @@ struct CompareWindow {
     float result[max_side][max_side];
     int lit_count = 0;  // results that are 1
 
-    CompareWindow(const ShadowView& f, int i_first, int j_first, int side, float d)
+    [[gnu::always_inline]] CompareWindow(const ShadowView& f, int i_first, int j_first, int side, float d)
         : face(&f), depth(d), i0(i_first), j0(j_first), n(std::min(side, max_side)) {
         if (i0 < 0 || j0 < 0 || i0 + n > f.size || j0 + n > f.size) {  // at the map's edge: clamped
             for (int j = 0; j < n; ++j)
@@ -190,13 +190,13 @@ struct CompareWindow {
             }
         }
     }
-    float at(int i, int j) const {
+    [[gnu::always_inline]] float at(int i, int j) const {
         int di = i - i0, dj = j - j0;
         if (di >= 0 && di < n && dj >= 0 && dj < n) return result[dj][di];
         return compare(*face, i, j, depth);
     }
     // Whether texels [i_lo, i_hi] x [j_lo, j_hi] lie in the window and all compare alike (then *value is theirs).
-    bool uniform(int i_lo, int i_hi, int j_lo, int j_hi, float* value) const {
+    [[gnu::always_inline]] bool uniform(int i_lo, int i_hi, int j_lo, int j_hi, float* value) const {
         if (i_lo < i0 || j_lo < j0 || i_hi >= i0 + n || j_hi >= j0 + n) return false;
         if (i_lo == i0 && j_lo == j0 && i_hi == i0 + n - 1 && j_hi == j0 + n - 1) {  // the whole window
             if (lit_count != 0 && lit_count != n * n) return false;
@@ -215,7 +215,7 @@ struct CompareWindow {
 // The texels the taps -r..r read along one axis at texel coordinate u: [lo, hi]. Each tap's floor is taken of
 // the same float expression as the tap itself computes, and float addition is monotonic, so the outer taps
 // bound the others.
-std::pair<int, int> tap_span(ShadowFilter filter, int r, float u) {
+[[gnu::always_inline]] inline std::pair<int, int> tap_span(ShadowFilter filter, int r, float u) {
     if (filter == ShadowFilter::bilinear)
         return {int(std::floor((u + float(-r)) - 0.5f)), int(std::floor((u + float(r)) - 0.5f)) + 1};
     int i = int(std::floor(u));
@@ -223,7 +223,7 @@ std::pair<int, int> tap_span(ShadowFilter filter, int r, float u) {
 }
 
 // GPU-style 2x2 comparison: the four texels around (u, v), their results weighted bilinearly.
-float bilinear_compare(const CompareWindow& w, float u, float v) {
+[[gnu::always_inline]] inline float bilinear_compare(const CompareWindow& w, float u, float v) {
     float fu = u - 0.5f, fv = v - 0.5f;
     int i = int(std::floor(fu)), j = int(std::floor(fv));
     float a = fu - float(i), b = fv - float(j);
@@ -233,14 +233,17 @@ float bilinear_compare(const CompareWindow& w, float u, float v) {
 }
 
 // The window of texels the taps at -r..r around (u, v) read (nearest: r..r from floor(u); bilinear: one more).
-CompareWindow tap_window(const ShadowView& face, ShadowFilter filter, int r, Projected q, float depth) {
+[[gnu::always_inline]] inline CompareWindow tap_window(const ShadowView& face, ShadowFilter filter, int r, Projected q,
+                                                       float depth) {
     float shift = filter == ShadowFilter::bilinear ? 0.5f : 0.0f;
     int i = int(std::floor(q.u - shift)) - r, j = int(std::floor(q.v - shift)) - r;
     return CompareWindow(face, i, j, 2 * r + 1 + (filter == ShadowFilter::bilinear ? 1 : 0), depth);
 }
 
-// The filtered comparison over the (2r + 1)^2 taps; `depth` already has the tolerance subtracted.
-float filtered_compare(const ShadowView& face, const ShadowMapParams& params, Projected q, float depth) {
+// The filtered comparison over the (2r + 1)^2 taps; `depth` already has the tolerance subtracted. Inline, with
+// the window's functions: so visibility_lanes's AVX2 build compiles them for AVX2 too (floor in one instruction).
+[[gnu::always_inline]] inline float filtered_compare(const ShadowView& face, const ShadowMapParams& params, Projected q,
+                                                     float depth) {
     int r = params.filter == ShadowFilter::none ? 0 : params.pcf_radius;
     CompareWindow w = tap_window(face, params.filter, r, q, depth);
     // Every tap reading texels that all compare alike gives that result exactly: a bilinear tap's weights sum

@@ -31,9 +31,10 @@ TEST_CASE("an image without AOVs has the colour bits of one with them", "[raster
     CHECK(with.image.aovs.size() == 4);
     CHECK(without.image.aovs.empty());
     REQUIRE(without.image.rgba.size() == with.image.rgba.size());
-    CHECK(std::memcmp(with.image.rgba.data(), without.image.rgba.data(), with.image.rgba.size() * sizeof(glm::vec4)) == 0);
+    std::size_t bytes = with.image.rgba.size() * sizeof(glm::vec4);
+    CHECK(std::memcmp(with.image.rgba.data(), without.image.rgba.data(), bytes) == 0);
     CHECK(without.counters == with.counters);
     // a repeated render reuses the AOV-less target and gives the same bits again
     RenderResult again = render_raster(scene, plan, std::move(without), {}, false);
-    CHECK(std::memcmp(with.image.rgba.data(), again.image.rgba.data(), with.image.rgba.size() * sizeof(glm::vec4)) == 0);
+    CHECK(std::memcmp(with.image.rgba.data(), again.image.rgba.data(), bytes) == 0);
 }

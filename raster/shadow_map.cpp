@@ -158,7 +158,7 @@ Projected project(const ShadowView& face, glm::vec3 p) {
 }
 
 // 1 when texel (i, j) (clamped to the image: cube seams and edges) does not occlude depth - tolerance.
-float compare(const ShadowView& face, int i, int j, float depth) {
+[[gnu::always_inline]] inline float compare(const ShadowView& face, int i, int j, float depth) {
     i = std::clamp(i, 0, face.size - 1);
     j = std::clamp(j, 0, face.size - 1);
     return face.depth[std::size_t(j) * std::size_t(face.size) + std::size_t(i)] >= depth ? 1.0f : 0.0f;
@@ -174,7 +174,7 @@ struct CompareWindow {
     float result[max_side][max_side];
     int lit_count = 0;  // results that are 1
 
-    CompareWindow(const ShadowView& f, int i_first, int j_first, int side, float d)
+    [[gnu::always_inline]] CompareWindow(const ShadowView& f, int i_first, int j_first, int side, float d)
         : face(&f), depth(d), i0(i_first), j0(j_first), n(std::min(side, max_side)) {
         if (i0 < 0 || j0 < 0 || i0 + n > f.size || j0 + n > f.size) {  // at the map's edge: clamped
             for (int j = 0; j < n; ++j)
@@ -190,13 +190,13 @@ struct CompareWindow {
             }
         }
     }
-    float at(int i, int j) const {
+    [[gnu::always_inline]] float at(int i, int j) const {
         int di = i - i0, dj = j - j0;
         if (di >= 0 && di < n && dj >= 0 && dj < n) return result[dj][di];
         return compare(*face, i, j, depth);
     }
     // Whether texels [i_lo, i_hi] x [j_lo, j_hi] lie in the window and all compare alike (then *value is theirs).
-    bool uniform(int i_lo, int i_hi, int j_lo, int j_hi, float* value) const {
+    [[gnu::always_inline]] bool uniform(int i_lo, int i_hi, int j_lo, int j_hi, float* value) const {
         if (i_lo < i0 || j_lo < j0 || i_hi >= i0 + n || j_hi >= j0 + n) return false;
         if (i_lo == i0 && j_lo == j0 && i_hi == i0 + n - 1 && j_hi == j0 + n - 1) {  // the whole window
             if (lit_count != 0 && lit_count != n * n) return false;
@@ -215,7 +215,7 @@ struct CompareWindow {
 // The texels the taps -r..r read along one axis at texel coordinate u: [lo, hi]. Each tap's floor is taken of
 // the same float expression as the tap itself computes, and float addition is monotonic, so the outer taps
 // bound the others.
-std::pair<int, int> tap_span(ShadowFilter filter, int r, float u) {
+[[gnu::always_inline]] inline std::pair<int, int> tap_span(ShadowFilter filter, int r, float u) {
     if (filter == ShadowFilter::bilinear)
         return {int(std::floor((u + float(-r)) - 0.5f)), int(std::floor((u + float(r)) - 0.5f)) + 1};
     int i = int(std::floor(u));
@@ -223,7 +223,7 @@ std::pair<int, int> tap_span(ShadowFilter filter, int r, float u) {
 }
 
 // GPU-style 2x2 comparison: the four texels around (u, v), their results weighted bilinearly.
-float bilinear_compare(const CompareWindow& w, float u, float v) {
+[[gnu::always_inline]] inline float bilinear_compare(const CompareWindow& w, float u, float v) {
     float fu = u - 0.5f, fv = v - 0.5f;
     int i = int(std::floor(fu)), j = int(std::floor(fv));
     float a = fu - float(i), b = fv - float(j);
@@ -233,14 +233,17 @@ float bilinear_compare(const CompareWindow& w, float u, float v) {
 }
 
 // The window of texels the taps at -r..r around (u, v) read (nearest: r..r from floor(u); bilinear: one more).
-CompareWindow tap_window(const ShadowView& face, ShadowFilter filter, int r, Projected q, float depth) {
+[[gnu::always_inline]] inline CompareWindow tap_window(const ShadowView& face, ShadowFilter filter, int r, Projected q,
+                                                       float depth) {
     float shift = filter == ShadowFilter::bilinear ? 0.5f : 0.0f;
     int i = int(std::floor(q.u - shift)) - r, j = int(std::floor(q.v - shift)) - r;
     return CompareWindow(face, i, j, 2 * r + 1 + (filter == ShadowFilter::bilinear ? 1 : 0), depth);
 }
 
-// The filtered comparison over the (2r + 1)^2 taps; `depth` already has the tolerance subtracted.
-float filtered_compare(const ShadowView& face, const ShadowMapParams& params, Projected q, float depth) {
+// The filtered comparison over the (2r + 1)^2 taps; `depth` already has the tolerance subtracted. Inline, with
+// the window's functions: so visibility_lanes's AVX2 build compiles them for AVX2 too (floor in one instruction).
+[[gnu::always_inline]] inline float filtered_compare(const ShadowView& face, const ShadowMapParams& params, Projected q,
+                                                     float depth) {
     int r = params.filter == ShadowFilter::none ? 0 : params.pcf_radius;
     CompareWindow w = tap_window(face, params.filter, r, q, depth);
     // Every tap reading texels that all compare alike gives that result exactly: a bilinear tap's weights sum
@@ -346,10 +349,108 @@ struct ShadowContext {
     const Scene* scene = nullptr;
 };
 
+// shadow_map_visibility for four points at once, lights with one face (spot, directional): the arithmetic up to the
+// comparisons in 4-lane vectors (GCC's vector extensions, each lane doing the scalar code's float operations in the
+// same order, so the same bits), then each lane's filtered comparison.
+struct Vec3x4 {
+    f32x4 x, y, z;
+};
+
+[[gnu::always_inline]] inline f32x4 splat(float v) { return f32x4{v, v, v, v}; }
+
+[[gnu::always_inline]] inline f32x4 dot(const Vec3x4& a, const Vec3x4& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+
+[[gnu::always_inline]] inline Vec3x4 select(const i32x4& m, const Vec3x4& a, const Vec3x4& b) {
+    return {m ? a.x : b.x, m ? a.y : b.y, m ? a.z : b.z};
+}
+
+// Row j of glm's m * vec4(p, 1): (m0 x + m1 y) + (m2 z + m3 * 1).
+[[gnu::always_inline]] inline f32x4 transform_row(const glm::mat4& m, int j, const Vec3x4& p) {
+    return (m[0][j] * p.x + m[1][j] * p.y) + (m[2][j] * p.z + m[3][j]);
+}
+
+// towards_light per lane.
+[[gnu::always_inline]] inline Vec3x4 towards_light(const Light& light, const Vec3x4& p) {
+    if (light.type == LightType::directional) {
+        glm::vec3 l = -light.direction;
+        return {splat(l.x), splat(l.y), splat(l.z)};
+    }
+    Vec3x4 d{light.position.x - p.x, light.position.y - p.y, light.position.z - p.z};
+    f32x4 len2 = dot(d, d), len;
+    for (int k = 0; k < 4; ++k) len[k] = std::sqrt(len2[k]);
+    i32x4 some = len > 0.0f;
+    Vec3x4 up{splat(0.0f), splat(1.0f), splat(0.0f)};
+    return select(some, Vec3x4{d.x / len, d.y / len, d.z / len}, up);
+}
+
+// Where the lanes' lookups fall: `lit` where shadow_map_visibility returns 1 before comparing, else the texel
+// coordinates and the depth less the tolerance that filtered_compare takes.
+struct LookupLanes {
+    i32x4 lit;
+    f32x4 u, v, depth;
+};
+
+[[gnu::always_inline]] inline LookupLanes lookup_lanes(const ShadowView& face, const Light& light, const Vec3x4& p,
+                                                       const Vec3x4& normal) {
+    const ShadowMapParams& params = light.shadow;
+    Vec3x4 l = towards_light(light, p);
+    Vec3x4 n = select(dot(normal, l) < 0.0f, Vec3x4{-normal.x, -normal.y, -normal.z}, normal);
+    f32x4 texel = splat(face.texel_slope);
+    if (!face.orthographic) {
+        f32x4 depth = -transform_row(face.view, 2, p);
+        texel = face.texel_slope * (depth < 0.0f ? splat(0.0f) : depth);  // texel_width(std::max(depth, 0))
+    }
+    f32x4 offset = params.normal_offset * texel;
+    Vec3x4 q{p.x + offset * n.x, p.y + offset * n.y, p.z + offset * n.z};
+    f32x4 w = transform_row(face.view_projection, 3, q);
+    f32x4 x = transform_row(face.view_projection, 0, q) / w, y = transform_row(face.view_projection, 1, q) / w;
+    LookupLanes out;
+    out.u = 0.5f * (x + 1.0f) * float(face.size);
+    out.v = 0.5f * (1.0f - y) * float(face.size);
+    f32x4 depth = -transform_row(face.view, 2, q);  // light_depth
+    f32x4 ax = x < 0.0f ? -x : x, ay = y < 0.0f ? -y : y;
+    out.lit = ~((w > 0.0f) & (ax <= 1.0f) & (ay <= 1.0f)) | (depth < face.near);
+    f32x4 c = dot(n, l);
+    c = c < 1e-4f ? splat(1e-4f) : (1.0f < c ? splat(1.0f) : c);  // std::clamp
+    f32x4 root;
+    f32x4 s2 = 1.0f - c * c;
+    for (int k = 0; k < 4; ++k) root[k] = std::sqrt(s2[k]);
+    f32x4 tan_theta = root / c;
+    tan_theta = max_tan_theta < tan_theta ? splat(max_tan_theta) : tan_theta;  // std::min
+    out.depth = depth - (params.bias + params.slope_bias * texel * tan_theta * tap_reach(params));
+    return out;
+}
+
+// Visibility of light `light` (one face) at points [first, first + 4) of the batch into out[k * lights + light].
+[[gnu::target_clones("avx2", "default")]] void visibility_lanes(const ShadowView& face, const Light& light,
+                                                                std::size_t index, const FragmentBatch& batch,
+                                                                std::size_t first, std::size_t lights,
+                                                                std::span<float> out) {
+    Vec3x4 p, n;
+    for (int k = 0; k < 4; ++k) {
+        glm::vec3 a = batch.position[first + std::size_t(k)], b = batch.normal[first + std::size_t(k)];
+        p.x[k] = a.x, p.y[k] = a.y, p.z[k] = a.z, n.x[k] = b.x, n.y[k] = b.y, n.z[k] = b.z;
+    }
+    LookupLanes q = lookup_lanes(face, light, p, n);
+    for (int k = 0; k < 4; ++k)
+        out[(first + std::size_t(k)) * lights + index] =
+            q.lit[k] ? 1.0f : filtered_compare(face, light.shadow, {true, q.u[k], q.v[k], 0.0f}, q.depth[k]);
+}
+
+// One light's visibility over the batch: four points at a time where the light has one face.
+void light_visibilities(const ShadowMap& map, const Light& light, const FragmentBatch& batch, std::size_t lights,
+                        std::span<float> out) {
+    std::size_t index = std::size_t(map.light), k = 0;
+    if (light.type != LightType::point)
+        for (; k + 4 <= batch.size(); k += 4) visibility_lanes(map.faces[0], light, index, batch, k, lights, out);
+    for (; k < batch.size(); ++k)
+        out[k * lights + index] = shadow_map_visibility(map, light, batch.position[k], batch.normal[k]);
+}
+
 void shadow_batch(const ShadowContext& c, const FragmentBatch& batch, std::span<float> out) {
     std::size_t lights = c.scene->lights.size();
-    for (std::size_t k = 0; k < batch.size(); ++k)
-        shadow_map_visibilities(*c.maps, *c.scene, batch.position[k], batch.normal[k], out.subspan(k * lights, lights));
+    for (const ShadowMap& map : c.maps->maps)
+        light_visibilities(map, c.scene->lights[std::size_t(map.light)], batch, lights, out);
 }
 
 } // namespace

@@ -7,6 +7,7 @@ add_executable(rastertruth_bench
   bench_raster_scaling.cpp
   bench_compare.cpp
   bench_gl.cpp
+  bench_truth_passes.cpp
 )
 target_link_libraries(rastertruth_bench PRIVATE rt_raster rt_raytrace rt_gl rt_compare embree TBB::tbb CLI11::CLI11 fmt::fmt
                       rastertruth_warnings)

@@ -5,6 +5,7 @@
 // Prints a table to stdout and, with --json FILE, writes every figure as data with the machine (core/machine.h);
 // it is a benchmark, not a test (nothing is checked). side_by_side.sh (../shared/perf) reads the text lines
 // `render_truth ... (last run: ... primary_rays X ...)` and `render_raster ... (shadow X main Y)`: keep their form.
+// --truth-passes prints only the truth's pass medians on --scene (for A/B runs of two builds).
 // --gl prints only the gl renderer's pass medians (bench/gl_vs_llvmpipe.sh reads its `render_gl` line).
 // Freed render targets stay in the heap (core/memory_reuse.h), so the timed runs after the warm-up do not pay
 // the first touch of their pages (~11 us a page on the team's VM), as a GPU driver's frames do not.
@@ -13,6 +14,7 @@
 #include "bench_raster_scaling.h"
 #include "bench_scenes.h"
 #include "bench_timing.h"
+#include "bench_truth_passes.h"
 
 #include "core/effect_plan.h"
 #include "core/image_io.h"
@@ -53,6 +55,7 @@ struct BenchOptions {
     bool gl = false;
     std::vector<std::string> sets;  // --set key=value, for --gl
     bool raster_passes = false;
+    bool truth_passes = false;
 };
 
 struct BvhConfig {
@@ -205,6 +208,10 @@ json bench_document(const BenchOptions& options, int threads, double device_ms) 
 
 int run(const BenchOptions& options) {
     if (options.gl) return bench::bench_gl_passes(options.scene_path, options.size, options.runs, options.sets);
+    if (options.truth_passes) {
+        bench::bench_truth_passes(options.scene_path, options.size, options.runs);
+        return 0;
+    }
     if (options.raster_scaling || options.raster_passes) {
         bench::bench_raster_scaling(options.scene_path, options.size, options.runs, options.raster_scaling);
         return 0;
@@ -246,6 +253,8 @@ int main(int argc, char** argv) {
     app.add_option("--set", options.sets, "with --gl: override a scene key, key=value (repeatable)");
     app.add_flag("--raster-passes", options.raster_passes,
                  "only the rasterizer's passes on the scene (--raster-scaling without its table)");
+    app.add_flag("--truth-passes", options.truth_passes,
+                 "only the truth on the scene: the median of render_truth and of each of its passes");
     CLI11_PARSE(app, argc, argv);
     std::optional<tbb::global_control> threads;
     if (options.threads > 0)

@@ -33,6 +33,32 @@ glm::dvec2 uv_delta(const HitTriangle& tri, glm::dvec2 dbary) {
     return dbary.x * (uv1 - uv0) + dbary.y * (uv2 - uv0);
 }
 
+// interpolate_normal() with the triangle's geometric normal `ng` at hand.
+glm::vec3 normal_at(const HitTriangle& tri, glm::dvec3 ng, float u, float v) {
+    if (tri.mesh->normals.empty()) return glm::vec3(ng);
+    glm::dvec3 n = interpolate(tri.mesh->normals, tri, weights(u, v));
+    double length = glm::length(n);
+    if (!(length > 1e-12)) return glm::vec3(ng);
+    return glm::vec3(n / length);
+}
+
+// uv_derivatives() from the triangle's facts.
+UvDerivatives uv_derivatives(const TriangleFacts& f, const SurfaceDifferential& dP) {
+    if (f.tri.mesh->uvs.empty()) return {};
+    glm::dvec2 du = barycentric_derivative(f.gram, dP.dP_dx), dv = barycentric_derivative(f.gram, dP.dP_dy);
+    return {glm::vec2(du.x * f.duv1 + du.y * f.duv2), glm::vec2(dv.x * f.duv1 + dv.y * f.duv2)};
+}
+
+// The plane offset of transfer_to_plane() for rays from `origin`, computed when the facts hold another's.
+double plane_offset(TriangleFacts& f, glm::dvec3 origin) {
+    if (!f.has_offset || f.offset_origin != origin) {
+        f.plane_offset = glm::dot(f.geometric_normal, f.tri.p[0] - origin);
+        f.offset_origin = origin;
+        f.has_offset = true;
+    }
+    return f.plane_offset;
+}
+
 } // namespace
 
 HitTriangle hit_triangle(const Scene& scene, const RayHit& hit) {
@@ -52,11 +78,7 @@ glm::dvec3 geometric_normal(const HitTriangle& tri) {
 }
 
 glm::vec3 interpolate_normal(const HitTriangle& tri, float u, float v) {
-    if (tri.mesh->normals.empty()) return glm::vec3(geometric_normal(tri));
-    glm::dvec3 n = interpolate(tri.mesh->normals, tri, weights(u, v));
-    double length = glm::length(n);
-    if (!(length > 1e-12)) return glm::vec3(geometric_normal(tri));
-    return glm::vec3(n / length);
+    return normal_at(tri, geometric_normal(tri), u, v);
 }
 
 glm::vec2 interpolate_uv(const HitTriangle& tri, float u, float v) {
@@ -77,21 +99,43 @@ UvDerivatives uv_derivatives(const HitTriangle& tri, const SurfaceDifferential& 
             glm::vec2(uv_delta(tri, barycentric_derivative(gram, dP.dP_dy)))};
 }
 
-SurfaceHit surface_hit(const Scene& scene, const TracedRay& ray, const RayHit& hit,
+TriangleFacts triangle_facts(const Scene& scene, const RayHit& hit) {
+    TriangleFacts f;
+    f.tri = hit_triangle(scene, hit);
+    f.geometric_normal = geometric_normal(f.tri);
+    const std::vector<glm::vec2>& uv = f.tri.mesh->uvs;
+    if (uv.empty()) return f;
+    f.gram = edge_gram(f.tri.p[1] - f.tri.p[0], f.tri.p[2] - f.tri.p[0]);
+    glm::dvec2 uv0(uv[f.tri.vertex[0]]);
+    f.duv1 = glm::dvec2(uv[f.tri.vertex[1]]) - uv0;
+    f.duv2 = glm::dvec2(uv[f.tri.vertex[2]]) - uv0;
+    return f;
+}
+
+TriangleFacts& TriangleCache::facts(const Scene& scene, const RayHit& hit) {
+    std::size_t slot = (hit.triangle ^ (hit.mesh << 4)) & (slots - 1);
+    Key& key = keys_[slot];
+    if (key.mesh != hit.mesh || key.triangle != hit.triangle) {
+        facts_[slot] = triangle_facts(scene, hit);
+        key = {hit.mesh, hit.triangle};
+    }
+    return facts_[slot];
+}
+
+SurfaceHit surface_hit(const Scene& scene, TriangleFacts& f, const TracedRay& ray, const RayHit& hit,
                        const RayDifferential* differential, bool with_geometric_normal) {
-    HitTriangle tri = hit_triangle(scene, hit);
+    const HitTriangle& tri = f.tri;
     const Material& material = scene.materials[std::size_t(tri.mesh->material)];
     SurfaceHit h{ray, hit, {}, glm::vec3(0.0f)};
     SurfacePoint& p = h.point;
     glm::dvec3 position = glm::dvec3(ray.origin) + double(hit.t) * glm::dvec3(ray.direction);
     p.position = glm::vec3(position);
-    glm::vec3 n = interpolate_normal(tri, hit.u, hit.v);
+    glm::vec3 n = normal_at(tri, f.geometric_normal, hit.u, hit.v);
     p.uv = interpolate_uv(tri, hit.u, hit.v);
-    glm::dvec3 ng(0.0);
-    if (differential || with_geometric_normal) ng = geometric_normal(tri);
-    if (with_geometric_normal) h.geometric_normal = glm::vec3(ng);
+    if (with_geometric_normal) h.geometric_normal = glm::vec3(f.geometric_normal);
     if (differential) {
-        UvDerivatives d = uv_derivatives(tri, transfer_to_plane(*differential, tri.p[0], ng));
+        double offset = plane_offset(f, differential->origin);
+        UvDerivatives d = uv_derivatives(f, transfer_to_plane(*differential, offset, f.geometric_normal));
         p.duv_dx = d.duv_dx;
         p.duv_dy = d.duv_dy;
     }
@@ -101,6 +145,12 @@ SurfaceHit surface_hit(const Scene& scene, const TracedRay& ray, const RayHit& h
     p.material = tri.mesh->material;
     p.object_id = tri.mesh->object_id;
     return h;
+}
+
+SurfaceHit surface_hit(const Scene& scene, const TracedRay& ray, const RayHit& hit,
+                       const RayDifferential* differential, bool with_geometric_normal) {
+    TriangleFacts facts = triangle_facts(scene, hit);
+    return surface_hit(scene, facts, ray, hit, differential, with_geometric_normal);
 }
 
 SurfacePoint surface_point(const Scene& scene, const TracedRay& ray, const RayHit& hit,

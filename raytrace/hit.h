@@ -11,6 +11,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include <array>
 #include <cstdint>
 
 namespace rt {
@@ -45,6 +46,38 @@ struct UvDerivatives {
 
 UvDerivatives uv_derivatives(const HitTriangle& tri, const SurfaceDifferential& dP);
 
+// What every hit on one triangle shares, computed once for all of them (neighbouring pixels mostly hit the
+// same triangles): its corners, unit geometric normal, edges' Gram matrix and uv edges (0 without uvs), and the
+// plane offset n . (p0 - O) of transfer_to_plane() for the rays from one origin O (the eye, for primary rays).
+// Every value is the one the per-hit functions above compute, bit for bit.
+struct TriangleFacts {
+    HitTriangle tri;
+    glm::dvec3 geometric_normal{0.0};
+    EdgeGram gram;
+    glm::dvec2 duv1{0.0}, duv2{0.0};  // uv1 - uv0, uv2 - uv0
+    glm::dvec3 offset_origin{0.0};     // the origin O of plane_offset
+    double plane_offset = 0.0;         // dot(geometric_normal, p0 - O)
+    bool has_offset = false;
+};
+
+TriangleFacts triangle_facts(const Scene& scene, const RayHit& hit);
+
+// The facts of recently hit triangles, direct-mapped by triangle index: one per thread, reused across tiles
+// (its entries depend on the scene alone, so what is cached never changes a result).
+class TriangleCache {
+public:
+    TriangleFacts& facts(const Scene& scene, const RayHit& hit);
+
+private:
+    static constexpr std::size_t slots = 64;
+    struct Key {
+        std::uint32_t mesh = RayHit::no_hit;
+        std::uint32_t triangle = 0;
+    };
+    std::array<Key, slots> keys_{};
+    std::array<TriangleFacts, slots> facts_{};
+};
+
 // The surface point of a primary hit: position = origin + t direction of the traced ray (in double), the
 // interpolated normal, normal-mapped when the material has a normal map (core/normal_map.h), turned towards
 // the eye for double-sided materials, uv, material and object id, and,
@@ -64,6 +97,10 @@ struct SurfaceHit {
 
 // surface_point() with, when `with_geometric_normal`, the geometric normal (computed once for both).
 SurfaceHit surface_hit(const Scene& scene, const TracedRay& ray, const RayHit& hit,
+                       const RayDifferential* differential, bool with_geometric_normal);
+
+// The same with the hit triangle's facts at hand (their plane offset is set for the ray's origin if it is not).
+SurfaceHit surface_hit(const Scene& scene, TriangleFacts& facts, const TracedRay& ray, const RayHit& hit,
                        const RayDifferential* differential, bool with_geometric_normal);
 
 } // namespace rt

@@ -40,7 +40,11 @@ RayDifferential primary_ray_differential(const PrimaryDifferentials& d, const Tr
 }
 
 SurfaceDifferential transfer_to_plane(const RayDifferential& ray, glm::dvec3 plane_point, glm::dvec3 plane_normal) {
-    double t = glm::dot(plane_normal, plane_point - ray.origin) / glm::dot(plane_normal, ray.direction);
+    return transfer_to_plane(ray, glm::dot(plane_normal, plane_point - ray.origin), plane_normal);
+}
+
+SurfaceDifferential transfer_to_plane(const RayDifferential& ray, double plane_offset, glm::dvec3 plane_normal) {
+    double t = plane_offset / glm::dot(plane_normal, ray.direction);
     return {transfer(ray.dO_dx, ray.dD_dx, t, ray.direction, plane_normal),
             transfer(ray.dO_dy, ray.dD_dy, t, ray.direction, plane_normal)};
 }

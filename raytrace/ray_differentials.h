@@ -48,6 +48,9 @@ struct SurfaceDifferential {
 
 SurfaceDifferential transfer_to_plane(const RayDifferential& ray, glm::dvec3 plane_point, glm::dvec3 plane_normal);
 
+// The same given plane_offset = dot(plane_normal, plane_point - ray.origin), shared by the rays from one origin.
+SurfaceDifferential transfer_to_plane(const RayDifferential& ray, double plane_offset, glm::dvec3 plane_normal);
+
 // Derivatives (du, dv) of the barycentrics of a triangle with edges e1 = p1 - p0, e2 = p2 - p0 for an in-plane
 // displacement dP (the weights of vertex 1 and vertex 2; vertex 0's changes by -du - dv).
 glm::dvec2 barycentric_derivative(glm::dvec3 e1, glm::dvec3 e2, glm::dvec3 dP);

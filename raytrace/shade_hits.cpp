@@ -105,6 +105,7 @@ void write_light(const TruthTargets& t, std::size_t i, const DirectLight& d) {
 // One thread's scratch space, reused from tile to tile, and its tallies.
 struct TileWork {
     TileRays traced;
+    TriangleCache triangles;  // the facts of the triangles the thread's primary rays hit
     std::vector<SurfaceHit> ordinary, mirrors;  // the tile's hits, by kind
     std::vector<std::size_t> ordinary_pixel, mirror_pixel;  // their image indices
     std::vector<DirectLight> lit;
@@ -135,7 +136,8 @@ void trace_tile_hits(const TruthContext& context, TraceMode mode, const Tile& ti
             RayDifferential differential;
             bool footprint = needs_footprint(context, hit);
             if (footprint) differential = primary_ray_differential(context.differentials, ray);
-            SurfaceHit h = surface_hit(context.scene, ray, hit, footprint ? &differential : nullptr, with_ng);
+            TriangleFacts& facts = work.triangles.facts(context.scene, hit);
+            SurfaceHit h = surface_hit(context.scene, facts, ray, hit, footprint ? &differential : nullptr, with_ng);
             write_surface(context, out, i, h);
             bool mirror = context.plan.reflection && context.scene.materials[std::size_t(h.point.material)].mirror;
             (mirror ? work.mirrors : work.ordinary).push_back(h);

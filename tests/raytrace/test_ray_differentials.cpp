@@ -12,6 +12,7 @@
 #include <glm/trigonometric.hpp>
 
 #include <cmath>
+#include <cstring>
 
 using namespace rt;
 
@@ -135,4 +136,34 @@ TEST_CASE("The unit-depth primary direction is affine: its pixel-step derivative
         CHECK(glm::length(unit_depth(x, y + 1) - unit_depth(x, y) - d.dD_dy) <= 1e-6 * glm::length(d.dD_dy));
     }
     CHECK(glm::dot(d.dD_dx, axis) == Approx(0.0).margin(1e-12));
+}
+
+TEST_CASE("A hit's surface from its triangle's cached facts is the one computed afresh, bit for bit", "[raytrace][differentials]") {
+    // A textured 8x8 grid (128 triangles: more than the cache's slots, so entries are replaced) seen obliquely
+    // from two eyes, so that the plane offset is recomputed when the origin changes.
+    Scene scene = test::camera_scene(48, 36, 60.0f);
+    Mesh grid = test::grid_z(6.0f, -3.0f, 8);
+    for (const glm::vec3& p : grid.positions) grid.uvs.push_back(glm::vec2(p.x / 6.0f + 0.5f, p.y / 6.0f));
+    scene.meshes.push_back(grid);
+    EmbreeScene embree(scene);
+    TriangleCache cache;
+    std::size_t compared = 0;
+    for (glm::vec3 eye : {glm::vec3(0.3f, 0.2f, 0.0f), glm::vec3(-1.0f, 0.5f, 1.0f)}) {
+        scene.camera.eye = eye;
+        RayCamera camera = make_ray_camera(scene.camera);
+        PrimaryDifferentials d = primary_differentials(camera);
+        for (int y = 0; y < scene.camera.height; ++y)
+            for (int x = 0; x < scene.camera.width; ++x) {
+                TracedRay ray = to_traced(pixel_center_ray(camera, x, y));
+                RayHit hit = intersect1(embree, ray.origin, ray.direction, ray.t_near, ray.t_far);
+                if (!hit.hit()) continue;
+                RayDifferential rd = primary_ray_differential(d, ray);
+                SurfaceHit fresh = surface_hit(scene, ray, hit, &rd, true);
+                SurfaceHit cached = surface_hit(scene, cache.facts(scene, hit), ray, hit, &rd, true);
+                CHECK(std::memcmp(&fresh.point, &cached.point, sizeof(SurfacePoint)) == 0);
+                CHECK(fresh.geometric_normal == cached.geometric_normal);
+                ++compared;
+            }
+    }
+    CHECK(compared > 2000);
 }

@@ -53,6 +53,54 @@ TracedRay to_traced(const PrimaryRay& ray) {
     return r;
 }
 
+namespace {
+
+// Two doubles, one per pixel: GCC's generic vectors (SSE2 on x86-64), whose operations are IEEE per lane.
+typedef double Pair __attribute__((vector_size(16)));
+
+Pair splat(double v) { return Pair{v, v}; }
+
+// The rays of pixels (x, y) and (x + 1, y): pixel_ray()'s steps, lane by lane (glm's dot is (x + y) + z and its
+// normalize v * (1 / sqrt(dot(v, v))), both repeated here).
+void traced_center_pair(const RayCamera& camera, int x, double row_terms[4], TracedRay* out) {
+    const Camera& c = camera.camera;
+    const glm::dmat4& m = camera.inverse_view_projection;
+    Pair px = {double(x) + 0.5, double(x + 1) + 0.5};
+    Pair ndc_x = splat(2.0) * px / splat(double(c.width)) - splat(1.0);
+    Pair on_near[4], on_far[4];
+    for (int i = 0; i < 4; ++i) {
+        Pair xy = splat(m[0][i]) * ndc_x + splat(row_terms[i]);
+        on_near[i] = xy + splat(camera.near_terms[i]);
+        on_far[i] = xy + splat(camera.far_terms[i]);
+    }
+    Pair d[3];
+    for (int i = 0; i < 3; ++i) d[i] = on_far[i] / on_far[3] - on_near[i] / on_near[3];
+    Pair length2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    Pair inverse_length = splat(1.0) / Pair{std::sqrt(length2[0]), std::sqrt(length2[1])};
+    for (int i = 0; i < 3; ++i) d[i] = d[i] * inverse_length;
+    const glm::dvec3& a = camera.view_axis;
+    Pair cos_angle = d[0] * splat(a.x) + d[1] * splat(a.y) + d[2] * splat(a.z);
+    Pair t_near = splat(double(c.near)) / cos_angle, t_far = splat(double(c.far)) / cos_angle;
+    for (int k = 0; k < 2; ++k) {
+        TracedRay& r = out[k];
+        r = {glm::vec3(glm::dvec3(c.eye)), glm::vec3(float(d[0][k]), float(d[1][k]), float(d[2][k])),
+             float(t_near[k]), float(t_far[k])};
+        RT_CHECK(embree_valid(r));
+    }
+}
+
+} // namespace
+
+void traced_center_row(const RayCamera& camera, int x0, int y, int count, TracedRay* out) {
+    const Camera& c = camera.camera;
+    double ndc_y = pixel_to_ndc(0.0, double(y) + 0.5, c.width, c.height).y;
+    double row_terms[4];  // m[1] * ndc.y, the same for the whole row
+    for (int i = 0; i < 4; ++i) row_terms[i] = camera.inverse_view_projection[1][i] * ndc_y;
+    int k = 0;
+    for (; k + 1 < count; k += 2) traced_center_pair(camera, x0 + k, row_terms, out + k);
+    if (k < count) out[k] = to_traced(pixel_center_ray(camera, x0 + k, y));
+}
+
 const char* to_string(TraceMode mode) {
     switch (mode) {
     case TraceMode::single: return "single (rtcIntersect1)";
@@ -243,8 +291,12 @@ void trace_primary_tile(const EmbreeScene& scene, const RayCamera& camera, Trace
     std::size_t n = std::size_t(tile.width) * std::size_t(tile.height);
     out.rays.resize(n);
     out.hits.resize(n);
-    auto ray_of = [&](int x, int y) { return to_traced(pixel_center_ray(camera, x, y)); };
-    out.hit_count = trace_tile(scene.handle(), mode, tile, ray_of, out.rays.data(), out.hits.data());
+    for (int y = 0; y < tile.height; ++y)
+        traced_center_row(camera, tile.x0, tile.y0 + y, tile.width, &out.rays[std::size_t(y) * std::size_t(tile.width)]);
+    auto ray_of = [&](int x, int y) {
+        return out.rays[std::size_t(y - tile.y0) * std::size_t(tile.width) + std::size_t(x - tile.x0)];
+    };
+    out.hit_count = trace_tile(scene.handle(), mode, tile, ray_of, nullptr, out.hits.data());
 }
 
 std::vector<TracedRay> generate_primary_rays(const RayCamera& camera) {

@@ -51,6 +51,11 @@ struct TracedRay {
 
 TracedRay to_traced(const PrimaryRay& ray);
 
+// to_traced(pixel_center_ray(camera, x, y)) for the `count` pixels x0, x0 + 1, ... of row y, into out[0 .. count),
+// bit for bit: the same operations in the same order, two pixels at a time, each a lane of one vector operation
+// (every lane is rounded as the scalar operation would be). Halves the double divisions' share of ray generation.
+void traced_center_row(const RayCamera& camera, int x0, int y, int count, TracedRay* out);
+
 // How rays reach Embree. All modes find the same closest hits up to Embree's float rounding; which one the
 // truth uses is fixed (see raytrace.h), so its bits never depend on the mode's internal grouping.
 enum class TraceMode {

@@ -94,6 +94,29 @@ TEST_CASE("pixel_ray is bit for bit core's primary_ray at every pixel", "[raytra
     CHECK(differing == 0);
 }
 
+TEST_CASE("traced_center_row gives every pixel's to_traced(pixel_center_ray) bit for bit", "[raytrace][camera]") {
+    Scene s = test::camera_scene(129, 67, 50.0f);
+    auto [eye, target, fov] = GENERATE(std::tuple{glm::vec3(0.0f, 0.0f, 0.0f), glm::vec3(0.0f, 0.0f, -1.0f), 50.0f},
+                                       std::tuple{glm::vec3(1.0f, 2.0f, 3.0f), glm::vec3(-1.0f, 0.5f, -2.0f), 20.0f},
+                                       std::tuple{glm::vec3(-7.0f, 0.3f, 0.1f), glm::vec3(4.0f, -1.0f, 0.2f), 100.0f});
+    s.camera.eye = eye;
+    s.camera.target = target;
+    s.camera.fov_y_deg = fov;
+    RayCamera camera = make_ray_camera(s.camera);
+    int differing = 0;
+    std::vector<TracedRay> row(std::size_t(s.camera.width));
+    for (int y = 0; y < s.camera.height; ++y) {
+        int x0 = y % 3;  // odd and even starts and counts
+        traced_center_row(camera, x0, y, s.camera.width - x0, row.data());
+        for (int x = x0; x < s.camera.width; ++x) {
+            TracedRay a = row[std::size_t(x - x0)], b = to_traced(pixel_center_ray(camera, x, y));
+            bool same = a.origin == b.origin && a.direction == b.direction && a.t_near == b.t_near && a.t_far == b.t_far;
+            differing += same ? 0 : 1;
+        }
+    }
+    CHECK(differing == 0);
+}
+
 TEST_CASE("The depth AOV of a plane at distance d is d, and normal, id and alpha are the plane's", "[raytrace][aov]") {
     const double d = GENERATE(2.0, 7.5);
     Scene s = test::camera_scene(33, 21, 60.0f);

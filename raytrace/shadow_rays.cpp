@@ -44,27 +44,42 @@ bool in_region(const Image& image, const Region& region, std::size_t k) {
     return image.rgba[k].a == 1.0f && !(region.outside && region.outside->data[k] > 0.5f);
 }
 
-// Whether the region's pixels of the window around (x, y) have both values of `mask`.
-bool mixed_window(const Image& image, const Aov& mask, const Region& region, int x, int y, int radius) {
-    bool lit = false, dark = false;
-    for (int j = std::max(0, y - radius); j <= std::min(image.height - 1, y + radius); ++j)
-        for (int i = std::max(0, x - radius); i <= std::min(image.width - 1, x + radius); ++i) {
-            std::size_t k = image.index(i, j);
-            if (!in_region(image, region, k)) continue;
-            (mask.data[k] > 0.5f ? dark : lit) = true;
+// Where any pixel of `on` (width x height, row-major) lies in the (2 radius + 1)^2 window around a pixel,
+// clipped at the image's edges: the window's rows, then its columns.
+std::vector<std::uint8_t> window_any(const std::vector<std::uint8_t>& on, int width, int height, int radius) {
+    std::vector<std::uint8_t> rows(on.size(), 0), out(on.size(), 0);
+    for (int y = 0; y < height; ++y) {
+        const std::uint8_t* in = &on[std::size_t(y) * std::size_t(width)];
+        std::uint8_t* row = &rows[std::size_t(y) * std::size_t(width)];
+        for (int x = 0; x < width; ++x)
+            for (int i = std::max(0, x - radius); i <= std::min(width - 1, x + radius); ++i) row[x] |= in[i];
+    }
+    for (int y = 0; y < height; ++y) {
+        std::uint8_t* o = &out[std::size_t(y) * std::size_t(width)];
+        for (int j = std::max(0, y - radius); j <= std::min(height - 1, y + radius); ++j) {
+            const std::uint8_t* row = &rows[std::size_t(j) * std::size_t(width)];
+            for (int x = 0; x < width; ++x) o[x] |= row[x];
         }
-    return lit && dark;
+    }
+    return out;
 }
 
 // Mask `out` of mask `source`: 1 at every pixel of the region within `radius` pixels of region pixels of both
-// values of `source`.
+// values of `source` (a window that holds both a lit and a dark region pixel).
 void add_boundary(Image& image, const char* source, const Region& region, const char* out, int radius) {
     const Aov& mask = image.aovs.at(source);
-    std::vector<float> band(image.pixel_count(), 0.0f);
-    for (int y = 0; y < image.height; ++y)
-        for (int x = 0; x < image.width; ++x)
-            if (in_region(image, region, image.index(x, y)) && mixed_window(image, mask, region, x, y, radius))
-                band[image.index(x, y)] = 1.0f;
+    std::size_t n = image.pixel_count();
+    std::vector<std::uint8_t> inside(n), dark(n), lit(n);
+    for (std::size_t k = 0; k < n; ++k) {
+        inside[k] = in_region(image, region, k) ? 1 : 0;
+        dark[k] = inside[k] && mask.data[k] > 0.5f ? 1 : 0;
+        lit[k] = inside[k] && !dark[k] ? 1 : 0;
+    }
+    std::vector<std::uint8_t> near_dark = window_any(dark, image.width, image.height, radius);
+    std::vector<std::uint8_t> near_lit = window_any(lit, image.width, image.height, radius);
+    std::vector<float> band(n, 0.0f);
+    for (std::size_t k = 0; k < n; ++k)
+        if (inside[k] && near_dark[k] && near_lit[k]) band[k] = 1.0f;
     image.add_aov(out, {"mask"}, 0.0f).data = std::move(band);
 }
 

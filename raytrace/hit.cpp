@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "core/normal_map.h"
+#include "raytrace/double_pair.h"
 
 #include <glm/geometric.hpp>
 
@@ -39,14 +40,16 @@ glm::vec3 normal_at(const HitTriangle& tri, glm::dvec3 ng, float u, float v) {
     glm::dvec3 n = interpolate(tri.mesh->normals, tri, weights(u, v));
     double length = glm::length(n);
     if (!(length > 1e-12)) return glm::vec3(ng);
-    return glm::vec3(n / length);
+    DoublePair xy = DoublePair{n.x, n.y} / splat(length);  // n / length, (x, y) as one pair
+    return glm::vec3(glm::dvec3(xy[0], xy[1], n.z / length));
 }
 
-// uv_derivatives() from the triangle's facts.
-UvDerivatives uv_derivatives(const TriangleFacts& f, const SurfaceDifferential& dP) {
+// uv_derivatives() from the triangle's facts, its plane offset for the ray's origin at hand: (du, dv) per step
+// times the uv edges, as uv_delta() computes them.
+UvDerivatives uv_derivatives(const TriangleFacts& f, const RayDifferential& ray, double plane_offset) {
     if (f.tri.mesh->uvs.empty()) return {};
-    glm::dvec2 du = barycentric_derivative(f.gram, dP.dP_dx), dv = barycentric_derivative(f.gram, dP.dP_dy);
-    return {glm::vec2(du.x * f.duv1 + du.y * f.duv2), glm::vec2(dv.x * f.duv1 + dv.y * f.duv2)};
+    BarycentricSteps s = barycentric_steps(ray, plane_offset, f.geometric_normal, f.gram);
+    return {glm::vec2(s.dx.x * f.duv1 + s.dx.y * f.duv2), glm::vec2(s.dy.x * f.duv1 + s.dy.y * f.duv2)};
 }
 
 // The plane offset of transfer_to_plane() for rays from `origin`, computed when the facts hold another's.
@@ -103,6 +106,7 @@ TriangleFacts triangle_facts(const Scene& scene, const RayHit& hit) {
     TriangleFacts f;
     f.tri = hit_triangle(scene, hit);
     f.geometric_normal = geometric_normal(f.tri);
+    f.normal_mapped = is_normal_mapped(scene, *f.tri.mesh);
     const std::vector<glm::vec2>& uv = f.tri.mesh->uvs;
     if (uv.empty()) return f;
     f.gram = edge_gram(f.tri.p[1] - f.tri.p[0], f.tri.p[2] - f.tri.p[0]);
@@ -134,13 +138,14 @@ SurfaceHit surface_hit(const Scene& scene, TriangleFacts& f, const TracedRay& ra
     p.uv = interpolate_uv(tri, hit.u, hit.v);
     if (with_geometric_normal) h.geometric_normal = glm::vec3(f.geometric_normal);
     if (differential) {
-        double offset = plane_offset(f, differential->origin);
-        UvDerivatives d = uv_derivatives(f, transfer_to_plane(*differential, offset, f.geometric_normal));
+        UvDerivatives d = uv_derivatives(f, *differential, plane_offset(f, differential->origin));
         p.duv_dx = d.duv_dx;
         p.duv_dy = d.duv_dy;
     }
     // 15.2: the normal map, as the raster applies it (core/normal_map.h); a back face flips the mapped normal.
-    glm::vec3 mapped = mapped_normal(scene, *tri.mesh, {n, interpolate_tangent(tri, hit.u, hit.v), p.uv, p.duv_dx, p.duv_dy});
+    glm::vec3 mapped = f.normal_mapped ? mapped_normal(scene, *tri.mesh, {n, interpolate_tangent(tri, hit.u, hit.v),
+                                                                         p.uv, p.duv_dx, p.duv_dy})
+                                       : n;
     p.normal = material.double_sided && glm::dot(n, ray.origin - p.position) < 0.0f ? -mapped : mapped;
     p.material = tri.mesh->material;
     p.object_id = tri.mesh->object_id;

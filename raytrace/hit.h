@@ -58,6 +58,7 @@ struct TriangleFacts {
     glm::dvec3 offset_origin{0.0};     // the origin O of plane_offset
     double plane_offset = 0.0;         // dot(geometric_normal, p0 - O)
     bool has_offset = false;
+    bool normal_mapped = false;        // is_normal_mapped() of its mesh (core/normal_map.h)
 };
 
 TriangleFacts triangle_facts(const Scene& scene, const RayHit& hit);

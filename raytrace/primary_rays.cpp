@@ -1,6 +1,7 @@
 #include "raytrace/primary_rays.h"
 
 #include "core/error.h"
+#include "raytrace/double_pair.h"
 
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
@@ -55,10 +56,7 @@ TracedRay to_traced(const PrimaryRay& ray) {
 
 namespace {
 
-// Two doubles, one per pixel: GCC's generic vectors (SSE2 on x86-64), whose operations are IEEE per lane.
-typedef double Pair __attribute__((vector_size(16)));
-
-Pair splat(double v) { return Pair{v, v}; }
+using Pair = DoublePair;  // one lane per pixel
 
 // The rays of pixels (x, y) and (x + 1, y): pixel_ray()'s steps, lane by lane (glm's dot is (x + y) + z and its
 // normalize v * (1 / sqrt(dot(v, v))), both repeated here).

@@ -1,14 +1,32 @@
 #include "raytrace/ray_differentials.h"
 
+#include "raytrace/double_pair.h"
+
 #include <glm/geometric.hpp>
 
 namespace rt {
 
 namespace {
 
-// Direction scaled to unit length along the view axis: an affine function of the image point.
+// Direction scaled to unit length along the view axis: an affine function of the image point. (x, y) as one pair.
 glm::dvec3 unit_depth_direction(glm::dvec3 direction, glm::dvec3 axis) {
-    return direction / glm::dot(direction, axis);
+    double depth = glm::dot(direction, axis);
+    DoublePair xy = DoublePair{direction.x, direction.y} / splat(depth);
+    return {xy[0], xy[1], direction.z / depth};
+}
+
+// A vector of the x step and one of the y step as three pairs (x, y) of their components.
+struct PairVector {
+    DoublePair c[3];
+};
+
+PairVector pair(glm::dvec3 x_step, glm::dvec3 y_step) {
+    return {{DoublePair{x_step.x, y_step.x}, DoublePair{x_step.y, y_step.y}, DoublePair{x_step.z, y_step.z}}};
+}
+
+// glm::dot(a, b) of each lane's vector with b: (a.x b.x + a.y b.y) + a.z b.z.
+DoublePair dot(const PairVector& a, glm::dvec3 b) {
+    return a.c[0] * splat(b.x) + a.c[1] * splat(b.y) + a.c[2] * splat(b.z);
 }
 
 // Igehy eq. 10: dP = (dO + t dD) + dt D with dt = -((dO + t dD) . n) / (D . n).
@@ -60,6 +78,22 @@ glm::dvec2 barycentric_derivative(const EdgeGram& g, glm::dvec3 dP) {
     double b1 = glm::dot(dP, g.e1), b2 = glm::dot(dP, g.e2);
     if (!(g.det > 0.0)) return glm::dvec2(0.0);  // degenerate triangle: Embree never reports a hit on one
     return {(g.a22 * b1 - g.a12 * b2) / g.det, (g.a11 * b2 - g.a12 * b1) / g.det};
+}
+
+BarycentricSteps barycentric_steps(const RayDifferential& ray, double plane_offset, glm::dvec3 n, const EdgeGram& g) {
+    const glm::dvec3& D = ray.direction;
+    double d_dot_n = glm::dot(D, n);
+    double t = plane_offset / d_dot_n;
+    PairVector dO = pair(ray.dO_dx, ray.dO_dy), dD = pair(ray.dD_dx, ray.dD_dy), dP;
+    PairVector q;  // transfer(): q = dO + t dD, dP = q - ((q . n) / (D . n)) D
+    for (int i = 0; i < 3; ++i) q.c[i] = dO.c[i] + splat(t) * dD.c[i];
+    DoublePair s = dot(q, n) / splat(d_dot_n);
+    for (int i = 0; i < 3; ++i) dP.c[i] = q.c[i] - s * splat(D[i]);
+    if (!(g.det > 0.0)) return {};  // as barycentric_derivative()
+    DoublePair b1 = dot(dP, g.e1), b2 = dot(dP, g.e2);
+    DoublePair du = (splat(g.a22) * b1 - splat(g.a12) * b2) / splat(g.det);
+    DoublePair dv = (splat(g.a11) * b2 - splat(g.a12) * b1) / splat(g.det);
+    return {{du[0], dv[0]}, {du[1], dv[1]}};
 }
 
 glm::dvec2 barycentric_derivative(glm::dvec3 e1, glm::dvec3 e2, glm::dvec3 dP) {

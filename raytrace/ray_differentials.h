@@ -65,4 +65,15 @@ struct EdgeGram {
 EdgeGram edge_gram(glm::dvec3 e1, glm::dvec3 e2);
 glm::dvec2 barycentric_derivative(const EdgeGram& gram, glm::dvec3 dP);
 
+// transfer_to_plane() and then barycentric_derivative() for both pixel steps, x and y computed as the two
+// lanes of each operation (raytrace/double_pair.h): the same (du, dv) per step as the scalar calls, bit for bit,
+// at half their divisions. plane_offset as in transfer_to_plane(); `gram` is the triangle's in that plane.
+struct BarycentricSteps {
+    glm::dvec2 dx{0.0};  // (du, dv) per pixel step in x
+    glm::dvec2 dy{0.0};  // ... in y
+};
+
+BarycentricSteps barycentric_steps(const RayDifferential& ray, double plane_offset, glm::dvec3 plane_normal,
+                                   const EdgeGram& gram);
+
 } // namespace rt

@@ -162,6 +162,14 @@ TEST_CASE("A hit's surface from its triangle's cached facts is the one computed 
                 SurfaceHit cached = surface_hit(scene, cache.facts(scene, hit), ray, hit, &rd, true);
                 CHECK(std::memcmp(&fresh.point, &cached.point, sizeof(SurfacePoint)) == 0);
                 CHECK(fresh.geometric_normal == cached.geometric_normal);
+                // The paired steps against the scalar transfer and barycentric derivative.
+                HitTriangle tri = hit_triangle(scene, hit);
+                glm::dvec3 ng = geometric_normal(tri);
+                SurfaceDifferential dP = transfer_to_plane(rd, tri.p[0], ng);
+                EdgeGram gram = edge_gram(tri.p[1] - tri.p[0], tri.p[2] - tri.p[0]);
+                BarycentricSteps steps = barycentric_steps(rd, glm::dot(ng, tri.p[0] - rd.origin), ng, gram);
+                CHECK(steps.dx == barycentric_derivative(gram, dP.dP_dx));
+                CHECK(steps.dy == barycentric_derivative(gram, dP.dP_dy));
                 ++compared;
             }
     }

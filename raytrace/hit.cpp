@@ -126,12 +126,15 @@ TriangleFacts& TriangleCache::facts(const Scene& scene, const RayHit& hit) {
     return facts_[slot];
 }
 
-SurfaceHit surface_hit(const Scene& scene, TriangleFacts& f, const TracedRay& ray, const RayHit& hit,
-                       const RayDifferential* differential, bool with_geometric_normal) {
+void surface_hit(const Scene& scene, TriangleFacts& f, const TracedRay& ray, const RayHit& hit,
+                 const RayDifferential* differential, bool with_geometric_normal, SurfaceHit& h) {
     const HitTriangle& tri = f.tri;
     const Material& material = scene.materials[std::size_t(tri.mesh->material)];
-    SurfaceHit h{ray, hit, {}, glm::vec3(0.0f)};
+    h.ray = ray;
+    h.hit = hit;
+    h.geometric_normal = glm::vec3(0.0f);
     SurfacePoint& p = h.point;
+    p.duv_dx = p.duv_dy = glm::vec2(0.0f);
     glm::dvec3 position = glm::dvec3(ray.origin) + double(hit.t) * glm::dvec3(ray.direction);
     p.position = glm::vec3(position);
     glm::vec3 n = normal_at(tri, f.geometric_normal, hit.u, hit.v);
@@ -149,13 +152,14 @@ SurfaceHit surface_hit(const Scene& scene, TriangleFacts& f, const TracedRay& ra
     p.normal = material.double_sided && glm::dot(n, ray.origin - p.position) < 0.0f ? -mapped : mapped;
     p.material = tri.mesh->material;
     p.object_id = tri.mesh->object_id;
-    return h;
 }
 
 SurfaceHit surface_hit(const Scene& scene, const TracedRay& ray, const RayHit& hit,
                        const RayDifferential* differential, bool with_geometric_normal) {
     TriangleFacts facts = triangle_facts(scene, hit);
-    return surface_hit(scene, facts, ray, hit, differential, with_geometric_normal);
+    SurfaceHit h;
+    surface_hit(scene, facts, ray, hit, differential, with_geometric_normal, h);
+    return h;
 }
 
 SurfacePoint surface_point(const Scene& scene, const TracedRay& ray, const RayHit& hit,

@@ -100,8 +100,9 @@ struct SurfaceHit {
 SurfaceHit surface_hit(const Scene& scene, const TracedRay& ray, const RayHit& hit,
                        const RayDifferential* differential, bool with_geometric_normal);
 
-// The same with the hit triangle's facts at hand (their plane offset is set for the ray's origin if it is not).
-SurfaceHit surface_hit(const Scene& scene, TriangleFacts& facts, const TracedRay& ray, const RayHit& hit,
-                       const RayDifferential* differential, bool with_geometric_normal);
+// The same into `out`, with the hit triangle's facts at hand (their plane offset is set for the ray's origin if
+// it is not). Every member of `out` is written.
+void surface_hit(const Scene& scene, TriangleFacts& facts, const TracedRay& ray, const RayHit& hit,
+                 const RayDifferential* differential, bool with_geometric_normal, SurfaceHit& out);
 
 } // namespace rt

@@ -102,12 +102,29 @@ void write_light(const TruthTargets& t, std::size_t i, const DirectLight& d) {
     if (t.projector_occluded) t.projector_occluded[i] = d.projector_occluded;
 }
 
+// Hits and their image indices, written in place into storage kept from tile to tile (no construction or copy
+// of a SurfaceHit per pixel).
+struct HitList {
+    std::vector<SurfaceHit> hits;
+    std::vector<std::size_t> pixel;
+    std::size_t count = 0;
+
+    void reset(std::size_t capacity) {
+        if (hits.size() < capacity) hits.resize(capacity), pixel.resize(capacity);
+        count = 0;
+    }
+    SurfaceHit& add(std::size_t image_index) {
+        pixel[count] = image_index;
+        return hits[count++];
+    }
+    std::span<const SurfaceHit> span() const { return {hits.data(), count}; }
+};
+
 // One thread's scratch space, reused from tile to tile, and its tallies.
 struct TileWork {
     TileRays traced;
     TriangleCache triangles;  // the facts of the triangles the thread's primary rays hit
-    std::vector<SurfaceHit> ordinary, mirrors;  // the tile's hits, by kind
-    std::vector<std::size_t> ordinary_pixel, mirror_pixel;  // their image indices
+    HitList ordinary, mirrors;  // the tile's hits, by kind
     std::vector<DirectLight> lit;
     std::vector<glm::vec3> mirrored;
     std::vector<DirectLight> seen;  // what the mirrors show (its masks)
@@ -120,7 +137,8 @@ struct TileWork {
 void trace_tile_hits(const TruthContext& context, TraceMode mode, const Tile& tile, const TruthTargets& out,
                      TileWork& work) {
     trace_primary_tile(context.embree, context.camera, mode, tile, work.traced);
-    work.ordinary.clear(), work.mirrors.clear(), work.ordinary_pixel.clear(), work.mirror_pixel.clear();
+    std::size_t pixels = std::size_t(tile.width) * std::size_t(tile.height);
+    work.ordinary.reset(pixels), work.mirrors.reset(pixels);
     bool with_ng = casts_secondary_rays(context.plan);
     int width = context.camera.camera.width;
     for (int y = 0; y < tile.height; ++y) {
@@ -133,30 +151,31 @@ void trace_tile_hits(const TruthContext& context, TraceMode mode, const Tile& ti
                 out.rgba[i] = glm::vec4(environment_radiance(context.scene, ray.direction), 0.0f);
                 continue;
             }
-            RayDifferential differential;
-            bool footprint = needs_footprint(context, hit);
-            if (footprint) differential = primary_ray_differential(context.differentials, ray);
             TriangleFacts& facts = work.triangles.facts(context.scene, hit);
-            SurfaceHit h = surface_hit(context.scene, facts, ray, hit, footprint ? &differential : nullptr, with_ng);
+            const Material& material = context.scene.materials[std::size_t(facts.tri.mesh->material)];
+            SurfaceHit& h = (context.plan.reflection && material.mirror ? work.mirrors : work.ordinary).add(i);
+            if (needs_footprint(context, hit)) {
+                RayDifferential differential = primary_ray_differential(context.differentials, ray);
+                surface_hit(context.scene, facts, ray, hit, &differential, with_ng, h);
+            } else {
+                surface_hit(context.scene, facts, ray, hit, nullptr, with_ng, h);
+            }
             write_surface(context, out, i, h);
-            bool mirror = context.plan.reflection && context.scene.materials[std::size_t(h.point.material)].mirror;
-            (mirror ? work.mirrors : work.ordinary).push_back(h);
-            (mirror ? work.mirror_pixel : work.ordinary_pixel).push_back(i);
         }
     }
 }
 
 // Evaluates the sorted hits of one tile, batch by batch, and writes their colours and masks.
 void shade_tile_hits(const TruthContext& context, const TruthTargets& out, TileWork& work) {
-    direct_light(context, work.ordinary, work.scratch, work.lit, work.tally);
-    for (std::size_t k = 0; k < work.lit.size(); ++k) write_light(out, work.ordinary_pixel[k], work.lit[k]);
-    if (work.mirrors.empty()) return;
+    direct_light(context, work.ordinary.span(), work.scratch, work.lit, work.tally);
+    for (std::size_t k = 0; k < work.lit.size(); ++k) write_light(out, work.ordinary.pixel[k], work.lit[k]);
+    if (work.mirrors.count == 0) return;
     bool masks_seen = out.mirror_shadow || out.mirror_projector_lit || out.mirror_reaches;
     timed_ns(work.tally.reflection_ns, [&] {
-        mirror_radiance(context, work.mirrors, 1, work.mirrored, work.tally, masks_seen ? &work.seen : nullptr);
+        mirror_radiance(context, work.mirrors.span(), 1, work.mirrored, work.tally, masks_seen ? &work.seen : nullptr);
     });
     for (std::size_t k = 0; k < work.mirrored.size(); ++k) {
-        std::size_t i = work.mirror_pixel[k];
+        std::size_t i = work.mirrors.pixel[k];
         out.rgba[i] = glm::vec4(work.mirrored[k], 1.0f);
         out.mirror[i] = 1.0f;
         if (out.mirror_shadow) out.mirror_shadow[i] = work.seen[k].shadow;

@@ -159,9 +159,15 @@ TEST_CASE("A hit's surface from its triangle's cached facts is the one computed 
                 if (!hit.hit()) continue;
                 RayDifferential rd = primary_ray_differential(d, ray);
                 SurfaceHit fresh = surface_hit(scene, ray, hit, &rd, true);
-                SurfaceHit cached = surface_hit(scene, cache.facts(scene, hit), ray, hit, &rd, true);
+                SurfaceHit cached;
+                cached.point.duv_dx = glm::vec2(7.0f);  // stale values are overwritten
+                surface_hit(scene, cache.facts(scene, hit), ray, hit, &rd, true, cached);
                 CHECK(std::memcmp(&fresh.point, &cached.point, sizeof(SurfacePoint)) == 0);
                 CHECK(fresh.geometric_normal == cached.geometric_normal);
+                SurfaceHit plain = surface_hit(scene, ray, hit, nullptr, false);  // no footprint, no normal
+                surface_hit(scene, cache.facts(scene, hit), ray, hit, nullptr, false, cached);
+                CHECK(std::memcmp(&plain.point, &cached.point, sizeof(SurfacePoint)) == 0);
+                CHECK(cached.geometric_normal == glm::vec3(0.0f));
                 // The paired steps against the scalar transfer and barycentric derivative.
                 HitTriangle tri = hit_triangle(scene, hit);
                 glm::dvec3 ng = geometric_normal(tri);

@@ -159,11 +159,16 @@ void trace_shadow_rays_at(const EmbreeScene& embree, const Scene& scene, std::si
         const Light& light = scene.lights[l];
         if (!light.cast_shadows) continue;
         float cos_outer = cos_outer_cone(light);
+        bool directional = light.type == LightType::directional;
+        const ToLight sun = to_light(light, glm::vec3(0.0f));  // a directional light's, the same at every point
         for (std::size_t i = 0; i < n; ++i) {
             auto [position, normal, geometric_normal] = at(i);
-            ToLight t = to_light(light, position);
+            ToLight t = directional ? sun : to_light(light, position);
             if (!reaches(light, t, normal, cos_outer)) continue;
-            out.queued.push_back({offset_origin(position, geometric_normal, t.l), t.l, t.distance});
+            OcclusionRay& ray = out.queued.emplace_back();  // member by member: no struct copied through memory
+            ray.origin = offset_origin(position, geometric_normal, t.l);
+            ray.direction = t.l;
+            ray.t_far = t.distance;
             out.slot.push_back(std::uint32_t(i * lights + l));
         }
     }

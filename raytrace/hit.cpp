@@ -126,8 +126,12 @@ TriangleFacts& TriangleCache::facts(const Scene& scene, const RayHit& hit) {
     return facts_[slot];
 }
 
-void surface_hit(const Scene& scene, TriangleFacts& f, const TracedRay& ray, const RayHit& hit,
-                 const RayDifferential* differential, bool with_geometric_normal, SurfaceHit& h) {
+namespace {
+
+// surface_hit() into h, the footprint (duv_dx, duv_dy, preset 0) set by footprint(f, h) when there is one.
+template <class Footprint>
+void surface_hit_into(const Scene& scene, TriangleFacts& f, const TracedRay& ray, const RayHit& hit,
+                      bool with_geometric_normal, SurfaceHit& h, Footprint&& footprint) {
     const HitTriangle& tri = f.tri;
     const Material& material = scene.materials[std::size_t(tri.mesh->material)];
     h.ray = ray;
@@ -140,11 +144,7 @@ void surface_hit(const Scene& scene, TriangleFacts& f, const TracedRay& ray, con
     glm::vec3 n = normal_at(tri, f.geometric_normal, hit.u, hit.v);
     p.uv = interpolate_uv(tri, hit.u, hit.v);
     if (with_geometric_normal) h.geometric_normal = glm::vec3(f.geometric_normal);
-    if (differential) {
-        UvDerivatives d = uv_derivatives(f, *differential, plane_offset(f, differential->origin));
-        p.duv_dx = d.duv_dx;
-        p.duv_dy = d.duv_dy;
-    }
+    footprint(f, h);
     // 15.2: the normal map, as the raster applies it (core/normal_map.h); a back face flips the mapped normal.
     glm::vec3 mapped = f.normal_mapped ? mapped_normal(scene, *tri.mesh, {n, interpolate_tangent(tri, hit.u, hit.v),
                                                                          p.uv, p.duv_dx, p.duv_dy})
@@ -152,6 +152,28 @@ void surface_hit(const Scene& scene, TriangleFacts& f, const TracedRay& ray, con
     p.normal = material.double_sided && glm::dot(n, ray.origin - p.position) < 0.0f ? -mapped : mapped;
     p.material = tri.mesh->material;
     p.object_id = tri.mesh->object_id;
+}
+
+} // namespace
+
+void surface_hit(const Scene& scene, TriangleFacts& f, const TracedRay& ray, const RayHit& hit,
+                 const RayDifferential* differential, bool with_geometric_normal, SurfaceHit& h) {
+    surface_hit_into(scene, f, ray, hit, with_geometric_normal, h, [&](TriangleFacts& facts, SurfaceHit& out) {
+        if (!differential) return;
+        UvDerivatives d = uv_derivatives(facts, *differential, plane_offset(facts, differential->origin));
+        out.point.duv_dx = d.duv_dx;
+        out.point.duv_dy = d.duv_dy;
+    });
+}
+
+void primary_surface_hit(const Scene& scene, TriangleFacts& f, const PrimaryDifferentials* differentials,
+                         const TracedRay& ray, const RayHit& hit, bool with_geometric_normal, SurfaceHit& h) {
+    surface_hit_into(scene, f, ray, hit, with_geometric_normal, h, [&](TriangleFacts& facts, SurfaceHit& out) {
+        if (!differentials || facts.tri.mesh->uvs.empty()) return;
+        primary_uv_footprint(*differentials, ray.direction, plane_offset(facts, glm::dvec3(ray.origin)),
+                             facts.geometric_normal, facts.gram, facts.duv1, facts.duv2, out.point.duv_dx,
+                             out.point.duv_dy);
+    });
 }
 
 SurfaceHit surface_hit(const Scene& scene, const TracedRay& ray, const RayHit& hit,

@@ -105,4 +105,9 @@ SurfaceHit surface_hit(const Scene& scene, const TracedRay& ray, const RayHit& h
 void surface_hit(const Scene& scene, TriangleFacts& facts, const TracedRay& ray, const RayHit& hit,
                  const RayDifferential* differential, bool with_geometric_normal, SurfaceHit& out);
 
+// The same for a primary hit, its footprint (when `differentials` is not null) from the camera's primary
+// differentials: bit for bit surface_hit() with primary_ray_differential(*differentials, ray), in fewer steps.
+void primary_surface_hit(const Scene& scene, TriangleFacts& facts, const PrimaryDifferentials* differentials,
+                         const TracedRay& ray, const RayHit& hit, bool with_geometric_normal, SurfaceHit& out);
+
 } // namespace rt

@@ -80,20 +80,42 @@ glm::dvec2 barycentric_derivative(const EdgeGram& g, glm::dvec3 dP) {
     return {(g.a22 * b1 - g.a12 * b2) / g.det, (g.a11 * b2 - g.a12 * b1) / g.det};
 }
 
-BarycentricSteps barycentric_steps(const RayDifferential& ray, double plane_offset, glm::dvec3 n, const EdgeGram& g) {
-    const glm::dvec3& D = ray.direction;
+namespace {
+
+// The (du, dv) of both pixel steps as the pairs (du_x, du_y) and (dv_x, dv_y), for a ray with direction D and
+// differential (dO, dD) on the plane (plane_offset, n) of a triangle with Gram matrix g.
+struct StepPairs {
+    DoublePair du{0.0, 0.0}, dv{0.0, 0.0};
+};
+
+inline StepPairs step_pairs(glm::dvec3 D, const PairVector& dO, const PairVector& dD, double plane_offset,
+                            glm::dvec3 n, const EdgeGram& g) {
     double d_dot_n = glm::dot(D, n);
     double t = plane_offset / d_dot_n;
-    PairVector dO = pair(ray.dO_dx, ray.dO_dy), dD = pair(ray.dD_dx, ray.dD_dy), dP;
-    PairVector q;  // transfer(): q = dO + t dD, dP = q - ((q . n) / (D . n)) D
+    PairVector q, dP;  // transfer(): q = dO + t dD, dP = q - ((q . n) / (D . n)) D
     for (int i = 0; i < 3; ++i) q.c[i] = dO.c[i] + splat(t) * dD.c[i];
     DoublePair s = dot(q, n) / splat(d_dot_n);
     for (int i = 0; i < 3; ++i) dP.c[i] = q.c[i] - s * splat(D[i]);
     if (!(g.det > 0.0)) return {};  // as barycentric_derivative()
     DoublePair b1 = dot(dP, g.e1), b2 = dot(dP, g.e2);
-    DoublePair du = (splat(g.a22) * b1 - splat(g.a12) * b2) / splat(g.det);
-    DoublePair dv = (splat(g.a11) * b2 - splat(g.a12) * b1) / splat(g.det);
-    return {{du[0], dv[0]}, {du[1], dv[1]}};
+    return {(splat(g.a22) * b1 - splat(g.a12) * b2) / splat(g.det), (splat(g.a11) * b2 - splat(g.a12) * b1) / splat(g.det)};
+}
+
+} // namespace
+
+BarycentricSteps barycentric_steps(const RayDifferential& ray, double plane_offset, glm::dvec3 n, const EdgeGram& g) {
+    StepPairs s = step_pairs(ray.direction, pair(ray.dO_dx, ray.dO_dy), pair(ray.dD_dx, ray.dD_dy), plane_offset, n, g);
+    return {{s.du[0], s.dv[0]}, {s.du[1], s.dv[1]}};
+}
+
+void primary_uv_footprint(const PrimaryDifferentials& d, glm::vec3 direction, double plane_offset, glm::dvec3 n,
+                          const EdgeGram& g, glm::dvec2 duv1, glm::dvec2 duv2, glm::vec2& duv_dx, glm::vec2& duv_dy) {
+    glm::dvec3 D = unit_depth_direction(glm::dvec3(direction), d.view_axis);  // primary_ray_differential(): dO = 0
+    StepPairs s = step_pairs(D, pair(glm::dvec3(0.0), glm::dvec3(0.0)), pair(d.dD_dx, d.dD_dy), plane_offset, n, g);
+    // du duv1 + dv duv2 per step (hit.cpp's uv_delta), the steps as lanes: component u, then v.
+    DoublePair u = s.du * splat(duv1.x) + s.dv * splat(duv2.x), v = s.du * splat(duv1.y) + s.dv * splat(duv2.y);
+    duv_dx = glm::vec2(float(u[0]), float(v[0]));
+    duv_dy = glm::vec2(float(u[1]), float(v[1]));
 }
 
 glm::dvec2 barycentric_derivative(glm::dvec3 e1, glm::dvec3 e2, glm::dvec3 dP) {

@@ -76,4 +76,13 @@ struct BarycentricSteps {
 BarycentricSteps barycentric_steps(const RayDifferential& ray, double plane_offset, glm::dvec3 plane_normal,
                                    const EdgeGram& gram);
 
+// The texture footprint of a primary hit with traced direction `direction` on a triangle in the plane
+// (plane_offset, plane_normal) with edges' Gram matrix `gram` and uv edges duv1 = uv1 - uv0, duv2 = uv2 - uv0:
+// duv_dx = du_x duv1 + dv_x duv2 and likewise duv_dy, with (du, dv) = barycentric_steps(primary_ray_differential(
+// d, ray), ...), bit for bit, in one function whose values stay in registers (no small struct handed through
+// memory between steps, whose loads the stores before them could not forward).
+void primary_uv_footprint(const PrimaryDifferentials& d, glm::vec3 direction, double plane_offset,
+                          glm::dvec3 plane_normal, const EdgeGram& gram, glm::dvec2 duv1, glm::dvec2 duv2,
+                          glm::vec2& duv_dx, glm::vec2& duv_dy);
+
 } // namespace rt

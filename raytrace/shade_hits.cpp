@@ -154,12 +154,8 @@ void trace_tile_hits(const TruthContext& context, TraceMode mode, const Tile& ti
             TriangleFacts& facts = work.triangles.facts(context.scene, hit);
             const Material& material = context.scene.materials[std::size_t(facts.tri.mesh->material)];
             SurfaceHit& h = (context.plan.reflection && material.mirror ? work.mirrors : work.ordinary).add(i);
-            if (needs_footprint(context, hit)) {
-                RayDifferential differential = primary_ray_differential(context.differentials, ray);
-                surface_hit(context.scene, facts, ray, hit, &differential, with_ng, h);
-            } else {
-                surface_hit(context.scene, facts, ray, hit, nullptr, with_ng, h);
-            }
+            const PrimaryDifferentials* footprint = needs_footprint(context, hit) ? &context.differentials : nullptr;
+            primary_surface_hit(context.scene, facts, footprint, ray, hit, with_ng, h);
             write_surface(context, out, i, h);
         }
     }

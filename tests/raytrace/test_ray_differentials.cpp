@@ -164,6 +164,9 @@ TEST_CASE("A hit's surface from its triangle's cached facts is the one computed 
                 surface_hit(scene, cache.facts(scene, hit), ray, hit, &rd, true, cached);
                 CHECK(std::memcmp(&fresh.point, &cached.point, sizeof(SurfacePoint)) == 0);
                 CHECK(fresh.geometric_normal == cached.geometric_normal);
+                SurfaceHit primary;
+                primary_surface_hit(scene, cache.facts(scene, hit), &d, ray, hit, true, primary);
+                CHECK(std::memcmp(&fresh.point, &primary.point, sizeof(SurfacePoint)) == 0);
                 SurfaceHit plain = surface_hit(scene, ray, hit, nullptr, false);  // no footprint, no normal
                 surface_hit(scene, cache.facts(scene, hit), ray, hit, nullptr, false, cached);
                 CHECK(std::memcmp(&plain.point, &cached.point, sizeof(SurfacePoint)) == 0);

@@ -203,7 +203,7 @@ void intersect_packet(const int* valid, RTCScene s, RTCIntersectContext* c, RTCR
 template <class Packet, int N>
 void trace_packet(RTCScene scene, BlockRays& block) {
     RTCIntersectContext context = make_context(true);
-    Packet p{};
+    Packet p;  // every input Embree reads is set below (no zero fill of the whole packet)
     alignas(64) int valid[N];
     for (int i = 0; i < N; ++i) {
         valid[i] = i < block.count ? -1 : 0;
@@ -212,7 +212,10 @@ void trace_packet(RTCScene scene, BlockRays& block) {
         p.ray.dir_x[i] = r.direction.x, p.ray.dir_y[i] = r.direction.y, p.ray.dir_z[i] = r.direction.z;
         p.ray.tnear[i] = r.t_near;
         p.ray.tfar[i] = r.t_far;
+        p.ray.time[i] = 0.0f;
         p.ray.mask[i] = ~0u;
+        p.ray.id[i] = 0;
+        p.ray.flags[i] = 0;
         p.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
         p.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
     }
@@ -242,9 +245,13 @@ std::uint64_t trace_tile(RTCScene scene, TraceMode mode, const Tile& tile, RayOf
             gather_block(tile, x0, y0, shape, ray_of, block);
             trace_block(scene, mode, block);
             for (int i = 0; i < block.count; ++i) {
-                hit_count += block.hit[i].hit() ? 1 : 0;
+                const RayHit& h = block.hit[i];
+                hit_count += h.hit() ? 1 : 0;
                 if (rays) rays[block.pixel[i]] = block.ray[i];
-                if (hits) hits[block.pixel[i]] = block.hit[i];
+                if (!hits) continue;
+                // Member by member: block.hit was just stored so; one wide load of it would wait for the stores.
+                RayHit& out = hits[block.pixel[i]];
+                out.t = h.t, out.u = h.u, out.v = h.v, out.mesh = h.mesh, out.triangle = h.triangle;
             }
         }
     }

@@ -15,15 +15,29 @@ bool on_silhouette(const Image& image, const std::vector<float>& id, int x, int 
     return false;
 }
 
+// Interior pixels (all 8 neighbours inside): on_silhouette() without its bounds.
+float interior_silhouette(const float* id, std::size_t k, std::size_t width) {
+    const float c = id[k];
+    bool differs = id[k - width - 1] != c || id[k - width] != c || id[k - width + 1] != c || id[k - 1] != c ||
+                   id[k + 1] != c || id[k + width - 1] != c || id[k + width] != c || id[k + width + 1] != c;
+    return differs ? 1.0f : 0.0f;
+}
+
 } // namespace
 
 void add_silhouette_mask(Image& image) {
     RT_CHECK(image.aovs.count("object_id") == 1);
-    const std::vector<float> id = image.aovs.at("object_id").data;
     Aov& mask = image.add_aov("silhouette", {"mask"}, 0.0f);
-    for (int y = 0; y < image.height; ++y)
-        for (int x = 0; x < image.width; ++x)
-            mask.data[image.index(x, y)] = on_silhouette(image, id, x, y) ? 1.0f : 0.0f;
+    const std::vector<float>& id = image.aovs.at("object_id").data;  // a std::map: adding an AOV moved no other
+    std::size_t width = std::size_t(image.width);
+    for (int y = 0; y < image.height; ++y) {
+        bool inner_row = y > 0 && y + 1 < image.height;
+        for (int x = 0; x < image.width; ++x) {
+            std::size_t k = image.index(x, y);
+            bool inner = inner_row && x > 0 && x + 1 < image.width;
+            mask.data[k] = inner ? interior_silhouette(id.data(), k, width) : on_silhouette(image, id, x, y) ? 1.0f : 0.0f;
+        }
+    }
 }
 
 } // namespace rt

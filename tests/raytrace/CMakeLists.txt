@@ -1,6 +1,6 @@
 # tests of raytrace/: Embree hits against closed forms (sphere, triangle), ray differentials and texture lod,
-# the primary-ray convention, the truth's AOVs and counters, the shadow boundary masks, and thread-count
+# the primary-ray convention, the truth's AOVs and counters, the shadow boundary and silhouette masks, and thread-count
 # independence.
 rt_add_test(test_raytrace
-  SOURCES test_embree_hits.cpp test_ray_differentials.cpp test_render_truth.cpp test_shadow_boundary.cpp
+  SOURCES test_embree_hits.cpp test_ray_differentials.cpp test_render_truth.cpp test_masks.cpp
   LIBS rt_raytrace embree TBB::tbb)

@@ -1,7 +1,9 @@
-// The boundary masks of the shadow mask (shadow_rays.h) against their definition, pixel by pixel: a region
-// pixel is on the boundary when its (2 radius + 1)^2 window, clipped at the edges, holds region pixels of both
-// shadow values. Also a closed form: a straight shadow edge gives a band 2 radius pixels wide.
+// The truth's derived masks against their definitions, pixel by pixel. Shadow boundaries (shadow_rays.h): a
+// region pixel is on the boundary when its (2 radius + 1)^2 window, clipped at the edges, holds region pixels of
+// both shadow values; a straight shadow edge gives a band 2 radius pixels wide. Silhouettes (silhouette_mask.h):
+// a pixel whose clipped 3 x 3 neighbourhood holds another object id.
 #include "raytrace/shadow_rays.h"
+#include "raytrace/silhouette_mask.h"
 
 #include <catch2/catch.hpp>
 
@@ -78,4 +80,28 @@ TEST_CASE("A straight shadow edge has a boundary band 2 radius pixels wide", "[r
     const std::vector<float>& band = image.aovs.at("shadow_boundary").data;
     for (int y = 0; y < image.height; ++y)
         for (int x = 0; x < image.width; ++x) CHECK(band[image.index(x, y)] == (x >= 8 && x <= 11 ? 1.0f : 0.0f));
+}
+
+TEST_CASE("The silhouette mask marks the pixels whose 3 x 3 neighbourhood holds another object id", "[raytrace][masks]") {
+    unsigned seed = GENERATE(1u, 2u);
+    std::mt19937 rng(seed);
+    std::bernoulli_distribution change(0.1);
+    Image image(31, 17, glm::vec4(0.0f));
+    Aov& id = image.add_aov("object_id", {"id"}, -1.0f);
+    for (std::size_t k = 1; k < image.pixel_count(); ++k) id.data[k] = change(rng) ? float(k % 3) - 1.0f : id.data[k - 1];
+    add_silhouette_mask(image);
+    const std::vector<float>& ids = image.aovs.at("object_id").data;
+    int differing = 0, set = 0;
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) {
+            bool other = false;
+            for (int j = std::max(0, y - 1); j <= std::min(image.height - 1, y + 1); ++j)
+                for (int i = std::max(0, x - 1); i <= std::min(image.width - 1, x + 1); ++i)
+                    other = other || ids[image.index(i, j)] != ids[image.index(x, y)];
+            differing += image.aovs.at("silhouette").data[image.index(x, y)] != (other ? 1.0f : 0.0f) ? 1 : 0;
+            set += other ? 1 : 0;
+        }
+    CHECK(differing == 0);
+    CHECK(set > 0);
+    CHECK(set < int(image.pixel_count()));
 }

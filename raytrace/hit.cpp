@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "core/normal_map.h"
+#include "raytrace/double_pair.h"
 
 #include <glm/geometric.hpp>
 
@@ -33,6 +34,34 @@ glm::dvec2 uv_delta(const HitTriangle& tri, glm::dvec2 dbary) {
     return dbary.x * (uv1 - uv0) + dbary.y * (uv2 - uv0);
 }
 
+// interpolate_normal() with the triangle's geometric normal `ng` at hand.
+glm::vec3 normal_at(const HitTriangle& tri, glm::dvec3 ng, float u, float v) {
+    if (tri.mesh->normals.empty()) return glm::vec3(ng);
+    glm::dvec3 n = interpolate(tri.mesh->normals, tri, weights(u, v));
+    double length = glm::length(n);
+    if (!(length > 1e-12)) return glm::vec3(ng);
+    DoublePair xy = DoublePair{n.x, n.y} / splat(length);  // n / length, (x, y) as one pair
+    return glm::vec3(glm::dvec3(xy[0], xy[1], n.z / length));
+}
+
+// uv_derivatives() from the triangle's facts, its plane offset for the ray's origin at hand: (du, dv) per step
+// times the uv edges, as uv_delta() computes them.
+UvDerivatives uv_derivatives(const TriangleFacts& f, const RayDifferential& ray, double plane_offset) {
+    if (f.tri.mesh->uvs.empty()) return {};
+    BarycentricSteps s = barycentric_steps(ray, plane_offset, f.geometric_normal, f.gram);
+    return {glm::vec2(s.dx.x * f.duv1 + s.dx.y * f.duv2), glm::vec2(s.dy.x * f.duv1 + s.dy.y * f.duv2)};
+}
+
+// The plane offset of transfer_to_plane() for rays from `origin`, computed when the facts hold another's.
+double plane_offset(TriangleFacts& f, glm::dvec3 origin) {
+    if (!f.has_offset || f.offset_origin != origin) {
+        f.plane_offset = glm::dot(f.geometric_normal, f.tri.p[0] - origin);
+        f.offset_origin = origin;
+        f.has_offset = true;
+    }
+    return f.plane_offset;
+}
+
 } // namespace
 
 HitTriangle hit_triangle(const Scene& scene, const RayHit& hit) {
@@ -52,11 +81,7 @@ glm::dvec3 geometric_normal(const HitTriangle& tri) {
 }
 
 glm::vec3 interpolate_normal(const HitTriangle& tri, float u, float v) {
-    if (tri.mesh->normals.empty()) return glm::vec3(geometric_normal(tri));
-    glm::dvec3 n = interpolate(tri.mesh->normals, tri, weights(u, v));
-    double length = glm::length(n);
-    if (!(length > 1e-12)) return glm::vec3(geometric_normal(tri));
-    return glm::vec3(n / length);
+    return normal_at(tri, geometric_normal(tri), u, v);
 }
 
 glm::vec2 interpolate_uv(const HitTriangle& tri, float u, float v) {
@@ -77,29 +102,85 @@ UvDerivatives uv_derivatives(const HitTriangle& tri, const SurfaceDifferential& 
             glm::vec2(uv_delta(tri, barycentric_derivative(gram, dP.dP_dy)))};
 }
 
-SurfaceHit surface_hit(const Scene& scene, const TracedRay& ray, const RayHit& hit,
-                       const RayDifferential* differential, bool with_geometric_normal) {
-    HitTriangle tri = hit_triangle(scene, hit);
+TriangleFacts triangle_facts(const Scene& scene, const RayHit& hit) {
+    TriangleFacts f;
+    f.tri = hit_triangle(scene, hit);
+    f.geometric_normal = geometric_normal(f.tri);
+    f.normal_mapped = is_normal_mapped(scene, *f.tri.mesh);
+    const std::vector<glm::vec2>& uv = f.tri.mesh->uvs;
+    if (uv.empty()) return f;
+    f.gram = edge_gram(f.tri.p[1] - f.tri.p[0], f.tri.p[2] - f.tri.p[0]);
+    glm::dvec2 uv0(uv[f.tri.vertex[0]]);
+    f.duv1 = glm::dvec2(uv[f.tri.vertex[1]]) - uv0;
+    f.duv2 = glm::dvec2(uv[f.tri.vertex[2]]) - uv0;
+    return f;
+}
+
+TriangleFacts& TriangleCache::facts(const Scene& scene, const RayHit& hit) {
+    std::size_t slot = (hit.triangle ^ (hit.mesh << 4)) & (slots - 1);
+    Key& key = keys_[slot];
+    if (key.mesh != hit.mesh || key.triangle != hit.triangle) {
+        facts_[slot] = triangle_facts(scene, hit);
+        key = {hit.mesh, hit.triangle};
+    }
+    return facts_[slot];
+}
+
+namespace {
+
+// surface_hit() into h, the footprint (duv_dx, duv_dy, preset 0) set by footprint(f, h) when there is one.
+template <class Footprint>
+void surface_hit_into(const Scene& scene, TriangleFacts& f, const TracedRay& ray, const RayHit& hit,
+                      bool with_geometric_normal, SurfaceHit& h, Footprint&& footprint) {
+    const HitTriangle& tri = f.tri;
     const Material& material = scene.materials[std::size_t(tri.mesh->material)];
-    SurfaceHit h{ray, hit, {}, glm::vec3(0.0f)};
+    h.ray = ray;
+    h.hit = hit;
+    h.geometric_normal = glm::vec3(0.0f);
     SurfacePoint& p = h.point;
+    p.duv_dx = p.duv_dy = glm::vec2(0.0f);
     glm::dvec3 position = glm::dvec3(ray.origin) + double(hit.t) * glm::dvec3(ray.direction);
     p.position = glm::vec3(position);
-    glm::vec3 n = interpolate_normal(tri, hit.u, hit.v);
+    glm::vec3 n = normal_at(tri, f.geometric_normal, hit.u, hit.v);
     p.uv = interpolate_uv(tri, hit.u, hit.v);
-    glm::dvec3 ng(0.0);
-    if (differential || with_geometric_normal) ng = geometric_normal(tri);
-    if (with_geometric_normal) h.geometric_normal = glm::vec3(ng);
-    if (differential) {
-        UvDerivatives d = uv_derivatives(tri, transfer_to_plane(*differential, tri.p[0], ng));
-        p.duv_dx = d.duv_dx;
-        p.duv_dy = d.duv_dy;
-    }
+    if (with_geometric_normal) h.geometric_normal = glm::vec3(f.geometric_normal);
+    footprint(f, h);
     // 15.2: the normal map, as the raster applies it (core/normal_map.h); a back face flips the mapped normal.
-    glm::vec3 mapped = mapped_normal(scene, *tri.mesh, {n, interpolate_tangent(tri, hit.u, hit.v), p.uv, p.duv_dx, p.duv_dy});
+    glm::vec3 mapped = f.normal_mapped ? mapped_normal(scene, *tri.mesh, {n, interpolate_tangent(tri, hit.u, hit.v),
+                                                                         p.uv, p.duv_dx, p.duv_dy})
+                                       : n;
     p.normal = material.double_sided && glm::dot(n, ray.origin - p.position) < 0.0f ? -mapped : mapped;
     p.material = tri.mesh->material;
     p.object_id = tri.mesh->object_id;
+}
+
+} // namespace
+
+void surface_hit(const Scene& scene, TriangleFacts& f, const TracedRay& ray, const RayHit& hit,
+                 const RayDifferential* differential, bool with_geometric_normal, SurfaceHit& h) {
+    surface_hit_into(scene, f, ray, hit, with_geometric_normal, h, [&](TriangleFacts& facts, SurfaceHit& out) {
+        if (!differential) return;
+        UvDerivatives d = uv_derivatives(facts, *differential, plane_offset(facts, differential->origin));
+        out.point.duv_dx = d.duv_dx;
+        out.point.duv_dy = d.duv_dy;
+    });
+}
+
+void primary_surface_hit(const Scene& scene, TriangleFacts& f, const PrimaryDifferentials* differentials,
+                         const TracedRay& ray, const RayHit& hit, bool with_geometric_normal, SurfaceHit& h) {
+    surface_hit_into(scene, f, ray, hit, with_geometric_normal, h, [&](TriangleFacts& facts, SurfaceHit& out) {
+        if (!differentials || facts.tri.mesh->uvs.empty()) return;
+        primary_uv_footprint(*differentials, ray.direction, plane_offset(facts, glm::dvec3(ray.origin)),
+                             facts.geometric_normal, facts.gram, facts.duv1, facts.duv2, out.point.duv_dx,
+                             out.point.duv_dy);
+    });
+}
+
+SurfaceHit surface_hit(const Scene& scene, const TracedRay& ray, const RayHit& hit,
+                       const RayDifferential* differential, bool with_geometric_normal) {
+    TriangleFacts facts = triangle_facts(scene, hit);
+    SurfaceHit h;
+    surface_hit(scene, facts, ray, hit, differential, with_geometric_normal, h);
     return h;
 }
 

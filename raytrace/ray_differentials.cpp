@@ -1,14 +1,32 @@
 #include "raytrace/ray_differentials.h"
 
+#include "raytrace/double_pair.h"
+
 #include <glm/geometric.hpp>
 
 namespace rt {
 
 namespace {
 
-// Direction scaled to unit length along the view axis: an affine function of the image point.
+// Direction scaled to unit length along the view axis: an affine function of the image point. (x, y) as one pair.
 glm::dvec3 unit_depth_direction(glm::dvec3 direction, glm::dvec3 axis) {
-    return direction / glm::dot(direction, axis);
+    double depth = glm::dot(direction, axis);
+    DoublePair xy = DoublePair{direction.x, direction.y} / splat(depth);
+    return {xy[0], xy[1], direction.z / depth};
+}
+
+// A vector of the x step and one of the y step as three pairs (x, y) of their components.
+struct PairVector {
+    DoublePair c[3];
+};
+
+PairVector pair(glm::dvec3 x_step, glm::dvec3 y_step) {
+    return {{DoublePair{x_step.x, y_step.x}, DoublePair{x_step.y, y_step.y}, DoublePair{x_step.z, y_step.z}}};
+}
+
+// glm::dot(a, b) of each lane's vector with b: (a.x b.x + a.y b.y) + a.z b.z.
+DoublePair dot(const PairVector& a, glm::dvec3 b) {
+    return a.c[0] * splat(b.x) + a.c[1] * splat(b.y) + a.c[2] * splat(b.z);
 }
 
 // Igehy eq. 10: dP = (dO + t dD) + dt D with dt = -((dO + t dD) . n) / (D . n).
@@ -40,7 +58,11 @@ RayDifferential primary_ray_differential(const PrimaryDifferentials& d, const Tr
 }
 
 SurfaceDifferential transfer_to_plane(const RayDifferential& ray, glm::dvec3 plane_point, glm::dvec3 plane_normal) {
-    double t = glm::dot(plane_normal, plane_point - ray.origin) / glm::dot(plane_normal, ray.direction);
+    return transfer_to_plane(ray, glm::dot(plane_normal, plane_point - ray.origin), plane_normal);
+}
+
+SurfaceDifferential transfer_to_plane(const RayDifferential& ray, double plane_offset, glm::dvec3 plane_normal) {
+    double t = plane_offset / glm::dot(plane_normal, ray.direction);
     return {transfer(ray.dO_dx, ray.dD_dx, t, ray.direction, plane_normal),
             transfer(ray.dO_dy, ray.dD_dy, t, ray.direction, plane_normal)};
 }
@@ -56,6 +78,44 @@ glm::dvec2 barycentric_derivative(const EdgeGram& g, glm::dvec3 dP) {
     double b1 = glm::dot(dP, g.e1), b2 = glm::dot(dP, g.e2);
     if (!(g.det > 0.0)) return glm::dvec2(0.0);  // degenerate triangle: Embree never reports a hit on one
     return {(g.a22 * b1 - g.a12 * b2) / g.det, (g.a11 * b2 - g.a12 * b1) / g.det};
+}
+
+namespace {
+
+// The (du, dv) of both pixel steps as the pairs (du_x, du_y) and (dv_x, dv_y), for a ray with direction D and
+// differential (dO, dD) on the plane (plane_offset, n) of a triangle with Gram matrix g.
+struct StepPairs {
+    DoublePair du{0.0, 0.0}, dv{0.0, 0.0};
+};
+
+inline StepPairs step_pairs(glm::dvec3 D, const PairVector& dO, const PairVector& dD, double plane_offset,
+                            glm::dvec3 n, const EdgeGram& g) {
+    double d_dot_n = glm::dot(D, n);
+    double t = plane_offset / d_dot_n;
+    PairVector q, dP;  // transfer(): q = dO + t dD, dP = q - ((q . n) / (D . n)) D
+    for (int i = 0; i < 3; ++i) q.c[i] = dO.c[i] + splat(t) * dD.c[i];
+    DoublePair s = dot(q, n) / splat(d_dot_n);
+    for (int i = 0; i < 3; ++i) dP.c[i] = q.c[i] - s * splat(D[i]);
+    if (!(g.det > 0.0)) return {};  // as barycentric_derivative()
+    DoublePair b1 = dot(dP, g.e1), b2 = dot(dP, g.e2);
+    return {(splat(g.a22) * b1 - splat(g.a12) * b2) / splat(g.det), (splat(g.a11) * b2 - splat(g.a12) * b1) / splat(g.det)};
+}
+
+} // namespace
+
+BarycentricSteps barycentric_steps(const RayDifferential& ray, double plane_offset, glm::dvec3 n, const EdgeGram& g) {
+    StepPairs s = step_pairs(ray.direction, pair(ray.dO_dx, ray.dO_dy), pair(ray.dD_dx, ray.dD_dy), plane_offset, n, g);
+    return {{s.du[0], s.dv[0]}, {s.du[1], s.dv[1]}};
+}
+
+void primary_uv_footprint(const PrimaryDifferentials& d, glm::vec3 direction, double plane_offset, glm::dvec3 n,
+                          const EdgeGram& g, glm::dvec2 duv1, glm::dvec2 duv2, glm::vec2& duv_dx, glm::vec2& duv_dy) {
+    glm::dvec3 D = unit_depth_direction(glm::dvec3(direction), d.view_axis);  // primary_ray_differential(): dO = 0
+    StepPairs s = step_pairs(D, pair(glm::dvec3(0.0), glm::dvec3(0.0)), pair(d.dD_dx, d.dD_dy), plane_offset, n, g);
+    // du duv1 + dv duv2 per step (hit.cpp's uv_delta), the steps as lanes: component u, then v.
+    DoublePair u = s.du * splat(duv1.x) + s.dv * splat(duv2.x), v = s.du * splat(duv1.y) + s.dv * splat(duv2.y);
+    duv_dx = glm::vec2(float(u[0]), float(v[0]));
+    duv_dy = glm::vec2(float(u[1]), float(v[1]));
 }
 
 glm::dvec2 barycentric_derivative(glm::dvec3 e1, glm::dvec3 e2, glm::dvec3 dP) {

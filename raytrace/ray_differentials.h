@@ -48,6 +48,9 @@ struct SurfaceDifferential {
 
 SurfaceDifferential transfer_to_plane(const RayDifferential& ray, glm::dvec3 plane_point, glm::dvec3 plane_normal);
 
+// The same given plane_offset = dot(plane_normal, plane_point - ray.origin), shared by the rays from one origin.
+SurfaceDifferential transfer_to_plane(const RayDifferential& ray, double plane_offset, glm::dvec3 plane_normal);
+
 // Derivatives (du, dv) of the barycentrics of a triangle with edges e1 = p1 - p0, e2 = p2 - p0 for an in-plane
 // displacement dP (the weights of vertex 1 and vertex 2; vertex 0's changes by -du - dv).
 glm::dvec2 barycentric_derivative(glm::dvec3 e1, glm::dvec3 e2, glm::dvec3 dP);
@@ -61,5 +64,25 @@ struct EdgeGram {
 
 EdgeGram edge_gram(glm::dvec3 e1, glm::dvec3 e2);
 glm::dvec2 barycentric_derivative(const EdgeGram& gram, glm::dvec3 dP);
+
+// transfer_to_plane() and then barycentric_derivative() for both pixel steps, x and y computed as the two
+// lanes of each operation (raytrace/double_pair.h): the same (du, dv) per step as the scalar calls, bit for bit,
+// at half their divisions. plane_offset as in transfer_to_plane(); `gram` is the triangle's in that plane.
+struct BarycentricSteps {
+    glm::dvec2 dx{0.0};  // (du, dv) per pixel step in x
+    glm::dvec2 dy{0.0};  // ... in y
+};
+
+BarycentricSteps barycentric_steps(const RayDifferential& ray, double plane_offset, glm::dvec3 plane_normal,
+                                   const EdgeGram& gram);
+
+// The texture footprint of a primary hit with traced direction `direction` on a triangle in the plane
+// (plane_offset, plane_normal) with edges' Gram matrix `gram` and uv edges duv1 = uv1 - uv0, duv2 = uv2 - uv0:
+// duv_dx = du_x duv1 + dv_x duv2 and likewise duv_dy, with (du, dv) = barycentric_steps(primary_ray_differential(
+// d, ray), ...), bit for bit, in one function whose values stay in registers (no small struct handed through
+// memory between steps, whose loads the stores before them could not forward).
+void primary_uv_footprint(const PrimaryDifferentials& d, glm::vec3 direction, double plane_offset,
+                          glm::dvec3 plane_normal, const EdgeGram& gram, glm::dvec2 duv1, glm::dvec2 duv2,
+                          glm::vec2& duv_dx, glm::vec2& duv_dy);
 
 } // namespace rt

@@ -214,11 +214,14 @@ private:
     std::array<float, 256> value_{};
 };
 
+// How an input's R, G, B are stored: sRGB-encoded (decoded first) or linear already.
+enum class FlipInput { srgb, linear };
+
 // The horizontal passes of one image over the ring of 2 radius + 1 source rows (slot: row modulo the size).
 class RowRing {
 public:
-    RowRing(const Image& srgb, const FlipFilters& f)
-        : img_(srgb), f_(f), size_(2 * f.radius + 1), w_(srgb.width),
+    RowRing(const Image& img, FlipInput input, const FlipFilters& f)
+        : img_(img), input_(input), f_(f), size_(2 * f.radius + 1), w_(img.width),
           rows_(std::size_t(pass_count) * std::size_t(size_) * std::size_t(w_)) {}
 
     const float* row(int pass, int y) const { return rows_.data() + slot(pass, y); }
@@ -250,13 +253,16 @@ private:
         cy_.resize(std::size_t(w_)), cx_.resize(std::size_t(w_)), cz_.resize(std::size_t(w_)), yn_.resize(std::size_t(w_));
         for (int x = 0; x < w_; ++x) {
             const glm::vec4& c = img_.at(x, y);
-            const glm::vec3 v = xyz_to_ycxcz(linear_to_xyz({decode_(c.r), decode_(c.g), decode_(c.b)}));
+            const glm::vec3 rgb = input_ == FlipInput::srgb ? glm::vec3(decode_(c.r), decode_(c.g), decode_(c.b))
+                                                            : glm::vec3(c.r, c.g, c.b);
+            const glm::vec3 v = xyz_to_ycxcz(linear_to_xyz(rgb));
             const std::size_t i = std::size_t(x);
             cy_[i] = v.x, cx_[i] = v.y, cz_[i] = v.z, yn_[i] = (v.x + 16.0f) / 116.0f;
         }
     }
 
     const Image& img_;
+    FlipInput input_;
     const FlipFilters& f_;
     int size_, w_;
     std::vector<float> rows_;
@@ -304,9 +310,10 @@ float feature_difference(const FilteredRow& r, const FilteredRow& t, std::size_t
 }
 
 // The error of rows [y0, y1), colour^(1 - feature) per pixel, into e (row-major).
-void flip_band(const Image& reference, const Image& test, const FlipFilters& f, int y0, int y1, float* e) {
+void flip_band(const Image& reference, const Image& test, FlipInput input, const FlipFilters& f, int y0, int y1,
+               float* e) {
     const int w = reference.width, h = reference.height;
-    RowRing ring_r(reference, f), ring_t(test, f);
+    RowRing ring_r(reference, input, f), ring_t(test, input, f);
     FilteredRow fr, ft;
     const float cmax = max_colour_distance();
     for (int y = y0, next = std::max(0, y0 - f.radius); y < y1; ++y) {
@@ -328,6 +335,20 @@ double weighted_percentile(const std::vector<float>& sorted, double total, doubl
     return 0.0;
 }
 
+std::vector<float> error_map(const Image& reference, const Image& test, FlipInput input, float ppd) {
+    check_same_size(reference, test);
+    RT_CHECK(ppd > 0.0f);
+    const FlipFilters f = flip_filters(ppd);
+    std::vector<float> e(reference.pixel_count());
+    constexpr int band_rows = 64;  // rows per task; the values do not depend on it
+    tbb::parallel_for(tbb::blocked_range<int>(0, reference.height, band_rows),
+                      [&](const tbb::blocked_range<int>& b) {
+                          flip_band(reference, test, input, f, b.begin(), b.end(), e.data());
+                      },
+                      tbb::simple_partitioner());
+    return e;
+}
+
 const float magma_srgb[256 * 3] = {
 #include "compare/magma_table.inc"
 };
@@ -339,15 +360,11 @@ float flip_ppd(float distance_m, float resolution_x, float monitor_width_m) {
 }
 
 std::vector<float> flip_error_map(const Image& reference, const Image& test, float ppd) {
-    check_same_size(reference, test);
-    RT_CHECK(ppd > 0.0f);
-    const FlipFilters f = flip_filters(ppd);
-    std::vector<float> e(reference.pixel_count());
-    constexpr int band_rows = 64;  // rows per task; the values do not depend on it
-    tbb::parallel_for(tbb::blocked_range<int>(0, reference.height, band_rows),
-                      [&](const tbb::blocked_range<int>& b) { flip_band(reference, test, f, b.begin(), b.end(), e.data()); },
-                      tbb::simple_partitioner());
-    return e;
+    return error_map(reference, test, FlipInput::srgb, ppd);
+}
+
+std::vector<float> flip_error_map_linear(const Image& reference, const Image& test, float ppd) {
+    return error_map(reference, test, FlipInput::linear, ppd);
 }
 
 FlipStats flip_stats(const std::vector<float>& error, const float* mask) {

@@ -26,6 +26,9 @@ inline constexpr float max_flip_ppd = 1000.0f;
 // `ppd` > 0. Borders are clamped to the edge, as FLIP does. Throws SizeMismatch when the sizes differ.
 std::vector<float> flip_error_map(const Image& reference, const Image& test, float ppd);
 
+// The same on linear R, G, B in [0, 1] (no sRGB decode), as HDR-FLIP feeds each tone-mapped exposure.
+std::vector<float> flip_error_map_linear(const Image& reference, const Image& test, float ppd);
+
 // FLIP's pooled statistics of an error map, over the pixels whose mask value is > 0.5 (all without a mask).
 // The weighted percentiles are FLIP's: values sorted ascending, each weighted by itself; the p-th is the first
 // value at which the running sum exceeds p * total. All 0 when no pixel is counted.

@@ -46,6 +46,18 @@ struct CompareOptions {
     ThresholdOptions thresholds;
 };
 
+// The HDR-aware metrics that were computed (docs/metrics.md, HDR-aware metrics).
+void print_hdr_metrics(const nlohmann::json& j) {
+    if (j.contains("relmse"))
+        fmt::print("  Relative MSE = {:.6g}, log RMSE = {:.6g}, SSIM (Reinhard tone-mapped) = {}\n",
+                   j["relmse"].get<double>(), j["log_rmse"].get<double>(),
+                   j["ssim_tonemapped"].is_null() ? std::string("null") : fmt::format("{:.6f}", j["ssim_tonemapped"].get<double>()));
+    if (j.contains("hdrflip_mean"))
+        fmt::print("  HDR-FLIP mean = {:.6f}, max = {:.6f}, {} exposures from {:.4f} to {:.4f}\n",
+                   j["hdrflip_mean"].get<double>(), j["hdrflip_max"].get<double>(), j["hdrflip_exposures"].get<int>(),
+                   j["hdrflip_start_exposure"].get<double>(), j["hdrflip_stop_exposure"].get<double>());
+}
+
 void print_metrics(const Metrics& m, const nlohmann::json& j) {
     fmt::print("  Mean error = {:.6g}\n  RMS error = {:.6g}\n  Peak SNR = {:.6g}\n", m.mae, m.rmse, m.psnr);
     fmt::print("  Max error  = {:.6g} @ ({}, {}, {})\n", m.max, m.max_x, m.max_y, channel_name(m.max_channel));
@@ -57,6 +69,7 @@ void print_metrics(const Metrics& m, const nlohmann::json& j) {
         fmt::print("  FLIP mean = {:.6f}, weighted median = {:.6f}, quartiles {:.6f} / {:.6f}, max = {:.6f}\n",
                    j["flip_mean"].get<double>(), j["flip_weighted_median"].get<double>(), j["flip_q1"].get<double>(),
                    j["flip_q3"].get<double>(), j["flip_max"].get<double>());
+    print_hdr_metrics(j);
 }
 
 void write_maps(const CompareOptions& o, const ComparePair& p, const PairMaps& maps) {

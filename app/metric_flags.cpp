@@ -7,7 +7,9 @@
 namespace rt {
 
 void add_metric_flags(CLI::App& cmd, MetricFlags& f) {
-    cmd.add_option("--metric", f.metric, "Metrics to compute: all, or a list of basic,ssim,flip,shift")
+    cmd.add_option("--metric", f.metric,
+                   "Metrics to compute: default (basic,ssim,flip,shift), all (adds hdr,hdrflip), or a list of "
+                   "basic,ssim,flip,shift,hdr,hdrflip")
         ->capture_default_str();
     cmd.add_option("--ppd", f.ppd, fmt::format("FLIP: pixels per degree, at most {:g} (default from the viewing "
                                                "set-up: 67.02)", max_flip_ppd))

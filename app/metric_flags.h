@@ -13,7 +13,7 @@
 namespace rt {
 
 struct MetricFlags {
-    std::string metric = "all";       // --metric all | basic,ssim,flip,shift
+    std::string metric = "default";   // --metric default | all | basic,ssim,flip,shift,hdr,hdrflip
     std::optional<float> ppd;         // --ppd, pixels per degree
     float distance_m = 0.7f;          // --viewing-distance, metres
     float monitor_width_m = 0.7f;     // --monitor-width, metres

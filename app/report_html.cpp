@@ -34,7 +34,9 @@ std::string metrics_table(const nlohmann::json& m) {
     std::string rows;
     for (const char* key : {"mae", "rmse", "psnr", "max", "percent_over", "pixels_over", "nonfinite", "ssim",
                             "flip_mean", "flip_weighted_median", "flip_q1", "flip_q3", "flip_min", "flip_max",
-                            "shift_radius", "shift_mean", "shift_max", "shift_percent_over"}) {
+                            "shift_radius", "shift_mean", "shift_max", "shift_percent_over", "relmse", "log_rmse",
+                            "ssim_tonemapped", "hdrflip_mean", "hdrflip_max", "hdrflip_start_exposure",
+                            "hdrflip_stop_exposure", "hdrflip_exposures"}) {
         if (m.contains(key)) rows += fmt::format("<tr><th>{}</th><td>{}</td></tr>\n", key, number(m[key]));
     }
     if (m.contains("max_at")) rows += fmt::format("<tr><th>max_at</th><td>{}</td></tr>\n", html_escape(m["max_at"].dump()));

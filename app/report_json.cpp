@@ -31,8 +31,7 @@ nlohmann::json reproducibility_json(int threads) {
 nlohmann::json metrics_json(const Comparison& c) {
     nlohmann::json m = comparison_metrics_json(c);
     m["reference"] = "truth";
-    m["encoding"] = {{"basic", "linear RGB, unclamped"},
-                     {"ssim_flip", "clamped to [0, 1] and sRGB-encoded (LDR-FLIP's and SSIM's definition)"}};
+    m["encoding"] = metric_encodings(c.metric_options.which);
     m["flip_ppd"] = c.metric_options.ppd;
     return m;
 }

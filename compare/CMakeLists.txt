@@ -1,6 +1,7 @@
 # compare: per-pixel error between a reference (the ray tracer) and a test image (the rasterizer):
 # idiff-compatible metrics, the absolute error image, fixed-scale heat maps through OIIO's colour maps, SSIM,
-# LDR-FLIP, the shift-tolerant error, and pass/warn/fail thresholds.
+# LDR-FLIP, the shift-tolerant error, the HDR-aware metrics (relative MSE, log RMSE, tone-mapped SSIM,
+# HDR-FLIP), and pass/warn/fail thresholds.
 add_library(rt_compare STATIC
   size_mismatch.cpp
   metrics.cpp
@@ -13,6 +14,9 @@ add_library(rt_compare STATIC
   pair_metrics.cpp
   thresholds.cpp
   metric_table.cpp
+  tone_map.cpp
+  hdr_flip.cpp
+  relative_error.cpp
 )
 target_include_directories(rt_compare PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rt_compare

@@ -32,6 +32,14 @@ const std::vector<MetricInfo> table = {
     {"shift_mean", F::shift, B::lower, true, true},
     {"shift_max", F::shift, B::lower, true, true},
     {"shift_percent_over", F::shift, B::lower, true, true},
+    {"relmse", F::hdr, B::lower, true, true},
+    {"log_rmse", F::hdr, B::lower, true, true},
+    {"ssim_tonemapped", F::hdr, B::higher, true, true},
+    {"hdrflip_mean", F::hdrflip, B::lower, true, true},
+    {"hdrflip_max", F::hdrflip, B::lower, true, true},
+    {"hdrflip_start_exposure", F::hdrflip, B::neither, false, true},
+    {"hdrflip_stop_exposure", F::hdrflip, B::neither, false, true},
+    {"hdrflip_exposures", F::hdrflip, B::neither, false, true},
 };
 
 } // namespace

@@ -10,7 +10,7 @@
 
 namespace rt {
 
-enum class MetricFamily { basic, ssim, flip, shift };  // the --metric choice that computes it ("basic" always)
+enum class MetricFamily { basic, ssim, flip, shift, hdr, hdrflip };  // the --metric choice that computes it ("basic" always)
 enum class Better { lower, higher, neither };          // neither: a count or a parameter, not an error
 
 struct MetricInfo {

@@ -185,3 +185,21 @@ TEST_CASE("compare: identical images pass, different fail, sizes differ exit 3",
     CHECK(run_rastertruth("compare " + A + " " + (dir / "missing.exr").string(), dir).exit_code == 4);
     CHECK(run_rastertruth("compare " + A, dir).exit_code == 4);  // usage error
 }
+
+TEST_CASE("run --metric hdr,hdrflip adds the HDR-aware metrics per mask and names their encoding", "[app][e2e][hdr]") {
+    fs::path dir = temp_dir("run-hdr");
+    auto r = run_rastertruth(std::string("run fig15_1_basic_texturing -o ") + (dir / "out").string() + " " + small +
+                                 " --repeat 1 --metric hdr,hdrflip",
+                             dir);
+    INFO(r.out << r.err);
+    REQUIRE(r.exit_code == 0);
+    const auto report = nlohmann::json::parse(slurp(dir / "out" / "report.json"));
+    const auto& m = report["metrics"];
+    CHECK(m["encoding"].contains("hdr"));
+    CHECK(m["encoding"].contains("hdrflip"));
+    for (const char* key : {"relmse", "log_rmse", "ssim_tonemapped", "hdrflip_mean", "hdrflip_max", "hdrflip_exposures"})
+        CHECK(m["all"].contains(key));
+    CHECK(m["masks"]["silhouette"].contains("hdrflip_mean"));
+    CHECK(m["masks"]["silhouette"]["hdrflip_exposures"] == m["all"]["hdrflip_exposures"]);
+    CHECK_FALSE(m["all"].contains("ssim"));  // a list computes the families it names (and basic)
+}

@@ -10,6 +10,7 @@
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <cstdio>
 #include <functional>
 #include <vector>
@@ -229,4 +230,28 @@ TEST_CASE("PSNR of HDR images is idiff's", "[app][false_pass][oracle]") {
     const auto at = text.find("Peak SNR = ");
     REQUIRE(at != std::string::npos);
     CHECK(m["psnr"].get<double>() == Approx(std::stod(text.substr(at + 11))).epsilon(1e-5));
+}
+
+// Issue 15's example: SSIM and LDR-FLIP see 3.0 and 3.1 both clamped to 1; the HDR-aware metrics do not.
+TEST_CASE("3.0 against 3.1 fails on the HDR-aware metrics where clamped SSIM and FLIP pass", "[app][false_pass][hdr]") {
+    const fs::path dir = temp_dir("hdrblind");
+    const std::string a = write_channels(dir / "a.exr", 16, 16, {"R", "G", "B"}, constant({3.0f, 3.0f, 3.0f}));
+    const std::string b = write_channels(dir / "b.exr", 16, 16, {"R", "G", "B"}, constant({3.1f, 3.1f, 3.1f}));
+    const std::string ab = "compare " + a + " " + b + " ";
+    CHECK(run_rastertruth(ab + "--fail ssim=0.999999 --fail flip_mean=0", dir).exit_code == 0);
+    CHECK(run_rastertruth(ab + "--metric hdr --fail ssim_tonemapped=0.999999", dir).exit_code == 2);  // 1 - 8e-6
+    CHECK(run_rastertruth(ab + "--metric hdrflip --fail hdrflip_mean=0.001", dir).exit_code == 2);
+    CHECK(run_rastertruth(ab + "--metric hdr --fail relmse=1e-4", dir).exit_code == 2);
+    const auto none = run_rastertruth(ab + "--fail relmse=1", dir);  // not computed by default
+    CHECK(none.exit_code == 4);
+    CHECK_THAT(none.out + none.err, Contains("relmse"));
+    const auto r = run_rastertruth(ab + "--metric all --fail rmse=1 --json " + (dir / "m.json").string() + " --csv " +
+                                       (dir / "m.csv").string(), dir);
+    CHECK(r.exit_code == 0);
+    CHECK_THAT(r.out, Contains("HDR-FLIP mean") && Contains("Relative MSE"));
+    const auto m = metrics_all(dir / "m.json");
+    CHECK(m["relmse"].get<double>() == Approx(0.01 / (3.01 * 3.01)).epsilon(1e-5));
+    CHECK(m["log_rmse"].get<double>() == Approx(std::log(3.11 / 3.01)).epsilon(1e-5));
+    CHECK(m["hdrflip_exposures"] == 2);
+    CHECK_THAT(slurp(dir / "m.csv"), Contains(",relmse,log_rmse,ssim_tonemapped,hdrflip_mean,hdrflip_max,"));
 }

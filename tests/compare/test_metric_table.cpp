@@ -21,6 +21,7 @@ rt::Image flat(float v) {
 std::set<std::string> written_keys() {
     rt::Image a = flat(0.25f), b = flat(0.5f);
     rt::MetricOptions o;
+    o.which = rt::parse_metric_set("all");
     rt::PairMaps maps = rt::compute_maps(a, b, a, b, o);
     const nlohmann::json j = rt::pair_metrics_json(rt::compute_metrics(a, b, o.threshold), maps, o);
     std::set<std::string> keys;

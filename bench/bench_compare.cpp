@@ -3,6 +3,9 @@
 #include "bench_timing.h"
 
 #include "compare/flip.h"
+#include "compare/hdr_flip.h"
+#include "compare/relative_error.h"
+#include "compare/tone_map.h"
 #include "compare/metrics.h"
 #include "compare/pair_metrics.h"
 #include "compare/shift_tolerant.h"
@@ -44,7 +47,26 @@ Image box_blur(const Image& img) {
     return out;
 }
 
+// `img` taken to HDR: each stored value v becomes 2^(12 v - 6), from 1/64 to 64 (median luminance near 1, so
+// HDR-FLIP takes about 6 exposures, as a rendered frame with highlights does).
+Image hdr_version(const Image& img) {
+    Image out = img;
+    for (glm::vec4& p : out.rgba)
+        for (int c = 0; c < 3; ++c) p[c] = std::exp2(12.0f * p[c] - 6.0f);
+    return out;
+}
+
 void row(const std::string& name, double ms) { fmt::print("  {:<34} {:>8.1f} ms\n", name, ms); }
+
+// The HDR-aware metrics (--metric hdr, --metric hdrflip) on an HDR pair.
+void bench_hdr_metrics(int runs, const Image& a, const Image& b) {
+    const ExposureRange r = hdrflip_exposure_range(a);
+    fmt::print("HDR-aware metrics: the same pair as 2^(12 v - 6), HDR-FLIP over {} exposures ({:.2f} to {:.2f})\n",
+               r.count, r.start, r.stop);
+    row("relmse + log_rmse maps", median_ms(runs, [&] { relative_squared_error(a, b), log_squared_error(a, b); }));
+    row("ssim_tonemapped (Reinhard + SSIM)", median_ms(runs, [&] { ssim_map(reinhard_display(a), reinhard_display(b)); }));
+    row("hdrflip (range + map)", median_ms(runs, [&] { hdrflip_error_map(a, b, flip_default_ppd(), hdrflip_exposure_range(a)); }));
+}
 
 } // namespace
 
@@ -65,6 +87,7 @@ void bench_compare(int runs) {
             const PairMaps maps = compute_maps(a, b, display_encoded_as_stored(a), display_encoded_as_stored(b), all);
             pair_metrics_json(m, maps, all);
         }));
+    bench_hdr_metrics(runs, hdr_version(a), hdr_version(b));
 }
 
 } // namespace rt::bench

@@ -41,7 +41,8 @@ struct EffectInfo {
 // In the chapter's order, which is also the order of EffectPlan::names().
 inline constexpr std::array<EffectInfo, effect_count> effect_table = {{
     {Effect::texture, "texture", "15.1", "interpolated uv varyings, texture2D with the raster's LOD",
-     "the texture at the exact hit, footprint from ray differentials", {"", ""}, "", "", "", "", false, {"", ""}},
+     "the texture at the exact hit, footprint from ray differentials", {"texture_minified", "texture_magnified"}, "",
+     "", "", "", false, {"", ""}},
     {Effect::normal_map, "normal_map", "15.2", "normal map n = 2 rgb - 1 on the coarse surface",
      "the fine geometry the map was baked from", {"normal_mapped", ""}, "normal_map_bake", "fine_mesh",
      "normal_map.baked_texels", "triangles.fine_mesh", false, {"", ""}},

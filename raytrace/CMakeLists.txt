@@ -11,6 +11,7 @@ add_library(rt_raytrace STATIC
   reflection_rays.cpp
   raytrace.cpp
   silhouette_mask.cpp
+  texture_masks.cpp
 )
 target_include_directories(rt_raytrace PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rt_raytrace

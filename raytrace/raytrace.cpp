@@ -7,6 +7,7 @@
 #include "raytrace/primary_rays.h"
 #include "raytrace/shade_hits.h"
 #include "raytrace/silhouette_mask.h"
+#include "raytrace/texture_masks.h"
 #include "raytrace/shadow_rays.h"
 
 #include <chrono>
@@ -78,6 +79,7 @@ RenderResult render_truth(const Scene& scene, const EffectPlan& plan, const Lent
     }
     timed(result, "primary_rays", [&] { pass = render_primary_pass(context, truth_trace_options(), result.image, reaches); });
     add_silhouette_mask(result.image);
+    if (plan.texture) add_texture_masks(result.image);
     result.counters["rays.primary"] = std::uint64_t(scene.camera.width) * std::uint64_t(scene.camera.height);
     result.counters["rays.hit"] = pass.hits;
     double primary_ms = result.passes.back().ms;

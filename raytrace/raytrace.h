@@ -17,6 +17,9 @@ namespace rt {
 //       "object_id" ("id": Mesh::object_id; -1 for background),
 //       "uv"        ("U", "V": texture space of core/texture.h; 0 for background),
 //       "silhouette" ("mask": 1 where the object id changes within the 3 x 3 neighbourhood; silhouette_mask.h).
+// With textures in the plan (15.1, raytrace/texture_masks.h): "texel_footprint" ("rho": level-0 texels of the
+// diffuse texture per pixel step, 2^lod of the truth's lookup; 0 off textured surfaces) and the masks
+// "texture_minified" (rho > 1) and "texture_magnified" (0 < rho <= 1).
 // Passes timed: "bvh_build" (Embree device, scene and BVH), "primary_rays" (ray generation, tracing and, tile by
 // tile right after it, surface points, ray differentials, shading and AOVs); total_ms covers both and the
 // allocation of the image. (bench/ times tracing alone.)

@@ -4,6 +4,7 @@
 #include "core/shading.h"
 #include "core/timing.h"
 #include "raytrace/reflection_rays.h"
+#include "raytrace/texture_masks.h"
 
 #include <glm/geometric.hpp>
 #include <tbb/enumerable_thread_specific.h>
@@ -68,6 +69,7 @@ struct TruthTargets {
     float* mirror_projector_lit;       // null without both reflections and a projector in the plan
     float* mirror_projector_occluded;  // likewise
     float* mirror_reaches = nullptr;   // optional: the object id each mirror pixel's reflected path reaches
+    float* texel_footprint = nullptr;  // null without textures in the plan (texture_masks.h)
 };
 
 float* aov_or_null(Image& image, const char* name) {
@@ -93,6 +95,7 @@ void write_surface(const TruthContext& context, const TruthTargets& t, std::size
     t.uv[2 * i + 0] = h.point.uv.x;
     t.uv[2 * i + 1] = h.point.uv.y;
     if (t.normal_mapped) t.normal_mapped[i] = normal_mapped_mask(context.scene, h.hit);
+    if (t.texel_footprint) t.texel_footprint[i] = texel_footprint(context.scene, h.point);
 }
 
 void write_light(const TruthTargets& t, std::size_t i, const DirectLight& d) {
@@ -243,6 +246,7 @@ Image empty_truth_image(const Scene& scene, const EffectPlan& plan) {
         image.add_aov("mirror_projector_occluded", {"mask"}, 0.0f);
     }
     if (plan.normal_map) image.add_aov("normal_mapped", {"mask"}, 0.0f);
+    if (plan.texture) image.add_aov("texel_footprint", {"rho"}, 0.0f);
     return image;
 }
 
@@ -250,6 +254,7 @@ PrimaryPass render_primary_pass(const TruthContext& context, const TraceOptions&
                                 float* mirror_reaches) {
     TruthTargets out = targets(image);
     out.mirror_reaches = mirror_reaches;
+    out.texel_footprint = aov_or_null(image, "texel_footprint");
     std::vector<Tile> tiles = image_tiles(image.width, image.height, options.tile_size);
     std::atomic<std::uint64_t> hits{0};
     tbb::enumerable_thread_specific<TileWork> works;

@@ -1,5 +1,5 @@
 # tests of raytrace/: Embree hits against closed forms (sphere, triangle), ray differentials and texture lod,
-# the primary-ray convention, the truth's AOVs and counters, and thread-count independence.
+# the primary-ray convention, the truth's AOVs and counters, thread-count independence, 15.1's texture masks.
 rt_add_test(test_raytrace
-  SOURCES test_embree_hits.cpp test_ray_differentials.cpp test_render_truth.cpp
+  SOURCES test_embree_hits.cpp test_ray_differentials.cpp test_render_truth.cpp test_texture_masks.cpp
   LIBS rt_raytrace embree TBB::tbb)

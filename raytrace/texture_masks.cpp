@@ -1,0 +1,29 @@
+#include "raytrace/texture_masks.h"
+
+#include "core/error.h"
+#include "core/texture.h"
+
+#include <cmath>
+
+namespace rt {
+
+float texel_footprint(const Scene& scene, const SurfacePoint& p) {
+    const Material& m = scene.materials[std::size_t(p.material)];
+    if (m.diffuse_texture < 0) return 0.0f;
+    if (p.duv_dx == glm::vec2(0.0f) && p.duv_dy == glm::vec2(0.0f)) return 0.0f;  // no footprint computed
+    return std::exp2(texture_lod(scene.textures[std::size_t(m.diffuse_texture)], p.duv_dx, p.duv_dy));
+}
+
+void add_texture_masks(Image& image) {
+    RT_CHECK(image.aovs.count("texel_footprint") == 1);
+    const std::vector<float>& rho = image.aovs.at("texel_footprint").data;
+    std::vector<float> minified(rho.size()), magnified(rho.size());
+    for (std::size_t i = 0; i < rho.size(); ++i) {
+        minified[i] = rho[i] > 1.0f ? 1.0f : 0.0f;
+        magnified[i] = rho[i] > 0.0f && rho[i] <= 1.0f ? 1.0f : 0.0f;
+    }
+    image.add_aov("texture_minified", {"mask"}, 0.0f).data = std::move(minified);
+    image.add_aov("texture_magnified", {"mask"}, 0.0f).data = std::move(magnified);
+}
+
+} // namespace rt

@@ -1,0 +1,75 @@
+// 15.1's masks texture_minified and texture_magnified: on a plane perpendicular to the view the footprint is the
+// same at every pixel and known in closed form (texels per pixel step); on a tilted plane the masks split where
+// the footprint crosses one texel.
+#include "core/effect_plan.h"
+#include "core/texture.h"
+#include "raytrace/raytrace.h"
+#include "raytrace/texture_masks.h"
+#include "truth_scenes.h"
+
+#include <catch2/catch.hpp>
+#include <glm/trigonometric.hpp>
+
+#include <cmath>
+
+using namespace rt;
+
+namespace {
+
+// A plane at z = -4 filling the 64 x 64 view, uv = world xy / uv_size, textured with a 64-texel checkerboard.
+Scene textured_plane(double texels_per_pixel, bool textured = true) {
+    Scene s = test::camera_scene(64, 64, 50.0f);
+    s.textures.push_back(make_checkerboard("checks", 64, 8, glm::vec4(1.0f), glm::vec4(0.0f, 0.0f, 0.0f, 1.0f)));
+    if (textured) s.materials[0].diffuse_texture = 0;
+    const double pixel_world = 2.0 * 4.0 * std::tan(glm::radians(25.0)) / 64.0;
+    const double uv_size = 64.0 * pixel_world / texels_per_pixel;  // world units per uv unit
+    s.meshes.push_back(test::square_z(100.0f, -4.0f, [uv_size](float x, float y) {
+        return glm::vec2(float(double(x) / uv_size), float(-double(y) / uv_size));
+    }));
+    return s;
+}
+
+double mask_sum(const Image& img, const char* name) {
+    double sum = 0.0;
+    for (float v : img.aovs.at(name).data) sum += v;
+    return sum;
+}
+
+} // namespace
+
+TEST_CASE("a plane seen at 2 texels per pixel is minified everywhere, at 0.5 magnified", "[raytrace][texture_masks]") {
+    const double texels_per_pixel = GENERATE(2.0, 0.5);
+    const Scene s = textured_plane(texels_per_pixel);
+    const RenderResult r = render_truth(s, plan_effects(s));
+    const std::vector<float>& rho = r.image.aovs.at("texel_footprint").data;
+    CHECK(rho[32 * 64 + 32] == Approx(texels_per_pixel).epsilon(1e-5));
+    CHECK(rho[0] == Approx(texels_per_pixel).epsilon(1e-5));
+    const double all = 64.0 * 64.0;
+    CHECK(mask_sum(r.image, "texture_minified") == (texels_per_pixel > 1.0 ? all : 0.0));
+    CHECK(mask_sum(r.image, "texture_magnified") == (texels_per_pixel > 1.0 ? 0.0 : all));
+}
+
+TEST_CASE("no texture in the plan: no footprint AOV and no texture masks", "[raytrace][texture_masks]") {
+    const Scene s = textured_plane(2.0, false);
+    const RenderResult r = render_truth(s, plan_effects(s));
+    CHECK(r.image.aovs.count("texel_footprint") == 0);
+    CHECK(r.image.aovs.count("texture_minified") == 0);
+}
+
+TEST_CASE("the masks split a footprint map at one texel and leave untextured pixels out", "[raytrace][texture_masks]") {
+    Image img(4, 1);
+    img.add_aov("texel_footprint", {"rho"}, 0.0f).data = {0.0f, 0.5f, 1.0f, 3.0f};
+    add_texture_masks(img);
+    CHECK(img.aovs.at("texture_minified").data == std::vector<float>{0.0f, 0.0f, 0.0f, 1.0f});
+    CHECK(img.aovs.at("texture_magnified").data == std::vector<float>{0.0f, 1.0f, 1.0f, 0.0f});
+}
+
+TEST_CASE("a footprint is 0 on an untextured surface and 2^lod on a textured one", "[raytrace][texture_masks]") {
+    Scene s = textured_plane(1.0);
+    SurfacePoint p;
+    p.duv_dx = glm::vec2(4.0f / 64.0f, 0.0f);
+    p.duv_dy = glm::vec2(0.0f, 1.0f / 64.0f);
+    CHECK(texel_footprint(s, p) == Approx(4.0f));  // 4 texels per step in x
+    s.materials[0].diffuse_texture = -1;
+    CHECK(texel_footprint(s, p) == 0.0f);
+}

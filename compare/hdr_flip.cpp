@@ -53,11 +53,13 @@ std::vector<float> hdrflip_error_map(const Image& reference, const Image& test, 
     check_same_size(reference, test);
     RT_CHECK(range.count >= 2);
     std::vector<float> worst(reference.pixel_count(), 0.0f);
+    Image ldr_reference, ldr_test;  // one pair for every exposure
     const float step = (range.stop - range.start) / float(range.count - 1);
     for (int i = 0; i < range.count; ++i) {
         const float c = range.start + float(i) * step;
-        const std::vector<float> e = flip_error_map_linear(exposed_tone_mapped(reference, c, aces_fit),
-                                                           exposed_tone_mapped(test, c, aces_fit), ppd);
+        exposed_tone_mapped(reference, c, aces_fit, ldr_reference);
+        exposed_tone_mapped(test, c, aces_fit, ldr_test);
+        const std::vector<float> e = flip_error_map_linear(ldr_reference, ldr_test, ppd);
         for (std::size_t k = 0; k < e.size(); ++k) worst[k] = std::max(worst[k], e[k]);
     }
     return worst;

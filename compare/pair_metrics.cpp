@@ -102,10 +102,7 @@ PairMaps compute_maps(const Image& reference, const Image& test, const Image& re
 nlohmann::json pair_metrics_json(const Metrics& basic, const PairMaps& maps, const MetricOptions& o,
                                  const float* mask) {
     nlohmann::json j = to_json(basic);
-    if (!maps.ssim.empty()) {
-        const double ssim = ssim_mean(maps.ssim, maps.width, maps.height, mask);
-        j["ssim"] = std::isfinite(ssim) ? nlohmann::json(ssim) : nlohmann::json(nullptr);  // null: no pixel counted
-    }
+    if (!maps.ssim.empty()) j["ssim"] = ssim_json(maps.ssim, maps.width, maps.height, mask);
     if (!maps.flip.empty()) {
         const FlipStats f = flip_stats(maps.flip, mask);
         j["flip_mean"] = f.mean, j["flip_weighted_median"] = f.weighted_median;

@@ -31,15 +31,24 @@ float tone_curve_inverse(const RationalToneCurve& t, float level) {
 }
 
 Image exposed_tone_mapped(const Image& linear, float exposure, const RationalToneCurve& t) {
+    Image out;
+    exposed_tone_mapped(linear, exposure, t, out);
+    return out;
+}
+
+void exposed_tone_mapped(const Image& linear, float exposure, const RationalToneCurve& t, Image& out) {
     const float scale = std::pow(2.0f, exposure);
-    Image out = pixels_only(linear);
-    for (glm::vec4& p : out.rgba)
+    out.width = linear.width, out.height = linear.height;
+    out.rgba.resize(linear.rgba.size());
+    for (std::size_t i = 0; i < linear.rgba.size(); ++i) {
+        glm::vec4 p = linear.rgba[i];
         for (int c = 0; c < 3; ++c) {
             const float v = std::isfinite(p[c]) ? p[c] * scale : 0.0f;
             const float mapped = tone_curve(t, v);  // NaN only for |v| = Inf, whose limit c0 / c3 is >= 1
             p[c] = std::isnan(mapped) ? 1.0f : std::clamp(mapped, 0.0f, 1.0f);
         }
-    return out;
+        out.rgba[i] = p;
+    }
 }
 
 namespace {

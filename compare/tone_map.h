@@ -25,6 +25,10 @@ float tone_curve_inverse(const RationalToneCurve& t, float level);
 // Non-finite channels are taken as 0; a value that overflows to +-Inf when scaled gives 1. Alpha is kept.
 Image exposed_tone_mapped(const Image& linear, float exposure, const RationalToneCurve& t);
 
+// The same into `out` (resized to `linear`'s size, its pixels reused: HDR-FLIP maps every exposure into one pair
+// of images rather than touching new memory each time). AOVs of `out` are left as they are.
+void exposed_tone_mapped(const Image& linear, float exposure, const RationalToneCurve& t, Image& out);
+
 // Reinhard's global curve per channel, v / (1 + v) for v >= 0 (negative and NaN -> 0, +Inf -> 1), then
 // sRGB-encoded: the display image ssim_tonemapped is computed on. It keeps every ratio of HDR values
 // visible (3.0 and 3.1 become 0.75 and 0.756) and maps [0, 1] to [0, 0.5] before encoding.

@@ -55,6 +55,18 @@ struct CompareOptions {
     ThresholdOptions thresholds;
 };
 
+// The HDR-aware metrics that were computed (docs/metrics.md, HDR-aware metrics).
+void print_hdr_metrics(std::FILE* out, const nlohmann::json& j) {
+    if (j.contains("relmse"))
+        fmt::print(out, "  Relative MSE = {:.6g}, log RMSE = {:.6g}, SSIM (Reinhard tone-mapped) = {}\n",
+                   j["relmse"].get<double>(), j["log_rmse"].get<double>(),
+                   j["ssim_tonemapped"].is_null() ? std::string("null") : fmt::format("{:.6f}", j["ssim_tonemapped"].get<double>()));
+    if (j.contains("hdrflip_mean"))
+        fmt::print(out, "  HDR-FLIP mean = {:.6f}, max = {:.6f}, {} exposures from {:.4f} to {:.4f}\n",
+                   j["hdrflip_mean"].get<double>(), j["hdrflip_max"].get<double>(), j["hdrflip_exposures"].get<int>(),
+                   j["hdrflip_start_exposure"].get<double>(), j["hdrflip_stop_exposure"].get<double>());
+}
+
 void print_metrics(std::FILE* out, const Metrics& m, const nlohmann::json& j) {
     fmt::print(out, "  Mean error = {:.6g}\n  RMS error = {:.6g}\n  Peak SNR = {:.6g}\n", m.mae, m.rmse, m.psnr);
     fmt::print(out, "  Max error  = {:.6g} @ ({}, {}, {})\n", m.max, m.max_x, m.max_y, channel_name(m.max_channel));
@@ -66,6 +78,7 @@ void print_metrics(std::FILE* out, const Metrics& m, const nlohmann::json& j) {
         fmt::print(out, "  FLIP mean = {:.6f}, weighted median = {:.6f}, quartiles {:.6f} / {:.6f}, max = {:.6f}\n",
                    j["flip_mean"].get<double>(), j["flip_weighted_median"].get<double>(), j["flip_q1"].get<double>(),
                    j["flip_q3"].get<double>(), j["flip_max"].get<double>());
+    print_hdr_metrics(out, j);
 }
 
 // |reference - test| times --diff-scale, RGB as float, alpha 1.

@@ -9,10 +9,10 @@ namespace {
 
 // Four lanes in GCC's vector extensions; baseline x86-64 runs a 4-lane double operation as two SSE2 ones, the AVX2
 // build of quad_lanes as one (AVX2 without FMA: no operation is contracted, both builds give the same bits).
-using f64x4 = double [[gnu::vector_size(32)]];
-using i64x4 = std::int64_t [[gnu::vector_size(32)]];
-using f32x4 = float [[gnu::vector_size(16)]];
-using i32x4 = std::int32_t [[gnu::vector_size(16)]];
+using f64x4 = double __attribute__((vector_size(32)));
+using i64x4 = std::int64_t __attribute__((vector_size(32)));
+using f32x4 = float __attribute__((vector_size(16)));
+using i32x4 = std::int32_t __attribute__((vector_size(16)));
 
 struct Vec3x4 {
     f32x4 x, y, z;

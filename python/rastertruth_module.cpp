@@ -140,7 +140,7 @@ py::object compare(const py::object& reference, const py::object& test, const st
     {
         py::gil_scoped_release free;
         rt::MetricOptions o;
-        o.which = rt::parse_metric_set(metrics);
+        if (!metrics.empty()) o.which = rt::parse_metric_set(metrics);  // "": the command's default set
         o.threshold = threshold;
         const rt::PairMaps maps = rt::compute_maps(ref, tst, rt::display_encoded(ref), rt::display_encoded(tst), o);
         out["all"] = rt::pair_metrics_json(rt::compute_metrics(ref, tst, threshold), maps, o);
@@ -228,9 +228,10 @@ PYBIND11_MODULE(rastertruth, m) {
           "A scene file (JSON, glTF, OBJ) or built-in scene name, with --set overrides given as a dict");
     m.def("render", &render, py::arg("scene"), py::arg("renderer") = "raster",
           "Renders with 'raster' or 'truth'; returns a Render (image (H, W, 4), aovs, masks, times, counters)");
-    m.def("compare", &compare, py::arg("reference"), py::arg("test"), py::arg("metrics") = "all",
+    m.def("compare", &compare, py::arg("reference"), py::arg("test"), py::arg("metrics") = "",
           py::arg("masks") = py::dict(), py::arg("threshold") = 1e-3f,
-          "report.json's metrics object for two images (arrays or renders), the reference first");
+          "report.json's metrics object for two images (arrays or renders), the reference first; metrics as "
+          "--metric (\"\": the command's default set)");
     m.def("run", &run, py::arg("scene"), py::arg("repeat") = 3, "The report.json of `rastertruth run` as a dict");
     m.def("sweep", &sweep, py::arg("scene"), py::arg("vary"), py::arg("repeat") = 1,
           "sweep.csv's rows for vary={key: [values]}: a list of dicts, or a pandas DataFrame");

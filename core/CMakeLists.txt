@@ -3,6 +3,7 @@ add_library(rt_core STATIC
   image.cpp
   image_io.cpp
   exr_header.cpp
+  png_chunks.cpp
   texture.cpp
   cubemap.cpp
   environment_load.cpp

@@ -5,6 +5,7 @@
 #include "core/error.h"
 #include "core/exr_header.h"
 #include "core/input_limits.h"
+#include "core/png_chunks.h"
 #include "core/temp_files.h"
 
 #include <OpenImageIO/filesystem.h>
@@ -213,6 +214,7 @@ void check_image_budget(const std::string& path, const ImageSpec& spec) {
 std::unique_ptr<ImageInput> open_input(const std::string& path) {
     if (auto why = not_a_regular_file(path)) throw InputError(path, "", "cannot read image: " + *why);
     if (auto why = exr_header_problem(path)) throw InputError(path, "", "cannot read image: " + *why);
+    if (auto why = png_chunk_problem(path)) throw InputError(path, "", "cannot read image: " + *why);
     ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);  // PNG: colour as stored, not multiplied by alpha
     auto in = ImageInput::open(path, &config);

@@ -2,6 +2,7 @@
 // writes and their failures.
 #include "core/error.h"
 #include "core/exr_header.h"
+#include "core/png_chunks.h"
 #include "core/image_io.h"
 #include "core/input_limits.h"
 #include "tests/core/temp_dir.h"
@@ -216,6 +217,48 @@ TEST_CASE("EXR headers that declare more than the file holds are refused before 
         rt::write_image(dir.file("a.png"), sample_image());
         CHECK_FALSE(rt::has_exr_magic(dir.file("a.png")));
         CHECK_FALSE(rt::exr_header_problem(dir.file("a.png")));
+    }
+}
+
+// Overwrites the big-endian uint32 at `offset` of `bytes` (PNG's byte order).
+void put_big_endian(std::string& bytes, std::size_t offset, std::uint32_t value) {
+    for (int i = 0; i < 4; ++i) bytes[offset + std::size_t(i)] = char((value >> (8 * (3 - i))) & 0xff);
+}
+
+TEST_CASE("PNG chunks that declare more than the file holds are refused before libpng allocates them", "[image_io]") {
+    // fuzz_compare's finding: a tEXt chunk declaring 1744830611 bytes in a 964-byte PNG made libpng allocate 1.7 GB.
+    TempDir dir;
+    rt::write_image(dir.file("valid.png"), sample_image());
+    const std::string valid = read_bytes(dir.file("valid.png"));
+    REQUIRE_FALSE(rt::png_chunk_problem(dir.file("valid.png")));
+    const std::size_t ihdr_length = 8;  // the first chunk, IHDR, right after the signature
+    REQUIRE(valid.substr(ihdr_length + 4, 4) == "IHDR");
+    auto error_of = [&](const std::string& bytes) {
+        const std::string path = dir.write("hostile.png", bytes);
+        try {
+            rt::read_image(path);
+            return std::string();
+        } catch (const rt::InputError& e) {
+            CHECK(e.file == path);
+            return std::string(e.what());
+        }
+    };
+    SECTION("a chunk longer than the rest of the file") {
+        std::string bytes = valid;
+        put_big_endian(bytes, ihdr_length, 1744830611u);
+        CHECK_THAT(error_of(bytes), Catch::Contains("PNG chunk IHDR at byte 8 declares 1744830611 bytes"));
+    }
+    SECTION("a chunk length over PNG's 2^31 - 1") {
+        std::string bytes = valid;
+        put_big_endian(bytes, ihdr_length, 0x80000000u);
+        CHECK_THAT(error_of(bytes), Catch::Contains("declares 2147483648 bytes"));
+    }
+    SECTION("a file cut inside a chunk") {
+        CHECK_THAT(error_of(valid.substr(0, valid.size() / 2)), Catch::Contains("PNG chunk"));
+    }
+    SECTION("an EXR is not checked as a PNG") {
+        rt::write_image(dir.file("a.exr"), sample_image());
+        CHECK_FALSE(rt::png_chunk_problem(dir.file("a.exr")));
     }
 }
 

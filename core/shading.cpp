@@ -76,6 +76,18 @@ glm::vec3 mirror_reflect(glm::vec3 d, glm::vec3 n) {
     return (std::isfinite(len) && len > 0.0f) ? r / len : n;
 }
 
+namespace {
+
+// Blinn-Phong's k_s (n . h)^shininess. A material without specular (most of the chapter's) skips the power, which
+// is a tenth of the shading's cost: k_s = 0 times the power (finite, in [0, 1]) is +0, so the sum keeps its bits.
+glm::vec3 specular_term(const Material& m, glm::vec3 n, glm::vec3 l, glm::vec3 v) {
+    if (m.specular == glm::vec3(0.0f)) return glm::vec3(0.0f);
+    glm::vec3 h = glm::normalize(l + v);
+    return m.specular * std::pow(std::max(0.0f, glm::dot(n, h)), m.shininess);
+}
+
+} // namespace
+
 glm::vec3 shade(const Scene& scene, const SurfacePoint& p, glm::vec3 eye, std::span<const float> light_visibility,
                 std::span<const glm::vec3> projected) {
     const Material& m = scene.materials[std::size_t(p.material)];
@@ -88,9 +100,7 @@ glm::vec3 shade(const Scene& scene, const SurfacePoint& p, glm::vec3 eye, std::s
         Incidence in = incidence(scene.lights[i], p.position);
         float n_dot_l = glm::dot(p.normal, in.l);
         if (n_dot_l <= 0.0f) continue;
-        glm::vec3 h = glm::normalize(in.l + v);
-        float spec = std::pow(std::max(0.0f, glm::dot(p.normal, h)), m.shininess);
-        color += visibility * in.E * (kd * n_dot_l + m.specular * spec);
+        color += visibility * in.E * (kd * n_dot_l + specular_term(m, p.normal, in.l, v));
     }
     if (!projected.empty()) color += projector_light(scene, p, kd, projected);
     return color;

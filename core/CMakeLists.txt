@@ -5,6 +5,7 @@ add_library(rt_core STATIC
   exr_header.cpp
   png_chunks.cpp
   texture.cpp
+  texture_reference.cpp
   cubemap.cpp
   environment_load.cpp
   scene.cpp

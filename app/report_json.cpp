@@ -5,6 +5,7 @@
 #include "app/report_products.h"
 #include "app/mixed_render.h"
 #include "app/timing_json.h"
+#include "core/enum_names.h"
 #include "compare/heatmap.h"
 
 namespace rt {
@@ -36,6 +37,14 @@ nlohmann::json metrics_json(const Comparison& c) {
     return m;
 }
 
+// What the truth is: one ray through each pixel centre, its textures filtered as the raster's sampler does
+// (`match`, which isolates 15.1's technique) or by their mean over the pixel's footprint (`reference`).
+nlohmann::json reference_json(const Scene& scene) {
+    return {{"kind", "pixel_centre"},
+            {"samples_per_pixel", 1},
+            {"texture_filter", name_of(truth_texture_filter_names, scene.truth.texture_filter)}};
+}
+
 nlohmann::json report_json(const Scene& scene, const Comparison& c, const RunInfo& info) {
     nlohmann::json tool = reproducibility_json(info.threads);
     tool["overrides"] = info.overrides;
@@ -50,6 +59,7 @@ nlohmann::json report_json(const Scene& scene, const Comparison& c, const RunInf
         {"renderers", {{"raster", renderer_json(c.raster, c.raster_timing)}, {"truth", renderer_json(c.truth, c.truth_timing)}}},
         {"evaluators", {{"raster", evaluators_json(c.plan, scene.raster_evaluators)},
                         {"truth", evaluators_json(c.plan, truth_default_evaluators())}}},
+        {"reference", reference_json(scene)},
         {"metrics", metrics_json(c)},
         {"heatmap", {{"map", c.heatmap_map},
                      {"scale", heatmap_scale_name(c.heatmap_scale)},

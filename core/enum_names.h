@@ -44,6 +44,8 @@ inline constexpr std::array<EnumName<Interpolation>, 2> interpolation_names{
     {{Interpolation::perspective, "perspective"}, {Interpolation::affine, "affine"}}};
 inline constexpr std::array<EnumName<ReflectionMode>, 2> reflection_mode_names{
     {{ReflectionMode::single_viewpoint, "single_viewpoint"}, {ReflectionMode::box_projected, "box_projected"}}};
+inline constexpr std::array<EnumName<TruthTextureFilter>, 2> truth_texture_filter_names{
+    {{TruthTextureFilter::match, "match"}, {TruthTextureFilter::reference, "reference"}}};
 inline constexpr std::array<EnumName<Evaluator>, 2> evaluator_names{
     {{Evaluator::approx, "approx"}, {Evaluator::exact, "exact"}}};
 

@@ -199,10 +199,16 @@ struct ReflectionParams {
     glm::vec3 proxy_min{0.0f}, proxy_max{0.0f};  // box_projected: the box the reflected rays are clipped to
 };
 
+// How the truth filters a texture (15.1): `match` as the material's sampler does at the footprint's LOD (so that
+// 15.1's comparison isolates the raster's own LOD and interpolation), `reference` the texture's mean over the
+// pixel's exact footprint (core/texture_reference.h), the ideal that every filter can be ranked against.
+enum class TruthTextureFilter { match, reference };
+
 struct TruthParams {
     // Ray segments per path, the primary ray included: 1 = primary rays only, 4 = up to three mirror bounces
     // (15.3 truth). A path still on a mirror after max_depth segments returns black.
     int max_depth = 4;
+    TruthTextureFilter texture_filter = TruthTextureFilter::match;
 };
 
 // How an error maps onto the heat map's colour scale: linear over [0, heatmap_max], or log10 over [1e-4, 1].

@@ -291,6 +291,7 @@ void read_params(Scene& scene, const json& doc) {
     for (const EffectInfo& e : effect_table)
         scene.raster_evaluators[e.effect] = named(evaluator_names, doc["effects"][std::string(e.name)]["evaluator"]);
     scene.truth.max_depth = doc["truth"]["max_depth"].get<int>();
+    scene.truth.texture_filter = named(truth_texture_filter_names, doc["truth"]["texture_filter"]);
     scene.compare.threshold = doc["compare"]["threshold"].get<float>();
     scene.compare.heatmap_max = doc["compare"]["heatmap_max"].get<float>();
 }

@@ -707,7 +707,12 @@ Fields reflection_fields() {
     };
 }
 
-Fields truth_fields() { return {opt("max_depth", 4, integer(closed(1, 64)))}; }
+Fields truth_fields() {
+    return {
+        opt("max_depth", 4, integer(closed(1, 64))),
+        opt("texture_filter", "match", one_of(names_of(truth_texture_filter_names))),
+    };
+}
 
 Fields compare_fields() {
     return {

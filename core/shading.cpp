@@ -1,5 +1,7 @@
 #include "core/shading.h"
 
+#include "core/texture_reference.h"
+
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
@@ -56,6 +58,7 @@ glm::vec3 diffuse_albedo(const Scene& scene, const SurfacePoint& p) {
     const Material& m = scene.materials[std::size_t(p.material)];
     if (m.diffuse_texture < 0) return m.diffuse;
     const Texture& tex = scene.textures[std::size_t(m.diffuse_texture)];
+    if (p.footprint_mean) return m.diffuse * glm::vec3(sample_footprint(tex, m.sampler, p.uv, p.duv_dx, p.duv_dy));
     float lod = texture_lod(tex, p.duv_dx, p.duv_dy);
     return m.diffuse * glm::vec3(sample(tex, m.sampler, p.uv, lod));
 }

@@ -26,10 +26,12 @@ struct SurfacePoint {
     glm::vec2 duv_dy{0.0f};    // derivative of uv per pixel step in y
     int material = 0;
     int object_id = 0;
+    bool footprint_mean = false;  // the truth's truth.texture_filter = reference: the texture's mean over the
+                                  // footprint (core/texture_reference.h) instead of the material's filter
 };
 
 // Diffuse colour k_d at the point: material diffuse times its texture (filtered with the material's sampler
-// at the LOD of the footprint), linear RGB.
+// at the LOD of the footprint, or its mean over the footprint when p.footprint_mean), linear RGB.
 glm::vec3 diffuse_albedo(const Scene& scene, const SurfacePoint& p);
 
 // Flips a normal to face the viewer at `eye`; used for double-sided materials.

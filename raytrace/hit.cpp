@@ -152,6 +152,7 @@ void surface_hit_into(const Scene& scene, TriangleFacts& f, const TracedRay& ray
     p.normal = material.double_sided && glm::dot(n, ray.origin - p.position) < 0.0f ? -mapped : mapped;
     p.material = tri.mesh->material;
     p.object_id = tri.mesh->object_id;
+    p.footprint_mean = scene.truth.texture_filter == TruthTextureFilter::reference;
 }
 
 } // namespace

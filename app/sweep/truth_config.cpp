@@ -64,6 +64,13 @@ bool affects_truth(const std::string& key_path) {
     return true;
 }
 
+// With truth.texture_filter = reference the truth takes a texture's mean over the footprint, whatever filter the
+// material names (15.1), so one truth serves every filter of a sweep.
+bool truth_ignores_material_filters(const nlohmann::json& resolved) {
+    return resolved.is_object() && resolved.contains("truth") && resolved["truth"].is_object() &&
+           resolved["truth"].value("texture_filter", "") == "reference";
+}
+
 std::string truth_config_key(const nlohmann::json& resolved) {
     nlohmann::json doc = resolved;
     if (doc.is_object()) {
@@ -71,6 +78,7 @@ std::string truth_config_key(const nlohmann::json& resolved) {
         doc.erase("compare");
     }
     for (const std::string& pattern : raster_only_keys()) erase_pattern(doc, split(pattern), 0);
+    if (truth_ignores_material_filters(resolved)) erase_pattern(doc, split("materials.*.filter"), 0);
     return doc.dump();
 }
 

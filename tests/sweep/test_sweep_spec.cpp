@@ -73,3 +73,16 @@ TEST_CASE("truth-cache rule: raster.* and compare.* don't affect the truth, the 
     b["camera"]["width"] = 9;
     CHECK(truth_config_key(a) != truth_config_key(b));
 }
+
+TEST_CASE("truth-cache rule: the reference texture filter makes one truth serve every material filter",
+          "[sweep][truth]") {
+    nlohmann::json a = {{"materials", {{{"filter", "nearest"}, {"wrap_u", "repeat"}}}},
+                        {"truth", {{"texture_filter", "match"}}}};
+    nlohmann::json b = a;
+    b["materials"][0]["filter"] = "trilinear";
+    CHECK(truth_config_key(a) != truth_config_key(b));  // match: the truth filters as the material does
+    a["truth"]["texture_filter"] = b["truth"]["texture_filter"] = "reference";
+    CHECK(truth_config_key(a) == truth_config_key(b));
+    b["materials"][0]["wrap_u"] = "clamp";  // a wrap mode still reaches the reference
+    CHECK(truth_config_key(a) != truth_config_key(b));
+}

@@ -1,6 +1,7 @@
-// 15.1's masks texture_minified and texture_magnified: on a plane perpendicular to the view the footprint is the
-// same at every pixel and known in closed form (texels per pixel step); on a tilted plane the masks split where
-// the footprint crosses one texel.
+// 15.1 in the truth: its masks texture_minified and texture_magnified, and its reference texture filter. On a
+// plane perpendicular to the view the footprint is the same at every pixel and known in closed form (texels per
+// pixel step), and its pixels' edges fall on texel edges; on a tilted plane the masks split where the footprint
+// crosses one texel.
 #include "core/effect_plan.h"
 #include "core/texture.h"
 #include "raytrace/raytrace.h"
@@ -72,4 +73,34 @@ TEST_CASE("a footprint is 0 on an untextured surface and 2^lod on a textured one
     CHECK(texel_footprint(s, p) == Approx(4.0f));  // 4 texels per step in x
     s.materials[0].diffuse_texture = -1;
     CHECK(texel_footprint(s, p) == 0.0f);
+}
+
+TEST_CASE("the reference filter: a pixel over 2 x 2 checks is their mean, whatever the material's filter",
+          "[raytrace][texture_reference]") {
+    // 16 texels per pixel with 8-texel checks, pixel edges on texel edges: every pixel covers exactly two white
+    // and two black checks, so the reference is the plane shaded with diffuse 0.5, bit for bit.
+    Scene s = textured_plane(16.0);
+    s.truth.texture_filter = TruthTextureFilter::reference;
+    s.materials[0].sampler.filter = GENERATE(Filter::nearest, Filter::bilinear, Filter::trilinear);
+    const RenderResult r = render_truth(s, plan_effects(s));
+    Scene grey = textured_plane(16.0, false);
+    grey.materials[0].diffuse = glm::vec3(0.5f);
+    const RenderResult g = render_truth(grey, plan_effects(grey));
+    REQUIRE(r.image.width == g.image.width);
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x) REQUIRE(glm::vec3(r.image.at(x, y)) == glm::vec3(g.image.at(x, y)));
+}
+
+TEST_CASE("the reference filter keeps every check of a pixel-sized checkerboard; match aliases or blurs it",
+          "[raytrace][texture_reference]") {
+    // 8 texels per pixel: each pixel covers exactly one check, so the reference alternates the checks' colours
+    // pixel by pixel, exactly; trilinear (match) reads level 3, where each texel is one whole check, too.
+    Scene s = textured_plane(8.0);
+    s.truth.texture_filter = TruthTextureFilter::reference;
+    const RenderResult r = render_truth(s, plan_effects(s));
+    const float lit = r.image.at(32, 32).r, other = r.image.at(33, 32).r;
+    CHECK(lit != other);
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x) REQUIRE(r.image.at(x, y).r == ((x + y) % 2 == 0 ? lit : other));
+    CHECK(std::min(lit, other) == 0.0f);  // the black check: ambient light times k_d = 0
 }

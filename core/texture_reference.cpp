@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 
+#include <glm/common.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec4.hpp>
 
@@ -33,6 +34,15 @@ int texel_index(double t) {
 
 double finite_or_zero(float x) { return std::isfinite(x) ? double(x) : 0.0; }
 
+// Whether the footprint centred at uv with edges da, db lies inside one texel of level m: then every point of
+// the grid reads that texel, and their mean is its value exactly (N copies of a float sum and divide exactly
+// in double for N <= 4,096), which is most magnified pixels' case.
+bool inside_one_texel(glm::dvec2 uv, glm::dvec2 da, glm::dvec2 db, const MipLevel& m) {
+    glm::dvec2 half = 0.5 * (glm::abs(da) + glm::abs(db)), size(m.width, m.height);
+    glm::dvec2 lo = (uv - half) * size, hi = (uv + half) * size;
+    return texel_index(lo.x) == texel_index(hi.x) && texel_index(lo.y) == texel_index(hi.y);
+}
+
 } // namespace
 
 FootprintGrid footprint_grid(const Texture& tex, glm::vec2 duv_dx, glm::vec2 duv_dy) {
@@ -58,6 +68,8 @@ glm::vec4 sample_footprint(const Texture& tex, const Sampler& s, glm::vec2 uv, g
     double u = finite_or_zero(uv.x), v = finite_or_zero(uv.y);
     bool point = g.points_a == 1 && g.points_b == 1;
     glm::dvec2 da = point ? glm::dvec2(0.0) : glm::dvec2(duv_dx), db = point ? glm::dvec2(0.0) : glm::dvec2(duv_dy);
+    if (inside_one_texel(glm::dvec2(u, v), da, db, m)) return fetch(tex, g.level, texel_index(u * m.width),
+                                                                   texel_index(v * m.height), s);
     glm::dvec4 sum(0.0);
     for (int jb = 0; jb < g.points_b; ++jb) {
         double b = (jb + 0.5) / g.points_b - 0.5;

@@ -57,10 +57,12 @@ ObjText parse(const std::string& path) {
     return {reader.GetAttrib(), reader.GetShapes(), reader.GetMaterials()};
 }
 
-void require_finite(const std::vector<tinyobj::real_t>& values, const std::string& path, const char* what) {
+// Refuses a non-finite coordinate, naming its element: `stride` coordinates per element (3 for v and vn, 2 for vt).
+void require_finite(const std::vector<tinyobj::real_t>& values, std::size_t stride, const std::string& path,
+                    const char* what) {
     for (std::size_t i = 0; i < values.size(); ++i)
         if (!std::isfinite(values[i]))
-            throw InputError(path, what, "element " + std::to_string(i / (what[0] == 't' ? 2 : 3)) + " is not finite");
+            throw InputError(path, what, "element " + std::to_string(i / stride) + " is not finite");
 }
 
 Texture texture_file(const fs::path& folder, const std::string& name, Decode decode, const std::string& path,
@@ -161,9 +163,9 @@ std::vector<int> materials_used(const tinyobj::shape_t& shape) {
 ModelAsset load_obj(const std::string& path) {
     if (auto why = not_a_regular_file(path)) throw InputError(path, "", "cannot read OBJ file: " + *why);
     const ObjText obj = parse(path);
-    require_finite(obj.attrib.vertices, path, "v");
-    require_finite(obj.attrib.normals, path, "vn");
-    require_finite(obj.attrib.texcoords, path, "vt");
+    require_finite(obj.attrib.vertices, 3, path, "v");
+    require_finite(obj.attrib.normals, 3, path, "vn");
+    require_finite(obj.attrib.texcoords, 2, path, "vt");
     ModelAsset asset;
     asset.path = path;
     add_materials(obj, path, asset);

@@ -97,6 +97,9 @@ TEST_CASE("OBJ: broken files are input errors naming the file and what is wrong"
     CHECK_THAT(obj_error(dir.write("a.obj", tri + "f 1 2 9\n")), Contains("shapes.0.faces.0") && Contains("vertex index 9"));
     CHECK_THAT(obj_error(dir.write("b.obj", tri + "vt 0 0\nf 1/1 2/5 3/1\n")), Contains("texture coordinate index 5"));
     CHECK_THAT(obj_error(dir.write("c.obj", "v 1e400 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")), Contains("v: element 0 is not finite"));
+    // The third vt's u: coordinate 4 of two per element, element 2.
+    CHECK_THAT(obj_error(dir.write("c2.obj", tri + "vt 0 0\nvt 1 0\nvt 1e400 1\nf 1/1 2/2 3/3\n")),
+               Contains("vt: element 2 is not finite"));
     CHECK_THAT(obj_error(dir.write("d.obj", "mtllib /dev/zero\n" + tri + "f 1 2 3\n")),
                Contains("mtllib") && Contains("not a regular file"));
     CHECK_THAT(obj_error(dir.write("e.obj", tri)), Contains("no triangles"));

@@ -176,6 +176,9 @@ GateResult evaluate_kind(const Gate& g, const GateInputs& in) {
 
 json number_or_null(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
+// A gate whose limit and value are ratios to the baseline ("1.3x"), not values of their own.
+bool is_ratio(GateKind kind) { return kind == GateKind::time_ratio || kind == GateKind::baseline_metric; }
+
 } // namespace
 
 bool is_gate_key(const std::string& key) { return starts_with(key, "baseline.") || starts_with(key, "time."); }
@@ -207,14 +210,14 @@ GateResult evaluate_gate(const Gate& g, const GateInputs& in) {
 }
 
 std::string gate_line(const GateResult& r) {
-    const bool ratio = r.gate.kind == GateKind::time_ratio || r.gate.kind == GateKind::baseline_metric;
+    const bool ratio = is_ratio(r.gate.kind);
     return fmt::format("{} {} {} {:g}{}: {:.6g}{} ({})\n", r.held ? "ok" : "EXCEEDED", r.gate.key,
                        r.gate.severity == Severity::fail ? "fail" : "warn", r.gate.limit, ratio ? "x" : "", r.value,
                        ratio ? "x" : "", r.detail);
 }
 
 json to_json(const GateResult& r) {
-    const bool ratio = r.gate.kind == GateKind::time_ratio || r.gate.kind == GateKind::baseline_metric;
+    const bool ratio = is_ratio(r.gate.kind);
     return {{"key", r.gate.key}, {"kind", r.gate.severity == Severity::fail ? "fail" : "warn"},
             {"limit", r.gate.limit}, {"ratio", ratio},
             {"value", number_or_null(r.value)}, {"held", r.held}, {"detail", r.detail}};

@@ -17,6 +17,7 @@ add_library(rt_core STATIC
   gltf_scene.cpp
   obj_load.cpp
   shading.cpp
+  shade_quad.cpp
   effect_plan.cpp
   effects.cpp
   memory_reuse.cpp

@@ -1,6 +1,7 @@
 #include "core/texture.h"
 
 #include "core/error.h"
+#include "core/texture_quad.h"
 
 #include <glm/common.hpp>
 #include <glm/exponential.hpp>
@@ -9,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <utility>
 
@@ -55,6 +57,16 @@ std::array<int, 2> repeat_pair(int i, int size) {
     return {wrap_texel(i, size, wrap), wrap_texel(i + 1, size, wrap)};
 }
 
+// The bilinear blend of level m's texels in columns i and rows j (wrapped), fx and fy in [0, 1) the weights of the
+// second column and row.
+[[gnu::always_inline]] inline glm::vec4 blend_taps(const MipLevel& m, std::array<int, 2> i, std::array<int, 2> j,
+                                                   float fx, float fy) {
+    auto texel = [&](int x, int y) { return m.texels[std::size_t(y) * std::size_t(m.width) + std::size_t(x)]; };
+    glm::vec4 top = glm::mix(texel(i[0], j[0]), texel(i[1], j[0]), fx);
+    glm::vec4 bottom = glm::mix(texel(i[0], j[1]), texel(i[1], j[1]), fx);
+    return glm::mix(top, bottom, fy);
+}
+
 // Bilinear filter within one level. uv in texture space; texel centres at (i + 0.5) / size. Always inlined:
 // returned through a call, the vec4 goes through memory in two halves that the caller reloads as one, a stall
 // that cost more than the filter's arithmetic.
@@ -64,11 +76,39 @@ std::array<int, 2> repeat_pair(int i, int size) {
     float y = uv.y * float(m.height) - 0.5f;
     float x0 = std::floor(x), y0 = std::floor(y);
     float fx = x - x0, fy = y - y0;
-    std::array<int, 2> i = wrap_pair(int(x0), m.width, s.wrap_u), j = wrap_pair(int(y0), m.height, s.wrap_v);
-    auto texel = [&](int x, int y) { return m.texels[std::size_t(y) * std::size_t(m.width) + std::size_t(x)]; };
-    glm::vec4 top = glm::mix(texel(i[0], j[0]), texel(i[1], j[0]), fx);
-    glm::vec4 bottom = glm::mix(texel(i[0], j[1]), texel(i[1], j[1]), fx);
-    return glm::mix(top, bottom, fy);
+    return blend_taps(m, wrap_pair(int(x0), m.width, s.wrap_u), wrap_pair(int(y0), m.height, s.wrap_v), fx, fy);
+}
+
+// Four lanes in GCC's vector extensions (the spelling clang reads too).
+using f32x4 = float __attribute__((vector_size(16)));
+using i32x4 = std::int32_t __attribute__((vector_size(16)));
+
+// bilinear()'s floor and fraction of four texel-space coordinates: the integer floor and x - floor(x), as
+// std::floor gives them where every |x| < 2^30 (truncation, one step down below a negative non-integer; x is never
+// -0, being a difference with 0.5). False, nothing set, for a larger lane.
+[[gnu::always_inline]] inline bool floor_lanes(f32x4 x, i32x4& floor_x, f32x4& fraction) {
+    i32x4 small = (x < 1073741824.0f) & (x > -1073741824.0f);
+    if (!(small[0] && small[1] && small[2] && small[3])) return false;
+    i32x4 t = __builtin_convertvector(x, i32x4);
+    floor_x = t + (__builtin_convertvector(t, f32x4) > x);  // a true comparison is -1
+    fraction = x - __builtin_convertvector(floor_x, f32x4);
+    return true;
+}
+
+// bilinear() at four uvs in one level.
+[[gnu::always_inline]] inline void bilinear_quad(const Texture& tex, int level, const glm::vec2 (&uv)[4],
+                                                 const Sampler& s, glm::vec4 (&out)[4]) {
+    const MipLevel& m = tex.levels[std::size_t(level)];
+    f32x4 u{uv[0].x, uv[1].x, uv[2].x, uv[3].x}, v{uv[0].y, uv[1].y, uv[2].y, uv[3].y};
+    f32x4 x = u * float(m.width) - 0.5f, y = v * float(m.height) - 0.5f;
+    i32x4 x0, y0;
+    f32x4 fx, fy;
+    if (!floor_lanes(x, x0, fx) || !floor_lanes(y, y0, fy)) {
+        for (int k = 0; k < 4; ++k) out[k] = bilinear(tex, level, uv[k], s);
+        return;
+    }
+    for (int k = 0; k < 4; ++k)
+        out[k] = blend_taps(m, wrap_pair(x0[k], m.width, s.wrap_u), wrap_pair(y0[k], m.height, s.wrap_v), fx[k], fy[k]);
 }
 
 glm::vec4 nearest(const Texture& tex, int level, glm::vec2 uv, const Sampler& s) {
@@ -148,6 +188,32 @@ glm::vec4 sample(const Texture& tex, const Sampler& s, glm::vec2 uv, float lod) 
         float f = l - float(l0);
         glm::vec4 a = bilinear(tex, l0, uv, s);
         return f > 0.0f ? glm::mix(a, bilinear(tex, l1, uv, s), f) : a;
+    }
+    }
+}
+
+void sample_quad(const Texture& tex, const Sampler& s, const glm::vec2 (&uv)[4], float lod, glm::vec4 (&out)[4]) {
+    RT_CHECK(!tex.levels.empty());
+    glm::vec2 c[4] = {sanitize_uv(uv[0]), sanitize_uv(uv[1]), sanitize_uv(uv[2]), sanitize_uv(uv[3])};
+    switch (s.filter) {
+    case Filter::nearest:
+        for (int k = 0; k < 4; ++k) out[k] = nearest(tex, 0, c[k], s);
+        return;
+    case Filter::bilinear:
+        bilinear_quad(tex, 0, c, s, out);
+        return;
+    case Filter::trilinear:
+    default: {
+        float max_level = float(tex.levels.size() - 1);
+        float l = std::isfinite(lod) ? std::clamp(lod, 0.0f, max_level) : 0.0f;
+        int l0 = int(std::floor(l));
+        int l1 = std::min(l0 + 1, int(max_level));
+        float f = l - float(l0);
+        bilinear_quad(tex, l0, c, s, out);
+        if (!(f > 0.0f)) return;
+        glm::vec4 b[4];
+        bilinear_quad(tex, l1, c, s, b);
+        for (int k = 0; k < 4; ++k) out[k] = glm::mix(out[k], b[k], f);
     }
     }
 }

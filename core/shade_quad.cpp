@@ -1,0 +1,140 @@
+#include "core/shade_quad.h"
+
+#include "core/texture_quad.h"
+
+#include <glm/trigonometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+namespace rt {
+
+namespace {
+
+// Four lanes in GCC's vector extensions (the spelling clang reads too); lane k is point k of the quad.
+using f32x4 = float __attribute__((vector_size(16)));
+using i32x4 = std::int32_t __attribute__((vector_size(16)));
+
+struct Vec3x4 {
+    f32x4 x, y, z;
+};
+
+f32x4 splat(float v) { return f32x4{v, v, v, v}; }
+
+Vec3x4 splat(glm::vec3 v) { return {splat(v.x), splat(v.y), splat(v.z)}; }
+
+Vec3x4 lanes(const glm::vec3 (&v)[4]) {
+    return {f32x4{v[0].x, v[1].x, v[2].x, v[3].x}, f32x4{v[0].y, v[1].y, v[2].y, v[3].y},
+            f32x4{v[0].z, v[1].z, v[2].z, v[3].z}};
+}
+
+// glm::dot of vec3 per lane: (x + y) + z.
+f32x4 dot(const Vec3x4& a, const Vec3x4& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+
+f32x4 sqrt_lanes(f32x4 v) {
+    for (int k = 0; k < 4; ++k) v[k] = std::sqrt(v[k]);
+    return v;
+}
+
+bool any(i32x4 m) { return m[0] || m[1] || m[2] || m[3]; }
+
+// glm::normalize per lane: v * (1 / sqrt(v . v)).
+Vec3x4 normalize(const Vec3x4& v) {
+    f32x4 inv = 1.0f / sqrt_lanes(dot(v, v));
+    return {v.x * inv, v.y * inv, v.z * inv};
+}
+
+// diffuse_albedo (shading.h) of the four points: material diffuse times the texture at the quad's one lod.
+Vec3x4 albedo(const Scene& scene, const Material& m, const SurfaceQuad& q) {
+    if (m.diffuse_texture < 0) return splat(m.diffuse);
+    const Texture& tex = scene.textures[std::size_t(m.diffuse_texture)];
+    glm::vec4 t[4];
+    sample_quad(tex, m.sampler, q.uv, texture_lod(tex, q.duv_dx, q.duv_dy), t);
+    Vec3x4 kd;
+    for (int k = 0; k < 4; ++k)
+        kd.x[k] = m.diffuse.x * t[k].x, kd.y[k] = m.diffuse.y * t[k].y, kd.z[k] = m.diffuse.z * t[k].z;
+    return kd;
+}
+
+struct Incidence4 {
+    Vec3x4 l;  // unit direction towards the light
+    Vec3x4 E;  // irradiance on a surface facing the light, linear RGB
+};
+
+// shading.cpp spot_factor per lane.
+f32x4 spot_factor(const Light& light, const Vec3x4& l) {
+    float cos_outer = std::cos(glm::radians(light.outer_cone_deg));
+    float cos_inner = std::cos(glm::radians(light.inner_cone_deg));
+    glm::vec3 d = light.direction;
+    f32x4 cd = (-l.x) * d.x + (-l.y) * d.y + (-l.z) * d.z;
+    f32x4 t = (cd - cos_outer) / std::max(cos_inner - cos_outer, 1e-4f);
+    t = t < 0.0f ? splat(0.0f) : (1.0f < t ? splat(1.0f) : t);  // std::clamp(t, 0, 1)
+    return t * t;
+}
+
+// shading.cpp incidence per lane.
+Incidence4 incidence(const Light& light, const Vec3x4& p) {
+    glm::vec3 radiance = light.intensity * light.color;
+    if (light.type == LightType::directional) return {splat(-light.direction), splat(radiance)};
+    Vec3x4 d{light.position.x - p.x, light.position.y - p.y, light.position.z - p.z};
+    f32x4 dist2 = dot(d, d);
+    dist2 = dist2 < 1e-12f ? splat(1e-12f) : dist2;  // std::max(dist2, 1e-12f)
+    f32x4 len = sqrt_lanes(dist2);
+    Vec3x4 l{d.x / len, d.y / len, d.z / len};
+    f32x4 s = (light.type == LightType::spot ? spot_factor(light, l) : splat(1.0f)) / dist2;
+    return {l, {radiance.x * s, radiance.y * s, radiance.z * s}};
+}
+
+// shading.cpp specular_term per lane; the power only in the `lit` lanes (the others are not added).
+Vec3x4 specular_term(const Material& m, const Vec3x4& n, const Vec3x4& l, const Vec3x4& v, i32x4 lit) {
+    if (m.specular == glm::vec3(0.0f)) return splat(glm::vec3(0.0f));
+    Vec3x4 h = normalize({l.x + v.x, l.y + v.y, l.z + v.z});
+    f32x4 n_dot_h = dot(n, h);
+    f32x4 base = 0.0f < n_dot_h ? n_dot_h : splat(0.0f);  // std::max(0.0f, n . h)
+    f32x4 power = splat(0.0f);
+    for (int k = 0; k < 4; ++k)
+        if (lit[k]) power[k] = std::pow(base[k], m.shininess);
+    return {m.specular.x * power, m.specular.y * power, m.specular.z * power};
+}
+
+// Light i's visibility factors of the four points.
+f32x4 visibility_of(std::span<const float> light_visibility, std::size_t lights, std::size_t i) {
+    if (light_visibility.empty()) return splat(1.0f);
+    f32x4 v;
+    for (std::size_t k = 0; k < 4; ++k) v[k] = light_visibility[k * lights + i];
+    return v;
+}
+
+// color += visibility * E * (k_d max(0, n.l) + specular) in the lanes where shade() adds light i.
+void add_light(const Scene& scene, const Material& m, std::size_t i, f32x4 visibility, const Vec3x4& p,
+               const Vec3x4& n, const Vec3x4& v, const Vec3x4& kd, Vec3x4& color) {
+    i32x4 lit = ~(visibility <= 0.0f);  // shade() skips a light where visibility <= 0, and then where n.l <= 0
+    if (!any(lit)) return;
+    Incidence4 in = incidence(scene.lights[i], p);
+    f32x4 n_dot_l = dot(n, in.l);
+    lit &= ~(n_dot_l <= 0.0f);
+    if (!any(lit)) return;
+    Vec3x4 s = specular_term(m, n, in.l, v, lit);
+    color.x = lit ? color.x + (visibility * in.E.x) * (kd.x * n_dot_l + s.x) : color.x;
+    color.y = lit ? color.y + (visibility * in.E.y) * (kd.y * n_dot_l + s.y) : color.y;
+    color.z = lit ? color.z + (visibility * in.E.z) * (kd.z * n_dot_l + s.z) : color.z;
+}
+
+} // namespace
+
+void shade_quad(const Scene& scene, const SurfaceQuad& q, glm::vec3 eye, std::span<const float> light_visibility,
+                glm::vec3 (&out)[4]) {
+    const Material& m = scene.materials[std::size_t(q.material)];
+    Vec3x4 kd = albedo(scene, m, q);
+    Vec3x4 p = lanes(q.position), n = lanes(q.normal);
+    Vec3x4 v = normalize({eye.x - p.x, eye.y - p.y, eye.z - p.z});
+    glm::vec3 a = scene.ambient;
+    Vec3x4 color{a.x * kd.x, a.y * kd.y, a.z * kd.z};
+    std::size_t lights = scene.lights.size();
+    for (std::size_t i = 0; i < lights; ++i)
+        add_light(scene, m, i, visibility_of(light_visibility, lights, i), p, n, v, kd, color);
+    for (int k = 0; k < 4; ++k) out[k] = {color.x[k], color.y[k], color.z[k]};
+}
+
+} // namespace rt

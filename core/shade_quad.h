@@ -1,0 +1,34 @@
+// shade() (shading.h, chapter 14's Blinn-Phong with 15.1's texturing) of the four fragments of a raster 2x2 quad at
+// once: the texture's level of detail found once from the derivatives the quad's pixels share, the four texture
+// lookups batched (texture_quad.h) and the lighting in 4-lane vectors. Each lane does shade()'s float
+// operations in the same order, so every colour is shade()'s to the bit.
+#pragma once
+
+#include "core/scene.h"
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include <span>
+
+namespace rt {
+
+// Four surface points of one material with one texture footprint (a quad's); spaces and units are SurfacePoint's
+// (shading.h): world-space positions and unit normals facing the viewer, texture-space uv and its derivatives per
+// pixel step.
+struct SurfaceQuad {
+    glm::vec3 position[4];
+    glm::vec3 normal[4];
+    glm::vec2 uv[4];
+    glm::vec2 duv_dx{0.0f};
+    glm::vec2 duv_dy{0.0f};
+    int material = 0;
+};
+
+// out[k] = shade(scene, point k, eye, its light visibilities) without projector light. light_visibility holds one
+// factor in [0, 1] per scene light and point, point k's at [k * lights, (k + 1) * lights), or is empty (every light
+// visible).
+void shade_quad(const Scene& scene, const SurfaceQuad& q, glm::vec3 eye, std::span<const float> light_visibility,
+                glm::vec3 (&out)[4]);
+
+} // namespace rt

@@ -1,0 +1,14 @@
+// texture.h's sample() at the four points of a raster 2x2 quad (section 15.1), defined in texture.cpp beside the
+// filters it shares.
+#pragma once
+
+#include "core/texture.h"
+
+namespace rt {
+
+// sample() at four uvs with one lod (a quad's, whose uv derivatives its four pixels share): the coordinate
+// arithmetic of the four lookups in 4-lane vectors and the mip level chosen once, each lane doing sample()'s float
+// operations in the same order, so out[k] is sample(tex, s, uv[k], lod) to the bit.
+void sample_quad(const Texture& tex, const Sampler& s, const glm::vec2 (&uv)[4], float lod, glm::vec4 (&out)[4]);
+
+} // namespace rt

@@ -1,0 +1,158 @@
+// The quad's batched sampling and shading (core/texture_quad.h, core/shade_quad.h): the same bits as the
+// per-point functions at points chosen to take every road (wraps, levels, lights, visibilities), and one colour in
+// closed form.
+#include "core/shade_quad.h"
+#include "core/shading.h"
+#include "core/texture_quad.h"
+
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <random>
+
+using namespace rt;
+
+namespace {
+
+template <class T> bool same_bits(const T& a, const T& b) { return std::memcmp(&a, &b, sizeof(T)) == 0; }
+
+// A width x height texture of random texels (seeded), so that every tap and level weighs differently.
+Texture noise_texture(int width, int height, unsigned seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> d(0.0f, 1.0f);
+    Image img(width, height);
+    for (glm::vec4& t : img.rgba) t = {d(rng), d(rng), d(rng), d(rng)};
+    return make_texture("noise", img);
+}
+
+// Four uvs of one quad: a corner and its one-pixel steps, as a raster quad's.
+void quad_uvs(glm::vec2 corner, glm::vec2 dx, glm::vec2 dy, glm::vec2 (&uv)[4]) {
+    uv[0] = corner, uv[1] = corner + dx, uv[2] = corner + dy, uv[3] = corner + dx + dy;
+}
+
+} // namespace
+
+TEST_CASE("sample_quad gives sample()'s bits in every lane", "[core][texture]") {
+    // A power-of-two, an odd-sized and a 2048-texel-wide texture (whose x at uv 1e6 passes 2^30 texels).
+    Texture textures[] = {noise_texture(8, 8, 1), noise_texture(5, 3, 2), noise_texture(2048, 2, 3)};
+    const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
+    glm::vec2 corners[] = {{0.3f, 0.6f}, {0.0f, 0.0f}, {-0.07f, 1.02f}, {-3.3f, 7.9f}, {0.999f, -0.001f},
+                           {1e6f, -1e6f}, {nan, 0.5f}, {0.5f, inf}};
+    float lods[] = {0.0f, 0.5f, 1.7f, 2.0f, -1.0f, 100.0f, nan, inf};
+    int compared = 0, differing = 0;
+    for (const Texture& tex : textures)
+        for (Filter f : {Filter::nearest, Filter::bilinear, Filter::trilinear})
+            for (Wrap w : {Wrap::repeat, Wrap::clamp, Wrap::mirror})
+                for (glm::vec2 c : corners)
+                    for (float lod : lods) {
+                        Sampler s{f, w, w};
+                        glm::vec2 uv[4];
+                        quad_uvs(c, {0.013f, 0.002f}, {-0.001f, 0.021f}, uv);
+                        glm::vec4 out[4];
+                        sample_quad(tex, s, uv, lod, out);
+                        for (int k = 0; k < 4; ++k, ++compared)
+                            if (!same_bits(out[k], sample(tex, s, uv[k], lod))) ++differing;
+                    }
+    CHECK(compared == 3 * 3 * 3 * 8 * 8 * 4);
+    CHECK(differing == 0);
+}
+
+namespace {
+
+// Two materials (textured with specular, plain without), three lights of each type, one of them a spot with a soft
+// cone.
+Scene lit_scene() {
+    Scene scene;
+    scene.ambient = {0.1f, 0.07f, 0.05f};
+    scene.textures.push_back(noise_texture(16, 16, 4));
+    Material textured;
+    textured.diffuse = {0.9f, 0.8f, 0.7f};
+    textured.diffuse_texture = 0;
+    textured.specular = {0.3f, 0.3f, 0.3f};
+    textured.shininess = 24.0f;
+    Material plain;
+    plain.diffuse = {0.5f, 0.6f, 0.4f};
+    scene.materials = {textured, plain};
+    Light sun;
+    sun.type = LightType::directional;
+    sun.direction = glm::normalize(glm::vec3(-0.4f, -1.0f, -0.3f));
+    sun.intensity = 1.5f;
+    Light bulb;
+    bulb.position = {0.5f, 2.0f, 0.2f};
+    Light spot;
+    spot.type = LightType::spot;
+    spot.position = {-1.0f, 3.0f, 0.0f};
+    spot.direction = glm::normalize(glm::vec3(0.3f, -1.0f, 0.0f));
+    spot.inner_cone_deg = 10.0f;
+    spot.outer_cone_deg = 40.0f;
+    spot.color = {1.0f, 0.9f, 0.8f};
+    scene.lights = {sun, bulb, spot};
+    return scene;
+}
+
+// Four random points around the origin with random unit normals (some facing away from the lights), seeded.
+SurfaceQuad random_quad(std::mt19937& rng, int material) {
+    std::uniform_real_distribution<float> d(-1.0f, 1.0f);
+    SurfaceQuad q;
+    for (int k = 0; k < 4; ++k) {
+        q.position[k] = {2.0f * d(rng), 0.5f * d(rng), 2.0f * d(rng)};
+        q.normal[k] = glm::normalize(glm::vec3(d(rng), d(rng) + 0.8f, d(rng)));
+        q.uv[k] = {d(rng), d(rng)};
+    }
+    q.duv_dx = {0.02f * d(rng), 0.01f * d(rng)};
+    q.duv_dy = {0.01f * d(rng), 0.03f * d(rng)};
+    q.material = material;
+    return q;
+}
+
+} // namespace
+
+TEST_CASE("shade_quad gives shade()'s bits in every lane", "[core][shading]") {
+    Scene scene = lit_scene();
+    glm::vec3 eye(0.0f, 4.0f, 5.0f);
+    std::mt19937 rng(7);
+    std::uniform_int_distribution<int> pick(0, 3);
+    const float factors[] = {0.0f, 0.25f, 1.0f, -0.5f};
+    int compared = 0, differing = 0;
+    for (int round = 0; round < 200; ++round) {
+        SurfaceQuad q = random_quad(rng, round % 2);
+        std::vector<float> visibility(4 * scene.lights.size());
+        for (float& v : visibility) v = factors[pick(rng)];
+        bool all_visible = round % 5 == 0;  // an empty span: no shadow effect
+        std::span<const float> vis = all_visible ? std::span<const float>() : std::span<const float>(visibility);
+        glm::vec3 out[4];
+        shade_quad(scene, q, eye, vis, out);
+        for (int k = 0; k < 4; ++k, ++compared) {
+            SurfacePoint p{q.position[k], q.normal[k], q.uv[k], q.duv_dx, q.duv_dy, q.material, 0};
+            std::span<const float> own = all_visible ? vis : vis.subspan(std::size_t(k) * 3, 3);
+            if (!same_bits(out[k], shade(scene, p, eye, own))) ++differing;
+        }
+    }
+    CHECK(compared == 800);
+    CHECK(differing == 0);
+}
+
+TEST_CASE("shade_quad in closed form: ambient plus Lambert under a directional light", "[core][shading]") {
+    Scene scene;
+    scene.ambient = glm::vec3(0.1f);
+    Material m;
+    m.diffuse = glm::vec3(0.5f);
+    scene.materials = {m};
+    Light sun;
+    sun.type = LightType::directional;
+    sun.direction = {0.0f, -1.0f, 0.0f};
+    sun.intensity = 2.0f;
+    scene.lights = {sun};
+    SurfaceQuad q;
+    for (int k = 0; k < 4; ++k) q.position[k] = {float(k), 0.0f, 0.0f}, q.normal[k] = {0.0f, 1.0f, 0.0f};
+    q.normal[3] = glm::normalize(glm::vec3(1.0f, 1.0f, 0.0f));  // n.l = cos 45 degrees
+    float visibility[4] = {1.0f, 0.5f, 0.0f, 1.0f};
+    glm::vec3 out[4];
+    shade_quad(scene, q, {0.0f, 5.0f, 5.0f}, visibility, out);
+    CHECK(out[0].r == Approx(0.05f + 2.0f * 0.5f));
+    CHECK(out[1].g == Approx(0.05f + 0.5f * 2.0f * 0.5f));
+    CHECK(out[2].b == Approx(0.05f));
+    CHECK(out[3].r == Approx(0.05f + 2.0f * 0.5f * std::sqrt(0.5f)));
+}

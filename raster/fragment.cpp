@@ -1,6 +1,7 @@
 #include "raster/fragment.h"
 
 #include "core/normal_map.h"
+#include "core/shade_quad.h"
 #include "raster/interpolate.h"
 #include "raster/quad_fragments.h"
 
@@ -9,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 namespace rt::raster {
@@ -43,14 +45,16 @@ glm::vec3 shading_normal(const ShadeContext& ctx, const TriangleRef& t, const Va
     return double_sided && glm::dot(n, ctx.view.eye - v.world) < 0.0f ? -mapped : mapped;
 }
 
-void write(const OutputChannels& out, std::size_t i, const Fragment& f, glm::vec3 colour) {
+// Writes fragment k of the batch, shaded `colour`, to its pixel.
+void write(const OutputChannels& out, const FragmentBatch& b, std::size_t k, glm::vec3 colour) {
+    std::size_t i = std::size_t(b.y[k]) * std::size_t(out.width) + std::size_t(b.x[k]);
     out.rgba[i] = glm::vec4(colour, 1.0f);
     if (!out.depth) return;
-    out.depth[i] = f.eye_depth;
-    for (int c = 0; c < 3; ++c) out.normal[3 * i + std::size_t(c)] = f.point.normal[c];
-    out.object_id[i] = float(f.point.object_id);
-    out.uv[2 * i] = f.point.uv.x;
-    out.uv[2 * i + 1] = f.point.uv.y;
+    out.depth[i] = b.eye_depth[k];
+    for (int c = 0; c < 3; ++c) out.normal[3 * i + std::size_t(c)] = b.normal[k][c];
+    out.object_id[i] = float(b.object_id[k]);
+    out.uv[2 * i] = b.uv[k].x;
+    out.uv[2 * i + 1] = b.uv[k].y;
 }
 
 } // namespace
@@ -275,22 +279,63 @@ void gather_tile(const ShadeContext& ctx, const PixelRect& rect, const Visibilit
         for (int qx = rect.x0 & ~1; qx <= rect.x1; qx += 2) gather_quad(ctx, rect, vis, qx, qy, quad, batch);
 }
 
+namespace {
+
+// Fragment k's colour: shade() unless an evaluator overrides it.
+glm::vec3 shade_fragment(const ShadeContext& ctx, const ShadeScratch& s, std::size_t k, std::size_t lights,
+                         std::size_t projectors) {
+    if (s.override[k]) return s.radiance[k];
+    const EffectEvaluators& ev = ctx.evaluators;
+    std::span<const float> vis;
+    if (ev.light_visibility) vis = std::span<const float>(s.visibility).subspan(k * lights, lights);
+    std::span<const glm::vec3> proj;
+    if (ev.projector_light) proj = std::span<const glm::vec3>(s.projected).subspan(k * max_projectors, projectors);
+    return shade(ctx.scene, s.batch.point(k), ctx.view.eye, vis, proj);
+}
+
+// Whether fragments [k, k + 4) are for shade_quad: four of one material with the same uv derivatives (bit for bit),
+// as the pixels of a quad that one triangle covers are, each shaded by shade() (no override) without projector
+// light.
+bool shaded_as_quad(const ShadeContext& ctx, const ShadeScratch& s, std::size_t k) {
+    const FragmentBatch& b = s.batch;
+    if (k + 4 > b.size() || ctx.evaluators.projector_light) return false;
+    if (s.override[k] | s.override[k + 1] | s.override[k + 2] | s.override[k + 3]) return false;
+    for (std::size_t i = k + 1; i < k + 4; ++i)
+        if (b.material[i] != b.material[k] || std::memcmp(&b.duv_dx[i], &b.duv_dx[k], sizeof(glm::vec2)) != 0 ||
+            std::memcmp(&b.duv_dy[i], &b.duv_dy[k], sizeof(glm::vec2)) != 0)
+            return false;
+    return true;
+}
+
+// Shades and writes fragments [k, k + 4) with shade_quad, which gives shade()'s bits.
+void shade_quad_at(const ShadeContext& ctx, const OutputChannels& out, const ShadeScratch& s, std::size_t k,
+                   std::size_t lights) {
+    const FragmentBatch& b = s.batch;
+    SurfaceQuad q;
+    for (std::size_t i = 0; i < 4; ++i)
+        q.position[i] = b.position[k + i], q.normal[i] = b.normal[k + i], q.uv[i] = b.uv[k + i];
+    q.duv_dx = b.duv_dx[k], q.duv_dy = b.duv_dy[k], q.material = b.material[k];
+    std::span<const float> vis;
+    if (ctx.evaluators.light_visibility) vis = std::span<const float>(s.visibility).subspan(k * lights, 4 * lights);
+    glm::vec3 colour[4];
+    shade_quad(ctx.scene, q, ctx.view.eye, vis, colour);
+    for (std::size_t i = 0; i < 4; ++i) write(out, b, k + i, colour[i]);
+}
+
+} // namespace
+
 std::uint64_t shade_batch(const ShadeContext& ctx, const OutputChannels& out, ShadeScratch& s) {
     std::size_t lights = ctx.scene.lights.size();
     std::size_t projectors = std::min(ctx.scene.projectors.size(), max_projectors);
     evaluate(ctx, s, lights);
-    const EffectEvaluators& ev = ctx.evaluators;
-    for (std::size_t k = 0; k < s.batch.size(); ++k) {
-        Fragment f = s.batch.fragment(k);
-        glm::vec3 c = s.override[k] ? s.radiance[k] : glm::vec3(0.0f);
-        if (!s.override[k]) {
-            std::span<const float> vis;
-            if (ev.light_visibility) vis = std::span<const float>(s.visibility).subspan(k * lights, lights);
-            std::span<const glm::vec3> proj;
-            if (ev.projector_light) proj = std::span<const glm::vec3>(s.projected).subspan(k * max_projectors, projectors);
-            c = shade(ctx.scene, f.point, ctx.view.eye, vis, proj);
+    for (std::size_t k = 0; k < s.batch.size();) {
+        if (shaded_as_quad(ctx, s, k)) {
+            shade_quad_at(ctx, out, s, k, lights);
+            k += 4;
+        } else {
+            write(out, s.batch, k, shade_fragment(ctx, s, k, lights, projectors));
+            ++k;
         }
-        write(out, std::size_t(f.y) * std::size_t(out.width) + std::size_t(f.x), f, c);
     }
     return s.batch.size();
 }

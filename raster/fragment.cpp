@@ -195,19 +195,24 @@ bool covered_by_one(const PixelRect& rect, const VisibilityBuffer& vis, int qx, 
            vis.triangle[below + 1] == *id;
 }
 
-// The fragment of lane k of a quad (quad_fragments.h), as make_fragment makes it.
-Fragment lane_fragment(const ShadeContext& ctx, TriangleId id, const TriangleRef& t, const QuadLanes& q, int k,
-                       int qx, int qy, const UvDerivatives& duv) {
-    const Mesh& mesh = ctx.scene.meshes[std::size_t(t.tri.mesh)];
-    Fragment f;
-    f.x = qx + (k & 1), f.y = qy + (k >> 1);
-    f.point = {q.world[k], q.normal[k], q.uv[k], duv.dx, duv.dy, mesh.material, mesh.object_id};
-    f.eye_depth = q.eye_depth[k];
-    f.front_facing = t.tri.front_facing;
-    f.triangle = id;
-    f.corners = &t;
-    f.weights = q.w[k];
-    return f;
+// Appends the four lanes of a quad (quad_fragments.h) of triangle `id` (batch triangle `corners`), as make_fragment
+// makes their fragments: each of the batch's arrays grows by four at once.
+void push_lanes(FragmentBatch& b, const QuadLanes& q, TriangleId id, const TriangleRef& t, const Mesh& mesh,
+                std::uint32_t corners, int qx, int qy, const UvDerivatives& duv) {
+    b.x.insert(b.x.end(), {qx, qx + 1, qx, qx + 1});
+    b.y.insert(b.y.end(), {qy, qy, qy + 1, qy + 1});
+    b.position.insert(b.position.end(), q.world, q.world + 4);
+    b.normal.insert(b.normal.end(), q.normal, q.normal + 4);
+    b.uv.insert(b.uv.end(), q.uv, q.uv + 4);
+    b.duv_dx.insert(b.duv_dx.end(), 4, duv.dx);
+    b.duv_dy.insert(b.duv_dy.end(), 4, duv.dy);
+    b.material.insert(b.material.end(), 4, mesh.material);
+    b.object_id.insert(b.object_id.end(), 4, mesh.object_id);
+    b.eye_depth.insert(b.eye_depth.end(), q.eye_depth, q.eye_depth + 4);
+    b.front_facing.insert(b.front_facing.end(), 4, std::uint8_t(t.tri.front_facing ? 1 : 0));
+    b.triangle.insert(b.triangle.end(), 4, id);
+    b.corners.insert(b.corners.end(), 4, corners);
+    b.weights.insert(b.weights.end(), q.w, q.w + 4);
 }
 
 // A quad that one triangle of a mesh without a normal map covers entirely, its four fragments computed at once
@@ -226,7 +231,7 @@ bool gather_whole_quad(const ShadeContext& ctx, const PixelRect& rect, const Vis
                     double_sided, q))
         return false;
     UvDerivatives duv = quad_uv_derivatives(QuadWeights{{q.b[0], q.b[1], q.b[2]}, {q.w[0], q.w[1], q.w[2]}}, t);
-    for (int k = 0; k < 4; ++k) batch.push(lane_fragment(ctx, id, t, q, k, qx, qy, duv), r.batch_index);
+    push_lanes(batch, q, id, t, mesh, r.batch_index, qx, qy, duv);
     return true;
 }
 

@@ -5,26 +5,55 @@
 #include <glm/geometric.hpp>
 
 #include <limits>
+#include <memory>
 
 namespace rt {
 
-namespace {
+// The buffers of one segment's batch: what arrives at each mirror, its reflected rays' hits by kind, and how
+// they are lit.
+struct ReflectionScratch::Level {
+    // The hits of one batch of reflected rays of one kind (ordinary surfaces or mirrors), written in place into
+    // buffers kept from batch to batch, with the index of the mirror each came from.
+    struct HitsFrom {
+        std::vector<SurfaceHit> hits;
+        std::vector<std::size_t> of;
+        std::size_t count = 0;
 
-bool is_mirror(const Scene& scene, const SurfaceHit& h) {
-    return scene.materials[std::size_t(h.point.material)].mirror;
-}
+        void reset(std::size_t capacity) {
+            if (hits.size() < capacity) hits.resize(capacity), of.resize(capacity);
+            count = 0;
+        }
+        SurfaceHit& add(std::size_t mirror) {
+            of[count] = mirror;
+            return hits[count++];
+        }
+        std::span<const SurfaceHit> span() const { return {hits.data(), count}; }
+    };
 
-// The hits of one batch of reflected rays, sorted into ordinary surfaces and mirrors; `*_of` give the index of
-// the mirror each came from.
-struct ReflectedHits {
-    std::vector<SurfaceHit> ordinary, mirrors;
-    std::vector<std::size_t> ordinary_of, mirror_of;
+    std::vector<glm::vec3> arriving;
+    HitsFrom ordinary, mirrors;
+    LightScratch light;
+    std::vector<DirectLight> lit;
+    std::vector<glm::vec3> mirrored;         // what the mirrors among the hits send back (the next segment)
+    std::vector<DirectLight> seen_further;   // ... and the masks of what they show
 };
 
-// Traces the reflected ray of mirror hit `h` (the path's depth-th segment): the environment's radiance goes to
-// `arriving` when it escapes, else its hit joins `next`.
-void trace_reflected(const TruthContext& context, const SurfaceHit& h, std::size_t i, glm::vec3& arriving,
-                     ReflectedHits& next) {
+ReflectionScratch::ReflectionScratch() = default;
+ReflectionScratch::~ReflectionScratch() = default;
+ReflectionScratch::ReflectionScratch(ReflectionScratch&&) noexcept = default;
+ReflectionScratch& ReflectionScratch::operator=(ReflectionScratch&&) noexcept = default;
+
+namespace {
+
+ReflectionScratch::Level& level_of(ReflectionScratch& scratch, int depth) {
+    while (scratch.levels.size() < std::size_t(depth)) scratch.levels.push_back(std::make_unique<ReflectionScratch::Level>());
+    return *scratch.levels[std::size_t(depth) - 1];
+}
+
+// Traces the reflected ray of mirror hit `h` (mirror i of the batch): the environment's radiance goes to
+// `arriving` when it escapes, else its hit joins `level`'s ordinary hits or its mirrors.
+void trace_reflected(const TruthContext& context, TriangleCache& triangles, const SurfaceHit& h, std::size_t i,
+                     glm::vec3& arriving, ReflectionScratch::Level& level) {
     constexpr float inf = std::numeric_limits<float>::infinity();
     glm::vec3 r = mirror_reflect(glm::normalize(h.ray.direction), h.point.normal);
     glm::vec3 origin = offset_origin(h.point.position, h.geometric_normal, r);
@@ -33,41 +62,42 @@ void trace_reflected(const TruthContext& context, const SurfaceHit& h, std::size
         arriving = environment_radiance(context.scene, r);
         return;
     }
-    SurfaceHit s = surface_hit(context.scene, TracedRay{origin, r, 0.0f, inf}, hit, nullptr, true);
-    bool mirror = is_mirror(context.scene, s);
-    (mirror ? next.mirrors : next.ordinary).push_back(s);
-    (mirror ? next.mirror_of : next.ordinary_of).push_back(i);
+    TriangleFacts& facts = triangles.facts(context.scene, hit);
+    bool mirror = context.scene.materials[std::size_t(facts.tri.mesh->material)].mirror;
+    SurfaceHit& s = (mirror ? level.mirrors : level.ordinary).add(i);
+    surface_hit(context.scene, facts, TracedRay{origin, r, 0.0f, inf}, hit, nullptr, true, s);
 }
 
 } // namespace
 
 void mirror_radiance(const TruthContext& context, std::span<const SurfaceHit> mirrors, int depth,
-                     std::vector<glm::vec3>& out, EvaluatorTally& tally, std::vector<DirectLight>* seen) {
+                     ReflectionScratch& scratch, std::vector<glm::vec3>& out, EvaluatorTally& tally,
+                     std::vector<DirectLight>* seen) {
     out.assign(mirrors.size(), glm::vec3(0.0f));
     if (seen) seen->assign(mirrors.size(), DirectLight{});
     if (depth >= context.scene.truth.max_depth || mirrors.empty()) return;  // the paths may not go on: black
-    std::vector<glm::vec3> arriving(mirrors.size(), glm::vec3(0.0f));
-    ReflectedHits next;
-    for (std::size_t i = 0; i < mirrors.size(); ++i) trace_reflected(context, mirrors[i], i, arriving[i], next);
+    ReflectionScratch::Level& level = level_of(scratch, depth);
+    level.arriving.assign(mirrors.size(), glm::vec3(0.0f));
+    level.ordinary.reset(mirrors.size()), level.mirrors.reset(mirrors.size());
+    for (std::size_t i = 0; i < mirrors.size(); ++i)
+        trace_reflected(context, scratch.triangles, mirrors[i], i, level.arriving[i], level);
     tally.reflection_rays += mirrors.size();
-    LightScratch scratch;
-    std::vector<DirectLight> lit;
     EvaluatorTally secondary;
-    direct_light(context, next.ordinary, scratch, lit, secondary);  // lit as primary hits are
-    for (std::size_t k = 0; k < lit.size(); ++k) arriving[next.ordinary_of[k]] = lit[k].radiance;
+    direct_light(context, level.ordinary.span(), level.light, level.lit, secondary);  // lit as primary hits are
+    for (std::size_t k = 0; k < level.lit.size(); ++k) level.arriving[level.ordinary.of[k]] = level.lit[k].radiance;
     if (seen)
-        for (std::size_t k = 0; k < lit.size(); ++k) (*seen)[next.ordinary_of[k]] = lit[k];
-    std::vector<glm::vec3> mirrored;
-    std::vector<DirectLight> seen_further;
-    mirror_radiance(context, next.mirrors, depth + 1, mirrored, secondary, seen ? &seen_further : nullptr);
-    for (std::size_t k = 0; k < mirrored.size(); ++k) arriving[next.mirror_of[k]] = mirrored[k];
+        for (std::size_t k = 0; k < level.lit.size(); ++k) (*seen)[level.ordinary.of[k]] = level.lit[k];
+    mirror_radiance(context, level.mirrors.span(), depth + 1, scratch, level.mirrored, secondary,
+                    seen ? &level.seen_further : nullptr);
+    for (std::size_t k = 0; k < level.mirrored.size(); ++k) level.arriving[level.mirrors.of[k]] = level.mirrored[k];
     if (seen)
-        for (std::size_t k = 0; k < seen_further.size(); ++k) (*seen)[next.mirror_of[k]] = seen_further[k];
+        for (std::size_t k = 0; k < level.seen_further.size(); ++k)
+            (*seen)[level.mirrors.of[k]] = level.seen_further[k];
     tally.reflection_rays += secondary.reflection_rays;
     tally.shadow_rays += secondary.shadow_rays;
     tally.projector_rays += secondary.projector_rays;
     for (std::size_t i = 0; i < mirrors.size(); ++i)
-        out[i] = context.scene.materials[std::size_t(mirrors[i].point.material)].reflectance * arriving[i];
+        out[i] = context.scene.materials[std::size_t(mirrors[i].point.material)].reflectance * level.arriving[i];
 }
 
 } // namespace rt

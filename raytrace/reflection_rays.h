@@ -22,6 +22,7 @@
 
 #include <glm/vec3.hpp>
 
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -33,7 +34,22 @@ namespace rt {
 // Adds the reflected rays, and the shadow and projector rays of their hits, to `tally` (not their times).
 // With `seen`, also (*seen)[i]: the masks of the ordinary surface mirrors[i]'s reflected path reaches (its
 // "shadow", "projector_lit", "projector_occluded"; radiance unused), all 0 where the path escapes or is cut off.
+// Scratch space of mirror_radiance(), kept from batch to batch by its caller (one per thread): the facts of
+// the triangles reflected rays hit (hit.h; what is cached never changes a result) and one set of buffers per
+// path segment, grown on first use, so a batch allocates nothing once they have grown.
+struct ReflectionScratch {
+    struct Level;
+    ReflectionScratch();
+    ~ReflectionScratch();
+    ReflectionScratch(ReflectionScratch&&) noexcept;
+    ReflectionScratch& operator=(ReflectionScratch&&) noexcept;
+
+    TriangleCache triangles;
+    std::vector<std::unique_ptr<Level>> levels;  // [depth - 1]: the buffers of the depth-th segment's batch
+};
+
 void mirror_radiance(const TruthContext& context, std::span<const SurfaceHit> mirrors, int depth,
-                     std::vector<glm::vec3>& out, EvaluatorTally& tally, std::vector<DirectLight>* seen = nullptr);
+                     ReflectionScratch& scratch, std::vector<glm::vec3>& out, EvaluatorTally& tally,
+                     std::vector<DirectLight>* seen = nullptr);
 
 } // namespace rt

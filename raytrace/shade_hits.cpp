@@ -131,6 +131,7 @@ struct TileWork {
     std::vector<DirectLight> lit;
     std::vector<glm::vec3> mirrored;
     std::vector<DirectLight> seen;  // what the mirrors show (its masks)
+    ReflectionScratch reflection;   // the mirrors' reflected rays
     LightScratch scratch;
     EvaluatorTally tally;
     double ns = 0.0;  // thread time of the tiles
@@ -171,7 +172,8 @@ void shade_tile_hits(const TruthContext& context, const TruthTargets& out, TileW
     if (work.mirrors.count == 0) return;
     bool masks_seen = out.mirror_shadow || out.mirror_projector_lit || out.mirror_reaches;
     timed_ns(work.tally.reflection_ns, [&] {
-        mirror_radiance(context, work.mirrors.span(), 1, work.mirrored, work.tally, masks_seen ? &work.seen : nullptr);
+        mirror_radiance(context, work.mirrors.span(), 1, work.reflection, work.mirrored, work.tally,
+                        masks_seen ? &work.seen : nullptr);
     });
     for (std::size_t k = 0; k < work.mirrored.size(); ++k) {
         std::size_t i = work.mirrors.pixel[k];

@@ -14,19 +14,22 @@ glm::dvec3 exact_point(const SurfaceHit& h) {
     return glm::dvec3(h.ray.origin) + double(h.hit.t) * glm::dvec3(h.ray.direction);
 }
 
-// Queues the visibility ray of hit i towards projector j when the point is in its light's reach.
+// Queues the visibility ray of hit i towards projector j (intensity > 0) when the point is in its light's reach.
 void queue_ray(const Scene& scene, const glm::dmat4& matrix, std::size_t j, const SurfaceHit& h, std::size_t i,
                ProjectorBatch& out) {
     const Projector& proj = scene.projectors[j];
     glm::dvec3 position = exact_point(h);
     glm::dvec4 q = matrix * glm::dvec4(position, 1.0);
-    if (!(proj.intensity > 0.0f) || !in_projector_frustum(q)) return;
+    if (!in_projector_frustum(q)) return;
     glm::vec3 p(position);
     glm::vec3 d = proj.position - p;
     float distance = glm::length(d);
     if (!(distance > 0.0f) || !(glm::dot(h.point.normal, d) > 0.0f)) return;
     glm::vec3 l = d / distance;
-    out.queued.push_back({offset_origin(p, h.geometric_normal, l), l, distance});
+    OcclusionRay& ray = out.queued.emplace_back();  // member by member: no struct copied through memory
+    ray.origin = offset_origin(p, h.geometric_normal, l);
+    ray.direction = l;
+    ray.t_far = distance;
     out.slot.push_back(std::uint32_t(i * out.projectors + j));
     out.mapped.push_back(q);
 }
@@ -42,8 +45,10 @@ void trace_projector_rays(const EmbreeScene& embree, const Scene& scene, std::sp
     out.queued.clear();
     out.slot.clear();
     out.mapped.clear();
-    for (std::size_t j = 0; j < out.projectors; ++j)  // projector by projector: coherent rays
+    for (std::size_t j = 0; j < out.projectors; ++j) {  // projector by projector: coherent rays
+        if (!(scene.projectors[j].intensity > 0.0f)) continue;  // it throws no light
         for (std::size_t i = 0; i < hits.size(); ++i) queue_ray(scene, matrices[j], j, hits[i], i, out);
+    }
     occluded_packets(embree, out.queued, out.blocked);
     for (std::size_t k = 0; k < out.queued.size(); ++k) {
         std::size_t i = out.slot[k] / out.projectors, j = out.slot[k] % out.projectors;

@@ -137,32 +137,41 @@ struct TileWork {
     double ns = 0.0;  // thread time of the tiles
 };
 
-// Traces one tile, writes its background pixels and surface AOVs, and sorts its hits into `work`.
+// Pixel (x, y) of the traced tile (tile-local): its background colour, or its hit sorted into `work` with its
+// surface AOVs written.
+void sort_pixel(const TruthContext& context, const Tile& tile, int x, int y, bool with_ng, const TruthTargets& out,
+                TileWork& work) {
+    std::size_t k = std::size_t(y) * std::size_t(tile.width) + std::size_t(x);
+    std::size_t i = std::size_t(tile.y0 + y) * std::size_t(context.camera.camera.width) + std::size_t(tile.x0 + x);
+    const TracedRay& ray = work.traced.rays[k];
+    const RayHit& hit = work.traced.hits[k];
+    if (!hit.hit()) {
+        out.rgba[i] = glm::vec4(environment_radiance(context.scene, ray.direction), 0.0f);
+        return;
+    }
+    TriangleFacts& facts = work.triangles.facts(context.scene, hit);
+    const Material& material = context.scene.materials[std::size_t(facts.tri.mesh->material)];
+    SurfaceHit& h = (context.plan.reflection && material.mirror ? work.mirrors : work.ordinary).add(i);
+    const PrimaryDifferentials* footprint = needs_footprint(context, hit) ? &context.differentials : nullptr;
+    primary_surface_hit(context.scene, facts, footprint, ray, hit, with_ng, h);
+    write_surface(context, out, i, h);
+}
+
+// Traces one tile, writes its background pixels and surface AOVs, and sorts its hits into `work`, 4x4 pixel
+// block by block (the primary packets' blocks): each run of 16 hits then holds neighbours in both directions,
+// whose shadow rays (packets of 16, shadow_rays.h) are more coherent than those of 16 pixels of one row.
 void trace_tile_hits(const TruthContext& context, TraceMode mode, const Tile& tile, const TruthTargets& out,
                      TileWork& work) {
     trace_primary_tile(context.embree, context.camera, mode, tile, work.traced);
     std::size_t pixels = std::size_t(tile.width) * std::size_t(tile.height);
     work.ordinary.reset(pixels), work.mirrors.reset(pixels);
     bool with_ng = casts_secondary_rays(context.plan);
-    int width = context.camera.camera.width;
-    for (int y = 0; y < tile.height; ++y) {
-        for (int x = 0; x < tile.width; ++x) {
-            std::size_t k = std::size_t(y) * std::size_t(tile.width) + std::size_t(x);
-            std::size_t i = std::size_t(tile.y0 + y) * std::size_t(width) + std::size_t(tile.x0 + x);
-            const TracedRay& ray = work.traced.rays[k];
-            const RayHit& hit = work.traced.hits[k];
-            if (!hit.hit()) {
-                out.rgba[i] = glm::vec4(environment_radiance(context.scene, ray.direction), 0.0f);
-                continue;
-            }
-            TriangleFacts& facts = work.triangles.facts(context.scene, hit);
-            const Material& material = context.scene.materials[std::size_t(facts.tri.mesh->material)];
-            SurfaceHit& h = (context.plan.reflection && material.mirror ? work.mirrors : work.ordinary).add(i);
-            const PrimaryDifferentials* footprint = needs_footprint(context, hit) ? &context.differentials : nullptr;
-            primary_surface_hit(context.scene, facts, footprint, ray, hit, with_ng, h);
-            write_surface(context, out, i, h);
-        }
-    }
+    constexpr int block = 4;
+    for (int y0 = 0; y0 < tile.height; y0 += block)
+        for (int x0 = 0; x0 < tile.width; x0 += block)
+            for (int y = y0; y < std::min(y0 + block, tile.height); ++y)
+                for (int x = x0; x < std::min(x0 + block, tile.width); ++x)
+                    sort_pixel(context, tile, x, y, with_ng, out, work);
 }
 
 // Evaluates the sorted hits of one tile, batch by batch, and writes their colours and masks.

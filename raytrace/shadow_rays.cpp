@@ -4,6 +4,7 @@
 
 #include <glm/common.hpp>
 #include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
@@ -48,19 +49,19 @@ bool in_region(const Image& image, const Region& region, std::size_t k) {
 // clipped at the image's edges: the window's rows, then its columns.
 std::vector<std::uint8_t> window_any(const std::vector<std::uint8_t>& on, int width, int height, int radius) {
     std::vector<std::uint8_t> rows(on.size(), 0), out(on.size(), 0);
-    for (int y = 0; y < height; ++y) {
+    tbb::parallel_for(0, height, [&](int y) {  // rows in parallel: each writes its own row
         const std::uint8_t* in = &on[std::size_t(y) * std::size_t(width)];
         std::uint8_t* row = &rows[std::size_t(y) * std::size_t(width)];
         for (int x = 0; x < width; ++x)
             for (int i = std::max(0, x - radius); i <= std::min(width - 1, x + radius); ++i) row[x] |= in[i];
-    }
-    for (int y = 0; y < height; ++y) {
+    });
+    tbb::parallel_for(0, height, [&](int y) {
         std::uint8_t* o = &out[std::size_t(y) * std::size_t(width)];
         for (int j = std::max(0, y - radius); j <= std::min(height - 1, y + radius); ++j) {
             const std::uint8_t* row = &rows[std::size_t(j) * std::size_t(width)];
             for (int x = 0; x < width; ++x) o[x] |= row[x];
         }
-    }
+    });
     return out;
 }
 
@@ -77,10 +78,9 @@ void add_boundary(Image& image, const char* source, const Region& region, const 
     }
     std::vector<std::uint8_t> near_dark = window_any(dark, image.width, image.height, radius);
     std::vector<std::uint8_t> near_lit = window_any(lit, image.width, image.height, radius);
-    std::vector<float> band(n, 0.0f);
+    std::vector<float>& band = image.add_aov(out, {"mask"}, 0.0f).data;  // a std::map: `mask` does not move
     for (std::size_t k = 0; k < n; ++k)
         if (inside[k] && near_dark[k] && near_lit[k]) band[k] = 1.0f;
-    image.add_aov(out, {"mask"}, 0.0f).data = std::move(band);
 }
 
 // light_reaches() for the direction `t` to the light; cos_outer: cos(radians(outer_cone_deg)) of a spot.

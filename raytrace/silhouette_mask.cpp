@@ -2,6 +2,8 @@
 
 #include "core/error.h"
 
+#include <tbb/parallel_for.h>
+
 #include <algorithm>
 
 namespace rt {
@@ -30,14 +32,14 @@ void add_silhouette_mask(Image& image) {
     Aov& mask = image.add_aov("silhouette", {"mask"}, 0.0f);
     const std::vector<float>& id = image.aovs.at("object_id").data;  // a std::map: adding an AOV moved no other
     std::size_t width = std::size_t(image.width);
-    for (int y = 0; y < image.height; ++y) {
+    tbb::parallel_for(0, image.height, [&](int y) {  // rows in parallel: each writes its own pixels
         bool inner_row = y > 0 && y + 1 < image.height;
         for (int x = 0; x < image.width; ++x) {
             std::size_t k = image.index(x, y);
             bool inner = inner_row && x > 0 && x + 1 < image.width;
             mask.data[k] = inner ? interior_silhouette(id.data(), k, width) : on_silhouette(image, id, x, y) ? 1.0f : 0.0f;
         }
-    }
+    });
 }
 
 } // namespace rt

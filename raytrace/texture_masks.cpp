@@ -16,14 +16,14 @@ float texel_footprint(const Scene& scene, const SurfacePoint& p) {
 
 void add_texture_masks(Image& image) {
     RT_CHECK(image.aovs.count("texel_footprint") == 1);
+    // Written in place into the new AOVs (a std::map: adding one moves no other), without an image-sized copy.
+    float* minified = image.add_aov("texture_minified", {"mask"}, 0.0f).data.data();
+    float* magnified = image.add_aov("texture_magnified", {"mask"}, 0.0f).data.data();
     const std::vector<float>& rho = image.aovs.at("texel_footprint").data;
-    std::vector<float> minified(rho.size()), magnified(rho.size());
     for (std::size_t i = 0; i < rho.size(); ++i) {
         minified[i] = rho[i] > 1.0f ? 1.0f : 0.0f;
         magnified[i] = rho[i] > 0.0f && rho[i] <= 1.0f ? 1.0f : 0.0f;
     }
-    image.add_aov("texture_minified", {"mask"}, 0.0f).data = std::move(minified);
-    image.add_aov("texture_magnified", {"mask"}, 0.0f).data = std::move(magnified);
 }
 
 } // namespace rt

@@ -49,16 +49,21 @@ bool in_region(const Image& image, const Region& region, std::size_t k) {
 // clipped at the image's edges: the window's rows, then its columns.
 std::vector<std::uint8_t> window_any(const std::vector<std::uint8_t>& on, int width, int height, int radius) {
     std::vector<std::uint8_t> rows(on.size(), 0), out(on.size(), 0);
-    tbb::parallel_for(0, height, [&](int y) {  // rows in parallel: each writes its own row
-        const std::uint8_t* in = &on[std::size_t(y) * std::size_t(width)];
-        std::uint8_t* row = &rows[std::size_t(y) * std::size_t(width)];
+    const std::uint8_t* on_data = on.data();
+    std::uint8_t* rows_data = rows.data();
+    std::uint8_t* out_data = out.data();
+    // Rows in parallel, each writing its own row; everything captured by value, so that the byte stores cannot
+    // alias the loop bounds.
+    tbb::parallel_for(0, height, [=](int y) {
+        const std::uint8_t* in = on_data + std::size_t(y) * std::size_t(width);
+        std::uint8_t* row = rows_data + std::size_t(y) * std::size_t(width);
         for (int x = 0; x < width; ++x)
             for (int i = std::max(0, x - radius); i <= std::min(width - 1, x + radius); ++i) row[x] |= in[i];
     });
-    tbb::parallel_for(0, height, [&](int y) {
-        std::uint8_t* o = &out[std::size_t(y) * std::size_t(width)];
+    tbb::parallel_for(0, height, [=](int y) {
+        std::uint8_t* o = out_data + std::size_t(y) * std::size_t(width);
         for (int j = std::max(0, y - radius); j <= std::min(height - 1, y + radius); ++j) {
-            const std::uint8_t* row = &rows[std::size_t(j) * std::size_t(width)];
+            const std::uint8_t* row = rows_data + std::size_t(j) * std::size_t(width);
             for (int x = 0; x < width; ++x) o[x] |= row[x];
         }
     });

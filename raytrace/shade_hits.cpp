@@ -133,50 +133,59 @@ struct TileWork {
     std::vector<DirectLight> seen;  // what the mirrors show (its masks)
     ReflectionScratch reflection;   // the mirrors' reflected rays
     LightScratch scratch;
+    std::vector<std::uint32_t> block_of;     // the 4x4 block of each ordinary hit, tile-local, row by row
+    std::vector<std::uint32_t> block_start;  // scratch of block_order()
+    std::vector<std::uint32_t> order;        // the ordinary hits block by block (block_order)
     EvaluatorTally tally;
     double ns = 0.0;  // thread time of the tiles
 };
 
-// Pixel (x, y) of the traced tile (tile-local): its background colour, or its hit sorted into `work` with its
-// surface AOVs written.
-void sort_pixel(const TruthContext& context, const Tile& tile, int x, int y, bool with_ng, const TruthTargets& out,
-                TileWork& work) {
-    std::size_t k = std::size_t(y) * std::size_t(tile.width) + std::size_t(x);
-    std::size_t i = std::size_t(tile.y0 + y) * std::size_t(context.camera.camera.width) + std::size_t(tile.x0 + x);
-    const TracedRay& ray = work.traced.rays[k];
-    const RayHit& hit = work.traced.hits[k];
-    if (!hit.hit()) {
-        out.rgba[i] = glm::vec4(environment_radiance(context.scene, ray.direction), 0.0f);
-        return;
-    }
-    TriangleFacts& facts = work.triangles.facts(context.scene, hit);
-    const Material& material = context.scene.materials[std::size_t(facts.tri.mesh->material)];
-    SurfaceHit& h = (context.plan.reflection && material.mirror ? work.mirrors : work.ordinary).add(i);
-    const PrimaryDifferentials* footprint = needs_footprint(context, hit) ? &context.differentials : nullptr;
-    primary_surface_hit(context.scene, facts, footprint, ray, hit, with_ng, h);
-    write_surface(context, out, i, h);
-}
-
-// Traces one tile, writes its background pixels and surface AOVs, and sorts its hits into `work`, 4x4 pixel
-// block by block (the primary packets' blocks): each run of 16 hits then holds neighbours in both directions,
-// whose shadow rays (packets of 16, shadow_rays.h) are more coherent than those of 16 pixels of one row.
+// Traces one tile, writes its background pixels and surface AOVs, and sorts its hits into `work`, row by row
+// (the image's memory order). Notes each ordinary hit's 4x4 pixel block for block_order().
 void trace_tile_hits(const TruthContext& context, TraceMode mode, const Tile& tile, const TruthTargets& out,
                      TileWork& work) {
     trace_primary_tile(context.embree, context.camera, mode, tile, work.traced);
     std::size_t pixels = std::size_t(tile.width) * std::size_t(tile.height);
     work.ordinary.reset(pixels), work.mirrors.reset(pixels);
+    work.block_of.resize(pixels);
     bool with_ng = casts_secondary_rays(context.plan);
-    constexpr int block = 4;
-    for (int y0 = 0; y0 < tile.height; y0 += block)
-        for (int x0 = 0; x0 < tile.width; x0 += block)
-            for (int y = y0; y < std::min(y0 + block, tile.height); ++y)
-                for (int x = x0; x < std::min(x0 + block, tile.width); ++x)
-                    sort_pixel(context, tile, x, y, with_ng, out, work);
+    int width = context.camera.camera.width, blocks_per_row = (tile.width + 3) / 4;
+    for (int y = 0; y < tile.height; ++y) {
+        for (int x = 0; x < tile.width; ++x) {
+            std::size_t k = std::size_t(y) * std::size_t(tile.width) + std::size_t(x);
+            std::size_t i = std::size_t(tile.y0 + y) * std::size_t(width) + std::size_t(tile.x0 + x);
+            const TracedRay& ray = work.traced.rays[k];
+            const RayHit& hit = work.traced.hits[k];
+            if (!hit.hit()) {
+                out.rgba[i] = glm::vec4(environment_radiance(context.scene, ray.direction), 0.0f);
+                continue;
+            }
+            TriangleFacts& facts = work.triangles.facts(context.scene, hit);
+            const Material& material = context.scene.materials[std::size_t(facts.tri.mesh->material)];
+            bool mirror = context.plan.reflection && material.mirror;
+            if (!mirror) work.block_of[work.ordinary.count] = std::uint32_t((y / 4) * blocks_per_row + x / 4);
+            SurfaceHit& h = (mirror ? work.mirrors : work.ordinary).add(i);
+            const PrimaryDifferentials* footprint = needs_footprint(context, hit) ? &context.differentials : nullptr;
+            primary_surface_hit(context.scene, facts, footprint, ray, hit, with_ng, h);
+            write_surface(context, out, i, h);
+        }
+    }
+}
+
+// The tile's ordinary hits 4x4 pixel block by block (row by row within a block), as indices into them: a
+// counting sort of their block numbers, so each packet of 16 shadow rays holds neighbours in both directions.
+void block_order(TileWork& work, int blocks) {
+    std::size_t n = work.ordinary.count;
+    work.block_start.assign(std::size_t(blocks) + 1, 0);
+    for (std::size_t k = 0; k < n; ++k) ++work.block_start[work.block_of[k] + 1];
+    for (int b = 0; b < blocks; ++b) work.block_start[std::size_t(b) + 1] += work.block_start[std::size_t(b)];
+    work.order.resize(n);
+    for (std::size_t k = 0; k < n; ++k) work.order[work.block_start[work.block_of[k]]++] = std::uint32_t(k);
 }
 
 // Evaluates the sorted hits of one tile, batch by batch, and writes their colours and masks.
 void shade_tile_hits(const TruthContext& context, const TruthTargets& out, TileWork& work) {
-    direct_light(context, work.ordinary.span(), work.scratch, work.lit, work.tally);
+    direct_light(context, work.ordinary.span(), work.scratch, work.lit, work.tally, work.order);
     for (std::size_t k = 0; k < work.lit.size(); ++k) write_light(out, work.ordinary.pixel[k], work.lit[k]);
     if (work.mirrors.count == 0) return;
     bool masks_seen = out.mirror_shadow || out.mirror_projector_lit || out.mirror_reaches;
@@ -220,14 +229,14 @@ void lent_shadow_visibility(const TruthContext& context, std::span<const Surface
 } // namespace
 
 void direct_light(const TruthContext& context, std::span<const SurfaceHit> hits, LightScratch& scratch,
-                  std::vector<DirectLight>& out, EvaluatorTally& tally) {
+                  std::vector<DirectLight>& out, EvaluatorTally& tally, std::span<const std::uint32_t> order) {
     const Scene& scene = context.scene;
     out.resize(hits.size());
     const EmbreeScene& occluders = context.casters ? *context.casters : context.embree;
     if (context.plan.shadow && context.lent_shadow) {  // 15.5.2's approximation, lent (attribution)
         timed_ns(tally.shadow_ns, [&] { lent_shadow_visibility(context, hits, scratch); });
     } else if (context.plan.shadow) {  // 15.5.2's truth
-        timed_ns(tally.shadow_ns, [&] { trace_shadow_rays(occluders, scene, hits, scratch.shadow); });
+        timed_ns(tally.shadow_ns, [&] { trace_shadow_rays(occluders, scene, hits, scratch.shadow, order); });
         tally.shadow_rays += scratch.shadow.rays;
     }
     if (context.plan.projector) {  // 15.4's truth: the mapping at the exact hit, in double
@@ -289,7 +298,10 @@ PrimaryPass render_primary_pass(const TruthContext& context, const TraceOptions&
     tbb::parallel_for(std::size_t(0), tiles.size(), [&](std::size_t t) {
         TileWork& work = works.local();
         timed_ns(work.ns, [&] {
-            trace_tile_hits(context, options.mode, tiles[t], out, work);
+            const Tile& tile = tiles[t];
+            trace_tile_hits(context, options.mode, tile, out, work);
+            if (context.plan.shadow) block_order(work, ((tile.width + 3) / 4) * ((tile.height + 3) / 4));
+            else work.order.clear();
             shade_tile_hits(context, out, work);
         });
         hits += work.traced.hit_count;

@@ -72,8 +72,9 @@ struct DirectLight {
 // Lights a batch of ordinary hits (primary hits, or the hits of reflected rays) alike: out[i] for hits[i] (out is
 // resized). With secondary rays in the plan the hits' geometric normals must have been computed. Adds the rays
 // and the evaluators' times to `tally`.
+// `order`: the order the hits' shadow rays are queued in (trace_shadow_rays()), never a result.
 void direct_light(const TruthContext& context, std::span<const SurfaceHit> hits, LightScratch& scratch,
-                  std::vector<DirectLight>& out, EvaluatorTally& tally);
+                  std::vector<DirectLight>& out, EvaluatorTally& tally, std::span<const std::uint32_t> order = {});
 
 // The colour and AOVs the truth writes (raytrace.h), allocated and set to their background values: colour
 // (scene.background, alpha 0), depth 0, normal 0, object_id -1, uv 0, and the masks of the plan's effects 0.

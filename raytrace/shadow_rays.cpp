@@ -1,5 +1,6 @@
 #include "raytrace/shadow_rays.h"
 
+#include "core/error.h"
 #include "core/timing.h"
 
 #include <glm/common.hpp>
@@ -151,10 +152,11 @@ void occluded_packets(const EmbreeScene& embree, std::span<const OcclusionRay> r
 
 namespace {
 
-// trace_shadow_rays over n points, point i given by at(i) as (position, shading normal, geometric normal).
+// trace_shadow_rays over n points, point i given by at(i) as (position, shading normal, geometric normal),
+// queued in `order` (empty: 0, 1, ...).
 template <class PointAt>
 void trace_shadow_rays_at(const EmbreeScene& embree, const Scene& scene, std::size_t n, PointAt at,
-                          ShadowBatch& out) {
+                          ShadowBatch& out, std::span<const std::uint32_t> order = {}) {
     std::size_t lights = scene.lights.size();
     out.visibility.assign(n * lights, 1.0f);
     out.shadowed.assign(n, 0);
@@ -166,7 +168,8 @@ void trace_shadow_rays_at(const EmbreeScene& embree, const Scene& scene, std::si
         float cos_outer = cos_outer_cone(light);
         bool directional = light.type == LightType::directional;
         const ToLight sun = to_light(light, glm::vec3(0.0f));  // a directional light's, the same at every point
-        for (std::size_t i = 0; i < n; ++i) {
+        for (std::size_t k = 0; k < n; ++k) {
+            std::size_t i = order.empty() ? k : std::size_t(order[k]);
             auto [position, normal, geometric_normal] = at(i);
             ToLight t = directional ? sun : to_light(light, position);
             if (!reaches(light, t, normal, cos_outer)) continue;
@@ -219,12 +222,13 @@ void shadow_rays_of_points(const ShadowRayContext& c, const PointBatch& batch, s
 } // namespace
 
 void trace_shadow_rays(const EmbreeScene& embree, const Scene& scene, std::span<const SurfaceHit> hits,
-                       ShadowBatch& out) {
+                       ShadowBatch& out, std::span<const std::uint32_t> order) {
+    RT_CHECK(order.empty() || order.size() == hits.size());
     auto at = [&](std::size_t i) {
         return std::tuple<glm::vec3, glm::vec3, glm::vec3>(hits[i].point.position, hits[i].point.normal,
                                                           hits[i].geometric_normal);
     };
-    trace_shadow_rays_at(embree, scene, hits.size(), at, out);
+    trace_shadow_rays_at(embree, scene, hits.size(), at, out, order);
 }
 
 ShadowRayEvaluator shadow_ray_evaluator(const Scene& scene) {

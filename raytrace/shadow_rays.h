@@ -60,8 +60,11 @@ struct ShadowBatch {
 // Fills `out` for the batch: one occlusion ray from each hit's offset point to every shadow-casting light that
 // reaches it (light_reaches; a directional light: to infinity against its direction). The hits' geometric
 // normals must have been computed (surface_hit(..., true)).
+// `order` (a permutation of the hits' indices, or empty for 0, 1, ...) is the order their rays are queued in,
+// and so which rays share a packet: a batch in 4x4 pixel blocks makes each packet's rays neighbours in both
+// directions, more coherent than 16 pixels of one row. It never changes a result.
 void trace_shadow_rays(const EmbreeScene& embree, const Scene& scene, std::span<const SurfaceHit> hits,
-                       ShadowBatch& out);
+                       ShadowBatch& out, std::span<const std::uint32_t> order = {});
 
 // The truth's shadow rays lent to another renderer (core/evaluators.h): the raster's fragments then get exact
 // shadows in a rasterized frame, the hybrid renderer engines ship. The occluders are what the raster draws that

@@ -58,8 +58,11 @@ std::vector<std::uint8_t> window_any(const std::vector<std::uint8_t>& on, int wi
     tbb::parallel_for(0, height, [=](int y) {
         const std::uint8_t* in = on_data + std::size_t(y) * std::size_t(width);
         std::uint8_t* row = rows_data + std::size_t(y) * std::size_t(width);
-        for (int x = 0; x < width; ++x)
-            for (int i = std::max(0, x - radius); i <= std::min(width - 1, x + radius); ++i) row[x] |= in[i];
+        for (int x = 0; x < width; ++x) {
+            std::uint8_t any = 0;  // in a register: a byte store to row[x] per step would reload in[]
+            for (int i = std::max(0, x - radius); i <= std::min(width - 1, x + radius); ++i) any |= in[i];
+            row[x] = any;
+        }
     });
     tbb::parallel_for(0, height, [=](int y) {
         std::uint8_t* o = out_data + std::size_t(y) * std::size_t(width);

@@ -1,9 +1,11 @@
 #include "raytrace/shadow_rays.h"
 
+#include "core/error.h"
 #include "core/timing.h"
 
 #include <glm/common.hpp>
 #include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
@@ -48,19 +50,27 @@ bool in_region(const Image& image, const Region& region, std::size_t k) {
 // clipped at the image's edges: the window's rows, then its columns.
 std::vector<std::uint8_t> window_any(const std::vector<std::uint8_t>& on, int width, int height, int radius) {
     std::vector<std::uint8_t> rows(on.size(), 0), out(on.size(), 0);
-    for (int y = 0; y < height; ++y) {
-        const std::uint8_t* in = &on[std::size_t(y) * std::size_t(width)];
-        std::uint8_t* row = &rows[std::size_t(y) * std::size_t(width)];
-        for (int x = 0; x < width; ++x)
-            for (int i = std::max(0, x - radius); i <= std::min(width - 1, x + radius); ++i) row[x] |= in[i];
-    }
-    for (int y = 0; y < height; ++y) {
-        std::uint8_t* o = &out[std::size_t(y) * std::size_t(width)];
+    const std::uint8_t* on_data = on.data();
+    std::uint8_t* rows_data = rows.data();
+    std::uint8_t* out_data = out.data();
+    // Rows in parallel, each writing its own row; everything captured by value, so that the byte stores cannot
+    // alias the loop bounds.
+    tbb::parallel_for(0, height, [=](int y) {
+        const std::uint8_t* in = on_data + std::size_t(y) * std::size_t(width);
+        std::uint8_t* row = rows_data + std::size_t(y) * std::size_t(width);
+        for (int x = 0; x < width; ++x) {
+            std::uint8_t any = 0;  // in a register: a byte store to row[x] per step would reload in[]
+            for (int i = std::max(0, x - radius); i <= std::min(width - 1, x + radius); ++i) any |= in[i];
+            row[x] = any;
+        }
+    });
+    tbb::parallel_for(0, height, [=](int y) {
+        std::uint8_t* o = out_data + std::size_t(y) * std::size_t(width);
         for (int j = std::max(0, y - radius); j <= std::min(height - 1, y + radius); ++j) {
-            const std::uint8_t* row = &rows[std::size_t(j) * std::size_t(width)];
+            const std::uint8_t* row = rows_data + std::size_t(j) * std::size_t(width);
             for (int x = 0; x < width; ++x) o[x] |= row[x];
         }
-    }
+    });
     return out;
 }
 
@@ -77,10 +87,9 @@ void add_boundary(Image& image, const char* source, const Region& region, const 
     }
     std::vector<std::uint8_t> near_dark = window_any(dark, image.width, image.height, radius);
     std::vector<std::uint8_t> near_lit = window_any(lit, image.width, image.height, radius);
-    std::vector<float> band(n, 0.0f);
+    std::vector<float>& band = image.add_aov(out, {"mask"}, 0.0f).data;  // a std::map: `mask` does not move
     for (std::size_t k = 0; k < n; ++k)
         if (inside[k] && near_dark[k] && near_lit[k]) band[k] = 1.0f;
-    image.add_aov(out, {"mask"}, 0.0f).data = std::move(band);
 }
 
 // light_reaches() for the direction `t` to the light; cos_outer: cos(radians(outer_cone_deg)) of a spot.
@@ -146,10 +155,11 @@ void occluded_packets(const EmbreeScene& embree, std::span<const OcclusionRay> r
 
 namespace {
 
-// trace_shadow_rays over n points, point i given by at(i) as (position, shading normal, geometric normal).
+// trace_shadow_rays over n points, point i given by at(i) as (position, shading normal, geometric normal),
+// queued in `order` (empty: 0, 1, ...).
 template <class PointAt>
 void trace_shadow_rays_at(const EmbreeScene& embree, const Scene& scene, std::size_t n, PointAt at,
-                          ShadowBatch& out) {
+                          ShadowBatch& out, std::span<const std::uint32_t> order = {}) {
     std::size_t lights = scene.lights.size();
     out.visibility.assign(n * lights, 1.0f);
     out.shadowed.assign(n, 0);
@@ -161,7 +171,8 @@ void trace_shadow_rays_at(const EmbreeScene& embree, const Scene& scene, std::si
         float cos_outer = cos_outer_cone(light);
         bool directional = light.type == LightType::directional;
         const ToLight sun = to_light(light, glm::vec3(0.0f));  // a directional light's, the same at every point
-        for (std::size_t i = 0; i < n; ++i) {
+        for (std::size_t k = 0; k < n; ++k) {
+            std::size_t i = order.empty() ? k : std::size_t(order[k]);
             auto [position, normal, geometric_normal] = at(i);
             ToLight t = directional ? sun : to_light(light, position);
             if (!reaches(light, t, normal, cos_outer)) continue;
@@ -214,12 +225,13 @@ void shadow_rays_of_points(const ShadowRayContext& c, const PointBatch& batch, s
 } // namespace
 
 void trace_shadow_rays(const EmbreeScene& embree, const Scene& scene, std::span<const SurfaceHit> hits,
-                       ShadowBatch& out) {
+                       ShadowBatch& out, std::span<const std::uint32_t> order) {
+    RT_CHECK(order.empty() || order.size() == hits.size());
     auto at = [&](std::size_t i) {
         return std::tuple<glm::vec3, glm::vec3, glm::vec3>(hits[i].point.position, hits[i].point.normal,
                                                           hits[i].geometric_normal);
     };
-    trace_shadow_rays_at(embree, scene, hits.size(), at, out);
+    trace_shadow_rays_at(embree, scene, hits.size(), at, out, order);
 }
 
 ShadowRayEvaluator shadow_ray_evaluator(const Scene& scene) {

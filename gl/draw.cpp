@@ -62,7 +62,6 @@ void set_shadow_views(GLuint p, const GlShadows& shadows) {
         set(p, at("uShadowViewProjection", v).c_str(), s.view_projection);
         set(p, at("uShadowInverse", v).c_str(), glm::inverse(s.view_projection));
         set(p, at("uShadowFrustum", v).c_str(), glm::vec4(s.near, s.far, s.texel_slope, float(s.size)));
-        set(p, at("uShadowOrtho", v).c_str(), s.orthographic ? 1 : 0);
     }
 }
 

@@ -33,6 +33,32 @@ int shadow_view_count(const Scene& scene, const EffectPlan& plan) {
     return n;
 }
 
+// Whether light l's shadow lookup takes the point's projection from the vertex stage (shadow_15_5_2.glsl
+// `projected`, vertex.glsl vShadowClip): a spot or directional shadow caster without a normal offset.
+bool projected_lookup(const Light& l) { return l.cast_shadows && !point_light(l) && l.shadow.normal_offset == 0.0f; }
+
+// The views of the lights whose lookups are projected (one each), in light order; views are numbered as
+// gl/gl.h's shadow pass lays them out: shadow-casting lights in order, six per point light.
+std::vector<int> projected_views(const Scene& scene, const EffectPlan& plan) {
+    std::vector<int> views;
+    int first_view = 0;
+    for (const Light& l : scene.lights) {
+        if (!plan.shadow || !l.cast_shadows) continue;
+        if (projected_lookup(l)) views.push_back(first_view);
+        first_view += point_light(l) ? 6 : 1;
+    }
+    return views;
+}
+
+// NUM_PROJECTED_SHADOWS and PROJECTED_SHADOW_VIEWS, the view of each vShadowClip[k] (vertex.glsl).
+std::string projected_defines(const Scene& scene, const EffectPlan& plan) {
+    std::vector<int> views = projected_views(scene, plan);
+    std::string list;
+    for (int v : views) list += fmt::format("{}{}", list.empty() ? "" : ", ", v);
+    return fmt::format("#define NUM_PROJECTED_SHADOWS {}\n#define PROJECTED_SHADOW_VIEWS int[{}]({})\n", views.size(),
+                       std::max<std::size_t>(1, views.size()), list.empty() ? "0" : list);
+}
+
 // Each light's type as GLSL (0 point, 1 spot, 2 directional), comma-separated; "0" for a scene without lights.
 std::string light_types(const Scene& scene) {
     std::string s;
@@ -58,32 +84,37 @@ std::string preamble(const Scene& scene, const EffectPlan& plan, const char* sta
     if (plan.normal_map) s += "#define HAS_NORMAL_MAP\n";
     if (plan.reflection) s += "#define HAS_REFLECTION\n";
     if (plan.shadow) s += "#define HAS_SHADOW\n";
-    return s;
+    return s + projected_defines(scene, plan);
 }
 
 std::string material_defines(const MaterialVariant& m) {
     return fmt::format("#define MAT_DIFFUSE_TEXTURE {}\n#define MAT_NORMAL_TEXTURE {}\n#define MAT_OBJECT_SPACE_NORMALS {}\n"
                        "#define MAT_VERTEX_NORMALS {}\n#define MAT_DOUBLE_SIDED {}\n#define MAT_MIRROR {}\n"
-                       "#define MAT_REFLECTION_MAP {}\n",
+                       "#define MAT_REFLECTION_MAP {}\n#define MAT_SPECULAR {}\n",
                        glsl_bool(m.diffuse_texture), glsl_bool(m.normal_texture), glsl_bool(m.object_space_normals),
                        glsl_bool(m.vertex_normals), glsl_bool(m.double_sided), glsl_bool(m.mirror),
-                       glsl_bool(m.reflection_map));
+                       glsl_bool(m.reflection_map), glsl_bool(m.specular));
 }
 
-// light_visibility(i, p, n): each shadow-casting light's own sampler, first view, radius and tap kind as
+// light_visibility(i, p, n): each shadow-casting light's own sampler, first view, radius, tap kind, whether
+// it has a normal offset and a slope-scaled tolerance and (spot, directional) its vertex stage's projection, as
 // constants (GLSL 3.30 indexes sampler arrays by constants only, so the dispatch is written out per light).
 // Views are numbered as gl/gl.h's shadow pass lays them out: lights in order, six per point light.
 std::string visibility_glue(const Scene& scene, const EffectPlan& plan) {
     std::string decl, body;
-    int first_view = 0;
+    int first_view = 0, projected = 0;
     for (std::size_t i = 0; plan.shadow && i < scene.lights.size(); ++i) {
         const Light& l = scene.lights[i];
         if (!l.cast_shadows) continue;
         int radius = l.shadow.filter == ShadowFilter::none ? 0 : l.shadow.pcf_radius;
         bool linear = l.shadow.filter == ShadowFilter::bilinear;
         decl += fmt::format("uniform {} uShadowMap{};\n", point_light(l) ? "samplerCubeShadow" : "sampler2DShadow", i);
-        body += fmt::format("    if (i == {0}) return {1}(uShadowMap{0}, {0}, {2}, {3}, {4}, p, n);\n", i,
-                            point_light(l) ? "shadow_cube" : "shadow_2d", first_view, radius, glsl_bool(linear));
+        std::string vertex_stage = !point_light(l) ? ", false, vec4(0.0), 0.0" : "";
+        if (projected_lookup(l)) vertex_stage = fmt::format(", true, vShadowClip[{0}], vShadowDepth[{0}]", projected++);
+        body += fmt::format("    if (i == {0}) return {1}(uShadowMap{0}, {0}, {2}, {3}, {4}, {5}, {6}{7}, p, n);\n", i,
+                            point_light(l) ? "shadow_cube" : "shadow_2d", first_view, radius, glsl_bool(linear),
+                            glsl_bool(l.shadow.normal_offset != 0.0f), glsl_bool(l.shadow.slope_bias != 0.0f),
+                            vertex_stage);
         first_view += point_light(l) ? 6 : 1;
     }
     return decl + "float light_visibility(int i, vec3 p, vec3 n) {\n" + body + "    return 1.0;\n}\n";
@@ -138,6 +169,7 @@ MaterialVariant material_variant(const Scene& scene, const EffectPlan& plan, con
     v.double_sided = m.double_sided;
     v.mirror = m.mirror;
     v.reflection_map = plan.reflection && v.mirror && reflection_map;
+    v.specular = m.specular != glm::vec3(0.0f);
     return v;
 }
 

@@ -36,6 +36,7 @@ struct MaterialVariant {
     bool double_sided = false;          // back faces shaded with the flipped normal
     bool mirror = false;                // 15.3: the colour is the reflectance times the reflected radiance
     bool reflection_map = false;        // 15.5.1: a mirror reading its reflection map in this pass
+    bool specular = false;              // chapter 14: k_s is not 0 (else Blinn-Phong's power is not computed)
     auto operator<=>(const MaterialVariant&) const = default;
 };
 MaterialVariant material_variant(const Scene& scene, const EffectPlan& plan, const Mesh& mesh, bool reflection_map);

@@ -5,7 +5,8 @@
 // number of lights and LIGHT_TYPES[i] each one's type (0 point, 1 spot, 2 directional), compiled in, so that the loop unrolls and every light's uniforms are read at a constant index
 // (llvmpipe reads a uniform array at a varying index lane by lane). A light that does not reach the point adds
 // nothing through a select rather than a `continue`: llvmpipe runs every fragment through both anyway, and the
-// masked control flow costs it more than the select.
+// masked control flow costs it more than the select. MAT_SPECULAR (the material's k_s is not 0, compiled in)
+// skips the power where k_s = 0 would multiply it away, as core/shading.h does.
 uniform vec3 uLightPosition[NUM_LIGHTS];   // world space
 uniform vec3 uLightDirection[NUM_LIGHTS];  // unit, the way the light travels
 uniform vec3 uLightRadiance[NUM_LIGHTS];   // intensity * colour, linear RGB
@@ -40,8 +41,8 @@ vec3 shade(vec3 p, vec3 n, vec3 kd, vec3 eye) {
         vec4 in_l = incidence(i, p);
         float n_dot_l = dot(n, in_l.xyz);
         vec3 h = normalize(in_l.xyz + v);
-        float spec = pow(max(0.0, dot(n, h)), uShininess);
-        vec3 reached = visibility * uLightRadiance[i] * in_l.w * (kd * n_dot_l + uSpecular * spec);
+        vec3 specular = MAT_SPECULAR ? uSpecular * pow(max(0.0, dot(n, h)), uShininess) : vec3(0.0);
+        vec3 reached = visibility * uLightRadiance[i] * in_l.w * (kd * n_dot_l + specular);
         colour += visibility > 0.0 && n_dot_l > 0.0 ? reached : vec3(0.0);
     }
     return colour;

@@ -13,6 +13,7 @@
 #include "compare/metrics.h"
 #include "compare/ssim.h"
 #include "raster/raster.h"
+#include "gl/shader_source.h"
 
 using namespace rt;
 
@@ -56,4 +57,41 @@ TEST_CASE("each technique's switch changes the gl image as it changes the raster
     CHECK(gl_change > 1e-3);
     if (c.same_change) CHECK(gl_change == Approx(raster_change).epsilon(0.5));
     if (c.min_ssim > 0.0) CHECK(ssim_mean(ssim_map(b.raster, b.gl), 100, 75) >= c.min_ssim);
+}
+
+// gl_bench's technique (a constant bias, no normal offset, no slope-scaled term) on fig15_11's lamp made a spot
+// or a directional light: the lookup takes the point's P_s M_s x from the vertex stage (gl/shaders/vertex.glsl
+// vShadowClip) and shadows as the raster's per-fragment projection does. Measured on llvmpipe at 100 x 75
+// (one bilinear tap and 3x3 pcf): raster vs gl RMSE 4.2e-4 to 7.6e-4 (spot), 3.5e-3 and 5.1e-3 (directional),
+// each within 3e-6 of what the per-fragment projection gives (normal_offset 1e-7), so what differs is the two
+// rasterizers' comparisons near the shadow's edges, not the vertex stage; the shadow's change of the image is
+// the raster's within 0.07%.
+TEST_CASE("a shadow light with a constant bias alone is projected in the vertex stage and matches the raster", "[gl]") {
+    if (!test::have_gl()) return;
+    LightType type = GENERATE(LightType::spot, LightType::directional);
+    std::string filter = GENERATE("lights.0.shadow.filter=bilinear", "lights.0.shadow.filter=pcf");
+    CAPTURE(int(type), filter);
+    Scene scene = test::small_scene("fig15_11_shadow_mapping", {filter, "lights.0.shadow.normal_offset=0",
+                                                                "lights.0.shadow.slope_bias=0", "lights.0.shadow.bias=0.02"});
+    Light& light = scene.lights[0];
+    light.type = type, light.direction = glm::normalize(glm::vec3(-0.2f, -1.0f, -0.3f)), light.outer_cone_deg = 75.0f;
+    if (type == LightType::directional) light.intensity = 1.0f;
+    EffectPlan plan = plan_effects(scene);
+    gl::MaterialVariant v = gl::material_variant(scene, plan, scene.meshes[0], false);
+    CHECK(gl::shading_program(scene, plan, v, false).fragment.find("vShadowClip[0], vShadowDepth[0]") != std::string::npos);
+    Scene offset = scene;
+    offset.lights[0].shadow.normal_offset = 0.5f;
+    CHECK(gl::shading_program(offset, plan, v, false).fragment.find("vShadowClip[0], vShadowDepth[0]") == std::string::npos);
+
+    Image gl_shadowed = render_gl(scene, plan).image, raster_shadowed = render_raster(scene, plan).image;
+    scene.lights[0].cast_shadows = false;
+    plan = plan_effects(scene);
+    Image gl_lit = render_gl(scene, plan).image, raster_lit = render_raster(scene, plan).image;
+    double gl_change = rmse(gl_lit, gl_shadowed), raster_change = rmse(raster_lit, raster_shadowed);
+    double parity = rmse(raster_shadowed, gl_shadowed);
+    CAPTURE(gl_change, raster_change, parity);
+    CHECK(gl_change > 1e-2);
+    CHECK(gl_change == Approx(raster_change).epsilon(1e-3));
+    CHECK(ssim_mean(ssim_map(raster_shadowed, gl_shadowed), 100, 75) >= 0.99);
+    CHECK(parity < (type == LightType::spot ? 2e-3 : 1.5e-2));
 }

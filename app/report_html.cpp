@@ -72,8 +72,8 @@ std::string timing_rows(const std::string& renderer, const nlohmann::json& r) {
 }
 
 // The timing table's caption: how many runs, and what the columns are.
-std::string timing_caption(const nlohmann::json& renderers) {
-    const nlohmann::json& r = renderers["raster"];
+std::string timing_caption(const nlohmann::json& renderers, const std::string& approximation) {
+    const nlohmann::json& r = renderers[approximation];
     if (!r.contains("time_stats")) return "<p>One run per renderer.</p>\n";
     return fmt::format("<p>Each renderer ran once to warm up (<em>cold</em>), then {} timed times: <em>median</em>, "
                        "<em>q1 .. q3</em> (quartiles, {}) and <em>min .. max</em> are over the timed runs. Rows "
@@ -432,6 +432,8 @@ std::string html_escape(const std::string& text) {
 std::string report_html(const nlohmann::json& report, const ReportImages& images,
                         const std::vector<TechniqueGlsl>& glsl) {
     const bool gl = has_gl(report);
+    // The renderer compared with the truth: raster, or gl under `check --renderer gl` (app/gl_run.h).
+    const std::string approximation = report.value("approximation", std::string("raster"));
     const std::string scene = html_escape(report["scene"].get<std::string>());
     const nlohmann::json& heat = report["heatmap"];
     std::string html = fmt::format("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
@@ -441,7 +443,7 @@ std::string report_html(const nlohmann::json& report, const ReportImages& images
                         scene, report["width"].get<int>(), report["height"].get<int>(), report["triangles"].dump());
     html += "<div id=\"report-status\" hidden>loading</div>\n";
     html += mask_toggles(images);
-    html += stacked_figure("raster (approximation)", images.raster_png, "raster", "raster.png", images, images.frusta_svg);
+    html += stacked_figure(approximation + " (approximation)", images.raster_png, "raster", "raster.png", images, images.frusta_svg);
     html += stacked_figure("truth (ray traced)", images.truth_png, "truth", "truth.png", images);
     html += stacked_figure("error |truth - raster|", images.error_png, "error", "error.png", images);
     html += legend(heat, images);
@@ -455,13 +457,13 @@ std::string report_html(const nlohmann::json& report, const ReportImages& images
     if (report.contains("attribution")) html += attribution_section(report["attribution"], images);
     if (gl) html += gl_section(report, images, glsl);
     if (report.contains("check")) html += "<h2>Thresholds</h2>\n<pre>" + html_escape(report["check"].dump(2)) + "</pre>\n";
-    html += "<h2>Timings (ms)</h2>\n" + timing_caption(report["renderers"]) +
+    html += "<h2>Timings (ms)</h2>\n" + timing_caption(report["renderers"], approximation) +
             "<table><tr><th>renderer</th><th>pass</th><th>median</th><th>q1 .. q3</th><th>min .. max</th><th>cold</th>"
             "<th>runs</th><th>note</th></tr>\n" +
-            timing_rows("raster", report["renderers"]["raster"]) + timing_rows("truth", report["renderers"]["truth"]) +
+            timing_rows(approximation, report["renderers"][approximation]) + timing_rows("truth", report["renderers"]["truth"]) +
             (gl ? timing_rows("gl", report["renderers"]["gl"]) : "") + "</table>\n";
     html += "<h2>Counters</h2>\n<table><tr><th>renderer</th><th>counter</th><th>value</th></tr>\n" +
-            counter_rows("raster", report["renderers"]["raster"]) + counter_rows("truth", report["renderers"]["truth"]) +
+            counter_rows(approximation, report["renderers"][approximation]) + counter_rows("truth", report["renderers"]["truth"]) +
             (gl ? counter_rows("gl", report["renderers"]["gl"]) : "") + "</table>\n";
     html += "<h2>Reproducibility</h2>\n<pre>" + html_escape(report["reproducibility"].dump(2)) + "</pre>\n";
     html += "<details><summary>Resolved parameters</summary><pre>" + html_escape(report["parameters"].dump(2)) +

@@ -40,8 +40,13 @@ std::string all_rmse(const Json& r) {
     return fmt::format("RMSE {:.4g} over all pixels", r["metrics"]["all"].value("rmse", 0.0));
 }
 
+// Counter `name` of `renderer`; "raster" stands for the approximation a report compares (`check --renderer gl`
+// reports gl's counters in place of the raster's); 0 when absent.
 std::int64_t counter(const Json& r, const char* renderer, const char* name) {
-    const Json& c = r["renderers"][renderer]["counters"];
+    std::string who = renderer;
+    if (who == "raster" && r.contains("approximation")) who = r["approximation"].get<std::string>();
+    if (!r.contains("renderers") || !r["renderers"].contains(who)) return 0;
+    const Json& c = r["renderers"][who].value("counters", Json::object());
     return c.contains(name) ? c[name].get<std::int64_t>() : 0;
 }
 

@@ -1,7 +1,8 @@
 // The command with the gl renderer: the same bits from llvmpipe with 1 and 2 threads; sizes beyond the GL's
 // limits exit 4 naming the key; without an EGL vendor, or with a GL below 3.3, gl exits 4 with the EGL error and
 // raster still works; a shader that does not compile or a program that does not link exits 5 with the driver's
-// info log; run reports gl's counters and renders no AOVs; sweep --renderer gl names its time columns after gl.
+// info log; run reports gl's counters and renders no AOVs, and records gl's context, timings, metrics and parity;
+// check --renderer gl writes its reports; sweep --renderer gl names its time columns after gl.
 #include "gl_scenes.h"
 #include "run_command.h"
 
@@ -168,6 +169,50 @@ TEST_CASE("run reports gl's counters with its programs' compile time, and render
     CHECK(counters["gl.cpu_us.main"].get<std::uint64_t>() > 0);
     Image gl = read_image((dir / "out" / "gl.exr").string());
     CHECK(gl.aovs.empty());  // nothing compares gl's AOVs: run renders none
+}
+
+TEST_CASE("run records gl's context, timings, metrics per mask and parity with the raster", "[gl]") {
+    if (!test::have_gl()) return;
+    auto dir = test::temp_dir("gl-report");
+    auto r = test::run_rastertruth("run " + scene_file("fig15_11_shadow_mapping") +
+                                       " --set camera.width=48 --set camera.height=36 --renderers raster,gl --repeat 2 -o " +
+                                       (dir / "out").string(),
+                                   dir);
+    REQUIRE(r.exit_code == 0);
+    std::ifstream in(dir / "out" / "report.json");
+    nlohmann::json report = nlohmann::json::parse(in);
+    const nlohmann::json& gl = report["renderers"]["gl"];
+    CHECK(gl["context"]["GL_RENDERER"].get<std::string>() != "");
+    CHECK(gl["context"]["GL_VERSION"].get<std::string>().find("Core Profile") != std::string::npos);
+    CHECK(gl["context"]["device"] == "surfaceless");
+    CHECK(gl["time_stats"]["passes"]["main"]["samples"].size() == 2);  // --repeat 2 after the warm-up
+    CHECK(gl["time_ms"]["passes"]["shadow"].get<double>() > 0.0);
+    CHECK(report["metrics"]["gl"]["masks"].contains("shadow"));
+    const nlohmann::json& parity = report["parity"]["gl_vs_raster"];
+    CHECK(parity["reference"] == "raster");
+    CHECK(parity["all"]["ssim"].get<double>() >= 0.99);
+    CHECK(parity["masks"].contains("shadow_boundary"));
+}
+
+TEST_CASE("check --renderer gl compares gl with the truth and writes each case's report", "[gl]") {
+    if (!test::have_gl()) return;
+    auto dir = test::temp_dir("gl-check");
+    std::ofstream(dir / "suite.json")
+        << R"({"suite": "t", "cases": [{"name": "shadow", "scene": ")" << scene_file("fig15_11_shadow_mapping")
+        << R"(", "set": ["camera.width=48", "camera.height=36"], "fail": {"ssim": 0.5}}]})";
+    auto r = test::run_rastertruth("check " + (dir / "suite.json").string() + " --renderer gl --repeat 1 -o " +
+                                       (dir / "out").string(),
+                                   dir);
+    CAPTURE(r.out, r.err);
+    REQUIRE(r.exit_code == 0);
+    std::ifstream in(dir / "out" / "shadow" / "report.json");
+    nlohmann::json report = nlohmann::json::parse(in);
+    CHECK(report["approximation"] == "gl");
+    CHECK(report["renderers"]["gl"]["counters"]["passes.shadow"] == 6);
+    CHECK_FALSE(report["renderers"].contains("raster"));
+    std::string html = test::slurp(dir / "out" / "shadow" / "report.html");
+    CHECK(html.find("gl (approximation)") != std::string::npos);
+    CHECK(html.find("6 depth passes") != std::string::npos);  // the prose reads gl's counters
 }
 
 TEST_CASE("sweep --renderer gl names its time columns after gl", "[gl]") {

@@ -123,6 +123,22 @@ json attribution_json(const Comparison& total, const Attribution& a) {
     return out;
 }
 
+std::string attribution_lines(const json& a, const std::string& indent) {
+    std::string out;
+    if (!a.is_object()) return out;
+    for (const EffectInfo& info : effect_table) {
+        const std::string name(info.name);
+        if (!a.contains(name)) continue;
+        const json& e = a[name];
+        out += fmt::format("{}attribution {}: rmse alone {:.6g}, removed by exact {:.6g}\n", indent, name,
+                           e["alone"]["all"]["rmse"].get<double>(), e["removed_by_exact"]["all"]["rmse"].get<double>());
+    }
+    if (a.contains("not_attributed") && !a["not_attributed"].empty())
+        out += fmt::format("{}attribution: no variants yet for {}\n", indent,
+                           fmt::join(a["not_attributed"].get<std::vector<std::string>>(), ", "));
+    return out;
+}
+
 json attribution_summary_json(const Comparison& total, const Attribution& a) {
     json full = attribution_json(total, a);
     json out = json::object();

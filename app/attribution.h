@@ -49,4 +49,9 @@ nlohmann::json attribution_json(const Comparison& total, const Attribution& a);
 // masks}, time_ms}, and remainder {all, masks}. A sweep's CSV gets one column per leaf.
 nlohmann::json attribution_summary_json(const Comparison& total, const Attribution& a);
 
+// What `run --attribute` and `check --attribute` print of an attribution (report.json's or its summary): a line
+// per effect, in the effect table's order, with its RMSE alone and removed by exact, each after `indent`; then the
+// effects without variants, when the object names any.
+std::string attribution_lines(const nlohmann::json& a, const std::string& indent);
+
 } // namespace rt

@@ -214,19 +214,10 @@ std::size_t name_width(const Suite& suite) {
 }
 
 // With --attribute, one line per attributed effect under the case's row: its RMSE alone and what exact removes.
-void print_attribution(const nlohmann::json& a) {
-    if (!a.is_object()) return;
-    for (const auto& [effect, e] : a.items()) {
-        if (effect == "remainder") continue;
-        fmt::print("  attribution {}: rmse alone {:.6g}, removed by exact {:.6g}\n", effect,
-                   e["alone"]["all"]["rmse"].get<double>(), e["removed_by_exact"]["all"]["rmse"].get<double>());
-    }
-}
-
 void print_row(const CaseOutcome& c, std::size_t width) {
     fmt::print("{:<{}} {:<6} {:>8} {:>9} {:>8} {:>8.2f}\n", c.junit.name, width, verdict_label(c.junit.exit_code),
                cell(c.metrics, "ssim"), cell(c.metrics, "flip_mean"), cell(c.metrics, "rmse"), c.median_seconds);
-    print_attribution(c.attribution);
+    fmt::print("{}", attribution_lines(c.attribution, "  "));
     if (c.junit.exit_code == 0) return;
     fmt::print("{}", c.junit.details);
     if (!c.junit.details.empty() && c.junit.details.back() != '\n') fmt::print("\n");

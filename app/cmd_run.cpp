@@ -16,7 +16,6 @@
 #include "app/threshold_options.h"
 #include "app/timing_json.h"
 #include "compare/heatmap.h"
-#include "core/effects.h"
 
 #include <fmt/format.h>
 
@@ -60,18 +59,6 @@ void print_summary(const Comparison& c, const nlohmann::json& all, const std::st
 }
 
 // One line per attributed effect: its error alone and what making it exact removes (RMSE, all pixels).
-void print_attribution(const nlohmann::json& a) {
-    for (const EffectInfo& info : effect_table) {
-        std::string name(info.name);
-        if (!a.contains(name)) continue;
-        const nlohmann::json& e = a[name];
-        fmt::print("attribution {}: rmse alone {:.6g}, removed by exact {:.6g}\n", name,
-                   e["alone"]["all"]["rmse"].get<double>(), e["removed_by_exact"]["all"]["rmse"].get<double>());
-    }
-    if (!a["not_attributed"].empty())
-        fmt::print("attribution: no variants yet for {}\n", fmt::join(a["not_attributed"].get<std::vector<std::string>>(), ", "));
-}
-
 int run(const RunOptions& o) {
     const std::vector<Threshold> thresholds = thresholds_from(o.thresholds, mask_names());
     const bool gl = wants_gl(o.renderers);
@@ -97,7 +84,7 @@ int run(const RunOptions& o) {
             a = run_attribution(scene, c, o.repeat, [&](const std::string& stage) { progress.stage(stage); });
         }
         report["attribution"] = attribution_json(c, a);
-        print_attribution(report["attribution"]);
+        fmt::print("{}", attribution_lines(report["attribution"], ""));
     }
     if (gl) add_gl_run(scene, c, o.gl_device, o.repeat, dir, report);
     const Verdict verdict = evaluate_thresholds(thresholds, report["metrics"]);

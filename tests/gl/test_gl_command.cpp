@@ -2,7 +2,7 @@
 // limits exit 4 naming the key; without an EGL vendor, or with a GL below 3.3, gl exits 4 with the EGL error and
 // raster still works; a shader that does not compile or a program that does not link exits 5 with the driver's
 // info log; run reports gl's counters and renders no AOVs, and records gl's context, timings, metrics and parity;
-// check --renderer gl writes its reports; sweep --renderer gl names its time columns after gl.
+// check --renderer gl writes its reports; --gl-device refuses what is not a device; sweep --renderer gl names its time columns after gl.
 #include "gl_scenes.h"
 #include "run_command.h"
 
@@ -169,6 +169,21 @@ TEST_CASE("run reports gl's counters with its programs' compile time, and render
     CHECK(counters["gl.cpu_us.main"].get<std::uint64_t>() > 0);
     Image gl = read_image((dir / "out" / "gl.exr").string());
     CHECK(gl.aovs.empty());  // nothing compares gl's AOVs: run renders none
+}
+
+TEST_CASE("--gl-device names an EGL device by index or auto; any other exits 4 naming the option", "[gl]") {
+    if (!test::have_gl()) return;
+    auto dir = test::temp_dir("gl-device");
+    for (const char* device : {"99", "banana", "-1"}) {
+        CAPTURE(device);
+        auto r = test::run_rastertruth("render " + scene_file("fig15_11_shadow_mapping") +
+                                           " --set camera.width=16 --set camera.height=12 --repeat 1 --renderer gl"
+                                           " --gl-device " + device + " -o " + (dir / "x.exr").string(),
+                                       dir);
+        CHECK(r.exit_code == 4);
+        CHECK(r.err.find("--gl-device") != std::string::npos);
+        CHECK_FALSE(std::filesystem::exists(dir / "x.exr"));
+    }
 }
 
 TEST_CASE("run records gl's context, timings, metrics per mask and parity with the raster", "[gl]") {

@@ -171,7 +171,7 @@ TEST_CASE("run reports gl's counters with its programs' compile time, and render
     CHECK(gl.aovs.empty());  // nothing compares gl's AOVs: run renders none
 }
 
-TEST_CASE("--gl-device names an EGL device by index or auto; any other exits 4 naming the option", "[gl]") {
+TEST_CASE("an EGL device beyond the devices, a negative index or a word exits 4 naming --gl-device", "[gl]") {
     if (!test::have_gl()) return;
     auto dir = test::temp_dir("gl-device");
     for (const char* device : {"99", "banana", "-1"}) {

@@ -12,7 +12,10 @@
 #include <glm/vec3.hpp>
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
+#include <span>
+#include <vector>
 
 namespace rt {
 
@@ -94,6 +97,24 @@ struct SurfaceHit {
     RayHit hit;
     SurfacePoint point;
     glm::vec3 geometric_normal{0.0f};  // 0 unless asked for
+};
+
+// Surface hits written in place into storage kept from batch to batch (no SurfaceHit constructed or copied per
+// ray), each with the index it belongs to: its pixel in a tile, or the mirror hit its reflected ray left.
+struct HitBuffer {
+    std::vector<SurfaceHit> hits;
+    std::vector<std::size_t> index;
+    std::size_t count = 0;
+
+    void reset(std::size_t capacity) {
+        if (hits.size() < capacity) hits.resize(capacity), index.resize(capacity);
+        count = 0;
+    }
+    SurfaceHit& add(std::size_t i) {
+        index[count] = i;
+        return hits[count++];
+    }
+    std::span<const SurfaceHit> span() const { return {hits.data(), count}; }
 };
 
 // surface_point() with, when `with_geometric_normal`, the geometric normal (computed once for both).

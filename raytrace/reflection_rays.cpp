@@ -12,26 +12,8 @@ namespace rt {
 // The buffers of one segment's batch: what arrives at each mirror, its reflected rays' hits by kind, and how
 // they are lit.
 struct ReflectionScratch::Level {
-    // The hits of one batch of reflected rays of one kind (ordinary surfaces or mirrors), written in place into
-    // buffers kept from batch to batch, with the index of the mirror each came from.
-    struct HitsFrom {
-        std::vector<SurfaceHit> hits;
-        std::vector<std::size_t> of;
-        std::size_t count = 0;
-
-        void reset(std::size_t capacity) {
-            if (hits.size() < capacity) hits.resize(capacity), of.resize(capacity);
-            count = 0;
-        }
-        SurfaceHit& add(std::size_t mirror) {
-            of[count] = mirror;
-            return hits[count++];
-        }
-        std::span<const SurfaceHit> span() const { return {hits.data(), count}; }
-    };
-
     std::vector<glm::vec3> arriving;
-    HitsFrom ordinary, mirrors;
+    HitBuffer ordinary, mirrors;  // the batch's reflected rays' hits by kind, each with the mirror it came from
     LightScratch light;
     std::vector<DirectLight> lit;
     std::vector<glm::vec3> mirrored;         // what the mirrors among the hits send back (the next segment)
@@ -84,15 +66,15 @@ void mirror_radiance(const TruthContext& context, std::span<const SurfaceHit> mi
     tally.reflection_rays += mirrors.size();
     EvaluatorTally secondary;
     direct_light(context, level.ordinary.span(), level.light, level.lit, secondary);  // lit as primary hits are
-    for (std::size_t k = 0; k < level.lit.size(); ++k) level.arriving[level.ordinary.of[k]] = level.lit[k].radiance;
+    for (std::size_t k = 0; k < level.lit.size(); ++k) level.arriving[level.ordinary.index[k]] = level.lit[k].radiance;
     if (seen)
-        for (std::size_t k = 0; k < level.lit.size(); ++k) (*seen)[level.ordinary.of[k]] = level.lit[k];
+        for (std::size_t k = 0; k < level.lit.size(); ++k) (*seen)[level.ordinary.index[k]] = level.lit[k];
     mirror_radiance(context, level.mirrors.span(), depth + 1, scratch, level.mirrored, secondary,
                     seen ? &level.seen_further : nullptr);
-    for (std::size_t k = 0; k < level.mirrored.size(); ++k) level.arriving[level.mirrors.of[k]] = level.mirrored[k];
+    for (std::size_t k = 0; k < level.mirrored.size(); ++k) level.arriving[level.mirrors.index[k]] = level.mirrored[k];
     if (seen)
         for (std::size_t k = 0; k < level.seen_further.size(); ++k)
-            (*seen)[level.mirrors.of[k]] = level.seen_further[k];
+            (*seen)[level.mirrors.index[k]] = level.seen_further[k];
     tally.reflection_rays += secondary.reflection_rays;
     tally.shadow_rays += secondary.shadow_rays;
     tally.projector_rays += secondary.projector_rays;

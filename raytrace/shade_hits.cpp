@@ -105,29 +105,11 @@ void write_light(const TruthTargets& t, std::size_t i, const DirectLight& d) {
     if (t.projector_occluded) t.projector_occluded[i] = d.projector_occluded;
 }
 
-// Hits and their image indices, written in place into storage kept from tile to tile (no construction or copy
-// of a SurfaceHit per pixel).
-struct HitList {
-    std::vector<SurfaceHit> hits;
-    std::vector<std::size_t> pixel;
-    std::size_t count = 0;
-
-    void reset(std::size_t capacity) {
-        if (hits.size() < capacity) hits.resize(capacity), pixel.resize(capacity);
-        count = 0;
-    }
-    SurfaceHit& add(std::size_t image_index) {
-        pixel[count] = image_index;
-        return hits[count++];
-    }
-    std::span<const SurfaceHit> span() const { return {hits.data(), count}; }
-};
-
 // One thread's scratch space, reused from tile to tile, and its tallies.
 struct TileWork {
     TileRays traced;
     TriangleCache triangles;  // the facts of the triangles the thread's primary rays hit
-    HitList ordinary, mirrors;  // the tile's hits, by kind
+    HitBuffer ordinary, mirrors;  // the tile's hits by kind, each with its image index
     std::vector<DirectLight> lit;
     std::vector<glm::vec3> mirrored;
     std::vector<DirectLight> seen;  // what the mirrors show (its masks)
@@ -186,7 +168,7 @@ void block_order(TileWork& work, int blocks) {
 // Evaluates the sorted hits of one tile, batch by batch, and writes their colours and masks.
 void shade_tile_hits(const TruthContext& context, const TruthTargets& out, TileWork& work) {
     direct_light(context, work.ordinary.span(), work.scratch, work.lit, work.tally, work.order);
-    for (std::size_t k = 0; k < work.lit.size(); ++k) write_light(out, work.ordinary.pixel[k], work.lit[k]);
+    for (std::size_t k = 0; k < work.lit.size(); ++k) write_light(out, work.ordinary.index[k], work.lit[k]);
     if (work.mirrors.count == 0) return;
     bool masks_seen = out.mirror_shadow || out.mirror_projector_lit || out.mirror_reaches;
     timed_ns(work.tally.reflection_ns, [&] {
@@ -194,7 +176,7 @@ void shade_tile_hits(const TruthContext& context, const TruthTargets& out, TileW
                         masks_seen ? &work.seen : nullptr);
     });
     for (std::size_t k = 0; k < work.mirrored.size(); ++k) {
-        std::size_t i = work.mirrors.pixel[k];
+        std::size_t i = work.mirrors.index[k];
         out.rgba[i] = glm::vec4(work.mirrored[k], 1.0f);
         out.mirror[i] = 1.0f;
         if (out.mirror_shadow) out.mirror_shadow[i] = work.seen[k].shadow;

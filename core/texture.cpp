@@ -125,6 +125,20 @@ glm::vec2 sanitize_uv(glm::vec2 uv) {
     return glm::clamp(uv, glm::vec2(-limit), glm::vec2(limit));
 }
 
+// Trilinear's two mip levels and the weight of the coarser: lod clamped to the chain (a non-finite lod reads
+// level 0), l0 = floor(lod), l1 the next level (or l0 at the coarsest), f = lod - l0.
+struct LevelBlend {
+    int l0 = 0, l1 = 0;
+    float f = 0.0f;
+};
+
+LevelBlend trilinear_levels(const Texture& tex, float lod) {
+    float max_level = float(tex.levels.size() - 1);
+    float l = std::isfinite(lod) ? std::clamp(lod, 0.0f, max_level) : 0.0f;
+    int l0 = int(std::floor(l));
+    return {l0, std::min(l0 + 1, int(max_level)), l - float(l0)};
+}
+
 } // namespace
 
 Texture make_texture(const std::string& name, Image image) {
@@ -181,13 +195,9 @@ glm::vec4 sample(const Texture& tex, const Sampler& s, glm::vec2 uv, float lod) 
         return bilinear(tex, 0, uv, s);
     case Filter::trilinear:
     default: {
-        float max_level = float(tex.levels.size() - 1);
-        float l = std::isfinite(lod) ? std::clamp(lod, 0.0f, max_level) : 0.0f;
-        int l0 = int(std::floor(l));
-        int l1 = std::min(l0 + 1, int(max_level));
-        float f = l - float(l0);
-        glm::vec4 a = bilinear(tex, l0, uv, s);
-        return f > 0.0f ? glm::mix(a, bilinear(tex, l1, uv, s), f) : a;
+        const LevelBlend b = trilinear_levels(tex, lod);
+        glm::vec4 a = bilinear(tex, b.l0, uv, s);
+        return b.f > 0.0f ? glm::mix(a, bilinear(tex, b.l1, uv, s), b.f) : a;
     }
     }
 }
@@ -204,16 +214,12 @@ void sample_quad(const Texture& tex, const Sampler& s, const glm::vec2 (&uv)[4],
         return;
     case Filter::trilinear:
     default: {
-        float max_level = float(tex.levels.size() - 1);
-        float l = std::isfinite(lod) ? std::clamp(lod, 0.0f, max_level) : 0.0f;
-        int l0 = int(std::floor(l));
-        int l1 = std::min(l0 + 1, int(max_level));
-        float f = l - float(l0);
-        bilinear_quad(tex, l0, c, s, out);
-        if (!(f > 0.0f)) return;
-        glm::vec4 b[4];
-        bilinear_quad(tex, l1, c, s, b);
-        for (int k = 0; k < 4; ++k) out[k] = glm::mix(out[k], b[k], f);
+        const LevelBlend b = trilinear_levels(tex, lod);
+        bilinear_quad(tex, b.l0, c, s, out);
+        if (!(b.f > 0.0f)) return;
+        glm::vec4 upper[4];
+        bilinear_quad(tex, b.l1, c, s, upper);
+        for (int k = 0; k < 4; ++k) out[k] = glm::mix(out[k], upper[k], b.f);
     }
     }
 }

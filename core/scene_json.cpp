@@ -1,6 +1,5 @@
 #include "core/scene_json.h"
 
-#include "core/effects.h"
 #include "core/enum_names.h"
 #include "core/environment_load.h"
 #include "core/error.h"
@@ -24,19 +23,6 @@ using json = nlohmann::json;
 glm::vec2 vec2_of(const json& j) { return {j[0].get<float>(), j[1].get<float>()}; }
 glm::vec3 vec3_of(const json& j) { return {j[0].get<float>(), j[1].get<float>(), j[2].get<float>()}; }
 std::string at_index(const char* list, std::size_t i) { return std::string(list) + "." + std::to_string(i); }
-
-Camera camera_of(const json& c) {
-    Camera cam;
-    cam.eye = vec3_of(c["eye"]);
-    cam.target = vec3_of(c["target"]);
-    cam.up = glm::normalize(vec3_of(c["up"]));
-    cam.fov_y_deg = c["fov_y_deg"].get<float>();
-    cam.near = c["near"].get<float>();
-    cam.far = c["far"].get<float>();
-    cam.width = c["width"].get<int>();
-    cam.height = c["height"].get<int>();
-    return cam;
-}
 
 std::string file_path(const SceneSource& source, const json& file) {
     return (source.folder / fs::path(file.get<std::string>())).lexically_normal().string();
@@ -71,19 +57,10 @@ int index_of_name(const json& list, const json& name) {
 
 Material material_of(const json& m, const json& textures) {
     Material mat;
-    mat.name = m["name"].get<std::string>();
-    mat.diffuse = vec3_of(m["diffuse"]);
+    read_bound(m, mat);
     mat.diffuse_texture = m["diffuse_texture"].is_null() ? -1 : index_of_name(textures, m["diffuse_texture"]);
-    mat.sampler = Sampler{named(filter_names, m["filter"]), named(wrap_names, m["wrap_u"]), named(wrap_names, m["wrap_v"])};
-    mat.specular = vec3_of(m["specular"]);
-    mat.shininess = m["shininess"].get<float>();
-    mat.double_sided = m["double_sided"].get<bool>();
-    mat.mirror = m["mirror"].get<bool>();
-    mat.reflectance = vec3_of(m["reflectance"]);
     mat.normal_texture = m["normal_texture"].is_null() ? -1 : index_of_name(textures, m["normal_texture"]);
     mat.normal_sampler = mat.sampler;
-    mat.normal_scale = m["normal_scale"].get<float>();
-    mat.normal_space = named(normal_space_names, m["normal_space"]);
     return mat;
 }
 
@@ -161,15 +138,8 @@ HeightImage height_image_of(const json& o, const std::string& where, const Scene
 
 HeightFieldParams height_field_of(const json& o, const std::string& where, const SceneSource& source) {
     HeightFieldParams p;
-    p.size = vec2_of(o["size"]);
-    p.subdivisions = o["subdivisions"].get<int>();
-    p.pattern = named(height_pattern_names, o["pattern"]);
+    read_bound(o, p);
     if (p.pattern == HeightPattern::image) p.image = height_image_of(o, where, source);
-    p.amplitude = o["amplitude"].get<float>();
-    p.frequency = o["frequency"].get<float>();
-    p.fine_subdivisions = o["fine_subdivisions"].get<int>();
-    p.map_resolution = o["normal_map"]["resolution"].get<int>();
-    p.bit_depth = o["normal_map"]["bit_depth"].get<int>();
     return p;
 }
 
@@ -229,81 +199,25 @@ void add_object(Scene& scene, const json& doc, std::size_t i, SceneSource& sourc
     scene.meshes.push_back(std::move(mesh));
 }
 
-ShadowMapParams shadow_params_of(const json& s) {
-    ShadowMapParams p;
-    p.map_size = s["map_size"].get<int>();
-    p.bias = s["bias"].get<float>();
-    p.slope_bias = s["slope_bias"].get<float>();
-    p.normal_offset = s["normal_offset"].get<float>();
-    p.pcf_radius = s["pcf_radius"].get<int>();
-    p.filter = named(shadow_filter_names, s["filter"]);
-    p.near = s["near"].get<float>();
-    return p;
-}
-
 Light light_of(const json& l) {
     Light light;
-    light.name = l["name"].get<std::string>();
+    read_bound(l, light);
     light.type = named(light_type_names, l["type"]);
-    if (l.contains("position")) light.position = vec3_of(l["position"]);
-    if (l.contains("direction")) light.direction = glm::normalize(vec3_of(l["direction"]));
-    light.color = vec3_of(l["color"]);
-    light.intensity = l["intensity"].get<float>();
-    if (l.contains("inner_cone_deg")) light.inner_cone_deg = l["inner_cone_deg"].get<float>();
-    if (l.contains("outer_cone_deg")) light.outer_cone_deg = l["outer_cone_deg"].get<float>();
-    light.cast_shadows = l["cast_shadows"].get<bool>();
-    light.shadow = shadow_params_of(l["shadow"]);
     return light;
 }
 
 Projector projector_of(const json& p, const json& textures) {
     Projector proj;
-    proj.name = p["name"].get<std::string>();
-    proj.position = vec3_of(p["position"]);
-    bool aimed = p["direction"].is_null();  // at a target, else along a direction
-    proj.target = aimed ? vec3_of(p["target"]) : proj.position + glm::normalize(vec3_of(p["direction"]));
-    proj.up = glm::normalize(vec3_of(p["up"]));
-    proj.fov_y_deg = p["fov_y_deg"].get<float>();
-    proj.aspect = p["aspect"].get<float>();
+    read_bound(p, proj);
     proj.image = index_of_name(textures, p["image"]);
-    proj.intensity = p["intensity"].get<float>();
-    proj.divide = named(projector_divide_names, p["divide"]);
-    proj.back_projection = p["back_projection"].get<bool>();
     return proj;
-}
-
-ReflectionParams reflection_params_of(const json& r) {
-    ReflectionParams p;
-    p.cube_size = r["cube_size"].get<int>();
-    p.near = r["near"].get<float>();
-    p.has_probe = !r["probe"].is_null();
-    if (p.has_probe) p.probe = vec3_of(r["probe"]);
-    p.mode = named(reflection_mode_names, r["mode"]);
-    p.has_proxy = !r["proxy_min"].is_null();
-    if (p.has_proxy) p.proxy_min = vec3_of(r["proxy_min"]), p.proxy_max = vec3_of(r["proxy_max"]);
-    return p;
-}
-
-void read_params(Scene& scene, const json& doc) {
-    scene.reflection = reflection_params_of(doc["reflection"]);
-    scene.raster.interpolation = named(interpolation_names, doc["raster"]["interpolation"]);
-    scene.raster.tile_size = doc["raster"]["tile_size"].get<int>();
-    for (const EffectInfo& e : effect_table)
-        scene.raster_evaluators[e.effect] = named(evaluator_names, doc["effects"][std::string(e.name)]["evaluator"]);
-    scene.truth.max_depth = doc["truth"]["max_depth"].get<int>();
-    scene.truth.texture_filter = named(truth_texture_filter_names, doc["truth"]["texture_filter"]);
-    scene.compare.threshold = doc["compare"]["threshold"].get<float>();
-    scene.compare.heatmap_max = doc["compare"]["heatmap_max"].get<float>();
 }
 
 } // namespace
 
 Scene build_scene(const nlohmann::json& doc, SceneSource& source) {
     Scene scene;
-    scene.name = doc["name"].get<std::string>();
-    scene.camera = camera_of(doc["camera"]);
-    scene.ambient = vec3_of(doc["ambient"]);
-    scene.background = vec3_of(doc["background"]);
+    read_bound(doc, scene);  // name, camera, colours and the techniques' parameters (core/scene_schema.cpp)
     if (!doc["environment"].is_null()) scene.environment = load_environment(doc["environment"], source.folder);
     for (std::size_t i = 0; i < doc["textures"].size(); ++i)
         scene.textures.push_back(texture_of(doc["textures"][i], at_index("textures", i), source));
@@ -312,7 +226,6 @@ Scene build_scene(const nlohmann::json& doc, SceneSource& source) {
     for (const json& l : doc["lights"]) scene.lights.push_back(light_of(l));
     for (const json& p : doc["projectors"]) scene.projectors.push_back(projector_of(p, doc["textures"]));
     generate_missing_tangents(scene);  // 15.2: tangent-space normal maps on meshes without TANGENT
-    read_params(scene, doc);
     return scene;
 }
 

@@ -1,12 +1,20 @@
 // The scene document's schema as tables of fields (one table per section), and the walk that checks a
-// document against them and fills in the defaults. docs/scene-format.md documents the same tables.
+// document against them and fills in the defaults. A section that fills a struct is a list of bindings
+// (member(key, &Struct::member, check)): the same list gives the fields, with the struct's defaults, and the
+// reader of the resolved section. docs/scene-format.md documents the same tables.
 #include "core/scene_schema.h"
 
 #include "core/effects.h"
 #include "core/enum_names.h"
+#include "core/height_field.h"
 #include "core/input_limits.h"
+#include "core/scene.h"
+
+#include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <array>
+#include <charconv>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -341,6 +349,161 @@ Check section_list(Fields fields, std::string what) {
     return array_of([=](json& v, std::size_t, const std::string& p) { resolve_fields(v, fields, p, what); }, items);
 }
 
+// --- bindings: a field bound to the struct member it fills ------------------------------------------------
+
+// A field of the schema and the reader of its resolved value into a struct S. One list of bindings per
+// struct makes both the section's table (validation, defaults, docs) and its reader; `read` is empty for a field
+// that scene_json.cpp reads itself (a reference by name, a file to load, a list of several types).
+template <class S>
+struct Binding {
+    Field field;
+    std::function<void(const json& obj, S& out)> read;
+};
+template <class S>
+using Bindings = std::vector<Binding<S>>;
+
+template <class S>
+Fields fields_of(const Bindings<S>& bindings) {
+    Fields fields;
+    for (const Binding<S>& b : bindings) fields.push_back(b.field);
+    return fields;
+}
+
+template <class S>
+void read_bindings(const json& obj, const Bindings<S>& bindings, S& out) {
+    for (const Binding<S>& b : bindings)
+        if (b.read) b.read(obj, out);
+}
+
+// A float as the docs write it: its shortest decimal form (0.002f gives 0.002, not 0.0020000000949949026).
+double shortest(float x) {
+    char text[32];
+    char* end = std::to_chars(text, text + sizeof text, x).ptr;
+    double d = 0.0;
+    std::from_chars(text, end, d);
+    return d;
+}
+
+// A member's default value as JSON.
+json default_json(float x) { return shortest(x); }
+json default_json(int x) { return x; }
+json default_json(bool x) { return x; }
+json default_json(const std::string& x) { return x; }
+json default_json(const glm::vec2& v) { return {shortest(v.x), shortest(v.y)}; }
+json default_json(const glm::vec3& v) { return {shortest(v.x), shortest(v.y), shortest(v.z)}; }
+
+// A resolved value into its member.
+template <class T>
+void assign(const json& j, T& x) { x = j.get<T>(); }
+void assign(const json& j, glm::vec2& v) { v = {j[0].get<float>(), j[1].get<float>()}; }
+void assign(const json& j, glm::vec3& v) { v = {j[0].get<float>(), j[1].get<float>(), j[2].get<float>()}; }
+
+// The member `m` of an S, as a function of the S (so that nested members bind as well).
+template <class S, class T>
+auto member_of(T S::*m) {
+    return [m](S& s) -> T& { return s.*m; };
+}
+
+// `key` bound to the member `get` selects; its default is a default-constructed S's.
+template <class S, class Get>
+Binding<S> binding(std::string key, Get get, Check check) {
+    S defaults{};
+    json fallback = default_json(get(defaults));
+    return {opt(key, std::move(fallback), std::move(check)),
+            [key, get](const json& obj, S& out) { assign(obj.at(key), get(out)); }};
+}
+
+// An enum member, by the names of its table (core/enum_names.h).
+template <class S, class Get, class E, std::size_t N>
+Binding<S> binding(std::string key, Get get, const std::array<EnumName<E>, N>& table) {
+    S defaults{};
+    return {opt(key, name_of(table, get(defaults)), one_of(names_of(table))),
+            [key, get, &table](const json& obj, S& out) { get(out) = enum_of(table, obj.at(key).get<std::string>()); }};
+}
+
+template <class S, class T>
+Binding<S> member(std::string key, T S::*m, Check check) {
+    return binding<S>(std::move(key), member_of(m), std::move(check));
+}
+
+template <class S, class E, std::size_t N>
+Binding<S> member(std::string key, E S::*m, const std::array<EnumName<E>, N>& table) {
+    return binding<S>(std::move(key), member_of(m), table);
+}
+
+// A direction, stored normalised.
+template <class S>
+Binding<S> unit_member(std::string key, glm::vec3 S::*m) {
+    Binding<S> b = member(key, m, direction());
+    b.read = [key, m](const json& obj, S& out) { assign(obj.at(key), out.*m), out.*m = glm::normalize(out.*m); };
+    return b;
+}
+
+// A key without a default.
+template <class S>
+Binding<S> required(Binding<S> b) {
+    b.field.required = true;
+    b.field.fallback = json();
+    return b;
+}
+
+// "name" of a list entry: null by default, which the list turns into "<type>_<index>".
+template <class S>
+Binding<S> auto_named(std::string S::*m) {
+    return {opt("name", nullptr, optional_name()),
+            [m](const json& obj, S& out) { out.*m = obj.at("name").get<std::string>(); }};
+}
+
+// A point that may be left out (null): `given` says whether it was.
+template <class S>
+Binding<S> optional_point(std::string key, bool S::*given, glm::vec3 S::*point) {
+    return {opt(key, nullptr, vec3()), [key, given, point](const json& obj, S& out) {
+                if (obj.at(key).is_null()) return;
+                out.*given = true;
+                assign(obj.at(key), out.*point);
+            }};
+}
+
+// A field read elsewhere (scene_json.cpp).
+template <class S>
+Binding<S> unbound(Field f) {
+    return {std::move(f), {}};
+}
+
+// A section (an object of its own keys) bound to the struct member `m`.
+template <class S, class T>
+Binding<S> section_member(std::string key, T S::*m, Bindings<T> inner, std::string what, CrossCheck cross = {}) {
+    Field f = opt(key, json::object(), section(fields_of(inner), std::move(what), std::move(cross)));
+    return {std::move(f), [key, m, inner](const json& obj, S& out) { read_bindings(obj.at(key), inner, out.*m); }};
+}
+
+// A section whose keys fill members of the enclosing struct itself.
+template <class S>
+Binding<S> nested(std::string key, Bindings<S> inner, std::string what) {
+    Field f = opt(key, json::object(), section(fields_of(inner), std::move(what)));
+    return {std::move(f), [key, inner](const json& obj, S& out) { read_bindings(obj.at(key), inner, out); }};
+}
+
+// The bindings of a TypedList's entries: those every type has, and each type's own.
+template <class S>
+struct TypedBindings {
+    Bindings<S> common;
+    std::vector<std::pair<std::string, Bindings<S>>> types;
+};
+
+template <class S>
+void set_fields(TypedList& t, const TypedBindings<S>& bindings) {
+    t.common = fields_of(bindings.common);
+    for (const auto& [name, own] : bindings.types) t.types.emplace_back(name, fields_of(own));
+}
+
+template <class S>
+void read_typed(const json& obj, const TypedBindings<S>& bindings, S& out) {
+    read_bindings(obj, bindings.common, out);
+    for (const auto& [name, own] : bindings.types)
+        if (obj.at("type") == name) read_bindings(obj, own, out);
+}
+
 // --- the tables ----------------------------------------------------------------------------------------
 
 double number_at(const json& obj, const char* key) { return obj.at(key).get<double>(); }
@@ -432,16 +595,16 @@ void check_camera(const json& c, const std::string& path) {
                                "must be at least 0.06 degrees");
 }
 
-Fields camera_fields() {
+Bindings<Camera> camera_bindings() {
     return {
-        opt("eye", {0.0, 1.0, 5.0}, vec3()),
-        opt("target", {0.0, 0.0, 0.0}, vec3()),
-        opt("up", {0.0, 1.0, 0.0}, direction()),
-        opt("fov_y_deg", 45.0, real(closed(0.01, 179.0))),
-        opt("near", 0.1, real(positive)),
-        opt("far", 100.0, real(positive)),
-        opt("width", 512, integer(closed(1, 16384))),
-        opt("height", 512, integer(closed(1, 16384))),
+        member("eye", &Camera::eye, vec3()),
+        member("target", &Camera::target, vec3()),
+        unit_member("up", &Camera::up),
+        member("fov_y_deg", &Camera::fov_y_deg, real(closed(0.01, 179.0))),
+        member("near", &Camera::near, real(positive)),
+        member("far", &Camera::far, real(positive)),
+        member("width", &Camera::width, integer(closed(1, 16384))),
+        member("height", &Camera::height, integer(closed(1, 16384))),
     };
 }
 
@@ -465,31 +628,48 @@ TypedList texture_list() {
     return t;
 }
 
-Fields material_fields() {
+// The textures are named here and linked by index in scene_json.cpp; the normal map shares the diffuse sampler.
+Bindings<Material> material_bindings() {
     return {
-        req("name", text()),
-        opt("diffuse", {0.8, 0.8, 0.8}, color()),
-        opt("diffuse_texture", nullptr, optional_name()),
-        opt("filter", "trilinear", one_of(names_of(filter_names))),
-        opt("wrap_u", "repeat", one_of(names_of(wrap_names))),
-        opt("wrap_v", "repeat", one_of(names_of(wrap_names))),
-        opt("specular", {0.0, 0.0, 0.0}, color()),
-        opt("shininess", 32.0, real(non_negative)),
-        opt("double_sided", true, flag()),
-        opt("mirror", false, flag()),
-        opt("reflectance", {1.0, 1.0, 1.0}, color()),
-        opt("normal_texture", nullptr, optional_name()),
-        opt("normal_scale", 1.0, real(any_number)),
-        opt("normal_space", "tangent", one_of(names_of(normal_space_names))),
+        required(member("name", &Material::name, text())),
+        member("diffuse", &Material::diffuse, color()),
+        unbound<Material>(opt("diffuse_texture", nullptr, optional_name())),
+        binding<Material>("filter", [](Material& m) -> Filter& { return m.sampler.filter; }, filter_names),
+        binding<Material>("wrap_u", [](Material& m) -> Wrap& { return m.sampler.wrap_u; }, wrap_names),
+        binding<Material>("wrap_v", [](Material& m) -> Wrap& { return m.sampler.wrap_v; }, wrap_names),
+        member("specular", &Material::specular, color()),
+        member("shininess", &Material::shininess, real(non_negative)),
+        member("double_sided", &Material::double_sided, flag()),
+        member("mirror", &Material::mirror, flag()),
+        member("reflectance", &Material::reflectance, color()),
+        unbound<Material>(opt("normal_texture", nullptr, optional_name())),
+        member("normal_scale", &Material::normal_scale, real(any_number)),
+        member("normal_space", &Material::normal_space, normal_space_names),
     };
 }
 
-// A height field's baked normal map (15.2): what the raster side gets instead of the fine mesh.
-Fields normal_map_fields() {
+// A height field's baked normal map (15.2): what the raster side gets instead of the fine mesh. Its filter is
+// the baked material's (scene_json.cpp).
+Bindings<HeightFieldParams> normal_map_bindings() {
     return {
-        opt("resolution", 256, integer(closed(1, 8192))),
-        opt("bit_depth", 8, integer(closed(8, 16))),
-        opt("filter", "bilinear", one_of(names_of(filter_names))),
+        member("resolution", &HeightFieldParams::map_resolution, integer(closed(1, 8192))),
+        member("bit_depth", &HeightFieldParams::bit_depth, integer(closed(8, 16))),
+        unbound<HeightFieldParams>(opt("filter", "bilinear", one_of(names_of(filter_names)))),
+    };
+}
+
+// A height field object's own keys (15.2); its image file is loaded in scene_json.cpp.
+Bindings<HeightFieldParams> height_field_bindings() {
+    using H = HeightFieldParams;
+    return {
+        member("size", &H::size, positive_vec(2)),
+        member("subdivisions", &H::subdivisions, integer(closed(1, 1024))),
+        member("pattern", &H::pattern, height_pattern_names),
+        unbound<H>(opt("image", nullptr, file_name())),
+        member("amplitude", &H::amplitude, real(non_negative)),
+        member("frequency", &H::frequency, real(positive)),
+        member("fine_subdivisions", &H::fine_subdivisions, integer(closed(1, 4096))),
+        nested("normal_map", normal_map_bindings(), "a height field's normal map"),
     };
 }
 
@@ -521,26 +701,22 @@ TypedList object_list() {
                     opt("rings", 32, integer(closed(2, 4096))), uv_scale}},
         {"gltf", {req("file", file_name())}},
         {"obj", {req("file", file_name())}},
-        {"height_field", {opt("size", {4.0, 4.0}, positive_vec(2)), opt("subdivisions", 1, integer(closed(1, 1024))),
-                          opt("pattern", "bumps", one_of(names_of(height_pattern_names))),
-                          opt("image", nullptr, file_name()),
-                          opt("amplitude", 0.1, real(non_negative)), opt("frequency", 4.0, real(positive)),
-                          opt("fine_subdivisions", 256, integer(closed(1, 4096))),
-                          opt("normal_map", json::object(), section(normal_map_fields(), "a height field's normal map"))}},
+        {"height_field", fields_of(height_field_bindings())},
     };
     t.cross["height_field"] = check_height_field;
     return t;
 }
 
-Fields shadow_fields() {
+Bindings<ShadowMapParams> shadow_bindings() {
+    using P = ShadowMapParams;
     return {
-        opt("map_size", 1024, integer(closed(16, 8192))),
-        opt("bias", 0.002, real(non_negative)),
-        opt("slope_bias", 1.0, real(non_negative)),
-        opt("normal_offset", 0.5, real(non_negative)),
-        opt("pcf_radius", 1, integer(closed(0, 8))),
-        opt("filter", "pcf", one_of(names_of(shadow_filter_names))),
-        opt("near", 0.0, real(non_negative)),
+        member("map_size", &P::map_size, integer(closed(16, 8192))),
+        member("bias", &P::bias, real(non_negative)),
+        member("slope_bias", &P::slope_bias, real(non_negative)),
+        member("normal_offset", &P::normal_offset, real(non_negative)),
+        member("pcf_radius", &P::pcf_radius, integer(closed(0, 8))),
+        member("filter", &P::filter, shadow_filter_names),
+        member("near", &P::near, real(non_negative)),
     };
 }
 
@@ -550,26 +726,33 @@ void check_shadow_memory(const json& v, const std::string& path) {
     check_memory(6.0 * n * n * 8.0, "six " + square_text(n) + " shadow-map faces", join(path, "map_size"));
 }
 
+// Light::type is read from "type" in scene_json.cpp (light_type_names).
+TypedBindings<Light> light_bindings() {
+    Binding<Light> position = member("position", &Light::position, vec3());
+    Binding<Light> dir = unit_member("direction", &Light::direction);
+    TypedBindings<Light> b;
+    b.common = {
+        auto_named(&Light::name),
+        member("color", &Light::color, color()),
+        member("intensity", &Light::intensity, real(non_negative)),
+        member("cast_shadows", &Light::cast_shadows, flag()),
+        section_member("shadow", &Light::shadow, shadow_bindings(), "a light's shadow map", check_shadow_memory),
+    };
+    b.types = {
+        {"point", {position}},
+        {"spot", {position, dir, member("inner_cone_deg", &Light::inner_cone_deg, real(Range{0.0, 90.0, false, true})),
+                  member("outer_cone_deg", &Light::outer_cone_deg, real(Range{0.0, 90.0, true, false}))}},
+        {"directional", {dir}},
+    };
+    return b;
+}
+
 TypedList light_list() {
     TypedList t;
     t.what = "light";
     t.default_type = "point";
     t.auto_name = true;
-    t.common = {
-        opt("name", nullptr, optional_name()),
-        opt("color", {1.0, 1.0, 1.0}, color()),
-        opt("intensity", 25.0, real(non_negative)),
-        opt("cast_shadows", false, flag()),
-        opt("shadow", json::object(), section(shadow_fields(), "a light's shadow map", check_shadow_memory)),
-    };
-    Field position = opt("position", {0.0, 5.0, 0.0}, vec3());
-    Field dir = opt("direction", {0.0, -1.0, 0.0}, direction());
-    t.types = {
-        {"point", {position}},
-        {"spot", {position, dir, opt("inner_cone_deg", 0.0, real(Range{0.0, 90.0, false, true})),
-                  opt("outer_cone_deg", 45.0, real(Range{0.0, 90.0, true, false}))}},
-        {"directional", {dir}},
-    };
+    set_fields(t, light_bindings());
     t.cross["spot"] = [](const json& v, const std::string& path) {
         if (number_at(v, "inner_cone_deg") > number_at(v, "outer_cone_deg"))
             fail(join(path, "inner_cone_deg"), "must be <= outer_cone_deg (" + number_text(number_at(v, "outer_cone_deg")) +
@@ -579,25 +762,43 @@ TypedList light_list() {
 }
 
 // Projectors (15.4): one kind today ("perspective", a slide projector), told apart by "type" for later kinds.
+// "direction" instead of "target": the projector looks along it from its position (read after "position").
+Binding<Projector> aim_direction() {
+    return {opt("direction", nullptr, direction()), [](const json& p, Projector& out) {
+                if (p.at("direction").is_null()) return;
+                glm::vec3 d;
+                assign(p.at("direction"), d);
+                out.target = out.position + glm::normalize(d);
+            }};
+}
+
+// The image is a texture's name, linked by index in scene_json.cpp.
+TypedBindings<Projector> projector_bindings() {
+    using P = Projector;
+    TypedBindings<P> b;
+    b.common = {
+        auto_named(&P::name),
+        member("position", &P::position, vec3()),
+        member("target", &P::target, vec3()),
+        aim_direction(),
+        unit_member("up", &P::up),
+        member("fov_y_deg", &P::fov_y_deg, real(Range{0.0, 180.0, true, true})),
+        member("aspect", &P::aspect, real(positive)),
+        unbound<P>(req("image", text())),
+        member("intensity", &P::intensity, real(non_negative)),
+        member("divide", &P::divide, projector_divide_names),
+        member("back_projection", &P::back_projection, flag()),
+    };
+    b.types = {{"perspective", {}}};
+    return b;
+}
+
 TypedList projector_list() {
     TypedList t;
     t.what = "projector";
     t.default_type = "perspective";
     t.auto_name = true;
-    t.common = {
-        opt("name", nullptr, optional_name()),
-        opt("position", {0.0, 4.0, 4.0}, vec3()),
-        opt("target", {0.0, 0.0, 0.0}, vec3()),
-        opt("direction", nullptr, direction()),
-        opt("up", {0.0, 1.0, 0.0}, direction()),
-        opt("fov_y_deg", 30.0, real(Range{0.0, 180.0, true, true})),
-        opt("aspect", 1.0, real(positive)),
-        req("image", text()),
-        opt("intensity", 10.0, real(non_negative)),
-        opt("divide", "per_fragment", one_of(names_of(projector_divide_names))),
-        opt("back_projection", false, flag()),
-    };
-    t.types = {{"perspective", {}}};
+    set_fields(t, projector_bindings());
     t.cross["perspective"] = [](const json& v, const std::string& path) {
         double d[3], u[3], cross2 = 0.0;
         for (std::size_t i = 0; i < 3; ++i) {
@@ -651,10 +852,10 @@ void check_environment(const json& e, const std::string& path) {
                  join(path, "size"));
 }
 
-Fields raster_fields() {
+Bindings<RasterParams> raster_bindings() {
     return {
-        opt("interpolation", "perspective", one_of(names_of(interpolation_names))),
-        opt("tile_size", 32, integer(closed(1, 4096))),
+        member("interpolation", &RasterParams::interpolation, interpolation_names),
+        member("tile_size", &RasterParams::tile_size, integer(closed(1, 4096))),
     };
 }
 
@@ -696,51 +897,64 @@ void check_reflection(const json& r, const std::string& path) {
 }
 
 // Reflection mapping (15.5.1), scene-wide; null probe / proxy = fitted (docs/scene-format.md).
-Fields reflection_fields() {
+Bindings<ReflectionParams> reflection_bindings() {
+    using P = ReflectionParams;
     return {
-        opt("cube_size", 256, integer(closed(1, 4096))),
-        opt("near", 0.01, real(positive)),
-        opt("probe", nullptr, vec3()),
-        opt("mode", "single_viewpoint", one_of(names_of(reflection_mode_names))),
-        opt("proxy_min", nullptr, vec3()),
-        opt("proxy_max", nullptr, vec3()),
+        member("cube_size", &P::cube_size, integer(closed(1, 4096))),
+        member("near", &P::near, real(positive)),
+        optional_point("probe", &P::has_probe, &P::probe),
+        member("mode", &P::mode, reflection_mode_names),
+        optional_point("proxy_min", &P::has_proxy, &P::proxy_min),
+        optional_point("proxy_max", &P::has_proxy, &P::proxy_max),
     };
 }
 
-Fields truth_fields() {
+Bindings<TruthParams> truth_bindings() {
     return {
-        opt("max_depth", 4, integer(closed(1, 64))),
-        opt("texture_filter", "match", one_of(names_of(truth_texture_filter_names))),
+        member("max_depth", &TruthParams::max_depth, integer(closed(1, 64))),
+        member("texture_filter", &TruthParams::texture_filter, truth_texture_filter_names),
     };
 }
 
-Fields compare_fields() {
+Bindings<CompareParams> compare_bindings() {
     return {
-        opt("threshold", 1e-3, real(non_negative)),
-        opt("heatmap_max", 0.1, real(positive)),
+        member("threshold", &CompareParams::threshold, real(non_negative)),
+        member("heatmap_max", &CompareParams::heatmap_max, real(positive)),
     };
 }
 
-Fields document_fields(const std::string& default_name) {
+// effects.<name>.evaluator into Scene::raster_evaluators.
+Binding<Scene> effects_binding() {
+    return {opt("effects", json::object(), section(effects_fields(), "effects")), [](const json& doc, Scene& out) {
+                for (const EffectInfo& e : effect_table)
+                    out.raster_evaluators[e.effect] =
+                        enum_of(evaluator_names, doc.at("effects").at(std::string(e.name)).at("evaluator").get<std::string>());
+            }};
+}
+
+// The document's keys; the lists and the environment are read in scene_json.cpp.
+Bindings<Scene> document_bindings(const std::string& default_name) {
     return {
-        opt("name", default_name, text()),
-        opt("description", "", text()),
-        opt("camera", json::object(), section(camera_fields(), "camera", check_camera)),
-        opt("ambient", {0.05, 0.05, 0.05}, color()),
-        opt("background", {0.0, 0.0, 0.0}, color()),
-        opt("environment", nullptr, section(environment_fields(), "environment", check_environment)),
-        opt("textures", json::array(), typed_list(texture_list())),
-        opt("materials", json::array(), section_list(material_fields(), "a material")),
-        opt("objects", json::array(), typed_list(object_list())),
-        opt("lights", json::array(), typed_list(light_list())),
-        opt("projectors", json::array(), projectors_check()),
-        opt("raster", json::object(), section(raster_fields(), "raster")),
-        opt("effects", json::object(), section(effects_fields(), "effects")),
-        opt("reflection", json::object(), section(reflection_fields(), "reflection", check_reflection)),
-        opt("truth", json::object(), section(truth_fields(), "truth")),
-        opt("compare", json::object(), section(compare_fields(), "compare")),
+        {opt("name", default_name, text()), [](const json& doc, Scene& out) { assign(doc.at("name"), out.name); }},
+        unbound<Scene>(opt("description", "", text())),
+        section_member("camera", &Scene::camera, camera_bindings(), "camera", check_camera),
+        member("ambient", &Scene::ambient, color()),
+        member("background", &Scene::background, color()),
+        unbound<Scene>(opt("environment", nullptr, section(environment_fields(), "environment", check_environment))),
+        unbound<Scene>(opt("textures", json::array(), typed_list(texture_list()))),
+        unbound<Scene>(opt("materials", json::array(), section_list(fields_of(material_bindings()), "a material"))),
+        unbound<Scene>(opt("objects", json::array(), typed_list(object_list()))),
+        unbound<Scene>(opt("lights", json::array(), typed_list(light_list()))),
+        unbound<Scene>(opt("projectors", json::array(), projectors_check())),
+        section_member("raster", &Scene::raster, raster_bindings(), "raster"),
+        effects_binding(),
+        section_member("reflection", &Scene::reflection, reflection_bindings(), "reflection", check_reflection),
+        section_member("truth", &Scene::truth, truth_bindings(), "truth"),
+        section_member("compare", &Scene::compare, compare_bindings(), "compare"),
     };
 }
+
+Fields document_fields(const std::string& default_name) { return fields_of(document_bindings(default_name)); }
 
 // --- references between sections -----------------------------------------------------------------------
 
@@ -805,6 +1019,28 @@ nlohmann::json scene_json_schema() {
 void resolve_scene_document(nlohmann::json& doc, const std::string& default_name) {
     resolve_fields(doc, document_fields(default_name), "", "the scene document");
     check_references(doc);
+}
+
+void read_bound(const nlohmann::json& doc, Scene& out) { read_bindings(doc, document_bindings(""), out); }
+
+void read_bound(const nlohmann::json& material, Material& out) {
+    static const Bindings<Material> bindings = material_bindings();
+    read_bindings(material, bindings, out);
+}
+
+void read_bound(const nlohmann::json& light, Light& out) {
+    static const TypedBindings<Light> bindings = light_bindings();
+    read_typed(light, bindings, out);
+}
+
+void read_bound(const nlohmann::json& projector, Projector& out) {
+    static const TypedBindings<Projector> bindings = projector_bindings();
+    read_typed(projector, bindings, out);
+}
+
+void read_bound(const nlohmann::json& height_field, HeightFieldParams& out) {
+    static const Bindings<HeightFieldParams> bindings = height_field_bindings();
+    read_bindings(height_field, bindings, out);
 }
 
 } // namespace rt

@@ -2,8 +2,10 @@
 // form; keep the two in step). resolve_scene_document() checks a parsed document against it and fills in
 // every default, so that the result is the complete, reproducible description of the scene.
 //
-// To add a parameter (e.g. a technique's `shadow.map_size`): add a Field to the section's table in
-// scene_schema.cpp, read it in scene_json.cpp, and document it in docs/scene-format.md.
+// To add a parameter (e.g. a technique's `shadow.map_size`): add its member to the struct (core/scene.h) with
+// its default, bind it in the section's list in scene_schema.cpp (`member("map_size", &ShadowMapParams::map_size,
+// integer(closed(16, 8192)))`), which validates it, fills in the struct's default and reads it, and document it
+// in docs/scene-format.md (the schema test fails until the docs agree).
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -32,6 +34,24 @@ void resolve_scene_document(nlohmann::json& doc, const std::string& default_name
 // document it rejects, resolve_scene_document rejects too (not the other way round: the checks across keys are
 // not in it). `rastertruth schema scene` prints it; docs/schema/scene.json is a copy a test keeps in step.
 nlohmann::json scene_json_schema();
+
+struct Scene;
+struct Material;
+struct Light;
+struct Projector;
+struct HeightFieldParams;
+
+// Readers of a resolved document (after resolve_scene_document) through the same bindings that make the
+// schema: each assigns every member a key is bound to and leaves the rest as they are.
+//   Scene:             name, camera, ambient, background, raster, effects, reflection, truth, compare;
+//   Material:          everything but the two texture references (names, linked by index by the caller);
+//   Light, Projector:  everything of the entry's type but Light::type and Projector::image;
+//   HeightFieldParams: a height_field object's own keys but its image file.
+void read_bound(const nlohmann::json& doc, Scene& out);
+void read_bound(const nlohmann::json& material, Material& out);
+void read_bound(const nlohmann::json& light, Light& out);
+void read_bound(const nlohmann::json& projector, Projector& out);
+void read_bound(const nlohmann::json& height_field, HeightFieldParams& out);
 
 // A JSON value as it appears in a message: strings quoted, long values shortened.
 std::string brief(const nlohmann::json& value);

@@ -516,3 +516,79 @@ TEST_CASE("Every enum a scene names reads back as the value its name table gives
     CHECK_THROWS_AS(rt::enum_of(rt::filter_names, "cubic"), std::logic_error);
     CHECK_FALSE(rt::find_enum(rt::light_type_names, "area").has_value());
 }
+
+TEST_CASE("A bound key's default is its struct member's, written in the document as the docs write it", "[scene][bindings]") {
+    TempDir dir;
+    rt::Scene s = load_text(dir, R"({"materials": [{"name": "m"}], "lights": [{"type": "spot"}]})");
+    const rt::ShadowMapParams shadow;
+    const rt::Material material;
+    CHECK(s.lights[0].shadow.bias == shadow.bias);
+    CHECK(s.lights[0].shadow.normal_offset == shadow.normal_offset);
+    CHECK(s.materials[0].shininess == material.shininess);
+    CHECK(s.materials[0].sampler.filter == material.sampler.filter);
+    CHECK(s.reflection.near == rt::ReflectionParams{}.near);
+    // The float members' defaults appear as their shortest decimals (0.002, not 0.0020000000949949026).
+    CHECK(s.resolved["lights"][0]["shadow"]["bias"].get<double>() == 0.002);
+    CHECK(s.resolved["reflection"]["near"].get<double>() == 0.01);
+    CHECK(s.resolved["compare"]["threshold"].get<double>() == 0.001);
+    CHECK(s.resolved["ambient"] == nlohmann::json({0.05, 0.05, 0.05}));
+    CHECK(s.resolved["materials"][0]["filter"] == "trilinear");
+    CHECK(s.resolved["lights"][0]["shadow"]["map_size"].is_number_integer());
+}
+
+TEST_CASE("Every bound key reaches its struct member", "[scene][bindings]") {
+    TempDir dir;
+    rt::Scene s = load_text(dir, R"({"name": "n", "ambient": [0.1, 0.2, 0.3], "background": [0.4, 0.5, 0.6],
+      "camera": {"eye": [1, 2, 3], "target": [0, 0, -1], "up": [0, 2, 0], "fov_y_deg": 30, "near": 0.5, "far": 50,
+                 "width": 64, "height": 48},
+      "textures": [{"name": "t", "type": "checkerboard", "resolution": 8, "checks": 2}],
+      "materials": [{"name": "m", "diffuse": [0.1, 0.2, 0.3], "filter": "bilinear", "wrap_u": "clamp", "wrap_v": "mirror",
+                     "specular": [0.4, 0.5, 0.6], "shininess": 8, "double_sided": false, "mirror": true,
+                     "reflectance": [0.7, 0.8, 0.9], "normal_texture": "t", "normal_scale": 0.5, "normal_space": "object"}],
+      "lights": [{"type": "spot", "name": "L", "position": [1, 2, 3], "direction": [0, 0, -3], "color": [0.5, 0.25, 1],
+                  "intensity": 7, "inner_cone_deg": 10, "outer_cone_deg": 20, "cast_shadows": true}],
+      "raster": {"interpolation": "affine", "tile_size": 16},
+      "reflection": {"cube_size": 64, "near": 0.02, "probe": [1, 1, 1], "mode": "box_projected",
+                     "proxy_min": [-1, -2, -3], "proxy_max": [1, 2, 3]},
+      "truth": {"max_depth": 2, "texture_filter": "reference"},
+      "compare": {"threshold": 0.01, "heatmap_max": 0.5}})");
+    CHECK(s.name == "n");
+    CHECK(s.ambient == glm::vec3(0.1f, 0.2f, 0.3f));
+    CHECK(s.background == glm::vec3(0.4f, 0.5f, 0.6f));
+    const rt::Camera& c = s.camera;
+    CHECK((c.eye == glm::vec3(1, 2, 3) && c.target == glm::vec3(0, 0, -1) && c.up == glm::vec3(0, 1, 0)));
+    CHECK((c.fov_y_deg == 30.0f && c.near == 0.5f && c.far == 50.0f && c.width == 64 && c.height == 48));
+    const rt::Material& m = s.materials[0];
+    CHECK((m.name == "m" && m.diffuse == glm::vec3(0.1f, 0.2f, 0.3f) && m.specular == glm::vec3(0.4f, 0.5f, 0.6f)));
+    CHECK((m.sampler.filter == rt::Filter::bilinear && m.sampler.wrap_u == rt::Wrap::clamp && m.sampler.wrap_v == rt::Wrap::mirror));
+    CHECK((m.shininess == 8.0f && !m.double_sided && m.mirror && m.reflectance == glm::vec3(0.7f, 0.8f, 0.9f)));
+    CHECK((m.normal_texture == 0 && m.diffuse_texture == -1 && m.normal_scale == 0.5f));
+    CHECK((m.normal_space == rt::NormalSpace::object && m.normal_sampler.wrap_v == rt::Wrap::mirror));
+    const rt::Light& l = s.lights[0];
+    CHECK((l.name == "L" && l.type == rt::LightType::spot && l.position == glm::vec3(1, 2, 3)));
+    CHECK((l.direction == glm::vec3(0, 0, -1) && l.color == glm::vec3(0.5f, 0.25f, 1.0f) && l.intensity == 7.0f));
+    CHECK((l.inner_cone_deg == 10.0f && l.outer_cone_deg == 20.0f && l.cast_shadows));
+    CHECK((s.raster.interpolation == rt::Interpolation::affine && s.raster.tile_size == 16));
+    const rt::ReflectionParams& r = s.reflection;
+    CHECK((r.cube_size == 64 && r.near == 0.02f && r.has_probe && r.probe == glm::vec3(1.0f)));
+    CHECK((r.mode == rt::ReflectionMode::box_projected && r.has_proxy));
+    CHECK((r.proxy_min == glm::vec3(-1, -2, -3) && r.proxy_max == glm::vec3(1, 2, 3)));
+    CHECK((s.truth.max_depth == 2 && s.truth.texture_filter == rt::TruthTextureFilter::reference));
+    CHECK((s.compare.threshold == 0.01f && s.compare.heatmap_max == 0.5f));
+}
+
+TEST_CASE("A height field's bound keys reach the meshes and the map built from them", "[scene][bindings][normal_map]") {
+    TempDir dir;
+    rt::Scene s = load_text(dir, R"({"objects": [{"type": "height_field", "size": [2, 6], "subdivisions": 3,
+      "fine_subdivisions": 5, "normal_map": {"resolution": 16, "bit_depth": 16, "filter": "nearest"}}]})");
+    REQUIRE(s.meshes.size() == 2);  // fine, then coarse
+    CHECK(s.meshes[0].indices.size() == 3u * 2u * 5u * 5u);  // 2 n^2 triangles, n = fine_subdivisions
+    CHECK(s.meshes[1].indices.size() == 3u * 2u * 3u * 3u);
+    glm::vec3 lo(1e30f), hi(-1e30f);
+    for (const glm::vec3& p : s.meshes[1].positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+    CHECK(hi - lo == glm::vec3(2.0f, 0.0f, 6.0f));
+    REQUIRE(s.textures.size() == 1);
+    CHECK(s.textures[0].levels[0].width == 16);
+    CHECK(s.materials[std::size_t(s.meshes[1].material)].normal_sampler.filter == rt::Filter::nearest);
+    CHECK(s.built.baked_texels == 16u * 16u);
+}

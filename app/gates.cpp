@@ -1,10 +1,13 @@
 #include "app/gates.h"
 
+#include "app/attribution.h"
 #include "compare/metric_table.h"
+#include "core/effects.h"
 #include "core/error.h"
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -47,9 +50,14 @@ Gate gate_shape(const std::string& key, bool ratio, const std::string& option) {
     g.key = key;
     const auto [first, rest] = after_prefix(key);
     if (first.empty() || rest.empty())
-        throw InputError("", option, "'" + key + "' is not baseline.IMAGE.METRIC, baseline.metrics.KEY or "
-                                                 "time.RENDERER.PASS (docs/ci.md)");
-    if (starts_with(key, "time.")) {
+        throw InputError("", option, "'" + key + "' is not baseline.IMAGE.METRIC, baseline.metrics.KEY, "
+                                                 "time.RENDERER.PASS or attribution.EFFECT.PART.METRIC (docs/ci.md)");
+    if (starts_with(key, "attribution.")) {
+        if (ratio) throw InputError("", option, "'" + key + "' is a metric of this run: give a value, not a ratio");
+        g.kind = GateKind::attribution;
+        g.first = first;
+        g.rest = rest;
+    } else if (starts_with(key, "time.")) {
         g.kind = ratio ? GateKind::time_ratio : GateKind::time_limit;
         g.first = first;
         g.rest = rest;
@@ -75,6 +83,56 @@ void check_metric_name(const Gate& g, const std::string& option) {
             if (row.family == MetricFamily::basic && row.threshold) basic += (basic.empty() ? "" : ", ") + std::string(row.key);
         throw InputError("", option, "unknown metric '" + g.rest + "' in '" + g.key + "' (between images: " + basic + ")");
     }
+}
+
+// An attribution gate's part and metric path: "alone.masks.shadow.rmse" -> ("alone", "masks.shadow.rmse");
+// the remainder has no part ("", "rmse").
+std::pair<std::string, std::string> attribution_part(const Gate& g) {
+    if (g.first == "remainder") return {"", g.rest};
+    const auto dot = g.rest.find('.');
+    if (dot == std::string::npos) return {g.rest, ""};
+    return {g.rest.substr(0, dot), g.rest.substr(dot + 1)};
+}
+
+std::string last_component(const std::string& path) { return path.substr(path.rfind('.') + 1); }
+
+std::string list_text(const std::vector<std::string>& names) {
+    std::string out;
+    for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
+    return out;
+}
+
+// The effect is one attribution gives variants to (core/effects.h, mixable), or "remainder"; the part names one.
+void check_attribution_effect(const Gate& g, const std::string& part, const std::string& option) {
+    if (g.first == "remainder") return;
+    const auto effect = effect_named(g.first);
+    if (!effect || !effect_info(*effect).mixable)
+        throw InputError("", option, "'" + g.first + "' in '" + g.key + "' is not an effect with attribution variants (" +
+                                         mixable_effect_names() + ") or remainder");
+    if (part != "alone" && part != "removed_by_exact")
+        throw InputError("", option, "'" + g.key + "': after the effect comes alone or removed_by_exact, got '" + part + "'");
+}
+
+// alone holds every metric of a comparison; removed_by_exact and the remainder the decomposed ones.
+void check_attribution_metric(const Gate& g, const std::string& part, const std::string& path, const std::string& option) {
+    const std::string metric = last_component(path);
+    if (part == "alone") {
+        const MetricInfo* m = find_metric(metric);
+        if (!path.empty() && m && m->threshold) return;
+        throw InputError("", option, "unknown metric '" + metric + "' in '" + g.key + "' (any threshold metric: rmse, "
+                                     "masks.shadow.rmse, ssim, ...)");
+    }
+    const std::vector<std::string>& parts = decomposed_metrics();
+    if (std::find(parts.begin(), parts.end(), metric) == parts.end())
+        throw InputError("", option, "unknown metric '" + metric + "' in '" + g.key + "' (the decomposed metrics: " +
+                                         list_text(parts) + ")");
+}
+
+void check_attribution_key(const Gate& g, const std::string& option) {
+    if (g.kind != GateKind::attribution) return;
+    const auto [part, path] = attribution_part(g);
+    check_attribution_effect(g, part, option);
+    check_attribution_metric(g, part, path, option);
 }
 
 bool higher_is_better(const std::string& metric) {
@@ -164,12 +222,41 @@ GateResult baseline_image(const Gate& g, const GateInputs& in) {
     return {g, v, held, fmt::format("{} against the baseline's {}", g.first, g.first)};
 }
 
+// The effects a report's attribution has variants of.
+std::string attributed_names(const json& attribution) {
+    std::vector<std::string> names;
+    for (const auto& [name, value] : attribution.items())
+        if (effect_named(name)) names.push_back(name);
+    return names.empty() ? "none" : list_text(names);
+}
+
+// The {all, masks} object an attribution gate reads.
+const json& attribution_metrics(const Gate& g, const std::string& part, const GateInputs& in) {
+    if (!in.report->contains("attribution"))
+        throw InputError("", g.key, "this run has no attribution: give check --attribute");
+    const json& a = in.report->at("attribution");
+    if (g.first == "remainder") return a.at("remainder");
+    if (!a.contains(g.first))
+        throw InputError("", g.key, "this case's plan has no " + g.first + " to attribute (attributed: " +
+                                        attributed_names(a) + ")");
+    return a.at(g.first).at(part);
+}
+
+GateResult attribution_gate(const Gate& g, const GateInputs& in) {
+    const auto [part, path] = attribution_part(g);
+    const std::string metric = last_component(path);
+    const double v = number_of(metric_at(attribution_metrics(g, part, in), path, g.key, "the attribution's"), metric);
+    const bool held = higher_is_better(metric) ? v >= g.limit : v <= g.limit;
+    return {g, v, held, g.first == "remainder" ? "total minus every effect's error alone" : g.first + " " + part};
+}
+
 GateResult evaluate_kind(const Gate& g, const GateInputs& in) {
     switch (g.kind) {
     case GateKind::time_limit: return time_limit(g, in);
     case GateKind::time_ratio: return time_ratio(g, in);
     case GateKind::baseline_metric: return baseline_metric(g, in);
     case GateKind::baseline_image: return baseline_image(g, in);
+    case GateKind::attribution: return attribution_gate(g, in);
     }
     return {g, 0.0, true, ""};
 }
@@ -181,7 +268,9 @@ bool is_ratio(GateKind kind) { return kind == GateKind::time_ratio || kind == Ga
 
 } // namespace
 
-bool is_gate_key(const std::string& key) { return starts_with(key, "baseline.") || starts_with(key, "time."); }
+bool is_gate_key(const std::string& key) {
+    return starts_with(key, "baseline.") || starts_with(key, "time.") || starts_with(key, "attribution.");
+}
 
 std::pair<std::string, std::string> split_threshold_text(const std::string& text, const std::string& option) {
     const auto eq = text.find('=');
@@ -194,12 +283,13 @@ Gate parse_gate(const std::string& key, const std::string& value, Severity sever
     const auto [limit, ratio] = parse_value(value, option);
     Gate g = gate_shape(key, ratio, option);
     check_metric_name(g, option);
+    check_attribution_key(g, option);
     g.limit = limit;
     g.severity = severity;
     return g;
 }
 
-bool needs_baseline(const Gate& g) { return g.kind != GateKind::time_limit; }
+bool needs_baseline(const Gate& g) { return g.kind != GateKind::time_limit && g.kind != GateKind::attribution; }
 
 GateResult evaluate_gate(const Gate& g, const GateInputs& in) {
     try {

@@ -10,6 +10,11 @@
 //                               exceeded only when this run's first quartile of the timed runs lies above R times
 //                               the baseline's third quartile, so noise inside both spreads never fails a build
 //   time.RENDERER.PASS=MS       the pass's median at most MS milliseconds (no baseline needed)
+//   attribution.EFFECT.alone.M=V, attribution.EFFECT.removed_by_exact.M=V, attribution.remainder.M=V
+//                               with check --attribute (app/attribution.h): M ("rmse" or "masks.NAME.rmse") of
+//                               the error EFFECT (one with variants, core/effects.h) causes alone, of what making
+//                               it exact removes, or of the remainder, at most V (at least V for ssim and psnr);
+//                               alone has every threshold metric, the other two the decomposed ones (mse, ...)
 #pragma once
 
 #include "compare/thresholds.h"
@@ -21,18 +26,21 @@
 
 namespace rt {
 
-enum class GateKind { baseline_image, baseline_metric, time_ratio, time_limit };
+enum class GateKind { baseline_image, baseline_metric, time_ratio, time_limit, attribution };
 
 struct Gate {
     std::string key;    // as written, e.g. "time.raster.total"
     GateKind kind = GateKind::time_limit;
-    std::string first;  // the image (baseline_image) or renderer (time_*); "" for baseline_metric
-    std::string rest;   // the metric, the threshold key (baseline_metric) or the pass ("total" or a pass name)
+    std::string first;  // the image (baseline_image), renderer (time_*) or effect or "remainder" (attribution); ""
+                        // for baseline_metric
+    std::string rest;   // the metric, the threshold key (baseline_metric), the pass ("total" or a pass name) or
+                        // the part and metric ("alone.rmse", "removed_by_exact.masks.shadow.mse"; the remainder's:
+                        // "mse")
     double limit = 0.0;  // absolute (units of the metric, or ms), or the ratio R of "Rx"
     Severity severity = Severity::fail;
 };
 
-// Whether `key` is a gate's ("baseline." or "time." first) rather than a metric threshold's.
+// Whether `key` is a gate's ("baseline.", "time." or "attribution." first) rather than a metric threshold's.
 bool is_gate_key(const std::string& key);
 
 // Parses KEY and VALUE (a number, or "Rx"). Throws InputError (key path `option`) for an unknown shape, a
@@ -42,7 +50,7 @@ Gate parse_gate(const std::string& key, const std::string& value, Severity sever
 // "KEY=VALUE" or "KEY<=VALUE" split into its two halves; throws InputError (key path `option`) without '='.
 std::pair<std::string, std::string> split_threshold_text(const std::string& text, const std::string& option);
 
-// Whether the gate compares with a baseline (every kind but time_limit).
+// Whether the gate compares with a baseline (every kind but time_limit and attribution).
 bool needs_baseline(const Gate& gate);
 
 // What a case's gates are evaluated on.
@@ -59,8 +67,8 @@ struct GateResult {
     std::string detail;  // how it was decided, e.g. "q1 12.1 ms vs 1.3 x baseline q3 9.2 ms"
 };
 
-// Throws InputError (key path = the gate's key) when what it names is not in the inputs: no baseline, an
-// unknown renderer, pass, image or metric (naming the valid ones).
+// Throws InputError (key path = the gate's key) when what it names is not in the inputs: no baseline, no
+// attribution, an unknown renderer, pass, image, effect or metric (naming the valid ones).
 GateResult evaluate_gate(const Gate& gate, const GateInputs& inputs);
 
 // One console line: "ok time.raster.total fail 1.3x: 1.02x (q1 ... )".

@@ -5,6 +5,7 @@
 // remainder add up to the total; the counters prove which evaluator ran.
 #include "app/attribution.h"
 #include "app/comparison.h"
+#include "app/gates.h"
 #include "app/mixed_render.h"
 #include "core/effects.h"
 #include "core/error.h"
@@ -17,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -204,5 +206,92 @@ TEST_CASE("check --attribute splits each case's error, and is refused with --ren
     CommandResult gl = run_rastertruth("check " + (dir / "suite.json").string() + " --attribute --renderer gl", dir);
     CHECK(gl.exit_code == 4);
     CHECK(gl.err.find("--attribute") != std::string::npos);
+    std::filesystem::remove_all(dir);
+}
+
+namespace {
+
+// report.json's attribution as app/attribution.h writes it, with made-up values.
+nlohmann::json attributed_report() {
+    using nlohmann::json;
+    json alone = {{"all", {{"rmse", 0.02}, {"ssim", 0.9}}}, {"masks", {{"shadow_boundary", {{"rmse", 0.1}}}}}};
+    json removed = {{"all", {{"mse", 4e-4}}}, {"masks", {{"shadow", {{"mse", 1e-3}}}}}};
+    return {{"attribution", {{"shadow", {{"alone", alone}, {"removed_by_exact", removed}}},
+                             {"remainder", {{"all", {{"mse", 1e-5}}}, {"masks", json::object()}}},
+                             {"not_attributed", json::array()}}}};
+}
+
+} // namespace
+
+TEST_CASE("gates: attribution keys bound an effect's error alone, what exact removes and the remainder", "[attribution][ci]") {
+    const nlohmann::json report = attributed_report();
+    const auto gate = [](const std::string& key, const std::string& value) {
+        return parse_gate(key, value, Severity::fail, "--fail");
+    };
+    const auto result = [&](const std::string& key, const std::string& value) {
+        return evaluate_gate(gate(key, value), {&report, nullptr, nullptr});
+    };
+    CHECK(result("attribution.shadow.alone.rmse", "0.03").held);
+    CHECK(result("attribution.shadow.alone.rmse", "0.03").value == 0.02);
+    CHECK_FALSE(result("attribution.shadow.alone.rmse", "0.01").held);
+    CHECK(result("attribution.shadow.alone.masks.shadow_boundary.rmse", "0.1").held);  // at most: the bound holds
+    CHECK_FALSE(result("attribution.shadow.alone.masks.shadow_boundary.rmse", "0.09").held);
+    CHECK(result("attribution.shadow.alone.ssim", "0.85").held);  // higher is better: at least
+    CHECK_FALSE(result("attribution.shadow.alone.ssim", "0.95").held);
+    CHECK(result("attribution.shadow.removed_by_exact.masks.shadow.mse", "1e-3").held);
+    CHECK_FALSE(result("attribution.shadow.removed_by_exact.mse", "1e-4").held);
+    CHECK(result("attribution.remainder.mse", "1e-5").held);
+    CHECK_FALSE(result("attribution.remainder.mse", "1e-6").held);
+    CHECK_FALSE(needs_baseline(gate("attribution.shadow.alone.rmse", "1")));
+    CHECK(is_gate_key("attribution.shadow.alone.rmse"));
+
+    // Shapes refused before anything runs: a ratio, an effect without variants, a part or metric that is not there.
+    CHECK_THROWS_AS(gate("attribution.shadow.alone.rmse", "1.1x"), InputError);
+    CHECK_THROWS_WITH(gate("attribution.texture.alone.rmse", "1"), Catch::Contains("shadow"));
+    CHECK_THROWS_AS(gate("attribution.shadow.exact.rmse", "1"), InputError);
+    CHECK_THROWS_AS(gate("attribution.shadow.alone", "1"), InputError);
+    CHECK_THROWS_AS(gate("attribution.shadow.alone.speed", "1"), InputError);
+    CHECK_THROWS_WITH(gate("attribution.shadow.removed_by_exact.ssim", "1"), Catch::Contains("dssim"));
+    CHECK_THROWS_AS(gate("attribution.remainder", "1"), InputError);
+
+    // What the report lacks: no attribution at all, an effect the plan does not have, a mask it does not have.
+    const nlohmann::json plain = {{"metrics", {{"all", {{"rmse", 0.1}}}}}};
+    CHECK_THROWS_WITH(evaluate_gate(gate("attribution.shadow.alone.rmse", "1"), {&plain, nullptr, nullptr}),
+                      Catch::Contains("--attribute"));
+    nlohmann::json no_shadow = report;
+    no_shadow["attribution"].erase("shadow");
+    CHECK_THROWS_WITH(evaluate_gate(gate("attribution.shadow.alone.rmse", "1"), {&no_shadow, nullptr, nullptr}),
+                      Catch::Contains("attributed: none"));
+    CHECK_THROWS_AS(result("attribution.shadow.alone.masks.mirror.rmse", "1"), InputError);
+}
+
+TEST_CASE("check --attribute with a gate on an attribution key fails above it and passes below", "[attribution][check][ci]") {
+    std::filesystem::path dir = temp_dir("check-attribution-gate");
+    const auto suite = [&](const std::string& limit) {
+        std::ofstream(dir / "suite.json") << R"({"suite": "budget", "cases": [
+          {"name": "shadows", "scene": ")" + source_dir("scenes/fig15_11_shadow_mapping.json") + R"(",
+           "set": ["camera.width=48", "camera.height=36"], "fail": {"attribution.shadow.alone.rmse": )" + limit + "}}]}";
+        return run_rastertruth("check " + (dir / "suite.json").string() + " --repeat 1 --attribute -o " +
+                                   (dir / "out").string(), dir);
+    };
+    CommandResult loose = suite("1");
+    INFO(loose.out << loose.err);
+    REQUIRE(loose.exit_code == 0);
+    nlohmann::json report = nlohmann::json::parse(slurp(dir / "out" / "shadows" / "report.json"));
+    const double alone = report["attribution"]["shadow"]["alone"]["all"]["rmse"].get<double>();
+    REQUIRE(alone > 0.0);
+    CHECK(report["check"]["gates"][0]["value"].get<double>() == alone);
+    CHECK(report["check"]["gates"][0]["held"] == true);
+
+    char half[32];
+    std::snprintf(half, sizeof half, "%.17g", alone / 2.0);
+    CommandResult tight = suite(half);
+    INFO(tight.out << tight.err);
+    CHECK(tight.exit_code == 2);
+    CHECK(tight.out.find("EXCEEDED attribution.shadow.alone.rmse fail") != std::string::npos);
+
+    CommandResult without = run_rastertruth("check " + (dir / "suite.json").string() + " --repeat 1", dir);
+    CHECK(without.exit_code == 4);
+    CHECK((without.out + without.err).find("give check --attribute") != std::string::npos);
     std::filesystem::remove_all(dir);
 }

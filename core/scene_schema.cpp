@@ -1021,7 +1021,10 @@ void resolve_scene_document(nlohmann::json& doc, const std::string& default_name
     check_references(doc);
 }
 
-void read_bound(const nlohmann::json& doc, Scene& out) { read_bindings(doc, document_bindings(""), out); }
+void read_bound(const nlohmann::json& doc, Scene& out) {
+    static const Bindings<Scene> bindings = document_bindings("");  // the name's default is the resolver's
+    read_bindings(doc, bindings, out);
+}
 
 void read_bound(const nlohmann::json& material, Material& out) {
     static const Bindings<Material> bindings = material_bindings();

@@ -6,6 +6,7 @@ add_library(rt_core STATIC
   png_chunks.cpp
   texture.cpp
   texture_reference.cpp
+  pixel_filter.cpp
   cubemap.cpp
   environment_load.cpp
   scene.cpp

@@ -46,6 +46,8 @@ inline constexpr std::array<EnumName<ReflectionMode>, 2> reflection_mode_names{
     {{ReflectionMode::single_viewpoint, "single_viewpoint"}, {ReflectionMode::box_projected, "box_projected"}}};
 inline constexpr std::array<EnumName<TruthTextureFilter>, 2> truth_texture_filter_names{
     {{TruthTextureFilter::match, "match"}, {TruthTextureFilter::reference, "reference"}}};
+inline constexpr std::array<EnumName<PixelFilter>, 3> pixel_filter_names{
+    {{PixelFilter::box, "box"}, {PixelFilter::gaussian, "gaussian"}, {PixelFilter::blackman_harris, "blackman_harris"}}};
 inline constexpr std::array<EnumName<Evaluator>, 2> evaluator_names{
     {{Evaluator::approx, "approx"}, {Evaluator::exact, "exact"}}};
 

@@ -204,11 +204,21 @@ struct ReflectionParams {
 // pixel's exact footprint (core/texture_reference.h), the ideal that every filter can be ranked against.
 enum class TruthTextureFilter { match, reference };
 
+// The supersampled truth's pixel reconstruction filter (core/pixel_filter.h).
+enum class PixelFilter { box, gaussian, blackman_harris };
+
 struct TruthParams {
     // Ray segments per path, the primary ray included: 1 = primary rays only, 4 = up to three mirror bounces
     // (15.3 truth). A path still on a mirror after max_depth segments returns black.
     int max_depth = 4;
     TruthTextureFilter texture_filter = TruthTextureFilter::match;
+    // The anti-aliased reference (core/pixel_filter.h, raytrace/supersampled.h): radiance samples per pixel
+    // (1 = none: the truth is the pixel-centre one alone), their filter, its radius in pixels (0 = the filter's
+    // default) and the seed of the samples' per-pixel rotation.
+    int samples_per_pixel = 1;
+    PixelFilter pixel_filter = PixelFilter::box;
+    float pixel_filter_radius = 0.0f;
+    std::uint32_t seed = 0;
 };
 
 // How an error maps onto the heat map's colour scale: linear over [0, heatmap_max], or log10 over [1e-4, 1].

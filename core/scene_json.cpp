@@ -292,6 +292,10 @@ void read_params(Scene& scene, const json& doc) {
         scene.raster_evaluators[e.effect] = named(evaluator_names, doc["effects"][std::string(e.name)]["evaluator"]);
     scene.truth.max_depth = doc["truth"]["max_depth"].get<int>();
     scene.truth.texture_filter = named(truth_texture_filter_names, doc["truth"]["texture_filter"]);
+    scene.truth.samples_per_pixel = doc["truth"]["samples_per_pixel"].get<int>();
+    scene.truth.pixel_filter = named(pixel_filter_names, doc["truth"]["pixel_filter"]);
+    scene.truth.pixel_filter_radius = doc["truth"]["pixel_filter_radius"].get<float>();
+    scene.truth.seed = doc["truth"]["seed"].get<std::uint32_t>();
     scene.compare.threshold = doc["compare"]["threshold"].get<float>();
     scene.compare.heatmap_max = doc["compare"]["heatmap_max"].get<float>();
 }

@@ -711,6 +711,10 @@ Fields truth_fields() {
     return {
         opt("max_depth", 4, integer(closed(1, 64))),
         opt("texture_filter", "match", one_of(names_of(truth_texture_filter_names))),
+        opt("samples_per_pixel", 1, integer(closed(1, 4096))),
+        opt("pixel_filter", "box", one_of(names_of(pixel_filter_names))),
+        opt("pixel_filter_radius", 0.0, real(closed(0.0, 8.0))),
+        opt("seed", 0, integer(closed(0, 4294967295.0))),
     };
 }
 

@@ -10,6 +10,8 @@ add_library(rt_raytrace STATIC
   projector_rays.cpp
   reflection_rays.cpp
   raytrace.cpp
+  truth_setup.cpp
+  supersampled.cpp
   silhouette_mask.cpp
   texture_masks.cpp
 )

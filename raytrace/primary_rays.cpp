@@ -1,6 +1,7 @@
 #include "raytrace/primary_rays.h"
 
 #include "core/error.h"
+#include "core/pixel_filter.h"
 #include "raytrace/double_pair.h"
 
 #include <glm/geometric.hpp>
@@ -290,14 +291,27 @@ std::vector<Tile> image_tiles(int width, int height, int tile_size) {
     return tiles;
 }
 
+TracedRay sampled_pixel_ray(const RayCamera& camera, int x, int y) {
+    const PixelSampling& s = camera.sampling;
+    if (s.index < 0) return to_traced(pixel_center_ray(camera, x, y));
+    glm::dvec2 offset = sample_offset(s.seed, x, y, s.index, s.radius);
+    return to_traced(pixel_ray(camera, double(x) + 0.5 + offset.x, double(y) + 0.5 + offset.y));
+}
+
 void trace_primary_tile(const EmbreeScene& scene, const RayCamera& camera, TraceMode mode, const Tile& tile,
                         TileRays& out) {
     RT_CHECK(tile.x0 % 8 == 0 && tile.y0 % 8 == 0);
     std::size_t n = std::size_t(tile.width) * std::size_t(tile.height);
     out.rays.resize(n);
     out.hits.resize(n);
-    for (int y = 0; y < tile.height; ++y)
-        traced_center_row(camera, tile.x0, tile.y0 + y, tile.width, &out.rays[std::size_t(y) * std::size_t(tile.width)]);
+    for (int y = 0; y < tile.height; ++y) {
+        TracedRay* row = &out.rays[std::size_t(y) * std::size_t(tile.width)];
+        if (camera.sampling.index < 0) {
+            traced_center_row(camera, tile.x0, tile.y0 + y, tile.width, row);
+            continue;
+        }
+        for (int x = 0; x < tile.width; ++x) row[x] = sampled_pixel_ray(camera, tile.x0 + x, tile.y0 + y);
+    }
     auto ray_of = [&](int x, int y) {
         return out.rays[std::size_t(y - tile.y0) * std::size_t(tile.width) + std::size_t(x - tile.x0)];
     };

@@ -15,6 +15,15 @@
 
 namespace rt {
 
+// Where in each pixel a pass's primary rays go: through the centre (index < 0, the truth's convention), or
+// through sample `index` of each pixel's pattern, at core/pixel_filter.h's sample_offset(seed, x, y, index,
+// radius) pixels from the centre (the supersampled reference, raytrace/supersampled.h).
+struct PixelSampling {
+    int index = -1;
+    std::uint32_t seed = 0;
+    double radius = 0.5;  // pixels
+};
+
 // Per-image state of ray generation: the camera and the inverse of the very view-projection matrix the
 // rasterizer uses (the float matrix of view_projection(), inverted in double), with the parts of core's
 // primary_ray() that are the same for every pixel computed once (see pixel_ray).
@@ -24,6 +33,7 @@ struct RayCamera {
     glm::dvec4 near_terms{0.0};  // inverse_view_projection's z and w columns at ndc z = -1: M[2] * -1 + M[3]
     glm::dvec4 far_terms{0.0};   // ... at ndc z = +1: M[2] * 1 + M[3]
     glm::dvec3 view_axis{0.0, 0.0, -1.0};  // unit, eye towards target
+    PixelSampling sampling;                 // the pixel centres unless a pass of the supersampled reference
 };
 
 RayCamera make_ray_camera(const Camera& camera);
@@ -91,7 +101,11 @@ struct TileRays {
     std::uint64_t hit_count = 0;
 };
 
-// Generates and traces the primary rays of one tile of the camera's image (tile.x0 and tile.y0 multiples of 8).
+// The primary ray of pixel (x, y) under camera.sampling: through its centre, or through its sample.
+TracedRay sampled_pixel_ray(const RayCamera& camera, int x, int y);
+
+// Generates and traces the primary rays of one tile of the camera's image (tile.x0 and tile.y0 multiples of 8),
+// through the pixels' centres or their samples (camera.sampling).
 void trace_primary_tile(const EmbreeScene& scene, const RayCamera& camera, TraceMode mode, const Tile& tile,
                         TileRays& out);
 

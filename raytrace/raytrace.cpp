@@ -1,9 +1,9 @@
 #include "raytrace/raytrace.h"
 
 #include "core/error.h"
-#include "core/projector.h"
 #include "core/timing.h"
 #include "raytrace/embree_scene.h"
+#include "raytrace/truth_setup.h"
 #include "raytrace/primary_rays.h"
 #include "raytrace/shade_hits.h"
 #include "raytrace/silhouette_mask.h"
@@ -24,14 +24,6 @@ void timed(RenderResult& result, const char* name, Step&& step) {
     Clock::time_point start = Clock::now();
     step();
     result.passes.push_back({name, ms_since(start)});
-}
-
-// How the truth traces its primary rays: 4x4 packets (rtcIntersect16) in 32x32-pixel tiles, the fastest mode
-// in bench/ on a 1M-triangle sphere and on the default scene (rtcIntersect1M streams of 8x8 rays come close).
-TraceOptions truth_trace_options() {
-    TraceOptions options;
-    options.mode = TraceMode::packet16;
-    return options;
 }
 
 // Secondary rays (shadow 15.5.2, projector 15.4, reflection 15.3) are cast inside the primary pass, tile by
@@ -55,20 +47,13 @@ RenderResult render_truth(const Scene& scene, const EffectPlan& plan, const Lent
     RT_CHECK(scene.camera.width > 0 && scene.camera.height > 0);
     Clock::time_point start = Clock::now();
     RenderResult result;
-    std::unique_ptr<EmbreeScene> embree, casters;
+    TruthScenes scenes;
     // 15.2: the height fields' fine meshes were built at load time (Scene::built); their cost is the truth's.
     if (scene.built.fine_mesh_triangles > 0) result.passes.push_back({"fine_mesh", scene.built.fine_mesh_ms});
     if (plan.normal_map) result.counters["triangles.fine_mesh"] = scene.built.fine_mesh_triangles;
-    timed(result, "bvh_build", [&] {
-        embree = std::make_unique<EmbreeScene>(scene);
-        bool shadow_rays = plan.shadow && !lent.shadow;
-        if ((shadow_rays || plan.projector) && !all_meshes_cast_shadows(scene))
-            casters = std::make_unique<EmbreeScene>(shadow_casters(scene));
-    });
+    timed(result, "bvh_build", [&] { scenes = build_truth_scenes(scene, plan, plan.shadow && !lent.shadow); });
     RayCamera camera = make_ray_camera(scene.camera);
-    TruthContext context{scene, plan, *embree, camera, primary_differentials(camera), casters.get(), {}, lent.shadow};
-    if (plan.projector)
-        for (const Projector& p : scene.projectors) context.projector_matrices.push_back(projector_matrix(p));
+    TruthContext context = truth_context(scene, plan, scenes, camera, lent.shadow);
     result.image = empty_truth_image(scene, plan);  // not timed as a pass: its first touch is not tracing
     PrimaryPass pass;
     float* reaches = nullptr;

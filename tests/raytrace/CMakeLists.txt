@@ -3,4 +3,5 @@
 # independence, 15.1's texture masks.
 rt_add_test(test_raytrace
   SOURCES test_embree_hits.cpp test_ray_differentials.cpp test_render_truth.cpp test_masks.cpp test_texture_masks.cpp
+          test_supersampled.cpp
   LIBS rt_raytrace embree TBB::tbb)

@@ -10,6 +10,7 @@
 #pragma once
 
 #include "app/comparison.h"
+#include "app/decomposed_error.h"
 #include "core/scene.h"
 #include "core/timing.h"
 
@@ -19,9 +20,6 @@
 #include <vector>
 
 namespace rt {
-
-// mae, mse, rmse, percent_over, flip_mean, dssim (= 1 - ssim): the metrics of which differences are taken.
-const std::vector<std::string>& decomposed_metrics();
 
 struct AttributionVariant {
     std::string effect;       // the effect's name in the table, "shadow"

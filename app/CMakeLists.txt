@@ -22,6 +22,8 @@ add_library(rt_app STATIC
   mirror_reach.cpp
   mixed_render.cpp
   attribution.cpp
+  decomposed_error.cpp
+  reference.cpp
   progress.cpp
   report_html.cpp
   report_prose.cpp

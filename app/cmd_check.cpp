@@ -15,6 +15,7 @@
 // code 5) and the other cases still run. A case ended by SIGINT or SIGTERM ends the whole check the same way.
 // Exit code: the worst case's (0, 1, 2; 4 for a case that could not run, 5 for one that crashed).
 #include "app/attribution.h"
+#include "app/reference.h"
 #include "app/baseline.h"
 #include "app/commands.h"
 #include "app/comparison.h"
@@ -136,6 +137,11 @@ CaseOutcome run_case(const SuiteCase& c, const CheckOptions& o, int threads) {
         out.median_seconds = (cmp.raster_timing.total.median + cmp.truth_timing.total.median) / 1000.0;
         nlohmann::json report = report_json(scene, cmp, RunInfo{c.sets, threads});
         label_approximation(report, o.renderer, o.gl_device);
+        ReferenceRun reference;
+        if (wants_supersampled(scene)) {
+            reference = run_reference(scene, cmp, o.repeat);
+            add_reference_json(cmp, reference, report);
+        }
         Attribution a;
         if (o.attribute) {
             a = run_attribution(scene, cmp, o.repeat, {});
@@ -150,7 +156,7 @@ CaseOutcome run_case(const SuiteCase& c, const CheckOptions& o, int threads) {
         report["check"]["exit_code"] = out.junit.exit_code;
         report["check"]["verdict"] = verdict_name(out.junit.exit_code);
         if (!o.out_dir.empty())
-            write_run_outputs((fs::path(o.out_dir) / c.name).string(), cmp, report, o.attribute ? &a : nullptr, &scene);
+            write_run_outputs((fs::path(o.out_dir) / c.name).string(), cmp, report, {o.attribute ? &a : nullptr, &scene, wants_supersampled(scene) ? &reference : nullptr});
         if (o.update_baseline) write_baseline(o.baseline_dir, c.name, o.renderer, cmp, report);
         out.junit.details = threshold_lines(v) + gate_lines(gates);
         out.junit.attachments = attachments(c, o, out.junit.exit_code);

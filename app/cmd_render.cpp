@@ -1,6 +1,6 @@
-// `rastertruth render SCENE --renderer raster|truth|gl -o FILE [--repeat N]`: one renderer's image, .exr
-// (linear, with AOVs) or .png (sRGB), from the warm-up run of N + 1 (core/timing.h repeat_render); prints the
-// spread.
+// `rastertruth render SCENE --renderer raster|truth|reference|gl -o FILE [--repeat N]`: one renderer's image,
+// .exr (linear, with AOVs) or .png (sRGB), from the warm-up run of N + 1 (core/timing.h repeat_render); prints the
+// spread. `reference` is the supersampled truth (raytrace/supersampled.h) at truth.samples_per_pixel.
 #include "app/commands.h"
 #include "app/exit_codes.h"
 #include "app/gl_renderer.h"
@@ -14,6 +14,7 @@
 #include "core/timing.h"
 #include "raster/raster.h"
 #include "raytrace/raytrace.h"
+#include "raytrace/supersampled.h"
 
 #include <fmt/format.h>
 
@@ -38,6 +39,7 @@ int render(const RenderOptions& o) {
         ProgressLine progress;
         auto render_once = [&] {
             if (o.renderer == "truth") return render_truth(scene, plan);
+            if (o.renderer == "reference") return render_supersampled(scene, plan);
             return render_approximation(o.renderer, scene, plan, o.gl_device, true);
         };
         timed = repeat_render(render_once, o.repeat,
@@ -56,7 +58,7 @@ void add_render_command(CLI::App& app, int& exit_code) {
     CLI::App* cmd = app.add_subcommand("render", "Render SCENE with one renderer into an image file");
     cmd->add_option("scene", options->scene.scene, "Scene file (JSON or glTF) or built-in scene name")->required();
     cmd->add_option("--renderer", options->renderer, "Which renderer")
-        ->check(CLI::IsMember({"raster", "truth", "gl"}))
+        ->check(CLI::IsMember({"raster", "truth", "reference", "gl"}))
         ->capture_default_str();
     cmd->add_option("-o,--out", options->out_file, "Output image (.exr or .png)")->check(non_empty_path())->required();
     add_gl_device_option(*cmd, options->gl_device);

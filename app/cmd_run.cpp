@@ -1,5 +1,7 @@
-// `rastertruth run [SCENE] [-o DIR] [--set k=v]... [--fail M=V]... [--warn M=V]... [--repeat N]`: load, plan,
-// render both (each warmed up once, then timed N times), compare, report. Exit 0, or idiff's 1 (a warn threshold exceeded) / 2 (a fail threshold, or NaN / Inf pixels).
+// `rastertruth run [SCENE] [-o DIR] [--set k=v]... [--fail M=V]... [--warn M=V]... [--repeat N]
+// [--reference pixel_centre|supersampled]`: load, plan, render both (each warmed up once, then timed N times),
+// compare, report; with a supersampled reference (app/reference.h) also the total error and aliasing. Exit 0, or
+// idiff's 1 (a warn threshold exceeded) / 2 (a fail threshold, or NaN / Inf pixels).
 #include "app/commands.h"
 #include "app/attribution.h"
 #include "app/comparison.h"
@@ -8,6 +10,7 @@
 #include "app/gl_run.h"
 #include "app/metric_flags.h"
 #include "app/progress.h"
+#include "app/reference.h"
 #include "app/report_json.h"
 #include "app/run_outputs.h"
 #include "app/scene_library.h"
@@ -34,6 +37,7 @@ struct RunOptions {
     std::string gl_device = "auto";
     int repeat = default_repeat;
     bool attribute = false;  // --attribute: each effect's share of the error (app/attribution.h)
+    std::string reference;   // --reference: "" (as the scene says), pixel_centre or supersampled (app/reference.h)
     HeatmapScale heatmap_scale = HeatmapScale::linear;  // --heatmap-scale
 };
 
@@ -66,17 +70,21 @@ int run(const RunOptions& o) {
     ThreadLimit limit(o.scene.threads);
     Scene scene = load_scene_from_options(o.scene);
     scene.compare.heatmap_scale = o.heatmap_scale;
+    apply_reference_option(scene, o.reference);
     std::string dir = o.out_dir.empty() ? (std::filesystem::path("out") / scene.name).string() : o.out_dir;
     fmt::print("scene: {} ({} x {}, {} triangles)\n", scene.name, scene.camera.width, scene.camera.height,
                triangle_count(scene));
     Comparison c;
+    ReferenceRun reference;
     {
         ProgressLine progress;
-        c = run_comparison(scene, [&](const std::string& stage) { progress.stage(stage); }, metric_options(o.metrics),
-                           o.repeat);
+        auto on_stage = [&](const std::string& stage) { progress.stage(stage); };
+        c = run_comparison(scene, on_stage, metric_options(o.metrics), o.repeat);
+        if (wants_supersampled(scene)) reference = run_reference(scene, c, o.repeat, on_stage);
     }
     print_plan(c.plan);
     nlohmann::json report = report_json(scene, c, RunInfo{o.scene.sets, limit.threads()});
+    if (wants_supersampled(scene)) add_reference_json(c, reference, report);
     Attribution a;
     if (o.attribute) {
         {
@@ -89,7 +97,10 @@ int run(const RunOptions& o) {
     if (gl) add_gl_run(scene, c, o.gl_device, o.repeat, dir, report);
     const Verdict verdict = evaluate_thresholds(thresholds, report["metrics"]);
     report["check"] = to_json(verdict);
-    print_summary(c, report["metrics"]["all"], write_run_outputs(dir, c, report, o.attribute ? &a : nullptr, &scene));
+    const std::string html =
+        write_run_outputs(dir, c, report, {o.attribute ? &a : nullptr, &scene, wants_supersampled(scene) ? &reference : nullptr});
+    print_summary(c, report["metrics"]["all"], html);
+    fmt::print("{}", reference_lines(report));
     if (gl) print_gl_summary(report);
     print_verdict(verdict);
     return verdict.exit_code;
@@ -115,6 +126,11 @@ void add_run_command(CLI::App& app, int& exit_code) {
     cmd->add_flag("--attribute", options->attribute,
                   "Also split the error between the effects: each one alone approximated, each one alone exact "
                   "(report.json \"attribution\")");
+    cmd->add_option("--reference", options->reference,
+                    "What the raster is also compared with: pixel_centre (the truth alone) or supersampled (the "
+                    "anti-aliased truth, truth.samples_per_pixel or " + std::to_string(default_reference_spp) +
+                    "; report.json \"total_error\" and \"aliasing\")")
+        ->check(CLI::IsMember({"pixel_centre", "supersampled"}));
     add_heatmap_scale_option(*cmd, options->heatmap_scale);
     cmd->callback([options, &exit_code] { exit_code = run(*options); });
 }

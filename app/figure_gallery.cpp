@@ -58,7 +58,7 @@ FigureRun run_figure(const FigureSpec& f, const GalleryOptions& o) {
         Scene scene = load_scene(resolve_scene(f.scene), figure_overrides(f, o));
         Comparison c = run_comparison(scene);
         run.report = report_json(scene, c, RunInfo{f.sets, 0});
-        write_run_outputs((fs::path(o.out_dir) / f.page).string(), c, run.report, nullptr, &scene);
+        write_run_outputs((fs::path(o.out_dir) / f.page).string(), c, run.report, {.scene = &scene});
     } catch (const InputError& e) {
         run.report = nullptr;
         run.problem = e.what();

@@ -311,6 +311,38 @@ std::string attribution_section(const nlohmann::json& a, const ReportImages& ima
     return out;
 }
 
+// The two references (app/reference.h): the supersampled reference and the raster's error against it, and per
+// mask the technique error (against the centre truth), the total error (against the reference) and what aliasing
+// adds, in RMSE and FLIP.
+std::string reference_section(const nlohmann::json& report, const ReportImages& images) {
+    const nlohmann::json& ref = report["reference"];
+    const nlohmann::json &technique = report["metrics"], &total = report["total_error"], &aliasing = report["aliasing"];
+    auto cell = [](const nlohmann::json& m, const char* key) {
+        return "<td>" + (m.contains(key) && m[key].is_number() ? number(m[key]) : std::string("-")) + "</td>";
+    };
+    auto row = [&](const std::string& name, const nlohmann::json& t, const nlohmann::json& a, const nlohmann::json& d) {
+        return "<tr><td>" + html_escape(name) + "</td>" + cell(t, "rmse") + cell(a, "rmse") + cell(d, "rmse") +
+               cell(t, "flip_mean") + cell(a, "flip_mean") + cell(d, "flip_mean") + "</tr>\n";
+    };
+    std::string rows = row("all", technique["all"], total["all"], aliasing["all"]);
+    for (const auto& [name, m] : total["masks"].items())
+        rows += row("mask " + name, technique["masks"][name], m, aliasing["masks"][name]);
+    std::string out = fmt::format(
+        "<h2>Two references: technique error and total error</h2>\n<p>The technique error is the raster's against "
+        "the pixel-centre truth, which samples each pixel once as the raster does; the total error is against the "
+        "anti-aliased reference, {} samples per pixel under a {} filter of radius {:g} pixels. The difference is what "
+        "one sample per pixel costs: aliasing at edges, on minified textures and in shadow and mirror boundaries. It "
+        "is negative where the raster's own filtering (mip-mapped lookups) comes closer to the anti-aliased "
+        "reference than the centre truth, which aliases too. Masks are the centre truth's.</p>\n",
+        ref["samples_per_pixel"].get<int>(), html_escape(ref["pixel_filter"].get<std::string>()),
+        ref["pixel_filter_radius"].get<double>());
+    out += figure("anti-aliased reference", images.reference_png, "reference") +
+           figure("error |reference - raster|", images.error_total_png, "error-total");
+    return out + "<table id=\"references\"><tr><th>pixels of</th><th>RMSE technique</th><th>RMSE total</th>"
+                 "<th>total - technique</th><th>FLIP technique</th><th>FLIP total</th><th>total - technique</th></tr>\n" +
+           rows + "</table>\n";
+}
+
 // m[key], or null (shown as "-" by value_or_dash) when absent.
 nlohmann::json field(const nlohmann::json& m, const char* key) { return m.contains(key) ? m[key] : nlohmann::json(); }
 std::string value_or_dash(const nlohmann::json& m, const char* key) { return m.contains(key) ? number(m[key]) : "-"; }
@@ -432,6 +464,7 @@ std::string html_escape(const std::string& text) {
 std::string report_html(const nlohmann::json& report, const ReportImages& images,
                         const std::vector<TechniqueGlsl>& glsl) {
     const bool gl = has_gl(report);
+    const bool has_reference = report["renderers"].contains("reference");
     // The renderer compared with the truth: raster, or gl under `check --renderer gl` (app/gl_run.h).
     const std::string approximation = report.value("approximation", std::string("raster"));
     const std::string scene = html_escape(report["scene"].get<std::string>());
@@ -454,6 +487,7 @@ std::string report_html(const nlohmann::json& report, const ReportImages& images
     html += "<h2>Metrics (all pixels, R, G, B)</h2>\n" + metrics_table(report["metrics"]["all"]);
     html += "<h2>Metrics per effect mask</h2>\n" + mask_table(report["metrics"]);
     if (report.contains("error_histogram")) html += histogram_section(report["error_histogram"]);
+    if (report.contains("total_error")) html += reference_section(report, images);
     if (report.contains("attribution")) html += attribution_section(report["attribution"], images);
     if (gl) html += gl_section(report, images, glsl);
     if (report.contains("check")) html += "<h2>Thresholds</h2>\n<pre>" + html_escape(report["check"].dump(2)) + "</pre>\n";
@@ -461,9 +495,11 @@ std::string report_html(const nlohmann::json& report, const ReportImages& images
             "<table><tr><th>renderer</th><th>pass</th><th>median</th><th>q1 .. q3</th><th>min .. max</th><th>cold</th>"
             "<th>runs</th><th>note</th></tr>\n" +
             timing_rows(approximation, report["renderers"][approximation]) + timing_rows("truth", report["renderers"]["truth"]) +
+            (has_reference ? timing_rows("reference", report["renderers"]["reference"]) : "") +
             (gl ? timing_rows("gl", report["renderers"]["gl"]) : "") + "</table>\n";
     html += "<h2>Counters</h2>\n<table><tr><th>renderer</th><th>counter</th><th>value</th></tr>\n" +
             counter_rows(approximation, report["renderers"][approximation]) + counter_rows("truth", report["renderers"]["truth"]) +
+            (has_reference ? counter_rows("reference", report["renderers"]["reference"]) : "") +
             (gl ? counter_rows("gl", report["renderers"]["gl"]) : "") + "</table>\n";
     html += "<h2>Reproducibility</h2>\n<pre>" + html_escape(report["reproducibility"].dump(2)) + "</pre>\n";
     html += "<details><summary>Resolved parameters</summary><pre>" + html_escape(report["parameters"].dump(2)) +

@@ -43,6 +43,8 @@ struct ReportImages {
     std::vector<Overlay> overlays;  // one per truth mask, in mask_names() order
     std::vector<Product> slides;    // each projector's image (15.4)
     std::string frusta_svg;         // the projectors' frusta over the raster image (app/report_products.h); ""
+    std::string reference_png;      // the supersampled reference (app/reference.h); "" without one
+    std::string error_total_png;    // |reference - raster| on the run's heat-map scale; "" without one
 };
 
 // One technique's GLSL as the gl renderer compiled it in (gl/shader_source.h technique_shaders).

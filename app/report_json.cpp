@@ -4,6 +4,7 @@
 #include "app/mirror_reach.h"
 #include "app/report_products.h"
 #include "app/mixed_render.h"
+#include "app/reference.h"
 #include "app/timing_json.h"
 #include "core/enum_names.h"
 #include "compare/heatmap.h"
@@ -35,14 +36,6 @@ nlohmann::json metrics_json(const Comparison& c) {
     m["encoding"] = metric_encodings(c.metric_options.which);
     m["flip_ppd"] = c.metric_options.ppd;
     return m;
-}
-
-// What the truth is: one ray through each pixel centre, its textures filtered as the raster's sampler does
-// (`match`, which isolates 15.1's technique) or by their mean over the pixel's footprint (`reference`).
-nlohmann::json reference_json(const Scene& scene) {
-    return {{"kind", "pixel_centre"},
-            {"samples_per_pixel", 1},
-            {"texture_filter", name_of(truth_texture_filter_names, scene.truth.texture_filter)}};
 }
 
 nlohmann::json report_json(const Scene& scene, const Comparison& c, const RunInfo& info) {

@@ -36,6 +36,13 @@ std::string png(const fs::path& dir, const std::string& name, const Image& image
     return read_file(path, name);
 }
 
+// The reference's colour alone: its AOVs are the centre truth's, already in truth.exr.
+Image colour_of(const Image& image) {
+    Image out = image;
+    out.aovs.clear();
+    return out;
+}
+
 bool is_shadow_map(const std::string& name) { return name.rfind("shadow_map_", 0) == 0; }
 
 bool has_shadow_maps(const Comparison& c) {
@@ -64,9 +71,11 @@ std::string slide_file(const Scene& scene, std::size_t i) {
     return "projector_slide_" + file_name_part(i, scene.projectors[i].name) + ".png";
 }
 
-std::vector<std::string> output_files(const Comparison& c, const nlohmann::json& report, const Attribution* attribution,
-                                      const Scene* scene) {
+std::vector<std::string> output_files(const Comparison& c, const nlohmann::json& report, const RunExtras& extras) {
+    const Attribution* attribution = extras.attribution;
+    const Scene* scene = extras.scene;
     std::vector<std::string> files{"raster.exr", "truth.exr"};
+    if (extras.reference) files.push_back("reference.exr");
     if (report.contains("metrics") && report["metrics"].contains("gl"))
         files.insert(files.end(), gl_files.begin(), gl_files.end());
     for (const auto& [name, image] : c.raster.side_images) files.push_back(name + ".exr");
@@ -79,6 +88,7 @@ std::vector<std::string> output_files(const Comparison& c, const nlohmann::json&
             if (scene->projectors[i].image >= 0) files.push_back(slide_file(*scene, i));
     if (c.ssim_image.width > 0) files.push_back("ssim.png");
     if (c.flip_image.width > 0) files.push_back("flip.png");
+    if (extras.reference) files.insert(files.end(), {"reference.png", "error_total.png"});
     if (attribution)
         for (const AttributionVariant& v : attribution->variants)
             for (const char* variant : {"alone", "exact"}) files.push_back(attribution_png(v.effect, variant));
@@ -95,7 +105,8 @@ bool is_run_output(const std::string& name) {
     bool png = name.size() > 4 && name.compare(name.size() - 4, 4, ".png") == 0;
     return ((starts("shadow_map_") || starts("reflection_map_")) && (exr || png)) ||
            ((starts("attribution_") || starts("mask_") || starts("projector_slide_")) && png) ||
-           name == "ssim.png" || name == "flip.png" || gl;
+           name == "ssim.png" || name == "flip.png" || name == "reference.exr" || name == "reference.png" ||
+           name == "error_total.png" || gl;
 }
 
 void remove_stale_outputs(const fs::path& dir, const std::vector<std::string>& written) {
@@ -162,16 +173,17 @@ void add_projector_products(const fs::path& dir, const Scene& scene, ReportImage
 } // namespace
 
 std::string write_run_outputs(const std::string& dir_name, const Comparison& c, const nlohmann::json& report_in,
-                              const Attribution* attribution, const Scene* scene) {
+                              const RunExtras& extras) {
     const fs::path dir(dir_name);
     make_directory(dir);
     OutputLock lock(dir_name);
-    const std::vector<std::string> files = output_files(c, report_in, attribution, scene);
+    const std::vector<std::string> files = output_files(c, report_in, extras);
     nlohmann::json report = report_in;
     report["files"] = files;
     remove_stale_outputs(dir, files);
     write_image((dir / "raster.exr").string(), c.raster.image);
     write_image((dir / "truth.exr").string(), c.truth.image);
+    if (extras.reference) write_image((dir / "reference.exr").string(), colour_of(extras.reference->total.truth.image));
     for (const auto& [name, image] : c.raster.side_images) write_image((dir / (name + ".exr")).string(), image);
     write_file_atomic((dir / "report.json").string(), report.dump(2) + "\n");
     ReportImages images;
@@ -180,17 +192,21 @@ std::string write_run_outputs(const std::string& dir_name, const Comparison& c, 
     images.error_png = png(dir, "error.png", c.heatmap);
     images.legend_png = png(dir, "error_legend.png", heatmap_legend(256, 16, c.heatmap_map));
     add_products(dir, c, images);
-    if (scene) add_projector_products(dir, *scene, images);
+    if (extras.scene) add_projector_products(dir, *extras.scene, images);
     if (c.ssim_image.width > 0) images.ssim_png = png(dir, "ssim.png", c.ssim_image);
     if (c.flip_image.width > 0) images.flip_png = png(dir, "flip.png", c.flip_image);
+    if (extras.reference) {
+        images.reference_png = png(dir, "reference.png", extras.reference->total.truth.image);
+        images.error_total_png = png(dir, "error_total.png", extras.reference->total.heatmap);
+    }
     std::vector<TechniqueGlsl> glsl;
     if (ran_gl(report)) {  // gl.png and gl_error.png were written by add_gl_run (app/gl_run.h)
         images.gl_png = read_file((dir / "gl.png").string(), "gl.png");
         images.gl_error_png = read_file((dir / "gl_error.png").string(), "gl_error.png");
         glsl = planned_glsl(report);
     }
-    if (attribution)
-        for (const AttributionVariant& v : attribution->variants)
+    if (extras.attribution)
+        for (const AttributionVariant& v : extras.attribution->variants)
             images.attribution.push_back({v.effect, png(dir, attribution_png(v.effect, "alone"), v.alone.heatmap),
                                           png(dir, attribution_png(v.effect, "exact"), v.with_exact.heatmap)});
     const fs::path html = dir / "report.html";

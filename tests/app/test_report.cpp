@@ -4,6 +4,17 @@
 
 #include <catch2/catch.hpp>
 
+namespace {
+
+// Report images with only the four main PNGs set.
+rt::ReportImages main_pngs(const char* raster, const char* truth, const char* error, const char* legend) {
+    rt::ReportImages images;
+    images.raster_png = raster, images.truth_png = truth, images.error_png = error, images.legend_png = legend;
+    return images;
+}
+
+} // namespace
+
 TEST_CASE("html_escape escapes the five HTML metacharacters", "[app][report]") {
     CHECK(rt::html_escape("<b a=\"1\">'x' & y</b>") == "&lt;b a=&quot;1&quot;&gt;&#39;x&#39; &amp; y&lt;/b&gt;");
     CHECK(rt::html_escape("plain") == "plain");
@@ -24,7 +35,7 @@ TEST_CASE("report.html embeds its images and escapes scene strings", "[app][repo
         {"reproducibility", {{"commit", "abc"}}},
         {"parameters", {{"name", "<x>"}}},
     };
-    std::string html = rt::report_html(report, {"PNG1", "PNG2", "PNG3", "PNG4", "", "", "", "", {}, {}, {}, "", {}, {}, ""});
+    std::string html = rt::report_html(report, main_pngs("PNG1", "PNG2", "PNG3", "PNG4"));
     CHECK(html.find("<script>alert(1)</script>") == std::string::npos);
     CHECK(html.find("&lt;script&gt;alert(1)&lt;/script&gt;") != std::string::npos);
     CHECK(html.find("data:image/png;base64,UE5HMQ==") != std::string::npos);  // "PNG1" in base64
@@ -53,7 +64,7 @@ TEST_CASE("report.html shows each time's spread and labels estimates", "[app][re
         {"reproducibility", {{"commit", "abc"}}},
         {"parameters", nlohmann::json::object()},
     };
-    std::string html = rt::report_html(report, {"PNG1", "PNG2", "PNG3", "PNG4", "", "", "", "", {}, {}, {}, "", {}, {}, ""});
+    std::string html = rt::report_html(report, main_pngs("PNG1", "PNG2", "PNG3", "PNG4"));
     CHECK(html.find("then 2 timed times") != std::string::npos);
     CHECK(html.find("<td>truth</td><td>total</td><td>3.00</td><td>2.50 .. 3.50</td><td>2.00 .. 4.00</td><td>9.00</td><td>2</td>") !=
           std::string::npos);

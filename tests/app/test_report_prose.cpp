@@ -24,6 +24,13 @@ using rt::test::direction_cube;
 
 namespace {
 
+// Report images with only the four main PNGs set.
+ReportImages main_pngs(const char* raster, const char* truth, const char* error, const char* legend) {
+    ReportImages images;
+    images.raster_png = raster, images.truth_png = truth, images.error_png = error, images.legend_png = legend;
+    return images;
+}
+
 Scene shipped(const std::string& name, std::vector<Override> overrides = {}) {
     overrides.push_back({"camera.width", "40"});
     overrides.push_back({"camera.height", "30"});
@@ -86,7 +93,7 @@ TEST_CASE("report.html explains exactly the effects of the run's plan, with the 
         INFO("case " << k.name);
         Comparison c = run_comparison(k.scene);
         nlohmann::json report = report_json(k.scene, c, {});
-        const std::string html = report_html(report, {"P", "P", "P", "P", "", "", "", "", {}, {}, {}, "", {}, {}, ""});
+        const std::string html = report_html(report, main_pngs("P", "P", "P", "P"));
         const std::vector<std::string> names = c.plan.names();
         CHECK(paragraph_effects(html) == std::set<std::string>(names.begin(), names.end()));
         for (const EffectInfo& e : effect_table) {

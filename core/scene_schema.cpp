@@ -387,6 +387,7 @@ double shortest(float x) {
 // A member's default value as JSON.
 json default_json(float x) { return shortest(x); }
 json default_json(int x) { return x; }
+json default_json(std::uint32_t x) { return x; }
 json default_json(bool x) { return x; }
 json default_json(const std::string& x) { return x; }
 json default_json(const glm::vec2& v) { return {shortest(v.x), shortest(v.y)}; }
@@ -913,6 +914,10 @@ Bindings<TruthParams> truth_bindings() {
     return {
         member("max_depth", &TruthParams::max_depth, integer(closed(1, 64))),
         member("texture_filter", &TruthParams::texture_filter, truth_texture_filter_names),
+        member("samples_per_pixel", &TruthParams::samples_per_pixel, integer(closed(1, 4096))),
+        member("pixel_filter", &TruthParams::pixel_filter, pixel_filter_names),
+        member("pixel_filter_radius", &TruthParams::pixel_filter_radius, real(closed(0.0, 8.0))),
+        member("seed", &TruthParams::seed, integer(closed(0, 4294967295.0))),
     };
 }
 

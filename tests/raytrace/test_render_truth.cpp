@@ -19,32 +19,7 @@ using namespace rt;
 
 namespace {
 
-// A textured unit sphere in front of a large plane, lit by a point light, seen from an oblique camera; part of
-// the image is background.
-Scene sphere_on_plane(int width, int height) {
-    Scene s = test::camera_scene(width, height, 45.0f);
-    s.camera.eye = {0.4f, 1.2f, 4.0f};
-    s.camera.target = {0.0f, 0.0f, 0.0f};
-    s.textures.push_back(make_checkerboard("checks", 256, 16, glm::vec4(0.9f, 0.2f, 0.1f, 1.0f), glm::vec4(0.1f, 0.8f, 0.9f, 1.0f)));
-    Material textured;
-    textured.name = "textured";
-    textured.diffuse_texture = 0;
-    textured.specular = glm::vec3(0.3f);
-    s.materials.push_back(textured);
-    Mesh sphere = test::unit_sphere(96, 48);
-    sphere.material = 1;
-    sphere.object_id = 0;
-    s.meshes.push_back(sphere);
-    Mesh plane = test::square_z(3.0f, -1.5f, [](float x, float y) { return glm::vec2(x, -y); });
-    plane.material = 1;
-    plane.object_id = 1;
-    s.meshes.push_back(plane);
-    Light light;
-    light.position = {2.0f, 3.0f, 3.0f};
-    s.lights.push_back(light);
-    s.background = {0.2f, 0.3f, 0.4f};
-    return s;
-}
+Scene sphere_on_plane(int width, int height) { return test::sphere_on_plane(width, height, 96); }
 
 bool same_bits(const std::vector<float>& a, const std::vector<float>& b) {
     return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;

@@ -85,27 +85,8 @@ RenderResult supersampled(Scene s, int spp, PixelFilter filter = PixelFilter::bo
 
 // A textured sphere over a plane lit by a shadow-casting point light: edges, texture and a shadow to anti-alias.
 Scene busy_scene(int width, int height) {
-    Scene s = test::camera_scene(width, height, 45.0f);
-    s.camera.eye = {0.4f, 1.2f, 4.0f};
-    s.camera.target = {0.0f, 0.0f, 0.0f};
-    s.textures.push_back(make_checkerboard("checks", 256, 16, glm::vec4(0.9f, 0.2f, 0.1f, 1.0f),
-                                           glm::vec4(0.1f, 0.8f, 0.9f, 1.0f)));
-    Material textured;
-    textured.name = "textured";
-    textured.diffuse_texture = 0;
-    s.materials.push_back(textured);
-    Mesh sphere = test::unit_sphere(48, 24);
-    sphere.material = 1;
-    s.meshes.push_back(sphere);
-    Mesh plane = test::square_z(3.0f, -1.5f, [](float x, float y) { return glm::vec2(x, -y); });
-    plane.material = 1;
-    plane.object_id = 1;
-    s.meshes.push_back(plane);
-    Light light;
-    light.position = {2.0f, 3.0f, 3.0f};
-    light.cast_shadows = true;
-    s.lights.push_back(light);
-    s.background = {0.2f, 0.3f, 0.4f};
+    Scene s = test::sphere_on_plane(width, height, 48);
+    s.lights[0].cast_shadows = true;
     return s;
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/scene.h"
+#include "core/texture.h"
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/constants.hpp>
@@ -102,6 +103,33 @@ inline Scene camera_scene(int width, int height, float fov_y_deg = 60.0f) {
     white.name = "white";
     white.diffuse = glm::vec3(1.0f);
     s.materials.push_back(white);
+    return s;
+}
+
+// A textured unit sphere (`segments` in longitude, half as many rings) in front of a large plane, lit by a point
+// light, seen from an oblique camera; part of the image is background.
+inline Scene sphere_on_plane(int width, int height, int segments) {
+    Scene s = camera_scene(width, height, 45.0f);
+    s.camera.eye = {0.4f, 1.2f, 4.0f};
+    s.camera.target = {0.0f, 0.0f, 0.0f};
+    s.textures.push_back(make_checkerboard("checks", 256, 16, glm::vec4(0.9f, 0.2f, 0.1f, 1.0f), glm::vec4(0.1f, 0.8f, 0.9f, 1.0f)));
+    Material textured;
+    textured.name = "textured";
+    textured.diffuse_texture = 0;
+    textured.specular = glm::vec3(0.3f);
+    s.materials.push_back(textured);
+    Mesh sphere = unit_sphere(segments, segments / 2);
+    sphere.material = 1;
+    sphere.object_id = 0;
+    s.meshes.push_back(sphere);
+    Mesh plane = square_z(3.0f, -1.5f, [](float x, float y) { return glm::vec2(x, -y); });
+    plane.material = 1;
+    plane.object_id = 1;
+    s.meshes.push_back(plane);
+    Light light;
+    light.position = {2.0f, 3.0f, 3.0f};
+    s.lights.push_back(light);
+    s.background = {0.2f, 0.3f, 0.4f};
     return s;
 }
 

@@ -389,8 +389,8 @@ void add_check_command(CLI::App& app, int& exit_code) {
         ->expected(1)
         ->take_all();
     cmd->add_option("--fail", options->fail,
-                    "Add a fail threshold or gate to every case: METRIC=V, masks.NAME.METRIC=V, baseline.*, time.* "
-                    "(docs/ci.md)")
+                    "Add a fail threshold or gate to every case: METRIC=V, masks.NAME.METRIC=V, baseline.*, time.*, "
+                    "attribution.* with --attribute (docs/ci.md)")
         ->expected(1)
         ->take_all();
     cmd->add_option("--warn", options->warn, "Add a warn threshold or gate to every case; keys as --fail")

@@ -59,8 +59,11 @@ glm::vec3 diffuse_albedo(const Scene& scene, const SurfacePoint& p) {
     if (m.diffuse_texture < 0) return m.diffuse;
     const Texture& tex = scene.textures[std::size_t(m.diffuse_texture)];
     if (p.footprint_mean) return m.diffuse * glm::vec3(sample_footprint(tex, m.sampler, p.uv, p.duv_dx, p.duv_dy));
-    float lod = texture_lod(tex, p.duv_dx, p.duv_dy);
-    return m.diffuse * glm::vec3(sample(tex, m.sampler, p.uv, lod));
+    return m.diffuse * glm::vec3(sample(tex, m.sampler, p.uv, diffuse_lod(tex, p)));
+}
+
+float diffuse_lod(const Texture& tex, const SurfacePoint& p) {
+    return std::isnan(p.diffuse_lod) ? texture_lod(tex, p.duv_dx, p.duv_dy) : p.diffuse_lod;
 }
 
 glm::vec3 face_forward(glm::vec3 n, glm::vec3 position, glm::vec3 eye) {

@@ -13,6 +13,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include <limits>
 #include <span>
 
 namespace rt {
@@ -28,7 +29,15 @@ struct SurfacePoint {
     int object_id = 0;
     bool footprint_mean = false;  // the truth's truth.texture_filter = reference: the texture's mean over the
                                   // footprint (core/texture_reference.h) instead of the material's filter
+    float diffuse_lod = no_lod;   // texture_lod() of the diffuse texture for duv_dx, duv_dy, when the renderer
+                                  // computed it once for several uses (the truth's hits); no_lod: not computed
+
+    static constexpr float no_lod = std::numeric_limits<float>::quiet_NaN();  // texture_lod() is never NaN
 };
+
+// p.diffuse_lod when it was computed, else texture_lod() of `tex` (the material's diffuse texture) for p's
+// footprint: the same value either way.
+float diffuse_lod(const Texture& tex, const SurfacePoint& p);
 
 // Diffuse colour k_d at the point: material diffuse times its texture (filtered with the material's sampler
 // at the LOD of the footprint, or its mean over the footprint when p.footprint_mean), linear RGB.

@@ -153,6 +153,9 @@ void surface_hit_into(const Scene& scene, TriangleFacts& f, const TracedRay& ray
     p.material = tri.mesh->material;
     p.object_id = tri.mesh->object_id;
     p.footprint_mean = scene.truth.texture_filter == TruthTextureFilter::reference;
+    p.diffuse_lod = material.diffuse_texture < 0 ? SurfacePoint::no_lod
+                                                 : texture_lod(scene.textures[std::size_t(material.diffuse_texture)],
+                                                               p.duv_dx, p.duv_dy);
 }
 
 } // namespace

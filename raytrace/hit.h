@@ -85,7 +85,8 @@ private:
 // The surface point of a primary hit: position = origin + t direction of the traced ray (in double), the
 // interpolated normal, normal-mapped when the material has a normal map (core/normal_map.h), turned towards
 // the eye for double-sided materials, uv, material and object id, and,
-// when `differential` is not null, the footprint duv_dx, duv_dy (else 0: lod 0).
+// when `differential` is not null, the footprint duv_dx, duv_dy (else 0: lod 0), and with a diffuse texture its
+// lod (SurfacePoint::diffuse_lod, once for the shading and the texel_footprint AOV).
 SurfacePoint surface_point(const Scene& scene, const TracedRay& ray, const RayHit& hit,
                            const RayDifferential* differential);
 

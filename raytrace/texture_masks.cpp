@@ -11,7 +11,7 @@ float texel_footprint(const Scene& scene, const SurfacePoint& p) {
     const Material& m = scene.materials[std::size_t(p.material)];
     if (m.diffuse_texture < 0) return 0.0f;
     if (p.duv_dx == glm::vec2(0.0f) && p.duv_dy == glm::vec2(0.0f)) return 0.0f;  // no footprint computed
-    return std::exp2(texture_lod(scene.textures[std::size_t(m.diffuse_texture)], p.duv_dx, p.duv_dy));
+    return std::exp2(diffuse_lod(scene.textures[std::size_t(m.diffuse_texture)], p));
 }
 
 void add_texture_masks(Image& image) {

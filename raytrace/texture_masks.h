@@ -13,7 +13,7 @@ namespace rt {
 // The texel footprint rho = 2^texture_lod(): max(|duv/dx|, |duv/dy|) in level-0 texels of the point's diffuse
 // texture per pixel step (rho 1: a texel per pixel). 0 where the material has no diffuse texture or the point
 // has no footprint (no uvs). A NaN footprint counts as rho = 1 and an unbounded one as +Inf, as the sampler
-// takes them (lod 0 and the coarsest level).
+// takes them (lod 0 and the coarsest level). The lod is p.diffuse_lod when the hit computed it (diffuse_lod()).
 float texel_footprint(const Scene& scene, const SurfacePoint& p);
 
 // From AOV "texel_footprint" ("rho", written by the primary pass), adds (or replaces) the masks

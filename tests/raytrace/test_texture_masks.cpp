@@ -3,7 +3,9 @@
 // pixel step), and its pixels' edges fall on texel edges; on a tilted plane the masks split where the footprint
 // crosses one texel.
 #include "core/effect_plan.h"
+#include "core/shading.h"
 #include "core/texture.h"
+#include "raytrace/hit.h"
 #include "raytrace/raytrace.h"
 #include "raytrace/texture_masks.h"
 #include "truth_scenes.h"
@@ -73,6 +75,28 @@ TEST_CASE("a footprint is 0 on an untextured surface and 2^lod on a textured one
     CHECK(texel_footprint(s, p) == Approx(4.0f));  // 4 texels per step in x
     s.materials[0].diffuse_texture = -1;
     CHECK(texel_footprint(s, p) == 0.0f);
+}
+
+TEST_CASE("a textured hit carries its footprint's lod, which the footprint AOV and the albedo take as given",
+          "[raytrace][texture_masks]") {
+    Scene s = textured_plane(2.0);
+    EmbreeScene embree(s);
+    RayCamera camera = make_ray_camera(s.camera);
+    TracedRay ray = to_traced(pixel_center_ray(camera, 32, 32));
+    RayHit hit = intersect1(embree, ray.origin, ray.direction, ray.t_near, ray.t_far);
+    REQUIRE(hit.hit());
+    RayDifferential rd = primary_ray_differential(primary_differentials(camera), ray);
+    SurfacePoint p = surface_point(s, ray, hit, &rd);
+    CHECK(p.diffuse_lod == texture_lod(s.textures[0], p.duv_dx, p.duv_dy));
+    CHECK(p.diffuse_lod == Approx(1.0f).margin(1e-5));  // 2 texels per pixel step
+    SurfacePoint fresh = p;
+    fresh.diffuse_lod = SurfacePoint::no_lod;  // computed from the footprint: the same values
+    CHECK(texel_footprint(s, p) == texel_footprint(s, fresh));
+    CHECK(diffuse_albedo(s, p) == diffuse_albedo(s, fresh));
+    fresh.diffuse_lod = 3.0f;  // a given lod is taken as it is
+    CHECK(texel_footprint(s, fresh) == 8.0f);
+    s.materials[0].diffuse_texture = -1;
+    CHECK(std::isnan(surface_point(s, ray, hit, &rd).diffuse_lod));  // no diffuse texture, no lod
 }
 
 TEST_CASE("the reference filter: a pixel over 2 x 2 checks is their mean, whatever the material's filter",

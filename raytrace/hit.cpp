@@ -106,7 +106,6 @@ TriangleFacts triangle_facts(const Scene& scene, const RayHit& hit) {
     TriangleFacts f;
     f.tri = hit_triangle(scene, hit);
     f.geometric_normal = geometric_normal(f.tri);
-    f.normal_mapped = is_normal_mapped(scene, *f.tri.mesh);
     const std::vector<glm::vec2>& uv = f.tri.mesh->uvs;
     if (uv.empty()) return f;
     f.gram = edge_gram(f.tri.p[1] - f.tri.p[0], f.tri.p[2] - f.tri.p[0]);
@@ -126,58 +125,62 @@ TriangleFacts& TriangleCache::facts(const Scene& scene, const RayHit& hit) {
     return facts_[slot];
 }
 
-namespace {
-
-// surface_hit() into h, the footprint (duv_dx, duv_dy, preset 0) set by footprint(f, h) when there is one.
-template <class Footprint>
-void surface_hit_into(const Scene& scene, TriangleFacts& f, const TracedRay& ray, const RayHit& hit,
-                      bool with_geometric_normal, SurfaceHit& h, Footprint&& footprint) {
+void surface_hit_base(const Scene& scene, const TriangleFacts& f, const TracedRay& ray, const RayHit& hit,
+                      bool with_geometric_normal, SurfaceHit& h) {
     const HitTriangle& tri = f.tri;
-    const Material& material = scene.materials[std::size_t(tri.mesh->material)];
     h.ray = ray;
     h.hit = hit;
-    h.geometric_normal = glm::vec3(0.0f);
+    h.geometric_normal = with_geometric_normal ? glm::vec3(f.geometric_normal) : glm::vec3(0.0f);
     SurfacePoint& p = h.point;
     p.duv_dx = p.duv_dy = glm::vec2(0.0f);
     glm::dvec3 position = glm::dvec3(ray.origin) + double(hit.t) * glm::dvec3(ray.direction);
     p.position = glm::vec3(position);
-    glm::vec3 n = normal_at(tri, f.geometric_normal, hit.u, hit.v);
+    p.normal = normal_at(tri, f.geometric_normal, hit.u, hit.v);
     p.uv = interpolate_uv(tri, hit.u, hit.v);
-    if (with_geometric_normal) h.geometric_normal = glm::vec3(f.geometric_normal);
-    footprint(f, h);
-    // 15.2: the normal map, as the raster applies it (core/normal_map.h); a back face flips the mapped normal.
-    glm::vec3 mapped = f.normal_mapped ? mapped_normal(scene, *tri.mesh, {n, interpolate_tangent(tri, hit.u, hit.v),
-                                                                         p.uv, p.duv_dx, p.duv_dy})
-                                       : n;
-    p.normal = material.double_sided && glm::dot(n, ray.origin - p.position) < 0.0f ? -mapped : mapped;
     p.material = tri.mesh->material;
     p.object_id = tri.mesh->object_id;
     p.footprint_mean = scene.truth.texture_filter == TruthTextureFilter::reference;
-    p.diffuse_lod = material.diffuse_texture < 0 ? SurfacePoint::no_lod
-                                                 : texture_lod(scene.textures[std::size_t(material.diffuse_texture)],
-                                                               p.duv_dx, p.duv_dy);
+    p.diffuse_lod = SurfacePoint::no_lod;
 }
 
-} // namespace
+void primary_footprint(const PrimaryDifferentials& differentials, TriangleFacts& f, SurfaceHit& h) {
+    if (f.tri.mesh->uvs.empty()) return;
+    primary_uv_footprint(differentials, h.ray.direction, plane_offset(f, glm::dvec3(h.ray.origin)),
+                         f.geometric_normal, f.gram, f.duv1, f.duv2, h.point.duv_dx, h.point.duv_dy);
+}
+
+void finish_surface_hit(const Scene& scene, SurfaceHit& h) {
+    const Mesh& mesh = scene.meshes[h.hit.mesh];
+    const Material& material = scene.materials[std::size_t(mesh.material)];
+    SurfacePoint& p = h.point;
+    if (material.diffuse_texture >= 0)
+        p.diffuse_lod = texture_lod(scene.textures[std::size_t(material.diffuse_texture)], p.duv_dx, p.duv_dy);
+    glm::vec3 n = p.normal;
+    // 15.2: the normal map, as the raster applies it (core/normal_map.h); a back face flips the mapped normal.
+    glm::vec3 mapped = n;
+    if (is_normal_mapped(scene, mesh)) {
+        HitTriangle tri = hit_triangle(scene, h.hit);
+        mapped = mapped_normal(scene, mesh, {n, interpolate_tangent(tri, h.hit.u, h.hit.v), p.uv, p.duv_dx, p.duv_dy});
+    }
+    p.normal = material.double_sided && glm::dot(n, h.ray.origin - p.position) < 0.0f ? -mapped : mapped;
+}
 
 void surface_hit(const Scene& scene, TriangleFacts& f, const TracedRay& ray, const RayHit& hit,
                  const RayDifferential* differential, bool with_geometric_normal, SurfaceHit& h) {
-    surface_hit_into(scene, f, ray, hit, with_geometric_normal, h, [&](TriangleFacts& facts, SurfaceHit& out) {
-        if (!differential) return;
-        UvDerivatives d = uv_derivatives(facts, *differential, plane_offset(facts, differential->origin));
-        out.point.duv_dx = d.duv_dx;
-        out.point.duv_dy = d.duv_dy;
-    });
+    surface_hit_base(scene, f, ray, hit, with_geometric_normal, h);
+    if (differential) {
+        UvDerivatives d = uv_derivatives(f, *differential, plane_offset(f, differential->origin));
+        h.point.duv_dx = d.duv_dx;
+        h.point.duv_dy = d.duv_dy;
+    }
+    finish_surface_hit(scene, h);
 }
 
 void primary_surface_hit(const Scene& scene, TriangleFacts& f, const PrimaryDifferentials* differentials,
                          const TracedRay& ray, const RayHit& hit, bool with_geometric_normal, SurfaceHit& h) {
-    surface_hit_into(scene, f, ray, hit, with_geometric_normal, h, [&](TriangleFacts& facts, SurfaceHit& out) {
-        if (!differentials || facts.tri.mesh->uvs.empty()) return;
-        primary_uv_footprint(*differentials, ray.direction, plane_offset(facts, glm::dvec3(ray.origin)),
-                             facts.geometric_normal, facts.gram, facts.duv1, facts.duv2, out.point.duv_dx,
-                             out.point.duv_dy);
-    });
+    surface_hit_base(scene, f, ray, hit, with_geometric_normal, h);
+    if (differentials) primary_footprint(*differentials, f, h);
+    finish_surface_hit(scene, h);
 }
 
 SurfaceHit surface_hit(const Scene& scene, const TracedRay& ray, const RayHit& hit,

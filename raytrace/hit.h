@@ -61,7 +61,6 @@ struct TriangleFacts {
     glm::dvec3 offset_origin{0.0};     // the origin O of plane_offset
     double plane_offset = 0.0;         // dot(geometric_normal, p0 - O)
     bool has_offset = false;
-    bool normal_mapped = false;        // is_normal_mapped() of its mesh (core/normal_map.h)
 };
 
 TriangleFacts triangle_facts(const Scene& scene, const RayHit& hit);
@@ -131,5 +130,19 @@ void surface_hit(const Scene& scene, TriangleFacts& facts, const TracedRay& ray,
 // differentials: bit for bit surface_hit() with primary_ray_differential(*differentials, ray), in fewer steps.
 void primary_surface_hit(const Scene& scene, TriangleFacts& facts, const PrimaryDifferentials* differentials,
                          const TracedRay& ray, const RayHit& hit, bool with_geometric_normal, SurfaceHit& out);
+
+// primary_surface_hit() in three steps, for a batch of hits taken step by step, so that the long chains of
+// divisions and square roots of one hit overlap with the next hit's: bit for bit the same SurfaceHit.
+// 1. Everything but what depends on the footprint: duv_dx, duv_dy 0, diffuse_lod no_lod, and point.normal the
+//    interpolated normal, neither normal-mapped nor turned towards the eye yet.
+void surface_hit_base(const Scene& scene, const TriangleFacts& facts, const TracedRay& ray, const RayHit& hit,
+                      bool with_geometric_normal, SurfaceHit& out);
+
+// 2. The footprint of a primary hit from the camera's primary differentials (nothing without uvs); `facts` are
+//    the hit triangle's (their plane offset is set for the ray's origin if it is not).
+void primary_footprint(const PrimaryDifferentials& differentials, TriangleFacts& facts, SurfaceHit& h);
+
+// 3. The diffuse lod of the footprint, the normal map and the turn towards the eye of double-sided materials.
+void finish_surface_hit(const Scene& scene, SurfaceHit& h);
 
 } // namespace rt

@@ -122,8 +122,27 @@ struct TileWork {
     double ns = 0.0;  // thread time of the tiles
 };
 
+// The footprints of a tile's hits that need one (primary_footprint), in a loop of their own so that one hit's
+// divisions overlap the next's.
+void add_footprints(const TruthContext& context, HitBuffer& hits, TriangleCache& triangles) {
+    for (std::size_t k = 0; k < hits.count; ++k) {
+        SurfaceHit& h = hits.hits[k];
+        if (needs_footprint(context, h.hit))
+            primary_footprint(context.differentials, triangles.facts(context.scene, h.hit), h);
+    }
+}
+
+// Finishes a tile's hits (finish_surface_hit) and writes their surface AOVs.
+void finish_hits(const TruthContext& context, const TruthTargets& out, HitBuffer& hits) {
+    for (std::size_t k = 0; k < hits.count; ++k) {
+        finish_surface_hit(context.scene, hits.hits[k]);
+        write_surface(context, out, hits.index[k], hits.hits[k]);
+    }
+}
+
 // Traces one tile, writes its background pixels and surface AOVs, and sorts its hits into `work`, row by row
-// (the image's memory order). Notes each ordinary hit's 4x4 pixel block for block_order().
+// (the image's memory order). Notes each ordinary hit's 4x4 pixel block for block_order(). The hits' surfaces
+// are made in the three steps of hit.h, each over all of them.
 void trace_tile_hits(const TruthContext& context, TraceMode mode, const Tile& tile, const TruthTargets& out,
                      TileWork& work) {
     trace_primary_tile(context.embree, context.camera, mode, tile, work.traced);
@@ -146,11 +165,12 @@ void trace_tile_hits(const TruthContext& context, TraceMode mode, const Tile& ti
             const Material& material = context.scene.materials[std::size_t(facts.tri.mesh->material)];
             bool mirror = context.plan.reflection && material.mirror;
             if (!mirror) work.block_of[work.ordinary.count] = std::uint32_t((y / 4) * blocks_per_row + x / 4);
-            SurfaceHit& h = (mirror ? work.mirrors : work.ordinary).add(i);
-            const PrimaryDifferentials* footprint = needs_footprint(context, hit) ? &context.differentials : nullptr;
-            primary_surface_hit(context.scene, facts, footprint, ray, hit, with_ng, h);
-            write_surface(context, out, i, h);
+            surface_hit_base(context.scene, facts, ray, hit, with_ng, (mirror ? work.mirrors : work.ordinary).add(i));
         }
+    }
+    for (HitBuffer* hits : {&work.ordinary, &work.mirrors}) {
+        add_footprints(context, *hits, work.triangles);
+        finish_hits(context, out, *hits);
     }
 }
 

@@ -104,33 +104,80 @@ using f64x4 = double __attribute__((vector_size(32)));
 using f32x4 = float __attribute__((vector_size(16)));
 using i32x4 = std::int32_t __attribute__((vector_size(16)));
 
-// linear_depth of depth[0 .. count), in place. Built for AVX2 (no FMA) and for baseline x86-64, picked at load
-// time by the CPU.
-[[gnu::target_clones("avx2", "default")]] void linear_depths(const ShadowView& v, float* depth, std::size_t count) {
+[[gnu::always_inline]] inline f32x4 linear_lanes(const ShadowView& v, f32x4 z_ndc) {
     const double n = v.near, f = v.far;
     const f32x4 infinity = {std::numeric_limits<float>::infinity(), std::numeric_limits<float>::infinity(),
                             std::numeric_limits<float>::infinity(), std::numeric_limits<float>::infinity()};
-    std::size_t i = 0;
-    for (; i + 4 <= count; i += 4) {
-        f32x4 z_ndc;
-        __builtin_memcpy(&z_ndc, depth + i, sizeof z_ndc);
-        f64x4 z = __builtin_convertvector(z_ndc, f64x4);
-        f64x4 linear = v.orthographic ? n + 0.5 * (z + 1.0) * (f - n) : 2.0 * n * f / ((f + n) - z * (f - n));
-        i32x4 finite = (z_ndc - z_ndc) == 0.0f;  // false for infinities and NaN
-        f32x4 out = finite ? __builtin_convertvector(linear, f32x4) : infinity;
-        __builtin_memcpy(depth + i, &out, sizeof out);
+    f64x4 z = __builtin_convertvector(z_ndc, f64x4);
+    f64x4 linear = v.orthographic ? n + 0.5 * (z + 1.0) * (f - n) : 2.0 * n * f / ((f + n) - z * (f - n));
+    i32x4 finite = (z_ndc - z_ndc) == 0.0f;  // false for infinities and NaN
+    return finite ? __builtin_convertvector(linear, f32x4) : infinity;
+}
+
+// One row of tiles (depth_tiles.h): `rows` (row-major, v.size floats apart, `count` of them from the tile row's
+// first) made linear into `out` at tile row `tile_row`, padding +infinity. Built for AVX2 (no FMA) and for
+// baseline x86-64, picked at load time by the CPU.
+[[gnu::target_clones("avx2", "default")]] void tile_row_depths(const ShadowView& v, const float* rows, int count,
+                                                               int tile_row, float* out) {
+    const int size = v.size, whole = size / depth_tile_side, tiles = depth_tiles_per_row(size);
+    for (int r = 0; r < depth_tile_side; ++r) {
+        float* dst = out + depth_row_offset(tile_row * depth_tile_side + r, size);
+        const float* src = rows + std::size_t(r) * std::size_t(size);
+        int t = 0;
+        for (; r < count && t < whole; ++t)
+            for (int k = 0; k < depth_tile_side; k += 4) {
+                f32x4 z_ndc;
+                __builtin_memcpy(&z_ndc, src + t * depth_tile_side + k, sizeof z_ndc);
+                f32x4 linear = linear_lanes(v, z_ndc);
+                __builtin_memcpy(dst + std::size_t(t) * depth_tile_texels + std::size_t(k), &linear, sizeof linear);
+            }
+        for (; t < tiles; ++t)  // a partial tile, or a padding row
+            for (int k = 0; k < depth_tile_side; ++k) {
+                int i = t * depth_tile_side + k;
+                dst[std::size_t(t) * depth_tile_texels + std::size_t(k)] =
+                    r < count && i < size ? linear_depth(v, src[i]) : std::numeric_limits<float>::infinity();
+            }
     }
-    for (; i < count; ++i) depth[i] = linear_depth(v, depth[i]);
+}
+
+// The rows of tile row `tile_row` of a row-major z_ndc map (size x size): where they start, how many there are.
+std::pair<const float*, int> tile_rows(const std::vector<float>& z_ndc, int size, int tile_row) {
+    int first = tile_row * depth_tile_side;
+    return {z_ndc.data() + std::size_t(first) * std::size_t(size), std::min(depth_tile_side, size - first)};
+}
+
+// A map whose size is a multiple of the tile: each row of tiles fills the memory its rows held, so the rows are
+// copied aside (per thread) and written back in tiles, without a second map.
+void tile_in_place(const ShadowView& v, std::vector<float>& depth, int tile_row) {
+    thread_local std::vector<float> scratch;
+    auto [rows, count] = tile_rows(depth, v.size, tile_row);
+    scratch.assign(rows, rows + std::size_t(count) * std::size_t(v.size));
+    tile_row_depths(v, scratch.data(), count, tile_row, depth.data());
+}
+
+// The pass's z_ndc (row-major) as linear depths in tiles, tile rows in parallel.
+std::vector<float> tiled_linear_depths(const ShadowView& v, std::vector<float> z_ndc) {
+    bool in_place = v.size % depth_tile_side == 0;
+    std::vector<float> out;
+    if (!in_place) out.resize(depth_tiled_count(v.size));
+    tbb::parallel_for(tbb::blocked_range<int>(0, depth_tiles_per_row(v.size), 2), [&](const tbb::blocked_range<int>& r) {
+        for (int t = r.begin(); t != r.end(); ++t) {
+            if (in_place) {
+                tile_in_place(v, z_ndc, t);
+                continue;
+            }
+            auto [rows, count] = tile_rows(z_ndc, v.size, t);
+            tile_row_depths(v, rows, count, t, out.data());
+        }
+    });
+    if (in_place) return z_ndc;
+    return out;
 }
 
 void render_face(const Scene& scene, const Light& light, ShadowView& face, int tile_size) {
     View view{face.view_projection, face.size, face.size, light.position};
     VisibilityPass pass = render_visibility(scene, view, tile_size, false);
-    face.depth = std::move(pass.visibility.depth);  // z_ndc, made linear in place, rows in parallel
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, face.depth.size(), std::size_t(face.size) * 16),
-                      [&](const tbb::blocked_range<std::size_t>& r) {
-                          linear_depths(face, face.depth.data() + r.begin(), r.size());
-                      });
+    face.depth = tiled_linear_depths(face, std::move(pass.visibility.depth));
 }
 
 // The face of a point light's cube that sees direction d (its major axis), as GL selects cube faces.
@@ -161,7 +208,7 @@ Projected project(const ShadowView& face, glm::vec3 p) {
 [[gnu::always_inline]] inline float compare(const ShadowView& face, int i, int j, float depth) {
     i = std::clamp(i, 0, face.size - 1);
     j = std::clamp(j, 0, face.size - 1);
-    return face.depth[std::size_t(j) * std::size_t(face.size) + std::size_t(i)] >= depth ? 1.0f : 0.0f;
+    return face.at(i, j) >= depth ? 1.0f : 0.0f;
 }
 
 // The comparisons of a square window of texels [i0, i0 + n) x [j0, j0 + n), each made once for all the taps of
@@ -181,10 +228,12 @@ struct CompareWindow {
                 for (int i = 0; i < n; ++i) lit_count += int(result[j][i] = compare(f, i0 + i, j0 + j, d));
             return;
         }
-        for (int j = 0; j < n; ++j) {  // inside: compare()'s clamps do nothing, read the rows directly
-            const float* row = f.depth.data() + std::size_t(j0 + j) * std::size_t(f.size) + std::size_t(i0);
+        std::size_t column[max_side];  // inside: compare()'s clamps do nothing, read the tiles directly
+        for (int i = 0; i < n; ++i) column[i] = depth_column_offset(i0 + i);
+        for (int j = 0; j < n; ++j) {
+            const float* row = f.depth.data() + depth_row_offset(j0 + j, f.size);
             for (int i = 0; i < n; ++i) {
-                bool lit = row[i] >= d;
+                bool lit = row[column[i]] >= d;
                 result[j][i] = lit ? 1.0f : 0.0f;
                 lit_count += lit ? 1 : 0;
             }
@@ -467,7 +516,7 @@ Image shadow_map_image(const ShadowMap& map, int max_face_size) {
     for (std::size_t f = 0; f < map.faces.size(); ++f)
         for (int j = 0; j < out; ++j)
             for (int i = 0; i < out; ++i) {
-                float d = map.faces[f].depth[std::size_t(j * step) * std::size_t(size) + std::size_t(i * step)];
+                float d = map.faces[f].at(i * step, j * step);
                 if (std::isfinite(d)) image.at(int(f) * out + i, j) = glm::vec4(d, d, d, 1.0f);
             }
     return image;

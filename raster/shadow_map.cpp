@@ -1,14 +1,16 @@
 #include "raster/shadow_map.h"
 
 #include "core/shapes.h"
+#include "raster/assembly.h"
 #include "raster/pipeline.h"
+#include "raster/rasterize.h"
+#include "raster/tiles.h"
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/trigonometric.hpp>
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
+#include <tbb/enumerable_thread_specific.h>
 
 #include <algorithm>
 #include <cmath>
@@ -114,70 +116,46 @@ using i32x4 = std::int32_t __attribute__((vector_size(16)));
     return finite ? __builtin_convertvector(linear, f32x4) : infinity;
 }
 
-// One row of tiles (depth_tiles.h): `rows` (row-major, v.size floats apart, `count` of them from the tile row's
-// first) made linear into `out` at tile row `tile_row`, padding +infinity. Built for AVX2 (no FMA) and for
+// One rendered tile of the depth pass (z_ndc, rows of vis.width) made linear into its texels of the tiled map
+// (depth_tiles.h), four at a time where four lie side by side in a tile's row. Built for AVX2 (no FMA) and for
 // baseline x86-64, picked at load time by the CPU.
-[[gnu::target_clones("avx2", "default")]] void tile_row_depths(const ShadowView& v, const float* rows, int count,
-                                                               int tile_row, float* out) {
-    const int size = v.size, whole = size / depth_tile_side, tiles = depth_tiles_per_row(size);
-    for (int r = 0; r < depth_tile_side; ++r) {
-        float* dst = out + depth_row_offset(tile_row * depth_tile_side + r, size);
-        const float* src = rows + std::size_t(r) * std::size_t(size);
-        int t = 0;
-        for (; r < count && t < whole; ++t)
-            for (int k = 0; k < depth_tile_side; k += 4) {
+[[gnu::target_clones("avx2", "default")]] void store_tile(const ShadowView& v, const VisibilityBuffer& vis,
+                                                          float* out) {
+    const PixelRect& r = vis.rect;
+    for (int y = r.y0; y <= r.y1; ++y) {
+        const float* src = vis.depth.data() + vis.index(r.x0, y) - std::size_t(r.x0);  // src[x]: pixel (x, y)
+        float* dst = out + depth_row_offset(y, v.size);
+        int x = r.x0;
+        while (x <= r.x1) {
+            if ((x & 3) == 0 && x + 3 <= r.x1) {  // x to x + 3 in one tile's row (tiles are 8 wide)
                 f32x4 z_ndc;
-                __builtin_memcpy(&z_ndc, src + t * depth_tile_side + k, sizeof z_ndc);
+                __builtin_memcpy(&z_ndc, src + x, sizeof z_ndc);
                 f32x4 linear = linear_lanes(v, z_ndc);
-                __builtin_memcpy(dst + std::size_t(t) * depth_tile_texels + std::size_t(k), &linear, sizeof linear);
+                __builtin_memcpy(dst + depth_column_offset(x), &linear, sizeof linear);
+                x += 4;
+                continue;
             }
-        for (; t < tiles; ++t)  // a partial tile, or a padding row
-            for (int k = 0; k < depth_tile_side; ++k) {
-                int i = t * depth_tile_side + k;
-                dst[std::size_t(t) * depth_tile_texels + std::size_t(k)] =
-                    r < count && i < size ? linear_depth(v, src[i]) : std::numeric_limits<float>::infinity();
-            }
+            dst[depth_column_offset(x)] = linear_depth(v, src[x]);
+            ++x;
+        }
     }
 }
 
-// The rows of tile row `tile_row` of a row-major z_ndc map (size x size): where they start, how many there are.
-std::pair<const float*, int> tile_rows(const std::vector<float>& z_ndc, int size, int tile_row) {
-    int first = tile_row * depth_tile_side;
-    return {z_ndc.data() + std::size_t(first) * std::size_t(size), std::min(depth_tile_side, size - first)};
-}
-
-// A map whose size is a multiple of the tile: each row of tiles fills the memory its rows held, so the rows are
-// copied aside (per thread) and written back in tiles, without a second map.
-void tile_in_place(const ShadowView& v, std::vector<float>& depth, int tile_row) {
-    thread_local std::vector<float> scratch;
-    auto [rows, count] = tile_rows(depth, v.size, tile_row);
-    scratch.assign(rows, rows + std::size_t(count) * std::size_t(v.size));
-    tile_row_depths(v, scratch.data(), count, tile_row, depth.data());
-}
-
-// The pass's z_ndc (row-major) as linear depths in tiles, tile rows in parallel.
-std::vector<float> tiled_linear_depths(const ShadowView& v, std::vector<float> z_ndc) {
-    bool in_place = v.size % depth_tile_side == 0;
-    std::vector<float> out;
-    if (!in_place) out.resize(depth_tiled_count(v.size));
-    tbb::parallel_for(tbb::blocked_range<int>(0, depth_tiles_per_row(v.size), 2), [&](const tbb::blocked_range<int>& r) {
-        for (int t = r.begin(); t != r.end(); ++t) {
-            if (in_place) {
-                tile_in_place(v, z_ndc, t);
-                continue;
-            }
-            auto [rows, count] = tile_rows(z_ndc, v.size, t);
-            tile_row_depths(v, rows, count, t, out.data());
-        }
-    });
-    if (in_place) return z_ndc;
-    return out;
-}
-
+// The depth pass (raster/pipeline.h render_visibility's tiles, each into a per-thread buffer) with every tile
+// stored in the face's tiled map as it is finished; texels outside the map stay +infinity.
 void render_face(const Scene& scene, const Light& light, ShadowView& face, int tile_size) {
     View view{face.view_projection, face.size, face.size, light.position};
-    VisibilityPass pass = render_visibility(scene, view, tile_size, false);
-    face.depth = tiled_linear_depths(face, std::move(pass.visibility.depth));
+    Geometry geometry = assemble(scene, view);
+    TileGrid grid = make_tile_grid(face.size, face.size, tile_size);
+    TileBins bins = bin_triangles(grid, geometry);
+    face.depth.assign(depth_tiled_count(face.size), std::numeric_limits<float>::infinity());
+    tbb::enumerable_thread_specific<VisibilityBuffer> buffers;
+    for_each_tile(grid, [&](int tile) {
+        VisibilityBuffer& vis = buffers.local();
+        vis.reset(grid.rect(tile), false);
+        rasterize_tile(geometry, bins.of(tile), vis.rect, vis);
+        store_tile(face, vis, face.depth.data());
+    });
 }
 
 // The face of a point light's cube that sees direction d (its major axis), as GL selects cube faces.
@@ -232,12 +210,23 @@ struct CompareWindow {
         for (int i = 0; i < n; ++i) column[i] = depth_column_offset(i0 + i);
         for (int j = 0; j < n; ++j) {
             const float* row = f.depth.data() + depth_row_offset(j0 + j, f.size);
-            for (int i = 0; i < n; ++i) {
+            int i = 0;
+            for (; i + 4 <= n && column[i + 3] == column[i] + 3; i += 4) compare4(row + column[i], result[j] + i);
+            for (; i < n; ++i) {
                 bool lit = row[column[i]] >= d;
                 result[j][i] = lit ? 1.0f : 0.0f;
                 lit_count += lit ? 1 : 0;
             }
         }
+    }
+    // Four texels side by side in one tile's row compared at once, as the scalar loop compares them.
+    [[gnu::always_inline]] void compare4(const float* texels, float* out) {
+        f32x4 t;
+        __builtin_memcpy(&t, texels, sizeof t);
+        i32x4 lit = t >= depth;
+        f32x4 r = lit ? f32x4{1.0f, 1.0f, 1.0f, 1.0f} : f32x4{0.0f, 0.0f, 0.0f, 0.0f};
+        __builtin_memcpy(out, &r, sizeof r);
+        lit_count -= lit[0] + lit[1] + lit[2] + lit[3];  // a true lane is -1
     }
     [[gnu::always_inline]] float at(int i, int j) const {
         int di = i - i0, dj = j - j0;

@@ -64,13 +64,13 @@ TEST_CASE("shadow map: the tiled layout puts texel (i, j) in 8x8 tile (i / 8, j 
 TEST_CASE("shadow map: every texel read through at() is the depth pass's z_ndc made linear, bit for bit",
           "[shadow_map]") {
     for (LightType type : {LightType::spot, LightType::directional})
-        for (int size : {64, 100}) {  // whole tiles (converted in place) and padded ones
+        for (int size : {64, 100}) {  // whole tiles and padded ones
             Scene s = plane_scene(type, {0.0f, 6.0f, 1.0f}, {0.0f, -1.0f, -0.2f});
             Mesh ball = make_sphere(1.5f, 24, 12, {1.0f, 1.0f});
             for (glm::vec3& p : ball.positions) p.y += 2.0f;
             s.meshes.push_back(ball);
             s.lights[0].shadow.map_size = size;
-            raster::ShadowMaps maps = raster::render_shadow_maps(s, 32);
+            raster::ShadowMaps maps = raster::render_shadow_maps(s, size == 64 ? 32 : 13);  // 13: tiles unaligned
             const raster::ShadowView& v = maps.maps[0].faces[0];
             raster::View view{v.view_projection, v.size, v.size, s.lights[0].position};
             raster::VisibilityPass pass = raster::render_visibility(s, view, 32, false);

@@ -497,17 +497,35 @@ BatchEvaluator<std::span<float>> shadow_map_evaluator(const ShadowMaps& maps, co
     return make_evaluator<std::span<float>>(ShadowContext{&maps, &scene}, &shadow_batch);
 }
 
+namespace {
+
+// The first multiple of `step` at or after `from` (from >= 0).
+int next_multiple(int from, int step) { return (from + step - 1) / step * step; }
+
+// Every step-th texel (in both directions) of one face into the image's columns [x0, x0 + out), read tile by
+// tile in the storage order (depth_tiles.h).
+void put_face(const ShadowView& face, int step, int x0, Image& image) {
+    int tiles = depth_tiles_per_row(face.size);
+    for (int t = 0; t < tiles * tiles; ++t) {
+        const float* tile = face.depth.data() + std::size_t(t) * std::size_t(depth_tile_texels);
+        int ti = (t % tiles) * depth_tile_side, tj = (t / tiles) * depth_tile_side;
+        int i_end = std::min(ti + depth_tile_side, face.size), j_end = std::min(tj + depth_tile_side, face.size);
+        for (int j = next_multiple(tj, step); j < j_end; j += step)
+            for (int i = next_multiple(ti, step), x = x0 + i / step; i < i_end; i += step, ++x) {
+                float d = tile[(j - tj) * depth_tile_side + (i - ti)];
+                if (std::isfinite(d)) image.at(x, j / step) = glm::vec4(d, d, d, 1.0f);
+            }
+    }
+}
+
+} // namespace
+
 Image shadow_map_image(const ShadowMap& map, int max_face_size) {
     int size = map.faces.empty() ? 1 : map.faces[0].size;
     int step = (size + max_face_size - 1) / max_face_size;  // every step-th texel, so a face fits max_face_size
     int out = (size + step - 1) / step;
     Image image(out * int(map.faces.size()), out, glm::vec4(0.0f));
-    for (std::size_t f = 0; f < map.faces.size(); ++f)
-        for (int j = 0; j < out; ++j)
-            for (int i = 0; i < out; ++i) {
-                float d = map.faces[f].at(i * step, j * step);
-                if (std::isfinite(d)) image.at(int(f) * out + i, j) = glm::vec4(d, d, d, 1.0f);
-            }
+    for (std::size_t f = 0; f < map.faces.size(); ++f) put_face(map.faces[f], step, int(f) * out, image);
     return image;
 }
 

@@ -84,6 +84,16 @@ TEST_CASE("shadow map: every texel read through at() is the depth pass's z_ndc m
                     finite += std::isfinite(got) ? 1 : 0;
                 }
             for (int j = 1; j < size; ++j) distinct_rows += v.at(size / 2, j) != v.at(size / 2, j - 1) ? 1 : 0;
+            // the image a reader sees: every step-th texel (step 3 of 64 for 30 pixels, 2 of 100 for 50)
+            int max_face = size == 64 ? 30 : 50, step = size == 64 ? 3 : 2;
+            Image dump = raster::shadow_map_image(maps.maps[0], max_face);
+            REQUIRE(dump.width == (size + step - 1) / step);
+            for (int j = 0; j < dump.height; ++j)
+                for (int i = 0; i < dump.width; ++i) {
+                    float d = v.at(i * step, j * step);
+                    glm::vec4 expected = std::isfinite(d) ? glm::vec4(d, d, d, 1.0f) : glm::vec4(0.0f);
+                    if (dump.at(i, j) != expected) ++differ;
+                }
             CHECK(differ == 0);
             CHECK(finite > size * size / 4);   // the plane and the ball fill much of the map
             CHECK(distinct_rows > size / 4);   // and the depths vary, so a misplaced texel would show

@@ -230,8 +230,7 @@ bool gather_whole_quad(const ShadeContext& ctx, const PixelRect& rect, const Vis
     if (!quad_lanes(r.setup, t, qx, qy, {ctx.view.width, ctx.view.height}, ctx.interpolation, ctx.view.eye,
                     double_sided, q))
         return false;
-    UvDerivatives duv = quad_uv_derivatives(QuadWeights{{q.b[0], q.b[1], q.b[2]}, {q.w[0], q.w[1], q.w[2]}}, t);
-    push_lanes(batch, q, id, t, mesh, r.batch_index, qx, qy, duv);
+    push_lanes(batch, q, id, t, mesh, r.batch_index, qx, qy, q.duv);
     return true;
 }
 

@@ -55,6 +55,19 @@ struct Vec3x4 {
     return true;
 }
 
+// interpolate.h quad_uv_derivatives from the weights of lanes 0, 1, 2 (uv_of per lane: (w0 a + w1 b) + w2 c in
+// double, then the differences rounded to float, zero unless both components are finite).
+[[gnu::always_inline]] inline UvDerivatives uv_derivatives(const f64x4 (&w)[3], const TriangleRef& t) {
+    const ClipVertex &v0 = t.corner[0], &v1 = t.corner[1], &v2 = t.corner[2];
+    f64x4 u = w[0] * double(v0.uv.x) + w[1] * double(v1.uv.x) + w[2] * double(v2.uv.x);
+    f64x4 v = w[0] * double(v0.uv.y) + w[1] * double(v1.uv.y) + w[2] * double(v2.uv.y);
+    auto finite_or_zero = [](double du, double dv) {
+        glm::vec2 f{float(du), float(dv)};
+        return std::isfinite(f.x) && std::isfinite(f.y) ? f : glm::vec2(0.0f);
+    };
+    return {finite_or_zero(u[1] - u[0], v[1] - v[0]), finite_or_zero(u[2] - u[0], v[2] - v[0])};
+}
+
 } // namespace
 
 [[gnu::target_clones("avx2", "default")]] bool quad_lanes(const TriangleSetup& s, const TriangleRef& t, int qx, int qy,
@@ -86,8 +99,8 @@ struct Vec3x4 {
     Vec3x4 normal = blend(fw, v0.normal, v1.normal, v2.normal);
     if (!unit_normal(normal, world, eye, double_sided)) return false;
     f32x4 u = blend(fw, v0.uv.x, v1.uv.x, v2.uv.x), v = blend(fw, v0.uv.y, v1.uv.y, v2.uv.y);
+    out.duv = uv_derivatives(w, t);
     for (int k = 0; k < 4; ++k) {
-        out.b[k] = {bary[0][k], bary[1][k], bary[2][k]};
         out.w[k] = {w[0][k], w[1][k], w[2][k]};
         out.eye_depth[k] = depth[k];
         out.world[k] = {world.x[k], world.y[k], world.z[k]};

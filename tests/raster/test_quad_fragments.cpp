@@ -48,6 +48,8 @@ void compare_quads(const Scene& scene, const TriangleRef& t, Interpolation mode,
             QuadLanes q;
             if (!quad_lanes(s, t, qx, qy, {64, 64}, mode, view.eye, double_sided, q)) continue;
             ++n.lanes;
+            UvDerivatives duv = quad_uv_derivatives(s, t, qx, qy, {64, 64}, mode);
+            n.mismatches += same_bits(&duv, &q.duv, sizeof duv) ? 0 : 1;
             for (int k = 0; k < 4; ++k) {
                 Fragment f = make_fragment(ctx, 0, t, s, qx + (k & 1), qy + (k >> 1), UvDerivatives{});
                 bool same = same_bits(&f.weights, &q.w[k], sizeof f.weights) &&

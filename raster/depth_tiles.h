@@ -6,6 +6,10 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
+#include <new>
+#include <utility>
+#include <vector>
 
 namespace rt::raster {
 
@@ -36,5 +40,22 @@ constexpr std::size_t depth_column_offset(int i) {
 
 // Index of texel (i, j), i and j in [0, size).
 constexpr std::size_t depth_index(int i, int j, int size) { return depth_row_offset(j, size) + depth_column_offset(i); }
+
+// An allocator whose resize() leaves new elements uninitialised, for storage that is written in full before it
+// is read (a depth pass writes every texel): no pass over tens of megabytes before the real writes.
+template <class T> struct UninitializedAllocator : std::allocator<T> {
+    template <class U> struct rebind {
+        using other = UninitializedAllocator<U>;
+    };
+    UninitializedAllocator() = default;
+    template <class U> UninitializedAllocator(const UninitializedAllocator<U>&) noexcept {}
+    template <class U> void construct(U* p) noexcept { ::new (static_cast<void*>(p)) U; }
+    template <class U, class... Args> void construct(U* p, Args&&... args) {
+        ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+    }
+};
+
+// A map's texels in the order above.
+using DepthTexels = std::vector<float, UninitializedAllocator<float>>;
 
 } // namespace rt::raster

@@ -141,14 +141,23 @@ using i32x4 = std::int32_t __attribute__((vector_size(16)));
     }
 }
 
+// The texels past the map's size in its last row and column of tiles: +infinity.
+void fill_padding(ShadowView& face) {
+    int padded = depth_tiles_per_row(face.size) * depth_tile_side;
+    for (int j = 0; j < padded; ++j)
+        for (int i = j < face.size ? face.size : 0; i < padded; ++i)
+            face.depth[depth_index(i, j, face.size)] = std::numeric_limits<float>::infinity();
+}
+
 // The depth pass (raster/pipeline.h render_visibility's tiles, each into a per-thread buffer) with every tile
-// stored in the face's tiled map as it is finished; texels outside the map stay +infinity.
+// stored in the face's tiled map as it is finished.
 void render_face(const Scene& scene, const Light& light, ShadowView& face, int tile_size) {
     View view{face.view_projection, face.size, face.size, light.position};
     Geometry geometry = assemble(scene, view);
     TileGrid grid = make_tile_grid(face.size, face.size, tile_size);
     TileBins bins = bin_triangles(grid, geometry);
-    face.depth.assign(depth_tiled_count(face.size), std::numeric_limits<float>::infinity());
+    face.depth.clear();
+    face.depth.resize(depth_tiled_count(face.size));  // uninitialised: the tiles cover every texel of the map
     tbb::enumerable_thread_specific<VisibilityBuffer> buffers;
     for_each_tile(grid, [&](int tile) {
         VisibilityBuffer& vis = buffers.local();
@@ -156,6 +165,7 @@ void render_face(const Scene& scene, const Light& light, ShadowView& face, int t
         rasterize_tile(geometry, bins.of(tile), vis.rect, vis);
         store_tile(face, vis, face.depth.data());
     });
+    fill_padding(face);
 }
 
 // The face of a point light's cube that sees direction d (its major axis), as GL selects cube faces.

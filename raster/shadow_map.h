@@ -34,7 +34,7 @@ struct ShadowView {
     float near = 0.0f, far = 0.0f;    // clip planes, scene units along the view axis
     float texel_slope = 0.0f;         // world width of one texel: perspective texel_slope * depth; ortho texel_slope
     int size = 0;                     // texels per side
-    std::vector<float> depth;         // size * size linear depths in tiles (depth_tiles.h); +inf = empty
+    DepthTexels depth;                // size * size linear depths in tiles (depth_tiles.h); +inf = empty
 
     // Linear depth of texel (i, j), i and j in [0, size), row 0 at the top.
     float at(int i, int j) const { return depth[depth_index(i, j, size)]; }

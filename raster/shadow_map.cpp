@@ -1,16 +1,14 @@
 #include "raster/shadow_map.h"
 
 #include "core/shapes.h"
-#include "raster/assembly.h"
 #include "raster/pipeline.h"
-#include "raster/rasterize.h"
-#include "raster/tiles.h"
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/trigonometric.hpp>
-#include <tbb/enumerable_thread_specific.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
@@ -106,66 +104,33 @@ using f64x4 = double __attribute__((vector_size(32)));
 using f32x4 = float __attribute__((vector_size(16)));
 using i32x4 = std::int32_t __attribute__((vector_size(16)));
 
-[[gnu::always_inline]] inline f32x4 linear_lanes(const ShadowView& v, f32x4 z_ndc) {
+// linear_depth of depth[0 .. count), in place. Built for AVX2 (no FMA) and for baseline x86-64, picked at load
+// time by the CPU.
+[[gnu::target_clones("avx2", "default")]] void linear_depths(const ShadowView& v, float* depth, std::size_t count) {
     const double n = v.near, f = v.far;
     const f32x4 infinity = {std::numeric_limits<float>::infinity(), std::numeric_limits<float>::infinity(),
                             std::numeric_limits<float>::infinity(), std::numeric_limits<float>::infinity()};
-    f64x4 z = __builtin_convertvector(z_ndc, f64x4);
-    f64x4 linear = v.orthographic ? n + 0.5 * (z + 1.0) * (f - n) : 2.0 * n * f / ((f + n) - z * (f - n));
-    i32x4 finite = (z_ndc - z_ndc) == 0.0f;  // false for infinities and NaN
-    return finite ? __builtin_convertvector(linear, f32x4) : infinity;
-}
-
-// One rendered tile of the depth pass (z_ndc, rows of vis.width) made linear into its texels of the tiled map
-// (depth_tiles.h), four at a time where four lie side by side in a tile's row. Built for AVX2 (no FMA) and for
-// baseline x86-64, picked at load time by the CPU.
-[[gnu::target_clones("avx2", "default")]] void store_tile(const ShadowView& v, const VisibilityBuffer& vis,
-                                                          float* out) {
-    const PixelRect& r = vis.rect;
-    for (int y = r.y0; y <= r.y1; ++y) {
-        const float* src = vis.depth.data() + vis.index(r.x0, y) - std::size_t(r.x0);  // src[x]: pixel (x, y)
-        float* dst = out + depth_row_offset(y, v.size);
-        int x = r.x0;
-        while (x <= r.x1) {
-            if ((x & 3) == 0 && x + 3 <= r.x1) {  // x to x + 3 in one tile's row (tiles are 8 wide)
-                f32x4 z_ndc;
-                __builtin_memcpy(&z_ndc, src + x, sizeof z_ndc);
-                f32x4 linear = linear_lanes(v, z_ndc);
-                __builtin_memcpy(dst + depth_column_offset(x), &linear, sizeof linear);
-                x += 4;
-                continue;
-            }
-            dst[depth_column_offset(x)] = linear_depth(v, src[x]);
-            ++x;
-        }
+    std::size_t i = 0;
+    for (; i + 4 <= count; i += 4) {
+        f32x4 z_ndc;
+        __builtin_memcpy(&z_ndc, depth + i, sizeof z_ndc);
+        f64x4 z = __builtin_convertvector(z_ndc, f64x4);
+        f64x4 linear = v.orthographic ? n + 0.5 * (z + 1.0) * (f - n) : 2.0 * n * f / ((f + n) - z * (f - n));
+        i32x4 finite = (z_ndc - z_ndc) == 0.0f;  // false for infinities and NaN
+        f32x4 out = finite ? __builtin_convertvector(linear, f32x4) : infinity;
+        __builtin_memcpy(depth + i, &out, sizeof out);
     }
+    for (; i < count; ++i) depth[i] = linear_depth(v, depth[i]);
 }
 
-// The texels past the map's size in its last row and column of tiles: +infinity.
-void fill_padding(ShadowView& face) {
-    int padded = depth_tiles_per_row(face.size) * depth_tile_side;
-    for (int j = 0; j < padded; ++j)
-        for (int i = j < face.size ? face.size : 0; i < padded; ++i)
-            face.depth[depth_index(i, j, face.size)] = std::numeric_limits<float>::infinity();
-}
-
-// The depth pass (raster/pipeline.h render_visibility's tiles, each into a per-thread buffer) with every tile
-// stored in the face's tiled map as it is finished.
 void render_face(const Scene& scene, const Light& light, ShadowView& face, int tile_size) {
     View view{face.view_projection, face.size, face.size, light.position};
-    Geometry geometry = assemble(scene, view);
-    TileGrid grid = make_tile_grid(face.size, face.size, tile_size);
-    TileBins bins = bin_triangles(grid, geometry);
-    face.depth.clear();
-    face.depth.resize(depth_tiled_count(face.size));  // uninitialised: the tiles cover every texel of the map
-    tbb::enumerable_thread_specific<VisibilityBuffer> buffers;
-    for_each_tile(grid, [&](int tile) {
-        VisibilityBuffer& vis = buffers.local();
-        vis.reset(grid.rect(tile), false);
-        rasterize_tile(geometry, bins.of(tile), vis.rect, vis);
-        store_tile(face, vis, face.depth.data());
-    });
-    fill_padding(face);
+    VisibilityPass pass = render_visibility(scene, view, tile_size, false);
+    face.depth = std::move(pass.visibility.depth);  // z_ndc, made linear in place, rows in parallel
+    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, face.depth.size(), std::size_t(face.size) * 16),
+                      [&](const tbb::blocked_range<std::size_t>& r) {
+                          linear_depths(face, face.depth.data() + r.begin(), r.size());
+                      });
 }
 
 // The face of a point light's cube that sees direction d (its major axis), as GL selects cube faces.
@@ -196,7 +161,7 @@ Projected project(const ShadowView& face, glm::vec3 p) {
 [[gnu::always_inline]] inline float compare(const ShadowView& face, int i, int j, float depth) {
     i = std::clamp(i, 0, face.size - 1);
     j = std::clamp(j, 0, face.size - 1);
-    return face.at(i, j) >= depth ? 1.0f : 0.0f;
+    return face.depth[std::size_t(j) * std::size_t(face.size) + std::size_t(i)] >= depth ? 1.0f : 0.0f;
 }
 
 // The comparisons of a square window of texels [i0, i0 + n) x [j0, j0 + n), each made once for all the taps of
@@ -216,27 +181,14 @@ struct CompareWindow {
                 for (int i = 0; i < n; ++i) lit_count += int(result[j][i] = compare(f, i0 + i, j0 + j, d));
             return;
         }
-        std::size_t column[max_side];  // inside: compare()'s clamps do nothing, read the tiles directly
-        for (int i = 0; i < n; ++i) column[i] = depth_column_offset(i0 + i);
-        for (int j = 0; j < n; ++j) {
-            const float* row = f.depth.data() + depth_row_offset(j0 + j, f.size);
-            int i = 0;
-            for (; i + 4 <= n && column[i + 3] == column[i] + 3; i += 4) compare4(row + column[i], result[j] + i);
-            for (; i < n; ++i) {
-                bool lit = row[column[i]] >= d;
+        for (int j = 0; j < n; ++j) {  // inside: compare()'s clamps do nothing, read the rows directly
+            const float* row = f.depth.data() + std::size_t(j0 + j) * std::size_t(f.size) + std::size_t(i0);
+            for (int i = 0; i < n; ++i) {
+                bool lit = row[i] >= d;
                 result[j][i] = lit ? 1.0f : 0.0f;
                 lit_count += lit ? 1 : 0;
             }
         }
-    }
-    // Four texels side by side in one tile's row compared at once, as the scalar loop compares them.
-    [[gnu::always_inline]] void compare4(const float* texels, float* out) {
-        f32x4 t;
-        __builtin_memcpy(&t, texels, sizeof t);
-        i32x4 lit = t >= depth;
-        f32x4 r = lit ? f32x4{1.0f, 1.0f, 1.0f, 1.0f} : f32x4{0.0f, 0.0f, 0.0f, 0.0f};
-        __builtin_memcpy(out, &r, sizeof r);
-        lit_count -= lit[0] + lit[1] + lit[2] + lit[3];  // a true lane is -1
     }
     [[gnu::always_inline]] float at(int i, int j) const {
         int di = i - i0, dj = j - j0;
@@ -507,35 +459,17 @@ BatchEvaluator<std::span<float>> shadow_map_evaluator(const ShadowMaps& maps, co
     return make_evaluator<std::span<float>>(ShadowContext{&maps, &scene}, &shadow_batch);
 }
 
-namespace {
-
-// The first multiple of `step` at or after `from` (from >= 0).
-int next_multiple(int from, int step) { return (from + step - 1) / step * step; }
-
-// Every step-th texel (in both directions) of one face into the image's columns [x0, x0 + out), read tile by
-// tile in the storage order (depth_tiles.h).
-void put_face(const ShadowView& face, int step, int x0, Image& image) {
-    int tiles = depth_tiles_per_row(face.size);
-    for (int t = 0; t < tiles * tiles; ++t) {
-        const float* tile = face.depth.data() + std::size_t(t) * std::size_t(depth_tile_texels);
-        int ti = (t % tiles) * depth_tile_side, tj = (t / tiles) * depth_tile_side;
-        int i_end = std::min(ti + depth_tile_side, face.size), j_end = std::min(tj + depth_tile_side, face.size);
-        for (int j = next_multiple(tj, step); j < j_end; j += step)
-            for (int i = next_multiple(ti, step), x = x0 + i / step; i < i_end; i += step, ++x) {
-                float d = tile[(j - tj) * depth_tile_side + (i - ti)];
-                if (std::isfinite(d)) image.at(x, j / step) = glm::vec4(d, d, d, 1.0f);
-            }
-    }
-}
-
-} // namespace
-
 Image shadow_map_image(const ShadowMap& map, int max_face_size) {
     int size = map.faces.empty() ? 1 : map.faces[0].size;
     int step = (size + max_face_size - 1) / max_face_size;  // every step-th texel, so a face fits max_face_size
     int out = (size + step - 1) / step;
     Image image(out * int(map.faces.size()), out, glm::vec4(0.0f));
-    for (std::size_t f = 0; f < map.faces.size(); ++f) put_face(map.faces[f], step, int(f) * out, image);
+    for (std::size_t f = 0; f < map.faces.size(); ++f)
+        for (int j = 0; j < out; ++j)
+            for (int i = 0; i < out; ++i) {
+                float d = map.faces[f].depth[std::size_t(j * step) * std::size_t(size) + std::size_t(i * step)];
+                if (std::isfinite(d)) image.at(int(f) * out + i, j) = glm::vec4(d, d, d, 1.0f);
+            }
     return image;
 }
 

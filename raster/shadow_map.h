@@ -8,13 +8,12 @@
 //   directional: orthographic, fitted to the bounding sphere of the scene's geometry.
 // Depths are stored linear: distance along the light's view axis, scene units; +infinity where the light saw
 // nothing. Rows run top to bottom, texel (i, j) centred at window position (i + 0.5, j + 0.5) as in the main
-// pass; stored in 8x8 tiles (raster/depth_tiles.h), read through ShadowView::at.
+// pass.
 #pragma once
 
 #include "core/evaluators.h"
 #include "core/image.h"
 #include "core/scene.h"
-#include "raster/depth_tiles.h"
 #include "raster/fragment.h"
 
 #include <glm/mat4x4.hpp>
@@ -34,10 +33,8 @@ struct ShadowView {
     float near = 0.0f, far = 0.0f;    // clip planes, scene units along the view axis
     float texel_slope = 0.0f;         // world width of one texel: perspective texel_slope * depth; ortho texel_slope
     int size = 0;                     // texels per side
-    DepthTexels depth;                // size * size linear depths in tiles (depth_tiles.h); +inf = empty
+    std::vector<float> depth;         // size * size linear depths, row 0 at the top; +inf = empty
 
-    // Linear depth of texel (i, j), i and j in [0, size), row 0 at the top.
-    float at(int i, int j) const { return depth[depth_index(i, j, size)]; }
     float texel_width(float light_depth) const { return orthographic ? texel_slope : texel_slope * light_depth; }
 };
 

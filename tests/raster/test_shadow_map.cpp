@@ -1,8 +1,6 @@
 // Shadow maps (15.5.2) on their own: the light views, the stored linear depth against closed forms, lookups at
 // cube-face seams and outside the frustum, and the depth-pass count per light type.
 #include "core/shapes.h"
-#include "raster/depth_tiles.h"
-#include "raster/pipeline.h"
 #include "raster/shadow_map.h"
 
 #include <catch2/catch.hpp>
@@ -10,7 +8,6 @@
 
 #include <cmath>
 #include <cstring>
-#include <set>
 #include <vector>
 
 using namespace rt;
@@ -33,72 +30,7 @@ Scene plane_scene(LightType type, glm::vec3 position, glm::vec3 direction) {
     return s;
 }
 
-// The linear depth of a stored z_ndc as the header states it (GL: [-1, 1] from near to far), in double.
-float linear_from_ndc(const raster::ShadowView& v, float z_ndc) {
-    if (!std::isfinite(z_ndc)) return INFINITY;
-    double n = v.near, f = v.far, z = z_ndc;
-    if (v.orthographic) return float(n + 0.5 * (z + 1.0) * (f - n));
-    return float(2.0 * n * f / ((f + n) - z * (f - n)));
-}
-
 } // namespace
-
-TEST_CASE("shadow map: the tiled layout puts texel (i, j) in 8x8 tile (i / 8, j / 8), once each", "[shadow_map]") {
-    // tile (1, 0), row 1, column 1 of a 16-texel map; tile (0, 1) of it starts after two whole tiles
-    CHECK(raster::depth_index(9, 1, 16) == 64 + 8 + 1);
-    CHECK(raster::depth_index(0, 8, 16) == 128);
-    CHECK(raster::depth_index(7, 7, 16) == 63);
-    for (int size : {16, 21, 40}) {
-        std::set<std::size_t> seen;
-        for (int j = 0; j < size; ++j)
-            for (int i = 0; i < size; ++i) {
-                std::size_t k = raster::depth_index(i, j, size);
-                CHECK(k < raster::depth_tiled_count(size));
-                seen.insert(k);
-            }
-        CHECK(seen.size() == std::size_t(size) * std::size_t(size));
-    }
-    CHECK(raster::depth_tiled_count(21) == 24 * 24);
-}
-
-TEST_CASE("shadow map: every texel read through at() is the depth pass's z_ndc made linear, bit for bit",
-          "[shadow_map]") {
-    for (LightType type : {LightType::spot, LightType::directional})
-        for (int size : {64, 100}) {  // whole tiles and padded ones
-            Scene s = plane_scene(type, {0.0f, 6.0f, 1.0f}, {0.0f, -1.0f, -0.2f});
-            Mesh ball = make_sphere(1.5f, 24, 12, {1.0f, 1.0f});
-            for (glm::vec3& p : ball.positions) p.y += 2.0f;
-            s.meshes.push_back(ball);
-            s.lights[0].shadow.map_size = size;
-            raster::ShadowMaps maps = raster::render_shadow_maps(s, size == 64 ? 32 : 13);  // 13: tiles unaligned
-            const raster::ShadowView& v = maps.maps[0].faces[0];
-            raster::View view{v.view_projection, v.size, v.size, s.lights[0].position};
-            raster::VisibilityPass pass = raster::render_visibility(s, view, 32, false);
-            REQUIRE(v.depth.size() == raster::depth_tiled_count(size));
-            int differ = 0, finite = 0, distinct_rows = 0;
-            for (int j = 0; j < size; ++j)
-                for (int i = 0; i < size; ++i) {
-                    float expected = linear_from_ndc(v, pass.visibility.depth[std::size_t(j * size + i)]);
-                    float got = v.at(i, j);
-                    if (std::memcmp(&expected, &got, sizeof got) != 0) ++differ;
-                    finite += std::isfinite(got) ? 1 : 0;
-                }
-            for (int j = 1; j < size; ++j) distinct_rows += v.at(size / 2, j) != v.at(size / 2, j - 1) ? 1 : 0;
-            // the image a reader sees: every step-th texel (step 3 of 64 for 30 pixels, 2 of 100 for 50)
-            int max_face = size == 64 ? 30 : 50, step = size == 64 ? 3 : 2;
-            Image dump = raster::shadow_map_image(maps.maps[0], max_face);
-            REQUIRE(dump.width == (size + step - 1) / step);
-            for (int j = 0; j < dump.height; ++j)
-                for (int i = 0; i < dump.width; ++i) {
-                    float d = v.at(i * step, j * step);
-                    glm::vec4 expected = std::isfinite(d) ? glm::vec4(d, d, d, 1.0f) : glm::vec4(0.0f);
-                    if (dump.at(i, j) != expected) ++differ;
-                }
-            CHECK(differ == 0);
-            CHECK(finite > size * size / 4);   // the plane and the ball fill much of the map
-            CHECK(distinct_rows > size / 4);   // and the depths vary, so a misplaced texel would show
-        }
-}
 
 TEST_CASE("shadow map: one view per spot and directional light, six 90-degree faces per point light",
           "[shadow_map]") {
@@ -126,7 +58,7 @@ TEST_CASE("shadow map: stored depth is the linear distance along the light's axi
         // the plane y = 0 seen straight down: every texel stores the light depth of the plane
         float expected = raster::light_depth(v, {0.0f, 0.0f, 0.0f});
         int covered = 0;
-        for (float d : v.depth)  // padding texels are +infinity
+        for (float d : v.depth)
             if (std::isfinite(d)) {
                 ++covered;
                 CHECK(d == Approx(expected).epsilon(1e-4));

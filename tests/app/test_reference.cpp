@@ -81,7 +81,7 @@ TEST_CASE("run --reference supersampled gives the total error and what aliasing 
     std::filesystem::remove_all(dir);
 }
 
-TEST_CASE("--reference supersampled without a sample count takes 64; a bad value is refused", "[reference]") {
+TEST_CASE("run --reference supersampled without a sample count takes 64, and refuses a bad value", "[reference]") {
     std::filesystem::path dir = temp_dir("reference-default");
     CommandResult r = run_rastertruth("run " + source_dir("scenes/fig15_1_basic_texturing.json") + " -o " +
                                           (dir / "out").string() +

@@ -11,13 +11,6 @@ namespace fs = std::filesystem;
 namespace rt {
 namespace {
 
-// The colour alone: the gates compare RGB, and a baseline meant for a repository stays small.
-Image colour_only(const Image& image) {
-    Image out = image;
-    out.aovs.clear();
-    return out;
-}
-
 fs::path case_dir(const std::string& dir, const std::string& case_name) { return fs::path(dir) / case_name; }
 
 void require_file(const fs::path& path) {
@@ -43,6 +36,7 @@ void write_baseline(const std::string& dir, const std::string& case_name, const 
     std::error_code ec;
     fs::create_directories(out, ec);
     if (ec) throw InputError(out.string(), "", "cannot create the baseline folder: " + ec.message());
+    // The colour alone: the gates compare RGB, and a baseline meant for a repository stays small.
     write_image((out / (renderer + ".exr")).string(), colour_only(c.raster.image));
     write_image((out / "truth.exr").string(), colour_only(c.truth.image));
     write_file_atomic((out / "report.json").string(), report.dump(2) + "\n");

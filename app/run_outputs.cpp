@@ -36,13 +36,6 @@ std::string png(const fs::path& dir, const std::string& name, const Image& image
     return read_file(path, name);
 }
 
-// The reference's colour alone: its AOVs are the centre truth's, already in truth.exr.
-Image colour_of(const Image& image) {
-    Image out = image;
-    out.aovs.clear();
-    return out;
-}
-
 bool is_shadow_map(const std::string& name) { return name.rfind("shadow_map_", 0) == 0; }
 
 bool has_shadow_maps(const Comparison& c) {
@@ -183,7 +176,8 @@ std::string write_run_outputs(const std::string& dir_name, const Comparison& c, 
     remove_stale_outputs(dir, files);
     write_image((dir / "raster.exr").string(), c.raster.image);
     write_image((dir / "truth.exr").string(), c.truth.image);
-    if (extras.reference) write_image((dir / "reference.exr").string(), colour_of(extras.reference->total.truth.image));
+    if (extras.reference)  // its AOVs are the centre truth's, already in truth.exr
+        write_image((dir / "reference.exr").string(), colour_only(extras.reference->total.truth.image));
     for (const auto& [name, image] : c.raster.side_images) write_image((dir / (name + ".exr")).string(), image);
     write_file_atomic((dir / "report.json").string(), report.dump(2) + "\n");
     ReportImages images;

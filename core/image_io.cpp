@@ -372,6 +372,12 @@ ChannelImage read_channels(const std::string& path) {
     return c;
 }
 
+Image colour_only(const Image& image) {
+    Image out = image;
+    out.aovs.clear();
+    return out;
+}
+
 void write_image(const std::string& path, const Image& image) {
     std::string ext = extension(path);
     if (ext != ".exr" && ext != ".png")

@@ -52,6 +52,9 @@ std::optional<ImageHeader> read_image_header(const unsigned char* bytes, std::si
 // Writes by extension: .exr (float32 RGBA with AOVs) or .png (sRGB 8-bit RGB). Other extensions throw InputError.
 void write_image(const std::string& path, const Image& image);
 
+// The image without its AOVs: what to write where a file should hold the colour alone.
+Image colour_only(const Image& image);
+
 // The whole content of a file. `what` names it for the message ("scene file", "suite file", ...): a missing
 // file throws InputError "cannot read <what>: no such file", an unreadable one "cannot read <what>".
 std::string read_file(const std::string& path, const std::string& what);

@@ -1,6 +1,7 @@
 #include "app/report_html.h"
 
 #include "app/report_prose.h"
+#include "compare/metric_table.h"
 
 #include <OpenImageIO/strutil.h>
 #include <fmt/format.h>
@@ -30,15 +31,11 @@ std::string number(const nlohmann::json& v) {
     return html_escape(v.dump());
 }
 
+// Every metric the comparison holds, in compare's metric table's order (compare/metric_table.h).
 std::string metrics_table(const nlohmann::json& m) {
     std::string rows;
-    for (const char* key : {"mae", "rmse", "psnr", "max", "percent_over", "pixels_over", "nonfinite", "ssim",
-                            "flip_mean", "flip_weighted_median", "flip_q1", "flip_q3", "flip_min", "flip_max",
-                            "shift_radius", "shift_mean", "shift_max", "shift_percent_over", "relmse", "log_rmse",
-                            "ssim_tonemapped", "hdrflip_mean", "hdrflip_max", "hdrflip_start_exposure",
-                            "hdrflip_stop_exposure", "hdrflip_exposures"}) {
-        if (m.contains(key)) rows += fmt::format("<tr><th>{}</th><td>{}</td></tr>\n", key, number(m[key]));
-    }
+    for (const MetricInfo& info : metric_table())
+        if (m.contains(info.key)) rows += fmt::format("<tr><th>{}</th><td>{}</td></tr>\n", info.key, number(m[info.key]));
     if (m.contains("max_at")) rows += fmt::format("<tr><th>max_at</th><td>{}</td></tr>\n", html_escape(m["max_at"].dump()));
     return "<table class=\"kv\">\n" + rows + "</table>\n";
 }
@@ -249,15 +246,14 @@ std::string maps_section(const ReportImages& images) {
            "the other metrics on the linear, unclamped values.</p>\n";
 }
 
-// One row per mask (and "all"), one column per metric present.
+// One row per mask (and "all"), one column per metric of the table's per-mask columns.
 std::string mask_table(const nlohmann::json& metrics) {
-    static const char* keys[] = {"pixels", "mae", "rmse", "psnr", "max", "percent_over", "ssim", "flip_mean",
-                                 "flip_weighted_median", "flip_max", "shift_max", "nonfinite"};
+    static const std::vector<std::string> keys = metric_keys(&MetricInfo::per_mask);
     std::string head = "<tr><th>pixels of</th>", rows;
-    for (const char* k : keys) head += fmt::format("<th>{}</th>", k);
+    for (const std::string& k : keys) head += fmt::format("<th>{}</th>", k);
     auto row = [&](const std::string& name, const nlohmann::json& m) {
         std::string r = "<tr><td>" + html_escape(name) + "</td>";
-        for (const char* k : keys) r += "<td>" + (m.contains(k) ? number(m[k]) : std::string("-")) + "</td>";
+        for (const std::string& k : keys) r += "<td>" + (m.contains(k) ? number(m[k]) : std::string("-")) + "</td>";
         return r + "</tr>\n";
     };
     rows += row("all", metrics["all"]);

@@ -1,7 +1,7 @@
 // Every key a comparison's metrics object can hold (pair_metrics_json(), plus compare's alpha_max), in one
 // table: which --metric family computes it, which way is better, whether a --fail/--warn threshold may name it
-// and whether compare's CSV has a column for it. Threshold names, the better direction and the CSV columns
-// are derived from it; docs/metrics.md documents every key (a test checks that it names each one).
+// whether compare's CSV has a column for it and whether report.html's per-mask table does. Threshold names, the
+// better direction, the CSV columns and report.html's metric tables are derived from it; docs/metrics.md documents every key (a test checks that it names each one).
 #pragma once
 
 #include <string>
@@ -19,6 +19,7 @@ struct MetricInfo {
     Better better;
     bool threshold;  // may be named in --fail / --warn and a suite's thresholds
     bool csv;        // a column of compare --csv, in table order
+    bool per_mask;   // a column of report.html's per-mask table (the few that read well mask by mask)
 };
 
 // In the order of compare's CSV columns and of the threshold names in messages.
@@ -27,7 +28,7 @@ const std::vector<MetricInfo>& metric_table();
 // The row of `key`, or nullptr for a key no comparison writes.
 const MetricInfo* find_metric(std::string_view key);
 
-// The keys of the rows where `member` is true (&MetricInfo::threshold or &MetricInfo::csv), in table order.
+// The keys of the rows where `member` is true (&MetricInfo::threshold, ::csv or ::per_mask), in table order.
 std::vector<std::string> metric_keys(bool MetricInfo::*member);
 
 } // namespace rt

@@ -1,6 +1,7 @@
 // report.html: self-contained and escaped.
 #include "app/report_html.h"
 #include "app/timing_json.h"
+#include "compare/metric_table.h"
 
 #include <catch2/catch.hpp>
 
@@ -70,4 +71,30 @@ TEST_CASE("report.html shows each time's spread and labels estimates", "[app][re
           std::string::npos);
     CHECK(html.find("<td>shadow_rays</td><td>1.00</td><td>0.75 .. 1.25</td><td>0.50 .. 1.50</td><td>2.00</td><td>2</td><td>"
                     "<strong>estimate</strong>") != std::string::npos);
+}
+
+TEST_CASE("report.html's metric tables follow compare's metric table", "[app][report][metric_table]") {
+    nlohmann::json all = {{"mae", 0.5}, {"rmse", 0.25}, {"psnr_peak1", 12.0}, {"ssim", 0.75}, {"hdrflip_exposures", 3}};
+    nlohmann::json report = {
+        {"scene", "s"}, {"width", 4}, {"height", 2}, {"triangles", 12}, {"effects", {"texture"}},
+        {"metrics", {{"all", all}, {"masks", {{"texture_minified", {{"rmse", 0.125}, {"pixels", 4}}}}}}},
+        {"heatmap", {{"map", "inferno"}, {"max", 0.1}, {"quantity", "q"}}},
+        {"renderers",
+         {{"raster", {{"time_ms", {{"total", 1.0}, {"passes", {{"main", 1.0}}}}}, {"counters", nlohmann::json::object()}}},
+          {"truth", {{"time_ms", {{"total", 2.0}, {"passes", {{"primary_rays", 2.0}}}}}, {"counters", nlohmann::json::object()}}}}},
+        {"reproducibility", {{"commit", "abc"}}},
+        {"parameters", nlohmann::json::object()},
+    };
+    std::string html = rt::report_html(report, main_pngs("PNG1", "PNG2", "PNG3", "PNG4"));
+    // The key-value table: every key the comparison holds, in the table's order, and no other.
+    std::string kv = "<tr><th>mae</th><td>0.5</td></tr>\n<tr><th>rmse</th><td>0.25</td></tr>\n"
+                     "<tr><th>psnr_peak1</th><td>12</td></tr>\n<tr><th>ssim</th><td>0.75</td></tr>\n"
+                     "<tr><th>hdrflip_exposures</th><td>3</td></tr>\n</table>";
+    CHECK(html.find(kv) != std::string::npos);
+    // The per-mask table: one column per per_mask row, in order; a metric a mask lacks is "-".
+    std::string head = "<tr><th>pixels of</th>";
+    for (const std::string& k : rt::metric_keys(&rt::MetricInfo::per_mask)) head += "<th>" + k + "</th>";
+    CHECK(html.find(head + "</tr>") != std::string::npos);
+    CHECK(html.find("<tr><td>mask texture_minified</td><td>-</td><td>0.125</td><td>-</td>") != std::string::npos);
+    CHECK(rt::metric_keys(&rt::MetricInfo::per_mask).front() == "mae");
 }

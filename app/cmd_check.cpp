@@ -82,12 +82,6 @@ std::string threshold_lines(const Verdict& v) {
     return out;
 }
 
-std::string gate_lines(const std::vector<GateResult>& gates) {
-    std::string out;
-    for (const GateResult& g : gates) out += gate_line(g);
-    return out;
-}
-
 // The case's gates, evaluated against its baseline (read here, in the case's own process). With
 // --update-baseline the gates that compare with the baseline are left out: it is being written.
 std::vector<GateResult> evaluate_gates(const SuiteCase& c, const CheckOptions& o, const Comparison& cmp,
@@ -105,13 +99,6 @@ std::vector<GateResult> evaluate_gates(const SuiteCase& c, const CheckOptions& o
     for (const Gate& g : c.gates)
         if (!(o.update_baseline && needs_baseline(g))) out.push_back(evaluate_gate(g, in));
     return out;
-}
-
-int gates_exit_code(const std::vector<GateResult>& gates) {
-    int code = 0;
-    for (const GateResult& g : gates)
-        if (!g.held) code = std::max(code, g.gate.severity == Severity::fail ? 2 : 1);
-    return code;
 }
 
 // The images a dashboard shows beside a case that warned or failed (with -o): its error map and both renders.
@@ -150,11 +137,8 @@ CaseOutcome run_case(const SuiteCase& c, const CheckOptions& o, int threads) {
         }
         const Verdict v = evaluate_thresholds(c.thresholds, report["metrics"]);
         const std::vector<GateResult> gates = evaluate_gates(c, o, cmp, report);
-        report["check"] = to_json(v);
-        for (const GateResult& g : gates) report["check"]["gates"].push_back(to_json(g));
-        out.junit.exit_code = std::max(v.exit_code, gates_exit_code(gates));
-        report["check"]["exit_code"] = out.junit.exit_code;
-        report["check"]["verdict"] = verdict_name(out.junit.exit_code);
+        report["check"] = check_json(v, gates);
+        out.junit.exit_code = report["check"]["exit_code"].get<int>();
         if (!o.out_dir.empty())
             write_run_outputs((fs::path(o.out_dir) / c.name).string(), cmp, report, {o.attribute ? &a : nullptr, &scene, wants_supersampled(scene) ? &reference : nullptr});
         if (o.update_baseline) write_baseline(o.baseline_dir, c.name, o.renderer, cmp, report);
@@ -284,17 +268,17 @@ Suite load_suite_for_junit(const CheckOptions& o) {
 
 // --fail and --warn, parsed once (a bad one is exit 4 before any case runs) and added to every case.
 void add_command_line_thresholds(Suite& suite, const CheckOptions& o) {
-    SuiteCase extra;
-    for (const auto& [texts, severity, option] : {std::tuple{&o.fail, Severity::fail, "--fail"},
-                                                  std::tuple{&o.warn, Severity::warn, "--warn"}})
+    const GatesAndThresholds split = split_gates(o.fail, o.warn);
+    std::vector<Threshold> thresholds;
+    for (const auto& [texts, severity, option] : {std::tuple{&split.fail, Severity::fail, "--fail"},
+                                                  std::tuple{&split.warn, Severity::warn, "--warn"}})
         for (const std::string& text : *texts) {
             const auto [key, value] = split_threshold_text(text, option);
-            if (is_gate_key(key)) extra.gates.push_back(parse_gate(key, value, severity, option));
-            else extra.thresholds.push_back(parse_threshold(key + "=" + value, severity, option, mask_names()));
+            thresholds.push_back(parse_threshold(key + "=" + value, severity, option, mask_names()));
         }
     for (SuiteCase& c : suite.cases) {
-        c.thresholds.insert(c.thresholds.end(), extra.thresholds.begin(), extra.thresholds.end());
-        c.gates.insert(c.gates.end(), extra.gates.begin(), extra.gates.end());
+        c.thresholds.insert(c.thresholds.end(), thresholds.begin(), thresholds.end());
+        c.gates.insert(c.gates.end(), split.gates.begin(), split.gates.end());
     }
 }
 
@@ -313,14 +297,12 @@ void select_cases(Suite& suite, const CheckOptions& o) {
     if (suite.cases.empty()) throw InputError(suite.path, "--case", "no case matches (cases: " + names + ")");
 }
 
-// A gate that compares with a baseline needs --baseline: exit 4 before any case runs.
-void require_baseline(const Suite& suite, const CheckOptions& o) {
-    if (!o.baseline_dir.empty()) return;
+// A gate that compares with a baseline needs --baseline, one that reads the attribution --attribute: exit 4
+// before any case runs. Whether a case has a supersampled reference is its scene's: its total_error gates are
+// checked when it has run.
+void require_gate_sources(const Suite& suite, const CheckOptions& o) {
     for (const SuiteCase& c : suite.cases)
-        for (const Gate& g : c.gates)
-            if (needs_baseline(g))
-                throw InputError(suite.path, g.key, "case '" + c.name + "' compares with a baseline: give --baseline DIR "
-                                                    "(write one with --baseline DIR --update-baseline)");
+        require_gate_sources(c.gates, GateSources{!o.baseline_dir.empty(), o.attribute, true}, suite.path);
 }
 
 // "6 cases in 12.3 s: 5 passed, 1 warned, 0 failed, 0 errors"
@@ -343,7 +325,7 @@ int check(const CheckOptions& o) {
     for (const std::string& s : o.sets) parse_override(s);  // bad --set: exit 4 before any case runs
     add_command_line_thresholds(suite, o);
     select_cases(suite, o);
-    require_baseline(suite, o);
+    require_gate_sources(suite, o);
     ThreadLimit limit(o.threads);
     const std::size_t width = name_width(suite);
     fmt::print("suite: {} ({} cases)\n{:<{}} {:<6} {:>8} {:>9} {:>8} {:>8}\n", suite.name, suite.cases.size(), "case",

@@ -1,12 +1,14 @@
 // `rastertruth run [SCENE] [-o DIR] [--set k=v]... [--fail M=V]... [--warn M=V]... [--repeat N]
 // [--reference pixel_centre|supersampled]`: load, plan, render both (each warmed up once, then timed N times),
-// compare, report; with a supersampled reference (app/reference.h) also the total error and aliasing. Exit 0, or
-// idiff's 1 (a warn threshold exceeded) / 2 (a fail threshold, or NaN / Inf pixels).
+// compare, report; with a supersampled reference (app/reference.h) also the total error and aliasing. --fail and
+// --warn take metric thresholds and the gates that need no baseline (app/gates.h: time.R.P=MS, attribution.*,
+// total_error.*). Exit 0, or idiff's 1 (a warn threshold or gate exceeded) / 2 (a fail one, or NaN / Inf pixels).
 #include "app/commands.h"
 #include "app/attribution.h"
 #include "app/comparison.h"
 #include "app/exit_codes.h"
 #include "app/gl_renderer.h"
+#include "app/gates.h"
 #include "app/gl_run.h"
 #include "app/metric_flags.h"
 #include "app/progress.h"
@@ -63,14 +65,26 @@ void print_summary(const Comparison& c, const nlohmann::json& all, const std::st
 }
 
 // One line per attributed effect: its error alone and what making it exact removes (RMSE, all pixels).
+// The thresholds among --fail / --warn; the gates go to `gates`.
+std::vector<Threshold> thresholds_and_gates(const ThresholdOptions& options, std::vector<Gate>& gates) {
+    GatesAndThresholds split = split_gates(options.fail, options.warn);
+    ThresholdOptions metric_only = options;
+    metric_only.fail = std::move(split.fail);
+    metric_only.warn = std::move(split.warn);
+    gates = std::move(split.gates);
+    return thresholds_from(metric_only, mask_names());
+}
+
 int run(const RunOptions& o) {
-    const std::vector<Threshold> thresholds = thresholds_from(o.thresholds, mask_names());
+    std::vector<Gate> gates;
+    const std::vector<Threshold> thresholds = thresholds_and_gates(o.thresholds, gates);
     const bool gl = wants_gl(o.renderers);
     if (gl) gl_info(o.gl_device);  // no EGL display: exit 4 before anything is rendered
     ThreadLimit limit(o.scene.threads);
     Scene scene = load_scene_from_options(o.scene);
     scene.compare.heatmap_scale = o.heatmap_scale;
     apply_reference_option(scene, o.reference);
+    require_gate_sources(gates, GateSources{false, o.attribute, wants_supersampled(scene)}, scene.source_path);
     std::string dir = o.out_dir.empty() ? (std::filesystem::path("out") / scene.name).string() : o.out_dir;
     fmt::print("scene: {} ({} x {}, {} triangles)\n", scene.name, scene.camera.width, scene.camera.height,
                triangle_count(scene));
@@ -96,14 +110,19 @@ int run(const RunOptions& o) {
     }
     if (gl) add_gl_run(scene, c, o.gl_device, o.repeat, dir, report);
     const Verdict verdict = evaluate_thresholds(thresholds, report["metrics"]);
-    report["check"] = to_json(verdict);
+    std::vector<GateResult> gate_results;
+    for (const Gate& g : gates) gate_results.push_back(evaluate_gate(g, GateInputs{&report, nullptr, nullptr}));
+    report["check"] = check_json(verdict, gate_results);
     const std::string html =
         write_run_outputs(dir, c, report, {o.attribute ? &a : nullptr, &scene, wants_supersampled(scene) ? &reference : nullptr});
     print_summary(c, report["metrics"]["all"], html);
     fmt::print("{}", reference_lines(report));
     if (gl) print_gl_summary(report);
-    print_verdict(verdict);
-    return verdict.exit_code;
+    const int exit_code = report["check"]["exit_code"].get<int>();
+    std::string lines;
+    for (const GateResult& g : gate_results) lines += "  " + gate_line(g);
+    print_verdict(verdict, lines, exit_code);
+    return exit_code;
 }
 
 } // namespace
@@ -122,6 +141,10 @@ void add_run_command(CLI::App& app, int& exit_code) {
     add_scene_options(*cmd, options->scene);
     add_metric_flags(*cmd, options->metrics);
     add_threshold_options(*cmd, options->thresholds);
+    cmd->get_option("--fail")->description(
+        "Fail (exit 2) when KEY=VALUE is exceeded: METRIC, masks.NAME.METRIC or masks.NAME?.METRIC, or a gate that "
+        "needs no baseline: time.RENDERER.PASS=MS, attribution.EFFECT.alone|removed_by_exact.METRIC (with "
+        "--attribute), total_error.METRIC (with a supersampled reference); docs/ci.md");
     add_repeat_option(*cmd, options->repeat);
     cmd->add_flag("--attribute", options->attribute,
                   "Also split the error between the effects: each one alone approximated, each one alone exact "

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 namespace rt {
 namespace {
@@ -49,9 +50,16 @@ Gate gate_shape(const std::string& key, bool ratio, const std::string& option) {
     Gate g;
     g.key = key;
     const auto [first, rest] = after_prefix(key);
+    if (starts_with(key, "total_error.")) {
+        if (ratio) throw InputError("", option, "'" + key + "' is a metric of this run: give a value, not a ratio");
+        g.kind = GateKind::total_error;
+        g.rest = key.substr(std::string("total_error.").size());
+        return g;
+    }
     if (first.empty() || rest.empty())
         throw InputError("", option, "'" + key + "' is not baseline.IMAGE.METRIC, baseline.metrics.KEY, "
-                                                 "time.RENDERER.PASS or attribution.EFFECT.PART.METRIC (docs/ci.md)");
+                                                 "time.RENDERER.PASS, attribution.EFFECT.PART.METRIC or "
+                                                 "total_error.METRIC (docs/ci.md)");
     if (starts_with(key, "attribution.")) {
         if (ratio) throw InputError("", option, "'" + key + "' is a metric of this run: give a value, not a ratio");
         g.kind = GateKind::attribution;
@@ -74,7 +82,18 @@ Gate gate_shape(const std::string& key, bool ratio, const std::string& option) {
     return g;
 }
 
+// total_error's metric path: "rmse" or "masks.NAME.rmse", any threshold metric.
+void check_total_error_metric(const Gate& g, const std::string& option) {
+    const std::string metric = g.rest.substr(g.rest.rfind('.') + 1);
+    const MetricInfo* m = find_metric(metric);
+    const bool path_ok = g.rest == metric || (starts_with(g.rest, "masks.") && g.rest.size() > 7 + metric.size());
+    if (!m || !m->threshold || !path_ok)
+        throw InputError("", option, "'" + g.key + "' is not total_error.METRIC or total_error.masks.NAME.METRIC "
+                                     "with a threshold metric (rmse, ssim, flip_mean, ...)");
+}
+
 void check_metric_name(const Gate& g, const std::string& option) {
+    if (g.kind == GateKind::total_error) return check_total_error_metric(g, option);
     if (g.kind != GateKind::baseline_image) return;
     const MetricInfo* m = find_metric(g.rest);
     if (!m || m->family != MetricFamily::basic || !m->threshold) {
@@ -250,6 +269,16 @@ GateResult attribution_gate(const Gate& g, const GateInputs& in) {
     return {g, v, held, g.first == "remainder" ? "total minus every effect's error alone" : g.first + " " + part};
 }
 
+GateResult total_error_gate(const Gate& g, const GateInputs& in) {
+    if (!in.report->contains("total_error"))
+        throw InputError("", g.key, "this run has no supersampled reference: give --reference supersampled or set "
+                                    "truth.samples_per_pixel above 1");
+    const std::string metric = last_component(g.rest);
+    const double v = number_of(metric_at(in.report->at("total_error"), g.rest, g.key, "the total error's"), metric);
+    const bool held = higher_is_better(metric) ? v >= g.limit : v <= g.limit;
+    return {g, v, held, "raster against the supersampled reference"};
+}
+
 GateResult evaluate_kind(const Gate& g, const GateInputs& in) {
     switch (g.kind) {
     case GateKind::time_limit: return time_limit(g, in);
@@ -257,6 +286,7 @@ GateResult evaluate_kind(const Gate& g, const GateInputs& in) {
     case GateKind::baseline_metric: return baseline_metric(g, in);
     case GateKind::baseline_image: return baseline_image(g, in);
     case GateKind::attribution: return attribution_gate(g, in);
+    case GateKind::total_error: return total_error_gate(g, in);
     }
     return {g, 0.0, true, ""};
 }
@@ -269,7 +299,8 @@ bool is_ratio(GateKind kind) { return kind == GateKind::time_ratio || kind == Ga
 } // namespace
 
 bool is_gate_key(const std::string& key) {
-    return starts_with(key, "baseline.") || starts_with(key, "time.") || starts_with(key, "attribution.");
+    return starts_with(key, "baseline.") || starts_with(key, "time.") || starts_with(key, "attribution.") ||
+           starts_with(key, "total_error.");
 }
 
 std::pair<std::string, std::string> split_threshold_text(const std::string& text, const std::string& option) {
@@ -289,7 +320,36 @@ Gate parse_gate(const std::string& key, const std::string& value, Severity sever
     return g;
 }
 
-bool needs_baseline(const Gate& g) { return g.kind != GateKind::time_limit && g.kind != GateKind::attribution; }
+bool needs_baseline(const Gate& g) {
+    return g.kind == GateKind::baseline_image || g.kind == GateKind::baseline_metric || g.kind == GateKind::time_ratio;
+}
+
+GatesAndThresholds split_gates(const std::vector<std::string>& fail, const std::vector<std::string>& warn) {
+    GatesAndThresholds out;
+    for (const auto& [texts, severity, option, rest] : {std::tuple{&fail, Severity::fail, "--fail", &out.fail},
+                                                        std::tuple{&warn, Severity::warn, "--warn", &out.warn}})
+        for (const std::string& text : *texts) {
+            const auto [key, value] = split_threshold_text(text, option);
+            if (is_gate_key(key)) out.gates.push_back(parse_gate(key, value, severity, option));
+            else rest->push_back(text);
+        }
+    return out;
+}
+
+// What the gate reads that `have` lacks, as the option that provides it; "" when nothing is missing.
+std::string missing_source(const Gate& g, const GateSources& have) {
+    if (needs_baseline(g) && !have.baseline)
+        return "compares with a baseline: give check --baseline DIR (write one with --baseline DIR --update-baseline)";
+    if (g.kind == GateKind::attribution && !have.attribution) return "reads the attribution: give check --attribute or run --attribute";
+    if (g.kind == GateKind::total_error && !have.supersampled)
+        return "reads the total error: give --reference supersampled or set truth.samples_per_pixel above 1";
+    return "";
+}
+
+void require_gate_sources(const std::vector<Gate>& gates, const GateSources& have, const std::string& path) {
+    for (const Gate& g : gates)
+        if (const std::string missing = missing_source(g, have); !missing.empty()) throw InputError(path, g.key, missing);
+}
 
 GateResult evaluate_gate(const Gate& g, const GateInputs& in) {
     try {
@@ -311,6 +371,28 @@ json to_json(const GateResult& r) {
     return {{"key", r.gate.key}, {"kind", r.gate.severity == Severity::fail ? "fail" : "warn"},
             {"limit", r.gate.limit}, {"ratio", ratio},
             {"value", number_or_null(r.value)}, {"held", r.held}, {"detail", r.detail}};
+}
+
+std::string gate_lines(const std::vector<GateResult>& results) {
+    std::string out;
+    for (const GateResult& r : results) out += gate_line(r);
+    return out;
+}
+
+int gates_exit_code(const std::vector<GateResult>& results) {
+    int code = 0;
+    for (const GateResult& r : results)
+        if (!r.held) code = std::max(code, r.gate.severity == Severity::fail ? 2 : 1);
+    return code;
+}
+
+json check_json(const Verdict& verdict, const std::vector<GateResult>& results) {
+    json out = to_json(verdict);
+    for (const GateResult& r : results) out["gates"].push_back(to_json(r));
+    const int code = std::max(verdict.exit_code, gates_exit_code(results));
+    out["exit_code"] = code;
+    out["verdict"] = verdict_name(code);
+    return out;
 }
 
 } // namespace rt

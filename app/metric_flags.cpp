@@ -40,14 +40,16 @@ MetricOptions metric_options(const MetricFlags& f) {
     return o;
 }
 
-void print_verdict(const Verdict& v, std::FILE* out) {
+void print_verdict(const Verdict& v, std::FILE* out) { print_verdict(v, "", v.exit_code, out); }
+
+void print_verdict(const Verdict& v, const std::string& gate_lines, int exit_code, std::FILE* out) {
     for (const ThresholdResult& r : v.results) {
         const char* kind = r.held ? "ok  " : r.threshold.severity == Severity::fail ? "FAIL" : "WARN";
         const std::string key = threshold_key(r.threshold);
         if (!r.present) fmt::print(out, "  {} {} (absent, optional)\n", kind, key);
         else fmt::print(out, "  {} {} = {:.6g} (limit {:g})\n", kind, key, r.value, r.threshold.limit);
     }
-    fmt::print(out, "{}\n", v.exit_code == 0 ? "PASS" : v.exit_code == 1 ? "WARNING" : "FAILURE");
+    fmt::print(out, "{}{}\n", gate_lines, exit_code == 0 ? "PASS" : exit_code == 1 ? "WARNING" : "FAILURE");
 }
 
 } // namespace rt

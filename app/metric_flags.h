@@ -31,4 +31,8 @@ MetricOptions metric_options(const MetricFlags& flags);
 // One line per threshold ("FAIL masks.shadow.rmse = 0.031 > 0.02") and the verdict, on stdout.
 void print_verdict(const Verdict& verdict, std::FILE* out = stdout);
 
+// The same with `gate_lines` (app/gates.h gate_lines) after the thresholds' and the verdict of `exit_code`, the
+// thresholds' and the gates' together.
+void print_verdict(const Verdict& verdict, const std::string& gate_lines, int exit_code, std::FILE* out = stdout);
+
 } // namespace rt

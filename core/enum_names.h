@@ -7,6 +7,7 @@
 #include "core/error.h"
 #include "core/height_field.h"
 #include "core/scene.h"
+#include "core/shapes.h"
 #include "core/texture.h"
 
 #include <array>
@@ -34,6 +35,8 @@ inline constexpr std::array<EnumName<NormalSpace>, 2> normal_space_names{
     {{NormalSpace::tangent, "tangent"}, {NormalSpace::object, "object"}}};
 inline constexpr std::array<EnumName<HeightPattern>, 3> height_pattern_names{
     {{HeightPattern::bumps, "bumps"}, {HeightPattern::sinusoid, "sinusoid"}, {HeightPattern::image, "image"}}};
+inline constexpr std::array<EnumName<ShapeType>, 3> shape_type_names{
+    {{ShapeType::plane, "plane"}, {ShapeType::box, "box"}, {ShapeType::sphere, "sphere"}}};
 inline constexpr std::array<EnumName<LightType>, 3> light_type_names{
     {{LightType::point, "point"}, {LightType::spot, "spot"}, {LightType::directional, "directional"}}};
 inline constexpr std::array<EnumName<ShadowFilter>, 3> shadow_filter_names{

@@ -20,8 +20,6 @@ namespace {
 namespace fs = std::filesystem;
 using json = nlohmann::json;
 
-glm::vec2 vec2_of(const json& j) { return {j[0].get<float>(), j[1].get<float>()}; }
-glm::vec3 vec3_of(const json& j) { return {j[0].get<float>(), j[1].get<float>(), j[2].get<float>()}; }
 std::string at_index(const char* list, std::size_t i) { return std::string(list) + "." + std::to_string(i); }
 
 std::string file_path(const SceneSource& source, const json& file) {
@@ -39,8 +37,9 @@ Texture image_texture(const json& t, const std::string& where, const SceneSource
 
 Texture texture_of(const json& t, const std::string& where, const SceneSource& source) {
     if (t["type"] == "image") return image_texture(t, where, source);
-    glm::vec4 a(vec3_of(t["color_a"]), 1.0f), b(vec3_of(t["color_b"]), 1.0f);
-    return make_checkerboard(t["name"].get<std::string>(), t["resolution"].get<int>(), t["checks"].get<int>(), a, b);
+    CheckerboardParams checkerboard;
+    read_bound(t, checkerboard);
+    return make_checkerboard(t["name"].get<std::string>(), checkerboard);
 }
 
 // The enum value a validated scene names: core/enum_names.h's `table`.
@@ -75,14 +74,15 @@ int default_material(Scene& scene) {
 }
 
 Mesh builtin_mesh(const json& o) {
-    glm::vec2 uv_scale = vec2_of(o["uv_scale"]);
-    if (o["type"] == "plane") return make_plane(vec2_of(o["size"]), uv_scale, o["subdivisions"].get<int>());
-    if (o["type"] == "box") return make_box(vec3_of(o["size"]), uv_scale, o["subdivisions"].get<int>());
-    return make_sphere(o["radius"].get<float>(), o["segments"].get<int>(), o["rings"].get<int>(), uv_scale);
+    ShapeParams shape;
+    read_bound(o, shape);
+    return make_shape(shape);
 }
 
 glm::mat4 matrix_of(const json& o) {
-    return object_matrix(vec3_of(o["translate"]), vec3_of(o["rotate_deg"]), vec3_of(o["scale"]));
+    Placement placement;
+    read_bound(o, placement);
+    return object_matrix(placement);
 }
 
 // The object's model file (type gltf or obj), loaded once per path.
@@ -202,7 +202,6 @@ void add_object(Scene& scene, const json& doc, std::size_t i, SceneSource& sourc
 Light light_of(const json& l) {
     Light light;
     read_bound(l, light);
-    light.type = named(light_type_names, l["type"]);
     return light;
 }
 

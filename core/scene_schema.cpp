@@ -490,7 +490,17 @@ template <class S>
 struct TypedBindings {
     Bindings<S> common;
     std::vector<std::pair<std::string, Bindings<S>>> types;
+    std::function<void(const std::string& type, S& out)> set_type;  // S's own type member from "type"; may be empty
 };
+
+// The entry's type names, in the order of the enum's name table (core/enum_names.h), each with its own bindings;
+// and the setter of the member `m` from the type's name.
+template <class S, class E, std::size_t N>
+void typed_by(TypedBindings<S>& b, E S::*m, const std::array<EnumName<E>, N>& table,
+              std::vector<std::pair<E, Bindings<S>>> types) {
+    for (auto& [value, own] : types) b.types.emplace_back(std::string(name_of(table, value)), std::move(own));
+    b.set_type = [m, &table](const std::string& type, S& out) { out.*m = enum_of(table, type); };
+}
 
 template <class S>
 void set_fields(TypedList& t, const TypedBindings<S>& bindings) {
@@ -500,6 +510,7 @@ void set_fields(TypedList& t, const TypedBindings<S>& bindings) {
 
 template <class S>
 void read_typed(const json& obj, const TypedBindings<S>& bindings, S& out) {
+    if (bindings.set_type) bindings.set_type(obj.at("type").get<std::string>(), out);
     read_bindings(obj, bindings.common, out);
     for (const auto& [name, own] : bindings.types)
         if (obj.at("type") == name) read_bindings(obj, own, out);
@@ -609,14 +620,22 @@ Bindings<Camera> camera_bindings() {
     };
 }
 
+Bindings<CheckerboardParams> checkerboard_bindings() {
+    using C = CheckerboardParams;
+    return {
+        member("resolution", &C::resolution, integer(closed(1, 16384))),
+        member("checks", &C::checks, integer(closed(1, 16384))),
+        member("color_a", &C::color_a, color()),
+        member("color_b", &C::color_b, color()),
+    };
+}
+
 TypedList texture_list() {
     TypedList t;
     t.what = "texture";
     t.common = {req("name", text())};
     t.types = {
-        {"checkerboard",
-         {opt("resolution", 512, integer(closed(1, 16384))), opt("checks", 8, integer(closed(1, 16384))),
-          opt("color_a", {0.9, 0.9, 0.9}, color()), opt("color_b", {0.1, 0.1, 0.1}, color())}},
+        {"checkerboard", fields_of(checkerboard_bindings())},
         {"image", {req("file", file_name()), opt("color_space", "srgb", one_of({"srgb", "data"}))}},
     };
     t.cross["checkerboard"] = [](const json& v, const std::string& path) {
@@ -682,28 +701,40 @@ void check_height_field(const json& v, const std::string& path) {
              "an image height field needs both \"pattern\": \"image\" and an \"image\" file");
 }
 
+// Every object type's placement.
+Bindings<Placement> placement_bindings() {
+    return {
+        member("translate", &Placement::translate, vec3()),
+        member("rotate_deg", &Placement::rotate_deg, vec3()),
+        member("scale", &Placement::scale, scale_factors()),
+    };
+}
+
+// The built-in shapes (core/shapes.h); a plane's size is 2-D, a box's 3-D.
+TypedBindings<ShapeParams> shape_bindings() {
+    using S = ShapeParams;
+    Binding<S> uv_scale = member("uv_scale", &S::uv_scale, vector_of(2, any_number));
+    Binding<S> subdivisions = member("subdivisions", &S::subdivisions, integer(closed(1, 1024)));
+    TypedBindings<S> b;
+    typed_by(b, &S::type, shape_type_names,
+             {{ShapeType::plane, {member("size", &S::plane_size, positive_vec(2)), uv_scale, subdivisions}},
+              {ShapeType::box, {member("size", &S::box_size, positive_vec(3)), uv_scale, subdivisions}},
+              {ShapeType::sphere,
+               {member("radius", &S::radius, real(positive)), member("segments", &S::segments, integer(closed(3, 4096))),
+                member("rings", &S::rings, integer(closed(2, 4096))), uv_scale}}});
+    return b;
+}
+
 TypedList object_list() {
     TypedList t;
     t.what = "object";
     t.auto_name = true;
-    t.common = {
-        opt("name", nullptr, optional_name()),
-        opt("material", nullptr, optional_name()),
-        opt("translate", {0.0, 0.0, 0.0}, vec3()),
-        opt("rotate_deg", {0.0, 0.0, 0.0}, vec3()),
-        opt("scale", {1.0, 1.0, 1.0}, scale_factors()),
-    };
-    Field uv_scale = opt("uv_scale", {1.0, 1.0}, vector_of(2, any_number));
-    Field subdivisions = opt("subdivisions", 1, integer(closed(1, 1024)));
-    t.types = {
-        {"plane", {opt("size", {10.0, 10.0}, positive_vec(2)), uv_scale, subdivisions}},
-        {"box", {opt("size", {1.0, 1.0, 1.0}, positive_vec(3)), uv_scale, subdivisions}},
-        {"sphere", {opt("radius", 1.0, real(positive)), opt("segments", 64, integer(closed(3, 4096))),
-                    opt("rings", 32, integer(closed(2, 4096))), uv_scale}},
-        {"gltf", {req("file", file_name())}},
-        {"obj", {req("file", file_name())}},
-        {"height_field", fields_of(height_field_bindings())},
-    };
+    t.common = {opt("name", nullptr, optional_name()), opt("material", nullptr, optional_name())};
+    for (const Field& f : fields_of(placement_bindings())) t.common.push_back(f);
+    for (const auto& [name, own] : shape_bindings().types) t.types.emplace_back(name, fields_of(own));
+    t.types.emplace_back("gltf", Fields{req("file", file_name())});
+    t.types.emplace_back("obj", Fields{req("file", file_name())});
+    t.types.emplace_back("height_field", fields_of(height_field_bindings()));
     t.cross["height_field"] = check_height_field;
     return t;
 }
@@ -727,7 +758,6 @@ void check_shadow_memory(const json& v, const std::string& path) {
     check_memory(6.0 * n * n * 8.0, "six " + square_text(n) + " shadow-map faces", join(path, "map_size"));
 }
 
-// Light::type is read from "type" in scene_json.cpp (light_type_names).
 TypedBindings<Light> light_bindings() {
     Binding<Light> position = member("position", &Light::position, vec3());
     Binding<Light> dir = unit_member("direction", &Light::direction);
@@ -739,12 +769,12 @@ TypedBindings<Light> light_bindings() {
         member("cast_shadows", &Light::cast_shadows, flag()),
         section_member("shadow", &Light::shadow, shadow_bindings(), "a light's shadow map", check_shadow_memory),
     };
-    b.types = {
-        {"point", {position}},
-        {"spot", {position, dir, member("inner_cone_deg", &Light::inner_cone_deg, real(Range{0.0, 90.0, false, true})),
-                  member("outer_cone_deg", &Light::outer_cone_deg, real(Range{0.0, 90.0, true, false}))}},
-        {"directional", {dir}},
-    };
+    typed_by(b, &Light::type, light_type_names,
+             {{LightType::point, {position}},
+              {LightType::spot,
+               {position, dir, member("inner_cone_deg", &Light::inner_cone_deg, real(Range{0.0, 90.0, false, true})),
+                member("outer_cone_deg", &Light::outer_cone_deg, real(Range{0.0, 90.0, true, false}))}},
+              {LightType::directional, {dir}}});
     return b;
 }
 
@@ -1044,6 +1074,21 @@ void read_bound(const nlohmann::json& light, Light& out) {
 void read_bound(const nlohmann::json& projector, Projector& out) {
     static const TypedBindings<Projector> bindings = projector_bindings();
     read_typed(projector, bindings, out);
+}
+
+void read_bound(const nlohmann::json& texture, CheckerboardParams& out) {
+    static const Bindings<CheckerboardParams> bindings = checkerboard_bindings();
+    read_bindings(texture, bindings, out);
+}
+
+void read_bound(const nlohmann::json& object, ShapeParams& out) {
+    static const TypedBindings<ShapeParams> bindings = shape_bindings();
+    read_typed(object, bindings, out);
+}
+
+void read_bound(const nlohmann::json& object, Placement& out) {
+    static const Bindings<Placement> bindings = placement_bindings();
+    read_bindings(object, bindings, out);
 }
 
 void read_bound(const nlohmann::json& height_field, HeightFieldParams& out) {

@@ -40,18 +40,27 @@ struct Material;
 struct Light;
 struct Projector;
 struct HeightFieldParams;
+struct CheckerboardParams;
+struct ShapeParams;
+struct Placement;
 
 // Readers of a resolved document (after resolve_scene_document) through the same bindings that make the
 // schema: each assigns every member a key is bound to and leaves the rest as they are.
 //   Scene:             name, camera, ambient, background, raster, effects, reflection, truth, compare;
 //   Material:          everything but the two texture references (names, linked by index by the caller);
-//   Light, Projector:  everything of the entry's type but Light::type and Projector::image;
-//   HeightFieldParams: a height_field object's own keys but its image file.
+//   Light, Projector:  everything of the entry's type (Light::type too) but Projector::image;
+//   HeightFieldParams: a height_field object's own keys but its image file;
+//   CheckerboardParams: a checkerboard texture's keys but its name;
+//   ShapeParams:       a plane, box or sphere object's type and shape keys;
+//   Placement:         any object's translate, rotate_deg and scale.
 void read_bound(const nlohmann::json& doc, Scene& out);
 void read_bound(const nlohmann::json& material, Material& out);
 void read_bound(const nlohmann::json& light, Light& out);
 void read_bound(const nlohmann::json& projector, Projector& out);
 void read_bound(const nlohmann::json& height_field, HeightFieldParams& out);
+void read_bound(const nlohmann::json& texture, CheckerboardParams& out);
+void read_bound(const nlohmann::json& object, ShapeParams& out);
+void read_bound(const nlohmann::json& object, Placement& out);
 
 // A JSON value as it appears in a message: strings quoted, long values shortened.
 std::string brief(const nlohmann::json& value);

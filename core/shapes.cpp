@@ -92,6 +92,17 @@ Mesh make_sphere(float radius, int segments, int rings, glm::vec2 uv_scale) {
     return mesh;
 }
 
+Mesh make_shape(const ShapeParams& shape) {
+    switch (shape.type) {
+    case ShapeType::plane: return make_plane(shape.plane_size, shape.uv_scale, shape.subdivisions);
+    case ShapeType::box: return make_box(shape.box_size, shape.uv_scale, shape.subdivisions);
+    case ShapeType::sphere: return make_sphere(shape.radius, shape.segments, shape.rings, shape.uv_scale);
+    }
+    return {};
+}
+
+glm::mat4 object_matrix(const Placement& p) { return object_matrix(p.translate, p.rotate_deg, p.scale); }
+
 glm::mat4 object_matrix(glm::vec3 translate, glm::vec3 rotate_deg, glm::vec3 scale) {
     glm::mat4 m = glm::translate(glm::mat4(1.0f), translate);
     m = glm::rotate(m, glm::radians(rotate_deg.z), glm::vec3(0, 0, 1));

@@ -20,6 +20,30 @@
 
 namespace rt {
 
+// A built-in shape object's keys (docs/scene-format.md, "objects"), with the format's defaults. Object space,
+// world units.
+enum class ShapeType { plane, box, sphere };
+struct ShapeParams {
+    ShapeType type = ShapeType::plane;
+    glm::vec2 plane_size{10.0f, 10.0f};  // a plane's "size": along x and z
+    glm::vec3 box_size{1.0f};            // a box's "size"
+    float radius = 1.0f;                 // a sphere's
+    int segments = 64;                   // a sphere's slices around y
+    int rings = 32;                      // a sphere's stacks from pole to pole
+    int subdivisions = 1;                // a plane's or box face's quads per side
+    glm::vec2 uv_scale{1.0f};
+};
+
+// Where an object sits (every object type's "translate", "rotate_deg", "scale"): see object_matrix.
+struct Placement {
+    glm::vec3 translate{0.0f};
+    glm::vec3 rotate_deg{0.0f};
+    glm::vec3 scale{1.0f};
+};
+
+// The shape's mesh: make_plane, make_box or make_sphere with its parameters.
+Mesh make_shape(const ShapeParams& shape);
+
 // (subdivisions + 1)^2 vertices, 2 * subdivisions^2 triangles.
 Mesh make_plane(glm::vec2 size, glm::vec2 uv_scale, int subdivisions);
 
@@ -32,6 +56,7 @@ Mesh make_sphere(float radius, int segments, int rings, glm::vec2 uv_scale);
 
 // Object to world: scale, then rotate about x, then y, then z (degrees, right-handed), then translate.
 glm::mat4 object_matrix(glm::vec3 translate, glm::vec3 rotate_deg, glm::vec3 scale);
+glm::mat4 object_matrix(const Placement& placement);
 
 // Transforms positions by m, normals by the inverse transpose of its upper 3x3 (renormalised), tangents by
 // the upper 3x3 (renormalised; w flipped when m mirrors, keeping the bitangent's meaning) and accumulates the

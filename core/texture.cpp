@@ -163,6 +163,10 @@ Texture make_checkerboard(const std::string& name, int resolution, int checks, g
     return make_texture(name, image);
 }
 
+Texture make_checkerboard(const std::string& name, const CheckerboardParams& p) {
+    return make_checkerboard(name, p.resolution, p.checks, glm::vec4(p.color_a, 1.0f), glm::vec4(p.color_b, 1.0f));
+}
+
 int wrap_texel(int i, int size, Wrap wrap) {
     switch (wrap) {
     case Wrap::clamp:

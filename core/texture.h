@@ -10,6 +10,7 @@
 #include "core/image.h"
 
 #include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
 #include <string>
@@ -47,6 +48,16 @@ Texture make_texture(const std::string& name, Image image);
 // per side; baking it makes both renderers filter the very same texels.
 Texture make_checkerboard(const std::string& name, int resolution, int checks, glm::vec4 color_a,
                           glm::vec4 color_b);
+
+// A checkerboard texture's keys (docs/scene-format.md, "textures"), with the format's defaults; linear RGB.
+struct CheckerboardParams {
+    int resolution = 512;
+    int checks = 8;
+    glm::vec3 color_a{0.9f};
+    glm::vec3 color_b{0.1f};
+};
+
+Texture make_checkerboard(const std::string& name, const CheckerboardParams& params);
 
 // Maps an integer texel coordinate into [0, size) by the wrap mode.
 int wrap_texel(int i, int size, Wrap wrap);

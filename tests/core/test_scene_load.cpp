@@ -592,3 +592,44 @@ TEST_CASE("A height field's bound keys reach the meshes and the map built from t
     CHECK(s.materials[std::size_t(s.meshes[1].material)].normal_sampler.filter == rt::Filter::nearest);
     CHECK(s.built.baked_texels == 16u * 16u);
 }
+
+TEST_CASE("The built-in shapes', placements' and checkerboards' keys reach the meshes and textures built from them",
+          "[scene][bindings]") {
+    TempDir dir;
+    rt::Scene s = load_text(dir, R"({"textures": [{"name": "t", "type": "checkerboard", "resolution": 4, "checks": 2, "color_a": [1, 0, 0],
+                                                   "color_b": [0, 0, 1]}],
+      "objects": [{"type": "plane", "size": [2, 6], "subdivisions": 3, "uv_scale": [2, 3], "translate": [0, 1, 0]},
+                  {"type": "box", "size": [1, 2, 4], "subdivisions": 2, "scale": [2, 1, 1]},
+                  {"type": "sphere", "radius": 0.5, "segments": 5, "rings": 4, "rotate_deg": [0, 0, 0]},
+                  {"type": "sphere"}],
+      "lights": [{"type": "directional", "direction": [0, -1, 0]}, {}]})");
+    // The checkerboard: 4 x 4 texels, 2 x 2 checks of 2 x 2 texels, color_a at the top left.
+    const rt::Texture& t = s.textures[0];
+    REQUIRE(t.levels[0].width == 4);
+    CHECK(t.levels[0].texels[0] == glm::vec4(1, 0, 0, 1));
+    CHECK(t.levels[0].texels[2] == glm::vec4(0, 0, 1, 1));
+    REQUIRE(s.meshes.size() == 4);
+    // Triangle counts of core/shapes.h: plane 2 n^2, box 12 n^2, sphere 2 segments (rings - 1).
+    CHECK(s.meshes[0].indices.size() == 3u * 2u * 3u * 3u);
+    CHECK(s.meshes[1].indices.size() == 3u * 12u * 2u * 2u);
+    CHECK(s.meshes[2].indices.size() == 3u * 2u * 5u * 3u);
+    CHECK(s.meshes[3].indices.size() == 3u * 2u * 64u * 31u);  // the sphere's defaults: 64 segments, 32 rings
+    const auto extent = [](const rt::Mesh& m) {
+        glm::vec3 lo(1e30f), hi(-1e30f);
+        for (const glm::vec3& p : m.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+        return std::pair{lo, hi};
+    };
+    CHECK(extent(s.meshes[0]).first == glm::vec3(-1.0f, 1.0f, -3.0f));  // size [2, 6], translated up by 1
+    CHECK(extent(s.meshes[0]).second == glm::vec3(1.0f, 1.0f, 3.0f));
+    CHECK(extent(s.meshes[1]).second == glm::vec3(1.0f, 1.0f, 2.0f));   // size [1, 2, 4] scaled by 2 along x
+    CHECK(extent(s.meshes[2]).second.y == 0.5f);                         // radius 0.5, at the north pole
+    const glm::vec2 uv_max = [&] {
+        glm::vec2 m(0.0f);
+        for (const glm::vec2& uv : s.meshes[0].uvs) m = glm::max(m, uv);
+        return m;
+    }();
+    CHECK(uv_max == glm::vec2(2.0f, 3.0f));
+    // Light::type through the name table, "point" by default.
+    CHECK(s.lights[0].type == rt::LightType::directional);
+    CHECK(s.lights[1].type == rt::LightType::point);
+}

@@ -67,6 +67,13 @@ std::array<int, 2> repeat_pair(int i, int size) {
     return glm::mix(top, bottom, fy);
 }
 
+// A texel-space coordinate's floor as an int: saturated at +-2^30, where float -> int is defined (sanitize_uv
+// keeps |uv| <= 1e6, which a texture wider than 2147 texels takes past 2^31). Sane lookups never reach it.
+[[gnu::always_inline]] inline int texel_floor(float x) {
+    constexpr float limit = 1073741824.0f;
+    return int(std::clamp(std::floor(x), -limit, limit));
+}
+
 // Bilinear filter within one level. uv in texture space; texel centres at (i + 0.5) / size. Always inlined:
 // returned through a call, the vec4 goes through memory in two halves that the caller reloads as one, a stall
 // that cost more than the filter's arithmetic.
@@ -74,9 +81,9 @@ std::array<int, 2> repeat_pair(int i, int size) {
     const MipLevel& m = tex.levels[std::size_t(level)];
     float x = uv.x * float(m.width) - 0.5f;
     float y = uv.y * float(m.height) - 0.5f;
-    float x0 = std::floor(x), y0 = std::floor(y);
-    float fx = x - x0, fy = y - y0;
-    return blend_taps(m, wrap_pair(int(x0), m.width, s.wrap_u), wrap_pair(int(y0), m.height, s.wrap_v), fx, fy);
+    float fx = x - std::floor(x), fy = y - std::floor(y);
+    return blend_taps(m, wrap_pair(texel_floor(x), m.width, s.wrap_u), wrap_pair(texel_floor(y), m.height, s.wrap_v),
+                      fx, fy);
 }
 
 // Four lanes in GCC's vector extensions (the spelling clang reads too).
@@ -113,7 +120,7 @@ using i32x4 = std::int32_t __attribute__((vector_size(16)));
 
 glm::vec4 nearest(const Texture& tex, int level, glm::vec2 uv, const Sampler& s) {
     const MipLevel& m = tex.levels[std::size_t(level)];
-    return fetch(tex, level, int(std::floor(uv.x * float(m.width))), int(std::floor(uv.y * float(m.height))), s);
+    return fetch(tex, level, texel_floor(uv.x * float(m.width)), texel_floor(uv.y * float(m.height)), s);
 }
 
 // Keeps a coordinate finite and within a range where float -> int conversion is defined; a wrapped texture

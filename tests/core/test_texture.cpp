@@ -97,6 +97,19 @@ TEST_CASE("non-finite uv never reads out of bounds", "[core][texture]") {
     CHECK(std::isfinite(v.r));
 }
 
+TEST_CASE("a coordinate past 2^31 texels saturates at 2^30 instead of overflowing int", "[core][texture]") {
+    // 3000 columns whose red is the column: uv.x = 9e5 is texel x = 2.7e9, past int's range; its floor
+    // saturates at 2^30, which repeats to column 2^30 mod 3000 = 2824 (an overflowed conversion gave INT_MIN,
+    // column 352).
+    Image img(3000, 1);
+    for (int x = 0; x < 3000; ++x) img.at(x, 0) = glm::vec4(float(x), 0.0f, 0.0f, 1.0f);
+    Texture t = make_texture("columns", img);
+    CHECK(sample(t, sampler(Filter::nearest, Wrap::repeat), {9.0e5f, 0.5f}, 0).r == 2824.0f);
+    CHECK(sample(t, sampler(Filter::bilinear, Wrap::repeat), {9.0e5f, 0.5f}, 0).r == 2824.0f);  // fraction 0
+    CHECK(sample(t, sampler(Filter::nearest, Wrap::clamp), {-9.0e5f, 0.5f}, 0).r == 0.0f);
+    CHECK(sample(t, sampler(Filter::nearest, Wrap::clamp), {9.0e5f, 0.5f}, 0).r == 2999.0f);
+}
+
 TEST_CASE("shade: ambient plus Lambert plus Blinn-Phong in closed form", "[core][shading]") {
     Scene scene;
     scene.ambient = glm::vec3(0.1f);

@@ -102,8 +102,7 @@ std::string environment_layout(int width, int height, const std::string& texture
 Environment load_environment(const nlohmann::json& section, const std::filesystem::path& folder) {
     Environment env;
     env.cube = section["image"].is_null() ? cube_of_faces(section, folder) : cube_of_image(section, folder);
-    env.intensity = section["intensity"].get<float>();
-    env.filter = enum_of(environment_filter_names, section["filter"].get<std::string>());
+    read_bound(section, env);
     return env;
 }
 

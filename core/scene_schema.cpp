@@ -859,19 +859,21 @@ Check projectors_check() {
             schema};
 }
 
-// 15.3: an environment at infinity, from one image (OpenEXR cube strip or lat-long) or six face images.
-Fields environment_fields() {
+// 15.3: an environment at infinity, from one image (OpenEXR cube strip or lat-long) or six face images. The
+// files, their layout and the cube's size are read by core/environment_load.cpp, which builds the cube.
+Bindings<Environment> environment_bindings() {
+    using E = Environment;
     return {
-        opt("image", nullptr, file_name()),
-        opt("faces", nullptr,
+        unbound<E>(opt("image", nullptr, file_name())),
+        unbound<E>(opt("faces", nullptr,
             Check([](json& v, const std::string& path) {
                 if (!v.is_array() || v.size() != 6) fail(path, "expected an array of 6 file names (+x, -x, +y, -y, +z, -z), got " + brief(v));
                 for (std::size_t i = 0; i < 6; ++i) file_name()(v[i], join(path, std::to_string(i)));
-            }, {{"type", "array"}, {"items", file_name().schema}, {"minItems", 6}, {"maxItems", 6}})),
-        opt("layout", "auto", one_of({"auto", "cube", "latlong"})),
-        opt("size", 0, integer(closed(0, 8192))),
-        opt("intensity", 1.0, real(non_negative)),
-        opt("filter", "bilinear", one_of(names_of(environment_filter_names))),
+            }, {{"type", "array"}, {"items", file_name().schema}, {"minItems", 6}, {"maxItems", 6}}))),
+        unbound<E>(opt("layout", "auto", one_of({"auto", "cube", "latlong"}))),
+        unbound<E>(opt("size", 0, integer(closed(0, 8192)))),
+        member("intensity", &E::intensity, real(non_negative)),
+        member("filter", &E::filter, environment_filter_names),
     };
 }
 
@@ -975,7 +977,7 @@ Bindings<Scene> document_bindings(const std::string& default_name) {
         section_member("camera", &Scene::camera, camera_bindings(), "camera", check_camera),
         member("ambient", &Scene::ambient, color()),
         member("background", &Scene::background, color()),
-        unbound<Scene>(opt("environment", nullptr, section(environment_fields(), "environment", check_environment))),
+        unbound<Scene>(opt("environment", nullptr, section(fields_of(environment_bindings()), "environment", check_environment))),
         unbound<Scene>(opt("textures", json::array(), typed_list(texture_list()))),
         unbound<Scene>(opt("materials", json::array(), section_list(fields_of(material_bindings()), "a material"))),
         unbound<Scene>(opt("objects", json::array(), typed_list(object_list()))),
@@ -1074,6 +1076,11 @@ void read_bound(const nlohmann::json& light, Light& out) {
 void read_bound(const nlohmann::json& projector, Projector& out) {
     static const TypedBindings<Projector> bindings = projector_bindings();
     read_typed(projector, bindings, out);
+}
+
+void read_bound(const nlohmann::json& environment, Environment& out) {
+    static const Bindings<Environment> bindings = environment_bindings();
+    read_bindings(environment, bindings, out);
 }
 
 void read_bound(const nlohmann::json& texture, CheckerboardParams& out) {

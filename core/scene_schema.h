@@ -41,6 +41,7 @@ struct Light;
 struct Projector;
 struct HeightFieldParams;
 struct CheckerboardParams;
+struct Environment;
 struct ShapeParams;
 struct Placement;
 
@@ -52,7 +53,8 @@ struct Placement;
 //   HeightFieldParams: a height_field object's own keys but its image file;
 //   CheckerboardParams: a checkerboard texture's keys but its name;
 //   ShapeParams:       a plane, box or sphere object's type and shape keys;
-//   Placement:         any object's translate, rotate_deg and scale.
+//   Placement:         any object's translate, rotate_deg and scale;
+//   Environment:       intensity and filter (its files, layout and size are core/environment_load.cpp's).
 void read_bound(const nlohmann::json& doc, Scene& out);
 void read_bound(const nlohmann::json& material, Material& out);
 void read_bound(const nlohmann::json& light, Light& out);
@@ -61,6 +63,7 @@ void read_bound(const nlohmann::json& height_field, HeightFieldParams& out);
 void read_bound(const nlohmann::json& texture, CheckerboardParams& out);
 void read_bound(const nlohmann::json& object, ShapeParams& out);
 void read_bound(const nlohmann::json& object, Placement& out);
+void read_bound(const nlohmann::json& environment, Environment& out);
 
 // A JSON value as it appears in a message: strings quoted, long values shortened.
 std::string brief(const nlohmann::json& value);

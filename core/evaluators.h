@@ -1,14 +1,16 @@
 // Evaluators one renderer lends another (DESIGN.md: each effect has an approximate and an exact evaluator, and
 // either renderer may call either). They take a batch of surface points in plain arrays, so that neither
-// renderer needs the other's types: the raster hands its fragments' points to the truth's shadow rays (a hybrid
-// renderer, ray-traced shadows in a rasterized frame), and the truth hands its hits' points to the raster's
-// shadow-map lookup (one technique's error alone, for attribution). One call per batch, never per point.
+// renderer needs the other's types: the raster hands its fragments' points to the truth's shadow and reflection
+// rays (a hybrid renderer, ray-traced shadows or reflections in a rasterized frame), and the truth hands its
+// hits' points to the raster's shadow-map and cube-map lookups (one technique's error alone, for attribution).
+// One call per batch, never per point.
 #pragma once
 
 #include <glm/vec3.hpp>
 
 #include <memory>
 #include <span>
+#include <utility>
 
 namespace rt {
 
@@ -20,34 +22,59 @@ struct PointBatch {
     std::span<const glm::vec3> geometric_normal;  // the surface's own, along which secondary rays are offset
 };
 
-// An evaluator of one effect over a point batch: evaluate(context, batch, out), with `context` owned by it.
-template <class Out> struct PointEvaluator {
-    void (*evaluate)(const void* context, const PointBatch& batch, Out out) = nullptr;
+// An evaluator of one effect over a batch In: evaluate(context, batch, out), with `context` owned by it.
+template <class In, class Out> struct LentEvaluator {
+    void (*evaluate)(const void* context, const In& batch, Out out) = nullptr;
     std::shared_ptr<const void> context;
 
     explicit operator bool() const { return evaluate != nullptr; }
-    void operator()(const PointBatch& batch, Out out) const { evaluate(context.get(), batch, out); }
+    void operator()(const In& batch, Out out) const { evaluate(context.get(), batch, out); }
 };
 
-// A PointEvaluator from a context object and f(const Context&, const PointBatch&, Out).
-template <class Out, class Context>
-PointEvaluator<Out> make_point_evaluator(std::shared_ptr<const Context> context,
-                                         void (*f)(const Context&, const PointBatch&, Out)) {
+// A LentEvaluator from a context object and f(const Context&, const In&, Out).
+template <class In, class Out, class Context>
+LentEvaluator<In, Out> make_lent_evaluator(std::shared_ptr<const Context> context,
+                                           void (*f)(const Context&, const In&, Out)) {
     struct Holder {
         std::shared_ptr<const Context> context;
-        void (*f)(const Context&, const PointBatch&, Out);
+        void (*f)(const Context&, const In&, Out);
     };
-    PointEvaluator<Out> e;
+    LentEvaluator<In, Out> e;
     e.context = std::make_shared<const Holder>(Holder{std::move(context), f});
-    e.evaluate = [](const void* h, const PointBatch& batch, Out out) {
+    e.evaluate = [](const void* h, const In& batch, Out out) {
         const Holder& holder = *static_cast<const Holder*>(h);
         holder.f(*holder.context, batch, out);
     };
     return e;
 }
 
+// An evaluator of one effect over a point batch.
+template <class Out> using PointEvaluator = LentEvaluator<PointBatch, Out>;
+
+// A PointEvaluator from a context object and f(const Context&, const PointBatch&, Out).
+template <class Out, class Context>
+PointEvaluator<Out> make_point_evaluator(std::shared_ptr<const Context> context,
+                                         void (*f)(const Context&, const PointBatch&, Out)) {
+    return make_lent_evaluator<PointBatch, Out, Context>(std::move(context), f);
+}
+
 // Shadow visibility (15.5.2): out[k * lights + l] in [0, 1], the fraction of scene light l that reaches point k,
 // for every shadow-casting light l; the caller presets out to 1 (lights that cast no shadows stay 1).
 using ShadowVisibility = PointEvaluator<std::span<float>>;
+
+// A batch of mirror points (materials with `mirror`), point k being entry k of every span: the surface as in
+// PointBatch, the point it is seen from (the camera's eye for a primary hit or fragment), its material index and
+// Mesh::object_id (which picks a reflection probe).
+struct MirrorBatch {
+    PointBatch points;
+    std::span<const glm::vec3> eye;
+    std::span<const int> material;
+    std::span<const int> object_id;
+};
+
+// Mirror radiance (15.5.1, and 15.3 for mirrors that see only the environment): out[k], linear RGB, what mirror
+// point k sends towards eye[k], reflectance included: a cube-map lookup along B(v) = reflect(-v, n) (eq. 14.1)
+// or the truth's reflected ray. Every entry of out is written.
+using MirrorRadiance = LentEvaluator<MirrorBatch, std::span<glm::vec3>>;
 
 } // namespace rt

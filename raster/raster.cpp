@@ -10,6 +10,7 @@
 #include "raster/shadow_map.h"
 
 #include <chrono>
+#include <vector>
 #include <utility>
 
 namespace rt {
@@ -35,6 +36,35 @@ raster::BatchEvaluator<std::span<float>> lent_shadow_evaluator(const ShadowVisib
     return raster::make_evaluator<std::span<float>>(lent, &lent_shadow_batch);
 }
 
+struct LentMirrors {
+    const Scene* scene = nullptr;
+    MirrorRadiance radiance;
+    glm::vec3 eye{0.0f};
+};
+
+// A lent mirror-radiance evaluator over the mirror fragments of a batch (the others are left to shade()), with
+// the interpolated normal standing in for the geometric one.
+void lent_mirror_batch(const LentMirrors& lent, const raster::FragmentBatch& batch, raster::RadianceOut out) {
+    std::vector<std::size_t> index;
+    std::vector<glm::vec3> position, normal, eye, radiance;
+    std::vector<int> material, object;
+    for (std::size_t k = 0; k < batch.size(); ++k) {
+        if (!lent.scene->materials[std::size_t(batch.material[k])].mirror) continue;
+        index.push_back(k), position.push_back(batch.position[k]), normal.push_back(batch.normal[k]);
+        material.push_back(batch.material[k]), object.push_back(batch.object_id[k]);
+    }
+    if (index.empty()) return;
+    eye.assign(index.size(), lent.eye);
+    radiance.resize(index.size());
+    lent.radiance(MirrorBatch{PointBatch{position, normal, normal}, eye, material, object}, radiance);
+    for (std::size_t j = 0; j < index.size(); ++j) out.radiance[index[j]] = radiance[j], out.override[index[j]] = 1;
+}
+
+raster::BatchEvaluator<raster::RadianceOut> lent_mirror_evaluator(const Scene& scene, const MirrorRadiance& lent,
+                                                                  glm::vec3 eye) {
+    return raster::make_evaluator<raster::RadianceOut>(LentMirrors{&scene, lent, eye}, &lent_mirror_batch);
+}
+
 // The technique evaluators the plan calls for (15.1's texturing is shade()'s own): the shadow-map lookup of
 // 15.5.2 when the plan has shadows, the projected varying of 15.4 when it has a projector, the mirror shader
 // of 15.3 when it has mirrors, seen from `eye` (the camera's, or a reflection probe's for its cube faces).
@@ -47,7 +77,9 @@ raster::EffectEvaluators evaluators_for(const Scene& scene, const EffectPlan& pl
     if (plan.shadow)
         evaluators.light_visibility =
             lent.shadow ? lent_shadow_evaluator(lent.shadow) : raster::shadow_map_evaluator(maps, scene);
-    if (plan.reflection) evaluators.radiance = raster::environment_mirror_evaluator(scene, eye);
+    if (plan.reflection)
+        evaluators.radiance = lent.reflection ? lent_mirror_evaluator(scene, lent.reflection, eye)
+                                              : raster::environment_mirror_evaluator(scene, eye);
     return evaluators;
 }
 
@@ -65,10 +97,10 @@ raster::ShadowMaps shadow_passes(const Scene& scene, const EffectPlan& plan, con
 
 // The cube-map passes of 15.5.1 (6 colour passes per mirror that sees other geometry, shaded with the main
 // pass's evaluators as seen from the probe), timed as pass "reflection", counted as "passes.reflection" (0 when
-// every mirror only sees the environment, which it then looks up directly, 15.3).
-raster::ReflectionMaps reflection_passes(const Scene& scene, const EffectPlan& plan,
+// every mirror only sees the environment, which it then looks up directly, 15.3); none when reflections are lent.
+raster::ReflectionMaps reflection_passes(const Scene& scene, const EffectPlan& plan, const LentEvaluators& lent,
                                          const raster::EvaluatorsFrom& evaluators_from, RenderResult& result) {
-    if (!plan.reflection) return {};
+    if (!plan.reflection || lent.reflection) return {};
     Clock::time_point start = Clock::now();
     raster::ReflectionMaps maps = raster::render_reflection_maps(scene, evaluators_from);
     if (maps.passes > 0) result.passes.push_back({"reflection", ms_since(start)});
@@ -122,7 +154,7 @@ RenderResult render_raster(const Scene& scene, const EffectPlan& plan, RenderRes
     raster::ShadowMaps maps = shadow_passes(scene, plan, lent, result);
     raster::ProjectorStage projectors = plan.projector ? raster::setup_projectors(scene) : raster::ProjectorStage{};
     auto evaluators_from = [&](glm::vec3 eye) { return evaluators_for(scene, plan, maps, projectors, eye, lent); };
-    raster::ReflectionMaps reflections = reflection_passes(scene, plan, evaluators_from, result);
+    raster::ReflectionMaps reflections = reflection_passes(scene, plan, lent, evaluators_from, result);
     raster::EffectEvaluators evaluators = with_reflection_maps(scene, evaluators_from(scene.camera.eye), reflections);
     raster::PassCounts counts;
     Clock::time_point main_start = Clock::now();
@@ -136,6 +168,17 @@ RenderResult render_raster(const Scene& scene, const EffectPlan& plan, RenderRes
     add_shadow_map_images(scene, maps, result);
     add_reflection_map_images(scene, reflections, result);
     return result;
+}
+
+raster::ReflectionMaps render_reflection_maps_for(const Scene& scene, const EffectPlan& plan,
+                                                  const LentEvaluators& lent, std::uint64_t& depth_passes) {
+    RenderResult shadows;
+    raster::ShadowMaps maps = shadow_passes(scene, plan, lent, shadows);
+    depth_passes = maps.passes;
+    raster::ProjectorStage projectors = plan.projector ? raster::setup_projectors(scene) : raster::ProjectorStage{};
+    LentEvaluators faces{lent.shadow, {}};  // mirrors in the faces look the environment up (15.3)
+    auto evaluators_from = [&](glm::vec3 eye) { return evaluators_for(scene, plan, maps, projectors, eye, faces); };
+    return raster::render_reflection_maps(scene, evaluators_from);
 }
 
 } // namespace rt

@@ -5,6 +5,8 @@
 #include "core/evaluators.h"
 #include "core/scene.h"
 
+#include <cstdint>
+
 namespace rt {
 
 // Renders the scene's main pass with the rasterizer (section 15.1 and chapter 13's pipeline) from
@@ -37,6 +39,9 @@ struct LentEvaluators {
     // passes.shadow, no shadow_map side image). The main pass and the cube faces (15.5.1) hand it their
     // fragments, with the interpolated normal standing in for the geometric one.
     ShadowVisibility shadow;
+    // Mirror radiance (15.5.1) in place of the reflection maps, for every mirror fragment of the main pass: no
+    // cube-map pass is rendered (no "reflection" pass, no passes.reflection, no reflection_map side image).
+    MirrorRadiance reflection;
 };
 
 // The same, with some evaluators lent (a hybrid renderer: ray-traced shadows in a rasterized frame). Without
@@ -44,5 +49,14 @@ struct LentEvaluators {
 // colour alone: the main pass then writes a quarter of the memory.
 RenderResult render_raster(const Scene& scene, const EffectPlan& plan, RenderResult previous,
                            const LentEvaluators& lent, bool aovs = true);
+
+namespace raster { struct ReflectionMaps; }
+
+// The cube maps of 15.5.1 as render_raster renders them (raster/reflection_map.h render_reflection_maps), their
+// faces shaded with the raster's evaluators: its own shadow maps (rendered for them, `depth_passes` depth
+// passes) or lent.shadow, and its projectors. For lending the maps to the truth (raster/reflection_map.h
+// reflection_map_point_evaluator).
+raster::ReflectionMaps render_reflection_maps_for(const Scene& scene, const EffectPlan& plan,
+                                                  const LentEvaluators& lent, std::uint64_t& depth_passes);
 
 } // namespace rt

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <utility>
 
 namespace rt::raster {
@@ -191,11 +192,22 @@ void reflection_mirrors(const ReflectionView& v, const FragmentBatch& batch, Rad
     for (std::size_t k = 0; k < batch.size(); ++k) {
         const Material& m = scene.materials[std::size_t(batch.material[k])];
         if (!m.mirror) continue;
-        const ReflectionProbe* probe = v.maps->probe_of(batch.object_id[k]);
-        glm::vec3 p = batch.position[k], n = batch.normal[k], eye = scene.camera.eye;
-        out.radiance[k] = probe ? reflection_radiance(*probe, scene.reflection, m, p, n, eye)
-                                : environment_mirror_radiance(scene, m, p, n, eye);
+        out.radiance[k] = mapped_mirror_radiance(scene, *v.maps, m, batch.object_id[k], batch.position[k],
+                                                 batch.normal[k], scene.camera.eye);
         out.override[k] = 1;
+    }
+}
+
+struct LentMaps {
+    const Scene* scene = nullptr;
+    ReflectionMaps maps;
+};
+
+void mapped_points(const LentMaps& v, const MirrorBatch& batch, std::span<glm::vec3> out) {
+    for (std::size_t k = 0; k < out.size(); ++k) {
+        const Material& m = v.scene->materials[std::size_t(batch.material[k])];
+        out[k] = mapped_mirror_radiance(*v.scene, v.maps, m, batch.object_id[k], batch.points.position[k],
+                                        batch.points.normal[k], batch.eye[k]);
     }
 }
 
@@ -203,6 +215,18 @@ void reflection_mirrors(const ReflectionView& v, const FragmentBatch& batch, Rad
 
 BatchEvaluator<RadianceOut> reflection_map_evaluator(const Scene& scene, const ReflectionMaps& maps) {
     return make_evaluator<RadianceOut>(ReflectionView{&scene, &maps}, &reflection_mirrors);
+}
+
+glm::vec3 mapped_mirror_radiance(const Scene& scene, const ReflectionMaps& maps, const Material& m, int object,
+                                 glm::vec3 position, glm::vec3 normal, glm::vec3 eye) {
+    const ReflectionProbe* probe = maps.probe_of(object);
+    return probe ? reflection_radiance(*probe, scene.reflection, m, position, normal, eye)
+                 : environment_mirror_radiance(scene, m, position, normal, eye);
+}
+
+MirrorRadiance reflection_map_point_evaluator(const Scene& scene, ReflectionMaps maps) {
+    auto context = std::make_shared<const LentMaps>(LentMaps{&scene, std::move(maps)});
+    return make_lent_evaluator<MirrorBatch, std::span<glm::vec3>, LentMaps>(context, &mapped_points);
 }
 
 } // namespace rt::raster

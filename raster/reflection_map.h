@@ -14,6 +14,7 @@
 #pragma once
 
 #include "core/cubemap.h"
+#include "core/evaluators.h"
 #include "core/image.h"
 #include "core/scene.h"
 #include "raster/fragment.h"
@@ -68,6 +69,16 @@ ReflectionMaps render_reflection_maps(const Scene& scene, const EvaluatorsFrom& 
 // a probe in `maps` gets reflection_radiance seen from scene.camera.eye, other mirrors their environment lookup
 // (environment_map.h). `scene` and `maps` must outlive the evaluator.
 BatchEvaluator<RadianceOut> reflection_map_evaluator(const Scene& scene, const ReflectionMaps& maps);
+
+// What a mirror point (material `m`, object `object`) seen from `eye` reflects with the maps: reflection_radiance
+// with its object's probe, or the environment lookup (15.3) when it has none. The main pass's mirror fragments
+// get this from reflection_map_evaluator.
+glm::vec3 mapped_mirror_radiance(const Scene& scene, const ReflectionMaps& maps, const Material& m, int object,
+                                 glm::vec3 position, glm::vec3 normal, glm::vec3 eye);
+
+// The maps lent to another renderer (core/evaluators.h): mapped_mirror_radiance for each point of a batch, so
+// that the truth's mirrors carry the cube map's error alone (attribution). `scene` must outlive the evaluator.
+MirrorRadiance reflection_map_point_evaluator(const Scene& scene, ReflectionMaps maps);
 
 // The world direction to look the probe's cube map up along, for a mirror point at `position` whose reflected
 // direction is `r` (unit): r itself (single_viewpoint, the chapter's), or for box_projected the direction from

@@ -9,6 +9,7 @@ add_library(rt_raytrace STATIC
   shadow_rays.cpp
   projector_rays.cpp
   reflection_rays.cpp
+  reflection_ray_evaluator.cpp
   raytrace.cpp
   truth_setup.cpp
   supersampled.cpp

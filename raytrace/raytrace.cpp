@@ -54,6 +54,7 @@ RenderResult render_truth(const Scene& scene, const EffectPlan& plan, const Lent
     timed(result, "bvh_build", [&] { scenes = build_truth_scenes(scene, plan, plan.shadow && !lent.shadow); });
     RayCamera camera = make_ray_camera(scene.camera);
     TruthContext context = truth_context(scene, plan, scenes, camera, lent.shadow);
+    context.lent_reflection = lent.reflection;
     result.image = empty_truth_image(scene, plan);  // not timed as a pass: its first touch is not tracing
     PrimaryPass pass;
     float* reaches = nullptr;
@@ -75,9 +76,12 @@ RenderResult render_truth(const Scene& scene, const EffectPlan& plan, const Lent
     if (plan.projector)
         split_secondary_time(result, "projector_rays", pass.projector_share, primary_ms, "rays.projector",
                              pass.projector_rays);
-    if (plan.reflection)
+    if (plan.reflection && !lent.reflection)
         split_secondary_time(result, "reflection_rays", pass.reflection_share, primary_ms, "rays.reflection",
                              pass.reflection_rays);
+    if (plan.reflection && lent.reflection && pass.mirror_mask_rays > 0)
+        split_secondary_time(result, "mirror_mask_rays", pass.reflection_share, primary_ms, "rays.mirror_masks",
+                             pass.mirror_mask_rays);
     result.total_ms = ms_since(start) + scene.built.fine_mesh_ms;
     return result;
 }

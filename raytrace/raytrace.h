@@ -44,6 +44,12 @@ struct LentToTruth {
     // Shadow visibility (15.5.2) in place of shadow rays, at primary hits and at reflected rays' hits: no
     // "shadow_rays" pass and no rays.shadow counter; the "shadow" mask is where it lets less than half through.
     ShadowVisibility shadow;
+    // Mirror radiance (15.5.1) in place of reflection rays at the primary mirror hits: no "reflection_rays" pass
+    // and no rays.reflection counter. The masks of what the mirrors show ("mirror_shadow", ...,
+    // "mirror_reaches") are still the reflected paths' (shade_hits.h): those paths are traced for the masks
+    // alone, pass "mirror_mask_rays", counter "rays.mirror_masks" (their reflected rays; the shadow and projector
+    // rays of their hits are not counted), only when the plan has such masks.
+    MirrorRadiance reflection;
 };
 
 // The same, with some evaluators lent: the truth with one approximation in it, that approximation's error alone.

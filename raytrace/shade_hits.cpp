@@ -105,6 +105,22 @@ void write_light(const TruthTargets& t, std::size_t i, const DirectLight& d) {
     if (t.projector_occluded) t.projector_occluded[i] = d.projector_occluded;
 }
 
+// A tile's mirror hits as a MirrorBatch (core/evaluators.h), seen from their rays' origins.
+struct MirrorPoints {
+    std::vector<glm::vec3> position, normal, geometric_normal, eye;
+    std::vector<int> material, object;
+
+    MirrorBatch batch(std::span<const SurfaceHit> hits) {
+        position.clear(), normal.clear(), geometric_normal.clear(), eye.clear(), material.clear(), object.clear();
+        for (const SurfaceHit& h : hits) {
+            position.push_back(h.point.position), normal.push_back(h.point.normal);
+            geometric_normal.push_back(h.geometric_normal), eye.push_back(h.ray.origin);
+            material.push_back(h.point.material), object.push_back(h.point.object_id);
+        }
+        return {PointBatch{position, normal, geometric_normal}, eye, material, object};
+    }
+};
+
 // One thread's scratch space, reused from tile to tile, and its tallies.
 struct TileWork {
     TileRays traced;
@@ -114,6 +130,8 @@ struct TileWork {
     std::vector<glm::vec3> mirrored;
     std::vector<DirectLight> seen;  // what the mirrors show (its masks)
     ReflectionScratch reflection;   // the mirrors' reflected rays
+    MirrorPoints lent_mirrors;      // the mirrors as a MirrorBatch, for a lent mirror-radiance evaluator
+    std::vector<glm::vec3> mask_radiance;  // dropped: the reflected paths traced for the masks alone
     LightScratch scratch;
     std::vector<std::uint32_t> block_of;     // the 4x4 block of each ordinary hit, tile-local, row by row
     std::vector<std::uint32_t> block_start;  // scratch of block_order()
@@ -185,16 +203,34 @@ void block_order(TileWork& work, int blocks) {
     for (std::size_t k = 0; k < n; ++k) work.order[work.block_start[work.block_of[k]]++] = std::uint32_t(k);
 }
 
+// The lent evaluator's radiance of the tile's mirror hits into work.mirrored; with `masks_seen`, their reflected
+// paths traced for work.seen alone (their radiance and secondary rays dropped, their reflected rays tallied as
+// mirror_mask_rays).
+void lent_mirror_radiance(const TruthContext& context, bool masks_seen, TileWork& work) {
+    work.mirrored.resize(work.mirrors.count);
+    context.lent_reflection(work.lent_mirrors.batch(work.mirrors.span()), work.mirrored);
+    if (!masks_seen) return;
+    EvaluatorTally masks;
+    timed_ns(work.tally.reflection_ns, [&] {
+        mirror_radiance(context, work.mirrors.span(), 1, work.reflection, work.mask_radiance, masks, &work.seen);
+    });
+    work.tally.mirror_mask_rays += masks.reflection_rays;
+}
+
 // Evaluates the sorted hits of one tile, batch by batch, and writes their colours and masks.
 void shade_tile_hits(const TruthContext& context, const TruthTargets& out, TileWork& work) {
     direct_light(context, work.ordinary.span(), work.scratch, work.lit, work.tally, work.order);
     for (std::size_t k = 0; k < work.lit.size(); ++k) write_light(out, work.ordinary.index[k], work.lit[k]);
     if (work.mirrors.count == 0) return;
     bool masks_seen = out.mirror_shadow || out.mirror_projector_lit || out.mirror_reaches;
-    timed_ns(work.tally.reflection_ns, [&] {
-        mirror_radiance(context, work.mirrors.span(), 1, work.reflection, work.mirrored, work.tally,
-                        masks_seen ? &work.seen : nullptr);
-    });
+    if (context.lent_reflection) {
+        lent_mirror_radiance(context, masks_seen, work);
+    } else {
+        timed_ns(work.tally.reflection_ns, [&] {
+            mirror_radiance(context, work.mirrors.span(), 1, work.reflection, work.mirrored, work.tally,
+                            masks_seen ? &work.seen : nullptr);
+        });
+    }
     for (std::size_t k = 0; k < work.mirrored.size(); ++k) {
         std::size_t i = work.mirrors.index[k];
         out.rgba[i] = glm::vec4(work.mirrored[k], 1.0f);
@@ -317,10 +353,11 @@ PrimaryPass render_primary_pass(const TruthContext& context, const TraceOptions&
         sum.shadow_rays += w.tally.shadow_rays, sum.shadow_ns += w.tally.shadow_ns;
         sum.projector_rays += w.tally.projector_rays, sum.projector_ns += w.tally.projector_ns;
         sum.reflection_rays += w.tally.reflection_rays, sum.reflection_ns += w.tally.reflection_ns;
+        sum.mirror_mask_rays += w.tally.mirror_mask_rays;
         total_ns += w.ns;
     }
     pass.shadow_rays = sum.shadow_rays, pass.projector_rays = sum.projector_rays;
-    pass.reflection_rays = sum.reflection_rays;
+    pass.reflection_rays = sum.reflection_rays, pass.mirror_mask_rays = sum.mirror_mask_rays;
     // Each share is of the tiles' thread time; together they never exceed it.
     auto share = [&](double ns, double taken) { return total_ns > 0.0 ? std::min(1.0 - taken, ns / total_ns) : 0.0; };
     pass.shadow_share = share(sum.shadow_ns, 0.0);

@@ -39,6 +39,8 @@ struct TruthContext {
     std::vector<glm::dmat4> projector_matrices;  // B P_s M_s per scene projector (core/projector.h), with a projector
     ShadowVisibility lent_shadow;  // when set, the shadow visibility of every hit instead of shadow rays
                                    // (render_truth's LentEvaluators)
+    MirrorRadiance lent_reflection;  // when set, the radiance of every primary mirror hit instead of reflected
+                                     // rays, which are then traced for the masks of what mirrors show alone
 };
 
 // What the truth's evaluators cost, tallied per thread.
@@ -46,6 +48,7 @@ struct EvaluatorTally {
     std::uint64_t shadow_rays = 0;      // shadow rays cast, at primary hits and at the hits of reflected rays
     std::uint64_t projector_rays = 0;   // projector visibility rays cast (15.4), likewise
     std::uint64_t reflection_rays = 0;  // reflected rays traced from mirrors (reflection_rays.h)
+    std::uint64_t mirror_mask_rays = 0;  // ... for the masks alone, with the mirrors' radiance lent
     double shadow_ns = 0.0;             // thread time of the primary hits' shadow rays, nanoseconds
     double projector_ns = 0.0;          // ... of the primary hits' projector mapping and rays
     double reflection_ns = 0.0;         // ... of the mirrors' reflected rays, their hits' light included
@@ -93,7 +96,8 @@ struct PrimaryPass {
     std::uint64_t projector_rays = 0;
     double projector_share = 0.0;  // the same for the projectors' mapping and visibility rays
     std::uint64_t reflection_rays = 0;
-    double reflection_share = 0.0;  // the same for reflected rays (mirrors)
+    double reflection_share = 0.0;  // the same for reflected rays (mirrors), for the masks alone when lent
+    std::uint64_t mirror_mask_rays = 0;  // with lent_reflection: the reflected rays traced for the masks alone
 };
 
 // With `mirror_reaches` (width * height floats, preset -1), also, at each mirror pixel, the object id of the

@@ -4,12 +4,15 @@
 #include "core/error.h"
 #include "core/timing.h"
 #include "raster/raster.h"
+#include "raster/reflection_map.h"
 #include "raster/shadow_map.h"
 #include "raytrace/raytrace.h"
+#include "raytrace/reflection_ray_evaluator.h"
 #include "raytrace/shadow_rays.h"
 
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace rt {
 
@@ -29,32 +32,104 @@ void require_mixable(const EffectPlan& plan, const EvaluatorChoice& choice, Eval
                                  mixable_effect_names());
 }
 
-void put_pass_first(RenderResult& result, const char* name, double ms) {
-    result.passes.insert(result.passes.begin(), PassTime{name, ms});
-    result.total_ms += ms;
+// What a mixed render did before the renderer's own passes (building the lent evaluators): its passes, in order,
+// and its counters, added to the render's.
+struct Lending {
+    std::vector<PassTime> passes;
+    Counters counters;
+
+    template <class Step> auto timed(const char* name, Step&& step) {
+        Clock::time_point start = Clock::now();
+        auto out = step();
+        passes.push_back({name, ms_since(start)});
+        return out;
+    }
+    void add_to(RenderResult& result) const {
+        result.passes.insert(result.passes.begin(), passes.begin(), passes.end());
+        for (const PassTime& p : passes) result.total_ms += p.ms;
+        for (const auto& [name, n] : counters) result.counters[name] += n;
+    }
+};
+
+// The raster's reflected rays (15.5.1 exact): their hits' shadows are the frame's own choice, the truth's shadow
+// rays when shadows are exact, else the raster's shadow maps (depth passes of their own, pass
+// "reflection_shadow_maps", added to passes.shadow).
+ReflectionRayEvaluator lent_reflection_rays(const Scene& scene, const EffectPlan& plan, bool shadow_exact,
+                                            Lending& lending) {
+    ShadowVisibility maps;
+    if (plan.shadow && !shadow_exact) {
+        raster::ShadowMapEvaluator m =
+            lending.timed("reflection_shadow_maps", [&] { return raster::shadow_map_point_evaluator(scene); });
+        lending.counters["passes.shadow"] += m.passes;
+        maps = m.visibility;
+    }
+    ReflectionRayEvaluator rays = reflection_ray_evaluator(scene, plan, maps);
+    lending.passes.push_back({"reflection_bvh_build", rays.bvh_ms});
+    return rays;
+}
+
+// The raster's cube maps lent to the truth (15.5.1 approx), pass "reflection", counter passes.reflection: their
+// faces are shaded with the frame's choice for shadows, the raster's shadow maps (added to passes.shadow) when
+// approx, the truth's shadow rays (added to rays.shadow) when exact.
+MirrorRadiance lent_reflection_maps(const Scene& scene, const EffectPlan& plan, bool shadow_approx,
+                                    Lending& lending) {
+    Clock::time_point start = Clock::now();
+    LentEvaluators faces;
+    ShadowRayEvaluator rays;
+    if (plan.shadow && !shadow_approx) rays = shadow_ray_evaluator(scene), faces.shadow = rays.visibility;
+    std::uint64_t depth_passes = 0;
+    raster::ReflectionMaps maps = render_reflection_maps_for(scene, plan, faces, depth_passes);
+    if (maps.passes > 0) lending.passes.push_back({"reflection", ms_since(start)});
+    lending.counters["passes.reflection"] += maps.passes;
+    if (depth_passes > 0) lending.counters["passes.shadow"] += depth_passes;
+    if (rays.rays) lending.counters["rays.shadow"] += rays.rays->load();
+    return raster::reflection_map_point_evaluator(scene, std::move(maps));
 }
 
 } // namespace
 
 RenderResult render_raster_with(const Scene& scene, const EffectPlan& plan, const EvaluatorChoice& choice) {
     require_mixable(plan, choice, Evaluator::approx);
-    if (!uses(plan, choice, Effect::shadow, Evaluator::exact)) return render_raster(scene, plan);
-    ShadowRayEvaluator rays = shadow_ray_evaluator(scene);  // 15.5.2's truth, lent to the raster
-    RenderResult result = render_raster(scene, plan, RenderResult{}, LentEvaluators{rays.visibility});
-    put_pass_first(result, "shadow_bvh_build", rays.bvh_ms);
-    result.counters["rays.shadow"] = rays.rays->load();
+    bool shadow = uses(plan, choice, Effect::shadow, Evaluator::exact);
+    bool reflection = uses(plan, choice, Effect::reflection, Evaluator::exact);
+    if (!shadow && !reflection) return render_raster(scene, plan);
+    Lending lending;
+    LentEvaluators lent;
+    ShadowRayEvaluator shadow_rays;  // 15.5.2's truth, lent to the raster
+    if (shadow) {
+        shadow_rays = shadow_ray_evaluator(scene);
+        lending.passes.push_back({"shadow_bvh_build", shadow_rays.bvh_ms});
+        lent.shadow = shadow_rays.visibility;
+    }
+    ReflectionRayEvaluator reflection_rays;  // 15.5.1's truth, lent to the raster
+    if (reflection) {
+        reflection_rays = lent_reflection_rays(scene, plan, shadow, lending);
+        lent.reflection = reflection_rays.radiance;
+    }
+    RenderResult result = render_raster(scene, plan, RenderResult{}, lent);
+    lending.add_to(result);
+    if (shadow) result.counters["rays.shadow"] += shadow_rays.rays->load();
+    if (shadow && reflection) result.counters["rays.shadow"] += reflection_rays.shadow_rays->load();
+    if (reflection) result.counters["rays.reflection"] += reflection_rays.rays->load();
     return result;
 }
 
 RenderResult render_truth_with(const Scene& scene, const EffectPlan& plan, const EvaluatorChoice& choice) {
     require_mixable(plan, choice, Evaluator::exact);
-    if (!uses(plan, choice, Effect::shadow, Evaluator::approx)) return render_truth(scene, plan);
-    Clock::time_point start = Clock::now();
-    raster::ShadowMapEvaluator maps = raster::shadow_map_point_evaluator(scene);  // 15.5.2's depth passes
-    double shadow_ms = ms_since(start);
-    RenderResult result = render_truth(scene, plan, LentToTruth{maps.visibility});
-    put_pass_first(result, "shadow", shadow_ms);
-    result.counters["passes.shadow"] = maps.passes;
+    bool shadow = uses(plan, choice, Effect::shadow, Evaluator::approx);
+    bool reflection = uses(plan, choice, Effect::reflection, Evaluator::approx);
+    if (!shadow && !reflection) return render_truth(scene, plan);
+    Lending lending;
+    LentToTruth lent;
+    if (shadow) {  // 15.5.2's depth passes
+        raster::ShadowMapEvaluator maps =
+            lending.timed("shadow", [&] { return raster::shadow_map_point_evaluator(scene); });
+        lending.counters["passes.shadow"] += maps.passes;
+        lent.shadow = maps.visibility;
+    }
+    if (reflection) lent.reflection = lent_reflection_maps(scene, plan, shadow, lending);  // 15.5.1's cube maps
+    RenderResult result = render_truth(scene, plan, lent);
+    lending.add_to(result);
     return result;
 }
 

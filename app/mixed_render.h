@@ -1,8 +1,8 @@
 // Renders with an evaluator chosen per effect (DESIGN.md: either renderer may use either evaluator of an
 // effect). This is where one renderer lends the other an evaluator (core/evaluators.h), so that raster/ and
 // raytrace/ never reach into each other:
-//   - the raster with an effect exact is the hybrid renderer engines ship (ray-traced shadows in a rasterized
-//     frame): the raster's pass of that effect is replaced by the truth's rays;
+//   - the raster with an effect exact is the hybrid renderer engines ship (ray-traced shadows or reflections in
+//     a rasterized frame): the raster's pass of that effect is replaced by the truth's rays;
 //   - the truth with an effect approximate isolates that approximation's error (attribution, app/attribution.h).
 // Only effects marked mixable in the effect table (core/effects.h) can be switched; asking for another throws
 // InputError naming effects.<name>.evaluator.
@@ -20,13 +20,26 @@ namespace rt {
 inline EvaluatorChoice raster_default_evaluators() { return EvaluatorChoice::all(Evaluator::approx); }
 inline EvaluatorChoice truth_default_evaluators() { return EvaluatorChoice::all(Evaluator::exact); }
 
-// The raster with `choice`: an exact shadow (15.5.2) traces shadow rays from its fragments (passes
-// "shadow_bvh_build" and no "shadow"; counter rays.shadow, no passes.shadow). With every effect approx it is
-// render_raster(), bit for bit.
+// The raster with `choice`, any combination of the mixable effects' evaluators:
+//   - an exact shadow (15.5.2) traces shadow rays from its fragments: pass "shadow_bvh_build" and no "shadow";
+//     counter rays.shadow, no passes.shadow;
+//   - an exact reflection (15.5.1) gets its mirror fragments' radiance from the truth's reflection rays
+//     (raytrace/reflection_ray_evaluator.h): pass "reflection_bvh_build" and no "reflection", no
+//     passes.reflection, no reflection_map side image; counter rays.reflection. The reflected hits' shadows are
+//     the frame's choice: shadow rays (added to rays.shadow) when shadow is exact, else the raster's shadow maps
+//     (pass "reflection_shadow_maps", added to passes.shadow).
+// With every effect approx it is render_raster(), bit for bit.
 RenderResult render_raster_with(const Scene& scene, const EffectPlan& plan, const EvaluatorChoice& choice);
 
-// The truth with `choice`: an approximate shadow looks its hits up in the raster's shadow maps (pass "shadow",
-// counter passes.shadow; no "shadow_rays", no rays.shadow). With every effect exact it is render_truth().
+// The truth with `choice`, likewise:
+//   - an approximate shadow looks its hits up in the raster's shadow maps: pass "shadow", counter
+//     passes.shadow; no "shadow_rays", no rays.shadow;
+//   - an approximate reflection looks its mirror hits up in the raster's cube maps (single viewpoint or box
+//     projected as the scene says; raster/reflection_map.h): pass "reflection", counter passes.reflection; no
+//     "reflection_rays", no rays.reflection. The faces are shaded with the frame's choice for shadows (the
+//     raster's maps, added to passes.shadow, or shadow rays, added to rays.shadow). The masks of what mirrors
+//     show are still traced (raytrace.h LentToTruth: "mirror_mask_rays", rays.mirror_masks).
+// With every effect exact it is render_truth().
 RenderResult render_truth_with(const Scene& scene, const EffectPlan& plan, const EvaluatorChoice& choice);
 
 // The evaluator of every effect in the plan, {"shadow": "exact", ...}, for report.json.

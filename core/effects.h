@@ -54,7 +54,7 @@ inline constexpr std::array<EffectInfo, effect_count> effect_table = {{
      {"mirror_projector_lit", "mirror_projector_occluded"}},
     {Effect::reflection, "reflection", "15.5.1", "a cube map rendered from the mirror's centre",
      "reflection rays from every surface point", {"mirror", ""}, "reflection", "reflection_rays",
-     "passes.reflection", "rays.reflection", false, {"", ""}},
+     "passes.reflection", "rays.reflection", true, {"", ""}},
     {Effect::shadow, "shadow", "15.5.2", "a depth map from the light, compared with a tolerance",
      "shadow rays to the light", {"shadow", "shadow_boundary"}, "shadow", "shadow_rays", "passes.shadow",
      "rays.shadow", true, {"mirror_shadow", "mirror_shadow_boundary"}},

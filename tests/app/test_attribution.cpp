@@ -11,14 +11,17 @@
 #include "core/error.h"
 #include "core/scene_load.h"
 #include "raster/raster.h"
+#include "raytrace/raytrace.h"
 #include "tests/app/run_command.h"
 #include "tests/shared_data.h"
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
+#include <tbb/global_control.h>
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -83,6 +86,9 @@ TEST_CASE("the truth with shadow maps carries the shadow map's error alone", "[a
     WARN("fig15_11 96x72 shadow_boundary rmse: raster " << total_rmse << ", truth with shadow maps " << alone_rmse);
     CHECK(alone_rmse == Approx(total_rmse).epsilon(0.02));
     CHECK(mask_rmse(v.with_exact, "shadow_boundary") < 1e-3);
+    // No mirror: no reflection variant, and no reflection work in the shadow's.
+    for (const RenderResult* r : {&v.alone.raster, &v.with_exact.raster})
+        for (const char* counter : {"passes.reflection", "rays.reflection", "rays.mirror_masks"}) CHECK(r->counters.count(counter) == 0);
 }
 
 TEST_CASE("attribution separates the shadow error seen in a mirror from the mirror's own", "[attribution]") {
@@ -91,9 +97,10 @@ TEST_CASE("attribution separates the shadow error seen in a mirror from the mirr
     REQUIRE(total.plan.shadow);
     REQUIRE(total.plan.reflection);
     Attribution a = run_attribution(scene, total, 0);
-    REQUIRE(a.variants.size() == 1);
-    CHECK(a.not_attributed == std::vector<std::string>{"texture", "reflection"});
-    const AttributionVariant& shadow = a.variants[0];
+    REQUIRE(a.variants.size() == 2);
+    CHECK(a.not_attributed == std::vector<std::string>{"texture"});
+    const AttributionVariant& shadow = a.variants[1];
+    REQUIRE(shadow.effect == "shadow");
     double mirror_total = mask_rmse(total, "mirror"), mirror_shadow = mask_rmse(shadow.alone, "mirror");
     WARN("fig15_8 with shadows, mirror mask rmse: total " << mirror_total << ", shadow map alone " << mirror_shadow);
     CHECK(mirror_shadow > 1e-3);                // the shadow map's error reaches the mirror's reflected hits...
@@ -113,6 +120,7 @@ TEST_CASE("attribution separates the shadow error seen in a mirror from the mirr
         const nlohmann::json& t = j["total"]["all"][m];
         if (t.is_null()) continue;
         double parts = j["shadow"]["alone_decomposed"]["all"][m].get<double>() +
+                       j["reflection"]["alone_decomposed"]["all"][m].get<double>() +
                        j["remainder"]["all"][m].get<double>();
         CHECK(parts == Approx(t.get<double>()).margin(1e-12));  // total = parts + remainder
         double removed = j["shadow"]["removed_by_exact"]["all"][m].get<double>();
@@ -137,12 +145,14 @@ TEST_CASE("effects.<name>.evaluator: exact only where both evaluators exist", "[
     Scene hybrid = shipped("fig15_11_shadow_mapping", {{"effects.shadow.evaluator", "exact"}});
     CHECK(hybrid.raster_evaluators[Effect::shadow] == Evaluator::exact);
     CHECK(shipped("fig15_11_shadow_mapping").raster_evaluators == raster_default_evaluators());
+    CHECK(shipped("fig15_8_moved_cube", {{"effects.reflection.evaluator", "exact"}})
+              .raster_evaluators[Effect::reflection] == Evaluator::exact);
     try {
-        shipped("fig15_8_moved_cube", {{"effects.reflection.evaluator", "exact"}});
-        FAIL("effects.reflection.evaluator=exact was accepted");
+        shipped("fig15_1_basic_texturing", {{"effects.texture.evaluator", "exact"}});
+        FAIL("effects.texture.evaluator=exact was accepted");
     } catch (const InputError& e) {
-        CHECK(e.key_path == "effects.reflection.evaluator");
-        CHECK(std::string(e.what()).find("it is for: shadow") != std::string::npos);
+        CHECK(e.key_path == "effects.texture.evaluator");
+        CHECK(std::string(e.what()).find("it is for: reflection, shadow") != std::string::npos);
     }
     CHECK_THROWS_AS(shipped("fig15_11_shadow_mapping", {{"effects.shadow.evaluator", "rays"}}), InputError);
     CHECK_THROWS_AS(require_all_approx(hybrid, hybrid.raster_evaluators, "gl"), InputError);
@@ -294,4 +304,180 @@ TEST_CASE("check --attribute with a gate on an attribution key fails above it an
     CHECK(without.exit_code == 4);
     CHECK((without.out + without.err).find("give check --attribute") != std::string::npos);
     std::filesystem::remove_all(dir);
+}
+
+namespace {
+
+Scene small_fig15_8(std::vector<Override> overrides = {}) {
+    overrides.push_back({"camera.width", "64"});
+    overrides.push_back({"camera.height", "64"});
+    overrides.push_back({"reflection.cube_size", "64"});
+    return load_scene(source_dir("scenes/fig15_8_moved_cube.json"), overrides);
+}
+
+EvaluatorChoice only(EvaluatorChoice choice, Effect e, Evaluator which) {
+    choice[e] = which;
+    return choice;
+}
+
+// Pixels of `image` whose object id is `object`.
+std::uint64_t pixels_of(const Image& image, int object) {
+    std::uint64_t n = 0;
+    for (float id : image.aovs.at("object_id").data) n += id == float(object) ? 1 : 0;
+    return n;
+}
+
+bool same_colour_bits(const Image& a, const Image& b) {
+    return a.rgba.size() == b.rgba.size() &&
+           std::memcmp(a.rgba.data(), b.rgba.data(), a.rgba.size() * sizeof(a.rgba[0])) == 0;
+}
+
+constexpr int sphere = 1;  // fig15_8's mirror object
+
+} // namespace
+
+TEST_CASE("the raster with exact reflections (ray-traced mirrors in a rasterized frame) matches the truth on the mirror",
+          "[attribution][reflection]") {
+    Scene scene = small_fig15_8();
+    EffectPlan plan = plan_effects(scene);
+    REQUIRE(plan.reflection);
+    Comparison approx = run_comparison(scene);
+    EvaluatorChoice exact = only(raster_default_evaluators(), Effect::reflection, Evaluator::exact);
+    RenderResult hybrid = render_raster_with(scene, plan, exact);
+    // The truth's reflected rays replace the cube-map passes: one per mirror fragment (the sphere is convex).
+    CHECK(hybrid.counters.count("passes.reflection") == 0);
+    CHECK_FALSE(has_pass(hybrid, "reflection"));
+    CHECK(has_pass(hybrid, "reflection_bvh_build"));
+    CHECK(hybrid.side_images.empty());
+    CHECK(hybrid.counters.at("rays.reflection") == pixels_of(hybrid.image, sphere));
+    CHECK(approx.raster.counters.at("passes.reflection") == 6);
+    // Both shade the same reflected hits with the same code: what is left on the mirror is the raster's own
+    // sampling of the sphere (its interpolated points and normals), against the cube map's single viewpoint.
+    Comparison c = compare_renders(scene, plan, hybrid, approx.truth);
+    double approx_mirror = mask_rmse(approx, "mirror"), hybrid_mirror = mask_rmse(c, "mirror");
+    WARN("fig15_8 64x64 mirror rmse: cube map " << approx_mirror << ", reflection rays " << hybrid_mirror);
+    CHECK(approx_mirror > 0.1);  // the single-viewpoint error (measured 0.17 at 96 x 72)
+    CHECK(hybrid_mirror < 0.1 * approx_mirror);
+    // The rest of the frame is the approximate raster's, bit for bit, where no mirror is seen.
+    const auto& ids = approx.raster.image.aovs.at("object_id").data;
+    bool same_elsewhere = true;
+    for (std::size_t i = 0; i < ids.size(); ++i)
+        if (ids[i] != float(sphere)) same_elsewhere &= hybrid.image.rgba[i] == approx.raster.image.rgba[i];
+    CHECK(same_elsewhere);
+    // The same bits for any thread count.
+    auto with_threads = [&](int threads) {
+        tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+        return render_raster_with(scene, plan, exact);
+    };
+    RenderResult one = with_threads(1), two = with_threads(2);
+    CHECK(same_colour_bits(one.image, two.image));
+    CHECK(same_colour_bits(one.image, hybrid.image));
+    CHECK(one.counters.at("rays.reflection") == two.counters.at("rays.reflection"));
+}
+
+TEST_CASE("the raster with exact reflections shades what its mirror shows with the frame's own shadows",
+          "[attribution][reflection]") {
+    Scene scene = small_fig15_8({{"lights.0.cast_shadows", "true"}});
+    EffectPlan plan = plan_effects(scene);
+    REQUIRE(plan.shadow);
+    RenderResult truth = render_truth(scene, plan);
+    // Only reflection exact: the reflected hits read shadow maps (their own depth passes), no shadow ray is cast.
+    RenderResult maps = render_raster_with(scene, plan, only(raster_default_evaluators(), Effect::reflection, Evaluator::exact));
+    CHECK(maps.counters.count("rays.shadow") == 0);
+    CHECK(maps.counters.at("passes.shadow") == 2 * 6);  // the main pass's and the reflected hits' (a point light)
+    CHECK(has_pass(maps, "reflection_shadow_maps"));
+    // Both exact: shadow rays at the fragments and at the reflected hits, and no depth pass at all.
+    EvaluatorChoice both = only(only(raster_default_evaluators(), Effect::reflection, Evaluator::exact), Effect::shadow,
+                                Evaluator::exact);
+    RenderResult rays = render_raster_with(scene, plan, both);
+    CHECK(rays.counters.count("passes.shadow") == 0);
+    CHECK(rays.counters.count("passes.reflection") == 0);
+    CHECK(rays.counters.at("rays.shadow") > 0);
+    // With every mixable effect exact, the raster matches the truth on what the mirror shows in shadow; with
+    // the shadow maps it keeps their error there.
+    Comparison c_rays = compare_renders(scene, plan, rays, truth), c_maps = compare_renders(scene, plan, maps, truth);
+    double seen_rays = mask_rmse(c_rays, "mirror_shadow_boundary"), seen_maps = mask_rmse(c_maps, "mirror_shadow_boundary");
+    WARN("fig15_8 with shadows 64x64, mirror_shadow_boundary rmse: reflection rays with shadow rays " << seen_rays
+         << ", with shadow maps " << seen_maps);
+    CHECK(c_rays.mask_metrics.at("mirror_shadow_boundary").pixels > 0);
+    CHECK(seen_rays < 0.5 * seen_maps);
+}
+
+TEST_CASE("the truth with cube maps carries the reflection map's error alone, and keeps its mirror masks",
+          "[attribution][reflection]") {
+    Scene scene = small_fig15_8({{"lights.0.cast_shadows", "true"}});
+    EffectPlan plan = plan_effects(scene);
+    Comparison approx = run_comparison(scene);
+    RenderResult alone = render_truth_with(scene, plan, only(truth_default_evaluators(), Effect::reflection, Evaluator::approx));
+    // The cube maps replace the reflection rays; the faces use shadow rays, as the rest of this truth does.
+    CHECK(alone.counters.at("passes.reflection") == 6);
+    CHECK(has_pass(alone, "reflection"));
+    CHECK(alone.counters.count("rays.reflection") == 0);
+    CHECK_FALSE(has_pass(alone, "reflection_rays"));
+    CHECK(alone.counters.count("passes.shadow") == 0);
+    CHECK(alone.counters.at("rays.shadow") > approx.truth.counters.at("rays.shadow"));  // the faces' rays too
+    // The masks of what mirrors show are the truth's reflected paths', traced for them alone.
+    CHECK(alone.counters.at("rays.mirror_masks") == approx.truth.counters.at("rays.reflection"));
+    for (const char* mask : {"mirror", "mirror_shadow", "mirror_shadow_boundary", "shadow"})
+        CHECK(alone.image.aovs.at(mask).data == approx.truth.image.aovs.at(mask).data);
+    CHECK(alone.side_images.at("mirror_reaches").aovs.at("object_id").data ==
+          approx.truth.side_images.at("mirror_reaches").aovs.at("object_id").data);
+    // Its mirror pixels are the raster's: the same cube maps looked up from nearly the same points.
+    Comparison against_raster = compare_renders(scene, plan, approx.raster, alone);
+    double to_raster = mask_rmse(against_raster, "mirror"), to_truth = mask_rmse(approx, "mirror");
+    WARN("fig15_8 with shadows 64x64, mirror rmse of the truth with cube maps: to the raster " << to_raster
+         << "; the raster to the truth " << to_truth);
+    CHECK(to_raster < 0.1 * to_truth);
+    // Off the mirror it is the truth, bit for bit.
+    const auto& mirror = approx.truth.image.aovs.at("mirror").data;
+    bool same_elsewhere = true;
+    for (std::size_t i = 0; i < mirror.size(); ++i)
+        if (mirror[i] == 0.0f) same_elsewhere &= alone.image.rgba[i] == approx.truth.image.rgba[i];
+    CHECK(same_elsewhere);
+}
+
+TEST_CASE("attribution on a mirror with shadows: reflection and shadow alone plus the remainder are the total",
+          "[attribution][reflection]") {
+    Scene scene = small_fig15_8({{"lights.0.cast_shadows", "true"}});
+    Comparison total = run_comparison(scene);
+    Attribution a = run_attribution(scene, total, 0);
+    REQUIRE(a.variants.size() == 2);
+    const AttributionVariant& reflection = a.variants[0];
+    REQUIRE(reflection.effect == "reflection");
+    CHECK(reflection.with_exact.raster.counters.count("passes.reflection") == 0);
+    CHECK(reflection.with_exact.raster.counters.at("rays.reflection") > 0);
+    CHECK(reflection.alone.raster.counters.count("rays.reflection") == 0);
+    // The cube map's error alone sits on the mirror: off it the variant is the truth, so all of its squared
+    // error is the mirror's.
+    const Metrics& all = reflection.alone.metrics;
+    const Metrics& on_mirror = reflection.alone.mask_metrics.at("mirror");
+    double sse_all = all.rmse * all.rmse * double(all.pixels);
+    double sse_mirror = on_mirror.rmse * on_mirror.rmse * double(on_mirror.pixels);
+    CHECK(sse_mirror == Approx(sse_all).epsilon(1e-6));
+    double mirror_total = mask_rmse(total, "mirror");
+    WARN("fig15_8 with shadows 64x64, mirror rmse: total " << mirror_total << ", cube map alone " << on_mirror.rmse
+         << ", left with reflection exact " << mask_rmse(reflection.with_exact, "mirror"));
+    CHECK(on_mirror.rmse > 0.8 * mirror_total);  // the mirror's error is the cube map's
+    CHECK(mask_rmse(reflection.with_exact, "mirror") < 0.2 * mirror_total);
+
+    nlohmann::json j = attribution_json(total, a);
+    for (const char* part : {"all", "masks"}) {
+        const nlohmann::json& totals = j["total"][part];
+        for (const std::string& m : decomposed_metrics()) {
+            auto add_up = [&](const nlohmann::json& t, const nlohmann::json& r, const nlohmann::json& s,
+                              const nlohmann::json& rem) {
+                INFO(part << " " << m);
+                if (t.is_null()) return;
+                CHECK(r.get<double>() + s.get<double>() + rem.get<double>() == Approx(t.get<double>()).margin(1e-12));
+            };
+            if (std::string(part) == "all") {
+                add_up(totals[m], j["reflection"]["alone_decomposed"]["all"][m], j["shadow"]["alone_decomposed"]["all"][m],
+                       j["remainder"]["all"][m]);
+                continue;
+            }
+            for (const auto& [mask, t] : totals.items())
+                add_up(t[m], j["reflection"]["alone_decomposed"]["masks"][mask][m],
+                       j["shadow"]["alone_decomposed"]["masks"][mask][m], j["remainder"]["masks"][mask][m]);
+        }
+    }
 }

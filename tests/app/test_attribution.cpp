@@ -434,6 +434,10 @@ TEST_CASE("the truth with cube maps carries the reflection map's error alone, an
     for (std::size_t i = 0; i < mirror.size(); ++i)
         if (mirror[i] == 0.0f) same_elsewhere &= alone.image.rgba[i] == approx.truth.image.rgba[i];
     CHECK(same_elsewhere);
+    // The same bits for any thread count.
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+    RenderResult one = render_truth_with(scene, plan, only(truth_default_evaluators(), Effect::reflection, Evaluator::approx));
+    CHECK(same_colour_bits(one.image, alone.image));
 }
 
 TEST_CASE("attribution on a mirror with shadows: reflection and shadow alone plus the remainder are the total",
@@ -480,4 +484,23 @@ TEST_CASE("attribution on a mirror with shadows: reflection and shadow alone plu
                        j["shadow"]["alone_decomposed"]["masks"][mask][m], j["remainder"]["masks"][mask][m]);
         }
     }
+}
+
+TEST_CASE("run with effects.reflection.evaluator=exact: a hybrid frame, recorded in report.json", "[attribution][reflection]") {
+    std::filesystem::path dir = temp_dir("hybrid-reflection");
+    CommandResult r = run_rastertruth("run " + source_dir("scenes/fig15_8_moved_cube.json") + " -o " + (dir / "out").string() +
+                                          " --set camera.width=48 --set camera.height=36 --set reflection.cube_size=32"
+                                          " --set effects.reflection.evaluator=exact --repeat 1",
+                                      dir);
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    nlohmann::json report = nlohmann::json::parse(slurp(dir / "out" / "report.json"));
+    CHECK(report["evaluators"]["raster"]["reflection"] == "exact");
+    CHECK(report["evaluators"]["truth"]["reflection"] == "exact");
+    const nlohmann::json& counters = report["renderers"]["raster"]["counters"];
+    CHECK(counters["rays.reflection"].get<int>() > 0);
+    CHECK_FALSE(counters.contains("passes.reflection"));
+    CHECK_FALSE(std::filesystem::exists(dir / "out" / "reflection_map_1_sphere.exr"));
+    CHECK(report["metrics"]["masks"]["mirror"]["rmse"].get<double>() < 1e-3);
+    std::filesystem::remove_all(dir);
 }

@@ -10,8 +10,8 @@
 #include "raster/shadow_map.h"
 
 #include <chrono>
-#include <vector>
 #include <utility>
+#include <vector>
 
 namespace rt {
 

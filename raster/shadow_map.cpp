@@ -421,6 +421,123 @@ struct LookupLanes {
     return out;
 }
 
+// filtered_compare for four lookups at once, each lane's result with filtered_compare's bits: the windows' origins
+// and tap spans in 4-lane integers, each lane's window compared a row of four texels at a time, and the taps of
+// the lanes whose window is not uniform weighted four lanes at once (each lane doing bilinear_compare's float
+// operations in the same order).
+
+// int(std::floor(x)) per lane, for |x| < 2^31: truncate, then one less where that rounded up.
+[[gnu::always_inline]] inline i32x4 floor_lanes(f32x4 x) {
+    i32x4 t = __builtin_convertvector(x, i32x4);
+    return t + (x < __builtin_convertvector(t, f32x4));  // a true comparison is -1
+}
+
+[[gnu::always_inline]] inline i32x4 splat_int(std::int32_t v) { return i32x4{v, v, v, v}; }
+
+[[gnu::always_inline]] inline bool all_lanes(i32x4 m) { return (m[0] & m[1] & m[2] & m[3]) != 0; }
+
+[[gnu::always_inline]] inline bool no_lane(i32x4 m) { return (m[0] | m[1] | m[2] | m[3]) == 0; }
+
+// compare() per lane: 1 where texel (i, j), clamped to the image, does not occlude the lane's depth.
+[[gnu::always_inline]] inline f32x4 compare_lanes(const ShadowView& face, i32x4 i, i32x4 j, f32x4 depth) {
+    i32x4 last = splat_int(face.size - 1), zero = splat_int(0);
+    i = i < zero ? zero : (i > last ? last : i);
+    j = j < zero ? zero : (j > last ? last : j);
+    i32x4 index = j * face.size + i;  // below 2^31: map_size <= 8192
+    f32x4 texel;
+    for (int k = 0; k < 4; ++k) texel[k] = face.depth[std::size_t(index[k])];
+    return texel >= depth ? splat(1.0f) : splat(0.0f);
+}
+
+// The lanes' taps at -r..r as filtered_compare takes them when its window is not uniform.
+[[gnu::always_inline]] inline f32x4 tap_sum_lanes(const ShadowView& face, ShadowFilter filter, int r, f32x4 u,
+                                                  f32x4 v, f32x4 depth) {
+    f32x4 sum = splat(0.0f);
+    i32x4 i = floor_lanes(u), j = floor_lanes(v);
+    for (int dy = -r; dy <= r; ++dy)
+        for (int dx = -r; dx <= r; ++dx) {
+            if (filter != ShadowFilter::bilinear) {
+                sum += compare_lanes(face, i + dx, j + dy, depth);
+                continue;
+            }
+            f32x4 fu = (u + float(dx)) - 0.5f, fv = (v + float(dy)) - 0.5f;  // bilinear_compare's
+            i32x4 ti = floor_lanes(fu), tj = floor_lanes(fv);
+            f32x4 a = fu - __builtin_convertvector(ti, f32x4), b = fv - __builtin_convertvector(tj, f32x4);
+            f32x4 top = (1.0f - a) * compare_lanes(face, ti, tj, depth) + a * compare_lanes(face, ti + 1, tj, depth);
+            f32x4 bottom =
+                (1.0f - a) * compare_lanes(face, ti, tj + 1, depth) + a * compare_lanes(face, ti + 1, tj + 1, depth);
+            sum += (1.0f - b) * top + b * bottom;
+        }
+    return sum / float((2 * r + 1) * (2 * r + 1));
+}
+
+// The lookups' windows (CompareWindow's [i0, i0 + n) x [j0, j0 + n)) and whether each is the lane's whole tap
+// span, inside the image by a row of whole four-texel groups: `direct` lanes compare their window row by row.
+struct WindowLanes {
+    i32x4 i0, j0;
+    int n = 0, groups = 0;  // window side; four-texel groups per window row
+    i32x4 direct;
+};
+
+[[gnu::always_inline]] inline WindowLanes window_lanes(const ShadowView& face, ShadowFilter filter, int r,
+                                                       const LookupLanes& q, f32x4 u, f32x4 v) {
+    bool bilinear = filter == ShadowFilter::bilinear;
+    WindowLanes w;
+    w.n = 2 * r + 1 + (bilinear ? 1 : 0);
+    w.groups = (w.n + 3) / 4;
+    w.i0 = floor_lanes(bilinear ? u - 0.5f : u) - r;
+    w.j0 = floor_lanes(bilinear ? v - 0.5f : v) - r;
+    i32x4 whole = splat_int(-1);
+    if (bilinear) {  // tap_span's
+        i32x4 i_lo = floor_lanes((u + float(-r)) - 0.5f), i_hi = floor_lanes((u + float(r)) - 0.5f) + 1;
+        i32x4 j_lo = floor_lanes((v + float(-r)) - 0.5f), j_hi = floor_lanes((v + float(r)) - 0.5f) + 1;
+        whole = (i_lo == w.i0) & (i_hi == w.i0 + (w.n - 1)) & (j_lo == w.j0) & (j_hi == w.j0 + (w.n - 1));
+    }
+    i32x4 inside = (w.i0 >= 0) & (w.j0 >= 0) & (w.i0 + 4 * w.groups <= face.size) & (w.j0 + w.n <= face.size);
+    w.direct = ~q.lit & whole & inside;
+    if (w.n > CompareWindow::max_side) w.direct = splat_int(0);
+    return w;
+}
+
+// Lane k's window compared with its depth, row by row: 1 or 0 when every texel compares alike, else -1.
+[[gnu::always_inline]] inline float uniform_window(const ShadowView& face, const WindowLanes& w, int k, float depth) {
+    const float* first = face.depth.data() + std::size_t(w.j0[k]) * std::size_t(face.size) + std::size_t(w.i0[k]);
+    f32x4 d = splat(depth);
+    i32x4 all = splat_int(-1), any = splat_int(0);
+    for (int g = 0; g < w.groups; ++g) {
+        int columns = w.n - 4 * g;  // of this group in the window
+        i32x4 in_window = i32x4{0, 1, 2, 3} < columns;
+        for (int j = 0; j < w.n; ++j) {
+            f32x4 texels;
+            __builtin_memcpy(&texels, first + std::size_t(j) * std::size_t(face.size) + std::size_t(4 * g),
+                             sizeof texels);
+            i32x4 lit = texels >= d;
+            all &= lit | ~in_window;
+            any |= lit & in_window;
+        }
+    }
+    if (all_lanes(all)) return 1.0f;
+    return no_lane(any) ? 0.0f : -1.0f;
+}
+
+// filtered_compare of each lane, 1 where the lane is `lit`.
+[[gnu::always_inline]] inline f32x4 filtered_compare_lanes(const ShadowView& face, const ShadowMapParams& params,
+                                                           const LookupLanes& q) {
+    int r = params.filter == ShadowFilter::none ? 0 : params.pcf_radius;
+    f32x4 u = q.lit ? splat(0.0f) : q.u, v = q.lit ? splat(0.0f) : q.v;  // within [0, size] where not lit
+    WindowLanes w = window_lanes(face, params.filter, r, q, u, v);
+    f32x4 result = splat(1.0f);
+    bool taps = false;
+    for (int k = 0; k < 4; ++k) {
+        if (q.lit[k]) continue;
+        result[k] = w.direct[k] ? uniform_window(face, w, k, q.depth[k]) : -1.0f;
+        taps = taps || result[k] < 0.0f;
+    }
+    if (!taps) return result;
+    f32x4 filtered = tap_sum_lanes(face, params.filter, r, u, v, q.depth);
+    return result < 0.0f ? filtered : result;
+}
+
 // Visibility of light `light` (one face) at points [first, first + 4) of the batch into out[k * lights + light].
 [[gnu::target_clones("avx2", "default")]] void visibility_lanes(const ShadowView& face, const Light& light,
                                                                 std::size_t index, const FragmentBatch& batch,
@@ -431,10 +548,8 @@ struct LookupLanes {
         glm::vec3 a = batch.position[first + std::size_t(k)], b = batch.normal[first + std::size_t(k)];
         p.x[k] = a.x, p.y[k] = a.y, p.z[k] = a.z, n.x[k] = b.x, n.y[k] = b.y, n.z[k] = b.z;
     }
-    LookupLanes q = lookup_lanes(face, light, p, n);
-    for (int k = 0; k < 4; ++k)
-        out[(first + std::size_t(k)) * lights + index] =
-            q.lit[k] ? 1.0f : filtered_compare(face, light.shadow, {true, q.u[k], q.v[k], 0.0f}, q.depth[k]);
+    f32x4 visibility = filtered_compare_lanes(face, light.shadow, lookup_lanes(face, light, p, n));
+    for (int k = 0; k < 4; ++k) out[(first + std::size_t(k)) * lights + index] = visibility[k];
 }
 
 // One light's visibility over the batch: four points at a time where the light has one face.

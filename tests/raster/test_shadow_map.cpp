@@ -137,11 +137,15 @@ TEST_CASE("shadow map: filtered lookups are exactly 0 or 1 away from a shadow's 
 }
 
 TEST_CASE("shadow map: the batch evaluator gives shadow_map_visibility's bits at every point", "[shadow_map]") {
-    // spot and directional lights take four points at a time (point lights call shadow_map_visibility itself).
+    // spot and directional lights take four points at a time (point lights call shadow_map_visibility itself);
+    // radius 4 makes the bilinear window wider than CompareWindow's, and the grid reaches the map's edges.
     LightType type = GENERATE(LightType::spot, LightType::directional);
-    ShadowFilter filter = GENERATE(ShadowFilter::none, ShadowFilter::bilinear);
+    ShadowFilter filter = GENERATE(ShadowFilter::none, ShadowFilter::pcf, ShadowFilter::bilinear);
+    int radius = GENERATE(1, 2, 4);
+    INFO("filter " << int(filter) << ", radius " << radius);
     Scene s = plane_scene(type, {0.5f, 4.0f, -0.3f}, {-0.2f, -1.0f, 0.1f});
     s.lights[0].shadow.filter = filter;
+    s.lights[0].shadow.pcf_radius = radius;
     Mesh box = make_box({1.0f, 0.2f, 1.0f}, {1.0f, 1.0f}, 1);
     transform_mesh(box, object_matrix({0.0f, 2.0f, 0.0f}, glm::vec3(0.3f), glm::vec3(1.0f)));
     s.meshes.push_back(box);
@@ -152,6 +156,11 @@ TEST_CASE("shadow map: the batch evaluator gives shadow_map_visibility's bits at
         batch.position.push_back({-2.0f + 0.125f * float(i % 32), 0.05f * std::sin(t), -2.0f + 0.125f * float(i / 32)});
         batch.normal.push_back(glm::normalize(glm::vec3(0.3f * std::sin(17.0f * t), std::cos(5.0f * t), 0.3f)));
         batch.x.push_back(0);  // batch.size() counts x
+    }
+    for (int i = 0; i < 32 * 32; ++i) {  // and a coarse one past the plane's edges, across the map's
+        batch.position.push_back({-15.0f + 0.95f * float(i % 32), 0.1f * std::cos(float(i)), -15.0f + 0.95f * float(i / 32)});
+        batch.normal.push_back({0.0f, 1.0f, 0.0f});
+        batch.x.push_back(0);
     }
     std::vector<float> out(batch.size(), -1.0f);
     raster::shadow_map_evaluator(maps, s)(batch, out);

@@ -10,8 +10,11 @@
 #include <glm/trigonometric.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstddef>
 #include <limits>
+#include <string>
 #include <utility>
 
 namespace rt::raster {
@@ -19,7 +22,7 @@ namespace rt::raster {
 namespace {
 
 // GL's cube faces +x, -x, +y, -y, +z, -z: the axis each view looks along and its up vector. With these ups a
-// right-handed view's image is table 8.19's face upside down (t grows upwards on screen), see cube_face_image.
+// right-handed view's image is table 8.19's face upside down (t grows upwards on screen), see to_cube_face.
 const glm::vec3 face_axis[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
 const glm::vec3 face_up[6] = {{0, -1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}, {0, -1, 0}, {0, -1, 0}};
 
@@ -57,14 +60,27 @@ float far_plane(const Scene& scene, glm::vec3 probe, float near) {
     return std::max(far, 2.0f * near);
 }
 
-// A rendered face in cube-map orientation: rows flipped (table 8.19's t = 0 at the top), alpha 1 (render_view
-// left the environment or the background colour in uncovered pixels).
-Image cube_face_image(const Image& rendered) {
+// A rendered face turned, in place, into cube-map orientation: rows flipped (table 8.19's t = 0 at the top), alpha
+// 1 (render_view left the environment or the background colour in uncovered pixels).
+void to_cube_face(Image& rendered) {
     int n = rendered.width;
-    Image out(n, n);
-    for (int j = 0; j < n; ++j)
-        for (int i = 0; i < n; ++i) out.at(i, j) = glm::vec4(glm::vec3(rendered.at(i, n - 1 - j)), 1.0f);
-    return out;
+    for (glm::vec4& texel : rendered.rgba) texel.a = 1.0f;
+    for (int j = 0; j < n / 2; ++j)
+        std::swap_ranges(rendered.rgba.begin() + std::ptrdiff_t(j) * n, rendered.rgba.begin() + std::ptrdiff_t(j + 1) * n,
+                         rendered.rgba.begin() + std::ptrdiff_t(n - 1 - j) * n);
+}
+
+// The six faces as a cube map of level 0 alone: the mirror looks it up bilinearly at level 0, so a mip chain
+// would be built for nothing (as a GL program that never samples a lower level does not generate one).
+CubeMap level0_cube(const std::string& name, std::array<Image, 6> faces) {
+    CubeMap cube;
+    cube.name = name;
+    cube.size = faces[0].width;
+    for (std::size_t f = 0; f < 6; ++f) {
+        cube.faces[f].name = name + ".face" + std::to_string(f);
+        cube.faces[f].levels.push_back(MipLevel{faces[f].width, faces[f].height, std::move(faces[f].rgba)});
+    }
+    return cube;
 }
 
 ReflectionProbe render_probe(const Scene& scene, int object, const Bounds& proxy, const EvaluatorsFrom& evaluators_from) {
@@ -77,14 +93,14 @@ ReflectionProbe render_probe(const Scene& scene, int object, const Bounds& proxy
     float far = far_plane(scene, probe.centre, params.near);
     EffectEvaluators evaluators = evaluators_from ? evaluators_from(probe.centre) : EffectEvaluators{};
     std::array<Image, 6> faces;
-    Image target;  // one render target for the six faces (render_view refills it), as a GPU reuses its FBO
     for (int f = 0; f < 6; ++f) {
         View view = cube_face_view(probe.centre, f, params.cube_size, params.near, far, object);
         PassCounts counts;
-        target = render_view(scene, view, scene.raster, evaluators, counts, std::move(target), false);  // colour alone
-        faces[std::size_t(f)] = cube_face_image(target);
+        // colour alone, straight into the face's texels, as GL attaches each face of the cube to the framebuffer
+        faces[std::size_t(f)] = render_view(scene, view, scene.raster, evaluators, counts, {}, false);
+        to_cube_face(faces[std::size_t(f)]);
     }
-    probe.cube = cube_from_faces("reflection_" + scene.object_names[std::size_t(object)], std::move(faces));
+    probe.cube = level0_cube("reflection_" + scene.object_names[std::size_t(object)], std::move(faces));
     return probe;
 }
 

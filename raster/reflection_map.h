@@ -29,7 +29,7 @@
 namespace rt::raster {
 
 // Face `face` (0..5, GL order) of a cube seen from `probe`: square, 90 degrees, clip planes [near, far] along the
-// face's axis, GL's up vectors. Its image rows run bottom-up in cube-map t (see cube_face_image); the mirror
+// face's axis, GL's up vectors. Its image rows run bottom-up in cube-map t (render_reflection_maps flips them); the mirror
 // `hidden_object` is not drawn.
 View cube_face_view(glm::vec3 probe, int face, int size, float near, float far, int hidden_object);
 
@@ -38,7 +38,7 @@ struct ReflectionProbe {
     int object = -1;                   // object_id of the mirror
     glm::vec3 centre{0.0f};            // the viewpoint the six faces were rendered from, world space
     glm::vec3 proxy_min{0.0f}, proxy_max{0.0f};  // box_projected's proxy, world space
-    CubeMap cube;                      // what the probe saw (radiance), level 0 = cube_size, with mips
+    CubeMap cube;                      // what the probe saw (radiance), level 0 alone, cube_size
 };
 
 struct ReflectionMaps {

@@ -3,6 +3,7 @@
 #include "core/texture_quad.h"
 
 #include <glm/trigonometric.hpp>
+#include <immintrin.h>
 
 #include <algorithm>
 #include <cmath>
@@ -32,10 +33,9 @@ Vec3x4 lanes(const glm::vec3 (&v)[4]) {
 // glm::dot of vec3 per lane: (x + y) + z.
 f32x4 dot(const Vec3x4& a, const Vec3x4& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 
-f32x4 sqrt_lanes(f32x4 v) {
-    for (int k = 0; k < 4; ++k) v[k] = std::sqrt(v[k]);
-    return v;
-}
+// std::sqrt of each lane in one SSE instruction (correctly rounded, as std::sqrt), without the scalar call's
+// errno check per lane.
+f32x4 sqrt_lanes(f32x4 v) { return f32x4(_mm_sqrt_ps(__m128(v))); }
 
 bool any(i32x4 m) { return m[0] || m[1] || m[2] || m[3]; }
 

@@ -1,5 +1,7 @@
 #include "raster/quad_fragments.h"
 
+#include <immintrin.h>
+
 #include <cmath>
 #include <cstdint>
 
@@ -17,6 +19,10 @@ using i32x4 = std::int32_t __attribute__((vector_size(16)));
 struct Vec3x4 {
     f32x4 x, y, z;
 };
+
+// std::sqrt of each lane in one SSE instruction (correctly rounded, as std::sqrt), without the scalar call's
+// errno check per lane.
+[[gnu::always_inline]] inline f32x4 sqrt_lanes(f32x4 v) { return f32x4(_mm_sqrt_ps(__m128(v))); }
 
 // interpolate.h ndc_edge(a, b, p) / area per lane (by reference: 32-byte vectors are not passed in registers by
 // the baseline build).
@@ -45,8 +51,7 @@ struct Vec3x4 {
     f32x4 len2 = dot(n, n);
     i32x4 usable = (len2 > 1e-30f) & ((len2 - len2) == 0.0f);  // the difference is NaN for infinities and NaN
     if (!(usable[0] && usable[1] && usable[2] && usable[3])) return false;
-    f32x4 len;
-    for (int k = 0; k < 4; ++k) len[k] = std::sqrt(len2[k]);
+    f32x4 len = sqrt_lanes(len2);
     n = {n.x / len, n.y / len, n.z / len};
     if (!double_sided) return true;
     Vec3x4 to_eye{eye.x - world.x, eye.y - world.y, eye.z - world.z};

@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/trigonometric.hpp>
+#include <immintrin.h>
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -358,6 +359,10 @@ struct Vec3x4 {
 
 [[gnu::always_inline]] inline f32x4 splat(float v) { return f32x4{v, v, v, v}; }
 
+// std::sqrt of each lane in one SSE instruction (correctly rounded, as std::sqrt), without the scalar call's
+// errno check per lane.
+[[gnu::always_inline]] inline f32x4 sqrt_lanes(f32x4 v) { return f32x4(_mm_sqrt_ps(__m128(v))); }
+
 [[gnu::always_inline]] inline f32x4 dot(const Vec3x4& a, const Vec3x4& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 
 [[gnu::always_inline]] inline Vec3x4 select(const i32x4& m, const Vec3x4& a, const Vec3x4& b) {
@@ -376,8 +381,7 @@ struct Vec3x4 {
         return {splat(l.x), splat(l.y), splat(l.z)};
     }
     Vec3x4 d{light.position.x - p.x, light.position.y - p.y, light.position.z - p.z};
-    f32x4 len2 = dot(d, d), len;
-    for (int k = 0; k < 4; ++k) len[k] = std::sqrt(len2[k]);
+    f32x4 len = sqrt_lanes(dot(d, d));
     i32x4 some = len > 0.0f;
     Vec3x4 up{splat(0.0f), splat(1.0f), splat(0.0f)};
     return select(some, Vec3x4{d.x / len, d.y / len, d.z / len}, up);
@@ -412,10 +416,7 @@ struct LookupLanes {
     out.lit = ~((w > 0.0f) & (ax <= 1.0f) & (ay <= 1.0f)) | (depth < face.near);
     f32x4 c = dot(n, l);
     c = c < 1e-4f ? splat(1e-4f) : (1.0f < c ? splat(1.0f) : c);  // std::clamp
-    f32x4 root;
-    f32x4 s2 = 1.0f - c * c;
-    for (int k = 0; k < 4; ++k) root[k] = std::sqrt(s2[k]);
-    f32x4 tan_theta = root / c;
+    f32x4 tan_theta = sqrt_lanes(1.0f - c * c) / c;
     tan_theta = max_tan_theta < tan_theta ? splat(max_tan_theta) : tan_theta;  // std::min
     out.depth = depth - (params.bias + params.slope_bias * texel * tan_theta * tap_reach(params));
     return out;

@@ -435,9 +435,10 @@ struct LookupLanes {
 
 [[gnu::always_inline]] inline i32x4 splat_int(std::int32_t v) { return i32x4{v, v, v, v}; }
 
-[[gnu::always_inline]] inline bool all_lanes(i32x4 m) { return (m[0] & m[1] & m[2] & m[3]) != 0; }
+// Whether every lane of a comparison's mask is true, or none is (the mask's sign bits in one SSE2 instruction).
+[[gnu::always_inline]] inline bool all_lanes(i32x4 m) { return _mm_movemask_ps(__m128(m)) == 15; }
 
-[[gnu::always_inline]] inline bool no_lane(i32x4 m) { return (m[0] | m[1] | m[2] | m[3]) == 0; }
+[[gnu::always_inline]] inline bool no_lane(i32x4 m) { return _mm_movemask_ps(__m128(m)) == 0; }
 
 // compare() per lane: 1 where texel (i, j), clamped to the image, does not occlude the lane's depth.
 [[gnu::always_inline]] inline f32x4 compare_lanes(const ShadowView& face, i32x4 i, i32x4 j, f32x4 depth) {
@@ -521,22 +522,22 @@ struct WindowLanes {
     return no_lane(any) ? 0.0f : -1.0f;
 }
 
-// filtered_compare of each lane, 1 where the lane is `lit`.
-[[gnu::always_inline]] inline f32x4 filtered_compare_lanes(const ShadowView& face, const ShadowMapParams& params,
-                                                           const LookupLanes& q) {
+// filtered_compare of each lane into result[k], 1 where the lane is `lit`. (Plain floats: lanes written one by
+// one into a vector and read back whole would wait for the stores.)
+[[gnu::always_inline]] inline void filtered_compare_lanes(const ShadowView& face, const ShadowMapParams& params,
+                                                          const LookupLanes& q, float (&result)[4]) {
     int r = params.filter == ShadowFilter::none ? 0 : params.pcf_radius;
     f32x4 u = q.lit ? splat(0.0f) : q.u, v = q.lit ? splat(0.0f) : q.v;  // within [0, size] where not lit
     WindowLanes w = window_lanes(face, params.filter, r, q, u, v);
-    f32x4 result = splat(1.0f);
     bool taps = false;
     for (int k = 0; k < 4; ++k) {
-        if (q.lit[k]) continue;
-        result[k] = w.direct[k] ? uniform_window(face, w, k, q.depth[k]) : -1.0f;
+        result[k] = q.lit[k] ? 1.0f : (w.direct[k] ? uniform_window(face, w, k, q.depth[k]) : -1.0f);
         taps = taps || result[k] < 0.0f;
     }
-    if (!taps) return result;
+    if (!taps) return;
     f32x4 filtered = tap_sum_lanes(face, params.filter, r, u, v, q.depth);
-    return result < 0.0f ? filtered : result;
+    for (int k = 0; k < 4; ++k)
+        if (result[k] < 0.0f) result[k] = filtered[k];
 }
 
 // Visibility of light `light` (one face) at points [first, first + 4) of the batch into out[k * lights + light].
@@ -549,7 +550,8 @@ struct WindowLanes {
         glm::vec3 a = batch.position[first + std::size_t(k)], b = batch.normal[first + std::size_t(k)];
         p.x[k] = a.x, p.y[k] = a.y, p.z[k] = a.z, n.x[k] = b.x, n.y[k] = b.y, n.z[k] = b.z;
     }
-    f32x4 visibility = filtered_compare_lanes(face, light.shadow, lookup_lanes(face, light, p, n));
+    float visibility[4];
+    filtered_compare_lanes(face, light.shadow, lookup_lanes(face, light, p, n), visibility);
     for (int k = 0; k < 4; ++k) out[(first + std::size_t(k)) * lights + index] = visibility[k];
 }
 

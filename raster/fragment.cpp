@@ -135,8 +135,9 @@ bool is_output_image(const Image& image, int width, int height, bool aovs) {
 
 } // namespace
 
-Image make_output_image(int width, int height, glm::vec3 background, Image recycled, bool aovs) {
+Image make_output_image(int width, int height, glm::vec3 background, Image recycled, bool aovs, bool cleared) {
     if (is_output_image(recycled, width, height, aovs)) {
+        if (!cleared) return recycled;
         std::fill(recycled.rgba.begin(), recycled.rgba.end(), glm::vec4(background, 0.0f));
         for (auto& [name, aov] : recycled.aovs)
             std::fill(aov.data.begin(), aov.data.end(), name == "object_id" ? -1.0f : 0.0f);
@@ -149,6 +150,21 @@ Image make_output_image(int width, int height, glm::vec3 background, Image recyc
     image.add_aov("object_id", {"id"}, -1.0f);
     image.add_aov("uv", {"U", "V"}, 0.0f);
     return image;
+}
+
+void clear_uncovered(const PixelRect& rect, const VisibilityBuffer& vis, glm::vec3 background,
+                     const OutputChannels& out) {
+    for (int y = rect.y0; y <= rect.y1; ++y)
+        for (int x = rect.x0; x <= rect.x1; ++x) {
+            if (vis.triangle[vis.index(x, y)] != VisibilityBuffer::none) continue;
+            std::size_t i = std::size_t(y) * std::size_t(out.width) + std::size_t(x);
+            out.rgba[i] = glm::vec4(background, 0.0f);
+            if (!out.depth) continue;
+            out.depth[i] = 0.0f;
+            for (std::size_t c = 0; c < 3; ++c) out.normal[3 * i + c] = 0.0f;
+            out.object_id[i] = -1.0f;
+            out.uv[2 * i] = 0.0f, out.uv[2 * i + 1] = 0.0f;
+        }
 }
 
 OutputChannels output_channels(Image& image) {

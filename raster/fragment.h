@@ -130,9 +130,16 @@ struct OutputChannels {
 // The output image: background colour with alpha 0 and, with `aovs`, AOVs depth 0, normal 0, object_id -1, uv 0
 // (without, none: a pass whose consumers read the colour alone, as a cube-map face's). It reuses the memory of
 // `recycled` (a previous output image) when that has the same size and AOVs, so a pass repeated into the same
-// target writes memory that is already mapped, as a GPU's framebuffer is.
-Image make_output_image(int width, int height, glm::vec3 background, Image recycled = {}, bool aovs = true);
+// target writes memory that is already mapped, as a GPU's framebuffer is; with `cleared` false that memory is
+// left as it was, for a pass that writes every pixel itself (shaded, or clear_uncovered).
+Image make_output_image(int width, int height, glm::vec3 background, Image recycled = {}, bool aovs = true,
+                        bool cleared = true);
 OutputChannels output_channels(Image& image);
+
+// Writes make_output_image's clear values (background with alpha 0, the AOVs' defaults) into the pixels of `rect`
+// that no triangle covers in `vis`: with shade_tile, which writes the covered ones, every pixel of the tile once.
+void clear_uncovered(const PixelRect& rect, const VisibilityBuffer& vis, glm::vec3 background,
+                     const OutputChannels& out);
 
 // The fragment of triangle `id` (corners `t`, set up as `setup`) at pixel (x, y), with the uv derivatives of
 // its quad.

@@ -44,7 +44,8 @@ Image render_view(const Scene& scene, const View& view, const RasterParams& para
     Geometry geometry = assemble(scene, view);
     TileGrid grid = make_tile_grid(view.width, view.height, params.tile_size);
     TileBins bins = bin_triangles(grid, geometry);
-    Image image = make_output_image(view.width, view.height, scene.background, std::move(target), aovs);
+    // Not cleared beforehand: each tile writes each of its pixels once, shaded or cleared.
+    Image image = make_output_image(view.width, view.height, scene.background, std::move(target), aovs, false);
     OutputChannels out = output_channels(image);
     ShadeContext ctx{scene, geometry, view, params.interpolation, evaluators};
     // One tile's visibility and shading scratch, reused by each thread.
@@ -59,6 +60,7 @@ Image render_view(const Scene& scene, const View& view, const RasterParams& para
             vis.reset(rect);
             tiles[std::size_t(tile)].rasterized = rasterize_tile(geometry, bins.of(tile), rect, vis);
             tiles[std::size_t(tile)].shaded = shade_tile(ctx, rect, vis, out, scratch);
+            clear_uncovered(rect, vis, scene.background, out);
         });
     });
     draw_environment_background(scene, view, image);  // 15.3: uncovered pixels see the environment

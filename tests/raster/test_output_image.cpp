@@ -38,3 +38,36 @@ TEST_CASE("an image without AOVs has the colour bits of one with them", "[raster
     RenderResult again = render_raster(scene, plan, std::move(without), {}, false);
     CHECK(std::memcmp(with.image.rgba.data(), again.image.rgba.data(), bytes) == 0);
 }
+
+TEST_CASE("a render into a recycled target of another view has a fresh render's bits, AOVs included",
+          "[raster][aovs]") {
+    // The main pass does not clear a recycled target beforehand: each tile writes each of its pixels, shaded or
+    // cleared. The recycled target holds another view's pixels (the camera moved), so that a pixel left unwritten
+    // would keep that view's colour or AOVs.
+    std::string name = GENERATE("fig15_8_moved_cube", "fig15_8_moved_cube+environment", "fig15_11_shadow_mapping");
+    bool aovs = GENERATE(true, false);
+    INFO(name << (aovs ? ", with AOVs" : ", without AOVs"));
+    std::string file = std::string(RT_SOURCE_DIR) + "/scenes/" + name.substr(0, name.find('+')) + ".json";
+    Scene scene = load_scene(file, {{"camera.width", "48"}, {"camera.height", "40"}});
+    Scene moved = load_scene(file, {{"camera.width", "48"}, {"camera.height", "40"}, {"camera.eye", "[4, 0.5, 2]"}});
+    if (name.find('+') != std::string::npos) {
+        std::array<Image, 6> faces;
+        for (int f = 0; f < 6; ++f) faces[std::size_t(f)] = Image(4, 4, glm::vec4(0.1f * float(f), 0.5f, 1.0f, 1.0f));
+        scene.environment.cube = cube_from_faces("faces", std::move(faces));
+        moved.environment.cube = scene.environment.cube;
+    }
+    EffectPlan plan = plan_effects(scene);
+    RenderResult fresh = render_raster(scene, plan, RenderResult{}, {}, aovs);
+    RenderResult other = render_raster(moved, plan_effects(moved), RenderResult{}, {}, aovs);
+    REQUIRE(std::memcmp(fresh.image.rgba.data(), other.image.rgba.data(), fresh.image.rgba.size() * sizeof(glm::vec4)) != 0);
+    RenderResult recycled = render_raster(scene, plan, std::move(other), {}, aovs);
+    REQUIRE(recycled.image.rgba.size() == fresh.image.rgba.size());
+    CHECK(std::memcmp(fresh.image.rgba.data(), recycled.image.rgba.data(), fresh.image.rgba.size() * sizeof(glm::vec4)) == 0);
+    REQUIRE(recycled.image.aovs.size() == fresh.image.aovs.size());
+    for (const auto& [aov, channels] : fresh.image.aovs) {
+        INFO(aov);
+        const auto& data = recycled.image.aovs.at(aov).data;
+        REQUIRE(data.size() == channels.data.size());
+        CHECK(std::memcmp(data.data(), channels.data.data(), data.size() * sizeof(float)) == 0);
+    }
+}

@@ -102,27 +102,75 @@ UvDerivatives uv_derivatives(const HitTriangle& tri, const SurfaceDifferential& 
             glm::vec2(uv_delta(tri, barycentric_derivative(gram, dP.dP_dy)))};
 }
 
-TriangleFacts triangle_facts(const Scene& scene, const RayHit& hit) {
-    TriangleFacts f;
-    f.tri = hit_triangle(scene, hit);
-    f.geometric_normal = geometric_normal(f.tri);
+namespace {
+
+// The gram and uv edges of the facts' triangle (0 without uvs).
+void set_footprint_facts(TriangleFacts& f) {
+    f.has_footprint_facts = true;
     const std::vector<glm::vec2>& uv = f.tri.mesh->uvs;
-    if (uv.empty()) return f;
+    if (uv.empty()) {
+        f.gram = EdgeGram{};
+        f.duv1 = f.duv2 = glm::dvec2(0.0);
+        return;
+    }
     f.gram = edge_gram(f.tri.p[1] - f.tri.p[0], f.tri.p[2] - f.tri.p[0]);
     glm::dvec2 uv0(uv[f.tri.vertex[0]]);
     f.duv1 = glm::dvec2(uv[f.tri.vertex[1]]) - uv0;
     f.duv2 = glm::dvec2(uv[f.tri.vertex[2]]) - uv0;
+}
+
+// The facts of `hit`'s triangle into `f` in place: corners and geometric normal, and its gram and uv edges
+// when `with_footprint_facts` (as triangle_facts() computes them); no plane offset yet.
+void set_triangle_facts(TriangleFacts& f, const Scene& scene, const RayHit& hit, bool with_footprint_facts) {
+    f.tri = hit_triangle(scene, hit);
+    f.geometric_normal = geometric_normal(f.tri);
+    f.has_offset = false;
+    f.has_footprint_facts = with_footprint_facts;
+    if (with_footprint_facts) set_footprint_facts(f);
+}
+
+} // namespace
+
+TriangleFacts triangle_facts(const Scene& scene, const RayHit& hit) {
+    TriangleFacts f;
+    set_triangle_facts(f, scene, hit, true);
     return f;
 }
 
-TriangleFacts& TriangleCache::facts(const Scene& scene, const RayHit& hit) {
-    std::size_t slot = (hit.triangle ^ (hit.mesh << 4)) & (slots - 1);
-    Key& key = keys_[slot];
-    if (key.mesh != hit.mesh || key.triangle != hit.triangle) {
-        facts_[slot] = triangle_facts(scene, hit);
-        key = {hit.mesh, hit.triangle};
+TriangleFacts& TriangleCache::facts(const Scene& scene, const RayHit& hit, bool with_footprint_facts) {
+    std::size_t slot = slot_of(hit);
+    TriangleFacts& f = facts_[slot];
+    if (!holds(hit)) {
+        set_triangle_facts(f, scene, hit, with_footprint_facts);
+        keys_[slot] = {hit.mesh, hit.triangle};
+    } else if (with_footprint_facts && !f.has_footprint_facts) {
+        set_footprint_facts(f);
     }
-    return facts_[slot];
+    return f;
+}
+
+namespace {
+
+template <class T>
+void prefetch_vertices(const std::vector<T>& a, const std::uint32_t* vertex) {
+    if (a.empty()) return;
+    for (int i = 0; i < 3; ++i) __builtin_prefetch(a.data() + vertex[i]);
+}
+
+} // namespace
+
+void TriangleCache::prefetch(const Scene& scene, std::span<const RayHit> hits) const {
+    for (const RayHit& hit : hits)
+        if (hit.hit() && !holds(hit)) __builtin_prefetch(scene.meshes[hit.mesh].indices.data() + 3 * std::size_t(hit.triangle));
+    for (const RayHit& hit : hits) {
+        if (!hit.hit() || holds(hit)) continue;
+        const Mesh& mesh = scene.meshes[hit.mesh];
+        if (3 * std::size_t(hit.triangle) + 2 >= mesh.indices.size()) continue;  // facts() will say so
+        const std::uint32_t* vertex = &mesh.indices[3 * std::size_t(hit.triangle)];
+        prefetch_vertices(mesh.positions, vertex);
+        prefetch_vertices(mesh.normals, vertex);
+        prefetch_vertices(mesh.uvs, vertex);
+    }
 }
 
 void surface_hit_base(const Scene& scene, const TriangleFacts& f, const TracedRay& ray, const RayHit& hit,

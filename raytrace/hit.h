@@ -61,6 +61,7 @@ struct TriangleFacts {
     glm::dvec3 offset_origin{0.0};     // the origin O of plane_offset
     double plane_offset = 0.0;         // dot(geometric_normal, p0 - O)
     bool has_offset = false;
+    bool has_footprint_facts = true;   // gram, duv1 and duv2 are set (TriangleCache may leave them out)
 };
 
 TriangleFacts triangle_facts(const Scene& scene, const RayHit& hit);
@@ -69,7 +70,15 @@ TriangleFacts triangle_facts(const Scene& scene, const RayHit& hit);
 // (its entries depend on the scene alone, so what is cached never changes a result).
 class TriangleCache {
 public:
-    TriangleFacts& facts(const Scene& scene, const RayHit& hit);
+    // The hit triangle's facts; without `with_footprint_facts` its gram and uv edges may be missing
+    // (has_footprint_facts), which a hit without a texture footprint never reads.
+    TriangleFacts& facts(const Scene& scene, const RayHit& hit, bool with_footprint_facts = true);
+
+    // Asks the memory for the index triples, then the vertices (positions, normals, uvs), of the triangles of
+    // `hits` (misses skipped) that the cache does not hold, all at once: on a mesh of millions of triangles
+    // nearly every hit is a new triangle, and facts() and surface_hit_base() would otherwise wait for each
+    // hit's loads in turn. Changes no value.
+    void prefetch(const Scene& scene, std::span<const RayHit> hits) const;
 
 private:
     static constexpr std::size_t slots = 64;
@@ -77,6 +86,11 @@ private:
         std::uint32_t mesh = RayHit::no_hit;
         std::uint32_t triangle = 0;
     };
+    static std::size_t slot_of(const RayHit& hit) { return (hit.triangle ^ (hit.mesh << 4)) & (slots - 1); }
+    bool holds(const RayHit& hit) const {
+        const Key& key = keys_[slot_of(hit)];
+        return key.mesh == hit.mesh && key.triangle == hit.triangle;
+    }
     std::array<Key, slots> keys_{};
     std::array<TriangleFacts, slots> facts_{};
 };

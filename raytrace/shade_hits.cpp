@@ -146,6 +146,7 @@ void finish_hits(const TruthContext& context, const TruthTargets& out, HitBuffer
 void trace_tile_hits(const TruthContext& context, TraceMode mode, const Tile& tile, const TruthTargets& out,
                      TileWork& work) {
     trace_primary_tile(context.embree, context.camera, mode, tile, work.traced);
+    work.triangles.prefetch(context.scene, work.traced.hits);
     std::size_t pixels = std::size_t(tile.width) * std::size_t(tile.height);
     work.ordinary.reset(pixels), work.mirrors.reset(pixels);
     work.block_of.resize(pixels);
@@ -161,7 +162,7 @@ void trace_tile_hits(const TruthContext& context, TraceMode mode, const Tile& ti
                 out.rgba[i] = glm::vec4(environment_radiance(context.scene, ray.direction), 0.0f);
                 continue;
             }
-            TriangleFacts& facts = work.triangles.facts(context.scene, hit);
+            TriangleFacts& facts = work.triangles.facts(context.scene, hit, false);  // add_footprints() adds
             const Material& material = context.scene.materials[std::size_t(facts.tri.mesh->material)];
             bool mirror = context.plan.reflection && material.mirror;
             if (!mirror) work.block_of[work.ordinary.count] = std::uint32_t((y / 4) * blocks_per_row + x / 4);

@@ -59,45 +59,62 @@ namespace {
 
 using Pair = DoublePair;  // one lane per pixel
 
-// The rays of pixels (x, y) and (x + 1, y): pixel_ray()'s steps, lane by lane (glm's dot is (x + y) + z and its
-// normalize v * (1 / sqrt(dot(v, v))), both repeated here).
-void traced_center_pair(const RayCamera& camera, int x, double row_terms[4], TracedRay* out) {
-    const Camera& c = camera.camera;
+// m[0] * ndc.x of pixel_ray() for the columns x0 + k and x0 + k + 1 of each even k < count - 1 (two lanes), for
+// the four rows of m[0]: the terms of a row's rays that depend on the column alone, the same for every row.
+void column_terms(const RayCamera& camera, int x0, int count, std::vector<Pair>& out) {
     const glm::dmat4& m = camera.inverse_view_projection;
-    Pair px = {double(x) + 0.5, double(x + 1) + 0.5};
-    Pair ndc_x = splat(2.0) * px / splat(double(c.width)) - splat(1.0);
+    double width = double(camera.camera.width);
+    out.resize(4 * std::size_t(count / 2));
+    for (int k = 0; k + 1 < count; k += 2) {
+        Pair px = {double(x0 + k) + 0.5, double(x0 + k + 1) + 0.5};
+        Pair ndc_x = splat(2.0) * px / splat(width) - splat(1.0);
+        for (int i = 0; i < 4; ++i) out[4 * std::size_t(k / 2) + std::size_t(i)] = splat(m[0][i]) * ndc_x;
+    }
+}
+
+// The rays of two neighbouring pixels of a row from their column terms and the row's m[1] * ndc.y: pixel_ray()'s
+// steps, lane by lane (glm's dot is (x + y) + z and its normalize v * (1 / sqrt(dot(v, v))), both repeated here).
+void traced_center_pair(const RayCamera& camera, const Pair column[4], const double row_terms[4], TracedRay* out) {
+    const Camera& c = camera.camera;
     Pair on_near[4], on_far[4];
     for (int i = 0; i < 4; ++i) {
-        Pair xy = splat(m[0][i]) * ndc_x + splat(row_terms[i]);
+        Pair xy = column[i] + splat(row_terms[i]);
         on_near[i] = xy + splat(camera.near_terms[i]);
         on_far[i] = xy + splat(camera.far_terms[i]);
     }
     Pair d[3];
     for (int i = 0; i < 3; ++i) d[i] = on_far[i] / on_far[3] - on_near[i] / on_near[3];
     Pair length2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-    Pair inverse_length = splat(1.0) / Pair{std::sqrt(length2[0]), std::sqrt(length2[1])};
+    Pair inverse_length = splat(1.0) / __builtin_ia32_sqrtpd(length2);  // each lane's IEEE square root
     for (int i = 0; i < 3; ++i) d[i] = d[i] * inverse_length;
     const glm::dvec3& a = camera.view_axis;
     Pair cos_angle = d[0] * splat(a.x) + d[1] * splat(a.y) + d[2] * splat(a.z);
     Pair t_near = splat(double(c.near)) / cos_angle, t_far = splat(double(c.far)) / cos_angle;
+    glm::vec3 origin(glm::dvec3(c.eye));
     for (int k = 0; k < 2; ++k) {
         TracedRay& r = out[k];
-        r = {glm::vec3(glm::dvec3(c.eye)), glm::vec3(float(d[0][k]), float(d[1][k]), float(d[2][k])),
-             float(t_near[k]), float(t_far[k])};
+        r = {origin, glm::vec3(float(d[0][k]), float(d[1][k]), float(d[2][k])), float(t_near[k]), float(t_far[k])};
         RT_CHECK(embree_valid(r));
     }
 }
 
-} // namespace
-
-void traced_center_row(const RayCamera& camera, int x0, int y, int count, TracedRay* out) {
+// traced_center_row() with the row's column terms (column_terms(camera, x0, count)) at hand.
+void traced_row(const RayCamera& camera, const std::vector<Pair>& columns, int x0, int y, int count, TracedRay* out) {
     const Camera& c = camera.camera;
     double ndc_y = pixel_to_ndc(0.0, double(y) + 0.5, c.width, c.height).y;
     double row_terms[4];  // m[1] * ndc.y, the same for the whole row
     for (int i = 0; i < 4; ++i) row_terms[i] = camera.inverse_view_projection[1][i] * ndc_y;
     int k = 0;
-    for (; k + 1 < count; k += 2) traced_center_pair(camera, x0 + k, row_terms, out + k);
+    for (; k + 1 < count; k += 2) traced_center_pair(camera, &columns[4 * std::size_t(k / 2)], row_terms, out + k);
     if (k < count) out[k] = to_traced(pixel_center_ray(camera, x0 + k, y));
+}
+
+} // namespace
+
+void traced_center_row(const RayCamera& camera, int x0, int y, int count, TracedRay* out) {
+    std::vector<Pair> columns;
+    column_terms(camera, x0, count, columns);
+    traced_row(camera, columns, x0, y, count, out);
 }
 
 const char* to_string(TraceMode mode) {
@@ -304,10 +321,11 @@ void trace_primary_tile(const EmbreeScene& scene, const RayCamera& camera, Trace
     std::size_t n = std::size_t(tile.width) * std::size_t(tile.height);
     out.rays.resize(n);
     out.hits.resize(n);
+    if (camera.sampling.index < 0) column_terms(camera, tile.x0, tile.width, out.columns);
     for (int y = 0; y < tile.height; ++y) {
         TracedRay* row = &out.rays[std::size_t(y) * std::size_t(tile.width)];
         if (camera.sampling.index < 0) {
-            traced_center_row(camera, tile.x0, tile.y0 + y, tile.width, row);
+            traced_row(camera, out.columns, tile.x0, tile.y0 + y, tile.width, row);
             continue;
         }
         for (int x = 0; x < tile.width; ++x) row[x] = sampled_pixel_ray(camera, tile.x0 + x, tile.y0 + y);

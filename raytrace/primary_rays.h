@@ -5,6 +5,7 @@
 #pragma once
 
 #include "core/camera_rays.h"
+#include "raytrace/double_pair.h"
 #include "raytrace/embree_scene.h"
 
 #include <glm/mat4x4.hpp>
@@ -99,6 +100,7 @@ struct TileRays {
     std::vector<TracedRay> rays;
     std::vector<RayHit> hits;
     std::uint64_t hit_count = 0;
+    std::vector<DoublePair> columns;  // scratch: the ray terms of the tile's columns
 };
 
 // The primary ray of pixel (x, y) under camera.sampling: through its centre, or through its sample.

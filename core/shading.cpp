@@ -98,7 +98,8 @@ glm::vec3 shade(const Scene& scene, const SurfacePoint& p, glm::vec3 eye, std::s
                 std::span<const glm::vec3> projected) {
     const Material& m = scene.materials[std::size_t(p.material)];
     glm::vec3 kd = diffuse_albedo(scene, p);
-    glm::vec3 v = glm::normalize(eye - p.position);
+    bool specular = m.specular != glm::vec3(0.0f);  // else specular_term() needs no v
+    glm::vec3 v = specular ? glm::normalize(eye - p.position) : glm::vec3(0.0f);
     glm::vec3 color = scene.ambient * kd;
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
         float visibility = light_visibility.empty() ? 1.0f : light_visibility[i];

@@ -159,11 +159,16 @@ void prefetch_vertices(const std::vector<T>& a, const std::uint32_t* vertex) {
 
 } // namespace
 
-void TriangleCache::prefetch(const Scene& scene, std::span<const RayHit> hits) const {
-    for (const RayHit& hit : hits)
-        if (hit.hit() && !holds(hit)) __builtin_prefetch(scene.meshes[hit.mesh].indices.data() + 3 * std::size_t(hit.triangle));
-    for (const RayHit& hit : hits) {
+void TriangleCache::prefetch(const Scene& scene, std::span<const RayHit> hits) {
+    std::size_t misses = 0;
+    for (std::size_t k = 0; k < hits.size(); ++k) {
+        const RayHit& hit = hits[k];
         if (!hit.hit() || holds(hit)) continue;
+        __builtin_prefetch(scene.meshes[hit.mesh].indices.data() + 3 * std::size_t(hit.triangle));
+        if (misses < max_prefetched) missed_[misses++] = std::uint32_t(k);
+    }
+    for (std::size_t m = 0; m < misses; ++m) {
+        const RayHit& hit = hits[missed_[m]];
         const Mesh& mesh = scene.meshes[hit.mesh];
         if (3 * std::size_t(hit.triangle) + 2 >= mesh.indices.size()) continue;  // facts() will say so
         const std::uint32_t* vertex = &mesh.indices[3 * std::size_t(hit.triangle)];

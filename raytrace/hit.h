@@ -78,7 +78,7 @@ public:
     // `hits` (misses skipped) that the cache does not hold, all at once: on a mesh of millions of triangles
     // nearly every hit is a new triangle, and facts() and surface_hit_base() would otherwise wait for each
     // hit's loads in turn. Changes no value.
-    void prefetch(const Scene& scene, std::span<const RayHit> hits) const;
+    void prefetch(const Scene& scene, std::span<const RayHit> hits);
 
 private:
     static constexpr std::size_t slots = 64;
@@ -93,6 +93,8 @@ private:
     }
     std::array<Key, slots> keys_{};
     std::array<TriangleFacts, slots> facts_{};
+    static constexpr std::size_t max_prefetched = 4096;  // a 64x64 tile's pixels; the vertices of more are not asked for
+    std::array<std::uint32_t, max_prefetched> missed_{};  // scratch of prefetch(): the hits it misses
 };
 
 // The surface point of a primary hit: position = origin + t direction of the traced ray (in double), the

@@ -98,6 +98,27 @@ void write_surface(const TruthContext& context, const TruthTargets& t, std::size
     if (t.texel_footprint) t.texel_footprint[i] = texel_footprint(context.scene, h.point);
 }
 
+// Asks for the lines of the tile's rows of every target, to be written, before its rays are traced: the image is
+// larger than the caches, and each pixel's stores would otherwise wait for their lines to be read in.
+void prefetch_targets(const TruthTargets& t, const Tile& tile, int width) {
+    auto rows = [&](const void* target, std::size_t pixel_bytes) {
+        if (!target) return;
+        std::size_t row_bytes = std::size_t(tile.width) * pixel_bytes;
+        for (int y = 0; y < tile.height; ++y) {
+            std::size_t first = std::size_t(tile.y0 + y) * std::size_t(width) + std::size_t(tile.x0);
+            const char* row = static_cast<const char*>(target) + first * pixel_bytes;
+            for (std::size_t b = 0; b < row_bytes; b += 64) __builtin_prefetch(row + b, 1);
+            __builtin_prefetch(row + row_bytes - 1, 1);
+        }
+    };
+    rows(t.rgba, sizeof(glm::vec4));
+    for (float* mask : {t.depth, t.object_id, t.shadow, t.projector_lit, t.projector_occluded, t.mirror,
+                        t.normal_mapped, t.texel_footprint})
+        rows(mask, sizeof(float));
+    rows(t.normal, 3 * sizeof(float));
+    rows(t.uv, 2 * sizeof(float));
+}
+
 void write_light(const TruthTargets& t, std::size_t i, const DirectLight& d) {
     t.rgba[i] = glm::vec4(d.radiance, 1.0f);
     if (t.shadow) t.shadow[i] = d.shadow;
@@ -302,6 +323,7 @@ PrimaryPass render_primary_pass(const TruthContext& context, const TraceOptions&
         TileWork& work = works.local();
         timed_ns(work.ns, [&] {
             const Tile& tile = tiles[t];
+            prefetch_targets(out, tile, image.width);
             trace_tile_hits(context, options.mode, tile, out, work);
             if (context.plan.shadow) block_order(work, ((tile.width + 3) / 4) * ((tile.height + 3) / 4));
             else work.order.clear();

@@ -98,6 +98,27 @@ void write_surface(const TruthContext& context, const TruthTargets& t, std::size
     if (t.texel_footprint) t.texel_footprint[i] = texel_footprint(context.scene, h.point);
 }
 
+// Asks for the lines of the tile's rows of every target, to be written, before its rays are traced: the image is
+// larger than the caches, and each pixel's stores would otherwise wait for their lines to be read in.
+void prefetch_targets(const TruthTargets& t, const Tile& tile, int width) {
+    auto rows = [&](const void* target, std::size_t pixel_bytes) {
+        if (!target) return;
+        std::size_t row_bytes = std::size_t(tile.width) * pixel_bytes;
+        for (int y = 0; y < tile.height; ++y) {
+            std::size_t first = std::size_t(tile.y0 + y) * std::size_t(width) + std::size_t(tile.x0);
+            const char* row = static_cast<const char*>(target) + first * pixel_bytes;
+            for (std::size_t b = 0; b < row_bytes; b += 64) __builtin_prefetch(row + b, 1);
+            __builtin_prefetch(row + row_bytes - 1, 1);
+        }
+    };
+    rows(t.rgba, sizeof(glm::vec4));
+    for (float* mask : {t.depth, t.object_id, t.shadow, t.projector_lit, t.projector_occluded, t.mirror,
+                        t.normal_mapped, t.texel_footprint})
+        rows(mask, sizeof(float));
+    rows(t.normal, 3 * sizeof(float));
+    rows(t.uv, 2 * sizeof(float));
+}
+
 void write_light(const TruthTargets& t, std::size_t i, const DirectLight& d) {
     t.rgba[i] = glm::vec4(d.radiance, 1.0f);
     if (t.shadow) t.shadow[i] = d.shadow;
@@ -164,6 +185,7 @@ void finish_hits(const TruthContext& context, const TruthTargets& out, HitBuffer
 void trace_tile_hits(const TruthContext& context, TraceMode mode, const Tile& tile, const TruthTargets& out,
                      TileWork& work) {
     trace_primary_tile(context.embree, context.camera, mode, tile, work.traced);
+    work.triangles.prefetch(context.scene, work.traced.hits);
     std::size_t pixels = std::size_t(tile.width) * std::size_t(tile.height);
     work.ordinary.reset(pixels), work.mirrors.reset(pixels);
     work.block_of.resize(pixels);
@@ -179,7 +201,7 @@ void trace_tile_hits(const TruthContext& context, TraceMode mode, const Tile& ti
                 out.rgba[i] = glm::vec4(environment_radiance(context.scene, ray.direction), 0.0f);
                 continue;
             }
-            TriangleFacts& facts = work.triangles.facts(context.scene, hit);
+            TriangleFacts& facts = work.triangles.facts(context.scene, hit, false);  // add_footprints() adds
             const Material& material = context.scene.materials[std::size_t(facts.tri.mesh->material)];
             bool mirror = context.plan.reflection && material.mirror;
             if (!mirror) work.block_of[work.ordinary.count] = std::uint32_t((y / 4) * blocks_per_row + x / 4);
@@ -337,6 +359,7 @@ PrimaryPass render_primary_pass(const TruthContext& context, const TraceOptions&
         TileWork& work = works.local();
         timed_ns(work.ns, [&] {
             const Tile& tile = tiles[t];
+            prefetch_targets(out, tile, image.width);
             trace_tile_hits(context, options.mode, tile, out, work);
             if (context.plan.shadow) block_order(work, ((tile.width + 3) / 4) * ((tile.height + 3) / 4));
             else work.order.clear();

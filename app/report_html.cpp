@@ -272,7 +272,8 @@ std::string effects_section(const nlohmann::json& report) {
 
 // The error budget of run --attribute (app/attribution.h): one row per attributed effect with its error alone
 // and what making it exact removes, as MSE (which adds up) with a bar of its share of the total, the RMSE, the
-// variants' times, then the remainder; and each effect's two error maps.
+// variants' times, then the remainder, in MSE only (a difference of RMSEs is no part of anything, and can be
+// negative); and each effect's two error maps.
 std::string attribution_section(const nlohmann::json& a, const ReportImages& images) {
     const double total = a["total"]["all"]["mse"].get<double>();
     auto bar = [&](const nlohmann::json& mse) {
@@ -291,9 +292,9 @@ std::string attribution_section(const nlohmann::json& a, const ReportImages& ima
                             number(e["time_ms"]["with_exact"]));
     }
     const nlohmann::json& rest = a["remainder"]["all"];
-    rows += fmt::format("<tr><td>remainder</td><td>{}</td><td>{}</td><td>{}</td><td colspan=\"4\">interactions, and "
+    rows += fmt::format("<tr><td>remainder</td><td>{}</td><td>{}</td><td>-</td><td colspan=\"4\">interactions, and "
                         "effects without variants{}</td></tr>\n",
-                        number(rest["mse"]), bar(rest["mse"]), number(rest["rmse"]),
+                        number(rest["mse"]), bar(rest["mse"]),
                         a["not_attributed"].empty() ? std::string()
                                                     : ": " + html_escape(fmt::format("{}", fmt::join(a["not_attributed"].get<std::vector<std::string>>(), ", "))));
     std::string out = "<h2>Error budget (run --attribute)</h2>\n<p>Each effect alone approximated (the truth with only "

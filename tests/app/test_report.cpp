@@ -98,3 +98,41 @@ TEST_CASE("report.html's metric tables follow compare's metric table", "[app][re
     CHECK(html.find("<tr><td>mask texture_minified</td><td>-</td><td>0.125</td><td>-</td>") != std::string::npos);
     CHECK(rt::metric_keys(&rt::MetricInfo::per_mask).front() == "mae");
 }
+
+TEST_CASE("report.html's error budget gives each part's MSE share of the total and no RMSE for the remainder",
+          "[app][report][attribution]") {
+    // Parts of a total MSE 0.004: reflection alone 0.003 (75%), shadow alone 0.0008 (20%), remainder 0.0002 (5%),
+    // whose "rmse" (a difference of RMSEs) is negative and must not be shown as if it were an RMSE.
+    nlohmann::json attribution = {
+        {"total", {{"all", {{"mse", 0.004}}}}},
+        {"remainder", {{"all", {{"mse", 0.0002}, {"rmse", -0.0035}}}}},
+        {"not_attributed", nlohmann::json::array()},
+        {"reflection", {{"alone_decomposed", {{"all", {{"mse", 0.003}, {"rmse", 0.0547}}}}},
+                        {"removed_by_exact", {{"all", {{"mse", 0.0035}}}}},
+                        {"time_ms", {{"alone", 30.0}, {"with_exact", 9.0}}}}},
+        {"shadow", {{"alone_decomposed", {{"all", {{"mse", 0.0008}, {"rmse", 0.0283}}}}},
+                    {"removed_by_exact", {{"all", {{"mse", 0.0001}}}}},
+                    {"time_ms", {{"alone", 40.0}, {"with_exact", 56.0}}}}},
+    };
+    nlohmann::json report = {
+        {"scene", "s"}, {"width", 4}, {"height", 2}, {"triangles", 12}, {"effects", {"reflection", "shadow"}},
+        {"metrics", {{"all", {{"rmse", 0.0632}}}}},
+        {"heatmap", {{"map", "inferno"}, {"max", 0.1}, {"quantity", "q"}}},
+        {"renderers",
+         {{"raster", {{"time_ms", {{"total", 1.0}, {"passes", {{"main", 1.0}}}}}, {"counters", nlohmann::json::object()}}},
+          {"truth", {{"time_ms", {{"total", 2.0}, {"passes", {{"primary_rays", 2.0}}}}}, {"counters", nlohmann::json::object()}}}}},
+        {"reproducibility", {{"commit", "abc"}}},
+        {"parameters", nlohmann::json::object()},
+        {"attribution", attribution},
+    };
+    rt::ReportImages images = main_pngs("PNG1", "PNG2", "PNG3", "PNG4");
+    images.attribution = {{"reflection", "A1", "E1"}, {"shadow", "A2", "E2"}};
+    std::string html = rt::report_html(report, images);
+    CHECK(html.find("<tr><td>reflection</td><td>0.003</td><td><span class=\"bar\" style=\"width:150px\"></span> 75.0%</td>"
+                    "<td>0.0547</td><td>0.0035</td>") != std::string::npos);
+    CHECK(html.find("<tr><td>shadow</td><td>0.0008</td><td><span class=\"bar\" style=\"width:40px\"></span> 20.0%</td>") !=
+          std::string::npos);
+    CHECK(html.find("<tr><td>remainder</td><td>0.0002</td><td><span class=\"bar\" style=\"width:10px\"></span> 5.0%</td>"
+                    "<td>-</td>") != std::string::npos);
+    CHECK(html.find("-0.0035") == std::string::npos);
+}

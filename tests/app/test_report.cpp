@@ -14,6 +14,19 @@ rt::ReportImages main_pngs(const char* raster, const char* truth, const char* er
     return images;
 }
 
+// The smallest report report_html() reads: one timed pass per renderer, with `effects` and `metrics`.
+nlohmann::json minimal_report(const nlohmann::json& effects, const nlohmann::json& metrics) {
+    return {
+        {"scene", "s"}, {"width", 4}, {"height", 2}, {"triangles", 12}, {"effects", effects}, {"metrics", metrics},
+        {"heatmap", {{"map", "inferno"}, {"max", 0.1}, {"quantity", "q"}}},
+        {"renderers",
+         {{"raster", {{"time_ms", {{"total", 1.0}, {"passes", {{"main", 1.0}}}}}, {"counters", nlohmann::json::object()}}},
+          {"truth", {{"time_ms", {{"total", 2.0}, {"passes", {{"primary_rays", 2.0}}}}}, {"counters", nlohmann::json::object()}}}}},
+        {"reproducibility", {{"commit", "abc"}}},
+        {"parameters", nlohmann::json::object()},
+    };
+}
+
 } // namespace
 
 TEST_CASE("html_escape escapes the five HTML metacharacters", "[app][report]") {
@@ -75,16 +88,8 @@ TEST_CASE("report.html shows each time's spread and labels estimates", "[app][re
 
 TEST_CASE("report.html's metric tables follow compare's metric table", "[app][report][metric_table]") {
     nlohmann::json all = {{"mae", 0.5}, {"rmse", 0.25}, {"psnr_peak1", 12.0}, {"ssim", 0.75}, {"hdrflip_exposures", 3}};
-    nlohmann::json report = {
-        {"scene", "s"}, {"width", 4}, {"height", 2}, {"triangles", 12}, {"effects", {"texture"}},
-        {"metrics", {{"all", all}, {"masks", {{"texture_minified", {{"rmse", 0.125}, {"pixels", 4}}}}}}},
-        {"heatmap", {{"map", "inferno"}, {"max", 0.1}, {"quantity", "q"}}},
-        {"renderers",
-         {{"raster", {{"time_ms", {{"total", 1.0}, {"passes", {{"main", 1.0}}}}}, {"counters", nlohmann::json::object()}}},
-          {"truth", {{"time_ms", {{"total", 2.0}, {"passes", {{"primary_rays", 2.0}}}}}, {"counters", nlohmann::json::object()}}}}},
-        {"reproducibility", {{"commit", "abc"}}},
-        {"parameters", nlohmann::json::object()},
-    };
+    nlohmann::json report = minimal_report({"texture"},
+                                           {{"all", all}, {"masks", {{"texture_minified", {{"rmse", 0.125}, {"pixels", 4}}}}}});
     std::string html = rt::report_html(report, main_pngs("PNG1", "PNG2", "PNG3", "PNG4"));
     // The key-value table: every key the comparison holds, in the table's order, and no other.
     std::string kv = "<tr><th>mae</th><td>0.5</td></tr>\n<tr><th>rmse</th><td>0.25</td></tr>\n"
@@ -114,17 +119,8 @@ TEST_CASE("report.html's error budget gives each part's MSE share of the total a
                     {"removed_by_exact", {{"all", {{"mse", 0.0001}}}}},
                     {"time_ms", {{"alone", 40.0}, {"with_exact", 56.0}}}}},
     };
-    nlohmann::json report = {
-        {"scene", "s"}, {"width", 4}, {"height", 2}, {"triangles", 12}, {"effects", {"reflection", "shadow"}},
-        {"metrics", {{"all", {{"rmse", 0.0632}}}}},
-        {"heatmap", {{"map", "inferno"}, {"max", 0.1}, {"quantity", "q"}}},
-        {"renderers",
-         {{"raster", {{"time_ms", {{"total", 1.0}, {"passes", {{"main", 1.0}}}}}, {"counters", nlohmann::json::object()}}},
-          {"truth", {{"time_ms", {{"total", 2.0}, {"passes", {{"primary_rays", 2.0}}}}}, {"counters", nlohmann::json::object()}}}}},
-        {"reproducibility", {{"commit", "abc"}}},
-        {"parameters", nlohmann::json::object()},
-        {"attribution", attribution},
-    };
+    nlohmann::json report = minimal_report({"reflection", "shadow"}, {{"all", {{"rmse", 0.0632}}}});
+    report["attribution"] = attribution;
     rt::ReportImages images = main_pngs("PNG1", "PNG2", "PNG3", "PNG4");
     images.attribution = {{"reflection", "A1", "E1"}, {"shadow", "A2", "E2"}};
     std::string html = rt::report_html(report, images);

@@ -1,14 +1,22 @@
 #include "core/effect_plan.h"
 
 #include "core/effects.h"
-
+#include "core/height_field.h"
 #include "core/normal_map.h"
 
 namespace rt {
 
 namespace {
 
+// A height field (15.2) counts as its geometry: each renderer builds meshes from it, with uvs.
+bool height_field_material(const Scene& scene, bool (*what)(const Material&)) {
+    for (const HeightField& h : scene.height_fields)
+        if (what(scene.materials[std::size_t(h.material)])) return true;
+    return false;
+}
+
 bool uses_texture(const Scene& scene) {
+    if (height_field_material(scene, [](const Material& m) { return m.diffuse_texture >= 0; })) return true;
     for (const Mesh& mesh : scene.meshes) {
         const Material& m = scene.materials[std::size_t(mesh.material)];
         if (m.diffuse_texture >= 0 && !mesh.uvs.empty() && !mesh.indices.empty()) return true;
@@ -18,14 +26,14 @@ bool uses_texture(const Scene& scene) {
 
 // 15.2: a surface with a normal map, or a height field (its fine mesh for the truth, its baked map for the raster).
 bool uses_normal_map(const Scene& scene) {
-    for (const Mesh& mesh : scene.meshes) {
-        if (mesh.indices.empty()) continue;
-        if (mesh.use == MeshUse::truth_only || is_normal_mapped(scene, mesh)) return true;
-    }
+    if (has_height_fields(scene)) return true;
+    for (const Mesh& mesh : scene.meshes)
+        if (!mesh.indices.empty() && is_normal_mapped(scene, mesh)) return true;
     return false;
 }
 
 bool has_triangles(const Scene& scene) {
+    if (!scene.height_fields.empty()) return true;
     for (const Mesh& mesh : scene.meshes)
         if (!mesh.indices.empty()) return true;
     return false;
@@ -46,6 +54,7 @@ bool projects(const Scene& scene) {
 
 // 15.3 / 15.5.1: some mesh with triangles is a mirror.
 bool has_mirrors(const Scene& scene) {
+    if (height_field_material(scene, [](const Material& m) { return m.mirror; })) return true;
     for (const Mesh& mesh : scene.meshes)
         if (scene.materials[std::size_t(mesh.material)].mirror && !mesh.indices.empty()) return true;
     return false;

@@ -1,6 +1,7 @@
 #include "core/height_field.h"
 
 #include "core/shapes.h"
+#include "core/timing.h"
 
 #include <glm/geometric.hpp>
 #include <tbb/parallel_for.h>
@@ -119,6 +120,73 @@ Texture bake_normal_map(const HeightFieldParams& p, const std::string& name) {
         }
     });
     return make_texture(name, image);
+}
+
+namespace {
+
+// (a) for the truth: the fine displaced mesh in world space.
+Mesh fine_mesh_of(const HeightField& h) {
+    Mesh fine = make_fine_mesh(h.params);
+    transform_mesh(fine, h.object_to_world);
+    fine.name = h.name + "/fine";
+    fine.material = h.material, fine.object_id = h.object_id;
+    return fine;
+}
+
+// The coarse mesh's material: the object's, with the baked map (texture index `texture`) as its tangent-space
+// normal texture.
+Material baked_material(const Scene& scene, const HeightField& h, int texture) {
+    Material m = scene.materials[std::size_t(h.material)];
+    m.name = h.name + "/normal_mapped";
+    m.normal_texture = texture;
+    m.normal_sampler = Sampler{h.normal_filter, Wrap::clamp, Wrap::clamp};
+    m.normal_scale = 1.0f;
+    m.normal_space = NormalSpace::tangent;
+    return m;
+}
+
+// (b) for the raster: the baked map, its material and the coarse rectangle in world space, added to `out`.
+void add_coarse_mesh(Scene& out, const HeightField& h) {
+    out.textures.push_back(bake_normal_map(h.params, h.name + "/normal_map"));
+    out.materials.push_back(baked_material(out, h, int(out.textures.size() - 1)));
+    Mesh coarse = make_plane(h.params.size, glm::vec2(1.0f), h.params.subdivisions);
+    coarse.tangents.assign(coarse.positions.size(), glm::vec4(1.0f, 0.0f, 0.0f, 1.0f));  // T = +x, B = -z (above)
+    transform_mesh(coarse, h.object_to_world);
+    coarse.name = h.name + "/coarse";
+    coarse.material = int(out.materials.size() - 1), coarse.object_id = h.object_id;
+    out.meshes.push_back(std::move(coarse));
+}
+
+} // namespace
+
+Scene with_height_field_geometry(const Scene& scene, GeometryFor r) {
+    Scene out = scene;
+    out.height_fields.clear();
+    for (const HeightField& h : scene.height_fields) {
+        Clock::time_point start = Clock::now();
+        if (r == GeometryFor::truth) {
+            out.meshes.push_back(fine_mesh_of(h));
+            out.built.fine_mesh_triangles += out.meshes.back().indices.size() / 3;
+            out.built.fine_mesh_ms += ms_since(start);
+        } else {
+            add_coarse_mesh(out, h);
+            out.built.baked_texels += std::uint64_t(h.params.map_resolution) * std::uint64_t(h.params.map_resolution);
+            out.built.normal_map_bake_ms += ms_since(start);
+        }
+        out.built.height_field_objects.push_back(h.object_id);
+    }
+    std::sort(out.built.height_field_objects.begin(), out.built.height_field_objects.end());
+    return out;
+}
+
+const Scene& height_field_geometry(const Scene& scene, GeometryFor r, Scene& storage) {
+    if (scene.height_fields.empty()) return scene;
+    storage = with_height_field_geometry(scene, r);
+    return storage;
+}
+
+bool has_height_fields(const Scene& scene) {
+    return !scene.height_fields.empty() || !scene.built.height_field_objects.empty();
 }
 
 } // namespace rt

@@ -1,9 +1,8 @@
-// Height fields (section 15.2, Figure 15.2): the ground truth of normal mapping. A height field names a
-// displacement h(u, v) of a flat rectangle; from it the scene loader builds
-//   (a) for the truth only:  the fine displaced mesh, its normals from the exact gradient of h;
-//   (b) for the raster only: the coarse flat rectangle with a tangent-space normal map baked from the exact
-//       gradient at `map_resolution`^2 texels, quantised to `bit_depth` bits per channel as an 8- or 16-bit
-//       texture stores it.
+// Height fields (section 15.2, Figure 15.2): the ground truth of normal mapping (the parameters, with h(u, v)'s
+// patterns, are core/scene.h's HeightField). From a height field each renderer builds its own geometry:
+//   (a) the truth:  the fine displaced mesh, its normals from the exact gradient of h;
+//   (b) the raster: the coarse flat rectangle with a tangent-space normal map baked from the exact gradient at
+//       `map_resolution`^2 texels, quantised to `bit_depth` bits per channel as an 8- or 16-bit texture stores it.
 // So the difference between the two renderers is what normal mapping leaves out (silhouettes, parallax,
 // self-shadowing) plus the bake's resolution and quantisation.
 //
@@ -24,34 +23,6 @@
 
 namespace rt {
 
-// h(u, v), scene units, with f = frequency and A = amplitude:
-//   sinusoid: A sin(2 pi f u) sin(2 pi f v)          (f periods per side, h in [-A, A])
-//   bumps:    A sin^2(pi f u) sin^2(pi f v)          (f x f smooth round bumps, h in [0, A])
-//   image:    A g(u, v), g the grey image (values as stored, usually [0, 1]) interpolated by Catmull-Rom
-//             splines through its texel centres (texture.h's uv convention, clamped at the borders): C1, so
-//             the fine mesh's normals and the baked map both come from an exact, continuous gradient
-//             (bilinear interpolation's gradient jumps at every texel edge)
-enum class HeightPattern { sinusoid, bumps, image };
-
-// A grey image as heights: width x height values, top row (v = 0) first.
-struct HeightImage {
-    int width = 0;
-    int height = 0;
-    std::vector<float> values;
-};
-
-struct HeightFieldParams {
-    glm::vec2 size{4.0f, 4.0f};     // object space, scene units
-    HeightPattern pattern = HeightPattern::bumps;
-    float amplitude = 0.1f;         // scene units, >= 0
-    float frequency = 4.0f;         // per side of the rectangle, > 0 (sinusoid, bumps)
-    HeightImage image;              // pattern image: the grey heights g
-    int subdivisions = 1;           // of the coarse (raster) mesh, per side
-    int fine_subdivisions = 256;    // of the fine (truth) mesh, per side: 2 n^2 triangles
-    int map_resolution = 256;       // texels per side of the baked normal map
-    int bit_depth = 8;              // 8 or 16 bits per channel
-};
-
 // Height at (u, v), scene units (object space).
 double height(const HeightFieldParams& p, glm::dvec2 uv);
 
@@ -69,6 +40,23 @@ Mesh make_fine_mesh(const HeightFieldParams& p);
 // normal (n + 1) / 2 at its centre uv ((i + 0.5) / res, (j + 0.5) / res), each channel rounded to a multiple of
 // 1 / (2^bit_depth - 1); alpha 1. Values are stored as is (a data texture: no sRGB).
 Texture bake_normal_map(const HeightFieldParams& p, const std::string& name);
+
+// Which renderer's geometry with_height_field_geometry builds.
+enum class GeometryFor { raster, truth };
+
+// `scene` with every height field built into renderer r's meshes, appended to scene.meshes: (b) for the raster
+// (each map appended to scene.textures, with a copy of the object's material that names it), (a) for the truth.
+// The build's time (the meshes and maps only, not the copy of the rest of the scene) and size go into
+// Scene::built, height_fields is left empty, so building again is a no-op. A scene without height fields comes
+// back as it was.
+Scene with_height_field_geometry(const Scene& scene, GeometryFor r);
+
+// `scene` itself when it has no height field to build (no copy), else `storage` set to
+// with_height_field_geometry(scene, r). The result lives as long as both.
+const Scene& height_field_geometry(const Scene& scene, GeometryFor r, Scene& storage);
+
+// Whether the scene has height fields, built or not: the plan's normal_map (15.2) and the truth's mask.
+bool has_height_fields(const Scene& scene);
 
 // Rounds a value in [0, 1] to the nearest of the 2^bits levels an integer texture channel can hold.
 float quantise(float c, int bits);

@@ -31,6 +31,8 @@ Scene shadow_casters(const Scene& s) {
 std::size_t triangle_count(const Scene& s) {
     std::size_t n = 0;
     for (const Mesh& m : s.meshes) n += m.indices.size() / 3;
+    for (const HeightField& h : s.height_fields)
+        n += 2 * std::size_t(h.params.subdivisions) * std::size_t(h.params.subdivisions);  // make_plane's
     return n;
 }
 

@@ -62,13 +62,6 @@ struct Material {
     NormalSpace normal_space = NormalSpace::tangent;
 };
 
-// Which renderer sees a mesh. A height field (15.2, docs/scene-format.md) becomes two meshes: the fine displaced
-// surface the normal map stands in for (truth_only: primary rays and shadow rays see it) and the coarse flat
-// mesh with the normal map baked from it (raster_only: the main pass and the shadow maps see it). Everything
-// else is `both`. Keeping this a plain field, filtered where each renderer gathers its geometry (raster
-// assembly, the Embree scene), leaves Scene plain data and both renderers reading the same Scene.
-enum class MeshUse { both, raster_only, truth_only };
-
 // A triangle mesh in world space. normals, uvs and tangents are per vertex (same size as positions) or empty.
 struct Mesh {
     std::string name;
@@ -84,20 +77,62 @@ struct Mesh {
     int object_id = 0;                // the scene object this mesh came from (AOV "object_id")
     bool casts_shadows = true;        // false: invisible to shadow maps and shadow rays (glTF alpha-blended
                                       // surfaces, e.g. a light's gizmo around the light itself)
-    MeshUse use = MeshUse::both;
     glm::mat3 object_normal_matrix{1.0f};  // object-space normals to world space (object-space normal maps)
 };
 
-// What building renderer-specific geometry cost at load time (15.2 height fields): each renderer reports its
-// share as a pass and a counter (raster: "normal_map_bake", normal_map.baked_texels; truth: "fine_mesh",
-// triangles.fine_mesh). Zero when the scene has no height field.
+// Height fields (section 15.2, Figure 15.2): the ground truth of normal mapping. A height field names a
+// displacement h(u, v) of a flat rectangle (core/height_field.h gives h, its gradient and the geometry built from
+// it). The scene holds only these parameters; each renderer builds its own geometry from them as its own timed
+// pass (core/height_field.h with_height_field_geometry): the raster the coarse rectangle with a normal map baked
+// from the exact gradient, the truth the fine displaced mesh.
+//   sinusoid: A sin(2 pi f u) sin(2 pi f v)          (f periods per side, h in [-A, A])
+//   bumps:    A sin^2(pi f u) sin^2(pi f v)          (f x f smooth round bumps, h in [0, A])
+//   image:    A g(u, v), g the grey image (values as stored, usually [0, 1]) interpolated by Catmull-Rom
+//             splines through its texel centres (texture.h's uv convention, clamped at the borders): C1, so
+//             the fine mesh's normals and the baked map both come from an exact, continuous gradient
+//             (bilinear interpolation's gradient jumps at every texel edge)
+enum class HeightPattern { sinusoid, bumps, image };
+
+// A grey image as heights: width x height values, top row (v = 0) first.
+struct HeightImage {
+    int width = 0;
+    int height = 0;
+    std::vector<float> values;
+};
+
+struct HeightFieldParams {
+    glm::vec2 size{4.0f, 4.0f};     // object space, scene units
+    HeightPattern pattern = HeightPattern::bumps;
+    float amplitude = 0.1f;         // scene units, >= 0
+    float frequency = 4.0f;         // per side of the rectangle, > 0 (sinusoid, bumps)
+    HeightImage image;              // pattern image: the grey heights g
+    int subdivisions = 1;           // of the coarse (raster) mesh, per side
+    int fine_subdivisions = 256;    // of the fine (truth) mesh, per side: 2 n^2 triangles
+    int map_resolution = 256;       // texels per side of the baked normal map
+    int bit_depth = 8;              // 8 or 16 bits per channel
+};
+
+// One height-field object of the scene.
+struct HeightField {
+    std::string name;                  // the object's
+    HeightFieldParams params;
+    glm::mat4 object_to_world{1.0f};   // the object's placement
+    int material = 0;                  // index into Scene::materials: the object's own
+    int object_id = 0;
+    Filter normal_filter = Filter::bilinear;  // how the raster filters the baked map (normal_map.filter)
+};
+
+// What a renderer's own geometry for the height fields cost (core/height_field.h), recorded by
+// with_height_field_geometry in the scene it returns: the raster reports it as pass "normal_map_bake" and counter
+// normal_map.baked_texels, the truth as pass "fine_mesh" and counter triangles.fine_mesh. Zero in a scene as
+// loaded, and in one without height fields.
 struct GeometryBuild {
     double normal_map_bake_ms = 0.0;
     std::uint64_t baked_texels = 0;
     double fine_mesh_ms = 0.0;
     std::uint64_t fine_mesh_triangles = 0;
+    std::vector<int> height_field_objects;  // object ids whose meshes were built from height fields, ascending
 };
-
 
 enum class LightType { point, spot, directional };  // KHR_lights_punctual's three kinds
 
@@ -237,13 +272,14 @@ struct Scene {
     std::vector<Material> materials;
     std::vector<Texture> textures;
     std::vector<Mesh> meshes;
+    std::vector<HeightField> height_fields;  // 15.2: built into meshes by each renderer, not by the loader
     std::vector<std::string> object_names;  // by object_id
     std::vector<Light> lights;
     std::vector<Projector> projectors;  // 15.4
     glm::vec3 ambient{0.05f};     // ambient light, linear RGB
     glm::vec3 background{0.0f};  // colour of pixels that hit nothing, when there is no environment
     Environment environment;     // 15.3: an environment at infinity, or none (environment.present())
-    GeometryBuild built;         // 15.2: cost of the height fields' fine meshes and baked normal maps
+    GeometryBuild built;         // 15.2: what building one renderer's height-field geometry cost (none as loaded)
     RasterParams raster;
     EvaluatorChoice raster_evaluators;  // effects.<name>.evaluator: the raster's evaluator per effect (approx
                                         // by default; exact only for EffectInfo::mixable effects)
@@ -258,11 +294,14 @@ glm::mat4 view_matrix(const Camera& c);
 glm::mat4 projection_matrix(const Camera& c);
 inline glm::mat4 view_projection(const Camera& c) { return projection_matrix(c) * view_matrix(c); }
 
+// Triangles of the scene's meshes, and of each height field's coarse rectangle (what the raster draws; the truth's
+// fine meshes are its counter triangles.fine_mesh).
 std::size_t triangle_count(const Scene& s);
 
 // What a light's shadow map or shadow rays see: the scene's meshes that cast shadows (Mesh::casts_shadows),
-// the others emptied of triangles, with the materials; no textures, lights or resolved document. Mesh::use is
-// kept, so shadow maps see the raster's coarse meshes and shadow rays the truth's fine ones.
+// the others emptied of triangles, with the materials; no textures, lights or resolved document. Call it on a
+// renderer's geometry (core/height_field.h): shadow maps then see the raster's coarse meshes and shadow rays the
+// truth's fine ones.
 bool all_meshes_cast_shadows(const Scene& s);
 Scene shadow_casters(const Scene& s);
 

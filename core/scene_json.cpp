@@ -143,43 +143,16 @@ HeightFieldParams height_field_of(const json& o, const std::string& where, const
     return p;
 }
 
-// The coarse flat mesh's material: the object's, with the baked map as its tangent-space normal texture.
-int baked_material(Scene& scene, int material, int texture, const json& o) {
-    Material m = scene.materials[std::size_t(material)];
-    m.name = o["name"].get<std::string>() + "/normal_mapped";
-    m.normal_texture = texture;
-    m.normal_sampler = Sampler{named(filter_names, o["normal_map"]["filter"]), Wrap::clamp, Wrap::clamp};
-    m.normal_scale = 1.0f;
-    m.normal_space = NormalSpace::tangent;
-    scene.materials.push_back(m);
-    return int(scene.materials.size() - 1);
-}
-
-// A height field (15.2): the fine displaced mesh for the truth, the coarse mesh with the baked normal map for
-// the raster (core/height_field.h); both timed into scene.built.
+// A height field (15.2): its parameters only; each renderer builds its geometry (core/height_field.h).
 void add_height_field(Scene& scene, const json& o, int id, int material, const std::string& where,
                       const SceneSource& source) {
-    HeightFieldParams p = height_field_of(o, where, source);
-    glm::mat4 matrix = matrix_of(o);
-    auto start = Clock::now();
-    Mesh fine = make_fine_mesh(p);
-    transform_mesh(fine, matrix);
-    fine.name = o["name"].get<std::string>() + "/fine";
-    fine.material = material, fine.object_id = id, fine.use = MeshUse::truth_only;
-    scene.built.fine_mesh_triangles += fine.indices.size() / 3;
-    scene.meshes.push_back(std::move(fine));
-    scene.built.fine_mesh_ms += ms_since(start);
-    start = Clock::now();
-    scene.textures.push_back(bake_normal_map(p, o["name"].get<std::string>() + "/normal_map"));
-    Mesh coarse = make_plane(p.size, glm::vec2(1.0f), p.subdivisions);
-    coarse.tangents.assign(coarse.positions.size(), glm::vec4(1.0f, 0.0f, 0.0f, 1.0f));  // T = +x, B = -z (see height_field.h)
-    transform_mesh(coarse, matrix);
-    coarse.name = o["name"].get<std::string>() + "/coarse";
-    coarse.material = baked_material(scene, material, int(scene.textures.size() - 1), o);
-    coarse.object_id = id, coarse.use = MeshUse::raster_only;
-    scene.meshes.push_back(std::move(coarse));
-    scene.built.baked_texels += std::uint64_t(p.map_resolution) * std::uint64_t(p.map_resolution);
-    scene.built.normal_map_bake_ms += ms_since(start);
+    HeightField h;
+    h.name = o["name"].get<std::string>();
+    h.params = height_field_of(o, where, source);
+    h.object_to_world = matrix_of(o);
+    h.material = material, h.object_id = id;
+    h.normal_filter = named(filter_names, o["normal_map"]["filter"]);
+    scene.height_fields.push_back(std::move(h));
 }
 
 void add_object(Scene& scene, const json& doc, std::size_t i, SceneSource& source) {

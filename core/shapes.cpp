@@ -136,7 +136,7 @@ void transform_mesh(Mesh& mesh, const glm::mat4& m) {
 void make_flat_normals(Mesh& mesh) {
     Mesh flat;
     flat.name = mesh.name, flat.material = mesh.material, flat.object_id = mesh.object_id;
-    flat.casts_shadows = mesh.casts_shadows, flat.use = mesh.use, flat.object_normal_matrix = mesh.object_normal_matrix;
+    flat.casts_shadows = mesh.casts_shadows, flat.object_normal_matrix = mesh.object_normal_matrix;
     // Tangents are dropped: glTF 2.0 says supplied tangents are ignored when normals are absent.
     for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
         glm::vec3 p[3];

@@ -10,7 +10,7 @@ namespace rt {
 
 namespace {
 
-constexpr std::array<PassNote, 5> pass_notes = {{
+constexpr std::array<PassNote, 3> pass_notes = {{
     {"shadow_rays", true,
      "estimate: the share of the primary pass's thread time spent casting shadow rays, taken out of primary_rays"},
     {"projector_rays", true,
@@ -19,8 +19,6 @@ constexpr std::array<PassNote, 5> pass_notes = {{
     {"reflection_rays", true,
      "estimate: the share of the primary pass's thread time spent tracing reflected rays (with their recursion and "
      "the shadow rays of what they hit), taken out of primary_rays"},
-    {"fine_mesh", false, "load-time work timed once when the scene was loaded: every sample repeats that time"},
-    {"normal_map_bake", false, "load-time work timed once when the scene was loaded: every sample repeats that time"},
 }};
 
 // Per pass name, the run's total time of every pass of that name (in first-appearance order).

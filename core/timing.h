@@ -54,8 +54,8 @@ struct PassNote {
     std::string_view note;  // one sentence for reports
 };
 
-// The one table of such passes (truth: shadow_rays, projector_rays, reflection_rays are estimates; fine_mesh
-// and normal_map_bake are load-time work timed once). nullptr for a pass measured on its own every run.
+// The one table of such passes (truth: shadow_rays, projector_rays, reflection_rays are estimates). nullptr for a
+// pass measured on its own every run.
 const PassNote* pass_note(std::string_view pass);
 
 // The result of repeat_render: the warm-up run's images, the last timed run's counters (a counter measured

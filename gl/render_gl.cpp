@@ -1,5 +1,6 @@
 #include "gl/gl.h"
 
+#include "core/height_field.h"
 #include "gl/draw.h"
 #include "gl/limits.h"
 #include "gl/program.h"
@@ -285,11 +286,14 @@ void release(std::vector<gl::GlProbe>& probes, gl::GlShadows& shadows) {
 
 const gl::GlInfo& gl_info(const std::string& device) { return gl::make_current(device); }
 
-RenderResult render_gl(const Scene& scene, const EffectPlan& plan, const std::string& device, bool aovs) {
+RenderResult render_gl(const Scene& loaded, const EffectPlan& plan, const std::string& device, bool aovs) {
     Clock::time_point start = Clock::now();
+    RenderResult result;
+    Scene built;  // 15.2: the raster's geometry for the height fields, their coarse meshes and baked maps
+    const Scene& scene = height_field_geometry(loaded, GeometryFor::raster, built);
+    if (scene.built.baked_texels > 0) result.passes.push_back({"normal_map_bake", scene.built.normal_map_bake_ms});
     const gl::GlInfo& info = gl::make_current(device);
     gl::check_limits(scene, plan, info);
-    RenderResult result;
     set_state();
     Clock::time_point upload_start = Clock::now();
     gl::GpuScene gpu = gl::upload_scene(scene);

@@ -114,7 +114,7 @@ GpuScene upload_scene(const Scene& scene) {
     if (scene.environment.present()) gpu.environment = upload_cube(scene.environment.cube, scene.environment.filter);
     for (std::size_t i = 0; i < scene.meshes.size(); ++i) {
         const Mesh& m = scene.meshes[i];
-        if (m.use != MeshUse::truth_only && !m.indices.empty()) gpu.meshes.push_back(upload_mesh(m, int(i)));
+        if (!m.indices.empty()) gpu.meshes.push_back(upload_mesh(m, int(i)));
     }
     for (const Material& m : scene.materials) {
         gpu.diffuse_samplers.push_back(make_sampler(m.sampler));

@@ -24,7 +24,7 @@ struct GpuMesh {
 struct GpuScene {
     std::vector<GLuint> textures;           // per Scene::textures, RGBA32F with the mip chain
     GLuint environment = 0;                 // cube map, 0 without an environment
-    std::vector<GpuMesh> meshes;            // every mesh with triangles that is not truth_only
+    std::vector<GpuMesh> meshes;            // every mesh with triangles (the raster's geometry, core/height_field.h)
     std::vector<GLuint> diffuse_samplers;   // per material
     std::vector<GLuint> normal_samplers;    // per material
     GLuint projector_sampler = 0;           // bilinear at level 0, clamp to edge (core/projector.h)

@@ -26,7 +26,6 @@ std::vector<ChunkRange> make_chunks(const Scene& scene, const View& view) {
         if (scene.meshes[m].object_id == view.hidden_object) continue;
         std::size_t n = scene.meshes[m].indices.size() / 3;
         RT_CHECK(n < piece_flag && scene.meshes[m].positions.size() < clipped_flag);
-        if (scene.meshes[m].use == MeshUse::truth_only) continue;  // a height field's fine mesh (15.2)
         for (std::size_t first = 0; first < n; first += chunk_triangles)
             chunks.push_back({int(m), first, std::min(n, first + chunk_triangles)});
     }

@@ -1,6 +1,7 @@
 #include "raster/raster.h"
 
 #include "core/file_names.h"
+#include "core/height_field.h"
 #include "core/timing.h"
 
 #include "raster/environment_map.h"
@@ -144,11 +145,12 @@ RenderResult render_raster(const Scene& scene, const EffectPlan& plan, RenderRes
     return render_raster(scene, plan, std::move(previous), LentEvaluators{});
 }
 
-RenderResult render_raster(const Scene& scene, const EffectPlan& plan, RenderResult previous,
+RenderResult render_raster(const Scene& loaded, const EffectPlan& plan, RenderResult previous,
                            const LentEvaluators& lent, bool aovs) {
     Clock::time_point start = Clock::now();
     RenderResult result;
-    // 15.2: the height fields' normal maps were baked at load time (Scene::built); their cost is the raster's.
+    Scene built;  // 15.2: the height fields' coarse meshes and baked normal maps, the raster's own geometry
+    const Scene& scene = height_field_geometry(loaded, GeometryFor::raster, built);
     if (scene.built.baked_texels > 0) result.passes.push_back({"normal_map_bake", scene.built.normal_map_bake_ms});
     if (plan.normal_map) result.counters["normal_map.baked_texels"] = scene.built.baked_texels;
     raster::ShadowMaps maps = shadow_passes(scene, plan, lent, result);
@@ -164,14 +166,16 @@ RenderResult render_raster(const Scene& scene, const EffectPlan& plan, RenderRes
     result.counters["passes.main"] = 1;
     add_counters(result.counters, counts);
     if (plan.projector) result.counters["fragments.projector"] = projectors.evaluations();
-    result.total_ms = ms_since(start) + scene.built.normal_map_bake_ms;
+    result.total_ms = ms_since(start);
     add_shadow_map_images(scene, maps, result);
     add_reflection_map_images(scene, reflections, result);
     return result;
 }
 
-raster::ReflectionMaps render_reflection_maps_for(const Scene& scene, const EffectPlan& plan,
+raster::ReflectionMaps render_reflection_maps_for(const Scene& loaded, const EffectPlan& plan,
                                                   const LentEvaluators& lent, std::uint64_t& depth_passes) {
+    Scene built;
+    const Scene& scene = height_field_geometry(loaded, GeometryFor::raster, built);
     RenderResult shadows;
     raster::ShadowMaps maps = shadow_passes(scene, plan, lent, shadows);
     depth_passes = maps.passes;

@@ -1,5 +1,6 @@
 #include "raster/shadow_map.h"
 
+#include "core/height_field.h"
 #include "core/shapes.h"
 #include "raster/pipeline.h"
 
@@ -595,7 +596,8 @@ namespace {
 
 struct LentShadowMaps {
     ShadowMaps maps;
-    const Scene* scene = nullptr;
+    const Scene* scene = nullptr;  // the raster's geometry: `built`, or the caller's scene without height fields
+    Scene built;
 };
 
 void shadow_maps_at_points(const LentShadowMaps& c, const PointBatch& batch, std::span<float> out) {
@@ -608,8 +610,8 @@ void shadow_maps_at_points(const LentShadowMaps& c, const PointBatch& batch, std
 
 ShadowMapEvaluator shadow_map_point_evaluator(const Scene& scene) {
     auto context = std::make_shared<LentShadowMaps>();
-    context->scene = &scene;
-    context->maps = render_shadow_maps(scene, scene.raster.tile_size);
+    context->scene = &height_field_geometry(scene, GeometryFor::raster, context->built);
+    context->maps = render_shadow_maps(*context->scene, scene.raster.tile_size);
     ShadowMapEvaluator e;
     e.passes = context->maps.passes;
     e.visibility = make_point_evaluator<std::span<float>, LentShadowMaps>(context, &shadow_maps_at_points);

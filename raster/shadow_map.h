@@ -80,7 +80,7 @@ struct ShadowMapEvaluator {
     std::uint64_t passes = 0;   // depth passes rendered
 };
 
-// `scene` must outlive the evaluator.
+// The maps are of the raster's geometry (a height field's coarse mesh, 15.2). `scene` must outlive the evaluator.
 ShadowMapEvaluator shadow_map_point_evaluator(const Scene& scene);
 
 // The map as an image a reader can look at (Figure 15.11, left): the faces side by side, linear depth in

@@ -75,7 +75,7 @@ TransformedVertices transform_vertices(const Scene& scene, const glm::mat4& view
     out.outcode.resize(total);
     out.window.resize(total);
     for (std::size_t m = 0; m < scene.meshes.size(); ++m)
-        if (scene.meshes[m].use != MeshUse::truth_only) transform_mesh(scene.meshes[m], view_projection, width, height, out, out.mesh_base[m]);
+        transform_mesh(scene.meshes[m], view_projection, width, height, out, out.mesh_base[m]);
     return out;
 }
 

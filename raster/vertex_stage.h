@@ -45,8 +45,7 @@ struct TransformedVertices {
 };
 
 // Runs the vertex stage over the scene for an image of width x height pixels (in parallel; the result does not
-// depend on the thread count). Meshes for the truth only (MeshUse::truth_only) keep their slots but are not
-// transformed: assembly never reads them.
+// depend on the thread count).
 TransformedVertices transform_vertices(const Scene& scene, const glm::mat4& view_projection, int width, int height);
 
 } // namespace rt::raster

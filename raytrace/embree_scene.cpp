@@ -99,7 +99,7 @@ EmbreeScene::EmbreeScene(const Scene& scene, const BvhOptions& options) {
 }
 
 void EmbreeScene::attach_mesh(const Mesh& mesh, unsigned mesh_index) {
-    if (mesh.indices.empty() || mesh.use == MeshUse::raster_only) return;  // 15.2: a height field's coarse mesh
+    if (mesh.indices.empty()) return;
     std::unique_ptr<RTCGeometryTy, GeometryRelease> geom(rtcNewGeometry(device_.handle(), RTC_GEOMETRY_TYPE_TRIANGLE));
     device_.check("creating a triangle geometry");
     set_triangle_buffers(geom.get(), mesh, device_);

@@ -43,14 +43,13 @@ void split_secondary_time(RenderResult& result, const char* name, double share, 
 
 RenderResult render_truth(const Scene& scene, const EffectPlan& plan) { return render_truth(scene, plan, {}); }
 
-RenderResult render_truth(const Scene& scene, const EffectPlan& plan, const LentToTruth& lent) {
-    RT_CHECK(scene.camera.width > 0 && scene.camera.height > 0);
+RenderResult render_truth(const Scene& loaded, const EffectPlan& plan, const LentToTruth& lent) {
+    RT_CHECK(loaded.camera.width > 0 && loaded.camera.height > 0);
     Clock::time_point start = Clock::now();
     RenderResult result;
+    Scene built;
+    const Scene& scene = truth_geometry(loaded, plan, built, result);
     TruthScenes scenes;
-    // 15.2: the height fields' fine meshes were built at load time (Scene::built); their cost is the truth's.
-    if (scene.built.fine_mesh_triangles > 0) result.passes.push_back({"fine_mesh", scene.built.fine_mesh_ms});
-    if (plan.normal_map) result.counters["triangles.fine_mesh"] = scene.built.fine_mesh_triangles;
     timed(result, "bvh_build", [&] { scenes = build_truth_scenes(scene, plan, plan.shadow && !lent.shadow); });
     RayCamera camera = make_ray_camera(scene.camera);
     TruthContext context = truth_context(scene, plan, scenes, camera, lent.shadow);
@@ -82,7 +81,7 @@ RenderResult render_truth(const Scene& scene, const EffectPlan& plan, const Lent
     if (plan.reflection && lent.reflection && pass.mirror_mask_rays > 0)
         split_secondary_time(result, "mirror_mask_rays", pass.reflection_share, primary_ms, "rays.mirror_masks",
                              pass.mirror_mask_rays);
-    result.total_ms = ms_since(start) + scene.built.fine_mesh_ms;
+    result.total_ms = ms_since(start);
     return result;
 }
 

@@ -1,6 +1,7 @@
 #include "raytrace/reflection_ray_evaluator.h"
 
 #include "core/error.h"
+#include "core/height_field.h"
 #include "core/timing.h"
 #include "raytrace/reflection_rays.h"
 #include "raytrace/truth_setup.h"
@@ -15,16 +16,6 @@
 namespace rt {
 
 namespace {
-
-// What the raster draws: a height field's coarse mesh (15.2) instead of the truth's fine one.
-Scene raster_geometry(const Scene& scene) {
-    Scene out = scene;
-    for (Mesh& m : out.meshes) {
-        if (m.use == MeshUse::truth_only) m.indices.clear();
-        m.use = MeshUse::both;
-    }
-    return out;
-}
 
 // One thread's scratch space, reused from batch to batch.
 struct MirrorWork {
@@ -73,7 +64,7 @@ void reflection_rays_of_points(const ReflectionRayContext& c, const MirrorBatch&
 ReflectionRayEvaluator reflection_ray_evaluator(const Scene& scene, const EffectPlan& plan, ShadowVisibility shadow) {
     Clock::time_point start = Clock::now();
     auto c = std::make_shared<ReflectionRayContext>();
-    c->scene = raster_geometry(scene);
+    c->scene = with_height_field_geometry(scene, GeometryFor::raster);
     c->plan = plan;
     c->scenes = build_truth_scenes(c->scene, c->plan, c->plan.shadow && !shadow);
     c->camera = make_ray_camera(c->scene.camera);

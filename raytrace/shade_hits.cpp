@@ -44,7 +44,9 @@ bool casts_secondary_rays(const EffectPlan& plan) { return plan.shadow || plan.p
 // Mask "normal_mapped" (15.2): the visible surface has a normal map or is a height field's fine mesh.
 float normal_mapped_mask(const Scene& scene, const RayHit& hit) {
     const Mesh& mesh = scene.meshes[hit.mesh];
-    return mesh.use == MeshUse::truth_only || is_normal_mapped(scene, mesh) ? 1.0f : 0.0f;
+    const std::vector<int>& fields = scene.built.height_field_objects;
+    bool fine = std::binary_search(fields.begin(), fields.end(), mesh.object_id);
+    return fine || is_normal_mapped(scene, mesh) ? 1.0f : 0.0f;
 }
 
 // Eye-space depth: distance along the view axis.

@@ -1,6 +1,7 @@
 #include "raytrace/shadow_rays.h"
 
 #include "core/error.h"
+#include "core/height_field.h"
 #include "core/timing.h"
 
 #include <glm/common.hpp>
@@ -194,12 +195,8 @@ void trace_shadow_rays_at(const EmbreeScene& embree, const Scene& scene, std::si
 
 // What the raster draws that casts shadows: a height field's coarse mesh (15.2) instead of the truth's fine one.
 Scene raster_shadow_casters(const Scene& scene) {
-    Scene casters = shadow_casters(scene);
-    for (Mesh& m : casters.meshes) {
-        if (m.use == MeshUse::truth_only) m.indices.clear();
-        m.use = MeshUse::both;
-    }
-    return casters;
+    Scene built;
+    return shadow_casters(height_field_geometry(scene, GeometryFor::raster, built));
 }
 
 struct ShadowRayContext {

@@ -53,11 +53,13 @@ void add_rays(RenderResult& result, const char* counter, std::uint64_t rays) { r
 
 } // namespace
 
-RenderResult render_supersampled(const Scene& scene, const EffectPlan& plan) {
-    int spp = scene.truth.samples_per_pixel;
-    RT_CHECK(spp >= 1 && scene.camera.width > 0 && scene.camera.height > 0);
+RenderResult render_supersampled(const Scene& loaded, const EffectPlan& plan) {
+    int spp = loaded.truth.samples_per_pixel;
+    RT_CHECK(spp >= 1 && loaded.camera.width > 0 && loaded.camera.height > 0);
     Clock::time_point start = Clock::now();
     RenderResult result;
+    Scene built;
+    const Scene& scene = truth_geometry(loaded, plan, built, result);
     Clock::time_point build = Clock::now();
     TruthScenes scenes = build_truth_scenes(scene, plan, plan.shadow);
     result.passes.push_back({"bvh_build", ms_since(build)});
@@ -88,7 +90,7 @@ RenderResult render_supersampled(const Scene& scene, const EffectPlan& plan) {
     write_means(sums, result.image);
     result.passes.push_back({"sample_passes", passes_ms});
     result.passes.push_back({"filter", filter_ms + ms_since(t)});
-    result.total_ms = ms_since(start) + scene.built.fine_mesh_ms;
+    result.total_ms = ms_since(start);
     return result;
 }
 

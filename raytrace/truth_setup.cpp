@@ -1,5 +1,6 @@
 #include "raytrace/truth_setup.h"
 
+#include "core/height_field.h"
 #include "core/projector.h"
 
 namespace rt {
@@ -8,6 +9,13 @@ TraceOptions truth_trace_options() {
     TraceOptions options;
     options.mode = TraceMode::packet16;
     return options;
+}
+
+const Scene& truth_geometry(const Scene& loaded, const EffectPlan& plan, Scene& storage, RenderResult& result) {
+    const Scene& scene = height_field_geometry(loaded, GeometryFor::truth, storage);
+    if (scene.built.fine_mesh_triangles > 0) result.passes.push_back({"fine_mesh", scene.built.fine_mesh_ms});
+    if (plan.normal_map) result.counters["triangles.fine_mesh"] = scene.built.fine_mesh_triangles;
+    return scene;
 }
 
 TruthScenes build_truth_scenes(const Scene& scene, const EffectPlan& plan, bool shadow_rays) {

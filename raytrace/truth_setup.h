@@ -26,6 +26,11 @@ struct TruthScenes {
 // in bench/ on a 1M-triangle sphere and on the default scene (rtcIntersect1M streams of 8x8 rays come close).
 TraceOptions truth_trace_options();
 
+// The truth's own geometry: `loaded` itself, or (15.2, a scene with height fields) their fine meshes built into
+// `storage`, with pass "fine_mesh" (the build's time) added to `result`, and counter triangles.fine_mesh when the
+// plan has normal_map. The result lives as long as both scenes.
+const Scene& truth_geometry(const Scene& loaded, const EffectPlan& plan, Scene& storage, RenderResult& result);
+
 // Builds the scenes (Embree's device, scenes and BVHs). `shadow_rays`: whether the truth casts shadow rays (the
 // plan has shadows and no evaluator is lent for them).
 TruthScenes build_truth_scenes(const Scene& scene, const EffectPlan& plan, bool shadow_rays);

@@ -67,8 +67,7 @@ TEST_CASE("a scene without normal maps bakes no texels and builds no fine mesh",
     CHECK_FALSE(has_pass(raster, "normal_map_bake"));
     CHECK_FALSE(has_pass(truth, "fine_mesh"));
     CHECK(truth.image.aovs.count("normal_mapped") == 0);
-    CHECK(s.built.baked_texels == 0);
-    CHECK(s.built.fine_mesh_triangles == 0);
+    CHECK(s.height_fields.empty());
 }
 
 TEST_CASE("a height field bakes resolution^2 texels for the raster and a fine mesh for the truth", "[app][normal_map]") {
@@ -83,6 +82,23 @@ TEST_CASE("a height field bakes resolution^2 texels for the raster and a fine me
     // Each renderer sees only its own mesh: the raster two triangles, the truth the fine mesh.
     CHECK(raster.counters.at("triangles.submitted") == 2u);
     CHECK(truth.image.aovs.count("normal_mapped") == 1);
+    // The loaded scene stays plain data: the meshes and maps were built by the renderers, not into it.
+    CHECK(s.meshes.size() == 0);
+    CHECK(s.built.baked_texels == 0);
+}
+
+TEST_CASE("the raster's shadow map is fitted to the raster's own geometry, not the truth's fine mesh", "[app][normal_map][shadow]") {
+    // The coarse mesh does not depend on the amplitude; the fine mesh rises by up to `amplitude`. With the
+    // fine mesh among the shadow map's bounds, the two maps below would differ.
+    auto shadow_map = [](const char* amplitude) {
+        Scene s = fig15_2_scene(32, {{"lights.0.cast_shadows", "true"}, {"objects.0.amplitude", amplitude}});
+        RenderResult r = render_raster(s, plan_effects(s));
+        REQUIRE(r.side_images.size() == 1);
+        return r.side_images.begin()->second;
+    };
+    Image flat = shadow_map("0"), bumpy = shadow_map("0.8");
+    CHECK(flat.width > 0);
+    CHECK(same_bits(flat, bumpy));
 }
 
 // fig15_2 seen from straight above: parallax (which no map resolution removes) is smallest there, so what is

@@ -2,6 +2,7 @@
 // key path, message and line.
 #include "core/enum_names.h"
 #include "core/error.h"
+#include "core/height_field.h"
 #include "core/image_io.h"
 #include "core/scene_load.h"
 #include "tests/core/temp_dir.h"
@@ -475,11 +476,12 @@ TEST_CASE("height field from an image: loaded as data and refused without its fi
     rt::write_image(dir.file("heights.exr"), ramp);
     const std::string object = R"({"camera": {"width": 8, "height": 8}, "objects": [{"type": "height_field", )"
                                R"("size": [1, 1], "amplitude": 0.5, "fine_subdivisions": 8, )";
-    rt::Scene s = load_text(dir, object + R"("pattern": "image", "image": "heights.exr"}]})");
-    const rt::Mesh* fine = nullptr;
-    for (const rt::Mesh& m : s.meshes)
-        if (m.use == rt::MeshUse::truth_only) fine = &m;
-    REQUIRE(fine != nullptr);
+    rt::Scene loaded = load_text(dir, object + R"("pattern": "image", "image": "heights.exr"}]})");
+    CHECK(loaded.meshes.empty());  // plain data: the renderers build the meshes
+    REQUIRE(loaded.height_fields.size() == 1);
+    rt::Scene s = rt::with_height_field_geometry(loaded, rt::GeometryFor::truth);
+    REQUIRE(s.meshes.size() == 1);
+    const rt::Mesh* fine = &s.meshes[0];
     // the fine mesh's vertices sit at h = 0.5 g(u): the ramp rises along +x. At the edge u = 0, half a texel
     // outside the first centre, the clamped samples (0, 0, 0, 1/7) at t = 1/2 give Catmull-Rom's overshoot
     // w3 / 7 = (1/2)(1/8 - 1/4) / 7, so h = -0.5 * 0.0625 / 7; symmetrically 0.5 + 0.5 * 0.0625 / 7 at u = 1.
@@ -577,20 +579,33 @@ TEST_CASE("Every bound key reaches its struct member", "[scene][bindings]") {
     CHECK((s.compare.threshold == 0.01f && s.compare.heatmap_max == 0.5f));
 }
 
-TEST_CASE("A height field's bound keys reach the meshes and the map built from them", "[scene][bindings][normal_map]") {
+TEST_CASE("A height field's bound keys reach the meshes and the map each renderer builds from them", "[scene][bindings][normal_map]") {
     TempDir dir;
     rt::Scene s = load_text(dir, R"({"objects": [{"type": "height_field", "size": [2, 6], "subdivisions": 3,
       "fine_subdivisions": 5, "normal_map": {"resolution": 16, "bit_depth": 16, "filter": "nearest"}}]})");
-    REQUIRE(s.meshes.size() == 2);  // fine, then coarse
-    CHECK(s.meshes[0].indices.size() == 3u * 2u * 5u * 5u);  // 2 n^2 triangles, n = fine_subdivisions
-    CHECK(s.meshes[1].indices.size() == 3u * 2u * 3u * 3u);
+    CHECK(s.meshes.empty());
+    CHECK(s.textures.empty());
+    CHECK(s.built.baked_texels == 0);
+    CHECK(rt::triangle_count(s) == 2u * 3u * 3u);  // the coarse rectangle the raster draws
+    rt::Scene truth = rt::with_height_field_geometry(s, rt::GeometryFor::truth);
+    REQUIRE(truth.meshes.size() == 1);
+    CHECK(truth.meshes[0].indices.size() == 3u * 2u * 5u * 5u);  // 2 n^2 triangles, n = fine_subdivisions
+    CHECK(truth.textures.empty());
+    CHECK(truth.built.fine_mesh_triangles == 2u * 5u * 5u);
+    CHECK(truth.built.height_field_objects == std::vector<int>{0});
+    rt::Scene raster = rt::with_height_field_geometry(s, rt::GeometryFor::raster);
+    REQUIRE(raster.meshes.size() == 1);
+    CHECK(raster.meshes[0].indices.size() == 3u * 2u * 3u * 3u);
     glm::vec3 lo(1e30f), hi(-1e30f);
-    for (const glm::vec3& p : s.meshes[1].positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+    for (const glm::vec3& p : raster.meshes[0].positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
     CHECK(hi - lo == glm::vec3(2.0f, 0.0f, 6.0f));
-    REQUIRE(s.textures.size() == 1);
-    CHECK(s.textures[0].levels[0].width == 16);
-    CHECK(s.materials[std::size_t(s.meshes[1].material)].normal_sampler.filter == rt::Filter::nearest);
-    CHECK(s.built.baked_texels == 16u * 16u);
+    REQUIRE(raster.textures.size() == 1);
+    CHECK(raster.textures[0].levels[0].width == 16);
+    CHECK(raster.materials[std::size_t(raster.meshes[0].material)].normal_sampler.filter == rt::Filter::nearest);
+    CHECK(raster.built.baked_texels == 16u * 16u);
+    CHECK(raster.built.fine_mesh_triangles == 0);
+    // Building again is a no-op: the scene returned has no height field left.
+    CHECK(rt::with_height_field_geometry(raster, rt::GeometryFor::raster).meshes.size() == 1);
 }
 
 TEST_CASE("The built-in shapes', placements' and checkerboards' keys reach the meshes and textures built from them",

@@ -132,7 +132,6 @@ TEST_CASE("the truth's share-of-thread-time passes are labelled as estimates in 
         CHECK(n->estimate);
         CHECK_FALSE(n->note.empty());
     }
-    REQUIRE(rt::pass_note("fine_mesh") != nullptr);
-    CHECK_FALSE(rt::pass_note("fine_mesh")->estimate);
-    for (const char* pass : {"main", "shadow", "reflection", "primary_rays", "bvh_build"}) CHECK(rt::pass_note(pass) == nullptr);
+    for (const char* pass : {"main", "shadow", "reflection", "primary_rays", "bvh_build", "fine_mesh", "normal_map_bake"})
+        CHECK(rt::pass_note(pass) == nullptr);  // the height fields' geometry is built by each render (15.2)
 }

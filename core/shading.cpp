@@ -29,12 +29,11 @@ float spot_factor(const Light& light, glm::vec3 l) {
 
 Incidence incidence(const Light& light, glm::vec3 position) {
     glm::vec3 radiance = light.intensity * light.color;
-    if (light.type == LightType::directional) return {-light.direction, radiance};
-    glm::vec3 d = light.position - position;
-    float dist2 = std::max(glm::dot(d, d), 1e-12f);
-    glm::vec3 l = d / std::sqrt(dist2);
-    float falloff = light.type == LightType::spot ? spot_factor(light, l) : 1.0f;
-    return {l, radiance * (falloff / dist2)};
+    ToLight t = to_light(light, position);
+    if (light.type == LightType::directional) return {t.l, radiance};
+    float dist2 = std::max(t.distance2, 1e-12f);
+    float falloff = light.type == LightType::spot ? spot_factor(light, t.l) : 1.0f;
+    return {t.l, radiance * (falloff / dist2)};
 }
 
 // Diffuse light of the projectors (15.4): each a point light at its position with radiant colour
@@ -64,10 +63,6 @@ glm::vec3 diffuse_albedo(const Scene& scene, const SurfacePoint& p) {
 
 float diffuse_lod(const Texture& tex, const SurfacePoint& p) {
     return std::isnan(p.diffuse_lod) ? texture_lod(tex, p.duv_dx, p.duv_dy) : p.diffuse_lod;
-}
-
-glm::vec3 face_forward(glm::vec3 n, glm::vec3 position, glm::vec3 eye) {
-    return glm::dot(n, eye - position) < 0.0f ? -n : n;
 }
 
 glm::vec3 environment_radiance(const Scene& scene, glm::vec3 direction) {

@@ -10,9 +10,12 @@
 
 #include "core/scene.h"
 
+#include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <span>
 
@@ -43,8 +46,30 @@ float diffuse_lod(const Texture& tex, const SurfacePoint& p);
 // at the LOD of the footprint, or its mean over the footprint when p.footprint_mean), linear RGB.
 glm::vec3 diffuse_albedo(const Scene& scene, const SurfacePoint& p);
 
-// Flips a normal to face the viewer at `eye`; used for double-sided materials.
-glm::vec3 face_forward(glm::vec3 n, glm::vec3 position, glm::vec3 eye);
+// A double-sided material's shading normal (15.2: a normal map's, or the interpolated one) turned towards the
+// viewer at `eye` when the surface normal n (the interpolated one, before any map) faces away from it; `shading`
+// unchanged otherwise and for a one-sided material. Both renderers call it; raster/quad_fragments.cpp's
+// unit_normal is its four-lane form.
+inline glm::vec3 facing_viewer(glm::vec3 shading, glm::vec3 n, glm::vec3 position, glm::vec3 eye, bool double_sided) {
+    return double_sided && glm::dot(n, eye - position) < 0.0f ? -shading : shading;
+}
+
+// The way from a surface point to a light (KHR_lights_punctual): `l` the unit direction towards it (-direction for
+// a directional light) and the squared distance, scene units squared (infinity for a directional light). A point
+// at a point or spot light's position gets l = 0: no light reaches it from there. Shading (core/shading.cpp, and
+// core/shade_quad.cpp in four lanes) and the truth's shadow rays (raytrace/shadow_rays.cpp) all take it from here.
+struct ToLight {
+    glm::vec3 l{0.0f};
+    float distance2 = std::numeric_limits<float>::infinity();
+    float distance() const { return std::sqrt(distance2); }
+};
+
+inline ToLight to_light(const Light& light, glm::vec3 position) {
+    if (light.type == LightType::directional) return {-light.direction};
+    glm::vec3 d = light.position - position;
+    float distance2 = glm::dot(d, d);
+    return {d / std::sqrt(std::max(distance2, 1e-12f)), distance2};
+}
 
 // A mirror's reflected direction (15.3, eq. 14.1 for a perfect mirror): reflect(d, n) = d - 2 (d . n) n for the
 // incoming unit direction d (towards the surface; the chapter's -v) and unit normal n, renormalised so it stays

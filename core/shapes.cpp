@@ -157,4 +157,10 @@ void extend(Bounds& b, const Mesh& mesh) {
     for (const glm::vec3& p : mesh.positions) b.lo = glm::min(b.lo, p), b.hi = glm::max(b.hi, p);
 }
 
+Bounds scene_bounds(const Scene& scene) {
+    Bounds b;
+    for (const Mesh& mesh : scene.meshes) extend(b, mesh);
+    return b;
+}
+
 } // namespace rt

@@ -76,4 +76,7 @@ struct Bounds {
 };
 void extend(Bounds& b, const Mesh& mesh);
 
+// Bounds of every position of the scene's meshes (with triangles or not); empty for a scene without meshes.
+Bounds scene_bounds(const Scene& scene);
+
 } // namespace rt

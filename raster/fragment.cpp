@@ -1,6 +1,7 @@
 #include "raster/fragment.h"
 
 #include "core/normal_map.h"
+#include "core/shading.h"
 #include "core/shade_quad.h"
 #include "raster/interpolate.h"
 #include "raster/quad_fragments.h"
@@ -42,7 +43,7 @@ glm::vec3 shading_normal(const ShadeContext& ctx, const TriangleRef& t, const Va
     glm::vec3 n = (len2 > 1e-30f && std::isfinite(len2)) ? v.normal / std::sqrt(len2) : face_normal(ctx, t, v.world);
     glm::vec3 mapped = mapped_normal(ctx.scene, mesh, {n, v.tangent, v.uv, duv.dx, duv.dy});
     bool double_sided = ctx.scene.materials[std::size_t(mesh.material)].double_sided;
-    return double_sided && glm::dot(n, ctx.view.eye - v.world) < 0.0f ? -mapped : mapped;
+    return facing_viewer(mapped, n, v.world, ctx.view.eye, double_sided);
 }
 
 // Writes fragment k of the batch, shaded `colour`, to its pixel.

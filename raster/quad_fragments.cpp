@@ -46,7 +46,7 @@ struct Vec3x4 {
 }
 
 // fragment.cpp shading_normal without a normal map: n / sqrt(len2), turned towards the eye for a double-sided
-// material. False where a lane's len2 is not above 1e-30 or not finite.
+// material (core/shading.h facing_viewer in four lanes). False where a lane's len2 is not above 1e-30 or not finite.
 [[gnu::always_inline]] inline bool unit_normal(Vec3x4& n, const Vec3x4& world, glm::vec3 eye, bool double_sided) {
     f32x4 len2 = dot(n, n);
     i32x4 usable = (len2 > 1e-30f) & ((len2 - len2) == 0.0f);  // the difference is NaN for infinities and NaN

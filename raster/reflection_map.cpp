@@ -38,12 +38,6 @@ Bounds object_bounds(const Scene& scene, int object) {
     return b;
 }
 
-Bounds scene_bounds(const Scene& scene) {
-    Bounds b;
-    for (const Mesh& mesh : scene.meshes) extend(b, mesh);
-    return b;
-}
-
 // Bounds of the geometry of every object that is not a mirror: the default proxy of box_projected.
 Bounds non_mirror_bounds(const Scene& scene, const std::vector<int>& mirrors) {
     Bounds b;

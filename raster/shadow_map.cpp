@@ -23,9 +23,9 @@ namespace {
 
 constexpr float max_tan_theta = 20.0f;  // slope-scaled bias stops growing past ~87 degrees
 
-Bounds scene_bounds(const Scene& scene) {
-    Bounds b;
-    for (const Mesh& mesh : scene.meshes) extend(b, mesh);
+// What the light's views are fitted to: the scene's bounds, or the cube [-1, 1]^3 for a scene without positions.
+Bounds fitted_bounds(const Scene& scene) {
+    Bounds b = scene_bounds(scene);
     if (b.empty()) b.lo = glm::vec3(-1.0f), b.hi = glm::vec3(1.0f);
     return b;
 }
@@ -289,7 +289,7 @@ const ShadowView& face_for(const ShadowMap& map, const Light& light, glm::vec3 p
 } // namespace
 
 std::vector<ShadowView> shadow_views(const Scene& scene, const Light& light) {
-    Bounds b = scene_bounds(scene);
+    Bounds b = fitted_bounds(scene);
     switch (light.type) {
     case LightType::spot: return spot_views(b, light);
     case LightType::point: return point_views(b, light);

@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "core/normal_map.h"
+#include "core/shading.h"
 #include "raytrace/double_pair.h"
 
 #include <glm/geometric.hpp>
@@ -215,7 +216,7 @@ void finish_surface_hit(const Scene& scene, SurfaceHit& h) {
         HitTriangle tri = hit_triangle(scene, h.hit);
         mapped = mapped_normal(scene, mesh, {n, interpolate_tangent(tri, h.hit.u, h.hit.v), p.uv, p.duv_dx, p.duv_dy});
     }
-    p.normal = material.double_sided && glm::dot(n, h.ray.origin - p.position) < 0.0f ? -mapped : mapped;
+    p.normal = facing_viewer(mapped, n, p.position, h.ray.origin, material.double_sided);
 }
 
 void surface_hit(const Scene& scene, TriangleFacts& f, const TracedRay& ray, const RayHit& hit,

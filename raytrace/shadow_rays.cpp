@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "core/height_field.h"
+#include "core/shading.h"
 #include "core/timing.h"
 
 #include <glm/common.hpp>
@@ -21,19 +22,6 @@
 namespace rt {
 
 namespace {
-
-// Unit direction from the point to the light and the distance to it (infinity for a directional light).
-struct ToLight {
-    glm::vec3 l{0.0f};
-    float distance = std::numeric_limits<float>::infinity();
-};
-
-ToLight to_light(const Light& light, glm::vec3 p) {
-    if (light.type == LightType::directional) return {-light.direction};
-    glm::vec3 d = light.position - p;
-    float len = glm::length(d);
-    return {len > 0.0f ? d / len : glm::vec3(0.0f, 1.0f, 0.0f), len};
-}
 
 // The pixels a boundary mask is drawn in: where `inside` (a mask) is set, or, with inside null, the covered
 // pixels (alpha 1) where `outside` (a mask, may be null) is not set.
@@ -180,7 +168,7 @@ void trace_shadow_rays_at(const EmbreeScene& embree, const Scene& scene, std::si
             OcclusionRay& ray = out.queued.emplace_back();  // member by member: no struct copied through memory
             ray.origin = offset_origin(position, geometric_normal, t.l);
             ray.direction = t.l;
-            ray.t_far = t.distance;
+            ray.t_far = t.distance();
             out.slot.push_back(std::uint32_t(i * lights + l));
         }
     }

@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "core/pixel_filter.h"
+#include "raytrace/double_lanes.h"
 #include "raytrace/double_pair.h"
 
 #include <glm/geometric.hpp>
@@ -59,26 +60,32 @@ namespace {
 
 using Pair = DoublePair;  // one lane per pixel
 
-// m[0] * ndc.x of pixel_ray() for the columns x0 + k and x0 + k + 1 of each even k < count - 1 (two lanes), for
-// the four rows of m[0]: the terms of a row's rays that depend on the column alone, the same for every row.
-void column_terms(const RayCamera& camera, int x0, int count, std::vector<Pair>& out) {
+// Where column_terms() keeps m[0][i] * ndc.x of column x0 + k: groups of eight columns, each the four rows of
+// m[0] for its eight columns in a row.
+std::size_t column_slot(int k, int i) { return (std::size_t(k / 8) * 4 + std::size_t(i)) * 8 + std::size_t(k % 8); }
+
+// m[0] * ndc.x of pixel_ray() for the columns x0 .. x0 + count - 1, for the four rows of m[0]: the terms of a
+// row's rays that depend on the column alone, the same for every row (laid out by column_slot()).
+void column_terms(const RayCamera& camera, int x0, int count, std::vector<double>& out) {
     const glm::dmat4& m = camera.inverse_view_projection;
     double width = double(camera.camera.width);
-    out.resize(4 * std::size_t(count / 2));
-    for (int k = 0; k + 1 < count; k += 2) {
-        Pair px = {double(x0 + k) + 0.5, double(x0 + k + 1) + 0.5};
-        Pair ndc_x = splat(2.0) * px / splat(width) - splat(1.0);
-        for (int i = 0; i < 4; ++i) out[4 * std::size_t(k / 2) + std::size_t(i)] = splat(m[0][i]) * ndc_x;
+    out.assign(32 * std::size_t((count + 7) / 8), 0.0);
+    for (int k = 0; k < count; ++k) {
+        double ndc_x = 2.0 * (double(x0 + k) + 0.5) / width - 1.0;
+        for (int i = 0; i < 4; ++i) out[column_slot(k, i)] = m[0][i] * ndc_x;
     }
 }
 
-// The rays of two neighbouring pixels of a row from their column terms and the row's m[1] * ndc.y: pixel_ray()'s
-// steps, lane by lane (glm's dot is (x + y) + z and its normalize v * (1 / sqrt(dot(v, v))), both repeated here).
-void traced_center_pair(const RayCamera& camera, const Pair column[4], const double row_terms[4], TracedRay* out) {
+// The rays of two neighbouring pixels of a row (columns k, k + 1, k even) from their column terms and the row's
+// m[1] * ndc.y: pixel_ray()'s steps, lane by lane (glm's dot is (x + y) + z and its normalize
+// v * (1 / sqrt(dot(v, v))), both repeated here).
+void traced_center_pair(const RayCamera& camera, const double* columns, int k, const double row_terms[4],
+                        TracedRay* out) {
     const Camera& c = camera.camera;
     Pair on_near[4], on_far[4];
     for (int i = 0; i < 4; ++i) {
-        Pair xy = column[i] + splat(row_terms[i]);
+        const double* column = &columns[column_slot(k, i)];
+        Pair xy = Pair{column[0], column[1]} + splat(row_terms[i]);
         on_near[i] = xy + splat(camera.near_terms[i]);
         on_far[i] = xy + splat(camera.far_terms[i]);
     }
@@ -91,30 +98,69 @@ void traced_center_pair(const RayCamera& camera, const Pair column[4], const dou
     Pair cos_angle = d[0] * splat(a.x) + d[1] * splat(a.y) + d[2] * splat(a.z);
     Pair t_near = splat(double(c.near)) / cos_angle, t_far = splat(double(c.far)) / cos_angle;
     glm::vec3 origin(glm::dvec3(c.eye));
-    for (int k = 0; k < 2; ++k) {
-        TracedRay& r = out[k];
-        r = {origin, glm::vec3(float(d[0][k]), float(d[1][k]), float(d[2][k])), float(t_near[k]), float(t_far[k])};
+    for (int j = 0; j < 2; ++j) {
+        TracedRay& r = out[j];
+        r = {origin, glm::vec3(float(d[0][j]), float(d[1][j]), float(d[2][j])), float(t_near[j]), float(t_far[j])};
         RT_CHECK(embree_valid(r));
     }
 }
 
-// traced_center_row() with the row's column terms (column_terms(camera, x0, count)) at hand.
-void traced_row(const RayCamera& camera, const std::vector<Pair>& columns, int x0, int y, int count, TracedRay* out) {
+RT_WIDE_LANES Double8 load8(const double* p) {
+    Double8 v;
+    __builtin_memcpy(&v, p, sizeof(v));
+    return v;
+}
+
+// traced_center_pair() for the eight pixels of columns k .. k + 7 (k a multiple of 8), one lane each.
+RT_WIDE_LANES void traced_center_octet(const RayCamera& camera, const double* columns, int k,
+                                       const double row_terms[4], TracedRay* out) {
+    const Camera& c = camera.camera;
+    Double8 on_near[4], on_far[4];
+    for (int i = 0; i < 4; ++i) {
+        Double8 xy = load8(&columns[column_slot(k, i)]) + splat8(row_terms[i]);
+        on_near[i] = xy + splat8(camera.near_terms[i]);
+        on_far[i] = xy + splat8(camera.far_terms[i]);
+    }
+    Double8 d[3];
+    for (int i = 0; i < 3; ++i) d[i] = on_far[i] / on_far[3] - on_near[i] / on_near[3];
+    Double8 length2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    Double8 inverse_length = splat8(1.0) / sqrt8(length2);
+    for (int i = 0; i < 3; ++i) d[i] = d[i] * inverse_length;
+    const glm::dvec3& a = camera.view_axis;
+    Double8 cos_angle = d[0] * splat8(a.x) + d[1] * splat8(a.y) + d[2] * splat8(a.z);
+    Float8 t_near = __builtin_convertvector(splat8(double(c.near)) / cos_angle, Float8);
+    Float8 t_far = __builtin_convertvector(splat8(double(c.far)) / cos_angle, Float8);
+    Float8 dx = __builtin_convertvector(d[0], Float8), dy = __builtin_convertvector(d[1], Float8);
+    Float8 dz = __builtin_convertvector(d[2], Float8);
+    glm::vec3 origin(glm::dvec3(c.eye));
+    for (int j = 0; j < 8; ++j) {
+        TracedRay& r = out[j];
+        r = {origin, glm::vec3(dx[j], dy[j], dz[j]), t_near[j], t_far[j]};
+        RT_CHECK(embree_valid(r));
+    }
+}
+
+// traced_center_row() with the row's column terms (column_terms(camera, x0, count)) at hand; eight pixels at a
+// time when `wide` (and the CPU has wide_lanes()), the rest two at a time, then the last alone.
+void traced_row(const RayCamera& camera, const std::vector<double>& columns, int x0, int y, int count,
+                TracedRay* out, bool wide = true) {
     const Camera& c = camera.camera;
     double ndc_y = pixel_to_ndc(0.0, double(y) + 0.5, c.width, c.height).y;
     double row_terms[4];  // m[1] * ndc.y, the same for the whole row
     for (int i = 0; i < 4; ++i) row_terms[i] = camera.inverse_view_projection[1][i] * ndc_y;
     int k = 0;
-    for (; k + 1 < count; k += 2) traced_center_pair(camera, &columns[4 * std::size_t(k / 2)], row_terms, out + k);
+    if (wide && wide_lanes())
+        for (; k + 7 < count; k += 8) traced_center_octet(camera, columns.data(), k, row_terms, out + k);
+    for (; k + 1 < count; k += 2) traced_center_pair(camera, columns.data(), k, row_terms, out + k);
     if (k < count) out[k] = to_traced(pixel_center_ray(camera, x0 + k, y));
 }
 
 } // namespace
 
-void traced_center_row(const RayCamera& camera, int x0, int y, int count, TracedRay* out) {
-    std::vector<Pair> columns;
+void traced_center_row(const RayCamera& camera, int x0, int y, int count, TracedRay* out, bool wide) {
+    std::vector<double> columns;
     column_terms(camera, x0, count, columns);
-    traced_row(camera, columns, x0, y, count, out);
+    traced_row(camera, columns, x0, y, count, out, wide);
 }
 
 const char* to_string(TraceMode mode) {

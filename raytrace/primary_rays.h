@@ -5,7 +5,6 @@
 #pragma once
 
 #include "core/camera_rays.h"
-#include "raytrace/double_pair.h"
 #include "raytrace/embree_scene.h"
 
 #include <glm/mat4x4.hpp>
@@ -63,9 +62,10 @@ struct TracedRay {
 TracedRay to_traced(const PrimaryRay& ray);
 
 // to_traced(pixel_center_ray(camera, x, y)) for the `count` pixels x0, x0 + 1, ... of row y, into out[0 .. count),
-// bit for bit: the same operations in the same order, two pixels at a time, each a lane of one vector operation
-// (every lane is rounded as the scalar operation would be). Halves the double divisions' share of ray generation.
-void traced_center_row(const RayCamera& camera, int x0, int y, int count, TracedRay* out);
+// bit for bit: the same operations in the same order, eight pixels at a time where the CPU has wide lanes
+// (raytrace/double_lanes.h) and `wide`, else two, each a lane of one vector operation (every lane is rounded as
+// the scalar operation would be). Cuts the double divisions' share of ray generation by up to eight.
+void traced_center_row(const RayCamera& camera, int x0, int y, int count, TracedRay* out, bool wide = true);
 
 // How rays reach Embree. All modes find the same closest hits up to Embree's float rounding; which one the
 // truth uses is fixed (see raytrace.h), so its bits never depend on the mode's internal grouping.
@@ -100,7 +100,7 @@ struct TileRays {
     std::vector<TracedRay> rays;
     std::vector<RayHit> hits;
     std::uint64_t hit_count = 0;
-    std::vector<DoublePair> columns;  // scratch: the ray terms of the tile's columns
+    std::vector<double> columns;  // scratch: the ray terms of the tile's columns
 };
 
 // The primary ray of pixel (x, y) under camera.sampling: through its centre, or through its sample.

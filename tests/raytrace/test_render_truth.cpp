@@ -70,6 +70,7 @@ TEST_CASE("pixel_ray is bit for bit core's primary_ray at every pixel", "[raytra
 }
 
 TEST_CASE("traced_center_row gives every pixel's to_traced(pixel_center_ray) bit for bit", "[raytrace][camera]") {
+    bool wide = GENERATE(true, false);  // eight lanes where the CPU has them, and two
     Scene s = test::camera_scene(129, 67, 50.0f);
     auto [eye, target, fov] = GENERATE(std::tuple{glm::vec3(0.0f, 0.0f, 0.0f), glm::vec3(0.0f, 0.0f, -1.0f), 50.0f},
                                        std::tuple{glm::vec3(1.0f, 2.0f, 3.0f), glm::vec3(-1.0f, 0.5f, -2.0f), 20.0f},
@@ -82,7 +83,7 @@ TEST_CASE("traced_center_row gives every pixel's to_traced(pixel_center_ray) bit
     std::vector<TracedRay> row(std::size_t(s.camera.width));
     for (int y = 0; y < s.camera.height; ++y) {
         int x0 = y % 3;  // odd and even starts and counts
-        traced_center_row(camera, x0, y, s.camera.width - x0, row.data());
+        traced_center_row(camera, x0, y, s.camera.width - x0, row.data(), wide);
         for (int x = x0; x < s.camera.width; ++x) {
             TracedRay a = row[std::size_t(x - x0)], b = to_traced(pixel_center_ray(camera, x, y));
             bool same = a.origin == b.origin && a.direction == b.direction && a.t_near == b.t_near && a.t_far == b.t_far;

@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "core/normal_map.h"
+#include "raytrace/double_lanes.h"
 #include "raytrace/double_pair.h"
 
 #include <glm/geometric.hpp>
@@ -200,6 +201,55 @@ void primary_footprint(const PrimaryDifferentials& differentials, TriangleFacts&
     if (f.tri.mesh->uvs.empty()) return;
     primary_uv_footprint(differentials, h.ray.direction, plane_offset(f, glm::dvec3(h.ray.origin)),
                          f.geometric_normal, f.gram, f.duv1, f.duv2, h.point.duv_dx, h.point.duv_dy);
+}
+
+namespace {
+
+// Lane j of `in` from the hit's ray and its triangle's facts (their plane offset set for the ray's origin).
+void set_lane(FootprintLanes& in, int j, TriangleFacts& f, const SurfaceHit& h) {
+    double offset = plane_offset(f, glm::dvec3(h.ray.origin));
+    for (int i = 0; i < 3; ++i) {
+        in.direction[i][j] = double(h.ray.direction[i]);
+        in.normal[i][j] = f.geometric_normal[i];
+        in.e1[i][j] = f.gram.e1[i];
+        in.e2[i][j] = f.gram.e2[i];
+    }
+    in.plane_offset[j] = offset;
+    in.a11[j] = f.gram.a11, in.a12[j] = f.gram.a12, in.a22[j] = f.gram.a22, in.det[j] = f.gram.det;
+    for (int i = 0; i < 2; ++i) in.duv1[i][j] = f.duv1[i], in.duv2[i][j] = f.duv2[i];
+}
+
+// Lane `from`'s inputs into lane `to` (an unused lane of a batch of fewer than eight, kept finite).
+void copy_lane(FootprintLanes& in, int from, int to) {
+    for (int i = 0; i < 3; ++i) {
+        in.direction[i][to] = in.direction[i][from], in.normal[i][to] = in.normal[i][from];
+        in.e1[i][to] = in.e1[i][from], in.e2[i][to] = in.e2[i][from];
+    }
+    in.plane_offset[to] = in.plane_offset[from];
+    in.a11[to] = in.a11[from], in.a12[to] = in.a12[from], in.a22[to] = in.a22[from], in.det[to] = in.det[from];
+    for (int i = 0; i < 2; ++i) in.duv1[i][to] = in.duv1[i][from], in.duv2[i][to] = in.duv2[i][from];
+}
+
+} // namespace
+
+void FootprintBatch::add(TriangleFacts& f, SurfaceHit& h) {
+    if (f.tri.mesh->uvs.empty()) return;
+    if (!wide_lanes()) {
+        primary_footprint(differentials_, f, h);
+        return;
+    }
+    set_lane(lanes_, count_, f, h);
+    hits_[count_++] = &h;
+    if (count_ == 8) flush();
+}
+
+void FootprintBatch::flush() {
+    if (count_ == 0) return;
+    for (int j = count_; j < 8; ++j) copy_lane(lanes_, 0, j);
+    glm::vec2 dx[8], dy[8];
+    primary_uv_footprints(differentials_, lanes_, dx, dy);
+    for (int j = 0; j < count_; ++j) hits_[j]->point.duv_dx = dx[j], hits_[j]->point.duv_dy = dy[j];
+    count_ = 0;
 }
 
 void finish_surface_hit(const Scene& scene, SurfaceHit& h) {

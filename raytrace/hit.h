@@ -158,6 +158,22 @@ void surface_hit_base(const Scene& scene, const TriangleFacts& facts, const Trac
 //    the hit triangle's (their plane offset is set for the ray's origin if it is not).
 void primary_footprint(const PrimaryDifferentials& differentials, TriangleFacts& facts, SurfaceHit& h);
 
+// Step 2 for many hits: primary_footprint() of each hit added, eight at a time in wide lanes where the CPU has
+// them (raytrace/double_lanes.h), else one by one as they are added; the same bits either way. A hit's footprint
+// is set by the add() that fills the batch or by flush(); the hit must stay in place until then.
+class FootprintBatch {
+public:
+    explicit FootprintBatch(const PrimaryDifferentials& differentials) : differentials_(differentials) {}
+    void add(TriangleFacts& facts, SurfaceHit& h);
+    void flush();
+
+private:
+    const PrimaryDifferentials& differentials_;
+    FootprintLanes lanes_;
+    SurfaceHit* hits_[8] = {};
+    int count_ = 0;
+};
+
 // 3. The diffuse lod of the footprint, the normal map and the turn towards the eye of double-sided materials.
 void finish_surface_hit(const Scene& scene, SurfaceHit& h);
 

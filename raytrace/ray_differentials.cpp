@@ -1,5 +1,6 @@
 #include "raytrace/ray_differentials.h"
 
+#include "raytrace/double_lanes.h"
 #include "raytrace/double_pair.h"
 
 #include <glm/geometric.hpp>
@@ -116,6 +117,57 @@ void primary_uv_footprint(const PrimaryDifferentials& d, glm::vec3 direction, do
     DoublePair u = s.du * splat(duv1.x) + s.dv * splat(duv2.x), v = s.du * splat(duv1.y) + s.dv * splat(duv2.y);
     duv_dx = glm::vec2(float(u[0]), float(v[0]));
     duv_dy = glm::vec2(float(u[1]), float(v[1]));
+}
+
+namespace {
+
+RT_WIDE_LANES Double8 lanes(const double (&a)[8]) {
+    Double8 v;
+    __builtin_memcpy(&v, a, sizeof(v));
+    return v;
+}
+
+// glm::dot(a, b) lane by lane: (a.x b.x + a.y b.y) + a.z b.z.
+RT_WIDE_LANES Double8 dot8(const Double8 (&a)[3], const Double8 (&b)[3]) {
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+// step_pairs()'s (du, dv) of one pixel step, its dD = dD_step, for eight hits; D their unit-depth directions.
+RT_WIDE_LANES void step_lanes(const FootprintLanes& in, const Double8 (&D)[3], Double8 d_dot_n, Double8 t,
+                              glm::dvec3 dD_step, Double8& du, Double8& dv) {
+    Double8 n[3] = {lanes(in.normal[0]), lanes(in.normal[1]), lanes(in.normal[2])};
+    Double8 q[3], dP[3];
+    for (int i = 0; i < 3; ++i) q[i] = splat8(0.0) + t * splat8(dD_step[i]);  // dO = 0, as primary_uv_footprint()
+    Double8 s = dot8(q, n) / d_dot_n;
+    for (int i = 0; i < 3; ++i) dP[i] = q[i] - s * D[i];
+    Double8 e1[3] = {lanes(in.e1[0]), lanes(in.e1[1]), lanes(in.e1[2])};
+    Double8 e2[3] = {lanes(in.e2[0]), lanes(in.e2[1]), lanes(in.e2[2])};
+    Double8 b1 = dot8(dP, e1), b2 = dot8(dP, e2);
+    Double8 a11 = lanes(in.a11), a12 = lanes(in.a12), a22 = lanes(in.a22), det = lanes(in.det);
+    auto solvable = det > splat8(0.0);  // else (0, 0), as barycentric_derivative()
+    du = solvable ? (a22 * b1 - a12 * b2) / det : splat8(0.0);
+    dv = solvable ? (a11 * b2 - a12 * b1) / det : splat8(0.0);
+}
+
+} // namespace
+
+RT_WIDE_LANES void primary_uv_footprints(const PrimaryDifferentials& d, const FootprintLanes& in,
+                                         glm::vec2 duv_dx[8], glm::vec2 duv_dy[8]) {
+    Double8 dir[3] = {lanes(in.direction[0]), lanes(in.direction[1]), lanes(in.direction[2])};
+    Double8 depth = dir[0] * splat8(d.view_axis.x) + dir[1] * splat8(d.view_axis.y) + dir[2] * splat8(d.view_axis.z);
+    Double8 D[3] = {dir[0] / depth, dir[1] / depth, dir[2] / depth};  // unit_depth_direction()
+    Double8 n[3] = {lanes(in.normal[0]), lanes(in.normal[1]), lanes(in.normal[2])};
+    Double8 d_dot_n = dot8(D, n);
+    Double8 t = lanes(in.plane_offset) / d_dot_n;
+    Double8 du_x, dv_x, du_y, dv_y;
+    step_lanes(in, D, d_dot_n, t, d.dD_dx, du_x, dv_x);
+    step_lanes(in, D, d_dot_n, t, d.dD_dy, du_y, dv_y);
+    Double8 duv1[2] = {lanes(in.duv1[0]), lanes(in.duv1[1])}, duv2[2] = {lanes(in.duv2[0]), lanes(in.duv2[1])};
+    Float8 ux = __builtin_convertvector(du_x * duv1[0] + dv_x * duv2[0], Float8);
+    Float8 vx = __builtin_convertvector(du_x * duv1[1] + dv_x * duv2[1], Float8);
+    Float8 uy = __builtin_convertvector(du_y * duv1[0] + dv_y * duv2[0], Float8);
+    Float8 vy = __builtin_convertvector(du_y * duv1[1] + dv_y * duv2[1], Float8);
+    for (int j = 0; j < 8; ++j) duv_dx[j] = glm::vec2(ux[j], vx[j]), duv_dy[j] = glm::vec2(uy[j], vy[j]);
 }
 
 glm::dvec2 barycentric_derivative(glm::dvec3 e1, glm::dvec3 e2, glm::dvec3 dP) {

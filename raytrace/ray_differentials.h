@@ -85,4 +85,19 @@ void primary_uv_footprint(const PrimaryDifferentials& d, glm::vec3 direction, do
                           glm::dvec3 plane_normal, const EdgeGram& gram, glm::dvec2 duv1, glm::dvec2 duv2,
                           glm::vec2& duv_dx, glm::vec2& duv_dy);
 
+// primary_uv_footprint()'s inputs for eight hits, one lane each (lane j of every array is hit j's).
+struct FootprintLanes {
+    double direction[3][8];  // the traced direction, float widened to double
+    double plane_offset[8];
+    double normal[3][8];     // plane_normal
+    double e1[3][8], e2[3][8];
+    double a11[8], a12[8], a22[8], det[8];  // the EdgeGram's
+    double duv1[2][8], duv2[2][8];
+};
+
+// primary_uv_footprint() of the eight hits of `in` at once, bit for bit, in AVX-512 lanes: only where
+// wide_lanes() (raytrace/double_lanes.h). duv_dx[j], duv_dy[j] receive hit j's.
+void primary_uv_footprints(const PrimaryDifferentials& d, const FootprintLanes& in, glm::vec2 duv_dx[8],
+                           glm::vec2 duv_dy[8]);
+
 } // namespace rt

@@ -162,13 +162,14 @@ struct TileWork {
 };
 
 // The footprints of a tile's hits that need one (primary_footprint), in a loop of their own so that one hit's
-// divisions overlap the next's.
+// divisions overlap the next's, eight hits at a time where the CPU has wide lanes.
 void add_footprints(const TruthContext& context, HitBuffer& hits, TriangleCache& triangles) {
+    FootprintBatch batch(context.differentials);
     for (std::size_t k = 0; k < hits.count; ++k) {
         SurfaceHit& h = hits.hits[k];
-        if (needs_footprint(context, h.hit))
-            primary_footprint(context.differentials, triangles.facts(context.scene, h.hit), h);
+        if (needs_footprint(context, h.hit)) batch.add(triangles.facts(context.scene, h.hit), h);
     }
+    batch.flush();
 }
 
 // Finishes a tile's hits (finish_surface_hit) and writes their surface AOVs.

@@ -184,3 +184,45 @@ TEST_CASE("A hit's surface from its triangle's cached facts is the one computed 
     }
     CHECK(compared > 2000);
 }
+
+TEST_CASE("A FootprintBatch gives every hit primary_footprint()'s footprint, bit for bit", "[raytrace][differentials]") {
+    // The oblique textured grid above; the hits go into batches of every length, so that partial batches of
+    // fewer than eight hits (lanes padded) are flushed too. Eight lanes where the CPU has them, else one by one.
+    Scene scene = test::camera_scene(40, 30, 60.0f);
+    scene.camera.eye = glm::vec3(-1.0f, 0.5f, 1.0f);
+    Mesh grid = test::grid_z(6.0f, -3.0f, 8);
+    for (const glm::vec3& p : grid.positions) grid.uvs.push_back(glm::vec2(p.x / 6.0f + 0.5f, p.y / 6.0f));
+    scene.meshes.push_back(grid);
+    EmbreeScene embree(scene);
+    RayCamera camera = make_ray_camera(scene.camera);
+    PrimaryDifferentials d = primary_differentials(camera);
+    TriangleCache cache;
+    std::vector<SurfaceHit> expected, batched;
+    for (int y = 0; y < scene.camera.height; ++y)
+        for (int x = 0; x < scene.camera.width; ++x) {
+            TracedRay ray = to_traced(pixel_center_ray(camera, x, y));
+            RayHit hit = intersect1(embree, ray.origin, ray.direction, ray.t_near, ray.t_far);
+            if (!hit.hit()) continue;
+            SurfaceHit h;
+            surface_hit_base(scene, cache.facts(scene, hit), ray, hit, false, h);
+            batched.push_back(h);
+            primary_footprint(d, cache.facts(scene, hit), h);
+            expected.push_back(h);
+        }
+    REQUIRE(expected.size() > 800);
+    std::size_t k = 0, differing = 0;
+    for (std::size_t length = 1; k < batched.size(); ++length) {
+        FootprintBatch batch(d);
+        for (std::size_t end = std::min(batched.size(), k + length); k < end; ++k)
+            batch.add(cache.facts(scene, batched[k].hit), batched[k]);
+        batch.flush();
+    }
+    for (std::size_t i = 0; i < batched.size(); ++i) {
+        const SurfacePoint &a = expected[i].point, &b = batched[i].point;
+        bool same = std::memcmp(&a.duv_dx, &b.duv_dx, sizeof(a.duv_dx)) == 0 &&
+                    std::memcmp(&a.duv_dy, &b.duv_dy, sizeof(a.duv_dy)) == 0;
+        differing += same ? 0 : 1;
+    }
+    CHECK(differing == 0);
+    CHECK(expected[0].point.duv_dx != glm::vec2(0.0f));
+}

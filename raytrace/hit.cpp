@@ -179,8 +179,44 @@ void TriangleCache::prefetch(const Scene& scene, std::span<const RayHit> hits) {
     }
 }
 
+namespace {
+
+// normal_at()'s steps after the interpolation, for eight hits, one lane each.
+RT_WIDE_LANES void unit_normals(const double (&n)[3][8], const double (&ng)[3][8], glm::vec3* const (&out)[8],
+                                int count) {
+    Double8 v[3], g[3];
+    for (int i = 0; i < 3; ++i) __builtin_memcpy(&v[i], n[i], sizeof(Double8)), __builtin_memcpy(&g[i], ng[i], sizeof(Double8));
+    Double8 length = sqrt8(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);  // glm::length()
+    auto finite = length > splat8(1e-12);
+    Float8 c[3];
+    for (int i = 0; i < 3; ++i) c[i] = __builtin_convertvector(finite ? v[i] / length : g[i], Float8);
+    for (int j = 0; j < count; ++j) *out[j] = glm::vec3(c[0][j], c[1][j], c[2][j]);
+}
+
+} // namespace
+
+void NormalBatch::add(const TriangleFacts& f, float u, float v, glm::vec3& out) {
+    const HitTriangle& tri = f.tri;
+    if (tri.mesh->normals.empty() || !wide_lanes()) {
+        out = normal_at(tri, f.geometric_normal, u, v);
+        return;
+    }
+    glm::dvec3 n = interpolate(tri.mesh->normals, tri, weights(u, v));
+    for (int i = 0; i < 3; ++i) n_[i][count_] = n[i], ng_[i][count_] = f.geometric_normal[i];
+    out_[count_++] = &out;
+    if (count_ == 8) flush();
+}
+
+void NormalBatch::flush() {
+    if (count_ == 0) return;
+    for (int j = count_; j < 8; ++j)
+        for (int i = 0; i < 3; ++i) n_[i][j] = n_[i][0], ng_[i][j] = ng_[i][0];  // unused lanes kept finite
+    unit_normals(n_, ng_, out_, count_);
+    count_ = 0;
+}
+
 void surface_hit_base(const Scene& scene, const TriangleFacts& f, const TracedRay& ray, const RayHit& hit,
-                      bool with_geometric_normal, SurfaceHit& h) {
+                      bool with_geometric_normal, SurfaceHit& h, NormalBatch* normals) {
     const HitTriangle& tri = f.tri;
     h.ray = ray;
     h.hit = hit;
@@ -189,7 +225,8 @@ void surface_hit_base(const Scene& scene, const TriangleFacts& f, const TracedRa
     p.duv_dx = p.duv_dy = glm::vec2(0.0f);
     glm::dvec3 position = glm::dvec3(ray.origin) + double(hit.t) * glm::dvec3(ray.direction);
     p.position = glm::vec3(position);
-    p.normal = normal_at(tri, f.geometric_normal, hit.u, hit.v);
+    if (normals) normals->add(f, hit.u, hit.v, p.normal);
+    else p.normal = normal_at(tri, f.geometric_normal, hit.u, hit.v);
     p.uv = interpolate_uv(tri, hit.u, hit.v);
     p.material = tri.mesh->material;
     p.object_id = tri.mesh->object_id;

@@ -151,8 +151,25 @@ void primary_surface_hit(const Scene& scene, TriangleFacts& facts, const Primary
 // divisions and square roots of one hit overlap with the next hit's: bit for bit the same SurfaceHit.
 // 1. Everything but what depends on the footprint: duv_dx, duv_dy 0, diffuse_lod no_lod, and point.normal the
 //    interpolated normal, neither normal-mapped nor turned towards the eye yet.
+//    With `normals`, point.normal is left to the batch: it is set by its add() that fills it or by its flush().
+class NormalBatch;
 void surface_hit_base(const Scene& scene, const TriangleFacts& facts, const TracedRay& ray, const RayHit& hit,
-                      bool with_geometric_normal, SurfaceHit& out);
+                      bool with_geometric_normal, SurfaceHit& out, NormalBatch* normals = nullptr);
+
+// The interpolated normals of step 1 for many hits (interpolate_normal() with the triangle's facts), eight at a
+// time in wide lanes where the CPU has them (raytrace/double_lanes.h), else each as it is added; the same bits
+// either way. Each normal is written by the add() that fills the batch or by flush(); `out` must stay until then.
+class NormalBatch {
+public:
+    void add(const TriangleFacts& facts, float u, float v, glm::vec3& out);
+    void flush();
+
+private:
+    double n_[3][8] = {};   // the interpolated normals, not yet unit
+    double ng_[3][8] = {};  // the geometric normals, for a normal that vanishes
+    glm::vec3* out_[8] = {};
+    int count_ = 0;
+};
 
 // 2. The footprint of a primary hit from the camera's primary differentials (nothing without uvs); `facts` are
 //    the hit triangle's (their plane offset is set for the ray's origin if it is not).

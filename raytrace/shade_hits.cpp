@@ -182,7 +182,7 @@ void finish_hits(const TruthContext& context, const TruthTargets& out, HitBuffer
 
 // Traces one tile, writes its background pixels and surface AOVs, and sorts its hits into `work`, row by row
 // (the image's memory order). Notes each ordinary hit's 4x4 pixel block for block_order(). The hits' surfaces
-// are made in the three steps of hit.h, each over all of them.
+// are made in the three steps of hit.h, each over all of them, their normals and footprints eight at a time.
 void trace_tile_hits(const TruthContext& context, TraceMode mode, const Tile& tile, const TruthTargets& out,
                      TileWork& work) {
     trace_primary_tile(context.embree, context.camera, mode, tile, work.traced);
@@ -191,6 +191,7 @@ void trace_tile_hits(const TruthContext& context, TraceMode mode, const Tile& ti
     work.ordinary.reset(pixels), work.mirrors.reset(pixels);
     work.block_of.resize(pixels);
     bool with_ng = casts_secondary_rays(context.plan);
+    NormalBatch normals;
     int width = context.camera.camera.width, blocks_per_row = (tile.width + 3) / 4;
     for (int y = 0; y < tile.height; ++y) {
         for (int x = 0; x < tile.width; ++x) {
@@ -206,9 +207,11 @@ void trace_tile_hits(const TruthContext& context, TraceMode mode, const Tile& ti
             const Material& material = context.scene.materials[std::size_t(facts.tri.mesh->material)];
             bool mirror = context.plan.reflection && material.mirror;
             if (!mirror) work.block_of[work.ordinary.count] = std::uint32_t((y / 4) * blocks_per_row + x / 4);
-            surface_hit_base(context.scene, facts, ray, hit, with_ng, (mirror ? work.mirrors : work.ordinary).add(i));
+            surface_hit_base(context.scene, facts, ray, hit, with_ng, (mirror ? work.mirrors : work.ordinary).add(i),
+                             &normals);
         }
     }
+    normals.flush();
     for (HitBuffer* hits : {&work.ordinary, &work.mirrors}) {
         add_footprints(context, *hits, work.triangles);
         finish_hits(context, out, *hits);

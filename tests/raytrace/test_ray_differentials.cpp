@@ -226,3 +226,39 @@ TEST_CASE("A FootprintBatch gives every hit primary_footprint()'s footprint, bit
     CHECK(differing == 0);
     CHECK(expected[0].point.duv_dx != glm::vec2(0.0f));
 }
+
+TEST_CASE("A NormalBatch gives every hit interpolate_normal()'s normal, bit for bit", "[raytrace][differentials]") {
+    // A coarse sphere with vertex normals seen whole; batches of every length, so partial batches are flushed.
+    Scene scene = test::camera_scene(40, 30, 60.0f);
+    Mesh sphere = test::unit_sphere(12, 6);
+    for (glm::vec3& p : sphere.positions) p.z -= 2.5f;
+    scene.meshes.push_back(sphere);
+    EmbreeScene embree(scene);
+    RayCamera camera = make_ray_camera(scene.camera);
+    TriangleCache cache;
+    std::vector<SurfaceHit> expected, batched;
+    std::vector<RayHit> hits;
+    std::vector<TracedRay> rays;
+    for (int y = 0; y < scene.camera.height; ++y)
+        for (int x = 0; x < scene.camera.width; ++x) {
+            TracedRay ray = to_traced(pixel_center_ray(camera, x, y));
+            RayHit hit = intersect1(embree, ray.origin, ray.direction, ray.t_near, ray.t_far);
+            if (!hit.hit()) continue;
+            rays.push_back(ray), hits.push_back(hit);
+            expected.emplace_back();
+            surface_hit_base(scene, cache.facts(scene, hit), ray, hit, true, expected.back());
+            CHECK(expected.back().point.normal == interpolate_normal(hit_triangle(scene, hit), hit.u, hit.v));
+        }
+    REQUIRE(hits.size() > 300);
+    batched.resize(hits.size());
+    std::size_t k = 0, differing = 0;
+    for (std::size_t length = 1; k < hits.size(); ++length) {
+        NormalBatch normals;
+        for (std::size_t end = std::min(hits.size(), k + length); k < end; ++k)
+            surface_hit_base(scene, cache.facts(scene, hits[k]), rays[k], hits[k], true, batched[k], &normals);
+        normals.flush();
+    }
+    for (std::size_t i = 0; i < hits.size(); ++i)
+        differing += std::memcmp(&expected[i].point, &batched[i].point, sizeof(SurfacePoint)) == 0 ? 0 : 1;
+    CHECK(differing == 0);
+}

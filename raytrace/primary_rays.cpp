@@ -111,6 +111,16 @@ RT_WIDE_LANES Double8 load8(const double* p) {
     return v;
 }
 
+// embree_valid() of eight rays' directions and distances, lane by lane (x - x is 0 exactly when x is finite).
+RT_WIDE_LANES bool embree_valid8(Float8 dx, Float8 dy, Float8 dz, Float8 t_near, Float8 t_far) {
+    Float8 zero{};
+    auto valid = (dx - dx == zero) & (dy - dy == zero) & (dz - dz == zero) & (t_near >= zero) & (t_near <= t_far) &
+                 (t_far == t_far);
+    for (int j = 0; j < 8; ++j)
+        if (!valid[j]) return false;
+    return true;
+}
+
 // traced_center_pair() for the eight pixels of columns k .. k + 7 (k a multiple of 8), one lane each.
 RT_WIDE_LANES void traced_center_octet(const RayCamera& camera, const double* columns, int k,
                                        const double row_terms[4], TracedRay* out) {
@@ -133,11 +143,9 @@ RT_WIDE_LANES void traced_center_octet(const RayCamera& camera, const double* co
     Float8 dx = __builtin_convertvector(d[0], Float8), dy = __builtin_convertvector(d[1], Float8);
     Float8 dz = __builtin_convertvector(d[2], Float8);
     glm::vec3 origin(glm::dvec3(c.eye));
-    for (int j = 0; j < 8; ++j) {
-        TracedRay& r = out[j];
-        r = {origin, glm::vec3(dx[j], dy[j], dz[j]), t_near[j], t_far[j]};
-        RT_CHECK(embree_valid(r));
-    }
+    for (int j = 0; j < 8; ++j) out[j] = {origin, glm::vec3(dx[j], dy[j], dz[j]), t_near[j], t_far[j]};
+    if (!embree_valid8(dx, dy, dz, t_near, t_far) || !embree_valid(out[0]))  // the origin is the lanes' one
+        for (int j = 0; j < 8; ++j) RT_CHECK(embree_valid(out[j]));
 }
 
 // traced_center_row() with the row's column terms (column_terms(camera, x0, count)) at hand; eight pixels at a

@@ -3,6 +3,7 @@
 #include "core/error.h"
 #include "core/normal_map.h"
 #include "core/shading.h"
+#include "raytrace/double_lanes.h"
 #include "raytrace/double_pair.h"
 
 #include <glm/geometric.hpp>
@@ -179,8 +180,44 @@ void TriangleCache::prefetch(const Scene& scene, std::span<const RayHit> hits) {
     }
 }
 
+namespace {
+
+// normal_at()'s steps after the interpolation, for eight hits, one lane each.
+RT_WIDE_LANES void unit_normals(const double (&n)[3][8], const double (&ng)[3][8], glm::vec3* const (&out)[8],
+                                int count) {
+    Double8 v[3], g[3];
+    for (int i = 0; i < 3; ++i) __builtin_memcpy(&v[i], n[i], sizeof(Double8)), __builtin_memcpy(&g[i], ng[i], sizeof(Double8));
+    Double8 length = sqrt8(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);  // glm::length()
+    auto finite = length > splat8(1e-12);
+    Float8 c[3];
+    for (int i = 0; i < 3; ++i) c[i] = __builtin_convertvector(finite ? v[i] / length : g[i], Float8);
+    for (int j = 0; j < count; ++j) *out[j] = glm::vec3(c[0][j], c[1][j], c[2][j]);
+}
+
+} // namespace
+
+void NormalBatch::add(const TriangleFacts& f, float u, float v, glm::vec3& out) {
+    const HitTriangle& tri = f.tri;
+    if (tri.mesh->normals.empty() || !wide_lanes()) {
+        out = normal_at(tri, f.geometric_normal, u, v);
+        return;
+    }
+    glm::dvec3 n = interpolate(tri.mesh->normals, tri, weights(u, v));
+    for (int i = 0; i < 3; ++i) n_[i][count_] = n[i], ng_[i][count_] = f.geometric_normal[i];
+    out_[count_++] = &out;
+    if (count_ == 8) flush();
+}
+
+void NormalBatch::flush() {
+    if (count_ == 0) return;
+    for (int j = count_; j < 8; ++j)
+        for (int i = 0; i < 3; ++i) n_[i][j] = n_[i][0], ng_[i][j] = ng_[i][0];  // unused lanes kept finite
+    unit_normals(n_, ng_, out_, count_);
+    count_ = 0;
+}
+
 void surface_hit_base(const Scene& scene, const TriangleFacts& f, const TracedRay& ray, const RayHit& hit,
-                      bool with_geometric_normal, SurfaceHit& h) {
+                      bool with_geometric_normal, SurfaceHit& h, NormalBatch* normals) {
     const HitTriangle& tri = f.tri;
     h.ray = ray;
     h.hit = hit;
@@ -189,7 +226,8 @@ void surface_hit_base(const Scene& scene, const TriangleFacts& f, const TracedRa
     p.duv_dx = p.duv_dy = glm::vec2(0.0f);
     glm::dvec3 position = glm::dvec3(ray.origin) + double(hit.t) * glm::dvec3(ray.direction);
     p.position = glm::vec3(position);
-    p.normal = normal_at(tri, f.geometric_normal, hit.u, hit.v);
+    if (normals) normals->add(f, hit.u, hit.v, p.normal);
+    else p.normal = normal_at(tri, f.geometric_normal, hit.u, hit.v);
     p.uv = interpolate_uv(tri, hit.u, hit.v);
     p.material = tri.mesh->material;
     p.object_id = tri.mesh->object_id;
@@ -201,6 +239,55 @@ void primary_footprint(const PrimaryDifferentials& differentials, TriangleFacts&
     if (f.tri.mesh->uvs.empty()) return;
     primary_uv_footprint(differentials, h.ray.direction, plane_offset(f, glm::dvec3(h.ray.origin)),
                          f.geometric_normal, f.gram, f.duv1, f.duv2, h.point.duv_dx, h.point.duv_dy);
+}
+
+namespace {
+
+// Lane j of `in` from the hit's ray and its triangle's facts (their plane offset set for the ray's origin).
+void set_lane(FootprintLanes& in, int j, TriangleFacts& f, const SurfaceHit& h) {
+    double offset = plane_offset(f, glm::dvec3(h.ray.origin));
+    for (int i = 0; i < 3; ++i) {
+        in.direction[i][j] = double(h.ray.direction[i]);
+        in.normal[i][j] = f.geometric_normal[i];
+        in.e1[i][j] = f.gram.e1[i];
+        in.e2[i][j] = f.gram.e2[i];
+    }
+    in.plane_offset[j] = offset;
+    in.a11[j] = f.gram.a11, in.a12[j] = f.gram.a12, in.a22[j] = f.gram.a22, in.det[j] = f.gram.det;
+    for (int i = 0; i < 2; ++i) in.duv1[i][j] = f.duv1[i], in.duv2[i][j] = f.duv2[i];
+}
+
+// Lane `from`'s inputs into lane `to` (an unused lane of a batch of fewer than eight, kept finite).
+void copy_lane(FootprintLanes& in, int from, int to) {
+    for (int i = 0; i < 3; ++i) {
+        in.direction[i][to] = in.direction[i][from], in.normal[i][to] = in.normal[i][from];
+        in.e1[i][to] = in.e1[i][from], in.e2[i][to] = in.e2[i][from];
+    }
+    in.plane_offset[to] = in.plane_offset[from];
+    in.a11[to] = in.a11[from], in.a12[to] = in.a12[from], in.a22[to] = in.a22[from], in.det[to] = in.det[from];
+    for (int i = 0; i < 2; ++i) in.duv1[i][to] = in.duv1[i][from], in.duv2[i][to] = in.duv2[i][from];
+}
+
+} // namespace
+
+void FootprintBatch::add(TriangleFacts& f, SurfaceHit& h) {
+    if (f.tri.mesh->uvs.empty()) return;
+    if (!wide_lanes()) {
+        primary_footprint(differentials_, f, h);
+        return;
+    }
+    set_lane(lanes_, count_, f, h);
+    hits_[count_++] = &h;
+    if (count_ == 8) flush();
+}
+
+void FootprintBatch::flush() {
+    if (count_ == 0) return;
+    for (int j = count_; j < 8; ++j) copy_lane(lanes_, 0, j);
+    glm::vec2 dx[8], dy[8];
+    primary_uv_footprints(differentials_, lanes_, dx, dy);
+    for (int j = 0; j < count_; ++j) hits_[j]->point.duv_dx = dx[j], hits_[j]->point.duv_dy = dy[j];
+    count_ = 0;
 }
 
 void finish_surface_hit(const Scene& scene, SurfaceHit& h) {

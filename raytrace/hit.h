@@ -151,12 +151,45 @@ void primary_surface_hit(const Scene& scene, TriangleFacts& facts, const Primary
 // divisions and square roots of one hit overlap with the next hit's: bit for bit the same SurfaceHit.
 // 1. Everything but what depends on the footprint: duv_dx, duv_dy 0, diffuse_lod no_lod, and point.normal the
 //    interpolated normal, neither normal-mapped nor turned towards the eye yet.
+//    With `normals`, point.normal is left to the batch: it is set by its add() that fills it or by its flush().
+class NormalBatch;
 void surface_hit_base(const Scene& scene, const TriangleFacts& facts, const TracedRay& ray, const RayHit& hit,
-                      bool with_geometric_normal, SurfaceHit& out);
+                      bool with_geometric_normal, SurfaceHit& out, NormalBatch* normals = nullptr);
+
+// The interpolated normals of step 1 for many hits (interpolate_normal() with the triangle's facts), eight at a
+// time in wide lanes where the CPU has them (raytrace/double_lanes.h), else each as it is added; the same bits
+// either way. Each normal is written by the add() that fills the batch or by flush(); `out` must stay until then.
+class NormalBatch {
+public:
+    void add(const TriangleFacts& facts, float u, float v, glm::vec3& out);
+    void flush();
+
+private:
+    double n_[3][8] = {};   // the interpolated normals, not yet unit
+    double ng_[3][8] = {};  // the geometric normals, for a normal that vanishes
+    glm::vec3* out_[8] = {};
+    int count_ = 0;
+};
 
 // 2. The footprint of a primary hit from the camera's primary differentials (nothing without uvs); `facts` are
 //    the hit triangle's (their plane offset is set for the ray's origin if it is not).
 void primary_footprint(const PrimaryDifferentials& differentials, TriangleFacts& facts, SurfaceHit& h);
+
+// Step 2 for many hits: primary_footprint() of each hit added, eight at a time in wide lanes where the CPU has
+// them (raytrace/double_lanes.h), else one by one as they are added; the same bits either way. A hit's footprint
+// is set by the add() that fills the batch or by flush(); the hit must stay in place until then.
+class FootprintBatch {
+public:
+    explicit FootprintBatch(const PrimaryDifferentials& differentials) : differentials_(differentials) {}
+    void add(TriangleFacts& facts, SurfaceHit& h);
+    void flush();
+
+private:
+    const PrimaryDifferentials& differentials_;
+    FootprintLanes lanes_;
+    SurfaceHit* hits_[8] = {};
+    int count_ = 0;
+};
 
 // 3. The diffuse lod of the footprint, the normal map and the turn towards the eye of double-sided materials.
 void finish_surface_hit(const Scene& scene, SurfaceHit& h);

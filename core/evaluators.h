@@ -77,4 +77,21 @@ struct MirrorBatch {
 // or the truth's reflected ray. Every entry of out is written.
 using MirrorRadiance = LentEvaluator<MirrorBatch, std::span<glm::vec3>>;
 
+// A batch of points on triangles, point k being entry k of every span: the surface as in PointBatch, the
+// world-space corners of the triangle it lies on (corner[3k + i], i = 0, 1, 2) and its weights there
+// (weights[k], summing to 1: position[k] = sum_i weights[k][i] corner[3k + i] up to rounding), for evaluators
+// that interpolate over the triangle as the raster does (15.4's divide at the vertices).
+struct TrianglePointBatch {
+    PointBatch points;
+    std::span<const glm::vec3> corner;
+    std::span<const glm::dvec3> weights;
+};
+
+// Projector light (15.4): out[k * max_projectors + j] (core/scene.h), linear RGB, the texel scene projector j
+// throws on point k (core/projector.h projected_texel; 0 where none reaches it), which shade() turns into light
+// (intensity n.l / d^2, core/shading.h), for the first min(projectors, max_projectors) projectors; the caller
+// presets out to 0. The raster's projective lookup (no occlusion) or the truth's exact mapping with a
+// visibility ray.
+using ProjectorLight = LentEvaluator<TrianglePointBatch, std::span<glm::vec3>>;
+
 } // namespace rt

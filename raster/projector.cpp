@@ -3,6 +3,7 @@
 #include "core/projector.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 
@@ -10,7 +11,12 @@ namespace rt::raster {
 
 namespace {
 
-glm::dvec4 corner_q(const glm::dmat4& m, const ClipVertex& c) { return m * glm::dvec4(glm::dvec3(c.world), 1.0); }
+glm::dvec4 corner_q(const glm::dmat4& m, glm::vec3 world) { return m * glm::dvec4(glm::dvec3(world), 1.0); }
+
+// The world-space corners of t.
+std::array<glm::vec3, 3> corners_of(const TriangleRef& t) {
+    return {t.corner[0].world, t.corner[1].world, t.corner[2].world};
+}
 
 } // namespace
 
@@ -22,24 +28,37 @@ ProjectorStage setup_projectors(const Scene& scene) {
     return stage;
 }
 
-glm::dvec4 projector_varying(const glm::dmat4& m, const TriangleRef& t, glm::dvec3 w) {
-    return w.x * corner_q(m, t.corner[0]) + w.y * corner_q(m, t.corner[1]) + w.z * corner_q(m, t.corner[2]);
+glm::dvec4 projector_varying(const glm::dmat4& m, std::span<const glm::vec3, 3> corner, glm::dvec3 w) {
+    return w.x * corner_q(m, corner[0]) + w.y * corner_q(m, corner[1]) + w.z * corner_q(m, corner[2]);
 }
 
-glm::dvec2 per_vertex_st(const glm::dmat4& m, const TriangleRef& t, glm::dvec3 w) {
+glm::dvec4 projector_varying(const glm::dmat4& m, const TriangleRef& t, glm::dvec3 w) {
+    return projector_varying(m, corners_of(t), w);
+}
+
+glm::dvec2 per_vertex_st(const glm::dmat4& m, std::span<const glm::vec3, 3> corner, glm::dvec3 w) {
     glm::dvec2 st(0.0);
     for (int i = 0; i < 3; ++i) {
-        glm::dvec4 q = corner_q(m, t.corner[i]);
+        glm::dvec4 q = corner_q(m, corner[std::size_t(i)]);
         st += w[i] * (glm::dvec2(q.x, q.y) / q.w);
     }
     return st;
 }
 
-glm::vec3 raster_projected(const Scene& scene, const Projector& p, const glm::dmat4& m, const Fragment& f) {
-    glm::dvec4 q = projector_varying(m, *f.corners, f.weights);
+glm::dvec2 per_vertex_st(const glm::dmat4& m, const TriangleRef& t, glm::dvec3 w) {
+    return per_vertex_st(m, corners_of(t), w);
+}
+
+glm::vec3 raster_projected(const Scene& scene, const Projector& p, const glm::dmat4& m,
+                           std::span<const glm::vec3, 3> corner, glm::dvec3 weights) {
+    glm::dvec4 q = projector_varying(m, corner, weights);
     if (p.divide == ProjectorDivide::per_fragment) return projected_texel(scene, p, q, p.back_projection);
     if (!(q.w > 0.0) && !(p.back_projection && q.w != 0.0)) return glm::vec3(0.0f);
-    return projector_texel(scene, p, per_vertex_st(m, *f.corners, f.weights));
+    return projector_texel(scene, p, per_vertex_st(m, corner, weights));
+}
+
+glm::vec3 raster_projected(const Scene& scene, const Projector& p, const glm::dmat4& m, const Fragment& f) {
+    return raster_projected(scene, p, m, corners_of(*f.corners), f.weights);
 }
 
 namespace {
@@ -63,6 +82,35 @@ void projected_batch(const ProjectorContext& c, const FragmentBatch& batch, std:
 
 BatchEvaluator<std::span<glm::vec3>> projector_evaluator(const Scene& scene, const ProjectorStage& stage) {
     return make_evaluator<std::span<glm::vec3>>(ProjectorContext{&scene, &stage}, &projected_batch);
+}
+
+namespace {
+
+struct ProjectorPointContext {
+    const Scene* scene = nullptr;
+    std::shared_ptr<const ProjectorStage> stage;
+};
+
+void projected_points(const ProjectorPointContext& c, const TrianglePointBatch& batch, std::span<glm::vec3> out) {
+    std::size_t n = std::min(c.scene->projectors.size(), max_projectors), points = batch.weights.size();
+    for (std::size_t k = 0; k < points; ++k) {
+        std::span<const glm::vec3, 3> corner(batch.corner.subspan(3 * k, 3));
+        for (std::size_t j = 0; j < n; ++j)
+            out[k * max_projectors + j] =
+                raster_projected(*c.scene, c.scene->projectors[j], c.stage->matrices[j], corner, batch.weights[k]);
+    }
+    c.stage->evaluated.local() += points * n;
+}
+
+} // namespace
+
+ProjectorLookupEvaluator projector_point_evaluator(const Scene& scene) {
+    auto stage = std::make_shared<ProjectorStage>(setup_projectors(scene));
+    ProjectorLookupEvaluator e;
+    e.stage = stage;
+    e.light = make_lent_evaluator<TrianglePointBatch, std::span<glm::vec3>, ProjectorPointContext>(
+        std::make_shared<const ProjectorPointContext>(ProjectorPointContext{&scene, stage}), &projected_points);
+    return e;
 }
 
 } // namespace rt::raster

@@ -9,6 +9,7 @@
 // occluder between the projector and the point: that is the error the truth's visibility rays show.
 #pragma once
 
+#include "core/evaluators.h"
 #include "core/scene.h"
 #include "raster/fragment.h"
 
@@ -19,6 +20,7 @@
 #include <tbb/enumerable_thread_specific.h>
 
 #include <cstdint>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -35,18 +37,33 @@ struct ProjectorStage {
 
 ProjectorStage setup_projectors(const Scene& scene);
 
-// The vec4 varying q at the fragment: sum_i weights_i q_i.
+// The vec4 varying q at the fragment: sum_i weights_i q_i, q_i of the world-space corner i.
+glm::dvec4 projector_varying(const glm::dmat4& m, std::span<const glm::vec3, 3> corner, glm::dvec3 weights);
 glm::dvec4 projector_varying(const glm::dmat4& m, const TriangleRef& t, glm::dvec3 weights);
 
 // (x_t, y_t) the per_vertex way: sum_i weights_i (q_i.xy / q_i.w); not finite when a corner has w_t = 0.
+glm::dvec2 per_vertex_st(const glm::dmat4& m, std::span<const glm::vec3, 3> corner, glm::dvec3 weights);
 glm::dvec2 per_vertex_st(const glm::dmat4& m, const TriangleRef& t, glm::dvec3 weights);
 
-// The projected colour of projector j at the fragment per its divide mode (black when the guard or the image
-// border says so).
+// The projected colour of projector p (matrix m) at the point with `weights` on the triangle with world-space
+// corners `corner`, per its divide mode (black when the guard or the image border says so).
+glm::vec3 raster_projected(const Scene& scene, const Projector& p, const glm::dmat4& m,
+                           std::span<const glm::vec3, 3> corner, glm::dvec3 weights);
+// The same at a fragment.
 glm::vec3 raster_projected(const Scene& scene, const Projector& p, const glm::dmat4& m, const Fragment& f);
 
 // EffectEvaluators::projector_light (15.4): raster_projected of every projector at every fragment of the batch,
 // counted in stage.evaluated. `scene` and `stage` must outlive the evaluator.
 BatchEvaluator<std::span<glm::vec3>> projector_evaluator(const Scene& scene, const ProjectorStage& stage);
+
+// The raster's projective lookup lent to another renderer (core/evaluators.h ProjectorLight): raster_projected
+// at each point of the batch from its triangle's corners and weights, so the truth's hits get the raster's
+// divide (per fragment or per vertex, with its back-projection option) and no visibility ray: the error of 15.4's
+// approximation alone. stage->evaluations(): points x projectors looked up so far. `scene` must outlive it.
+struct ProjectorLookupEvaluator {
+    ProjectorLight light;
+    std::shared_ptr<const ProjectorStage> stage;
+};
+ProjectorLookupEvaluator projector_point_evaluator(const Scene& scene);
 
 } // namespace rt::raster

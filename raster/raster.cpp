@@ -65,6 +65,19 @@ raster::BatchEvaluator<raster::RadianceOut> lent_mirror_evaluator(const Scene& s
     return raster::make_evaluator<raster::RadianceOut>(LentMirrors{&scene, lent, eye}, &lent_mirror_batch);
 }
 
+// A lent projector-light evaluator over the fragments of a batch: their points, with the interpolated normal
+// standing in for the geometric one, and their triangles' world-space corners and varying weights.
+void lent_projector_batch(const ProjectorLight& lent, const raster::FragmentBatch& batch, std::span<glm::vec3> out) {
+    std::vector<glm::vec3> corner(3 * batch.size());
+    for (std::size_t k = 0; k < batch.size(); ++k)
+        for (int i = 0; i < 3; ++i) corner[3 * k + std::size_t(i)] = batch.triangles[batch.corners[k]].corner[i].world;
+    lent(TrianglePointBatch{PointBatch{batch.position, batch.normal, batch.normal}, corner, batch.weights}, out);
+}
+
+raster::BatchEvaluator<std::span<glm::vec3>> lent_projector_evaluator(const ProjectorLight& lent) {
+    return raster::make_evaluator<std::span<glm::vec3>>(lent, &lent_projector_batch);
+}
+
 // The technique evaluators the plan calls for (15.1's texturing is shade()'s own): the shadow-map lookup of
 // 15.5.2 when the plan has shadows, the projected varying of 15.4 when it has a projector, the mirror shader
 // of 15.3 when it has mirrors, seen from `eye` (the camera's, or a reflection probe's for its cube faces).
@@ -73,7 +86,9 @@ raster::EffectEvaluators evaluators_for(const Scene& scene, const EffectPlan& pl
                                         const raster::ProjectorStage& projectors, glm::vec3 eye,
                                         const LentEvaluators& lent) {
     raster::EffectEvaluators evaluators;
-    if (plan.projector) evaluators.projector_light = raster::projector_evaluator(scene, projectors);
+    if (plan.projector)
+        evaluators.projector_light =
+            lent.projector ? lent_projector_evaluator(lent.projector) : raster::projector_evaluator(scene, projectors);
     if (plan.shadow)
         evaluators.light_visibility =
             lent.shadow ? lent_shadow_evaluator(lent.shadow) : raster::shadow_map_evaluator(maps, scene);
@@ -163,7 +178,7 @@ RenderResult render_raster(const Scene& scene, const EffectPlan& plan, RenderRes
     result.passes.push_back({"main", ms_since(main_start)});
     result.counters["passes.main"] = 1;
     add_counters(result.counters, counts);
-    if (plan.projector) result.counters["fragments.projector"] = projectors.evaluations();
+    if (plan.projector && !lent.projector) result.counters["fragments.projector"] = projectors.evaluations();
     result.total_ms = ms_since(start) + scene.built.normal_map_bake_ms;
     add_shadow_map_images(scene, maps, result);
     add_reflection_map_images(scene, reflections, result);
@@ -176,7 +191,7 @@ raster::ReflectionMaps render_reflection_maps_for(const Scene& scene, const Effe
     raster::ShadowMaps maps = shadow_passes(scene, plan, lent, shadows);
     depth_passes = maps.passes;
     raster::ProjectorStage projectors = plan.projector ? raster::setup_projectors(scene) : raster::ProjectorStage{};
-    LentEvaluators faces{lent.shadow, {}};  // mirrors in the faces look the environment up (15.3)
+    LentEvaluators faces{lent.shadow, {}, lent.projector};  // mirrors in the faces look the environment up (15.3)
     auto evaluators_from = [&](glm::vec3 eye) { return evaluators_for(scene, plan, maps, projectors, eye, faces); };
     return raster::render_reflection_maps(scene, evaluators_from);
 }

@@ -42,6 +42,9 @@ struct LentEvaluators {
     // Mirror radiance (15.5.1) in place of the reflection maps, for every mirror fragment of the main pass: no
     // cube-map pass is rendered (no "reflection" pass, no passes.reflection, no reflection_map side image).
     MirrorRadiance reflection;
+    // Projector light (15.4) in place of the projector's varying, for every fragment of the main pass and of the
+    // cube faces: no fragments.projector counter. Each fragment hands it its triangle's corners and weights.
+    ProjectorLight projector;
 };
 
 // The same, with some evaluators lent (a hybrid renderer: ray-traced shadows in a rasterized frame). Without

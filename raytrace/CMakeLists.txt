@@ -8,6 +8,7 @@ add_library(rt_raytrace STATIC
   shade_hits.cpp
   shadow_rays.cpp
   projector_rays.cpp
+  projector_ray_evaluator.cpp
   reflection_rays.cpp
   reflection_ray_evaluator.cpp
   raytrace.cpp

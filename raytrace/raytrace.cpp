@@ -55,6 +55,7 @@ RenderResult render_truth(const Scene& scene, const EffectPlan& plan, const Lent
     RayCamera camera = make_ray_camera(scene.camera);
     TruthContext context = truth_context(scene, plan, scenes, camera, lent.shadow);
     context.lent_reflection = lent.reflection;
+    context.lent_projector = lent.projector;
     result.image = empty_truth_image(scene, plan);  // not timed as a pass: its first touch is not tracing
     PrimaryPass pass;
     float* reaches = nullptr;
@@ -74,7 +75,8 @@ RenderResult render_truth(const Scene& scene, const EffectPlan& plan, const Lent
     if (plan.shadow) add_shadow_boundary(result.image);
     if (plan.shadow && plan.reflection) add_mirror_shadow_boundary(result.image);
     if (plan.projector)
-        split_secondary_time(result, "projector_rays", pass.projector_share, primary_ms, "rays.projector",
+        split_secondary_time(result, lent.projector ? "projector_mask_rays" : "projector_rays", pass.projector_share,
+                             primary_ms, lent.projector ? "rays.projector_masks" : "rays.projector",
                              pass.projector_rays);
     if (plan.reflection && !lent.reflection)
         split_secondary_time(result, "reflection_rays", pass.reflection_share, primary_ms, "rays.reflection",

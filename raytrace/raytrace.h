@@ -50,6 +50,12 @@ struct LentToTruth {
     // alone, pass "mirror_mask_rays", counter "rays.mirror_masks" (their reflected rays; the shadow and projector
     // rays of their hits are not counted), only when the plan has such masks.
     MirrorRadiance reflection;
+    // Projector light (15.4) in place of the exact mapping and its visibility ray, at primary hits and at
+    // reflected rays' hits: each hit hands it its triangle's corners and barycentric weights. The masks
+    // "projector_lit" and "projector_occluded" (and the mirror ones) are still the projector rays': those are
+    // traced for the masks alone, pass "projector_mask_rays" and counter "rays.projector_masks" in place of
+    // "projector_rays" and rays.projector.
+    ProjectorLight projector;
 };
 
 // The same, with some evaluators lent: the truth with one approximation in it, that approximation's error alone.

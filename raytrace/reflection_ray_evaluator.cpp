@@ -42,6 +42,7 @@ struct ReflectionRayContext {
     std::optional<TruthContext> truth;
     std::shared_ptr<std::atomic<std::uint64_t>> rays = std::make_shared<std::atomic<std::uint64_t>>(0);
     std::shared_ptr<std::atomic<std::uint64_t>> shadow_rays = std::make_shared<std::atomic<std::uint64_t>>(0);
+    std::shared_ptr<std::atomic<std::uint64_t>> projector_rays = std::make_shared<std::atomic<std::uint64_t>>(0);
     mutable tbb::enumerable_thread_specific<MirrorWork> work;
 };
 
@@ -66,11 +67,13 @@ void reflection_rays_of_points(const ReflectionRayContext& c, const MirrorBatch&
     for (std::size_t k = 0; k < n; ++k) out[k] = work.radiance[k];
     *c.rays += tally.reflection_rays;
     *c.shadow_rays += tally.shadow_rays;
+    *c.projector_rays += tally.projector_rays;
 }
 
 } // namespace
 
-ReflectionRayEvaluator reflection_ray_evaluator(const Scene& scene, const EffectPlan& plan, ShadowVisibility shadow) {
+ReflectionRayEvaluator reflection_ray_evaluator(const Scene& scene, const EffectPlan& plan, ShadowVisibility shadow,
+                                                ProjectorLight projector) {
     Clock::time_point start = Clock::now();
     auto c = std::make_shared<ReflectionRayContext>();
     c->scene = raster_geometry(scene);
@@ -78,9 +81,11 @@ ReflectionRayEvaluator reflection_ray_evaluator(const Scene& scene, const Effect
     c->scenes = build_truth_scenes(c->scene, c->plan, c->plan.shadow && !shadow);
     c->camera = make_ray_camera(c->scene.camera);
     c->truth.emplace(truth_context(c->scene, c->plan, c->scenes, c->camera, std::move(shadow)));
+    c->truth->lent_projector = std::move(projector);
     ReflectionRayEvaluator e;
     e.rays = c->rays;
     e.shadow_rays = c->shadow_rays;
+    e.projector_rays = c->projector_rays;
     e.bvh_ms = ms_since(start);
     e.radiance = make_lent_evaluator<MirrorBatch, std::span<glm::vec3>, ReflectionRayContext>(
         c, &reflection_rays_of_points);

@@ -7,7 +7,8 @@
 // The reflected rays see what the raster draws (a height field's coarse mesh, not the truth's fine one), in an
 // Embree scene of their own. Their hits' shadows are the frame's choice: shadow rays when `shadow` is empty,
 // else `shadow` (the raster's shadow maps, lent as a point evaluator), so a raster with only reflection exact
-// keeps the shadow map's error in what its mirrors show.
+// keeps the shadow map's error in what its mirrors show. Likewise their projector light: projector rays when
+// `projector` is empty, else `projector` (the raster's projective lookup).
 #pragma once
 
 #include "core/effect_plan.h"
@@ -24,12 +25,14 @@ struct ReflectionRayEvaluator {
     MirrorRadiance radiance;
     std::shared_ptr<std::atomic<std::uint64_t>> rays;         // reflected rays traced so far, by every thread
     std::shared_ptr<std::atomic<std::uint64_t>> shadow_rays;  // shadow rays of their hits (0 with `shadow` lent)
+    std::shared_ptr<std::atomic<std::uint64_t>> projector_rays;  // projector rays of their hits (0 with
+                                                                 // `projector` lent)
     double bvh_ms = 0.0;  // building the Embree scenes of what the rays see, milliseconds
 };
 
 // `scene` and `plan` must outlive the evaluator. The points' geometric normals may be their shading normals
 // (the reflected rays leave on the normal's side either way).
 ReflectionRayEvaluator reflection_ray_evaluator(const Scene& scene, const EffectPlan& plan,
-                                                ShadowVisibility shadow = {});
+                                                ShadowVisibility shadow = {}, ProjectorLight projector = {});
 
 } // namespace rt

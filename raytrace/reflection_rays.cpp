@@ -78,6 +78,7 @@ void mirror_radiance(const TruthContext& context, std::span<const SurfaceHit> mi
     tally.reflection_rays += secondary.reflection_rays;
     tally.shadow_rays += secondary.shadow_rays;
     tally.projector_rays += secondary.projector_rays;
+    tally.projector_mask_rays += secondary.projector_mask_rays;
     for (std::size_t i = 0; i < mirrors.size(); ++i)
         out[i] = context.scene.materials[std::size_t(mirrors[i].point.material)].reflectance * level.arriving[i];
 }

@@ -268,22 +268,55 @@ void shade_tile_hits(const TruthContext& context, const TruthTargets& out, TileW
 
 // The lent shadow evaluator on the hits: scratch.shadow's visibility (preset 1) and its mask "shadow" where a
 // shadow-casting light reaches less than half.
-void lent_shadow_visibility(const TruthContext& context, std::span<const SurfaceHit> hits, LightScratch& scratch) {
-    std::size_t lights = context.scene.lights.size();
+// The hits as a PointBatch, in scratch.
+PointBatch point_batch(std::span<const SurfaceHit> hits, LightScratch& scratch) {
     scratch.position.clear(), scratch.normal.clear(), scratch.geometric_normal.clear();
     for (const SurfaceHit& h : hits) {
         scratch.position.push_back(h.point.position);
         scratch.normal.push_back(h.point.normal);
         scratch.geometric_normal.push_back(h.geometric_normal);
     }
+    return {scratch.position, scratch.normal, scratch.geometric_normal};
+}
+
+void lent_shadow_visibility(const TruthContext& context, std::span<const SurfaceHit> hits, LightScratch& scratch) {
+    std::size_t lights = context.scene.lights.size();
+    PointBatch points = point_batch(hits, scratch);
     ShadowBatch& out = scratch.shadow;
     out.visibility.assign(hits.size() * lights, 1.0f);
     out.shadowed.assign(hits.size(), 0);
     out.rays = 0;
-    context.lent_shadow(PointBatch{scratch.position, scratch.normal, scratch.geometric_normal}, out.visibility);
+    context.lent_shadow(points, out.visibility);
     for (std::size_t i = 0; i < hits.size(); ++i)
         for (std::size_t l = 0; l < lights; ++l)
             if (out.visibility[i * lights + l] < 0.5f) out.shadowed[i] = 1;
+}
+
+// The hits as a TrianglePointBatch, in scratch: the world-space corners of the triangles they hit and their
+// barycentric weights, (1 - u - v, u, v).
+TrianglePointBatch triangle_point_batch(const Scene& scene, std::span<const SurfaceHit> hits, LightScratch& scratch) {
+    PointBatch points = point_batch(hits, scratch);
+    scratch.corner.resize(3 * hits.size());
+    scratch.weights.resize(hits.size());
+    for (std::size_t k = 0; k < hits.size(); ++k) {
+        const RayHit& hit = hits[k].hit;
+        const Mesh& mesh = scene.meshes[hit.mesh];
+        for (std::size_t i = 0; i < 3; ++i)
+            scratch.corner[3 * k + i] = mesh.positions[mesh.indices[3 * std::size_t(hit.triangle) + i]];
+        scratch.weights[k] = {1.0 - double(hit.u) - double(hit.v), double(hit.u), double(hit.v)};
+    }
+    return {points, scratch.corner, scratch.weights};
+}
+
+// The lent evaluator's projected texels of the hits in place of the exact mapping's in scratch.projector, whose
+// masks (traced before) stay the truth's.
+void lent_projector_light(const TruthContext& context, std::span<const SurfaceHit> hits, LightScratch& scratch) {
+    scratch.lent_projected.assign(hits.size() * max_projectors, glm::vec3(0.0f));
+    context.lent_projector(triangle_point_batch(context.scene, hits, scratch), scratch.lent_projected);
+    ProjectorBatch& out = scratch.projector;
+    for (std::size_t i = 0; i < hits.size(); ++i)
+        for (std::size_t j = 0; j < out.projectors; ++j)
+            out.projected[i * out.projectors + j] = scratch.lent_projected[i * max_projectors + j];
 }
 
 } // namespace
@@ -303,8 +336,9 @@ void direct_light(const TruthContext& context, std::span<const SurfaceHit> hits,
         timed_ns(tally.projector_ns, [&] {
             trace_projector_rays(occluders, scene, context.projector_matrices, hits, scratch.projector);
         });
-        tally.projector_rays += scratch.projector.rays;
+        (context.lent_projector ? tally.projector_mask_rays : tally.projector_rays) += scratch.projector.rays;
     }
+    if (context.plan.projector && context.lent_projector) lent_projector_light(context, hits, scratch);  // 15.4 approx
     std::size_t lights = scene.lights.size(), projectors = scratch.projector.projectors;
     for (std::size_t i = 0; i < hits.size(); ++i) {
         std::span<const float> visibility;
@@ -377,9 +411,11 @@ PrimaryPass render_primary_pass(const TruthContext& context, const TraceOptions&
         sum.projector_rays += w.tally.projector_rays, sum.projector_ns += w.tally.projector_ns;
         sum.reflection_rays += w.tally.reflection_rays, sum.reflection_ns += w.tally.reflection_ns;
         sum.mirror_mask_rays += w.tally.mirror_mask_rays;
+        sum.projector_mask_rays += w.tally.projector_mask_rays;
         total_ns += w.ns;
     }
-    pass.shadow_rays = sum.shadow_rays, pass.projector_rays = sum.projector_rays;
+    pass.shadow_rays = sum.shadow_rays;
+    pass.projector_rays = context.lent_projector ? sum.projector_mask_rays : sum.projector_rays;
     pass.reflection_rays = sum.reflection_rays, pass.mirror_mask_rays = sum.mirror_mask_rays;
     // Each share is of the tiles' thread time; together they never exceed it.
     auto share = [&](double ns, double taken) { return total_ns > 0.0 ? std::min(1.0 - taken, ns / total_ns) : 0.0; };

@@ -41,6 +41,8 @@ struct TruthContext {
                                    // (render_truth's LentEvaluators)
     MirrorRadiance lent_reflection;  // when set, the radiance of every primary mirror hit instead of reflected
                                      // rays, which are then traced for the masks of what mirrors show alone
+    ProjectorLight lent_projector;  // when set, the projected texels of every hit instead of the exact mapping's;
+                                    // the projector rays are then traced for the masks alone
 };
 
 // What the truth's evaluators cost, tallied per thread.
@@ -49,6 +51,7 @@ struct EvaluatorTally {
     std::uint64_t projector_rays = 0;   // projector visibility rays cast (15.4), likewise
     std::uint64_t reflection_rays = 0;  // reflected rays traced from mirrors (reflection_rays.h)
     std::uint64_t mirror_mask_rays = 0;  // ... for the masks alone, with the mirrors' radiance lent
+    std::uint64_t projector_mask_rays = 0;  // projector rays for the masks alone, with the projector light lent
     double shadow_ns = 0.0;             // thread time of the primary hits' shadow rays, nanoseconds
     double projector_ns = 0.0;          // ... of the primary hits' projector mapping and rays
     double reflection_ns = 0.0;         // ... of the mirrors' reflected rays, their hits' light included
@@ -59,6 +62,9 @@ struct LightScratch {
     ShadowBatch shadow;
     ProjectorBatch projector;
     std::vector<glm::vec3> position, normal, geometric_normal;  // the hits as a PointBatch, for lent evaluators
+    std::vector<glm::vec3> corner;                              // their triangles' corners, 3 per hit
+    std::vector<glm::dvec3> weights;                            // their barycentric weights there
+    std::vector<glm::vec3> lent_projected;                      // hits x max_projectors
 };
 
 // The direct light at an ordinary (non-mirror) surface hit: shade() seen from the hit's ray origin, with the
@@ -73,7 +79,8 @@ struct DirectLight {
 };
 
 // Lights a batch of ordinary hits (primary hits, or the hits of reflected rays) alike: out[i] for hits[i] (out is
-// resized). With secondary rays in the plan the hits' geometric normals must have been computed. Adds the rays
+// resized). With context.lent_projector the projected light is the lent evaluator's, and the projector rays are
+// traced for the masks alone (tallied as projector_mask_rays, not projector_rays). With secondary rays in the plan the hits' geometric normals must have been computed. Adds the rays
 // and the evaluators' times to `tally`.
 // `order`: the order the hits' shadow rays are queued in (trace_shadow_rays()), never a result.
 void direct_light(const TruthContext& context, std::span<const SurfaceHit> hits, LightScratch& scratch,
@@ -93,7 +100,7 @@ struct PrimaryPass {
     std::uint64_t hits = 0;   // primary rays that hit a surface
     std::uint64_t shadow_rays = 0;
     double shadow_share = 0.0;  // fraction of the tiles' thread time spent casting shadow rays, in [0, 1]
-    std::uint64_t projector_rays = 0;
+    std::uint64_t projector_rays = 0;       // with lent_projector: the rays traced for the masks alone
     double projector_share = 0.0;  // the same for the projectors' mapping and visibility rays
     std::uint64_t reflection_rays = 0;
     double reflection_share = 0.0;  // the same for reflected rays (mirrors), for the masks alone when lent

@@ -192,16 +192,6 @@ void trace_shadow_rays_at(const EmbreeScene& embree, const Scene& scene, std::si
     out.rays = out.queued.size();
 }
 
-// What the raster draws that casts shadows: a height field's coarse mesh (15.2) instead of the truth's fine one.
-Scene raster_shadow_casters(const Scene& scene) {
-    Scene casters = shadow_casters(scene);
-    for (Mesh& m : casters.meshes) {
-        if (m.use == MeshUse::truth_only) m.indices.clear();
-        m.use = MeshUse::both;
-    }
-    return casters;
-}
-
 struct ShadowRayContext {
     const Scene* scene = nullptr;
     std::unique_ptr<EmbreeScene> embree;
@@ -223,6 +213,15 @@ void shadow_rays_of_points(const ShadowRayContext& c, const PointBatch& batch, s
 }
 
 } // namespace
+
+Scene raster_shadow_casters(const Scene& scene) {
+    Scene casters = shadow_casters(scene);
+    for (Mesh& m : casters.meshes) {
+        if (m.use == MeshUse::truth_only) m.indices.clear();
+        m.use = MeshUse::both;
+    }
+    return casters;
+}
 
 void trace_shadow_rays(const EmbreeScene& embree, const Scene& scene, std::span<const SurfaceHit> hits,
                        ShadowBatch& out, std::span<const std::uint32_t> order) {

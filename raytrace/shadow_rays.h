@@ -79,6 +79,10 @@ struct ShadowRayEvaluator {
 // `scene` must outlive the evaluator.
 ShadowRayEvaluator shadow_ray_evaluator(const Scene& scene);
 
+// What the raster draws that casts shadows, the occluders of rays lent to it: core's shadow_casters() with a
+// height field's coarse mesh (15.2) instead of the truth's fine one.
+Scene raster_shadow_casters(const Scene& scene);
+
 // Whether the segment from `origin` along unit `direction` up to distance t_far is blocked (rtcOccluded1).
 bool occluded1(const EmbreeScene& embree, glm::vec3 origin, glm::vec3 direction, float t_far);
 

@@ -3,9 +3,11 @@
 #include "core/effects.h"
 #include "core/error.h"
 #include "core/timing.h"
+#include "raster/projector.h"
 #include "raster/raster.h"
 #include "raster/reflection_map.h"
 #include "raster/shadow_map.h"
+#include "raytrace/projector_ray_evaluator.h"
 #include "raytrace/raytrace.h"
 #include "raytrace/reflection_ray_evaluator.h"
 #include "raytrace/shadow_rays.h"
@@ -51,32 +53,66 @@ struct Lending {
     }
 };
 
-// The raster's reflected rays (15.5.1 exact): their hits' shadows are the frame's own choice, the truth's shadow
-// rays when shadows are exact, else the raster's shadow maps (depth passes of their own, pass
-// "reflection_shadow_maps", added to passes.shadow).
-ReflectionRayEvaluator lent_reflection_rays(const Scene& scene, const EffectPlan& plan, bool shadow_exact,
-                                            Lending& lending) {
+// The projector light of 15.4 either renderer may lend: the truth's projector rays (exact; their occluders'
+// BVH built as pass "projector_bvh_build") or the raster's projective lookup (approx). `rays` and `lookup` hold
+// their counts, read once the render is done (counters "rays.projector" and "fragments.projector").
+struct LentProjector {
+    ProjectorRayEvaluator rays;
+    raster::ProjectorLookupEvaluator lookup;
+
+    ProjectorLight light() const { return rays.light ? rays.light : lookup.light; }
+    void count(Counters& counters) const {
+        if (rays.rays) counters["rays.projector"] += rays.rays->load();
+        if (lookup.stage) counters["fragments.projector"] += lookup.stage->evaluations();
+    }
+};
+
+LentProjector lent_projector(const Scene& scene, bool exact, Lending& lending) {
+    LentProjector p;
+    if (!exact) {
+        p.lookup = raster::projector_point_evaluator(scene);
+        return p;
+    }
+    p.rays = projector_ray_evaluator(scene);
+    lending.passes.push_back({"projector_bvh_build", p.rays.bvh_ms});
+    return p;
+}
+
+// The frame's choice for each mixable effect of the plan that lights the hits of secondary rays and cube faces.
+struct FrameChoice {
+    bool shadow_exact = false, projector_exact = false;
+};
+
+// The raster's reflected rays (15.5.1 exact): their hits' shadows and projector light are the frame's own choice:
+// the truth's shadow rays when shadows are exact, else the raster's shadow maps (depth passes of their own, pass
+// "reflection_shadow_maps", added to passes.shadow); the truth's projector rays when the projector is exact, else
+// `projector`, the raster's lookup.
+ReflectionRayEvaluator lent_reflection_rays(const Scene& scene, const EffectPlan& plan, FrameChoice frame,
+                                            const ProjectorLight& projector, Lending& lending) {
     ShadowVisibility maps;
-    if (plan.shadow && !shadow_exact) {
+    if (plan.shadow && !frame.shadow_exact) {
         raster::ShadowMapEvaluator m =
             lending.timed("reflection_shadow_maps", [&] { return raster::shadow_map_point_evaluator(scene); });
         lending.counters["passes.shadow"] += m.passes;
         maps = m.visibility;
     }
-    ReflectionRayEvaluator rays = reflection_ray_evaluator(scene, plan, maps);
+    ReflectionRayEvaluator rays =
+        reflection_ray_evaluator(scene, plan, maps, frame.projector_exact ? ProjectorLight{} : projector);
     lending.passes.push_back({"reflection_bvh_build", rays.bvh_ms});
     return rays;
 }
 
 // The raster's cube maps lent to the truth (15.5.1 approx), pass "reflection", counter passes.reflection: their
 // faces are shaded with the frame's choice for shadows, the raster's shadow maps (added to passes.shadow) when
-// approx, the truth's shadow rays (added to rays.shadow) when exact.
-MirrorRadiance lent_reflection_maps(const Scene& scene, const EffectPlan& plan, bool shadow_approx,
-                                    Lending& lending) {
+// approx, the truth's shadow rays (added to rays.shadow) when exact, and for the projector, the truth's projector
+// rays (`projector`, exact) or the raster's varying.
+MirrorRadiance lent_reflection_maps(const Scene& scene, const EffectPlan& plan, FrameChoice frame,
+                                    const ProjectorLight& projector, Lending& lending) {
     Clock::time_point start = Clock::now();
     LentEvaluators faces;
     ShadowRayEvaluator rays;
-    if (plan.shadow && !shadow_approx) rays = shadow_ray_evaluator(scene), faces.shadow = rays.visibility;
+    if (plan.shadow && frame.shadow_exact) rays = shadow_ray_evaluator(scene), faces.shadow = rays.visibility;
+    if (plan.projector && frame.projector_exact) faces.projector = projector;
     std::uint64_t depth_passes = 0;
     raster::ReflectionMaps maps = render_reflection_maps_for(scene, plan, faces, depth_passes);
     if (maps.passes > 0) lending.passes.push_back({"reflection", ms_since(start)});
@@ -92,7 +128,8 @@ RenderResult render_raster_with(const Scene& scene, const EffectPlan& plan, cons
     require_mixable(plan, choice, Evaluator::approx);
     bool shadow = uses(plan, choice, Effect::shadow, Evaluator::exact);
     bool reflection = uses(plan, choice, Effect::reflection, Evaluator::exact);
-    if (!shadow && !reflection) return render_raster(scene, plan);
+    bool projector = uses(plan, choice, Effect::projector, Evaluator::exact);
+    if (!shadow && !reflection && !projector) return render_raster(scene, plan);
     Lending lending;
     LentEvaluators lent;
     ShadowRayEvaluator shadow_rays;  // 15.5.2's truth, lent to the raster
@@ -101,15 +138,20 @@ RenderResult render_raster_with(const Scene& scene, const EffectPlan& plan, cons
         lending.passes.push_back({"shadow_bvh_build", shadow_rays.bvh_ms});
         lent.shadow = shadow_rays.visibility;
     }
+    LentProjector projectors;  // 15.4's truth for the fragments, or the raster's lookup for reflected hits
+    if (projector || (reflection && plan.projector)) projectors = lent_projector(scene, projector, lending);
+    if (projector) lent.projector = projectors.light();
     ReflectionRayEvaluator reflection_rays;  // 15.5.1's truth, lent to the raster
     if (reflection) {
-        reflection_rays = lent_reflection_rays(scene, plan, shadow, lending);
+        reflection_rays = lent_reflection_rays(scene, plan, {shadow, projector}, projectors.light(), lending);
         lent.reflection = reflection_rays.radiance;
     }
     RenderResult result = render_raster(scene, plan, RenderResult{}, lent);
     lending.add_to(result);
+    projectors.count(result.counters);
     if (shadow) result.counters["rays.shadow"] += shadow_rays.rays->load();
     if (shadow && reflection) result.counters["rays.shadow"] += reflection_rays.shadow_rays->load();
+    if (projector && reflection) result.counters["rays.projector"] += reflection_rays.projector_rays->load();
     if (reflection) result.counters["rays.reflection"] += reflection_rays.rays->load();
     return result;
 }
@@ -118,7 +160,8 @@ RenderResult render_truth_with(const Scene& scene, const EffectPlan& plan, const
     require_mixable(plan, choice, Evaluator::exact);
     bool shadow = uses(plan, choice, Effect::shadow, Evaluator::approx);
     bool reflection = uses(plan, choice, Effect::reflection, Evaluator::approx);
-    if (!shadow && !reflection) return render_truth(scene, plan);
+    bool projector = uses(plan, choice, Effect::projector, Evaluator::approx);
+    if (!shadow && !reflection && !projector) return render_truth(scene, plan);
     Lending lending;
     LentToTruth lent;
     if (shadow) {  // 15.5.2's depth passes
@@ -127,9 +170,14 @@ RenderResult render_truth_with(const Scene& scene, const EffectPlan& plan, const
         lending.counters["passes.shadow"] += maps.passes;
         lent.shadow = maps.visibility;
     }
-    if (reflection) lent.reflection = lent_reflection_maps(scene, plan, shadow, lending);  // 15.5.1's cube maps
+    LentProjector projectors;  // the raster's lookup for the hits, or the truth's rays for the cube faces
+    if (projector || (reflection && plan.projector)) projectors = lent_projector(scene, !projector, lending);
+    if (projector) lent.projector = projectors.light();
+    if (reflection)  // 15.5.1's cube maps
+        lent.reflection = lent_reflection_maps(scene, plan, {!shadow, !projector}, projectors.light(), lending);
     RenderResult result = render_truth(scene, plan, lent);
     lending.add_to(result);
+    projectors.count(result.counters);
     return result;
 }
 

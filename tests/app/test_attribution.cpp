@@ -7,6 +7,7 @@
 #include "app/comparison.h"
 #include "app/gates.h"
 #include "app/mixed_render.h"
+#include "core/cubemap.h"
 #include "core/effects.h"
 #include "core/error.h"
 #include "core/scene_load.h"
@@ -152,7 +153,7 @@ TEST_CASE("effects.<name>.evaluator: exact only where both evaluators exist", "[
         FAIL("effects.texture.evaluator=exact was accepted");
     } catch (const InputError& e) {
         CHECK(e.key_path == "effects.texture.evaluator");
-        CHECK(std::string(e.what()).find("it is for: reflection, shadow") != std::string::npos);
+        CHECK(std::string(e.what()).find("it is for: environment, projector, reflection, shadow") != std::string::npos);
     }
     CHECK_THROWS_AS(shipped("fig15_11_shadow_mapping", {{"effects.shadow.evaluator", "rays"}}), InputError);
     CHECK_THROWS_AS(require_all_approx(hybrid, hybrid.raster_evaluators, "gl"), InputError);
@@ -503,4 +504,221 @@ TEST_CASE("run with effects.reflection.evaluator=exact: a hybrid frame, recorded
     CHECK_FALSE(std::filesystem::exists(dir / "out" / "reflection_map_1_sphere.exr"));
     CHECK(report["metrics"]["masks"]["mirror"]["rmse"].get<double>() < 1e-3);
     std::filesystem::remove_all(dir);
+}
+
+namespace {
+
+// fig15_4_projector_occluded small: a ball between the projector and the wall.
+Scene small_occluded_projector(std::vector<Override> overrides = {}) {
+    overrides.push_back({"camera.width", "96"});
+    overrides.push_back({"camera.height", "72"});
+    return load_scene(source_dir("scenes/fig15_4_projector_occluded.json"), overrides);
+}
+
+// RMSE of a and b's colour over the pixels where `keep` says so.
+template <class Keep> double rmse_where(const Image& a, const Image& b, Keep keep) {
+    double sum = 0.0;
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < a.rgba.size(); ++i) {
+        if (!keep(i)) continue;
+        for (int c = 0; c < 3; ++c) sum += std::pow(double(a.rgba[i][c]) - double(b.rgba[i][c]), 2.0);
+        ++n;
+    }
+    return n == 0 ? 0.0 : std::sqrt(sum / (3.0 * double(n)));
+}
+
+} // namespace
+
+TEST_CASE("the raster with the exact projector (projector rays in a rasterized frame) matches the truth where the ball "
+          "occludes it", "[attribution][projector]") {
+    Scene scene = small_occluded_projector();
+    EffectPlan plan = plan_effects(scene);
+    REQUIRE(plan.projector);
+    Comparison approx = run_comparison(scene);
+    EvaluatorChoice exact = only(raster_default_evaluators(), Effect::projector, Evaluator::exact);
+    RenderResult hybrid = render_raster_with(scene, plan, exact);
+    // The truth's visibility rays replace the projector's varying: one ray per fragment the projector faces in
+    // its frustum, at most one per fragment here (one projector).
+    CHECK(hybrid.counters.count("fragments.projector") == 0);
+    CHECK(approx.raster.counters.at("fragments.projector") == approx.raster.counters.at("fragments.shaded"));
+    CHECK(has_pass(hybrid, "projector_bvh_build"));
+    CHECK(hybrid.counters.at("rays.projector") > 0);
+    CHECK(hybrid.counters.at("rays.projector") <= hybrid.counters.at("fragments.shaded"));
+    Comparison c = compare_renders(scene, plan, hybrid, approx.truth);
+    double approx_occluded = mask_rmse(approx, "projector_occluded"), hybrid_occluded = mask_rmse(c, "projector_occluded");
+    double approx_lit = mask_rmse(approx, "projector_lit"), hybrid_lit = mask_rmse(c, "projector_lit");
+    WARN("fig15_4_projector_occluded 96x72 rmse, projector_occluded: varying " << approx_occluded << ", rays "
+         << hybrid_occluded << "; projector_lit: varying " << approx_lit << ", rays " << hybrid_lit);
+    CHECK(approx.mask_metrics.at("projector_occluded").pixels > 50);
+    CHECK(approx_occluded > 0.05);                   // the light projected through the ball
+    CHECK(hybrid_occluded < 0.05 * approx_occluded);  // what is left: the raster's sampling of the wall
+    CHECK(hybrid_lit < 0.01);
+    CHECK(c.metrics.rmse < 0.5 * approx.metrics.rmse);
+    // The same bits for any thread count.
+    auto with_threads = [&](int threads) {
+        tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+        return render_raster_with(scene, plan, exact);
+    };
+    RenderResult one = with_threads(1), two = with_threads(2);
+    CHECK(same_colour_bits(one.image, two.image));
+    CHECK(same_colour_bits(one.image, hybrid.image));
+    CHECK(one.counters.at("rays.projector") == two.counters.at("rays.projector"));
+}
+
+TEST_CASE("the truth with the projector's varying lights what the ball occludes, and keeps its projector masks",
+          "[attribution][projector]") {
+    Scene scene = small_occluded_projector();
+    EffectPlan plan = plan_effects(scene);
+    Comparison approx = run_comparison(scene);
+    EvaluatorChoice lookup = only(truth_default_evaluators(), Effect::projector, Evaluator::approx);
+    RenderResult alone = render_truth_with(scene, plan, lookup);
+    // The raster's lookup replaces the exact mapping at every hit; the rays are traced for the masks alone.
+    CHECK(alone.counters.count("rays.projector") == 0);
+    CHECK_FALSE(has_pass(alone, "projector_rays"));
+    CHECK(has_pass(alone, "projector_mask_rays"));
+    CHECK(alone.counters.at("rays.projector_masks") == approx.truth.counters.at("rays.projector"));
+    CHECK(alone.counters.at("fragments.projector") == alone.counters.at("rays.hit"));  // one projector, no mirror
+    for (const char* mask : {"projector_lit", "projector_occluded"})
+        CHECK(alone.image.aovs.at(mask).data == approx.truth.image.aovs.at(mask).data);
+    // Where the ball occludes the projector the truth with the varying is lit as the raster is; elsewhere it is
+    // the truth up to the divide's rounding.
+    const auto& occluded = approx.truth.image.aovs.at("projector_occluded").data;
+    auto on = [&](std::size_t i) { return occluded[i] > 0.5f; };
+    auto off = [&](std::size_t i) { return occluded[i] < 0.5f; };
+    double to_raster = rmse_where(alone.image, approx.raster.image, on);
+    double to_truth = rmse_where(alone.image, approx.truth.image, on);
+    double elsewhere = rmse_where(alone.image, approx.truth.image, off);
+    WARN("fig15_4_projector_occluded 96x72, truth with the varying: rmse on projector_occluded to the raster "
+         << to_raster << ", to the truth " << to_truth << "; elsewhere to the truth " << elsewhere);
+    CHECK(to_truth > 0.05);
+    CHECK(to_raster < 0.05 * to_truth);
+    CHECK(elsewhere < 1e-4);
+    double brighter = 0.0, darker = 0.0;
+    for (std::size_t i = 0; i < occluded.size(); ++i)
+        if (on(i)) (alone.image.rgba[i].r > approx.truth.image.rgba[i].r + 0.01f ? brighter : darker) += 1.0;
+    CHECK(brighter > 0.9 * (brighter + darker));
+    // The same bits for any thread count.
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+    RenderResult one = render_truth_with(scene, plan, lookup);
+    CHECK(same_colour_bits(one.image, alone.image));
+}
+
+TEST_CASE("attribution on a projector with shadows: projector and shadow alone plus the remainder are the total",
+          "[attribution][projector]") {
+    Scene scene = small_occluded_projector({{"lights.0.cast_shadows", "true"}});
+    Comparison total = run_comparison(scene);
+    REQUIRE(total.plan.shadow);
+    Attribution a = run_attribution(scene, total, 0);
+    REQUIRE(a.variants.size() == 2);
+    CHECK(a.not_attributed.empty());
+    const AttributionVariant& projector = a.variants[0];
+    REQUIRE(projector.effect == "projector");
+    REQUIRE(a.variants[1].effect == "shadow");
+    // Each variant's counters prove its evaluators: the projector's alone has the lookup and the shadow rays,
+    // with the projector exact the raster has the projector rays and the shadow maps.
+    const Counters& alone = projector.alone.raster.counters;
+    const Counters& with_exact = projector.with_exact.raster.counters;
+    CHECK(alone.count("rays.projector") == 0);
+    CHECK(alone.at("fragments.projector") > 0);
+    CHECK(alone.at("rays.shadow") > 0);
+    CHECK(with_exact.at("rays.projector") > 0);
+    CHECK(with_exact.count("fragments.projector") == 0);
+    CHECK(with_exact.at("passes.shadow") == 6);
+    CHECK(a.variants[1].alone.raster.counters.at("rays.projector") > 0);  // shadow alone: the projector exact
+    // The varying's error alone sits where the ball occludes the projector.
+    double occluded_total = mask_rmse(total, "projector_occluded");
+    double occluded_alone = mask_rmse(projector.alone, "projector_occluded");
+    WARN("fig15_4_projector_occluded with shadows 96x72, projector_occluded rmse: total " << occluded_total
+         << ", varying alone " << occluded_alone << ", left with the projector exact "
+         << mask_rmse(projector.with_exact, "projector_occluded"));
+    CHECK(occluded_alone > 0.8 * occluded_total);
+    CHECK(mask_rmse(projector.with_exact, "projector_occluded") < 0.2 * occluded_total);
+
+    nlohmann::json j = attribution_json(total, a);
+    for (const std::string& m : decomposed_metrics()) {
+        INFO(m);
+        const nlohmann::json& t = j["total"]["all"][m];
+        if (t.is_null()) continue;
+        double parts = j["projector"]["alone_decomposed"]["all"][m].get<double>() +
+                       j["shadow"]["alone_decomposed"]["all"][m].get<double>() + j["remainder"]["all"][m].get<double>();
+        CHECK(parts == t.get<double>());  // the remainder is defined as what the parts leave: exactly
+        for (const auto& [mask, tm] : j["total"]["masks"].items()) {
+            INFO(mask);
+            if (tm[m].is_null()) continue;
+            double mask_parts = j["projector"]["alone_decomposed"]["masks"][mask][m].get<double>() +
+                                j["shadow"]["alone_decomposed"]["masks"][mask][m].get<double>() +
+                                j["remainder"]["masks"][mask][m].get<double>();
+            CHECK(mask_parts == Approx(tm[m].get<double>()).margin(1e-15));
+        }
+    }
+}
+
+TEST_CASE("a scene without a projector gets no projector variant and no projector work", "[attribution][projector]") {
+    Scene scene = shipped("fig15_11_shadow_mapping");
+    Comparison total = run_comparison(scene);
+    Attribution a = run_attribution(scene, total, 0);
+    REQUIRE(a.variants.size() == 1);
+    CHECK(a.variants[0].effect == "shadow");
+    for (const RenderResult* r : {&a.variants[0].alone.raster, &a.variants[0].with_exact.raster})
+        for (const char* counter : {"fragments.projector", "rays.projector", "rays.projector_masks"})
+            CHECK(r->counters.count(counter) == 0);
+    CHECK_FALSE(attribution_json(total, a).contains("projector"));
+}
+
+TEST_CASE("the projector's choice reaches what mirrors show: the reflected hits use the frame's projector evaluator",
+          "[attribution][projector][reflection]") {
+    Scene scene = load_scene(source_dir("scenes/fig15_4_projector.json"),
+                             {{"camera.width", "64"}, {"camera.height", "48"}, {"materials.0.mirror", "true"},
+                              {"truth.max_depth", "3"}, {"reflection.cube_size", "32"}});
+    EffectPlan plan = plan_effects(scene);
+    REQUIRE(plan.reflection);
+    REQUIRE(plan.projector);
+    EvaluatorChoice reflection_exact = only(raster_default_evaluators(), Effect::reflection, Evaluator::exact);
+    RenderResult lookup = render_raster_with(scene, plan, reflection_exact);
+    // Only reflection exact: the reflected hits get the raster's varying (counted with the fragments'), no ray.
+    CHECK(lookup.counters.count("rays.projector") == 0);
+    CHECK(lookup.counters.at("fragments.projector") > lookup.counters.at("fragments.shaded"));
+    // Both exact: the fragments' and the reflected hits' projector rays, no varying.
+    RenderResult rays = render_raster_with(scene, plan, only(reflection_exact, Effect::projector, Evaluator::exact));
+    CHECK(rays.counters.count("fragments.projector") == 0);
+    CHECK(rays.counters.at("rays.projector") > 0);
+    // The truth with only reflection approximated shades its cube faces with projector rays (added to its own),
+    // with only the projector approximated it casts none for light.
+    RenderResult truth = render_truth(scene, plan);
+    RenderResult maps = render_truth_with(scene, plan, only(truth_default_evaluators(), Effect::reflection, Evaluator::approx));
+    CHECK(maps.counters.at("rays.projector") > truth.counters.at("rays.projector"));
+    CHECK(has_pass(maps, "projector_bvh_build"));
+    RenderResult varying = render_truth_with(scene, plan, only(truth_default_evaluators(), Effect::projector, Evaluator::approx));
+    CHECK(varying.counters.count("rays.projector") == 0);
+    CHECK(varying.counters.at("rays.projector_masks") == truth.counters.at("rays.projector"));
+}
+
+TEST_CASE("environment: both evaluators are the same lookup, so its attribution is exactly 0",
+          "[attribution][environment]") {
+    // fig15_8 in a made-up environment: seen as the background, in the cube faces and along the truth's
+    // reflected rays that escape.
+    Scene scene = small_fig15_8();
+    Image latlong(32, 16, glm::vec4(0.0f));
+    for (std::size_t i = 0; i < latlong.rgba.size(); ++i)
+        latlong.rgba[i] = glm::vec4(float(i % 32) / 31.0f, float(i / 32) / 15.0f, float(i % 7) / 6.0f, 1.0f);
+    scene.environment.cube = cube_from_latlong("ramps", latlong, 16);
+    Comparison total = run_comparison(scene);
+    REQUIRE(total.plan.environment);
+    Attribution a = run_attribution(scene, total, 0);
+    REQUIRE(a.variants.size() == 2);
+    const AttributionVariant& environment = a.variants[0];
+    REQUIRE(environment.effect == "environment");
+    REQUIRE(a.variants[1].effect == "reflection");
+    // The variants are the renderers' own frames: the same cube map, level 0 and filter in both.
+    CHECK(same_colour_bits(environment.alone.raster.image, total.truth.image));
+    CHECK(same_colour_bits(environment.with_exact.raster.image, total.raster.image));
+    CHECK(total.metrics.rmse > 0.01);  // the cube map's single viewpoint (15.5.1) is there to attribute
+    nlohmann::json j = attribution_json(total, a);
+    for (const std::string& m : decomposed_metrics()) {
+        INFO(m);
+        if (j["total"]["all"][m].is_null()) continue;
+        CHECK(j["environment"]["alone_decomposed"]["all"][m].get<double>() == 0.0);
+        CHECK(j["environment"]["removed_by_exact"]["all"][m].get<double>() == 0.0);
+        CHECK(j["reflection"]["alone_decomposed"]["all"][m].get<double>() > 0.0);
+    }
 }

@@ -27,7 +27,14 @@ inline EvaluatorChoice truth_default_evaluators() { return EvaluatorChoice::all(
 //     (raytrace/reflection_ray_evaluator.h): pass "reflection_bvh_build" and no "reflection", no
 //     passes.reflection, no reflection_map side image; counter rays.reflection. The reflected hits' shadows are
 //     the frame's choice: shadow rays (added to rays.shadow) when shadow is exact, else the raster's shadow maps
-//     (pass "reflection_shadow_maps", added to passes.shadow).
+//     (pass "reflection_shadow_maps", added to passes.shadow). Their projector light is the frame's choice too:
+//     projector rays (added to rays.projector) when the projector is exact, else the raster's lookup (added to
+//     fragments.projector);
+//   - an exact projector (15.4) gives every fragment (main pass and cube faces) the truth's exact mapping and a
+//     visibility ray (raytrace/projector_ray_evaluator.h): pass "projector_bvh_build", counter rays.projector,
+//     no fragments.projector;
+//   - environment (15.3): both evaluators are core's environment_radiance on the same cube map, level and filter,
+//     so its choice changes nothing.
 // With every effect approx it is render_raster(), bit for bit.
 RenderResult render_raster_with(const Scene& scene, const EffectPlan& plan, const EvaluatorChoice& choice);
 
@@ -38,7 +45,14 @@ RenderResult render_raster_with(const Scene& scene, const EffectPlan& plan, cons
 //     projected as the scene says; raster/reflection_map.h): pass "reflection", counter passes.reflection; no
 //     "reflection_rays", no rays.reflection. The faces are shaded with the frame's choice for shadows (the
 //     raster's maps, added to passes.shadow, or shadow rays, added to rays.shadow). The masks of what mirrors
-//     show are still traced (raytrace.h LentToTruth: "mirror_mask_rays", rays.mirror_masks).
+//     show are still traced (raytrace.h LentToTruth: "mirror_mask_rays", rays.mirror_masks). The faces' projector
+//     light is the frame's choice: projector rays (pass "projector_bvh_build", added to rays.projector) when
+//     exact, else the raster's varying;
+//   - an approximate projector lights every hit (primary and reflected) with the raster's projective lookup
+//     (raster/projector.h projector_point_evaluator): counter fragments.projector (hits x projectors), no
+//     "projector_rays", no rays.projector; the projector masks are still traced (LentToTruth:
+//     "projector_mask_rays", rays.projector_masks);
+//   - environment: as in the raster, nothing changes.
 // With every effect exact it is render_truth().
 RenderResult render_truth_with(const Scene& scene, const EffectPlan& plan, const EvaluatorChoice& choice);
 

@@ -1,8 +1,9 @@
 // Evaluators one renderer lends another (DESIGN.md: each effect has an approximate and an exact evaluator, and
 // either renderer may call either). They take a batch of surface points in plain arrays, so that neither
-// renderer needs the other's types: the raster hands its fragments' points to the truth's shadow and reflection
-// rays (a hybrid renderer, ray-traced shadows or reflections in a rasterized frame), and the truth hands its
-// hits' points to the raster's shadow-map and cube-map lookups (one technique's error alone, for attribution).
+// renderer needs the other's types: the raster hands its fragments' points to the truth's shadow, reflection and
+// projector rays (a hybrid renderer, ray-traced shadows or reflections in a rasterized frame), and the truth hands
+// its hits' points to the raster's shadow-map, cube-map and projective lookups (one technique's error alone, for
+// attribution).
 // One call per batch, never per point.
 #pragma once
 

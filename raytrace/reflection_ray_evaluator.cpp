@@ -82,6 +82,7 @@ ReflectionRayEvaluator reflection_ray_evaluator(const Scene& scene, const Effect
     c->camera = make_ray_camera(c->scene.camera);
     c->truth.emplace(truth_context(c->scene, c->plan, c->scenes, c->camera, std::move(shadow)));
     c->truth->lent_projector = std::move(projector);
+    c->truth->projector_masks = false;  // the raster reads no mask
     ReflectionRayEvaluator e;
     e.rays = c->rays;
     e.shadow_rays = c->shadow_rays;

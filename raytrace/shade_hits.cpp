@@ -308,6 +308,15 @@ TrianglePointBatch triangle_point_batch(const Scene& scene, std::span<const Surf
     return {points, scratch.corner, scratch.weights};
 }
 
+// scratch.projector as trace_projector_rays() leaves it for n hits that no projector reaches, with no ray.
+void no_projector_rays(const Scene& scene, std::size_t n, ProjectorBatch& out) {
+    out.projectors = std::min(scene.projectors.size(), max_projectors);
+    out.projected.assign(n * out.projectors, glm::vec3(0.0f));
+    out.lit.assign(n, 0);
+    out.occluded.assign(n, 0);
+    out.rays = 0;
+}
+
 // The lent evaluator's projected texels of the hits in place of the exact mapping's in scratch.projector, whose
 // masks (traced before) stay the truth's.
 void lent_projector_light(const TruthContext& context, std::span<const SurfaceHit> hits, LightScratch& scratch) {
@@ -332,7 +341,9 @@ void direct_light(const TruthContext& context, std::span<const SurfaceHit> hits,
         timed_ns(tally.shadow_ns, [&] { trace_shadow_rays(occluders, scene, hits, scratch.shadow, order); });
         tally.shadow_rays += scratch.shadow.rays;
     }
-    if (context.plan.projector) {  // 15.4's truth: the mapping at the exact hit, in double
+    if (context.plan.projector && context.lent_projector && !context.projector_masks) {
+        no_projector_rays(scene, hits.size(), scratch.projector);
+    } else if (context.plan.projector) {  // 15.4's truth: the mapping at the exact hit, in double
         timed_ns(tally.projector_ns, [&] {
             trace_projector_rays(occluders, scene, context.projector_matrices, hits, scratch.projector);
         });

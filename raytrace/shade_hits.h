@@ -42,7 +42,8 @@ struct TruthContext {
     MirrorRadiance lent_reflection;  // when set, the radiance of every primary mirror hit instead of reflected
                                      // rays, which are then traced for the masks of what mirrors show alone
     ProjectorLight lent_projector;  // when set, the projected texels of every hit instead of the exact mapping's;
-                                    // the projector rays are then traced for the masks alone
+                                    // the projector rays are then traced for the masks alone,
+    bool projector_masks = true;    // unless this is false (a caller that reads no mask)
 };
 
 // What the truth's evaluators cost, tallied per thread.

@@ -3,7 +3,6 @@
 #include "core/projector.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <functional>
 
@@ -13,9 +12,36 @@ namespace {
 
 glm::dvec4 corner_q(const glm::dmat4& m, glm::vec3 world) { return m * glm::dvec4(glm::dvec3(world), 1.0); }
 
-// The world-space corners of t.
-std::array<glm::vec3, 3> corners_of(const TriangleRef& t) {
-    return {t.corner[0].world, t.corner[1].world, t.corner[2].world};
+// The three functions below over corners given by at(i), the world-space corner i (a fragment's TriangleRef or a
+// lent batch's corners), with the same arithmetic either way.
+template <class CornerAt> glm::dvec4 varying_at(const glm::dmat4& m, const CornerAt& at, glm::dvec3 w) {
+    return w.x * corner_q(m, at(0)) + w.y * corner_q(m, at(1)) + w.z * corner_q(m, at(2));
+}
+
+template <class CornerAt> glm::dvec2 per_vertex_st_at(const glm::dmat4& m, const CornerAt& at, glm::dvec3 w) {
+    glm::dvec2 st(0.0);
+    for (int i = 0; i < 3; ++i) {
+        glm::dvec4 q = corner_q(m, at(i));
+        st += w[i] * (glm::dvec2(q.x, q.y) / q.w);
+    }
+    return st;
+}
+
+template <class CornerAt>
+glm::vec3 projected_at(const Scene& scene, const Projector& p, const glm::dmat4& m, const CornerAt& at,
+                       glm::dvec3 w) {
+    glm::dvec4 q = varying_at(m, at, w);
+    if (p.divide == ProjectorDivide::per_fragment) return projected_texel(scene, p, q, p.back_projection);
+    if (!(q.w > 0.0) && !(p.back_projection && q.w != 0.0)) return glm::vec3(0.0f);
+    return projector_texel(scene, p, per_vertex_st_at(m, at, w));
+}
+
+auto corners_of(const TriangleRef& t) {
+    return [&t](int i) { return t.corner[i].world; };
+}
+
+auto corners_of(std::span<const glm::vec3, 3> corner) {
+    return [corner](int i) { return corner[std::size_t(i)]; };
 }
 
 } // namespace
@@ -29,36 +55,28 @@ ProjectorStage setup_projectors(const Scene& scene) {
 }
 
 glm::dvec4 projector_varying(const glm::dmat4& m, std::span<const glm::vec3, 3> corner, glm::dvec3 w) {
-    return w.x * corner_q(m, corner[0]) + w.y * corner_q(m, corner[1]) + w.z * corner_q(m, corner[2]);
+    return varying_at(m, corners_of(corner), w);
 }
 
 glm::dvec4 projector_varying(const glm::dmat4& m, const TriangleRef& t, glm::dvec3 w) {
-    return projector_varying(m, corners_of(t), w);
+    return varying_at(m, corners_of(t), w);
 }
 
 glm::dvec2 per_vertex_st(const glm::dmat4& m, std::span<const glm::vec3, 3> corner, glm::dvec3 w) {
-    glm::dvec2 st(0.0);
-    for (int i = 0; i < 3; ++i) {
-        glm::dvec4 q = corner_q(m, corner[std::size_t(i)]);
-        st += w[i] * (glm::dvec2(q.x, q.y) / q.w);
-    }
-    return st;
+    return per_vertex_st_at(m, corners_of(corner), w);
 }
 
 glm::dvec2 per_vertex_st(const glm::dmat4& m, const TriangleRef& t, glm::dvec3 w) {
-    return per_vertex_st(m, corners_of(t), w);
+    return per_vertex_st_at(m, corners_of(t), w);
 }
 
 glm::vec3 raster_projected(const Scene& scene, const Projector& p, const glm::dmat4& m,
                            std::span<const glm::vec3, 3> corner, glm::dvec3 weights) {
-    glm::dvec4 q = projector_varying(m, corner, weights);
-    if (p.divide == ProjectorDivide::per_fragment) return projected_texel(scene, p, q, p.back_projection);
-    if (!(q.w > 0.0) && !(p.back_projection && q.w != 0.0)) return glm::vec3(0.0f);
-    return projector_texel(scene, p, per_vertex_st(m, corner, weights));
+    return projected_at(scene, p, m, corners_of(corner), weights);
 }
 
 glm::vec3 raster_projected(const Scene& scene, const Projector& p, const glm::dmat4& m, const Fragment& f) {
-    return raster_projected(scene, p, m, corners_of(*f.corners), f.weights);
+    return projected_at(scene, p, m, corners_of(*f.corners), f.weights);
 }
 
 namespace {

@@ -722,3 +722,23 @@ TEST_CASE("environment: both evaluators are the same lookup, so its attribution 
         CHECK(j["reflection"]["alone_decomposed"]["all"][m].get<double>() > 0.0);
     }
 }
+
+TEST_CASE("run with effects.projector.evaluator=exact: projector rays in a rasterized frame, recorded in report.json",
+          "[attribution][projector]") {
+    std::filesystem::path dir = temp_dir("hybrid-projector");
+    CommandResult r = run_rastertruth("run " + source_dir("scenes/fig15_4_projector_occluded.json") + " -o " +
+                                          (dir / "out").string() +
+                                          " --set camera.width=48 --set camera.height=36"
+                                          " --set effects.projector.evaluator=exact --repeat 1",
+                                      dir);
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    nlohmann::json report = nlohmann::json::parse(slurp(dir / "out" / "report.json"));
+    CHECK(report["evaluators"]["raster"]["projector"] == "exact");
+    CHECK(report["evaluators"]["truth"]["projector"] == "exact");
+    const nlohmann::json& counters = report["renderers"]["raster"]["counters"];
+    CHECK(counters["rays.projector"].get<int>() > 0);
+    CHECK_FALSE(counters.contains("fragments.projector"));
+    CHECK(report["metrics"]["masks"]["projector_occluded"]["rmse"].get<double>() < 0.05);
+    std::filesystem::remove_all(dir);
+}

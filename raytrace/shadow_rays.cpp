@@ -181,12 +181,6 @@ void trace_shadow_rays_at(const EmbreeScene& embree, const Scene& scene, std::si
     out.rays = out.queued.size();
 }
 
-// What the raster draws that casts shadows: a height field's coarse mesh (15.2) instead of the truth's fine one.
-Scene raster_shadow_casters(const Scene& scene) {
-    Scene built;
-    return shadow_casters(height_field_geometry(scene, GeometryFor::raster, built));
-}
-
 struct ShadowRayContext {
     const Scene* scene = nullptr;
     std::unique_ptr<EmbreeScene> embree;
@@ -208,6 +202,11 @@ void shadow_rays_of_points(const ShadowRayContext& c, const PointBatch& batch, s
 }
 
 } // namespace
+
+Scene raster_shadow_casters(const Scene& scene) {
+    Scene built;
+    return shadow_casters(height_field_geometry(scene, GeometryFor::raster, built));
+}
 
 void trace_shadow_rays(const EmbreeScene& embree, const Scene& scene, std::span<const SurfaceHit> hits,
                        ShadowBatch& out, std::span<const std::uint32_t> order) {

@@ -6,6 +6,7 @@
 #include <glm/common.hpp>
 #include <glm/exponential.hpp>
 #include <glm/geometric.hpp>
+#include <immintrin.h>
 
 #include <algorithm>
 #include <array>
@@ -102,11 +103,10 @@ using i32x4 = std::int32_t __attribute__((vector_size(16)));
     return true;
 }
 
-// bilinear() at four uvs in one level.
-[[gnu::always_inline]] inline void bilinear_quad(const Texture& tex, int level, const glm::vec2 (&uv)[4],
-                                                 const Sampler& s, glm::vec4 (&out)[4]) {
+// bilinear() at four uvs (u, v: lane k is uv[k], sanitized) in one level.
+[[gnu::always_inline]] inline void bilinear_quad(const Texture& tex, int level, f32x4 u, f32x4 v,
+                                                 const glm::vec2 (&uv)[4], const Sampler& s, glm::vec4 (&out)[4]) {
     const MipLevel& m = tex.levels[std::size_t(level)];
-    f32x4 u{uv[0].x, uv[1].x, uv[2].x, uv[3].x}, v{uv[0].y, uv[1].y, uv[2].y, uv[3].y};
     f32x4 x = u * float(m.width) - 0.5f, y = v * float(m.height) - 0.5f;
     i32x4 x0, y0;
     f32x4 fx, fy;
@@ -130,6 +130,16 @@ glm::vec2 sanitize_uv(glm::vec2 uv) {
     if (!std::isfinite(uv.x)) uv.x = 0.0f;
     if (!std::isfinite(uv.y)) uv.y = 0.0f;
     return glm::clamp(uv, glm::vec2(-limit), glm::vec2(limit));
+}
+
+// sanitize_uv of four coordinates: a lane that is not finite (x - x is NaN) becomes 0, then the clamp. The limits
+// are never -0 or NaN, so the order of the comparisons cannot change a result.
+[[gnu::always_inline]] inline f32x4 sanitize_lanes(f32x4 x) {
+    constexpr float limit = 1.0e6f;
+    const f32x4 zero = {0.0f, 0.0f, 0.0f, 0.0f}, lo = zero - limit, hi = zero + limit;
+    x = (x - x) == 0.0f ? x : zero;
+    x = x < lo ? lo : x;
+    return x > hi ? hi : x;
 }
 
 // Trilinear's two mip levels and the weight of the coarser: lod clamped to the chain (a non-finite lod reads
@@ -213,23 +223,28 @@ glm::vec4 sample(const Texture& tex, const Sampler& s, glm::vec2 uv, float lod) 
     }
 }
 
-void sample_quad(const Texture& tex, const Sampler& s, const glm::vec2 (&uv)[4], float lod, glm::vec4 (&out)[4]) {
+// Built for AVX2 and for baseline x86-64, picked at load time by the CPU (AVX2 without FMA: no operation is
+// contracted, both builds give the same bits).
+[[gnu::target_clones("avx2", "default")]] void sample_quad(const Texture& tex, const Sampler& s,
+                                                           const glm::vec2 (&uv)[4], float lod, glm::vec4 (&out)[4]) {
     RT_CHECK(!tex.levels.empty());
-    glm::vec2 c[4] = {sanitize_uv(uv[0]), sanitize_uv(uv[1]), sanitize_uv(uv[2]), sanitize_uv(uv[3])};
+    f32x4 u = sanitize_lanes(f32x4{uv[0].x, uv[1].x, uv[2].x, uv[3].x});
+    f32x4 v = sanitize_lanes(f32x4{uv[0].y, uv[1].y, uv[2].y, uv[3].y});
+    glm::vec2 c[4] = {{u[0], v[0]}, {u[1], v[1]}, {u[2], v[2]}, {u[3], v[3]}};
     switch (s.filter) {
     case Filter::nearest:
         for (int k = 0; k < 4; ++k) out[k] = nearest(tex, 0, c[k], s);
         return;
     case Filter::bilinear:
-        bilinear_quad(tex, 0, c, s, out);
+        bilinear_quad(tex, 0, u, v, c, s, out);
         return;
     case Filter::trilinear:
     default: {
         const LevelBlend b = trilinear_levels(tex, lod);
-        bilinear_quad(tex, b.l0, c, s, out);
+        bilinear_quad(tex, b.l0, u, v, c, s, out);
         if (!(b.f > 0.0f)) return;
         glm::vec4 upper[4];
-        bilinear_quad(tex, b.l1, c, s, upper);
+        bilinear_quad(tex, b.l1, u, v, c, s, upper);
         for (int k = 0; k < 4; ++k) out[k] = glm::mix(out[k], upper[k], b.f);
     }
     }
@@ -237,8 +252,12 @@ void sample_quad(const Texture& tex, const Sampler& s, const glm::vec2 (&uv)[4],
 
 float texture_lod(const Texture& tex, glm::vec2 duv_dx, glm::vec2 duv_dy) {
     const MipLevel& m = tex.levels.front();
-    glm::vec2 size(float(m.width), float(m.height));
-    float rho = std::max(glm::length(duv_dx * size), glm::length(duv_dy * size));
+    float w = float(m.width), h = float(m.height);
+    // glm::length of both scaled derivatives, sqrt(x * x + y * y), the two square roots in one SSE instruction.
+    f32x4 d = f32x4{duv_dx.x, duv_dx.y, duv_dy.x, duv_dy.y} * f32x4{w, h, w, h};
+    f32x4 d2 = d * d;
+    f32x4 len = f32x4(_mm_sqrt_ps(__m128(f32x4{d2[0] + d2[1], d2[2] + d2[3], 0.0f, 0.0f})));
+    float rho = std::max(len[0], len[1]);
     if (!(rho > 0.0f)) return 0.0f;  // zero or NaN footprint: the finest level
     if (!std::isfinite(rho)) return std::numeric_limits<float>::max();  // unbounded: the coarsest level
     return std::log2(rho);

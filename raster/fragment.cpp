@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <vector>
@@ -96,6 +97,7 @@ void FragmentBatch::clear() {
     for (auto* v : {&position, &normal}) v->clear();
     for (auto* v : {&uv, &duv_dx, &duv_dy}) v->clear();
     eye_depth.clear(), front_facing.clear(), triangle.clear(), corners.clear(), weights.clear(), triangles.clear();
+    partial_quads.clear();
 }
 
 void FragmentBatch::reserve(std::size_t n) {
@@ -202,13 +204,13 @@ Fragment make_fragment(const ShadeContext& ctx, TriangleId id, const TriangleRef
 
 namespace {
 
-// Whether one triangle covers the four pixels of the quad at (qx, qy), all in `rect`; *id is then the triangle.
-bool covered_by_one(const PixelRect& rect, const VisibilityBuffer& vis, int qx, int qy, TriangleId* id) {
-    if (qx < rect.x0 || qx + 1 > rect.x1 || qy < rect.y0 || qy + 1 > rect.y1) return false;
-    std::size_t i = vis.index(qx, qy), below = i + std::size_t(vis.width);
-    *id = vis.triangle[i];
-    return *id != VisibilityBuffer::none && vis.triangle[i + 1] == *id && vis.triangle[below] == *id &&
-           vis.triangle[below + 1] == *id;
+// The triangle seen at each lane of the quad at (qx, qy): `none` outside `rect` or where nothing is.
+void quad_ids(const PixelRect& rect, const VisibilityBuffer& vis, int qx, int qy, TriangleId (&id)[4]) {
+    for (int k = 0; k < 4; ++k) {
+        int x = qx + (k & 1), y = qy + (k >> 1);
+        bool inside = x >= rect.x0 && x <= rect.x1 && y >= rect.y0 && y <= rect.y1;
+        id[k] = inside ? vis.triangle[vis.index(x, y)] : VisibilityBuffer::none;
+    }
 }
 
 // Appends the four lanes of a quad (quad_fragments.h) of triangle `id` (batch triangle `corners`), as make_fragment
@@ -231,12 +233,34 @@ void push_lanes(FragmentBatch& b, const QuadLanes& q, TriangleId id, const Trian
     b.weights.insert(b.weights.end(), q.w, q.w + 4);
 }
 
-// A quad that one triangle of a mesh without a normal map covers entirely, its four fragments computed at once
-// (quad_fragments.h). Returns false, having added nothing, for any other quad.
-bool gather_whole_quad(const ShadeContext& ctx, const PixelRect& rect, const VisibilityBuffer& vis, int qx, int qy,
-                       QuadCache& quad, FragmentBatch& batch) {
-    TriangleId id = 0;
-    if (!covered_by_one(rect, vis, qx, qy, &id)) return false;
+// Appends lane k of a quad as push_lanes does.
+void push_lane(FragmentBatch& b, const QuadLanes& q, int k, TriangleId id, const TriangleRef& t, const Mesh& mesh,
+               std::uint32_t corners, int qx, int qy) {
+    b.x.push_back(qx + (k & 1)), b.y.push_back(qy + (k >> 1));
+    b.position.push_back(q.world[k]), b.normal.push_back(q.normal[k]), b.uv.push_back(q.uv[k]);
+    b.duv_dx.push_back(q.duv.dx), b.duv_dy.push_back(q.duv.dy);
+    b.material.push_back(mesh.material), b.object_id.push_back(mesh.object_id);
+    b.eye_depth.push_back(q.eye_depth[k]), b.front_facing.push_back(t.tri.front_facing ? 1 : 0);
+    b.triangle.push_back(id), b.corners.push_back(corners), b.weights.push_back(q.w[k]);
+}
+
+// The lanes `lanes` of a partly covered quad as fragments, and the quad as a PartialQuad.
+void push_partial(FragmentBatch& b, const QuadLanes& q, unsigned lanes, TriangleId id, const TriangleRef& t,
+                  const Mesh& mesh, std::uint32_t corners, int qx, int qy) {
+    FragmentBatch::PartialQuad p;
+    p.first = std::uint32_t(b.size());
+    p.lanes = lanes;
+    for (int k = 0; k < 4; ++k) p.position[k] = q.world[k], p.normal[k] = q.normal[k], p.uv[k] = q.uv[k];
+    b.partial_quads.push_back(p);
+    for (int k = 0; k < 4; ++k)
+        if (lanes & (1u << k)) push_lane(b, q, k, id, t, mesh, corners, qx, qy);
+}
+
+// The lanes `lanes` of the quad at (qx, qy), all seeing triangle `id` of a mesh without a normal map, computed four
+// at once (quad_fragments.h), helper lanes included. Returns false, having added no fragment, for any other mesh
+// or where quad_lanes leaves the quad to make_fragment.
+bool gather_lanes(const ShadeContext& ctx, int qx, int qy, TriangleId id, unsigned lanes, QuadCache& quad,
+                  FragmentBatch& batch) {
     const QuadCache::Recent& r = quad.set_up(ctx, batch, id);  // as get() would for the quad's first pixel
     const TriangleRef& t = batch.triangles[r.batch_index];
     const Mesh& mesh = ctx.scene.meshes[std::size_t(t.tri.mesh)];
@@ -246,26 +270,42 @@ bool gather_whole_quad(const ShadeContext& ctx, const PixelRect& rect, const Vis
     if (!quad_lanes(r.setup, t, qx, qy, {ctx.view.width, ctx.view.height}, ctx.interpolation, ctx.view.eye,
                     double_sided, q))
         return false;
-    push_lanes(batch, q, id, t, mesh, r.batch_index, qx, qy, q.duv);
+    if (lanes == 15u)
+        push_lanes(batch, q, id, t, mesh, r.batch_index, qx, qy, q.duv);
+    else
+        push_partial(batch, q, lanes, id, t, mesh, r.batch_index, qx, qy);
     return true;
 }
 
-// Adds the covered pixels of the quad at (qx, qy) that lie in `rect` to the batch.
-void gather_quad(const ShadeContext& ctx, const PixelRect& rect, const VisibilityBuffer& vis, int qx, int qy,
-                 QuadCache& quad, FragmentBatch& batch) {
-    quad.begin_quad();
-    if (gather_whole_quad(ctx, rect, vis, qx, qy, quad, batch)) return;
+// The lanes `lanes` of the quad at (qx, qy), all seeing triangle `id`, one make_fragment each.
+void gather_pixels(const ShadeContext& ctx, int qx, int qy, TriangleId id, unsigned lanes, QuadCache& quad,
+                   FragmentBatch& batch) {
+    const QuadCache::Entry& e = quad.get(ctx, batch, id, qx, qy);
+    const TriangleRef& t = batch.triangles[e.batch_index];
     for (int k = 0; k < 4; ++k) {
+        if (!(lanes & (1u << k))) continue;
         int x = qx + (k & 1), y = qy + (k >> 1);
-        if (x < rect.x0 || x > rect.x1 || y < rect.y0 || y > rect.y1) continue;
-        TriangleId id = vis.triangle[vis.index(x, y)];
-        if (id == VisibilityBuffer::none) continue;
-        const QuadCache::Entry& e = quad.get(ctx, batch, id, qx, qy);
-        const TriangleRef& t = batch.triangles[e.batch_index];
         if (k < 3)
             batch.push(make_fragment(ctx, id, t, e.setup, x, y, e.duv, e.weights.b[k], e.weights.w[k]), e.batch_index);
         else
             batch.push(make_fragment(ctx, id, t, e.setup, x, y, e.duv), e.batch_index);
+    }
+}
+
+// Adds the covered pixels of the quad at (qx, qy) that lie in `rect` to the batch, triangle by triangle (in the
+// order of their first lane).
+void gather_quad(const ShadeContext& ctx, const PixelRect& rect, const VisibilityBuffer& vis, int qx, int qy,
+                 QuadCache& quad, FragmentBatch& batch) {
+    quad.begin_quad();
+    TriangleId id[4];
+    quad_ids(rect, vis, qx, qy, id);
+    unsigned done = 0;
+    for (int k = 0; k < 4; ++k) {
+        if (id[k] == VisibilityBuffer::none || (done & (1u << k))) continue;
+        unsigned lanes = 0;
+        for (int j = k; j < 4; ++j) lanes |= id[j] == id[k] ? 1u << j : 0u;
+        done |= lanes;
+        if (!gather_lanes(ctx, qx, qy, id[k], lanes, quad, batch)) gather_pixels(ctx, qx, qy, id[k], lanes, quad, batch);
     }
 }
 
@@ -342,14 +382,53 @@ void shade_quad_at(const ShadeContext& ctx, const OutputChannels& out, const Sha
     for (std::size_t i = 0; i < 4; ++i) write(out, b, k + i, colour[i]);
 }
 
+// Whether the partly covered quad p is for shade_quad: no projector light and no override of its fragments (its
+// fragments share their material and uv derivatives by construction).
+bool partial_shaded_as_quad(const ShadeContext& ctx, const ShadeScratch& s, const FragmentBatch::PartialQuad& p) {
+    if (ctx.evaluators.projector_light) return false;
+    std::size_t n = std::size_t(std::popcount(p.lanes));
+    for (std::size_t j = 0; j < n; ++j)
+        if (s.override[p.first + j]) return false;
+    return true;
+}
+
+// Shades the four lanes of the partly covered quad p with shade_quad (each lane shade()'s bits, the helper lanes
+// lit by every light) and writes its fragments. Returns how many.
+std::size_t shade_partial(const ShadeContext& ctx, const OutputChannels& out, ShadeScratch& s,
+                          const FragmentBatch::PartialQuad& p, std::size_t lights) {
+    const FragmentBatch& b = s.batch;
+    SurfaceQuad q;
+    for (int k = 0; k < 4; ++k) q.position[k] = p.position[k], q.normal[k] = p.normal[k], q.uv[k] = p.uv[k];
+    q.duv_dx = b.duv_dx[p.first], q.duv_dy = b.duv_dy[p.first], q.material = b.material[p.first];
+    std::span<const float> vis;
+    if (ctx.evaluators.light_visibility) {
+        s.quad_visibility.assign(4 * lights, 1.0f);
+        std::size_t j = p.first;
+        for (std::size_t k = 0; k < 4; ++k)
+            if (p.lanes & (1u << k)) std::copy_n(&s.visibility[j++ * lights], lights, &s.quad_visibility[k * lights]);
+        vis = s.quad_visibility;
+    }
+    glm::vec3 colour[4];
+    shade_quad(ctx.scene, q, ctx.view.eye, vis, colour);
+    std::size_t j = p.first;
+    for (int k = 0; k < 4; ++k)
+        if (p.lanes & (1u << k)) write(out, b, j++, colour[k]);
+    return j - p.first;
+}
+
 } // namespace
 
 std::uint64_t shade_batch(const ShadeContext& ctx, const OutputChannels& out, ShadeScratch& s) {
     std::size_t lights = ctx.scene.lights.size();
     std::size_t projectors = std::min(ctx.scene.projectors.size(), max_projectors);
     evaluate(ctx, s, lights);
+    const std::vector<FragmentBatch::PartialQuad>& partial = s.batch.partial_quads;
+    std::size_t p = 0;
     for (std::size_t k = 0; k < s.batch.size();) {
-        if (shaded_as_quad(ctx, s, k)) {
+        while (p < partial.size() && partial[p].first < k) ++p;  // shaded with the quad before it
+        if (p < partial.size() && partial[p].first == k && partial_shaded_as_quad(ctx, s, partial[p])) {
+            k += shade_partial(ctx, out, s, partial[p++], lights);
+        } else if (shaded_as_quad(ctx, s, k)) {
             shade_quad_at(ctx, out, s, k, lights);
             k += 4;
         } else {

@@ -47,6 +47,19 @@ struct FragmentBatch {
     std::vector<std::uint32_t> corners;  // index into `triangles`
     std::vector<glm::dvec3> weights;
     std::vector<TriangleRef> triangles;
+    // The quads that one triangle covers only partly, as a GPU runs them: the covered pixels are fragments of the
+    // batch and the others helper lanes, all four shaded at once (core/shade_quad.h) and only the fragments
+    // written. Lane k is pixel (qx + (k & 1), qy + (k >> 1)); bit k of `lanes` is set where lane k is a fragment,
+    // the fragments being [first, first + popcount(lanes)) in lane order. Each lane's surface point is
+    // make_fragment's at its pixel (outside the triangle, its equations extended), with the quad's uv derivatives.
+    struct PartialQuad {
+        std::uint32_t first = 0;
+        unsigned lanes = 0;
+        glm::vec3 position[4];
+        glm::vec3 normal[4];
+        glm::vec2 uv[4];
+    };
+    std::vector<PartialQuad> partial_quads;  // by `first`, increasing
 
     std::size_t size() const { return x.size(); }
     void clear();
@@ -186,6 +199,7 @@ struct ShadeScratch {
     std::vector<glm::vec3> projected;  // batch.size() * max_projectors
     std::vector<glm::vec3> radiance;   // batch.size()
     std::vector<std::uint8_t> override;
+    std::vector<float> quad_visibility;  // 4 * lights: a partly covered quad's lanes
 };
 
 // Gathers the covered pixels of `rect` into scratch.batch (cleared first), quad by quad.

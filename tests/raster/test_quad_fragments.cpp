@@ -1,7 +1,13 @@
 // A quad's four fragments computed four lanes at once (raster/quad_fragments.h) are make_fragment's, bit for bit,
-// over random triangles, both interpolation modes and both sides of a double-sided material.
+// over random triangles, both interpolation modes and both sides of a double-sided material; a rendered sphere, its
+// partly covered quads shaded with helper lanes, has make_fragment and shade()'s colours.
 #include "raster/fragment.h"
+#include "raster/pipeline.h"
 #include "raster/quad_fragments.h"
+#include "core/shapes.h"
+#include "core/texture.h"
+
+#include <glm/geometric.hpp>
 
 #include <catch2/catch.hpp>
 
@@ -88,4 +94,72 @@ TEST_CASE("quad_lanes leaves a degenerate triangle and a zero normal to make_fra
     CHECK(quad_lanes(triangle_setup(t), t, 0, 0, {8, 8}, Interpolation::perspective, {}, false, q));
     for (ClipVertex& c : t.corner) c.normal = glm::vec3(0.0f);
     CHECK_FALSE(quad_lanes(triangle_setup(t), t, 0, 0, {8, 8}, Interpolation::perspective, {}, false, q));
+}
+
+namespace {
+
+// Light visibility 0.25 where a fragment's world x is negative, else 1: a shadow that differs between the pixels of
+// a quad, so that a lane given another lane's factor shows.
+void half_shadowed(const int&, const FragmentBatch& batch, std::span<float> out) {
+    for (std::size_t k = 0; k < batch.size(); ++k) out[k] = batch.position[k].x < 0.0f ? 0.25f : 1.0f;
+}
+
+// A lit, textured (trilinear) and specular sphere of `segments` x `rings` seen from the side in perspective: most
+// of its quads are covered partly by one triangle or shared by two.
+Scene sphere_scene(int segments, int rings) {
+    Scene s;
+    s.camera.eye = {0.3f, 0.4f, 3.0f};
+    s.camera.target = {0.0f, 0.0f, 0.0f};
+    s.camera.width = s.camera.height = 96;
+    s.textures.push_back(make_checkerboard("checks", 64, 8, glm::vec4(0.9f), glm::vec4(0.1f, 0.2f, 0.3f, 1.0f)));
+    Material m;
+    m.diffuse_texture = 0;
+    m.specular = glm::vec3(0.4f);
+    m.shininess = 20.0f;
+    s.materials.push_back(m);
+    s.meshes.push_back(make_sphere(1.0f, segments, rings, {2.0f, 1.0f}));
+    Light light;
+    light.type = LightType::directional;
+    light.direction = glm::normalize(glm::vec3(-0.3f, -1.0f, -0.5f));
+    light.intensity = 2.0f;
+    s.lights.push_back(light);
+    s.ambient = glm::vec3(0.05f);
+    return s;
+}
+
+} // namespace
+
+TEST_CASE("partly covered quads shaded four lanes at once give make_fragment and shade()'s bits", "[raster][quad]") {
+    Scene s = sphere_scene(GENERATE(12, 40), 20);
+    View view = camera_view(s.camera);
+    EffectEvaluators evaluators;
+    evaluators.light_visibility = make_evaluator<std::span<float>>(0, &half_shadowed);
+    PassCounts counts;
+    Image image = render_view(s, view, s.raster, evaluators, counts);
+    // The reference: each covered pixel's fragment by make_fragment with its quad's uv derivatives, shaded by shade().
+    VisibilityPass pass = render_visibility(s, view, s.raster.tile_size);
+    EffectEvaluators none;
+    ShadeContext ctx{s, pass.geometry, view, s.raster.interpolation, none};
+    int covered = 0, mismatches = 0, partly = 0;
+    for (int y = 0; y < view.height; ++y)
+        for (int x = 0; x < view.width; ++x) {
+            TriangleId id = pass.visibility.triangle[pass.visibility.index(x, y)];
+            if (id == VisibilityBuffer::none) continue;
+            ++covered;
+            TriangleRef t = pass.geometry.ref(id);
+            TriangleSetup setup = triangle_setup(t);
+            int qx = x & ~1, qy = y & ~1;
+            bool whole = true;
+            for (int k = 0; k < 4; ++k)
+                whole = whole && pass.visibility.triangle[pass.visibility.index(qx + (k & 1), qy + (k >> 1))] == id;
+            partly += whole ? 0 : 1;
+            UvDerivatives duv = quad_uv_derivatives(setup, t, qx, qy, {view.width, view.height}, ctx.interpolation);
+            Fragment f = make_fragment(ctx, id, t, setup, x, y, duv);
+            float visibility = f.point.position.x < 0.0f ? 0.25f : 1.0f;
+            glm::vec4 expected(shade(s, f.point, view.eye, std::span<const float>(&visibility, 1)), 1.0f);
+            mismatches += same_bits(&expected, &image.at(x, y), sizeof expected) ? 0 : 1;
+        }
+    CHECK(counts.fragments_shaded == std::uint64_t(covered));
+    CHECK(partly > covered / 4);  // the case at hand: many fragments of partly covered quads
+    CHECK(mismatches == 0);
 }

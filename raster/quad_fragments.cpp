@@ -80,9 +80,11 @@ struct Vec3x4 {
                                                           bool double_sided, QuadLanes& out) {
     if (s.area == 0.0 || !std::isfinite(s.area)) return false;
     // core/camera_rays.h pixel_to_ndc at the centres (the lane offsets added to qx, qy exactly).
-    f64x4 px = (double(qx) + f64x4{0.0, 1.0, 0.0, 1.0}) + 0.5;
-    f64x4 py = (double(qy) + f64x4{0.0, 0.0, 1.0, 1.0}) + 0.5;
-    f64x4 nx = 2.0 * px / double(grid.width) - 1.0, ny = 1.0 - 2.0 * py / double(grid.height);
+    // The quad's two columns and two rows, {x0, x1, y0, y1}, in one division.
+    f64x4 centre = (f64x4{double(qx), double(qx), double(qy), double(qy)} + f64x4{0.0, 1.0, 0.0, 1.0}) + 0.5;
+    f64x4 scaled = 2.0 * centre / f64x4{double(grid.width), double(grid.width), double(grid.height), double(grid.height)};
+    f64x4 nx = f64x4{scaled[0], scaled[1], scaled[0], scaled[1]} - 1.0;
+    f64x4 ny = 1.0 - f64x4{scaled[2], scaled[2], scaled[3], scaled[3]};
     const glm::dvec2 &a = s.ndc[0], &b = s.ndc[1], &c = s.ndc[2];
     f64x4 bary[3];
     barycentric(b, c, nx, ny, s.area, bary[0]);

@@ -522,22 +522,23 @@ struct WindowLanes {
     return no_lane(any) ? 0.0f : -1.0f;
 }
 
-// filtered_compare of each lane into result[k], 1 where the lane is `lit`. (Plain floats: lanes written one by
-// one into a vector and read back whole would wait for the stores.)
+// filtered_compare of lane k into result[k * stride], 1 where the lane is `lit`. (Scalar stores: lanes written
+// one by one and read back as a vector would wait for the stores.)
 [[gnu::always_inline]] inline void filtered_compare_lanes(const ShadowView& face, const ShadowMapParams& params,
-                                                          const LookupLanes& q, float (&result)[4]) {
+                                                          const LookupLanes& q, float* result, std::size_t stride) {
     int r = params.filter == ShadowFilter::none ? 0 : params.pcf_radius;
     f32x4 u = q.lit ? splat(0.0f) : q.u, v = q.lit ? splat(0.0f) : q.v;  // within [0, size] where not lit
     WindowLanes w = window_lanes(face, params.filter, r, q, u, v);
     bool taps = false;
-    for (int k = 0; k < 4; ++k) {
-        result[k] = q.lit[k] ? 1.0f : (w.direct[k] ? uniform_window(face, w, k, q.depth[k]) : -1.0f);
-        taps = taps || result[k] < 0.0f;
+    for (std::size_t k = 0; k < 4; ++k) {
+        float value = q.lit[k] ? 1.0f : (w.direct[k] ? uniform_window(face, w, int(k), q.depth[k]) : -1.0f);
+        result[k * stride] = value;
+        taps = taps || value < 0.0f;
     }
     if (!taps) return;
     f32x4 filtered = tap_sum_lanes(face, params.filter, r, u, v, q.depth);
-    for (int k = 0; k < 4; ++k)
-        if (result[k] < 0.0f) result[k] = filtered[k];
+    for (std::size_t k = 0; k < 4; ++k)
+        if (result[k * stride] < 0.0f) result[k * stride] = filtered[k];
 }
 
 // Visibility of light `light` (one face) at points [first, first + 4) of the batch into out[k * lights + light].
@@ -550,9 +551,7 @@ struct WindowLanes {
         glm::vec3 a = batch.position[first + std::size_t(k)], b = batch.normal[first + std::size_t(k)];
         p.x[k] = a.x, p.y[k] = a.y, p.z[k] = a.z, n.x[k] = b.x, n.y[k] = b.y, n.z[k] = b.z;
     }
-    float visibility[4];
-    filtered_compare_lanes(face, light.shadow, lookup_lanes(face, light, p, n), visibility);
-    for (int k = 0; k < 4; ++k) out[(first + std::size_t(k)) * lights + index] = visibility[k];
+    filtered_compare_lanes(face, light.shadow, lookup_lanes(face, light, p, n), &out[first * lights + index], lights);
 }
 
 // One light's visibility over the batch: four points at a time where the light has one face.

@@ -47,7 +47,7 @@ glm::vec3 shading_normal(const ShadeContext& ctx, const TriangleRef& t, const Va
 }
 
 // Writes fragment k of the batch, shaded `colour`, to its pixel.
-void write(const OutputChannels& out, const FragmentBatch& b, std::size_t k, glm::vec3 colour) {
+[[gnu::always_inline]] inline void write(const OutputChannels& out, const FragmentBatch& b, std::size_t k, glm::vec3 colour) {
     std::size_t i = std::size_t(b.y[k]) * std::size_t(out.width) + std::size_t(b.x[k]);
     out.rgba[i] = glm::vec4(colour, 1.0f);
     if (!out.depth) return;
@@ -216,14 +216,14 @@ void quad_ids(const PixelRect& rect, const VisibilityBuffer& vis, int qx, int qy
 // Appends the four lanes of a quad (quad_fragments.h) of triangle `id` (batch triangle `corners`), as make_fragment
 // makes their fragments: each of the batch's arrays grows by four at once.
 void push_lanes(FragmentBatch& b, const QuadLanes& q, TriangleId id, const TriangleRef& t, const Mesh& mesh,
-                std::uint32_t corners, int qx, int qy, const UvDerivatives& duv) {
+                std::uint32_t corners, int qx, int qy) {
     b.x.insert(b.x.end(), {qx, qx + 1, qx, qx + 1});
     b.y.insert(b.y.end(), {qy, qy, qy + 1, qy + 1});
     b.position.insert(b.position.end(), q.world, q.world + 4);
     b.normal.insert(b.normal.end(), q.normal, q.normal + 4);
     b.uv.insert(b.uv.end(), q.uv, q.uv + 4);
-    b.duv_dx.insert(b.duv_dx.end(), 4, duv.dx);
-    b.duv_dy.insert(b.duv_dy.end(), 4, duv.dy);
+    b.duv_dx.insert(b.duv_dx.end(), 4, q.duv.dx);
+    b.duv_dy.insert(b.duv_dy.end(), 4, q.duv.dy);
     b.material.insert(b.material.end(), 4, mesh.material);
     b.object_id.insert(b.object_id.end(), 4, mesh.object_id);
     b.eye_depth.insert(b.eye_depth.end(), q.eye_depth, q.eye_depth + 4);
@@ -234,8 +234,9 @@ void push_lanes(FragmentBatch& b, const QuadLanes& q, TriangleId id, const Trian
 }
 
 // Appends lane k of a quad as push_lanes does.
-void push_lane(FragmentBatch& b, const QuadLanes& q, int k, TriangleId id, const TriangleRef& t, const Mesh& mesh,
-               std::uint32_t corners, int qx, int qy) {
+void push_lane(FragmentBatch& b, const QuadLanes& q, int k, TriangleId id,
+                                             const TriangleRef& t, const Mesh& mesh, std::uint32_t corners, int qx,
+                                             int qy) {
     b.x.push_back(qx + (k & 1)), b.y.push_back(qy + (k >> 1));
     b.position.push_back(q.world[k]), b.normal.push_back(q.normal[k]), b.uv.push_back(q.uv[k]);
     b.duv_dx.push_back(q.duv.dx), b.duv_dy.push_back(q.duv.dy);
@@ -271,7 +272,7 @@ bool gather_lanes(const ShadeContext& ctx, int qx, int qy, TriangleId id, unsign
                     double_sided, q))
         return false;
     if (lanes == 15u)
-        push_lanes(batch, q, id, t, mesh, r.batch_index, qx, qy, q.duv);
+        push_lanes(batch, q, id, t, mesh, r.batch_index, qx, qy);
     else
         push_partial(batch, q, lanes, id, t, mesh, r.batch_index, qx, qy);
     return true;
@@ -392,24 +393,27 @@ bool partial_shaded_as_quad(const ShadeContext& ctx, const ShadeScratch& s, cons
     return true;
 }
 
-// Shades the four lanes of the partly covered quad p with shade_quad (each lane shade()'s bits, the helper lanes
-// lit by every light) and writes its fragments. Returns how many.
+// Shades the four lanes of the partly covered quad p with shade_quad (each lane shade()'s bits) and writes its
+// fragments. Returns how many. The helper lanes are given visibility 0, so that no light is computed for them.
 std::size_t shade_partial(const ShadeContext& ctx, const OutputChannels& out, ShadeScratch& s,
                           const FragmentBatch::PartialQuad& p, std::size_t lights) {
     const FragmentBatch& b = s.batch;
     SurfaceQuad q;
     for (int k = 0; k < 4; ++k) q.position[k] = p.position[k], q.normal[k] = p.normal[k], q.uv[k] = p.uv[k];
     q.duv_dx = b.duv_dx[p.first], q.duv_dy = b.duv_dy[p.first], q.material = b.material[p.first];
-    std::span<const float> vis;
-    if (ctx.evaluators.light_visibility) {
-        s.quad_visibility.assign(4 * lights, 1.0f);
-        std::size_t j = p.first;
-        for (std::size_t k = 0; k < 4; ++k)
-            if (p.lanes & (1u << k)) std::copy_n(&s.visibility[j++ * lights], lights, &s.quad_visibility[k * lights]);
-        vis = s.quad_visibility;
+    s.quad_visibility.assign(4 * lights, 0.0f);
+    bool evaluated = bool(ctx.evaluators.light_visibility);  // else every light is visible: factor 1, as shade()'s
+    for (std::size_t k = 0, j = p.first; k < 4; ++k) {
+        if (!(p.lanes & (1u << k))) continue;
+        float* lane = &s.quad_visibility[k * lights];
+        if (evaluated)
+            std::copy_n(&s.visibility[j * lights], lights, lane);
+        else
+            std::fill_n(lane, lights, 1.0f);
+        ++j;
     }
     glm::vec3 colour[4];
-    shade_quad(ctx.scene, q, ctx.view.eye, vis, colour);
+    shade_quad(ctx.scene, q, ctx.view.eye, s.quad_visibility, colour);
     std::size_t j = p.first;
     for (int k = 0; k < 4; ++k)
         if (p.lanes & (1u << k)) write(out, b, j++, colour[k]);

@@ -25,6 +25,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,16 @@ bool has_pass(const RenderResult& r, const std::string& name) {
 }
 
 double mask_rmse(const Comparison& c, const std::string& mask) { return c.mask_metrics.at(mask).rmse; }
+
+// render_raster_with at 1 and at 2 threads, for the checks that a mixed frame's bits do not depend on them.
+std::pair<RenderResult, RenderResult> raster_at_one_and_two_threads(const Scene& scene, const EffectPlan& plan,
+                                                                     const EvaluatorChoice& choice) {
+    auto with_threads = [&](int threads) {
+        tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+        return render_raster_with(scene, plan, choice);
+    };
+    return {with_threads(1), with_threads(2)};
+}
 
 } // namespace
 
@@ -366,11 +377,7 @@ TEST_CASE("the raster with exact reflections (ray-traced mirrors in a rasterized
         if (ids[i] != float(sphere)) same_elsewhere &= hybrid.image.rgba[i] == approx.raster.image.rgba[i];
     CHECK(same_elsewhere);
     // The same bits for any thread count.
-    auto with_threads = [&](int threads) {
-        tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
-        return render_raster_with(scene, plan, exact);
-    };
-    RenderResult one = with_threads(1), two = with_threads(2);
+    auto [one, two] = raster_at_one_and_two_threads(scene, plan, exact);
     CHECK(same_colour_bits(one.image, two.image));
     CHECK(same_colour_bits(one.image, hybrid.image));
     CHECK(one.counters.at("rays.reflection") == two.counters.at("rays.reflection"));
@@ -555,11 +562,7 @@ TEST_CASE("the raster with the exact projector (projector rays in a rasterized f
     CHECK(hybrid_lit < 0.01);
     CHECK(c.metrics.rmse < 0.5 * approx.metrics.rmse);
     // The same bits for any thread count.
-    auto with_threads = [&](int threads) {
-        tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
-        return render_raster_with(scene, plan, exact);
-    };
-    RenderResult one = with_threads(1), two = with_threads(2);
+    auto [one, two] = raster_at_one_and_two_threads(scene, plan, exact);
     CHECK(same_colour_bits(one.image, two.image));
     CHECK(same_colour_bits(one.image, hybrid.image));
     CHECK(one.counters.at("rays.projector") == two.counters.at("rays.projector"));

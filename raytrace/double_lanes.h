@@ -19,8 +19,13 @@ bool wide_lanes();
 
 RT_WIDE_LANES inline Double8 splat8(double v) { return Double8{v, v, v, v, v, v, v, v}; }
 
-// Each lane's IEEE square root (_mm512_sqrt_pd, whose undefined pass-through GCC 12 warns about; all lanes are
-// written, rounding as the current mode: 4 is _MM_FROUND_CUR_DIRECTION).
+// Each lane's IEEE square root, rounding as the current mode (4 is _MM_FROUND_CUR_DIRECTION): _mm512_sqrt_pd's
+// builtin, spelled per compiler (GCC 12's intrinsic warns about its undefined pass-through; clang, for the fuzz
+// build, has no masked form).
+#if defined(__clang__)
+RT_WIDE_LANES inline Double8 sqrt8(Double8 v) { return __builtin_ia32_sqrtpd512(v, 4); }
+#else
 RT_WIDE_LANES inline Double8 sqrt8(Double8 v) { return __builtin_ia32_sqrtpd512_mask(v, v, 0xff, 4); }
+#endif
 
 } // namespace rt

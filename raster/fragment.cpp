@@ -406,9 +406,9 @@ std::size_t shade_partial(const ShadeContext& ctx, const OutputChannels& out, Sh
     bool evaluated = bool(ctx.evaluators.light_visibility);  // else every light is visible: factor 1, as shade()'s
     for (std::size_t k = 0, j = p.first; k < 4; ++k) {
         if (!(p.lanes & (1u << k))) continue;
-        float* lane = &s.quad_visibility[k * lights];
+        float* lane = s.quad_visibility.data() + k * lights;  // data(): lights may be 0
         if (evaluated)
-            std::copy_n(&s.visibility[j * lights], lights, lane);
+            std::copy_n(s.visibility.data() + j * lights, lights, lane);
         else
             std::fill_n(lane, lights, 1.0f);
         ++j;

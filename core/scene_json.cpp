@@ -4,14 +4,12 @@
 #include "core/environment_load.h"
 #include "core/error.h"
 #include "core/gltf_load.h"
-#include "core/height_field.h"
 #include "core/input_limits.h"
 #include "core/image_io.h"
 #include "core/obj_load.h"
 #include "core/scene_schema.h"
 #include "core/shapes.h"
 #include "core/tangents.h"
-#include "core/timing.h"
 
 namespace rt {
 

@@ -26,7 +26,6 @@ struct GlShadowView {
     glm::mat4 view{1.0f}, view_projection{1.0f};
     float near = 0.0f, far = 0.0f, texel_slope = 0.0f;
     int size = 0;
-    bool orthographic = false;
 };
 
 struct GlShadows {

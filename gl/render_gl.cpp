@@ -118,7 +118,7 @@ void clear_targets(const Scene& scene, int buffers) {
 // ---- 15.5.2: depth passes -------------------------------------------------------------------------------
 
 gl::GlShadowView gl_view(const raster::ShadowView& v) {
-    return {v.view, v.view_projection, v.near, v.far, v.texel_slope, v.size, v.orthographic};
+    return {v.view, v.view_projection, v.near, v.far, v.texel_slope, v.size};
 }
 
 void render_depth_face(const Scene& casters, const gl::GpuScene& gpu, GLuint depth, GLenum face, GLuint texture,

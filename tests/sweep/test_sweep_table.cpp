@@ -126,7 +126,7 @@ TEST_CASE("merge_tables orders rows by point and refuses duplicates, gaps and ot
     SweepTable other = b;
     other.spec.sets = {"camera.width=8"};
     CHECK_THROWS_AS(merge_tables({a, other}, {"a", "other"}), InputError);
-    // A part whose point number was changed to one of the other shard's (issue 14: the merge used to lack it).
+    // A part whose point number was changed to one of the other shard's: the merge must refuse it.
     SweepTable forged = a;
     forged.rows[1].point = 3;
     try {

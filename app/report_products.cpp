@@ -1,5 +1,8 @@
 #include "app/report_products.h"
 
+#include "core/height_field.h"
+#include "core/shapes.h"
+
 #include <fmt/format.h>
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
@@ -73,13 +76,10 @@ std::string svg_line(const glm::dmat4& vp, const Camera& camera, glm::dvec3 a, g
 
 } // namespace
 
-glm::vec3 reflection_probe(const Scene& scene, int object) {
-    if (scene.reflection.has_probe) return scene.reflection.probe;
-    glm::vec3 lo(std::numeric_limits<float>::infinity()), hi(-std::numeric_limits<float>::infinity());
-    for (const Mesh& mesh : scene.meshes)
-        if (mesh.object_id == object)
-            for (const glm::vec3& p : mesh.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
-    return 0.5f * (lo + hi);
+glm::vec3 reflection_probe(const Scene& loaded, int object) {
+    if (loaded.reflection.has_probe) return loaded.reflection.probe;
+    Scene built;  // a height field that is a mirror: the raster's coarse rectangle, whose bounds the probe takes
+    return object_bounds(height_field_geometry(loaded, GeometryFor::raster, built), object).centre();
 }
 
 Image projector_slide(const Scene& scene, const Projector& p) {

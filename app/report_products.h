@@ -29,7 +29,8 @@ Image depth_legend(int width, int height);
 Image mask_overlay(const Image& truth, const std::string& mask);
 
 // The viewpoint of mirror object `object`'s cube map (15.5.1), as raster/reflection_map.h chooses it:
-// reflection.probe when set, else the centre of the object's world bounds (world space).
+// reflection.probe when set, else the centre of the object's world bounds in the raster's geometry (a height
+// field's coarse rectangle; world space).
 glm::vec3 reflection_probe(const Scene& scene, int object);
 
 // Projector `p`'s slide (its texture's level 0, linear RGB, top row first) as an image.

@@ -163,4 +163,11 @@ Bounds scene_bounds(const Scene& scene) {
     return b;
 }
 
+Bounds object_bounds(const Scene& scene, int object) {
+    Bounds b;
+    for (const Mesh& mesh : scene.meshes)
+        if (mesh.object_id == object) extend(b, mesh);
+    return b;
+}
+
 } // namespace rt

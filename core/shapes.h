@@ -73,10 +73,14 @@ struct Bounds {
     glm::vec3 lo{1e30f};
     glm::vec3 hi{-1e30f};
     bool empty() const { return lo.x > hi.x; }
+    glm::vec3 centre() const { return 0.5f * (lo + hi); }
 };
 void extend(Bounds& b, const Mesh& mesh);
 
 // Bounds of every position of the scene's meshes (with triangles or not); empty for a scene without meshes.
 Bounds scene_bounds(const Scene& scene);
+
+// Bounds of the positions of object `object`'s meshes (Mesh::object_id); empty when it has none.
+Bounds object_bounds(const Scene& scene, int object);
 
 } // namespace rt

@@ -31,13 +31,6 @@ bool is_mirror_mesh(const Scene& scene, const Mesh& mesh) {
     return scene.materials[std::size_t(mesh.material)].mirror && !mesh.indices.empty();
 }
 
-Bounds object_bounds(const Scene& scene, int object) {
-    Bounds b;
-    for (const Mesh& mesh : scene.meshes)
-        if (mesh.object_id == object) extend(b, mesh);
-    return b;
-}
-
 // Bounds of the geometry of every object that is not a mirror: the default proxy of box_projected.
 Bounds non_mirror_bounds(const Scene& scene, const std::vector<int>& mirrors) {
     Bounds b;
@@ -45,8 +38,6 @@ Bounds non_mirror_bounds(const Scene& scene, const std::vector<int>& mirrors) {
         if (!std::binary_search(mirrors.begin(), mirrors.end(), mesh.object_id)) extend(b, mesh);
     return b;
 }
-
-glm::vec3 centre(const Bounds& b) { return 0.5f * (b.lo + b.hi); }
 
 // Far plane: just past the scene's farthest corner from the probe, and beyond the near plane.
 float far_plane(const Scene& scene, glm::vec3 probe, float near) {
@@ -82,7 +73,7 @@ ReflectionProbe render_probe(const Scene& scene, int object, const Bounds& proxy
     const ReflectionParams& params = scene.reflection;
     ReflectionProbe probe;
     probe.object = object;
-    probe.centre = params.has_probe ? params.probe : centre(object_bounds(scene, object));
+    probe.centre = params.has_probe ? params.probe : object_bounds(scene, object).centre();
     probe.proxy_min = params.has_proxy ? params.proxy_min : proxy.lo;
     probe.proxy_max = params.has_proxy ? params.proxy_max : proxy.hi;
     float far = far_plane(scene, probe.centre, params.near);
@@ -195,6 +186,7 @@ namespace {
 struct ReflectionView {
     const Scene* scene = nullptr;
     const ReflectionMaps* maps = nullptr;
+    Evaluator environment = Evaluator::approx;
 };
 
 void reflection_mirrors(const ReflectionView& v, const FragmentBatch& batch, RadianceOut out) {
@@ -203,7 +195,7 @@ void reflection_mirrors(const ReflectionView& v, const FragmentBatch& batch, Rad
         const Material& m = scene.materials[std::size_t(batch.material[k])];
         if (!m.mirror) continue;
         out.radiance[k] = mapped_mirror_radiance(scene, *v.maps, m, batch.object_id[k], batch.position[k],
-                                                 batch.normal[k], scene.camera.eye);
+                                                 batch.normal[k], scene.camera.eye, v.environment);
         out.override[k] = 1;
     }
 }
@@ -211,31 +203,33 @@ void reflection_mirrors(const ReflectionView& v, const FragmentBatch& batch, Rad
 struct LentMaps {
     const Scene* scene = nullptr;
     ReflectionMaps maps;
+    Evaluator environment = Evaluator::approx;
 };
 
 void mapped_points(const LentMaps& v, const MirrorBatch& batch, std::span<glm::vec3> out) {
     for (std::size_t k = 0; k < out.size(); ++k) {
         const Material& m = v.scene->materials[std::size_t(batch.material[k])];
         out[k] = mapped_mirror_radiance(*v.scene, v.maps, m, batch.object_id[k], batch.points.position[k],
-                                        batch.points.normal[k], batch.eye[k]);
+                                        batch.points.normal[k], batch.eye[k], v.environment);
     }
 }
 
 } // namespace
 
-BatchEvaluator<RadianceOut> reflection_map_evaluator(const Scene& scene, const ReflectionMaps& maps) {
-    return make_evaluator<RadianceOut>(ReflectionView{&scene, &maps}, &reflection_mirrors);
+BatchEvaluator<RadianceOut> reflection_map_evaluator(const Scene& scene, const ReflectionMaps& maps,
+                                                     Evaluator environment) {
+    return make_evaluator<RadianceOut>(ReflectionView{&scene, &maps, environment}, &reflection_mirrors);
 }
 
 glm::vec3 mapped_mirror_radiance(const Scene& scene, const ReflectionMaps& maps, const Material& m, int object,
-                                 glm::vec3 position, glm::vec3 normal, glm::vec3 eye) {
+                                 glm::vec3 position, glm::vec3 normal, glm::vec3 eye, Evaluator environment) {
     const ReflectionProbe* probe = maps.probe_of(object);
     return probe ? reflection_radiance(*probe, scene.reflection, m, position, normal, eye)
-                 : environment_mirror_radiance(scene, m, position, normal, eye);
+                 : environment_mirror_radiance(scene, m, position, normal, eye, environment);
 }
 
-MirrorRadiance reflection_map_point_evaluator(const Scene& scene, ReflectionMaps maps) {
-    auto context = std::make_shared<const LentMaps>(LentMaps{&scene, std::move(maps)});
+MirrorRadiance reflection_map_point_evaluator(const Scene& scene, ReflectionMaps maps, Evaluator environment) {
+    auto context = std::make_shared<const LentMaps>(LentMaps{&scene, std::move(maps), environment});
     return make_lent_evaluator<MirrorBatch, std::span<glm::vec3>, LentMaps>(context, &mapped_points);
 }
 

@@ -101,3 +101,16 @@ TEST_CASE("the reflection probe is the mirror's bounds centre, or reflection.pro
     s.reflection.probe = {0.5f, 2.0f, -1.0f};
     CHECK(reflection_probe(s, 1) == glm::vec3(0.5f, 2.0f, -1.0f));
 }
+
+TEST_CASE("a height field's reflection probe is the centre of the raster's coarse rectangle", "[app][report]") {
+    Scene s = shipped("fig15_2_normal_mapping");  // height field "bumps": 4 x 4, untransformed, built by each renderer
+    REQUIRE(s.height_fields.size() == 1);
+    HeightField& bumps = s.height_fields[0];
+    bumps.object_to_world[3] = glm::vec4(1.0f, 2.0f, -3.0f, 1.0f);  // moved to (1, 2, -3)
+    // The coarse rectangle spans x, z in [-2, 2] at y = 0 in object space (core/height_field.h): its centre is the
+    // object's origin. The loaded scene has no mesh of this object, so the bounds must be the raster's geometry's.
+    glm::vec3 c = reflection_probe(s, bumps.object_id);
+    CHECK(c.x == Approx(1.0f).margin(1e-6));
+    CHECK(c.y == Approx(2.0f).margin(1e-6));
+    CHECK(c.z == Approx(-3.0f).margin(1e-6));
+}

@@ -80,7 +80,9 @@ LentProjector lent_projector(const Scene& scene, bool exact, Lending& lending) {
 
 // The frame's choice for each mixable effect of the plan that lights the hits of secondary rays and cube faces.
 struct FrameChoice {
-    bool shadow_exact = false, projector_exact = false;
+    bool shadow_exact = false, projector_exact = false, environment_exact = false;
+
+    Evaluator environment() const { return environment_exact ? Evaluator::exact : Evaluator::approx; }
 };
 
 // The raster's reflected rays (15.5.1 exact): their hits' shadows and projector light are the frame's own choice:
@@ -97,7 +99,8 @@ ReflectionRayEvaluator lent_reflection_rays(const Scene& scene, const EffectPlan
         maps = m.visibility;
     }
     ReflectionRayEvaluator rays =
-        reflection_ray_evaluator(scene, plan, maps, frame.projector_exact ? ProjectorLight{} : projector);
+        reflection_ray_evaluator(scene, plan, maps, frame.projector_exact ? ProjectorLight{} : projector,
+                                 frame.environment());
     lending.passes.push_back({"reflection_bvh_build", rays.bvh_ms});
     return rays;
 }
@@ -105,7 +108,7 @@ ReflectionRayEvaluator lent_reflection_rays(const Scene& scene, const EffectPlan
 // The raster's cube maps lent to the truth (15.5.1 approx), pass "reflection", counter passes.reflection: their
 // faces are shaded with the frame's choice for shadows, the raster's shadow maps (added to passes.shadow) when
 // approx, the truth's shadow rays (added to rays.shadow) when exact, and for the projector, the truth's projector
-// rays (`projector`, exact) or the raster's varying.
+// rays (`projector`, exact) or the raster's varying (counted in fragments.projector).
 MirrorRadiance lent_reflection_maps(const Scene& scene, const EffectPlan& plan, FrameChoice frame,
                                     const ProjectorLight& projector, Lending& lending) {
     Clock::time_point start = Clock::now();
@@ -113,13 +116,15 @@ MirrorRadiance lent_reflection_maps(const Scene& scene, const EffectPlan& plan, 
     ShadowRayEvaluator rays;
     if (plan.shadow && frame.shadow_exact) rays = shadow_ray_evaluator(scene), faces.shadow = rays.visibility;
     if (plan.projector && frame.projector_exact) faces.projector = projector;
-    std::uint64_t depth_passes = 0;
-    raster::ReflectionMaps maps = render_reflection_maps_for(scene, plan, faces, depth_passes);
+    faces.environment = frame.environment();
+    ReflectionMapWork work;
+    raster::ReflectionMaps maps = render_reflection_maps_for(scene, plan, faces, work);
     if (maps.passes > 0) lending.passes.push_back({"reflection", ms_since(start)});
     lending.counters["passes.reflection"] += maps.passes;
-    if (depth_passes > 0) lending.counters["passes.shadow"] += depth_passes;
+    if (work.depth_passes > 0) lending.counters["passes.shadow"] += work.depth_passes;
+    if (work.projector_fragments > 0) lending.counters["fragments.projector"] += work.projector_fragments;
     if (rays.rays) lending.counters["rays.shadow"] += rays.rays->load();
-    return raster::reflection_map_point_evaluator(scene, std::move(maps));
+    return raster::reflection_map_point_evaluator(scene, std::move(maps), frame.environment());
 }
 
 } // namespace
@@ -129,9 +134,11 @@ RenderResult render_raster_with(const Scene& scene, const EffectPlan& plan, cons
     bool shadow = uses(plan, choice, Effect::shadow, Evaluator::exact);
     bool reflection = uses(plan, choice, Effect::reflection, Evaluator::exact);
     bool projector = uses(plan, choice, Effect::projector, Evaluator::exact);
-    if (!shadow && !reflection && !projector) return render_raster(scene, plan);
+    bool environment = uses(plan, choice, Effect::environment, Evaluator::exact);
+    if (!shadow && !reflection && !projector && !environment) return render_raster(scene, plan);
     Lending lending;
     LentEvaluators lent;
+    if (environment) lent.environment = Evaluator::exact;  // core's lookup of the source image: nothing to build
     ShadowRayEvaluator shadow_rays;  // 15.5.2's truth, lent to the raster
     if (shadow) {
         shadow_rays = shadow_ray_evaluator(scene);
@@ -143,7 +150,8 @@ RenderResult render_raster_with(const Scene& scene, const EffectPlan& plan, cons
     if (projector) lent.projector = projectors.light();
     ReflectionRayEvaluator reflection_rays;  // 15.5.1's truth, lent to the raster
     if (reflection) {
-        reflection_rays = lent_reflection_rays(scene, plan, {shadow, projector}, projectors.light(), lending);
+        reflection_rays =
+            lent_reflection_rays(scene, plan, {shadow, projector, environment}, projectors.light(), lending);
         lent.reflection = reflection_rays.radiance;
     }
     RenderResult result = render_raster(scene, plan, RenderResult{}, lent);
@@ -161,9 +169,11 @@ RenderResult render_truth_with(const Scene& scene, const EffectPlan& plan, const
     bool shadow = uses(plan, choice, Effect::shadow, Evaluator::approx);
     bool reflection = uses(plan, choice, Effect::reflection, Evaluator::approx);
     bool projector = uses(plan, choice, Effect::projector, Evaluator::approx);
-    if (!shadow && !reflection && !projector) return render_truth(scene, plan);
+    bool environment = uses(plan, choice, Effect::environment, Evaluator::approx);
+    if (!shadow && !reflection && !projector && !environment) return render_truth(scene, plan);
     Lending lending;
     LentToTruth lent;
+    if (environment) lent.environment = Evaluator::approx;  // core's cube-map lookup: nothing to build
     if (shadow) {  // 15.5.2's depth passes
         raster::ShadowMapEvaluator maps =
             lending.timed("shadow", [&] { return raster::shadow_map_point_evaluator(scene); });
@@ -174,7 +184,8 @@ RenderResult render_truth_with(const Scene& scene, const EffectPlan& plan, const
     if (projector || (reflection && plan.projector)) projectors = lent_projector(scene, !projector, lending);
     if (projector) lent.projector = projectors.light();
     if (reflection)  // 15.5.1's cube maps
-        lent.reflection = lent_reflection_maps(scene, plan, {!shadow, !projector}, projectors.light(), lending);
+        lent.reflection =
+            lent_reflection_maps(scene, plan, {!shadow, !projector, !environment}, projectors.light(), lending);
     RenderResult result = render_truth(scene, plan, lent);
     lending.add_to(result);
     projectors.count(result.counters);

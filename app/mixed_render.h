@@ -33,8 +33,9 @@ inline EvaluatorChoice truth_default_evaluators() { return EvaluatorChoice::all(
 //   - an exact projector (15.4) gives every fragment (main pass and cube faces) the truth's exact mapping and a
 //     visibility ray (raytrace/projector_ray_evaluator.h): pass "projector_bvh_build", counter rays.projector,
 //     no fragments.projector;
-//   - environment (15.3): both evaluators are core's environment_radiance on the same cube map, level and filter,
-//     so its choice changes nothing.
+//   - an exact environment (15.3) is looked up in the scene's source image (the lat-long panorama, or the strip's
+//     own faces) instead of the cube map, in the background, the mirrors that see only it, the cube faces and
+//     the reflected rays that escape (core/shading.h environment_radiance); nothing is built, no counter.
 // With every effect approx it is render_raster(), bit for bit.
 RenderResult render_raster_with(const Scene& scene, const EffectPlan& plan, const EvaluatorChoice& choice);
 
@@ -52,7 +53,8 @@ RenderResult render_raster_with(const Scene& scene, const EffectPlan& plan, cons
 //     (raster/projector.h projector_point_evaluator): counter fragments.projector (hits x projectors), no
 //     "projector_rays", no rays.projector; the projector masks are still traced (LentToTruth:
 //     "projector_mask_rays", rays.projector_masks);
-//   - environment: as in the raster, nothing changes.
+//   - an approximate environment is looked up in the cube map where primary and reflected rays escape, and in
+//     the lent cube faces.
 // With every effect exact it is render_truth().
 RenderResult render_truth_with(const Scene& scene, const EffectPlan& plan, const EvaluatorChoice& choice);
 

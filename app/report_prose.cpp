@@ -151,12 +151,13 @@ std::string environment_text(const Json& r) {
            "vector. The chapter works in eye coordinates with an eye-space cube map; here the vectors and the cube "
            "map are in world coordinates, which the chapter allows when the point's coordinates are passed in that "
            "frame. The ray tracer traces the reflected ray, recursively through mirrors up to "
-           "<code>truth.max_depth</code> segments, and reads the same cube map where it escapes.";
+           "<code>truth.max_depth</code> segments, and where it escapes reads the environment as the scene gives it "
+           "(a lat-long panorama at its own resolution, not the cube map resampled from it).";
     if (r.contains("mirror_reaches")) {
         for (const Json& e : r["mirror_reaches"])
             if (e["object"] == "environment")
                 out += fmt::format(" Here {} mirror pixels see the environment, with RMSE {:.4g}: there the two "
-                                   "differ only by float rounding and filtering.",
+                                   "differ by the cube map's resampling and filtering and by float rounding.",
                                    e["pixels"].get<std::uint64_t>(), e["rmse"].get<double>());
     }
     return out;

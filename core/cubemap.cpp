@@ -248,22 +248,35 @@ CubeMap cube_from_strip(const std::string& name, const Image& strip, int size) {
 //   (sin(lon) cos(lat), sin(lat), cos(lon) cos(lat)).
 // Pixel centres: at the borders (first row at the pole, first and last columns both at lon = +-pi, as OpenEXR
 // writes them) when `sample_border`, else at (i + 0.5) / width as most .hdr panoramas store them.
-CubeMap cube_from_latlong(const std::string& name, const Image& latlong, int size, bool sample_border) {
-    RT_CHECK(latlong.width > 0 && latlong.height > 0 && size > 0);
+namespace {
+
+// The panorama's bilinear value along a unit direction d (cube_from_latlong's convention).
+glm::vec4 latlong_at(const Image& latlong, bool sample_border, glm::vec3 d) {
     constexpr float pi = std::numbers::pi_v<float>;
     float w = float(latlong.width), h = float(latlong.height);
     int period = sample_border ? std::max(1, latlong.width - 1) : latlong.width;
+    float lat = std::asin(std::clamp(d.y, -1.0f, 1.0f));
+    float lon = (d.x == 0.0f && d.z == 0.0f) ? 0.0f : std::atan2(d.x, d.z);
+    float x = lon / (-2.0f * pi) + 0.5f, y = lat / -pi + 0.5f;  // in [0, 1]
+    if (sample_border) return image_bilinear(latlong, x * (w - 1.0f), y * (h - 1.0f), period);
+    return image_bilinear(latlong, x * w - 0.5f, y * h - 0.5f, period);
+}
+
+} // namespace
+
+CubeMap cube_from_latlong(const std::string& name, const Image& latlong, int size, bool sample_border) {
+    RT_CHECK(latlong.width > 0 && latlong.height > 0 && size > 0);
     std::array<Image, 6> faces;
-    for (int f = 0; f < 6; ++f) {
-        faces[std::size_t(f)] = resample_face(f, size, [&](glm::vec3 d) {
-            float lat = std::asin(std::clamp(d.y, -1.0f, 1.0f));
-            float lon = (d.x == 0.0f && d.z == 0.0f) ? 0.0f : std::atan2(d.x, d.z);
-            float x = lon / (-2.0f * pi) + 0.5f, y = lat / -pi + 0.5f;  // in [0, 1]
-            if (sample_border) return image_bilinear(latlong, x * (w - 1.0f), y * (h - 1.0f), period);
-            return image_bilinear(latlong, x * w - 0.5f, y * h - 0.5f, period);
-        });
-    }
+    for (int f = 0; f < 6; ++f)
+        faces[std::size_t(f)] = resample_face(f, size, [&](glm::vec3 d) { return latlong_at(latlong, sample_border, d); });
     return cube_from_faces(name, std::move(faces));
+}
+
+glm::vec4 sample_latlong(const LatLongMap& map, glm::vec3 direction) {
+    RT_CHECK(!map.empty());
+    float len2 = glm::dot(direction, direction);
+    glm::vec3 d = len2 > 0.0f && std::isfinite(len2) ? direction / std::sqrt(len2) : glm::vec3(1.0f, 0.0f, 0.0f);
+    return latlong_at(map.image, map.sample_border, d);
 }
 
 CubeMap cube_from_latlong(const std::string& name, const Image& latlong, int size) {

@@ -61,11 +61,31 @@ CubeMap cube_from_latlong(const std::string& name, const Image& latlong, int siz
 // middle column, +x a quarter of the way in from the left.
 CubeMap cube_from_latlong(const std::string& name, const Image& latlong, int size, bool sample_border);
 
+// A latitude-longitude panorama as cube_from_latlong reads it: the environment as the scene gave it, before any
+// resampling to a cube.
+struct LatLongMap {
+    Image image;                 // linear RGB(A), top row at +y
+    bool sample_border = false;  // cube_from_latlong's pixel convention
+    bool empty() const { return image.width == 0; }
+};
+
+// The panorama's bilinear value along world-space `direction` (any length; a zero or non-finite one reads +x),
+// longitude wrapped, latitude clamped at the poles: what cube_from_latlong stores at a texel centre, taken at
+// the direction itself.
+glm::vec4 sample_latlong(const LatLongMap& map, glm::vec3 direction);
+
 // An environment at infinity (15.3): seen as the background of both renderers and in mirrors.
+// Two forms of it, for the two evaluators of 15.3:
+//   - `cube`: what a real-time renderer looks up (textureCube), environment.size texels a face;
+//   - the source the scene names, at its own resolution: `latlong` for a panorama, `source_cube` for a cube
+//     strip that environment.size resampled; neither when `cube` is the source itself (six faces, or a strip
+//     at its own size).
 struct Environment {
     CubeMap cube;                 // empty (size 0) = no environment: the background colour is used
     float intensity = 1.0f;       // radiance scale, linear
     Filter filter = Filter::bilinear;
+    LatLongMap latlong;           // the panorama `cube` was resampled from, or empty
+    CubeMap source_cube;          // the strip's faces at their own size when `cube` resampled them, or empty
 
     bool present() const { return cube.size > 0; }
 };

@@ -47,9 +47,10 @@ inline constexpr std::array<EffectInfo, effect_count> effect_table = {{
      "the fine geometry the map was baked from", {"normal_mapped", ""}, "normal_map_bake", "fine_mesh",
      "normal_map.baked_texels", "triangles.fine_mesh", false, {"", ""}},
     {Effect::environment, "environment", "15.3",
-     "textureCube(env, reflect(-v, n)): the environment's cube map at level 0 with its filter",
-     "the same cube map, level and filter (core/shading.h environment_radiance): today the same computation, so "
-     "its attribution is 0; the direction's error is the mirror's (15.5.1) and the surface's sampling",
+     "textureCube(env, reflect(-v, n)): the cube map (environment.size texels a face) at level 0 with its filter",
+     "the image the scene names, bilinear at its own resolution, along the direction: a lat-long panorama read "
+     "directly (core/shading.h environment_radiance); for six faces the cube itself, so then only the filter "
+     "differs",
      {"", ""}, "", "", "", "", true, {"", ""}},
     {Effect::projector, "projector", "15.4", "P_s M_s x as a vec4 varying, divided by w per fragment",
      "the exact mapping at the hit, with a visibility ray", {"projector_lit", "projector_occluded"}, "",

@@ -50,7 +50,9 @@ Image read_at(const std::string& path, const std::string& key) {
 
 std::string size_text(const Image& img) { return std::to_string(img.width) + "x" + std::to_string(img.height); }
 
-CubeMap cube_of_image(const json& e, const fs::path& folder) {
+// The environment of an image: a cube strip (its faces kept at their own size in source_cube when
+// environment.size resamples them) or a lat-long panorama (kept in latlong, resampled to the cube).
+void image_environment(const json& e, const fs::path& folder, Environment& env) {
     std::string path = path_of(folder, e["image"]);
     Image img = read_at(path, "environment.image");
     EnvImageInfo info = image_info(path);
@@ -65,11 +67,14 @@ CubeMap cube_of_image(const json& e, const fs::path& folder) {
     if (layout == "cube") {
         if (img.height != 6 * img.width)
             throw KeyError("environment.layout", "a cube strip is W x 6W pixels, " + path + " is " + size_text(img));
-        return cube_from_strip(path, img, size > 0 ? size : img.width);
+        env.cube = cube_from_strip(path, img, size > 0 ? size : img.width);
+        if (size > 0 && size != img.width) env.source_cube = cube_from_strip(path, img);
+        return;
     }
     if (img.width < 2 || img.height < 2)
         throw KeyError("environment.image", "a lat-long image needs at least 2x2 pixels, " + path + " is " + size_text(img));
-    return cube_from_latlong(path, img, size > 0 ? size : std::max(1, img.width / 4), info.sample_border);
+    env.cube = cube_from_latlong(path, img, size > 0 ? size : std::max(1, img.width / 4), info.sample_border);
+    env.latlong = {std::move(img), info.sample_border};
 }
 
 CubeMap cube_of_faces(const json& e, const fs::path& folder) {
@@ -101,7 +106,8 @@ std::string environment_layout(int width, int height, const std::string& texture
 
 Environment load_environment(const nlohmann::json& section, const std::filesystem::path& folder) {
     Environment env;
-    env.cube = section["image"].is_null() ? cube_of_faces(section, folder) : cube_of_image(section, folder);
+    if (section["image"].is_null()) env.cube = cube_of_faces(section, folder);
+    else image_environment(section, folder, env);
     read_bound(section, env);
     return env;
 }

@@ -65,10 +65,13 @@ float diffuse_lod(const Texture& tex, const SurfacePoint& p) {
     return std::isnan(p.diffuse_lod) ? texture_lod(tex, p.duv_dx, p.duv_dy) : p.diffuse_lod;
 }
 
-glm::vec3 environment_radiance(const Scene& scene, glm::vec3 direction) {
+glm::vec3 environment_radiance(const Scene& scene, glm::vec3 direction, Evaluator lookup) {
     const Environment& env = scene.environment;
     if (!env.present()) return scene.background;
-    return env.intensity * glm::vec3(sample_cube(env.cube, direction, env.filter, 0.0f));
+    if (lookup == Evaluator::approx) return env.intensity * glm::vec3(sample_cube(env.cube, direction, env.filter, 0.0f));
+    if (!env.latlong.empty()) return env.intensity * glm::vec3(sample_latlong(env.latlong, direction));
+    const CubeMap& source = env.source_cube.size > 0 ? env.source_cube : env.cube;
+    return env.intensity * glm::vec3(sample_cube(source, direction, Filter::bilinear, 0.0f));
 }
 
 glm::vec3 mirror_reflect(glm::vec3 d, glm::vec3 n) {

@@ -8,6 +8,7 @@
 // renderer's own technique (interpolated varying, or exact point and visibility ray); no specular term.
 #pragma once
 
+#include "core/effect_kind.h"
 #include "core/scene.h"
 
 #include <glm/geometric.hpp>
@@ -76,10 +77,15 @@ inline ToLight to_light(const Light& light, glm::vec3 position) {
 // unit length under rounding. Both renderers call it; a non-finite or zero result gives n.
 glm::vec3 mirror_reflect(glm::vec3 d, glm::vec3 n);
 
-// The radiance of the scene's environment at infinity (15.3) along world-space `direction` (any length):
-// intensity times the cube-map lookup with the environment's filter at lod 0; the background colour without
-// an environment. What both renderers show where nothing is hit, and what their mirrors reflect of it.
-glm::vec3 environment_radiance(const Scene& scene, glm::vec3 direction);
+// The radiance of the scene's environment at infinity (15.3) along world-space `direction` (any length), times
+// its intensity; the background colour without an environment. What both renderers show where nothing is hit,
+// and what their mirrors reflect of it. The two evaluators of 15.3:
+//   approx: the cube map a real-time renderer looks up (environment.size texels a face), with the environment's
+//           filter at lod 0;
+//   exact:  the image the scene names at its own resolution, bilinear: the lat-long panorama along the
+//           direction, or the strip's own faces. For six faces (or a strip at its own size) that is the cube
+//           itself, so exact equals approx when the filter is bilinear.
+glm::vec3 environment_radiance(const Scene& scene, glm::vec3 direction, Evaluator lookup);
 
 // Shaded linear RGB radiance seen from `eye`. light_visibility holds one factor in [0,1] per scene light
 // (1 = unoccluded); empty means every light is visible (no shadow effect in the plan). projected holds one

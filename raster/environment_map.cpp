@@ -18,8 +18,8 @@ glm::vec3 mirror_direction(glm::vec3 position, glm::vec3 normal, glm::vec3 eye) 
 }
 
 glm::vec3 environment_mirror_radiance(const Scene& scene, const Material& m, glm::vec3 position, glm::vec3 normal,
-                                      glm::vec3 eye) {
-    return m.reflectance * environment_radiance(scene, mirror_direction(position, normal, eye));
+                                      glm::vec3 eye, Evaluator lookup) {
+    return m.reflectance * environment_radiance(scene, mirror_direction(position, normal, eye), lookup);
 }
 
 namespace {
@@ -27,24 +27,25 @@ namespace {
 struct MirrorView {
     const Scene* scene = nullptr;
     glm::vec3 eye{0.0f};
+    Evaluator lookup = Evaluator::approx;
 };
 
 void environment_mirrors(const MirrorView& v, const FragmentBatch& batch, RadianceOut out) {
     for (std::size_t k = 0; k < batch.size(); ++k) {
         const Material& m = v.scene->materials[std::size_t(batch.material[k])];
         if (!m.mirror) continue;
-        out.radiance[k] = environment_mirror_radiance(*v.scene, m, batch.position[k], batch.normal[k], v.eye);
+        out.radiance[k] = environment_mirror_radiance(*v.scene, m, batch.position[k], batch.normal[k], v.eye, v.lookup);
         out.override[k] = 1;
     }
 }
 
 } // namespace
 
-BatchEvaluator<RadianceOut> environment_mirror_evaluator(const Scene& scene, glm::vec3 eye) {
-    return make_evaluator<RadianceOut>(MirrorView{&scene, eye}, &environment_mirrors);
+BatchEvaluator<RadianceOut> environment_mirror_evaluator(const Scene& scene, glm::vec3 eye, Evaluator lookup) {
+    return make_evaluator<RadianceOut>(MirrorView{&scene, eye, lookup}, &environment_mirrors);
 }
 
-void draw_environment_background(const Scene& scene, const View& view, Image& image) {
+void draw_environment_background(const Scene& scene, const View& view, Image& image, Evaluator lookup) {
     if (!scene.environment.present()) return;
     glm::dmat4 inverse_vp = glm::inverse(glm::dmat4(view.view_projection));
     auto it = image.aovs.find("object_id");
@@ -55,7 +56,7 @@ void draw_environment_background(const Scene& scene, const View& view, Image& im
             if (object_id ? object_id[i] >= 0.0f : image.rgba[i].a != 0.0f) continue;
             glm::dvec2 ndc = pixel_to_ndc(double(x) + 0.5, double(y) + 0.5, image.width, image.height);
             glm::vec3 d(primary_direction(inverse_vp, ndc));
-            image.rgba[i] = glm::vec4(environment_radiance(scene, d), 0.0f);
+            image.rgba[i] = glm::vec4(environment_radiance(scene, d, lookup), 0.0f);
         }
     });
 }

@@ -20,19 +20,20 @@ namespace rt::raster {
 glm::vec3 mirror_direction(glm::vec3 position, glm::vec3 normal, glm::vec3 eye);
 
 // The radiance a mirror of material m at (position, unit viewer-facing normal) seen from `eye` reflects:
-// reflectance * environment_radiance(scene, reflect(-v, n)) (core/shading.h).
+// reflectance * environment_radiance(scene, reflect(-v, n), lookup) (core/shading.h; lookup approx: the cube
+// map, exact: the environment's source image).
 glm::vec3 environment_mirror_radiance(const Scene& scene, const Material& m, glm::vec3 position, glm::vec3 normal,
-                                      glm::vec3 eye);
+                                      glm::vec3 eye, Evaluator lookup);
 
 // EffectEvaluators::radiance for mirrors seen from `eye` (15.3): every fragment whose material is a mirror gets
 // environment_mirror_radiance; others are left to shade(). Mirrors with a reflection map read it instead
 // (raster/reflection_map.h reflection_map_evaluator). `scene` must outlive the evaluator.
-BatchEvaluator<RadianceOut> environment_mirror_evaluator(const Scene& scene, glm::vec3 eye);
+BatchEvaluator<RadianceOut> environment_mirror_evaluator(const Scene& scene, glm::vec3 eye, Evaluator lookup);
 
 // Fills every pixel of `image` that no triangle covers (AOV object_id -1; alpha 0 in an image without AOVs) with the scene environment's
 // radiance along that pixel's primary ray (core/camera_rays.h, through the inverse of view.view_projection:
-// the truth's primary ray direction, bit for bit, for the main camera). Alpha stays 0. No-op without an
-// environment.
-void draw_environment_background(const Scene& scene, const View& view, Image& image);
+// the truth's primary ray direction, bit for bit, for the main camera), looked up as `lookup` says. Alpha stays
+// 0. No-op without an environment.
+void draw_environment_background(const Scene& scene, const View& view, Image& image, Evaluator lookup);
 
 } // namespace rt::raster

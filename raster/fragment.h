@@ -102,6 +102,9 @@ struct EffectEvaluators {
     BatchEvaluator<std::span<glm::vec3>> projector_light;
     // Mirror radiance (environment 15.3, reflection map 15.5.1): RadianceOut.
     BatchEvaluator<RadianceOut> radiance;
+    // How the environment (15.3) is looked up for the background (environment_map.h): approx, the cube map;
+    // exact, the environment's source image (core/shading.h environment_radiance).
+    Evaluator environment = Evaluator::approx;
 };
 
 // A BatchEvaluator from a context object and a function f(const Context&, const FragmentBatch&, Out).

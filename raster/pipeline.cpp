@@ -63,7 +63,7 @@ Image render_view(const Scene& scene, const View& view, const RasterParams& para
             clear_uncovered(rect, vis, scene.background, out);
         });
     });
-    draw_environment_background(scene, view, image);  // 15.3: uncovered pixels see the environment
+    draw_environment_background(scene, view, image, evaluators.environment);  // 15.3: uncovered pixels see it
     counts = PassCounts{geometry.counts, 0, 0};
     add(counts, tiles);
     return image;

@@ -95,7 +95,8 @@ raster::EffectEvaluators evaluators_for(const Scene& scene, const EffectPlan& pl
             lent.shadow ? lent_shadow_evaluator(lent.shadow) : raster::shadow_map_evaluator(maps, scene);
     if (plan.reflection)
         evaluators.radiance = lent.reflection ? lent_mirror_evaluator(scene, lent.reflection, eye)
-                                              : raster::environment_mirror_evaluator(scene, eye);
+                                              : raster::environment_mirror_evaluator(scene, eye, lent.environment);
+    evaluators.environment = lent.environment;
     return evaluators;
 }
 
@@ -129,7 +130,8 @@ raster::ReflectionMaps reflection_passes(const Scene& scene, const EffectPlan& p
 // outlive the result.
 raster::EffectEvaluators with_reflection_maps(const Scene& scene, raster::EffectEvaluators evaluators,
                                               const raster::ReflectionMaps& maps) {
-    if (!maps.probes.empty()) evaluators.radiance = raster::reflection_map_evaluator(scene, maps);
+    if (!maps.probes.empty())
+        evaluators.radiance = raster::reflection_map_evaluator(scene, maps, evaluators.environment);
     return evaluators;
 }
 
@@ -188,16 +190,19 @@ RenderResult render_raster(const Scene& loaded, const EffectPlan& plan, RenderRe
 }
 
 raster::ReflectionMaps render_reflection_maps_for(const Scene& loaded, const EffectPlan& plan,
-                                                  const LentEvaluators& lent, std::uint64_t& depth_passes) {
+                                                  const LentEvaluators& lent, ReflectionMapWork& work) {
     Scene built;
     const Scene& scene = height_field_geometry(loaded, GeometryFor::raster, built);
     RenderResult shadows;
     raster::ShadowMaps maps = shadow_passes(scene, plan, lent, shadows);
-    depth_passes = maps.passes;
+    work.depth_passes = maps.passes;
     raster::ProjectorStage projectors = plan.projector ? raster::setup_projectors(scene) : raster::ProjectorStage{};
-    LentEvaluators faces{lent.shadow, {}, lent.projector};  // mirrors in the faces look the environment up (15.3)
+    // Mirrors in the faces look the environment up (15.3), as lent.environment says.
+    LentEvaluators faces{lent.shadow, {}, lent.projector, lent.environment};
     auto evaluators_from = [&](glm::vec3 eye) { return evaluators_for(scene, plan, maps, projectors, eye, faces); };
-    return raster::render_reflection_maps(scene, evaluators_from);
+    raster::ReflectionMaps reflections = raster::render_reflection_maps(scene, evaluators_from);
+    work.projector_fragments = plan.projector && !lent.projector ? projectors.evaluations() : 0;
+    return reflections;
 }
 
 } // namespace rt

@@ -45,6 +45,9 @@ struct LentEvaluators {
     // Projector light (15.4) in place of the projector's varying, for every fragment of the main pass and of the
     // cube faces: no fragments.projector counter. Each fragment hands it its triangle's corners and weights.
     ProjectorLight projector;
+    // The environment (15.3) looked up in its source image (exact) instead of the cube map (approx), in the
+    // background, in the mirrors that see only it and in the cube faces. Nothing is lent: both lookups are core's.
+    Evaluator environment = Evaluator::approx;
 };
 
 // The same, with some evaluators lent (a hybrid renderer: ray-traced shadows in a rasterized frame). Without
@@ -55,11 +58,18 @@ RenderResult render_raster(const Scene& scene, const EffectPlan& plan, RenderRes
 
 namespace raster { struct ReflectionMaps; }
 
+// The work render_reflection_maps_for did besides the faces, for the borrower's counters.
+struct ReflectionMapWork {
+    std::uint64_t depth_passes = 0;         // the shadow maps' depth passes rendered for the faces ("passes.shadow")
+    std::uint64_t projector_fragments = 0;  // the faces' projector lookups without lent.projector
+                                            // ("fragments.projector")
+};
+
 // The cube maps of 15.5.1 as render_raster renders them (raster/reflection_map.h render_reflection_maps), their
-// faces shaded with the raster's evaluators: its own shadow maps (rendered for them, `depth_passes` depth
-// passes) or lent.shadow, and its projectors. For lending the maps to the truth (raster/reflection_map.h
+// faces shaded with the raster's evaluators: its own shadow maps (rendered for them) or lent.shadow, and its
+// projectors or lent.projector. For lending the maps to the truth (raster/reflection_map.h
 // reflection_map_point_evaluator).
 raster::ReflectionMaps render_reflection_maps_for(const Scene& scene, const EffectPlan& plan,
-                                                  const LentEvaluators& lent, std::uint64_t& depth_passes);
+                                                  const LentEvaluators& lent, ReflectionMapWork& work);
 
 } // namespace rt

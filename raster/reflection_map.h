@@ -67,18 +67,19 @@ ReflectionMaps render_reflection_maps(const Scene& scene, const EvaluatorsFrom& 
 
 // EffectEvaluators::radiance of the main pass with reflection maps (15.5.1): a mirror fragment whose object has
 // a probe in `maps` gets reflection_radiance seen from scene.camera.eye, other mirrors their environment lookup
-// (environment_map.h). `scene` and `maps` must outlive the evaluator.
-BatchEvaluator<RadianceOut> reflection_map_evaluator(const Scene& scene, const ReflectionMaps& maps);
+// (environment_map.h, as `environment` says). `scene` and `maps` must outlive the evaluator.
+BatchEvaluator<RadianceOut> reflection_map_evaluator(const Scene& scene, const ReflectionMaps& maps,
+                                                     Evaluator environment);
 
 // What a mirror point (material `m`, object `object`) seen from `eye` reflects with the maps: reflection_radiance
-// with its object's probe, or the environment lookup (15.3) when it has none. The main pass's mirror fragments
-// get this from reflection_map_evaluator.
+// with its object's probe, or the environment lookup (15.3, as `environment` says) when it has none. The main
+// pass's mirror fragments get this from reflection_map_evaluator.
 glm::vec3 mapped_mirror_radiance(const Scene& scene, const ReflectionMaps& maps, const Material& m, int object,
-                                 glm::vec3 position, glm::vec3 normal, glm::vec3 eye);
+                                 glm::vec3 position, glm::vec3 normal, glm::vec3 eye, Evaluator environment);
 
 // The maps lent to another renderer (core/evaluators.h): mapped_mirror_radiance for each point of a batch, so
 // that the truth's mirrors carry the cube map's error alone (attribution). `scene` must outlive the evaluator.
-MirrorRadiance reflection_map_point_evaluator(const Scene& scene, ReflectionMaps maps);
+MirrorRadiance reflection_map_point_evaluator(const Scene& scene, ReflectionMaps maps, Evaluator environment);
 
 // The world direction to look the probe's cube map up along, for a mirror point at `position` whose reflected
 // direction is `r` (unit): r itself (single_viewpoint, the chapter's), or for box_projected the direction from

@@ -56,6 +56,9 @@ struct LentToTruth {
     // traced for the masks alone, pass "projector_mask_rays" and counter "rays.projector_masks" in place of
     // "projector_rays" and rays.projector.
     ProjectorLight projector;
+    // The environment (15.3) looked up in the cube map a real-time renderer uses (approx) instead of the source
+    // image (exact), where primary and reflected rays escape. Nothing is lent: both lookups are core's.
+    Evaluator environment = Evaluator::exact;
 };
 
 // The same, with some evaluators lent: the truth with one approximation in it, that approximation's error alone.

@@ -64,7 +64,7 @@ void reflection_rays_of_points(const ReflectionRayContext& c, const MirrorBatch&
 } // namespace
 
 ReflectionRayEvaluator reflection_ray_evaluator(const Scene& scene, const EffectPlan& plan, ShadowVisibility shadow,
-                                                ProjectorLight projector) {
+                                                ProjectorLight projector, Evaluator environment) {
     Clock::time_point start = Clock::now();
     auto c = std::make_shared<ReflectionRayContext>();
     c->scene = with_height_field_geometry(scene, GeometryFor::raster);
@@ -74,6 +74,7 @@ ReflectionRayEvaluator reflection_ray_evaluator(const Scene& scene, const Effect
     c->truth.emplace(truth_context(c->scene, c->plan, c->scenes, c->camera, std::move(shadow)));
     c->truth->lent_projector = std::move(projector);
     c->truth->projector_masks = false;  // the raster reads no mask
+    c->truth->environment = environment;
     ReflectionRayEvaluator e;
     e.rays = c->rays;
     e.shadow_rays = c->shadow_rays;

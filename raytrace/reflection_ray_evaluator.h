@@ -31,8 +31,10 @@ struct ReflectionRayEvaluator {
 };
 
 // `scene` and `plan` must outlive the evaluator. The points' geometric normals may be their shading normals
-// (the reflected rays leave on the normal's side either way).
+// (the reflected rays leave on the normal's side either way). Rays that escape see the environment looked up as
+// `environment` says (core/shading.h environment_radiance).
 ReflectionRayEvaluator reflection_ray_evaluator(const Scene& scene, const EffectPlan& plan,
-                                                ShadowVisibility shadow = {}, ProjectorLight projector = {});
+                                                ShadowVisibility shadow = {}, ProjectorLight projector = {},
+                                                Evaluator environment = Evaluator::exact);
 
 } // namespace rt

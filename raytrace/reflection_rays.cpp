@@ -41,7 +41,7 @@ void trace_reflected(const TruthContext& context, TriangleCache& triangles, cons
     glm::vec3 origin = offset_origin(h.point.position, h.geometric_normal, r);
     RayHit hit = intersect1(context.embree, origin, r, 0.0f, inf);
     if (!hit.hit()) {
-        arriving = environment_radiance(context.scene, r);
+        arriving = environment_radiance(context.scene, r, context.environment);
         return;
     }
     TriangleFacts& facts = triangles.facts(context.scene, hit);

@@ -202,7 +202,7 @@ void trace_tile_hits(const TruthContext& context, TraceMode mode, const Tile& ti
             const TracedRay& ray = work.traced.rays[k];
             const RayHit& hit = work.traced.hits[k];
             if (!hit.hit()) {
-                out.rgba[i] = glm::vec4(environment_radiance(context.scene, ray.direction), 0.0f);
+                out.rgba[i] = glm::vec4(environment_radiance(context.scene, ray.direction, context.environment), 0.0f);
                 continue;
             }
             TriangleFacts& facts = work.triangles.facts(context.scene, hit, false);  // add_footprints() adds

@@ -49,10 +49,12 @@ const std::vector<std::string>& raster_only_keys() {
     // mapping at the exact point and never back-projects. A height field's baked normal map (15.2) is the
     // raster's; the truth traces the fine mesh.
     // Reflection-map parameters (15.5.1) shape only the cube-map passes: the truth traces reflection rays.
+    // The environment's cube size and filter (15.3) are the cube map's: the truth reads the source image.
     // effects.<name>.evaluator chooses the raster's evaluators; the truth's are always exact.
     static const std::vector<std::string> keys = {"lights.*.shadow", "projectors.*.divide",
                                                   "projectors.*.back_projection", "objects.*.normal_map",
-                                                  "reflection", "effects"};
+                                                  "reflection", "environment.size", "environment.filter",
+                                                  "effects"};
     return keys;
 }
 

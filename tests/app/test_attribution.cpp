@@ -694,17 +694,48 @@ TEST_CASE("the projector's choice reaches what mirrors show: the reflected hits 
     RenderResult varying = render_truth_with(scene, plan, only(truth_default_evaluators(), Effect::projector, Evaluator::approx));
     CHECK(varying.counters.count("rays.projector") == 0);
     CHECK(varying.counters.at("rays.projector_masks") == truth.counters.at("rays.projector"));
+    // Both approximated in the truth: the cube faces' lookups are the raster's varying, and they are counted with
+    // the hits' own lookups; with the projector exact the faces cast projector rays and look nothing up.
+    CHECK(maps.counters.count("fragments.projector") == 0);
+    EvaluatorChoice both = only(only(truth_default_evaluators(), Effect::reflection, Evaluator::approx),
+                                Effect::projector, Evaluator::approx);
+    RenderResult faces = render_truth_with(scene, plan, both);
+    CHECK(faces.counters.count("rays.projector") == 0);
+    CHECK(faces.counters.at("fragments.projector") > varying.counters.at("fragments.projector"));
 }
 
-TEST_CASE("environment: both evaluators are the same lookup, so its attribution is exactly 0",
-          "[attribution][environment]") {
-    // fig15_8 in a made-up environment: seen as the background, in the cube faces and along the truth's
-    // reflected rays that escape.
-    Scene scene = small_fig15_8();
+namespace {
+
+// A made-up 32 x 16 panorama of ramps and stripes.
+Image ramps_panorama() {
     Image latlong(32, 16, glm::vec4(0.0f));
     for (std::size_t i = 0; i < latlong.rgba.size(); ++i)
         latlong.rgba[i] = glm::vec4(float(i % 32) / 31.0f, float(i / 32) / 15.0f, float(i % 7) / 6.0f, 1.0f);
-    scene.environment.cube = cube_from_latlong("ramps", latlong, 16);
+    return latlong;
+}
+
+// Whether a and b have the same colour bits on every pixel the truth `reference` sees the environment at (its
+// object_id -1), and how many such pixels there are.
+std::pair<bool, std::size_t> same_background_bits(const Image& a, const Image& b, const Image& reference) {
+    const std::vector<float>& id = reference.aovs.at("object_id").data;
+    std::size_t n = 0;
+    bool same = true;
+    for (std::size_t i = 0; i < id.size(); ++i) {
+        if (id[i] >= 0.0f) continue;
+        ++n;
+        same = same && std::memcmp(&a.rgba[i], &b.rgba[i], sizeof(glm::vec4)) == 0;
+    }
+    return {same, n};
+}
+
+} // namespace
+
+TEST_CASE("environment: a cube given as the cube itself has one lookup, so its attribution is exactly 0",
+          "[attribution][environment]") {
+    // fig15_8 in a made-up environment given as a cube (no panorama behind it): seen as the background, in the
+    // cube faces and along the truth's reflected rays that escape.
+    Scene scene = small_fig15_8();
+    scene.environment.cube = cube_from_latlong("ramps", ramps_panorama(), 16);
     Comparison total = run_comparison(scene);
     REQUIRE(total.plan.environment);
     Attribution a = run_attribution(scene, total, 0);
@@ -724,6 +755,46 @@ TEST_CASE("environment: both evaluators are the same lookup, so its attribution 
         CHECK(j["environment"]["removed_by_exact"]["all"][m].get<double>() == 0.0);
         CHECK(j["reflection"]["alone_decomposed"]["all"][m].get<double>() > 0.0);
     }
+}
+
+TEST_CASE("environment: a lat-long panorama read directly is the exact evaluator, the cube's resampling its error",
+          "[attribution][environment]") {
+    // The same environment as a panorama (as a .hdr loads): the cube map is resampled from it, the exact lookup
+    // reads it along each direction.
+    Scene scene = small_fig15_8();
+    Image latlong = ramps_panorama();
+    scene.environment.cube = cube_from_latlong("ramps", latlong, 16);
+    scene.environment.latlong = {latlong, false};
+    Comparison total = run_comparison(scene);
+    REQUIRE(total.plan.environment);
+    Attribution a = run_attribution(scene, total, 0);
+    REQUIRE(a.variants.size() == 2);
+    const AttributionVariant& environment = a.variants[0];
+    REQUIRE(environment.effect == "environment");
+    // Where the camera sees the environment, the truth with the cube looks exactly like the raster, and the
+    // raster with the panorama exactly like the truth (the same primary directions, core's same lookups).
+    auto [truth_with_cube, background] =
+        same_background_bits(environment.alone.raster.image, total.raster.image, total.truth.image);
+    REQUIRE(background > 100);
+    CHECK(truth_with_cube);
+    CHECK(same_background_bits(environment.with_exact.raster.image, total.truth.image, total.truth.image).first);
+    CHECK_FALSE(same_background_bits(total.raster.image, total.truth.image, total.truth.image).first);
+    nlohmann::json j = attribution_json(total, a);
+    double alone = j["environment"]["alone_decomposed"]["all"]["mse"].get<double>();
+    double removed = j["environment"]["removed_by_exact"]["all"]["mse"].get<double>();
+    WARN("fig15_8 64x64 in a 32x16 panorama resampled to a 16-texel cube: environment alone mse " << alone
+         << ", removed by exact " << removed << ", total " << j["total"]["all"]["mse"].get<double>());
+    CHECK(alone > 0.0);
+    CHECK(removed > 0.0);
+    // The parts and the remainder add up to the total, exactly.
+    double parts = alone + j["reflection"]["alone_decomposed"]["all"]["mse"].get<double>() +
+                   j["remainder"]["all"]["mse"].get<double>();
+    CHECK(parts == j["total"]["all"]["mse"].get<double>());
+    // The variants render the same bits at one thread.
+    tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+    RenderResult one = render_truth_with(scene, total.plan, only(truth_default_evaluators(), Effect::environment,
+                                                                 Evaluator::approx));
+    CHECK(same_colour_bits(one.image, environment.alone.raster.image));
 }
 
 TEST_CASE("run with effects.projector.evaluator=exact: projector rays in a rasterized frame, recorded in report.json",

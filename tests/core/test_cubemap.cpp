@@ -259,3 +259,40 @@ TEST_CASE("cube_from_latlong follows OpenEXR's lat-long layout", "[core][cubemap
     CHECK(sample_cube(cube, {1, 0, 0}, Filter::bilinear, 0).x == Approx(1.0f).margin(0.01));
     CHECK(sample_cube(cube, {0, 1, 0}, Filter::bilinear, 0).y == Approx(1.0f).margin(0.01));
 }
+
+TEST_CASE("sample_latlong reads the panorama along a direction, at its own resolution", "[core][cubemap]") {
+    // Each pixel holds its centre's direction (ImfEnvmap's formula): a lookup returns about the direction itself,
+    // far closer than through a 16-texel cube resampled from it.
+    const int w = 128, h = 64;
+    const float pi = 3.14159265358979f;
+    Image ll(w, h);
+    for (int j = 0; j < h; ++j)
+        for (int i = 0; i < w; ++i) {
+            float lat = -pi * ((float(j) + 0.5f) / float(h) - 0.5f);
+            float lon = -2.0f * pi * ((float(i) + 0.5f) / float(w) - 0.5f);
+            ll.at(i, j) = glm::vec4(std::sin(lon) * std::cos(lat), std::sin(lat), std::cos(lon) * std::cos(lat), 1);
+        }
+    LatLongMap map{ll, false};
+    CubeMap cube = cube_from_latlong("ll", ll, 16);
+    double panorama_error = 0.0, cube_error = 0.0;
+    for (glm::vec3 d : {glm::vec3(0.3f, 0.5f, 0.81f), glm::vec3(-0.7f, 0.1f, 0.2f), glm::vec3(0.2f, -0.9f, -0.4f)}) {
+        glm::vec3 u = glm::normalize(d);
+        panorama_error = std::max(panorama_error, double(glm::length(glm::vec3(sample_latlong(map, d)) - u)));
+        cube_error = std::max(cube_error, double(glm::length(glm::vec3(sample_cube(cube, d, Filter::bilinear, 0)) - u)));
+    }
+    CHECK(panorama_error < 2e-3);  // bilinear between directions 2 pi / 128 = 0.049 rad apart: error ~ 0.049^2 / 8
+    CHECK(cube_error > 2.0 * panorama_error);
+    // At a pixel centre's direction the lookup is that pixel (up to the float rounding of the angles).
+    glm::vec4 centre = ll.at(40, 20);
+    glm::vec4 got = sample_latlong(map, glm::vec3(centre) * 3.0f);  // any length
+    for (int c = 0; c < 3; ++c) CHECK(got[c] == Approx(centre[c]).margin(1e-4));
+    // A texel of the resampled cube is the panorama's lookup along its centre's direction.
+    glm::vec3 d = cube_direction(2, {(3 + 0.5f) / 16.0f, (9 + 0.5f) / 16.0f});
+    glm::vec4 texel = cube.faces[2].levels[0].texels[9 * 16 + 3];
+    for (int c = 0; c < 3; ++c) CHECK(texel[c] == Approx(sample_latlong(map, d)[c]).margin(1e-6));
+    // A zero or non-finite direction reads +x, as sample_cube does; the result is finite.
+    glm::vec4 plus_x = sample_latlong(map, {1, 0, 0});
+    CHECK(sample_latlong(map, {0, 0, 0}) == plus_x);
+    CHECK(sample_latlong(map, {std::numeric_limits<float>::quiet_NaN(), 0, 0}) == plus_x);
+    CHECK(plus_x.x == Approx(1.0f).margin(2e-3));
+}

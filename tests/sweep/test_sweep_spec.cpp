@@ -64,6 +64,9 @@ TEST_CASE("truth-cache rule: raster.* and compare.* don't affect the truth, the 
     CHECK_FALSE(affects_truth("lights.0.shadow.map_size"));  // shadow maps are the raster's alone
     CHECK(affects_truth("lights.0.cast_shadows"));           // but whether a light casts shadows is not
     CHECK(affects_truth("rasterize"));  // only the section "raster" itself is exempt
+    CHECK_FALSE(affects_truth("environment.size"));    // the cube map's (15.3): the truth reads the source image
+    CHECK_FALSE(affects_truth("environment.filter"));
+    CHECK(affects_truth("environment.intensity"));
 
     nlohmann::json a = {{"camera", {{"width", 8}}}, {"raster", {{"interpolation", "affine"}}}, {"compare", {{"threshold", 0.1}}}};
     nlohmann::json b = a;

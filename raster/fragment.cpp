@@ -131,6 +131,7 @@ namespace {
 // Whether `image` is an output image of this size (make_output_image's AOVs, or none).
 bool is_output_image(const Image& image, int width, int height, bool aovs) {
     if (image.width != width || image.height != height || image.aovs.size() != (aovs ? 4u : 0u)) return false;
+    if (!aovs) return true;  // colour alone: nothing more to match
     for (const char* name : {"depth", "normal", "object_id", "uv"})
         if (!image.aovs.count(name)) return false;
     return true;

@@ -34,8 +34,10 @@ TEST_CASE("an image without AOVs has the colour bits of one with them", "[raster
     std::size_t bytes = with.image.rgba.size() * sizeof(glm::vec4);
     CHECK(std::memcmp(with.image.rgba.data(), without.image.rgba.data(), bytes) == 0);
     CHECK(without.counters == with.counters);
-    // a repeated render reuses the AOV-less target and gives the same bits again
+    // a repeated render reuses the AOV-less target (its very memory) and gives the same bits again
+    const glm::vec4* target = without.image.rgba.data();
     RenderResult again = render_raster(scene, plan, std::move(without), {}, false);
+    CHECK(again.image.rgba.data() == target);
     CHECK(std::memcmp(with.image.rgba.data(), again.image.rgba.data(), bytes) == 0);
 }
 

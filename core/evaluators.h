@@ -7,6 +7,7 @@
 // One call per batch, never per point.
 #pragma once
 
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 #include <memory>
@@ -94,5 +95,27 @@ struct TrianglePointBatch {
 // presets out to 0. The raster's projective lookup (no occlusion) or the truth's exact mapping with a
 // visibility ray.
 using ProjectorLight = LentEvaluator<TrianglePointBatch, std::span<glm::vec3>>;
+
+// A batch of points on textured triangles, each seen at a pixel of the camera's image (scene.camera), point k
+// being entry k of every span: the world-space corners of its triangle (corner[3k + i], i = 0, 1, 2), their
+// texture coordinates (uv[3k + i], core/texture.h) and the pixel (pixel[k]: x right, y down from the top row,
+// centre (x + 0.5, y + 0.5) as core/camera_rays.h). What 15.1's footprint evaluators read: the triangle's
+// extended plane and its uv over it, seen from the camera, not the point itself.
+struct TexturePointBatch {
+    std::span<const glm::vec3> corner;
+    std::span<const glm::vec2> uv;
+    std::span<const glm::ivec2> pixel;
+};
+
+// Texture footprint (15.1): duv_dx[k], duv_dy[k], the derivatives of uv per pixel step right and down at point k
+// (texture space per pixel), which core/texture.h texture_lod() turns into the lookup's level. The raster's
+// differences over the 2x2 quad holding the pixel (raster/texture_footprint.h) or the truth's ray differentials
+// at the pixel centre against the triangle's plane (raytrace/texture_footprint_evaluator.h). Every entry is
+// written.
+struct TextureFootprintOut {
+    std::span<glm::vec2> duv_dx;
+    std::span<glm::vec2> duv_dy;
+};
+using TextureFootprint = LentEvaluator<TexturePointBatch, TextureFootprintOut>;
 
 } // namespace rt

@@ -15,6 +15,7 @@ add_library(rt_raster STATIC
   projector.cpp
   environment_map.cpp
   reflection_map.cpp
+  texture_footprint.cpp
   pipeline.cpp
   raster.cpp
 )

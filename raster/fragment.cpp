@@ -323,6 +323,10 @@ void evaluate(const ShadeContext& ctx, ShadeScratch& s, std::size_t lights) {
         s.projected.assign(n * max_projectors, glm::vec3(0.0f));
         ev.projector_light(s.batch, s.projected);
     }
+    if (ev.texture_footprint) {
+        s.duv_dx.assign(n, glm::vec2(0.0f)), s.duv_dy.assign(n, glm::vec2(0.0f)), s.footprint_lent.assign(n, 0);
+        ev.texture_footprint(s.batch, {s.duv_dx, s.duv_dy, s.footprint_lent});
+    }
     s.override.assign(n, 0);
     if (ev.radiance) {
         s.radiance.assign(n, glm::vec3(0.0f));
@@ -352,15 +356,18 @@ glm::vec3 shade_fragment(const ShadeContext& ctx, const ShadeScratch& s, std::si
     if (ev.light_visibility) vis = std::span<const float>(s.visibility).subspan(k * lights, lights);
     std::span<const glm::vec3> proj;
     if (ev.projector_light) proj = std::span<const glm::vec3>(s.projected).subspan(k * max_projectors, projectors);
-    return shade(ctx.scene, s.batch.point(k), ctx.view.eye, vis, proj);
+    SurfacePoint p = s.batch.point(k);
+    if (ev.texture_footprint && s.footprint_lent[k])
+        p.duv_dx = s.duv_dx[k], p.duv_dy = s.duv_dy[k], p.footprint_mean = ev.footprint_mean;
+    return shade(ctx.scene, p, ctx.view.eye, vis, proj);
 }
 
 // Whether fragments [k, k + 4) are for shade_quad: four of one material with the same uv derivatives (bit for bit),
 // as the pixels of a quad that one triangle covers are, each shaded by shade() (no override) without projector
-// light.
+// light or a lent texture footprint.
 bool shaded_as_quad(const ShadeContext& ctx, const ShadeScratch& s, std::size_t k) {
     const FragmentBatch& b = s.batch;
-    if (k + 4 > b.size() || ctx.evaluators.projector_light) return false;
+    if (k + 4 > b.size() || ctx.evaluators.projector_light || ctx.evaluators.texture_footprint) return false;
     if (s.override[k] | s.override[k + 1] | s.override[k + 2] | s.override[k + 3]) return false;
     for (std::size_t i = k + 1; i < k + 4; ++i)
         if (b.material[i] != b.material[k] || std::memcmp(&b.duv_dx[i], &b.duv_dx[k], sizeof(glm::vec2)) != 0 ||
@@ -384,10 +391,10 @@ void shade_quad_at(const ShadeContext& ctx, const OutputChannels& out, const Sha
     for (std::size_t i = 0; i < 4; ++i) write(out, b, k + i, colour[i]);
 }
 
-// Whether the partly covered quad p is for shade_quad: no projector light and no override of its fragments (its
-// fragments share their material and uv derivatives by construction).
+// Whether the partly covered quad p is for shade_quad: no projector light, no lent texture footprint and no
+// override of its fragments (its fragments share their material and uv derivatives by construction).
 bool partial_shaded_as_quad(const ShadeContext& ctx, const ShadeScratch& s, const FragmentBatch::PartialQuad& p) {
-    if (ctx.evaluators.projector_light) return false;
+    if (ctx.evaluators.projector_light || ctx.evaluators.texture_footprint) return false;
     std::size_t n = std::size_t(std::popcount(p.lanes));
     for (std::size_t j = 0; j < n; ++j)
         if (s.override[p.first + j]) return false;

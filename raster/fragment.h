@@ -89,6 +89,14 @@ struct RadianceOut {
     std::span<std::uint8_t> override;
 };
 
+// What the texture-footprint evaluator writes per fragment k: lent[k] = 1 and duv_dx[k], duv_dy[k] (texture space
+// per pixel step) where the fragment's diffuse texture is looked up with that footprint instead of the
+// fragment's own; untouched elsewhere (preset to 0).
+struct TextureOut {
+    std::span<glm::vec2> duv_dx, duv_dy;
+    std::span<std::uint8_t> lent;
+};
+
 // The technique evaluators of the shading stage, one per effect, each empty when the effect is not in the
 // plan. The shading stage runs them once per tile on the tile's batch, in this order, then shades every
 // fragment without an override with shade() (core/shading.h). An approximate evaluator (shadow-map lookup,
@@ -102,6 +110,11 @@ struct EffectEvaluators {
     BatchEvaluator<std::span<glm::vec3>> projector_light;
     // Mirror radiance (environment 15.3, reflection map 15.5.1): RadianceOut.
     BatchEvaluator<RadianceOut> radiance;
+    // Texture footprint (15.1) in place of the quad's differences, lent (raster.h LentEvaluators::texture):
+    // TextureOut. Empty by default: the raster's own footprint is gathered with the fragments. With it, every
+    // fragment is shaded by shade() on its own (no four-lane quad: its fragments' footprints differ).
+    BatchEvaluator<TextureOut> texture_footprint;
+    bool footprint_mean = false;  // with texture_footprint: the lent fragments' SurfacePoint::footprint_mean
 };
 
 // A BatchEvaluator from a context object and a function f(const Context&, const FragmentBatch&, Out).
@@ -199,6 +212,8 @@ struct ShadeScratch {
     std::vector<glm::vec3> projected;  // batch.size() * max_projectors
     std::vector<glm::vec3> radiance;   // batch.size()
     std::vector<std::uint8_t> override;
+    std::vector<glm::vec2> duv_dx, duv_dy;  // batch.size(): the lent texture footprints
+    std::vector<std::uint8_t> footprint_lent;
     std::vector<float> quad_visibility;  // 4 * lights: a partly covered quad's lanes
 };
 

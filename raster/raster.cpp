@@ -79,6 +79,47 @@ raster::BatchEvaluator<std::span<glm::vec3>> lent_projector_evaluator(const Proj
     return raster::make_evaluator<std::span<glm::vec3>>(lent, &lent_projector_batch);
 }
 
+struct LentFootprints {
+    const Scene* scene = nullptr;
+    TextureFootprint footprint;
+};
+
+// Whether fragment k's diffuse texture has a footprint to lend: a diffuse texture and uvs on its mesh.
+bool textured(const Scene& scene, const raster::FragmentBatch& batch, std::size_t k) {
+    const Mesh& mesh = scene.meshes[std::size_t(batch.triangles[batch.corners[k]].tri.mesh)];
+    return scene.materials[std::size_t(mesh.material)].diffuse_texture >= 0 && !mesh.uvs.empty();
+}
+
+// A lent texture-footprint evaluator over the textured fragments of a batch (the others keep their own): their
+// triangles' world-space corners and uvs, and their pixels.
+void lent_footprint_batch(const LentFootprints& lent, const raster::FragmentBatch& batch, raster::TextureOut out) {
+    std::vector<std::size_t> index;
+    std::vector<glm::vec3> corner;
+    std::vector<glm::vec2> uv, dx, dy;
+    std::vector<glm::ivec2> pixel;
+    for (std::size_t k = 0; k < batch.size(); ++k) {
+        if (!textured(*lent.scene, batch, k)) continue;
+        const raster::TriangleRef& t = batch.triangles[batch.corners[k]];
+        for (int i = 0; i < 3; ++i) corner.push_back(t.corner[i].world), uv.push_back(t.corner[i].uv);
+        index.push_back(k), pixel.emplace_back(batch.x[k], batch.y[k]);
+    }
+    if (index.empty()) return;
+    dx.resize(index.size()), dy.resize(index.size());
+    lent.footprint(TexturePointBatch{corner, uv, pixel}, {dx, dy});
+    for (std::size_t j = 0; j < index.size(); ++j)
+        out.duv_dx[index[j]] = dx[j], out.duv_dy[index[j]] = dy[j], out.lent[index[j]] = 1;
+}
+
+// The main pass's evaluators with the lent texture footprint, when the plan has textures and one is lent.
+raster::EffectEvaluators with_lent_footprint(const Scene& scene, const EffectPlan& plan,
+                                             raster::EffectEvaluators evaluators, const LentEvaluators& lent) {
+    if (!plan.texture || !lent.texture) return evaluators;
+    evaluators.texture_footprint =
+        raster::make_evaluator<raster::TextureOut>(LentFootprints{&scene, lent.texture}, &lent_footprint_batch);
+    evaluators.footprint_mean = lent.texture_footprint_mean;
+    return evaluators;
+}
+
 // The technique evaluators the plan calls for (15.1's texturing is shade()'s own): the shadow-map lookup of
 // 15.5.2 when the plan has shadows, the projected varying of 15.4 when it has a projector, the mirror shader
 // of 15.3 when it has mirrors, seen from `eye` (the camera's, or a reflection probe's for its cube faces).
@@ -172,7 +213,8 @@ RenderResult render_raster(const Scene& loaded, const EffectPlan& plan, RenderRe
     raster::ProjectorStage projectors = plan.projector ? raster::setup_projectors(scene) : raster::ProjectorStage{};
     auto evaluators_from = [&](glm::vec3 eye) { return evaluators_for(scene, plan, maps, projectors, eye, lent); };
     raster::ReflectionMaps reflections = reflection_passes(scene, plan, lent, evaluators_from, result);
-    raster::EffectEvaluators evaluators = with_reflection_maps(scene, evaluators_from(scene.camera.eye), reflections);
+    raster::EffectEvaluators evaluators = with_lent_footprint(
+        scene, plan, with_reflection_maps(scene, evaluators_from(scene.camera.eye), reflections), lent);
     raster::PassCounts counts;
     Clock::time_point main_start = Clock::now();
     result.image = raster::render_view(scene, raster::camera_view(scene.camera), scene.raster, evaluators,
@@ -195,7 +237,7 @@ raster::ReflectionMaps render_reflection_maps_for(const Scene& loaded, const Eff
     raster::ShadowMaps maps = shadow_passes(scene, plan, lent, shadows);
     depth_passes = maps.passes;
     raster::ProjectorStage projectors = plan.projector ? raster::setup_projectors(scene) : raster::ProjectorStage{};
-    LentEvaluators faces{lent.shadow, {}, lent.projector};  // mirrors in the faces look the environment up (15.3)
+    LentEvaluators faces{lent.shadow, {}, lent.projector, {}, false};  // mirrors in the faces look the environment up (15.3)
     auto evaluators_from = [&](glm::vec3 eye) { return evaluators_for(scene, plan, maps, projectors, eye, faces); };
     return raster::render_reflection_maps(scene, evaluators_from);
 }

@@ -45,6 +45,12 @@ struct LentEvaluators {
     // Projector light (15.4) in place of the projector's varying, for every fragment of the main pass and of the
     // cube faces: no fragments.projector counter. Each fragment hands it its triangle's corners and weights.
     ProjectorLight projector;
+    // Texture footprint (15.1) in place of the quad's differences, for every fragment of the main pass whose
+    // material has a diffuse texture (and its mesh uvs): each hands it its triangle's corners, uvs and pixel, and
+    // is shaded on its own with that footprint and `texture_footprint_mean` as its SurfacePoint::footprint_mean.
+    // The cube faces (15.5.1) keep the raster's own; a normal map's lookup (15.2) keeps the quad's too.
+    TextureFootprint texture;
+    bool texture_footprint_mean = false;
 };
 
 // The same, with some evaluators lent (a hybrid renderer: ray-traced shadows in a rasterized frame). Without

@@ -17,6 +17,7 @@ add_library(rt_raytrace STATIC
   supersampled.cpp
   silhouette_mask.cpp
   texture_masks.cpp
+  texture_footprint_evaluator.cpp
 )
 target_include_directories(rt_raytrace PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rt_raytrace

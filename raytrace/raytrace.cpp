@@ -55,6 +55,7 @@ RenderResult render_truth(const Scene& loaded, const EffectPlan& plan, const Len
     TruthContext context = truth_context(scene, plan, scenes, camera, lent.shadow);
     context.lent_reflection = lent.reflection;
     context.lent_projector = lent.projector;
+    context.lent_texture = lent.texture;
     result.image = empty_truth_image(scene, plan);  // not timed as a pass: its first touch is not tracing
     PrimaryPass pass;
     float* reaches = nullptr;

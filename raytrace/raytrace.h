@@ -56,6 +56,12 @@ struct LentToTruth {
     // traced for the masks alone, pass "projector_mask_rays" and counter "rays.projector_masks" in place of
     // "projector_rays" and rays.projector.
     ProjectorLight projector;
+    // Texture footprint (15.1) in place of the ray differentials, at the primary hits of surfaces with a diffuse
+    // texture (and uvs): each hit hands it its triangle's corners, uvs and pixel, and its diffuse texture is looked
+    // up with the material's filter at that footprint's lod (SurfacePoint::footprint_mean false, whatever
+    // truth.texture_filter says). The hits of reflected rays keep the ray differentials' footprint, a normal map's
+    // lookup (15.2) keeps the truth's, and so do the masks "texture_minified" and "texture_magnified".
+    TextureFootprint texture;
 };
 
 // The same, with some evaluators lent: the truth with one approximation in it, that approximation's error alone.

@@ -144,6 +144,25 @@ struct MirrorPoints {
     }
 };
 
+// A tile's textured hits as a TexturePointBatch (core/evaluators.h), with their indices among the hits and the
+// footprints the lent evaluator gives them.
+struct TexturePoints {
+    std::vector<std::size_t> hit;
+    std::vector<glm::vec3> corner;
+    std::vector<glm::vec2> uv, duv_dx, duv_dy;
+    std::vector<glm::ivec2> pixel;
+
+    void clear() { hit.clear(), corner.clear(), uv.clear(), duv_dx.clear(), duv_dy.clear(), pixel.clear(); }
+    void add(const Scene& scene, const HitBuffer& hits, std::size_t k, int width) {
+        const RayHit& h = hits.hits[k].hit;
+        const Mesh& mesh = scene.meshes[h.mesh];
+        const std::uint32_t* vertex = mesh.indices.data() + 3 * std::size_t(h.triangle);
+        for (int i = 0; i < 3; ++i) corner.push_back(mesh.positions[vertex[i]]), uv.push_back(mesh.uvs[vertex[i]]);
+        std::size_t i = hits.index[k];
+        hit.push_back(k), pixel.emplace_back(int(i % std::size_t(width)), int(i / std::size_t(width)));
+    }
+};
+
 // One thread's scratch space, reused from tile to tile, and its tallies.
 struct TileWork {
     TileRays traced;
@@ -154,6 +173,7 @@ struct TileWork {
     std::vector<DirectLight> seen;  // what the mirrors show (its masks)
     ReflectionScratch reflection;   // the mirrors' reflected rays
     MirrorPoints lent_mirrors;      // the mirrors as a MirrorBatch, for a lent mirror-radiance evaluator
+    TexturePoints lent_textures;    // the textured hits as a TexturePointBatch, for a lent footprint evaluator
     std::vector<glm::vec3> mask_radiance;  // dropped: the reflected paths traced for the masks alone
     LightScratch scratch;
     std::vector<std::uint32_t> block_of;     // the 4x4 block of each ordinary hit, tile-local, row by row
@@ -179,6 +199,30 @@ void finish_hits(const TruthContext& context, const TruthTargets& out, HitBuffer
     for (std::size_t k = 0; k < hits.count; ++k) {
         finish_surface_hit(context.scene, hits.hits[k]);
         write_surface(context, out, hits.index[k], hits.hits[k]);
+    }
+}
+
+// Whether a primary hit's diffuse texture takes a lent footprint: a diffuse texture and uvs.
+bool lends_footprint(const TruthContext& context, const RayHit& hit) {
+    const Mesh& mesh = context.scene.meshes[hit.mesh];
+    return context.scene.materials[std::size_t(mesh.material)].diffuse_texture >= 0 && !mesh.uvs.empty();
+}
+
+// The lent evaluator's footprint for the diffuse texture of the tile's textured hits (after finish_hits, so that
+// their normal maps and masks keep the truth's): their duv_dx, duv_dy and diffuse lod, with the material's filter.
+void lent_footprints(const TruthContext& context, HitBuffer& hits, TexturePoints& points) {
+    points.clear();
+    for (std::size_t k = 0; k < hits.count; ++k)
+        if (lends_footprint(context, hits.hits[k].hit)) points.add(context.scene, hits, k, context.camera.camera.width);
+    if (points.hit.empty()) return;
+    points.duv_dx.resize(points.hit.size()), points.duv_dy.resize(points.hit.size());
+    context.lent_texture(TexturePointBatch{points.corner, points.uv, points.pixel}, {points.duv_dx, points.duv_dy});
+    for (std::size_t j = 0; j < points.hit.size(); ++j) {
+        SurfacePoint& p = hits.hits[points.hit[j]].point;
+        const Texture& tex =
+            context.scene.textures[std::size_t(context.scene.materials[std::size_t(p.material)].diffuse_texture)];
+        p.duv_dx = points.duv_dx[j], p.duv_dy = points.duv_dy[j], p.footprint_mean = false;
+        p.diffuse_lod = texture_lod(tex, p.duv_dx, p.duv_dy);
     }
 }
 
@@ -217,6 +261,7 @@ void trace_tile_hits(const TruthContext& context, TraceMode mode, const Tile& ti
     for (HitBuffer* hits : {&work.ordinary, &work.mirrors}) {
         add_footprints(context, *hits, work.triangles);
         finish_hits(context, out, *hits);
+        if (context.lent_texture) lent_footprints(context, *hits, work.lent_textures);
     }
 }
 

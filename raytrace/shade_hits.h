@@ -44,6 +44,8 @@ struct TruthContext {
     ProjectorLight lent_projector;  // when set, the projected texels of every hit instead of the exact mapping's;
                                     // the projector rays are then traced for the masks alone,
     bool projector_masks = true;    // unless this is false (a caller that reads no mask)
+    TextureFootprint lent_texture;  // when set, the diffuse texture's footprint at every textured primary hit
+                                    // instead of its ray differentials' (raytrace.h LentToTruth::texture)
 };
 
 // What the truth's evaluators cost, tallied per thread.

@@ -36,7 +36,7 @@ TruthContext truth_context(const Scene& scene, const EffectPlan& plan, const Tru
         differentials.dD_dy *= footprint_scale;
     }
     return {scene, plan, *scenes.all, camera, differentials, scenes.casters.get(), scenes.projector_matrices,
-            std::move(lent_shadow), MirrorRadiance{}, ProjectorLight{}, true};
+            std::move(lent_shadow), MirrorRadiance{}, ProjectorLight{}, true, TextureFootprint{}};
 }
 
 } // namespace rt

@@ -7,10 +7,12 @@
 #include "raster/raster.h"
 #include "raster/reflection_map.h"
 #include "raster/shadow_map.h"
+#include "raster/texture_footprint.h"
 #include "raytrace/projector_ray_evaluator.h"
 #include "raytrace/raytrace.h"
 #include "raytrace/reflection_ray_evaluator.h"
 #include "raytrace/shadow_rays.h"
+#include "raytrace/texture_footprint_evaluator.h"
 
 #include <string>
 #include <utility>
@@ -129,9 +131,16 @@ RenderResult render_raster_with(const Scene& scene, const EffectPlan& plan, cons
     bool shadow = uses(plan, choice, Effect::shadow, Evaluator::exact);
     bool reflection = uses(plan, choice, Effect::reflection, Evaluator::exact);
     bool projector = uses(plan, choice, Effect::projector, Evaluator::exact);
-    if (!shadow && !reflection && !projector) return render_raster(scene, plan);
+    bool texture = uses(plan, choice, Effect::texture, Evaluator::exact);
+    if (!shadow && !reflection && !projector && !texture) return render_raster(scene, plan);
     Lending lending;
     LentEvaluators lent;
+    RayFootprintEvaluator footprints;  // 15.1's truth: ray differentials at the fragments' pixel centres
+    if (texture) {
+        footprints = ray_footprint_evaluator(scene);
+        lent.texture = footprints.footprint;
+        lent.texture_footprint_mean = scene.truth.texture_filter == TruthTextureFilter::reference;
+    }
     ShadowRayEvaluator shadow_rays;  // 15.5.2's truth, lent to the raster
     if (shadow) {
         shadow_rays = shadow_ray_evaluator(scene);
@@ -153,6 +162,7 @@ RenderResult render_raster_with(const Scene& scene, const EffectPlan& plan, cons
     if (shadow && reflection) result.counters["rays.shadow"] += reflection_rays.shadow_rays->load();
     if (projector && reflection) result.counters["rays.projector"] += reflection_rays.projector_rays->load();
     if (reflection) result.counters["rays.reflection"] += reflection_rays.rays->load();
+    if (texture) result.counters["texture.footprints"] += footprints.points->load();
     return result;
 }
 
@@ -161,9 +171,12 @@ RenderResult render_truth_with(const Scene& scene, const EffectPlan& plan, const
     bool shadow = uses(plan, choice, Effect::shadow, Evaluator::approx);
     bool reflection = uses(plan, choice, Effect::reflection, Evaluator::approx);
     bool projector = uses(plan, choice, Effect::projector, Evaluator::approx);
-    if (!shadow && !reflection && !projector) return render_truth(scene, plan);
+    bool texture = uses(plan, choice, Effect::texture, Evaluator::approx);
+    if (!shadow && !reflection && !projector && !texture) return render_truth(scene, plan);
     Lending lending;
     LentToTruth lent;
+    raster::QuadFootprintEvaluator footprints;  // 15.1's approximation: the 2x2 quads' differences at the hits
+    if (texture) footprints = raster::quad_footprint_evaluator(scene), lent.texture = footprints.footprint;
     if (shadow) {  // 15.5.2's depth passes
         raster::ShadowMapEvaluator maps =
             lending.timed("shadow", [&] { return raster::shadow_map_point_evaluator(scene); });
@@ -178,6 +191,7 @@ RenderResult render_truth_with(const Scene& scene, const EffectPlan& plan, const
     RenderResult result = render_truth(scene, plan, lent);
     lending.add_to(result);
     projectors.count(result.counters);
+    if (texture) result.counters["texture.footprints"] += footprints.points->load();
     return result;
 }
 

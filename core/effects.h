@@ -40,9 +40,15 @@ struct EffectInfo {
 
 // In the chapter's order, which is also the order of EffectPlan::names().
 inline constexpr std::array<EffectInfo, effect_count> effect_table = {{
-    {Effect::texture, "texture", "15.1", "interpolated uv varyings, texture2D with the raster's LOD",
-     "the texture at the exact hit, footprint from ray differentials", {"texture_minified", "texture_magnified"}, "",
-     "", "", "", false, {"", ""}},
+    // Lent either way, the footprint alone (counter "texture.footprints" in the renderer that borrows it, the points
+    // it was asked for): the raster's 2x2-quad uv differences at the truth's primary hits (not at reflected hits,
+    // which keep their ray differentials), the truth's ray differentials at the raster's fragments of the main pass
+    // (not in the cube faces of 15.5.1, which keep the raster's LOD). A normal map's lookup keeps its renderer's own.
+    {Effect::texture, "texture", "15.1",
+     "interpolated uv varyings, texture2D at the LOD of uv differences over the 2x2 quad",
+     "the texture at the exact hit, footprint from the primary ray's differentials at the pixel centre "
+     "(its mean over the footprint with truth.texture_filter = reference)",
+     {"texture_minified", "texture_magnified"}, "", "", "", "", true, {"", ""}},
     {Effect::normal_map, "normal_map", "15.2", "normal map n = 2 rgb - 1 on the coarse surface",
      "the fine geometry the map was baked from", {"normal_mapped", ""}, "normal_map_bake", "fine_mesh",
      "normal_map.baked_texels", "triangles.fine_mesh", false, {"", ""}},

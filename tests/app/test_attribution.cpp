@@ -109,9 +109,9 @@ TEST_CASE("attribution separates the shadow error seen in a mirror from the mirr
     REQUIRE(total.plan.shadow);
     REQUIRE(total.plan.reflection);
     Attribution a = run_attribution(scene, total, 0);
-    REQUIRE(a.variants.size() == 2);
-    CHECK(a.not_attributed == std::vector<std::string>{"texture"});
-    const AttributionVariant& shadow = a.variants[1];
+    REQUIRE(a.variants.size() == 3);  // texture, reflection, shadow
+    CHECK(a.not_attributed.empty());
+    const AttributionVariant& shadow = a.variants[2];
     REQUIRE(shadow.effect == "shadow");
     double mirror_total = mask_rmse(total, "mirror"), mirror_shadow = mask_rmse(shadow.alone, "mirror");
     WARN("fig15_8 with shadows, mirror mask rmse: total " << mirror_total << ", shadow map alone " << mirror_shadow);
@@ -133,6 +133,7 @@ TEST_CASE("attribution separates the shadow error seen in a mirror from the mirr
         if (t.is_null()) continue;
         double parts = j["shadow"]["alone_decomposed"]["all"][m].get<double>() +
                        j["reflection"]["alone_decomposed"]["all"][m].get<double>() +
+                       j["texture"]["alone_decomposed"]["all"][m].get<double>() +
                        j["remainder"]["all"][m].get<double>();
         CHECK(parts == Approx(t.get<double>()).margin(1e-12));  // total = parts + remainder
         double removed = j["shadow"]["removed_by_exact"]["all"][m].get<double>();
@@ -142,15 +143,19 @@ TEST_CASE("attribution separates the shadow error seen in a mirror from the mirr
     CHECK(mse_total == Approx(total.metrics.rmse * total.metrics.rmse));
 }
 
-TEST_CASE("a scene without a mixable effect gets no variants and no shadow work", "[attribution]") {
+TEST_CASE("a scene with texturing alone gets the texture variant only and no shadow work", "[attribution]") {
     Scene scene = shipped("fig15_1_basic_texturing");
     Comparison total = run_comparison(scene);
     Attribution a = run_attribution(scene, total, 0);
-    CHECK(a.variants.empty());
-    CHECK(a.not_attributed == std::vector<std::string>{"texture"});
+    REQUIRE(a.variants.size() == 1);
+    CHECK(a.variants[0].effect == "texture");
+    CHECK(a.not_attributed.empty());
+    for (const RenderResult* r : {&a.variants[0].alone.raster, &a.variants[0].with_exact.raster}) {
+        CHECK(r->counters.count("rays.shadow") == 0);
+        CHECK(r->counters.count("passes.shadow") == 0);
+    }
     nlohmann::json j = attribution_json(total, a);
-    for (const EffectInfo& e : effect_table) CHECK_FALSE(j.contains(std::string(e.name)));
-    CHECK(j["remainder"] == j["total"]);
+    for (const EffectInfo& e : effect_table) CHECK(j.contains(std::string(e.name)) == (e.effect == Effect::texture));
 }
 
 TEST_CASE("effects.<name>.evaluator: exact only where both evaluators exist", "[attribution]") {
@@ -159,12 +164,15 @@ TEST_CASE("effects.<name>.evaluator: exact only where both evaluators exist", "[
     CHECK(shipped("fig15_11_shadow_mapping").raster_evaluators == raster_default_evaluators());
     CHECK(shipped("fig15_8_moved_cube", {{"effects.reflection.evaluator", "exact"}})
               .raster_evaluators[Effect::reflection] == Evaluator::exact);
+    CHECK(shipped("fig15_1_basic_texturing", {{"effects.texture.evaluator", "exact"}})
+              .raster_evaluators[Effect::texture] == Evaluator::exact);
     try {
-        shipped("fig15_1_basic_texturing", {{"effects.texture.evaluator", "exact"}});
-        FAIL("effects.texture.evaluator=exact was accepted");
+        shipped("fig15_2_normal_mapping", {{"effects.normal_map.evaluator", "exact"}});
+        FAIL("effects.normal_map.evaluator=exact was accepted");
     } catch (const InputError& e) {
-        CHECK(e.key_path == "effects.texture.evaluator");
-        CHECK(std::string(e.what()).find("it is for: environment, projector, reflection, shadow") != std::string::npos);
+        CHECK(e.key_path == "effects.normal_map.evaluator");
+        CHECK(std::string(e.what()).find("it is for: texture, environment, projector, reflection, shadow") !=
+              std::string::npos);
     }
     CHECK_THROWS_AS(shipped("fig15_11_shadow_mapping", {{"effects.shadow.evaluator", "rays"}}), InputError);
     CHECK_THROWS_AS(require_all_approx(hybrid, hybrid.raster_evaluators, "gl"), InputError);
@@ -219,7 +227,7 @@ TEST_CASE("check --attribute splits each case's error, and is refused with --ren
     // making it exact removes error from the shadow boundary.
     CHECK(shadows["shadow"]["alone"]["all"]["rmse"].get<double>() > 0.0);
     CHECK(shadows["shadow"]["removed_by_exact"]["masks"]["shadow_boundary"]["mse"].get<double>() > 0.0);
-    // fig15_1 has no effect with variants: its attribution lists nothing, and no shadow variant ran.
+    // fig15_1's only effect with variants is texturing: no shadow variant ran.
     CHECK_FALSE(summary["cases"][1]["attribution"].contains("shadow"));
     nlohmann::json report = nlohmann::json::parse(slurp(dir / "out" / "shadows" / "report.json"));
     CHECK(report["attribution"]["shadow"]["counters"]["with_exact"]["rays.shadow"].get<int>() > 0);
@@ -269,7 +277,7 @@ TEST_CASE("gates: attribution keys bound an effect's error alone, what exact rem
 
     // Shapes refused before anything runs: a ratio, an effect without variants, a part or metric that is not there.
     CHECK_THROWS_AS(gate("attribution.shadow.alone.rmse", "1.1x"), InputError);
-    CHECK_THROWS_WITH(gate("attribution.texture.alone.rmse", "1"), Catch::Contains("shadow"));
+    CHECK_THROWS_WITH(gate("attribution.fog.alone.rmse", "1"), Catch::Contains("shadow"));
     CHECK_THROWS_AS(gate("attribution.shadow.exact.rmse", "1"), InputError);
     CHECK_THROWS_AS(gate("attribution.shadow.alone", "1"), InputError);
     CHECK_THROWS_AS(gate("attribution.shadow.alone.speed", "1"), InputError);
@@ -453,8 +461,8 @@ TEST_CASE("attribution on a mirror with shadows: reflection and shadow alone plu
     Scene scene = small_fig15_8({{"lights.0.cast_shadows", "true"}});
     Comparison total = run_comparison(scene);
     Attribution a = run_attribution(scene, total, 0);
-    REQUIRE(a.variants.size() == 2);
-    const AttributionVariant& reflection = a.variants[0];
+    REQUIRE(a.variants.size() == 3);  // texture, reflection, shadow
+    const AttributionVariant& reflection = a.variants[1];
     REQUIRE(reflection.effect == "reflection");
     CHECK(reflection.with_exact.raster.counters.count("passes.reflection") == 0);
     CHECK(reflection.with_exact.raster.counters.at("rays.reflection") > 0);
@@ -476,20 +484,23 @@ TEST_CASE("attribution on a mirror with shadows: reflection and shadow alone plu
     for (const char* part : {"all", "masks"}) {
         const nlohmann::json& totals = j["total"][part];
         for (const std::string& m : decomposed_metrics()) {
+            // The texture's part (fig15_8's textured floor) is a third term of the sum.
             auto add_up = [&](const nlohmann::json& t, const nlohmann::json& r, const nlohmann::json& s,
-                              const nlohmann::json& rem) {
+                              const nlohmann::json& tex, const nlohmann::json& rem) {
                 INFO(part << " " << m);
                 if (t.is_null()) return;
-                CHECK(r.get<double>() + s.get<double>() + rem.get<double>() == Approx(t.get<double>()).margin(1e-12));
+                CHECK(r.get<double>() + s.get<double>() + tex.get<double>() + rem.get<double>() ==
+                      Approx(t.get<double>()).margin(1e-12));
             };
             if (std::string(part) == "all") {
                 add_up(totals[m], j["reflection"]["alone_decomposed"]["all"][m], j["shadow"]["alone_decomposed"]["all"][m],
-                       j["remainder"]["all"][m]);
+                       j["texture"]["alone_decomposed"]["all"][m], j["remainder"]["all"][m]);
                 continue;
             }
             for (const auto& [mask, t] : totals.items())
                 add_up(t[m], j["reflection"]["alone_decomposed"]["masks"][mask][m],
-                       j["shadow"]["alone_decomposed"]["masks"][mask][m], j["remainder"]["masks"][mask][m]);
+                       j["shadow"]["alone_decomposed"]["masks"][mask][m],
+                       j["texture"]["alone_decomposed"]["masks"][mask][m], j["remainder"]["masks"][mask][m]);
         }
     }
 }
@@ -708,10 +719,10 @@ TEST_CASE("environment: both evaluators are the same lookup, so its attribution 
     Comparison total = run_comparison(scene);
     REQUIRE(total.plan.environment);
     Attribution a = run_attribution(scene, total, 0);
-    REQUIRE(a.variants.size() == 2);
-    const AttributionVariant& environment = a.variants[0];
+    REQUIRE(a.variants.size() == 3);  // texture, environment, reflection
+    const AttributionVariant& environment = a.variants[1];
     REQUIRE(environment.effect == "environment");
-    REQUIRE(a.variants[1].effect == "reflection");
+    REQUIRE(a.variants[2].effect == "reflection");
     // The variants are the renderers' own frames: the same cube map, level 0 and filter in both.
     CHECK(same_colour_bits(environment.alone.raster.image, total.truth.image));
     CHECK(same_colour_bits(environment.with_exact.raster.image, total.raster.image));

@@ -3,6 +3,9 @@
 // What each variant changes is the texture's LOD alone, so on fig15_1 each comes close to the other renderer's
 // default on the texture masks, and on a plane seen head-on (uv affine in screen space, where quad differences
 // and ray differentials are the same derivative) each is its own default up to rounding.
+// Measured on fig15_1 at 96 x 72, RMSE on texture_minified: raster vs truth 7.0e-3; raster vs the truth with quad
+// footprints 7.2e-6, the raster with ray-differential footprints vs the truth 7.3e-6 (the pixel-centre rounding of
+// uv). Head-on: 0 and 2.4e-7 (max channel difference) from the defaults.
 #include "app/attribution.h"
 #include "app/comparison.h"
 #include "app/mixed_render.h"
@@ -175,8 +178,8 @@ TEST_CASE("texture evaluators on a plane seen head-on: quad differences and ray 
     float gap = max_difference(total.raster.image, total.truth.image);
     WARN("head-on plane, max channel difference: truth with quad footprints vs truth " << truth_change
          << ", raster with ray differentials vs raster " << raster_change << ", raster vs truth " << gap);
-    CHECK(truth_change < 1e-4f);
-    CHECK(raster_change < 1e-4f);
+    CHECK(truth_change < 1e-6f);  // measured 0
+    CHECK(raster_change < 1e-6f);  // measured 2.4e-7: the footprints differ in their last bits
     CHECK(alone.counters.at("texture.footprints") == 64u * 64u);
     CHECK(hybrid.counters.at("texture.footprints") == 64u * 64u);
     std::filesystem::remove_all(dir);

@@ -56,6 +56,7 @@ RenderResult render_truth(const Scene& loaded, const EffectPlan& plan, const Len
     context.lent_reflection = lent.reflection;
     context.lent_projector = lent.projector;
     context.environment = lent.environment;
+    context.lent_texture = lent.texture;
     result.image = empty_truth_image(scene, plan);  // not timed as a pass: its first touch is not tracing
     PrimaryPass pass;
     float* reaches = nullptr;

@@ -46,6 +46,8 @@ struct TruthContext {
     bool projector_masks = true;    // unless this is false (a caller that reads no mask)
     Evaluator environment = Evaluator::exact;  // 15.3 where rays escape: the source image (exact) or the cube
                                                // map (approx; core/shading.h environment_radiance)
+    TextureFootprint lent_texture;  // when set, the diffuse texture's footprint at every textured primary hit
+                                    // instead of its ray differentials' (raytrace.h LentToTruth::texture)
 };
 
 // What the truth's evaluators cost, tallied per thread.

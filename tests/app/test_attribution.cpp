@@ -797,11 +797,11 @@ TEST_CASE("environment: a lat-long panorama read directly is the exact evaluator
          << ", removed by exact " << removed << ", total " << j["total"]["all"]["mse"].get<double>());
     CHECK(alone > 0.0);
     CHECK(removed > 0.0);
-    // The parts and the remainder add up to the total, exactly.
+    // The parts and the remainder add up to the total (to the rounding of their sum).
     double parts = alone + j["texture"]["alone_decomposed"]["all"]["mse"].get<double>() +
                    j["reflection"]["alone_decomposed"]["all"]["mse"].get<double>() +
                    j["remainder"]["all"]["mse"].get<double>();
-    CHECK(parts == j["total"]["all"]["mse"].get<double>());
+    CHECK(parts == Approx(j["total"]["all"]["mse"].get<double>()).margin(1e-15));
     // The variants render the same bits at one thread.
     tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
     RenderResult one = render_truth_with(scene, total.plan, only(truth_default_evaluators(), Effect::environment,

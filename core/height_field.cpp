@@ -145,16 +145,30 @@ Material baked_material(const Scene& scene, const HeightField& h, int texture) {
     return m;
 }
 
-// (b) for the raster: the baked map, its material and the coarse rectangle in world space, added to `out`.
-void add_coarse_mesh(Scene& out, const HeightField& h) {
-    out.textures.push_back(bake_normal_map(h.params, h.name + "/normal_map"));
-    out.materials.push_back(baked_material(out, h, int(out.textures.size() - 1)));
+// The coarse mesh's material for the raster's exact normals: the object's, without a normal map.
+Material unmapped_material(const Scene& scene, const HeightField& h) {
+    Material m = scene.materials[std::size_t(h.material)];
+    m.name = h.name + "/exact_normals";
+    m.normal_texture = -1;
+    return m;
+}
+
+// (b) for the raster: the baked map (unless `bake` is false), its material and the coarse rectangle in world
+// space, added to `out`.
+void add_coarse_mesh(Scene& out, const HeightField& h, bool bake) {
+    if (bake) {
+        out.textures.push_back(bake_normal_map(h.params, h.name + "/normal_map"));
+        out.materials.push_back(baked_material(out, h, int(out.textures.size() - 1)));
+    } else {
+        out.materials.push_back(unmapped_material(out, h));
+    }
     Mesh coarse = make_plane(h.params.size, glm::vec2(1.0f), h.params.subdivisions);
     coarse.tangents.assign(coarse.positions.size(), glm::vec4(1.0f, 0.0f, 0.0f, 1.0f));  // T = +x, B = -z (above)
     transform_mesh(coarse, h.object_to_world);
     coarse.name = h.name + "/coarse";
     coarse.material = int(out.materials.size() - 1), coarse.object_id = h.object_id;
     out.meshes.push_back(std::move(coarse));
+    out.built.coarse_meshes.push_back({int(out.meshes.size() - 1), h.params, h.object_to_world});
 }
 
 } // namespace
@@ -168,10 +182,12 @@ Scene with_height_field_geometry(const Scene& scene, GeometryFor r) {
             out.meshes.push_back(fine_mesh_of(h));
             out.built.fine_mesh_triangles += out.meshes.back().indices.size() / 3;
             out.built.fine_mesh_ms += ms_since(start);
-        } else {
-            add_coarse_mesh(out, h);
+        } else if (r == GeometryFor::raster) {
+            add_coarse_mesh(out, h, true);
             out.built.baked_texels += std::uint64_t(h.params.map_resolution) * std::uint64_t(h.params.map_resolution);
             out.built.normal_map_bake_ms += ms_since(start);
+        } else {
+            add_coarse_mesh(out, h, false);
         }
         out.built.height_field_objects.push_back(h.object_id);
     }

@@ -41,11 +41,14 @@ Mesh make_fine_mesh(const HeightFieldParams& p);
 // 1 / (2^bit_depth - 1); alpha 1. Values are stored as is (a data texture: no sRGB).
 Texture bake_normal_map(const HeightFieldParams& p, const std::string& name);
 
-// Which renderer's geometry with_height_field_geometry builds.
-enum class GeometryFor { raster, truth };
+// Which renderer's geometry with_height_field_geometry builds. raster_exact_normals: the raster's coarse
+// rectangle without a baked map (its material copy has no normal texture), for 15.2's exact evaluator in the
+// raster, which takes each fragment's normal from height_normal at its uv (raster/exact_normals.h).
+enum class GeometryFor { raster, truth, raster_exact_normals };
 
 // `scene` with every height field built into renderer r's meshes, appended to scene.meshes: (b) for the raster
 // (each map appended to scene.textures, with a copy of the object's material that names it), (a) for the truth.
+// Both raster variants list their coarse meshes, with their height fields, in Scene::built.coarse_meshes.
 // The build's time (the meshes and maps only, not the copy of the rest of the scene) and size go into
 // Scene::built, height_fields is left empty, so building again is a no-op. A scene without height fields comes
 // back as it was.

@@ -132,6 +132,14 @@ struct GeometryBuild {
     double fine_mesh_ms = 0.0;
     std::uint64_t fine_mesh_triangles = 0;
     std::vector<int> height_field_objects;  // object ids whose meshes were built from height fields, ascending
+    // The raster's coarse meshes, each with the height field it came from (for 15.2's exact evaluator in the
+    // raster: the shading normal from h's gradient at the fragment's uv instead of the baked map).
+    struct CoarseMesh {
+        int mesh = 0;                      // index into Scene::meshes
+        HeightFieldParams params;
+        glm::mat4 object_to_world{1.0f};   // the height field's placement (its normal matrix takes height_normal)
+    };
+    std::vector<CoarseMesh> coarse_meshes;  // in Scene::meshes order
 };
 
 enum class LightType { point, spot, directional };  // KHR_lights_punctual's three kinds

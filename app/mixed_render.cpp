@@ -129,9 +129,11 @@ RenderResult render_raster_with(const Scene& scene, const EffectPlan& plan, cons
     bool shadow = uses(plan, choice, Effect::shadow, Evaluator::exact);
     bool reflection = uses(plan, choice, Effect::reflection, Evaluator::exact);
     bool projector = uses(plan, choice, Effect::projector, Evaluator::exact);
-    if (!shadow && !reflection && !projector) return render_raster(scene, plan);
+    bool normals = uses(plan, choice, Effect::normal_map, Evaluator::exact);  // 15.2: core's height_normal
+    if (!shadow && !reflection && !projector && !normals) return render_raster(scene, plan);
     Lending lending;
     LentEvaluators lent;
+    lent.exact_normals = normals;
     ShadowRayEvaluator shadow_rays;  // 15.5.2's truth, lent to the raster
     if (shadow) {
         shadow_rays = shadow_ray_evaluator(scene);
@@ -161,9 +163,11 @@ RenderResult render_truth_with(const Scene& scene, const EffectPlan& plan, const
     bool shadow = uses(plan, choice, Effect::shadow, Evaluator::approx);
     bool reflection = uses(plan, choice, Effect::reflection, Evaluator::approx);
     bool projector = uses(plan, choice, Effect::projector, Evaluator::approx);
-    if (!shadow && !reflection && !projector) return render_truth(scene, plan);
+    bool normals = uses(plan, choice, Effect::normal_map, Evaluator::approx);  // 15.2: the raster's coarse mesh
+    if (!shadow && !reflection && !projector && !normals) return render_truth(scene, plan);
     Lending lending;
     LentToTruth lent;
+    lent.approx_normals = normals;
     if (shadow) {  // 15.5.2's depth passes
         raster::ShadowMapEvaluator maps =
             lending.timed("shadow", [&] { return raster::shadow_map_point_evaluator(scene); });

@@ -43,9 +43,12 @@ inline constexpr std::array<EffectInfo, effect_count> effect_table = {{
     {Effect::texture, "texture", "15.1", "interpolated uv varyings, texture2D with the raster's LOD",
      "the texture at the exact hit, footprint from ray differentials", {"texture_minified", "texture_magnified"}, "",
      "", "", "", false, {"", ""}},
-    {Effect::normal_map, "normal_map", "15.2", "normal map n = 2 rgb - 1 on the coarse surface",
-     "the fine geometry the map was baked from", {"normal_mapped", ""}, "normal_map_bake", "fine_mesh",
-     "normal_map.baked_texels", "triangles.fine_mesh", false, {"", ""}},
+    {Effect::normal_map, "normal_map", "15.2",
+     "normal map n = 2 rgb - 1 on the coarse surface (in the truth: the coarse rectangle and its baked map traced)",
+     "the fine geometry the map was baked from (in the raster: the exact gradient of h at the fragment's uv on the "
+     "coarse rectangle, counter normal_map.exact_normals)",
+     {"normal_mapped", ""}, "normal_map_bake", "fine_mesh", "normal_map.baked_texels", "triangles.fine_mesh", true,
+     {"", ""}},
     {Effect::environment, "environment", "15.3",
      "textureCube(env, reflect(-v, n)): the environment's cube map at level 0 with its filter",
      "the same cube map, level and filter (core/shading.h environment_radiance): today the same computation, so "

@@ -13,6 +13,7 @@ add_library(rt_raster STATIC
   fragment.cpp
   shadow_map.cpp
   projector.cpp
+  exact_normals.cpp
   environment_map.cpp
   reflection_map.cpp
   pipeline.cpp

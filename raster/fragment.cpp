@@ -315,6 +315,7 @@ void gather_quad(const ShadeContext& ctx, const PixelRect& rect, const Visibilit
 void evaluate(const ShadeContext& ctx, ShadeScratch& s, std::size_t lights) {
     std::size_t n = s.batch.size();
     const EffectEvaluators& ev = ctx.evaluators;
+    if (ev.shading_normal) ev.shading_normal(s.batch, {s.batch.normal, s.batch.partial_quads});
     if (ev.light_visibility) {
         s.visibility.assign(n * lights, 1.0f);
         ev.light_visibility(s.batch, s.visibility);

@@ -89,12 +89,24 @@ struct RadianceOut {
     std::span<std::uint8_t> override;
 };
 
+// What the shading-normal evaluator writes: normal[k] (fragment k's world-space unit shading normal, facing the
+// viewer as shading_normal's) for the fragments it takes, and the same for every lane of the partly covered
+// quads, whose lanes shade_quad shades from PartialQuad::normal; untouched elsewhere (the interpolated or
+// mapped normal). The spans are the batch's own arrays.
+struct NormalsOut {
+    std::span<glm::vec3> normal;
+    std::span<FragmentBatch::PartialQuad> partial_quads;
+};
+
 // The technique evaluators of the shading stage, one per effect, each empty when the effect is not in the
 // plan. The shading stage runs them once per tile on the tile's batch, in this order, then shades every
 // fragment without an override with shade() (core/shading.h). An approximate evaluator (shadow-map lookup,
 // cube-map lookup, the projector's varying) and an exact one (rays) have the same signature, so either can be
 // dropped in per effect.
 struct EffectEvaluators {
+    // Shading normals (15.2's exact evaluator, raster/exact_normals.h): run first, so the other evaluators and
+    // shade() see the normals it writes. Empty: each fragment keeps its interpolated or normal-mapped normal.
+    BatchEvaluator<NormalsOut> shading_normal;
     // Shadow visibility (15.5.2): out[k * lights + i] in [0, 1] for fragment k and scene light i, preset to 1.
     BatchEvaluator<std::span<float>> light_visibility;
     // Projector light (15.4): out[k * max_projectors + j] the projected linear RGB of scene projector j at

@@ -5,6 +5,7 @@
 #include "core/timing.h"
 
 #include "raster/environment_map.h"
+#include "raster/exact_normals.h"
 #include "raster/pipeline.h"
 #include "raster/projector.h"
 #include "raster/reflection_map.h"
@@ -85,8 +86,9 @@ raster::BatchEvaluator<std::span<glm::vec3>> lent_projector_evaluator(const Proj
 // `maps` and `projectors` must outlive the evaluators.
 raster::EffectEvaluators evaluators_for(const Scene& scene, const EffectPlan& plan, const raster::ShadowMaps& maps,
                                         const raster::ProjectorStage& projectors, glm::vec3 eye,
-                                        const LentEvaluators& lent) {
+                                        const LentEvaluators& lent, const raster::ExactNormalStage* normals = nullptr) {
     raster::EffectEvaluators evaluators;
+    if (normals && !normals->fields.empty()) evaluators.shading_normal = raster::exact_normal_evaluator(*normals, eye);
     if (plan.projector)
         evaluators.projector_light =
             lent.projector ? lent_projector_evaluator(lent.projector) : raster::projector_evaluator(scene, projectors);
@@ -165,12 +167,17 @@ RenderResult render_raster(const Scene& loaded, const EffectPlan& plan, RenderRe
     Clock::time_point start = Clock::now();
     RenderResult result;
     Scene built;  // 15.2: the height fields' coarse meshes and baked normal maps, the raster's own geometry
-    const Scene& scene = height_field_geometry(loaded, GeometryFor::raster, built);
+    const Scene& scene = height_field_geometry(
+        loaded, lent.exact_normals ? GeometryFor::raster_exact_normals : GeometryFor::raster, built);
     if (scene.built.baked_texels > 0) result.passes.push_back({"normal_map_bake", scene.built.normal_map_bake_ms});
     if (plan.normal_map) result.counters["normal_map.baked_texels"] = scene.built.baked_texels;
+    raster::ExactNormalStage normals =
+        lent.exact_normals ? raster::setup_exact_normals(scene) : raster::ExactNormalStage{};
     raster::ShadowMaps maps = shadow_passes(scene, plan, lent, result);
     raster::ProjectorStage projectors = plan.projector ? raster::setup_projectors(scene) : raster::ProjectorStage{};
-    auto evaluators_from = [&](glm::vec3 eye) { return evaluators_for(scene, plan, maps, projectors, eye, lent); };
+    auto evaluators_from = [&](glm::vec3 eye) {
+        return evaluators_for(scene, plan, maps, projectors, eye, lent, &normals);
+    };
     raster::ReflectionMaps reflections = reflection_passes(scene, plan, lent, evaluators_from, result);
     raster::EffectEvaluators evaluators = with_reflection_maps(scene, evaluators_from(scene.camera.eye), reflections);
     raster::PassCounts counts;
@@ -181,6 +188,7 @@ RenderResult render_raster(const Scene& loaded, const EffectPlan& plan, RenderRe
     result.counters["passes.main"] = 1;
     add_counters(result.counters, counts);
     if (plan.projector && !lent.projector) result.counters["fragments.projector"] = projectors.evaluations();
+    if (plan.normal_map && lent.exact_normals) result.counters["normal_map.exact_normals"] = normals.evaluations();
     result.total_ms = ms_since(start);
     add_shadow_map_images(scene, maps, result);
     add_reflection_map_images(scene, reflections, result);

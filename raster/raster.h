@@ -45,6 +45,12 @@ struct LentEvaluators {
     // Projector light (15.4) in place of the projector's varying, for every fragment of the main pass and of the
     // cube faces: no fragments.projector counter. Each fragment hands it its triangle's corners and weights.
     ProjectorLight projector;
+    // Normal mapping's exact evaluator (15.2, raster/exact_normals.h) in place of the baked map: the height
+    // fields' coarse rectangles are drawn without a map (no "normal_map_bake" pass, normal_map.baked_texels 0)
+    // and their fragments, in the main pass and the cube faces, take the exact normal of h at their uv (counter
+    // "normal_map.exact_normals", present when the plan has normal_map). Not lent by another renderer: core's
+    // height_normal, which the truth's fine mesh carries at its vertices.
+    bool exact_normals = false;
 };
 
 // The same, with some evaluators lent (a hybrid renderer: ray-traced shadows in a rasterized frame). Without

@@ -48,7 +48,7 @@ RenderResult render_truth(const Scene& loaded, const EffectPlan& plan, const Len
     Clock::time_point start = Clock::now();
     RenderResult result;
     Scene built;
-    const Scene& scene = truth_geometry(loaded, plan, built, result);
+    const Scene& scene = truth_geometry(loaded, plan, built, result, lent.approx_normals);
     TruthScenes scenes;
     timed(result, "bvh_build", [&] { scenes = build_truth_scenes(scene, plan, plan.shadow && !lent.shadow); });
     RayCamera camera = make_ray_camera(scene.camera);

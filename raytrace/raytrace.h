@@ -56,6 +56,12 @@ struct LentToTruth {
     // traced for the masks alone, pass "projector_mask_rays" and counter "rays.projector_masks" in place of
     // "projector_rays" and rays.projector.
     ProjectorLight projector;
+    // Normal mapping's approximation (15.2): the truth traces the raster's geometry for the height fields, the
+    // coarse rectangle with its baked map (core/height_field.h GeometryFor::raster), and shades its hits with the
+    // mapped normal as it does any normal-mapped mesh (raytrace/hit.cpp): pass "normal_map_bake" and counter
+    // normal_map.baked_texels in place of "fine_mesh" and triangles.fine_mesh. The "normal_mapped" mask is then
+    // the coarse surface's (where the rectangle is seen; the reference truth's mask is the fine mesh's).
+    bool approx_normals = false;
 };
 
 // The same, with some evaluators lent: the truth with one approximation in it, that approximation's error alone.

@@ -11,7 +11,14 @@ TraceOptions truth_trace_options() {
     return options;
 }
 
-const Scene& truth_geometry(const Scene& loaded, const EffectPlan& plan, Scene& storage, RenderResult& result) {
+const Scene& truth_geometry(const Scene& loaded, const EffectPlan& plan, Scene& storage, RenderResult& result,
+                            bool approx_normals) {
+    if (approx_normals) {
+        const Scene& scene = height_field_geometry(loaded, GeometryFor::raster, storage);
+        if (scene.built.baked_texels > 0) result.passes.push_back({"normal_map_bake", scene.built.normal_map_bake_ms});
+        if (plan.normal_map) result.counters["normal_map.baked_texels"] = scene.built.baked_texels;
+        return scene;
+    }
     const Scene& scene = height_field_geometry(loaded, GeometryFor::truth, storage);
     if (scene.built.fine_mesh_triangles > 0) result.passes.push_back({"fine_mesh", scene.built.fine_mesh_ms});
     if (plan.normal_map) result.counters["triangles.fine_mesh"] = scene.built.fine_mesh_triangles;

@@ -28,8 +28,11 @@ TraceOptions truth_trace_options();
 
 // The truth's own geometry: `loaded` itself, or (15.2, a scene with height fields) their fine meshes built into
 // `storage`, with pass "fine_mesh" (the build's time) added to `result`, and counter triangles.fine_mesh when the
-// plan has normal_map. The result lives as long as both scenes.
-const Scene& truth_geometry(const Scene& loaded, const EffectPlan& plan, Scene& storage, RenderResult& result);
+// plan has normal_map. With `approx_normals` (15.2's approximation in the truth), the raster's geometry instead:
+// the coarse rectangles and their baked maps, pass "normal_map_bake" and counter normal_map.baked_texels. The
+// result lives as long as both scenes.
+const Scene& truth_geometry(const Scene& loaded, const EffectPlan& plan, Scene& storage, RenderResult& result,
+                            bool approx_normals = false);
 
 // Builds the scenes (Embree's device, scenes and BVHs). `shadow_rays`: whether the truth casts shadow rays (the
 // plan has shadows and no evaluator is lent for them).

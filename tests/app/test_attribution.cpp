@@ -164,7 +164,7 @@ TEST_CASE("effects.<name>.evaluator: exact only where both evaluators exist", "[
         FAIL("effects.texture.evaluator=exact was accepted");
     } catch (const InputError& e) {
         CHECK(e.key_path == "effects.texture.evaluator");
-        CHECK(std::string(e.what()).find("it is for: environment, projector, reflection, shadow") != std::string::npos);
+        CHECK(std::string(e.what()).find("it is for: normal_map, environment, projector, reflection, shadow") != std::string::npos);
     }
     CHECK_THROWS_AS(shipped("fig15_11_shadow_mapping", {{"effects.shadow.evaluator", "rays"}}), InputError);
     CHECK_THROWS_AS(require_all_approx(hybrid, hybrid.raster_evaluators, "gl"), InputError);
@@ -744,4 +744,47 @@ TEST_CASE("run with effects.projector.evaluator=exact: projector rays in a raste
     CHECK_FALSE(counters.contains("fragments.projector"));
     CHECK(report["metrics"]["masks"]["projector_occluded"]["rmse"].get<double>() < 0.05);
     std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("run --attribute on fig15_2 gives normal_map its variants: the baked map alone, exact normals in the raster",
+          "[attribution][normal_map]") {
+    std::filesystem::path dir = temp_dir("attribute_normal_map");
+    CommandResult r = run_rastertruth("run " + source_dir("scenes/fig15_2_normal_mapping.json") + " -o " +
+                                          (dir / "out").string() +
+                                          " --set camera.width=48 --set camera.height=48"
+                                          " --set objects.0.fine_subdivisions=64 --repeat 1 --attribute",
+                                      dir);
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    CHECK(r.out.find("attribution normal_map: rmse alone") != std::string::npos);
+    nlohmann::json report = nlohmann::json::parse(slurp(dir / "out" / "report.json"));
+    CHECK(report["evaluators"]["raster"]["normal_map"] == "approx");
+    CHECK(report["evaluators"]["truth"]["normal_map"] == "exact");
+    const nlohmann::json& nm = report["attribution"]["normal_map"];
+    CHECK(nm["alone"]["masks"].contains("normal_mapped"));
+    CHECK(nm["counters"]["alone"]["normal_map.baked_texels"].get<int>() == 256 * 256);
+    CHECK_FALSE(nm["counters"]["alone"].contains("triangles.fine_mesh"));
+    CHECK(nm["counters"]["with_exact"]["normal_map.exact_normals"].get<int>() > 0);
+    CHECK(nm["counters"]["with_exact"]["normal_map.baked_texels"].get<int>() == 0);
+    // normal_map is the scene's only mixable effect: its error alone is the whole error but the remainder.
+    CHECK(report["attribution"]["not_attributed"].empty());
+    double alone = nm["alone"]["all"]["rmse"].get<double>(), total = report["metrics"]["all"]["rmse"].get<double>();
+    WARN("fig15_2 at 48x48: RMSE total " << total << ", normal map alone " << alone << ", with exact normals "
+                                         << nm["with_exact"]["all"]["rmse"].get<double>());
+    CHECK(alone > 0.0);
+    CHECK(alone <= total * 1.05);
+    std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("effects.normal_map.evaluator=exact: the raster shades the coarse rectangle with exact normals",
+          "[attribution][normal_map]") {
+    Scene hybrid = shipped("fig15_2_normal_mapping", {{"effects.normal_map.evaluator", "exact"},
+                                                      {"objects.0.fine_subdivisions", "64"}});
+    CHECK(hybrid.raster_evaluators[Effect::normal_map] == Evaluator::exact);
+    EffectPlan plan = plan_effects(hybrid);
+    auto [one, two] = raster_at_one_and_two_threads(hybrid, plan, hybrid.raster_evaluators);
+    CHECK(std::memcmp(one.image.rgba.data(), two.image.rgba.data(), one.image.rgba.size() * sizeof(glm::vec4)) == 0);
+    CHECK(one.counters.at("normal_map.exact_normals") == one.counters.at("fragments.shaded"));
+    CHECK_FALSE(has_pass(one, "normal_map_bake"));
+    CHECK_THROWS_AS(require_all_approx(hybrid, hybrid.raster_evaluators, "gl"), InputError);
 }

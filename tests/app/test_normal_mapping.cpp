@@ -3,8 +3,10 @@
 // NormalTangentTest's orientation (no flipped green channel) and raster/truth parity on it, and the same bits
 // with 1 and 2 threads. Images are small (<= 128 pixels); measured figures are printed with WARN.
 #include "app/comparison.h"
+#include "app/mixed_render.h"
 #include "app/sweep/truth_config.h"
 #include "core/error.h"
+#include "core/height_field.h"
 #include "compare/metrics.h"
 #include "core/scene_load.h"
 #include "raster/raster.h"
@@ -13,6 +15,8 @@
 
 #include <catch2/catch.hpp>
 #include <glm/geometric.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/matrix.hpp>
 #include <tbb/global_control.h>
 
 #include <cstring>
@@ -266,4 +270,174 @@ TEST_CASE("NormalTangentTest: raster and truth agree off silhouettes", "[app][no
     // Measured: the two differ only by the mip level of the maps (2x2 quads vs ray differentials).
     CHECK(m.rmse < 0.01);
     CHECK(m.max < 0.1);
+}
+
+// 15.2 mixable both ways (app/mixed_render.h): the raster with the exact normal evaluator (the coarse rectangle,
+// each fragment's normal from h's gradient) and the truth with the approximate one (the coarse rectangle and its
+// baked map traced).
+namespace {
+
+EvaluatorChoice raster_exact_normals() {
+    EvaluatorChoice c = raster_default_evaluators();
+    c[Effect::normal_map] = Evaluator::exact;
+    return c;
+}
+
+EvaluatorChoice truth_approx_normals() {
+    EvaluatorChoice c = truth_default_evaluators();
+    c[Effect::normal_map] = Evaluator::approx;
+    return c;
+}
+
+double image_rmse(const Image& a, const Image& b) { return compute_metrics(a, b, 1e-3f, nullptr).rmse; }
+
+} // namespace
+
+TEST_CASE("the raster with exact normals differs from the baked map only by the bake's resolution and bits",
+          "[app][normal_map][attribution]") {
+    // From above (little parallax); raster(exact) is the limit the bake tends to as its resolution and bit depth
+    // grow.
+    auto raster = [](int resolution, int bits, bool exact) {
+        std::vector<Override> o = overhead;
+        o.push_back({"objects.0.normal_map.resolution", std::to_string(resolution)});
+        o.push_back({"objects.0.normal_map.bit_depth", std::to_string(bits)});
+        Scene s = fig15_2_scene(96, o);
+        return render_raster_with(s, plan_effects(s), exact ? raster_exact_normals() : raster_default_evaluators());
+    };
+    RenderResult exact = raster(16, 8, true);
+    // The exact raster bakes nothing and computes one exact normal per shaded fragment of the rectangle.
+    CHECK_FALSE(has_pass(exact, "normal_map_bake"));
+    CHECK(exact.counters.at("normal_map.baked_texels") == 0u);
+    CHECK(exact.counters.at("normal_map.exact_normals") == exact.counters.at("fragments.shaded"));
+    CHECK(exact.counters.at("triangles.submitted") == 2u);
+    CHECK(same_bits(exact.image, raster(512, 16, true).image));  // the map's keys do not reach it
+    double r16 = image_rmse(raster(16, 8, false).image, exact.image);
+    double r64 = image_rmse(raster(64, 8, false).image, exact.image);
+    double r256 = image_rmse(raster(256, 8, false).image, exact.image);
+    double r256_16 = image_rmse(raster(256, 16, false).image, exact.image);
+    WARN("fig15_2 from above at 96x96, RMSE raster(baked) vs raster(exact normals): res 16: " << r16 << ", 64: " << r64
+         << ", 256 (8 bit): " << r256 << ", 256 (16 bit): " << r256_16);
+    CHECK(r16 > r64);
+    CHECK(r64 > r256);
+    CHECK(r256_16 < r256);
+    CHECK(r256_16 < 2e-3);
+}
+
+TEST_CASE("at amplitude 0 every normal-map variant is the flat plane, n = +y", "[app][normal_map][attribution]") {
+    Scene s = fig15_2_scene(48, {{"objects.0.amplitude", "0"}, {"objects.0.fine_subdivisions", "16"}});
+    EffectPlan plan = plan_effects(s);
+    RenderResult raster = render_raster(s, plan), exact = render_raster_with(s, plan, raster_exact_normals());
+    RenderResult truth = render_truth(s, plan), approx = render_truth_with(s, plan, truth_approx_normals());
+    // The exact evaluators give n = +y. The baked map cannot: 8 bits hold 0.5 only as round(127.5) / 255 =
+    // 128 / 255, which decodes to 2 * 128 / 255 - 1 = 1 / 255 along T (+x) and B (-z): n = (e, 1, -e) / |.|.
+    double e = 1.0 / 255.0;
+    glm::dvec3 baked = glm::normalize(glm::dvec3(e, 1.0, -e));
+    auto worst = [](const RenderResult& r, glm::dvec3 want) {
+        const std::vector<float>& n = r.image.aovs.at("normal").data;
+        std::size_t covered = 0;
+        double w = 0.0;
+        for (std::size_t i = 0; i < r.image.pixel_count(); ++i) {
+            if (r.image.rgba[i].a < 0.5f) continue;
+            ++covered;
+            w = std::max(w, glm::length(glm::dvec3(n[3 * i], n[3 * i + 1], n[3 * i + 2]) - want));
+        }
+        CHECK(covered > 1000);
+        return w;
+    };
+    CHECK(worst(exact, {0.0, 1.0, 0.0}) < 1e-6);
+    CHECK(worst(truth, {0.0, 1.0, 0.0}) < 1e-6);
+    CHECK(worst(raster, baked) < 1e-5);
+    CHECK(worst(approx, baked) < 1e-5);
+    // Same normals, same geometry: the frames differ only by the renderers' sampling of the same flat plane.
+    double exact_vs_truth = image_rmse(exact.image, truth.image), raster_vs_approx = image_rmse(raster.image, approx.image);
+    WARN("fig15_2 at amplitude 0, 48x48: RMSE raster(exact normals) vs truth " << exact_vs_truth
+         << ", raster vs truth(approx normals) " << raster_vs_approx << ", raster vs raster(exact) "
+         << image_rmse(raster.image, exact.image));
+    CHECK(exact_vs_truth < 1e-4);
+    CHECK(raster_vs_approx < 1e-4);
+}
+
+TEST_CASE("the raster's exact normal at a fragment is height_normal at its uv, in world space",
+          "[app][normal_map][attribution]") {
+    // The scene's rectangle is not moved: its normal matrix is the identity; a rotated and scaled copy checks the
+    // normal matrix too.
+    Scene s = fig15_2_scene(64, {{"objects.0.amplitude", "0.15"}});
+    REQUIRE(s.height_fields.size() == 1);
+    glm::mat4 m = glm::rotate(glm::mat4(1.0f), 0.4f, glm::vec3(1.0f, 0.0f, 0.0f));
+    m = glm::scale(m, glm::vec3(1.0f, 1.0f, 2.0f));
+    for (glm::mat4 placement : {glm::mat4(1.0f), m}) {
+        Scene placed = s;
+        placed.height_fields[0].object_to_world = placement;
+        RenderResult r = render_raster_with(placed, plan_effects(placed), raster_exact_normals());
+        const std::vector<float>& n = r.image.aovs.at("normal").data;
+        const std::vector<float>& uv = r.image.aovs.at("uv").data;
+        glm::dmat3 normal_matrix = glm::transpose(glm::inverse(glm::dmat3(glm::dmat4(placement))));
+        int checked = 0;
+        for (int y = 8; y < 64; y += 12)
+            for (int x = 8; x < 64; x += 12) {
+                std::size_t i = r.image.index(x, y);
+                if (r.image.rgba[i].a < 0.5f) continue;
+                glm::dvec3 want = glm::normalize(
+                    normal_matrix * height_normal(s.height_fields[0].params, {uv[2 * i], uv[2 * i + 1]}));
+                glm::dvec3 got(n[3 * i], n[3 * i + 1], n[3 * i + 2]);
+                CHECK(glm::length(got - want) < 1e-5);
+                ++checked;
+            }
+        CHECK(checked >= 15);
+    }
+}
+
+TEST_CASE("the truth with approximate normals traces the coarse rectangle and its baked map",
+          "[app][normal_map][attribution]") {
+    Scene s = fig15_2_scene(96, {{"objects.0.fine_subdivisions", "128"}});
+    EffectPlan plan = plan_effects(s);
+    RenderResult truth = render_truth(s, plan), approx = render_truth_with(s, plan, truth_approx_normals());
+    RenderResult raster = render_raster(s, plan);
+    CHECK(has_pass(approx, "normal_map_bake"));
+    CHECK_FALSE(has_pass(approx, "fine_mesh"));
+    CHECK(approx.counters.count("triangles.fine_mesh") == 0);
+    CHECK(approx.counters.at("normal_map.baked_texels") == 256u * 256u);
+    // The mask is the coarse surface's: where the raster draws the rectangle.
+    const float* nm = mask(approx.image, "normal_mapped");
+    REQUIRE(nm != nullptr);
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < approx.image.pixel_count(); ++i)
+        differ += (nm[i] > 0.5f) != (raster.image.rgba[i].a > 0.5f) ? 1u : 0u;
+    CHECK(differ == 0);
+    // What normal mapping stands for, traced: the raster's own frame up to the raster's sampling.
+    std::vector<float> interior = interior_mask(truth.image);
+    double approx_vs_raster = compute_metrics(approx.image, raster.image, 1e-3f, interior.data()).rmse;
+    double truth_vs_raster = compute_metrics(truth.image, raster.image, 1e-3f, interior.data()).rmse;
+    WARN("fig15_2 at 96x96 on normal_mapped minus silhouette: RMSE truth(approx normals) vs raster " << approx_vs_raster
+         << ", truth vs raster " << truth_vs_raster);
+    CHECK(approx_vs_raster < 1e-5);  // measured 2.5e-7
+    CHECK(approx_vs_raster < 0.5 * truth_vs_raster);
+}
+
+TEST_CASE("the normal-map variants render the same bits with 1 and 2 threads, and without a height field do none of their work",
+          "[app][normal_map][attribution]") {
+    Scene s = fig15_2_scene(48, {{"objects.0.fine_subdivisions", "64"}});
+    EffectPlan plan = plan_effects(s);
+    auto render = [&](int threads) {
+        tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+        return std::make_pair(render_raster_with(s, plan, raster_exact_normals()),
+                              render_truth_with(s, plan, truth_approx_normals()));
+    };
+    auto one = render(1), two = render(2);
+    CHECK(same_bits(one.first.image, two.first.image));
+    CHECK(same_bits(one.second.image, two.second.image));
+    CHECK(one.first.counters.at("normal_map.exact_normals") == two.first.counters.at("normal_map.exact_normals"));
+
+    Scene plain = load_scene(source_dir("scenes/fig15_1_basic_texturing.json"), {{"camera.width", "32"}, {"camera.height", "32"}});
+    EffectPlan p = plan_effects(plain);
+    EvaluatorChoice exact = raster_default_evaluators();
+    exact[Effect::normal_map] = Evaluator::exact;  // not in the plan: ignored
+    RenderResult raster = render_raster_with(plain, p, exact);
+    RenderResult truth = render_truth_with(plain, p, truth_approx_normals());
+    CHECK(raster.counters.count("normal_map.exact_normals") == 0);
+    CHECK(raster.counters.count("normal_map.baked_texels") == 0);
+    CHECK(truth.counters.count("normal_map.baked_texels") == 0);
+    CHECK_FALSE(has_pass(truth, "normal_map_bake"));
+    CHECK(same_bits(raster.image, render_raster(plain, p).image));
+    CHECK(same_bits(truth.image, render_truth(plain, p).image));
 }

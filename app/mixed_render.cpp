@@ -138,9 +138,12 @@ RenderResult render_raster_with(const Scene& scene, const EffectPlan& plan, cons
     bool projector = uses(plan, choice, Effect::projector, Evaluator::exact);
     bool environment = uses(plan, choice, Effect::environment, Evaluator::exact);
     bool texture = uses(plan, choice, Effect::texture, Evaluator::exact);
-    if (!shadow && !reflection && !projector && !environment && !texture) return render_raster(scene, plan);
+    bool normals = uses(plan, choice, Effect::normal_map, Evaluator::exact);  // 15.2: core's height_normal
+    if (!shadow && !reflection && !projector && !environment && !texture && !normals)
+        return render_raster(scene, plan);
     Lending lending;
     LentEvaluators lent;
+    lent.exact_normals = normals;
     if (environment) lent.environment = Evaluator::exact;  // core's lookup of the source image: nothing to build
     RayFootprintEvaluator footprints;  // 15.1's truth: ray differentials at the fragments' pixel centres
     if (texture) {
@@ -181,9 +184,12 @@ RenderResult render_truth_with(const Scene& scene, const EffectPlan& plan, const
     bool projector = uses(plan, choice, Effect::projector, Evaluator::approx);
     bool environment = uses(plan, choice, Effect::environment, Evaluator::approx);
     bool texture = uses(plan, choice, Effect::texture, Evaluator::approx);
-    if (!shadow && !reflection && !projector && !environment && !texture) return render_truth(scene, plan);
+    bool normals = uses(plan, choice, Effect::normal_map, Evaluator::approx);  // 15.2: the raster's coarse mesh
+    if (!shadow && !reflection && !projector && !environment && !texture && !normals)
+        return render_truth(scene, plan);
     Lending lending;
     LentToTruth lent;
+    lent.approx_normals = normals;
     if (environment) lent.environment = Evaluator::approx;  // core's cube-map lookup: nothing to build
     raster::QuadFootprintEvaluator footprints;  // 15.1's approximation: the 2x2 quads' differences at the hits
     if (texture) footprints = raster::quad_footprint_evaluator(scene), lent.texture = footprints.footprint;

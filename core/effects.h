@@ -49,9 +49,12 @@ inline constexpr std::array<EffectInfo, effect_count> effect_table = {{
      "the texture at the exact hit, footprint from the primary ray's differentials at the pixel centre "
      "(its mean over the footprint with truth.texture_filter = reference)",
      {"texture_minified", "texture_magnified"}, "", "", "", "", true, {"", ""}},
-    {Effect::normal_map, "normal_map", "15.2", "normal map n = 2 rgb - 1 on the coarse surface",
-     "the fine geometry the map was baked from", {"normal_mapped", ""}, "normal_map_bake", "fine_mesh",
-     "normal_map.baked_texels", "triangles.fine_mesh", false, {"", ""}},
+    {Effect::normal_map, "normal_map", "15.2",
+     "normal map n = 2 rgb - 1 on the coarse surface (in the truth: the coarse rectangle and its baked map traced)",
+     "the fine geometry the map was baked from (in the raster: the exact gradient of h at the fragment's uv on the "
+     "coarse rectangle, counter normal_map.exact_normals)",
+     {"normal_mapped", ""}, "normal_map_bake", "fine_mesh", "normal_map.baked_texels", "triangles.fine_mesh", true,
+     {"", ""}},
     {Effect::environment, "environment", "15.3",
      "textureCube(env, reflect(-v, n)): the cube map (environment.size texels a face) at level 0 with its filter",
      "the image the scene names, bilinear at its own resolution, along the direction: a lat-long panorama read "

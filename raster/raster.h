@@ -54,6 +54,12 @@ struct LentEvaluators {
     // The cube faces (15.5.1) keep the raster's own; a normal map's lookup (15.2) keeps the quad's too.
     TextureFootprint texture;
     bool texture_footprint_mean = false;
+    // Normal mapping's exact evaluator (15.2, raster/exact_normals.h) in place of the baked map: the height
+    // fields' coarse rectangles are drawn without a map (no "normal_map_bake" pass, normal_map.baked_texels 0)
+    // and their fragments, in the main pass and the cube faces, take the exact normal of h at their uv (counter
+    // "normal_map.exact_normals", present when the plan has normal_map). Not lent by another renderer: core's
+    // height_normal, which the truth's fine mesh carries at its vertices.
+    bool exact_normals = false;
 };
 
 // The same, with some evaluators lent (a hybrid renderer: ray-traced shadows in a rasterized frame). Without

@@ -44,10 +44,10 @@ struct TruthContext {
     ProjectorLight lent_projector;  // when set, the projected texels of every hit instead of the exact mapping's;
                                     // the projector rays are then traced for the masks alone,
     bool projector_masks = true;    // unless this is false (a caller that reads no mask)
-    Evaluator environment = Evaluator::exact;  // 15.3 where rays escape: the source image (exact) or the cube
-                                               // map (approx; core/shading.h environment_radiance)
     TextureFootprint lent_texture;  // when set, the diffuse texture's footprint at every textured primary hit
                                     // instead of its ray differentials' (raytrace.h LentToTruth::texture)
+    Evaluator environment = Evaluator::exact;  // 15.3 where rays escape: the source image (exact) or the cube
+                                               // map (approx; core/shading.h environment_radiance)
 };
 
 // What the truth's evaluators cost, tallied per thread.

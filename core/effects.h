@@ -36,6 +36,9 @@ struct EffectInfo {
     std::array<std::string_view, 2> mirror_masks;  // the same masks for what mirrors show (the surface a mirror
                                                    // pixel's reflected path reaches), when the plan also has
                                                    // reflection; "" = none
+    std::array<std::string_view, 2> raster_only_keys;  // scene keys (patterns, * = any index) only its
+                                                       // approximation reads: a sweep over them reuses one truth
+                                                       // (app/sweep/truth_config.h); "" = none
 };
 
 // In the chapter's order, which is also the order of EffectPlan::names().
@@ -48,29 +51,29 @@ inline constexpr std::array<EffectInfo, effect_count> effect_table = {{
      "interpolated uv varyings, texture2D at the LOD of uv differences over the 2x2 quad",
      "the texture at the exact hit, footprint from the primary ray's differentials at the pixel centre "
      "(its mean over the footprint with truth.texture_filter = reference)",
-     {"texture_minified", "texture_magnified"}, "", "", "", "", true, {"", ""}},
+     {"texture_minified", "texture_magnified"}, "", "", "", "", true, {"", ""}, {"", ""}},
     {Effect::normal_map, "normal_map", "15.2",
      "normal map n = 2 rgb - 1 on the coarse surface (in the truth: the coarse rectangle and its baked map traced)",
      "the fine geometry the map was baked from (in the raster: the exact gradient of h at the fragment's uv on the "
      "coarse rectangle, counter normal_map.exact_normals)",
      {"normal_mapped", ""}, "normal_map_bake", "fine_mesh", "normal_map.baked_texels", "triangles.fine_mesh", true,
-     {"", ""}},
+     {"", ""}, {"objects.*.normal_map", ""}},
     {Effect::environment, "environment", "15.3",
      "textureCube(env, reflect(-v, n)): the cube map (environment.size texels a face) at level 0 with its filter",
      "the image the scene names, bilinear at its own resolution, along the direction: a lat-long panorama read "
      "directly (core/shading.h environment_radiance); for six faces the cube itself, so then only the filter "
      "differs",
-     {"", ""}, "", "", "", "", true, {"", ""}},
+     {"", ""}, "", "", "", "", true, {"", ""}, {"environment.size", "environment.filter"}},
     {Effect::projector, "projector", "15.4", "P_s M_s x as a vec4 varying, divided by w per fragment",
      "the exact mapping at the hit, with a visibility ray", {"projector_lit", "projector_occluded"}, "",
      "projector_rays", "fragments.projector", "rays.projector", true,
-     {"mirror_projector_lit", "mirror_projector_occluded"}},
+     {"mirror_projector_lit", "mirror_projector_occluded"}, {"projectors.*.divide", "projectors.*.back_projection"}},
     {Effect::reflection, "reflection", "15.5.1", "a cube map rendered from the mirror's centre",
      "reflection rays from every surface point", {"mirror", ""}, "reflection", "reflection_rays",
-     "passes.reflection", "rays.reflection", true, {"", ""}},
+     "passes.reflection", "rays.reflection", true, {"", ""}, {"reflection", ""}},
     {Effect::shadow, "shadow", "15.5.2", "a depth map from the light, compared with a tolerance",
      "shadow rays to the light", {"shadow", "shadow_boundary"}, "shadow", "shadow_rays", "passes.shadow",
-     "rays.shadow", true, {"mirror_shadow", "mirror_shadow_boundary"}},
+     "rays.shadow", true, {"mirror_shadow", "mirror_shadow_boundary"}, {"lights.*.shadow", ""}},
 }};
 
 // Masks that belong to no effect: where the geometry itself differs (edges against the background).

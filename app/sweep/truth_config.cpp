@@ -1,5 +1,7 @@
 #include "app/sweep/truth_config.h"
 
+#include "core/effects.h"
+
 #include <sstream>
 
 namespace rt {
@@ -44,17 +46,17 @@ void erase_pattern(nlohmann::json& node, const std::vector<std::string>& pattern
 } // namespace
 
 const std::vector<std::string>& raster_only_keys() {
-    // Shadow-map parameters (15.5.2) shape only the depth passes: the truth casts exact shadow rays.
-    // A projector's divide mode and back-projection (15.4) are the raster shader's: the truth evaluates the
-    // mapping at the exact point and never back-projects. A height field's baked normal map (15.2) is the
-    // raster's; the truth traces the fine mesh.
-    // Reflection-map parameters (15.5.1) shape only the cube-map passes: the truth traces reflection rays.
-    // The environment's cube size and filter (15.3) are the cube map's: the truth reads the source image.
-    // effects.<name>.evaluator chooses the raster's evaluators; the truth's are always exact.
-    static const std::vector<std::string> keys = {"lights.*.shadow", "projectors.*.divide",
-                                                  "projectors.*.back_projection", "objects.*.normal_map",
-                                                  "reflection", "environment.size", "environment.filter",
-                                                  "effects"};
+    // Each effect's own (core/effects.h EffectInfo::raster_only_keys: a shadow map's size, a projector's divide,
+    // the baked normal map, the reflection maps, the environment's cube), then effects.<name>.evaluator, which
+    // chooses the raster's evaluators: the reference truth's are always exact.
+    static const std::vector<std::string> keys = [] {
+        std::vector<std::string> k;
+        for (const EffectInfo& e : effect_table)
+            for (std::string_view key : e.raster_only_keys)
+                if (!key.empty()) k.emplace_back(key);
+        k.emplace_back("effects");
+        return k;
+    }();
     return keys;
 }
 

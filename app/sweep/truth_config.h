@@ -16,8 +16,8 @@
 
 namespace rt {
 
-// Dotted key paths, '*' standing for any array index or object key ("lights.*.shadow_map_size"), of the
-// parameters only the rasterizer reads. Techniques add theirs here as they land.
+// Dotted key paths, '*' standing for any array index or object key ("lights.*.shadow"), of the parameters only
+// the rasterizer reads: the effect table's raster_only_keys (core/effects.h), then "effects".
 const std::vector<std::string>& raster_only_keys();
 
 // True when a change of `key_path` (dotted, e.g. "raster.interpolation") can change the truth image.

@@ -264,7 +264,11 @@ TEST_CASE("fig15_3: raster and truth agree on the mirror sphere away from its si
     EffectPlan plan = plan_effects(s);
     REQUIRE(plan.environment);
     REQUIRE(plan.reflection);
-    Renders r = render_both(s);
+    Renders exact = render_both(s);
+    // The truth with the raster's cube map (15.3 approximate): what remains is the reflection's own difference.
+    LentToTruth cube;
+    cube.environment = Evaluator::approx;
+    Renders r{exact.raster, render_truth(s, plan, cube)};
     std::size_t count = 0;
     float worst = mirror_interior_error(r, count);
     // What remains: both renderers reflect the same interpolated normal about the same view direction and read
@@ -286,11 +290,19 @@ TEST_CASE("fig15_3: raster and truth agree on the mirror sphere away from its si
     for (std::size_t i = 0; i < r.truth.image.pixel_count(); ++i)
         if (r.truth.image.rgba[i].a == 0.0f && r.raster.image.rgba[i].a == 0.0f)
             REQUIRE(r.truth.image.rgba[i] == r.raster.image.rgba[i]);
+    // The truth itself reads the 1k panorama, not the 256-texel cube resampled from it: the cube's blur of the
+    // sun (radiance ~2000) is the environment's own error, and it dominates the mirror's.
+    std::size_t exact_count = 0;
+    float worst_exact = mirror_interior_error(exact, exact_count);
+    WARN("fig15_3 at 128x128, the truth reading the panorama: max |truth - raster| / max(1, truth) " << worst_exact);
+    CHECK(exact_count == count);
+    CHECK(worst_exact > 100.0f * worst);
+    CHECK(std::isfinite(worst_exact));
     // The same with OpenEXR's seam-test cube strip (values in [0, 1]).
     sets.push_back(parse_override("environment.image=../../shared/data/envmaps/WavyLinesCube.exr"));
     sets.push_back(parse_override("environment.size=0"));
     Renders wavy = render_both(load_scene(source_dir("scenes/fig15_3_environment_mirror.json"), sets));
-    float worst_wavy = mirror_interior_error(wavy, count);
+    float worst_wavy = mirror_interior_error(wavy, count);  // a strip at its own size is its own exact lookup
     WARN("fig15_3 with WavyLinesCube at 128x128: max |truth - raster| / max(1, truth) " << worst_wavy);
     CHECK(worst_wavy < 1e-3f);
 }

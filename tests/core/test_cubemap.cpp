@@ -236,8 +236,11 @@ TEST_CASE("cube_from_strip follows OpenEXR's cube layout", "[core][cubemap]") {
         }
 }
 
-TEST_CASE("cube_from_latlong follows OpenEXR's lat-long layout", "[core][cubemap]") {
-    // Pixel centres at ((i + 0.5) / w, (j + 0.5) / h), each holding its direction by ImfEnvmap's formula.
+namespace {
+
+// A 128 x 64 lat-long image whose pixel centres, at ((i + 0.5) / w, (j + 0.5) / h), each hold their direction by
+// ImfEnvmap's formula.
+Image direction_panorama() {
     const int w = 128, h = 64;
     const float pi = 3.14159265358979f;
     Image ll(w, h);
@@ -247,6 +250,13 @@ TEST_CASE("cube_from_latlong follows OpenEXR's lat-long layout", "[core][cubemap
             float lon = -2.0f * pi * ((float(i) + 0.5f) / float(w) - 0.5f);
             ll.at(i, j) = glm::vec4(std::sin(lon) * std::cos(lat), std::sin(lat), std::cos(lon) * std::cos(lat), 1);
         }
+    return ll;
+}
+
+} // namespace
+
+TEST_CASE("cube_from_latlong follows OpenEXR's lat-long layout", "[core][cubemap]") {
+    Image ll = direction_panorama();
     CubeMap cube = cube_from_latlong("ll", ll, 16);
     for (int f = 0; f < 6; ++f)
         for (glm::vec2 uv : {glm::vec2(0.5f), glm::vec2(0.2f, 0.7f), glm::vec2(0.9f, 0.1f)}) {
@@ -263,15 +273,7 @@ TEST_CASE("cube_from_latlong follows OpenEXR's lat-long layout", "[core][cubemap
 TEST_CASE("sample_latlong reads the panorama along a direction, at its own resolution", "[core][cubemap]") {
     // Each pixel holds its centre's direction (ImfEnvmap's formula): a lookup returns about the direction itself,
     // far closer than through a 16-texel cube resampled from it.
-    const int w = 128, h = 64;
-    const float pi = 3.14159265358979f;
-    Image ll(w, h);
-    for (int j = 0; j < h; ++j)
-        for (int i = 0; i < w; ++i) {
-            float lat = -pi * ((float(j) + 0.5f) / float(h) - 0.5f);
-            float lon = -2.0f * pi * ((float(i) + 0.5f) / float(w) - 0.5f);
-            ll.at(i, j) = glm::vec4(std::sin(lon) * std::cos(lat), std::sin(lat), std::cos(lon) * std::cos(lat), 1);
-        }
+    Image ll = direction_panorama();
     LatLongMap map{ll, false};
     CubeMap cube = cube_from_latlong("ll", ll, 16);
     double panorama_error = 0.0, cube_error = 0.0;

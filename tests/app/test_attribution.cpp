@@ -871,3 +871,33 @@ TEST_CASE("effects.normal_map.evaluator=exact: the raster shades the coarse rect
     CHECK_FALSE(has_pass(one, "normal_map_bake"));
     CHECK_THROWS_AS(require_all_approx(hybrid, hybrid.raster_evaluators, "gl"), InputError);
 }
+
+TEST_CASE("with every evaluator exact the raster is the truth, to float rounding", "[attribution]") {
+    // fig15_8 with shadows: textures (15.1), a mirror in an environment (15.3, 15.5.1) and a shadow (15.5.2).
+    Scene scene = small_fig15_8({{"lights.0.cast_shadows", "true"}});
+    Comparison approx = run_comparison(scene);
+    REQUIRE(approx.plan.texture);
+    REQUIRE(approx.plan.reflection);
+    REQUIRE(approx.plan.shadow);
+    RenderResult exact = render_raster_with(scene, approx.plan, EvaluatorChoice::all(Evaluator::exact));
+    // Every technique's pass is replaced by the truth's rays: no depth or cube-map pass, no quad footprint.
+    CHECK(exact.counters.count("passes.shadow") == 0);
+    CHECK(exact.counters.count("passes.reflection") == 0);
+    CHECK(exact.counters.at("rays.shadow") > 0);
+    CHECK(exact.counters.at("rays.reflection") > 0);
+    CHECK(exact.counters.at("texture.footprints") > 0);
+    // Both sample each pixel at its centre (the raster's coverage rule, the truth's primary ray), so with every
+    // technique exact no pixel differs by more than the float rounding of positions, uvs and normals: measured
+    // 4.9e-6 inside and on the silhouettes alike, against 0.073 with every technique approximated.
+    const std::vector<float>& silhouette = approx.truth.image.aovs.at("silhouette").data;
+    auto inside = [&](std::size_t i) { return silhouette[i] < 0.5f; };
+    auto edges = [&](std::size_t i) { return silhouette[i] >= 0.5f; };
+    double left = rmse_where(exact.image, approx.truth.image, inside);
+    double approximated = rmse_where(approx.raster.image, approx.truth.image, inside);
+    double on_edges = rmse_where(exact.image, approx.truth.image, edges);
+    WARN("fig15_8 64x64 with shadows, raster against truth off the silhouettes: every evaluator approx "
+         << approximated << ", every evaluator exact " << left << "; on the silhouettes, exact " << on_edges);
+    CHECK(approximated > 0.01);
+    CHECK(left < 1e-4);
+    CHECK(on_edges < 1e-4);
+}

@@ -32,6 +32,7 @@ TriangleSetup triangle_setup(const TriangleRef& t) {
     TriangleSetup s;
     for (int i = 0; i < 3; ++i) s.ndc[i] = corner_ndc(t.corner[i]);
     s.area = ndc_edge(s.ndc[0], s.ndc[1], s.ndc[2]);
+    s.inv_area = 1.0 / s.area;
     s.inv_w = inverse_w(t);
     return s;
 }

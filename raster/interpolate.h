@@ -26,11 +26,18 @@ struct PixelGrid {
 };
 
 // What the per-pixel interpolation needs of a triangle, computed once per triangle: the corners' NDC (x, y) in
-// double (the divide by w without the snap of setup), twice their signed area, and 1/w per corner.
+// double (the divide by w without the snap of setup), twice their signed area and its reciprocal, and 1/w per
+// corner. The barycentrics multiply by 1 / area (one division per triangle, not three per pixel: a GPU's
+// setup does the same); in double that is within an ulp of dividing, far below the float the varyings are
+// blended in.
 struct TriangleSetup {
     glm::dvec2 ndc[3];
-    double area = 0.0;           // edge(ndc[0], ndc[1], ndc[2]); 0 or not finite: use the snapped vertices
+    double area = 0.0;           // edge(ndc[0], ndc[1], ndc[2])
+    double inv_area = 0.0;       // 1 / area
     glm::dvec3 inv_w{1.0};       // inverse_w below
+    // Whether the exact corners span a triangle in double: else (area 0, or it or its reciprocal not finite)
+    // the pixel's barycentrics come from the snapped vertices.
+    bool usable() const { return area != 0.0 && std::isfinite(area) && std::isfinite(inv_area); }
 };
 
 TriangleSetup triangle_setup(const TriangleRef& t);
@@ -54,27 +61,30 @@ inline double ndc_edge(glm::dvec2 a, glm::dvec2 b, glm::dvec2 p) {
 // Inline: called per fragment and per quad.
 inline glm::dvec3 screen_barycentrics(const TriangleSetup& s, const TriangleRef& t, int x, int y,
                                       const PixelGrid& grid) {
-    if (s.area == 0.0 || !std::isfinite(s.area)) return screen_barycentrics(t.tri, x, y);
+    if (!s.usable()) return screen_barycentrics(t.tri, x, y);
     glm::dvec2 p = pixel_to_ndc(double(x) + 0.5, double(y) + 0.5, grid.width, grid.height);
     const glm::dvec2 &a = s.ndc[0], &b = s.ndc[1], &c = s.ndc[2];
-    return {ndc_edge(b, c, p) / s.area, ndc_edge(c, a, p) / s.area, ndc_edge(a, b, p) / s.area};
+    return {ndc_edge(b, c, p) * s.inv_area, ndc_edge(c, a, p) * s.inv_area, ndc_edge(a, b, p) * s.inv_area};
 }
 
 // 1/w of the triangle's three vertices (clip-space w: the eye-space distance along the view axis).
 glm::dvec3 inverse_w(const TriangleRef& t);
 
-// Weights of the vertices' varyings for screen barycentrics b. Perspective-correct weights fall back to b where
-// sum b_i / w_i <= 0 (a helper pixel beyond the plane's horizon).
+// Eye-space distance along the view axis at screen barycentrics b: 1 / (sum b_i / w_i), exact for a plane.
+inline double eye_depth(glm::dvec3 b, glm::dvec3 inv_w) {
+    return 1.0 / glm::dot(b, inv_w);
+}
+
+// Weights of the vertices' varyings for screen barycentrics b: perspective-correct, (b_i / w_i) times the eye
+// depth 1 / sum_j (b_j / w_j) (one division, which eye_depth shares), or divided by the sum where that reciprocal
+// overflows; they fall back to b where the sum <= 0 (a helper pixel beyond the plane's horizon).
 inline glm::dvec3 varying_weights(glm::dvec3 b, glm::dvec3 inv_w, Interpolation mode) {
     if (mode == Interpolation::affine) return b;
     glm::dvec3 q = b * inv_w;
     double sum = q.x + q.y + q.z;
-    return sum > 0.0 ? q / sum : b;
-}
-
-// Eye-space distance along the view axis at screen barycentrics b: 1 / (sum b_i / w_i), exact for a plane.
-inline double eye_depth(glm::dvec3 b, glm::dvec3 inv_w) {
-    return 1.0 / glm::dot(b, inv_w);
+    if (!(sum > 0.0)) return b;
+    double depth = 1.0 / sum;
+    return std::isfinite(depth) ? q * depth : q / sum;
 }
 
 struct Varyings {

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 namespace rt::raster {
 
@@ -24,11 +25,11 @@ struct Vec3x4 {
 // errno check per lane.
 [[gnu::always_inline]] inline f32x4 sqrt_lanes(f32x4 v) { return f32x4(_mm_sqrt_ps(__m128(v))); }
 
-// interpolate.h ndc_edge(a, b, p) / area per lane (by reference: 32-byte vectors are not passed in registers by
-// the baseline build).
+// interpolate.h ndc_edge(a, b, p) * inv_area per lane (by reference: 32-byte vectors are not passed in registers
+// by the baseline build).
 [[gnu::always_inline]] inline void barycentric(glm::dvec2 a, glm::dvec2 b, const f64x4& px, const f64x4& py,
-                                               double area, f64x4& out) {
-    out = ((b.x - a.x) * (py - a.y) - (b.y - a.y) * (px - a.x)) / area;
+                                               double inv_area, f64x4& out) {
+    out = ((b.x - a.x) * (py - a.y) - (b.y - a.y) * (px - a.x)) * inv_area;
 }
 
 // interpolate.h interpolate's blend of one varying's component: weights rounded to float, summed left to right.
@@ -78,7 +79,7 @@ struct Vec3x4 {
 [[gnu::target_clones("avx2", "default")]] bool quad_lanes(const TriangleSetup& s, const TriangleRef& t, int qx, int qy,
                                                           const PixelGrid& grid, Interpolation mode, glm::vec3 eye,
                                                           bool double_sided, QuadLanes& out) {
-    if (s.area == 0.0 || !std::isfinite(s.area)) return false;
+    if (!s.usable()) return false;
     // core/camera_rays.h pixel_to_ndc at the centres (the lane offsets added to qx, qy exactly).
     // The quad's two columns and two rows, {x0, x1, y0, y1}, in one division.
     f64x4 centre = (f64x4{double(qx), double(qx), double(qy), double(qy)} + f64x4{0.0, 1.0, 0.0, 1.0}) + 0.5;
@@ -87,18 +88,22 @@ struct Vec3x4 {
     f64x4 ny = 1.0 - f64x4{scaled[2], scaled[2], scaled[3], scaled[3]};
     const glm::dvec2 &a = s.ndc[0], &b = s.ndc[1], &c = s.ndc[2];
     f64x4 bary[3];
-    barycentric(b, c, nx, ny, s.area, bary[0]);
-    barycentric(c, a, nx, ny, s.area, bary[1]);
-    barycentric(a, b, nx, ny, s.area, bary[2]);
-    // varying_weights and eye_depth: sum b_i / w_i is also dot(b, inv_w).
+    barycentric(b, c, nx, ny, s.inv_area, bary[0]);
+    barycentric(c, a, nx, ny, s.inv_area, bary[1]);
+    barycentric(a, b, nx, ny, s.inv_area, bary[2]);
+    // varying_weights and eye_depth: sum b_i / w_i is also dot(b, inv_w), its reciprocal the eye depth.
     f64x4 q[3] = {bary[0] * s.inv_w.x, bary[1] * s.inv_w.y, bary[2] * s.inv_w.z};
     f64x4 sum = q[0] + q[1] + q[2];
+    f64x4 reciprocal = 1.0 / sum;
     f64x4 w[3] = {bary[0], bary[1], bary[2]};
     if (mode == Interpolation::perspective) {
         i64x4 ahead = sum > 0.0;
-        for (int i = 0; i < 3; ++i) w[i] = ahead ? q[i] / sum : bary[i];
+        i64x4 overflow = ahead & ~(reciprocal < std::numeric_limits<double>::infinity());
+        for (int i = 0; i < 3; ++i) w[i] = ahead ? q[i] * reciprocal : bary[i];
+        if (overflow[0] | overflow[1] | overflow[2] | overflow[3])  // varying_weights divides there
+            for (int i = 0; i < 3; ++i) w[i] = overflow ? q[i] / sum : w[i];
     }
-    f32x4 depth = __builtin_convertvector(1.0 / sum, f32x4);
+    f32x4 depth = __builtin_convertvector(reciprocal, f32x4);
     f32x4 fw[3] = {__builtin_convertvector(w[0], f32x4), __builtin_convertvector(w[1], f32x4),
                    __builtin_convertvector(w[2], f32x4)};
     const ClipVertex &v0 = t.corner[0], &v1 = t.corner[1], &v2 = t.corner[2];

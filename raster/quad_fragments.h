@@ -2,7 +2,7 @@
 // make_fragment (fragment.h) derives per pixel from the triangle's interpolation equations (interpolate.h), the
 // varying weights, eye depth, world position, uv and the unit shading normal, and the quad's uv derivatives.
 // Each lane does make_fragment's double and float operations in the same order, so the results are the same bits;
-// the quad only pays one vector division where make_fragment pays four scalar ones.
+// the quad pays two vector divisions (the pixel centres, the eye depth) where make_fragment pays two per pixel.
 #pragma once
 
 #include "core/scene.h"

@@ -35,7 +35,7 @@ TriangleRef projected_triangle(const View& view, const TexturePointBatch& b, std
 // raster draws no fragment of it).
 UvDerivatives quad_footprint(const QuadFootprintContext& c, const TriangleRef& t, glm::ivec2 p) {
     TriangleSetup s = triangle_setup(t);
-    if (s.area == 0.0 || !std::isfinite(s.area)) return {};
+    if (!s.usable()) return {};
     return quad_uv_derivatives(s, t, p.x & ~1, p.y & ~1, {c.view.width, c.view.height}, c.interpolation);
 }
 

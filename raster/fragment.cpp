@@ -76,6 +76,9 @@ const QuadCache::Recent& QuadCache::set_up(const ShadeContext& ctx, FragmentBatc
     r.batch_index = std::uint32_t(batch.triangles.size());
     batch.triangles.push_back(ctx.geometry.ref(id));
     r.setup = triangle_setup(batch.triangles.back());
+    r.mesh = &ctx.scene.meshes[std::size_t(batch.triangles.back().tri.mesh)];
+    r.normal_mapped = is_normal_mapped(ctx.scene, *r.mesh);
+    r.double_sided = ctx.scene.materials[std::size_t(r.mesh->material)].double_sided;
     return r;
 }
 
@@ -93,29 +96,35 @@ const QuadCache::Entry& QuadCache::get(const ShadeContext& ctx, FragmentBatch& b
     return e;
 }
 
-void FragmentBatch::clear() {
-    for (auto* v : {&x, &y, &material, &object_id}) v->clear();
-    for (auto* v : {&position, &normal}) v->clear();
-    for (auto* v : {&uv, &duv_dx, &duv_dy}) v->clear();
-    eye_depth.clear(), front_facing.clear(), triangle.clear(), corners.clear(), weights.clear(), triangles.clear();
-    partial_quads.clear();
+namespace {
+
+// Calls f on every per-fragment array of the batch.
+template <class F> void for_each_array(FragmentBatch& b, F f) {
+    f(b.x), f(b.y), f(b.position), f(b.normal), f(b.uv), f(b.duv_dx), f(b.duv_dy), f(b.material), f(b.object_id);
+    f(b.eye_depth), f(b.front_facing), f(b.triangle), f(b.corners), f(b.weights);
 }
 
-void FragmentBatch::reserve(std::size_t n) {
-    for (auto* v : {&x, &y, &material, &object_id}) v->reserve(n);
-    for (auto* v : {&position, &normal}) v->reserve(n);
-    for (auto* v : {&uv, &duv_dx, &duv_dy}) v->reserve(n);
-    eye_depth.reserve(n), front_facing.reserve(n), triangle.reserve(n), corners.reserve(n), weights.reserve(n);
-    triangles.reserve(n);
+} // namespace
+
+void FragmentBatch::begin(std::size_t capacity) {
+    for_each_array(*this, [&](auto& v) { v.resize(capacity); });
+    triangles.clear(), partial_quads.clear();
+    triangles.reserve(capacity);  // references into it stay valid while a tile is gathered
+    gathered = 0;
+}
+
+void FragmentBatch::end() {
+    for_each_array(*this, [&](auto& v) { v.resize(gathered); });
 }
 
 void FragmentBatch::push(const Fragment& f, std::uint32_t corners_index) {
-    x.push_back(f.x), y.push_back(f.y);
-    position.push_back(f.point.position), normal.push_back(f.point.normal);
-    uv.push_back(f.point.uv), duv_dx.push_back(f.point.duv_dx), duv_dy.push_back(f.point.duv_dy);
-    material.push_back(f.point.material), object_id.push_back(f.point.object_id);
-    eye_depth.push_back(f.eye_depth), front_facing.push_back(f.front_facing ? 1 : 0);
-    triangle.push_back(f.triangle), corners.push_back(corners_index), weights.push_back(f.weights);
+    std::size_t k = gathered++;
+    x[k] = f.x, y[k] = f.y;
+    position[k] = f.point.position, normal[k] = f.point.normal;
+    uv[k] = f.point.uv, duv_dx[k] = f.point.duv_dx, duv_dy[k] = f.point.duv_dy;
+    material[k] = f.point.material, object_id[k] = f.point.object_id;
+    eye_depth[k] = f.eye_depth, front_facing[k] = f.front_facing ? 1 : 0;
+    triangle[k] = f.triangle, corners[k] = corners_index, weights[k] = f.weights;
 }
 
 SurfacePoint FragmentBatch::point(std::size_t k) const {
@@ -216,42 +225,40 @@ void quad_ids(const PixelRect& rect, const VisibilityBuffer& vis, int qx, int qy
 }
 
 // Appends the four lanes of a quad (quad_fragments.h) of triangle `id` (batch triangle `corners`), as make_fragment
-// makes their fragments: each of the batch's arrays grows by four at once.
+// makes their fragments.
 void push_lanes(FragmentBatch& b, const QuadLanes& q, TriangleId id, const TriangleRef& t, const Mesh& mesh,
                 std::uint32_t corners, int qx, int qy) {
-    b.x.insert(b.x.end(), {qx, qx + 1, qx, qx + 1});
-    b.y.insert(b.y.end(), {qy, qy, qy + 1, qy + 1});
-    b.position.insert(b.position.end(), q.world, q.world + 4);
-    b.normal.insert(b.normal.end(), q.normal, q.normal + 4);
-    b.uv.insert(b.uv.end(), q.uv, q.uv + 4);
-    b.duv_dx.insert(b.duv_dx.end(), 4, q.duv.dx);
-    b.duv_dy.insert(b.duv_dy.end(), 4, q.duv.dy);
-    b.material.insert(b.material.end(), 4, mesh.material);
-    b.object_id.insert(b.object_id.end(), 4, mesh.object_id);
-    b.eye_depth.insert(b.eye_depth.end(), q.eye_depth, q.eye_depth + 4);
-    b.front_facing.insert(b.front_facing.end(), 4, std::uint8_t(t.tri.front_facing ? 1 : 0));
-    b.triangle.insert(b.triangle.end(), 4, id);
-    b.corners.insert(b.corners.end(), 4, corners);
-    b.weights.insert(b.weights.end(), q.w, q.w + 4);
+    std::size_t first = b.gathered;
+    b.gathered += 4;
+    std::uint8_t front = t.tri.front_facing ? 1 : 0;
+    for (std::size_t k = 0; k < 4; ++k) {
+        std::size_t i = first + k;
+        b.x[i] = qx + int(k & 1), b.y[i] = qy + int(k >> 1);
+        b.position[i] = q.world[k], b.normal[i] = q.normal[k], b.uv[i] = q.uv[k];
+        b.duv_dx[i] = q.duv.dx, b.duv_dy[i] = q.duv.dy;
+        b.material[i] = mesh.material, b.object_id[i] = mesh.object_id;
+        b.eye_depth[i] = q.eye_depth[k], b.front_facing[i] = front;
+        b.triangle[i] = id, b.corners[i] = corners, b.weights[i] = q.w[k];
+    }
 }
 
 // Appends lane k of a quad as push_lanes does.
-void push_lane(FragmentBatch& b, const QuadLanes& q, int k, TriangleId id,
-                                             const TriangleRef& t, const Mesh& mesh, std::uint32_t corners, int qx,
-                                             int qy) {
-    b.x.push_back(qx + (k & 1)), b.y.push_back(qy + (k >> 1));
-    b.position.push_back(q.world[k]), b.normal.push_back(q.normal[k]), b.uv.push_back(q.uv[k]);
-    b.duv_dx.push_back(q.duv.dx), b.duv_dy.push_back(q.duv.dy);
-    b.material.push_back(mesh.material), b.object_id.push_back(mesh.object_id);
-    b.eye_depth.push_back(q.eye_depth[k]), b.front_facing.push_back(t.tri.front_facing ? 1 : 0);
-    b.triangle.push_back(id), b.corners.push_back(corners), b.weights.push_back(q.w[k]);
+void push_lane(FragmentBatch& b, const QuadLanes& q, int k, TriangleId id, const TriangleRef& t, const Mesh& mesh,
+               std::uint32_t corners, int qx, int qy) {
+    std::size_t i = b.gathered++;
+    b.x[i] = qx + (k & 1), b.y[i] = qy + (k >> 1);
+    b.position[i] = q.world[k], b.normal[i] = q.normal[k], b.uv[i] = q.uv[k];
+    b.duv_dx[i] = q.duv.dx, b.duv_dy[i] = q.duv.dy;
+    b.material[i] = mesh.material, b.object_id[i] = mesh.object_id;
+    b.eye_depth[i] = q.eye_depth[k], b.front_facing[i] = t.tri.front_facing ? 1 : 0;
+    b.triangle[i] = id, b.corners[i] = corners, b.weights[i] = q.w[k];
 }
 
 // The lanes `lanes` of a partly covered quad as fragments, and the quad as a PartialQuad.
 void push_partial(FragmentBatch& b, const QuadLanes& q, unsigned lanes, TriangleId id, const TriangleRef& t,
                   const Mesh& mesh, std::uint32_t corners, int qx, int qy) {
     FragmentBatch::PartialQuad p;
-    p.first = std::uint32_t(b.size());
+    p.first = std::uint32_t(b.gathered);
     p.lanes = lanes;
     for (int k = 0; k < 4; ++k) p.position[k] = q.world[k], p.normal[k] = q.normal[k], p.uv[k] = q.uv[k];
     b.partial_quads.push_back(p);
@@ -265,18 +272,16 @@ void push_partial(FragmentBatch& b, const QuadLanes& q, unsigned lanes, Triangle
 bool gather_lanes(const ShadeContext& ctx, int qx, int qy, TriangleId id, unsigned lanes, QuadCache& quad,
                   FragmentBatch& batch) {
     const QuadCache::Recent& r = quad.set_up(ctx, batch, id);  // as get() would for the quad's first pixel
+    if (r.normal_mapped) return false;
     const TriangleRef& t = batch.triangles[r.batch_index];
-    const Mesh& mesh = ctx.scene.meshes[std::size_t(t.tri.mesh)];
-    if (is_normal_mapped(ctx.scene, mesh)) return false;
-    bool double_sided = ctx.scene.materials[std::size_t(mesh.material)].double_sided;
     QuadLanes q;
     if (!quad_lanes(r.setup, t, qx, qy, {ctx.view.width, ctx.view.height}, ctx.interpolation, ctx.view.eye,
-                    double_sided, q))
+                    r.double_sided, q))
         return false;
     if (lanes == 15u)
-        push_lanes(batch, q, id, t, mesh, r.batch_index, qx, qy);
+        push_lanes(batch, q, id, t, *r.mesh, r.batch_index, qx, qy);
     else
-        push_partial(batch, q, lanes, id, t, mesh, r.batch_index, qx, qy);
+        push_partial(batch, q, lanes, id, t, *r.mesh, r.batch_index, qx, qy);
     return true;
 }
 
@@ -339,12 +344,12 @@ void evaluate(const ShadeContext& ctx, ShadeScratch& s, std::size_t lights) {
 } // namespace
 
 void gather_tile(const ShadeContext& ctx, const PixelRect& rect, const VisibilityBuffer& vis, FragmentBatch& batch) {
-    batch.clear();
-    batch.reserve(rect.empty() ? 0 : std::size_t(rect.x1 - rect.x0 + 1) * std::size_t(rect.y1 - rect.y0 + 1));
+    batch.begin(rect.empty() ? 0 : std::size_t(rect.x1 - rect.x0 + 1) * std::size_t(rect.y1 - rect.y0 + 1));
     QuadCache quad;
     quad.begin_quad(true);
     for (int qy = rect.y0 & ~1; qy <= rect.y1; qy += 2)
         for (int qx = rect.x0 & ~1; qx <= rect.x1; qx += 2) gather_quad(ctx, rect, vis, qx, qy, quad, batch);
+    batch.end();
 }
 
 namespace {

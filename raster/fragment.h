@@ -62,8 +62,12 @@ struct FragmentBatch {
     std::vector<PartialQuad> partial_quads;  // by `first`, increasing
 
     std::size_t size() const { return x.size(); }
-    void clear();
-    void reserve(std::size_t fragments);  // room for a whole tile, so that gathering it does not reallocate
+    // Gathering: begin() empties the batch and sizes every per-fragment array to `capacity` (a whole tile: no
+    // reallocation once a tile that big was gathered); the appends below write at `gathered`, and end() trims
+    // the arrays to what they wrote. Appending costs a store per array, not a vector's capacity check.
+    void begin(std::size_t capacity);
+    void end();
+    std::size_t gathered = 0;
     void push(const Fragment& f, std::uint32_t corners_index);
     // Fragment k as one struct (its `corners` points into `triangles`).
     Fragment fragment(std::size_t k) const;
@@ -206,6 +210,9 @@ struct QuadCache {
         TriangleId id = 0;
         std::uint32_t batch_index = 0;
         TriangleSetup setup;
+        const Mesh* mesh = nullptr;
+        bool normal_mapped = false;  // core/normal_map.h is_normal_mapped of its mesh
+        bool double_sided = false;   // its material's
     };
     static constexpr int recent_size = 8;
     Entry entries[4];

@@ -1,6 +1,7 @@
 // Varyings across a plane receding from the camera (section 15.1 / 13.3): perspective-correct interpolation
 // matches the exact hit point of each pixel's ray; affine interpolation gives the screen-linear value instead.
 #include "core/camera_rays.h"
+#include "raster/interpolate.h"
 #include "raster/raster.h"
 #include "raster_scenes.h"
 
@@ -113,4 +114,35 @@ TEST_CASE("a pixel at a known NDC has u and v in closed form", "[raster][interpo
     CHECK(test::aov(img, "uv", 64, 100, 0) == Approx(nx * t * d).margin(1e-4));
     CHECK(test::aov(img, "uv", 64, 100, 1) == Approx(d).epsilon(1e-5));
     CHECK(test::aov(img, "depth", 64, 100) == Approx(d).epsilon(1e-5));
+}
+
+TEST_CASE("varying weights stay finite where the reciprocal of the weights' sum overflows", "[raster][interpolation]") {
+    using raster::varying_weights;
+    // A pixel at corner 0, whose 1/w is so small that sum b_i / w_i is subnormal: 1 / sum overflows, and the
+    // weights are the quotients q_i / sum instead, here exactly corner 0's.
+    glm::dvec3 b{1.0, 0.0, 0.0}, inv_w{1e-310, 1.0, 1.0};
+    REQUIRE(std::isinf(1.0 / 1e-310));
+    glm::dvec3 w = varying_weights(b, inv_w, Interpolation::perspective);
+    CHECK(w.x == 1.0);
+    CHECK(w.y == 0.0);
+    CHECK(w.z == 0.0);
+    // The ordinary case: the weights are q_i times the eye depth 1 / sum, which sum to 1 up to rounding.
+    glm::dvec3 v = varying_weights({0.25, 0.25, 0.5}, {1.0, 0.5, 0.25}, Interpolation::perspective);
+    double sum = 0.25 * 1.0 + 0.25 * 0.5 + 0.5 * 0.25;  // 0.5, exact
+    CHECK(v.x == 0.25 / sum);
+    CHECK(v.y == 0.125 / sum);
+    CHECK(v.z == 0.125 / sum);
+    CHECK(raster::eye_depth({0.25, 0.25, 0.5}, {1.0, 0.5, 0.25}) == 2.0);
+    // Beyond the horizon (sum <= 0) the screen barycentrics themselves.
+    glm::dvec3 h = varying_weights({2.0, -1.0, 0.0}, {1.0, 3.0, 1.0}, Interpolation::perspective);
+    CHECK(h == glm::dvec3(2.0, -1.0, 0.0));
+}
+
+TEST_CASE("a triangle whose area's reciprocal overflows takes the snapped vertices' barycentrics", "[raster][interpolation]") {
+    raster::TriangleSetup s;
+    s.area = 1e-310;
+    s.inv_area = 1.0 / s.area;
+    CHECK_FALSE(s.usable());
+    s.area = 0.5, s.inv_area = 2.0;
+    CHECK(s.usable());
 }

@@ -502,9 +502,21 @@ struct WindowLanes {
     return w;
 }
 
+// uniform_window of a 4x4 window (bilinear taps at radius 1, the default): its four rows of four texels.
+[[gnu::always_inline]] inline float uniform_window4(const float* first, std::size_t row, float depth) {
+    f32x4 d = splat(depth), r[4];
+    for (std::size_t j = 0; j < 4; ++j) __builtin_memcpy(&r[j], first + j * row, sizeof r[j]);
+    i32x4 lit0 = r[0] >= d, lit1 = r[1] >= d, lit2 = r[2] >= d, lit3 = r[3] >= d;
+    int all = _mm_movemask_ps(__m128((lit0 & lit1) & (lit2 & lit3)));
+    int any = _mm_movemask_ps(__m128((lit0 | lit1) | (lit2 | lit3)));
+    if (all == 15) return 1.0f;
+    return any == 0 ? 0.0f : -1.0f;
+}
+
 // Lane k's window compared with its depth, row by row: 1 or 0 when every texel compares alike, else -1.
 [[gnu::always_inline]] inline float uniform_window(const ShadowView& face, const WindowLanes& w, int k, float depth) {
     const float* first = face.depth.data() + std::size_t(w.j0[k]) * std::size_t(face.size) + std::size_t(w.i0[k]);
+    if (w.n == 4) return uniform_window4(first, std::size_t(face.size), depth);
     f32x4 d = splat(depth);
     i32x4 all = splat_int(-1), any = splat_int(0);
     for (int g = 0; g < w.groups; ++g) {

@@ -54,11 +54,17 @@ void draw_environment_background(const Scene& scene, const View& view, Image& im
         for (int x = 0; x < image.width; ++x) {
             std::size_t i = image.index(x, y);
             if (object_id ? object_id[i] >= 0.0f : image.rgba[i].a != 0.0f) continue;
-            glm::dvec2 ndc = pixel_to_ndc(double(x) + 0.5, double(y) + 0.5, image.width, image.height);
-            glm::vec3 d(primary_direction(inverse_vp, ndc));
-            image.rgba[i] = glm::vec4(environment_radiance(scene, d, lookup), 0.0f);
+            glm::vec3 c = environment_background(scene, inverse_vp, x, y, image.width, image.height, lookup);
+            image.rgba[i] = glm::vec4(c, 0.0f);
         }
     });
+}
+
+glm::vec3 environment_background(const Scene& scene, const glm::dmat4& inverse_view_projection, int x, int y,
+                                 int width, int height, Evaluator lookup) {
+    glm::dvec2 ndc = pixel_to_ndc(double(x) + 0.5, double(y) + 0.5, width, height);
+    glm::vec3 d(primary_direction(inverse_view_projection, ndc));
+    return environment_radiance(scene, d, lookup);
 }
 
 } // namespace rt::raster

@@ -9,6 +9,7 @@
 #include "raster/fragment.h"
 #include "raster/view.h"
 
+#include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
 #include <vector>
@@ -35,5 +36,11 @@ BatchEvaluator<RadianceOut> environment_mirror_evaluator(const Scene& scene, glm
 // the truth's primary ray direction, bit for bit, for the main camera), looked up as `lookup` says. Alpha stays
 // 0. No-op without an environment.
 void draw_environment_background(const Scene& scene, const View& view, Image& image, Evaluator lookup);
+
+// What draw_environment_background writes at pixel (x, y) (y = 0 the top row) of a width x height image whose
+// view has `inverse_view_projection` (glm::inverse of the double view_projection), linear RGB. The scene must
+// have an environment.
+glm::vec3 environment_background(const Scene& scene, const glm::dmat4& inverse_view_projection, int x, int y,
+                                 int width, int height, Evaluator lookup);
 
 } // namespace rt::raster

@@ -49,11 +49,11 @@ glm::vec3 shading_normal(const ShadeContext& ctx, const TriangleRef& t, const Va
 
 // Writes fragment k of the batch, shaded `colour`, to its pixel.
 [[gnu::always_inline]] inline void write(const OutputChannels& out, const FragmentBatch& b, std::size_t k, glm::vec3 colour) {
-    std::size_t i = std::size_t(b.y[k]) * std::size_t(out.width) + std::size_t(b.x[k]);
+    std::ptrdiff_t i = std::ptrdiff_t(b.y[k]) * out.row_stride + b.x[k];
     out.rgba[i] = glm::vec4(colour, 1.0f);
     if (!out.depth) return;
     out.depth[i] = b.eye_depth[k];
-    for (int c = 0; c < 3; ++c) out.normal[3 * i + std::size_t(c)] = b.normal[k][c];
+    for (int c = 0; c < 3; ++c) out.normal[3 * i + c] = b.normal[k][c];
     out.object_id[i] = float(b.object_id[k]);
     out.uv[2 * i] = b.uv[k].x;
     out.uv[2 * i + 1] = b.uv[k].y;
@@ -161,20 +161,25 @@ void clear_uncovered(const PixelRect& rect, const VisibilityBuffer& vis, glm::ve
     for (int y = rect.y0; y <= rect.y1; ++y)
         for (int x = rect.x0; x <= rect.x1; ++x) {
             if (vis.triangle[vis.index(x, y)] != VisibilityBuffer::none) continue;
-            std::size_t i = std::size_t(y) * std::size_t(out.width) + std::size_t(x);
+            std::ptrdiff_t i = std::ptrdiff_t(y) * out.row_stride + x;
             out.rgba[i] = glm::vec4(background, 0.0f);
             if (!out.depth) continue;
             out.depth[i] = 0.0f;
-            for (std::size_t c = 0; c < 3; ++c) out.normal[3 * i + c] = 0.0f;
+            for (int c = 0; c < 3; ++c) out.normal[3 * i + c] = 0.0f;
             out.object_id[i] = -1.0f;
             out.uv[2 * i] = 0.0f, out.uv[2 * i + 1] = 0.0f;
         }
 }
 
 OutputChannels output_channels(Image& image) {
-    if (image.aovs.empty()) return {image.width, image.rgba.data()};
-    return {image.width, image.rgba.data(), image.aovs.at("depth").data.data(), image.aovs.at("normal").data.data(),
-            image.aovs.at("object_id").data.data(), image.aovs.at("uv").data.data()};
+    if (image.aovs.empty()) return {image.width, image.width, image.rgba.data()};
+    return {image.width,
+            image.width,
+            image.rgba.data(),
+            image.aovs.at("depth").data.data(),
+            image.aovs.at("normal").data.data(),
+            image.aovs.at("object_id").data.data(),
+            image.aovs.at("uv").data.data()};
 }
 
 Fragment make_fragment(const ShadeContext& ctx, TriangleId id, const TriangleRef& t, const TriangleSetup& setup, int x,

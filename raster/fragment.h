@@ -13,6 +13,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -158,9 +159,11 @@ struct ShadeContext {
 };
 
 // Where the shading stage writes: the image's RGBA and its AOVs (core/image.h), one slot per pixel. The AOV
-// pointers are all set or all null (an image without AOVs).
+// pointers are all set or all null (an image without AOVs). Each pointer is at pixel (0, 0)'s slot.
 struct OutputChannels {
-    int width = 0;              // image width: pixel (x, y) is slot y * width + x
+    int width = 0;              // image width, pixels
+    std::ptrdiff_t row_stride = 0;  // pixel (x, y) is slot y * row_stride + x: width, or -width for rows stored
+                                    // bottom-up (a cube face's texels, raster/reflection_map.h)
     glm::vec4* rgba = nullptr;  // linear RGB, alpha 1
     float* depth = nullptr;     // "depth" Z: eye_depth
     float* normal = nullptr;    // "normal" X, Y, Z: world-space shading normal

@@ -2,9 +2,14 @@
 
 #include "raster/environment_map.h"
 
+#include <glm/matrix.hpp>
+#include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
+#include <cstddef>
 #include <utility>
 #include <vector>
 
@@ -23,6 +28,28 @@ void add(PassCounts& pass, const std::vector<TileCounts>& tiles) {
         pass.fragments_shaded += t.shaded;
     }
 }
+
+// The pixels of `rect` that no triangle covers in `vis`: the environment along their direction (15.3, as
+// draw_environment_background) or the background colour, alpha 1.
+void fill_uncovered_opaque(const Scene& scene, const View& view, const glm::dmat4* inverse_vp, Evaluator lookup,
+                           const PixelRect& rect, const VisibilityBuffer& vis, const OutputChannels& out) {
+    for (int y = rect.y0; y <= rect.y1; ++y)
+        for (int x = rect.x0; x <= rect.x1; ++x) {
+            if (vis.triangle[vis.index(x, y)] != VisibilityBuffer::none) continue;
+            glm::vec3 c = inverse_vp ? environment_background(scene, *inverse_vp, x, y, view.width, view.height, lookup)
+                                     : scene.background;
+            out.rgba[std::ptrdiff_t(y) * out.row_stride + x] = glm::vec4(c, 1.0f);
+        }
+}
+
+// What render_views keeps per job while its tiles render.
+struct JobStage {
+    Geometry geometry;
+    TileGrid grid;
+    TileBins bins;
+    glm::dmat4 inverse_vp{1.0};  // with an environment: the background's primary directions
+    std::vector<TileCounts> tiles;
+};
 
 } // namespace
 
@@ -67,6 +94,48 @@ Image render_view(const Scene& scene, const View& view, const RasterParams& para
     counts = PassCounts{geometry.counts, 0, 0};
     add(counts, tiles);
     return image;
+}
+
+void render_views(const Scene& scene, const RasterParams& params, std::span<ViewJob> jobs) {
+    std::vector<JobStage> stages(jobs.size());
+    bool environment = scene.environment.present();
+    tbb::parallel_for(std::size_t(0), jobs.size(), [&](std::size_t j) {
+        const View& view = jobs[j].view;
+        JobStage& st = stages[j];
+        st.geometry = assemble(scene, view);
+        st.grid = make_tile_grid(view.width, view.height, params.tile_size);
+        st.bins = bin_triangles(st.grid, st.geometry);
+        if (environment) st.inverse_vp = glm::inverse(glm::dmat4(view.view_projection));
+        st.tiles.assign(std::size_t(st.grid.count()), TileCounts{});
+    });
+    std::vector<int> first{0};  // job j's tiles are [first[j], first[j + 1]) of the whole job
+    for (const JobStage& st : stages) first.push_back(first.back() + st.grid.count());
+    std::vector<ShadeContext> contexts;
+    contexts.reserve(jobs.size());
+    for (std::size_t j = 0; j < jobs.size(); ++j)
+        contexts.push_back({scene, stages[j].geometry, jobs[j].view, params.interpolation, *jobs[j].evaluators});
+    tbb::enumerable_thread_specific<std::pair<VisibilityBuffer, ShadeScratch>> buffers;
+    tbb::parallel_for(tbb::blocked_range<int>(0, first.back(), 1), [&](const tbb::blocked_range<int>& r) {
+        for (int g = r.begin(); g != r.end(); ++g) {
+            std::size_t j = std::size_t(std::upper_bound(first.begin(), first.end(), g) - first.begin()) - 1;
+            int tile = g - first[j];
+            JobStage& st = stages[j];
+            const ViewJob& job = jobs[j];
+            tbb::this_task_arena::isolate([&] {  // as render_view's tiles
+                PixelRect rect = st.grid.rect(tile);
+                auto& [vis, scratch] = buffers.local();
+                vis.reset(rect);
+                st.tiles[std::size_t(tile)].rasterized = rasterize_tile(st.geometry, st.bins.of(tile), rect, vis);
+                st.tiles[std::size_t(tile)].shaded = shade_tile(contexts[j], rect, vis, job.out, scratch);
+                fill_uncovered_opaque(scene, job.view, environment ? &st.inverse_vp : nullptr,
+                                      job.evaluators->environment, rect, vis, job.out);
+            });
+        }
+    });
+    for (std::size_t j = 0; j < jobs.size(); ++j) {
+        jobs[j].counts = PassCounts{stages[j].geometry.counts, 0, 0};
+        add(jobs[j].counts, stages[j].tiles);
+    }
 }
 
 } // namespace rt::raster

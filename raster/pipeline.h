@@ -13,6 +13,7 @@
 #include "raster/view.h"
 
 #include <cstdint>
+#include <span>
 
 namespace rt::raster {
 
@@ -36,5 +37,22 @@ VisibilityPass render_visibility(const Scene& scene, const View& view, int tile_
 // with its AOVs when `aovs` (fragment.h make_output_image, reusing `target`'s memory when it fits).
 Image render_view(const Scene& scene, const View& view, const RasterParams& params,
                   const EffectEvaluators& evaluators, PassCounts& counts, Image target = {}, bool aovs = true);
+
+// One colour pass of render_views: the view, the evaluators that shade it, where its colour goes (colour alone, no
+// AOVs; rows in either order, fragment.h OutputChannels) and what it did.
+struct ViewJob {
+    View view;
+    const EffectEvaluators* evaluators = nullptr;  // must outlive render_views
+    OutputChannels out;                            // view.width x view.height pixels
+    PassCounts counts;                             // filled by render_views
+};
+
+// Colour passes from several views as one parallel job over view x tile, so that no pass waits for the one before
+// it (the cube faces of 15.5.1). Each pixel of each job gets the colour render_view(scene, job.view, params,
+// *job.evaluators, counts, {}, false) gives it, uncovered pixels included (the environment along the pixel's
+// direction, or the background colour), with alpha 1 everywhere (render_view leaves 0 where uncovered), as a
+// cube face's texels; the counts are render_view's. The bits depend neither on the thread count nor on which
+// jobs are rendered together.
+void render_views(const Scene& scene, const RasterParams& params, std::span<ViewJob> jobs);
 
 } // namespace rt::raster

@@ -10,7 +10,6 @@
 #include <glm/trigonometric.hpp>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -23,7 +22,7 @@ namespace rt::raster {
 namespace {
 
 // GL's cube faces +x, -x, +y, -y, +z, -z: the axis each view looks along and its up vector. With these ups a
-// right-handed view's image is table 8.19's face upside down (t grows upwards on screen), see to_cube_face.
+// right-handed view's image is table 8.19's face upside down (t grows upwards on screen), see face_job.
 const glm::vec3 face_axis[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
 const glm::vec3 face_up[6] = {{0, -1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}, {0, -1, 0}, {0, -1, 0}};
 
@@ -46,48 +45,54 @@ float far_plane(const Scene& scene, glm::vec3 probe, float near) {
     return std::max(far, 2.0f * near);
 }
 
-// A rendered face turned, in place, into cube-map orientation: rows flipped (table 8.19's t = 0 at the top), alpha
-// 1 (render_view left the environment or the background colour in uncovered pixels).
-void to_cube_face(Image& rendered) {
-    int n = rendered.width;
-    for (glm::vec4& texel : rendered.rgba) texel.a = 1.0f;
-    for (int j = 0; j < n / 2; ++j)
-        std::swap_ranges(rendered.rgba.begin() + std::ptrdiff_t(j) * n, rendered.rgba.begin() + std::ptrdiff_t(j + 1) * n,
-                         rendered.rgba.begin() + std::ptrdiff_t(n - 1 - j) * n);
+// A probe before its faces are rendered: where it looks from, and what shades its faces.
+struct ProbeSetup {
+    ReflectionProbe probe;
+    float far = 1.0f;
+    EffectEvaluators evaluators;
+};
+
+ProbeSetup setup_probe(const Scene& scene, int object, const Bounds& proxy, const EvaluatorsFrom& evaluators_from) {
+    const ReflectionParams& params = scene.reflection;
+    ProbeSetup s;
+    s.probe.object = object;
+    s.probe.centre = params.has_probe ? params.probe : object_bounds(scene, object).centre();
+    s.probe.proxy_min = params.has_proxy ? params.proxy_min : proxy.lo;
+    s.probe.proxy_max = params.has_proxy ? params.proxy_max : proxy.hi;
+    s.far = far_plane(scene, s.probe.centre, params.near);
+    if (evaluators_from) s.evaluators = evaluators_from(s.probe.centre);
+    return s;
 }
 
-// The six faces as a cube map of level 0 alone: the mirror looks it up bilinearly at level 0, so a mip chain
-// would be built for nothing (as a GL program that never samples a lower level does not generate one).
-CubeMap level0_cube(const std::string& name, std::array<Image, 6> faces) {
+// The cube map of level 0 alone, its six faces sized for rendering: the mirror looks it up bilinearly at level
+// 0, so a mip chain would be built for nothing (as a GL program that never samples a lower level does not
+// generate one).
+CubeMap level0_cube(const std::string& name, int size) {
     CubeMap cube;
     cube.name = name;
-    cube.size = faces[0].width;
+    cube.size = size;
     for (std::size_t f = 0; f < 6; ++f) {
         cube.faces[f].name = name + ".face" + std::to_string(f);
-        cube.faces[f].levels.push_back(MipLevel{faces[f].width, faces[f].height, std::move(faces[f].rgba)});
+        std::vector<glm::vec4> texels(std::size_t(size) * std::size_t(size));
+        cube.faces[f].levels.push_back(MipLevel{size, size, std::move(texels)});
     }
     return cube;
 }
 
-ReflectionProbe render_probe(const Scene& scene, int object, const Bounds& proxy, const EvaluatorsFrom& evaluators_from) {
+// Face f's pass, straight into the cube's texels, as GL attaches each face of the cube to the framebuffer: the
+// view's image rows run bottom-up in cube-map t (cube_face_view), so row y is texel row size - 1 - y (table
+// 8.19's t = 0 at the top), and every texel's alpha is 1.
+ViewJob face_job(const Scene& scene, ProbeSetup& s, int f) {
     const ReflectionParams& params = scene.reflection;
-    ReflectionProbe probe;
-    probe.object = object;
-    probe.centre = params.has_probe ? params.probe : object_bounds(scene, object).centre();
-    probe.proxy_min = params.has_proxy ? params.proxy_min : proxy.lo;
-    probe.proxy_max = params.has_proxy ? params.proxy_max : proxy.hi;
-    float far = far_plane(scene, probe.centre, params.near);
-    EffectEvaluators evaluators = evaluators_from ? evaluators_from(probe.centre) : EffectEvaluators{};
-    std::array<Image, 6> faces;
-    for (int f = 0; f < 6; ++f) {
-        View view = cube_face_view(probe.centre, f, params.cube_size, params.near, far, object);
-        PassCounts counts;
-        // colour alone, straight into the face's texels, as GL attaches each face of the cube to the framebuffer
-        faces[std::size_t(f)] = render_view(scene, view, scene.raster, evaluators, counts, {}, false);
-        to_cube_face(faces[std::size_t(f)]);
-    }
-    probe.cube = level0_cube("reflection_" + scene.object_names[std::size_t(object)], std::move(faces));
-    return probe;
+    int n = params.cube_size;
+    ViewJob job;
+    job.view = cube_face_view(s.probe.centre, f, n, params.near, s.far, s.probe.object);
+    job.evaluators = &s.evaluators;
+    std::vector<glm::vec4>& texels = s.probe.cube.faces[std::size_t(f)].levels[0].texels;
+    job.out.width = n;
+    job.out.row_stride = -std::ptrdiff_t(n);
+    job.out.rgba = texels.data() + std::ptrdiff_t(n - 1) * n;
+    return job;
 }
 
 // Where the ray p + t r (t >= 0) leaves the box [lo, hi] containing p: the smallest exit distance over the axes.
@@ -133,15 +138,23 @@ bool sees_other_geometry(const Scene& scene, int object) {
     return false;
 }
 
+// Every probe's six faces are rendered as one parallel job (pipeline.h render_views).
 ReflectionMaps render_reflection_maps(const Scene& scene, const EvaluatorsFrom& evaluators_from) {
-    ReflectionMaps maps;
     std::vector<int> mirrors = mirror_objects(scene);
     Bounds proxy = non_mirror_bounds(scene, mirrors);
-    for (int object : mirrors) {
-        if (!sees_other_geometry(scene, object)) continue;
-        maps.probes.push_back(render_probe(scene, object, proxy, evaluators_from));
-        maps.passes += 6;
+    std::vector<ProbeSetup> setups;
+    for (int object : mirrors)
+        if (sees_other_geometry(scene, object)) setups.push_back(setup_probe(scene, object, proxy, evaluators_from));
+    std::vector<ViewJob> jobs;
+    for (ProbeSetup& s : setups) {
+        s.probe.cube = level0_cube("reflection_" + scene.object_names[std::size_t(s.probe.object)],
+                                   scene.reflection.cube_size);
+        for (int f = 0; f < 6; ++f) jobs.push_back(face_job(scene, s, f));
     }
+    render_views(scene, scene.raster, jobs);
+    ReflectionMaps maps;
+    for (ProbeSetup& s : setups) maps.probes.push_back(std::move(s.probe));
+    maps.passes = 6 * std::uint64_t(setups.size());
     return maps;
 }
 

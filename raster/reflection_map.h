@@ -60,7 +60,8 @@ bool sees_other_geometry(const Scene& scene, int object);
 // environment lookup, raster/environment_map.h).
 using EvaluatorsFrom = std::function<EffectEvaluators(glm::vec3 eye)>;
 
-// Renders one map per mirror that needs one (6 colour passes each, render_view with evaluators_from(probe);
+// Renders one map per mirror that needs one (6 colour passes each, shaded as render_view would with
+// evaluators_from(probe), all probes' faces as one parallel job, pipeline.h render_views;
 // mirrors seen in a map show their direct lookup, no inter-reflection). An empty evaluators_from shades
 // without evaluators.
 ReflectionMaps render_reflection_maps(const Scene& scene, const EvaluatorsFrom& evaluators_from);

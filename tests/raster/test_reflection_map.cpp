@@ -1,7 +1,11 @@
 // Reflection mapping (15.5.1) on the raster side: the six face views against core/cubemap.h's orientation
 // (what a face saw is what sample_cube reads back), box projection in closed form, the passes the plan calls
 // for, and the hard cases (1x1 faces, a probe inside geometry, a mirror that sees itself, thread count).
+#include "core/cubemap.h"
+#include "core/scene_load.h"
 #include "core/shapes.h"
+#include "raster/environment_map.h"
+#include "raster/pipeline.h"
 #include "raster/raster.h"
 #include "raster/reflection_map.h"
 
@@ -9,8 +13,13 @@
 #include <glm/geometric.hpp>
 #include <tbb/global_control.h>
 
+#include <array>
 #include <cmath>
+#include <cstddef>
 #include <cstring>
+#include <span>
+#include <string>
+#include <vector>
 
 using namespace rt;
 
@@ -247,4 +256,86 @@ TEST_CASE("reflection map: hard cases stay finite and deterministic", "[reflecti
         CHECK(bitwise_equal(a.image, b.image));
         CHECK(bitwise_equal(a.side_images.at("reflection_map_1_object_1"), b.side_images.at("reflection_map_1_object_1")));
     }
+}
+
+namespace {
+
+// render_view's image of `view`, turned as render_views stores it: rows bottom-up, every alpha 1.
+std::vector<glm::vec4> face_as_stored(const Scene& s, const raster::View& view, const raster::EffectEvaluators& e,
+                                      raster::PassCounts& counts) {
+    Image image = raster::render_view(s, view, s.raster, e, counts, {}, false);
+    std::vector<glm::vec4> out;
+    for (int y = image.height - 1; y >= 0; --y)
+        for (int x = 0; x < image.width; ++x) out.push_back(glm::vec4(glm::vec3(image.at(x, y)), 1.0f));
+    return out;
+}
+
+bool same_counts(const raster::PassCounts& a, const raster::PassCounts& b) {
+    return a.assembly.submitted == b.assembly.submitted && a.assembly.clipped == b.assembly.clipped &&
+           a.assembly.culled == b.assembly.culled && a.assembly.degenerate == b.assembly.degenerate &&
+           a.fragments_rasterized == b.fragments_rasterized && a.fragments_shaded == b.fragments_shaded;
+}
+
+} // namespace
+
+TEST_CASE("reflection map: faces rendered as one job are each face's own pass, rows bottom-up, alpha 1",
+          "[reflection_map][threads]") {
+    // fig15_8 (a textured ground, a cube, a mirror sphere) with a second mirror sphere, so that each probe's faces
+    // see the other mirror through their own evaluators; faces of 40 pixels (partial tiles); with and without an
+    // environment behind them.
+    bool environment = GENERATE(false, true);
+    Scene s = load_scene(std::string(RT_SOURCE_DIR) + "/scenes/fig15_8_moved_cube.json", {});
+    Mesh second = make_sphere(0.5f, 24, 12, {1, 1});
+    transform_mesh(second, object_matrix({-1.8f, 0.5f, 0.6f}, glm::vec3(0.0f), glm::vec3(1.0f)));
+    add_object(s, second, 1);
+    if (environment) {
+        std::array<Image, 6> faces;
+        for (int f = 0; f < 6; ++f) faces[std::size_t(f)] = Image(4, 4, glm::vec4(0.1f * float(f), 0.5f, 1.0f, 1.0f));
+        s.environment.cube = cube_from_faces("faces", std::move(faces));
+    }
+    const int n = 40;
+    const glm::vec3 probe[2] = {{0.0f, 1.0f, 0.0f}, {-1.8f, 0.5f, 0.6f}};
+    const int hidden[2] = {1, 3};
+    raster::EffectEvaluators evaluators[2];
+    std::vector<raster::ViewJob> jobs;
+    std::vector<std::vector<glm::vec4>> together(12, std::vector<glm::vec4>(std::size_t(n) * n));
+    for (int p = 0; p < 2; ++p) {
+        evaluators[p].radiance = raster::environment_mirror_evaluator(s, probe[p], Evaluator::approx);
+        for (int f = 0; f < 6; ++f) {
+            raster::ViewJob job;
+            job.view = raster::cube_face_view(probe[p], f, n, 0.01f, 30.0f, hidden[p]);
+            job.evaluators = &evaluators[p];
+            job.out.width = n;
+            job.out.row_stride = -n;
+            job.out.rgba = together[std::size_t(6 * p + f)].data() + std::ptrdiff_t(n - 1) * n;
+            jobs.push_back(job);
+        }
+    }
+    {
+        tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 2);
+        raster::render_views(s, s.raster, jobs);
+    }
+    std::uint64_t shaded = 0;
+    for (std::size_t j = 0; j < jobs.size(); ++j) {
+        INFO("probe " << j / 6 << " face " << j % 6 << (environment ? " with" : " without") << " environment");
+        // one at a time on one thread, into rows stored top-down this time
+        std::vector<glm::vec4> alone(std::size_t(n) * n);
+        raster::ViewJob one = jobs[j];
+        one.out.row_stride = n;
+        one.out.rgba = alone.data();
+        {
+            tbb::global_control limit(tbb::global_control::max_allowed_parallelism, 1);
+            raster::render_views(s, s.raster, std::span<raster::ViewJob>(&one, 1));
+        }
+        raster::PassCounts counts;
+        std::vector<glm::vec4> reference = face_as_stored(s, jobs[j].view, *jobs[j].evaluators, counts);
+        CHECK(std::memcmp(together[j].data(), reference.data(), reference.size() * sizeof(glm::vec4)) == 0);
+        for (int y = 0; y < n; ++y)  // the same texels, row y of the pass being stored row n - 1 - y above
+            CHECK(std::memcmp(alone.data() + std::ptrdiff_t(y) * n, reference.data() + std::ptrdiff_t(n - 1 - y) * n,
+                              std::size_t(n) * sizeof(glm::vec4)) == 0);
+        CHECK(same_counts(jobs[j].counts, counts));
+        CHECK(same_counts(one.counts, counts));
+        shaded += counts.fragments_shaded;
+    }
+    CHECK(shaded > 12u * n);  // the faces see something besides the background
 }

@@ -138,7 +138,7 @@ Geometry assemble(const Scene& scene, const View& view) {
     g.scene = &scene;
     g.width = view.width;
     g.height = view.height;
-    g.vertices = transform_vertices(scene, view.view_projection, view.width, view.height);
+    g.vertices = transform_vertices(scene, view.view_projection, view.width, view.height, view.hidden_object);
     std::vector<ChunkRange> ranges = make_chunks(scene, view);
     std::vector<AssemblyCounts> counts(ranges.size());
     g.chunks.resize(ranges.size());

@@ -62,20 +62,22 @@ ClipVertex mesh_vertex(const Mesh& mesh, std::uint32_t i, const glm::vec4& clip)
     return v;
 }
 
-TransformedVertices transform_vertices(const Scene& scene, const glm::mat4& view_projection, int width, int height) {
+TransformedVertices transform_vertices(const Scene& scene, const glm::mat4& view_projection, int width, int height,
+                                       int hidden_object) {
     TransformedVertices out;
     std::size_t total = 0;
     for (const Mesh& mesh : scene.meshes) {
         check_mesh(scene, mesh);
         out.mesh_base.push_back(std::uint32_t(total));
-        total += mesh.positions.size();
+        if (mesh.object_id != hidden_object) total += mesh.positions.size();
     }
     RT_CHECK(total < (std::size_t(1) << 32));
     out.clip.resize(total);
     out.outcode.resize(total);
     out.window.resize(total);
     for (std::size_t m = 0; m < scene.meshes.size(); ++m)
-        transform_mesh(scene.meshes[m], view_projection, width, height, out, out.mesh_base[m]);
+        if (scene.meshes[m].object_id != hidden_object)
+            transform_mesh(scene.meshes[m], view_projection, width, height, out, out.mesh_base[m]);
     return out;
 }
 

@@ -45,7 +45,9 @@ struct TransformedVertices {
 };
 
 // Runs the vertex stage over the scene for an image of width x height pixels (in parallel; the result does not
-// depend on the thread count).
-TransformedVertices transform_vertices(const Scene& scene, const glm::mat4& view_projection, int width, int height);
+// depend on the thread count). The meshes of `hidden_object` (View::hidden_object, -1 for none), which the view
+// does not draw, get no slots: their mesh_base is the next mesh's.
+TransformedVertices transform_vertices(const Scene& scene, const glm::mat4& view_projection, int width, int height,
+                                       int hidden_object = -1);
 
 } // namespace rt::raster

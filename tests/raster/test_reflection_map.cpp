@@ -8,6 +8,7 @@
 #include "raster/pipeline.h"
 #include "raster/raster.h"
 #include "raster/reflection_map.h"
+#include "raster/vertex_stage.h"
 
 #include <catch2/catch.hpp>
 #include <glm/geometric.hpp>
@@ -338,4 +339,25 @@ TEST_CASE("reflection map: faces rendered as one job are each face's own pass, r
         shaded += counts.fragments_shaded;
     }
     CHECK(shaded > 12u * n);  // the faces see something besides the background
+}
+
+TEST_CASE("reflection map: a face's vertex stage leaves the hidden mirror's vertices out", "[reflection_map]") {
+    // room_scene: the room (object 0) and the mirror sphere (object 1) seen from its own probe.
+    Scene s = room_scene(16);
+    raster::View face = raster::cube_face_view({0, 0, 0}, 4, 16, 0.01f, 20.0f, 1);
+    raster::TransformedVertices all = raster::transform_vertices(s, face.view_projection, 16, 16);
+    raster::TransformedVertices drawn = raster::transform_vertices(s, face.view_projection, 16, 16, 1);
+    std::size_t room = s.meshes[0].positions.size();
+    REQUIRE(drawn.clip.size() == room);
+    CHECK(all.clip.size() == room + s.meshes[1].positions.size());
+    CHECK(drawn.mesh_base == std::vector<std::uint32_t>{0, std::uint32_t(room)});
+    // the room's slots are the same bits either way
+    CHECK(std::memcmp(drawn.clip.data(), all.clip.data(), room * sizeof(glm::vec4)) == 0);
+    CHECK(std::memcmp(drawn.outcode.data(), all.outcode.data(), room) == 0);
+    for (std::size_t i = 0; i < room; ++i)
+        if (all.outcode[i] == 0) CHECK(std::memcmp(&drawn.window[i], &all.window[i], sizeof(raster::WindowVertex)) == 0);
+    // and the face's pass is the same as before: its counts submit the room's triangles alone
+    raster::PassCounts counts;
+    raster::render_view(s, face, s.raster, {}, counts, {}, false);
+    CHECK(counts.assembly.submitted == s.meshes[0].indices.size() / 3);
 }

@@ -121,13 +121,9 @@ void add_light(const Scene& scene, const Material& m, std::size_t i, f32x4 visib
     color.z = lit ? color.z + (visibility * in.E.z) * (kd.z * n_dot_l + s.z) : color.z;
 }
 
-} // namespace
-
-void shade_quad(const Scene& scene, const SurfaceQuad& q, glm::vec3 eye, std::span<const float> light_visibility,
-                glm::vec3 (&out)[4]) {
-    const Material& m = scene.materials[std::size_t(q.material)];
-    Vec3x4 kd = albedo(scene, m, q);
-    Vec3x4 p = lanes(q.position), n = lanes(q.normal);
+// shade()'s ambient and lights at four points of material m with diffuse colours kd.
+void light_lanes(const Scene& scene, const Material& m, const Vec3x4& kd, const Vec3x4& p, const Vec3x4& n,
+                 glm::vec3 eye, std::span<const float> light_visibility, glm::vec3 (&out)[4]) {
     Vec3x4 v = normalize({eye.x - p.x, eye.y - p.y, eye.z - p.z});
     glm::vec3 a = scene.ambient;
     Vec3x4 color{a.x * kd.x, a.y * kd.y, a.z * kd.z};
@@ -135,6 +131,44 @@ void shade_quad(const Scene& scene, const SurfaceQuad& q, glm::vec3 eye, std::sp
     for (std::size_t i = 0; i < lights; ++i)
         add_light(scene, m, i, visibility_of(light_visibility, lights, i), p, n, v, kd, color);
     for (int k = 0; k < 4; ++k) out[k] = {color.x[k], color.y[k], color.z[k]};
+}
+
+// diffuse_albedo (shading.h) of four points of material m, each at its own lod.
+Vec3x4 albedo(const Scene& scene, const Material& m, const SurfacePoint* const (&q)[4]) {
+    if (m.diffuse_texture < 0) return splat(m.diffuse);
+    Vec3x4 kd;
+    if (q[0]->footprint_mean || q[1]->footprint_mean || q[2]->footprint_mean || q[3]->footprint_mean) {
+        for (int k = 0; k < 4; ++k) {
+            glm::vec3 c = diffuse_albedo(scene, *q[k]);
+            kd.x[k] = c.x, kd.y[k] = c.y, kd.z[k] = c.z;
+        }
+        return kd;
+    }
+    const Texture& tex = scene.textures[std::size_t(m.diffuse_texture)];
+    glm::vec2 uv[4];
+    float lod[4];
+    for (int k = 0; k < 4; ++k) uv[k] = q[k]->uv, lod[k] = diffuse_lod(tex, *q[k]);
+    glm::vec4 t[4];
+    sample_four(tex, m.sampler, uv, lod, t);
+    for (int k = 0; k < 4; ++k)
+        kd.x[k] = m.diffuse.x * t[k].x, kd.y[k] = m.diffuse.y * t[k].y, kd.z[k] = m.diffuse.z * t[k].z;
+    return kd;
+}
+
+} // namespace
+
+void shade_quad(const Scene& scene, const SurfaceQuad& q, glm::vec3 eye, std::span<const float> light_visibility,
+                glm::vec3 (&out)[4]) {
+    const Material& m = scene.materials[std::size_t(q.material)];
+    light_lanes(scene, m, albedo(scene, m, q), lanes(q.position), lanes(q.normal), eye, light_visibility, out);
+}
+
+void shade_points(const Scene& scene, const SurfacePoint* const (&points)[4], glm::vec3 eye,
+                  std::span<const float> light_visibility, glm::vec3 (&out)[4]) {
+    const Material& m = scene.materials[std::size_t(points[0]->material)];
+    glm::vec3 position[4], normal[4];
+    for (int k = 0; k < 4; ++k) position[k] = points[k]->position, normal[k] = points[k]->normal;
+    light_lanes(scene, m, albedo(scene, m, points), lanes(position), lanes(normal), eye, light_visibility, out);
 }
 
 } // namespace rt

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "core/scene.h"
+#include "core/shading.h"
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -30,5 +31,12 @@ struct SurfaceQuad {
 // visible).
 void shade_quad(const Scene& scene, const SurfaceQuad& q, glm::vec3 eye, std::span<const float> light_visibility,
                 glm::vec3 (&out)[4]);
+
+// out[k] = shade(scene, *points[k], eye, its light visibilities) without projector light, for four points of one
+// material seen from one eye, each with its own uv, footprint and lod (the truth's hits): the four texture lookups
+// batched (texture_quad.h sample_four) and the lighting in 4-lane vectors, to the bit. light_visibility as for
+// shade_quad().
+void shade_points(const Scene& scene, const SurfacePoint* const (&points)[4], glm::vec3 eye,
+                  std::span<const float> light_visibility, glm::vec3 (&out)[4]);
 
 } // namespace rt

@@ -118,6 +118,27 @@ using i32x4 = std::int32_t __attribute__((vector_size(16)));
         out[k] = blend_taps(m, wrap_pair(x0[k], m.width, s.wrap_u), wrap_pair(y0[k], m.height, s.wrap_v), fx[k], fy[k]);
 }
 
+// bilinear() at four uvs (u, v: lane k is uv[k], sanitized), lane k in level level[k].
+[[gnu::always_inline]] inline void bilinear_levels(const Texture& tex, const int (&level)[4], f32x4 u, f32x4 v,
+                                                   const glm::vec2 (&uv)[4], const Sampler& s, glm::vec4 (&out)[4]) {
+    const MipLevel* m[4];
+    f32x4 width, height;
+    for (int k = 0; k < 4; ++k) {
+        m[k] = &tex.levels[std::size_t(level[k])];
+        width[k] = float(m[k]->width), height[k] = float(m[k]->height);
+    }
+    f32x4 x = u * width - 0.5f, y = v * height - 0.5f;
+    i32x4 x0, y0;
+    f32x4 fx, fy;
+    if (!floor_lanes(x, x0, fx) || !floor_lanes(y, y0, fy)) {
+        for (int k = 0; k < 4; ++k) out[k] = bilinear(tex, level[k], uv[k], s);
+        return;
+    }
+    for (int k = 0; k < 4; ++k)
+        out[k] = blend_taps(*m[k], wrap_pair(x0[k], m[k]->width, s.wrap_u), wrap_pair(y0[k], m[k]->height, s.wrap_v),
+                            fx[k], fy[k]);
+}
+
 glm::vec4 nearest(const Texture& tex, int level, glm::vec2 uv, const Sampler& s) {
     const MipLevel& m = tex.levels[std::size_t(level)];
     return fetch(tex, level, texel_floor(uv.x * float(m.width)), texel_floor(uv.y * float(m.height)), s);
@@ -248,6 +269,34 @@ glm::vec4 sample(const Texture& tex, const Sampler& s, glm::vec2 uv, float lod) 
         for (int k = 0; k < 4; ++k) out[k] = glm::mix(out[k], upper[k], b.f);
     }
     }
+}
+
+// Built as sample_quad() is.
+[[gnu::target_clones("avx2", "default")]] void sample_four(const Texture& tex, const Sampler& s,
+                                                           const glm::vec2 (&uv)[4], const float (&lod)[4],
+                                                           glm::vec4 (&out)[4]) {
+    if (s.filter != Filter::trilinear) {  // level 0 alone: the lod plays no part
+        sample_quad(tex, s, uv, 0.0f, out);
+        return;
+    }
+    RT_CHECK(!tex.levels.empty());
+    f32x4 u = sanitize_lanes(f32x4{uv[0].x, uv[1].x, uv[2].x, uv[3].x});
+    f32x4 v = sanitize_lanes(f32x4{uv[0].y, uv[1].y, uv[2].y, uv[3].y});
+    glm::vec2 c[4] = {{u[0], v[0]}, {u[1], v[1]}, {u[2], v[2]}, {u[3], v[3]}};
+    LevelBlend b[4];
+    int l0[4], l1[4];
+    bool blend = false;
+    for (int k = 0; k < 4; ++k) {
+        b[k] = trilinear_levels(tex, lod[k]);
+        l0[k] = b[k].l0, l1[k] = b[k].l1;
+        blend = blend || b[k].f > 0.0f;
+    }
+    bilinear_levels(tex, l0, u, v, c, s, out);
+    if (!blend) return;
+    glm::vec4 upper[4];
+    bilinear_levels(tex, l1, u, v, c, s, upper);
+    for (int k = 0; k < 4; ++k)
+        if (b[k].f > 0.0f) out[k] = glm::mix(out[k], upper[k], b[k].f);
 }
 
 float texture_lod(const Texture& tex, glm::vec2 duv_dx, glm::vec2 duv_dy) {

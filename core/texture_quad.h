@@ -11,4 +11,10 @@ namespace rt {
 // operations in the same order, so out[k] is sample(tex, s, uv[k], lod) to the bit.
 void sample_quad(const Texture& tex, const Sampler& s, const glm::vec2 (&uv)[4], float lod, glm::vec4 (&out)[4]);
 
+// sample() at four uvs, each with its own lod (the truth's hits, whose ray differentials differ from pixel to
+// pixel): the coordinate arithmetic in 4-lane vectors, each lane in its own mip levels, so out[k] is
+// sample(tex, s, uv[k], lod[k]) to the bit.
+void sample_four(const Texture& tex, const Sampler& s, const glm::vec2 (&uv)[4], const float (&lod)[4],
+                 glm::vec4 (&out)[4]);
+
 } // namespace rt

@@ -1,6 +1,7 @@
 #include "raytrace/shade_hits.h"
 
 #include "core/normal_map.h"
+#include "core/shade_quad.h"
 #include "core/shading.h"
 #include "core/timing.h"
 #include "raytrace/reflection_rays.h"
@@ -379,6 +380,34 @@ void lent_projector_light(const TruthContext& context, std::span<const SurfaceHi
             out.projected[i * out.projectors + j] = scratch.lent_projected[i * max_projectors + j];
 }
 
+// Whether hits i .. i + 3 can be shaded together (shade_points): one material, seen from one origin.
+bool shades_four(std::span<const SurfaceHit> hits, std::size_t i) {
+    if (i + 4 > hits.size()) return false;
+    const SurfaceHit& h = hits[i];
+    for (std::size_t k = i + 1; k < i + 4; ++k)
+        if (hits[k].point.material != h.point.material || hits[k].ray.origin != h.ray.origin) return false;
+    return true;
+}
+
+// direct_light()'s results for hits i .. i + 3 (without projector light), their shading in four lanes: the bits
+// of shade() per hit.
+void shade_four(const TruthContext& context, std::span<const SurfaceHit> hits, const LightScratch& scratch,
+                std::size_t i, std::vector<DirectLight>& out) {
+    std::size_t lights = context.scene.lights.size();
+    std::span<const float> visibility;
+    if (context.plan.shadow)
+        visibility = std::span<const float>(scratch.shadow.visibility).subspan(i * lights, 4 * lights);
+    const SurfacePoint* points[4] = {&hits[i].point, &hits[i + 1].point, &hits[i + 2].point, &hits[i + 3].point};
+    glm::vec3 radiance[4];
+    shade_points(context.scene, points, hits[i].ray.origin, visibility, radiance);
+    for (std::size_t k = 0; k < 4; ++k) {
+        DirectLight& d = out[i + k];
+        d.radiance = radiance[k];
+        if (context.plan.shadow) d.shadow = scratch.shadow.shadowed[i + k] ? 1.0f : 0.0f;
+        d.object = float(hits[i + k].point.object_id);
+    }
+}
+
 } // namespace
 
 void direct_light(const TruthContext& context, std::span<const SurfaceHit> hits, LightScratch& scratch,
@@ -402,7 +431,12 @@ void direct_light(const TruthContext& context, std::span<const SurfaceHit> hits,
     }
     if (context.plan.projector && context.lent_projector) lent_projector_light(context, hits, scratch);  // 15.4 approx
     std::size_t lights = scene.lights.size(), projectors = scratch.projector.projectors;
-    for (std::size_t i = 0; i < hits.size(); ++i) {
+    for (std::size_t i = 0; i < hits.size();) {
+        if (!context.plan.projector && shades_four(hits, i)) {  // shade_points() has no projector light
+            shade_four(context, hits, scratch, i, out);
+            i += 4;
+            continue;
+        }
         std::span<const float> visibility;
         std::span<const glm::vec3> projected;
         DirectLight& d = out[i];
@@ -417,6 +451,7 @@ void direct_light(const TruthContext& context, std::span<const SurfaceHit> hits,
         }
         d.object = float(hits[i].point.object_id);
         d.radiance = shade(scene, hits[i].point, hits[i].ray.origin, visibility, projected);
+        ++i;
     }
 }
 

@@ -1,6 +1,6 @@
-// The quad's batched sampling and shading (core/texture_quad.h, core/shade_quad.h): the same bits as the
-// per-point functions at points chosen to take every road (wraps, levels, lights, visibilities), and one colour in
-// closed form.
+// The raster quad's and the truth's batched sampling and shading (core/texture_quad.h, core/shade_quad.h): the same
+// bits as the per-point functions at points chosen to take every road (wraps, levels, lights, visibilities), and one
+// colour in closed form.
 #include "core/shade_quad.h"
 #include "core/shading.h"
 #include "core/texture_quad.h"
@@ -56,6 +56,32 @@ TEST_CASE("sample_quad gives sample()'s bits in every lane", "[core][texture]") 
                             if (!same_bits(out[k], sample(tex, s, uv[k], lod))) ++differing;
                     }
     CHECK(compared == 3 * 3 * 3 * 8 * 8 * 4);
+    CHECK(differing == 0);
+}
+
+TEST_CASE("sample_four gives sample()'s bits in every lane, each at its own lod", "[core][texture]") {
+    Texture textures[] = {noise_texture(8, 8, 1), noise_texture(5, 3, 2), noise_texture(2048, 2, 3)};
+    const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
+    glm::vec2 corners[] = {{0.3f, 0.6f}, {0.0f, 0.0f}, {-0.07f, 1.02f}, {-3.3f, 7.9f}, {0.999f, -0.001f},
+                           {1e6f, -1e6f}, {nan, 0.5f}, {0.5f, inf}};
+    // Four lods a lookup: the lanes in different levels, one blended and one not, out of range, not finite.
+    float lods[][4] = {{0.0f, 0.5f, 1.7f, 2.0f}, {-1.0f, 100.0f, nan, inf}, {0.25f, 0.25f, 0.25f, 0.25f},
+                       {3.0f, 0.0f, 2.5f, -inf}, {0.0f, 0.0f, 0.0f, 0.0f}};
+    int compared = 0, differing = 0;
+    for (const Texture& tex : textures)
+        for (Filter f : {Filter::nearest, Filter::bilinear, Filter::trilinear})
+            for (Wrap w : {Wrap::repeat, Wrap::clamp, Wrap::mirror})
+                for (glm::vec2 c : corners)
+                    for (const auto& lod : lods) {
+                        Sampler s{f, w, w};
+                        glm::vec2 uv[4];
+                        quad_uvs(c, {0.013f, 0.002f}, {-0.001f, 0.021f}, uv);
+                        glm::vec4 out[4];
+                        sample_four(tex, s, uv, lod, out);
+                        for (int k = 0; k < 4; ++k, ++compared)
+                            if (!same_bits(out[k], sample(tex, s, uv[k], lod[k]))) ++differing;
+                    }
+    CHECK(compared == 3 * 3 * 3 * 8 * 5 * 4);
     CHECK(differing == 0);
 }
 
@@ -131,6 +157,39 @@ TEST_CASE("shade_quad gives shade()'s bits in every lane", "[core][shading]") {
         }
     }
     CHECK(compared == 800);
+    CHECK(differing == 0);
+}
+
+TEST_CASE("shade_points gives shade()'s bits in every lane, each point with its own footprint", "[core][shading]") {
+    Scene scene = lit_scene();
+    glm::vec3 eye(0.0f, 4.0f, 5.0f);
+    std::mt19937 rng(11);
+    std::uniform_int_distribution<int> pick(0, 3);
+    std::uniform_real_distribution<float> d(-1.0f, 1.0f);
+    const float factors[] = {0.0f, 0.25f, 1.0f, -0.5f};
+    int compared = 0, differing = 0;
+    for (int round = 0; round < 300; ++round) {
+        SurfaceQuad q = random_quad(rng, round % 2);
+        SurfacePoint p[4];
+        for (int k = 0; k < 4; ++k) {
+            p[k] = {q.position[k], q.normal[k], q.uv[k], q.duv_dx * (4.0f * d(rng)), q.duv_dy * (3.0f * d(rng)),
+                    q.material, 0};
+            if (round % 3 == 0) p[k].diffuse_lod = texture_lod(scene.textures[0], p[k].duv_dx, p[k].duv_dy);
+            p[k].footprint_mean = round % 7 == 0;  // the reference filter: each point's own mean
+        }
+        std::vector<float> visibility(4 * scene.lights.size());
+        for (float& v : visibility) v = factors[pick(rng)];
+        bool all_visible = round % 5 == 0;
+        std::span<const float> vis = all_visible ? std::span<const float>() : std::span<const float>(visibility);
+        const SurfacePoint* points[4] = {&p[0], &p[1], &p[2], &p[3]};
+        glm::vec3 out[4];
+        shade_points(scene, points, eye, vis, out);
+        for (int k = 0; k < 4; ++k, ++compared) {
+            std::span<const float> own = all_visible ? vis : vis.subspan(std::size_t(k) * 3, 3);
+            if (!same_bits(out[k], shade(scene, p[k], eye, own))) ++differing;
+        }
+    }
+    CHECK(compared == 1200);
     CHECK(differing == 0);
 }
 

@@ -184,17 +184,6 @@ struct TileWork {
     double ns = 0.0;  // thread time of the tiles
 };
 
-// The footprints of a tile's hits that need one (primary_footprint), in a loop of their own so that one hit's
-// divisions overlap the next's, eight hits at a time where the CPU has wide lanes.
-void add_footprints(const TruthContext& context, HitBuffer& hits, TriangleCache& triangles) {
-    FootprintBatch batch(context.differentials);
-    for (std::size_t k = 0; k < hits.count; ++k) {
-        SurfaceHit& h = hits.hits[k];
-        if (needs_footprint(context, h.hit)) batch.add(triangles.facts(context.scene, h.hit), h);
-    }
-    batch.flush();
-}
-
 // Finishes a tile's hits (finish_surface_hit) and writes their surface AOVs.
 void finish_hits(const TruthContext& context, const TruthTargets& out, HitBuffer& hits) {
     for (std::size_t k = 0; k < hits.count; ++k) {
@@ -229,7 +218,9 @@ void lent_footprints(const TruthContext& context, HitBuffer& hits, TexturePoints
 
 // Traces one tile, writes its background pixels and surface AOVs, and sorts its hits into `work`, row by row
 // (the image's memory order). Notes each ordinary hit's 4x4 pixel block for block_order(). The hits' surfaces
-// are made in the three steps of hit.h, each over all of them, their normals and footprints eight at a time.
+// are made in the three steps of hit.h, steps 1 and 2 in one loop over the hits (their normals and footprints
+// batched eight at a time: one hit's divisions overlap the next's) while the hit triangle's facts are at hand
+// (on a mesh of millions of triangles the cache would no longer hold them in a second loop), step 3 in another.
 void trace_tile_hits(const TruthContext& context, TraceMode mode, const Tile& tile, const TruthTargets& out,
                      TileWork& work) {
     trace_primary_tile(context.embree, context.camera, mode, tile, work.traced);
@@ -239,6 +230,7 @@ void trace_tile_hits(const TruthContext& context, TraceMode mode, const Tile& ti
     work.block_of.resize(pixels);
     bool with_ng = casts_secondary_rays(context.plan);
     NormalBatch normals;
+    FootprintBatch footprints(context.differentials);
     int width = context.camera.camera.width, blocks_per_row = (tile.width + 3) / 4;
     for (int y = 0; y < tile.height; ++y) {
         for (int x = 0; x < tile.width; ++x) {
@@ -250,17 +242,19 @@ void trace_tile_hits(const TruthContext& context, TraceMode mode, const Tile& ti
                 out.rgba[i] = glm::vec4(environment_radiance(context.scene, ray.direction, context.environment), 0.0f);
                 continue;
             }
-            TriangleFacts& facts = work.triangles.facts(context.scene, hit, false);  // add_footprints() adds
+            bool footprint = needs_footprint(context, hit);
+            TriangleFacts& facts = work.triangles.facts(context.scene, hit, footprint);
             const Material& material = context.scene.materials[std::size_t(facts.tri.mesh->material)];
             bool mirror = context.plan.reflection && material.mirror;
             if (!mirror) work.block_of[work.ordinary.count] = std::uint32_t((y / 4) * blocks_per_row + x / 4);
-            surface_hit_base(context.scene, facts, ray, hit, with_ng, (mirror ? work.mirrors : work.ordinary).add(i),
-                             &normals);
+            SurfaceHit& h = (mirror ? work.mirrors : work.ordinary).add(i);
+            surface_hit_base(context.scene, facts, ray, hit, with_ng, h, &normals);
+            if (footprint) footprints.add(facts, h);  // primary_footprint(); the hit stays in place
         }
     }
     normals.flush();
+    footprints.flush();
     for (HitBuffer* hits : {&work.ordinary, &work.mirrors}) {
-        add_footprints(context, *hits, work.triangles);
         finish_hits(context, out, *hits);
         if (context.lent_texture) lent_footprints(context, *hits, work.lent_textures);
     }

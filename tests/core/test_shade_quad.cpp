@@ -11,6 +11,7 @@
 #include <cstring>
 #include <limits>
 #include <random>
+#include <vector>
 
 using namespace rt;
 
@@ -34,55 +35,74 @@ void quad_uvs(glm::vec2 corner, glm::vec2 dx, glm::vec2 dy, glm::vec2 (&uv)[4]) 
 
 } // namespace
 
-TEST_CASE("sample_quad gives sample()'s bits in every lane", "[core][texture]") {
-    // A power-of-two, an odd-sized and a 2048-texel-wide texture (whose x at uv 1e6 passes 2^30 texels).
-    Texture textures[] = {noise_texture(8, 8, 1), noise_texture(5, 3, 2), noise_texture(2048, 2, 3)};
+namespace {
+
+// The corners of the quads looked up: inside, on edges, wrapped far away, saturated, not finite.
+std::vector<glm::vec2> lookup_corners() {
     const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
-    glm::vec2 corners[] = {{0.3f, 0.6f}, {0.0f, 0.0f}, {-0.07f, 1.02f}, {-3.3f, 7.9f}, {0.999f, -0.001f},
-                           {1e6f, -1e6f}, {nan, 0.5f}, {0.5f, inf}};
-    float lods[] = {0.0f, 0.5f, 1.7f, 2.0f, -1.0f, 100.0f, nan, inf};
+    return {{0.3f, 0.6f}, {0.0f, 0.0f}, {-0.07f, 1.02f}, {-3.3f, 7.9f}, {0.999f, -0.001f},
+            {1e6f, -1e6f}, {nan, 0.5f}, {0.5f, inf}};
+}
+
+// Lookups compared with sample() lane by lane.
+struct LaneCount {
     int compared = 0, differing = 0;
+};
+
+// Every texture x filter x wrap x corner x entry of `lods`: `four(tex, sampler, uv, lods[i], out)` against
+// sample() at each lane's uv and lod `lane_lod(lods[i], k)`.
+template <class Lod, class Four, class LaneLod>
+LaneCount against_sample(const std::vector<Texture>& textures, const std::vector<Lod>& lods, Four four,
+                         LaneLod lane_lod) {
+    LaneCount n;
     for (const Texture& tex : textures)
         for (Filter f : {Filter::nearest, Filter::bilinear, Filter::trilinear})
             for (Wrap w : {Wrap::repeat, Wrap::clamp, Wrap::mirror})
-                for (glm::vec2 c : corners)
-                    for (float lod : lods) {
+                for (glm::vec2 c : lookup_corners())
+                    for (const Lod& lod : lods) {
                         Sampler s{f, w, w};
                         glm::vec2 uv[4];
                         quad_uvs(c, {0.013f, 0.002f}, {-0.001f, 0.021f}, uv);
                         glm::vec4 out[4];
-                        sample_quad(tex, s, uv, lod, out);
-                        for (int k = 0; k < 4; ++k, ++compared)
-                            if (!same_bits(out[k], sample(tex, s, uv[k], lod))) ++differing;
+                        four(tex, s, uv, lod, out);
+                        for (int k = 0; k < 4; ++k, ++n.compared)
+                            if (!same_bits(out[k], sample(tex, s, uv[k], lane_lod(lod, k)))) ++n.differing;
                     }
-    CHECK(compared == 3 * 3 * 3 * 8 * 8 * 4);
-    CHECK(differing == 0);
+    return n;
+}
+
+// A power-of-two, an odd-sized and a 2048-texel-wide texture (whose x at uv 1e6 passes 2^30 texels).
+std::vector<Texture> lookup_textures() {
+    return {noise_texture(8, 8, 1), noise_texture(5, 3, 2), noise_texture(2048, 2, 3)};
+}
+
+} // namespace
+
+TEST_CASE("sample_quad gives sample()'s bits in every lane", "[core][texture]") {
+    const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
+    std::vector<float> lods = {0.0f, 0.5f, 1.7f, 2.0f, -1.0f, 100.0f, nan, inf};
+    auto quad = [](const Texture& t, const Sampler& s, const glm::vec2(&uv)[4], float lod, glm::vec4(&out)[4]) {
+        sample_quad(t, s, uv, lod, out);
+    };
+    LaneCount n = against_sample(lookup_textures(), lods, quad, [](float lod, int) { return lod; });
+    CHECK(n.compared == 3 * 3 * 3 * 8 * 8 * 4);
+    CHECK(n.differing == 0);
 }
 
 TEST_CASE("sample_four gives sample()'s bits in every lane, each at its own lod", "[core][texture]") {
-    Texture textures[] = {noise_texture(8, 8, 1), noise_texture(5, 3, 2), noise_texture(2048, 2, 3)};
     const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
-    glm::vec2 corners[] = {{0.3f, 0.6f}, {0.0f, 0.0f}, {-0.07f, 1.02f}, {-3.3f, 7.9f}, {0.999f, -0.001f},
-                           {1e6f, -1e6f}, {nan, 0.5f}, {0.5f, inf}};
     // Four lods a lookup: the lanes in different levels, one blended and one not, out of range, not finite.
-    float lods[][4] = {{0.0f, 0.5f, 1.7f, 2.0f}, {-1.0f, 100.0f, nan, inf}, {0.25f, 0.25f, 0.25f, 0.25f},
-                       {3.0f, 0.0f, 2.5f, -inf}, {0.0f, 0.0f, 0.0f, 0.0f}};
-    int compared = 0, differing = 0;
-    for (const Texture& tex : textures)
-        for (Filter f : {Filter::nearest, Filter::bilinear, Filter::trilinear})
-            for (Wrap w : {Wrap::repeat, Wrap::clamp, Wrap::mirror})
-                for (glm::vec2 c : corners)
-                    for (const auto& lod : lods) {
-                        Sampler s{f, w, w};
-                        glm::vec2 uv[4];
-                        quad_uvs(c, {0.013f, 0.002f}, {-0.001f, 0.021f}, uv);
-                        glm::vec4 out[4];
-                        sample_four(tex, s, uv, lod, out);
-                        for (int k = 0; k < 4; ++k, ++compared)
-                            if (!same_bits(out[k], sample(tex, s, uv[k], lod[k]))) ++differing;
-                    }
-    CHECK(compared == 3 * 3 * 3 * 8 * 5 * 4);
-    CHECK(differing == 0);
+    struct Lods {
+        float lane[4];
+    };
+    std::vector<Lods> lods = {{{0.0f, 0.5f, 1.7f, 2.0f}}, {{-1.0f, 100.0f, nan, inf}}, {{0.25f, 0.25f, 0.25f, 0.25f}},
+                              {{3.0f, 0.0f, 2.5f, -inf}}, {{0.0f, 0.0f, 0.0f, 0.0f}}};
+    auto four = [](const Texture& t, const Sampler& s, const glm::vec2(&uv)[4], const Lods& lod, glm::vec4(&out)[4]) {
+        sample_four(t, s, uv, lod.lane, out);
+    };
+    LaneCount n = against_sample(lookup_textures(), lods, four, [](const Lods& lod, int k) { return lod.lane[k]; });
+    CHECK(n.compared == 3 * 3 * 3 * 8 * 5 * 4);
+    CHECK(n.differing == 0);
 }
 
 namespace {

@@ -507,10 +507,8 @@ struct WindowLanes {
     f32x4 d = splat(depth), r[4];
     for (std::size_t j = 0; j < 4; ++j) __builtin_memcpy(&r[j], first + j * row, sizeof r[j]);
     i32x4 lit0 = r[0] >= d, lit1 = r[1] >= d, lit2 = r[2] >= d, lit3 = r[3] >= d;
-    int all = _mm_movemask_ps(__m128((lit0 & lit1) & (lit2 & lit3)));
-    int any = _mm_movemask_ps(__m128((lit0 | lit1) | (lit2 | lit3)));
-    if (all == 15) return 1.0f;
-    return any == 0 ? 0.0f : -1.0f;
+    if (all_lanes((lit0 & lit1) & (lit2 & lit3))) return 1.0f;
+    return no_lane((lit0 | lit1) | (lit2 | lit3)) ? 0.0f : -1.0f;
 }
 
 // Lane k's window compared with its depth, row by row: 1 or 0 when every texel compares alike, else -1.

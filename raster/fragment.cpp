@@ -280,8 +280,7 @@ bool gather_lanes(const ShadeContext& ctx, int qx, int qy, TriangleId id, unsign
     if (r.normal_mapped) return false;
     const TriangleRef& t = batch.triangles[r.batch_index];
     QuadLanes q;
-    if (!quad_lanes(r.setup, t, qx, qy, {ctx.view.width, ctx.view.height}, ctx.interpolation, ctx.view.eye,
-                    r.double_sided, q))
+    if (!quad_lanes(r.setup, t, batch.centres.quad(qx, qy), ctx.interpolation, ctx.view.eye, r.double_sided, q))
         return false;
     if (lanes == 15u)
         push_lanes(batch, q, id, t, *r.mesh, r.batch_index, qx, qy);
@@ -350,6 +349,7 @@ void evaluate(const ShadeContext& ctx, ShadeScratch& s, std::size_t lights) {
 
 void gather_tile(const ShadeContext& ctx, const PixelRect& rect, const VisibilityBuffer& vis, FragmentBatch& batch) {
     batch.begin(rect.empty() ? 0 : std::size_t(rect.x1 - rect.x0 + 1) * std::size_t(rect.y1 - rect.y0 + 1));
+    batch.centres.set(rect, {ctx.view.width, ctx.view.height});
     QuadCache quad;
     quad.begin_quad(true);
     for (int qy = rect.y0 & ~1; qy <= rect.y1; qy += 2)

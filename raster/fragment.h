@@ -7,6 +7,7 @@
 #include "core/shading.h"
 #include "raster/assembly.h"
 #include "raster/interpolate.h"
+#include "raster/quad_fragments.h"
 #include "raster/rasterize.h"
 #include "raster/view.h"
 
@@ -38,15 +39,28 @@ struct Fragment {
 // bottom-left, bottom-right). Spaces and units are Fragment's. corners[k] points into `triangles`, the tile's
 // triangles set up once each, valid while the batch is evaluated and shaded.
 struct FragmentBatch {
-    std::vector<int> x, y;
-    std::vector<glm::vec3> position, normal;
-    std::vector<glm::vec2> uv, duv_dx, duv_dy;
-    std::vector<int> material, object_id;
-    std::vector<float> eye_depth;
-    std::vector<std::uint8_t> front_facing;
-    std::vector<TriangleId> triangle;
-    std::vector<std::uint32_t> corners;  // index into `triangles`
-    std::vector<glm::dvec3> weights;
+    // A per-fragment array: a std::vector whose resize leaves new elements uninitialised (default-initialised, as
+    // `new T` does) instead of zeroing them, since gathering writes every element it keeps.
+    template <class T> struct Uninitialised : std::allocator<T> {
+        template <class U> struct rebind { using other = Uninitialised<U>; };
+        Uninitialised() = default;
+        template <class U> Uninitialised(const Uninitialised<U>&) noexcept {}
+        template <class U> void construct(U* p) noexcept { ::new (static_cast<void*>(p)) U; }
+        template <class U, class... Args> void construct(U* p, Args&&... args) {
+            ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+        }
+    };
+    template <class T> using Array = std::vector<T, Uninitialised<T>>;
+
+    Array<int> x, y;
+    Array<glm::vec3> position, normal;
+    Array<glm::vec2> uv, duv_dx, duv_dy;
+    Array<int> material, object_id;
+    Array<float> eye_depth;
+    Array<std::uint8_t> front_facing;
+    Array<TriangleId> triangle;
+    Array<std::uint32_t> corners;  // index into `triangles`
+    Array<glm::dvec3> weights;
     std::vector<TriangleRef> triangles;
     // The quads that one triangle covers only partly, as a GPU runs them: the covered pixels are fragments of the
     // batch and the others helper lanes, all four shaded at once (core/shade_quad.h) and only the fragments
@@ -61,11 +75,13 @@ struct FragmentBatch {
         glm::vec2 uv[4];
     };
     std::vector<PartialQuad> partial_quads;  // by `first`, increasing
+    PixelCentres centres;                    // the tile's pixel centres in NDC, set by gather_tile
 
     std::size_t size() const { return x.size(); }
     // Gathering: begin() empties the batch and sizes every per-fragment array to `capacity` (a whole tile: no
-    // reallocation once a tile that big was gathered); the appends below write at `gathered`, and end() trims
-    // the arrays to what they wrote. Appending costs a store per array, not a vector's capacity check.
+    // reallocation once a tile that big was gathered, and no element written); the appends below write at
+    // `gathered`, and end() trims the arrays to what they wrote. Appending costs a store per array, not a
+    // vector's capacity check.
     void begin(std::size_t capacity);
     void end();
     std::size_t gathered = 0;

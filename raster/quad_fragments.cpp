@@ -76,16 +76,26 @@ struct Vec3x4 {
 
 } // namespace
 
-[[gnu::target_clones("avx2", "default")]] bool quad_lanes(const TriangleSetup& s, const TriangleRef& t, int qx, int qy,
-                                                          const PixelGrid& grid, Interpolation mode, glm::vec3 eye,
-                                                          bool double_sided, QuadLanes& out) {
+QuadCentres quad_centres(int qx, int qy, const PixelGrid& grid) {
+    glm::dvec2 top_left = pixel_to_ndc(double(qx) + 0.5, double(qy) + 0.5, grid.width, grid.height);
+    glm::dvec2 bottom_right = pixel_to_ndc(double(qx + 1) + 0.5, double(qy + 1) + 0.5, grid.width, grid.height);
+    return {{top_left.x, bottom_right.x}, {top_left.y, bottom_right.y}};
+}
+
+void PixelCentres::set(const PixelRect& rect, const PixelGrid& grid) {
+    x0_ = rect.x0 & ~1, y0_ = rect.y0 & ~1;
+    x_.resize(std::size_t((rect.x1 | 1) - x0_ + 1));
+    y_.resize(std::size_t((rect.y1 | 1) - y0_ + 1));
+    for (std::size_t i = 0; i < x_.size(); ++i) x_[i] = pixel_to_ndc(double(x0_ + int(i)) + 0.5, 0.5, grid.width, grid.height).x;
+    for (std::size_t j = 0; j < y_.size(); ++j) y_[j] = pixel_to_ndc(0.5, double(y0_ + int(j)) + 0.5, grid.width, grid.height).y;
+}
+
+[[gnu::target_clones("avx2", "default")]] bool quad_lanes(const TriangleSetup& s, const TriangleRef& t,
+                                                          const QuadCentres& centres, Interpolation mode,
+                                                          glm::vec3 eye, bool double_sided, QuadLanes& out) {
     if (!s.usable()) return false;
-    // core/camera_rays.h pixel_to_ndc at the centres (the lane offsets added to qx, qy exactly).
-    // The quad's two columns and two rows, {x0, x1, y0, y1}, in one division.
-    f64x4 centre = (f64x4{double(qx), double(qx), double(qy), double(qy)} + f64x4{0.0, 1.0, 0.0, 1.0}) + 0.5;
-    f64x4 scaled = 2.0 * centre / f64x4{double(grid.width), double(grid.width), double(grid.height), double(grid.height)};
-    f64x4 nx = f64x4{scaled[0], scaled[1], scaled[0], scaled[1]} - 1.0;
-    f64x4 ny = 1.0 - f64x4{scaled[2], scaled[2], scaled[3], scaled[3]};
+    f64x4 nx = {centres.x[0], centres.x[1], centres.x[0], centres.x[1]};
+    f64x4 ny = {centres.y[0], centres.y[0], centres.y[1], centres.y[1]};
     const glm::dvec2 &a = s.ndc[0], &b = s.ndc[1], &c = s.ndc[2];
     f64x4 bary[3];
     barycentric(b, c, nx, ny, s.inv_area, bary[0]);

@@ -12,6 +12,9 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include <cstddef>
+#include <vector>
+
 namespace rt::raster {
 
 // Lane k is pixel (qx + (k & 1), qy + (k >> 1)): top-left, top-right, bottom-left, bottom-right.
@@ -24,11 +27,34 @@ struct QuadLanes {
     UvDerivatives duv;       // the quad's uv differences (interpolate.h quad_uv_derivatives), texture space per pixel
 };
 
-// Fills `out` for the quad at (qx, qy) of triangle `t` (set up as `s`), seen from `eye`, and returns true; returns
-// false (out then undefined) where make_fragment would take another road for some lane: a triangle degenerate in
-// double (the snapped fall-back of screen_barycentrics), or an interpolated normal without a usable length (the
-// face normal). A normal-mapped mesh is not for this function: its normal is the map's.
-bool quad_lanes(const TriangleSetup& s, const TriangleRef& t, int qx, int qy, const PixelGrid& grid,
-                Interpolation mode, glm::vec3 eye, bool double_sided, QuadLanes& out);
+// The NDC of a quad's pixel centres: x of its two columns, y of its two rows (core/camera_rays.h pixel_to_ndc).
+struct QuadCentres {
+    double x[2], y[2];
+};
+
+QuadCentres quad_centres(int qx, int qy, const PixelGrid& grid);
+
+// pixel_to_ndc of the centres of a rectangle's columns and rows, computed once per tile (two divisions per column
+// and row) rather than once per quad: the same bits.
+class PixelCentres {
+public:
+    // Holds the columns and rows of the quads that cover `rect` (even x0, y0 through odd x1, y1).
+    void set(const PixelRect& rect, const PixelGrid& grid);
+    QuadCentres quad(int qx, int qy) const {
+        std::size_t i = std::size_t(qx - x0_), j = std::size_t(qy - y0_);
+        return {{x_[i], x_[i + 1]}, {y_[j], y_[j + 1]}};
+    }
+
+private:
+    int x0_ = 0, y0_ = 0;
+    std::vector<double> x_, y_;
+};
+
+// Fills `out` for the quad with pixel centres `centres` of triangle `t` (set up as `s`), seen from `eye`, and
+// returns true; returns false (out then undefined) where make_fragment would take another road for some lane: a
+// triangle degenerate in double (the snapped fall-back of screen_barycentrics), or an interpolated normal without
+// a usable length (the face normal). A normal-mapped mesh is not for this function: its normal is the map's.
+bool quad_lanes(const TriangleSetup& s, const TriangleRef& t, const QuadCentres& centres, Interpolation mode,
+                glm::vec3 eye, bool double_sided, QuadLanes& out);
 
 } // namespace rt::raster

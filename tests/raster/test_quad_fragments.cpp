@@ -52,7 +52,7 @@ void compare_quads(const Scene& scene, const TriangleRef& t, Interpolation mode,
     for (int qy = 0; qy < 64; qy += 2)
         for (int qx = 0; qx < 64; qx += 2) {
             QuadLanes q;
-            if (!quad_lanes(s, t, qx, qy, {64, 64}, mode, view.eye, double_sided, q)) continue;
+            if (!quad_lanes(s, t, quad_centres(qx, qy, {64, 64}), mode, view.eye, double_sided, q)) continue;
             ++n.lanes;
             UvDerivatives duv = quad_uv_derivatives(s, t, qx, qy, {64, 64}, mode);
             n.mismatches += same_bits(&duv, &q.duv, sizeof duv) ? 0 : 1;
@@ -84,16 +84,36 @@ TEST_CASE("a quad's fragments four lanes at once are make_fragment's bits", "[ra
     CHECK(n.mismatches == 0);
 }
 
+TEST_CASE("a tile's pixel centres are pixel_to_ndc's at every quad, odd edges and odd image sizes included", "[raster][quad]") {
+    PixelGrid grid{37, 23};  // odd: 2 (x + 0.5) / width is not exact in binary
+    for (PixelRect rect : {PixelRect{0, 0, 36, 22}, PixelRect{5, 3, 17, 11}, PixelRect{32, 16, 36, 22}}) {
+        PixelCentres centres;
+        centres.set(rect, grid);
+        for (int qy = rect.y0 & ~1; qy <= rect.y1; qy += 2)
+            for (int qx = rect.x0 & ~1; qx <= rect.x1; qx += 2) {
+                QuadCentres c = centres.quad(qx, qy);
+                for (int k = 0; k < 4; ++k) {
+                    int x = qx + (k & 1), y = qy + (k >> 1);
+                    glm::dvec2 expected = pixel_to_ndc(double(x) + 0.5, double(y) + 0.5, grid.width, grid.height);
+                    CHECK(same_bits(&c.x[k & 1], &expected.x, sizeof(double)));
+                    CHECK(same_bits(&c.y[k >> 1], &expected.y, sizeof(double)));
+                }
+                QuadCentres alone = quad_centres(qx, qy, grid);
+                CHECK(same_bits(&c, &alone, sizeof c));
+            }
+    }
+}
+
 TEST_CASE("quad_lanes leaves a degenerate triangle and a zero normal to make_fragment", "[raster][quad]") {
     TriangleRef t;
     for (ClipVertex& c : t.corner) c.clip = {0.5f, 0.5f, 0.0f, 1.0f}, c.normal = {0.0f, 0.0f, 1.0f};
     QuadLanes q;
-    CHECK_FALSE(quad_lanes(triangle_setup(t), t, 0, 0, {8, 8}, Interpolation::perspective, {}, false, q));
+    CHECK_FALSE(quad_lanes(triangle_setup(t), t, quad_centres(0, 0, {8, 8}), Interpolation::perspective, {}, false, q));
     t.corner[1].clip = {-0.5f, 0.5f, 0.0f, 1.0f};
     t.corner[2].clip = {0.5f, -0.5f, 0.0f, 1.0f};
-    CHECK(quad_lanes(triangle_setup(t), t, 0, 0, {8, 8}, Interpolation::perspective, {}, false, q));
+    CHECK(quad_lanes(triangle_setup(t), t, quad_centres(0, 0, {8, 8}), Interpolation::perspective, {}, false, q));
     for (ClipVertex& c : t.corner) c.normal = glm::vec3(0.0f);
-    CHECK_FALSE(quad_lanes(triangle_setup(t), t, 0, 0, {8, 8}, Interpolation::perspective, {}, false, q));
+    CHECK_FALSE(quad_lanes(triangle_setup(t), t, quad_centres(0, 0, {8, 8}), Interpolation::perspective, {}, false, q));
 }
 
 namespace {

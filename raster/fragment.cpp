@@ -222,6 +222,12 @@ namespace {
 
 // The triangle seen at each lane of the quad at (qx, qy): `none` outside `rect` or where nothing is.
 void quad_ids(const PixelRect& rect, const VisibilityBuffer& vis, int qx, int qy, TriangleId (&id)[4]) {
+    if (qx >= rect.x0 && qx + 1 <= rect.x1 && qy >= rect.y0 && qy + 1 <= rect.y1) {  // inside: every tile's quads
+        const TriangleId* top = vis.triangle.data() + vis.index(qx, qy);   // but where an edge is odd
+        const TriangleId* bottom = top + vis.width;
+        id[0] = top[0], id[1] = top[1], id[2] = bottom[0], id[3] = bottom[1];
+        return;
+    }
     for (int k = 0; k < 4; ++k) {
         int x = qx + (k & 1), y = qy + (k >> 1);
         bool inside = x >= rect.x0 && x <= rect.x1 && y >= rect.y0 && y <= rect.y1;
@@ -311,6 +317,11 @@ void gather_quad(const ShadeContext& ctx, const PixelRect& rect, const Visibilit
     quad.begin_quad();
     TriangleId id[4];
     quad_ids(rect, vis, qx, qy, id);
+    if (id[0] == id[1] && id[0] == id[2] && id[0] == id[3]) {  // one triangle over the whole quad, or none
+        if (id[0] != VisibilityBuffer::none && !gather_lanes(ctx, qx, qy, id[0], 15u, quad, batch))
+            gather_pixels(ctx, qx, qy, id[0], 15u, quad, batch);
+        return;
+    }
     unsigned done = 0;
     for (int k = 0; k < 4; ++k) {
         if (id[k] == VisibilityBuffer::none || (done & (1u << k))) continue;

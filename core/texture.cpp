@@ -103,19 +103,69 @@ using i32x4 = std::int32_t __attribute__((vector_size(16)));
     return true;
 }
 
-// bilinear() at four uvs (u, v: lane k is uv[k], sanitized) in one level.
+// glm::mix(x, y, a) of two RGBA texels in one SSE register each: x * (1 - a) + y * a, channel by channel, the
+// same operations in the same order (nothing is contracted: neither build has FMA), so the same bits.
+[[gnu::always_inline]] inline __m128 mix_texels(__m128 x, __m128 y, float a) {
+    return _mm_add_ps(_mm_mul_ps(x, _mm_set1_ps(1.0f - a)), _mm_mul_ps(y, _mm_set1_ps(a)));
+}
+
+// A texel as one 128-bit load (unaligned: glm::vec4 is aligned to 4 bytes only).
+[[gnu::always_inline]] inline __m128 load_texel(const glm::vec4* t) {
+    return _mm_loadu_ps(reinterpret_cast<const float*>(t));
+}
+
+// wrap_pair() of four lanes' columns (or rows) i as vectors: lane k's pair is (first[k], second[k]). Clamp and a
+// power-of-two repeat (where the low bits of two's complement are the remainder, and i + 1 wraps to 0 exactly
+// when i's remainder is size - 1) in any lane; the other modes only where every lane is inside, where wrap_pair
+// leaves i and i + 1 as they are. False, nothing set, otherwise. |i| <= 2^30 (floor_lanes), so i + 1 never
+// overflows.
+[[gnu::always_inline]] inline bool wrap_lanes(i32x4 i, int size, Wrap wrap, i32x4& first, i32x4& second) {
+    const i32x4 next = i + 1;
+    if (wrap == Wrap::clamp) {
+        const i32x4 zero = {0, 0, 0, 0}, last = zero + (size - 1);
+        first = i < zero ? zero : (i > last ? last : i);
+        second = next < zero ? zero : (next > last ? last : next);
+        return true;
+    }
+    if (wrap == Wrap::repeat && (size & (size - 1)) == 0) {
+        first = i & (size - 1), second = next & (size - 1);
+        return true;
+    }
+    i32x4 inside = (i >= 0) & (next < size);
+    if (!(inside[0] && inside[1] && inside[2] && inside[3])) return false;
+    first = i, second = next;
+    return true;
+}
+
+// bilinear() at four uvs (u, v: lane k is uv[k], sanitized) in one level, each lane's RGBA in one register: the
+// four lanes' floors, wraps and texel indices in 4-lane vectors, then per lane four 128-bit loads and blend_taps'
+// three mixes in SSE (the same operations in the same order, so bilinear()'s bits).
 [[gnu::always_inline]] inline void bilinear_quad(const Texture& tex, int level, f32x4 u, f32x4 v,
-                                                 const glm::vec2 (&uv)[4], const Sampler& s, glm::vec4 (&out)[4]) {
+                                                 const glm::vec2 (&uv)[4], const Sampler& s, __m128 (&out)[4]) {
     const MipLevel& m = tex.levels[std::size_t(level)];
     f32x4 x = u * float(m.width) - 0.5f, y = v * float(m.height) - 0.5f;
     i32x4 x0, y0;
     f32x4 fx, fy;
-    if (!floor_lanes(x, x0, fx) || !floor_lanes(y, y0, fy)) {
-        for (int k = 0; k < 4; ++k) out[k] = bilinear(tex, level, uv[k], s);
+    // Texel indices row * width + column fit an int when the level has fewer than 2^31 texels (any that fits
+    // in memory).
+    constexpr std::size_t int_indices = std::size_t(1) << 31;
+    i32x4 i0, i1, j0, j1;
+    if (m.texels.size() >= int_indices || !floor_lanes(x, x0, fx) || !floor_lanes(y, y0, fy) ||
+        !wrap_lanes(x0, m.width, s.wrap_u, i0, i1) || !wrap_lanes(y0, m.height, s.wrap_v, j0, j1)) {
+        for (int k = 0; k < 4; ++k) {
+            glm::vec4 c = bilinear(tex, level, uv[k], s);
+            out[k] = load_texel(&c);
+        }
         return;
     }
-    for (int k = 0; k < 4; ++k)
-        out[k] = blend_taps(m, wrap_pair(x0[k], m.width, s.wrap_u), wrap_pair(y0[k], m.height, s.wrap_v), fx[k], fy[k]);
+    const i32x4 row0 = j0 * m.width, row1 = j1 * m.width;
+    const i32x4 t00 = row0 + i0, t01 = row0 + i1, t10 = row1 + i0, t11 = row1 + i1;
+    const glm::vec4* texels = m.texels.data();
+    for (int k = 0; k < 4; ++k) {
+        __m128 top = mix_texels(load_texel(texels + t00[k]), load_texel(texels + t01[k]), fx[k]);
+        __m128 bottom = mix_texels(load_texel(texels + t10[k]), load_texel(texels + t11[k]), fx[k]);
+        out[k] = mix_texels(top, bottom, fy[k]);
+    }
 }
 
 // bilinear() at four uvs (u, v: lane k is uv[k], sanitized), lane k in level level[k].
@@ -252,23 +302,23 @@ glm::vec4 sample(const Texture& tex, const Sampler& s, glm::vec2 uv, float lod) 
     f32x4 u = sanitize_lanes(f32x4{uv[0].x, uv[1].x, uv[2].x, uv[3].x});
     f32x4 v = sanitize_lanes(f32x4{uv[0].y, uv[1].y, uv[2].y, uv[3].y});
     glm::vec2 c[4] = {{u[0], v[0]}, {u[1], v[1]}, {u[2], v[2]}, {u[3], v[3]}};
-    switch (s.filter) {
-    case Filter::nearest:
+    if (s.filter == Filter::nearest) {
         for (int k = 0; k < 4; ++k) out[k] = nearest(tex, 0, c[k], s);
         return;
-    case Filter::bilinear:
-        bilinear_quad(tex, 0, u, v, c, s, out);
-        return;
-    case Filter::trilinear:
-    default: {
+    }
+    __m128 lower[4];
+    if (s.filter == Filter::bilinear) {
+        bilinear_quad(tex, 0, u, v, c, s, lower);
+    } else {  // trilinear
         const LevelBlend b = trilinear_levels(tex, lod);
-        bilinear_quad(tex, b.l0, u, v, c, s, out);
-        if (!(b.f > 0.0f)) return;
-        glm::vec4 upper[4];
-        bilinear_quad(tex, b.l1, u, v, c, s, upper);
-        for (int k = 0; k < 4; ++k) out[k] = glm::mix(out[k], upper[k], b.f);
+        bilinear_quad(tex, b.l0, u, v, c, s, lower);
+        if (b.f > 0.0f) {
+            __m128 upper[4];
+            bilinear_quad(tex, b.l1, u, v, c, s, upper);
+            for (int k = 0; k < 4; ++k) lower[k] = mix_texels(lower[k], upper[k], b.f);
+        }
     }
-    }
+    for (int k = 0; k < 4; ++k) _mm_storeu_ps(reinterpret_cast<float*>(&out[k]), lower[k]);
 }
 
 // Built as sample_quad() is.

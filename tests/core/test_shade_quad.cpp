@@ -105,6 +105,35 @@ TEST_CASE("sample_four gives sample()'s bits in every lane, each at its own lod"
     CHECK(n.differing == 0);
 }
 
+TEST_CASE("sample_quad gives sample()'s bits over a sweep of quads, wraps per axis and lods", "[core][texture]") {
+    // Random quads of every size from within one texel to across many repeats, so that the lanes of one quad are
+    // inside, on an edge and wrapped at once; each axis with its own wrap; power-of-two, odd and one-texel sides.
+    std::vector<Texture> textures = {noise_texture(64, 32, 4), noise_texture(7, 5, 5), noise_texture(1, 4, 6),
+                                     noise_texture(16, 1, 7)};
+    const Wrap wraps[] = {Wrap::repeat, Wrap::clamp, Wrap::mirror};
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> corner(-2.5f, 3.5f), step(-0.2f, 0.2f), lod(-1.0f, 7.0f);
+    LaneCount n;
+    for (const Texture& tex : textures)
+        for (Filter f : {Filter::nearest, Filter::bilinear, Filter::trilinear})
+            for (Wrap wu : wraps)
+                for (Wrap wv : wraps)
+                    for (int q = 0; q < 60; ++q) {
+                        Sampler s{f, wu, wv};
+                        glm::vec2 uv[4];
+                        float scale = q % 3 == 0 ? 0.01f : 1.0f;  // a third of the quads within a texel or two
+                        quad_uvs({corner(rng), corner(rng)}, scale * glm::vec2(step(rng), step(rng)),
+                                 scale * glm::vec2(step(rng), step(rng)), uv);
+                        float l = q % 5 == 0 ? float(q % 2) : lod(rng);  // whole levels too, unblended
+                        glm::vec4 out[4];
+                        sample_quad(tex, s, uv, l, out);
+                        for (int k = 0; k < 4; ++k, ++n.compared)
+                            if (!same_bits(out[k], sample(tex, s, uv[k], l))) ++n.differing;
+                    }
+    CHECK(n.compared == 4 * 3 * 3 * 3 * 60 * 4);
+    CHECK(n.differing == 0);
+}
+
 namespace {
 
 // Two materials (textured with specular, plain without), three lights of each type, one of them a spot with a soft

@@ -50,7 +50,7 @@ Vec3x4 albedo(const Scene& scene, const Material& m, const SurfaceQuad& q) {
     if (m.diffuse_texture < 0) return splat(m.diffuse);
     const Texture& tex = scene.textures[std::size_t(m.diffuse_texture)];
     glm::vec4 t[4];
-    sample_quad(tex, m.sampler, q.uv, texture_lod(tex, q.duv_dx, q.duv_dy), t);
+    sample_quad(tex, m.sampler, q.uv, quad_lod(tex, m.sampler, q.duv_dx, q.duv_dy), t);
     Vec3x4 kd;
     for (int k = 0; k < 4; ++k)
         kd.x[k] = m.diffuse.x * t[k].x, kd.y[k] = m.diffuse.y * t[k].y, kd.z[k] = m.diffuse.z * t[k].z;

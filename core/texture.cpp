@@ -349,16 +349,38 @@ glm::vec4 sample(const Texture& tex, const Sampler& s, glm::vec2 uv, float lod) 
         if (b[k].f > 0.0f) out[k] = glm::mix(out[k], upper[k], b[k].f);
 }
 
-float texture_lod(const Texture& tex, glm::vec2 duv_dx, glm::vec2 duv_dy) {
+namespace {
+
+// The squared lengths of both derivatives scaled to level-0 texels, x * x + y * y (glm::length's sum).
+[[gnu::always_inline]] inline f32x4 squared_footprints(const Texture& tex, glm::vec2 duv_dx, glm::vec2 duv_dy) {
     const MipLevel& m = tex.levels.front();
     float w = float(m.width), h = float(m.height);
-    // glm::length of both scaled derivatives, sqrt(x * x + y * y), the two square roots in one SSE instruction.
     f32x4 d = f32x4{duv_dx.x, duv_dx.y, duv_dy.x, duv_dy.y} * f32x4{w, h, w, h};
     f32x4 d2 = d * d;
-    f32x4 len = f32x4(_mm_sqrt_ps(__m128(f32x4{d2[0] + d2[1], d2[2] + d2[3], 0.0f, 0.0f})));
+    return f32x4{d2[0] + d2[1], d2[2] + d2[3], 0.0f, 0.0f};
+}
+
+} // namespace
+
+float texture_lod(const Texture& tex, glm::vec2 duv_dx, glm::vec2 duv_dy) {
+    // rho = max(|duv/dx|, |duv/dy|): glm::length of both, the two square roots in one SSE instruction.
+    f32x4 len = f32x4(_mm_sqrt_ps(__m128(squared_footprints(tex, duv_dx, duv_dy))));
     float rho = std::max(len[0], len[1]);
     if (!(rho > 0.0f)) return 0.0f;  // zero or NaN footprint: the finest level
     if (!std::isfinite(rho)) return std::numeric_limits<float>::max();  // unbounded: the coarsest level
+    return std::log2(rho);
+}
+
+float quad_lod(const Texture& tex, const Sampler& s, glm::vec2 duv_dx, glm::vec2 duv_dy) {
+    if (s.filter == Filter::nearest || s.filter == Filter::bilinear || tex.levels.size() < 2) return 0.0f;
+    // texture_lod()'s rho is sqrt(max(l2[0], l2[1])): the square root is monotonic and passes a NaN through, so
+    // std::max picks the same lane before it as after. A squared footprint of at most 1 texel (or NaN) is a lod of
+    // at most 0 (or 0), level 0 alone: neither square root nor log2 is needed.
+    f32x4 l2 = squared_footprints(tex, duv_dx, duv_dy);
+    float rho2 = std::max(l2[0], l2[1]);
+    if (!(rho2 > 1.0f)) return 0.0f;
+    float rho = std::sqrt(rho2);
+    if (!std::isfinite(rho)) return std::numeric_limits<float>::max();
     return std::log2(rho);
 }
 

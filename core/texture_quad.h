@@ -11,6 +11,11 @@ namespace rt {
 // operations in the same order, so out[k] is sample(tex, s, uv[k], lod) to the bit.
 void sample_quad(const Texture& tex, const Sampler& s, const glm::vec2 (&uv)[4], float lod, glm::vec4 (&out)[4]);
 
+// texture_lod() where sample_quad() reads the lod, else 0, which it reads the same (so sample_quad()'s bits for
+// either): a trilinear filter over two or more levels, and a footprint over one texel (a smaller one's lod is at
+// most 0, which selects level 0 alone). The raster's quads skip the log2 where the texture is magnified.
+float quad_lod(const Texture& tex, const Sampler& s, glm::vec2 duv_dx, glm::vec2 duv_dy);
+
 // sample() at four uvs, each with its own lod (the truth's hits, whose ray differentials differ from pixel to
 // pixel): the coordinate arithmetic in 4-lane vectors, each lane in its own mip levels, so out[k] is
 // sample(tex, s, uv[k], lod[k]) to the bit.

@@ -134,6 +134,43 @@ TEST_CASE("sample_quad gives sample()'s bits over a sweep of quads, wraps per ax
     CHECK(n.differing == 0);
 }
 
+TEST_CASE("quad_lod is texture_lod where sample_quad reads it, and sample_quad's bits either way", "[core][texture]") {
+    const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
+    std::vector<Texture> textures = {noise_texture(64, 32, 8), noise_texture(1, 1, 9)};
+    // Footprints from a tenth of a texel to many texels of the 64-texel side, exactly one texel, zero, unbounded
+    // and not finite.
+    std::vector<std::pair<glm::vec2, glm::vec2>> derivatives = {
+        {{0.1f / 64, 0.0f}, {0.0f, 0.1f / 32}}, {{1.0f / 64, 0.0f}, {0.0f, 1.0f / 32}},
+        {{0.9f / 64, 0.3f / 32}, {0.2f / 64, 0.8f / 32}}, {{1.5f / 64, 0.0f}, {0.0f, 0.2f / 32}},
+        {{0.0f, 0.0f}, {0.0f, 9.0f / 32}}, {{0.7f, 0.1f}, {0.0f, 0.4f}}, {{0.0f, 0.0f}, {0.0f, 0.0f}},
+        {{inf, 0.0f}, {0.0f, 0.0f}}, {{nan, 0.0f}, {0.0f, 0.0f}}, {{0.0f, 0.0f}, {nan, 0.0f}},
+        {{2.0f / 64, 0.0f}, {nan, 0.0f}}};
+    int compared = 0, differing = 0, equal_lods = 0;
+    for (const Texture& tex : textures)
+        for (Filter f : {Filter::nearest, Filter::bilinear, Filter::trilinear})
+            for (const auto& [dx, dy] : derivatives) {
+                Sampler s{f, Wrap::repeat, Wrap::clamp};
+                float full = texture_lod(tex, dx, dy), lod = quad_lod(tex, s, dx, dy);
+                if (f == Filter::trilinear && tex.levels.size() > 1 && full > 0.0f) {
+                    CHECK(lod == full);  // where the lod picks a level, the very same value
+                    ++equal_lods;
+                } else {
+                    CHECK(lod == 0.0f);
+                }
+                glm::vec2 uv[4];
+                quad_uvs({0.37f, 0.61f}, {0.013f, 0.002f}, {-0.001f, 0.021f}, uv);
+                glm::vec4 a[4], b[4];
+                sample_quad(tex, s, uv, full, a);
+                sample_quad(tex, s, uv, lod, b);
+                for (int k = 0; k < 4; ++k, ++compared)
+                    if (!same_bits(a[k], b[k])) ++differing;
+            }
+    // The 64 x 32 texture's trilinear footprints over a texel: 1.5, 9, 44.8, unbounded and 2 beside a NaN.
+    CHECK(equal_lods == 5);
+    CHECK(compared == 2 * 3 * 11 * 4);
+    CHECK(differing == 0);
+}
+
 namespace {
 
 // Two materials (textured with specular, plain without), three lights of each type, one of them a spot with a soft

@@ -74,11 +74,21 @@ glm::vec4 texel(const CubeMap& cube, int face, int level, int i, int j) {
 }
 
 glm::vec4 bilinear(const CubeMap& cube, const CubeCoord& c, int level) {
-    int n = cube.faces[std::size_t(c.face)].levels[std::size_t(level)].width;
+    const MipLevel& m = cube.faces[std::size_t(c.face)].levels[std::size_t(level)];
+    int n = m.width;
     float x = c.uv.x * float(n) - 0.5f, y = c.uv.y * float(n) - 0.5f;
     float x0 = std::floor(x), y0 = std::floor(y);
     float fx = x - x0, fy = y - y0;
     int i = int(x0), j = int(y0);
+    if (i >= 0 && i + 1 < n && j >= 0 && j + 1 < n) {
+        // All four taps inside the face, where texel() reads the face's own texels: the same blend of the same
+        // texels, read in place (texel() is out of line, and a mirror fragment's lookup is almost always here).
+        const glm::vec4* row0 = m.texels.data() + std::size_t(j) * std::size_t(n);
+        const glm::vec4* row1 = row0 + n;
+        glm::vec4 top = glm::mix(row0[i], row0[i + 1], fx);
+        glm::vec4 bottom = glm::mix(row1[i], row1[i + 1], fx);
+        return glm::mix(top, bottom, fy);
+    }
     glm::vec4 top = glm::mix(texel(cube, c.face, level, i, j), texel(cube, c.face, level, i + 1, j), fx);
     glm::vec4 bottom =
         glm::mix(texel(cube, c.face, level, i, j + 1), texel(cube, c.face, level, i + 1, j + 1), fx);

@@ -6,8 +6,11 @@
 #include <catch2/catch.hpp>
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
+#include <random>
 
 using namespace rt;
 
@@ -126,6 +129,58 @@ TEST_CASE("seamless bilinear: a lookup on a corner is the mean of the three corn
     for (glm::vec3 d : {glm::vec3(1.0f, 0.9999f, 0.9999f), glm::vec3(0.9999f, 1.0f, 0.9999f),
                         glm::vec3(0.9999f, 0.9999f, 1.0f)})
         CHECK(sample_cube(cube, d, Filter::bilinear, 0.0f).r == Approx(expected).epsilon(1e-3));
+}
+
+TEST_CASE("bilinear and trilinear lookups inside a face blend its four texels as glm::mix, to the bit", "[core][cubemap]") {
+    // Random texels on every face, random directions and lods: where all four taps of a level fall inside the face
+    // (sample_cube reads them in place there), the lookup is glm::mix of those texels, weights as GL's.
+    const int n = 8;
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f), coord(-1.0f, 1.0f), lod(-0.5f, 3.5f);
+    std::array<Image, 6> faces;
+    for (Image& face : faces) {
+        face = Image(n, n);
+        for (glm::vec4& t : face.rgba) t = {unit(rng), unit(rng), unit(rng), unit(rng)};
+    }
+    CubeMap cube = cube_from_faces("noise", faces);
+    // Level `level`'s bilinear value at c, when its four taps are inside the face.
+    auto inside = [&](const CubeCoord& c, int level, glm::vec4& value) {
+        const MipLevel& m = cube.faces[std::size_t(c.face)].levels[std::size_t(level)];
+        float x = c.uv.x * float(m.width) - 0.5f, y = c.uv.y * float(m.width) - 0.5f;
+        int i = int(std::floor(x)), j = int(std::floor(y));
+        if (i < 0 || j < 0 || i + 1 >= m.width || j + 1 >= m.width) return false;
+        auto t = [&](int a, int b) { return m.texels[std::size_t(b * m.width + a)]; };
+        float fx = x - std::floor(x), fy = y - std::floor(y);
+        value = glm::mix(glm::mix(t(i, j), t(i + 1, j), fx), glm::mix(t(i, j + 1), t(i + 1, j + 1), fx), fy);
+        return true;
+    };
+    int bilinear = 0, trilinear = 0, differing = 0, at_edges = 0;
+    for (int k = 0; k < 3000; ++k) {
+        glm::vec3 d{coord(rng), coord(rng), coord(rng)};
+        CubeCoord c = cube_coord(d);
+        glm::vec4 expected;
+        if (!inside(c, 0, expected)) {
+            ++at_edges;
+            continue;
+        }
+        ++bilinear;
+        glm::vec4 got = sample_cube(cube, d, Filter::bilinear, 0.0f);
+        if (std::memcmp(&got, &expected, sizeof got) != 0) ++differing;
+        float l = lod(rng);
+        float lc = std::clamp(l, 0.0f, float(cube.faces[0].levels.size() - 1));
+        int l0 = int(std::floor(lc)), l1 = std::min(l0 + 1, int(cube.faces[0].levels.size() - 1));
+        glm::vec4 a, b;
+        if (!inside(c, l0, a) || !inside(c, l1, b)) continue;
+        float f = lc - float(l0);
+        glm::vec4 blended = f > 0.0f ? glm::mix(a, b, f) : a;
+        ++trilinear;
+        got = sample_cube(cube, d, Filter::trilinear, l);
+        if (std::memcmp(&got, &blended, sizeof got) != 0) ++differing;
+    }
+    CHECK(bilinear > 1500);  // most lookups inside the face at level 0,
+    CHECK(trilinear > 300);  // many in both of their levels,
+    CHECK(at_edges > 300);   // and the rest across an edge (the tests above check those)
+    CHECK(differing == 0);
 }
 
 TEST_CASE("trilinear reads the mip chain of every face", "[core][cubemap]") {

@@ -105,6 +105,72 @@ TEST_CASE("sample_four gives sample()'s bits in every lane, each at its own lod"
     CHECK(n.differing == 0);
 }
 
+TEST_CASE("sample_quad gives sample()'s bits over a sweep of quads, wraps per axis and lods", "[core][texture]") {
+    // Random quads of every size from within one texel to across many repeats, so that the lanes of one quad are
+    // inside, on an edge and wrapped at once; each axis with its own wrap; power-of-two, odd and one-texel sides.
+    std::vector<Texture> textures = {noise_texture(64, 32, 4), noise_texture(7, 5, 5), noise_texture(1, 4, 6),
+                                     noise_texture(16, 1, 7)};
+    const Wrap wraps[] = {Wrap::repeat, Wrap::clamp, Wrap::mirror};
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> corner(-2.5f, 3.5f), step(-0.2f, 0.2f), lod(-1.0f, 7.0f);
+    LaneCount n;
+    for (const Texture& tex : textures)
+        for (Filter f : {Filter::nearest, Filter::bilinear, Filter::trilinear})
+            for (Wrap wu : wraps)
+                for (Wrap wv : wraps)
+                    for (int q = 0; q < 60; ++q) {
+                        Sampler s{f, wu, wv};
+                        glm::vec2 uv[4];
+                        float scale = q % 3 == 0 ? 0.01f : 1.0f;  // a third of the quads within a texel or two
+                        quad_uvs({corner(rng), corner(rng)}, scale * glm::vec2(step(rng), step(rng)),
+                                 scale * glm::vec2(step(rng), step(rng)), uv);
+                        float l = q % 5 == 0 ? float(q % 2) : lod(rng);  // whole levels too, unblended
+                        glm::vec4 out[4];
+                        sample_quad(tex, s, uv, l, out);
+                        for (int k = 0; k < 4; ++k, ++n.compared)
+                            if (!same_bits(out[k], sample(tex, s, uv[k], l))) ++n.differing;
+                    }
+    CHECK(n.compared == 4 * 3 * 3 * 3 * 60 * 4);
+    CHECK(n.differing == 0);
+}
+
+TEST_CASE("quad_lod is texture_lod where sample_quad reads it, and sample_quad's bits either way", "[core][texture]") {
+    const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
+    std::vector<Texture> textures = {noise_texture(64, 32, 8), noise_texture(1, 1, 9)};
+    // Footprints from a tenth of a texel to many texels of the 64-texel side, exactly one texel, zero, unbounded
+    // and not finite.
+    std::vector<std::pair<glm::vec2, glm::vec2>> derivatives = {
+        {{0.1f / 64, 0.0f}, {0.0f, 0.1f / 32}}, {{1.0f / 64, 0.0f}, {0.0f, 1.0f / 32}},
+        {{0.9f / 64, 0.3f / 32}, {0.2f / 64, 0.8f / 32}}, {{1.5f / 64, 0.0f}, {0.0f, 0.2f / 32}},
+        {{0.0f, 0.0f}, {0.0f, 9.0f / 32}}, {{0.7f, 0.1f}, {0.0f, 0.4f}}, {{0.0f, 0.0f}, {0.0f, 0.0f}},
+        {{inf, 0.0f}, {0.0f, 0.0f}}, {{nan, 0.0f}, {0.0f, 0.0f}}, {{0.0f, 0.0f}, {nan, 0.0f}},
+        {{2.0f / 64, 0.0f}, {nan, 0.0f}}};
+    int compared = 0, differing = 0, equal_lods = 0;
+    for (const Texture& tex : textures)
+        for (Filter f : {Filter::nearest, Filter::bilinear, Filter::trilinear})
+            for (const auto& [dx, dy] : derivatives) {
+                Sampler s{f, Wrap::repeat, Wrap::clamp};
+                float full = texture_lod(tex, dx, dy), lod = quad_lod(tex, s, dx, dy);
+                if (f == Filter::trilinear && tex.levels.size() > 1 && full > 0.0f) {
+                    CHECK(lod == full);  // where the lod picks a level, the very same value
+                    ++equal_lods;
+                } else {
+                    CHECK(lod == 0.0f);
+                }
+                glm::vec2 uv[4];
+                quad_uvs({0.37f, 0.61f}, {0.013f, 0.002f}, {-0.001f, 0.021f}, uv);
+                glm::vec4 a[4], b[4];
+                sample_quad(tex, s, uv, full, a);
+                sample_quad(tex, s, uv, lod, b);
+                for (int k = 0; k < 4; ++k, ++compared)
+                    if (!same_bits(a[k], b[k])) ++differing;
+            }
+    // The 64 x 32 texture's trilinear footprints over a texel: 1.5, 9, 44.8, unbounded and 2 beside a NaN.
+    CHECK(equal_lods == 5);
+    CHECK(compared == 2 * 3 * 11 * 4);
+    CHECK(differing == 0);
+}
+
 namespace {
 
 // Two materials (textured with specular, plain without), three lights of each type, one of them a spot with a soft

@@ -352,6 +352,20 @@ std::uint64_t trace_image(const EmbreeScene& scene, int width, int height, const
 
 } // namespace
 
+void trace_ray_list(const EmbreeScene& scene, TraceMode mode, std::span<const TracedRay> rays,
+                    std::vector<RayHit>& hits) {
+    hits.resize(rays.size());
+    BlockShape shape = block_shape(mode);
+    std::size_t group = std::size_t(shape.w) * std::size_t(shape.h);
+    BlockRays block;
+    for (std::size_t k0 = 0; k0 < rays.size(); k0 += group) {
+        block.count = int(std::min(group, rays.size() - k0));
+        for (int i = 0; i < block.count; ++i) block.ray[i] = rays[k0 + std::size_t(i)];
+        trace_block(scene.handle(), mode, block);
+        for (int i = 0; i < block.count; ++i) hits[k0 + std::size_t(i)] = block.hit[i];
+    }
+}
+
 std::vector<Tile> image_tiles(int width, int height, int tile_size) {
     RT_CHECK(width > 0 && height > 0);
     RT_CHECK(tile_size > 0 && tile_size % 8 == 0);

@@ -11,6 +11,7 @@
 #include <glm/vec3.hpp>
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace rt {
@@ -110,6 +111,13 @@ TracedRay sampled_pixel_ray(const RayCamera& camera, int x, int y);
 // through the pixels' centres or their samples (camera.sampling).
 void trace_primary_tile(const EmbreeScene& scene, const RayCamera& camera, TraceMode mode, const Tile& tile,
                         TileRays& out);
+
+// The closest hits of a list of rays that belong to no pixel grid (the reflected rays of a batch of mirror hits):
+// hits[k] for rays[k] (hits is resized), traced as `mode` says in consecutive groups of the list, 16 rays per
+// rtcIntersect16 (packet16), 8 (packet8), 64 per rtcIntersect1M (stream) or one by one (single). Neighbours in the
+// list should be neighbours in space: the coherent modes pay for rays that part.
+void trace_ray_list(const EmbreeScene& scene, TraceMode mode, std::span<const TracedRay> rays,
+                    std::vector<RayHit>& hits);
 
 // The primary rays of every pixel of the camera's image, row-major, top row first, generated in parallel.
 std::vector<TracedRay> generate_primary_rays(const RayCamera& camera);

@@ -12,6 +12,8 @@ namespace rt {
 // The buffers of one segment's batch: what arrives at each mirror, its reflected rays' hits by kind, and how
 // they are lit.
 struct ReflectionScratch::Level {
+    std::vector<TracedRay> rays;  // the batch's reflected rays
+    std::vector<RayHit> hits;     // ... and their closest hits
     std::vector<glm::vec3> arriving;
     HitBuffer ordinary, mirrors;  // the batch's reflected rays' hits by kind, each with the mirror it came from
     LightScratch light;
@@ -32,22 +34,25 @@ ReflectionScratch::Level& level_of(ReflectionScratch& scratch, int depth) {
     return *scratch.levels[std::size_t(depth) - 1];
 }
 
-// Traces the reflected ray of mirror hit `h` (mirror i of the batch): the environment's radiance goes to
-// `arriving` when it escapes, else its hit joins `level`'s ordinary hits or its mirrors.
-void trace_reflected(const TruthContext& context, TriangleCache& triangles, const SurfaceHit& h, std::size_t i,
-                     glm::vec3& arriving, ReflectionScratch::Level& level) {
+// The reflected ray of mirror hit `h`: reflect(d, n) from the hit point offset to the side it leaves on.
+TracedRay reflected_ray(const SurfaceHit& h) {
     constexpr float inf = std::numeric_limits<float>::infinity();
     glm::vec3 r = mirror_reflect(glm::normalize(h.ray.direction), h.point.normal);
-    glm::vec3 origin = offset_origin(h.point.position, h.geometric_normal, r);
-    RayHit hit = intersect1(context.embree, origin, r, 0.0f, inf);
+    return {offset_origin(h.point.position, h.geometric_normal, r), r, 0.0f, inf};
+}
+
+// Where the reflected ray `ray` of mirror i of the batch goes: the environment's radiance to `arriving` when it
+// escapes, else its hit joins `level`'s ordinary hits or its mirrors.
+void sort_reflected(const TruthContext& context, TriangleCache& triangles, const TracedRay& ray, const RayHit& hit,
+                    std::size_t i, glm::vec3& arriving, ReflectionScratch::Level& level) {
     if (!hit.hit()) {
-        arriving = environment_radiance(context.scene, r, context.environment);
+        arriving = environment_radiance(context.scene, ray.direction, context.environment);
         return;
     }
     TriangleFacts& facts = triangles.facts(context.scene, hit);
     bool mirror = context.scene.materials[std::size_t(facts.tri.mesh->material)].mirror;
     SurfaceHit& s = (mirror ? level.mirrors : level.ordinary).add(i);
-    surface_hit(context.scene, facts, TracedRay{origin, r, 0.0f, inf}, hit, nullptr, true, s);
+    surface_hit(context.scene, facts, ray, hit, nullptr, true, s);
 }
 
 } // namespace
@@ -61,8 +66,11 @@ void mirror_radiance(const TruthContext& context, std::span<const SurfaceHit> mi
     ReflectionScratch::Level& level = level_of(scratch, depth);
     level.arriving.assign(mirrors.size(), glm::vec3(0.0f));
     level.ordinary.reset(mirrors.size()), level.mirrors.reset(mirrors.size());
+    level.rays.resize(mirrors.size());
+    for (std::size_t i = 0; i < mirrors.size(); ++i) level.rays[i] = reflected_ray(mirrors[i]);
+    trace_ray_list(context.embree, context.reflection_trace, level.rays, level.hits);
     for (std::size_t i = 0; i < mirrors.size(); ++i)
-        trace_reflected(context, scratch.triangles, mirrors[i], i, level.arriving[i], level);
+        sort_reflected(context, scratch.triangles, level.rays[i], level.hits[i], i, level.arriving[i], level);
     tally.reflection_rays += mirrors.size();
     EvaluatorTally secondary;
     direct_light(context, level.ordinary.span(), level.light, level.lit, secondary);  // lit as primary hits are

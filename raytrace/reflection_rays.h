@@ -1,10 +1,14 @@
 // The ground truth of environment-mapped mirrors (15.3) and of reflection maps (15.5.1): at a mirror hit, the
-// reflected ray reflect(d, n) is traced into the scene (rtcIntersect1), recursively through mirrors, beside
+// reflected ray reflect(d, n) is traced into the scene, recursively through mirrors, beside
 // raster/environment_map.cpp. The evaluator takes a batch of mirror hits (a tile's); the hits of its reflected
 // rays are lit as one batch, and the mirrors among them recurse as the next batch.
 //
-// Tracing: one rtcIntersect1 per reflected ray. Reflected rays from a curved mirror are incoherent, and a
-// closest hit found by packet traversal may differ from rtcIntersect1's where two triangles tie exactly.
+// Tracing: a batch's reflected rays in the batch's order, 16 at a time (rtcIntersect16 with a coherent context;
+// TruthContext::reflection_trace): a tile's mirror hits are neighbouring pixels, and their reflected rays, even a
+// sphere's, stay close enough for packets to beat one rtcIntersect1 per ray (bench/). Each ray's hit is
+// rtcIntersect1's, bit for bit, on fig15_8 (tests/raytrace/test_reflection_rays.cpp); only two triangles at
+// exactly the same distance could let the packet pick the other one, and the packets depend on the batch alone,
+// never on the thread count.
 // Depth: a path has at most scene.truth.max_depth segments, the primary ray included (max_depth 1: primary rays
 // only). A mirror reached by the last allowed segment returns black: the light of the paths cut off is missing,
 // which bounds the error by reflectance^max_depth times the brightest radiance.

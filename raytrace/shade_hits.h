@@ -48,6 +48,7 @@ struct TruthContext {
                                     // instead of its ray differentials' (raytrace.h LentToTruth::texture)
     Evaluator environment = Evaluator::exact;  // 15.3 where rays escape: the source image (exact) or the cube
                                                // map (approx; core/shading.h environment_radiance)
+    TraceMode reflection_trace = TraceMode::packet16;  // how reflected rays reach Embree (reflection_rays.h)
 };
 
 // What the truth's evaluators cost, tallied per thread.

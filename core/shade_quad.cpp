@@ -123,7 +123,7 @@ void add_light(const Scene& scene, const Material& m, std::size_t i, f32x4 visib
 
 // shade()'s ambient and lights at four points of material m with diffuse colours kd.
 void light_lanes(const Scene& scene, const Material& m, const Vec3x4& kd, const Vec3x4& p, const Vec3x4& n,
-                 glm::vec3 eye, std::span<const float> light_visibility, glm::vec3 (&out)[4]) {
+                 const Vec3x4& eye, std::span<const float> light_visibility, glm::vec3 (&out)[4]) {
     Vec3x4 v = normalize({eye.x - p.x, eye.y - p.y, eye.z - p.z});
     glm::vec3 a = scene.ambient;
     Vec3x4 color{a.x * kd.x, a.y * kd.y, a.z * kd.z};
@@ -160,15 +160,23 @@ Vec3x4 albedo(const Scene& scene, const Material& m, const SurfacePoint* const (
 void shade_quad(const Scene& scene, const SurfaceQuad& q, glm::vec3 eye, std::span<const float> light_visibility,
                 glm::vec3 (&out)[4]) {
     const Material& m = scene.materials[std::size_t(q.material)];
-    light_lanes(scene, m, albedo(scene, m, q), lanes(q.position), lanes(q.normal), eye, light_visibility, out);
+    light_lanes(scene, m, albedo(scene, m, q), lanes(q.position), lanes(q.normal), splat(eye), light_visibility,
+                out);
 }
 
 void shade_points(const Scene& scene, const SurfacePoint* const (&points)[4], glm::vec3 eye,
                   std::span<const float> light_visibility, glm::vec3 (&out)[4]) {
+    const glm::vec3 eyes[4] = {eye, eye, eye, eye};
+    shade_points(scene, points, eyes, light_visibility, out);
+}
+
+void shade_points(const Scene& scene, const SurfacePoint* const (&points)[4], const glm::vec3 (&eyes)[4],
+                  std::span<const float> light_visibility, glm::vec3 (&out)[4]) {
     const Material& m = scene.materials[std::size_t(points[0]->material)];
     glm::vec3 position[4], normal[4];
     for (int k = 0; k < 4; ++k) position[k] = points[k]->position, normal[k] = points[k]->normal;
-    light_lanes(scene, m, albedo(scene, m, points), lanes(position), lanes(normal), eye, light_visibility, out);
+    light_lanes(scene, m, albedo(scene, m, points), lanes(position), lanes(normal), lanes(eyes), light_visibility,
+                out);
 }
 
 } // namespace rt

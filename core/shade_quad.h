@@ -39,4 +39,9 @@ void shade_quad(const Scene& scene, const SurfaceQuad& q, glm::vec3 eye, std::sp
 void shade_points(const Scene& scene, const SurfacePoint* const (&points)[4], glm::vec3 eye,
                   std::span<const float> light_visibility, glm::vec3 (&out)[4]);
 
+// The same for four points each seen from its own eye: out[k] = shade(scene, *points[k], eyes[k], ...), to the bit
+// (the hits of reflected rays, each seen from the mirror point its ray left).
+void shade_points(const Scene& scene, const SurfacePoint* const (&points)[4], const glm::vec3 (&eyes)[4],
+                  std::span<const float> light_visibility, glm::vec3 (&out)[4]);
+
 } // namespace rt

@@ -374,13 +374,13 @@ void lent_projector_light(const TruthContext& context, std::span<const SurfaceHi
             out.projected[i * out.projectors + j] = scratch.lent_projected[i * max_projectors + j];
 }
 
-// Whether hits i .. i + 3 can be shaded together (shade_points): one material, seen from one origin.
+// Whether hits i .. i + 3 can be shaded together (shade_points): one material, each seen from its ray's origin
+// (the eye for primary hits, its mirror point for a reflected ray's).
 bool shades_four(std::span<const SurfaceHit> hits, std::size_t i) {
     if (i + 4 > hits.size()) return false;
-    const SurfaceHit& h = hits[i];
-    for (std::size_t k = i + 1; k < i + 4; ++k)
-        if (hits[k].point.material != h.point.material || hits[k].ray.origin != h.ray.origin) return false;
-    return true;
+    int material = hits[i].point.material;
+    return hits[i + 1].point.material == material && hits[i + 2].point.material == material &&
+           hits[i + 3].point.material == material;
 }
 
 // direct_light()'s results for hits i .. i + 3 (without projector light), their shading in four lanes: the bits
@@ -392,8 +392,10 @@ void shade_four(const TruthContext& context, std::span<const SurfaceHit> hits, c
     if (context.plan.shadow)
         visibility = std::span<const float>(scratch.shadow.visibility).subspan(i * lights, 4 * lights);
     const SurfacePoint* points[4] = {&hits[i].point, &hits[i + 1].point, &hits[i + 2].point, &hits[i + 3].point};
+    const glm::vec3 eyes[4] = {hits[i].ray.origin, hits[i + 1].ray.origin, hits[i + 2].ray.origin,
+                               hits[i + 3].ray.origin};
     glm::vec3 radiance[4];
-    shade_points(context.scene, points, hits[i].ray.origin, visibility, radiance);
+    shade_points(context.scene, points, eyes, visibility, radiance);
     for (std::size_t k = 0; k < 4; ++k) {
         DirectLight& d = out[i + k];
         d.radiance = radiance[k];

@@ -1,16 +1,18 @@
 // The truth's reflected rays (raytrace/reflection_rays.h) on fig15_8 with the sun's shadows: traced in packets
-// they give every mirror pixel the radiance and masks one rtcIntersect1 per ray gives, bit for bit, and the
-// whole truth is the same bits with 1 and 2 threads.
+// they give every mirror pixel the radiance and masks one rtcIntersect1 per ray gives, bit for bit, their hits
+// lit four at a time are shade()'s bits, and the whole truth is the same bits with 1 and 2 threads.
 #include "core/effect_plan.h"
 #include "core/scene_load.h"
 #include "raytrace/raytrace.h"
 #include "raytrace/reflection_rays.h"
+#include "raytrace/shadow_rays.h"
 #include "raytrace/truth_setup.h"
 #include "tests/shared_data.h"
 
 #include <catch2/catch.hpp>
 #include <tbb/global_control.h>
 
+#include <cmath>
 #include <cstring>
 #include <vector>
 
@@ -105,6 +107,39 @@ TEST_CASE("Reflected rays in packets give the radiance and masks of one rtcInter
         CHECK(packets.tally.reflection_rays == one.tally.reflection_rays);
         CHECK(packets.tally.shadow_rays == one.tally.shadow_rays);
     }
+}
+
+TEST_CASE("Reflected hits lit four at a time are, hit by hit, reflectance times shade() from the mirror point",
+          "[raytrace][reflection]") {
+    Scene scene = mirror_with_shadows(128);
+    EffectPlan plan = plan_effects(scene);
+    TruthScenes scenes = build_truth_scenes(scene, plan, true);
+    RayCamera camera = make_ray_camera(scene.camera);
+    TruthContext context = truth_context(scene, plan, scenes, camera, {});
+    const EmbreeScene& occluders = scenes.casters ? *scenes.casters : *scenes.all;
+    std::vector<SurfaceHit> hits = mirror_hits(scene, *scenes.all, camera);
+    Mirrored batched = mirrored(context, hits);
+    REQUIRE(batched.radiance.size() == hits.size());
+    std::size_t lit = 0, shadowed = 0;
+    for (std::size_t k = 0; k < hits.size(); ++k) {
+        // The reflected ray of mirror_radiance(), traced alone, its hit lit alone by shade().
+        const SurfaceHit& h = hits[k];
+        glm::vec3 r = mirror_reflect(glm::normalize(h.ray.direction), h.point.normal);
+        TracedRay ray{offset_origin(h.point.position, h.geometric_normal, r), r, 0.0f, INFINITY};
+        RayHit hit = intersect1(*scenes.all, ray.origin, ray.direction, ray.t_near, ray.t_far);
+        if (!hit.hit()) continue;
+        SurfaceHit s = surface_hit(scene, ray, hit, nullptr, true);
+        ShadowBatch shadow;
+        trace_shadow_rays(occluders, scene, std::span<const SurfaceHit>(&s, 1), shadow);
+        glm::vec3 reflectance = scene.materials[std::size_t(h.point.material)].reflectance;
+        glm::vec3 expected = reflectance * shade(scene, s.point, ray.origin, shadow.visibility, {});
+        INFO("mirror hit " << k);
+        CHECK(std::memcmp(&expected, &batched.radiance[k], sizeof(glm::vec3)) == 0);
+        ++lit;
+        shadowed += shadow.shadowed[0];
+    }
+    CHECK(lit > 500);
+    CHECK(shadowed > 10);
 }
 
 TEST_CASE("A mirror showing the ground, a cube and shadows renders the same truth bits with 1 and 2 threads",

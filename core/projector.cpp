@@ -1,6 +1,8 @@
 #include "core/projector.h"
 
+#include "core/error.h"
 #include "core/texture.h"
+#include "core/texture_quad.h"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/trigonometric.hpp>
@@ -15,6 +17,16 @@ bool inside_unit_square(glm::dvec2 st) { return st.x >= 0.0 && st.x <= 1.0 && st
 
 // Bilinear at level 0, clamp-to-edge: the same filter in both renderers (docs/scene-format.md, projectors).
 const Sampler projector_sampler{Filter::bilinear, Wrap::clamp, Wrap::clamp};
+
+// The texture-space uv at which projected_texel(scene, p, q) samples the projector image; false where it samples
+// nothing (black).
+bool projected_uv(const Projector& p, glm::dvec4 q, glm::vec2& uv) {
+    if (!(q.w > 0.0) || p.image < 0) return false;
+    glm::dvec2 st = glm::dvec2(q.x, q.y) / q.w;
+    if (!inside_unit_square(st)) return false;
+    uv = glm::vec2(float(st.x), float(1.0 - st.y));
+    return true;
+}
 
 } // namespace
 
@@ -35,6 +47,25 @@ glm::vec3 projector_texel(const Scene& scene, const Projector& p, glm::dvec2 st)
 glm::vec3 projected_texel(const Scene& scene, const Projector& p, glm::dvec4 q, bool back_projection) {
     if (!(q.w > 0.0) && !(back_projection && q.w != 0.0)) return glm::vec3(0.0f);
     return projector_texel(scene, p, glm::dvec2(q.x, q.y) / q.w);
+}
+
+void projected_texels(const Scene& scene, const Projector& p, std::span<const glm::dvec4> q,
+                      std::span<glm::vec3> out) {
+    RT_CHECK(out.size() == q.size());
+    std::size_t k = 0;
+    for (; p.image >= 0 && k + 4 <= q.size(); k += 4) {
+        glm::vec2 uv[4];
+        bool inside = true;
+        for (std::size_t i = 0; i < 4; ++i) inside = projected_uv(p, q[k + i], uv[i]) && inside;
+        if (!inside) {
+            for (std::size_t i = 0; i < 4; ++i) out[k + i] = projected_texel(scene, p, q[k + i]);
+            continue;
+        }
+        glm::vec4 texel[4];
+        sample_quad(scene.textures[std::size_t(p.image)], projector_sampler, uv, 0.0f, texel);
+        for (std::size_t i = 0; i < 4; ++i) out[k + i] = glm::vec3(texel[i]);
+    }
+    for (; k < q.size(); ++k) out[k] = projected_texel(scene, p, q[k]);
 }
 
 bool in_projector_frustum(glm::dvec4 q) {

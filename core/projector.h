@@ -12,6 +12,8 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include <span>
+
 namespace rt {
 
 // B P_s M_s in double: world space -> (x_t w_t, y_t w_t, z_t w_t, w_t). M_s is the projector's view matrix
@@ -27,6 +29,12 @@ glm::vec3 projector_texel(const Scene& scene, const Projector& p, glm::dvec2 st)
 // texture2DProj with the guard: black where w_t <= 0 (behind the projector, or on its plane), unless
 // `back_projection` (the unguarded shader: any w_t != 0 is divided, so points behind get the mirrored image).
 glm::vec3 projected_texel(const Scene& scene, const Projector& p, glm::dvec4 q, bool back_projection = false);
+
+// projected_texel(scene, p, q[k]) into out[k] for every k (out.size() == q.size()): the lookups of four points at a
+// time in 4-lane vectors (texture_quad.h sample_quad at level 0) where all four fall inside the image, else one by
+// one; the same bits either way.
+void projected_texels(const Scene& scene, const Projector& p, std::span<const glm::dvec4> q,
+                      std::span<glm::vec3> out);
 
 // Whether `position` lies in the projector's frustum: w_t > 0 and (x_t, y_t) in [0,1]^2 (x_t w_t, ... = q).
 bool in_projector_frustum(glm::dvec4 q);

@@ -34,6 +34,20 @@ void queue_ray(const Scene& scene, const glm::dmat4& matrix, std::size_t j, cons
     out.mapped.push_back(q);
 }
 
+// The projected texels of the rays that reach their projector (out.reached, queued projector by projector) into
+// out.projected, each projector's looked up four at a time (projected_texels()).
+void projected_light(const Scene& scene, ProjectorBatch& out) {
+    out.texels.resize(out.reached.size());
+    for (std::size_t k0 = 0; k0 < out.reached.size();) {
+        std::size_t j = out.reached_slot[k0] % out.projectors, k1 = k0 + 1;
+        while (k1 < out.reached.size() && out.reached_slot[k1] % out.projectors == j) ++k1;
+        projected_texels(scene, scene.projectors[j], std::span<const glm::dvec4>(out.reached).subspan(k0, k1 - k0),
+                         std::span<glm::vec3>(out.texels).subspan(k0, k1 - k0));
+        k0 = k1;
+    }
+    for (std::size_t k = 0; k < out.reached.size(); ++k) out.projected[out.reached_slot[k]] = out.texels[k];
+}
+
 } // namespace
 
 void trace_projector_rays(const EmbreeScene& embree, const Scene& scene, std::span<const glm::dmat4> matrices,
@@ -50,15 +64,19 @@ void trace_projector_rays(const EmbreeScene& embree, const Scene& scene, std::sp
         for (std::size_t i = 0; i < hits.size(); ++i) queue_ray(scene, matrices[j], j, hits[i], i, out);
     }
     occluded_packets(embree, out.queued, out.blocked);
+    out.reached.clear();
+    out.reached_slot.clear();
     for (std::size_t k = 0; k < out.queued.size(); ++k) {
-        std::size_t i = out.slot[k] / out.projectors, j = out.slot[k] % out.projectors;
+        std::size_t i = out.slot[k] / out.projectors;
         if (out.blocked[k]) {
             out.occluded[i] = 1;
             continue;
         }
-        out.projected[out.slot[k]] = projected_texel(scene, scene.projectors[j], out.mapped[k]);
+        out.reached.push_back(out.mapped[k]);
+        out.reached_slot.push_back(out.slot[k]);
         out.lit[i] = 1;
     }
+    projected_light(scene, out);
     out.rays = out.queued.size();
 }
 

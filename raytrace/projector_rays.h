@@ -35,6 +35,9 @@ struct ProjectorBatch {
     std::vector<std::uint32_t> slot;     // scratch: the `projected` entry of each queued ray
     std::vector<glm::dvec4> mapped;      // scratch: B P_s M_s x of each queued ray's point
     std::vector<std::uint8_t> blocked;   // scratch
+    std::vector<glm::dvec4> reached;     // scratch: `mapped` of the rays not blocked, projector by projector
+    std::vector<std::uint32_t> reached_slot;  // scratch: their `projected` entries
+    std::vector<glm::vec3> texels;       // scratch: their projected texels
 };
 
 // Fills `out` for the batch. One ray per hit and projector with intensity > 0 whose frustum holds the point and

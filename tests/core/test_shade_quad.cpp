@@ -1,6 +1,7 @@
 // The raster quad's and the truth's batched sampling and shading (core/texture_quad.h, core/shade_quad.h): the same
 // bits as the per-point functions at points chosen to take every road (wraps, levels, lights, visibilities), and one
-// colour in closed form.
+// colour in closed form; the projector image looked up four at a time (core/projector.h projected_texels).
+#include "core/projector.h"
 #include "core/shade_quad.h"
 #include "core/shading.h"
 #include "core/texture_quad.h"
@@ -234,4 +235,36 @@ TEST_CASE("shade_quad in closed form: ambient plus Lambert under a directional l
     CHECK(out[1].g == Approx(0.05f + 0.5f * 2.0f * 0.5f));
     CHECK(out[2].b == Approx(0.05f));
     CHECK(out[3].r == Approx(0.05f + 2.0f * 0.5f * std::sqrt(0.5f)));
+}
+
+TEST_CASE("projected_texels gives projected_texel's bits, four at a time inside the image and one by one elsewhere",
+          "[core][projector]") {
+    Scene scene;
+    scene.textures.push_back(noise_texture(37, 23, 7));
+    Projector p;
+    p.image = 0;
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> inside(0.0, 1.0), around(-0.2, 1.2), w(0.1, 3.0);
+    std::vector<glm::dvec4> q;
+    for (int k = 0; k < 403; ++k) {  // mostly inside: whole quads of lookups; then around the edges and behind
+        std::uniform_real_distribution<double>& st = k < 240 ? inside : around;
+        double wk = k < 360 ? w(rng) : -w(rng);
+        q.push_back({st(rng) * wk, st(rng) * wk, 0.5, wk});
+    }
+    q[1] = {0.0, 0.0, 0.5, 1.0}, q[2] = {1.0, 1.0, 0.5, 1.0};  // the image's corners, inside
+    q[250] = {0.5, 0.5, 0.5, 0.0};                            // on the projector's plane
+    q[251] = {std::nan(""), 0.5, 0.5, 1.0};
+    std::vector<glm::vec3> out(q.size());
+    projected_texels(scene, p, q, out);
+    std::size_t lit = 0;
+    for (std::size_t k = 0; k < q.size(); ++k) {
+        INFO("q " << k);
+        CHECK(same_bits(out[k], projected_texel(scene, p, q[k])));
+        lit += out[k] != glm::vec3(0.0f) ? 1 : 0;
+    }
+    CHECK(lit > 250);
+    Projector dark = p;
+    dark.image = -1;  // no image: black everywhere
+    projected_texels(scene, dark, q, out);
+    for (const glm::vec3& c : out) CHECK(c == glm::vec3(0.0f));
 }

@@ -91,11 +91,6 @@ float cos_outer_cone(const Light& light) { return std::cos(glm::radians(light.ou
 
 } // namespace
 
-float shadow_ray_offset(glm::vec3 p) {
-    float m = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)});
-    return std::max(32.0f * std::numeric_limits<float>::epsilon() * m, 1e-5f);
-}
-
 bool light_reaches(const Light& light, glm::vec3 position, glm::vec3 normal) {
     return reaches(light, to_light(light, position), normal, cos_outer_cone(light));
 }
@@ -111,11 +106,6 @@ bool occluded1(const EmbreeScene& embree, glm::vec3 origin, glm::vec3 direction,
     ray.mask = ~0u;
     rtcOccluded1(embree.handle(), &context, &ray);
     return ray.tfar == -std::numeric_limits<float>::infinity();  // Embree marks a blocked ray with tfar = -inf
-}
-
-glm::vec3 offset_origin(glm::vec3 p, glm::vec3 geometric_normal, glm::vec3 direction) {
-    glm::vec3 offset = shadow_ray_offset(p) * geometric_normal;
-    return p + (glm::dot(geometric_normal, direction) >= 0.0f ? offset : -offset);
 }
 
 void occluded_packets(const EmbreeScene& embree, std::span<const OcclusionRay> rays,

@@ -16,9 +16,13 @@
 #include "raytrace/embree_scene.h"
 #include "raytrace/hit.h"
 
+#include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
+#include <limits>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -34,13 +38,20 @@ struct OcclusionRay {
     float t_far = 0.0f;
 };
 
-// The origin of a secondary ray leaving the point p along `direction`: p moved by shadow_ray_offset(p) along
-// the unit geometric normal, to the side the ray leaves on.
-glm::vec3 offset_origin(glm::vec3 p, glm::vec3 geometric_normal, glm::vec3 direction);
-
 // Offset of a shadow ray's origin along the geometric normal, scene units: 32 ulps of max(|p_i|), at least
 // 1e-5 (so that a point at the origin is offset too).
-float shadow_ray_offset(glm::vec3 p);
+inline float shadow_ray_offset(glm::vec3 p) {
+    float m = std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)});
+    return std::max(32.0f * std::numeric_limits<float>::epsilon() * m, 1e-5f);
+}
+
+// The origin of a secondary ray leaving the point p along `direction`: p moved by shadow_ray_offset(p) along
+// the unit geometric normal, to the side the ray leaves on. Inline: it runs once per secondary ray, and a call
+// passes its vectors through memory.
+inline glm::vec3 offset_origin(glm::vec3 p, glm::vec3 geometric_normal, glm::vec3 direction) {
+    glm::vec3 offset = shadow_ray_offset(p) * geometric_normal;
+    return p + (glm::dot(geometric_normal, direction) >= 0.0f ? offset : -offset);
+}
 
 // Whether the light faces the point at all (n.l > 0 and, for a spot, inside its outer cone): only then is a
 // shadow ray worth casting, and only then can the point be "in shadow" of that light.

@@ -145,6 +145,10 @@ ReflectionMaps render_reflection_maps(const Scene& scene, const EvaluatorsFrom& 
     std::vector<ProbeSetup> setups;
     for (int object : mirrors)
         if (sees_other_geometry(scene, object)) setups.push_back(setup_probe(scene, object, proxy, evaluators_from));
+    // A probe's faces hide its own mirror: with no other mirror in the scene they show none, and need no mirror
+    // radiance (15.3's environment lookup, itself a reflection) per fragment.
+    if (mirrors.size() == 1)
+        for (ProbeSetup& s : setups) s.evaluators.radiance = {};
     std::vector<ViewJob> jobs;
     for (ProbeSetup& s : setups) {
         s.probe.cube = level0_cube("reflection_" + scene.object_names[std::size_t(s.probe.object)],

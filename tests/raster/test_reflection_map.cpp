@@ -361,3 +361,34 @@ TEST_CASE("reflection map: a face's vertex stage leaves the hidden mirror's vert
     raster::render_view(s, face, s.raster, {}, counts, {}, false);
     CHECK(counts.assembly.submitted == s.meshes[0].indices.size() / 3);
 }
+
+TEST_CASE("reflection map: faces that hide the scene's only mirror are the same without a mirror evaluator",
+          "[reflection_map]") {
+    // render_reflection_maps drops the mirror radiance evaluator of a probe's faces when its mirror is the scene's
+    // only one (fig15_8's sphere, object 1): it could find no fragment to shade. Rendered with and without it,
+    // every face's texels and counts agree bit for bit, with and without an environment behind them.
+    bool environment = GENERATE(false, true);
+    Scene s = load_scene(std::string(RT_SOURCE_DIR) + "/scenes/fig15_8_moved_cube.json", {});
+    REQUIRE(raster::mirror_objects(s) == std::vector<int>{1});
+    if (environment) {
+        std::array<Image, 6> faces;
+        for (int f = 0; f < 6; ++f) faces[std::size_t(f)] = Image(4, 4, glm::vec4(0.5f, 0.1f * float(f), 1.0f, 1.0f));
+        s.environment.cube = cube_from_faces("faces", std::move(faces));
+    }
+    const int n = 40;
+    const glm::vec3 probe{0.0f, 1.0f, 0.0f};
+    raster::EffectEvaluators with, without;
+    with.radiance = raster::environment_mirror_evaluator(s, probe, Evaluator::approx);
+    std::uint64_t shaded = 0;
+    for (int f = 0; f < 6; ++f) {
+        INFO("face " << f << (environment ? " with" : " without") << " environment");
+        raster::View view = raster::cube_face_view(probe, f, n, 0.01f, 30.0f, 1);
+        raster::PassCounts counts_with, counts_without;
+        std::vector<glm::vec4> a = face_as_stored(s, view, with, counts_with);
+        std::vector<glm::vec4> b = face_as_stored(s, view, without, counts_without);
+        CHECK(std::memcmp(a.data(), b.data(), a.size() * sizeof(glm::vec4)) == 0);
+        CHECK(same_counts(counts_with, counts_without));
+        shaded += counts_with.fragments_shaded;
+    }
+    CHECK(shaded > 6u * n);  // the faces see the ground and the cube
+}

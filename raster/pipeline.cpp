@@ -33,13 +33,18 @@ void add(PassCounts& pass, const std::vector<TileCounts>& tiles) {
 // draw_environment_background) or the background colour, alpha 1.
 void fill_uncovered_opaque(const Scene& scene, const View& view, const glm::dmat4* inverse_vp, Evaluator lookup,
                            const PixelRect& rect, const VisibilityBuffer& vis, const OutputChannels& out) {
-    for (int y = rect.y0; y <= rect.y1; ++y)
-        for (int x = rect.x0; x <= rect.x1; ++x) {
-            if (vis.triangle[vis.index(x, y)] != VisibilityBuffer::none) continue;
-            glm::vec3 c = inverse_vp ? environment_background(scene, *inverse_vp, x, y, view.width, view.height, lookup)
-                                     : scene.background;
-            out.rgba[std::ptrdiff_t(y) * out.row_stride + x] = glm::vec4(c, 1.0f);
+    const glm::vec4 background(scene.background, 1.0f);
+    for (int y = rect.y0; y <= rect.y1; ++y) {
+        const TriangleId* seen = vis.triangle.data() + vis.index(rect.x0, y);
+        glm::vec4* row = out.rgba + std::ptrdiff_t(y) * out.row_stride + rect.x0;
+        for (int i = 0; i <= rect.x1 - rect.x0; ++i) {
+            if (seen[i] != VisibilityBuffer::none) continue;
+            row[i] = inverse_vp ? glm::vec4(environment_background(scene, *inverse_vp, rect.x0 + i, y, view.width,
+                                                                   view.height, lookup),
+                                            1.0f)
+                                : background;
         }
+    }
 }
 
 // What render_views keeps per job while its tiles render.

@@ -541,10 +541,22 @@ struct WindowLanes {
     f32x4 u = q.lit ? splat(0.0f) : q.u, v = q.lit ? splat(0.0f) : q.v;  // within [0, size] where not lit
     WindowLanes w = window_lanes(face, params.filter, r, q, u, v);
     bool taps = false;
-    for (std::size_t k = 0; k < 4; ++k) {
-        float value = q.lit[k] ? 1.0f : (w.direct[k] ? uniform_window(face, w, int(k), q.depth[k]) : -1.0f);
-        result[k * stride] = value;
-        taps = taps || value < 0.0f;
+    if (w.n == 4 && all_lanes(q.lit | w.direct)) {  // the default window, each lane lit or compared directly
+        const i32x4 first = w.j0 * face.size + w.i0;  // below 2^31: map_size <= 8192
+        const std::size_t row = std::size_t(face.size);
+        for (std::size_t k = 0; k < 4; ++k) {
+            float value = q.lit[k] ? 1.0f
+                                   : uniform_window4(face.depth.data() + std::size_t(std::uint32_t(first[k])), row,
+                                                     q.depth[k]);
+            result[k * stride] = value;
+            taps = taps || value < 0.0f;
+        }
+    } else {
+        for (std::size_t k = 0; k < 4; ++k) {
+            float value = q.lit[k] ? 1.0f : (w.direct[k] ? uniform_window(face, w, int(k), q.depth[k]) : -1.0f);
+            result[k * stride] = value;
+            taps = taps || value < 0.0f;
+        }
     }
     if (!taps) return;
     f32x4 filtered = tap_sum_lanes(face, params.filter, r, u, v, q.depth);

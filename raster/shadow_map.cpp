@@ -370,18 +370,9 @@ struct Vec3x4 {
     return {m ? a.x : b.x, m ? a.y : b.y, m ? a.z : b.z};
 }
 
-// Row j of glm's m * vec4(p, 1): (m0 x + m1 y) + (m2 z + m3 * 1).
-[[gnu::always_inline]] inline f32x4 transform_row(const glm::mat4& m, int j, const Vec3x4& p) {
-    return (m[0][j] * p.x + m[1][j] * p.y) + (m[2][j] * p.z + m[3][j]);
-}
-
-// towards_light per lane.
-[[gnu::always_inline]] inline Vec3x4 towards_light(const Light& light, const Vec3x4& p) {
-    if (light.type == LightType::directional) {
-        glm::vec3 l = -light.direction;
-        return {splat(l.x), splat(l.y), splat(l.z)};
-    }
-    Vec3x4 d{light.position.x - p.x, light.position.y - p.y, light.position.z - p.z};
+// towards_light per lane for a light at `position` (spot); a directional light's is -direction in every lane.
+[[gnu::always_inline]] inline Vec3x4 towards_point(glm::vec3 position, const Vec3x4& p) {
+    Vec3x4 d{position.x - p.x, position.y - p.y, position.z - p.z};
     f32x4 len = sqrt_lanes(dot(d, d));
     i32x4 some = len > 0.0f;
     Vec3x4 up{splat(0.0f), splat(1.0f), splat(0.0f)};
@@ -395,31 +386,65 @@ struct LookupLanes {
     f32x4 u, v, depth;
 };
 
-[[gnu::always_inline]] inline LookupLanes lookup_lanes(const ShadowView& face, const Light& light, const Vec3x4& p,
+// A matrix row j (m[c][j], c = 0..3) in all four lanes.
+struct RowLanes {
+    f32x4 c0, c1, c2, c3;
+};
+
+[[gnu::always_inline]] inline RowLanes row_lanes(const glm::mat4& m, int j) {
+    return {splat(m[0][j]), splat(m[1][j]), splat(m[2][j]), splat(m[3][j])};
+}
+
+// Row j of glm's m * vec4(p, 1), the row given as row_lanes(m, j): (m0 x + m1 y) + (m2 z + m3 * 1).
+[[gnu::always_inline]] inline f32x4 transform_row(const RowLanes& r, const Vec3x4& p) {
+    return (r.c0 * p.x + r.c1 * p.y) + (r.c2 * p.z + r.c3);
+}
+
+// What lookup_lanes reads of the face and the light, copied once per batch into lanes: held apart from the
+// results, which are floats too, so that the compiler keeps them in registers rather than reloading them after
+// every store.
+struct LookupConstants {
+    RowLanes view_z, clip_x, clip_y, clip_w;  // rows 2 of view, 0, 1, 3 of view_projection
+    bool orthographic = false;
+    float texel_slope = 0.0f, near = 0.0f, size = 0.0f;
+    float normal_offset = 0.0f, bias = 0.0f, slope_bias = 0.0f, reach = 0.0f;
+};
+
+[[gnu::always_inline]] inline LookupConstants lookup_constants(const ShadowView& face, const ShadowMapParams& params) {
+    LookupConstants c;
+    c.view_z = row_lanes(face.view, 2);
+    c.clip_x = row_lanes(face.view_projection, 0), c.clip_y = row_lanes(face.view_projection, 1);
+    c.clip_w = row_lanes(face.view_projection, 3);
+    c.orthographic = face.orthographic;
+    c.texel_slope = face.texel_slope, c.near = face.near, c.size = float(face.size);
+    c.normal_offset = params.normal_offset, c.bias = params.bias, c.slope_bias = params.slope_bias;
+    c.reach = tap_reach(params);
+    return c;
+}
+
+[[gnu::always_inline]] inline LookupLanes lookup_lanes(const LookupConstants& c, const Vec3x4& l, const Vec3x4& p,
                                                        const Vec3x4& normal) {
-    const ShadowMapParams& params = light.shadow;
-    Vec3x4 l = towards_light(light, p);
     Vec3x4 n = select(dot(normal, l) < 0.0f, Vec3x4{-normal.x, -normal.y, -normal.z}, normal);
-    f32x4 texel = splat(face.texel_slope);
-    if (!face.orthographic) {
-        f32x4 depth = -transform_row(face.view, 2, p);
-        texel = face.texel_slope * (depth < 0.0f ? splat(0.0f) : depth);  // texel_width(std::max(depth, 0))
+    f32x4 texel = splat(c.texel_slope);
+    if (!c.orthographic) {
+        f32x4 depth = -transform_row(c.view_z, p);
+        texel = c.texel_slope * (depth < 0.0f ? splat(0.0f) : depth);  // texel_width(std::max(depth, 0))
     }
-    f32x4 offset = params.normal_offset * texel;
+    f32x4 offset = c.normal_offset * texel;
     Vec3x4 q{p.x + offset * n.x, p.y + offset * n.y, p.z + offset * n.z};
-    f32x4 w = transform_row(face.view_projection, 3, q);
-    f32x4 x = transform_row(face.view_projection, 0, q) / w, y = transform_row(face.view_projection, 1, q) / w;
+    f32x4 w = transform_row(c.clip_w, q);
+    f32x4 x = transform_row(c.clip_x, q) / w, y = transform_row(c.clip_y, q) / w;
     LookupLanes out;
-    out.u = 0.5f * (x + 1.0f) * float(face.size);
-    out.v = 0.5f * (1.0f - y) * float(face.size);
-    f32x4 depth = -transform_row(face.view, 2, q);  // light_depth
+    out.u = 0.5f * (x + 1.0f) * c.size;
+    out.v = 0.5f * (1.0f - y) * c.size;
+    f32x4 depth = -transform_row(c.view_z, q);  // light_depth
     f32x4 ax = x < 0.0f ? -x : x, ay = y < 0.0f ? -y : y;
-    out.lit = ~((w > 0.0f) & (ax <= 1.0f) & (ay <= 1.0f)) | (depth < face.near);
-    f32x4 c = dot(n, l);
-    c = c < 1e-4f ? splat(1e-4f) : (1.0f < c ? splat(1.0f) : c);  // std::clamp
-    f32x4 tan_theta = sqrt_lanes(1.0f - c * c) / c;
+    out.lit = ~((w > 0.0f) & (ax <= 1.0f) & (ay <= 1.0f)) | (depth < c.near);
+    f32x4 cosine = dot(n, l);
+    cosine = cosine < 1e-4f ? splat(1e-4f) : (1.0f < cosine ? splat(1.0f) : cosine);  // std::clamp
+    f32x4 tan_theta = sqrt_lanes(1.0f - cosine * cosine) / cosine;
     tan_theta = max_tan_theta < tan_theta ? splat(max_tan_theta) : tan_theta;  // std::min
-    out.depth = depth - (params.bias + params.slope_bias * texel * tan_theta * tap_reach(params));
+    out.depth = depth - (c.bias + c.slope_bias * texel * tan_theta * c.reach);
     return out;
 }
 
@@ -564,25 +589,35 @@ struct WindowLanes {
         if (result[k * stride] < 0.0f) result[k * stride] = filtered[k];
 }
 
-// Visibility of light `light` (one face) at points [first, first + 4) of the batch into out[k * lights + light].
-[[gnu::target_clones("avx2", "default")]] void visibility_lanes(const ShadowView& face, const Light& light,
-                                                                std::size_t index, const FragmentBatch& batch,
-                                                                std::size_t first, std::size_t lights,
-                                                                std::span<float> out) {
-    Vec3x4 p, n;
-    for (int k = 0; k < 4; ++k) {
-        glm::vec3 a = batch.position[first + std::size_t(k)], b = batch.normal[first + std::size_t(k)];
-        p.x[k] = a.x, p.y[k] = a.y, p.z[k] = a.z, n.x[k] = b.x, n.y[k] = b.y, n.z[k] = b.z;
+// Visibility of light `light` (one face) at the batch's points four at a time, [0, 4 * (n / 4)), into
+// out[k * lights + light]; returns how many points it did.
+[[gnu::target_clones("avx2", "default")]] std::size_t visibility_lanes(const ShadowView& face, const Light& light,
+                                                                       std::size_t index, const FragmentBatch& batch,
+                                                                       std::size_t lights, std::span<float> out) {
+    const LookupConstants c = lookup_constants(face, light.shadow);
+    const glm::vec3 to_light = -light.direction;  // directional
+    const bool directional = light.type == LightType::directional;
+    const glm::vec3 position = light.position;
+    std::size_t first = 0;
+    for (; first + 4 <= batch.size(); first += 4) {
+        const glm::vec3* a = batch.position.data() + first;
+        const glm::vec3* b = batch.normal.data() + first;
+        Vec3x4 p{f32x4{a[0].x, a[1].x, a[2].x, a[3].x}, f32x4{a[0].y, a[1].y, a[2].y, a[3].y},
+                 f32x4{a[0].z, a[1].z, a[2].z, a[3].z}};
+        Vec3x4 n{f32x4{b[0].x, b[1].x, b[2].x, b[3].x}, f32x4{b[0].y, b[1].y, b[2].y, b[3].y},
+                 f32x4{b[0].z, b[1].z, b[2].z, b[3].z}};
+        Vec3x4 l = directional ? Vec3x4{splat(to_light.x), splat(to_light.y), splat(to_light.z)}
+                               : towards_point(position, p);
+        filtered_compare_lanes(face, light.shadow, lookup_lanes(c, l, p, n), &out[first * lights + index], lights);
     }
-    filtered_compare_lanes(face, light.shadow, lookup_lanes(face, light, p, n), &out[first * lights + index], lights);
+    return first;
 }
 
 // One light's visibility over the batch: four points at a time where the light has one face.
 void light_visibilities(const ShadowMap& map, const Light& light, const FragmentBatch& batch, std::size_t lights,
                         std::span<float> out) {
     std::size_t index = std::size_t(map.light), k = 0;
-    if (light.type != LightType::point)
-        for (; k + 4 <= batch.size(); k += 4) visibility_lanes(map.faces[0], light, index, batch, k, lights, out);
+    if (light.type != LightType::point) k = visibility_lanes(map.faces[0], light, index, batch, lights, out);
     for (; k < batch.size(); ++k)
         out[k * lights + index] = shadow_map_visibility(map, light, batch.position[k], batch.normal[k]);
 }

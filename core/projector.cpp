@@ -18,14 +18,17 @@ bool inside_unit_square(glm::dvec2 st) { return st.x >= 0.0 && st.x <= 1.0 && st
 // Bilinear at level 0, clamp-to-edge: the same filter in both renderers (docs/scene-format.md, projectors).
 const Sampler projector_sampler{Filter::bilinear, Wrap::clamp, Wrap::clamp};
 
-// The texture-space uv at which projected_texel(scene, p, q) samples the projector image; false where it samples
-// nothing (black).
-bool projected_uv(const Projector& p, glm::dvec4 q, glm::vec2& uv) {
-    if (!(q.w > 0.0) || p.image < 0) return false;
-    glm::dvec2 st = glm::dvec2(q.x, q.y) / q.w;
-    if (!inside_unit_square(st)) return false;
+// The texture-space uv at which projector_texel(scene, p, st) samples the projector image (v = 0 at the top row);
+// false where it samples nothing (black).
+bool projector_uv(const Projector& p, glm::dvec2 st, glm::vec2& uv) {
+    if (!inside_unit_square(st) || p.image < 0) return false;  // NaN fails inside_unit_square too
     uv = glm::vec2(float(st.x), float(1.0 - st.y));
     return true;
+}
+
+// The same for projected_texel(scene, p, q) without back-projection.
+bool projected_uv(const Projector& p, glm::dvec4 q, glm::vec2& uv) {
+    return q.w > 0.0 && projector_uv(p, glm::dvec2(q.x, q.y) / q.w, uv);
 }
 
 } // namespace
@@ -38,10 +41,9 @@ glm::dmat4 projector_matrix(const Projector& p) {
 }
 
 glm::vec3 projector_texel(const Scene& scene, const Projector& p, glm::dvec2 st) {
-    if (!inside_unit_square(st) || p.image < 0) return glm::vec3(0.0f);  // NaN fails inside_unit_square too
-    const Texture& tex = scene.textures[std::size_t(p.image)];
-    glm::vec2 uv(float(st.x), float(1.0 - st.y));  // texture space: v = 0 at the top row
-    return glm::vec3(sample(tex, projector_sampler, uv, 0.0f));
+    glm::vec2 uv;
+    if (!projector_uv(p, st, uv)) return glm::vec3(0.0f);
+    return glm::vec3(sample(scene.textures[std::size_t(p.image)], projector_sampler, uv, 0.0f));
 }
 
 glm::vec3 projected_texel(const Scene& scene, const Projector& p, glm::dvec4 q, bool back_projection) {

@@ -101,7 +101,7 @@ namespace {
 // Calls f on every per-fragment array of the batch.
 template <class F> void for_each_array(FragmentBatch& b, F f) {
     f(b.x), f(b.y), f(b.position), f(b.normal), f(b.uv), f(b.duv_dx), f(b.duv_dy), f(b.material), f(b.object_id);
-    f(b.eye_depth), f(b.front_facing), f(b.triangle), f(b.corners), f(b.weights);
+    f(b.eye_depth), f(b.corners), f(b.weights);
 }
 
 } // namespace
@@ -123,8 +123,7 @@ void FragmentBatch::push(const Fragment& f, std::uint32_t corners_index) {
     position[k] = f.point.position, normal[k] = f.point.normal;
     uv[k] = f.point.uv, duv_dx[k] = f.point.duv_dx, duv_dy[k] = f.point.duv_dy;
     material[k] = f.point.material, object_id[k] = f.point.object_id;
-    eye_depth[k] = f.eye_depth, front_facing[k] = f.front_facing ? 1 : 0;
-    triangle[k] = f.triangle, corners[k] = corners_index, weights[k] = f.weights;
+    eye_depth[k] = f.eye_depth, corners[k] = corners_index, weights[k] = f.weights;
 }
 
 SurfacePoint FragmentBatch::point(std::size_t k) const {
@@ -132,7 +131,7 @@ SurfacePoint FragmentBatch::point(std::size_t k) const {
 }
 
 Fragment FragmentBatch::fragment(std::size_t k) const {
-    return {x[k], y[k], point(k), eye_depth[k], front_facing[k] != 0, triangle[k], &triangles[corners[k]], weights[k]};
+    return {x[k], y[k], point(k), eye_depth[k], &triangles[corners[k]], weights[k]};
 }
 
 namespace {
@@ -191,14 +190,14 @@ OutputChannels output_channels(Image& image) {
             image.aovs.at("uv").data.data()};
 }
 
-Fragment make_fragment(const ShadeContext& ctx, TriangleId id, const TriangleRef& t, const TriangleSetup& setup, int x,
-                       int y, const UvDerivatives& duv) {
+Fragment make_fragment(const ShadeContext& ctx, const TriangleRef& t, const TriangleSetup& setup, int x, int y,
+                       const UvDerivatives& duv) {
     glm::dvec3 b = screen_barycentrics(setup, t, x, y, {ctx.view.width, ctx.view.height});
-    return make_fragment(ctx, id, t, setup, x, y, duv, b, varying_weights(b, setup.inv_w, ctx.interpolation));
+    return make_fragment(ctx, t, setup, x, y, duv, b, varying_weights(b, setup.inv_w, ctx.interpolation));
 }
 
-Fragment make_fragment(const ShadeContext& ctx, TriangleId id, const TriangleRef& t, const TriangleSetup& setup, int x,
-                       int y, const UvDerivatives& duv, glm::dvec3 b, glm::dvec3 weights) {
+Fragment make_fragment(const ShadeContext& ctx, const TriangleRef& t, const TriangleSetup& setup, int x, int y,
+                       const UvDerivatives& duv, glm::dvec3 b, glm::dvec3 weights) {
     const Mesh& mesh = ctx.scene.meshes[std::size_t(t.tri.mesh)];
     Varyings v = interpolate(t, weights);
     Fragment f;
@@ -211,8 +210,6 @@ Fragment make_fragment(const ShadeContext& ctx, TriangleId id, const TriangleRef
     f.point.material = mesh.material;
     f.point.object_id = mesh.object_id;
     f.eye_depth = float(eye_depth(b, setup.inv_w));
-    f.front_facing = t.tri.front_facing;
-    f.triangle = id;
     f.corners = &t;
     f.weights = weights;
     return f;
@@ -235,46 +232,25 @@ void quad_ids(const PixelRect& rect, const VisibilityBuffer& vis, int qx, int qy
     }
 }
 
-// Appends the four lanes of a quad (quad_fragments.h) of triangle `id` (batch triangle `corners`), as make_fragment
-// makes their fragments.
-void push_lanes(FragmentBatch& b, const QuadLanes& q, TriangleId id, const TriangleRef& t, const Mesh& mesh,
-                std::uint32_t corners, int qx, int qy) {
-    std::size_t first = b.gathered;
-    b.gathered += 4;
-    std::uint8_t front = t.tri.front_facing ? 1 : 0;
-    for (std::size_t k = 0; k < 4; ++k) {
-        std::size_t i = first + k;
-        b.x[i] = qx + int(k & 1), b.y[i] = qy + int(k >> 1);
-        b.position[i] = q.world[k], b.normal[i] = q.normal[k], b.uv[i] = q.uv[k];
-        b.duv_dx[i] = q.duv.dx, b.duv_dy[i] = q.duv.dy;
-        b.material[i] = mesh.material, b.object_id[i] = mesh.object_id;
-        b.eye_depth[i] = q.eye_depth[k], b.front_facing[i] = front;
-        b.triangle[i] = id, b.corners[i] = corners, b.weights[i] = q.w[k];
-    }
-}
-
-// Appends lane k of a quad as push_lanes does.
-void push_lane(FragmentBatch& b, const QuadLanes& q, int k, TriangleId id, const TriangleRef& t, const Mesh& mesh,
-               std::uint32_t corners, int qx, int qy) {
+// Appends lane k of a quad (quad_fragments.h) as append_quad_lanes appends each of a whole quad's.
+void push_lane(FragmentBatch& b, const QuadLanes& q, int k, const QuadStamp& stamp) {
     std::size_t i = b.gathered++;
-    b.x[i] = qx + (k & 1), b.y[i] = qy + (k >> 1);
+    b.x[i] = stamp.qx + (k & 1), b.y[i] = stamp.qy + (k >> 1);
     b.position[i] = q.world[k], b.normal[i] = q.normal[k], b.uv[i] = q.uv[k];
     b.duv_dx[i] = q.duv.dx, b.duv_dy[i] = q.duv.dy;
-    b.material[i] = mesh.material, b.object_id[i] = mesh.object_id;
-    b.eye_depth[i] = q.eye_depth[k], b.front_facing[i] = t.tri.front_facing ? 1 : 0;
-    b.triangle[i] = id, b.corners[i] = corners, b.weights[i] = q.w[k];
+    b.material[i] = stamp.material, b.object_id[i] = stamp.object_id;
+    b.eye_depth[i] = q.eye_depth[k], b.corners[i] = stamp.corners, b.weights[i] = q.w[k];
 }
 
 // The lanes `lanes` of a partly covered quad as fragments, and the quad as a PartialQuad.
-void push_partial(FragmentBatch& b, const QuadLanes& q, unsigned lanes, TriangleId id, const TriangleRef& t,
-                  const Mesh& mesh, std::uint32_t corners, int qx, int qy) {
+void push_partial(FragmentBatch& b, const QuadLanes& q, unsigned lanes, const QuadStamp& stamp) {
     FragmentBatch::PartialQuad p;
     p.first = std::uint32_t(b.gathered);
     p.lanes = lanes;
     for (int k = 0; k < 4; ++k) p.position[k] = q.world[k], p.normal[k] = q.normal[k], p.uv[k] = q.uv[k];
     b.partial_quads.push_back(p);
     for (int k = 0; k < 4; ++k)
-        if (lanes & (1u << k)) push_lane(b, q, k, id, t, mesh, corners, qx, qy);
+        if (lanes & (1u << k)) push_lane(b, q, k, stamp);
 }
 
 // The lanes `lanes` of the quad at (qx, qy), all seeing triangle `id` of a mesh without a normal map, computed four
@@ -285,13 +261,13 @@ bool gather_lanes(const ShadeContext& ctx, int qx, int qy, TriangleId id, unsign
     const QuadCache::Recent& r = quad.set_up(ctx, batch, id);  // as get() would for the quad's first pixel
     if (r.normal_mapped) return false;
     const TriangleRef& t = batch.triangles[r.batch_index];
-    QuadLanes q;
-    if (!quad_lanes(r.setup, t, batch.centres.quad(qx, qy), ctx.interpolation, ctx.view.eye, r.double_sided, q))
-        return false;
+    QuadStamp stamp{qx, qy, r.mesh->material, r.mesh->object_id, r.batch_index};
+    QuadCentres centres = batch.centres.quad(qx, qy);
     if (lanes == 15u)
-        push_lanes(batch, q, id, t, *r.mesh, r.batch_index, qx, qy);
-    else
-        push_partial(batch, q, lanes, id, t, *r.mesh, r.batch_index, qx, qy);
+        return append_quad_lanes(r.setup, t, centres, ctx.interpolation, ctx.view.eye, r.double_sided, stamp, batch);
+    QuadLanes q;
+    if (!quad_lanes(r.setup, t, centres, ctx.interpolation, ctx.view.eye, r.double_sided, q)) return false;
+    push_partial(batch, q, lanes, stamp);
     return true;
 }
 
@@ -304,9 +280,9 @@ void gather_pixels(const ShadeContext& ctx, int qx, int qy, TriangleId id, unsig
         if (!(lanes & (1u << k))) continue;
         int x = qx + (k & 1), y = qy + (k >> 1);
         if (k < 3)
-            batch.push(make_fragment(ctx, id, t, e.setup, x, y, e.duv, e.weights.b[k], e.weights.w[k]), e.batch_index);
+            batch.push(make_fragment(ctx, t, e.setup, x, y, e.duv, e.weights.b[k], e.weights.w[k]), e.batch_index);
         else
-            batch.push(make_fragment(ctx, id, t, e.setup, x, y, e.duv), e.batch_index);
+            batch.push(make_fragment(ctx, t, e.setup, x, y, e.duv), e.batch_index);
     }
 }
 

@@ -28,9 +28,8 @@ struct Fragment {
     int x = 0, y = 0;          // pixel, y = 0 the top row
     SurfacePoint point;        // world space; normal unit, facing the viewer for double-sided materials
     float eye_depth = 0.0f;    // distance from the eye along the view axis, scene units
-    bool front_facing = true;  // GL's gl_FrontFacing: counter-clockwise as seen from the view
-    TriangleId triangle = 0;   // the triangle seen (Geometry::triangle)
-    const TriangleRef* corners = nullptr;  // its corners and their varyings, valid while the fragment is shaded
+    const TriangleRef* corners = nullptr;  // the triangle seen: its corners and their varyings (its tri says
+                                           // whether it faces the view), valid while the fragment is shaded
     glm::dvec3 weights{0.0};   // the corners' varying weights at the pixel (interpolate.h varying_weights)
 };
 
@@ -57,8 +56,6 @@ struct FragmentBatch {
     Array<glm::vec2> uv, duv_dx, duv_dy;
     Array<int> material, object_id;
     Array<float> eye_depth;
-    Array<std::uint8_t> front_facing;
-    Array<TriangleId> triangle;
     Array<std::uint32_t> corners;  // index into `triangles`
     Array<glm::dvec3> weights;
     std::vector<TriangleRef> triangles;
@@ -205,13 +202,13 @@ OutputChannels output_channels(Image& image);
 void clear_uncovered(const PixelRect& rect, const VisibilityBuffer& vis, glm::vec3 background,
                      const OutputChannels& out);
 
-// The fragment of triangle `id` (corners `t`, set up as `setup`) at pixel (x, y), with the uv derivatives of
+// The fragment of the triangle with corners `t` (set up as `setup`) at pixel (x, y), with the uv derivatives of
 // its quad.
-Fragment make_fragment(const ShadeContext& ctx, TriangleId id, const TriangleRef& t, const TriangleSetup& setup, int x,
-                       int y, const UvDerivatives& duv);
+Fragment make_fragment(const ShadeContext& ctx, const TriangleRef& t, const TriangleSetup& setup, int x, int y,
+                       const UvDerivatives& duv);
 // The same from the pixel's screen barycentrics b and varying weights w (interpolate.h), computed beforehand.
-Fragment make_fragment(const ShadeContext& ctx, TriangleId id, const TriangleRef& t, const TriangleSetup& setup, int x,
-                       int y, const UvDerivatives& duv, glm::dvec3 b, glm::dvec3 weights);
+Fragment make_fragment(const ShadeContext& ctx, const TriangleRef& t, const TriangleSetup& setup, int x, int y,
+                       const UvDerivatives& duv, glm::dvec3 b, glm::dvec3 weights);
 
 // The triangles seen in one 2x2 quad, each with its uv derivatives over the quad (helper pixels included) and
 // the weights of the quad's pixels, as a GPU runs one quad per triangle. The triangles' setup and their slot

@@ -1,5 +1,7 @@
 #include "raster/quad_fragments.h"
 
+#include "raster/fragment.h"
+
 #include <immintrin.h>
 
 #include <cmath>
@@ -16,6 +18,8 @@ using f64x4 = double __attribute__((vector_size(32)));
 using i64x4 = std::int64_t __attribute__((vector_size(32)));
 using f32x4 = float __attribute__((vector_size(16)));
 using i32x4 = std::int32_t __attribute__((vector_size(16)));
+using u32x4 = std::uint32_t __attribute__((vector_size(16)));
+using f64x2 = double __attribute__((vector_size(16)));
 
 struct Vec3x4 {
     f32x4 x, y, z;
@@ -90,9 +94,20 @@ void PixelCentres::set(const PixelRect& rect, const PixelGrid& grid) {
     for (std::size_t j = 0; j < y_.size(); ++j) y_[j] = pixel_to_ndc(0.5, double(y0_ + int(j)) + 0.5, grid.width, grid.height).y;
 }
 
-[[gnu::target_clones("avx2", "default")]] bool quad_lanes(const TriangleSetup& s, const TriangleRef& t,
-                                                          const QuadCentres& centres, Interpolation mode,
-                                                          glm::vec3 eye, bool double_sided, QuadLanes& out) {
+namespace {
+
+// A quad's four lanes as computed, one vector per component: what QuadLanes holds, before it is stored.
+struct LaneValues {
+    f64x4 w[3];       // varying weights, corner i's in w[i]
+    f32x4 eye_depth;
+    Vec3x4 world, normal;
+    f32x4 u, v;
+    UvDerivatives duv;
+};
+
+// quad_lanes' arithmetic (its contract), into vectors.
+[[gnu::always_inline]] inline bool lane_values(const TriangleSetup& s, const TriangleRef& t, const QuadCentres& centres,
+                                               Interpolation mode, glm::vec3 eye, bool double_sided, LaneValues& out) {
     if (!s.usable()) return false;
     f64x4 nx = {centres.x[0], centres.x[1], centres.x[0], centres.x[1]};
     f64x4 ny = {centres.y[0], centres.y[0], centres.y[1], centres.y[1]};
@@ -105,7 +120,8 @@ void PixelCentres::set(const PixelRect& rect, const PixelGrid& grid) {
     f64x4 q[3] = {bary[0] * s.inv_w.x, bary[1] * s.inv_w.y, bary[2] * s.inv_w.z};
     f64x4 sum = q[0] + q[1] + q[2];
     f64x4 reciprocal = 1.0 / sum;
-    f64x4 w[3] = {bary[0], bary[1], bary[2]};
+    f64x4(&w)[3] = out.w;
+    for (int i = 0; i < 3; ++i) w[i] = bary[i];
     if (mode == Interpolation::perspective) {
         i64x4 ahead = sum > 0.0;
         i64x4 overflow = ahead & ~(reciprocal < std::numeric_limits<double>::infinity());
@@ -113,22 +129,95 @@ void PixelCentres::set(const PixelRect& rect, const PixelGrid& grid) {
         if (overflow[0] | overflow[1] | overflow[2] | overflow[3])  // varying_weights divides there
             for (int i = 0; i < 3; ++i) w[i] = overflow ? q[i] / sum : w[i];
     }
-    f32x4 depth = __builtin_convertvector(reciprocal, f32x4);
+    out.eye_depth = __builtin_convertvector(reciprocal, f32x4);
     f32x4 fw[3] = {__builtin_convertvector(w[0], f32x4), __builtin_convertvector(w[1], f32x4),
                    __builtin_convertvector(w[2], f32x4)};
     const ClipVertex &v0 = t.corner[0], &v1 = t.corner[1], &v2 = t.corner[2];
-    Vec3x4 world = blend(fw, v0.world, v1.world, v2.world);
-    Vec3x4 normal = blend(fw, v0.normal, v1.normal, v2.normal);
-    if (!unit_normal(normal, world, eye, double_sided)) return false;
-    f32x4 u = blend(fw, v0.uv.x, v1.uv.x, v2.uv.x), v = blend(fw, v0.uv.y, v1.uv.y, v2.uv.y);
+    out.world = blend(fw, v0.world, v1.world, v2.world);
+    out.normal = blend(fw, v0.normal, v1.normal, v2.normal);
+    if (!unit_normal(out.normal, out.world, eye, double_sided)) return false;
+    out.u = blend(fw, v0.uv.x, v1.uv.x, v2.uv.x), out.v = blend(fw, v0.uv.y, v1.uv.y, v2.uv.y);
     out.duv = uv_derivatives(w, t);
-    for (int k = 0; k < 4; ++k) {
-        out.w[k] = {w[0][k], w[1][k], w[2][k]};
-        out.eye_depth[k] = depth[k];
-        out.world[k] = {world.x[k], world.y[k], world.z[k]};
-        out.normal[k] = {normal.x[k], normal.y[k], normal.z[k]};
-        out.uv[k] = {u[k], v[k]};
-    }
+    return true;
+}
+
+// The four lanes of v stored as four consecutive glm::vec3, lane 0 first: 12 floats in three vector stores.
+[[gnu::always_inline]] inline void store_vec3s(glm::vec3* out, const Vec3x4& v) {
+    static_assert(sizeof(glm::vec3) == 3 * sizeof(float));
+    f32x4 xy_low = __builtin_shufflevector(v.x, v.y, 0, 4, 1, 5);   // x0 y0 x1 y1
+    f32x4 xy_high = __builtin_shufflevector(v.x, v.y, 2, 6, 3, 7);  // x2 y2 x3 y3
+    f32x4 yz_1 = __builtin_shufflevector(v.y, v.z, 1, 5, 1, 5);     // y1 z1
+    f32x4 packed[3] = {__builtin_shufflevector(xy_low, v.z, 0, 1, 4, 2),    // x0 y0 z0 x1
+                       __builtin_shufflevector(yz_1, xy_high, 0, 1, 4, 5),  // y1 z1 x2 y2
+                       __builtin_shufflevector(v.z, xy_high, 2, 6, 7, 3)};  // z2 x3 y3 z3
+    __builtin_memcpy(out, packed, sizeof packed);
+}
+
+// Lanes (u_k, v_k) stored as four consecutive glm::vec2.
+[[gnu::always_inline]] inline void store_vec2s(glm::vec2* out, f32x4 u, f32x4 v) {
+    static_assert(sizeof(glm::vec2) == 2 * sizeof(float));
+    f32x4 packed[2] = {__builtin_shufflevector(u, v, 0, 4, 1, 5), __builtin_shufflevector(u, v, 2, 6, 3, 7)};
+    __builtin_memcpy(out, packed, sizeof packed);
+}
+
+// Lanes (w[0]_k, w[1]_k, w[2]_k) stored as four consecutive glm::dvec3.
+[[gnu::always_inline]] inline void store_dvec3s(glm::dvec3* out, const f64x4 (&w)[3]) {
+    static_assert(sizeof(glm::dvec3) == 3 * sizeof(double));
+    f64x2 packed[6] = {__builtin_shufflevector(w[0], w[1], 0, 4), __builtin_shufflevector(w[2], w[0], 0, 5),
+                       __builtin_shufflevector(w[1], w[2], 1, 5), __builtin_shufflevector(w[0], w[1], 2, 6),
+                       __builtin_shufflevector(w[2], w[0], 2, 7), __builtin_shufflevector(w[1], w[2], 3, 7)};
+    __builtin_memcpy(out, packed, sizeof packed);
+}
+
+// The same glm::vec2 four times.
+[[gnu::always_inline]] inline void store_four(glm::vec2* out, glm::vec2 a) {
+    f32x4 pair = {a.x, a.y, a.x, a.y};
+    f32x4 packed[2] = {pair, pair};
+    __builtin_memcpy(out, packed, sizeof packed);
+}
+
+} // namespace
+
+[[gnu::target_clones("avx2", "default")]] bool quad_lanes(const TriangleSetup& s, const TriangleRef& t,
+                                                          const QuadCentres& centres, Interpolation mode,
+                                                          glm::vec3 eye, bool double_sided, QuadLanes& out) {
+    LaneValues l;
+    if (!lane_values(s, t, centres, mode, eye, double_sided, l)) return false;
+    out.duv = l.duv;
+    store_dvec3s(out.w, l.w);
+    __builtin_memcpy(out.eye_depth, &l.eye_depth, sizeof l.eye_depth);
+    store_vec3s(out.world, l.world);
+    store_vec3s(out.normal, l.normal);
+    store_vec2s(out.uv, l.u, l.v);
+    return true;
+}
+
+// The lanes stored straight from their vectors into the batch's arrays: no QuadLanes in between, which would cost
+// a store and a load of each value.
+[[gnu::target_clones("avx2", "default")]] bool append_quad_lanes(const TriangleSetup& s, const TriangleRef& t,
+                                                                 const QuadCentres& centres, Interpolation mode,
+                                                                 glm::vec3 eye, bool double_sided,
+                                                                 const QuadStamp& stamp, FragmentBatch& batch) {
+    LaneValues l;
+    if (!lane_values(s, t, centres, mode, eye, double_sided, l)) return false;
+    std::size_t first = batch.gathered;
+    batch.gathered += 4;
+    const i32x4 x = {stamp.qx, stamp.qx + 1, stamp.qx, stamp.qx + 1}, y = {stamp.qy, stamp.qy, stamp.qy + 1, stamp.qy + 1};
+    const i32x4 material = {stamp.material, stamp.material, stamp.material, stamp.material};
+    const i32x4 object_id = {stamp.object_id, stamp.object_id, stamp.object_id, stamp.object_id};
+    const u32x4 corners = {stamp.corners, stamp.corners, stamp.corners, stamp.corners};
+    __builtin_memcpy(batch.x.data() + first, &x, sizeof x);
+    __builtin_memcpy(batch.y.data() + first, &y, sizeof y);
+    __builtin_memcpy(batch.material.data() + first, &material, sizeof material);
+    __builtin_memcpy(batch.object_id.data() + first, &object_id, sizeof object_id);
+    __builtin_memcpy(batch.corners.data() + first, &corners, sizeof corners);
+    __builtin_memcpy(batch.eye_depth.data() + first, &l.eye_depth, sizeof l.eye_depth);
+    store_vec3s(batch.position.data() + first, l.world);
+    store_vec3s(batch.normal.data() + first, l.normal);
+    store_vec2s(batch.uv.data() + first, l.u, l.v);
+    store_four(batch.duv_dx.data() + first, l.duv.dx);
+    store_four(batch.duv_dy.data() + first, l.duv.dy);
+    store_dvec3s(batch.weights.data() + first, l.w);
     return true;
 }
 

@@ -13,6 +13,7 @@
 #include <glm/vec3.hpp>
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace rt::raster {
@@ -56,5 +57,21 @@ private:
 // a usable length (the face normal). A normal-mapped mesh is not for this function: its normal is the map's.
 bool quad_lanes(const TriangleSetup& s, const TriangleRef& t, const QuadCentres& centres, Interpolation mode,
                 glm::vec3 eye, bool double_sided, QuadLanes& out);
+
+struct FragmentBatch;  // fragment.h
+
+// What the four fragments of a quad share besides their triangle: the quad's top-left pixel (even qx, qy), the
+// mesh's material and object, the triangle's index in the batch's `triangles`.
+struct QuadStamp {
+    int qx = 0, qy = 0;
+    int material = 0, object_id = 0;
+    std::uint32_t corners = 0;
+};
+
+// quad_lanes' four fragments appended to `batch` at batch.gathered (advanced by 4), each entry what
+// FragmentBatch::push of make_fragment's fragment writes, pixels (qx + (k & 1), qy + (k >> 1)); false, appending
+// nothing, where quad_lanes returns false.
+bool append_quad_lanes(const TriangleSetup& s, const TriangleRef& t, const QuadCentres& centres, Interpolation mode,
+                       glm::vec3 eye, bool double_sided, const QuadStamp& stamp, FragmentBatch& batch);
 
 } // namespace rt::raster

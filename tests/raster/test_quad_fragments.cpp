@@ -57,7 +57,7 @@ void compare_quads(const Scene& scene, const TriangleRef& t, Interpolation mode,
             UvDerivatives duv = quad_uv_derivatives(s, t, qx, qy, {64, 64}, mode);
             n.mismatches += same_bits(&duv, &q.duv, sizeof duv) ? 0 : 1;
             for (int k = 0; k < 4; ++k) {
-                Fragment f = make_fragment(ctx, 0, t, s, qx + (k & 1), qy + (k >> 1), UvDerivatives{});
+                Fragment f = make_fragment(ctx, t, s, qx + (k & 1), qy + (k >> 1), UvDerivatives{});
                 bool same = same_bits(&f.weights, &q.w[k], sizeof f.weights) &&
                             same_bits(&f.eye_depth, &q.eye_depth[k], sizeof f.eye_depth) &&
                             same_bits(&f.point.position, &q.world[k], sizeof f.point.position) &&
@@ -174,12 +174,56 @@ TEST_CASE("partly covered quads shaded four lanes at once give make_fragment and
                 whole = whole && pass.visibility.triangle[pass.visibility.index(qx + (k & 1), qy + (k >> 1))] == id;
             partly += whole ? 0 : 1;
             UvDerivatives duv = quad_uv_derivatives(setup, t, qx, qy, {view.width, view.height}, ctx.interpolation);
-            Fragment f = make_fragment(ctx, id, t, setup, x, y, duv);
+            Fragment f = make_fragment(ctx, t, setup, x, y, duv);
             float visibility = f.point.position.x < 0.0f ? 0.25f : 1.0f;
             glm::vec4 expected(shade(s, f.point, view.eye, std::span<const float>(&visibility, 1)), 1.0f);
             mismatches += same_bits(&expected, &image.at(x, y), sizeof expected) ? 0 : 1;
         }
     CHECK(counts.fragments_shaded == std::uint64_t(covered));
     CHECK(partly > covered / 4);  // the case at hand: many fragments of partly covered quads
+    CHECK(mismatches == 0);
+}
+
+TEST_CASE("a gathered tile's batch holds make_fragment's fragments, whole quads stored lane by lane", "[raster][quad]") {
+    Scene s = sphere_scene(GENERATE(12, 40), 20);
+    s.meshes[0].object_id = 3;
+    View view = camera_view(s.camera);
+    VisibilityPass pass = render_visibility(s, view, s.raster.tile_size);
+    EffectEvaluators none;
+    ShadeContext ctx{s, pass.geometry, view, s.raster.interpolation, none};
+    PixelRect rect{0, 0, view.width - 1, view.height - 1};
+    FragmentBatch batch;
+    gather_tile(ctx, rect, pass.visibility, batch);
+    int covered = 0, mismatches = 0, whole_quads = 0;
+    for (std::size_t k = 0; k < batch.size(); ++k) {
+        int x = batch.x[k], y = batch.y[k];
+        TriangleId id = pass.visibility.triangle[pass.visibility.index(x, y)];
+        REQUIRE(id != VisibilityBuffer::none);
+        ++covered;
+        TriangleRef t = pass.geometry.ref(id);
+        TriangleSetup setup = triangle_setup(t);
+        int qx = x & ~1, qy = y & ~1;
+        bool whole = true;
+        for (int j = 0; j < 4; ++j)
+            whole = whole && pass.visibility.triangle[pass.visibility.index(qx + (j & 1), qy + (j >> 1))] == id;
+        whole_quads += whole && x == qx && y == qy ? 1 : 0;
+        UvDerivatives duv = quad_uv_derivatives(setup, t, qx, qy, {view.width, view.height}, ctx.interpolation);
+        Fragment f = make_fragment(ctx, t, setup, x, y, duv);
+        const TriangleRef& corners = batch.triangles[batch.corners[k]];
+        bool same = same_bits(&f.point.position, &batch.position[k], sizeof f.point.position) &&
+                    same_bits(&f.point.normal, &batch.normal[k], sizeof f.point.normal) &&
+                    same_bits(&f.point.uv, &batch.uv[k], sizeof f.point.uv) &&
+                    same_bits(&f.point.duv_dx, &batch.duv_dx[k], sizeof f.point.duv_dx) &&
+                    same_bits(&f.point.duv_dy, &batch.duv_dy[k], sizeof f.point.duv_dy) &&
+                    same_bits(&f.eye_depth, &batch.eye_depth[k], sizeof f.eye_depth) &&
+                    same_bits(&f.weights, &batch.weights[k], sizeof f.weights) &&
+                    same_bits(&t.corner, &corners.corner, sizeof t.corner) && batch.material[k] == 0 &&
+                    batch.object_id[k] == 3;
+        mismatches += same ? 0 : 1;
+    }
+    int visible = 0;
+    for (TriangleId id : pass.visibility.triangle) visible += id != VisibilityBuffer::none ? 1 : 0;
+    CHECK(covered == visible);  // every covered pixel once
+    CHECK(whole_quads > covered / 16);
     CHECK(mismatches == 0);
 }

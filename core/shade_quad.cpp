@@ -1,5 +1,6 @@
 #include "core/shade_quad.h"
 
+#include "core/lanes4.h"
 #include "core/texture_quad.h"
 
 #include <glm/trigonometric.hpp>
@@ -13,22 +14,14 @@ namespace rt {
 
 namespace {
 
-// Four lanes in GCC's vector extensions (the spelling clang reads too); lane k is point k of the quad.
-using f32x4 = float __attribute__((vector_size(16)));
-using i32x4 = std::int32_t __attribute__((vector_size(16)));
-
-struct Vec3x4 {
-    f32x4 x, y, z;
-};
+// Four lanes (core/lanes4.h); lane k is point k of the quad.
+using namespace lanes4;
 
 f32x4 splat(float v) { return f32x4{v, v, v, v}; }
 
 Vec3x4 splat(glm::vec3 v) { return {splat(v.x), splat(v.y), splat(v.z)}; }
 
-Vec3x4 lanes(const glm::vec3 (&v)[4]) {
-    return {f32x4{v[0].x, v[1].x, v[2].x, v[3].x}, f32x4{v[0].y, v[1].y, v[2].y, v[3].y},
-            f32x4{v[0].z, v[1].z, v[2].z, v[3].z}};
-}
+Vec3x4 lanes(const glm::vec3 (&v)[4]) { return load_vec3s(v); }
 
 // glm::dot of vec3 per lane: (x + y) + z.
 f32x4 dot(const Vec3x4& a, const Vec3x4& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
@@ -130,7 +123,7 @@ void light_lanes(const Scene& scene, const Material& m, const Vec3x4& kd, const 
     std::size_t lights = scene.lights.size();
     for (std::size_t i = 0; i < lights; ++i)
         add_light(scene, m, i, visibility_of(light_visibility, lights, i), p, n, v, kd, color);
-    for (int k = 0; k < 4; ++k) out[k] = {color.x[k], color.y[k], color.z[k]};
+    store_vec3s(out, color);
 }
 
 // diffuse_albedo (shading.h) of four points of material m, each at its own lod.
@@ -160,8 +153,8 @@ Vec3x4 albedo(const Scene& scene, const Material& m, const SurfacePoint* const (
 void shade_quad(const Scene& scene, const SurfaceQuad& q, glm::vec3 eye, std::span<const float> light_visibility,
                 glm::vec3 (&out)[4]) {
     const Material& m = scene.materials[std::size_t(q.material)];
-    light_lanes(scene, m, albedo(scene, m, q), lanes(q.position), lanes(q.normal), splat(eye), light_visibility,
-                out);
+    light_lanes(scene, m, albedo(scene, m, q), load_vec3s(q.position), load_vec3s(q.normal), splat(eye),
+                light_visibility, out);
 }
 
 void shade_points(const Scene& scene, const SurfacePoint* const (&points)[4], glm::vec3 eye,

@@ -14,13 +14,14 @@
 
 namespace rt {
 
-// Four surface points of one material with one texture footprint (a quad's); spaces and units are SurfacePoint's
-// (shading.h): world-space positions and unit normals facing the viewer, texture-space uv and its derivatives per
-// pixel step.
+// Four surface points of one material with one texture footprint (a quad's), read where they are stored (a
+// fragment batch's consecutive entries): position[0..3], normal[0..3] and uv[0..3]. Spaces and units are
+// SurfacePoint's (shading.h): world-space positions and unit normals facing the viewer, texture-space uv and its
+// derivatives per pixel step.
 struct SurfaceQuad {
-    glm::vec3 position[4];
-    glm::vec3 normal[4];
-    glm::vec2 uv[4];
+    const glm::vec3* position = nullptr;
+    const glm::vec3* normal = nullptr;
+    const glm::vec2* uv = nullptr;
     glm::vec2 duv_dx{0.0f};
     glm::vec2 duv_dy{0.0f};
     int material = 0;

@@ -1,6 +1,7 @@
 #include "core/texture.h"
 
 #include "core/error.h"
+#include "core/lanes4.h"
 #include "core/texture_quad.h"
 
 #include <glm/common.hpp>
@@ -296,11 +297,11 @@ glm::vec4 sample(const Texture& tex, const Sampler& s, glm::vec2 uv, float lod) 
 
 // Built for AVX2 and for baseline x86-64, picked at load time by the CPU (AVX2 without FMA: no operation is
 // contracted, both builds give the same bits).
-[[gnu::target_clones("avx2", "default")]] void sample_quad(const Texture& tex, const Sampler& s,
-                                                           const glm::vec2 (&uv)[4], float lod, glm::vec4 (&out)[4]) {
+[[gnu::target_clones("avx2", "default")]] void sample_quad(const Texture& tex, const Sampler& s, const glm::vec2* uv,
+                                                           float lod, glm::vec4 (&out)[4]) {
     RT_CHECK(!tex.levels.empty());
-    f32x4 u = sanitize_lanes(f32x4{uv[0].x, uv[1].x, uv[2].x, uv[3].x});
-    f32x4 v = sanitize_lanes(f32x4{uv[0].y, uv[1].y, uv[2].y, uv[3].y});
+    lanes4::Vec2x4 given = lanes4::load_vec2s(uv);
+    f32x4 u = sanitize_lanes(given.x), v = sanitize_lanes(given.y);
     glm::vec2 c[4] = {{u[0], v[0]}, {u[1], v[1]}, {u[2], v[2]}, {u[3], v[3]}};
     if (s.filter == Filter::nearest) {
         for (int k = 0; k < 4; ++k) out[k] = nearest(tex, 0, c[k], s);

@@ -6,10 +6,10 @@
 
 namespace rt {
 
-// sample() at four uvs with one lod (a quad's, whose uv derivatives its four pixels share): the coordinate
+// sample() at four uvs uv[0..3] with one lod (a quad's, whose uv derivatives its four pixels share): the coordinate
 // arithmetic of the four lookups in 4-lane vectors and the mip level chosen once, each lane doing sample()'s float
 // operations in the same order, so out[k] is sample(tex, s, uv[k], lod) to the bit.
-void sample_quad(const Texture& tex, const Sampler& s, const glm::vec2 (&uv)[4], float lod, glm::vec4 (&out)[4]);
+void sample_quad(const Texture& tex, const Sampler& s, const glm::vec2* uv, float lod, glm::vec4 (&out)[4]);
 
 // texture_lod() where sample_quad() reads the lod, else 0, which it reads the same (so sample_quad()'s bits for
 // either): a trilinear filter over two or more levels, and a footprint over one texel (a smaller one's lod is at

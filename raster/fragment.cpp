@@ -379,10 +379,7 @@ bool shaded_as_quad(const ShadeContext& ctx, const ShadeScratch& s, std::size_t 
 void shade_quad_at(const ShadeContext& ctx, const OutputChannels& out, const ShadeScratch& s, std::size_t k,
                    std::size_t lights) {
     const FragmentBatch& b = s.batch;
-    SurfaceQuad q;
-    for (std::size_t i = 0; i < 4; ++i)
-        q.position[i] = b.position[k + i], q.normal[i] = b.normal[k + i], q.uv[i] = b.uv[k + i];
-    q.duv_dx = b.duv_dx[k], q.duv_dy = b.duv_dy[k], q.material = b.material[k];
+    SurfaceQuad q{b.position.data() + k, b.normal.data() + k, b.uv.data() + k, b.duv_dx[k], b.duv_dy[k], b.material[k]};
     std::span<const float> vis;
     if (ctx.evaluators.light_visibility) vis = std::span<const float>(s.visibility).subspan(k * lights, 4 * lights);
     glm::vec3 colour[4];
@@ -405,9 +402,7 @@ bool partial_shaded_as_quad(const ShadeContext& ctx, const ShadeScratch& s, cons
 std::size_t shade_partial(const ShadeContext& ctx, const OutputChannels& out, ShadeScratch& s,
                           const FragmentBatch::PartialQuad& p, std::size_t lights) {
     const FragmentBatch& b = s.batch;
-    SurfaceQuad q;
-    for (int k = 0; k < 4; ++k) q.position[k] = p.position[k], q.normal[k] = p.normal[k], q.uv[k] = p.uv[k];
-    q.duv_dx = b.duv_dx[p.first], q.duv_dy = b.duv_dy[p.first], q.material = b.material[p.first];
+    SurfaceQuad q{p.position, p.normal, p.uv, b.duv_dx[p.first], b.duv_dy[p.first], b.material[p.first]};
     s.quad_visibility.assign(4 * lights, 0.0f);
     bool evaluated = bool(ctx.evaluators.light_visibility);  // else every light is visible: factor 1, as shade()'s
     for (std::size_t k = 0, j = p.first; k < 4; ++k) {

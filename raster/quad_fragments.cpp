@@ -1,5 +1,6 @@
 #include "raster/quad_fragments.h"
 
+#include "core/lanes4.h"
 #include "raster/fragment.h"
 
 #include <immintrin.h>
@@ -12,18 +13,9 @@ namespace rt::raster {
 
 namespace {
 
-// Four lanes in GCC's vector extensions; baseline x86-64 runs a 4-lane double operation as two SSE2 ones, the AVX2
-// build of quad_lanes as one (AVX2 without FMA: no operation is contracted, both builds give the same bits).
-using f64x4 = double __attribute__((vector_size(32)));
-using i64x4 = std::int64_t __attribute__((vector_size(32)));
-using f32x4 = float __attribute__((vector_size(16)));
-using i32x4 = std::int32_t __attribute__((vector_size(16)));
-using u32x4 = std::uint32_t __attribute__((vector_size(16)));
-using f64x2 = double __attribute__((vector_size(16)));
-
-struct Vec3x4 {
-    f32x4 x, y, z;
-};
+// Four lanes (core/lanes4.h); the AVX2 build of quad_lanes is AVX2 without FMA: no operation is contracted, both
+// builds give the same bits.
+using namespace lanes4;
 
 // std::sqrt of each lane in one SSE instruction (correctly rounded, as std::sqrt), without the scalar call's
 // errno check per lane.
@@ -139,18 +131,6 @@ struct LaneValues {
     out.u = blend(fw, v0.uv.x, v1.uv.x, v2.uv.x), out.v = blend(fw, v0.uv.y, v1.uv.y, v2.uv.y);
     out.duv = uv_derivatives(w, t);
     return true;
-}
-
-// The four lanes of v stored as four consecutive glm::vec3, lane 0 first: 12 floats in three vector stores.
-[[gnu::always_inline]] inline void store_vec3s(glm::vec3* out, const Vec3x4& v) {
-    static_assert(sizeof(glm::vec3) == 3 * sizeof(float));
-    f32x4 xy_low = __builtin_shufflevector(v.x, v.y, 0, 4, 1, 5);   // x0 y0 x1 y1
-    f32x4 xy_high = __builtin_shufflevector(v.x, v.y, 2, 6, 3, 7);  // x2 y2 x3 y3
-    f32x4 yz_1 = __builtin_shufflevector(v.y, v.z, 1, 5, 1, 5);     // y1 z1
-    f32x4 packed[3] = {__builtin_shufflevector(xy_low, v.z, 0, 1, 4, 2),    // x0 y0 z0 x1
-                       __builtin_shufflevector(yz_1, xy_high, 0, 1, 4, 5),  // y1 z1 x2 y2
-                       __builtin_shufflevector(v.z, xy_high, 2, 6, 7, 3)};  // z2 x3 y3 z3
-    __builtin_memcpy(out, packed, sizeof packed);
 }
 
 // Lanes (u_k, v_k) stored as four consecutive glm::vec2.

@@ -205,10 +205,20 @@ Scene lit_scene() {
     return scene;
 }
 
+// Four surface points and what they share, held for a SurfaceQuad to view.
+struct QuadPoints {
+    glm::vec3 position[4];
+    glm::vec3 normal[4];
+    glm::vec2 uv[4];
+    glm::vec2 duv_dx{0.0f}, duv_dy{0.0f};
+    int material = 0;
+    SurfaceQuad view() const { return {position, normal, uv, duv_dx, duv_dy, material}; }
+};
+
 // Four random points around the origin with random unit normals (some facing away from the lights), seeded.
-SurfaceQuad random_quad(std::mt19937& rng, int material) {
+QuadPoints random_quad(std::mt19937& rng, int material) {
     std::uniform_real_distribution<float> d(-1.0f, 1.0f);
-    SurfaceQuad q;
+    QuadPoints q;
     for (int k = 0; k < 4; ++k) {
         q.position[k] = {2.0f * d(rng), 0.5f * d(rng), 2.0f * d(rng)};
         q.normal[k] = glm::normalize(glm::vec3(d(rng), d(rng) + 0.8f, d(rng)));
@@ -230,13 +240,13 @@ TEST_CASE("shade_quad gives shade()'s bits in every lane", "[core][shading]") {
     const float factors[] = {0.0f, 0.25f, 1.0f, -0.5f};
     int compared = 0, differing = 0;
     for (int round = 0; round < 200; ++round) {
-        SurfaceQuad q = random_quad(rng, round % 2);
+        QuadPoints q = random_quad(rng, round % 2);
         std::vector<float> visibility(4 * scene.lights.size());
         for (float& v : visibility) v = factors[pick(rng)];
         bool all_visible = round % 5 == 0;  // an empty span: no shadow effect
         std::span<const float> vis = all_visible ? std::span<const float>() : std::span<const float>(visibility);
         glm::vec3 out[4];
-        shade_quad(scene, q, eye, vis, out);
+        shade_quad(scene, q.view(), eye, vis, out);
         for (int k = 0; k < 4; ++k, ++compared) {
             SurfacePoint p{q.position[k], q.normal[k], q.uv[k], q.duv_dx, q.duv_dy, q.material, 0};
             std::span<const float> own = all_visible ? vis : vis.subspan(std::size_t(k) * 3, 3);
@@ -256,7 +266,7 @@ TEST_CASE("shade_points gives shade()'s bits in every lane, each point with its 
     const float factors[] = {0.0f, 0.25f, 1.0f, -0.5f};
     int compared = 0, differing = 0;
     for (int round = 0; round < 300; ++round) {
-        SurfaceQuad q = random_quad(rng, round % 2);
+        QuadPoints q = random_quad(rng, round % 2);
         SurfacePoint p[4];
         for (int k = 0; k < 4; ++k) {
             p[k] = {q.position[k], q.normal[k], q.uv[k], q.duv_dx * (4.0f * d(rng)), q.duv_dy * (3.0f * d(rng)),
@@ -291,12 +301,12 @@ TEST_CASE("shade_quad in closed form: ambient plus Lambert under a directional l
     sun.direction = {0.0f, -1.0f, 0.0f};
     sun.intensity = 2.0f;
     scene.lights = {sun};
-    SurfaceQuad q;
+    QuadPoints q;
     for (int k = 0; k < 4; ++k) q.position[k] = {float(k), 0.0f, 0.0f}, q.normal[k] = {0.0f, 1.0f, 0.0f};
     q.normal[3] = glm::normalize(glm::vec3(1.0f, 1.0f, 0.0f));  // n.l = cos 45 degrees
     float visibility[4] = {1.0f, 0.5f, 0.0f, 1.0f};
     glm::vec3 out[4];
-    shade_quad(scene, q, {0.0f, 5.0f, 5.0f}, visibility, out);
+    shade_quad(scene, q.view(), {0.0f, 5.0f, 5.0f}, visibility, out);
     CHECK(out[0].r == Approx(0.05f + 2.0f * 0.5f));
     CHECK(out[1].g == Approx(0.05f + 0.5f * 2.0f * 0.5f));
     CHECK(out[2].b == Approx(0.05f));

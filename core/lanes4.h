@@ -1,0 +1,68 @@
+// Four lanes in GCC's vector extensions (the __attribute__ spelling, which clang, the fuzzers' compiler, reads
+// too), for the raster's and the shading's quad code: lane k is point (or pixel) k of a 2x2 quad. Baseline x86-64
+// runs a 4-lane double operation as two SSE2 ones, an AVX2 build (target_clones) as one; every lane does the
+// scalar code's operations in the same order, so the bits are the scalar code's.
+//
+// A quad's points are stored as four consecutive glm::vec3 (the fragment batch, shade_quad's inputs and outputs);
+// load_vec3s and store_vec3s turn them into one vector per coordinate and back with three 16-byte memory
+// operations and a few shuffles, where element-wise inserts and extracts cost one instruction per float.
+#pragma once
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include <cstdint>
+
+namespace rt::lanes4 {
+
+using f32x4 = float __attribute__((vector_size(16)));
+using i32x4 = std::int32_t __attribute__((vector_size(16)));
+using u32x4 = std::uint32_t __attribute__((vector_size(16)));
+using f64x2 = double __attribute__((vector_size(16)));
+using f64x4 = double __attribute__((vector_size(32)));
+using i64x4 = std::int64_t __attribute__((vector_size(32)));
+
+struct Vec3x4 {
+    f32x4 x, y, z;
+};
+
+static_assert(sizeof(glm::vec3) == 3 * sizeof(float), "four glm::vec3 are 12 consecutive floats");
+
+// Points p[0..3] as one vector per coordinate.
+[[gnu::always_inline]] inline Vec3x4 load_vec3s(const glm::vec3* p) {
+    f32x4 a, b, c;  // x0 y0 z0 x1 | y1 z1 x2 y2 | z2 x3 y3 z3
+    __builtin_memcpy(&a, p, sizeof a);
+    __builtin_memcpy(&b, reinterpret_cast<const float*>(p) + 4, sizeof b);
+    __builtin_memcpy(&c, reinterpret_cast<const float*>(p) + 8, sizeof c);
+    f32x4 x = __builtin_shufflevector(a, b, 0, 3, 6, 6), y = __builtin_shufflevector(a, b, 1, 4, 7, 7);
+    f32x4 z = __builtin_shufflevector(b, c, 1, 4, 7, 7);
+    return {__builtin_shufflevector(x, c, 0, 1, 2, 5), __builtin_shufflevector(y, c, 0, 1, 2, 6),
+            __builtin_shufflevector(a, z, 2, 4, 5, 6)};
+}
+
+// The lanes of v stored as points out[0..3].
+[[gnu::always_inline]] inline void store_vec3s(glm::vec3* out, const Vec3x4& v) {
+    f32x4 xy_low = __builtin_shufflevector(v.x, v.y, 0, 4, 1, 5);   // x0 y0 x1 y1
+    f32x4 xy_high = __builtin_shufflevector(v.x, v.y, 2, 6, 3, 7);  // x2 y2 x3 y3
+    f32x4 yz_1 = __builtin_shufflevector(v.y, v.z, 1, 5, 1, 5);     // y1 z1
+    f32x4 packed[3] = {__builtin_shufflevector(xy_low, v.z, 0, 1, 4, 2),    // x0 y0 z0 x1
+                       __builtin_shufflevector(yz_1, xy_high, 0, 1, 4, 5),  // y1 z1 x2 y2
+                       __builtin_shufflevector(v.z, xy_high, 2, 6, 7, 3)};  // z2 x3 y3 z3
+    __builtin_memcpy(out, packed, sizeof packed);
+}
+
+static_assert(sizeof(glm::vec2) == 2 * sizeof(float), "four glm::vec2 are 8 consecutive floats");
+
+struct Vec2x4 {
+    f32x4 x, y;
+};
+
+// Points p[0..3] as one vector per coordinate.
+[[gnu::always_inline]] inline Vec2x4 load_vec2s(const glm::vec2* p) {
+    f32x4 a, b;  // x0 y0 x1 y1 | x2 y2 x3 y3
+    __builtin_memcpy(&a, p, sizeof a);
+    __builtin_memcpy(&b, reinterpret_cast<const float*>(p) + 4, sizeof b);
+    return {__builtin_shufflevector(a, b, 0, 2, 4, 6), __builtin_shufflevector(a, b, 1, 3, 5, 7)};
+}
+
+} // namespace rt::lanes4

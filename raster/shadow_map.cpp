@@ -1,6 +1,7 @@
 #include "raster/shadow_map.h"
 
 #include "core/height_field.h"
+#include "core/lanes4.h"
 #include "core/shapes.h"
 #include "raster/pipeline.h"
 
@@ -100,11 +101,9 @@ float linear_depth(const ShadowView& v, float z_ndc) {
     return float(2.0 * n * f / ((f + n) - z * (f - n)));
 }
 
-// Four depths at once in GCC's vector extensions, each lane doing linear_depth's double operations in the same
-// order (the same bits).
-using f64x4 = double __attribute__((vector_size(32)));
-using f32x4 = float __attribute__((vector_size(16)));
-using i32x4 = std::int32_t __attribute__((vector_size(16)));
+// Four depths at once (core/lanes4.h), each lane doing linear_depth's double operations in the same order (the
+// same bits).
+using namespace lanes4;
 
 // linear_depth of depth[0 .. count), in place. Built for AVX2 (no FMA) and for baseline x86-64, picked at load
 // time by the CPU.
@@ -354,10 +353,6 @@ struct ShadowContext {
 // shadow_map_visibility for four points at once, lights with one face (spot, directional): the arithmetic up to the
 // comparisons in 4-lane vectors (GCC's vector extensions, each lane doing the scalar code's float operations in the
 // same order, so the same bits), then each lane's filtered comparison.
-struct Vec3x4 {
-    f32x4 x, y, z;
-};
-
 [[gnu::always_inline]] inline f32x4 splat(float v) { return f32x4{v, v, v, v}; }
 
 // std::sqrt of each lane in one SSE instruction (correctly rounded, as std::sqrt), without the scalar call's
@@ -600,6 +595,7 @@ struct WindowLanes {
     const glm::vec3 position = light.position;
     std::size_t first = 0;
     for (; first + 4 <= batch.size(); first += 4) {
+        // Element by element: callgrind counts fewer instructions here than for lanes4's load_vec3s.
         const glm::vec3* a = batch.position.data() + first;
         const glm::vec3* b = batch.normal.data() + first;
         Vec3x4 p{f32x4{a[0].x, a[1].x, a[2].x, a[3].x}, f32x4{a[0].y, a[1].y, a[2].y, a[3].y},

@@ -72,6 +72,7 @@ template <bool with_ids>
     f64x4 e0 = q.r0 + kd * q.dx0, e1 = q.r1 + kd * q.dx1, e2 = q.r2 + kd * q.dx2;
     i64x4 in64 = (e0 >= q.b0) & (e1 >= q.b1) & (e2 >= q.b2);
     i32x4 in = __builtin_convertvector(in64, i32x4) & (lane_index < lanes);
+    if (!(in[0] | in[1] | in[2] | in[3])) return 0;  // outside the triangle: no depth to compute or test
     f32x4 z = __builtin_convertvector((e0 * q.z0 + e1 * q.z1 + e2 * q.z2) / q.area, f32x4);  // depth_at
     f32x4 old;
     __builtin_memcpy(&old, depth, sizeof old);

@@ -10,6 +10,7 @@
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <immintrin.h>
 
 #include <cstdint>
 
@@ -25,6 +26,11 @@ using i64x4 = std::int64_t __attribute__((vector_size(32)));
 struct Vec3x4 {
     f32x4 x, y, z;
 };
+
+// Whether every lane of a comparison's mask (lanes -1 or 0) is true, or none is: the sign bits in one SSE
+// instruction, where testing lane by lane costs an extract and a branch per lane.
+[[gnu::always_inline]] inline bool all_lanes(i32x4 m) { return _mm_movemask_ps(__m128(m)) == 15; }
+[[gnu::always_inline]] inline bool no_lane(i32x4 m) { return _mm_movemask_ps(__m128(m)) == 0; }
 
 static_assert(sizeof(glm::vec3) == 3 * sizeof(float), "four glm::vec3 are 12 consecutive floats");
 

@@ -30,7 +30,6 @@ f32x4 dot(const Vec3x4& a, const Vec3x4& b) { return a.x * b.x + a.y * b.y + a.z
 // errno check per lane.
 f32x4 sqrt_lanes(f32x4 v) { return f32x4(_mm_sqrt_ps(__m128(v))); }
 
-bool any(i32x4 m) { return m[0] || m[1] || m[2] || m[3]; }
 
 // glm::normalize per lane: v * (1 / sqrt(v . v)).
 Vec3x4 normalize(const Vec3x4& v) {
@@ -103,11 +102,11 @@ f32x4 visibility_of(std::span<const float> light_visibility, std::size_t lights,
 void add_light(const Scene& scene, const Material& m, std::size_t i, f32x4 visibility, const Vec3x4& p,
                const Vec3x4& n, const Vec3x4& v, const Vec3x4& kd, Vec3x4& color) {
     i32x4 lit = ~(visibility <= 0.0f);  // shade() skips a light where visibility <= 0, and then where n.l <= 0
-    if (!any(lit)) return;
+    if (no_lane(lit)) return;
     Incidence4 in = incidence(scene.lights[i], p);
     f32x4 n_dot_l = dot(n, in.l);
     lit &= ~(n_dot_l <= 0.0f);
-    if (!any(lit)) return;
+    if (no_lane(lit)) return;
     Vec3x4 s = specular_term(m, n, in.l, v, lit);
     color.x = lit ? color.x + (visibility * in.E.x) * (kd.x * n_dot_l + s.x) : color.x;
     color.y = lit ? color.y + (visibility * in.E.y) * (kd.y * n_dot_l + s.y) : color.y;

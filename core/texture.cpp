@@ -97,7 +97,7 @@ using i32x4 = std::int32_t __attribute__((vector_size(16)));
 // -0, being a difference with 0.5). False, nothing set, for a larger lane.
 [[gnu::always_inline]] inline bool floor_lanes(f32x4 x, i32x4& floor_x, f32x4& fraction) {
     i32x4 small = (x < 1073741824.0f) & (x > -1073741824.0f);
-    if (!(small[0] && small[1] && small[2] && small[3])) return false;
+    if (!lanes4::all_lanes(small)) return false;
     i32x4 t = __builtin_convertvector(x, i32x4);
     floor_x = t + (__builtin_convertvector(t, f32x4) > x);  // a true comparison is -1
     fraction = x - __builtin_convertvector(floor_x, f32x4);
@@ -133,7 +133,7 @@ using i32x4 = std::int32_t __attribute__((vector_size(16)));
         return true;
     }
     i32x4 inside = (i >= 0) & (next < size);
-    if (!(inside[0] && inside[1] && inside[2] && inside[3])) return false;
+    if (!lanes4::all_lanes(inside)) return false;
     first = i, second = next;
     return true;
 }

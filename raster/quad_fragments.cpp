@@ -47,7 +47,7 @@ using namespace lanes4;
 [[gnu::always_inline]] inline bool unit_normal(Vec3x4& n, const Vec3x4& world, glm::vec3 eye, bool double_sided) {
     f32x4 len2 = dot(n, n);
     i32x4 usable = (len2 > 1e-30f) & ((len2 - len2) == 0.0f);  // the difference is NaN for infinities and NaN
-    if (!(usable[0] && usable[1] && usable[2] && usable[3])) return false;
+    if (!all_lanes(usable)) return false;
     f32x4 len = sqrt_lanes(len2);
     n = {n.x / len, n.y / len, n.z / len};
     if (!double_sided) return true;

@@ -456,11 +456,6 @@ struct LookupConstants {
 
 [[gnu::always_inline]] inline i32x4 splat_int(std::int32_t v) { return i32x4{v, v, v, v}; }
 
-// Whether every lane of a comparison's mask is true, or none is (the mask's sign bits in one SSE2 instruction).
-[[gnu::always_inline]] inline bool all_lanes(i32x4 m) { return _mm_movemask_ps(__m128(m)) == 15; }
-
-[[gnu::always_inline]] inline bool no_lane(i32x4 m) { return _mm_movemask_ps(__m128(m)) == 0; }
-
 // compare() per lane: 1 where texel (i, j), clamped to the image, does not occlude the lane's depth.
 [[gnu::always_inline]] inline f32x4 compare_lanes(const ShadowView& face, i32x4 i, i32x4 j, f32x4 depth) {
     i32x4 last = splat_int(face.size - 1), zero = splat_int(0);

@@ -17,28 +17,28 @@ namespace {
 // Four lanes (core/lanes4.h); lane k is point k of the quad.
 using namespace lanes4;
 
-f32x4 splat(float v) { return f32x4{v, v, v, v}; }
+[[gnu::always_inline]] inline f32x4 splat(float v) { return f32x4{v, v, v, v}; }
 
-Vec3x4 splat(glm::vec3 v) { return {splat(v.x), splat(v.y), splat(v.z)}; }
+[[gnu::always_inline]] inline Vec3x4 splat(glm::vec3 v) { return {splat(v.x), splat(v.y), splat(v.z)}; }
 
-Vec3x4 lanes(const glm::vec3 (&v)[4]) { return load_vec3s(v); }
+[[gnu::always_inline]] inline Vec3x4 lanes(const glm::vec3 (&v)[4]) { return load_vec3s(v); }
 
 // glm::dot of vec3 per lane: (x + y) + z.
-f32x4 dot(const Vec3x4& a, const Vec3x4& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+[[gnu::always_inline]] inline f32x4 dot(const Vec3x4& a, const Vec3x4& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 
 // std::sqrt of each lane in one SSE instruction (correctly rounded, as std::sqrt), without the scalar call's
 // errno check per lane.
-f32x4 sqrt_lanes(f32x4 v) { return f32x4(_mm_sqrt_ps(__m128(v))); }
+[[gnu::always_inline]] inline f32x4 sqrt_lanes(f32x4 v) { return f32x4(_mm_sqrt_ps(__m128(v))); }
 
 
 // glm::normalize per lane: v * (1 / sqrt(v . v)).
-Vec3x4 normalize(const Vec3x4& v) {
+[[gnu::always_inline]] inline Vec3x4 normalize(const Vec3x4& v) {
     f32x4 inv = 1.0f / sqrt_lanes(dot(v, v));
     return {v.x * inv, v.y * inv, v.z * inv};
 }
 
 // diffuse_albedo (shading.h) of the four points: material diffuse times the texture at the quad's one lod.
-Vec3x4 albedo(const Scene& scene, const Material& m, const SurfaceQuad& q) {
+[[gnu::always_inline]] inline Vec3x4 albedo(const Scene& scene, const Material& m, const SurfaceQuad& q) {
     if (m.diffuse_texture < 0) return splat(m.diffuse);
     const Texture& tex = scene.textures[std::size_t(m.diffuse_texture)];
     glm::vec4 t[4];
@@ -55,7 +55,7 @@ struct Incidence4 {
 };
 
 // shading.cpp spot_factor per lane.
-f32x4 spot_factor(const Light& light, const Vec3x4& l) {
+[[gnu::always_inline]] inline f32x4 spot_factor(const Light& light, const Vec3x4& l) {
     float cos_outer = std::cos(glm::radians(light.outer_cone_deg));
     float cos_inner = std::cos(glm::radians(light.inner_cone_deg));
     glm::vec3 d = light.direction;
@@ -66,7 +66,7 @@ f32x4 spot_factor(const Light& light, const Vec3x4& l) {
 }
 
 // shading.cpp incidence per lane.
-Incidence4 incidence(const Light& light, const Vec3x4& p) {
+[[gnu::always_inline]] inline Incidence4 incidence(const Light& light, const Vec3x4& p) {
     glm::vec3 radiance = light.intensity * light.color;
     if (light.type == LightType::directional) return {splat(-light.direction), splat(radiance)};
     Vec3x4 d{light.position.x - p.x, light.position.y - p.y, light.position.z - p.z};
@@ -79,7 +79,8 @@ Incidence4 incidence(const Light& light, const Vec3x4& p) {
 }
 
 // shading.cpp specular_term per lane; the power only in the `lit` lanes (the others are not added).
-Vec3x4 specular_term(const Material& m, const Vec3x4& n, const Vec3x4& l, const Vec3x4& v, i32x4 lit) {
+[[gnu::always_inline]] inline Vec3x4 specular_term(const Material& m, const Vec3x4& n, const Vec3x4& l,
+                                                  const Vec3x4& v, i32x4 lit) {
     if (m.specular == glm::vec3(0.0f)) return splat(glm::vec3(0.0f));
     Vec3x4 h = normalize({l.x + v.x, l.y + v.y, l.z + v.z});
     f32x4 n_dot_h = dot(n, h);
@@ -91,7 +92,8 @@ Vec3x4 specular_term(const Material& m, const Vec3x4& n, const Vec3x4& l, const 
 }
 
 // Light i's visibility factors of the four points.
-f32x4 visibility_of(std::span<const float> light_visibility, std::size_t lights, std::size_t i) {
+[[gnu::always_inline]] inline f32x4 visibility_of(std::span<const float> light_visibility, std::size_t lights,
+                                                 std::size_t i) {
     if (light_visibility.empty()) return splat(1.0f);
     f32x4 v;
     for (std::size_t k = 0; k < 4; ++k) v[k] = light_visibility[k * lights + i];
@@ -99,8 +101,9 @@ f32x4 visibility_of(std::span<const float> light_visibility, std::size_t lights,
 }
 
 // color += visibility * E * (k_d max(0, n.l) + specular) in the lanes where shade() adds light i.
-void add_light(const Scene& scene, const Material& m, std::size_t i, f32x4 visibility, const Vec3x4& p,
-               const Vec3x4& n, const Vec3x4& v, const Vec3x4& kd, Vec3x4& color) {
+[[gnu::always_inline]] inline void add_light(const Scene& scene, const Material& m, std::size_t i, f32x4 visibility,
+                                             const Vec3x4& p, const Vec3x4& n, const Vec3x4& v, const Vec3x4& kd,
+                                             Vec3x4& color) {
     i32x4 lit = ~(visibility <= 0.0f);  // shade() skips a light where visibility <= 0, and then where n.l <= 0
     if (no_lane(lit)) return;
     Incidence4 in = incidence(scene.lights[i], p);
@@ -114,8 +117,9 @@ void add_light(const Scene& scene, const Material& m, std::size_t i, f32x4 visib
 }
 
 // shade()'s ambient and lights at four points of material m with diffuse colours kd.
-void light_lanes(const Scene& scene, const Material& m, const Vec3x4& kd, const Vec3x4& p, const Vec3x4& n,
-                 const Vec3x4& eye, std::span<const float> light_visibility, glm::vec3 (&out)[4]) {
+[[gnu::always_inline]] inline void light_lanes(const Scene& scene, const Material& m, const Vec3x4& kd,
+                                               const Vec3x4& p, const Vec3x4& n, const Vec3x4& eye,
+                                               std::span<const float> light_visibility, glm::vec3 (&out)[4]) {
     Vec3x4 v = normalize({eye.x - p.x, eye.y - p.y, eye.z - p.z});
     glm::vec3 a = scene.ambient;
     Vec3x4 color{a.x * kd.x, a.y * kd.y, a.z * kd.z};
@@ -126,7 +130,7 @@ void light_lanes(const Scene& scene, const Material& m, const Vec3x4& kd, const 
 }
 
 // diffuse_albedo (shading.h) of four points of material m, each at its own lod.
-Vec3x4 albedo(const Scene& scene, const Material& m, const SurfacePoint* const (&q)[4]) {
+[[gnu::always_inline]] inline Vec3x4 albedo(const Scene& scene, const Material& m, const SurfacePoint* const (&q)[4]) {
     if (m.diffuse_texture < 0) return splat(m.diffuse);
     Vec3x4 kd;
     if (q[0]->footprint_mean || q[1]->footprint_mean || q[2]->footprint_mean || q[3]->footprint_mean) {
@@ -149,8 +153,11 @@ Vec3x4 albedo(const Scene& scene, const Material& m, const SurfacePoint* const (
 
 } // namespace
 
-void shade_quad(const Scene& scene, const SurfaceQuad& q, glm::vec3 eye, std::span<const float> light_visibility,
-                glm::vec3 (&out)[4]) {
+// Built for AVX2 and for baseline x86-64, picked at load time by the CPU (AVX2 without FMA: no operation is
+// contracted, both builds give the same bits), as the texture lookups are.
+[[gnu::target_clones("avx2", "default")]] void shade_quad(const Scene& scene, const SurfaceQuad& q, glm::vec3 eye,
+                                                          std::span<const float> light_visibility,
+                                                          glm::vec3 (&out)[4]) {
     const Material& m = scene.materials[std::size_t(q.material)];
     light_lanes(scene, m, albedo(scene, m, q), load_vec3s(q.position), load_vec3s(q.normal), splat(eye),
                 light_visibility, out);
@@ -162,8 +169,11 @@ void shade_points(const Scene& scene, const SurfacePoint* const (&points)[4], gl
     shade_points(scene, points, eyes, light_visibility, out);
 }
 
-void shade_points(const Scene& scene, const SurfacePoint* const (&points)[4], const glm::vec3 (&eyes)[4],
-                  std::span<const float> light_visibility, glm::vec3 (&out)[4]) {
+// Built as shade_quad is.
+[[gnu::target_clones("avx2", "default")]] void shade_points(const Scene& scene, const SurfacePoint* const (&points)[4],
+                                                            const glm::vec3 (&eyes)[4],
+                                                            std::span<const float> light_visibility,
+                                                            glm::vec3 (&out)[4]) {
     const Material& m = scene.materials[std::size_t(points[0]->material)];
     glm::vec3 position[4], normal[4];
     for (int k = 0; k < 4; ++k) position[k] = points[k]->position, normal[k] = points[k]->normal;

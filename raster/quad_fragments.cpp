@@ -182,7 +182,8 @@ struct LaneValues {
     if (!lane_values(s, t, centres, mode, eye, double_sided, l)) return false;
     std::size_t first = batch.gathered;
     batch.gathered += 4;
-    const i32x4 x = {stamp.qx, stamp.qx + 1, stamp.qx, stamp.qx + 1}, y = {stamp.qy, stamp.qy, stamp.qy + 1, stamp.qy + 1};
+    const i32x4 x = {stamp.qx, stamp.qx + 1, stamp.qx, stamp.qx + 1};
+    const i32x4 y = {stamp.qy, stamp.qy, stamp.qy + 1, stamp.qy + 1};
     const i32x4 material = {stamp.material, stamp.material, stamp.material, stamp.material};
     const i32x4 object_id = {stamp.object_id, stamp.object_id, stamp.object_id, stamp.object_id};
     const u32x4 corners = {stamp.corners, stamp.corners, stamp.corners, stamp.corners};

@@ -92,7 +92,7 @@ Image render_view(const Scene& scene, const View& view, const RasterParams& para
             vis.reset(rect);
             tiles[std::size_t(tile)].rasterized = rasterize_tile(geometry, bins.of(tile), rect, vis);
             tiles[std::size_t(tile)].shaded = shade_tile(ctx, rect, vis, out, scratch);
-            clear_uncovered(rect, vis, scene.background, out);
+            if (tiles[std::size_t(tile)].shaded < rect.pixels()) clear_uncovered(rect, vis, scene.background, out);
         });
     });
     draw_environment_background(scene, view, image, evaluators.environment);  // 15.3: uncovered pixels see it

@@ -36,6 +36,7 @@ std::optional<WindowVertex> to_window(const glm::vec4& clip, int width, int heig
 struct PixelRect {
     int x0 = 0, y0 = 0, x1 = -1, y1 = -1;
     bool empty() const { return x0 > x1 || y0 > y1; }
+    std::uint64_t pixels() const { return empty() ? 0 : std::uint64_t(x1 - x0 + 1) * std::uint64_t(y1 - y0 + 1); }
 };
 
 PixelRect intersect(const PixelRect& a, const PixelRect& b);

@@ -147,6 +147,23 @@ Scene sphere_scene(int segments, int rings) {
     return s;
 }
 
+// Whether triangle `id` is seen at all four pixels of the quad at (qx, qy).
+bool whole_quad(const VisibilityBuffer& vis, int qx, int qy, TriangleId id) {
+    bool whole = true;
+    for (int k = 0; k < 4; ++k) whole = whole && vis.triangle[vis.index(qx + (k & 1), qy + (k >> 1))] == id;
+    return whole;
+}
+
+// make_fragment's fragment of pixel (x, y) of triangle `id`, with its quad's uv derivatives (the quad path's).
+Fragment reference_fragment(const ShadeContext& ctx, const Geometry& geometry, TriangleId id, int x, int y,
+                            TriangleRef& t) {
+    t = geometry.ref(id);
+    TriangleSetup setup = triangle_setup(t);
+    UvDerivatives duv = quad_uv_derivatives(setup, t, x & ~1, y & ~1, {ctx.view.width, ctx.view.height},
+                                            ctx.interpolation);
+    return make_fragment(ctx, t, setup, x, y, duv);
+}
+
 } // namespace
 
 TEST_CASE("partly covered quads shaded four lanes at once give make_fragment and shade()'s bits", "[raster][quad]") {
@@ -166,15 +183,9 @@ TEST_CASE("partly covered quads shaded four lanes at once give make_fragment and
             TriangleId id = pass.visibility.triangle[pass.visibility.index(x, y)];
             if (id == VisibilityBuffer::none) continue;
             ++covered;
-            TriangleRef t = pass.geometry.ref(id);
-            TriangleSetup setup = triangle_setup(t);
-            int qx = x & ~1, qy = y & ~1;
-            bool whole = true;
-            for (int k = 0; k < 4; ++k)
-                whole = whole && pass.visibility.triangle[pass.visibility.index(qx + (k & 1), qy + (k >> 1))] == id;
-            partly += whole ? 0 : 1;
-            UvDerivatives duv = quad_uv_derivatives(setup, t, qx, qy, {view.width, view.height}, ctx.interpolation);
-            Fragment f = make_fragment(ctx, t, setup, x, y, duv);
+            partly += whole_quad(pass.visibility, x & ~1, y & ~1, id) ? 0 : 1;
+            TriangleRef t;
+            Fragment f = reference_fragment(ctx, pass.geometry, id, x, y, t);
             float visibility = f.point.position.x < 0.0f ? 0.25f : 1.0f;
             glm::vec4 expected(shade(s, f.point, view.eye, std::span<const float>(&visibility, 1)), 1.0f);
             mismatches += same_bits(&expected, &image.at(x, y), sizeof expected) ? 0 : 1;
@@ -200,15 +211,9 @@ TEST_CASE("a gathered tile's batch holds make_fragment's fragments, whole quads 
         TriangleId id = pass.visibility.triangle[pass.visibility.index(x, y)];
         REQUIRE(id != VisibilityBuffer::none);
         ++covered;
-        TriangleRef t = pass.geometry.ref(id);
-        TriangleSetup setup = triangle_setup(t);
-        int qx = x & ~1, qy = y & ~1;
-        bool whole = true;
-        for (int j = 0; j < 4; ++j)
-            whole = whole && pass.visibility.triangle[pass.visibility.index(qx + (j & 1), qy + (j >> 1))] == id;
-        whole_quads += whole && x == qx && y == qy ? 1 : 0;
-        UvDerivatives duv = quad_uv_derivatives(setup, t, qx, qy, {view.width, view.height}, ctx.interpolation);
-        Fragment f = make_fragment(ctx, t, setup, x, y, duv);
+        whole_quads += (x & 1) == 0 && (y & 1) == 0 && whole_quad(pass.visibility, x, y, id) ? 1 : 0;
+        TriangleRef t;
+        Fragment f = reference_fragment(ctx, pass.geometry, id, x, y, t);
         const TriangleRef& corners = batch.triangles[batch.corners[k]];
         bool same = same_bits(&f.point.position, &batch.position[k], sizeof f.point.position) &&
                     same_bits(&f.point.normal, &batch.normal[k], sizeof f.point.normal) &&

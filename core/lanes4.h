@@ -5,7 +5,8 @@
 //
 // A quad's points are stored as four consecutive glm::vec3 (the fragment batch, shade_quad's inputs and outputs);
 // load_vec3s and store_vec3s turn them into one vector per coordinate and back with three 16-byte memory
-// operations and a few shuffles, where element-wise inserts and extracts cost one instruction per float.
+// operations and a few shuffles instead of an insert or extract per float (fewer instructions in the gathering
+// and the shading; not in the shadow lookup, whose loads the compiler folds into its inserts: count before using).
 #pragma once
 
 #include <glm/vec2.hpp>
@@ -69,6 +70,12 @@ struct Vec2x4 {
     __builtin_memcpy(&a, p, sizeof a);
     __builtin_memcpy(&b, reinterpret_cast<const float*>(p) + 4, sizeof b);
     return {__builtin_shufflevector(a, b, 0, 2, 4, 6), __builtin_shufflevector(a, b, 1, 3, 5, 7)};
+}
+
+// The lanes of v stored as points out[0..3].
+[[gnu::always_inline]] inline void store_vec2s(glm::vec2* out, const Vec2x4& v) {
+    f32x4 packed[2] = {__builtin_shufflevector(v.x, v.y, 0, 4, 1, 5), __builtin_shufflevector(v.x, v.y, 2, 6, 3, 7)};
+    __builtin_memcpy(out, packed, sizeof packed);
 }
 
 } // namespace rt::lanes4

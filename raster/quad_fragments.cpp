@@ -133,13 +133,6 @@ struct LaneValues {
     return true;
 }
 
-// Lanes (u_k, v_k) stored as four consecutive glm::vec2.
-[[gnu::always_inline]] inline void store_vec2s(glm::vec2* out, f32x4 u, f32x4 v) {
-    static_assert(sizeof(glm::vec2) == 2 * sizeof(float));
-    f32x4 packed[2] = {__builtin_shufflevector(u, v, 0, 4, 1, 5), __builtin_shufflevector(u, v, 2, 6, 3, 7)};
-    __builtin_memcpy(out, packed, sizeof packed);
-}
-
 // Lanes (w[0]_k, w[1]_k, w[2]_k) stored as four consecutive glm::dvec3.
 [[gnu::always_inline]] inline void store_dvec3s(glm::dvec3* out, const f64x4 (&w)[3]) {
     static_assert(sizeof(glm::dvec3) == 3 * sizeof(double));
@@ -168,7 +161,7 @@ struct LaneValues {
     __builtin_memcpy(out.eye_depth, &l.eye_depth, sizeof l.eye_depth);
     store_vec3s(out.world, l.world);
     store_vec3s(out.normal, l.normal);
-    store_vec2s(out.uv, l.u, l.v);
+    store_vec2s(out.uv, {l.u, l.v});
     return true;
 }
 
@@ -195,7 +188,7 @@ struct LaneValues {
     __builtin_memcpy(batch.eye_depth.data() + first, &l.eye_depth, sizeof l.eye_depth);
     store_vec3s(batch.position.data() + first, l.world);
     store_vec3s(batch.normal.data() + first, l.normal);
-    store_vec2s(batch.uv.data() + first, l.u, l.v);
+    store_vec2s(batch.uv.data() + first, {l.u, l.v});
     store_four(batch.duv_dx.data() + first, l.duv.dx);
     store_four(batch.duv_dy.data() + first, l.duv.dy);
     store_dvec3s(batch.weights.data() + first, l.w);

@@ -45,6 +45,11 @@ struct RenderResult {
     // Intermediate images a reader may want to see, by name (e.g. "shadow_map_key": what light "key" saw);
     // `rastertruth run` writes each as DIR/<name>.exr.
     std::map<std::string, Image> side_images;
+    // Memory of render targets that are no part of the result (the rasterizer's cube-map faces of 15.5.1, in
+    // the order it rendered them), kept so that a repeated render given this result as its `previous` writes
+    // into pages already mapped instead of allocating and clearing its own, as a GPU keeps its render targets
+    // between frames. Their contents are unspecified; empty when the renderer keeps none.
+    std::vector<std::vector<glm::vec4>> spare_targets;
 };
 
 } // namespace rt

@@ -158,11 +158,13 @@ raster::ShadowMaps shadow_passes(const Scene& scene, const EffectPlan& plan, con
 // The cube-map passes of 15.5.1 (6 colour passes per mirror that sees other geometry, shaded with the main
 // pass's evaluators as seen from the probe), timed as pass "reflection", counted as "passes.reflection" (0 when
 // every mirror only sees the environment, which it then looks up directly, 15.3); none when reflections are lent.
+// The faces are written into `spare` (a previous render's, RenderResult::spare_targets) as far as it goes.
 raster::ReflectionMaps reflection_passes(const Scene& scene, const EffectPlan& plan, const LentEvaluators& lent,
-                                         const raster::EvaluatorsFrom& evaluators_from, RenderResult& result) {
+                                         const raster::EvaluatorsFrom& evaluators_from,
+                                         std::vector<std::vector<glm::vec4>> spare, RenderResult& result) {
     if (!plan.reflection || lent.reflection) return {};
     Clock::time_point start = Clock::now();
-    raster::ReflectionMaps maps = raster::render_reflection_maps(scene, evaluators_from);
+    raster::ReflectionMaps maps = raster::render_reflection_maps(scene, evaluators_from, std::move(spare));
     if (maps.passes > 0) result.passes.push_back({"reflection", ms_since(start)});
     result.counters["passes.reflection"] = maps.passes;
     return maps;
@@ -221,7 +223,8 @@ RenderResult render_raster(const Scene& loaded, const EffectPlan& plan, RenderRe
     auto evaluators_from = [&](glm::vec3 eye) {
         return evaluators_for(scene, plan, maps, projectors, eye, lent, &normals);
     };
-    raster::ReflectionMaps reflections = reflection_passes(scene, plan, lent, evaluators_from, result);
+    raster::ReflectionMaps reflections =
+        reflection_passes(scene, plan, lent, evaluators_from, std::move(previous.spare_targets), result);
     raster::EffectEvaluators evaluators = with_lent_footprint(
         scene, plan, with_reflection_maps(scene, evaluators_from(scene.camera.eye), reflections), lent);
     raster::PassCounts counts;
@@ -236,6 +239,7 @@ RenderResult render_raster(const Scene& loaded, const EffectPlan& plan, RenderRe
     result.total_ms = ms_since(start);
     add_shadow_map_images(scene, maps, result);
     add_reflection_map_images(scene, reflections, result);
+    result.spare_targets = raster::release_cube_memory(reflections);  // for a repeated render's faces
     return result;
 }
 

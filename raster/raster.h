@@ -29,8 +29,10 @@ namespace rt {
 // The output bits do not depend on the thread count.
 RenderResult render_raster(const Scene& scene, const EffectPlan& plan);
 
-// The same, rendering the main pass into the memory of `previous.image` when it fits (a repeated render, as a
-// benchmark or a sweep runs one: the pass then writes pages that are already mapped); the result is the same.
+// The same, rendering the main pass into the memory of `previous.image` when it fits and the cube faces of
+// 15.5.1 into previous.spare_targets (a repeated render, as a benchmark or a sweep runs one: the passes then
+// write pages that are already mapped); the result is the same. The result's spare_targets hold its cube faces'
+// memory for the next such render.
 RenderResult render_raster(const Scene& scene, const EffectPlan& plan, RenderResult previous);
 
 // Evaluators lent by another renderer (core/evaluators.h) that replace the raster's own; empty ones keep it.

@@ -64,17 +64,26 @@ ProbeSetup setup_probe(const Scene& scene, int object, const Bounds& proxy, cons
     return s;
 }
 
+// A face's texels in the memory of the last block of `spare` when there is one (a previous render's face: its
+// pages are mapped, and no element is cleared unless the block was smaller), else new. Either way the texels'
+// values are left to the face's pass, which writes every one.
+std::vector<glm::vec4> face_texels(std::vector<std::vector<glm::vec4>>& spare, std::size_t count) {
+    std::vector<glm::vec4> texels;
+    if (!spare.empty()) texels = std::move(spare.back()), spare.pop_back();
+    texels.resize(count);
+    return texels;
+}
+
 // The cube map of level 0 alone, its six faces sized for rendering: the mirror looks it up bilinearly at level
 // 0, so a mip chain would be built for nothing (as a GL program that never samples a lower level does not
 // generate one).
-CubeMap level0_cube(const std::string& name, int size) {
+CubeMap level0_cube(const std::string& name, int size, std::vector<std::vector<glm::vec4>>& spare) {
     CubeMap cube;
     cube.name = name;
     cube.size = size;
     for (std::size_t f = 0; f < 6; ++f) {
         cube.faces[f].name = name + ".face" + std::to_string(f);
-        std::vector<glm::vec4> texels(std::size_t(size) * std::size_t(size));
-        cube.faces[f].levels.push_back(MipLevel{size, size, std::move(texels)});
+        cube.faces[f].levels.push_back(MipLevel{size, size, face_texels(spare, std::size_t(size) * std::size_t(size))});
     }
     return cube;
 }
@@ -139,7 +148,8 @@ bool sees_other_geometry(const Scene& scene, int object) {
 }
 
 // Every probe's six faces are rendered as one parallel job (pipeline.h render_views).
-ReflectionMaps render_reflection_maps(const Scene& scene, const EvaluatorsFrom& evaluators_from) {
+ReflectionMaps render_reflection_maps(const Scene& scene, const EvaluatorsFrom& evaluators_from,
+                                      std::vector<std::vector<glm::vec4>> spare) {
     std::vector<int> mirrors = mirror_objects(scene);
     Bounds proxy = non_mirror_bounds(scene, mirrors);
     std::vector<ProbeSetup> setups;
@@ -152,7 +162,7 @@ ReflectionMaps render_reflection_maps(const Scene& scene, const EvaluatorsFrom& 
     std::vector<ViewJob> jobs;
     for (ProbeSetup& s : setups) {
         s.probe.cube = level0_cube("reflection_" + scene.object_names[std::size_t(s.probe.object)],
-                                   scene.reflection.cube_size);
+                                   scene.reflection.cube_size, spare);
         for (int f = 0; f < 6; ++f) jobs.push_back(face_job(scene, s, f));
     }
     render_views(scene, scene.raster, jobs);
@@ -160,6 +170,14 @@ ReflectionMaps render_reflection_maps(const Scene& scene, const EvaluatorsFrom& 
     for (ProbeSetup& s : setups) maps.probes.push_back(std::move(s.probe));
     maps.passes = 6 * std::uint64_t(setups.size());
     return maps;
+}
+
+std::vector<std::vector<glm::vec4>> release_cube_memory(ReflectionMaps& maps) {
+    std::vector<std::vector<glm::vec4>> memory;
+    for (ReflectionProbe& probe : maps.probes)
+        for (Texture& face : probe.cube.faces)
+            for (MipLevel& level : face.levels) memory.push_back(std::move(level.texels));
+    return memory;
 }
 
 glm::vec3 reflection_lookup_direction(const ReflectionProbe& probe, ReflectionMode mode, glm::vec3 position,

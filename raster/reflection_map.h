@@ -63,8 +63,15 @@ using EvaluatorsFrom = std::function<EffectEvaluators(glm::vec3 eye)>;
 // Renders one map per mirror that needs one (6 colour passes each, shaded as render_view would with
 // evaluators_from(probe), all probes' faces as one parallel job, pipeline.h render_views;
 // mirrors seen in a map show their direct lookup, no inter-reflection). An empty evaluators_from shades
-// without evaluators.
-ReflectionMaps render_reflection_maps(const Scene& scene, const EvaluatorsFrom& evaluators_from);
+// without evaluators. The faces are written into the memory of `spare` (blocks of a previous render's faces,
+// release_cube_memory; any sizes, taken from the back) as far as it goes, else into new memory; the texels are
+// the same either way, since every texel of every face is written.
+ReflectionMaps render_reflection_maps(const Scene& scene, const EvaluatorsFrom& evaluators_from,
+                                      std::vector<std::vector<glm::vec4>> spare = {});
+
+// The memory of the maps' cube faces, for the next render_reflection_maps' `spare` (the maps are left without
+// texels).
+std::vector<std::vector<glm::vec4>> release_cube_memory(ReflectionMaps& maps);
 
 // EffectEvaluators::radiance of the main pass with reflection maps (15.5.1): a mirror fragment whose object has
 // a probe in `maps` gets reflection_radiance seen from scene.camera.eye, other mirrors their environment lookup

@@ -14,6 +14,7 @@
 #include <glm/geometric.hpp>
 #include <tbb/global_control.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -391,4 +392,57 @@ TEST_CASE("reflection map: faces that hide the scene's only mirror are the same 
         shaded += counts_with.fragments_shaded;
     }
     CHECK(shaded > 6u * n);  // the faces see the ground and the cube
+}
+
+TEST_CASE("reflection map: a repeated render writes its faces into the previous render's memory, same texels",
+          "[reflection_map][reuse]") {
+    // Coloured boxes around the mirror and a light, so that every face has texels of its own.
+    auto scene = [](int cube_size) {
+        Scene s = room_scene(cube_size);
+        const glm::vec3 off[3] = {{3, 1, -1.5f}, {-1, -3, 1.4f}, {1.2f, 0.9f, 3}};
+        for (glm::vec3 o : off) add_object(s, box_at(o, glm::vec3(0.6f)), flat_material(s, {1, 0.2f, 0}));
+        Light light;
+        light.position = {1.0f, 2.0f, 1.5f};
+        s.lights.push_back(light);
+        return s;
+    };
+    const char* map = "reflection_map_1_object_1";
+    Scene s = scene(16);
+    RenderResult fresh = render_raster(s, plan_effects(s));
+    REQUIRE(fresh.spare_targets.size() == 6);  // the six faces' memory, 16 x 16 texels each
+    for (const std::vector<glm::vec4>& block : fresh.spare_targets) CHECK(block.size() == 16u * 16u);
+
+    SECTION("the same size: the same blocks, whatever they held, give the same texels") {
+        RenderResult previous = render_raster(s, plan_effects(s));
+        std::vector<const glm::vec4*> blocks;
+        for (std::vector<glm::vec4>& block : previous.spare_targets) {
+            blocks.push_back(block.data());
+            std::fill(block.begin(), block.end(), glm::vec4(NAN));  // stale contents must not show
+        }
+        RenderResult again = render_raster(s, plan_effects(s), std::move(previous));
+        CHECK(bitwise_equal(again.side_images.at(map), fresh.side_images.at(map)));
+        CHECK(bitwise_equal(again.image, fresh.image));
+        REQUIRE(again.spare_targets.size() == 6);
+        for (const std::vector<glm::vec4>& block : again.spare_targets)  // each block reused, none new
+            CHECK(std::count(blocks.begin(), blocks.end(), block.data()) == 1);
+    }
+    SECTION("another cube size, fewer or more blocks than faces: the texels of a first render") {
+        int size = GENERATE(8, 24);
+        std::size_t blocks = GENERATE(std::size_t(2), std::size_t(6), std::size_t(9));
+        Scene other = scene(size);
+        RenderResult first = render_raster(other, plan_effects(other));
+        RenderResult previous = render_raster(s, plan_effects(s));
+        previous.spare_targets.resize(blocks, std::vector<glm::vec4>(7, glm::vec4(NAN)));
+        RenderResult again = render_raster(other, plan_effects(other), std::move(previous));
+        INFO("cube size " << size << ", " << blocks << " spare blocks");
+        CHECK(bitwise_equal(again.side_images.at(map), first.side_images.at(map)));
+        CHECK(bitwise_equal(again.image, first.image));
+        REQUIRE(again.spare_targets.size() == 6);
+        for (const std::vector<glm::vec4>& block : again.spare_targets) CHECK(block.size() == std::size_t(size * size));
+    }
+    SECTION("no reflection pass: nothing kept") {
+        Scene plain = scene(16);
+        plain.materials[1].mirror = false;
+        CHECK(render_raster(plain, plan_effects(plain), std::move(fresh)).spare_targets.empty());
+    }
 }

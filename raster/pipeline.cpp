@@ -29,20 +29,27 @@ void add(PassCounts& pass, const std::vector<TileCounts>& tiles) {
     }
 }
 
-// The pixels of `rect` that no triangle covers in `vis`: the environment along their direction (15.3, as
-// draw_environment_background) or the background colour, alpha 1.
+// The pixels of `rect` that no triangle covers in `vis` (all of them when `vis` is null: a tile no triangle
+// overlaps): the environment along their direction (15.3, as draw_environment_background) or the background
+// colour, alpha 1.
 void fill_uncovered_opaque(const Scene& scene, const View& view, const glm::dmat4* inverse_vp, Evaluator lookup,
-                           const PixelRect& rect, const VisibilityBuffer& vis, const OutputChannels& out) {
+                           const PixelRect& rect, const VisibilityBuffer* vis, const OutputChannels& out) {
     const glm::vec4 background(scene.background, 1.0f);
+    const int n = rect.x1 - rect.x0 + 1;
     for (int y = rect.y0; y <= rect.y1; ++y) {
-        const TriangleId* seen = vis.triangle.data() + vis.index(rect.x0, y);
+        const TriangleId* seen = vis ? vis->triangle.data() + vis->index(rect.x0, y) : nullptr;
         glm::vec4* row = out.rgba + std::ptrdiff_t(y) * out.row_stride + rect.x0;
-        for (int i = 0; i <= rect.x1 - rect.x0; ++i) {
-            if (seen[i] != VisibilityBuffer::none) continue;
-            row[i] = inverse_vp ? glm::vec4(environment_background(scene, *inverse_vp, rect.x0 + i, y, view.width,
-                                                                   view.height, lookup),
-                                            1.0f)
-                                : background;
+        if (inverse_vp) {
+            for (int i = 0; i < n; ++i)
+                if (!seen || seen[i] == VisibilityBuffer::none)
+                    row[i] = glm::vec4(
+                        environment_background(scene, *inverse_vp, rect.x0 + i, y, view.width, view.height, lookup),
+                        1.0f);
+        } else if (!seen) {
+            std::fill_n(row, n, background);
+        } else {
+            for (int i = 0; i < n; ++i)
+                if (seen[i] == VisibilityBuffer::none) row[i] = background;
         }
     }
 }
@@ -126,14 +133,19 @@ void render_views(const Scene& scene, const RasterParams& params, std::span<View
             int tile = g - first[j];
             JobStage& st = stages[j];
             const ViewJob& job = jobs[j];
+            PixelRect rect = st.grid.rect(tile);
+            std::span<const TriangleId> ids = st.bins.of(tile);
+            const glm::dmat4* inverse_vp = environment ? &st.inverse_vp : nullptr;
+            if (ids.empty()) {  // no triangle overlaps the tile: nothing to rasterize or shade, every pixel uncovered
+                fill_uncovered_opaque(scene, job.view, inverse_vp, job.evaluators->environment, rect, nullptr, job.out);
+                continue;
+            }
             tbb::this_task_arena::isolate([&] {  // as render_view's tiles
-                PixelRect rect = st.grid.rect(tile);
                 auto& [vis, scratch] = buffers.local();
                 vis.reset(rect);
-                st.tiles[std::size_t(tile)].rasterized = rasterize_tile(st.geometry, st.bins.of(tile), rect, vis);
+                st.tiles[std::size_t(tile)].rasterized = rasterize_tile(st.geometry, ids, rect, vis);
                 st.tiles[std::size_t(tile)].shaded = shade_tile(contexts[j], rect, vis, job.out, scratch);
-                fill_uncovered_opaque(scene, job.view, environment ? &st.inverse_vp : nullptr,
-                                      job.evaluators->environment, rect, vis, job.out);
+                fill_uncovered_opaque(scene, job.view, inverse_vp, job.evaluators->environment, rect, &vis, job.out);
             });
         }
     });

@@ -340,6 +340,9 @@ TEST_CASE("reflection map: faces rendered as one job are each face's own pass, r
         shaded += counts.fragments_shaded;
     }
     CHECK(shaded > 12u * n);  // the faces see something besides the background
+    // the first probe's +y face sees the sky alone: its tiles take the path of tiles that no triangle overlaps
+    CHECK(jobs[2].counts.assembly.submitted > 0);
+    CHECK(jobs[2].counts.fragments_rasterized == 0);
 }
 
 TEST_CASE("reflection map: a face's vertex stage leaves the hidden mirror's vertices out", "[reflection_map]") {

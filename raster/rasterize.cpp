@@ -1,5 +1,8 @@
 #include "raster/rasterize.h"
 
+#include <algorithm>
+#include <cmath>
+
 namespace rt::raster {
 
 bool is_top_left(const WindowVertex& a, const WindowVertex& b) {
@@ -103,7 +106,23 @@ template <bool with_ids>
     return covered;
 }
 
-// One triangle inside r (within vis.rect), a row at a time. The edge functions are integers below 2^50 (setup.h
+// The pixels [k0, k1) of a row of n pixels outside which some edge function of the row is below its bias, so no
+// pixel is covered: E_i = r_i + k dx_i >= b_i bounds k from one side per edge with dx_i != 0. The quotients are
+// rounded a pixel outwards each side, so the bound is conservative and the lanes' own tests decide every pixel
+// inside it; k0 == k1 when the row is empty.
+[[gnu::always_inline]] inline void row_span(const RowEquations& q, int n, int& k0, int& k1) {
+    const double r[3] = {q.r0, q.r1, q.r2}, dx[3] = {q.dx0, q.dx1, q.dx2}, b[3] = {q.b0, q.b1, q.b2};
+    double lo = 0.0, hi = double(n);
+    for (int i = 0; i < 3; ++i) {
+        if (dx[i] > 0.0) lo = std::max(lo, std::floor((b[i] - r[i]) / dx[i]) - 1.0);
+        else if (dx[i] < 0.0) hi = std::min(hi, std::ceil((b[i] - r[i]) / dx[i]) + 2.0);
+        else if (r[i] < b[i]) hi = 0.0;
+    }
+    k0 = lo < hi ? int(lo) : 0;
+    k1 = lo < hi ? int(hi) : 0;
+}
+
+// One triangle inside r (within vis.rect), a row at a time, over each row's row_span. The edge functions are integers below 2^50 (setup.h
 // bounds the fixed-point coordinates to 2^24), so in double they and every step of them are exact: E_i at
 // pixel k of a row is row_i + k * dx_i, computed per pixel independently, and the coverage test E_i >= bias_i
 // and depth_at's arithmetic give the same results as the quad traversal in 64-bit integers.
@@ -121,11 +140,12 @@ template <bool with_ids>
         q.r2 = double(eq.e[2] + dy * eq.dy[2]);
         float* depth = vis.depth.data() + vis.index(r.x0, y);
         TriangleId* ids = with_ids ? vis.triangle.data() + vis.index(r.x0, y) : nullptr;
-        int k = 0;
-        for (; k + 4 <= n; k += 4)
+        int k = 0, end = 0;
+        row_span(q, n, k, end);
+        for (; k + 4 <= end; k += 4)
             covered += std::uint64_t(rasterize_lanes<with_ids>(q, k, 4, depth + k, with_ids ? ids + k : nullptr, id));
-        if (k < n)
-            covered += std::uint64_t(rasterize_tail<with_ids>(q, k, n - k, depth + k, with_ids ? ids + k : nullptr, id));
+        if (k < end)
+            covered += std::uint64_t(rasterize_tail<with_ids>(q, k, end - k, depth + k, with_ids ? ids + k : nullptr, id));
     }
     return covered;
 }

@@ -12,6 +12,8 @@
 #include "raster/shadow_map.h"
 
 #include <chrono>
+#include <map>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -181,12 +183,18 @@ raster::EffectEvaluators with_reflection_maps(const Scene& scene, raster::Effect
 }
 
 // Each reflection map as side image "reflection_map_<object index>_<object name>" (the six faces side by side;
-// the name made safe for a file name, core/file_names.h).
-void add_reflection_map_images(const Scene& scene, const raster::ReflectionMaps& maps, RenderResult& result) {
-    for (const raster::ReflectionProbe& probe : maps.probes)
-        result.side_images["reflection_map_" + file_name_part(std::size_t(probe.object),
-                                                              scene.object_names[std::size_t(probe.object)])] =
-            raster::reflection_map_image(probe);
+// the name made safe for a file name, core/file_names.h), in the memory of `previous`'s image of that name when
+// it fits.
+void add_reflection_map_images(const Scene& scene, const raster::ReflectionMaps& maps,
+                               std::map<std::string, Image>& previous, RenderResult& result) {
+    for (const raster::ReflectionProbe& probe : maps.probes) {
+        std::string name = "reflection_map_" + file_name_part(std::size_t(probe.object),
+                                                              scene.object_names[std::size_t(probe.object)]);
+        auto old = previous.find(name);
+        Image recycled = old == previous.end() ? Image{} : std::move(old->second);
+        result.side_images[name] =
+            raster::reflection_map_image(probe, raster::reflection_map_image_face_size, std::move(recycled));
+    }
 }
 
 // Each shadow map as side image "shadow_map_<light index>_<light name>", for a reader (not part of the
@@ -238,7 +246,7 @@ RenderResult render_raster(const Scene& loaded, const EffectPlan& plan, RenderRe
     if (plan.normal_map && lent.exact_normals) result.counters["normal_map.exact_normals"] = normals.evaluations();
     result.total_ms = ms_since(start);
     add_shadow_map_images(scene, maps, result);
-    add_reflection_map_images(scene, reflections, result);
+    add_reflection_map_images(scene, reflections, previous.side_images, result);
     result.spare_targets = raster::release_cube_memory(reflections);  // for a repeated render's faces
     return result;
 }

@@ -196,18 +196,21 @@ glm::vec3 reflection_radiance(const ReflectionProbe& probe, const ReflectionPara
     return material.reflectance * glm::vec3(sample_cube(probe.cube, d, Filter::bilinear, 0.0f));
 }
 
-Image reflection_map_image(const ReflectionProbe& probe, int max_face_size) {
+Image reflection_map_image(const ReflectionProbe& probe, int max_face_size, Image recycled) {
     int size = std::max(probe.cube.size, 1);
     int step = (size + max_face_size - 1) / max_face_size;
     int out = (size + step - 1) / step;
-    Image image(6 * out, out, glm::vec4(0.0f));
+    // Every pixel is written below, so recycled memory of the same shape needs no clearing.
+    bool fits = recycled.width == 6 * out && recycled.height == out && recycled.aovs.empty() &&
+                recycled.rgba.size() == std::size_t(6 * out) * std::size_t(out);
+    Image image = fits ? std::move(recycled) : Image(6 * out, out, glm::vec4(0.0f));
     for (int f = 0; f < 6; ++f) {
-        const Texture& face = probe.cube.faces[std::size_t(f)];
-        for (int j = 0; j < out; ++j)
-            for (int i = 0; i < out; ++i)
-                image.at(f * out + i, j) = glm::vec4(glm::vec3(face.levels[0].texels[std::size_t(j * step) * std::size_t(size) +
-                                                                                    std::size_t(i * step)]),
-                                                     1.0f);
+        const std::vector<glm::vec4>& texels = probe.cube.faces[std::size_t(f)].levels[0].texels;
+        for (int j = 0; j < out; ++j) {
+            const glm::vec4* from = texels.data() + std::size_t(j * step) * std::size_t(size);
+            glm::vec4* to = image.rgba.data() + image.index(f * out, j);
+            for (int i = 0; i < out; ++i) to[i] = glm::vec4(glm::vec3(from[std::size_t(i * step)]), 1.0f);
+        }
     }
     return image;
 }

@@ -102,7 +102,10 @@ glm::vec3 reflection_radiance(const ReflectionProbe& probe, const ReflectionPara
 
 // The map as an image a reader can look at: the six faces side by side in GL order (+x, -x, +y, -y, +z, -z),
 // each in cube-map orientation (t = 0 the top row), linear RGB, alpha 1. Faces larger than max_face_size are
-// subsampled to fit.
-Image reflection_map_image(const ReflectionProbe& probe, int max_face_size = 512);
+// subsampled to fit. Written into the memory of `recycled` (a previous render's such image) when it has this
+// size; the pixels are the same.
+inline constexpr int reflection_map_image_face_size = 512;  // the default max_face_size
+Image reflection_map_image(const ReflectionProbe& probe, int max_face_size = reflection_map_image_face_size,
+                           Image recycled = {});
 
 } // namespace rt::raster

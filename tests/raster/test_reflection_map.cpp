@@ -422,7 +422,10 @@ TEST_CASE("reflection map: a repeated render writes its faces into the previous 
             blocks.push_back(block.data());
             std::fill(block.begin(), block.end(), glm::vec4(NAN));  // stale contents must not show
         }
+        const glm::vec4* side = previous.side_images.at(map).rgba.data();
+        std::fill(previous.side_images.at(map).rgba.begin(), previous.side_images.at(map).rgba.end(), glm::vec4(NAN));
         RenderResult again = render_raster(s, plan_effects(s), std::move(previous));
+        CHECK(again.side_images.at(map).rgba.data() == side);  // the side image in the previous one's memory
         CHECK(bitwise_equal(again.side_images.at(map), fresh.side_images.at(map)));
         CHECK(bitwise_equal(again.image, fresh.image));
         REQUIRE(again.spare_targets.size() == 6);

@@ -12,6 +12,8 @@
 #include "raster/shadow_map.h"
 
 #include <chrono>
+#include <map>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -158,11 +160,13 @@ raster::ShadowMaps shadow_passes(const Scene& scene, const EffectPlan& plan, con
 // The cube-map passes of 15.5.1 (6 colour passes per mirror that sees other geometry, shaded with the main
 // pass's evaluators as seen from the probe), timed as pass "reflection", counted as "passes.reflection" (0 when
 // every mirror only sees the environment, which it then looks up directly, 15.3); none when reflections are lent.
+// The faces are written into `spare` (a previous render's, RenderResult::spare_targets) as far as it goes.
 raster::ReflectionMaps reflection_passes(const Scene& scene, const EffectPlan& plan, const LentEvaluators& lent,
-                                         const raster::EvaluatorsFrom& evaluators_from, RenderResult& result) {
+                                         const raster::EvaluatorsFrom& evaluators_from,
+                                         std::vector<std::vector<glm::vec4>> spare, RenderResult& result) {
     if (!plan.reflection || lent.reflection) return {};
     Clock::time_point start = Clock::now();
-    raster::ReflectionMaps maps = raster::render_reflection_maps(scene, evaluators_from);
+    raster::ReflectionMaps maps = raster::render_reflection_maps(scene, evaluators_from, std::move(spare));
     if (maps.passes > 0) result.passes.push_back({"reflection", ms_since(start)});
     result.counters["passes.reflection"] = maps.passes;
     return maps;
@@ -179,12 +183,18 @@ raster::EffectEvaluators with_reflection_maps(const Scene& scene, raster::Effect
 }
 
 // Each reflection map as side image "reflection_map_<object index>_<object name>" (the six faces side by side;
-// the name made safe for a file name, core/file_names.h).
-void add_reflection_map_images(const Scene& scene, const raster::ReflectionMaps& maps, RenderResult& result) {
-    for (const raster::ReflectionProbe& probe : maps.probes)
-        result.side_images["reflection_map_" + file_name_part(std::size_t(probe.object),
-                                                              scene.object_names[std::size_t(probe.object)])] =
-            raster::reflection_map_image(probe);
+// the name made safe for a file name, core/file_names.h), in the memory of `previous`'s image of that name when
+// it fits.
+void add_reflection_map_images(const Scene& scene, const raster::ReflectionMaps& maps,
+                               std::map<std::string, Image>& previous, RenderResult& result) {
+    for (const raster::ReflectionProbe& probe : maps.probes) {
+        std::string name = "reflection_map_" + file_name_part(std::size_t(probe.object),
+                                                              scene.object_names[std::size_t(probe.object)]);
+        auto old = previous.find(name);
+        Image recycled = old == previous.end() ? Image{} : std::move(old->second);
+        result.side_images[name] =
+            raster::reflection_map_image(probe, raster::reflection_map_image_face_size, std::move(recycled));
+    }
 }
 
 // Each shadow map as side image "shadow_map_<light index>_<light name>", for a reader (not part of the
@@ -221,7 +231,8 @@ RenderResult render_raster(const Scene& loaded, const EffectPlan& plan, RenderRe
     auto evaluators_from = [&](glm::vec3 eye) {
         return evaluators_for(scene, plan, maps, projectors, eye, lent, &normals);
     };
-    raster::ReflectionMaps reflections = reflection_passes(scene, plan, lent, evaluators_from, result);
+    raster::ReflectionMaps reflections =
+        reflection_passes(scene, plan, lent, evaluators_from, std::move(previous.spare_targets), result);
     raster::EffectEvaluators evaluators = with_lent_footprint(
         scene, plan, with_reflection_maps(scene, evaluators_from(scene.camera.eye), reflections), lent);
     raster::PassCounts counts;
@@ -235,7 +246,8 @@ RenderResult render_raster(const Scene& loaded, const EffectPlan& plan, RenderRe
     if (plan.normal_map && lent.exact_normals) result.counters["normal_map.exact_normals"] = normals.evaluations();
     result.total_ms = ms_since(start);
     add_shadow_map_images(scene, maps, result);
-    add_reflection_map_images(scene, reflections, result);
+    add_reflection_map_images(scene, reflections, previous.side_images, result);
+    result.spare_targets = raster::release_cube_memory(reflections);  // for a repeated render's faces
     return result;
 }
 

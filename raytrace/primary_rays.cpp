@@ -330,6 +330,44 @@ std::uint64_t trace_tile(RTCScene scene, TraceMode mode, const Tile& tile, RayOf
     return hit_count;
 }
 
+// The lanes of one 4x4 packet of a tile's rays (tile-local row-major arrays `rays`, `hits`, row length
+// tile.width), block (bx, by) clipped to the tile: trace_packet<RTCRayHit16, 16>() on gather_block()'s rays, the
+// same rays in the same lanes (row by row, lanes past the clipped block's count invalid and holding its last ray),
+// read from and written to the tile's arrays in place. Returns its number of hits.
+std::uint64_t trace_tile_packet16(RTCScene scene, const Tile& tile, int bx, int by, const TracedRay* rays,
+                                  RayHit* hits) {
+    int w = std::min(4, tile.width - bx), h = std::min(4, tile.height - by), count = w * h;
+    int local[16];  // lane -> tile-local pixel
+    for (int i = 0; i < 16; ++i) {
+        int lane = std::min(i, count - 1);
+        local[i] = (by + lane / w) * tile.width + bx + lane % w;
+    }
+    RTCIntersectContext context = make_context(true);
+    RTCRayHit16 p;  // every input Embree reads is set below (no zero fill of the whole packet)
+    alignas(64) int valid[16];
+    for (int i = 0; i < 16; ++i) {
+        const TracedRay& r = rays[local[i]];
+        valid[i] = i < count ? -1 : 0;
+        p.ray.org_x[i] = r.origin.x, p.ray.org_y[i] = r.origin.y, p.ray.org_z[i] = r.origin.z;
+        p.ray.dir_x[i] = r.direction.x, p.ray.dir_y[i] = r.direction.y, p.ray.dir_z[i] = r.direction.z;
+        p.ray.tnear[i] = r.t_near;
+        p.ray.tfar[i] = r.t_far;
+        p.ray.time[i] = 0.0f;
+        p.ray.mask[i] = ~0u;
+        p.ray.id[i] = 0;
+        p.ray.flags[i] = 0;
+        p.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+        p.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+    }
+    rtcIntersect16(valid, scene, &context, &p);
+    std::uint64_t hit_count = 0;
+    for (int i = 0; i < count; ++i) {
+        hits[local[i]] = to_hit(p.ray.tfar[i], p.hit.u[i], p.hit.v[i], p.hit.geomID[i], p.hit.primID[i]);
+        hit_count += p.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID ? 1 : 0;
+    }
+    return hit_count;
+}
+
 // Traces every pixel's ray, parallel over image_tiles(); hits (if not null) receives them image-wide.
 template <class RayOf>
 std::uint64_t trace_image(const EmbreeScene& scene, int width, int height, const TraceOptions& options,
@@ -397,6 +435,13 @@ void trace_primary_tile(const EmbreeScene& scene, const RayCamera& camera, Trace
             continue;
         }
         for (int x = 0; x < tile.width; ++x) row[x] = sampled_pixel_ray(camera, tile.x0 + x, tile.y0 + y);
+    }
+    if (mode == TraceMode::packet16) {  // the truth's mode: its packets filled from the tile's rays in place
+        out.hit_count = 0;
+        for (int by = 0; by < tile.height; by += 4)
+            for (int bx = 0; bx < tile.width; bx += 4)
+                out.hit_count += trace_tile_packet16(scene.handle(), tile, bx, by, out.rays.data(), out.hits.data());
+        return;
     }
     auto ray_of = [&](int x, int y) {
         return out.rays[std::size_t(y - tile.y0) * std::size_t(tile.width) + std::size_t(x - tile.x0)];

@@ -146,6 +146,39 @@ TEST_CASE("Every trace mode finds the same primary hits", "[raytrace][embree]") 
     CHECK(std::memcmp(from_buffer.data(), reference.data(), reference.size() * sizeof(RayHit)) == 0);
 }
 
+TEST_CASE("A tile's 4x4 packets filled in place trace the hits of the generic block path, bit for bit", "[raytrace][embree]") {
+    // 37x29 with 32-pixel tiles: the second tile is 5 pixels wide and the last block row 1 pixel high, so the
+    // in-place packets of trace_primary_tile (packet16) include clipped blocks with invalid lanes.
+    Scene scene = test::camera_scene(37, 29);
+    scene.camera.eye = {0.3f, 0.2f, 3.0f};
+    scene.camera.target = {0.0f, 0.0f, 0.0f};
+    scene.meshes.push_back(test::unit_sphere(48, 24));
+    EmbreeScene embree(scene);
+    RayCamera camera = make_ray_camera(scene.camera);
+    std::vector<TracedRay> rays = generate_primary_rays(camera);
+    std::vector<RayHit> generic;  // gather_block() + trace_packet() on the same rays, image-wide
+    std::uint64_t generic_count = trace_rays(embree, rays, 37, 29, {TraceMode::packet16, 32}, &generic);
+    REQUIRE(generic_count > 0);
+    REQUIRE(generic_count < generic.size());
+    std::uint64_t count = 0;
+    for (const Tile& tile : image_tiles(37, 29, 32)) {
+        TileRays out;
+        trace_primary_tile(embree, camera, TraceMode::packet16, tile, out);
+        count += out.hit_count;
+        REQUIRE(out.hits.size() == std::size_t(tile.width) * std::size_t(tile.height));
+        int mismatches = 0;
+        for (int y = 0; y < tile.height; ++y)
+            for (int x = 0; x < tile.width; ++x) {
+                std::size_t k = std::size_t(y) * std::size_t(tile.width) + std::size_t(x);
+                std::size_t i = std::size_t(tile.y0 + y) * 37 + std::size_t(tile.x0 + x);
+                mismatches += std::memcmp(&out.hits[k], &generic[i], sizeof(RayHit)) == 0 ? 0 : 1;
+                mismatches += std::memcmp(&out.rays[k], &rays[i], sizeof(TracedRay)) == 0 ? 0 : 1;
+            }
+        CHECK(mismatches == 0);
+    }
+    CHECK(count == generic_count);
+}
+
 TEST_CASE("Rays through shared edges and vertices of a grid never slip through (robust mode)", "[raytrace][embree]") {
     // A grid whose vertices and edges lie exactly on pixel-centre rays: the camera's field of view spans the grid
     // and each cell is one pixel, offset by half a pixel. Embree's default (non-robust) mode misses a few percent

@@ -88,7 +88,8 @@ TruthTargets targets(Image& image) {
             aov_or_null(image, "mirror_projector_lit"), aov_or_null(image, "mirror_projector_occluded")};
 }
 
-// The surface AOVs of a hit pixel (its colour and masks are written by the evaluators' results).
+// The surface AOVs of a hit pixel but texel_footprint (finish_hits writes it; its colour and masks are written by the
+// evaluators' results).
 void write_surface(const TruthContext& context, const TruthTargets& t, std::size_t i, const SurfaceHit& h) {
     t.depth[i] = view_depth(context.differentials.view_axis, h.ray, h.hit.t);
     t.normal[3 * i + 0] = h.point.normal.x;
@@ -98,7 +99,6 @@ void write_surface(const TruthContext& context, const TruthTargets& t, std::size
     t.uv[2 * i + 0] = h.point.uv.x;
     t.uv[2 * i + 1] = h.point.uv.y;
     if (t.normal_mapped) t.normal_mapped[i] = normal_mapped_mask(context.scene, h.hit);
-    if (t.texel_footprint) t.texel_footprint[i] = texel_footprint(context.scene, h.point);
 }
 
 // Asks for the lines of the tile's rows of every target, to be written, before its rays are traced: the image is
@@ -184,12 +184,15 @@ struct TileWork {
     double ns = 0.0;  // thread time of the tiles
 };
 
-// Finishes a tile's hits (finish_surface_hit) and writes their surface AOVs.
+// Finishes a tile's hits (finish_surface_hit) and writes their surface AOVs, each step in its own loop over the
+// hits: a hit's chain of square root, log2 (its lod) and exp2 (its texel_footprint) then overlaps the next hits'
+// instead of waiting inside one long loop body.
 void finish_hits(const TruthContext& context, const TruthTargets& out, HitBuffer& hits) {
-    for (std::size_t k = 0; k < hits.count; ++k) {
-        finish_surface_hit(context.scene, hits.hits[k]);
-        write_surface(context, out, hits.index[k], hits.hits[k]);
-    }
+    for (std::size_t k = 0; k < hits.count; ++k) finish_surface_hit(context.scene, hits.hits[k]);
+    for (std::size_t k = 0; k < hits.count; ++k) write_surface(context, out, hits.index[k], hits.hits[k]);
+    if (!out.texel_footprint) return;
+    for (std::size_t k = 0; k < hits.count; ++k)
+        out.texel_footprint[hits.index[k]] = texel_footprint(context.scene, hits.hits[k].point);
 }
 
 // Whether a primary hit's diffuse texture takes a lent footprint: a diffuse texture and uvs.

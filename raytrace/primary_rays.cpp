@@ -271,25 +271,29 @@ void trace_stream(RTCScene scene, BlockRays& block) {
 void intersect_packet(const int* valid, RTCScene s, RTCIntersectContext* c, RTCRayHit8* r) { rtcIntersect8(valid, s, c, r); }
 void intersect_packet(const int* valid, RTCScene s, RTCIntersectContext* c, RTCRayHit16* r) { rtcIntersect16(valid, s, c, r); }
 
+// Lane i of an SOA packet: every input Embree reads (no zero fill of the whole packet).
+template <class Packet> void set_packet_lane(Packet& p, int i, const TracedRay& r) {
+    p.ray.org_x[i] = r.origin.x, p.ray.org_y[i] = r.origin.y, p.ray.org_z[i] = r.origin.z;
+    p.ray.dir_x[i] = r.direction.x, p.ray.dir_y[i] = r.direction.y, p.ray.dir_z[i] = r.direction.z;
+    p.ray.tnear[i] = r.t_near;
+    p.ray.tfar[i] = r.t_far;
+    p.ray.time[i] = 0.0f;
+    p.ray.mask[i] = ~0u;
+    p.ray.id[i] = 0;
+    p.ray.flags[i] = 0;
+    p.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+    p.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+}
+
 // Packets in SOA layout; lanes past block.count are invalid (valid = 0) and left untouched by Embree.
 template <class Packet, int N>
 void trace_packet(RTCScene scene, BlockRays& block) {
     RTCIntersectContext context = make_context(true);
-    Packet p;  // every input Embree reads is set below (no zero fill of the whole packet)
+    Packet p;
     alignas(64) int valid[N];
     for (int i = 0; i < N; ++i) {
         valid[i] = i < block.count ? -1 : 0;
-        const TracedRay& r = block.ray[std::min(i, block.count - 1)];
-        p.ray.org_x[i] = r.origin.x, p.ray.org_y[i] = r.origin.y, p.ray.org_z[i] = r.origin.z;
-        p.ray.dir_x[i] = r.direction.x, p.ray.dir_y[i] = r.direction.y, p.ray.dir_z[i] = r.direction.z;
-        p.ray.tnear[i] = r.t_near;
-        p.ray.tfar[i] = r.t_far;
-        p.ray.time[i] = 0.0f;
-        p.ray.mask[i] = ~0u;
-        p.ray.id[i] = 0;
-        p.ray.flags[i] = 0;
-        p.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
-        p.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+        set_packet_lane(p, i, block.ray[std::min(i, block.count - 1)]);
     }
     intersect_packet(valid, scene, &context, &p);
     for (int i = 0; i < block.count; ++i)
@@ -343,21 +347,11 @@ std::uint64_t trace_tile_packet16(RTCScene scene, const Tile& tile, int bx, int 
         local[i] = (by + lane / w) * tile.width + bx + lane % w;
     }
     RTCIntersectContext context = make_context(true);
-    RTCRayHit16 p;  // every input Embree reads is set below (no zero fill of the whole packet)
+    RTCRayHit16 p;
     alignas(64) int valid[16];
     for (int i = 0; i < 16; ++i) {
-        const TracedRay& r = rays[local[i]];
         valid[i] = i < count ? -1 : 0;
-        p.ray.org_x[i] = r.origin.x, p.ray.org_y[i] = r.origin.y, p.ray.org_z[i] = r.origin.z;
-        p.ray.dir_x[i] = r.direction.x, p.ray.dir_y[i] = r.direction.y, p.ray.dir_z[i] = r.direction.z;
-        p.ray.tnear[i] = r.t_near;
-        p.ray.tfar[i] = r.t_far;
-        p.ray.time[i] = 0.0f;
-        p.ray.mask[i] = ~0u;
-        p.ray.id[i] = 0;
-        p.ray.flags[i] = 0;
-        p.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
-        p.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+        set_packet_lane(p, i, rays[local[i]]);
     }
     rtcIntersect16(valid, scene, &context, &p);
     std::uint64_t hit_count = 0;

@@ -113,12 +113,21 @@ TEST_CASE("Barycentric interpolation of uv on a single triangle equals the close
     CHECK(glm::dot(glm::dvec3(sp.normal), ng) == Approx(1.0).margin(1e-6));
 }
 
-TEST_CASE("Every trace mode finds the same primary hits", "[raytrace][embree]") {
-    // Odd image sizes leave partial packets at the right and bottom edges.
+namespace {
+
+// A unit sphere seen from the side in a 37x29 image: odd sizes leave partial packets at the right and bottom edges.
+Scene sphere_37x29() {
     Scene scene = test::camera_scene(37, 29);
     scene.camera.eye = {0.3f, 0.2f, 3.0f};
     scene.camera.target = {0.0f, 0.0f, 0.0f};
     scene.meshes.push_back(test::unit_sphere(48, 24));
+    return scene;
+}
+
+} // namespace
+
+TEST_CASE("Every trace mode finds the same primary hits", "[raytrace][embree]") {
+    Scene scene = sphere_37x29();
     EmbreeScene embree(scene);
     RayCamera camera = make_ray_camera(scene.camera);
 
@@ -149,10 +158,7 @@ TEST_CASE("Every trace mode finds the same primary hits", "[raytrace][embree]") 
 TEST_CASE("A tile's 4x4 packets filled in place trace the hits of the generic block path, bit for bit", "[raytrace][embree]") {
     // 37x29 with 32-pixel tiles: the second tile is 5 pixels wide and the last block row 1 pixel high, so the
     // in-place packets of trace_primary_tile (packet16) include clipped blocks with invalid lanes.
-    Scene scene = test::camera_scene(37, 29);
-    scene.camera.eye = {0.3f, 0.2f, 3.0f};
-    scene.camera.target = {0.0f, 0.0f, 0.0f};
-    scene.meshes.push_back(test::unit_sphere(48, 24));
+    Scene scene = sphere_37x29();
     EmbreeScene embree(scene);
     RayCamera camera = make_ray_camera(scene.camera);
     std::vector<TracedRay> rays = generate_primary_rays(camera);

@@ -123,10 +123,10 @@ template <bool with_ids>
     k1 = lo < hi ? int(hi) : 0;
 }
 
-// One triangle inside r (within vis.rect), a row at a time, over each row's row_span. The edge functions are integers below 2^50 (setup.h
-// bounds the fixed-point coordinates to 2^24), so in double they and every step of them are exact: E_i at
-// pixel k of a row is row_i + k * dx_i, computed per pixel independently, and the coverage test E_i >= bias_i
-// and depth_at's arithmetic give the same results as the quad traversal in 64-bit integers.
+// One triangle inside r (within vis.rect), a row at a time, over each row's row_span. The edge functions are
+// integers below 2^50 (setup.h bounds the fixed-point coordinates to 2^24), so in double they and every step of
+// them are exact: E_i at pixel k of a row is row_i + k * dx_i, computed per pixel independently, and the coverage
+// test E_i >= bias_i and depth_at's arithmetic give the same results as the quad traversal in 64-bit integers.
 template <bool with_ids>
 [[gnu::always_inline]] inline std::uint64_t rasterize_triangle(const RasterTri& t, TriangleId id, const PixelRect& r,
                                                                VisibilityBuffer& vis) {
@@ -146,7 +146,8 @@ template <bool with_ids>
         for (; k + 4 <= end; k += 4)
             covered += std::uint64_t(rasterize_lanes<with_ids>(q, k, 4, depth + k, with_ids ? ids + k : nullptr, id));
         if (k < end)
-            covered += std::uint64_t(rasterize_tail<with_ids>(q, k, end - k, depth + k, with_ids ? ids + k : nullptr, id));
+            covered +=
+                std::uint64_t(rasterize_tail<with_ids>(q, k, end - k, depth + k, with_ids ? ids + k : nullptr, id));
     }
     return covered;
 }

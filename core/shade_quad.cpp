@@ -21,8 +21,6 @@ using namespace lanes4;
 
 [[gnu::always_inline]] inline Vec3x4 splat(glm::vec3 v) { return {splat(v.x), splat(v.y), splat(v.z)}; }
 
-[[gnu::always_inline]] inline Vec3x4 lanes(const glm::vec3 (&v)[4]) { return load_vec3s(v); }
-
 // glm::dot of vec3 per lane: (x + y) + z.
 [[gnu::always_inline]] inline f32x4 dot(const Vec3x4& a, const Vec3x4& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 
@@ -177,8 +175,8 @@ void shade_points(const Scene& scene, const SurfacePoint* const (&points)[4], gl
     const Material& m = scene.materials[std::size_t(points[0]->material)];
     glm::vec3 position[4], normal[4];
     for (int k = 0; k < 4; ++k) position[k] = points[k]->position, normal[k] = points[k]->normal;
-    light_lanes(scene, m, albedo(scene, m, points), lanes(position), lanes(normal), lanes(eyes), light_visibility,
-                out);
+    light_lanes(scene, m, albedo(scene, m, points), load_vec3s(position), load_vec3s(normal), load_vec3s(eyes),
+                light_visibility, out);
 }
 
 } // namespace rt

@@ -47,16 +47,23 @@ glm::vec3 shading_normal(const ShadeContext& ctx, const TriangleRef& t, const Va
     return facing_viewer(mapped, n, v.world, ctx.view.eye, double_sided);
 }
 
-// Writes fragment k of the batch, shaded `colour`, to its pixel.
-[[gnu::always_inline]] inline void write(const OutputChannels& out, const FragmentBatch& b, std::size_t k, glm::vec3 colour) {
-    std::ptrdiff_t i = std::ptrdiff_t(b.y[k]) * out.row_stride + b.x[k];
+// Writes pixel (x, y) of a fragment shaded `colour`: its RGBA and, where the image has them, its AOVs (Fragment's
+// spaces and units).
+[[gnu::always_inline]] inline void write_pixel(const OutputChannels& out, int x, int y, glm::vec3 colour,
+                                               float eye_depth, glm::vec3 normal, int object_id, glm::vec2 uv) {
+    std::ptrdiff_t i = std::ptrdiff_t(y) * out.row_stride + x;
     out.rgba[i] = glm::vec4(colour, 1.0f);
     if (!out.depth) return;
-    out.depth[i] = b.eye_depth[k];
-    for (int c = 0; c < 3; ++c) out.normal[3 * i + c] = b.normal[k][c];
-    out.object_id[i] = float(b.object_id[k]);
-    out.uv[2 * i] = b.uv[k].x;
-    out.uv[2 * i + 1] = b.uv[k].y;
+    out.depth[i] = eye_depth;
+    for (int c = 0; c < 3; ++c) out.normal[3 * i + c] = normal[c];
+    out.object_id[i] = float(object_id);
+    out.uv[2 * i] = uv.x;
+    out.uv[2 * i + 1] = uv.y;
+}
+
+// Writes fragment k of the batch, shaded `colour`, to its pixel.
+[[gnu::always_inline]] inline void write(const OutputChannels& out, const FragmentBatch& b, std::size_t k, glm::vec3 colour) {
+    write_pixel(out, b.x[k], b.y[k], colour, b.eye_depth[k], b.normal[k], b.object_id[k], b.uv[k]);
 }
 
 } // namespace
@@ -253,16 +260,58 @@ void push_partial(FragmentBatch& b, const QuadLanes& q, unsigned lanes, const Qu
         if (lanes & (1u << k)) push_lane(b, q, k, stamp);
 }
 
+// Where shade_tile puts the whole quads it shades straight from their lanes, without the batch: the output, a
+// scratch of four points' light visibilities, and how many fragments it shaded so.
+struct DirectQuads {
+    const OutputChannels& out;
+    std::vector<float>& visibility;
+    std::uint64_t shaded = 0;
+};
+
+// Whether shade_tile may shade whole quads without the batch: no evaluator reads or writes a fragment of the batch
+// but the shadows' (when it evaluates four points on their own) and the radiance evaluator (mirror materials
+// alone, RadianceOut: such quads go through the batch).
+bool shades_direct_quads(const EffectEvaluators& ev) {
+    return !ev.shading_normal && !ev.projector_light && !ev.texture_footprint &&
+           (!ev.light_visibility || ev.light_visibility.evaluate_quad);
+}
+
+// The whole quad q shaded as shade_batch shades its four fragments (the shadows' four-point evaluation, then
+// shade_quad: the same bits) and written to its pixels.
+void shade_direct(const ShadeContext& ctx, const QuadLanes& q, const QuadStamp& stamp, DirectQuads& direct) {
+    std::span<const float> visibility;
+    if (ctx.evaluators.light_visibility) {
+        std::fill(direct.visibility.begin(), direct.visibility.end(), 1.0f);
+        ctx.evaluators.light_visibility(QuadPoints{q.world, q.normal}, direct.visibility);
+        visibility = direct.visibility;
+    }
+    SurfaceQuad points{q.world, q.normal, q.uv, q.duv.dx, q.duv.dy, stamp.material};
+    glm::vec3 colour[4];
+    shade_quad(ctx.scene, points, ctx.view.eye, visibility, colour);
+    for (int k = 0; k < 4; ++k)
+        write_pixel(direct.out, stamp.qx + (k & 1), stamp.qy + (k >> 1), colour[k], q.eye_depth[k], q.normal[k],
+                    stamp.object_id, q.uv[k]);
+    direct.shaded += 4;
+}
+
 // The lanes `lanes` of the quad at (qx, qy), all seeing triangle `id` of a mesh without a normal map, computed four
-// at once (quad_fragments.h), helper lanes included. Returns false, having added no fragment, for any other mesh
-// or where quad_lanes leaves the quad to make_fragment.
+// at once (quad_fragments.h), helper lanes included: a whole quad shaded at once where `direct` takes it, else
+// gathered into the batch. Returns false, having added no fragment, for any other mesh or where quad_lanes leaves
+// the quad to make_fragment.
 bool gather_lanes(const ShadeContext& ctx, int qx, int qy, TriangleId id, unsigned lanes, QuadCache& quad,
-                  FragmentBatch& batch) {
+                  FragmentBatch& batch, DirectQuads* direct) {
     const QuadCache::Recent& r = quad.set_up(ctx, batch, id);  // as get() would for the quad's first pixel
     if (r.normal_mapped) return false;
     const TriangleRef& t = batch.triangles[r.batch_index];
     QuadStamp stamp{qx, qy, r.mesh->material, r.mesh->object_id, r.batch_index};
     QuadCentres centres = batch.centres.quad(qx, qy);
+    if (lanes == 15u && direct &&
+        !(ctx.evaluators.radiance && ctx.scene.materials[std::size_t(stamp.material)].mirror)) {
+        QuadLanes q;
+        if (!quad_lanes(r.setup, t, centres, ctx.interpolation, ctx.view.eye, r.double_sided, q)) return false;
+        shade_direct(ctx, q, stamp, *direct);
+        return true;
+    }
     if (lanes == 15u)
         return append_quad_lanes(r.setup, t, centres, ctx.interpolation, ctx.view.eye, r.double_sided, stamp, batch);
     QuadLanes q;
@@ -289,12 +338,12 @@ void gather_pixels(const ShadeContext& ctx, int qx, int qy, TriangleId id, unsig
 // Adds the covered pixels of the quad at (qx, qy) that lie in `rect` to the batch, triangle by triangle (in the
 // order of their first lane).
 void gather_quad(const ShadeContext& ctx, const PixelRect& rect, const VisibilityBuffer& vis, int qx, int qy,
-                 QuadCache& quad, FragmentBatch& batch) {
+                 QuadCache& quad, FragmentBatch& batch, DirectQuads* direct) {
     quad.begin_quad();
     TriangleId id[4];
     quad_ids(rect, vis, qx, qy, id);
     if (id[0] == id[1] && id[0] == id[2] && id[0] == id[3]) {  // one triangle over the whole quad, or none
-        if (id[0] != VisibilityBuffer::none && !gather_lanes(ctx, qx, qy, id[0], 15u, quad, batch))
+        if (id[0] != VisibilityBuffer::none && !gather_lanes(ctx, qx, qy, id[0], 15u, quad, batch, direct))
             gather_pixels(ctx, qx, qy, id[0], 15u, quad, batch);
         return;
     }
@@ -304,7 +353,8 @@ void gather_quad(const ShadeContext& ctx, const PixelRect& rect, const Visibilit
         unsigned lanes = 0;
         for (int j = k; j < 4; ++j) lanes |= id[j] == id[k] ? 1u << j : 0u;
         done |= lanes;
-        if (!gather_lanes(ctx, qx, qy, id[k], lanes, quad, batch)) gather_pixels(ctx, qx, qy, id[k], lanes, quad, batch);
+        if (!gather_lanes(ctx, qx, qy, id[k], lanes, quad, batch, nullptr))
+            gather_pixels(ctx, qx, qy, id[k], lanes, quad, batch);
     }
 }
 
@@ -332,16 +382,22 @@ void evaluate(const ShadeContext& ctx, ShadeScratch& s, std::size_t lights) {
     }
 }
 
-} // namespace
-
-void gather_tile(const ShadeContext& ctx, const PixelRect& rect, const VisibilityBuffer& vis, FragmentBatch& batch) {
+// gather_tile, the whole quads that `direct` takes shaded and written instead of gathered.
+void gather_tile_direct(const ShadeContext& ctx, const PixelRect& rect, const VisibilityBuffer& vis,
+                        FragmentBatch& batch, DirectQuads* direct) {
     batch.begin(rect.empty() ? 0 : std::size_t(rect.x1 - rect.x0 + 1) * std::size_t(rect.y1 - rect.y0 + 1));
     batch.centres.set(rect, {ctx.view.width, ctx.view.height});
     QuadCache quad;
     quad.begin_quad(true);
     for (int qy = rect.y0 & ~1; qy <= rect.y1; qy += 2)
-        for (int qx = rect.x0 & ~1; qx <= rect.x1; qx += 2) gather_quad(ctx, rect, vis, qx, qy, quad, batch);
+        for (int qx = rect.x0 & ~1; qx <= rect.x1; qx += 2) gather_quad(ctx, rect, vis, qx, qy, quad, batch, direct);
     batch.end();
+}
+
+} // namespace
+
+void gather_tile(const ShadeContext& ctx, const PixelRect& rect, const VisibilityBuffer& vis, FragmentBatch& batch) {
+    gather_tile_direct(ctx, rect, vis, batch, nullptr);
 }
 
 namespace {
@@ -447,8 +503,14 @@ std::uint64_t shade_batch(const ShadeContext& ctx, const OutputChannels& out, Sh
 
 std::uint64_t shade_tile(const ShadeContext& ctx, const PixelRect& rect, const VisibilityBuffer& vis,
                          const OutputChannels& out, ShadeScratch& scratch) {
-    gather_tile(ctx, rect, vis, scratch.batch);
-    return shade_batch(ctx, out, scratch);
+    if (!shades_direct_quads(ctx.evaluators)) {
+        gather_tile(ctx, rect, vis, scratch.batch);
+        return shade_batch(ctx, out, scratch);
+    }
+    scratch.quad_visibility.resize(4 * ctx.scene.lights.size());
+    DirectQuads direct{out, scratch.quad_visibility};
+    gather_tile_direct(ctx, rect, vis, scratch.batch, &direct);
+    return direct.shaded + shade_batch(ctx, out, scratch);
 }
 
 } // namespace rt::raster

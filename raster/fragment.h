@@ -88,20 +88,33 @@ struct FragmentBatch {
     SurfacePoint point(std::size_t k) const;
 };
 
+// The four points of a whole 2x2 quad that shade_tile shades straight from its lanes, without gathering them
+// into the batch: lane k's world position and unit shading normal at position[k], normal[k] (k = 0..3 in the
+// batch's quad order), the values the batch would hold for them.
+struct QuadPoints {
+    const glm::vec3* position = nullptr;
+    const glm::vec3* normal = nullptr;
+};
+
 // One effect's evaluator over a batch: evaluate(context, batch, out) fills out for every fragment of the batch,
 // one plain call per batch. `context` holds what the evaluator reads (maps, matrices, the scene); the evaluator
-// set owns it.
+// set owns it. An evaluator that reads nothing of a fragment but its position and normal may also evaluate the
+// four points of a whole quad on their own (evaluate_quad, out sized as for a batch of four), to the bit what
+// it gives them in a batch: shade_tile then shades such quads without the batch.
 template <class Out> struct BatchEvaluator {
     void (*evaluate)(const void* context, const FragmentBatch& batch, Out out) = nullptr;
+    void (*evaluate_quad)(const void* context, const QuadPoints& quad, Out out) = nullptr;  // may be empty
     std::shared_ptr<const void> context;
 
     explicit operator bool() const { return evaluate != nullptr; }
     void operator()(const FragmentBatch& batch, Out out) const { evaluate(context.get(), batch, out); }
+    void operator()(const QuadPoints& quad, Out out) const { evaluate_quad(context.get(), quad, out); }
 };
 
 // What the radiance evaluator writes per fragment k: override[k] = 1 and radiance[k] (linear RGB) where the
 // fragment's colour is its own (a mirror's reflection, 15.3-15.5.1) instead of shade()'s; untouched elsewhere
-// (preset to 0 and black).
+// (preset to 0 and black). Only fragments of mirror materials (Material::mirror) may be overridden, and only they
+// are sure to be in the batch: shade_tile shades the other materials' whole quads without it.
 struct RadianceOut {
     std::span<glm::vec3> radiance;
     std::span<std::uint8_t> override;
@@ -150,19 +163,27 @@ struct EffectEvaluators {
     bool footprint_mean = false;  // with texture_footprint: the lent fragments' SurfacePoint::footprint_mean
 };
 
-// A BatchEvaluator from a context object and a function f(const Context&, const FragmentBatch&, Out).
+// A BatchEvaluator from a context object and a function f(const Context&, const FragmentBatch&, Out), and
+// optionally its four-point form quad(const Context&, const QuadPoints&, Out).
 template <class Out, class Context>
-BatchEvaluator<Out> make_evaluator(Context context, void (*f)(const Context&, const FragmentBatch&, Out)) {
+BatchEvaluator<Out> make_evaluator(Context context, void (*f)(const Context&, const FragmentBatch&, Out),
+                                   void (*quad)(const Context&, const QuadPoints&, Out) = nullptr) {
     struct Holder {
         Context context;
         void (*f)(const Context&, const FragmentBatch&, Out);
+        void (*quad)(const Context&, const QuadPoints&, Out);
     };
     BatchEvaluator<Out> e;
-    e.context = std::make_shared<const Holder>(Holder{std::move(context), f});
+    e.context = std::make_shared<const Holder>(Holder{std::move(context), f, quad});
     e.evaluate = [](const void* h, const FragmentBatch& batch, Out out) {
         const Holder& holder = *static_cast<const Holder*>(h);
         holder.f(holder.context, batch, out);
     };
+    if (quad)
+        e.evaluate_quad = [](const void* h, const QuadPoints& q, Out out) {
+            const Holder& holder = *static_cast<const Holder*>(h);
+            holder.quad(holder.context, q, out);
+        };
     return e;
 }
 
@@ -252,7 +273,8 @@ struct ShadeScratch {
     std::vector<std::uint8_t> override;
     std::vector<glm::vec2> duv_dx, duv_dy;  // batch.size(): the lent texture footprints
     std::vector<std::uint8_t> footprint_lent;
-    std::vector<float> quad_visibility;  // 4 * lights: a partly covered quad's lanes
+    std::vector<float> quad_visibility;  // 4 * lights: a partly covered quad's lanes, or a whole quad's shaded
+                                         // without the batch
 };
 
 // Gathers the covered pixels of `rect` into scratch.batch (cleared first), quad by quad.
@@ -261,7 +283,10 @@ void gather_tile(const ShadeContext& ctx, const PixelRect& rect, const Visibilit
 // Runs the evaluators over scratch.batch, then shades and writes every fragment. Returns the number shaded.
 std::uint64_t shade_batch(const ShadeContext& ctx, const OutputChannels& out, ShadeScratch& scratch);
 
-// Shades every covered pixel of `rect` once: gather_tile, then shade_batch. Returns the number of fragments.
+// Shades every covered pixel of `rect` once: gather_tile, then shade_batch. Where the evaluators allow it (none
+// reads or writes the batch but a shadow evaluator with a four-point form, and a radiance evaluator for the mirror
+// materials), the quads that one triangle of a mesh without a normal map covers whole are shaded and written as
+// they are gathered, without the batch: the same bits, less memory traffic. Returns the number of fragments.
 std::uint64_t shade_tile(const ShadeContext& ctx, const PixelRect& rect, const VisibilityBuffer& vis,
                          const OutputChannels& out, ShadeScratch& scratch);
 

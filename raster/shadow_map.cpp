@@ -345,11 +345,6 @@ void shadow_map_visibilities(const ShadowMaps& maps, const Scene& scene, glm::ve
 
 namespace {
 
-struct ShadowContext {
-    const ShadowMaps* maps = nullptr;
-    const Scene* scene = nullptr;
-};
-
 // shadow_map_visibility for four points at once, lights with one face (spot, directional): the arithmetic up to the
 // comparisons in 4-lane vectors (GCC's vector extensions, each lane doing the scalar code's float operations in the
 // same order, so the same bits), then each lane's filtered comparison.
@@ -579,50 +574,97 @@ struct WindowLanes {
         if (result[k * stride] < 0.0f) result[k * stride] = filtered[k];
 }
 
+// Visibility of light `light` (one face, looked up with constants c) at four points a[0..3] with normals b[0..3],
+// point k's into out[k * lights].
+[[gnu::always_inline]] inline void visibility_four(const ShadowView& face, const Light& light,
+                                                   const LookupConstants& c, const glm::vec3* a, const glm::vec3* b,
+                                                   float* out, std::size_t lights) {
+    // Element by element: callgrind counts fewer instructions here than for lanes4's load_vec3s.
+    Vec3x4 p{f32x4{a[0].x, a[1].x, a[2].x, a[3].x}, f32x4{a[0].y, a[1].y, a[2].y, a[3].y},
+             f32x4{a[0].z, a[1].z, a[2].z, a[3].z}};
+    Vec3x4 n{f32x4{b[0].x, b[1].x, b[2].x, b[3].x}, f32x4{b[0].y, b[1].y, b[2].y, b[3].y},
+             f32x4{b[0].z, b[1].z, b[2].z, b[3].z}};
+    Vec3x4 l = light.type == LightType::directional
+                   ? Vec3x4{splat(-light.direction.x), splat(-light.direction.y), splat(-light.direction.z)}
+                   : towards_point(light.position, p);
+    // Into a local array first: stores through `out` might alias c's floats, which would then be reloaded.
+    float result[4];
+    filtered_compare_lanes(face, light.shadow, lookup_lanes(c, l, p, n), result, 1);
+    for (std::size_t k = 0; k < 4; ++k) out[k * lights] = result[k];
+}
+
 // Visibility of light `light` (one face) at the batch's points four at a time, [0, 4 * (n / 4)), into
 // out[k * lights + light]; returns how many points it did.
 [[gnu::target_clones("avx2", "default")]] std::size_t visibility_lanes(const ShadowView& face, const Light& light,
-                                                                       std::size_t index, const FragmentBatch& batch,
-                                                                       std::size_t lights, std::span<float> out) {
-    const LookupConstants c = lookup_constants(face, light.shadow);
-    const glm::vec3 to_light = -light.direction;  // directional
-    const bool directional = light.type == LightType::directional;
-    const glm::vec3 position = light.position;
+                                                                       const LookupConstants& c, std::size_t index,
+                                                                       const FragmentBatch& batch, std::size_t lights,
+                                                                       std::span<float> out) {
     std::size_t first = 0;
-    for (; first + 4 <= batch.size(); first += 4) {
-        // Element by element: callgrind counts fewer instructions here than for lanes4's load_vec3s.
-        const glm::vec3* a = batch.position.data() + first;
-        const glm::vec3* b = batch.normal.data() + first;
-        Vec3x4 p{f32x4{a[0].x, a[1].x, a[2].x, a[3].x}, f32x4{a[0].y, a[1].y, a[2].y, a[3].y},
-                 f32x4{a[0].z, a[1].z, a[2].z, a[3].z}};
-        Vec3x4 n{f32x4{b[0].x, b[1].x, b[2].x, b[3].x}, f32x4{b[0].y, b[1].y, b[2].y, b[3].y},
-                 f32x4{b[0].z, b[1].z, b[2].z, b[3].z}};
-        Vec3x4 l = directional ? Vec3x4{splat(to_light.x), splat(to_light.y), splat(to_light.z)}
-                               : towards_point(position, p);
-        filtered_compare_lanes(face, light.shadow, lookup_lanes(c, l, p, n), &out[first * lights + index], lights);
-    }
+    for (; first + 4 <= batch.size(); first += 4)
+        visibility_four(face, light, c, batch.position.data() + first, batch.normal.data() + first,
+                        &out[first * lights + index], lights);
     return first;
 }
 
+// What the evaluator reads of one shadow map, found once: its light, where its factor goes (the light's index),
+// and for a light with one face (spot, directional) that face and its lookup constants.
+struct MapLookup {
+    const ShadowMap* map = nullptr;
+    const Light* light = nullptr;
+    std::size_t index = 0;
+    const ShadowView* face = nullptr;  // null for a point light's six faces
+    LookupConstants constants;
+};
+
+// The evaluator's context: the maps, the scene and each map's MapLookup.
+struct ShadowContext {
+    const ShadowMaps* maps = nullptr;
+    const Scene* scene = nullptr;
+    std::vector<MapLookup> lookups;
+};
+
 // One light's visibility over the batch: four points at a time where the light has one face.
-void light_visibilities(const ShadowMap& map, const Light& light, const FragmentBatch& batch, std::size_t lights,
-                        std::span<float> out) {
+void light_visibilities(const ShadowMap& map, const Light& light, const LookupConstants& c,
+                        const FragmentBatch& batch, std::size_t lights, std::span<float> out) {
     std::size_t index = std::size_t(map.light), k = 0;
-    if (light.type != LightType::point) k = visibility_lanes(map.faces[0], light, index, batch, lights, out);
+    if (light.type != LightType::point) k = visibility_lanes(map.faces[0], light, c, index, batch, lights, out);
     for (; k < batch.size(); ++k)
         out[k * lights + index] = shadow_map_visibility(map, light, batch.position[k], batch.normal[k]);
 }
 
 void shadow_batch(const ShadowContext& c, const FragmentBatch& batch, std::span<float> out) {
     std::size_t lights = c.scene->lights.size();
-    for (const ShadowMap& map : c.maps->maps)
-        light_visibilities(map, c.scene->lights[std::size_t(map.light)], batch, lights, out);
+    for (const MapLookup& m : c.lookups) light_visibilities(*m.map, *m.light, m.constants, batch, lights, out);
+}
+
+// shadow_batch of a batch of four points, the quad's: the same bits (visibility_lanes' arithmetic).
+[[gnu::target_clones("avx2", "default")]] void shadow_quad(const ShadowContext& c, const QuadPoints& q,
+                                                           std::span<float> out) {
+    const std::size_t lights = out.size() / 4;
+    for (const MapLookup& m : c.lookups) {
+        if (m.face) {
+            visibility_four(*m.face, *m.light, m.constants, q.position, q.normal, out.data() + m.index, lights);
+            continue;
+        }
+        for (std::size_t k = 0; k < 4; ++k)
+            out[k * lights + m.index] = shadow_map_visibility(*m.map, *m.light, q.position[k], q.normal[k]);
+    }
 }
 
 } // namespace
 
 BatchEvaluator<std::span<float>> shadow_map_evaluator(const ShadowMaps& maps, const Scene& scene) {
-    return make_evaluator<std::span<float>>(ShadowContext{&maps, &scene}, &shadow_batch);
+    ShadowContext context{&maps, &scene, {}};
+    for (const ShadowMap& map : maps.maps) {  // found once here rather than once per batch or quad
+        MapLookup m;
+        m.map = &map, m.light = &scene.lights[std::size_t(map.light)], m.index = std::size_t(map.light);
+        if (m.light->type != LightType::point && !map.faces.empty()) {
+            m.face = &map.faces[0];
+            m.constants = lookup_constants(*m.face, m.light->shadow);
+        }
+        context.lookups.push_back(m);
+    }
+    return make_evaluator<std::span<float>>(std::move(context), &shadow_batch, &shadow_quad);
 }
 
 Image shadow_map_image(const ShadowMap& map, int max_face_size) {

@@ -67,8 +67,8 @@ float shadow_map_visibility(const ShadowMap& map, const Light& light, glm::vec3 
 void shadow_map_visibilities(const ShadowMaps& maps, const Scene& scene, glm::vec3 position, glm::vec3 normal,
                              std::span<float> visibility);
 
-// EffectEvaluators::light_visibility (15.5.2): shadow_map_visibilities at every fragment of the batch.
-// `maps` and `scene` must outlive the evaluator.
+// EffectEvaluators::light_visibility (15.5.2): shadow_map_visibilities at every fragment of the batch, or at the
+// four points of a whole quad (its evaluate_quad). `maps` and `scene` must outlive the evaluator.
 BatchEvaluator<std::span<float>> shadow_map_evaluator(const ShadowMaps& maps, const Scene& scene);
 
 // The raster's shadow maps lent to another renderer (core/evaluators.h): the truth's hits then see 15.5.2's

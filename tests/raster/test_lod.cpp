@@ -34,20 +34,21 @@ void add_mapped(Scene& s, const std::vector<glm::vec3>& p) {
     test::add_mesh(s, p, 1, uv);
 }
 
-// An evaluator set whose radiance evaluator only calls record(batch, k) for each fragment (and overrides none).
+// An evaluator set whose shading-normal evaluator only calls record(batch, k) for each fragment (and changes no
+// normal): with it every fragment goes through the batch (fragment.h shade_tile), so each is recorded.
 using Record = std::function<void(const FragmentBatch&, std::size_t)>;
 
-void record_all(const Record& record, const FragmentBatch& batch, RadianceOut) {
+void record_all(const Record& record, const FragmentBatch& batch, NormalsOut) {
     for (std::size_t k = 0; k < batch.size(); ++k) record(batch, k);
 }
 
 EffectEvaluators recording(Record record) {
     EffectEvaluators e;
-    e.radiance = make_evaluator<RadianceOut>(std::move(record), &record_all);
+    e.shading_normal = make_evaluator<NormalsOut>(std::move(record), &record_all);
     return e;
 }
 
-// The LOD shade() sees at each pixel (NaN where nothing is shaded), via the main pass's radiance evaluator.
+// The LOD shade() sees at each pixel (NaN where nothing is shaded), via the main pass's shading-normal evaluator.
 std::vector<float> lods(const Scene& s) {
     std::vector<float> lod(std::size_t(size * size), std::nanf(""));
     EffectEvaluators evaluators = recording([&](const FragmentBatch& b, std::size_t k) {

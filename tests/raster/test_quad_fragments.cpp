@@ -1,6 +1,7 @@
 // A quad's four fragments computed four lanes at once (raster/quad_fragments.h) are make_fragment's, bit for bit,
 // over random triangles, both interpolation modes and both sides of a double-sided material; a rendered sphere, its
-// partly covered quads shaded with helper lanes, has make_fragment and shade()'s colours.
+// partly covered quads shaded with helper lanes, has make_fragment and shade()'s colours, and its whole quads shaded
+// without the batch (an evaluator's four-point form) the batch's bits.
 #include "raster/fragment.h"
 #include "raster/pipeline.h"
 #include "raster/quad_fragments.h"
@@ -11,7 +12,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <atomic>
 #include <cstring>
+#include <memory>
 #include <random>
 
 using namespace rt;
@@ -231,4 +234,71 @@ TEST_CASE("a gathered tile's batch holds make_fragment's fragments, whole quads 
     CHECK(covered == visible);  // every covered pixel once
     CHECK(whole_quads > covered / 16);
     CHECK(mismatches == 0);
+}
+
+namespace {
+
+// half_shadowed with its four-point form (BatchEvaluator::evaluate_quad), which counts the quads it is given.
+struct CountedQuads {
+    std::shared_ptr<std::atomic<int>> quads = std::make_shared<std::atomic<int>>(0);
+};
+
+void half_shadowed_batch(const CountedQuads&, const FragmentBatch& batch, std::span<float> out) {
+    half_shadowed(0, batch, out);
+}
+
+void half_shadowed_quad(const CountedQuads& c, const QuadPoints& q, std::span<float> out) {
+    for (std::size_t k = 0; k < 4; ++k) out[k] = q.position[k].x < 0.0f ? 0.25f : 1.0f;
+    ++*c.quads;
+}
+
+// Whether two output images hold the same bits, colour and every AOV.
+bool same_image(const Image& a, const Image& b) {
+    if (a.width != b.width || a.height != b.height || a.aovs.size() != b.aovs.size()) return false;
+    if (!same_bits(a.rgba.data(), b.rgba.data(), a.rgba.size() * sizeof(glm::vec4))) return false;
+    for (const auto& [name, aov] : a.aovs) {
+        auto other = b.aovs.find(name);
+        if (other == b.aovs.end() || aov.data.size() != other->second.data.size() ||
+            !same_bits(aov.data.data(), other->second.data.data(), aov.data.size() * sizeof(float)))
+            return false;
+    }
+    return true;
+}
+
+} // namespace
+
+TEST_CASE("whole quads shaded without the batch give the batch's bits, shadow evaluator's four-point form included", "[raster][quad]") {
+    Scene s = sphere_scene(GENERATE(12, 40), 20);
+    s.meshes[0].object_id = 5;
+    View view = camera_view(s.camera);
+    // The reference: the batch alone (the evaluator without a four-point form).
+    EffectEvaluators batched;
+    batched.light_visibility = make_evaluator<std::span<float>>(0, &half_shadowed);
+    PassCounts batch_counts;
+    Image expected = render_view(s, view, s.raster, batched, batch_counts);
+
+    CountedQuads counter;
+    EffectEvaluators direct;
+    direct.light_visibility = make_evaluator<std::span<float>, CountedQuads>(counter, &half_shadowed_batch,
+                                                                             &half_shadowed_quad);
+    PassCounts counts;
+    Image image = render_view(s, view, s.raster, direct, counts);
+    CHECK(same_image(image, expected));
+    CHECK(counts.fragments_shaded == batch_counts.fragments_shaded);
+    // Every quad that one triangle covers whole was shaded on its own, and only those.
+    VisibilityPass pass = render_visibility(s, view, s.raster.tile_size);
+    int whole = 0;
+    for (int qy = 0; qy < view.height; qy += 2)
+        for (int qx = 0; qx < view.width; qx += 2) {
+            TriangleId id = pass.visibility.triangle[pass.visibility.index(qx, qy)];
+            whole += id != VisibilityBuffer::none && whole_quad(pass.visibility, qx, qy, id) ? 1 : 0;
+        }
+    CHECK(whole > 100);
+    CHECK(counter.quads->load() == whole);
+
+    // No evaluator at all: whole quads shaded without the batch too, the same bits as with a visibility of 1.
+    EffectEvaluators none, lit;
+    lit.light_visibility = make_evaluator<std::span<float>>(0, +[](const int&, const FragmentBatch&, std::span<float>) {});
+    Image unshadowed = render_view(s, view, s.raster, none, counts);
+    CHECK(same_image(unshadowed, render_view(s, view, s.raster, lit, batch_counts)));
 }

@@ -136,7 +136,7 @@ TEST_CASE("shadow map: filtered lookups are exactly 0 or 1 away from a shadow's 
         }
 }
 
-TEST_CASE("shadow map: the batch evaluator gives shadow_map_visibility's bits at every point", "[shadow_map]") {
+TEST_CASE("shadow map: the batch evaluator and its four-point form give shadow_map_visibility's bits at every point", "[shadow_map]") {
     // spot and directional lights take four points at a time (point lights call shadow_map_visibility itself);
     // radius 4 makes the bilinear window wider than CompareWindow's, and the grid reaches the map's edges.
     LightType type = GENERATE(LightType::spot, LightType::directional);
@@ -163,13 +163,21 @@ TEST_CASE("shadow map: the batch evaluator gives shadow_map_visibility's bits at
         batch.x.push_back(0);
     }
     std::vector<float> out(batch.size(), -1.0f);
-    raster::shadow_map_evaluator(maps, s)(batch, out);
-    int differ = 0, shadowed = 0;
+    auto evaluator = raster::shadow_map_evaluator(maps, s);
+    evaluator(batch, out);
+    std::vector<float> quads(batch.size(), -1.0f);  // the four-point form over each four consecutive points
+    REQUIRE(evaluator.evaluate_quad);
+    for (std::size_t k = 0; k + 4 <= batch.size(); k += 4)
+        evaluator(raster::QuadPoints{batch.position.data() + k, batch.normal.data() + k},
+                  std::span<float>(quads).subspan(k, 4));
+    int differ = 0, quad_differ = 0, shadowed = 0;
     for (std::size_t k = 0; k < batch.size(); ++k) {
         float v = raster::shadow_map_visibility(maps.maps[0], s.lights[0], batch.position[k], batch.normal[k]);
         differ += std::memcmp(&v, &out[k], sizeof v) == 0 ? 0 : 1;
+        if (k < batch.size() / 4 * 4) quad_differ += std::memcmp(&v, &quads[k], sizeof v) == 0 ? 0 : 1;
         shadowed += v < 1.0f ? 1 : 0;
     }
     CHECK(differ == 0);
+    CHECK(quad_differ == 0);
     CHECK(shadowed > 20);
 }

@@ -549,6 +549,12 @@ struct WindowLanes {
                                                           const LookupLanes& q, float* result, std::size_t stride) {
     int r = params.filter == ShadowFilter::none ? 0 : params.pcf_radius;
     f32x4 u = q.lit ? splat(0.0f) : q.u, v = q.lit ? splat(0.0f) : q.v;  // within [0, size] where not lit
+    if (r == 0) {  // one tap (a GPU's sampler2DShadow, or one texel): its value is the uniform window's where the
+                   // window is uniform (filtered_compare), so it is taken in every lane, without the test
+        f32x4 tap = tap_sum_lanes(face, params.filter, 0, u, v, q.depth);
+        for (std::size_t k = 0; k < 4; ++k) result[k * stride] = q.lit[k] ? 1.0f : tap[k];
+        return;
+    }
     WindowLanes w = window_lanes(face, params.filter, r, q, u, v);
     bool taps = false;
     if (w.n == 4 && all_lanes(q.lit | w.direct)) {  // the default window, each lane lit or compared directly

@@ -138,10 +138,11 @@ TEST_CASE("shadow map: filtered lookups are exactly 0 or 1 away from a shadow's 
 
 TEST_CASE("shadow map: the batch evaluator and its four-point form give shadow_map_visibility's bits at every point", "[shadow_map]") {
     // spot and directional lights take four points at a time (point lights call shadow_map_visibility itself);
-    // radius 4 makes the bilinear window wider than CompareWindow's, and the grid reaches the map's edges.
+    // radius 0 is one tap (filtered_compare_lanes takes it without the uniform test), radius 4 makes the bilinear
+    // window wider than CompareWindow's, and the grid reaches the map's edges.
     LightType type = GENERATE(LightType::spot, LightType::directional);
     ShadowFilter filter = GENERATE(ShadowFilter::none, ShadowFilter::pcf, ShadowFilter::bilinear);
-    int radius = GENERATE(1, 2, 4);
+    int radius = GENERATE(0, 1, 2, 4);
     INFO("filter " << int(filter) << ", radius " << radius);
     Scene s = plane_scene(type, {0.5f, 4.0f, -0.3f}, {-0.2f, -1.0f, 0.1f});
     s.lights[0].shadow.filter = filter;

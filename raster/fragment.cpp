@@ -308,7 +308,7 @@ bool gather_lanes(const ShadeContext& ctx, int qx, int qy, TriangleId id, unsign
     if (lanes == 15u && direct &&
         !(ctx.evaluators.radiance && ctx.scene.materials[std::size_t(stamp.material)].mirror)) {
         QuadLanes q;
-        if (!quad_lanes(r.setup, t, centres, ctx.interpolation, ctx.view.eye, r.double_sided, q)) return false;
+        if (!quad_lanes(r.setup, t, centres, ctx.interpolation, ctx.view.eye, r.double_sided, q, false)) return false;
         shade_direct(ctx, q, stamp, *direct);
         return true;
     }

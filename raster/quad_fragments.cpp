@@ -153,11 +153,12 @@ struct LaneValues {
 
 [[gnu::target_clones("avx2", "default")]] bool quad_lanes(const TriangleSetup& s, const TriangleRef& t,
                                                           const QuadCentres& centres, Interpolation mode,
-                                                          glm::vec3 eye, bool double_sided, QuadLanes& out) {
+                                                          glm::vec3 eye, bool double_sided, QuadLanes& out,
+                                                          bool weights) {
     LaneValues l;
     if (!lane_values(s, t, centres, mode, eye, double_sided, l)) return false;
     out.duv = l.duv;
-    store_dvec3s(out.w, l.w);
+    if (weights) store_dvec3s(out.w, l.w);
     __builtin_memcpy(out.eye_depth, &l.eye_depth, sizeof l.eye_depth);
     store_vec3s(out.world, l.world);
     store_vec3s(out.normal, l.normal);

@@ -54,9 +54,10 @@ private:
 // Fills `out` for the quad with pixel centres `centres` of triangle `t` (set up as `s`), seen from `eye`, and
 // returns true; returns false (out then undefined) where make_fragment would take another road for some lane: a
 // triangle degenerate in double (the snapped fall-back of screen_barycentrics), or an interpolated normal without
-// a usable length (the face normal). A normal-mapped mesh is not for this function: its normal is the map's.
+// a usable length (the face normal). A normal-mapped mesh is not for this function: its normal is the map's. With
+// `weights` false, out.w is left unset (a quad shaded at once, whose weights nothing reads).
 bool quad_lanes(const TriangleSetup& s, const TriangleRef& t, const QuadCentres& centres, Interpolation mode,
-                glm::vec3 eye, bool double_sided, QuadLanes& out);
+                glm::vec3 eye, bool double_sided, QuadLanes& out, bool weights = true);
 
 struct FragmentBatch;  // fragment.h
 

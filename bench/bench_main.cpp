@@ -54,7 +54,7 @@ struct BenchOptions {
     std::size_t sphere_triangles = 1'000'000;
     bool raster_scaling = false;
     bool gl = false;
-    std::vector<std::string> sets;  // --set key=value, for --gl
+    std::vector<std::string> sets;  // --set key=value, applied to --scene
     bool raster_passes = false;
     bool truth_passes = false;
 };
@@ -210,11 +210,12 @@ json bench_document(const BenchOptions& options, int threads, double device_ms) 
 int run(const BenchOptions& options) {
     if (options.gl) return bench::bench_gl_passes(options.scene_path, options.size, options.runs, options.sets);
     if (options.truth_passes) {
-        bench::bench_truth_passes(options.scene_path, options.size, options.runs);
+        bench::bench_truth_passes(options.scene_path, options.size, options.runs, options.sets);
         return 0;
     }
     if (options.raster_scaling || options.raster_passes) {
-        bench::bench_raster_scaling(options.scene_path, options.size, options.runs, options.raster_scaling);
+        bench::bench_raster_scaling(options.scene_path, options.size, options.runs, options.raster_scaling,
+                                    options.sets);
         return 0;
     }
     int threads = int(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism));
@@ -224,7 +225,7 @@ int run(const BenchOptions& options) {
     fmt::print("Embree device creation: {:.2f} ms (included in 'build ms' and in bvh_build)\n", device_ms);
     json doc = bench_document(options, threads, device_ms);
     std::string reason;
-    if (auto scene = bench::load_bench_scene(options.scene_path, options.size, reason))
+    if (auto scene = bench::load_bench_scene(options.scene_path, options.size, reason, options.sets))
         doc["scenes"].push_back(bench_scene(*scene, options));
     else
         fmt::print("\nscene {} skipped: {}\n", options.scene_path, reason);
@@ -251,7 +252,7 @@ int main(int argc, char** argv) {
     app.add_flag("--gl", options.gl,
                  "only the gl renderer (llvmpipe where there is no GPU): the scene's pass medians, wall clock and "
                  "GL_TIME_ELAPSED");
-    app.add_option("--set", options.sets, "with --gl: override a scene key, key=value (repeatable)");
+    app.add_option("--set", options.sets, "override a key of the --scene scene, key=value (repeatable)");
     app.add_flag("--raster-passes", options.raster_passes,
                  "only the rasterizer's passes on the scene (--raster-scaling without its table)");
     app.add_flag("--truth-passes", options.truth_passes,

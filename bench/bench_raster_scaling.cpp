@@ -60,9 +60,9 @@ std::uint64_t counter(const RenderResult& r, const char* name) {
     return it == r.counters.end() ? 0 : it->second;
 }
 
-void print_scene_passes(const std::string& path, int size, int runs) {
+void print_scene_passes(const std::string& path, int size, int runs, const std::vector<std::string>& sets) {
     std::string reason;
-    std::optional<Scene> scene = load_bench_scene(path, size, reason);
+    std::optional<Scene> scene = load_bench_scene(path, size, reason, sets);
     if (!scene) {
         fmt::print("raster scaling: scene {} skipped: {}\n", path, reason);
         return;
@@ -84,8 +84,9 @@ void print_row(std::size_t triangles, int size, int runs) {
 
 } // namespace
 
-void bench_raster_scaling(const std::string& scene_path, int size, int runs, bool table) {
-    print_scene_passes(scene_path, size, runs);
+void bench_raster_scaling(const std::string& scene_path, int size, int runs, bool table,
+                          const std::vector<std::string>& sets) {
+    print_scene_passes(scene_path, size, runs, sets);
     if (!table) return;
     fmt::print("raster main pass against triangles and pixels (generated sphere, median of {} runs):\n", runs);
     fmt::print("  {:>10} {:>6} {:>10} {:>12} {:>12}\n", "triangles", "size", "main ms", "ns/triangle", "ns/pixel");

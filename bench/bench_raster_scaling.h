@@ -3,13 +3,16 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace rt::bench {
 
 // Prints the raster passes of the scene at `scene_path` (size^2, skipped when it does not load), then the
 // scaling table: per (triangles, pixels) the median main-pass time in ms over `runs` runs after a warm-up, and
 // the time per triangle submitted (ns) and per pixel shaded (ns), so that linear growth shows as flat columns.
-// With `table` false, only the scene's passes (a quick figure to compare two builds by).
-void bench_raster_scaling(const std::string& scene_path, int size, int runs, bool table = true);
+// With `table` false, only the scene's passes (a quick figure to compare two builds by). `sets` ("key=value", as
+// rastertruth's --set) are applied to the scene.
+void bench_raster_scaling(const std::string& scene_path, int size, int runs, bool table = true,
+                          const std::vector<std::string>& sets = {});
 
 } // namespace rt::bench

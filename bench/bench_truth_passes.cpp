@@ -26,9 +26,9 @@ double median(std::vector<double> v) {
 
 } // namespace
 
-void bench_truth_passes(const std::string& scene_path, int size, int runs) {
+void bench_truth_passes(const std::string& scene_path, int size, int runs, const std::vector<std::string>& sets) {
     std::string reason;
-    std::optional<Scene> scene = load_bench_scene(scene_path, size, reason);
+    std::optional<Scene> scene = load_bench_scene(scene_path, size, reason, sets);
     if (!scene) {
         fmt::print("scene {} skipped: {}\n", scene_path, reason);
         return;

@@ -281,7 +281,9 @@ bool shades_direct_quads(const EffectEvaluators& ev) {
 void shade_direct(const ShadeContext& ctx, const QuadLanes& q, const QuadStamp& stamp, DirectQuads& direct) {
     std::span<const float> visibility;
     if (ctx.evaluators.light_visibility) {
-        std::fill(direct.visibility.begin(), direct.visibility.end(), 1.0f);
+        static constexpr float ones[4] = {1.0f, 1.0f, 1.0f, 1.0f};
+        for (std::size_t i = 0; i < direct.visibility.size(); i += 4)  // 4 * lights: four at a time
+            std::memcpy(direct.visibility.data() + i, ones, sizeof ones);
         ctx.evaluators.light_visibility(QuadPoints{q.world, q.normal}, direct.visibility);
         visibility = direct.visibility;
     }

@@ -114,16 +114,47 @@ struct Incidence4 {
     color.z = lit ? color.z + (visibility * in.E.z) * (kd.z * n_dot_l + s.z) : color.z;
 }
 
-// shade()'s ambient and lights at four points of material m with diffuse colours kd.
+// color += shading.cpp projector_light (15.4) per lane: each projector a point light whose radiant colour is
+// intensity times the texel it throws on the point, point k's texels at projected[k * count + j], j < count =
+// projected.size() / 4; the lanes where a texel is black or the point faces away add nothing.
+[[gnu::always_inline]] inline void add_projector_light(const Scene& scene, std::span<const glm::vec3> projected,
+                                                       const Vec3x4& p, const Vec3x4& n, const Vec3x4& kd,
+                                                       Vec3x4& color) {
+    const std::size_t count = projected.size() / 4;
+    Vec3x4 sum = splat(glm::vec3(0.0f));
+    for (std::size_t j = 0; j < count && j < scene.projectors.size(); ++j) {
+        const glm::vec3 t[4] = {projected[j], projected[count + j], projected[2 * count + j], projected[3 * count + j]};
+        const Vec3x4 texel{f32x4{t[0].x, t[1].x, t[2].x, t[3].x}, f32x4{t[0].y, t[1].y, t[2].y, t[3].y},
+                           f32x4{t[0].z, t[1].z, t[2].z, t[3].z}};
+        i32x4 some = ~((texel.x == 0.0f) & (texel.y == 0.0f) & (texel.z == 0.0f));  // != glm::vec3(0)
+        if (no_lane(some)) continue;
+        const Projector& projector = scene.projectors[j];
+        Vec3x4 d{projector.position.x - p.x, projector.position.y - p.y, projector.position.z - p.z};
+        f32x4 dist2 = dot(d, d);
+        dist2 = dist2 < 1e-12f ? splat(1e-12f) : dist2;  // std::max(dist2, 1e-12f)
+        f32x4 n_dot_l = dot(n, d) / sqrt_lanes(dist2);
+        i32x4 lit = some & (n_dot_l > 0.0f);
+        f32x4 s = projector.intensity * n_dot_l / dist2;
+        sum.x = lit ? sum.x + s * texel.x : sum.x;
+        sum.y = lit ? sum.y + s * texel.y : sum.y;
+        sum.z = lit ? sum.z + s * texel.z : sum.z;
+    }
+    color = {color.x + kd.x * sum.x, color.y + kd.y * sum.y, color.z + kd.z * sum.z};
+}
+
+// shade()'s ambient, lights and (where `projected` is not empty) projector light at four points of material m
+// with diffuse colours kd.
 [[gnu::always_inline]] inline void light_lanes(const Scene& scene, const Material& m, const Vec3x4& kd,
                                                const Vec3x4& p, const Vec3x4& n, const Vec3x4& eye,
-                                               std::span<const float> light_visibility, glm::vec3 (&out)[4]) {
+                                               std::span<const float> light_visibility, glm::vec3 (&out)[4],
+                                               std::span<const glm::vec3> projected = {}) {
     Vec3x4 v = normalize({eye.x - p.x, eye.y - p.y, eye.z - p.z});
     glm::vec3 a = scene.ambient;
     Vec3x4 color{a.x * kd.x, a.y * kd.y, a.z * kd.z};
     std::size_t lights = scene.lights.size();
     for (std::size_t i = 0; i < lights; ++i)
         add_light(scene, m, i, visibility_of(light_visibility, lights, i), p, n, v, kd, color);
+    if (!projected.empty()) add_projector_light(scene, projected, p, n, kd, color);
     store_vec3s(out, color);
 }
 
@@ -171,12 +202,12 @@ void shade_points(const Scene& scene, const SurfacePoint* const (&points)[4], gl
 [[gnu::target_clones("avx2", "default")]] void shade_points(const Scene& scene, const SurfacePoint* const (&points)[4],
                                                             const glm::vec3 (&eyes)[4],
                                                             std::span<const float> light_visibility,
-                                                            glm::vec3 (&out)[4]) {
+                                                            glm::vec3 (&out)[4], std::span<const glm::vec3> projected) {
     const Material& m = scene.materials[std::size_t(points[0]->material)];
     glm::vec3 position[4], normal[4];
     for (int k = 0; k < 4; ++k) position[k] = points[k]->position, normal[k] = points[k]->normal;
     light_lanes(scene, m, albedo(scene, m, points), load_vec3s(position), load_vec3s(normal), load_vec3s(eyes),
-                light_visibility, out);
+                light_visibility, out, projected);
 }
 
 } // namespace rt

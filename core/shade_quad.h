@@ -40,9 +40,12 @@ void shade_quad(const Scene& scene, const SurfaceQuad& q, glm::vec3 eye, std::sp
 void shade_points(const Scene& scene, const SurfacePoint* const (&points)[4], glm::vec3 eye,
                   std::span<const float> light_visibility, glm::vec3 (&out)[4]);
 
-// The same for four points each seen from its own eye: out[k] = shade(scene, *points[k], eyes[k], ...), to the bit
-// (the hits of reflected rays, each seen from the mirror point its ray left).
+// The same for four points each seen from its own eye (the hits of reflected rays, each seen from the mirror point
+// its ray left), with projector light (15.4) where `projected` is not empty: out[k] = shade(scene, *points[k],
+// eyes[k], its light visibilities, its projected texels), to the bit, point k's texels being projected[k * n, (k + 1)
+// * n) with n = projected.size() / 4.
 void shade_points(const Scene& scene, const SurfacePoint* const (&points)[4], const glm::vec3 (&eyes)[4],
-                  std::span<const float> light_visibility, glm::vec3 (&out)[4]);
+                  std::span<const float> light_visibility, glm::vec3 (&out)[4],
+                  std::span<const glm::vec3> projected = {});
 
 } // namespace rt

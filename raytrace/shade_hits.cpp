@@ -386,23 +386,29 @@ bool shades_four(std::span<const SurfaceHit> hits, std::size_t i) {
            hits[i + 3].point.material == material;
 }
 
-// direct_light()'s results for hits i .. i + 3 (without projector light), their shading in four lanes: the bits
-// of shade() per hit.
+// direct_light()'s results for hits i .. i + 3, their shading in four lanes: the bits of shade() per hit.
 void shade_four(const TruthContext& context, std::span<const SurfaceHit> hits, const LightScratch& scratch,
                 std::size_t i, std::vector<DirectLight>& out) {
-    std::size_t lights = context.scene.lights.size();
+    std::size_t lights = context.scene.lights.size(), projectors = scratch.projector.projectors;
     std::span<const float> visibility;
     if (context.plan.shadow)
         visibility = std::span<const float>(scratch.shadow.visibility).subspan(i * lights, 4 * lights);
+    std::span<const glm::vec3> projected;
+    if (context.plan.projector)
+        projected = std::span<const glm::vec3>(scratch.projector.projected).subspan(i * projectors, 4 * projectors);
     const SurfacePoint* points[4] = {&hits[i].point, &hits[i + 1].point, &hits[i + 2].point, &hits[i + 3].point};
     const glm::vec3 eyes[4] = {hits[i].ray.origin, hits[i + 1].ray.origin, hits[i + 2].ray.origin,
                                hits[i + 3].ray.origin};
     glm::vec3 radiance[4];
-    shade_points(context.scene, points, eyes, visibility, radiance);
+    shade_points(context.scene, points, eyes, visibility, radiance, projected);
     for (std::size_t k = 0; k < 4; ++k) {
         DirectLight& d = out[i + k];
         d.radiance = radiance[k];
         if (context.plan.shadow) d.shadow = scratch.shadow.shadowed[i + k] ? 1.0f : 0.0f;
+        if (context.plan.projector) {
+            d.projector_lit = scratch.projector.lit[i + k] ? 1.0f : 0.0f;
+            d.projector_occluded = scratch.projector.occluded[i + k] ? 1.0f : 0.0f;
+        }
         d.object = float(hits[i + k].point.object_id);
     }
 }
@@ -431,7 +437,7 @@ void direct_light(const TruthContext& context, std::span<const SurfaceHit> hits,
     if (context.plan.projector && context.lent_projector) lent_projector_light(context, hits, scratch);  // 15.4 approx
     std::size_t lights = scene.lights.size(), projectors = scratch.projector.projectors;
     for (std::size_t i = 0; i < hits.size();) {
-        if (!context.plan.projector && shades_four(hits, i)) {  // shade_points() has no projector light
+        if (shades_four(hits, i)) {
             shade_four(context, hits, scratch, i, out);
             i += 4;
             continue;

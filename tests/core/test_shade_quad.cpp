@@ -290,6 +290,48 @@ TEST_CASE("shade_points gives shade()'s bits in every lane, each point with its 
     CHECK(differing == 0);
 }
 
+TEST_CASE("shade_points with projector light gives shade()'s bits in every lane, each point from its own eye", "[core][shading]") {
+    Scene scene = lit_scene();
+    Projector near, far;  // one close to the points (dist2 small, many facing away), one above them
+    near.position = {0.3f, 0.2f, -0.4f};
+    near.intensity = 3.0f;
+    far.position = {1.0f, 6.0f, 2.0f};
+    far.intensity = 40.0f;
+    scene.projectors = {near, far};
+    const std::size_t projectors = GENERATE(std::size_t(1), std::size_t(2));
+    std::mt19937 rng(13);
+    std::uniform_int_distribution<int> pick(0, 3);
+    std::uniform_real_distribution<float> d(-1.0f, 1.0f), texel(0.0f, 1.0f);
+    const float factors[] = {0.0f, 0.25f, 1.0f, -0.5f};
+    int compared = 0, differing = 0, projector_lit = 0;
+    for (int round = 0; round < 300; ++round) {
+        QuadPoints q = random_quad(rng, round % 2);
+        SurfacePoint p[4];
+        glm::vec3 eyes[4];
+        for (int k = 0; k < 4; ++k) {
+            p[k] = {q.position[k], q.normal[k], q.uv[k], q.duv_dx, q.duv_dy, q.material, 0};
+            eyes[k] = {3.0f * d(rng), 4.0f, 5.0f * d(rng)};
+        }
+        std::vector<float> visibility(4 * scene.lights.size());
+        for (float& v : visibility) v = factors[pick(rng)];
+        std::vector<glm::vec3> projected(4 * projectors);  // black in about a third of the entries: no light
+        for (glm::vec3& t : projected) t = pick(rng) == 0 ? glm::vec3(0.0f) : glm::vec3(texel(rng), texel(rng), texel(rng));
+        const SurfacePoint* points[4] = {&p[0], &p[1], &p[2], &p[3]};
+        glm::vec3 out[4];
+        shade_points(scene, points, eyes, visibility, out, projected);
+        for (std::size_t k = 0; k < 4; ++k, ++compared) {
+            std::span<const float> own = std::span<const float>(visibility).subspan(k * 3, 3);
+            std::span<const glm::vec3> texels = std::span<const glm::vec3>(projected).subspan(k * projectors, projectors);
+            glm::vec3 expected = shade(scene, p[k], eyes[k], own, texels);
+            if (!same_bits(out[k], expected)) ++differing;
+            if (!same_bits(expected, shade(scene, p[k], eyes[k], own))) ++projector_lit;
+        }
+    }
+    CHECK(compared == 1200);
+    CHECK(projector_lit > 300);  // the projectors' light is in a good share of the colours
+    CHECK(differing == 0);
+}
+
 TEST_CASE("shade_quad in closed form: ambient plus Lambert under a directional light", "[core][shading]") {
     Scene scene;
     scene.ambient = glm::vec3(0.1f);

@@ -260,11 +260,20 @@ void push_partial(FragmentBatch& b, const QuadLanes& q, unsigned lanes, const Qu
         if (lanes & (1u << k)) push_lane(b, q, k, stamp);
 }
 
-// Where shade_tile puts the whole quads it shades straight from their lanes, without the batch: the output, a
-// scratch of four points' light visibilities, and how many fragments it shaded so.
+// Where shade_tile puts the whole quads it shades straight from their lanes, without the batch: up to `capacity`
+// quads at a time, computed first and shaded together (stage by stage over them, as the batch is: each stage's
+// long latencies, divisions and square roots, then overlap from quad to quad), the output, the quads' light
+// visibilities, and how many fragments were shaded so.
 struct DirectQuads {
+    static constexpr std::size_t capacity = 16;
+    struct Pending {
+        QuadLanes q;
+        QuadStamp stamp;
+    };
     const OutputChannels& out;
-    std::vector<float>& visibility;
+    std::vector<float>& visibility;  // capacity * 4 * lights
+    Pending pending[capacity];
+    std::size_t count = 0;
     std::uint64_t shaded = 0;
 };
 
@@ -276,24 +285,35 @@ bool shades_direct_quads(const EffectEvaluators& ev) {
            (!ev.light_visibility || ev.light_visibility.evaluate_quad);
 }
 
-// The whole quad q shaded as shade_batch shades its four fragments (the shadows' four-point evaluation, then
-// shade_quad: the same bits) and written to its pixels.
-void shade_direct(const ShadeContext& ctx, const QuadLanes& q, const QuadStamp& stamp, DirectQuads& direct) {
-    std::span<const float> visibility;
-    if (ctx.evaluators.light_visibility) {
+// The pending quads shaded as shade_batch shades their fragments (the shadows' four-point evaluation, then
+// shade_quad: the same bits) and written to their pixels.
+void shade_pending(const ShadeContext& ctx, DirectQuads& direct) {
+    const std::size_t per_quad = 4 * ctx.scene.lights.size();
+    const bool shadows = bool(ctx.evaluators.light_visibility);
+    if (shadows) {
         static constexpr float ones[4] = {1.0f, 1.0f, 1.0f, 1.0f};
-        for (std::size_t i = 0; i < direct.visibility.size(); i += 4)  // 4 * lights: four at a time
+        for (std::size_t i = 0; i < direct.count * per_quad; i += 4)  // preset to 1, four at a time
             std::memcpy(direct.visibility.data() + i, ones, sizeof ones);
-        ctx.evaluators.light_visibility(QuadPoints{q.world, q.normal}, direct.visibility);
-        visibility = direct.visibility;
+        for (std::size_t j = 0; j < direct.count; ++j) {
+            const QuadLanes& q = direct.pending[j].q;
+            ctx.evaluators.light_visibility(QuadPoints{q.world, q.normal},
+                                            std::span<float>(direct.visibility).subspan(j * per_quad, per_quad));
+        }
     }
-    SurfaceQuad points{q.world, q.normal, q.uv, q.duv.dx, q.duv.dy, stamp.material};
-    glm::vec3 colour[4];
-    shade_quad(ctx.scene, points, ctx.view.eye, visibility, colour);
-    for (int k = 0; k < 4; ++k)
-        write_pixel(direct.out, stamp.qx + (k & 1), stamp.qy + (k >> 1), colour[k], q.eye_depth[k], q.normal[k],
-                    stamp.object_id, q.uv[k]);
-    direct.shaded += 4;
+    for (std::size_t j = 0; j < direct.count; ++j) {
+        const QuadLanes& q = direct.pending[j].q;
+        const QuadStamp& stamp = direct.pending[j].stamp;
+        std::span<const float> visibility;
+        if (shadows) visibility = std::span<const float>(direct.visibility).subspan(j * per_quad, per_quad);
+        SurfaceQuad points{q.world, q.normal, q.uv, q.duv.dx, q.duv.dy, stamp.material};
+        glm::vec3 colour[4];
+        shade_quad(ctx.scene, points, ctx.view.eye, visibility, colour);
+        for (int k = 0; k < 4; ++k)
+            write_pixel(direct.out, stamp.qx + (k & 1), stamp.qy + (k >> 1), colour[k], q.eye_depth[k],
+                        q.normal[k], stamp.object_id, q.uv[k]);
+    }
+    direct.shaded += 4 * direct.count;
+    direct.count = 0;
 }
 
 // The lanes `lanes` of the quad at (qx, qy), all seeing triangle `id` of a mesh without a normal map, computed four
@@ -309,9 +329,10 @@ bool gather_lanes(const ShadeContext& ctx, int qx, int qy, TriangleId id, unsign
     QuadCentres centres = batch.centres.quad(qx, qy);
     if (lanes == 15u && direct &&
         !(ctx.evaluators.radiance && ctx.scene.materials[std::size_t(stamp.material)].mirror)) {
-        QuadLanes q;
-        if (!quad_lanes(r.setup, t, centres, ctx.interpolation, ctx.view.eye, r.double_sided, q, false)) return false;
-        shade_direct(ctx, q, stamp, *direct);
+        DirectQuads::Pending& p = direct->pending[direct->count];
+        if (!quad_lanes(r.setup, t, centres, ctx.interpolation, ctx.view.eye, r.double_sided, p.q, false)) return false;
+        p.stamp = stamp;
+        if (++direct->count == DirectQuads::capacity) shade_pending(ctx, *direct);
         return true;
     }
     if (lanes == 15u)
@@ -393,6 +414,7 @@ void gather_tile_direct(const ShadeContext& ctx, const PixelRect& rect, const Vi
     quad.begin_quad(true);
     for (int qy = rect.y0 & ~1; qy <= rect.y1; qy += 2)
         for (int qx = rect.x0 & ~1; qx <= rect.x1; qx += 2) gather_quad(ctx, rect, vis, qx, qy, quad, batch, direct);
+    if (direct) shade_pending(ctx, *direct);
     batch.end();
 }
 
@@ -509,8 +531,8 @@ std::uint64_t shade_tile(const ShadeContext& ctx, const PixelRect& rect, const V
         gather_tile(ctx, rect, vis, scratch.batch);
         return shade_batch(ctx, out, scratch);
     }
-    scratch.quad_visibility.resize(4 * ctx.scene.lights.size());
-    DirectQuads direct{out, scratch.quad_visibility};
+    scratch.quad_visibility.resize(DirectQuads::capacity * 4 * ctx.scene.lights.size());
+    DirectQuads direct{out, scratch.quad_visibility, {}};
     gather_tile_direct(ctx, rect, vis, scratch.batch, &direct);
     return direct.shaded + shade_batch(ctx, out, scratch);
 }

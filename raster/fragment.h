@@ -273,8 +273,8 @@ struct ShadeScratch {
     std::vector<std::uint8_t> override;
     std::vector<glm::vec2> duv_dx, duv_dy;  // batch.size(): the lent texture footprints
     std::vector<std::uint8_t> footprint_lent;
-    std::vector<float> quad_visibility;  // 4 * lights: a partly covered quad's lanes, or a whole quad's shaded
-                                         // without the batch
+    std::vector<float> quad_visibility;  // 4 * lights: a partly covered quad's lanes; or per 4 * lights, the
+                                         // whole quads shaded without the batch (fragment.cpp DirectQuads)
 };
 
 // Gathers the covered pixels of `rect` into scratch.batch (cleared first), quad by quad.
@@ -285,8 +285,9 @@ std::uint64_t shade_batch(const ShadeContext& ctx, const OutputChannels& out, Sh
 
 // Shades every covered pixel of `rect` once: gather_tile, then shade_batch. Where the evaluators allow it (none
 // reads or writes the batch but a shadow evaluator with a four-point form, and a radiance evaluator for the mirror
-// materials), the quads that one triangle of a mesh without a normal map covers whole are shaded and written as
-// they are gathered, without the batch: the same bits, less memory traffic. Returns the number of fragments.
+// materials), the quads that one triangle of a mesh without a normal map covers whole are shaded and written
+// sixteen at a time as they are gathered, without the batch: the same bits, less memory traffic. Returns the
+// number of fragments.
 std::uint64_t shade_tile(const ShadeContext& ctx, const PixelRect& rect, const VisibilityBuffer& vis,
                          const OutputChannels& out, ShadeScratch& scratch);
 

@@ -169,25 +169,55 @@ using i32x4 = std::int32_t __attribute__((vector_size(16)));
     }
 }
 
-// bilinear() at four uvs (u, v: lane k is uv[k], sanitized), lane k in level level[k].
-[[gnu::always_inline]] inline void bilinear_levels(const Texture& tex, const int (&level)[4], f32x4 u, f32x4 v,
-                                                   const glm::vec2 (&uv)[4], const Sampler& s, glm::vec4 (&out)[4]) {
-    const MipLevel* m[4];
-    f32x4 width, height;
-    for (int k = 0; k < 4; ++k) {
-        m[k] = &tex.levels[std::size_t(level[k])];
-        width[k] = float(m[k]->width), height[k] = float(m[k]->height);
+// wrap_lanes() with each lane in a level of its own: lane k's size is size[k]. Clamp in any lane, repeat where
+// every size is a power of two, the other cases only where every lane is inside; false, nothing set, otherwise.
+[[gnu::always_inline]] inline bool wrap_sized_lanes(i32x4 i, i32x4 size, Wrap wrap, i32x4& first, i32x4& second) {
+    const i32x4 next = i + 1, zero = {0, 0, 0, 0}, last = size - 1;
+    if (wrap == Wrap::clamp) {
+        first = i < zero ? zero : (i > last ? last : i);
+        second = next < zero ? zero : (next > last ? last : next);
+        return true;
     }
-    f32x4 x = u * width - 0.5f, y = v * height - 0.5f;
-    i32x4 x0, y0;
+    if (wrap == Wrap::repeat && lanes4::all_lanes((size & last) == zero)) {
+        first = i & last, second = next & last;
+        return true;
+    }
+    i32x4 inside = (i >= zero) & (next < size);
+    if (!lanes4::all_lanes(inside)) return false;
+    first = i, second = next;
+    return true;
+}
+
+// bilinear() at four uvs (u, v: lane k is uv[k], sanitized), lane k in level level[k]: bilinear_quad()'s steps with
+// each lane's level size, so bilinear()'s bits.
+[[gnu::always_inline]] inline void bilinear_levels(const Texture& tex, i32x4 level, f32x4 u, f32x4 v,
+                                                   const glm::vec2 (&uv)[4], const Sampler& s, __m128 (&out)[4]) {
+    const glm::vec4* texels[4];
+    i32x4 width, height;
+    for (int k = 0; k < 4; ++k) {
+        const MipLevel& m = tex.levels[std::size_t(level[k])];
+        texels[k] = m.texels.data(), width[k] = m.width, height[k] = m.height;
+    }
+    f32x4 x = u * __builtin_convertvector(width, f32x4) - 0.5f, y = v * __builtin_convertvector(height, f32x4) - 0.5f;
+    i32x4 x0, y0, i0, i1, j0, j1;
     f32x4 fx, fy;
-    if (!floor_lanes(x, x0, fx) || !floor_lanes(y, y0, fy)) {
-        for (int k = 0; k < 4; ++k) out[k] = bilinear(tex, level[k], uv[k], s);
+    // Level 0 is the largest: with fewer than 2^31 texels, every level's indices row * width + column fit an int.
+    constexpr std::size_t int_indices = std::size_t(1) << 31;
+    if (tex.levels.front().texels.size() >= int_indices || !floor_lanes(x, x0, fx) || !floor_lanes(y, y0, fy) ||
+        !wrap_sized_lanes(x0, width, s.wrap_u, i0, i1) || !wrap_sized_lanes(y0, height, s.wrap_v, j0, j1)) {
+        for (int k = 0; k < 4; ++k) {
+            glm::vec4 c = bilinear(tex, level[k], uv[k], s);
+            out[k] = load_texel(&c);
+        }
         return;
     }
-    for (int k = 0; k < 4; ++k)
-        out[k] = blend_taps(*m[k], wrap_pair(x0[k], m[k]->width, s.wrap_u), wrap_pair(y0[k], m[k]->height, s.wrap_v),
-                            fx[k], fy[k]);
+    const i32x4 row0 = j0 * width, row1 = j1 * width;
+    const i32x4 t00 = row0 + i0, t01 = row0 + i1, t10 = row1 + i0, t11 = row1 + i1;
+    for (int k = 0; k < 4; ++k) {
+        __m128 top = mix_texels(load_texel(texels[k] + t00[k]), load_texel(texels[k] + t01[k]), fx[k]);
+        __m128 bottom = mix_texels(load_texel(texels[k] + t10[k]), load_texel(texels[k] + t11[k]), fx[k]);
+        out[k] = mix_texels(top, bottom, fy[k]);
+    }
 }
 
 glm::vec4 nearest(const Texture& tex, int level, glm::vec2 uv, const Sampler& s) {
@@ -334,20 +364,26 @@ glm::vec4 sample(const Texture& tex, const Sampler& s, glm::vec2 uv, float lod) 
     f32x4 u = sanitize_lanes(f32x4{uv[0].x, uv[1].x, uv[2].x, uv[3].x});
     f32x4 v = sanitize_lanes(f32x4{uv[0].y, uv[1].y, uv[2].y, uv[3].y});
     glm::vec2 c[4] = {{u[0], v[0]}, {u[1], v[1]}, {u[2], v[2]}, {u[3], v[3]}};
-    LevelBlend b[4];
-    int l0[4], l1[4];
-    bool blend = false;
-    for (int k = 0; k < 4; ++k) {
-        b[k] = trilinear_levels(tex, lod[k]);
-        l0[k] = b[k].l0, l1[k] = b[k].l1;
-        blend = blend || b[k].f > 0.0f;
+    // trilinear_levels() of the four lods: std::clamp(lod, 0, max_level) is lod < 0 ? 0 : (max_level < lod ?
+    // max_level : lod), and floor is truncation on [0, max_level] (-0 truncates to 0 as it floors to -0).
+    const f32x4 zero = {0.0f, 0.0f, 0.0f, 0.0f}, max_level = zero + float(tex.levels.size() - 1);
+    f32x4 l = {lod[0], lod[1], lod[2], lod[3]};
+    l = (l - l) == zero ? l : zero;  // a lod that is not finite reads level 0
+    l = l < zero ? zero : l;
+    l = max_level < l ? max_level : l;
+    const i32x4 l0 = __builtin_convertvector(l, i32x4), top = __builtin_convertvector(max_level, i32x4);
+    const i32x4 l1 = l0 + 1 < top ? l0 + 1 : top;
+    const f32x4 f = l - __builtin_convertvector(l0, f32x4);
+    __m128 lower[4];
+    bilinear_levels(tex, l0, u, v, c, s, lower);
+    const i32x4 blend = f > zero;
+    if (!lanes4::no_lane(blend)) {
+        __m128 upper[4];
+        bilinear_levels(tex, l1, u, v, c, s, upper);
+        for (int k = 0; k < 4; ++k)
+            if (blend[k]) lower[k] = mix_texels(lower[k], upper[k], f[k]);
     }
-    bilinear_levels(tex, l0, u, v, c, s, out);
-    if (!blend) return;
-    glm::vec4 upper[4];
-    bilinear_levels(tex, l1, u, v, c, s, upper);
-    for (int k = 0; k < 4; ++k)
-        if (b[k].f > 0.0f) out[k] = glm::mix(out[k], upper[k], b[k].f);
+    for (int k = 0; k < 4; ++k) _mm_storeu_ps(reinterpret_cast<float*>(&out[k]), lower[k]);
 }
 
 namespace {

@@ -135,6 +135,36 @@ TEST_CASE("sample_quad gives sample()'s bits over a sweep of quads, wraps per ax
     CHECK(n.differing == 0);
 }
 
+TEST_CASE("sample_four gives sample()'s bits over a sweep of uvs, wraps per axis and a lod per lane", "[core][texture]") {
+    // Four unrelated uvs a lookup (the truth's hits), each lane in its own levels, so that one lookup mixes levels
+    // of power-of-two and odd sizes, lanes inside, on an edge and wrapped; whole lods too (no blend in that lane).
+    std::vector<Texture> textures = {noise_texture(64, 32, 12), noise_texture(12, 7, 13), noise_texture(1, 4, 14),
+                                     noise_texture(16, 1, 15)};
+    const Wrap wraps[] = {Wrap::repeat, Wrap::clamp, Wrap::mirror};
+    std::mt19937 rng(16);
+    std::uniform_real_distribution<float> coordinate(-2.5f, 3.5f), near(0.2f, 0.8f), lod(-1.0f, 8.0f);
+    LaneCount n;
+    for (const Texture& tex : textures)
+        for (Wrap wu : wraps)
+            for (Wrap wv : wraps)
+                for (int q = 0; q < 80; ++q) {
+                    Sampler s{Filter::trilinear, wu, wv};
+                    glm::vec2 uv[4];
+                    float l[4];
+                    for (int k = 0; k < 4; ++k) {
+                        bool inside = q % 2 == 0;  // half the lookups with every lane inside the texture
+                        uv[k] = inside ? glm::vec2(near(rng), near(rng)) : glm::vec2(coordinate(rng), coordinate(rng));
+                        l[k] = (q + k) % 4 == 0 ? float((q + k) % 7) : lod(rng);
+                    }
+                    glm::vec4 out[4];
+                    sample_four(tex, s, uv, l, out);
+                    for (int k = 0; k < 4; ++k, ++n.compared)
+                        if (!same_bits(out[k], sample(tex, s, uv[k], l[k]))) ++n.differing;
+                }
+    CHECK(n.compared == 4 * 3 * 3 * 80 * 4);
+    CHECK(n.differing == 0);
+}
+
 TEST_CASE("quad_lod is texture_lod where sample_quad reads it, and sample_quad's bits either way", "[core][texture]") {
     const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
     std::vector<Texture> textures = {noise_texture(64, 32, 8), noise_texture(1, 1, 9)};

@@ -198,7 +198,7 @@ RT_WIDE_LANES void unit_normals(const double (&n)[3][8], const double (&ng)[3][8
 
 void NormalBatch::add(const TriangleFacts& f, float u, float v, glm::vec3& out) {
     const HitTriangle& tri = f.tri;
-    if (tri.mesh->normals.empty() || !wide_lanes()) {
+    if (tri.mesh->normals.empty() || !wide_) {
         out = normal_at(tri, f.geometric_normal, u, v);
         return;
     }
@@ -272,7 +272,7 @@ void copy_lane(FootprintLanes& in, int from, int to) {
 
 void FootprintBatch::add(TriangleFacts& f, SurfaceHit& h) {
     if (f.tri.mesh->uvs.empty()) return;
-    if (!wide_lanes()) {
+    if (!wide_) {
         primary_footprint(differentials_, f, h);
         return;
     }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "core/shading.h"
+#include "raytrace/double_lanes.h"
 #include "raytrace/embree_scene.h"
 #include "raytrace/primary_rays.h"
 #include "raytrace/ray_differentials.h"
@@ -169,6 +170,7 @@ private:
     double ng_[3][8] = {};  // the geometric normals, for a normal that vanishes
     glm::vec3* out_[8] = {};
     int count_ = 0;
+    bool wide_ = wide_lanes();  // asked once per batch, not per hit
 };
 
 // 2. The footprint of a primary hit from the camera's primary differentials (nothing without uvs); `facts` are
@@ -189,6 +191,7 @@ private:
     FootprintLanes lanes_;
     SurfaceHit* hits_[8] = {};
     int count_ = 0;
+    bool wide_ = wide_lanes();  // asked once per batch, not per hit
 };
 
 // 3. The diffuse lod of the footprint, the normal map and the turn towards the eye of double-sided materials.

@@ -9,9 +9,12 @@
 #include <glm/matrix.hpp>
 #include <tbb/parallel_for.h>
 
+#include <immintrin.h>
+
 #include <algorithm>
-#include <cmath>
 #include <atomic>
+#include <cmath>
+#include <cstddef>
 
 namespace rt {
 
@@ -334,25 +337,64 @@ std::uint64_t trace_tile(RTCScene scene, TraceMode mode, const Tile& tile, RayOf
     return hit_count;
 }
 
+// The inputs of a packet's lanes that do not depend on the ray, as set_packet_lane() sets them.
+void set_packet_constants(RTCRayHit16& p) {
+    for (int i = 0; i < 16; ++i) {
+        p.ray.time[i] = 0.0f;
+        p.ray.mask[i] = ~0u;
+        p.ray.id[i] = 0;
+        p.ray.flags[i] = 0;
+        p.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+        p.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+    }
+}
+
+static_assert(sizeof(TracedRay) == 8 * sizeof(float) && offsetof(TracedRay, direction) == 3 * sizeof(float) &&
+                  offsetof(TracedRay, t_near) == 6 * sizeof(float) && offsetof(TracedRay, t_far) == 7 * sizeof(float),
+              "a TracedRay is eight floats: origin, direction, t_near, t_far");
+
+// set_packet_lane() of lanes 4 row .. 4 row + 3 for the rays of a whole 4x4 block (its rows `stride` rays apart,
+// the first at `first`): each ray's eight floats are two SSE registers, and a row's four rays two 4x4 transposes
+// into the lanes' arrays, the same values in the same lanes.
+void set_packet_rows(RTCRayHit16& p, const TracedRay* first, int stride) {
+    for (int row = 0; row < 4; ++row) {
+        const float* r = reinterpret_cast<const float*>(first + std::ptrdiff_t(row) * stride);
+        __m128 a0 = _mm_loadu_ps(r), a1 = _mm_loadu_ps(r + 8), a2 = _mm_loadu_ps(r + 16), a3 = _mm_loadu_ps(r + 24);
+        __m128 b0 = _mm_loadu_ps(r + 4), b1 = _mm_loadu_ps(r + 12), b2 = _mm_loadu_ps(r + 20);
+        __m128 b3 = _mm_loadu_ps(r + 28);
+        _MM_TRANSPOSE4_PS(a0, a1, a2, a3);  // origin x, y, z, direction x
+        _MM_TRANSPOSE4_PS(b0, b1, b2, b3);  // direction y, z, t_near, t_far
+        int l = 4 * row;
+        _mm_store_ps(p.ray.org_x + l, a0), _mm_store_ps(p.ray.org_y + l, a1), _mm_store_ps(p.ray.org_z + l, a2);
+        _mm_store_ps(p.ray.dir_x + l, a3), _mm_store_ps(p.ray.dir_y + l, b0), _mm_store_ps(p.ray.dir_z + l, b1);
+        _mm_store_ps(p.ray.tnear + l, b2), _mm_store_ps(p.ray.tfar + l, b3);
+    }
+}
+
 // The lanes of one 4x4 packet of a tile's rays (tile-local row-major arrays `rays`, `hits`, row length
 // tile.width), block (bx, by) clipped to the tile: trace_packet<RTCRayHit16, 16>() on gather_block()'s rays, the
 // same rays in the same lanes (row by row, lanes past the clipped block's count invalid and holding its last ray),
-// read from and written to the tile's arrays in place. Returns its number of hits.
+// read from and written to the tile's arrays in place (a whole block's lanes by set_packet_rows()). Returns its
+// number of hits.
 std::uint64_t trace_tile_packet16(RTCScene scene, const Tile& tile, int bx, int by, const TracedRay* rays,
                                   RayHit* hits) {
     int w = std::min(4, tile.width - bx), h = std::min(4, tile.height - by), count = w * h;
     int local[16];  // lane -> tile-local pixel
-    for (int i = 0; i < 16; ++i) {
-        int lane = std::min(i, count - 1);
-        local[i] = (by + lane / w) * tile.width + bx + lane % w;
+    alignas(64) int valid[16];
+    RTCRayHit16 p;
+    if (count == 16) {
+        for (int i = 0; i < 16; ++i) local[i] = (by + i / 4) * tile.width + bx + i % 4, valid[i] = -1;
+        set_packet_rows(p, rays + local[0], tile.width);
+        set_packet_constants(p);
+    } else {
+        for (int i = 0; i < 16; ++i) {
+            int lane = std::min(i, count - 1);
+            local[i] = (by + lane / w) * tile.width + bx + lane % w;
+            valid[i] = i < count ? -1 : 0;
+            set_packet_lane(p, i, rays[local[i]]);
+        }
     }
     RTCIntersectContext context = make_context(true);
-    RTCRayHit16 p;
-    alignas(64) int valid[16];
-    for (int i = 0; i < 16; ++i) {
-        valid[i] = i < count ? -1 : 0;
-        set_packet_lane(p, i, rays[local[i]]);
-    }
     rtcIntersect16(valid, scene, &context, &p);
     std::uint64_t hit_count = 0;
     for (int i = 0; i < count; ++i) {

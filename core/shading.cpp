@@ -61,10 +61,6 @@ glm::vec3 diffuse_albedo(const Scene& scene, const SurfacePoint& p) {
     return m.diffuse * glm::vec3(sample(tex, m.sampler, p.uv, diffuse_lod(tex, p)));
 }
 
-float diffuse_lod(const Texture& tex, const SurfacePoint& p) {
-    return std::isnan(p.diffuse_lod) ? texture_lod(tex, p.duv_dx, p.duv_dy) : p.diffuse_lod;
-}
-
 glm::vec3 environment_radiance(const Scene& scene, glm::vec3 direction, Evaluator lookup) {
     const Environment& env = scene.environment;
     if (!env.present()) return scene.background;

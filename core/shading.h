@@ -40,8 +40,10 @@ struct SurfacePoint {
 };
 
 // p.diffuse_lod when it was computed, else texture_lod() of `tex` (the material's diffuse texture) for p's
-// footprint: the same value either way.
-float diffuse_lod(const Texture& tex, const SurfacePoint& p);
+// footprint: the same value either way. Inline: the truth asks it at every textured hit.
+inline float diffuse_lod(const Texture& tex, const SurfacePoint& p) {
+    return std::isnan(p.diffuse_lod) ? texture_lod(tex, p.duv_dx, p.duv_dy) : p.diffuse_lod;
+}
 
 // Diffuse colour k_d at the point: material diffuse times its texture (filtered with the material's sampler
 // at the LOD of the footprint, or its mean over the footprint when p.footprint_mean), linear RGB.

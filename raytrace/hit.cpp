@@ -29,6 +29,12 @@ glm::dvec2 interpolate(const std::vector<glm::vec2>& a, const HitTriangle& tri, 
     return w[0] * glm::dvec2(a[tri.vertex[0]]) + w[1] * glm::dvec2(a[tri.vertex[1]]) + w[2] * glm::dvec2(a[tri.vertex[2]]);
 }
 
+// interpolate_uv(), inlined where every hit asks it (surface_hit_base).
+[[gnu::always_inline]] inline glm::vec2 uv_at(const HitTriangle& tri, float u, float v) {
+    if (tri.mesh->uvs.empty()) return glm::vec2(0.0f);
+    return glm::vec2(interpolate(tri.mesh->uvs, tri, weights(u, v)));
+}
+
 // Change of uv for a change (d_u, d_v) of the barycentrics of vertices 1 and 2.
 glm::dvec2 uv_delta(const HitTriangle& tri, glm::dvec2 dbary) {
     const std::vector<glm::vec2>& uv = tri.mesh->uvs;
@@ -86,10 +92,7 @@ glm::vec3 interpolate_normal(const HitTriangle& tri, float u, float v) {
     return normal_at(tri, geometric_normal(tri), u, v);
 }
 
-glm::vec2 interpolate_uv(const HitTriangle& tri, float u, float v) {
-    if (tri.mesh->uvs.empty()) return glm::vec2(0.0f);
-    return glm::vec2(interpolate(tri.mesh->uvs, tri, weights(u, v)));
-}
+glm::vec2 interpolate_uv(const HitTriangle& tri, float u, float v) { return uv_at(tri, u, v); }
 
 glm::vec4 interpolate_tangent(const HitTriangle& tri, float u, float v) {
     if (tri.mesh->tangents.empty()) return glm::vec4(0.0f);
@@ -139,7 +142,7 @@ TriangleFacts triangle_facts(const Scene& scene, const RayHit& hit) {
     return f;
 }
 
-TriangleFacts& TriangleCache::facts(const Scene& scene, const RayHit& hit, bool with_footprint_facts) {
+TriangleFacts& TriangleCache::refresh(const Scene& scene, const RayHit& hit, bool with_footprint_facts) {
     std::size_t slot = slot_of(hit);
     TriangleFacts& f = facts_[slot];
     if (!holds(hit)) {
@@ -163,9 +166,11 @@ void prefetch_vertices(const std::vector<T>& a, const std::uint32_t* vertex) {
 
 void TriangleCache::prefetch(const Scene& scene, std::span<const RayHit> hits) {
     std::size_t misses = 0;
+    Key last;  // the triangle of the last hit asked for: its neighbours in a row mostly hit it again
     for (std::size_t k = 0; k < hits.size(); ++k) {
         const RayHit& hit = hits[k];
-        if (!hit.hit() || holds(hit)) continue;
+        if (!hit.hit() || holds(hit) || (hit.mesh == last.mesh && hit.triangle == last.triangle)) continue;
+        last = {hit.mesh, hit.triangle};
         __builtin_prefetch(scene.meshes[hit.mesh].indices.data() + 3 * std::size_t(hit.triangle));
         if (misses < max_prefetched) missed_[misses++] = std::uint32_t(k);
     }
@@ -228,7 +233,7 @@ void surface_hit_base(const Scene& scene, const TriangleFacts& f, const TracedRa
     p.position = glm::vec3(position);
     if (normals) normals->add(f, hit.u, hit.v, p.normal);
     else p.normal = normal_at(tri, f.geometric_normal, hit.u, hit.v);
-    p.uv = interpolate_uv(tri, hit.u, hit.v);
+    p.uv = uv_at(tri, hit.u, hit.v);
     p.material = tri.mesh->material;
     p.object_id = tri.mesh->object_id;
     p.footprint_mean = scene.truth.texture_filter == TruthTextureFilter::reference;
@@ -299,7 +304,7 @@ void finish_surface_hit(const Scene& scene, SurfaceHit& h) {
     glm::vec3 n = p.normal;
     // 15.2: the normal map, as the raster applies it (core/normal_map.h); a back face flips the mapped normal.
     glm::vec3 mapped = n;
-    if (is_normal_mapped(scene, mesh)) {
+    if (material.normal_texture >= 0 && is_normal_mapped(scene, mesh)) {  // the test inline: most have no map
         HitTriangle tri = hit_triangle(scene, h.hit);
         mapped = mapped_normal(scene, mesh, {n, interpolate_tangent(tri, h.hit.u, h.hit.v), p.uv, p.duv_dx, p.duv_dy});
     }

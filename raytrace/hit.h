@@ -73,15 +73,22 @@ class TriangleCache {
 public:
     // The hit triangle's facts; without `with_footprint_facts` its gram and uv edges may be missing
     // (has_footprint_facts), which a hit without a texture footprint never reads.
-    TriangleFacts& facts(const Scene& scene, const RayHit& hit, bool with_footprint_facts = true);
+    TriangleFacts& facts(const Scene& scene, const RayHit& hit, bool with_footprint_facts = true) {
+        TriangleFacts& f = facts_[slot_of(hit)];
+        if (holds(hit) && (f.has_footprint_facts || !with_footprint_facts)) return f;  // inline: most hits
+        return refresh(scene, hit, with_footprint_facts);
+    }
 
     // Asks the memory for the index triples, then the vertices (positions, normals, uvs), of the triangles of
-    // `hits` (misses skipped) that the cache does not hold, all at once: on a mesh of millions of triangles
-    // nearly every hit is a new triangle, and facts() and surface_hit_base() would otherwise wait for each
-    // hit's loads in turn. Changes no value.
+    // `hits` (misses, and hits on the triangle of the hit before, skipped) that the cache does not hold, all at
+    // once: on a mesh of millions of triangles nearly every hit is a new triangle, and facts() and
+    // surface_hit_base() would otherwise wait for each hit's loads in turn. Changes no value.
     void prefetch(const Scene& scene, std::span<const RayHit> hits);
 
 private:
+    // facts() where the slot holds another triangle or lacks the footprint facts asked for.
+    TriangleFacts& refresh(const Scene& scene, const RayHit& hit, bool with_footprint_facts);
+
     static constexpr std::size_t slots = 64;
     struct Key {
         std::uint32_t mesh = RayHit::no_hit;

@@ -72,21 +72,38 @@ double plane_offset(TriangleFacts& f, glm::dvec3 origin) {
 
 } // namespace
 
-HitTriangle hit_triangle(const Scene& scene, const RayHit& hit) {
+namespace {
+
+// hit_triangle() written into `tri` in place, its corners also left in `p`: the cache's entries are filled so, with
+// no temporary HitTriangle copied in (its copy's wide loads of narrower stores wait for them to reach the cache).
+[[gnu::always_inline]] inline void fill_hit_triangle(const Scene& scene, const RayHit& hit, HitTriangle& tri,
+                                                     glm::dvec3 (&p)[3]) {
     RT_CHECK(hit.hit() && hit.mesh < scene.meshes.size());
-    HitTriangle tri;
-    tri.mesh = &scene.meshes[hit.mesh];
-    RT_CHECK(3 * std::size_t(hit.triangle) + 2 < tri.mesh->indices.size());
+    const Mesh& mesh = scene.meshes[hit.mesh];
+    RT_CHECK(3 * std::size_t(hit.triangle) + 2 < mesh.indices.size());
+    tri.mesh = &mesh;
     for (int i = 0; i < 3; ++i) {
-        tri.vertex[i] = tri.mesh->indices[3 * std::size_t(hit.triangle) + std::size_t(i)];
-        tri.p[i] = glm::dvec3(tri.mesh->positions[tri.vertex[i]]);
+        tri.vertex[i] = mesh.indices[3 * std::size_t(hit.triangle) + std::size_t(i)];
+        p[i] = glm::dvec3(mesh.positions[tri.vertex[i]]);
+        tri.p[i] = p[i];
     }
+}
+
+// geometric_normal() of the corners p.
+[[gnu::always_inline]] inline glm::dvec3 plane_normal(const glm::dvec3 (&p)[3]) {
+    return glm::normalize(glm::cross(p[1] - p[0], p[2] - p[0]));
+}
+
+} // namespace
+
+HitTriangle hit_triangle(const Scene& scene, const RayHit& hit) {
+    HitTriangle tri;
+    glm::dvec3 p[3];
+    fill_hit_triangle(scene, hit, tri, p);
     return tri;
 }
 
-glm::dvec3 geometric_normal(const HitTriangle& tri) {
-    return glm::normalize(glm::cross(tri.p[1] - tri.p[0], tri.p[2] - tri.p[0]));
-}
+glm::dvec3 geometric_normal(const HitTriangle& tri) { return plane_normal(tri.p); }
 
 glm::vec3 interpolate_normal(const HitTriangle& tri, float u, float v) {
     return normal_at(tri, geometric_normal(tri), u, v);
@@ -127,8 +144,9 @@ void set_footprint_facts(TriangleFacts& f) {
 // The facts of `hit`'s triangle into `f` in place: corners and geometric normal, and its gram and uv edges
 // when `with_footprint_facts` (as triangle_facts() computes them); no plane offset yet.
 void set_triangle_facts(TriangleFacts& f, const Scene& scene, const RayHit& hit, bool with_footprint_facts) {
-    f.tri = hit_triangle(scene, hit);
-    f.geometric_normal = geometric_normal(f.tri);
+    glm::dvec3 p[3];
+    fill_hit_triangle(scene, hit, f.tri, p);
+    f.geometric_normal = plane_normal(p);
     f.has_offset = false;
     f.has_footprint_facts = with_footprint_facts;
     if (with_footprint_facts) set_footprint_facts(f);

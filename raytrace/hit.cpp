@@ -29,6 +29,12 @@ glm::dvec2 interpolate(const std::vector<glm::vec2>& a, const HitTriangle& tri, 
     return w[0] * glm::dvec2(a[tri.vertex[0]]) + w[1] * glm::dvec2(a[tri.vertex[1]]) + w[2] * glm::dvec2(a[tri.vertex[2]]);
 }
 
+// interpolate_uv(), inlined where every hit asks it (surface_hit_base).
+[[gnu::always_inline]] inline glm::vec2 uv_at(const HitTriangle& tri, float u, float v) {
+    if (tri.mesh->uvs.empty()) return glm::vec2(0.0f);
+    return glm::vec2(interpolate(tri.mesh->uvs, tri, weights(u, v)));
+}
+
 // Change of uv for a change (d_u, d_v) of the barycentrics of vertices 1 and 2.
 glm::dvec2 uv_delta(const HitTriangle& tri, glm::dvec2 dbary) {
     const std::vector<glm::vec2>& uv = tri.mesh->uvs;
@@ -66,30 +72,44 @@ double plane_offset(TriangleFacts& f, glm::dvec3 origin) {
 
 } // namespace
 
-HitTriangle hit_triangle(const Scene& scene, const RayHit& hit) {
+namespace {
+
+// hit_triangle() written into `tri` in place, its corners also left in `p`: the cache's entries are filled so, with
+// no temporary HitTriangle copied in (its copy's wide loads of narrower stores wait for them to reach the cache).
+[[gnu::always_inline]] inline void fill_hit_triangle(const Scene& scene, const RayHit& hit, HitTriangle& tri,
+                                                     glm::dvec3 (&p)[3]) {
     RT_CHECK(hit.hit() && hit.mesh < scene.meshes.size());
-    HitTriangle tri;
-    tri.mesh = &scene.meshes[hit.mesh];
-    RT_CHECK(3 * std::size_t(hit.triangle) + 2 < tri.mesh->indices.size());
+    const Mesh& mesh = scene.meshes[hit.mesh];
+    RT_CHECK(3 * std::size_t(hit.triangle) + 2 < mesh.indices.size());
+    tri.mesh = &mesh;
     for (int i = 0; i < 3; ++i) {
-        tri.vertex[i] = tri.mesh->indices[3 * std::size_t(hit.triangle) + std::size_t(i)];
-        tri.p[i] = glm::dvec3(tri.mesh->positions[tri.vertex[i]]);
+        tri.vertex[i] = mesh.indices[3 * std::size_t(hit.triangle) + std::size_t(i)];
+        p[i] = glm::dvec3(mesh.positions[tri.vertex[i]]);
+        tri.p[i] = p[i];
     }
+}
+
+// geometric_normal() of the corners p.
+[[gnu::always_inline]] inline glm::dvec3 plane_normal(const glm::dvec3 (&p)[3]) {
+    return glm::normalize(glm::cross(p[1] - p[0], p[2] - p[0]));
+}
+
+} // namespace
+
+HitTriangle hit_triangle(const Scene& scene, const RayHit& hit) {
+    HitTriangle tri;
+    glm::dvec3 p[3];
+    fill_hit_triangle(scene, hit, tri, p);
     return tri;
 }
 
-glm::dvec3 geometric_normal(const HitTriangle& tri) {
-    return glm::normalize(glm::cross(tri.p[1] - tri.p[0], tri.p[2] - tri.p[0]));
-}
+glm::dvec3 geometric_normal(const HitTriangle& tri) { return plane_normal(tri.p); }
 
 glm::vec3 interpolate_normal(const HitTriangle& tri, float u, float v) {
     return normal_at(tri, geometric_normal(tri), u, v);
 }
 
-glm::vec2 interpolate_uv(const HitTriangle& tri, float u, float v) {
-    if (tri.mesh->uvs.empty()) return glm::vec2(0.0f);
-    return glm::vec2(interpolate(tri.mesh->uvs, tri, weights(u, v)));
-}
+glm::vec2 interpolate_uv(const HitTriangle& tri, float u, float v) { return uv_at(tri, u, v); }
 
 glm::vec4 interpolate_tangent(const HitTriangle& tri, float u, float v) {
     if (tri.mesh->tangents.empty()) return glm::vec4(0.0f);
@@ -124,8 +144,9 @@ void set_footprint_facts(TriangleFacts& f) {
 // The facts of `hit`'s triangle into `f` in place: corners and geometric normal, and its gram and uv edges
 // when `with_footprint_facts` (as triangle_facts() computes them); no plane offset yet.
 void set_triangle_facts(TriangleFacts& f, const Scene& scene, const RayHit& hit, bool with_footprint_facts) {
-    f.tri = hit_triangle(scene, hit);
-    f.geometric_normal = geometric_normal(f.tri);
+    glm::dvec3 p[3];
+    fill_hit_triangle(scene, hit, f.tri, p);
+    f.geometric_normal = plane_normal(p);
     f.has_offset = false;
     f.has_footprint_facts = with_footprint_facts;
     if (with_footprint_facts) set_footprint_facts(f);
@@ -139,7 +160,7 @@ TriangleFacts triangle_facts(const Scene& scene, const RayHit& hit) {
     return f;
 }
 
-TriangleFacts& TriangleCache::facts(const Scene& scene, const RayHit& hit, bool with_footprint_facts) {
+TriangleFacts& TriangleCache::refresh(const Scene& scene, const RayHit& hit, bool with_footprint_facts) {
     std::size_t slot = slot_of(hit);
     TriangleFacts& f = facts_[slot];
     if (!holds(hit)) {
@@ -163,9 +184,11 @@ void prefetch_vertices(const std::vector<T>& a, const std::uint32_t* vertex) {
 
 void TriangleCache::prefetch(const Scene& scene, std::span<const RayHit> hits) {
     std::size_t misses = 0;
+    Key last;  // the triangle of the last hit asked for: its neighbours in a row mostly hit it again
     for (std::size_t k = 0; k < hits.size(); ++k) {
         const RayHit& hit = hits[k];
-        if (!hit.hit() || holds(hit)) continue;
+        if (!hit.hit() || holds(hit) || (hit.mesh == last.mesh && hit.triangle == last.triangle)) continue;
+        last = {hit.mesh, hit.triangle};
         __builtin_prefetch(scene.meshes[hit.mesh].indices.data() + 3 * std::size_t(hit.triangle));
         if (misses < max_prefetched) missed_[misses++] = std::uint32_t(k);
     }
@@ -198,7 +221,7 @@ RT_WIDE_LANES void unit_normals(const double (&n)[3][8], const double (&ng)[3][8
 
 void NormalBatch::add(const TriangleFacts& f, float u, float v, glm::vec3& out) {
     const HitTriangle& tri = f.tri;
-    if (tri.mesh->normals.empty() || !wide_lanes()) {
+    if (tri.mesh->normals.empty() || !wide_) {
         out = normal_at(tri, f.geometric_normal, u, v);
         return;
     }
@@ -228,7 +251,7 @@ void surface_hit_base(const Scene& scene, const TriangleFacts& f, const TracedRa
     p.position = glm::vec3(position);
     if (normals) normals->add(f, hit.u, hit.v, p.normal);
     else p.normal = normal_at(tri, f.geometric_normal, hit.u, hit.v);
-    p.uv = interpolate_uv(tri, hit.u, hit.v);
+    p.uv = uv_at(tri, hit.u, hit.v);
     p.material = tri.mesh->material;
     p.object_id = tri.mesh->object_id;
     p.footprint_mean = scene.truth.texture_filter == TruthTextureFilter::reference;
@@ -272,7 +295,7 @@ void copy_lane(FootprintLanes& in, int from, int to) {
 
 void FootprintBatch::add(TriangleFacts& f, SurfaceHit& h) {
     if (f.tri.mesh->uvs.empty()) return;
-    if (!wide_lanes()) {
+    if (!wide_) {
         primary_footprint(differentials_, f, h);
         return;
     }
@@ -299,7 +322,7 @@ void finish_surface_hit(const Scene& scene, SurfaceHit& h) {
     glm::vec3 n = p.normal;
     // 15.2: the normal map, as the raster applies it (core/normal_map.h); a back face flips the mapped normal.
     glm::vec3 mapped = n;
-    if (is_normal_mapped(scene, mesh)) {
+    if (material.normal_texture >= 0 && is_normal_mapped(scene, mesh)) {  // the test inline: most have no map
         HitTriangle tri = hit_triangle(scene, h.hit);
         mapped = mapped_normal(scene, mesh, {n, interpolate_tangent(tri, h.hit.u, h.hit.v), p.uv, p.duv_dx, p.duv_dy});
     }

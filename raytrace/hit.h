@@ -4,6 +4,7 @@
 #pragma once
 
 #include "core/shading.h"
+#include "raytrace/double_lanes.h"
 #include "raytrace/embree_scene.h"
 #include "raytrace/primary_rays.h"
 #include "raytrace/ray_differentials.h"
@@ -72,15 +73,22 @@ class TriangleCache {
 public:
     // The hit triangle's facts; without `with_footprint_facts` its gram and uv edges may be missing
     // (has_footprint_facts), which a hit without a texture footprint never reads.
-    TriangleFacts& facts(const Scene& scene, const RayHit& hit, bool with_footprint_facts = true);
+    TriangleFacts& facts(const Scene& scene, const RayHit& hit, bool with_footprint_facts = true) {
+        TriangleFacts& f = facts_[slot_of(hit)];
+        if (holds(hit) && (f.has_footprint_facts || !with_footprint_facts)) return f;  // inline: most hits
+        return refresh(scene, hit, with_footprint_facts);
+    }
 
     // Asks the memory for the index triples, then the vertices (positions, normals, uvs), of the triangles of
-    // `hits` (misses skipped) that the cache does not hold, all at once: on a mesh of millions of triangles
-    // nearly every hit is a new triangle, and facts() and surface_hit_base() would otherwise wait for each
-    // hit's loads in turn. Changes no value.
+    // `hits` (misses, and hits on the triangle of the hit before, skipped) that the cache does not hold, all at
+    // once: on a mesh of millions of triangles nearly every hit is a new triangle, and facts() and
+    // surface_hit_base() would otherwise wait for each hit's loads in turn. Changes no value.
     void prefetch(const Scene& scene, std::span<const RayHit> hits);
 
 private:
+    // facts() where the slot holds another triangle or lacks the footprint facts asked for.
+    TriangleFacts& refresh(const Scene& scene, const RayHit& hit, bool with_footprint_facts);
+
     static constexpr std::size_t slots = 64;
     struct Key {
         std::uint32_t mesh = RayHit::no_hit;
@@ -169,6 +177,7 @@ private:
     double ng_[3][8] = {};  // the geometric normals, for a normal that vanishes
     glm::vec3* out_[8] = {};
     int count_ = 0;
+    bool wide_ = wide_lanes();  // asked once per batch, not per hit
 };
 
 // 2. The footprint of a primary hit from the camera's primary differentials (nothing without uvs); `facts` are
@@ -189,6 +198,7 @@ private:
     FootprintLanes lanes_;
     SurfaceHit* hits_[8] = {};
     int count_ = 0;
+    bool wide_ = wide_lanes();  // asked once per batch, not per hit
 };
 
 // 3. The diffuse lod of the footprint, the normal map and the turn towards the eye of double-sided materials.

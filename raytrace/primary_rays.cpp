@@ -274,18 +274,23 @@ void trace_stream(RTCScene scene, BlockRays& block) {
 void intersect_packet(const int* valid, RTCScene s, RTCIntersectContext* c, RTCRayHit8* r) { rtcIntersect8(valid, s, c, r); }
 void intersect_packet(const int* valid, RTCScene s, RTCIntersectContext* c, RTCRayHit16* r) { rtcIntersect16(valid, s, c, r); }
 
-// Lane i of an SOA packet: every input Embree reads (no zero fill of the whole packet).
-template <class Packet> void set_packet_lane(Packet& p, int i, const TracedRay& r) {
-    p.ray.org_x[i] = r.origin.x, p.ray.org_y[i] = r.origin.y, p.ray.org_z[i] = r.origin.z;
-    p.ray.dir_x[i] = r.direction.x, p.ray.dir_y[i] = r.direction.y, p.ray.dir_z[i] = r.direction.z;
-    p.ray.tnear[i] = r.t_near;
-    p.ray.tfar[i] = r.t_far;
+// The inputs of lane i of an SOA packet that do not depend on the ray.
+template <class Packet> void set_lane_constants(Packet& p, int i) {
     p.ray.time[i] = 0.0f;
     p.ray.mask[i] = ~0u;
     p.ray.id[i] = 0;
     p.ray.flags[i] = 0;
     p.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
     p.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+}
+
+// Lane i of an SOA packet: every input Embree reads (no zero fill of the whole packet).
+template <class Packet> void set_packet_lane(Packet& p, int i, const TracedRay& r) {
+    p.ray.org_x[i] = r.origin.x, p.ray.org_y[i] = r.origin.y, p.ray.org_z[i] = r.origin.z;
+    p.ray.dir_x[i] = r.direction.x, p.ray.dir_y[i] = r.direction.y, p.ray.dir_z[i] = r.direction.z;
+    p.ray.tnear[i] = r.t_near;
+    p.ray.tfar[i] = r.t_far;
+    set_lane_constants(p, i);
 }
 
 // Packets in SOA layout; lanes past block.count are invalid (valid = 0) and left untouched by Embree.
@@ -339,14 +344,7 @@ std::uint64_t trace_tile(RTCScene scene, TraceMode mode, const Tile& tile, RayOf
 
 // The inputs of a packet's lanes that do not depend on the ray, as set_packet_lane() sets them.
 void set_packet_constants(RTCRayHit16& p) {
-    for (int i = 0; i < 16; ++i) {
-        p.ray.time[i] = 0.0f;
-        p.ray.mask[i] = ~0u;
-        p.ray.id[i] = 0;
-        p.ray.flags[i] = 0;
-        p.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
-        p.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
-    }
+    for (int i = 0; i < 16; ++i) set_lane_constants(p, i);
 }
 
 static_assert(sizeof(TracedRay) == 8 * sizeof(float) && offsetof(TracedRay, direction) == 3 * sizeof(float) &&

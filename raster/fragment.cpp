@@ -317,9 +317,9 @@ void shade_pending(const ShadeContext& ctx, DirectQuads& direct) {
 }
 
 // The lanes `lanes` of the quad at (qx, qy), all seeing triangle `id` of a mesh without a normal map, computed four
-// at once (quad_fragments.h), helper lanes included: a whole quad shaded at once where `direct` takes it, else
-// gathered into the batch. Returns false, having added no fragment, for any other mesh or where quad_lanes leaves
-// the quad to make_fragment.
+// at once (quad_fragments.h), helper lanes included: a whole quad kept among `direct`'s pending quads where it takes
+// it (shaded by shade_pending), else gathered into the batch. Returns false, having added no fragment, for any
+// other mesh or where quad_lanes leaves the quad to make_fragment.
 bool gather_lanes(const ShadeContext& ctx, int qx, int qy, TriangleId id, unsigned lanes, QuadCache& quad,
                   FragmentBatch& batch, DirectQuads* direct) {
     const QuadCache::Recent& r = quad.set_up(ctx, batch, id);  // as get() would for the quad's first pixel

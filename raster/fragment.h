@@ -273,7 +273,7 @@ struct ShadeScratch {
     std::vector<std::uint8_t> override;
     std::vector<glm::vec2> duv_dx, duv_dy;  // batch.size(): the lent texture footprints
     std::vector<std::uint8_t> footprint_lent;
-    std::vector<float> quad_visibility;  // 4 * lights: a partly covered quad's lanes; or per 4 * lights, the
+    std::vector<float> quad_visibility;  // 4 * lights: a partly covered quad's lanes; or 16 x 4 * lights: the
                                          // whole quads shaded without the batch (fragment.cpp DirectQuads)
 };
 

@@ -115,24 +115,26 @@ using i32x4 = std::int32_t __attribute__((vector_size(16)));
     return _mm_loadu_ps(reinterpret_cast<const float*>(t));
 }
 
-// wrap_pair() of four lanes' columns (or rows) i as vectors: lane k's pair is (first[k], second[k]). Clamp and a
-// power-of-two repeat (where the low bits of two's complement are the remainder, and i + 1 wraps to 0 exactly
-// when i's remainder is size - 1) in any lane; the other modes only where every lane is inside, where wrap_pair
-// leaves i and i + 1 as they are. False, nothing set, otherwise. |i| <= 2^30 (floor_lanes), so i + 1 never
-// overflows.
-[[gnu::always_inline]] inline bool wrap_lanes(i32x4 i, int size, Wrap wrap, i32x4& first, i32x4& second) {
-    const i32x4 next = i + 1;
+[[gnu::always_inline]] inline bool power_of_two(int size) { return (size & (size - 1)) == 0; }
+
+// wrap_pair() of four lanes' columns (or rows) i as vectors, lane k in a level of size[k] texels: lane k's pair is
+// (first[k], second[k]). Clamp, and a repeat where every size is a power of two (`powers_of_two`: where the low
+// bits of two's complement are the remainder, and i + 1 wraps to 0 exactly when i's remainder is size - 1), in any
+// lane; the other modes only where every lane is inside, where wrap_pair leaves i and i + 1 as they are. False,
+// nothing set, otherwise. |i| <= 2^30 (floor_lanes), so i + 1 never overflows.
+[[gnu::always_inline]] inline bool wrap_lanes(i32x4 i, i32x4 size, bool powers_of_two, Wrap wrap, i32x4& first,
+                                              i32x4& second) {
+    const i32x4 next = i + 1, zero = {0, 0, 0, 0}, last = size - 1;
     if (wrap == Wrap::clamp) {
-        const i32x4 zero = {0, 0, 0, 0}, last = zero + (size - 1);
         first = i < zero ? zero : (i > last ? last : i);
         second = next < zero ? zero : (next > last ? last : next);
         return true;
     }
-    if (wrap == Wrap::repeat && (size & (size - 1)) == 0) {
-        first = i & (size - 1), second = next & (size - 1);
+    if (wrap == Wrap::repeat && powers_of_two) {
+        first = i & last, second = next & last;
         return true;
     }
-    i32x4 inside = (i >= 0) & (next < size);
+    i32x4 inside = (i >= zero) & (next < size);
     if (!lanes4::all_lanes(inside)) return false;
     first = i, second = next;
     return true;
@@ -152,7 +154,8 @@ using i32x4 = std::int32_t __attribute__((vector_size(16)));
     constexpr std::size_t int_indices = std::size_t(1) << 31;
     i32x4 i0, i1, j0, j1;
     if (m.texels.size() >= int_indices || !floor_lanes(x, x0, fx) || !floor_lanes(y, y0, fy) ||
-        !wrap_lanes(x0, m.width, s.wrap_u, i0, i1) || !wrap_lanes(y0, m.height, s.wrap_v, j0, j1)) {
+        !wrap_lanes(x0, i32x4{} + m.width, power_of_two(m.width), s.wrap_u, i0, i1) ||
+        !wrap_lanes(y0, i32x4{} + m.height, power_of_two(m.height), s.wrap_v, j0, j1)) {
         for (int k = 0; k < 4; ++k) {
             glm::vec4 c = bilinear(tex, level, uv[k], s);
             out[k] = load_texel(&c);
@@ -167,25 +170,6 @@ using i32x4 = std::int32_t __attribute__((vector_size(16)));
         __m128 bottom = mix_texels(load_texel(texels + t10[k]), load_texel(texels + t11[k]), fx[k]);
         out[k] = mix_texels(top, bottom, fy[k]);
     }
-}
-
-// wrap_lanes() with each lane in a level of its own: lane k's size is size[k]. Clamp in any lane, repeat where
-// every size is a power of two, the other cases only where every lane is inside; false, nothing set, otherwise.
-[[gnu::always_inline]] inline bool wrap_sized_lanes(i32x4 i, i32x4 size, Wrap wrap, i32x4& first, i32x4& second) {
-    const i32x4 next = i + 1, zero = {0, 0, 0, 0}, last = size - 1;
-    if (wrap == Wrap::clamp) {
-        first = i < zero ? zero : (i > last ? last : i);
-        second = next < zero ? zero : (next > last ? last : next);
-        return true;
-    }
-    if (wrap == Wrap::repeat && lanes4::all_lanes((size & last) == zero)) {
-        first = i & last, second = next & last;
-        return true;
-    }
-    i32x4 inside = (i >= zero) & (next < size);
-    if (!lanes4::all_lanes(inside)) return false;
-    first = i, second = next;
-    return true;
 }
 
 // bilinear() at four uvs (u, v: lane k is uv[k], sanitized), lane k in level level[k]: bilinear_quad()'s steps with
@@ -204,7 +188,8 @@ using i32x4 = std::int32_t __attribute__((vector_size(16)));
     // Level 0 is the largest: with fewer than 2^31 texels, every level's indices row * width + column fit an int.
     constexpr std::size_t int_indices = std::size_t(1) << 31;
     if (tex.levels.front().texels.size() >= int_indices || !floor_lanes(x, x0, fx) || !floor_lanes(y, y0, fy) ||
-        !wrap_sized_lanes(x0, width, s.wrap_u, i0, i1) || !wrap_sized_lanes(y0, height, s.wrap_v, j0, j1)) {
+        !wrap_lanes(x0, width, lanes4::all_lanes((width & (width - 1)) == 0), s.wrap_u, i0, i1) ||
+        !wrap_lanes(y0, height, lanes4::all_lanes((height & (height - 1)) == 0), s.wrap_v, j0, j1)) {
         for (int k = 0; k < 4; ++k) {
             glm::vec4 c = bilinear(tex, level[k], uv[k], s);
             out[k] = load_texel(&c);

@@ -40,10 +40,6 @@ glm::vec3 tangent_to_world(glm::vec3 n, glm::vec4 t, glm::vec3 m) {
     return usable(r) ? glm::normalize(r) : n;
 }
 
-bool is_normal_mapped(const Scene& scene, const Mesh& mesh) {
-    return scene.materials[std::size_t(mesh.material)].normal_texture >= 0 && !mesh.uvs.empty();
-}
-
 glm::vec3 mapped_normal(const Scene& scene, const Mesh& mesh, const NormalMapInput& in) {
     if (!is_normal_mapped(scene, mesh)) return in.normal;
     const Material& mat = scene.materials[std::size_t(mesh.material)];

@@ -26,8 +26,11 @@ glm::vec3 decode_normal(glm::vec3 rgb, float scale);
 // the tangent t (xyz, handedness w; w = 0 counts as +1). Returns n when m is the zero vector.
 glm::vec3 tangent_to_world(glm::vec3 n, glm::vec4 t, glm::vec3 m);
 
-// True when the mesh's material has a normal map the mesh can use (a normal texture and uvs).
-bool is_normal_mapped(const Scene& scene, const Mesh& mesh);
+// True when the mesh's material has a normal map the mesh can use (a normal texture and uvs). Inline: the truth
+// asks it at every hit.
+inline bool is_normal_mapped(const Scene& scene, const Mesh& mesh) {
+    return scene.materials[std::size_t(mesh.material)].normal_texture >= 0 && !mesh.uvs.empty();
+}
 
 // What a renderer knows at the visible point, before normal mapping (world space).
 struct NormalMapInput {

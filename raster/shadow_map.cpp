@@ -622,9 +622,8 @@ struct MapLookup {
     LookupConstants constants;
 };
 
-// The evaluator's context: the maps, the scene and each map's MapLookup.
+// The evaluator's context: the scene and each map's MapLookup.
 struct ShadowContext {
-    const ShadowMaps* maps = nullptr;
     const Scene* scene = nullptr;
     std::vector<MapLookup> lookups;
 };
@@ -660,7 +659,7 @@ void shadow_batch(const ShadowContext& c, const FragmentBatch& batch, std::span<
 } // namespace
 
 BatchEvaluator<std::span<float>> shadow_map_evaluator(const ShadowMaps& maps, const Scene& scene) {
-    ShadowContext context{&maps, &scene, {}};
+    ShadowContext context{&scene, {}};
     for (const ShadowMap& map : maps.maps) {  // found once here rather than once per batch or quad
         MapLookup m;
         m.map = &map, m.light = &scene.lights[std::size_t(map.light)], m.index = std::size_t(map.light);

@@ -322,7 +322,7 @@ void finish_surface_hit(const Scene& scene, SurfaceHit& h) {
     glm::vec3 n = p.normal;
     // 15.2: the normal map, as the raster applies it (core/normal_map.h); a back face flips the mapped normal.
     glm::vec3 mapped = n;
-    if (material.normal_texture >= 0 && is_normal_mapped(scene, mesh)) {  // the test inline: most have no map
+    if (is_normal_mapped(scene, mesh)) {
         HitTriangle tri = hit_triangle(scene, h.hit);
         mapped = mapped_normal(scene, mesh, {n, interpolate_tangent(tri, h.hit.u, h.hit.v), p.uv, p.duv_dx, p.duv_dy});
     }

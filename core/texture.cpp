@@ -140,11 +140,11 @@ using i32x4 = std::int32_t __attribute__((vector_size(16)));
     return true;
 }
 
-// bilinear() at four uvs (u, v: lane k is uv[k], sanitized) in one level, each lane's RGBA in one register: the
+// bilinear() at four uvs (lane k is (u[k], v[k]), sanitized) in one level, each lane's RGBA in one register: the
 // four lanes' floors, wraps and texel indices in 4-lane vectors, then per lane four 128-bit loads and blend_taps'
 // three mixes in SSE (the same operations in the same order, so bilinear()'s bits).
-[[gnu::always_inline]] inline void bilinear_quad(const Texture& tex, int level, f32x4 u, f32x4 v,
-                                                 const glm::vec2 (&uv)[4], const Sampler& s, __m128 (&out)[4]) {
+[[gnu::always_inline]] inline void bilinear_quad(const Texture& tex, int level, f32x4 u, f32x4 v, const Sampler& s,
+                                                 __m128 (&out)[4]) {
     const MipLevel& m = tex.levels[std::size_t(level)];
     f32x4 x = u * float(m.width) - 0.5f, y = v * float(m.height) - 0.5f;
     i32x4 x0, y0;
@@ -157,7 +157,7 @@ using i32x4 = std::int32_t __attribute__((vector_size(16)));
         !wrap_lanes(x0, i32x4{} + m.width, power_of_two(m.width), s.wrap_u, i0, i1) ||
         !wrap_lanes(y0, i32x4{} + m.height, power_of_two(m.height), s.wrap_v, j0, j1)) {
         for (int k = 0; k < 4; ++k) {
-            glm::vec4 c = bilinear(tex, level, uv[k], s);
+            glm::vec4 c = bilinear(tex, level, {u[k], v[k]}, s);
             out[k] = load_texel(&c);
         }
         return;
@@ -172,10 +172,10 @@ using i32x4 = std::int32_t __attribute__((vector_size(16)));
     }
 }
 
-// bilinear() at four uvs (u, v: lane k is uv[k], sanitized), lane k in level level[k]: bilinear_quad()'s steps with
-// each lane's level size, so bilinear()'s bits.
+// bilinear() at four uvs (lane k is (u[k], v[k]), sanitized), lane k in level level[k]: bilinear_quad()'s steps
+// with each lane's level size, so bilinear()'s bits.
 [[gnu::always_inline]] inline void bilinear_levels(const Texture& tex, i32x4 level, f32x4 u, f32x4 v,
-                                                   const glm::vec2 (&uv)[4], const Sampler& s, __m128 (&out)[4]) {
+                                                   const Sampler& s, __m128 (&out)[4]) {
     const glm::vec4* texels[4];
     i32x4 width, height;
     for (int k = 0; k < 4; ++k) {
@@ -191,7 +191,7 @@ using i32x4 = std::int32_t __attribute__((vector_size(16)));
         !wrap_lanes(x0, width, lanes4::all_lanes((width & (width - 1)) == 0), s.wrap_u, i0, i1) ||
         !wrap_lanes(y0, height, lanes4::all_lanes((height & (height - 1)) == 0), s.wrap_v, j0, j1)) {
         for (int k = 0; k < 4; ++k) {
-            glm::vec4 c = bilinear(tex, level[k], uv[k], s);
+            glm::vec4 c = bilinear(tex, level[k], {u[k], v[k]}, s);
             out[k] = load_texel(&c);
         }
         return;
@@ -317,20 +317,19 @@ glm::vec4 sample(const Texture& tex, const Sampler& s, glm::vec2 uv, float lod) 
     RT_CHECK(!tex.levels.empty());
     lanes4::Vec2x4 given = lanes4::load_vec2s(uv);
     f32x4 u = sanitize_lanes(given.x), v = sanitize_lanes(given.y);
-    glm::vec2 c[4] = {{u[0], v[0]}, {u[1], v[1]}, {u[2], v[2]}, {u[3], v[3]}};
     if (s.filter == Filter::nearest) {
-        for (int k = 0; k < 4; ++k) out[k] = nearest(tex, 0, c[k], s);
+        for (int k = 0; k < 4; ++k) out[k] = nearest(tex, 0, {u[k], v[k]}, s);
         return;
     }
     __m128 lower[4];
     if (s.filter == Filter::bilinear) {
-        bilinear_quad(tex, 0, u, v, c, s, lower);
+        bilinear_quad(tex, 0, u, v, s, lower);
     } else {  // trilinear
         const LevelBlend b = trilinear_levels(tex, lod);
-        bilinear_quad(tex, b.l0, u, v, c, s, lower);
+        bilinear_quad(tex, b.l0, u, v, s, lower);
         if (b.f > 0.0f) {
             __m128 upper[4];
-            bilinear_quad(tex, b.l1, u, v, c, s, upper);
+            bilinear_quad(tex, b.l1, u, v, s, upper);
             for (int k = 0; k < 4; ++k) lower[k] = mix_texels(lower[k], upper[k], b.f);
         }
     }
@@ -348,7 +347,6 @@ glm::vec4 sample(const Texture& tex, const Sampler& s, glm::vec2 uv, float lod) 
     RT_CHECK(!tex.levels.empty());
     f32x4 u = sanitize_lanes(f32x4{uv[0].x, uv[1].x, uv[2].x, uv[3].x});
     f32x4 v = sanitize_lanes(f32x4{uv[0].y, uv[1].y, uv[2].y, uv[3].y});
-    glm::vec2 c[4] = {{u[0], v[0]}, {u[1], v[1]}, {u[2], v[2]}, {u[3], v[3]}};
     // trilinear_levels() of the four lods: std::clamp(lod, 0, max_level) is lod < 0 ? 0 : (max_level < lod ?
     // max_level : lod), and floor is truncation on [0, max_level] (-0 truncates to 0 as it floors to -0).
     const f32x4 zero = {0.0f, 0.0f, 0.0f, 0.0f}, max_level = zero + float(tex.levels.size() - 1);
@@ -360,11 +358,11 @@ glm::vec4 sample(const Texture& tex, const Sampler& s, glm::vec2 uv, float lod) 
     const i32x4 l1 = l0 + 1 < top ? l0 + 1 : top;
     const f32x4 f = l - __builtin_convertvector(l0, f32x4);
     __m128 lower[4];
-    bilinear_levels(tex, l0, u, v, c, s, lower);
+    bilinear_levels(tex, l0, u, v, s, lower);
     const i32x4 blend = f > zero;
     if (!lanes4::no_lane(blend)) {
         __m128 upper[4];
-        bilinear_levels(tex, l1, u, v, c, s, upper);
+        bilinear_levels(tex, l1, u, v, s, upper);
         for (int k = 0; k < 4; ++k)
             if (blend[k]) lower[k] = mix_texels(lower[k], upper[k], f[k]);
     }

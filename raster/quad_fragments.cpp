@@ -21,6 +21,12 @@ using namespace lanes4;
 // errno check per lane.
 [[gnu::always_inline]] inline f32x4 sqrt_lanes(f32x4 v) { return f32x4(_mm_sqrt_ps(__m128(v))); }
 
+// Whether some lane of a double comparison's mask is true: the halves or'ed, their sign bits in one instruction.
+[[gnu::always_inline]] inline bool any_lane(i64x4 m) {
+    i64x2 low = __builtin_shufflevector(m, m, 0, 1), high = __builtin_shufflevector(m, m, 2, 3);
+    return _mm_movemask_pd(__m128d(low | high)) != 0;
+}
+
 // interpolate.h ndc_edge(a, b, p) * inv_area per lane (by reference: 32-byte vectors are not passed in registers
 // by the baseline build).
 [[gnu::always_inline]] inline void barycentric(glm::dvec2 a, glm::dvec2 b, const f64x4& px, const f64x4& py,
@@ -52,8 +58,9 @@ using namespace lanes4;
     n = {n.x / len, n.y / len, n.z / len};
     if (!double_sided) return true;
     Vec3x4 to_eye{eye.x - world.x, eye.y - world.y, eye.z - world.z};
-    i32x4 away = dot(n, to_eye) < 0.0f;
-    n = {away ? -n.x : n.x, away ? -n.y : n.y, away ? -n.z : n.z};
+    // -n where n faces away: the sign bits flipped (what negation does) by one xor per component.
+    i32x4 flip = (dot(n, to_eye) < 0.0f) & std::int32_t(0x80000000u);
+    n = {f32x4(i32x4(n.x) ^ flip), f32x4(i32x4(n.y) ^ flip), f32x4(i32x4(n.z) ^ flip)};
     return true;
 }
 
@@ -63,11 +70,16 @@ using namespace lanes4;
     const ClipVertex &v0 = t.corner[0], &v1 = t.corner[1], &v2 = t.corner[2];
     f64x4 u = w[0] * double(v0.uv.x) + w[1] * double(v1.uv.x) + w[2] * double(v2.uv.x);
     f64x4 v = w[0] * double(v0.uv.y) + w[1] * double(v1.uv.y) + w[2] * double(v2.uv.y);
-    auto finite_or_zero = [](double du, double dv) {
-        glm::vec2 f{float(du), float(dv)};
-        return std::isfinite(f.x) && std::isfinite(f.y) ? f : glm::vec2(0.0f);
-    };
-    return {finite_or_zero(u[1] - u[0], v[1] - v[0]), finite_or_zero(u[2] - u[0], v[2] - v[0])};
+    // dx = (u1 - u0, v1 - v0), dy = (u2 - u0, v2 - v0) in one vector, rounded to float in one conversion.
+    f64x4 ahead = __builtin_shufflevector(u, v, 1, 5, 2, 6), from = __builtin_shufflevector(u, v, 0, 4, 0, 4);
+    f32x4 d = __builtin_convertvector(ahead - from, f32x4);
+    i32x4 finite = (d - d) == 0.0f;  // the difference is NaN for infinities and NaN
+    finite &= __builtin_shufflevector(finite, finite, 1, 0, 3, 2);  // both components of each derivative
+    d = finite ? d : f32x4{0.0f, 0.0f, 0.0f, 0.0f};
+    static_assert(sizeof(UvDerivatives) == sizeof d);
+    UvDerivatives duv;
+    __builtin_memcpy(static_cast<void*>(&duv), &d, sizeof d);  // two trivially copyable glm::vec2
+    return duv;
 }
 
 } // namespace
@@ -118,7 +130,7 @@ struct LaneValues {
         i64x4 ahead = sum > 0.0;
         i64x4 overflow = ahead & ~(reciprocal < std::numeric_limits<double>::infinity());
         for (int i = 0; i < 3; ++i) w[i] = ahead ? q[i] * reciprocal : bary[i];
-        if (overflow[0] | overflow[1] | overflow[2] | overflow[3])  // varying_weights divides there
+        if (any_lane(overflow))  // varying_weights divides there
             for (int i = 0; i < 3; ++i) w[i] = overflow ? q[i] / sum : w[i];
     }
     out.eye_depth = __builtin_convertvector(reciprocal, f32x4);

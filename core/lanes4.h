@@ -22,6 +22,7 @@ using i32x4 = std::int32_t __attribute__((vector_size(16)));
 using u32x4 = std::uint32_t __attribute__((vector_size(16)));
 using f64x2 = double __attribute__((vector_size(16)));
 using f64x4 = double __attribute__((vector_size(32)));
+using i64x2 = std::int64_t __attribute__((vector_size(16)));
 using i64x4 = std::int64_t __attribute__((vector_size(32)));
 
 struct Vec3x4 {
@@ -41,10 +42,16 @@ static_assert(sizeof(glm::vec3) == 3 * sizeof(float), "four glm::vec3 are 12 con
     __builtin_memcpy(&a, p, sizeof a);
     __builtin_memcpy(&b, reinterpret_cast<const float*>(p) + 4, sizeof b);
     __builtin_memcpy(&c, reinterpret_cast<const float*>(p) + 8, sizeof c);
-    f32x4 x = __builtin_shufflevector(a, b, 0, 3, 6, 6), y = __builtin_shufflevector(a, b, 1, 4, 7, 7);
-    f32x4 z = __builtin_shufflevector(b, c, 1, 4, 7, 7);
-    return {__builtin_shufflevector(x, c, 0, 1, 2, 5), __builtin_shufflevector(y, c, 0, 1, 2, 6),
-            __builtin_shufflevector(a, z, 2, 4, 5, 6)};
+    // Seven shufps, each taking two lanes of its first operand and two of its second (intrinsics, which the
+    // compiler keeps, where generic shuffles were merged into byte shuffles and ors of twice as many instructions).
+    __m128 ma = __m128(a), mb = __m128(b), mc = __m128(c);
+    __m128 x23 = _mm_shuffle_ps(mb, mc, _MM_SHUFFLE(1, 1, 2, 2));   // x2 x2 x3 x3
+    __m128 y01 = _mm_shuffle_ps(ma, mb, _MM_SHUFFLE(0, 0, 1, 1));   // y0 y0 y1 y1
+    __m128 y23 = _mm_shuffle_ps(mb, mc, _MM_SHUFFLE(2, 2, 3, 3));   // y2 y2 y3 y3
+    __m128 z01 = _mm_shuffle_ps(ma, mb, _MM_SHUFFLE(1, 1, 2, 2));   // z0 z0 z1 z1
+    return {f32x4(_mm_shuffle_ps(ma, x23, _MM_SHUFFLE(2, 0, 3, 0))),  // x0 x1 x2 x3
+            f32x4(_mm_shuffle_ps(y01, y23, _MM_SHUFFLE(2, 0, 2, 0))),
+            f32x4(_mm_shuffle_ps(z01, mc, _MM_SHUFFLE(3, 0, 2, 0)))};   // z0 z1 z2 z3
 }
 
 // The lanes of v stored as points out[0..3].

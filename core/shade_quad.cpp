@@ -35,16 +35,27 @@ using namespace lanes4;
     return {v.x * inv, v.y * inv, v.z * inv};
 }
 
+// diffuse * texel k's rgb in lane k: the texels turned into one vector per channel by shuffles (a 4x4 transpose
+// without its fourth row), then one multiplication per channel, where lane-by-lane products cost an extract and
+// an insert each.
+[[gnu::always_inline]] inline Vec3x4 times_texels(glm::vec3 diffuse, const glm::vec4 (&t)[4]) {
+    static_assert(sizeof(glm::vec4) == sizeof(f32x4));
+    f32x4 p[4];
+    __builtin_memcpy(p, t, sizeof p);
+    f32x4 xy01 = __builtin_shufflevector(p[0], p[1], 0, 4, 1, 5), xy23 = __builtin_shufflevector(p[2], p[3], 0, 4, 1, 5);
+    f32x4 zw01 = __builtin_shufflevector(p[0], p[1], 2, 6, 3, 7), zw23 = __builtin_shufflevector(p[2], p[3], 2, 6, 3, 7);
+    return {diffuse.x * __builtin_shufflevector(xy01, xy23, 0, 1, 4, 5),
+            diffuse.y * __builtin_shufflevector(xy01, xy23, 2, 3, 6, 7),
+            diffuse.z * __builtin_shufflevector(zw01, zw23, 0, 1, 4, 5)};
+}
+
 // diffuse_albedo (shading.h) of the four points: material diffuse times the texture at the quad's one lod.
 [[gnu::always_inline]] inline Vec3x4 albedo(const Scene& scene, const Material& m, const SurfaceQuad& q) {
     if (m.diffuse_texture < 0) return splat(m.diffuse);
     const Texture& tex = scene.textures[std::size_t(m.diffuse_texture)];
     glm::vec4 t[4];
     sample_quad(tex, m.sampler, q.uv, quad_lod(tex, m.sampler, q.duv_dx, q.duv_dy), t);
-    Vec3x4 kd;
-    for (int k = 0; k < 4; ++k)
-        kd.x[k] = m.diffuse.x * t[k].x, kd.y[k] = m.diffuse.y * t[k].y, kd.z[k] = m.diffuse.z * t[k].z;
-    return kd;
+    return times_texels(m.diffuse, t);
 }
 
 struct Incidence4 {
@@ -77,9 +88,9 @@ struct Incidence4 {
 }
 
 // shading.cpp specular_term per lane; the power only in the `lit` lanes (the others are not added).
-[[gnu::always_inline]] inline Vec3x4 specular_term(const Material& m, const Vec3x4& n, const Vec3x4& l,
-                                                  const Vec3x4& v, i32x4 lit) {
-    if (m.specular == glm::vec3(0.0f)) return splat(glm::vec3(0.0f));
+[[gnu::always_inline]] inline Vec3x4 specular_term(const Material& m, bool specular, const Vec3x4& n,
+                                                  const Vec3x4& l, const Vec3x4& v, i32x4 lit) {
+    if (!specular) return splat(glm::vec3(0.0f));
     Vec3x4 h = normalize({l.x + v.x, l.y + v.y, l.z + v.z});
     f32x4 n_dot_h = dot(n, h);
     f32x4 base = 0.0f < n_dot_h ? n_dot_h : splat(0.0f);  // std::max(0.0f, n . h)
@@ -98,8 +109,10 @@ struct Incidence4 {
     return v;
 }
 
-// color += visibility * E * (k_d max(0, n.l) + specular) in the lanes where shade() adds light i.
-[[gnu::always_inline]] inline void add_light(const Scene& scene, const Material& m, std::size_t i, f32x4 visibility,
+// color += visibility * E * (k_d max(0, n.l) + specular) in the lanes where shade() adds light i; `specular`
+// whether m has a specular colour (else v is not read).
+[[gnu::always_inline]] inline void add_light(const Scene& scene, const Material& m, bool specular, std::size_t i,
+                                             f32x4 visibility,
                                              const Vec3x4& p, const Vec3x4& n, const Vec3x4& v, const Vec3x4& kd,
                                              Vec3x4& color) {
     i32x4 lit = ~(visibility <= 0.0f);  // shade() skips a light where visibility <= 0, and then where n.l <= 0
@@ -108,7 +121,7 @@ struct Incidence4 {
     f32x4 n_dot_l = dot(n, in.l);
     lit &= ~(n_dot_l <= 0.0f);
     if (no_lane(lit)) return;
-    Vec3x4 s = specular_term(m, n, in.l, v, lit);
+    Vec3x4 s = specular_term(m, specular, n, in.l, v, lit);
     color.x = lit ? color.x + (visibility * in.E.x) * (kd.x * n_dot_l + s.x) : color.x;
     color.y = lit ? color.y + (visibility * in.E.y) * (kd.y * n_dot_l + s.y) : color.y;
     color.z = lit ? color.z + (visibility * in.E.z) * (kd.z * n_dot_l + s.z) : color.z;
@@ -148,12 +161,13 @@ struct Incidence4 {
                                                const Vec3x4& p, const Vec3x4& n, const Vec3x4& eye,
                                                std::span<const float> light_visibility, glm::vec3 (&out)[4],
                                                std::span<const glm::vec3> projected = {}) {
-    Vec3x4 v = normalize({eye.x - p.x, eye.y - p.y, eye.z - p.z});
+    const bool specular = m.specular != glm::vec3(0.0f);  // else, as in shade(), no view direction is needed
+    Vec3x4 v = specular ? normalize({eye.x - p.x, eye.y - p.y, eye.z - p.z}) : splat(glm::vec3(0.0f));
     glm::vec3 a = scene.ambient;
     Vec3x4 color{a.x * kd.x, a.y * kd.y, a.z * kd.z};
     std::size_t lights = scene.lights.size();
     for (std::size_t i = 0; i < lights; ++i)
-        add_light(scene, m, i, visibility_of(light_visibility, lights, i), p, n, v, kd, color);
+        add_light(scene, m, specular, i, visibility_of(light_visibility, lights, i), p, n, v, kd, color);
     if (!projected.empty()) add_projector_light(scene, projected, p, n, kd, color);
     store_vec3s(out, color);
 }
@@ -175,9 +189,7 @@ struct Incidence4 {
     for (int k = 0; k < 4; ++k) uv[k] = q[k]->uv, lod[k] = diffuse_lod(tex, *q[k]);
     glm::vec4 t[4];
     sample_four(tex, m.sampler, uv, lod, t);
-    for (int k = 0; k < 4; ++k)
-        kd.x[k] = m.diffuse.x * t[k].x, kd.y[k] = m.diffuse.y * t[k].y, kd.z[k] = m.diffuse.z * t[k].z;
-    return kd;
+    return times_texels(m.diffuse, t);
 }
 
 } // namespace
@@ -188,8 +200,9 @@ struct Incidence4 {
                                                           std::span<const float> light_visibility,
                                                           glm::vec3 (&out)[4]) {
     const Material& m = scene.materials[std::size_t(q.material)];
-    light_lanes(scene, m, albedo(scene, m, q), load_vec3s(q.position), load_vec3s(q.normal), splat(eye),
-                light_visibility, out);
+    const Vec3x4 kd = albedo(scene, m, q);  // first: the points are loaded after the texture lookup's call, not
+                                            // held in registers the call may overwrite (spilled and reloaded)
+    light_lanes(scene, m, kd, load_vec3s(q.position), load_vec3s(q.normal), splat(eye), light_visibility, out);
 }
 
 void shade_points(const Scene& scene, const SurfacePoint* const (&points)[4], glm::vec3 eye,

@@ -56,12 +56,17 @@ static_assert(sizeof(glm::vec3) == 3 * sizeof(float), "four glm::vec3 are 12 con
 
 // The lanes of v stored as points out[0..3].
 [[gnu::always_inline]] inline void store_vec3s(glm::vec3* out, const Vec3x4& v) {
-    f32x4 xy_low = __builtin_shufflevector(v.x, v.y, 0, 4, 1, 5);   // x0 y0 x1 y1
-    f32x4 xy_high = __builtin_shufflevector(v.x, v.y, 2, 6, 3, 7);  // x2 y2 x3 y3
-    f32x4 yz_1 = __builtin_shufflevector(v.y, v.z, 1, 5, 1, 5);     // y1 z1
-    f32x4 packed[3] = {__builtin_shufflevector(xy_low, v.z, 0, 1, 4, 2),    // x0 y0 z0 x1
-                       __builtin_shufflevector(yz_1, xy_high, 0, 1, 4, 5),  // y1 z1 x2 y2
-                       __builtin_shufflevector(v.z, xy_high, 2, 6, 7, 3)};  // z2 x3 y3 z3
+    // Two unpacks and seven shufps (intrinsics, as in load_vec3s).
+    __m128 x = __m128(v.x), y = __m128(v.y), z = __m128(v.z);
+    __m128 xy01 = _mm_unpacklo_ps(x, y);                           // x0 y0 x1 y1
+    __m128 xy23 = _mm_unpackhi_ps(x, y);                           // x2 y2 x3 y3
+    __m128 zx01 = _mm_shuffle_ps(z, x, _MM_SHUFFLE(1, 1, 0, 0));   // z0 z0 x1 x1
+    __m128 yz1 = _mm_shuffle_ps(y, z, _MM_SHUFFLE(1, 1, 1, 1));    // y1 y1 z1 z1
+    __m128 zx23 = _mm_shuffle_ps(z, xy23, _MM_SHUFFLE(2, 2, 2, 2)); // z2 z2 x3 x3
+    __m128 yz3 = _mm_shuffle_ps(xy23, z, _MM_SHUFFLE(3, 3, 3, 3));  // y3 y3 z3 z3
+    __m128 packed[3] = {_mm_shuffle_ps(xy01, zx01, _MM_SHUFFLE(2, 0, 1, 0)),   // x0 y0 z0 x1
+                        _mm_shuffle_ps(yz1, xy23, _MM_SHUFFLE(1, 0, 2, 0)),    // y1 z1 x2 y2
+                        _mm_shuffle_ps(zx23, yz3, _MM_SHUFFLE(2, 0, 2, 0))};   // z2 x3 y3 z3
     __builtin_memcpy(out, packed, sizeof packed);
 }
 

@@ -13,7 +13,9 @@
 #include <catch2/catch.hpp>
 
 #include <atomic>
+#include <cmath>
 #include <cstring>
+#include <limits>
 #include <memory>
 #include <random>
 
@@ -117,6 +119,39 @@ TEST_CASE("quad_lanes leaves a degenerate triangle and a zero normal to make_fra
     CHECK(quad_lanes(triangle_setup(t), t, quad_centres(0, 0, {8, 8}), Interpolation::perspective, {}, false, q));
     for (ClipVertex& c : t.corner) c.normal = glm::vec3(0.0f);
     CHECK_FALSE(quad_lanes(triangle_setup(t), t, quad_centres(0, 0, {8, 8}), Interpolation::perspective, {}, false, q));
+}
+
+TEST_CASE("quad_lanes' uv derivatives are quad_uv_derivatives', zero where a component does not fit a float", "[raster][quad]") {
+    Interpolation mode = GENERATE(Interpolation::perspective, Interpolation::affine);
+    // A triangle 0.02 wide in NDC on an 8x8 grid (a pixel is 0.25): a pixel step spans 12.5 triangle widths.
+    TriangleRef t;
+    t.corner[0].clip = {-0.01f, -0.01f, 0.0f, 1.0f};
+    t.corner[1].clip = {0.01f, -0.01f, 0.0f, 1.0f};  // one w: corner 1's weight varies along x alone
+    t.corner[2].clip = {-0.01f, 0.01f, 0.0f, 1.0f};
+    for (ClipVertex& c : t.corner) c.normal = {0.0f, 0.0f, 1.0f};
+    const float big = 3e38f, nan = std::numeric_limits<float>::quiet_NaN();
+    struct Case {
+        glm::vec2 uv[3];
+        bool dx_zero, dy_zero;  // expected: the derivative zeroed (a component not finite in float)
+    };
+    const Case cases[] = {
+        // u = -big + 2 big w1 across a pixel (w1 changes by about 12 along x, not along y) overflows a float
+        // along x, not along y; v fits
+        {{{-big, 0.0f}, {big, 0.0f}, {-big, 1.0f}}, true, false},
+        {{{0.0f, 0.0f}, {1.0f, nan}, {0.0f, 1.0f}}, true, true},   // v NaN: both derivatives have a NaN component
+        {{{0.0f, 0.0f}, {1.0f, 0.0f}, {0.0f, 1.0f}}, false, false},
+    };
+    TriangleSetup s = triangle_setup(t);
+    for (const Case& c : cases) {
+        for (int i = 0; i < 3; ++i) t.corner[i].uv = c.uv[i];
+        QuadLanes q;
+        REQUIRE(quad_lanes(s, t, quad_centres(2, 2, {8, 8}), mode, {0.0f, 0.0f, 5.0f}, false, q));
+        UvDerivatives expected = quad_uv_derivatives(s, t, 2, 2, {8, 8}, mode);
+        CHECK(same_bits(&q.duv, &expected, sizeof expected));
+        CHECK((q.duv.dx == glm::vec2(0.0f)) == c.dx_zero);
+        CHECK((q.duv.dy == glm::vec2(0.0f)) == c.dy_zero);
+        CHECK(std::isfinite(q.duv.dx.x + q.duv.dx.y + q.duv.dy.x + q.duv.dy.y));
+    }
 }
 
 namespace {

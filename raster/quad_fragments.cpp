@@ -67,9 +67,17 @@ using namespace lanes4;
 // interpolate.h quad_uv_derivatives from the weights of lanes 0, 1, 2 (uv_of per lane: (w0 a + w1 b) + w2 c in
 // double, then the differences rounded to float, zero unless both components are finite).
 [[gnu::always_inline]] inline UvDerivatives uv_derivatives(const f64x4 (&w)[3], const TriangleRef& t) {
-    const ClipVertex &v0 = t.corner[0], &v1 = t.corner[1], &v2 = t.corner[2];
-    f64x4 u = w[0] * double(v0.uv.x) + w[1] * double(v1.uv.x) + w[2] * double(v2.uv.x);
-    f64x4 v = w[0] * double(v0.uv.y) + w[1] * double(v1.uv.y) + w[2] * double(v2.uv.y);
+    // Corner i's uv in double, (u_i, v_i), from one conversion of its two floats (exact), then broadcast.
+    f64x2 c[3];
+    for (int i = 0; i < 3; ++i) {  // cvtps2pd as an intrinsic: the generic conversion became two cvtss2sd
+        double two_floats;
+        __builtin_memcpy(&two_floats, &t.corner[i].uv, sizeof two_floats);
+        c[i] = f64x2(_mm_cvtps_pd(_mm_castpd_ps(_mm_set_sd(two_floats))));
+    }
+    f64x4 u = w[0] * __builtin_shufflevector(c[0], c[0], 0, 0, 0, 0) + w[1] * __builtin_shufflevector(c[1], c[1], 0, 0, 0, 0) +
+              w[2] * __builtin_shufflevector(c[2], c[2], 0, 0, 0, 0);
+    f64x4 v = w[0] * __builtin_shufflevector(c[0], c[0], 1, 1, 1, 1) + w[1] * __builtin_shufflevector(c[1], c[1], 1, 1, 1, 1) +
+              w[2] * __builtin_shufflevector(c[2], c[2], 1, 1, 1, 1);
     // dx = (u1 - u0, v1 - v0), dy = (u2 - u0, v2 - v0) in one vector, rounded to float in one conversion.
     f64x4 ahead = __builtin_shufflevector(u, v, 1, 5, 2, 6), from = __builtin_shufflevector(u, v, 0, 4, 0, 4);
     f32x4 d = __builtin_convertvector(ahead - from, f32x4);

@@ -22,6 +22,7 @@ using i32x4 = std::int32_t __attribute__((vector_size(16)));
 using u32x4 = std::uint32_t __attribute__((vector_size(16)));
 using f64x2 = double __attribute__((vector_size(16)));
 using f64x4 = double __attribute__((vector_size(32)));
+using i64x2 = std::int64_t __attribute__((vector_size(16)));
 using i64x4 = std::int64_t __attribute__((vector_size(32)));
 
 struct Vec3x4 {
@@ -41,20 +42,31 @@ static_assert(sizeof(glm::vec3) == 3 * sizeof(float), "four glm::vec3 are 12 con
     __builtin_memcpy(&a, p, sizeof a);
     __builtin_memcpy(&b, reinterpret_cast<const float*>(p) + 4, sizeof b);
     __builtin_memcpy(&c, reinterpret_cast<const float*>(p) + 8, sizeof c);
-    f32x4 x = __builtin_shufflevector(a, b, 0, 3, 6, 6), y = __builtin_shufflevector(a, b, 1, 4, 7, 7);
-    f32x4 z = __builtin_shufflevector(b, c, 1, 4, 7, 7);
-    return {__builtin_shufflevector(x, c, 0, 1, 2, 5), __builtin_shufflevector(y, c, 0, 1, 2, 6),
-            __builtin_shufflevector(a, z, 2, 4, 5, 6)};
+    // Seven shufps, each taking two lanes of its first operand and two of its second (intrinsics, which the
+    // compiler keeps, where generic shuffles were merged into byte shuffles and ors of twice as many instructions).
+    __m128 ma = __m128(a), mb = __m128(b), mc = __m128(c);
+    __m128 x23 = _mm_shuffle_ps(mb, mc, _MM_SHUFFLE(1, 1, 2, 2));   // x2 x2 x3 x3
+    __m128 y01 = _mm_shuffle_ps(ma, mb, _MM_SHUFFLE(0, 0, 1, 1));   // y0 y0 y1 y1
+    __m128 y23 = _mm_shuffle_ps(mb, mc, _MM_SHUFFLE(2, 2, 3, 3));   // y2 y2 y3 y3
+    __m128 z01 = _mm_shuffle_ps(ma, mb, _MM_SHUFFLE(1, 1, 2, 2));   // z0 z0 z1 z1
+    return {f32x4(_mm_shuffle_ps(ma, x23, _MM_SHUFFLE(2, 0, 3, 0))),  // x0 x1 x2 x3
+            f32x4(_mm_shuffle_ps(y01, y23, _MM_SHUFFLE(2, 0, 2, 0))),
+            f32x4(_mm_shuffle_ps(z01, mc, _MM_SHUFFLE(3, 0, 2, 0)))};   // z0 z1 z2 z3
 }
 
 // The lanes of v stored as points out[0..3].
 [[gnu::always_inline]] inline void store_vec3s(glm::vec3* out, const Vec3x4& v) {
-    f32x4 xy_low = __builtin_shufflevector(v.x, v.y, 0, 4, 1, 5);   // x0 y0 x1 y1
-    f32x4 xy_high = __builtin_shufflevector(v.x, v.y, 2, 6, 3, 7);  // x2 y2 x3 y3
-    f32x4 yz_1 = __builtin_shufflevector(v.y, v.z, 1, 5, 1, 5);     // y1 z1
-    f32x4 packed[3] = {__builtin_shufflevector(xy_low, v.z, 0, 1, 4, 2),    // x0 y0 z0 x1
-                       __builtin_shufflevector(yz_1, xy_high, 0, 1, 4, 5),  // y1 z1 x2 y2
-                       __builtin_shufflevector(v.z, xy_high, 2, 6, 7, 3)};  // z2 x3 y3 z3
+    // Two unpacks and seven shufps (intrinsics, as in load_vec3s).
+    __m128 x = __m128(v.x), y = __m128(v.y), z = __m128(v.z);
+    __m128 xy01 = _mm_unpacklo_ps(x, y);                           // x0 y0 x1 y1
+    __m128 xy23 = _mm_unpackhi_ps(x, y);                           // x2 y2 x3 y3
+    __m128 zx01 = _mm_shuffle_ps(z, x, _MM_SHUFFLE(1, 1, 0, 0));   // z0 z0 x1 x1
+    __m128 yz1 = _mm_shuffle_ps(y, z, _MM_SHUFFLE(1, 1, 1, 1));    // y1 y1 z1 z1
+    __m128 zx23 = _mm_shuffle_ps(z, xy23, _MM_SHUFFLE(2, 2, 2, 2)); // z2 z2 x3 x3
+    __m128 yz3 = _mm_shuffle_ps(xy23, z, _MM_SHUFFLE(3, 3, 3, 3));  // y3 y3 z3 z3
+    __m128 packed[3] = {_mm_shuffle_ps(xy01, zx01, _MM_SHUFFLE(2, 0, 1, 0)),   // x0 y0 z0 x1
+                        _mm_shuffle_ps(yz1, xy23, _MM_SHUFFLE(1, 0, 2, 0)),    // y1 z1 x2 y2
+                        _mm_shuffle_ps(zx23, yz3, _MM_SHUFFLE(2, 0, 2, 0))};   // z2 x3 y3 z3
     __builtin_memcpy(out, packed, sizeof packed);
 }
 

@@ -2,6 +2,7 @@
 
 #include "core/normal_map.h"
 #include "core/shading.h"
+#include "core/lanes4.h"
 #include "core/shade_quad.h"
 #include "raster/interpolate.h"
 #include "raster/quad_fragments.h"
@@ -47,6 +48,16 @@ glm::vec3 shading_normal(const ShadeContext& ctx, const TriangleRef& t, const Va
     return facing_viewer(mapped, n, v.world, ctx.view.eye, double_sided);
 }
 
+// The AOVs alone of write_pixel, at slot i of an image that has them.
+[[gnu::always_inline]] inline void write_aovs(const OutputChannels& out, std::ptrdiff_t i, float eye_depth,
+                                              glm::vec3 normal, int object_id, glm::vec2 uv) {
+    out.depth[i] = eye_depth;
+    for (int c = 0; c < 3; ++c) out.normal[3 * i + c] = normal[c];
+    out.object_id[i] = float(object_id);
+    out.uv[2 * i] = uv.x;
+    out.uv[2 * i + 1] = uv.y;
+}
+
 // Writes pixel (x, y) of a fragment shaded `colour`: its RGBA and, where the image has them, its AOVs (Fragment's
 // spaces and units).
 [[gnu::always_inline]] inline void write_pixel(const OutputChannels& out, int x, int y, glm::vec3 colour,
@@ -54,11 +65,28 @@ glm::vec3 shading_normal(const ShadeContext& ctx, const TriangleRef& t, const Va
     std::ptrdiff_t i = std::ptrdiff_t(y) * out.row_stride + x;
     out.rgba[i] = glm::vec4(colour, 1.0f);
     if (!out.depth) return;
-    out.depth[i] = eye_depth;
-    for (int c = 0; c < 3; ++c) out.normal[3 * i + c] = normal[c];
-    out.object_id[i] = float(object_id);
-    out.uv[2 * i] = uv.x;
-    out.uv[2 * i + 1] = uv.y;
+    write_aovs(out, i, eye_depth, normal, object_id, uv);
+}
+
+// The RGBA of a whole quad at (qx, qy) shaded colour[k] (lane k, the batch's quad order), alpha 1, as write_pixel
+// writes it lane by lane: the twelve floats loaded as three vectors (as they were stored), each pixel's three
+// shuffled into place and its alpha set with an and and an or (baseline SSE2 has no blend), one 32-byte pair per row.
+[[gnu::always_inline]] inline void write_quad_rgba(const OutputChannels& out, int qx, int qy,
+                                                   const glm::vec3 (&colour)[4]) {
+    using lanes4::f32x4, lanes4::i32x4;
+    static_assert(sizeof(glm::vec4) == 4 * sizeof(float) && sizeof colour == 3 * sizeof(f32x4));
+    f32x4 a, b, c;  // r0 g0 b0 r1 | g1 b1 r2 g2 | b2 r3 g3 b3
+    __builtin_memcpy(&a, colour, sizeof a);
+    __builtin_memcpy(&b, reinterpret_cast<const float*>(colour) + 4, sizeof b);
+    __builtin_memcpy(&c, reinterpret_cast<const float*>(colour) + 8, sizeof c);
+    const i32x4 rgb = {-1, -1, -1, 0}, alpha = {0, 0, 0, 0x3f800000};  // 0x3f800000: 1.0f
+    auto opaque = [&](f32x4 v) { return f32x4((i32x4(v) & rgb) | alpha); };
+    f32x4 p1 = __builtin_shufflevector(__builtin_shufflevector(a, b, 3, 3, 4, 4), b, 0, 2, 5, 5);  // r1 g1 b1 .
+    f32x4 p2 = __builtin_shufflevector(b, c, 2, 3, 4, 4), p3 = __builtin_shufflevector(c, c, 1, 2, 3, 3);
+    f32x4 top[2] = {opaque(a), opaque(p1)}, bottom[2] = {opaque(p2), opaque(p3)};
+    glm::vec4* row = out.rgba + (std::ptrdiff_t(qy) * out.row_stride + qx);
+    __builtin_memcpy(row, top, sizeof top);
+    __builtin_memcpy(row + out.row_stride, bottom, sizeof bottom);
 }
 
 // Writes fragment k of the batch, shaded `colour`, to its pixel.
@@ -73,9 +101,10 @@ void QuadCache::begin_quad(bool new_tile) {
     if (new_tile) recent_count = 0, recent_next = 0;
 }
 
-const QuadCache::Recent& QuadCache::set_up(const ShadeContext& ctx, FragmentBatch& batch, TriangleId id) {
+const QuadCache::Recent& QuadCache::find_or_add(const ShadeContext& ctx, FragmentBatch& batch, TriangleId id) {
     for (int i = 0; i < recent_count; ++i)
-        if (recent[i].id == id) return recent[i];
+        if (recent[i].id == id) return recent[last = i];
+    last = recent_next;
     Recent& r = recent[recent_next];
     recent_next = (recent_next + 1) % recent_size;
     recent_count = std::min(recent_count + 1, recent_size);
@@ -84,8 +113,11 @@ const QuadCache::Recent& QuadCache::set_up(const ShadeContext& ctx, FragmentBatc
     batch.triangles.push_back(ctx.geometry.ref(id));
     r.setup = triangle_setup(batch.triangles.back());
     r.mesh = &ctx.scene.meshes[std::size_t(batch.triangles.back().tri.mesh)];
+    r.material = r.mesh->material, r.object_id = r.mesh->object_id;
     r.normal_mapped = is_normal_mapped(ctx.scene, *r.mesh);
-    r.double_sided = ctx.scene.materials[std::size_t(r.mesh->material)].double_sided;
+    const Material& material = ctx.scene.materials[std::size_t(r.mesh->material)];
+    r.double_sided = material.double_sided;
+    r.mirror = material.mirror;
     return r;
 }
 
@@ -224,20 +256,32 @@ Fragment make_fragment(const ShadeContext& ctx, const TriangleRef& t, const Tria
 
 namespace {
 
-// The triangle seen at each lane of the quad at (qx, qy): `none` outside `rect` or where nothing is.
-void quad_ids(const PixelRect& rect, const VisibilityBuffer& vis, int qx, int qy, TriangleId (&id)[4]) {
-    if (qx >= rect.x0 && qx + 1 <= rect.x1 && qy >= rect.y0 && qy + 1 <= rect.y1) {  // inside: every tile's quads
-        const TriangleId* top = vis.triangle.data() + vis.index(qx, qy);   // but where an edge is odd
-        const TriangleId* bottom = top + vis.width;
-        id[0] = top[0], id[1] = top[1], id[2] = bottom[0], id[3] = bottom[1];
-        return;
+// The triangle ids of a tile's visibility buffer, read quad by quad. Copies of the buffer's fields, which the
+// stores of gathering and shading could alias as far as the compiler knows: held in registers over the tile.
+struct TileIds {
+    PixelRect rect;  // the tile's pixels: `none` outside
+    const TriangleId* data;
+    std::ptrdiff_t width;
+    int x0, y0;  // the buffer's first pixel
+
+    TileIds(const PixelRect& r, const VisibilityBuffer& vis)
+        : rect(r), data(vis.triangle.data()), width(vis.width), x0(vis.rect.x0), y0(vis.rect.y0) {}
+    TriangleId at(int x, int y) const { return data[std::ptrdiff_t(y - y0) * width + (x - x0)]; }
+    // The triangle seen at each lane of the quad at (qx, qy), whose two rows lie in `rect` when `rows`.
+    void quad(int qx, int qy, bool rows, TriangleId (&id)[4]) const {
+        if (rows && qx >= rect.x0 && qx + 1 <= rect.x1) {  // inside: every tile's quads but where an edge is odd
+            const TriangleId* top = data + (std::ptrdiff_t(qy - y0) * width + (qx - x0));
+            const TriangleId* bottom = top + width;
+            id[0] = top[0], id[1] = top[1], id[2] = bottom[0], id[3] = bottom[1];
+            return;
+        }
+        for (int k = 0; k < 4; ++k) {
+            int x = qx + (k & 1), y = qy + (k >> 1);
+            bool inside = x >= rect.x0 && x <= rect.x1 && y >= rect.y0 && y <= rect.y1;
+            id[k] = inside ? at(x, y) : VisibilityBuffer::none;
+        }
     }
-    for (int k = 0; k < 4; ++k) {
-        int x = qx + (k & 1), y = qy + (k >> 1);
-        bool inside = x >= rect.x0 && x <= rect.x1 && y >= rect.y0 && y <= rect.y1;
-        id[k] = inside ? vis.triangle[vis.index(x, y)] : VisibilityBuffer::none;
-    }
-}
+};
 
 // Appends lane k of a quad (quad_fragments.h) as append_quad_lanes appends each of a whole quad's.
 void push_lane(FragmentBatch& b, const QuadLanes& q, int k, const QuadStamp& stamp) {
@@ -300,6 +344,7 @@ void shade_pending(const ShadeContext& ctx, DirectQuads& direct) {
                                             std::span<float>(direct.visibility).subspan(j * per_quad, per_quad));
         }
     }
+    const OutputChannels out = direct.out;  // a copy: the compiler need not reload it after each store
     for (std::size_t j = 0; j < direct.count; ++j) {
         const QuadLanes& q = direct.pending[j].q;
         const QuadStamp& stamp = direct.pending[j].stamp;
@@ -308,33 +353,47 @@ void shade_pending(const ShadeContext& ctx, DirectQuads& direct) {
         SurfaceQuad points{q.world, q.normal, q.uv, q.duv.dx, q.duv.dy, stamp.material};
         glm::vec3 colour[4];
         shade_quad(ctx.scene, points, ctx.view.eye, visibility, colour);
-        for (int k = 0; k < 4; ++k)
-            write_pixel(direct.out, stamp.qx + (k & 1), stamp.qy + (k >> 1), colour[k], q.eye_depth[k],
-                        q.normal[k], stamp.object_id, q.uv[k]);
+        write_quad_rgba(out, stamp.qx, stamp.qy, colour);
+        if (out.depth)
+            for (int k = 0; k < 4; ++k)
+                write_aovs(out, std::ptrdiff_t(stamp.qy + (k >> 1)) * out.row_stride + stamp.qx + (k & 1),
+                           q.eye_depth[k], q.normal[k], stamp.object_id, q.uv[k]);
     }
     direct.shaded += 4 * direct.count;
     direct.count = 0;
 }
 
+// What gather_direct did with a whole quad.
+enum class Direct { pending, not_taken, failed };
+
+// The whole quad at (qx, qy), seeing triangle `id`, computed four lanes at once (quad_fragments.h) and kept among
+// `direct`'s pending quads (shaded by shade_pending) where it takes it: a mesh without a normal map, not a mirror
+// whose radiance an evaluator gives. `not_taken` for the other meshes; `failed`, having added nothing, where
+// quad_lanes leaves the quad to make_fragment. Inline in the tile's loop: the common quad costs no call but
+// quad_lanes'.
+[[gnu::always_inline]] inline Direct gather_direct(const ShadeContext& ctx, int qx, int qy, TriangleId id,
+                                                   QuadCache& quad, FragmentBatch& batch, DirectQuads& direct) {
+    const QuadCache::Recent& r = quad.set_up(ctx, batch, id);  // as get() would for the quad's first pixel
+    if (r.normal_mapped || (r.mirror && ctx.evaluators.radiance)) return Direct::not_taken;
+    DirectQuads::Pending& p = direct.pending[direct.count];
+    if (!quad_lanes(r.setup, batch.triangles[r.batch_index], batch.centres.quad(qx, qy), ctx.interpolation,
+                    ctx.view.eye, r.double_sided, p.q, false))
+        return Direct::failed;
+    p.stamp = {qx, qy, r.material, r.object_id, r.batch_index};
+    if (++direct.count == DirectQuads::capacity) shade_pending(ctx, direct);
+    return Direct::pending;
+}
+
 // The lanes `lanes` of the quad at (qx, qy), all seeing triangle `id` of a mesh without a normal map, computed four
-// at once (quad_fragments.h), helper lanes included: a whole quad kept among `direct`'s pending quads where it takes
-// it (shaded by shade_pending), else gathered into the batch. Returns false, having added no fragment, for any
-// other mesh or where quad_lanes leaves the quad to make_fragment.
+// at once (quad_fragments.h), helper lanes included, gathered into the batch. Returns false, having added no
+// fragment, for any other mesh or where quad_lanes leaves the quad to make_fragment.
 bool gather_lanes(const ShadeContext& ctx, int qx, int qy, TriangleId id, unsigned lanes, QuadCache& quad,
-                  FragmentBatch& batch, DirectQuads* direct) {
+                  FragmentBatch& batch) {
     const QuadCache::Recent& r = quad.set_up(ctx, batch, id);  // as get() would for the quad's first pixel
     if (r.normal_mapped) return false;
     const TriangleRef& t = batch.triangles[r.batch_index];
-    QuadStamp stamp{qx, qy, r.mesh->material, r.mesh->object_id, r.batch_index};
+    QuadStamp stamp{qx, qy, r.material, r.object_id, r.batch_index};
     QuadCentres centres = batch.centres.quad(qx, qy);
-    if (lanes == 15u && direct &&
-        !(ctx.evaluators.radiance && ctx.scene.materials[std::size_t(stamp.material)].mirror)) {
-        DirectQuads::Pending& p = direct->pending[direct->count];
-        if (!quad_lanes(r.setup, t, centres, ctx.interpolation, ctx.view.eye, r.double_sided, p.q, false)) return false;
-        p.stamp = stamp;
-        if (++direct->count == DirectQuads::capacity) shade_pending(ctx, *direct);
-        return true;
-    }
     if (lanes == 15u)
         return append_quad_lanes(r.setup, t, centres, ctx.interpolation, ctx.view.eye, r.double_sided, stamp, batch);
     QuadLanes q;
@@ -358,15 +417,18 @@ void gather_pixels(const ShadeContext& ctx, int qx, int qy, TriangleId id, unsig
     }
 }
 
-// Adds the covered pixels of the quad at (qx, qy) that lie in `rect` to the batch, triangle by triangle (in the
-// order of their first lane).
-void gather_quad(const ShadeContext& ctx, const PixelRect& rect, const VisibilityBuffer& vis, int qx, int qy,
-                 QuadCache& quad, FragmentBatch& batch, DirectQuads* direct) {
+// Adds the covered pixels of the quad at (qx, qy) that lie in ids.rect to the batch (`rows`: both its rows do),
+// triangle by triangle (in the order of their first lane).
+void gather_quad(const ShadeContext& ctx, const TileIds& ids, bool rows, int qx, int qy, QuadCache& quad,
+                 FragmentBatch& batch, DirectQuads* direct) {
     quad.begin_quad();
     TriangleId id[4];
-    quad_ids(rect, vis, qx, qy, id);
+    ids.quad(qx, qy, rows, id);
     if (id[0] == id[1] && id[0] == id[2] && id[0] == id[3]) {  // one triangle over the whole quad, or none
-        if (id[0] != VisibilityBuffer::none && !gather_lanes(ctx, qx, qy, id[0], 15u, quad, batch, direct))
+        if (id[0] == VisibilityBuffer::none) return;
+        Direct d = direct ? gather_direct(ctx, qx, qy, id[0], quad, batch, *direct) : Direct::not_taken;
+        if (d == Direct::pending) return;
+        if (d == Direct::failed || !gather_lanes(ctx, qx, qy, id[0], 15u, quad, batch))
             gather_pixels(ctx, qx, qy, id[0], 15u, quad, batch);
         return;
     }
@@ -376,7 +438,7 @@ void gather_quad(const ShadeContext& ctx, const PixelRect& rect, const Visibilit
         unsigned lanes = 0;
         for (int j = k; j < 4; ++j) lanes |= id[j] == id[k] ? 1u << j : 0u;
         done |= lanes;
-        if (!gather_lanes(ctx, qx, qy, id[k], lanes, quad, batch, nullptr))
+        if (!gather_lanes(ctx, qx, qy, id[k], lanes, quad, batch))
             gather_pixels(ctx, qx, qy, id[k], lanes, quad, batch);
     }
 }
@@ -412,8 +474,12 @@ void gather_tile_direct(const ShadeContext& ctx, const PixelRect& rect, const Vi
     batch.centres.set(rect, {ctx.view.width, ctx.view.height});
     QuadCache quad;
     quad.begin_quad(true);
-    for (int qy = rect.y0 & ~1; qy <= rect.y1; qy += 2)
-        for (int qx = rect.x0 & ~1; qx <= rect.x1; qx += 2) gather_quad(ctx, rect, vis, qx, qy, quad, batch, direct);
+    const TileIds ids(rect, vis);
+    const PixelRect& r = ids.rect;
+    for (int qy = r.y0 & ~1; qy <= r.y1; qy += 2) {
+        bool rows = qy >= r.y0 && qy + 1 <= r.y1;
+        for (int qx = r.x0 & ~1; qx <= r.x1; qx += 2) gather_quad(ctx, ids, rows, qx, qy, quad, batch, direct);
+    }
     if (direct) shade_pending(ctx, *direct);
     batch.end();
 }

@@ -248,20 +248,28 @@ struct QuadCache {
         std::uint32_t batch_index = 0;
         TriangleSetup setup;
         const Mesh* mesh = nullptr;
+        int material = 0, object_id = 0;  // its mesh's
         bool normal_mapped = false;  // core/normal_map.h is_normal_mapped of its mesh
         bool double_sided = false;   // its material's
+        bool mirror = false;         // its material's Material::mirror
     };
     static constexpr int recent_size = 8;
     Entry entries[4];
     int count = 0;               // entries of the current quad
     Recent recent[recent_size];  // round robin
     int recent_count = 0, recent_next = 0;
+    int last = 0;                // the slot set_up returned last (valid while recent_count > 0)
 
     // Starts a quad; `new_tile` also forgets the recent triangles (a new batch).
     void begin_quad(bool new_tile = false);
     const Entry& get(const ShadeContext& ctx, FragmentBatch& batch, TriangleId id, int qx, int qy);
-    // Triangle `id` copied into the batch and set up, or found among the recent ones.
-    const Recent& set_up(const ShadeContext& ctx, FragmentBatch& batch, TriangleId id);
+    // Triangle `id` copied into the batch and set up, or found among the recent ones. Inline for the common case,
+    // the triangle of the quad before.
+    const Recent& set_up(const ShadeContext& ctx, FragmentBatch& batch, TriangleId id) {
+        if (recent_count > 0 && recent[last].id == id) return recent[last];
+        return find_or_add(ctx, batch, id);
+    }
+    const Recent& find_or_add(const ShadeContext& ctx, FragmentBatch& batch, TriangleId id);
 };
 
 // Scratch space of the shading stage, reused from tile to tile by one thread.

@@ -295,6 +295,10 @@ TEST_CASE("whole quads shaded without the batch give the batch's bits, shadow ev
         }
     CHECK(whole > 100);
     CHECK(counter.quads->load() == whole);
+    // Colour alone (a quad's RGBA written two pixels per row at once, no AOV): the batch's colour bits.
+    Image colour = render_view(s, view, s.raster, direct, counts, Image{}, false);
+    CHECK(colour.aovs.empty());
+    CHECK(same_bits(colour.rgba.data(), expected.rgba.data(), expected.rgba.size() * sizeof(glm::vec4)));
 
     // No evaluator at all: whole quads shaded without the batch too, the same bits as with a visibility of 1.
     EffectEvaluators none, lit;

@@ -1,5 +1,7 @@
 #include "raster/rasterize.h"
 
+#include <immintrin.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -64,19 +66,18 @@ struct RowEquations {
     double z0, z1, z2, area;
 };
 
-// Pixels k .. k + 3 of a row (`lanes` of them used, 1 to 4) held in `depth` / `ids`: the depth test with the
-// triangle's depth, writing the nearer; returns how many of the used lanes are covered.
+// Four pixels of a row (`lanes` of them used, 1 to 4) with edge functions e[i] held in `depth` / `ids`: the depth
+// test with the triangle's depth, writing the nearer; returns how many of the used lanes are covered. The lanes'
+// coverage as four bits (one SSE movemask) decides, and counts, without a lane extracted.
 template <bool with_ids>
-[[gnu::always_inline]] inline int rasterize_lanes(const RowEquations& q, int k, int lanes, float* depth,
+[[gnu::always_inline]] inline int rasterize_lanes(const RowEquations& q, const f64x4 (&e)[3], int lanes, float* depth,
                                                   TriangleId* ids, TriangleId id) {
-    const f64x4 lane = {0.0, 1.0, 2.0, 3.0};
     const i32x4 lane_index = {0, 1, 2, 3};
-    f64x4 kd = double(k) + lane;  // exact: small integers
-    f64x4 e0 = q.r0 + kd * q.dx0, e1 = q.r1 + kd * q.dx1, e2 = q.r2 + kd * q.dx2;
-    i64x4 in64 = (e0 >= q.b0) & (e1 >= q.b1) & (e2 >= q.b2);
+    i64x4 in64 = (e[0] >= q.b0) & (e[1] >= q.b1) & (e[2] >= q.b2);
     i32x4 in = __builtin_convertvector(in64, i32x4) & (lane_index < lanes);
-    if (!(in[0] | in[1] | in[2] | in[3])) return 0;  // outside the triangle: no depth to compute or test
-    f32x4 z = __builtin_convertvector((e0 * q.z0 + e1 * q.z1 + e2 * q.z2) / q.area, f32x4);  // depth_at
+    unsigned mask = unsigned(_mm_movemask_ps(__m128(in)));
+    if (mask == 0) return 0;  // outside the triangle: no depth to compute or test
+    f32x4 z = __builtin_convertvector((e[0] * q.z0 + e[1] * q.z1 + e[2] * q.z2) / q.area, f32x4);  // depth_at
     f32x4 old;
     __builtin_memcpy(&old, depth, sizeof old);
     i32x4 nearer = in & (z < old);  // false for NaN: never written
@@ -88,19 +89,19 @@ template <bool with_ids>
         u32x4 kept_ids = nearer ? u32x4{id, id, id, id} : old_ids;
         __builtin_memcpy(ids, &kept_ids, sizeof kept_ids);
     }
-    return -(in[0] + in[1] + in[2] + in[3]);
+    return int((0x4332322132212110ull >> (4 * mask)) & 15u);  // the bits set in mask
 }
 
 // The last 1 to 3 pixels of a row, through a 4-lane copy so that no lane reads or writes past the row.
 template <bool with_ids>
-[[gnu::always_inline]] inline int rasterize_tail(const RowEquations& q, int k, int lanes, float* depth,
+[[gnu::always_inline]] inline int rasterize_tail(const RowEquations& q, const f64x4 (&e)[3], int lanes, float* depth,
                                                  TriangleId* ids, TriangleId id) {
     float d[4] = {0.0f, 0.0f, 0.0f, 0.0f};
     TriangleId t[4] = {0, 0, 0, 0};
     for (int i = 0; i < lanes; ++i) d[i] = depth[i];
     if constexpr (with_ids)
         for (int i = 0; i < lanes; ++i) t[i] = ids[i];
-    int covered = rasterize_lanes<with_ids>(q, k, lanes, d, t, id);
+    int covered = rasterize_lanes<with_ids>(q, e, lanes, d, t, id);
     for (int i = 0; i < lanes; ++i) depth[i] = d[i];
     if constexpr (with_ids)
         for (int i = 0; i < lanes; ++i) ids[i] = t[i];
@@ -125,8 +126,9 @@ template <bool with_ids>
 
 // One triangle inside r (within vis.rect), a row at a time, over each row's row_span. The edge functions are
 // integers below 2^50 (setup.h bounds the fixed-point coordinates to 2^24), so in double they and every step of
-// them are exact: E_i at pixel k of a row is row_i + k * dx_i, computed per pixel independently, and the coverage
-// test E_i >= bias_i and depth_at's arithmetic give the same results as the quad traversal in 64-bit integers.
+// them are exact: E_i at pixel k of a row, row_i + k * dx_i at the span's first four pixels and then stepped four
+// pixels at a time, is the integer however it is reached, and the coverage test E_i >= bias_i and depth_at's
+// arithmetic give the same results as the quad traversal in 64-bit integers.
 template <bool with_ids>
 [[gnu::always_inline]] inline std::uint64_t rasterize_triangle(const RasterTri& t, TriangleId id, const PixelRect& r,
                                                                VisibilityBuffer& vis) {
@@ -134,6 +136,8 @@ template <bool with_ids>
     RowEquations q{0.0, 0.0, 0.0, double(eq.dx[0]), double(eq.dx[1]), double(eq.dx[2]), double(eq.bias[0]),
                    double(eq.bias[1]), double(eq.bias[2]), t.p[0].z, t.p[1].z, t.p[2].z, double(t.area)};
     const int n = r.x1 - r.x0 + 1;
+    const f64x4 lane = {0.0, 1.0, 2.0, 3.0};
+    const f64x4 step[3] = {4.0 * (f64x4{} + q.dx0), 4.0 * (f64x4{} + q.dx1), 4.0 * (f64x4{} + q.dx2)};
     std::uint64_t covered = 0;
     for (int y = r.y0; y <= r.y1; ++y) {
         std::int64_t dy = y - r.y0;
@@ -143,11 +147,16 @@ template <bool with_ids>
         TriangleId* ids = with_ids ? vis.triangle.data() + vis.index(r.x0, y) : nullptr;
         int k = 0, end = 0;
         row_span(q, n, k, end);
-        for (; k + 4 <= end; k += 4)
-            covered += std::uint64_t(rasterize_lanes<with_ids>(q, k, 4, depth + k, with_ids ? ids + k : nullptr, id));
+        if (k >= end) continue;
+        f64x4 kd = double(k) + lane;  // exact: small integers
+        f64x4 e[3] = {q.r0 + kd * q.dx0, q.r1 + kd * q.dx1, q.r2 + kd * q.dx2};
+        for (; k + 4 <= end; k += 4) {
+            covered += std::uint64_t(rasterize_lanes<with_ids>(q, e, 4, depth + k, with_ids ? ids + k : nullptr, id));
+            e[0] += step[0], e[1] += step[1], e[2] += step[2];
+        }
         if (k < end)
             covered +=
-                std::uint64_t(rasterize_tail<with_ids>(q, k, end - k, depth + k, with_ids ? ids + k : nullptr, id));
+                std::uint64_t(rasterize_tail<with_ids>(q, e, end - k, depth + k, with_ids ? ids + k : nullptr, id));
     }
     return covered;
 }

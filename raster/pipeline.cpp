@@ -3,6 +3,7 @@
 #include "raster/environment_map.h"
 
 #include <glm/matrix.hpp>
+#include <immintrin.h>
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
@@ -29,6 +30,23 @@ void add(PassCounts& pass, const std::vector<TileCounts>& tiles) {
     }
 }
 
+// Calls f(i) for each i in [0, n) with seen[i] == none, four ids compared at once (one SSE movemask), so that a
+// covered run costs a compare per four pixels.
+template <class F> void for_each_uncovered(const TriangleId* seen, int n, F&& f) {
+    using u32x4 = std::uint32_t __attribute__((vector_size(16)));
+    using i32x4 = std::int32_t __attribute__((vector_size(16)));
+    int i = 0;
+    for (; i + 4 <= n; i += 4) {
+        u32x4 ids;
+        __builtin_memcpy(&ids, seen + i, sizeof ids);
+        i32x4 none = ids == VisibilityBuffer::none;
+        for (unsigned mask = unsigned(_mm_movemask_ps(__m128(none))); mask != 0; mask &= mask - 1)
+            f(i + __builtin_ctz(mask));
+    }
+    for (; i < n; ++i)
+        if (seen[i] == VisibilityBuffer::none) f(i);
+}
+
 // The pixels of `rect` that no triangle covers in `vis` (all of them when `vis` is null: a tile no triangle
 // overlaps): the environment along their direction (15.3, as draw_environment_background) or the background
 // colour, alpha 1.
@@ -40,16 +58,18 @@ void fill_uncovered_opaque(const Scene& scene, const View& view, const glm::dmat
         const TriangleId* seen = vis ? vis->triangle.data() + vis->index(rect.x0, y) : nullptr;
         glm::vec4* row = out.rgba + std::ptrdiff_t(y) * out.row_stride + rect.x0;
         if (inverse_vp) {
-            for (int i = 0; i < n; ++i)
-                if (!seen || seen[i] == VisibilityBuffer::none)
-                    row[i] = glm::vec4(
-                        environment_background(scene, *inverse_vp, rect.x0 + i, y, view.width, view.height, lookup),
-                        1.0f);
+            auto environment = [&](int i) {
+                row[i] = glm::vec4(
+                    environment_background(scene, *inverse_vp, rect.x0 + i, y, view.width, view.height, lookup), 1.0f);
+            };
+            if (seen)
+                for_each_uncovered(seen, n, environment);
+            else
+                for (int i = 0; i < n; ++i) environment(i);
         } else if (!seen) {
             std::fill_n(row, n, background);
         } else {
-            for (int i = 0; i < n; ++i)
-                if (seen[i] == VisibilityBuffer::none) row[i] = background;
+            for_each_uncovered(seen, n, [&](int i) { row[i] = background; });
         }
     }
 }
@@ -143,9 +163,12 @@ void render_views(const Scene& scene, const RasterParams& params, std::span<View
             tbb::this_task_arena::isolate([&] {  // as render_view's tiles
                 auto& [vis, scratch] = buffers.local();
                 vis.reset(rect);
-                st.tiles[std::size_t(tile)].rasterized = rasterize_tile(st.geometry, ids, rect, vis);
-                st.tiles[std::size_t(tile)].shaded = shade_tile(contexts[j], rect, vis, job.out, scratch);
-                fill_uncovered_opaque(scene, job.view, inverse_vp, job.evaluators->environment, rect, &vis, job.out);
+                TileCounts& counts = st.tiles[std::size_t(tile)];
+                counts.rasterized = rasterize_tile(st.geometry, ids, rect, vis);
+                counts.shaded = shade_tile(contexts[j], rect, vis, job.out, scratch);
+                if (counts.shaded < rect.pixels())  // else every pixel was covered and shaded
+                    fill_uncovered_opaque(scene, job.view, inverse_vp, job.evaluators->environment, rect, &vis,
+                                          job.out);
             });
         }
     });

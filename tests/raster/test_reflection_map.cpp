@@ -283,8 +283,9 @@ bool same_counts(const raster::PassCounts& a, const raster::PassCounts& b) {
 TEST_CASE("reflection map: faces rendered as one job are each face's own pass, rows bottom-up, alpha 1",
           "[reflection_map][threads]") {
     // fig15_8 (a textured ground, a cube, a mirror sphere) with a second mirror sphere, so that each probe's faces
-    // see the other mirror through their own evaluators; faces of 40 pixels (partial tiles); with and without an
-    // environment behind them.
+    // see the other mirror through their own evaluators; faces of 40 and 38 pixels (partial tiles, 38: of rows that
+    // are no multiple of four pixels, as the scan for uncovered pixels takes them); with and without an environment
+    // behind them.
     bool environment = GENERATE(false, true);
     Scene s = load_scene(std::string(RT_SOURCE_DIR) + "/scenes/fig15_8_moved_cube.json", {});
     Mesh second = make_sphere(0.5f, 24, 12, {1, 1});
@@ -295,7 +296,7 @@ TEST_CASE("reflection map: faces rendered as one job are each face's own pass, r
         for (int f = 0; f < 6; ++f) faces[std::size_t(f)] = Image(4, 4, glm::vec4(0.1f * float(f), 0.5f, 1.0f, 1.0f));
         s.environment.cube = cube_from_faces("faces", std::move(faces));
     }
-    const int n = 40;
+    const int n = GENERATE(40, 38);
     const glm::vec3 probe[2] = {{0.0f, 1.0f, 0.0f}, {-1.8f, 0.5f, 0.6f}};
     const int hidden[2] = {1, 3};
     raster::EffectEvaluators evaluators[2];

@@ -92,19 +92,25 @@ template <bool with_ids>
     return int((0x4332322132212110ull >> (4 * mask)) & 15u);  // the bits set in mask
 }
 
+// The first `n` (1 to 3) elements of `from` copied to `to`, element by element: a loop of variable length would
+// be a library memcpy call.
+template <class T> [[gnu::always_inline]] inline void copy_first(T* to, const T* from, int n) {
+    to[0] = from[0];
+    if (n > 1) to[1] = from[1];
+    if (n > 2) to[2] = from[2];
+}
+
 // The last 1 to 3 pixels of a row, through a 4-lane copy so that no lane reads or writes past the row.
 template <bool with_ids>
 [[gnu::always_inline]] inline int rasterize_tail(const RowEquations& q, const f64x4 (&e)[3], int lanes, float* depth,
                                                  TriangleId* ids, TriangleId id) {
     float d[4] = {0.0f, 0.0f, 0.0f, 0.0f};
     TriangleId t[4] = {0, 0, 0, 0};
-    for (int i = 0; i < lanes; ++i) d[i] = depth[i];
-    if constexpr (with_ids)
-        for (int i = 0; i < lanes; ++i) t[i] = ids[i];
+    copy_first(d, depth, lanes);
+    if constexpr (with_ids) copy_first(t, ids, lanes);
     int covered = rasterize_lanes<with_ids>(q, e, lanes, d, t, id);
-    for (int i = 0; i < lanes; ++i) depth[i] = d[i];
-    if constexpr (with_ids)
-        for (int i = 0; i < lanes; ++i) ids[i] = t[i];
+    copy_first(depth, d, lanes);
+    if constexpr (with_ids) copy_first(ids, t, lanes);
     return covered;
 }
 

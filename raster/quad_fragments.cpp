@@ -21,8 +21,9 @@ using namespace lanes4;
 // errno check per lane.
 [[gnu::always_inline]] inline f32x4 sqrt_lanes(f32x4 v) { return f32x4(_mm_sqrt_ps(__m128(v))); }
 
-// Whether some lane of a double comparison's mask is true: the halves or'ed, their sign bits in one instruction.
-[[gnu::always_inline]] inline bool any_lane(i64x4 m) {
+// Whether some lane of a double comparison's mask is true: the halves or'ed, their sign bits in one instruction (by
+// reference, as barycentric's vectors).
+[[gnu::always_inline]] inline bool any_lane(const i64x4& m) {
     i64x2 low = __builtin_shufflevector(m, m, 0, 1), high = __builtin_shufflevector(m, m, 2, 3);
     return _mm_movemask_pd(__m128d(low | high)) != 0;
 }

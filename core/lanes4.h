@@ -34,6 +34,13 @@ struct Vec3x4 {
 [[gnu::always_inline]] inline bool all_lanes(i32x4 m) { return _mm_movemask_ps(__m128(m)) == 15; }
 [[gnu::always_inline]] inline bool no_lane(i32x4 m) { return _mm_movemask_ps(__m128(m)) == 0; }
 
+// Whether some lane of a double comparison's mask is true: the halves or'ed, their sign bits in one instruction
+// (by reference: 32-byte vectors are not passed in registers by the baseline build).
+[[gnu::always_inline]] inline bool any_lane(const i64x4& m) {
+    i64x2 low = __builtin_shufflevector(m, m, 0, 1), high = __builtin_shufflevector(m, m, 2, 3);
+    return _mm_movemask_pd(__m128d(low | high)) != 0;
+}
+
 static_assert(sizeof(glm::vec3) == 3 * sizeof(float), "four glm::vec3 are 12 consecutive floats");
 
 // Points p[0..3] as one vector per coordinate.

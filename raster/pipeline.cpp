@@ -1,5 +1,6 @@
 #include "raster/pipeline.h"
 
+#include "core/lanes4.h"
 #include "raster/environment_map.h"
 
 #include <glm/matrix.hpp>
@@ -33,8 +34,7 @@ void add(PassCounts& pass, const std::vector<TileCounts>& tiles) {
 // Calls f(i) for each i in [0, n) with seen[i] == none, four ids compared at once (one SSE movemask), so that a
 // covered run costs a compare per four pixels.
 template <class F> void for_each_uncovered(const TriangleId* seen, int n, F&& f) {
-    using u32x4 = std::uint32_t __attribute__((vector_size(16)));
-    using i32x4 = std::int32_t __attribute__((vector_size(16)));
+    using lanes4::u32x4, lanes4::i32x4;
     int i = 0;
     for (; i + 4 <= n; i += 4) {
         u32x4 ids;

@@ -21,13 +21,6 @@ using namespace lanes4;
 // errno check per lane.
 [[gnu::always_inline]] inline f32x4 sqrt_lanes(f32x4 v) { return f32x4(_mm_sqrt_ps(__m128(v))); }
 
-// Whether some lane of a double comparison's mask is true: the halves or'ed, their sign bits in one instruction (by
-// reference, as barycentric's vectors).
-[[gnu::always_inline]] inline bool any_lane(const i64x4& m) {
-    i64x2 low = __builtin_shufflevector(m, m, 0, 1), high = __builtin_shufflevector(m, m, 2, 3);
-    return _mm_movemask_pd(__m128d(low | high)) != 0;
-}
-
 // interpolate.h ndc_edge(a, b, p) * inv_area per lane (by reference: 32-byte vectors are not passed in registers
 // by the baseline build).
 [[gnu::always_inline]] inline void barycentric(glm::dvec2 a, glm::dvec2 b, const f64x4& px, const f64x4& py,
@@ -75,9 +68,11 @@ using namespace lanes4;
         __builtin_memcpy(&two_floats, &t.corner[i].uv, sizeof two_floats);
         c[i] = f64x2(_mm_cvtps_pd(_mm_castpd_ps(_mm_set_sd(two_floats))));
     }
-    f64x4 u = w[0] * __builtin_shufflevector(c[0], c[0], 0, 0, 0, 0) + w[1] * __builtin_shufflevector(c[1], c[1], 0, 0, 0, 0) +
+    f64x4 u = w[0] * __builtin_shufflevector(c[0], c[0], 0, 0, 0, 0) +
+              w[1] * __builtin_shufflevector(c[1], c[1], 0, 0, 0, 0) +
               w[2] * __builtin_shufflevector(c[2], c[2], 0, 0, 0, 0);
-    f64x4 v = w[0] * __builtin_shufflevector(c[0], c[0], 1, 1, 1, 1) + w[1] * __builtin_shufflevector(c[1], c[1], 1, 1, 1, 1) +
+    f64x4 v = w[0] * __builtin_shufflevector(c[0], c[0], 1, 1, 1, 1) +
+              w[1] * __builtin_shufflevector(c[1], c[1], 1, 1, 1, 1) +
               w[2] * __builtin_shufflevector(c[2], c[2], 1, 1, 1, 1);
     // dx = (u1 - u0, v1 - v0), dy = (u2 - u0, v2 - v0) in one vector, rounded to float in one conversion.
     f64x4 ahead = __builtin_shufflevector(u, v, 1, 5, 2, 6), from = __builtin_shufflevector(u, v, 0, 4, 0, 4);

@@ -42,8 +42,10 @@ using namespace lanes4;
     static_assert(sizeof(glm::vec4) == sizeof(f32x4));
     f32x4 p[4];
     __builtin_memcpy(p, t, sizeof p);
-    f32x4 xy01 = __builtin_shufflevector(p[0], p[1], 0, 4, 1, 5), xy23 = __builtin_shufflevector(p[2], p[3], 0, 4, 1, 5);
-    f32x4 zw01 = __builtin_shufflevector(p[0], p[1], 2, 6, 3, 7), zw23 = __builtin_shufflevector(p[2], p[3], 2, 6, 3, 7);
+    f32x4 xy01 = __builtin_shufflevector(p[0], p[1], 0, 4, 1, 5);
+    f32x4 xy23 = __builtin_shufflevector(p[2], p[3], 0, 4, 1, 5);
+    f32x4 zw01 = __builtin_shufflevector(p[0], p[1], 2, 6, 3, 7);
+    f32x4 zw23 = __builtin_shufflevector(p[2], p[3], 2, 6, 3, 7);
     return {diffuse.x * __builtin_shufflevector(xy01, xy23, 0, 1, 4, 5),
             diffuse.y * __builtin_shufflevector(xy01, xy23, 2, 3, 6, 7),
             diffuse.z * __builtin_shufflevector(zw01, zw23, 0, 1, 4, 5)};

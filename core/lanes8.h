@@ -1,0 +1,97 @@
+// Eight lanes for AVX2: two quads side by side, lanes 0-3 the first quad's points (core/lanes4.h's lane order),
+// lanes 4-7 the second's. Every lane does the 4-lane code's operations in the same order, so the bits are the
+// same; what changes is that one 256-bit instruction does the work of two 128-bit ones (llvmpipe's width).
+//
+// The functions here are built for AVX2 only (gnu::target("avx2"), no FMA: nothing is contracted) and may be
+// called only from code built for AVX2 that runs where cpu_has_avx2() is true. Callers keep their 4-lane code
+// as the other road: a CPU without AVX2 runs it, and tests compare the two bit for bit.
+#pragma once
+
+#include "core/lanes4.h"
+
+#include <glm/vec3.hpp>
+#include <immintrin.h>
+
+#include <cstdint>
+
+namespace rt::lanes8 {
+
+using f32x8 = float __attribute__((vector_size(32)));
+using i32x8 = std::int32_t __attribute__((vector_size(32)));
+
+struct Vec3x8 {
+    f32x8 x, y, z;
+};
+
+// Whether this CPU runs AVX2 code: found once.
+inline bool cpu_has_avx2() {
+    static const bool yes = __builtin_cpu_supports("avx2");
+    return yes;
+}
+
+[[gnu::always_inline, gnu::target("avx2")]] inline f32x8 splat8(float v) { return f32x8{v, v, v, v, v, v, v, v}; }
+
+[[gnu::always_inline, gnu::target("avx2")]] inline i32x8 splat8_int(std::int32_t v) {
+    return i32x8{v, v, v, v, v, v, v, v};
+}
+
+// Lanes 0-3 from a, 4-7 from b.
+[[gnu::always_inline, gnu::target("avx2")]] inline f32x8 join(lanes4::f32x4 a, lanes4::f32x4 b) {
+    return __builtin_shufflevector(a, b, 0, 1, 2, 3, 4, 5, 6, 7);
+}
+
+[[gnu::always_inline, gnu::target("avx2")]] inline i32x8 join(lanes4::i32x4 a, lanes4::i32x4 b) {
+    return __builtin_shufflevector(a, b, 0, 1, 2, 3, 4, 5, 6, 7);
+}
+
+[[gnu::always_inline, gnu::target("avx2")]] inline Vec3x8 join(const lanes4::Vec3x4& a, const lanes4::Vec3x4& b) {
+    return {join(a.x, b.x), join(a.y, b.y), join(a.z, b.z)};
+}
+
+// Lanes 0-3 (the first quad's) and 4-7 (the second's).
+[[gnu::always_inline, gnu::target("avx2")]] inline lanes4::f32x4 low(f32x8 v) {
+    return __builtin_shufflevector(v, v, 0, 1, 2, 3);
+}
+
+[[gnu::always_inline, gnu::target("avx2")]] inline lanes4::f32x4 high(f32x8 v) {
+    return __builtin_shufflevector(v, v, 4, 5, 6, 7);
+}
+
+[[gnu::always_inline, gnu::target("avx2")]] inline lanes4::Vec3x4 low(const Vec3x8& v) {
+    return {low(v.x), low(v.y), low(v.z)};
+}
+
+[[gnu::always_inline, gnu::target("avx2")]] inline lanes4::Vec3x4 high(const Vec3x8& v) {
+    return {high(v.x), high(v.y), high(v.z)};
+}
+
+// The sign bits of a comparison's mask (lanes -1 or 0), lane k in bit k: one instruction.
+[[gnu::always_inline, gnu::target("avx2")]] inline int lane_bits(i32x8 m) {
+    return _mm256_movemask_ps(__m256(m));
+}
+
+[[gnu::always_inline, gnu::target("avx2")]] inline bool all_lanes(i32x8 m) { return lane_bits(m) == 0xff; }
+[[gnu::always_inline, gnu::target("avx2")]] inline bool no_lane(i32x8 m) { return lane_bits(m) == 0; }
+
+// std::sqrt of each lane (correctly rounded, as std::sqrt and lanes4's _mm_sqrt_ps).
+[[gnu::always_inline, gnu::target("avx2")]] inline f32x8 sqrt_lanes(f32x8 v) {
+    return f32x8(_mm256_sqrt_ps(__m256(v)));
+}
+
+// glm::dot of vec3 per lane: (x + y) + z, as lanes4's.
+[[gnu::always_inline, gnu::target("avx2")]] inline f32x8 dot(const Vec3x8& a, const Vec3x8& b) {
+    return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+
+// Points a[0..3] in lanes 0-3 and b[0..3] in lanes 4-7, one vector per coordinate (lanes4::load_vec3s twice).
+[[gnu::always_inline, gnu::target("avx2")]] inline Vec3x8 load_vec3s(const glm::vec3* a, const glm::vec3* b) {
+    return join(lanes4::load_vec3s(a), lanes4::load_vec3s(b));
+}
+
+// Lanes 0-3 stored as points a[0..3], lanes 4-7 as b[0..3].
+[[gnu::always_inline, gnu::target("avx2")]] inline void store_vec3s(glm::vec3* a, glm::vec3* b, const Vec3x8& v) {
+    lanes4::store_vec3s(a, low(v));
+    lanes4::store_vec3s(b, high(v));
+}
+
+} // namespace rt::lanes8

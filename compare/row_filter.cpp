@@ -1,5 +1,8 @@
 #include "compare/row_filter.h"
 
+#include "core/lanes4.h"
+#include "core/lanes8.h"
+
 #include <cstring>
 
 namespace rt {
@@ -35,11 +38,8 @@ template <typename V, typename T, int vectors>
     }
 }
 
-// GCC vector types, in the spelling both gcc and clang (the fuzz build) accept.
-using f32x4 = float __attribute__((vector_size(16)));
-using f32x8 = float __attribute__((vector_size(32)));
-using f64x2 = double __attribute__((vector_size(16)));
-using f64x4 = double __attribute__((vector_size(32)));
+// GCC vector types (core/lanes4.h, core/lanes8.h).
+using lanes4::f32x4, lanes4::f64x2, lanes4::f64x4, lanes8::f32x8;
 
 // One copy per instruction set: 256-bit registers where the CPU has AVX2, SSE2's 128-bit ones otherwise. The
 // lanes are IEEE multiplies and adds either way (the library is built with -ffp-contract=off, so no fused

@@ -88,9 +88,8 @@ std::array<int, 2> repeat_pair(int i, int size) {
                       fx, fy);
 }
 
-// Four lanes in GCC's vector extensions (the spelling clang reads too).
-using f32x4 = float __attribute__((vector_size(16)));
-using i32x4 = std::int32_t __attribute__((vector_size(16)));
+// Four lanes (core/lanes4.h).
+using lanes4::f32x4, lanes4::i32x4;
 
 // bilinear()'s floor and fraction of four texel-space coordinates: the integer floor and x - floor(x), as
 // std::floor gives them where every |x| < 2^30 (truncation, one step down below a negative non-integer; x is never

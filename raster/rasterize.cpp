@@ -1,5 +1,7 @@
 #include "raster/rasterize.h"
 
+#include "core/lanes4.h"
+
 #include <immintrin.h>
 
 #include <algorithm>
@@ -48,15 +50,10 @@ void VisibilityBuffer::reset(const PixelRect& r, bool triangles) {
 
 namespace {
 
-// Four pixels of a row at once, in GCC's vector extensions (in the __attribute__ spelling, which clang, the
-// fuzzers' compiler, reads too): each lane does the scalar loop's double and float operations in the same order,
-// so the bits are the same; baseline x86-64 runs a 4-lane double operation as two SSE2 ones, the AVX2 build of
-// rasterize_tile's loops as one.
-using f64x4 = double __attribute__((vector_size(32)));
-using i64x4 = std::int64_t __attribute__((vector_size(32)));
-using f32x4 = float __attribute__((vector_size(16)));
-using i32x4 = std::int32_t __attribute__((vector_size(16)));
-using u32x4 = std::uint32_t __attribute__((vector_size(16)));
+// Four pixels of a row at once (core/lanes4.h): each lane does the scalar loop's double and float operations in the
+// same order, so the bits are the same; baseline x86-64 runs a 4-lane double operation as two SSE2 ones, the AVX2
+// build of rasterize_tile's loops as one.
+using lanes4::f32x4, lanes4::f64x4, lanes4::i32x4, lanes4::i64x4, lanes4::u32x4;
 
 // A row's edge functions and depth plane.
 struct RowEquations {

@@ -305,19 +305,28 @@ void push_partial(FragmentBatch& b, const QuadLanes& q, unsigned lanes, const Qu
 }
 
 // Where shade_tile puts the whole quads it shades straight from their lanes, without the batch: up to `capacity`
-// quads at a time, computed first and shaded together (stage by stage over them, as the batch is: each stage's
-// long latencies, divisions and square roots, then overlap from quad to quad), the output, the quads' light
+// quads at a time, kept as what quad_lanes needs when gathered (their triangle, its setup, their pixel centres) and
+// computed and shaded together, stage by stage over them as the batch is (quad_lanes of all, then the shadows,
+// then the lighting): each stage is a chain of long latencies (divisions, square roots) that the next quad's
+// overlaps only when they follow one another, as in one loop they do. Also the output, the quads' light
 // visibilities, and how many fragments were shaded so.
 struct DirectQuads {
     static constexpr std::size_t capacity = 16;
     struct Pending {
-        QuadLanes q;
+        QuadLanes q;  // computed by shade_pending
         QuadStamp stamp;
+        const TriangleRef* triangle = nullptr;  // in the batch's triangles
+        TriangleId id = 0;
+        QuadCentres centres;
+        std::uint8_t setup = 0;  // its triangle's setup: setups[setup]
+        bool double_sided = false;  // its material's
     };
     const OutputChannels& out;
     std::vector<float>& visibility;  // capacity * 4 * lights
     Pending pending[capacity];
-    std::size_t count = 0;
+    TriangleSetup setups[capacity];  // of the pending quads' triangles, one per run of quads of one triangle
+    TriangleId last_id = 0;          // the triangle of setups[setup_count - 1]
+    std::size_t count = 0, setup_count = 0;
     std::uint64_t shaded = 0;
 };
 
@@ -329,9 +338,30 @@ bool shades_direct_quads(const EffectEvaluators& ev) {
            (!ev.light_visibility || ev.light_visibility.evaluate_quad);
 }
 
-// The pending quads shaded as shade_batch shades their fragments (the shadows' four-point evaluation, then
-// shade_quad: the same bits) and written to their pixels.
-void shade_pending(const ShadeContext& ctx, DirectQuads& direct) {
+bool gather_lanes(const ShadeContext& ctx, int qx, int qy, TriangleId id, unsigned lanes, QuadCache& quad,
+                  FragmentBatch& batch);
+void gather_pixels(const ShadeContext& ctx, int qx, int qy, TriangleId id, unsigned lanes, QuadCache& quad,
+                   FragmentBatch& batch);
+
+// The pending quads computed (quad_lanes), shaded as shade_batch shades their fragments (the shadows' four-point
+// evaluation, then shade_quad: the same bits) and written to their pixels. A quad that quad_lanes leaves to
+// make_fragment is gathered into the batch instead, as gather_quad would have gathered it.
+void shade_pending(const ShadeContext& ctx, DirectQuads& direct, QuadCache& quad, FragmentBatch& batch) {
+    std::size_t kept = 0;  // quad_lanes of every pending quad first, in one loop; a failed one goes to the batch
+    for (std::size_t j = 0; j < direct.count; ++j) {
+        DirectQuads::Pending& p = direct.pending[j];
+        if (quad_lanes(direct.setups[p.setup], *p.triangle, p.centres, ctx.interpolation, ctx.view.eye,
+                       p.double_sided, p.q, false)) {
+            if (kept != j) direct.pending[kept] = p;
+            ++kept;
+            continue;
+        }
+        quad.begin_quad();
+        if (!gather_lanes(ctx, p.stamp.qx, p.stamp.qy, p.id, 15u, quad, batch))
+            gather_pixels(ctx, p.stamp.qx, p.stamp.qy, p.id, 15u, quad, batch);
+    }
+    direct.count = kept;
+    direct.setup_count = 0;
     const std::size_t per_quad = 4 * ctx.scene.lights.size();
     const bool shadows = bool(ctx.evaluators.light_visibility);
     if (shadows) {
@@ -363,25 +393,27 @@ void shade_pending(const ShadeContext& ctx, DirectQuads& direct) {
     direct.count = 0;
 }
 
-// What gather_direct did with a whole quad.
-enum class Direct { pending, not_taken, failed };
-
-// The whole quad at (qx, qy), seeing triangle `id`, computed four lanes at once (quad_fragments.h) and kept among
-// `direct`'s pending quads (shaded by shade_pending) where it takes it: a mesh without a normal map, not a mirror
-// whose radiance an evaluator gives. `not_taken` for the other meshes; `failed`, having added nothing, where
-// quad_lanes leaves the quad to make_fragment. Inline in the tile's loop: the common quad costs no call but
-// quad_lanes'.
-[[gnu::always_inline]] inline Direct gather_direct(const ShadeContext& ctx, int qx, int qy, TriangleId id,
-                                                   QuadCache& quad, FragmentBatch& batch, DirectQuads& direct) {
+// Keeps the whole quad at (qx, qy), seeing triangle `id`, among `direct`'s pending quads (computed four lanes at
+// once and shaded by shade_pending) and returns true where it takes it: a mesh without a normal map, not a mirror
+// whose radiance an evaluator gives. False, having added nothing, for the other meshes. Inline in the tile's loop:
+// the common quad costs no call.
+[[gnu::always_inline]] inline bool gather_direct(const ShadeContext& ctx, int qx, int qy, TriangleId id,
+                                                 QuadCache& quad, FragmentBatch& batch, DirectQuads& direct) {
     const QuadCache::Recent& r = quad.set_up(ctx, batch, id);  // as get() would for the quad's first pixel
-    if (r.normal_mapped || (r.mirror && ctx.evaluators.radiance)) return Direct::not_taken;
+    if (r.normal_mapped || (r.mirror && ctx.evaluators.radiance)) return false;
+    if (direct.setup_count == 0 || direct.last_id != id) {
+        direct.setups[direct.setup_count++] = r.setup;
+        direct.last_id = id;
+    }
     DirectQuads::Pending& p = direct.pending[direct.count];
-    if (!quad_lanes(r.setup, batch.triangles[r.batch_index], batch.centres.quad(qx, qy), ctx.interpolation,
-                    ctx.view.eye, r.double_sided, p.q, false))
-        return Direct::failed;
+    p.triangle = &batch.triangles[r.batch_index];
+    p.id = id;
+    p.centres = batch.centres.quad(qx, qy);
+    p.setup = std::uint8_t(direct.setup_count - 1);
+    p.double_sided = r.double_sided;
     p.stamp = {qx, qy, r.material, r.object_id, r.batch_index};
-    if (++direct.count == DirectQuads::capacity) shade_pending(ctx, direct);
-    return Direct::pending;
+    if (++direct.count == DirectQuads::capacity) shade_pending(ctx, direct, quad, batch);
+    return true;
 }
 
 // The lanes `lanes` of the quad at (qx, qy), all seeing triangle `id` of a mesh without a normal map, computed four
@@ -426,10 +458,8 @@ void gather_quad(const ShadeContext& ctx, const TileIds& ids, bool rows, int qx,
     ids.quad(qx, qy, rows, id);
     if (id[0] == id[1] && id[0] == id[2] && id[0] == id[3]) {  // one triangle over the whole quad, or none
         if (id[0] == VisibilityBuffer::none) return;
-        Direct d = direct ? gather_direct(ctx, qx, qy, id[0], quad, batch, *direct) : Direct::not_taken;
-        if (d == Direct::pending) return;
-        if (d == Direct::failed || !gather_lanes(ctx, qx, qy, id[0], 15u, quad, batch))
-            gather_pixels(ctx, qx, qy, id[0], 15u, quad, batch);
+        if (direct && gather_direct(ctx, qx, qy, id[0], quad, batch, *direct)) return;
+        if (!gather_lanes(ctx, qx, qy, id[0], 15u, quad, batch)) gather_pixels(ctx, qx, qy, id[0], 15u, quad, batch);
         return;
     }
     unsigned done = 0;
@@ -480,7 +510,7 @@ void gather_tile_direct(const ShadeContext& ctx, const PixelRect& rect, const Vi
         bool rows = qy >= r.y0 && qy + 1 <= r.y1;
         for (int qx = r.x0 & ~1; qx <= r.x1; qx += 2) gather_quad(ctx, ids, rows, qx, qy, quad, batch, direct);
     }
-    if (direct) shade_pending(ctx, *direct);
+    if (direct) shade_pending(ctx, *direct, quad, batch);
     batch.end();
 }
 
@@ -598,7 +628,7 @@ std::uint64_t shade_tile(const ShadeContext& ctx, const PixelRect& rect, const V
         return shade_batch(ctx, out, scratch);
     }
     scratch.quad_visibility.resize(DirectQuads::capacity * 4 * ctx.scene.lights.size());
-    DirectQuads direct{out, scratch.quad_visibility, {}};
+    DirectQuads direct{out, scratch.quad_visibility, {}, {}};
     gather_tile_direct(ctx, rect, vis, scratch.batch, &direct);
     return direct.shaded + shade_batch(ctx, out, scratch);
 }

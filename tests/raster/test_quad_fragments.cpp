@@ -341,3 +341,43 @@ TEST_CASE("whole quads shaded without the batch give the batch's bits, shadow ev
     Image unshadowed = render_view(s, view, s.raster, none, counts);
     CHECK(same_image(unshadowed, render_view(s, view, s.raster, lit, batch_counts)));
 }
+
+TEST_CASE("whole quads that quad_lanes leaves to make_fragment go through the batch, with the batch's bits", "[raster][quad]") {
+    // Zero normals on the upper cap: its triangles' interpolated normals have no length (quad_lanes fails there,
+    // make_fragment takes the face normal), among quads that do not fail in the same sixteen pending ones.
+    Scene s = sphere_scene(40, 20);
+    Mesh& sphere = s.meshes[0];
+    for (std::size_t i = 0; i < sphere.positions.size(); ++i)
+        if (sphere.positions[i].y > 0.4f) sphere.normals[i] = glm::vec3(0.0f);
+    View view = camera_view(s.camera);
+    EffectEvaluators batched;
+    batched.light_visibility = make_evaluator<std::span<float>>(0, &half_shadowed);
+    PassCounts batch_counts;
+    Image expected = render_view(s, view, s.raster, batched, batch_counts);
+
+    CountedQuads counter;
+    EffectEvaluators direct;
+    direct.light_visibility = make_evaluator<std::span<float>, CountedQuads>(counter, &half_shadowed_batch,
+                                                                             &half_shadowed_quad);
+    PassCounts counts;
+    Image image = render_view(s, view, s.raster, direct, counts);
+    CHECK(same_image(image, expected));
+    CHECK(counts.fragments_shaded == batch_counts.fragments_shaded);
+    // Whole quads of the cap (all three corners' normals zero) failed; the others were shaded on their own.
+    VisibilityPass pass = render_visibility(s, view, s.raster.tile_size);
+    Geometry geometry = assemble(s, view);
+    int whole = 0, failing = 0;
+    for (int qy = 0; qy < view.height; qy += 2)
+        for (int qx = 0; qx < view.width; qx += 2) {
+            TriangleId id = pass.visibility.triangle[pass.visibility.index(qx, qy)];
+            if (id == VisibilityBuffer::none || !whole_quad(pass.visibility, qx, qy, id)) continue;
+            ++whole;
+            const TriangleRef t = geometry.ref(id);
+            bool zero = true;
+            for (const ClipVertex& c : t.corner) zero = zero && c.normal == glm::vec3(0.0f);
+            failing += zero ? 1 : 0;
+        }
+    CHECK(failing > 20);
+    CHECK(whole - failing > 100);
+    CHECK(counter.quads->load() == whole - failing);
+}

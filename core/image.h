@@ -41,4 +41,9 @@ struct Image {
     Aov& add_aov(const std::string& name, std::vector<std::string> channel_names, float fill = 0.0f);
 };
 
+// A w x h image without AOVs in the memory of `recycled` (an image of a previous render) where that has this
+// shape and no AOVs, its pixels then left as they were, for a caller that writes every pixel; else a new one of
+// zero pixels. A repeated render so writes memory already mapped, as a GPU's framebuffer is.
+Image reuse_image(int w, int h, Image recycled);
+
 } // namespace rt

@@ -182,6 +182,12 @@ raster::EffectEvaluators with_reflection_maps(const Scene& scene, raster::Effect
     return evaluators;
 }
 
+// previous[name] moved out (its memory to be reused), or an empty image.
+Image take_image(std::map<std::string, Image>& previous, const std::string& name) {
+    auto old = previous.find(name);
+    return old == previous.end() ? Image{} : std::move(old->second);
+}
+
 // Each reflection map as side image "reflection_map_<object index>_<object name>" (the six faces side by side;
 // the name made safe for a file name, core/file_names.h), in the memory of `previous`'s image of that name when
 // it fits.
@@ -190,19 +196,21 @@ void add_reflection_map_images(const Scene& scene, const raster::ReflectionMaps&
     for (const raster::ReflectionProbe& probe : maps.probes) {
         std::string name = "reflection_map_" + file_name_part(std::size_t(probe.object),
                                                               scene.object_names[std::size_t(probe.object)]);
-        auto old = previous.find(name);
-        Image recycled = old == previous.end() ? Image{} : std::move(old->second);
         result.side_images[name] =
-            raster::reflection_map_image(probe, raster::reflection_map_image_face_size, std::move(recycled));
+            raster::reflection_map_image(probe, raster::reflection_map_image_face_size, take_image(previous, name));
     }
 }
 
 // Each shadow map as side image "shadow_map_<light index>_<light name>", for a reader (not part of the
-// rendering's time).
-void add_shadow_map_images(const Scene& scene, const raster::ShadowMaps& maps, RenderResult& result) {
-    for (const raster::ShadowMap& map : maps.maps)
-        result.side_images["shadow_map_" + file_name_part(std::size_t(map.light), scene.lights[std::size_t(map.light)].name)] =
-            raster::shadow_map_image(map);
+// rendering's time), in the memory of `previous`'s image of that name when it fits.
+void add_shadow_map_images(const Scene& scene, const raster::ShadowMaps& maps,
+                           std::map<std::string, Image>& previous, RenderResult& result) {
+    for (const raster::ShadowMap& map : maps.maps) {
+        std::string name =
+            "shadow_map_" + file_name_part(std::size_t(map.light), scene.lights[std::size_t(map.light)].name);
+        result.side_images[name] =
+            raster::shadow_map_image(map, raster::shadow_map_image_face_size, take_image(previous, name));
+    }
 }
 
 } // namespace
@@ -245,7 +253,7 @@ RenderResult render_raster(const Scene& loaded, const EffectPlan& plan, RenderRe
     if (plan.projector && !lent.projector) result.counters["fragments.projector"] = projectors.evaluations();
     if (plan.normal_map && lent.exact_normals) result.counters["normal_map.exact_normals"] = normals.evaluations();
     result.total_ms = ms_since(start);
-    add_shadow_map_images(scene, maps, result);
+    add_shadow_map_images(scene, maps, previous.side_images, result);
     add_reflection_map_images(scene, reflections, previous.side_images, result);
     result.spare_targets = raster::release_cube_memory(reflections);  // for a repeated render's faces
     return result;

@@ -200,10 +200,7 @@ Image reflection_map_image(const ReflectionProbe& probe, int max_face_size, Imag
     int size = std::max(probe.cube.size, 1);
     int step = (size + max_face_size - 1) / max_face_size;
     int out = (size + step - 1) / step;
-    // Every pixel is written below, so recycled memory of the same shape needs no clearing.
-    bool fits = recycled.width == 6 * out && recycled.height == out && recycled.aovs.empty() &&
-                recycled.rgba.size() == std::size_t(6 * out) * std::size_t(out);
-    Image image = fits ? std::move(recycled) : Image(6 * out, out, glm::vec4(0.0f));
+    Image image = reuse_image(6 * out, out, std::move(recycled));  // every pixel is written below
     for (int f = 0; f < 6; ++f) {
         const std::vector<glm::vec4>& texels = probe.cube.faces[std::size_t(f)].levels[0].texels;
         for (int j = 0; j < out; ++j) {

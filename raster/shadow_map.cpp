@@ -672,16 +672,16 @@ BatchEvaluator<std::span<float>> shadow_map_evaluator(const ShadowMaps& maps, co
     return make_evaluator<std::span<float>>(std::move(context), &shadow_batch, &shadow_quad);
 }
 
-Image shadow_map_image(const ShadowMap& map, int max_face_size) {
+Image shadow_map_image(const ShadowMap& map, int max_face_size, Image recycled) {
     int size = map.faces.empty() ? 1 : map.faces[0].size;
     int step = (size + max_face_size - 1) / max_face_size;  // every step-th texel, so a face fits max_face_size
     int out = (size + step - 1) / step;
-    Image image(out * int(map.faces.size()), out, glm::vec4(0.0f));
+    Image image = reuse_image(out * int(map.faces.size()), out, std::move(recycled));  // every pixel written below
     for (std::size_t f = 0; f < map.faces.size(); ++f)
         for (int j = 0; j < out; ++j)
             for (int i = 0; i < out; ++i) {
                 float d = map.faces[f].depth[std::size_t(j * step) * std::size_t(size) + std::size_t(i * step)];
-                if (std::isfinite(d)) image.at(int(f) * out + i, j) = glm::vec4(d, d, d, 1.0f);
+                image.at(int(f) * out + i, j) = std::isfinite(d) ? glm::vec4(d, d, d, 1.0f) : glm::vec4(0.0f);
             }
     return image;
 }

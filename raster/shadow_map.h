@@ -85,7 +85,9 @@ ShadowMapEvaluator shadow_map_point_evaluator(const Scene& scene);
 
 // The map as an image a reader can look at (Figure 15.11, left): the faces side by side, linear depth in
 // R = G = B (scene units), alpha 1 where the light saw a surface, 0 (and depth 0) where it saw nothing. Faces
-// larger than max_face_size are subsampled (every k-th texel) to fit it.
-Image shadow_map_image(const ShadowMap& map, int max_face_size = 1024);
+// larger than max_face_size are subsampled (every k-th texel) to fit it. In `recycled`'s memory where it fits
+// (core/image.h reuse_image).
+inline constexpr int shadow_map_image_face_size = 1024;  // the default max_face_size
+Image shadow_map_image(const ShadowMap& map, int max_face_size = shadow_map_image_face_size, Image recycled = {});
 
 } // namespace rt::raster

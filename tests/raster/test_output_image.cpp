@@ -7,8 +7,10 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cstring>
+#include <map>
 #include <string>
 
 using namespace rt;
@@ -62,6 +64,14 @@ TEST_CASE("a render into a recycled target of another view has a fresh render's 
     RenderResult fresh = render_raster(scene, plan, RenderResult{}, {}, aovs);
     RenderResult other = render_raster(moved, plan_effects(moved), RenderResult{}, {}, aovs);
     REQUIRE(std::memcmp(fresh.image.rgba.data(), other.image.rgba.data(), fresh.image.rgba.size() * sizeof(glm::vec4)) != 0);
+    // The side images (shadow maps, reflection maps) are written into the recycled ones' memory too: filled with
+    // a colour no map has, so that a pixel left unwritten shows.
+    std::map<std::string, const glm::vec4*> side_memory;
+    for (auto& [side, image] : other.side_images) {
+        std::fill(image.rgba.begin(), image.rgba.end(), glm::vec4(7.0f));
+        side_memory[side] = image.rgba.data();
+    }
+    CHECK(side_memory.size() == fresh.side_images.size());
     RenderResult recycled = render_raster(scene, plan, std::move(other), {}, aovs);
     REQUIRE(recycled.image.rgba.size() == fresh.image.rgba.size());
     CHECK(std::memcmp(fresh.image.rgba.data(), recycled.image.rgba.data(), fresh.image.rgba.size() * sizeof(glm::vec4)) == 0);
@@ -71,5 +81,13 @@ TEST_CASE("a render into a recycled target of another view has a fresh render's 
         const auto& data = recycled.image.aovs.at(aov).data;
         REQUIRE(data.size() == channels.data.size());
         CHECK(std::memcmp(data.data(), channels.data.data(), data.size() * sizeof(float)) == 0);
+    }
+    REQUIRE(recycled.side_images.size() == fresh.side_images.size());
+    for (const auto& [side, image] : fresh.side_images) {
+        INFO(side);
+        const Image& again = recycled.side_images.at(side);
+        CHECK(again.rgba.data() == side_memory.at(side));
+        REQUIRE(again.rgba.size() == image.rgba.size());
+        CHECK(std::memcmp(again.rgba.data(), image.rgba.data(), image.rgba.size() * sizeof(glm::vec4)) == 0);
     }
 }

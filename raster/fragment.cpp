@@ -326,23 +326,23 @@ struct DirectQuads {
 // alone, RadianceOut: such quads go through the batch).
 bool shades_direct_quads(const EffectEvaluators& ev) {
     return !ev.shading_normal && !ev.projector_light && !ev.texture_footprint &&
-           (!ev.light_visibility || ev.light_visibility.evaluate_quad);
+           (!ev.light_visibility || ev.light_visibility.evaluate_quads);
 }
 
-// The pending quads shaded as shade_batch shades their fragments (the shadows' four-point evaluation, then
+// The pending quads shaded as shade_batch shades their fragments (the shadows' evaluation over whole quads, then
 // shade_quad: the same bits) and written to their pixels.
 void shade_pending(const ShadeContext& ctx, DirectQuads& direct) {
     const std::size_t per_quad = 4 * ctx.scene.lights.size();
     const bool shadows = bool(ctx.evaluators.light_visibility);
-    if (shadows) {
+    if (shadows && direct.count > 0) {
         static constexpr float ones[4] = {1.0f, 1.0f, 1.0f, 1.0f};
         for (std::size_t i = 0; i < direct.count * per_quad; i += 4)  // preset to 1, four at a time
             std::memcpy(direct.visibility.data() + i, ones, sizeof ones);
-        for (std::size_t j = 0; j < direct.count; ++j) {
-            const QuadLanes& q = direct.pending[j].q;
-            ctx.evaluators.light_visibility(QuadPoints{q.world, q.normal},
-                                            std::span<float>(direct.visibility).subspan(j * per_quad, per_quad));
-        }
+        QuadPoints points[DirectQuads::capacity];  // every pending quad in one call: quad j's at j * per_quad
+        for (std::size_t j = 0; j < direct.count; ++j)
+            points[j] = {direct.pending[j].q.world, direct.pending[j].q.normal};
+        ctx.evaluators.light_visibility(std::span<const QuadPoints>(points, direct.count),
+                                        std::span<float>(direct.visibility).first(direct.count * per_quad));
     }
     const OutputChannels out = direct.out;  // a copy: the compiler need not reload it after each store
     for (std::size_t j = 0; j < direct.count; ++j) {

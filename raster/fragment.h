@@ -99,16 +99,18 @@ struct QuadPoints {
 // One effect's evaluator over a batch: evaluate(context, batch, out) fills out for every fragment of the batch,
 // one plain call per batch. `context` holds what the evaluator reads (maps, matrices, the scene); the evaluator
 // set owns it. An evaluator that reads nothing of a fragment but its position and normal may also evaluate the
-// four points of a whole quad on their own (evaluate_quad, out sized as for a batch of four), to the bit what
-// it gives them in a batch: shade_tile then shades such quads without the batch.
+// points of whole quads on their own (evaluate_quads: out sized as for a batch of 4 * quads.size() fragments,
+// quad j's four points being fragments 4j .. 4j + 3), to the bit what it gives them in a batch: shade_tile then
+// shades such quads without the batch, handing over all its pending quads in one call.
 template <class Out> struct BatchEvaluator {
     void (*evaluate)(const void* context, const FragmentBatch& batch, Out out) = nullptr;
-    void (*evaluate_quad)(const void* context, const QuadPoints& quad, Out out) = nullptr;  // may be empty
+    // May be empty.
+    void (*evaluate_quads)(const void* context, std::span<const QuadPoints> quads, Out out) = nullptr;
     std::shared_ptr<const void> context;
 
     explicit operator bool() const { return evaluate != nullptr; }
     void operator()(const FragmentBatch& batch, Out out) const { evaluate(context.get(), batch, out); }
-    void operator()(const QuadPoints& quad, Out out) const { evaluate_quad(context.get(), quad, out); }
+    void operator()(std::span<const QuadPoints> quads, Out out) const { evaluate_quads(context.get(), quads, out); }
 };
 
 // What the radiance evaluator writes per fragment k: override[k] = 1 and radiance[k] (linear RGB) where the
@@ -164,25 +166,25 @@ struct EffectEvaluators {
 };
 
 // A BatchEvaluator from a context object and a function f(const Context&, const FragmentBatch&, Out), and
-// optionally its four-point form quad(const Context&, const QuadPoints&, Out).
+// optionally its form over whole quads, quads(const Context&, std::span<const QuadPoints>, Out).
 template <class Out, class Context>
 BatchEvaluator<Out> make_evaluator(Context context, void (*f)(const Context&, const FragmentBatch&, Out),
-                                   void (*quad)(const Context&, const QuadPoints&, Out) = nullptr) {
+                                   void (*quads)(const Context&, std::span<const QuadPoints>, Out) = nullptr) {
     struct Holder {
         Context context;
         void (*f)(const Context&, const FragmentBatch&, Out);
-        void (*quad)(const Context&, const QuadPoints&, Out);
+        void (*quads)(const Context&, std::span<const QuadPoints>, Out);
     };
     BatchEvaluator<Out> e;
-    e.context = std::make_shared<const Holder>(Holder{std::move(context), f, quad});
+    e.context = std::make_shared<const Holder>(Holder{std::move(context), f, quads});
     e.evaluate = [](const void* h, const FragmentBatch& batch, Out out) {
         const Holder& holder = *static_cast<const Holder*>(h);
         holder.f(holder.context, batch, out);
     };
-    if (quad)
-        e.evaluate_quad = [](const void* h, const QuadPoints& q, Out out) {
+    if (quads)
+        e.evaluate_quads = [](const void* h, std::span<const QuadPoints> q, Out out) {
             const Holder& holder = *static_cast<const Holder*>(h);
-            holder.quad(holder.context, q, out);
+            holder.quads(holder.context, q, out);
         };
     return e;
 }
@@ -292,10 +294,10 @@ void gather_tile(const ShadeContext& ctx, const PixelRect& rect, const Visibilit
 std::uint64_t shade_batch(const ShadeContext& ctx, const OutputChannels& out, ShadeScratch& scratch);
 
 // Shades every covered pixel of `rect` once: gather_tile, then shade_batch. Where the evaluators allow it (none
-// reads or writes the batch but a shadow evaluator with a four-point form, and a radiance evaluator for the mirror
-// materials), the quads that one triangle of a mesh without a normal map covers whole are shaded and written
-// sixteen at a time as they are gathered, without the batch: the same bits, less memory traffic. Returns the
-// number of fragments.
+// reads or writes the batch but a shadow evaluator with a form over whole quads, and a radiance evaluator for the
+// mirror materials), the quads that one triangle of a mesh without a normal map covers whole are shaded and
+// written sixteen at a time as they are gathered, without the batch (the shadow evaluator called once for the
+// sixteen): the same bits, less memory traffic. Returns the number of fragments.
 std::uint64_t shade_tile(const ShadeContext& ctx, const PixelRect& rect, const VisibilityBuffer& vis,
                          const OutputChannels& out, ShadeScratch& scratch);
 

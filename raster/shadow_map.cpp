@@ -642,18 +642,22 @@ void shadow_batch(const ShadowContext& c, const FragmentBatch& batch, std::span<
     for (const MapLookup& m : c.lookups) light_visibilities(*m.map, *m.light, m.constants, batch, lights, out);
 }
 
-// shadow_batch of a batch of four points, the quad's: the same bits (visibility_lanes' arithmetic).
-[[gnu::target_clones("avx2", "default")]] void shadow_quad(const ShadowContext& c, const QuadPoints& q,
-                                                           std::span<float> out) {
-    const std::size_t lights = out.size() / 4;
-    for (const MapLookup& m : c.lookups) {
-        if (m.face) {
-            visibility_four(*m.face, *m.light, m.constants, q.position, q.normal, out.data() + m.index, lights);
-            continue;
+// shadow_batch of the points of whole quads, quad j's at out[j * 4 * lights]: the same bits (visibility_lanes'
+// arithmetic), each light's lookups over all the quads at once.
+[[gnu::target_clones("avx2", "default")]] void shadow_quads(const ShadowContext& c, std::span<const QuadPoints> quads,
+                                                            std::span<float> out) {
+    const std::size_t lights = c.scene->lights.size();
+    for (const MapLookup& m : c.lookups)
+        for (std::size_t j = 0; j < quads.size(); ++j) {
+            const QuadPoints& q = quads[j];
+            float* quad_out = out.data() + 4 * j * lights;
+            if (m.face) {
+                visibility_four(*m.face, *m.light, m.constants, q.position, q.normal, quad_out + m.index, lights);
+                continue;
+            }
+            for (std::size_t k = 0; k < 4; ++k)
+                quad_out[k * lights + m.index] = shadow_map_visibility(*m.map, *m.light, q.position[k], q.normal[k]);
         }
-        for (std::size_t k = 0; k < 4; ++k)
-            out[k * lights + m.index] = shadow_map_visibility(*m.map, *m.light, q.position[k], q.normal[k]);
-    }
 }
 
 } // namespace
@@ -669,7 +673,7 @@ BatchEvaluator<std::span<float>> shadow_map_evaluator(const ShadowMaps& maps, co
         }
         context.lookups.push_back(m);
     }
-    return make_evaluator<std::span<float>>(std::move(context), &shadow_batch, &shadow_quad);
+    return make_evaluator<std::span<float>>(std::move(context), &shadow_batch, &shadow_quads);
 }
 
 Image shadow_map_image(const ShadowMap& map, int max_face_size) {

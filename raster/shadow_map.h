@@ -68,7 +68,7 @@ void shadow_map_visibilities(const ShadowMaps& maps, const Scene& scene, glm::ve
                              std::span<float> visibility);
 
 // EffectEvaluators::light_visibility (15.5.2): shadow_map_visibilities at every fragment of the batch, or at the
-// four points of a whole quad (its evaluate_quad). `maps` and `scene` must outlive the evaluator.
+// points of whole quads (its evaluate_quads). `maps` and `scene` must outlive the evaluator.
 BatchEvaluator<std::span<float>> shadow_map_evaluator(const ShadowMaps& maps, const Scene& scene);
 
 // The raster's shadow maps lent to another renderer (core/evaluators.h): the truth's hits then see 15.5.2's

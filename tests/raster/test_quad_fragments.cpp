@@ -273,18 +273,24 @@ TEST_CASE("a gathered tile's batch holds make_fragment's fragments, whole quads 
 
 namespace {
 
-// half_shadowed with its four-point form (BatchEvaluator::evaluate_quad), which counts the quads it is given.
+// half_shadowed with its form over whole quads (BatchEvaluator::evaluate_quads), which counts the quads it is
+// given, the factors it is given room for, and the calls.
 struct CountedQuads {
     std::shared_ptr<std::atomic<int>> quads = std::make_shared<std::atomic<int>>(0);
+    std::shared_ptr<std::atomic<int>> factors = std::make_shared<std::atomic<int>>(0);
+    std::shared_ptr<std::atomic<int>> calls = std::make_shared<std::atomic<int>>(0);
 };
 
 void half_shadowed_batch(const CountedQuads&, const FragmentBatch& batch, std::span<float> out) {
     half_shadowed(0, batch, out);
 }
 
-void half_shadowed_quad(const CountedQuads& c, const QuadPoints& q, std::span<float> out) {
-    for (std::size_t k = 0; k < 4; ++k) out[k] = q.position[k].x < 0.0f ? 0.25f : 1.0f;
-    ++*c.quads;
+void half_shadowed_quads(const CountedQuads& c, std::span<const QuadPoints> quads, std::span<float> out) {
+    for (std::size_t j = 0; j < quads.size(); ++j)
+        for (std::size_t k = 0; k < 4; ++k) out[4 * j + k] = quads[j].position[k].x < 0.0f ? 0.25f : 1.0f;
+    *c.quads += int(quads.size());
+    *c.factors += int(out.size());
+    ++*c.calls;
 }
 
 // Whether two output images hold the same bits, colour and every AOV.
@@ -302,7 +308,7 @@ bool same_image(const Image& a, const Image& b) {
 
 } // namespace
 
-TEST_CASE("whole quads shaded without the batch give the batch's bits, shadow evaluator's four-point form included", "[raster][quad]") {
+TEST_CASE("whole quads shaded without the batch give the batch's bits, shadow evaluator's form over quads included", "[raster][quad]") {
     Scene s = sphere_scene(GENERATE(12, 40), 20);
     s.meshes[0].object_id = 5;
     View view = camera_view(s.camera);
@@ -315,7 +321,7 @@ TEST_CASE("whole quads shaded without the batch give the batch's bits, shadow ev
     CountedQuads counter;
     EffectEvaluators direct;
     direct.light_visibility = make_evaluator<std::span<float>, CountedQuads>(counter, &half_shadowed_batch,
-                                                                             &half_shadowed_quad);
+                                                                             &half_shadowed_quads);
     PassCounts counts;
     Image image = render_view(s, view, s.raster, direct, counts);
     CHECK(same_image(image, expected));
@@ -330,6 +336,13 @@ TEST_CASE("whole quads shaded without the batch give the batch's bits, shadow ev
         }
     CHECK(whole > 100);
     CHECK(counter.quads->load() == whole);
+    CHECK(counter.factors->load() == 4 * whole);  // one light: four factors a quad
+    // Handed over sixteen at a time (DirectQuads::capacity), the rest of a tile at its end: at most one call a
+    // tile beyond whole / 16.
+    int tiles = ((view.width + s.raster.tile_size - 1) / s.raster.tile_size) *
+                ((view.height + s.raster.tile_size - 1) / s.raster.tile_size);
+    CHECK(counter.calls->load() >= whole / 16);
+    CHECK(counter.calls->load() <= whole / 16 + tiles);
     // Colour alone (a quad's RGBA written two pixels per row at once, no AOV): the batch's colour bits.
     Image colour = render_view(s, view, s.raster, direct, counts, Image{}, false);
     CHECK(colour.aovs.empty());

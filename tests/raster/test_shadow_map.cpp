@@ -136,8 +136,8 @@ TEST_CASE("shadow map: filtered lookups are exactly 0 or 1 away from a shadow's 
         }
 }
 
-TEST_CASE("shadow map: the batch evaluator and its four-point form give shadow_map_visibility's bits at every point", "[shadow_map]") {
-    // spot and directional lights take four points at a time (point lights call shadow_map_visibility itself);
+TEST_CASE("shadow map: the batch evaluator and its form over whole quads give shadow_map_visibility's bits at every point", "[shadow_map]") {
+    // spot and directional lights take whole quads of points (point lights call shadow_map_visibility itself);
     // radius 0 is one tap (filtered_compare_lanes takes it without the uniform test), radius 4 makes the bilinear
     // window wider than CompareWindow's, and the grid reaches the map's edges.
     LightType type = GENERATE(LightType::spot, LightType::directional);
@@ -166,11 +166,12 @@ TEST_CASE("shadow map: the batch evaluator and its four-point form give shadow_m
     std::vector<float> out(batch.size(), -1.0f);
     auto evaluator = raster::shadow_map_evaluator(maps, s);
     evaluator(batch, out);
-    std::vector<float> quads(batch.size(), -1.0f);  // the four-point form over each four consecutive points
-    REQUIRE(evaluator.evaluate_quad);
+    std::vector<float> quads(batch.size(), -1.0f);  // the quads' form over every four consecutive points, at once
+    REQUIRE(evaluator.evaluate_quads);
+    std::vector<raster::QuadPoints> points;
     for (std::size_t k = 0; k + 4 <= batch.size(); k += 4)
-        evaluator(raster::QuadPoints{batch.position.data() + k, batch.normal.data() + k},
-                  std::span<float>(quads).subspan(k, 4));
+        points.push_back({batch.position.data() + k, batch.normal.data() + k});
+    evaluator(points, std::span<float>(quads).first(4 * points.size()));
     int differ = 0, quad_differ = 0, shadowed = 0;
     for (std::size_t k = 0; k < batch.size(); ++k) {
         float v = raster::shadow_map_visibility(maps.maps[0], s.lights[0], batch.position[k], batch.normal[k]);
@@ -182,3 +183,4 @@ TEST_CASE("shadow map: the batch evaluator and its four-point form give shadow_m
     CHECK(quad_differ == 0);
     CHECK(shadowed > 20);
 }
+

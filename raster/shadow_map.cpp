@@ -2,6 +2,7 @@
 
 #include "core/height_field.h"
 #include "core/lanes4.h"
+#include "core/lanes8.h"
 #include "core/shapes.h"
 #include "raster/pipeline.h"
 
@@ -345,9 +346,10 @@ void shadow_map_visibilities(const ShadowMaps& maps, const Scene& scene, glm::ve
 
 namespace {
 
-// shadow_map_visibility for four points at once, lights with one face (spot, directional): the arithmetic up to the
-// comparisons in 4-lane vectors (GCC's vector extensions, each lane doing the scalar code's float operations in the
-// same order, so the same bits), then each lane's filtered comparison.
+// shadow_map_visibility for whole quads at once, lights with one face (spot, directional): the arithmetic up to the
+// comparisons in lane vectors (shadow_lanes.inc: one quad in 4 lanes, or two in 8 where the CPU has AVX2), then
+// each lane's filtered comparison, a quad at a time in 4 lanes (below). Every lane does the scalar code's float
+// operations in the same order, so the bits are the same.
 [[gnu::always_inline]] inline f32x4 splat(float v) { return f32x4{v, v, v, v}; }
 
 // std::sqrt of each lane in one SSE instruction (correctly rounded, as std::sqrt), without the scalar call's
@@ -356,93 +358,6 @@ namespace {
 
 [[gnu::always_inline]] inline f32x4 dot(const Vec3x4& a, const Vec3x4& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 
-[[gnu::always_inline]] inline Vec3x4 select(const i32x4& m, const Vec3x4& a, const Vec3x4& b) {
-    return {m ? a.x : b.x, m ? a.y : b.y, m ? a.z : b.z};
-}
-
-// towards_light per lane for a light at `position` (spot); a directional light's is -direction in every lane.
-[[gnu::always_inline]] inline Vec3x4 towards_point(glm::vec3 position, const Vec3x4& p) {
-    Vec3x4 d{position.x - p.x, position.y - p.y, position.z - p.z};
-    f32x4 len = sqrt_lanes(dot(d, d));
-    i32x4 some = len > 0.0f;
-    Vec3x4 up{splat(0.0f), splat(1.0f), splat(0.0f)};
-    return select(some, Vec3x4{d.x / len, d.y / len, d.z / len}, up);
-}
-
-// Where the lanes' lookups fall: `lit` where shadow_map_visibility returns 1 before comparing, else the texel
-// coordinates and the depth less the tolerance that filtered_compare takes.
-struct LookupLanes {
-    i32x4 lit;
-    f32x4 u, v, depth;
-};
-
-// A matrix row j (m[c][j], c = 0..3) in all four lanes.
-struct RowLanes {
-    f32x4 c0, c1, c2, c3;
-};
-
-[[gnu::always_inline]] inline RowLanes row_lanes(const glm::mat4& m, int j) {
-    return {splat(m[0][j]), splat(m[1][j]), splat(m[2][j]), splat(m[3][j])};
-}
-
-// Row j of glm's m * vec4(p, 1), the row given as row_lanes(m, j): (m0 x + m1 y) + (m2 z + m3 * 1).
-[[gnu::always_inline]] inline f32x4 transform_row(const RowLanes& r, const Vec3x4& p) {
-    return (r.c0 * p.x + r.c1 * p.y) + (r.c2 * p.z + r.c3);
-}
-
-// What lookup_lanes reads of the face and the light, copied once per batch into lanes: held apart from the
-// results, which are floats too, so that the compiler keeps them in registers rather than reloading them after
-// every store.
-struct LookupConstants {
-    RowLanes view_z, clip_x, clip_y, clip_w;  // rows 2 of view, 0, 1, 3 of view_projection
-    bool orthographic = false;
-    float texel_slope = 0.0f, near = 0.0f, size = 0.0f;
-    float normal_offset = 0.0f, bias = 0.0f, slope_bias = 0.0f, reach = 0.0f;
-};
-
-[[gnu::always_inline]] inline LookupConstants lookup_constants(const ShadowView& face, const ShadowMapParams& params) {
-    LookupConstants c;
-    c.view_z = row_lanes(face.view, 2);
-    c.clip_x = row_lanes(face.view_projection, 0), c.clip_y = row_lanes(face.view_projection, 1);
-    c.clip_w = row_lanes(face.view_projection, 3);
-    c.orthographic = face.orthographic;
-    c.texel_slope = face.texel_slope, c.near = face.near, c.size = float(face.size);
-    c.normal_offset = params.normal_offset, c.bias = params.bias, c.slope_bias = params.slope_bias;
-    c.reach = tap_reach(params);
-    return c;
-}
-
-[[gnu::always_inline]] inline LookupLanes lookup_lanes(const LookupConstants& c, const Vec3x4& l, const Vec3x4& p,
-                                                       const Vec3x4& normal) {
-    Vec3x4 n = select(dot(normal, l) < 0.0f, Vec3x4{-normal.x, -normal.y, -normal.z}, normal);
-    f32x4 texel = splat(c.texel_slope);
-    if (!c.orthographic) {
-        f32x4 depth = -transform_row(c.view_z, p);
-        texel = c.texel_slope * (depth < 0.0f ? splat(0.0f) : depth);  // texel_width(std::max(depth, 0))
-    }
-    f32x4 offset = c.normal_offset * texel;
-    Vec3x4 q{p.x + offset * n.x, p.y + offset * n.y, p.z + offset * n.z};
-    f32x4 w = transform_row(c.clip_w, q);
-    f32x4 x = transform_row(c.clip_x, q) / w, y = transform_row(c.clip_y, q) / w;
-    LookupLanes out;
-    out.u = 0.5f * (x + 1.0f) * c.size;
-    out.v = 0.5f * (1.0f - y) * c.size;
-    f32x4 depth = -transform_row(c.view_z, q);  // light_depth
-    f32x4 ax = x < 0.0f ? -x : x, ay = y < 0.0f ? -y : y;
-    out.lit = ~((w > 0.0f) & (ax <= 1.0f) & (ay <= 1.0f)) | (depth < c.near);
-    f32x4 cosine = dot(n, l);
-    cosine = cosine < 1e-4f ? splat(1e-4f) : (1.0f < cosine ? splat(1.0f) : cosine);  // std::clamp
-    f32x4 tan_theta = sqrt_lanes(1.0f - cosine * cosine) / cosine;
-    tan_theta = max_tan_theta < tan_theta ? splat(max_tan_theta) : tan_theta;  // std::min
-    out.depth = depth - (c.bias + c.slope_bias * texel * tan_theta * c.reach);
-    return out;
-}
-
-// filtered_compare for four lookups at once, each lane's result with filtered_compare's bits: the windows' origins
-// and tap spans in 4-lane integers, each lane's window compared a row of four texels at a time, and the taps of
-// the lanes whose window is not uniform weighted four lanes at once (each lane doing bilinear_compare's float
-// operations in the same order).
-
 // int(std::floor(x)) per lane, for |x| < 2^31: truncate, then one less where that rounded up.
 [[gnu::always_inline]] inline i32x4 floor_lanes(f32x4 x) {
     i32x4 t = __builtin_convertvector(x, i32x4);
@@ -450,6 +365,17 @@ struct LookupConstants {
 }
 
 [[gnu::always_inline]] inline i32x4 splat_int(std::int32_t v) { return i32x4{v, v, v, v}; }
+
+// Points p[0..3] as lanes, element by element: callgrind counts fewer instructions here than for lanes4's
+// load_vec3s (the compiler folds the loads into its inserts).
+[[gnu::always_inline]] inline Vec3x4 gather_points(const glm::vec3* p) {
+    return {f32x4{p[0].x, p[1].x, p[2].x, p[3].x}, f32x4{p[0].y, p[1].y, p[2].y, p[3].y},
+            f32x4{p[0].z, p[1].z, p[2].z, p[3].z}};
+}
+
+// filtered_compare for the four lookups of a quad, each lane's result with filtered_compare's bits: each lane's
+// window compared a row of four texels at a time, and the taps of the lanes whose window is not uniform weighted
+// four lanes at once (each lane doing bilinear_compare's float operations in the same order).
 
 // compare() per lane: 1 where texel (i, j), clamped to the image, does not occlude the lane's depth.
 [[gnu::always_inline]] inline f32x4 compare_lanes(const ShadowView& face, i32x4 i, i32x4 j, f32x4 depth) {
@@ -484,33 +410,15 @@ struct LookupConstants {
     return sum / float((2 * r + 1) * (2 * r + 1));
 }
 
-// The lookups' windows (CompareWindow's [i0, i0 + n) x [j0, j0 + n)) and whether each is the lane's whole tap
-// span, inside the image by a row of whole four-texel groups: `direct` lanes compare their window row by row.
-struct WindowLanes {
-    i32x4 i0, j0;
+// A quad's four lookups as shadow_lanes.inc finds them: lookup_lanes' (u, v zero where `lit`) and window_lanes'
+// (CompareWindow's [i0, i0 + n) x [j0, j0 + n), `direct` where that is the lane's whole tap span inside the image
+// by a row of whole four-texel groups; unset for one tap).
+struct QuadLookups {
+    i32x4 lit;
+    f32x4 u, v, depth;
+    i32x4 i0, j0, direct;
     int n = 0, groups = 0;  // window side; four-texel groups per window row
-    i32x4 direct;
 };
-
-[[gnu::always_inline]] inline WindowLanes window_lanes(const ShadowView& face, ShadowFilter filter, int r,
-                                                       const LookupLanes& q, f32x4 u, f32x4 v) {
-    bool bilinear = filter == ShadowFilter::bilinear;
-    WindowLanes w;
-    w.n = 2 * r + 1 + (bilinear ? 1 : 0);
-    w.groups = (w.n + 3) / 4;
-    w.i0 = floor_lanes(bilinear ? u - 0.5f : u) - r;
-    w.j0 = floor_lanes(bilinear ? v - 0.5f : v) - r;
-    i32x4 whole = splat_int(-1);
-    if (bilinear) {  // tap_span's
-        i32x4 i_lo = floor_lanes((u + float(-r)) - 0.5f), i_hi = floor_lanes((u + float(r)) - 0.5f) + 1;
-        i32x4 j_lo = floor_lanes((v + float(-r)) - 0.5f), j_hi = floor_lanes((v + float(r)) - 0.5f) + 1;
-        whole = (i_lo == w.i0) & (i_hi == w.i0 + (w.n - 1)) & (j_lo == w.j0) & (j_hi == w.j0 + (w.n - 1));
-    }
-    i32x4 inside = (w.i0 >= 0) & (w.j0 >= 0) & (w.i0 + 4 * w.groups <= face.size) & (w.j0 + w.n <= face.size);
-    w.direct = ~q.lit & whole & inside;
-    if (w.n > CompareWindow::max_side) w.direct = splat_int(0);
-    return w;
-}
 
 // uniform_window of a 4x4 window (bilinear taps at radius 1, the default): its four rows of four texels.
 [[gnu::always_inline]] inline float uniform_window4(const float* first, std::size_t row, float depth) {
@@ -522,7 +430,7 @@ struct WindowLanes {
 }
 
 // Lane k's window compared with its depth, row by row: 1 or 0 when every texel compares alike, else -1.
-[[gnu::always_inline]] inline float uniform_window(const ShadowView& face, const WindowLanes& w, int k, float depth) {
+[[gnu::always_inline]] inline float uniform_window(const ShadowView& face, const QuadLookups& w, int k, float depth) {
     const float* first = face.depth.data() + std::size_t(w.j0[k]) * std::size_t(face.size) + std::size_t(w.i0[k]);
     if (w.n == 4) return uniform_window4(first, std::size_t(face.size), depth);
     f32x4 d = splat(depth);
@@ -543,134 +451,178 @@ struct WindowLanes {
     return no_lane(any) ? 0.0f : -1.0f;
 }
 
-// filtered_compare of lane k into result[k * stride], 1 where the lane is `lit`. (Scalar stores: lanes written
-// one by one and read back as a vector would wait for the stores.)
-[[gnu::always_inline]] inline void filtered_compare_lanes(const ShadowView& face, const ShadowMapParams& params,
-                                                          const LookupLanes& q, float* result, std::size_t stride) {
-    int r = params.filter == ShadowFilter::none ? 0 : params.pcf_radius;
-    f32x4 u = q.lit ? splat(0.0f) : q.u, v = q.lit ? splat(0.0f) : q.v;  // within [0, size] where not lit
+// filtered_compare of the quad's lane k into result[k], 1 where the lane is `lit`, for taps at radius r. (Scalar
+// stores: lanes written one by one and read back as a vector would wait for the stores.)
+[[gnu::always_inline]] inline void compare_quad(const ShadowView& face, const ShadowMapParams& params, int r,
+                                                const QuadLookups& q, float* result) {
     if (r == 0) {  // one tap (a GPU's sampler2DShadow, or one texel): its value is the uniform window's where the
                    // window is uniform (filtered_compare), so it is taken in every lane, without the test
-        f32x4 tap = tap_sum_lanes(face, params.filter, 0, u, v, q.depth);
-        for (std::size_t k = 0; k < 4; ++k) result[k * stride] = q.lit[k] ? 1.0f : tap[k];
+        f32x4 tap = tap_sum_lanes(face, params.filter, 0, q.u, q.v, q.depth);
+        for (std::size_t k = 0; k < 4; ++k) result[k] = q.lit[k] ? 1.0f : tap[k];
         return;
     }
-    WindowLanes w = window_lanes(face, params.filter, r, q, u, v);
     bool taps = false;
-    if (w.n == 4 && all_lanes(q.lit | w.direct)) {  // the default window, each lane lit or compared directly
-        const i32x4 first = w.j0 * face.size + w.i0;  // below 2^31: map_size <= 8192
+    if (q.n == 4 && all_lanes(q.lit | q.direct)) {  // the default window, each lane lit or compared directly
+        const i32x4 first = q.j0 * face.size + q.i0;  // below 2^31: map_size <= 8192
         const std::size_t row = std::size_t(face.size);
         for (std::size_t k = 0; k < 4; ++k) {
             float value = q.lit[k] ? 1.0f
                                    : uniform_window4(face.depth.data() + std::size_t(std::uint32_t(first[k])), row,
                                                      q.depth[k]);
-            result[k * stride] = value;
+            result[k] = value;
             taps = taps || value < 0.0f;
         }
     } else {
         for (std::size_t k = 0; k < 4; ++k) {
-            float value = q.lit[k] ? 1.0f : (w.direct[k] ? uniform_window(face, w, int(k), q.depth[k]) : -1.0f);
-            result[k * stride] = value;
+            float value = q.lit[k] ? 1.0f : (q.direct[k] ? uniform_window(face, q, int(k), q.depth[k]) : -1.0f);
+            result[k] = value;
             taps = taps || value < 0.0f;
         }
     }
     if (!taps) return;
-    f32x4 filtered = tap_sum_lanes(face, params.filter, r, u, v, q.depth);
+    f32x4 filtered = tap_sum_lanes(face, params.filter, r, q.u, q.v, q.depth);
     for (std::size_t k = 0; k < 4; ++k)
-        if (result[k * stride] < 0.0f) result[k * stride] = filtered[k];
+        if (result[k] < 0.0f) result[k] = filtered[k];
 }
 
-// Visibility of light `light` (one face, looked up with constants c) at four points a[0..3] with normals b[0..3],
-// point k's into out[k * lights].
-[[gnu::always_inline]] inline void visibility_four(const ShadowView& face, const Light& light,
-                                                   const LookupConstants& c, const glm::vec3* a, const glm::vec3* b,
-                                                   float* out, std::size_t lights) {
-    // Element by element: callgrind counts fewer instructions here than for lanes4's load_vec3s.
-    Vec3x4 p{f32x4{a[0].x, a[1].x, a[2].x, a[3].x}, f32x4{a[0].y, a[1].y, a[2].y, a[3].y},
-             f32x4{a[0].z, a[1].z, a[2].z, a[3].z}};
-    Vec3x4 n{f32x4{b[0].x, b[1].x, b[2].x, b[3].x}, f32x4{b[0].y, b[1].y, b[2].y, b[3].y},
-             f32x4{b[0].z, b[1].z, b[2].z, b[3].z}};
-    Vec3x4 l = light.type == LightType::directional
-                   ? Vec3x4{splat(-light.direction.x), splat(-light.direction.y), splat(-light.direction.z)}
-                   : towards_point(light.position, p);
-    // Into a local array first: stores through `out` might alias c's floats, which would then be reloaded.
-    float result[4];
-    filtered_compare_lanes(face, light.shadow, lookup_lanes(c, l, p, n), result, 1);
-    for (std::size_t k = 0; k < 4; ++k) out[k * lights] = result[k];
+// The lookup in 4 lanes, one quad at a time.
+namespace lookup4 {
+using F = f32x4;
+using I = i32x4;
+using V = Vec3x4;
+constexpr int width = 4;
+[[gnu::always_inline]] inline f32x4 quarter(f32x4 v, int) { return v; }
+[[gnu::always_inline]] inline i32x4 quarter(i32x4 v, int) { return v; }
+[[gnu::always_inline]] inline Vec3x4 positions(const QuadPoints* q) { return gather_points(q[0].position); }
+[[gnu::always_inline]] inline Vec3x4 normals(const QuadPoints* q) { return gather_points(q[0].normal); }
+#define RT_SHADOW_LANES [[gnu::always_inline]] inline
+#include "raster/shadow_lanes.inc"
+#undef RT_SHADOW_LANES
+} // namespace lookup4
+
+// The lookup in 8 lanes, two quads at a time, for AVX2.
+namespace lookup8 {
+using F = lanes8::f32x8;
+using I = lanes8::i32x8;
+using V = lanes8::Vec3x8;
+constexpr int width = 8;
+#define RT_SHADOW_LANES [[gnu::always_inline, gnu::target("avx2")]] inline
+using lanes8::dot;
+using lanes8::sqrt_lanes;
+RT_SHADOW_LANES F splat(float v) { return lanes8::splat8(v); }
+RT_SHADOW_LANES I splat_int(std::int32_t v) { return lanes8::splat8_int(v); }
+RT_SHADOW_LANES I floor_lanes(F x) {  // as lookup4's
+    I t = __builtin_convertvector(x, I);
+    return t + (x < __builtin_convertvector(t, F));
+}
+RT_SHADOW_LANES f32x4 quarter(F v, int h) { return h == 0 ? lanes8::low(v) : lanes8::high(v); }
+RT_SHADOW_LANES i32x4 quarter(I v, int h) {
+    return h == 0 ? __builtin_shufflevector(v, v, 0, 1, 2, 3) : __builtin_shufflevector(v, v, 4, 5, 6, 7);
+}
+RT_SHADOW_LANES V positions(const QuadPoints* q) {
+    return lanes8::join(gather_points(q[0].position), gather_points(q[1].position));
+}
+RT_SHADOW_LANES V normals(const QuadPoints* q) {
+    return lanes8::join(gather_points(q[0].normal), gather_points(q[1].normal));
+}
+#include "raster/shadow_lanes.inc"
+#undef RT_SHADOW_LANES
+} // namespace lookup8
+
+// Visibility of light `light` (one face) at the points of `quads`, one quad at a time in 4 lanes, point k of quad j
+// into out[(4 j + k) * lights].
+[[gnu::target_clones("avx2", "default")]] void visibility_quads4(const ShadowView& face, const Light& light,
+                                                                 std::span<const QuadPoints> quads, float* out,
+                                                                 std::size_t lights) {
+    const lookup4::LookupConstants c = lookup4::lookup_constants(face, light.shadow);
+    for (std::size_t j = 0; j < quads.size(); ++j)
+        lookup4::visibility_lanes(face, light, c, quads.data() + j, out + 4 * j * lights, lights);
 }
 
-// Visibility of light `light` (one face) at the batch's points four at a time, [0, 4 * (n / 4)), into
-// out[k * lights + light]; returns how many points it did.
-[[gnu::target_clones("avx2", "default")]] std::size_t visibility_lanes(const ShadowView& face, const Light& light,
-                                                                       const LookupConstants& c, std::size_t index,
-                                                                       const FragmentBatch& batch, std::size_t lights,
-                                                                       std::span<float> out) {
-    std::size_t first = 0;
-    for (; first + 4 <= batch.size(); first += 4)
-        visibility_four(face, light, c, batch.position.data() + first, batch.normal.data() + first,
-                        &out[first * lights + index], lights);
-    return first;
+// The same two quads at a time in 8 lanes, up to the last even count of quads; returns how many it did. Only where
+// the CPU has AVX2 (lanes8::cpu_has_avx2).
+[[gnu::target("avx2")]] std::size_t visibility_quads8(const ShadowView& face, const Light& light,
+                                                      std::span<const QuadPoints> quads, float* out,
+                                                      std::size_t lights) {
+    const lookup8::LookupConstants c = lookup8::lookup_constants(face, light.shadow);
+    std::size_t j = 0;
+    for (; j + 2 <= quads.size(); j += 2)
+        lookup8::visibility_lanes(face, light, c, quads.data() + j, out + 4 * j * lights, lights);
+    return j;
 }
 
 // What the evaluator reads of one shadow map, found once: its light, where its factor goes (the light's index),
-// and for a light with one face (spot, directional) that face and its lookup constants.
+// and for a light with one face (spot, directional) that face.
 struct MapLookup {
     const ShadowMap* map = nullptr;
     const Light* light = nullptr;
     std::size_t index = 0;
     const ShadowView* face = nullptr;  // null for a point light's six faces
-    LookupConstants constants;
 };
 
-// The evaluator's context: the scene and each map's MapLookup.
+// The evaluator's context: the scene, each map's MapLookup, and whether quads go two at a time in 8 lanes.
 struct ShadowContext {
     const Scene* scene = nullptr;
     std::vector<MapLookup> lookups;
+    bool eight_lanes = false;
 };
 
-// One light's visibility over the batch: four points at a time where the light has one face.
-void light_visibilities(const ShadowMap& map, const Light& light, const LookupConstants& c,
-                        const FragmentBatch& batch, std::size_t lights, std::span<float> out) {
-    std::size_t index = std::size_t(map.light), k = 0;
-    if (light.type != LightType::point) k = visibility_lanes(map.faces[0], light, c, index, batch, lights, out);
+// Light m's visibility (one face) at the points of `quads`, point k of quad j into out[(4 j + k) * lights]: in
+// pairs of quads in 8 lanes where the context allows, an odd last one (or all, without) in 4.
+void face_visibilities(const ShadowContext& c, const MapLookup& m, std::span<const QuadPoints> quads, float* out,
+                       std::size_t lights) {
+    std::size_t done = c.eight_lanes ? visibility_quads8(*m.face, *m.light, quads, out, lights) : 0;
+    if (done < quads.size()) visibility_quads4(*m.face, *m.light, quads.subspan(done), out + 4 * done * lights, lights);
+}
+
+// One light's visibility over the batch: its whole fours of fragments as quads where the light has one face.
+void light_visibilities(const ShadowContext& c, const MapLookup& m, const FragmentBatch& batch, std::size_t lights,
+                        std::span<float> out) {
+    std::size_t k = 0;
+    if (m.face) {
+        constexpr std::size_t chunk = 16;  // quads handed over at a time
+        QuadPoints quads[chunk];
+        while (k + 4 <= batch.size()) {
+            std::size_t first = k, count = 0;
+            for (; count < chunk && k + 4 <= batch.size(); ++count, k += 4)
+                quads[count] = {batch.position.data() + k, batch.normal.data() + k};
+            face_visibilities(c, m, std::span<const QuadPoints>(quads, count), out.data() + first * lights + m.index,
+                              lights);
+        }
+    }
     for (; k < batch.size(); ++k)
-        out[k * lights + index] = shadow_map_visibility(map, light, batch.position[k], batch.normal[k]);
+        out[k * lights + m.index] = shadow_map_visibility(*m.map, *m.light, batch.position[k], batch.normal[k]);
 }
 
 void shadow_batch(const ShadowContext& c, const FragmentBatch& batch, std::span<float> out) {
     std::size_t lights = c.scene->lights.size();
-    for (const MapLookup& m : c.lookups) light_visibilities(*m.map, *m.light, m.constants, batch, lights, out);
+    for (const MapLookup& m : c.lookups) light_visibilities(c, m, batch, lights, out);
 }
 
-// shadow_batch of the points of whole quads, quad j's at out[j * 4 * lights]: the same bits (visibility_lanes'
-// arithmetic), each light's lookups over all the quads at once.
-[[gnu::target_clones("avx2", "default")]] void shadow_quads(const ShadowContext& c, std::span<const QuadPoints> quads,
-                                                            std::span<float> out) {
+// shadow_batch of the points of whole quads, quad j's at out[j * 4 * lights]: the same bits (the same lanes).
+void shadow_quads(const ShadowContext& c, std::span<const QuadPoints> quads, std::span<float> out) {
+    if (quads.empty()) return;
     const std::size_t lights = c.scene->lights.size();
-    for (const MapLookup& m : c.lookups)
-        for (std::size_t j = 0; j < quads.size(); ++j) {
-            const QuadPoints& q = quads[j];
-            float* quad_out = out.data() + 4 * j * lights;
-            if (m.face) {
-                visibility_four(*m.face, *m.light, m.constants, q.position, q.normal, quad_out + m.index, lights);
-                continue;
-            }
-            for (std::size_t k = 0; k < 4; ++k)
-                quad_out[k * lights + m.index] = shadow_map_visibility(*m.map, *m.light, q.position[k], q.normal[k]);
+    for (const MapLookup& m : c.lookups) {
+        if (m.face) {
+            face_visibilities(c, m, quads, out.data() + m.index, lights);
+            continue;
         }
+        for (std::size_t j = 0; j < quads.size(); ++j)
+            for (std::size_t k = 0; k < 4; ++k)
+                out[(4 * j + k) * lights + m.index] =
+                    shadow_map_visibility(*m.map, *m.light, quads[j].position[k], quads[j].normal[k]);
+    }
 }
 
 } // namespace
 
-BatchEvaluator<std::span<float>> shadow_map_evaluator(const ShadowMaps& maps, const Scene& scene) {
-    ShadowContext context{&scene, {}};
+BatchEvaluator<std::span<float>> shadow_map_evaluator(const ShadowMaps& maps, const Scene& scene, int max_lanes) {
+    ShadowContext context{&scene, {}, max_lanes >= 8 && lanes8::cpu_has_avx2()};
     for (const ShadowMap& map : maps.maps) {  // found once here rather than once per batch or quad
         MapLookup m;
         m.map = &map, m.light = &scene.lights[std::size_t(map.light)], m.index = std::size_t(map.light);
-        if (m.light->type != LightType::point && !map.faces.empty()) {
-            m.face = &map.faces[0];
-            m.constants = lookup_constants(*m.face, m.light->shadow);
-        }
+        if (m.light->type != LightType::point && !map.faces.empty()) m.face = &map.faces[0];
         context.lookups.push_back(m);
     }
     return make_evaluator<std::span<float>>(std::move(context), &shadow_batch, &shadow_quads);

@@ -68,8 +68,10 @@ void shadow_map_visibilities(const ShadowMaps& maps, const Scene& scene, glm::ve
                              std::span<float> visibility);
 
 // EffectEvaluators::light_visibility (15.5.2): shadow_map_visibilities at every fragment of the batch, or at the
-// points of whole quads (its evaluate_quads). `maps` and `scene` must outlive the evaluator.
-BatchEvaluator<std::span<float>> shadow_map_evaluator(const ShadowMaps& maps, const Scene& scene);
+// points of whole quads (its evaluate_quads). A light with one face (spot, directional) is looked up a quad at a
+// time in 4 lanes, or two quads at a time in 8 where the CPU has AVX2 and max_lanes is 8 (4: every CPU's road, for
+// tests); the same bits either way. `maps` and `scene` must outlive the evaluator.
+BatchEvaluator<std::span<float>> shadow_map_evaluator(const ShadowMaps& maps, const Scene& scene, int max_lanes = 8);
 
 // The raster's shadow maps lent to another renderer (core/evaluators.h): the truth's hits then see 15.5.2's
 // approximation while every other effect stays exact, which is the shadow map's error alone (attribution).

@@ -8,6 +8,8 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
+#include <random>
 #include <vector>
 
 using namespace rt;
@@ -184,3 +186,107 @@ TEST_CASE("shadow map: the batch evaluator and its form over whole quads give sh
     CHECK(shadowed > 20);
 }
 
+namespace {
+
+// Points for the lanes' test: near the shadow's edges of a box over the plane (random, a little off the plane,
+// normals turned every way), outside the map's frustum, behind the light (or nearer than a directional light's
+// near plane), and not finite (NaN, infinite, huge coordinates; a NaN normal).
+void lane_test_points(std::vector<glm::vec3>& position, std::vector<glm::vec3>& normal, glm::vec3 towards_light) {
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+    const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
+    auto random_normal = [&] { return glm::normalize(glm::vec3(unit(rng), unit(rng), unit(rng)) + 1e-3f); };
+    for (int i = 0; i < 400; ++i) {  // around the box's shadow, [-1, 1]^2 at y ~ 0
+        position.push_back({1.0f * unit(rng), 0.02f * unit(rng), 1.0f * unit(rng)});
+        normal.push_back(i % 3 == 0 ? random_normal() : glm::vec3(0.0f, 1.0f, 0.0f));
+    }
+    for (int i = 0; i < 40; ++i) {  // outside the frustum's sides
+        position.push_back({60.0f * unit(rng) + (i % 2 ? 80.0f : -80.0f), unit(rng), 60.0f * unit(rng)});
+        normal.push_back(random_normal());
+    }
+    for (int i = 0; i < 40; ++i) {  // behind the light, or before a directional light's near plane
+        position.push_back(60.0f * towards_light + glm::vec3(unit(rng), unit(rng), unit(rng)));
+        normal.push_back(random_normal());
+    }
+    glm::vec3 odd[] = {{nan, 0, 0}, {0, nan, 0}, {0, 0, nan}, {inf, 0, 0}, {0, -inf, 0}, {0, 0, inf},
+                       {1e30f, 0, 0}, {0, -1e30f, 0.1f}};
+    for (int i = 0; i < 40; ++i) {
+        position.push_back(i % 10 < 8 ? odd[i % 8] : glm::vec3(0.1f * unit(rng), 0.0f, 0.1f * unit(rng)));
+        normal.push_back(i % 10 == 9 ? glm::vec3(nan, 1.0f, 0.0f) : random_normal());
+    }
+    std::shuffle(position.begin() + 400, position.end(), rng);  // the odd points mixed into the quads' lanes
+}
+
+} // namespace
+
+TEST_CASE("shadow map: quads in 8 lanes (AVX2) give the 4-lane road's, the batch's and shadow_map_visibility's bits",
+          "[shadow_map]") {
+    LightType type = GENERATE(LightType::spot, LightType::directional);
+    ShadowFilter filter = GENERATE(ShadowFilter::none, ShadowFilter::bilinear);
+    int radius = GENERATE(0, 1, 2);
+    INFO("type " << int(type) << ", filter " << int(filter) << ", radius " << radius << ", AVX2 "
+                 << (__builtin_cpu_supports("avx2") ? "yes" : "no"));
+    Scene s = plane_scene(type, {0.5f, 4.0f, -0.3f}, {-0.2f, -1.0f, 0.1f});
+    s.lights[0].shadow.filter = filter;
+    s.lights[0].shadow.pcf_radius = radius;
+    Light unshadowed;  // light 0 casts none: the shadowed light is light 1, each point's factors two apart
+    unshadowed.type = LightType::point;
+    s.lights.insert(s.lights.begin(), unshadowed);
+    Mesh box = make_box({1.0f, 0.2f, 1.0f}, {1.0f, 1.0f}, 1);
+    transform_mesh(box, object_matrix({0.0f, 2.0f, 0.0f}, glm::vec3(0.3f), glm::vec3(1.0f)));
+    s.meshes.push_back(box);
+    raster::ShadowMaps maps = raster::render_shadow_maps(s, 32);
+    REQUIRE(maps.maps.size() == 1);
+    const Light& light = s.lights[1];
+    std::vector<glm::vec3> position, normal;
+    glm::vec3 towards = light.type == LightType::directional ? -light.direction : glm::normalize(light.position);
+    lane_test_points(position, normal, towards);
+    REQUIRE(position.size() % 4 == 0);
+    const std::size_t n = position.size(), lights = 2;
+
+    std::vector<float> expected(n);
+    int lit = 0, shadowed = 0, between = 0;
+    for (std::size_t k = 0; k < n; ++k) {
+        expected[k] = raster::shadow_map_visibility(maps.maps[0], light, position[k], normal[k]);
+        lit += expected[k] == 1.0f ? 1 : 0;
+        shadowed += expected[k] == 0.0f ? 1 : 0;
+        between += expected[k] > 0.0f && expected[k] < 1.0f ? 1 : 0;
+    }
+    CHECK(lit > 100);
+    CHECK(shadowed > 5);
+    CHECK(shadowed + between > 40);
+    if (filter == ShadowFilter::bilinear && radius > 0) CHECK(between > 5);
+
+    // The quads' form, 8 lanes and 4, handed runs of 1, 3, 16 and 2 quads (odd counts leave a quad to 4 lanes).
+    auto quads_form = [&](int max_lanes) {
+        auto evaluator = raster::shadow_map_evaluator(maps, s, max_lanes);
+        std::vector<float> out(n * lights, -1.0f);
+        const std::size_t runs[] = {1, 3, 16, 2};
+        for (std::size_t q = 0, r = 0; q < n / 4; q += runs[r % 4], ++r) {
+            std::size_t count = std::min(runs[r % 4], n / 4 - q);
+            std::vector<raster::QuadPoints> quads;
+            for (std::size_t j = q; j < q + count; ++j) quads.push_back({&position[4 * j], &normal[4 * j]});
+            evaluator(quads, std::span<float>(out).subspan(4 * q * lights, 4 * count * lights));
+        }
+        return out;
+    };
+    auto batch_form = [&](int max_lanes) {
+        raster::FragmentBatch batch;
+        for (std::size_t k = 0; k < n; ++k) batch.position.push_back(position[k]), batch.normal.push_back(normal[k]);
+        batch.x.assign(n, 0);  // batch.size() counts x
+        std::vector<float> out(n * lights, -1.0f);
+        raster::shadow_map_evaluator(maps, s, max_lanes)(batch, out);
+        return out;
+    };
+    std::vector<float> forms[] = {quads_form(8), quads_form(4), batch_form(8), batch_form(4)};
+    for (int f = 0; f < 4; ++f) {
+        INFO("form " << f << " (quads 8, quads 4, batch 8, batch 4)");
+        int differ = 0, touched = 0;
+        for (std::size_t k = 0; k < n; ++k) {
+            differ += std::memcmp(&expected[k], &forms[f][k * lights + 1], sizeof(float)) == 0 ? 0 : 1;
+            touched += forms[f][k * lights] == -1.0f ? 0 : 1;  // light 0's factors are left as they were
+        }
+        CHECK(differ == 0);
+        CHECK(touched == 0);
+    }
+}

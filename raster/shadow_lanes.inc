@@ -53,6 +53,11 @@ RT_SHADOW_LANES F transform_row(const RowLanes& r, const V& p) {
 struct LookupConstants {
     RowLanes view_z, clip_x, clip_y, clip_w;  // rows 2 of view, 0, 1, 3 of view_projection
     bool orthographic = false;
+    // Row 3 of view_projection is (0, 0, 0, 1) (orthographic: glm::ortho's row 3 times lookAt's): then w =
+    // (0 x + 0 y) + (0 z + 1) is exactly 1 where the point is finite, and x / w is x; where the point is not
+    // finite, 0 * inf makes w NaN, so w > 0 fails and the lane is `lit`, whose x and y are then read by nothing
+    // (its u, v are replaced, its bounds tests or'ed into a mask already true). So the divisions are skipped.
+    bool unit_w = false;
     float texel_slope = 0.0f, near = 0.0f, size = 0.0f;
     float normal_offset = 0.0f, bias = 0.0f, slope_bias = 0.0f, reach = 0.0f;
 };
@@ -63,6 +68,7 @@ RT_SHADOW_LANES LookupConstants lookup_constants(const ShadowView& face, const S
     c.view_z = row_lanes(face.view, 2);
     c.clip_x = row_lanes(m, 0), c.clip_y = row_lanes(m, 1), c.clip_w = row_lanes(m, 3);
     c.orthographic = face.orthographic;
+    c.unit_w = m[0][3] == 0.0f && m[1][3] == 0.0f && m[2][3] == 0.0f && m[3][3] == 1.0f;
     c.texel_slope = face.texel_slope, c.near = face.near, c.size = float(face.size);
     c.normal_offset = params.normal_offset, c.bias = params.bias, c.slope_bias = params.slope_bias;
     c.reach = tap_reach(params);
@@ -79,7 +85,8 @@ RT_SHADOW_LANES LookupLanes lookup_lanes(const LookupConstants& c, const V& l, c
     F offset = c.normal_offset * texel;
     V q{p.x + offset * n.x, p.y + offset * n.y, p.z + offset * n.z};
     F w = transform_row(c.clip_w, q);
-    F x = transform_row(c.clip_x, q) / w, y = transform_row(c.clip_y, q) / w;
+    F x = transform_row(c.clip_x, q), y = transform_row(c.clip_y, q);
+    if (!c.unit_w) x = x / w, y = y / w;
     LookupLanes out;
     out.u = 0.5f * (x + 1.0f) * c.size;
     out.v = 0.5f * (1.0f - y) * c.size;

@@ -186,6 +186,22 @@ TEST_CASE("shadow map: the batch evaluator and its form over whole quads give sh
     CHECK(shadowed > 20);
 }
 
+TEST_CASE("shadow map: a directional light's clip w row is exactly (0, 0, 0, 1), so w is 1 at every finite point",
+          "[shadow_map]") {
+    // The 4- and 8-lane lookups skip the divisions by w of such a face (shadow_lanes.inc LookupConstants::unit_w).
+    for (glm::vec3 direction : {glm::vec3(0, -1, 0), glm::vec3(-0.2f, -1.0f, 0.1f), glm::vec3(0.7f, -0.3f, -0.6f),
+                                glm::vec3(1, 0, 0)}) {
+        Scene sun = plane_scene(LightType::directional, {}, direction);
+        raster::ShadowView v = raster::shadow_views(sun, sun.lights[0])[0];
+        for (int c = 0; c < 3; ++c) CHECK(v.view_projection[c][3] == 0.0f);
+        CHECK(v.view_projection[3][3] == 1.0f);
+        glm::vec4 clip = v.view_projection * glm::vec4(1e6f, -3.5f, 123.25f, 1.0f);
+        CHECK(clip.w == 1.0f);
+    }
+    Scene spot = plane_scene(LightType::spot, {0, 2, 0}, {0, -1, 0});
+    CHECK(raster::shadow_views(spot, spot.lights[0])[0].view_projection[3][3] != 1.0f);  // perspective: -z_eye
+}
+
 namespace {
 
 // Points for the lanes' test: near the shadow's edges of a box over the plane (random, a little off the plane,

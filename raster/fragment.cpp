@@ -322,7 +322,7 @@ struct DirectQuads {
 };
 
 // Whether shade_tile may shade whole quads without the batch: no evaluator reads or writes a fragment of the batch
-// but the shadows' (when it evaluates four points on their own) and the radiance evaluator (mirror materials
+// but the shadows' (when it evaluates whole quads on their own) and the radiance evaluator (mirror materials
 // alone, RadianceOut: such quads go through the batch).
 bool shades_direct_quads(const EffectEvaluators& ev) {
     return !ev.shading_normal && !ev.projector_light && !ev.texture_footprint &&

@@ -243,7 +243,7 @@ struct CompareWindow {
 }
 
 // The filtered comparison over the (2r + 1)^2 taps; `depth` already has the tolerance subtracted. Inline, with
-// the window's functions: so visibility_lanes's AVX2 build compiles them for AVX2 too (floor in one instruction).
+// the window's functions.
 [[gnu::always_inline]] inline float filtered_compare(const ShadowView& face, const ShadowMapParams& params, Projected q,
                                                      float depth) {
     int r = params.filter == ShadowFilter::none ? 0 : params.pcf_radius;

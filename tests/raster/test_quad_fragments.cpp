@@ -1,7 +1,7 @@
 // A quad's four fragments computed four lanes at once (raster/quad_fragments.h) are make_fragment's, bit for bit,
 // over random triangles, both interpolation modes and both sides of a double-sided material; a rendered sphere, its
 // partly covered quads shaded with helper lanes, has make_fragment and shade()'s colours, and its whole quads shaded
-// without the batch (an evaluator's four-point form) the batch's bits.
+// without the batch (an evaluator's form over whole quads) the batch's bits.
 #include "raster/fragment.h"
 #include "raster/pipeline.h"
 #include "raster/quad_fragments.h"
@@ -312,7 +312,7 @@ TEST_CASE("whole quads shaded without the batch give the batch's bits, shadow ev
     Scene s = sphere_scene(GENERATE(12, 40), 20);
     s.meshes[0].object_id = 5;
     View view = camera_view(s.camera);
-    // The reference: the batch alone (the evaluator without a four-point form).
+    // The reference: the batch alone (the evaluator without a form over whole quads).
     EffectEvaluators batched;
     batched.light_visibility = make_evaluator<std::span<float>>(0, &half_shadowed);
     PassCounts batch_counts;

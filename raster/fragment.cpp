@@ -331,11 +331,11 @@ struct DirectQuads {
 };
 
 // Whether shade_tile may shade whole quads without the batch: no evaluator reads or writes a fragment of the batch
-// but the shadows' (when it evaluates four points on their own) and the radiance evaluator (mirror materials
+// but the shadows' (when it evaluates whole quads on their own) and the radiance evaluator (mirror materials
 // alone, RadianceOut: such quads go through the batch).
 bool shades_direct_quads(const EffectEvaluators& ev) {
     return !ev.shading_normal && !ev.projector_light && !ev.texture_footprint &&
-           (!ev.light_visibility || ev.light_visibility.evaluate_quad);
+           (!ev.light_visibility || ev.light_visibility.evaluate_quads);
 }
 
 bool gather_lanes(const ShadeContext& ctx, int qx, int qy, TriangleId id, unsigned lanes, QuadCache& quad,
@@ -343,8 +343,8 @@ bool gather_lanes(const ShadeContext& ctx, int qx, int qy, TriangleId id, unsign
 void gather_pixels(const ShadeContext& ctx, int qx, int qy, TriangleId id, unsigned lanes, QuadCache& quad,
                    FragmentBatch& batch);
 
-// The pending quads computed (quad_lanes), shaded as shade_batch shades their fragments (the shadows' four-point
-// evaluation, then shade_quad: the same bits) and written to their pixels. A quad that quad_lanes leaves to
+// The pending quads computed (quad_lanes), shaded as shade_batch shades their fragments (the shadows' evaluation
+// over whole quads, then shade_quad: the same bits) and written to their pixels. A quad that quad_lanes leaves to
 // make_fragment is gathered into the batch instead, as gather_quad would have gathered it.
 void shade_pending(const ShadeContext& ctx, DirectQuads& direct, QuadCache& quad, FragmentBatch& batch) {
     std::size_t kept = 0;  // quad_lanes of every pending quad first, in one loop; a failed one goes to the batch
@@ -364,15 +364,15 @@ void shade_pending(const ShadeContext& ctx, DirectQuads& direct, QuadCache& quad
     direct.setup_count = 0;
     const std::size_t per_quad = 4 * ctx.scene.lights.size();
     const bool shadows = bool(ctx.evaluators.light_visibility);
-    if (shadows) {
+    if (shadows && direct.count > 0) {
         static constexpr float ones[4] = {1.0f, 1.0f, 1.0f, 1.0f};
         for (std::size_t i = 0; i < direct.count * per_quad; i += 4)  // preset to 1, four at a time
             std::memcpy(direct.visibility.data() + i, ones, sizeof ones);
-        for (std::size_t j = 0; j < direct.count; ++j) {
-            const QuadLanes& q = direct.pending[j].q;
-            ctx.evaluators.light_visibility(QuadPoints{q.world, q.normal},
-                                            std::span<float>(direct.visibility).subspan(j * per_quad, per_quad));
-        }
+        QuadPoints points[DirectQuads::capacity];  // every pending quad in one call: quad j's at j * per_quad
+        for (std::size_t j = 0; j < direct.count; ++j)
+            points[j] = {direct.pending[j].q.world, direct.pending[j].q.normal};
+        ctx.evaluators.light_visibility(std::span<const QuadPoints>(points, direct.count),
+                                        std::span<float>(direct.visibility).first(direct.count * per_quad));
     }
     const OutputChannels out = direct.out;  // a copy: the compiler need not reload it after each store
     for (std::size_t j = 0; j < direct.count; ++j) {

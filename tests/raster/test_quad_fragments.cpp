@@ -306,25 +306,41 @@ bool same_image(const Image& a, const Image& b) {
     return true;
 }
 
+// A scene's view rendered twice: with the batch alone (the reference: the evaluator without a form over whole
+// quads), and with the counting evaluator's form over whole quads (whole quads shaded without the batch).
+struct BatchedAndDirect {
+    Image expected, image;
+    PassCounts batch_counts, counts;
+    CountedQuads counter;
+};
+
+BatchedAndDirect render_both(const Scene& s, const View& view) {
+    BatchedAndDirect r;
+    EffectEvaluators batched;
+    batched.light_visibility = make_evaluator<std::span<float>>(0, &half_shadowed);
+    r.expected = render_view(s, view, s.raster, batched, r.batch_counts);
+    EffectEvaluators direct;
+    direct.light_visibility = make_evaluator<std::span<float>, CountedQuads>(r.counter, &half_shadowed_batch,
+                                                                             &half_shadowed_quads);
+    r.image = render_view(s, view, s.raster, direct, r.counts);
+    return r;
+}
+
 } // namespace
 
 TEST_CASE("whole quads shaded without the batch give the batch's bits, shadow evaluator's form over quads included", "[raster][quad]") {
     Scene s = sphere_scene(GENERATE(12, 40), 20);
     s.meshes[0].object_id = 5;
     View view = camera_view(s.camera);
-    // The reference: the batch alone (the evaluator without a form over whole quads).
-    EffectEvaluators batched;
-    batched.light_visibility = make_evaluator<std::span<float>>(0, &half_shadowed);
-    PassCounts batch_counts;
-    Image expected = render_view(s, view, s.raster, batched, batch_counts);
-
-    CountedQuads counter;
+    BatchedAndDirect both = render_both(s, view);
+    const Image& expected = both.expected;
+    PassCounts& counts = both.counts;
+    PassCounts& batch_counts = both.batch_counts;
+    const CountedQuads& counter = both.counter;
     EffectEvaluators direct;
     direct.light_visibility = make_evaluator<std::span<float>, CountedQuads>(counter, &half_shadowed_batch,
                                                                              &half_shadowed_quads);
-    PassCounts counts;
-    Image image = render_view(s, view, s.raster, direct, counts);
-    CHECK(same_image(image, expected));
+    CHECK(same_image(both.image, expected));
     CHECK(counts.fragments_shaded == batch_counts.fragments_shaded);
     // Every quad that one triangle covers whole was shaded on its own, and only those.
     VisibilityPass pass = render_visibility(s, view, s.raster.tile_size);
@@ -363,19 +379,10 @@ TEST_CASE("whole quads that quad_lanes leaves to make_fragment go through the ba
     for (std::size_t i = 0; i < sphere.positions.size(); ++i)
         if (sphere.positions[i].y > 0.4f) sphere.normals[i] = glm::vec3(0.0f);
     View view = camera_view(s.camera);
-    EffectEvaluators batched;
-    batched.light_visibility = make_evaluator<std::span<float>>(0, &half_shadowed);
-    PassCounts batch_counts;
-    Image expected = render_view(s, view, s.raster, batched, batch_counts);
-
-    CountedQuads counter;
-    EffectEvaluators direct;
-    direct.light_visibility = make_evaluator<std::span<float>, CountedQuads>(counter, &half_shadowed_batch,
-                                                                             &half_shadowed_quads);
-    PassCounts counts;
-    Image image = render_view(s, view, s.raster, direct, counts);
-    CHECK(same_image(image, expected));
-    CHECK(counts.fragments_shaded == batch_counts.fragments_shaded);
+    BatchedAndDirect both = render_both(s, view);
+    const CountedQuads& counter = both.counter;
+    CHECK(same_image(both.image, both.expected));
+    CHECK(both.counts.fragments_shaded == both.batch_counts.fragments_shaded);
     // Whole quads of the cap (all three corners' normals zero) failed; the others were shaded on their own.
     VisibilityPass pass = render_visibility(s, view, s.raster.tile_size);
     Geometry geometry = assemble(s, view);

@@ -40,10 +40,6 @@ inline bool cpu_has_avx2() {
     return __builtin_shufflevector(a, b, 0, 1, 2, 3, 4, 5, 6, 7);
 }
 
-[[gnu::always_inline, gnu::target("avx2")]] inline i32x8 join(lanes4::i32x4 a, lanes4::i32x4 b) {
-    return __builtin_shufflevector(a, b, 0, 1, 2, 3, 4, 5, 6, 7);
-}
-
 [[gnu::always_inline, gnu::target("avx2")]] inline Vec3x8 join(const lanes4::Vec3x4& a, const lanes4::Vec3x4& b) {
     return {join(a.x, b.x), join(a.y, b.y), join(a.z, b.z)};
 }
@@ -57,21 +53,13 @@ inline bool cpu_has_avx2() {
     return __builtin_shufflevector(v, v, 4, 5, 6, 7);
 }
 
-[[gnu::always_inline, gnu::target("avx2")]] inline lanes4::Vec3x4 low(const Vec3x8& v) {
-    return {low(v.x), low(v.y), low(v.z)};
+[[gnu::always_inline, gnu::target("avx2")]] inline lanes4::i32x4 low(i32x8 v) {
+    return __builtin_shufflevector(v, v, 0, 1, 2, 3);
 }
 
-[[gnu::always_inline, gnu::target("avx2")]] inline lanes4::Vec3x4 high(const Vec3x8& v) {
-    return {high(v.x), high(v.y), high(v.z)};
+[[gnu::always_inline, gnu::target("avx2")]] inline lanes4::i32x4 high(i32x8 v) {
+    return __builtin_shufflevector(v, v, 4, 5, 6, 7);
 }
-
-// The sign bits of a comparison's mask (lanes -1 or 0), lane k in bit k: one instruction.
-[[gnu::always_inline, gnu::target("avx2")]] inline int lane_bits(i32x8 m) {
-    return _mm256_movemask_ps(__m256(m));
-}
-
-[[gnu::always_inline, gnu::target("avx2")]] inline bool all_lanes(i32x8 m) { return lane_bits(m) == 0xff; }
-[[gnu::always_inline, gnu::target("avx2")]] inline bool no_lane(i32x8 m) { return lane_bits(m) == 0; }
 
 // std::sqrt of each lane (correctly rounded, as std::sqrt and lanes4's _mm_sqrt_ps).
 [[gnu::always_inline, gnu::target("avx2")]] inline f32x8 sqrt_lanes(f32x8 v) {
@@ -86,12 +74,6 @@ inline bool cpu_has_avx2() {
 // Points a[0..3] in lanes 0-3 and b[0..3] in lanes 4-7, one vector per coordinate (lanes4::load_vec3s twice).
 [[gnu::always_inline, gnu::target("avx2")]] inline Vec3x8 load_vec3s(const glm::vec3* a, const glm::vec3* b) {
     return join(lanes4::load_vec3s(a), lanes4::load_vec3s(b));
-}
-
-// Lanes 0-3 stored as points a[0..3], lanes 4-7 as b[0..3].
-[[gnu::always_inline, gnu::target("avx2")]] inline void store_vec3s(glm::vec3* a, glm::vec3* b, const Vec3x8& v) {
-    lanes4::store_vec3s(a, low(v));
-    lanes4::store_vec3s(b, high(v));
 }
 
 } // namespace rt::lanes8

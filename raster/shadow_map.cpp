@@ -516,9 +516,7 @@ RT_SHADOW_LANES I floor_lanes(F x) {  // as lookup4's
     return t + (x < __builtin_convertvector(t, F));
 }
 RT_SHADOW_LANES f32x4 quarter(F v, int h) { return h == 0 ? lanes8::low(v) : lanes8::high(v); }
-RT_SHADOW_LANES i32x4 quarter(I v, int h) {
-    return h == 0 ? __builtin_shufflevector(v, v, 0, 1, 2, 3) : __builtin_shufflevector(v, v, 4, 5, 6, 7);
-}
+RT_SHADOW_LANES i32x4 quarter(I v, int h) { return h == 0 ? lanes8::low(v) : lanes8::high(v); }
 RT_SHADOW_LANES V positions(const QuadPoints* q) { return lanes8::load_vec3s(q[0].position, q[1].position); }
 RT_SHADOW_LANES V normals(const QuadPoints* q) { return lanes8::load_vec3s(q[0].normal, q[1].normal); }
 #include "raster/shadow_lanes.inc"

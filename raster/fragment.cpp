@@ -343,11 +343,10 @@ bool gather_lanes(const ShadeContext& ctx, int qx, int qy, TriangleId id, unsign
 void gather_pixels(const ShadeContext& ctx, int qx, int qy, TriangleId id, unsigned lanes, QuadCache& quad,
                    FragmentBatch& batch);
 
-// The pending quads computed (quad_lanes), shaded as shade_batch shades their fragments (the shadows' evaluation
-// over whole quads, then shade_quad: the same bits) and written to their pixels. A quad that quad_lanes leaves to
-// make_fragment is gathered into the batch instead, as gather_quad would have gathered it.
-void shade_pending(const ShadeContext& ctx, DirectQuads& direct, QuadCache& quad, FragmentBatch& batch) {
-    std::size_t kept = 0;  // quad_lanes of every pending quad first, in one loop; a failed one goes to the batch
+// quad_lanes of every pending quad, in one loop. A quad that quad_lanes leaves to make_fragment is gathered into
+// the batch instead, as gather_quad would have gathered it, and dropped from the pending ones.
+void compute_pending(const ShadeContext& ctx, DirectQuads& direct, QuadCache& quad, FragmentBatch& batch) {
+    std::size_t kept = 0;
     for (std::size_t j = 0; j < direct.count; ++j) {
         DirectQuads::Pending& p = direct.pending[j];
         if (quad_lanes(direct.setups[p.setup], *p.triangle, p.centres, ctx.interpolation, ctx.view.eye,
@@ -362,6 +361,12 @@ void shade_pending(const ShadeContext& ctx, DirectQuads& direct, QuadCache& quad
     }
     direct.count = kept;
     direct.setup_count = 0;
+}
+
+// The pending quads computed (compute_pending), shaded as shade_batch shades their fragments (the shadows'
+// evaluation over whole quads, then shade_quad: the same bits) and written to their pixels.
+void shade_pending(const ShadeContext& ctx, DirectQuads& direct, QuadCache& quad, FragmentBatch& batch) {
+    compute_pending(ctx, direct, quad, batch);
     const std::size_t per_quad = 4 * ctx.scene.lights.size();
     const bool shadows = bool(ctx.evaluators.light_visibility);
     if (shadows && direct.count > 0) {

@@ -35,6 +35,12 @@ inline bool cpu_has_avx2() {
     return i32x8{v, v, v, v, v, v, v, v};
 }
 
+// Whether every lane of a comparison's mask (lanes -1 or 0) is true: the eight sign bits in one instruction, as
+// lanes4::all_lanes.
+[[gnu::always_inline, gnu::target("avx2")]] inline bool all_lanes(i32x8 m) {
+    return _mm256_movemask_ps(__m256(m)) == 255;
+}
+
 // Lanes 0-3 from a, 4-7 from b.
 [[gnu::always_inline, gnu::target("avx2")]] inline f32x8 join(lanes4::f32x4 a, lanes4::f32x4 b) {
     return __builtin_shufflevector(a, b, 0, 1, 2, 3, 4, 5, 6, 7);

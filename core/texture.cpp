@@ -2,6 +2,7 @@
 
 #include "core/error.h"
 #include "core/lanes4.h"
+#include "core/lanes8.h"
 #include "core/texture_quad.h"
 
 #include <glm/common.hpp>
@@ -91,17 +92,36 @@ std::array<int, 2> repeat_pair(int i, int size) {
 // Four lanes (core/lanes4.h).
 using lanes4::f32x4, lanes4::i32x4;
 
-// bilinear()'s floor and fraction of four texel-space coordinates: the integer floor and x - floor(x), as
-// std::floor gives them where every |x| < 2^30 (truncation, one step down below a negative non-integer; x is never
-// -0, being a difference with 0.5). False, nothing set, for a larger lane.
-[[gnu::always_inline]] inline bool floor_lanes(f32x4 x, i32x4& floor_x, f32x4& fraction) {
-    i32x4 small = (x < 1073741824.0f) & (x > -1073741824.0f);
-    if (!lanes4::all_lanes(small)) return false;
-    i32x4 t = __builtin_convertvector(x, i32x4);
-    floor_x = t + (__builtin_convertvector(t, f32x4) > x);  // a true comparison is -1
-    fraction = x - __builtin_convertvector(floor_x, f32x4);
-    return true;
-}
+// The taps' byte offsets (16 bytes a texel) of up to 8 lanes in memory, t[0] t00's, t[1] t01's, t[2] t10's and
+// t[3] t11's, read one at a time: a load each, where the compiler would take every one out of its vector register
+// in one or two instructions. In a level with fewer than 2^27 texels the offsets fit an int.
+struct TapOffsets {
+    alignas(32) std::uint32_t t[4][8];
+};
+constexpr std::size_t offset_texels = std::size_t(1) << 27;
+
+// The lookups' index arithmetic (core/texture_lanes.inc) in 4 lanes, one per point of a quad.
+namespace quad4 {
+using F = f32x4;
+using I = i32x4;
+using lanes4::all_lanes;
+#define RT_TEXTURE_LANES [[gnu::always_inline]] inline
+#include "core/texture_lanes.inc"
+#undef RT_TEXTURE_LANES
+} // namespace quad4
+
+// The same in 8 lanes for AVX2: a quad's points at two mip levels, lanes 0-3 at the finer and 4-7 at the coarser.
+namespace quad8 {
+using F = lanes8::f32x8;
+using I = lanes8::i32x8;
+using lanes8::all_lanes;
+#define RT_TEXTURE_LANES [[gnu::always_inline, gnu::target("avx2")]] inline
+#include "core/texture_lanes.inc"
+#undef RT_TEXTURE_LANES
+} // namespace quad8
+
+// Texel indices row * width + column fit an int in a level with fewer than 2^31 texels (any that fits in memory).
+constexpr std::size_t int_indices = std::size_t(1) << 31;
 
 // glm::mix(x, y, a) of two RGBA texels in one SSE register each: x * (1 - a) + y * a, channel by channel, the
 // same operations in the same order (nothing is contracted: neither build has FMA), so the same bits.
@@ -116,58 +136,26 @@ using lanes4::f32x4, lanes4::i32x4;
 
 [[gnu::always_inline]] inline bool power_of_two(int size) { return (size & (size - 1)) == 0; }
 
-// wrap_pair() of four lanes' columns (or rows) i as vectors, lane k in a level of size[k] texels: lane k's pair is
-// (first[k], second[k]). Clamp, and a repeat where every size is a power of two (`powers_of_two`: where the low
-// bits of two's complement are the remainder, and i + 1 wraps to 0 exactly when i's remainder is size - 1), in any
-// lane; the other modes only where every lane is inside, where wrap_pair leaves i and i + 1 as they are. False,
-// nothing set, otherwise. |i| <= 2^30 (floor_lanes), so i + 1 never overflows.
-[[gnu::always_inline]] inline bool wrap_lanes(i32x4 i, i32x4 size, bool powers_of_two, Wrap wrap, i32x4& first,
-                                              i32x4& second) {
-    const i32x4 next = i + 1, zero = {0, 0, 0, 0}, last = size - 1;
-    if (wrap == Wrap::clamp) {
-        first = i < zero ? zero : (i > last ? last : i);
-        second = next < zero ? zero : (next > last ? last : next);
-        return true;
-    }
-    if (wrap == Wrap::repeat && powers_of_two) {
-        first = i & last, second = next & last;
-        return true;
-    }
-    i32x4 inside = (i >= zero) & (next < size);
-    if (!lanes4::all_lanes(inside)) return false;
-    first = i, second = next;
-    return true;
-}
-
 // bilinear() at four uvs (lane k is (u[k], v[k]), sanitized) in one level, each lane's RGBA in one register: the
 // four lanes' floors, wraps and texel indices in 4-lane vectors, then per lane four 128-bit loads and blend_taps'
 // three mixes in SSE (the same operations in the same order, so bilinear()'s bits).
 [[gnu::always_inline]] inline void bilinear_quad(const Texture& tex, int level, f32x4 u, f32x4 v, const Sampler& s,
                                                  __m128 (&out)[4]) {
     const MipLevel& m = tex.levels[std::size_t(level)];
-    f32x4 x = u * float(m.width) - 0.5f, y = v * float(m.height) - 0.5f;
-    i32x4 x0, y0;
-    f32x4 fx, fy;
-    // Texel indices row * width + column fit an int when the level has fewer than 2^31 texels (any that fits
-    // in memory).
-    constexpr std::size_t int_indices = std::size_t(1) << 31;
-    i32x4 i0, i1, j0, j1;
-    if (m.texels.size() >= int_indices || !floor_lanes(x, x0, fx) || !floor_lanes(y, y0, fy) ||
-        !wrap_lanes(x0, i32x4{} + m.width, power_of_two(m.width), s.wrap_u, i0, i1) ||
-        !wrap_lanes(y0, i32x4{} + m.height, power_of_two(m.height), s.wrap_v, j0, j1)) {
+    quad4::Taps t;
+    if (m.texels.size() >= int_indices || !quad4::tap_lanes(u, v, i32x4{} + m.width, i32x4{} + m.height,
+                                                            power_of_two(m.width), power_of_two(m.height), s, t)) {
         for (int k = 0; k < 4; ++k) {
             glm::vec4 c = bilinear(tex, level, {u[k], v[k]}, s);
             out[k] = load_texel(&c);
         }
         return;
     }
-    const i32x4 row0 = j0 * m.width, row1 = j1 * m.width;
-    const i32x4 t00 = row0 + i0, t01 = row0 + i1, t10 = row1 + i0, t11 = row1 + i1;
     const glm::vec4* texels = m.texels.data();
     for (int k = 0; k < 4; ++k) {
-        __m128 top = mix_texels(load_texel(texels + t00[k]), load_texel(texels + t01[k]), fx[k]);
-        __m128 bottom = mix_texels(load_texel(texels + t10[k]), load_texel(texels + t11[k]), fx[k]);
-        out[k] = mix_texels(top, bottom, fy[k]);
+        __m128 top = mix_texels(load_texel(texels + t.t00[k]), load_texel(texels + t.t01[k]), t.fx[k]);
+        __m128 bottom = mix_texels(load_texel(texels + t.t10[k]), load_texel(texels + t.t11[k]), t.fx[k]);
+        out[k] = mix_texels(top, bottom, t.fy[k]);
     }
 }
 
@@ -181,26 +169,21 @@ using lanes4::f32x4, lanes4::i32x4;
         const MipLevel& m = tex.levels[std::size_t(level[k])];
         texels[k] = m.texels.data(), width[k] = m.width, height[k] = m.height;
     }
-    f32x4 x = u * __builtin_convertvector(width, f32x4) - 0.5f, y = v * __builtin_convertvector(height, f32x4) - 0.5f;
-    i32x4 x0, y0, i0, i1, j0, j1;
-    f32x4 fx, fy;
-    // Level 0 is the largest: with fewer than 2^31 texels, every level's indices row * width + column fit an int.
-    constexpr std::size_t int_indices = std::size_t(1) << 31;
-    if (tex.levels.front().texels.size() >= int_indices || !floor_lanes(x, x0, fx) || !floor_lanes(y, y0, fy) ||
-        !wrap_lanes(x0, width, lanes4::all_lanes((width & (width - 1)) == 0), s.wrap_u, i0, i1) ||
-        !wrap_lanes(y0, height, lanes4::all_lanes((height & (height - 1)) == 0), s.wrap_v, j0, j1)) {
+    quad4::Taps t;
+    // Level 0 is the largest: with fewer than 2^31 texels, every level's indices fit an int.
+    if (tex.levels.front().texels.size() >= int_indices ||
+        !quad4::tap_lanes(u, v, width, height, lanes4::all_lanes((width & (width - 1)) == 0),
+                          lanes4::all_lanes((height & (height - 1)) == 0), s, t)) {
         for (int k = 0; k < 4; ++k) {
             glm::vec4 c = bilinear(tex, level[k], {u[k], v[k]}, s);
             out[k] = load_texel(&c);
         }
         return;
     }
-    const i32x4 row0 = j0 * width, row1 = j1 * width;
-    const i32x4 t00 = row0 + i0, t01 = row0 + i1, t10 = row1 + i0, t11 = row1 + i1;
     for (int k = 0; k < 4; ++k) {
-        __m128 top = mix_texels(load_texel(texels[k] + t00[k]), load_texel(texels[k] + t01[k]), fx[k]);
-        __m128 bottom = mix_texels(load_texel(texels[k] + t10[k]), load_texel(texels[k] + t11[k]), fx[k]);
-        out[k] = mix_texels(top, bottom, fy[k]);
+        __m128 top = mix_texels(load_texel(texels[k] + t.t00[k]), load_texel(texels[k] + t.t01[k]), t.fx[k]);
+        __m128 bottom = mix_texels(load_texel(texels[k] + t.t10[k]), load_texel(texels[k] + t.t11[k]), t.fx[k]);
+        out[k] = mix_texels(top, bottom, t.fy[k]);
     }
 }
 
@@ -240,6 +223,104 @@ LevelBlend trilinear_levels(const Texture& tex, float lod) {
     float l = std::isfinite(lod) ? std::clamp(lod, 0.0f, max_level) : 0.0f;
     int l0 = int(std::floor(l));
     return {l0, std::min(l0 + 1, int(max_level)), l - float(l0)};
+}
+
+// sample_quad()'s bilinear blends in AVX2, two lookups in one 256-bit vector (lookup a's RGBA in the low half, b's
+// in the high). Each half does mix_texels()'s multiplications and addition on the same values in the same order,
+// so bilinear_quad()'s bits: the weights 1 - fx etc. are the same single float subtraction, done in 8 lanes
+// before they are spread over each half rather than after.
+
+// Texels *a and *b in the low and high half.
+[[gnu::always_inline, gnu::target("avx2")]] inline __m256 load_texels(const glm::vec4* a, const glm::vec4* b) {
+    return _mm256_insertf128_ps(_mm256_castps128_ps256(load_texel(a)), load_texel(b), 1);
+}
+
+// Lane a of w in every lane of the low half, lane b in the high: one permute.
+[[gnu::always_inline, gnu::target("avx2")]] inline __m256 halves(lanes8::f32x8 w, int a, int b) {
+    return _mm256_permutevar8x32_ps(__m256(w), _mm256_setr_epi32(a, a, a, a, b, b, b, b));
+}
+
+// mix_texels() in both halves, x * (1 - a) + y * a, with the weights 1 - a and a of each half given.
+[[gnu::always_inline, gnu::target("avx2")]] inline __m256 mix_texel_pairs(__m256 x, __m256 y, __m256 one_minus_a,
+                                                                         __m256 a) {
+    return _mm256_add_ps(_mm256_mul_ps(x, one_minus_a), _mm256_mul_ps(y, a));
+}
+
+// The texel `offset` bytes past t.
+[[gnu::always_inline]] inline const glm::vec4* texel_at(const glm::vec4* t, std::uint32_t offset) {
+    return reinterpret_cast<const glm::vec4*>(reinterpret_cast<const char*>(t) + offset);
+}
+
+// The weights of up to 8 lanes: 1 - fx, fx, 1 - fy, fy.
+struct TapWeights {
+    lanes8::f32x8 fx1, fx, fy1, fy;
+};
+
+[[gnu::always_inline, gnu::target("avx2")]] inline TapWeights tap_weights(lanes8::f32x8 fx, lanes8::f32x8 fy) {
+    return {1.0f - fx, fx, 1.0f - fy, fy};
+}
+
+// One tap of lanes a and b, `offsets` bytes past ta and tb: the low and high half.
+[[gnu::always_inline, gnu::target("avx2")]] inline __m256 tap_pair(const glm::vec4* ta, const glm::vec4* tb,
+                                                                  const std::uint32_t (&offsets)[8], int a, int b) {
+    return load_texels(texel_at(ta, offsets[a]), texel_at(tb, offsets[b]));
+}
+
+// blend_taps() of lanes a and b (levels whose texels start at ta and tb), the low and high half: bilinear_quad()'s
+// three mixes for two lookups at once.
+[[gnu::always_inline, gnu::target("avx2")]] inline __m256 blend_pair(const glm::vec4* ta, const glm::vec4* tb,
+                                                                    const TapOffsets& o, const TapWeights& w, int a,
+                                                                    int b) {
+    const __m256 wx1 = halves(w.fx1, a, b), wx = halves(w.fx, a, b);
+    __m256 top = mix_texel_pairs(tap_pair(ta, tb, o.t[0], a, b), tap_pair(ta, tb, o.t[1], a, b), wx1, wx);
+    __m256 bottom = mix_texel_pairs(tap_pair(ta, tb, o.t[2], a, b), tap_pair(ta, tb, o.t[3], a, b), wx1, wx);
+    return mix_texel_pairs(top, bottom, halves(w.fy1, a, b), halves(w.fy, a, b));
+}
+
+// bilinear_quad() in level `level`, the index arithmetic in 4 lanes (quad4's, the same) and the blends of points
+// 0 and 1, then 2 and 3, two at a time. False, nothing written, where bilinear_quad() falls back to bilinear().
+[[gnu::always_inline, gnu::target("avx2")]] inline bool one_level8(const Texture& tex, int level, f32x4 u, f32x4 v,
+                                                                  const Sampler& s, glm::vec4 (&out)[4]) {
+    const MipLevel& m = tex.levels[std::size_t(level)];
+    quad4::Taps t;
+    if (m.texels.size() >= offset_texels || !quad4::tap_lanes(u, v, i32x4{} + m.width, i32x4{} + m.height,
+                                                              power_of_two(m.width), power_of_two(m.height), s, t))
+        return false;
+    TapOffsets o;
+    store_offsets(t, o);
+    const TapWeights w = tap_weights(lanes8::join(t.fx, t.fx), lanes8::join(t.fy, t.fy));
+    const glm::vec4* texels = m.texels.data();
+    for (int k = 0; k < 4; k += 2)
+        _mm256_storeu_ps(reinterpret_cast<float*>(out + k), blend_pair(texels, texels, o, w, k, k + 1));
+    return true;
+}
+
+// The trilinear quad lookup with a level blend (b.f > 0): the index arithmetic of levels b.l0 (lanes 0-3) and b.l1
+// (lanes 4-7) in one 8-lane pass (quad8's, each lane bilinear_quad()'s operations on its level's size), each
+// point's two levels blended side by side, then mix_texels(lower, upper, f) as lower * (1 - f) and upper * f in one
+// multiplication and the halves' sum. False, nothing written, where either bilinear_quad() would fall back.
+[[gnu::always_inline, gnu::target("avx2")]] inline bool two_levels8(const Texture& tex, LevelBlend b, f32x4 u,
+                                                                   f32x4 v, const Sampler& s, glm::vec4 (&out)[4]) {
+    const MipLevel &m0 = tex.levels[std::size_t(b.l0)], &m1 = tex.levels[std::size_t(b.l1)];
+    const int w0 = m0.width, w1 = m1.width, h0 = m0.height, h1 = m1.height;
+    quad8::Taps t;
+    if (m0.texels.size() >= offset_texels ||  // l0 is the larger level
+        !quad8::tap_lanes(lanes8::join(u, u), lanes8::join(v, v), lanes8::i32x8{w0, w0, w0, w0, w1, w1, w1, w1},
+                          lanes8::i32x8{h0, h0, h0, h0, h1, h1, h1, h1}, power_of_two(w0) && power_of_two(w1),
+                          power_of_two(h0) && power_of_two(h1), s, t))
+        return false;
+    TapOffsets o;
+    store_offsets(t, o);
+    const TapWeights w = tap_weights(t.fx, t.fy);
+    const float g = 1.0f - b.f;
+    const __m256 level_weights = _mm256_setr_ps(g, g, g, g, b.f, b.f, b.f, b.f);
+    const glm::vec4 *lower = m0.texels.data(), *upper = m1.texels.data();
+    for (int k = 0; k < 4; ++k) {
+        __m256 c = _mm256_mul_ps(blend_pair(lower, upper, o, w, k, k + 4), level_weights);
+        _mm_storeu_ps(reinterpret_cast<float*>(out + k),
+                      _mm_add_ps(_mm256_castps256_ps128(c), _mm256_extractf128_ps(c, 1)));
+    }
+    return true;
 }
 
 } // namespace
@@ -309,11 +390,10 @@ glm::vec4 sample(const Texture& tex, const Sampler& s, glm::vec2 uv, float lod) 
     }
 }
 
-// Built for AVX2 and for baseline x86-64, picked at load time by the CPU (AVX2 without FMA: no operation is
-// contracted, both builds give the same bits).
-[[gnu::target_clones("avx2", "default")]] void sample_quad(const Texture& tex, const Sampler& s, const glm::vec2* uv,
-                                                           float lod, glm::vec4 (&out)[4]) {
-    RT_CHECK(!tex.levels.empty());
+// sample_quad() in 4 lanes. Built for AVX2 and for baseline x86-64, picked at load time by the CPU (AVX2 without
+// FMA: no operation is contracted, both builds give the same bits).
+[[gnu::target_clones("avx2", "default")]] void sample_quad4(const Texture& tex, const Sampler& s, const glm::vec2* uv,
+                                                            float lod, glm::vec4 (&out)[4]) {
     lanes4::Vec2x4 given = lanes4::load_vec2s(uv);
     f32x4 u = sanitize_lanes(given.x), v = sanitize_lanes(given.y);
     if (s.filter == Filter::nearest) {
@@ -335,7 +415,32 @@ glm::vec4 sample(const Texture& tex, const Sampler& s, glm::vec2 uv, float lod) 
     for (int k = 0; k < 4; ++k) _mm_storeu_ps(reinterpret_cast<float*>(&out[k]), lower[k]);
 }
 
-// Built as sample_quad() is.
+namespace {
+
+// sample_quad() for a bilinear or trilinear filter in AVX2: in 8 lanes, or where a level's lookup would fall back
+// to bilinear(), all of it by sample_quad4(). Returns the lane count, as sample_quad().
+[[gnu::target("avx2")]] int sample_quad8(const Texture& tex, const Sampler& s, const glm::vec2* uv, float lod,
+                                         glm::vec4 (&out)[4]) {
+    lanes4::Vec2x4 given = lanes4::load_vec2s(uv);
+    f32x4 u = sanitize_lanes(given.x), v = sanitize_lanes(given.y);
+    const LevelBlend b = s.filter == Filter::trilinear ? trilinear_levels(tex, lod) : LevelBlend{};
+    if (b.f > 0.0f ? two_levels8(tex, b, u, v, s, out) : one_level8(tex, b.l0, u, v, s, out)) return 8;
+    sample_quad4(tex, s, uv, lod, out);
+    return 4;
+}
+
+} // namespace
+
+int sample_quad(const Texture& tex, const Sampler& s, const glm::vec2* uv, float lod, glm::vec4 (&out)[4],
+                int max_lanes) {
+    RT_CHECK(!tex.levels.empty());
+    if (max_lanes >= 8 && s.filter != Filter::nearest && lanes8::cpu_has_avx2())
+        return sample_quad8(tex, s, uv, lod, out);
+    sample_quad4(tex, s, uv, lod, out);
+    return 4;
+}
+
+// Built as sample_quad4() is.
 [[gnu::target_clones("avx2", "default")]] void sample_four(const Texture& tex, const Sampler& s,
                                                            const glm::vec2 (&uv)[4], const float (&lod)[4],
                                                            glm::vec4 (&out)[4]) {

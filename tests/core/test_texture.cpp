@@ -1,8 +1,15 @@
 // Texture sampling shared by both renderers (section 15.1): values at known points, in closed form.
+#include "core/lanes8.h"
 #include "core/shading.h"
 #include "core/texture.h"
+#include "core/texture_quad.h"
 
 #include <catch2/catch.hpp>
+
+#include <cstring>
+#include <limits>
+#include <random>
+#include <vector>
 
 using namespace rt;
 
@@ -129,4 +136,79 @@ TEST_CASE("shade: ambient plus Lambert plus Blinn-Phong in closed form", "[core]
     CHECK(c.r == Approx(0.1f * 0.5f + 2.0f * (0.5f * 1.0f + 0.2f * 1.0f)));
     float visibility[] = {0.0f};
     CHECK(shade(scene, p, eye, visibility).r == Approx(0.05f));  // a shadowed light leaves only ambient
+}
+
+namespace {
+
+template <class T> bool same_bits(const T& a, const T& b) { return std::memcmp(&a, &b, sizeof(T)) == 0; }
+
+// A width x height texture of random texels (seeded): every tap and level weighs differently.
+Texture noise(int width, int height, unsigned seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> d(0.0f, 1.0f);
+    Image img(width, height);
+    for (glm::vec4& t : img.rgba) t = {d(rng), d(rng), d(rng), d(rng)};
+    return make_texture("noise", img);
+}
+
+// sample_quad's 8-lane road against its 4-lane road and against sample(), lane by lane.
+struct LaneRoads {
+    int lanes = 0, differ_from_four = 0, differ_from_sample = 0;
+    int eight = 0;  // lookups that the 8-lane road did
+};
+
+void compare_roads(const Texture& tex, const Sampler& s, const glm::vec2 (&uv)[4], float lod, LaneRoads& n) {
+    glm::vec4 wide[4], narrow[4];
+    if (sample_quad(tex, s, uv, lod, wide, 8) == 8) ++n.eight;
+    CHECK(sample_quad(tex, s, uv, lod, narrow, 4) == 4);
+    for (int k = 0; k < 4; ++k, ++n.lanes) {
+        if (!same_bits(wide[k], narrow[k])) ++n.differ_from_four;
+        if (!same_bits(wide[k], sample(tex, s, uv[k], lod))) ++n.differ_from_sample;
+    }
+}
+
+// Lods over every level of a 64-texel side (7 levels): whole ones (no level blend), fractions, below 0 and past the
+// coarsest, huge, not finite.
+std::vector<float> road_lods(std::mt19937& rng) {
+    const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
+    std::vector<float> lods = {0.0f, 1.0f, 2.0f, 3.0f, 5.0f, 6.0f, 7.0f, -0.5f, -7.0f, 6.5f, 1e30f, -inf, inf, nan};
+    std::uniform_real_distribution<float> d(-1.0f, 7.5f);
+    for (int i = 0; i < 10; ++i) lods.push_back(d(rng));
+    return lods;
+}
+
+} // namespace
+
+TEST_CASE("sample_quad's 8-lane road gives its 4-lane road's and sample()'s bits", "[core][texture]") {
+    // Power-of-two square and non-square, one texel, odd sides; quads within a texel and across several repeats;
+    // each axis with its own wrap.
+    const std::vector<Texture> textures = {noise(64, 64, 21), noise(64, 16, 22), noise(1, 1, 23), noise(12, 7, 24)};
+    const Wrap wraps[] = {Wrap::repeat, Wrap::clamp, Wrap::mirror};
+    std::mt19937 rng(25);
+    const std::vector<float> lods = road_lods(rng);
+    std::uniform_real_distribution<float> corner(-3.0f, 4.0f), step(-0.3f, 0.3f);
+    LaneRoads n;
+    int quads = 0;
+    for (const Texture& tex : textures)
+        for (Filter f : {Filter::nearest, Filter::bilinear, Filter::trilinear})
+            for (Wrap wu : wraps)
+                for (Wrap wv : wraps)
+                    for (int q = 0; q < 12; ++q) {
+                        float scale = q % 3 == 0 ? 0.002f : 1.0f;  // a third within a texel or two
+                        glm::vec2 c{corner(rng), corner(rng)}, dx = scale * glm::vec2(step(rng), step(rng)),
+                                  dy = scale * glm::vec2(step(rng), step(rng));
+                        glm::vec2 uv[4] = {c, c + dx, c + dy, c + dx + dy};
+                        if (q == 10) uv[0] = {-std::numeric_limits<float>::infinity(), 1e7f};  // saturated
+                        if (q == 11) uv[1].x = std::numeric_limits<float>::quiet_NaN();  // read as 0
+                        for (float lod : lods) compare_roads(tex, Sampler{f, wu, wv}, uv, lod, n), ++quads;
+                    }
+    CHECK(n.lanes == 4 * quads);
+    CHECK(n.differ_from_four == 0);
+    CHECK(n.differ_from_sample == 0);
+    // The 8-lane road takes every bilinear and trilinear lookup with a repeat or clamp on each axis of the three
+    // power-of-two textures, and with a clamp on both of the odd one, so those are compared; never a nearest one.
+    if (lanes8::cpu_has_avx2()) {
+        CHECK(n.eight >= (3 * 4 + 1) * 2 * 12 * int(lods.size()));
+        CHECK(n.eight <= 4 * 9 * 2 * 12 * int(lods.size()));
+    }
 }

@@ -440,37 +440,134 @@ int sample_quad(const Texture& tex, const Sampler& s, const glm::vec2* uv, float
     return 4;
 }
 
-// Built as sample_quad4() is.
-[[gnu::target_clones("avx2", "default")]] void sample_four(const Texture& tex, const Sampler& s,
-                                                           const glm::vec2 (&uv)[4], const float (&lod)[4],
-                                                           glm::vec4 (&out)[4]) {
-    if (s.filter != Filter::trilinear) {  // level 0 alone: the lod plays no part
-        sample_quad(tex, s, uv, 0.0f, out);
-        return;
-    }
-    RT_CHECK(!tex.levels.empty());
-    f32x4 u = sanitize_lanes(f32x4{uv[0].x, uv[1].x, uv[2].x, uv[3].x});
-    f32x4 v = sanitize_lanes(f32x4{uv[0].y, uv[1].y, uv[2].y, uv[3].y});
-    // trilinear_levels() of the four lods: std::clamp(lod, 0, max_level) is lod < 0 ? 0 : (max_level < lod ?
-    // max_level : lod), and floor is truncation on [0, max_level] (-0 truncates to 0 as it floors to -0).
+namespace {
+
+// trilinear_levels() of four lods: each lane's l0, l1 and f, and whether it blends (f > 0).
+struct LevelLanes {
+    i32x4 l0, l1, blend;
+    f32x4 f;
+};
+
+// std::clamp(lod, 0, max_level) is lod < 0 ? 0 : (max_level < lod ? max_level : lod), and floor is truncation on
+// [0, max_level] (-0 truncates to 0 as it floors to -0).
+[[gnu::always_inline]] inline LevelLanes trilinear_lanes(const Texture& tex, const float (&lod)[4]) {
     const f32x4 zero = {0.0f, 0.0f, 0.0f, 0.0f}, max_level = zero + float(tex.levels.size() - 1);
     f32x4 l = {lod[0], lod[1], lod[2], lod[3]};
     l = (l - l) == zero ? l : zero;  // a lod that is not finite reads level 0
     l = l < zero ? zero : l;
     l = max_level < l ? max_level : l;
     const i32x4 l0 = __builtin_convertvector(l, i32x4), top = __builtin_convertvector(max_level, i32x4);
-    const i32x4 l1 = l0 + 1 < top ? l0 + 1 : top;
     const f32x4 f = l - __builtin_convertvector(l0, f32x4);
+    return {l0, l0 + 1 < top ? l0 + 1 : top, f > zero, f};
+}
+
+// Four uvs as lanes, sanitized.
+[[gnu::always_inline]] inline lanes4::Vec2x4 sanitized_uvs(const glm::vec2 (&uv)[4]) {
+    return {sanitize_lanes(f32x4{uv[0].x, uv[1].x, uv[2].x, uv[3].x}),
+            sanitize_lanes(f32x4{uv[0].y, uv[1].y, uv[2].y, uv[3].y})};
+}
+
+} // namespace
+
+// sample_four() of a trilinear filter in 4 lanes, built as sample_quad4() is.
+[[gnu::target_clones("avx2", "default")]] void sample_four4(const Texture& tex, const Sampler& s,
+                                                            const glm::vec2 (&uv)[4], const float (&lod)[4],
+                                                            glm::vec4 (&out)[4]) {
+    const lanes4::Vec2x4 c = sanitized_uvs(uv);
+    const LevelLanes b = trilinear_lanes(tex, lod);
     __m128 lower[4];
-    bilinear_levels(tex, l0, u, v, s, lower);
-    const i32x4 blend = f > zero;
-    if (!lanes4::no_lane(blend)) {
+    bilinear_levels(tex, b.l0, c.x, c.y, s, lower);
+    if (!lanes4::no_lane(b.blend)) {
         __m128 upper[4];
-        bilinear_levels(tex, l1, u, v, s, upper);
+        bilinear_levels(tex, b.l1, c.x, c.y, s, upper);
         for (int k = 0; k < 4; ++k)
-            if (blend[k]) lower[k] = mix_texels(lower[k], upper[k], f[k]);
+            if (b.blend[k]) lower[k] = mix_texels(lower[k], upper[k], b.f[k]);
     }
     for (int k = 0; k < 4; ++k) _mm_storeu_ps(reinterpret_cast<float*>(&out[k]), lower[k]);
+}
+
+namespace {
+
+// bilinear_levels() at levels[k] in lane k in AVX2: quad4's index arithmetic, points 0-1 and 2-3 blended in pairs,
+// as one_level8 with each lane's level. False, nothing written, where bilinear_levels() falls back to bilinear().
+[[gnu::always_inline, gnu::target("avx2")]] inline bool own_levels8(const Texture& tex, i32x4 level, f32x4 u, f32x4 v,
+                                                                   const Sampler& s, glm::vec4 (&out)[4]) {
+    const glm::vec4* texels[4];
+    i32x4 width, height;
+    for (int k = 0; k < 4; ++k) {
+        const MipLevel& m = tex.levels[std::size_t(level[k])];
+        texels[k] = m.texels.data(), width[k] = m.width, height[k] = m.height;
+    }
+    quad4::Taps t;
+    if (tex.levels.front().texels.size() >= offset_texels ||  // level 0 is the largest
+        !quad4::tap_lanes(u, v, width, height, lanes4::all_lanes((width & (width - 1)) == 0),
+                          lanes4::all_lanes((height & (height - 1)) == 0), s, t))
+        return false;
+    TapOffsets o;
+    quad4::store_offsets(t, o);
+    const TapWeights w = tap_weights(lanes8::join(t.fx, t.fx), lanes8::join(t.fy, t.fy));
+    for (int k = 0; k < 4; k += 2)
+        _mm256_storeu_ps(reinterpret_cast<float*>(out + k), blend_pair(texels[k], texels[k + 1], o, w, k, k + 1));
+    return true;
+}
+
+// sample_four4()'s lookup where some lane blends, in AVX2: lane k's l0 (lanes 0-3) and l1 (lanes 4-7) in one
+// 8-lane pass of the index arithmetic, each point's two levels blended side by side (as two_levels8), then in a
+// lane that blends mix_texels(lower, upper, f[k]) as one multiplication by (1 - f[k], f[k]) and the halves' sum,
+// elsewhere the lower half. A lane that does not blend has its l1 taps found and read for nothing (a valid level,
+// wrapped indices). False, nothing written, where bilinear_levels() at l0 or l1 would fall back.
+[[gnu::always_inline, gnu::target("avx2")]] inline bool blended_levels8(const Texture& tex, const LevelLanes& b,
+                                                                       f32x4 u, f32x4 v, const Sampler& s,
+                                                                       glm::vec4 (&out)[4]) {
+    const glm::vec4* texels[8];
+    lanes8::i32x8 width, height;
+    for (int k = 0; k < 8; ++k) {
+        const MipLevel& m = tex.levels[std::size_t(k < 4 ? b.l0[k] : b.l1[k - 4])];
+        texels[k] = m.texels.data(), width[k] = m.width, height[k] = m.height;
+    }
+    quad8::Taps t;
+    if (tex.levels.front().texels.size() >= offset_texels ||
+        !quad8::tap_lanes(lanes8::join(u, u), lanes8::join(v, v), width, height,
+                          lanes8::all_lanes((width & (width - 1)) == 0), lanes8::all_lanes((height & (height - 1)) == 0),
+                          s, t))
+        return false;
+    TapOffsets o;
+    quad8::store_offsets(t, o);
+    const TapWeights w = tap_weights(t.fx, t.fy);
+    const lanes8::f32x8 level_weights = lanes8::join(1.0f - b.f, b.f);
+    for (int k = 0; k < 4; ++k) {
+        __m256 c = blend_pair(texels[k], texels[k + 4], o, w, k, k + 4);
+        __m128 lower = _mm256_castps256_ps128(c);
+        if (b.blend[k]) {
+            c = _mm256_mul_ps(c, halves(level_weights, k, k + 4));
+            lower = _mm_add_ps(_mm256_castps256_ps128(c), _mm256_extractf128_ps(c, 1));
+        }
+        _mm_storeu_ps(reinterpret_cast<float*>(out + k), lower);
+    }
+    return true;
+}
+
+// sample_four() of a trilinear filter in AVX2: in 8 lanes, or where a level's lookup would fall back to
+// bilinear(), all of it by sample_four4(). Returns the lane count, as sample_four().
+[[gnu::target("avx2")]] int sample_four8(const Texture& tex, const Sampler& s, const glm::vec2 (&uv)[4],
+                                         const float (&lod)[4], glm::vec4 (&out)[4]) {
+    const lanes4::Vec2x4 c = sanitized_uvs(uv);
+    const LevelLanes b = trilinear_lanes(tex, lod);
+    if (lanes4::no_lane(b.blend) ? own_levels8(tex, b.l0, c.x, c.y, s, out) : blended_levels8(tex, b, c.x, c.y, s, out))
+        return 8;
+    sample_four4(tex, s, uv, lod, out);
+    return 4;
+}
+
+} // namespace
+
+int sample_four(const Texture& tex, const Sampler& s, const glm::vec2 (&uv)[4], const float (&lod)[4],
+                glm::vec4 (&out)[4], int max_lanes) {
+    if (s.filter != Filter::trilinear) return sample_quad(tex, s, uv, 0.0f, out, max_lanes);  // level 0 alone
+    RT_CHECK(!tex.levels.empty());
+    if (max_lanes >= 8 && lanes8::cpu_has_avx2()) return sample_four8(tex, s, uv, lod, out);
+    sample_four4(tex, s, uv, lod, out);
+    return 4;
 }
 
 namespace {

@@ -25,8 +25,9 @@ float quad_lod(const Texture& tex, const Sampler& s, glm::vec2 duv_dx, glm::vec2
 
 // sample() at four uvs, each with its own lod (the truth's hits, whose ray differentials differ from pixel to
 // pixel): the coordinate arithmetic in 4-lane vectors, each lane in its own mip levels, so out[k] is
-// sample(tex, s, uv[k], lod[k]) to the bit.
-void sample_four(const Texture& tex, const Sampler& s, const glm::vec2 (&uv)[4], const float (&lod)[4],
-                 glm::vec4 (&out)[4]);
+// sample(tex, s, uv[k], lod[k]) to the bit. max_lanes and the value returned as sample_quad()'s (at 8 lanes a
+// trilinear lookup with a blend in some lane finds each lane's two levels' taps in one 8-lane pass).
+int sample_four(const Texture& tex, const Sampler& s, const glm::vec2 (&uv)[4], const float (&lod)[4],
+                glm::vec4 (&out)[4], int max_lanes = 8);
 
 } // namespace rt

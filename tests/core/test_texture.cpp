@@ -212,3 +212,48 @@ TEST_CASE("sample_quad's 8-lane road gives its 4-lane road's and sample()'s bits
         CHECK(n.eight <= 4 * 9 * 2 * 12 * int(lods.size()));
     }
 }
+
+TEST_CASE("sample_four's 8-lane road gives its 4-lane road's and sample()'s bits, a lod per lane", "[core][texture]") {
+    // Four unrelated uvs a lookup, each lane with its own lod (road_lods': whole, fractional, out of range, not
+    // finite), so that one lookup mixes levels, blending and unblended lanes, lanes inside, on an edge and wrapped.
+    const std::vector<Texture> textures = {noise(64, 64, 31), noise(64, 16, 32), noise(1, 1, 33), noise(12, 7, 34)};
+    const Wrap wraps[] = {Wrap::repeat, Wrap::clamp, Wrap::mirror};
+    std::mt19937 rng(35);
+    const std::vector<float> lods = road_lods(rng);
+    std::uniform_real_distribution<float> coordinate(-3.0f, 4.0f), near(0.2f, 0.8f);
+    std::uniform_int_distribution<std::size_t> pick(0, lods.size() - 1);
+    LaneRoads n;
+    int quads = 0;
+    for (const Texture& tex : textures)
+        for (Filter f : {Filter::nearest, Filter::bilinear, Filter::trilinear})
+            for (Wrap wu : wraps)
+                for (Wrap wv : wraps)
+                    for (int q = 0; q < 40; ++q, ++quads) {
+                        Sampler s{f, wu, wv};
+                        glm::vec2 uv[4];
+                        float lod[4];
+                        for (int k = 0; k < 4; ++k) {
+                            bool inside = q % 2 == 0;  // half the lookups with every lane inside the texture
+                            uv[k] = inside ? glm::vec2(near(rng), near(rng)) : glm::vec2(coordinate(rng), coordinate(rng));
+                            lod[k] = q % 8 == 1 ? lods[std::size_t(q) % 7] : lods[pick(rng)];  // some all one whole lod
+                        }
+                        if (q == 39) uv[2] = {std::numeric_limits<float>::quiet_NaN(), 1e9f};
+                        glm::vec4 wide[4], narrow[4];
+                        if (sample_four(tex, s, uv, lod, wide, 8) == 8) ++n.eight;
+                        CHECK(sample_four(tex, s, uv, lod, narrow, 4) == 4);
+                        for (int k = 0; k < 4; ++k, ++n.lanes) {
+                            if (!same_bits(wide[k], narrow[k])) ++n.differ_from_four;
+                            if (!same_bits(wide[k], sample(tex, s, uv[k], lod[k]))) ++n.differ_from_sample;
+                        }
+                    }
+    CHECK(n.lanes == 4 * quads);
+    CHECK(quads == 4 * 3 * 3 * 3 * 40);
+    CHECK(n.differ_from_four == 0);
+    CHECK(n.differ_from_sample == 0);
+    // As sample_quad's: at least every bilinear and trilinear lookup under repeat or clamp on the power-of-two
+    // textures and clamp on the odd one; never a nearest one.
+    if (lanes8::cpu_has_avx2()) {
+        CHECK(n.eight >= (3 * 4 + 1) * 2 * 40);
+        CHECK(n.eight <= 4 * 9 * 2 * 40);
+    }
+}

@@ -287,7 +287,7 @@ struct TapWeights {
                                                               power_of_two(m.width), power_of_two(m.height), s, t))
         return false;
     TapOffsets o;
-    store_offsets(t, o);
+    quad4::store_offsets(t, o);
     const TapWeights w = tap_weights(lanes8::join(t.fx, t.fx), lanes8::join(t.fy, t.fy));
     const glm::vec4* texels = m.texels.data();
     for (int k = 0; k < 4; k += 2)
@@ -310,7 +310,7 @@ struct TapWeights {
                           power_of_two(h0) && power_of_two(h1), s, t))
         return false;
     TapOffsets o;
-    store_offsets(t, o);
+    quad8::store_offsets(t, o);
     const TapWeights w = tap_weights(t.fx, t.fy);
     const float g = 1.0f - b.f;
     const __m256 level_weights = _mm256_setr_ps(g, g, g, g, b.f, b.f, b.f, b.f);

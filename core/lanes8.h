@@ -23,11 +23,10 @@ struct Vec3x8 {
     f32x8 x, y, z;
 };
 
-// Whether this CPU runs AVX2 code: found once.
-inline bool cpu_has_avx2() {
-    static const bool yes = __builtin_cpu_supports("avx2");
-    return yes;
-}
+// Whether this CPU runs AVX2 code: a test of the bit that libgcc's constructor found (a load and a test; a
+// function-local static's guard made each texture lookup save and restore registers around it). Not for code that
+// runs before the program's constructors, which would have to call __builtin_cpu_init first.
+inline bool cpu_has_avx2() { return __builtin_cpu_supports("avx2"); }
 
 [[gnu::always_inline, gnu::target("avx2")]] inline f32x8 splat8(float v) { return f32x8{v, v, v, v, v, v, v, v}; }
 

@@ -159,21 +159,28 @@ constexpr std::size_t int_indices = std::size_t(1) << 31;
     }
 }
 
-// bilinear() at four uvs (lane k is (u[k], v[k]), sanitized), lane k in level level[k]: bilinear_quad()'s steps
-// with each lane's level size, so bilinear()'s bits.
-[[gnu::always_inline]] inline void bilinear_levels(const Texture& tex, i32x4 level, f32x4 u, f32x4 v,
-                                                   const Sampler& s, __m128 (&out)[4]) {
-    const glm::vec4* texels[4];
+// Lane k's level level[k]: its texels, and quad4::tap_lanes' taps at (u[k], v[k]) in it. False, where tap_lanes is
+// or where level 0 (the largest) has `limit` texels or more, with t unset.
+[[gnu::always_inline]] inline bool level_taps(const Texture& tex, i32x4 level, f32x4 u, f32x4 v, const Sampler& s,
+                                              std::size_t limit, const glm::vec4* (&texels)[4], quad4::Taps& t) {
     i32x4 width, height;
     for (int k = 0; k < 4; ++k) {
         const MipLevel& m = tex.levels[std::size_t(level[k])];
         texels[k] = m.texels.data(), width[k] = m.width, height[k] = m.height;
     }
+    return tex.levels.front().texels.size() < limit &&
+           quad4::tap_lanes(u, v, width, height, lanes4::all_lanes((width & (width - 1)) == 0),
+                            lanes4::all_lanes((height & (height - 1)) == 0), s, t);
+}
+
+// bilinear() at four uvs (lane k is (u[k], v[k]), sanitized), lane k in level level[k]: bilinear_quad()'s steps
+// with each lane's level size, so bilinear()'s bits.
+[[gnu::always_inline]] inline void bilinear_levels(const Texture& tex, i32x4 level, f32x4 u, f32x4 v,
+                                                   const Sampler& s, __m128 (&out)[4]) {
+    const glm::vec4* texels[4];
     quad4::Taps t;
-    // Level 0 is the largest: with fewer than 2^31 texels, every level's indices fit an int.
-    if (tex.levels.front().texels.size() >= int_indices ||
-        !quad4::tap_lanes(u, v, width, height, lanes4::all_lanes((width & (width - 1)) == 0),
-                          lanes4::all_lanes((height & (height - 1)) == 0), s, t)) {
+    // With fewer than 2^31 texels in level 0, the largest, every level's indices fit an int.
+    if (!level_taps(tex, level, u, v, s, int_indices, texels, t)) {
         for (int k = 0; k < 4; ++k) {
             glm::vec4 c = bilinear(tex, level[k], {u[k], v[k]}, s);
             out[k] = load_texel(&c);
@@ -493,16 +500,8 @@ namespace {
 [[gnu::always_inline, gnu::target("avx2")]] inline bool own_levels8(const Texture& tex, i32x4 level, f32x4 u, f32x4 v,
                                                                    const Sampler& s, glm::vec4 (&out)[4]) {
     const glm::vec4* texels[4];
-    i32x4 width, height;
-    for (int k = 0; k < 4; ++k) {
-        const MipLevel& m = tex.levels[std::size_t(level[k])];
-        texels[k] = m.texels.data(), width[k] = m.width, height[k] = m.height;
-    }
     quad4::Taps t;
-    if (tex.levels.front().texels.size() >= offset_texels ||  // level 0 is the largest
-        !quad4::tap_lanes(u, v, width, height, lanes4::all_lanes((width & (width - 1)) == 0),
-                          lanes4::all_lanes((height & (height - 1)) == 0), s, t))
-        return false;
+    if (!level_taps(tex, level, u, v, s, offset_texels, texels, t)) return false;
     TapOffsets o;
     quad4::store_offsets(t, o);
     const TapWeights w = tap_weights(lanes8::join(t.fx, t.fx), lanes8::join(t.fy, t.fy));

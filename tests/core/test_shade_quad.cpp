@@ -5,6 +5,7 @@
 #include "core/shade_quad.h"
 #include "core/shading.h"
 #include "core/texture_quad.h"
+#include "noise_texture.h"
 
 #include <catch2/catch.hpp>
 
@@ -18,16 +19,8 @@ using namespace rt;
 
 namespace {
 
-template <class T> bool same_bits(const T& a, const T& b) { return std::memcmp(&a, &b, sizeof(T)) == 0; }
-
-// A width x height texture of random texels (seeded), so that every tap and level weighs differently.
-Texture noise_texture(int width, int height, unsigned seed) {
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<float> d(0.0f, 1.0f);
-    Image img(width, height);
-    for (glm::vec4& t : img.rgba) t = {d(rng), d(rng), d(rng), d(rng)};
-    return make_texture("noise", img);
-}
+using test::noise_texture;
+using test::same_bits;
 
 // Four uvs of one quad: a corner and its one-pixel steps, as a raster quad's.
 void quad_uvs(glm::vec2 corner, glm::vec2 dx, glm::vec2 dy, glm::vec2 (&uv)[4]) {

@@ -3,6 +3,7 @@
 #include "core/shading.h"
 #include "core/texture.h"
 #include "core/texture_quad.h"
+#include "noise_texture.h"
 
 #include <catch2/catch.hpp>
 
@@ -140,16 +141,8 @@ TEST_CASE("shade: ambient plus Lambert plus Blinn-Phong in closed form", "[core]
 
 namespace {
 
-template <class T> bool same_bits(const T& a, const T& b) { return std::memcmp(&a, &b, sizeof(T)) == 0; }
-
-// A width x height texture of random texels (seeded): every tap and level weighs differently.
-Texture noise(int width, int height, unsigned seed) {
-    std::mt19937 rng(seed);
-    std::uniform_real_distribution<float> d(0.0f, 1.0f);
-    Image img(width, height);
-    for (glm::vec4& t : img.rgba) t = {d(rng), d(rng), d(rng), d(rng)};
-    return make_texture("noise", img);
-}
+using test::noise_texture;
+using test::same_bits;
 
 // sample_quad's 8-lane road against its 4-lane road and against sample(), lane by lane.
 struct LaneRoads {
@@ -182,7 +175,7 @@ std::vector<float> road_lods(std::mt19937& rng) {
 TEST_CASE("sample_quad's 8-lane road gives its 4-lane road's and sample()'s bits", "[core][texture]") {
     // Power-of-two square and non-square, one texel, odd sides; quads within a texel and across several repeats;
     // each axis with its own wrap.
-    const std::vector<Texture> textures = {noise(64, 64, 21), noise(64, 16, 22), noise(1, 1, 23), noise(12, 7, 24)};
+    const std::vector<Texture> textures = {noise_texture(64, 64, 21), noise_texture(64, 16, 22), noise_texture(1, 1, 23), noise_texture(12, 7, 24)};
     const Wrap wraps[] = {Wrap::repeat, Wrap::clamp, Wrap::mirror};
     std::mt19937 rng(25);
     const std::vector<float> lods = road_lods(rng);
@@ -216,7 +209,7 @@ TEST_CASE("sample_quad's 8-lane road gives its 4-lane road's and sample()'s bits
 TEST_CASE("sample_four's 8-lane road gives its 4-lane road's and sample()'s bits, a lod per lane", "[core][texture]") {
     // Four unrelated uvs a lookup, each lane with its own lod (road_lods': whole, fractional, out of range, not
     // finite), so that one lookup mixes levels, blending and unblended lanes, lanes inside, on an edge and wrapped.
-    const std::vector<Texture> textures = {noise(64, 64, 31), noise(64, 16, 32), noise(1, 1, 33), noise(12, 7, 34)};
+    const std::vector<Texture> textures = {noise_texture(64, 64, 31), noise_texture(64, 16, 32), noise_texture(1, 1, 33), noise_texture(12, 7, 34)};
     const Wrap wraps[] = {Wrap::repeat, Wrap::clamp, Wrap::mirror};
     std::mt19937 rng(35);
     const std::vector<float> lods = road_lods(rng);

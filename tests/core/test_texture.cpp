@@ -175,7 +175,8 @@ std::vector<float> road_lods(std::mt19937& rng) {
 TEST_CASE("sample_quad's 8-lane road gives its 4-lane road's and sample()'s bits", "[core][texture]") {
     // Power-of-two square and non-square, one texel, odd sides; quads within a texel and across several repeats;
     // each axis with its own wrap.
-    const std::vector<Texture> textures = {noise_texture(64, 64, 21), noise_texture(64, 16, 22), noise_texture(1, 1, 23), noise_texture(12, 7, 24)};
+    const std::vector<Texture> textures = {noise_texture(64, 64, 21), noise_texture(64, 16, 22),
+                                           noise_texture(1, 1, 23), noise_texture(12, 7, 24)};
     const Wrap wraps[] = {Wrap::repeat, Wrap::clamp, Wrap::mirror};
     std::mt19937 rng(25);
     const std::vector<float> lods = road_lods(rng);
@@ -209,7 +210,8 @@ TEST_CASE("sample_quad's 8-lane road gives its 4-lane road's and sample()'s bits
 TEST_CASE("sample_four's 8-lane road gives its 4-lane road's and sample()'s bits, a lod per lane", "[core][texture]") {
     // Four unrelated uvs a lookup, each lane with its own lod (road_lods': whole, fractional, out of range, not
     // finite), so that one lookup mixes levels, blending and unblended lanes, lanes inside, on an edge and wrapped.
-    const std::vector<Texture> textures = {noise_texture(64, 64, 31), noise_texture(64, 16, 32), noise_texture(1, 1, 33), noise_texture(12, 7, 34)};
+    const std::vector<Texture> textures = {noise_texture(64, 64, 31), noise_texture(64, 16, 32),
+                                           noise_texture(1, 1, 33), noise_texture(12, 7, 34)};
     const Wrap wraps[] = {Wrap::repeat, Wrap::clamp, Wrap::mirror};
     std::mt19937 rng(35);
     const std::vector<float> lods = road_lods(rng);

@@ -221,7 +221,10 @@ enum class Interpolation { perspective, affine };  // section 15.1 / 13.3: varyi
 
 struct RasterParams {
     Interpolation interpolation = Interpolation::perspective;
-    int tile_size = 32;  // pixels per side of a tile rendered by one task
+    // Pixels per side of a tile rendered by one task. 64, llvmpipe's tile: on ../shared/perf/glscene.json at 1024²
+    // (2 threads, 2026-12-18) the 2048² shadow pass took 0.88x its time at 32 and the main pass 0.97x; a tile's
+    // size changes no pixel (each is shaded alone, its triangles in scene order).
+    int tile_size = 64;
 };
 
 // How a mirror's reflection map is made and looked up (section 15.5.1), scene-wide: every mirror object gets

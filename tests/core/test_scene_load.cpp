@@ -76,7 +76,7 @@ TEST_CASE("An empty document gets every default", "[scene]") {
     CHECK(s.camera.fov_y_deg == 45.0f);
     CHECK(s.camera.eye == glm::vec3(0, 1, 5));
     CHECK(s.raster.interpolation == rt::Interpolation::perspective);
-    CHECK(s.raster.tile_size == 32);
+    CHECK(s.raster.tile_size == 64);
     CHECK(s.truth.max_depth == 4);
     CHECK(s.compare.threshold == Approx(1e-3));
     CHECK(s.ambient == glm::vec3(0.05f));

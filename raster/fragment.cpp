@@ -343,14 +343,19 @@ bool gather_lanes(const ShadeContext& ctx, int qx, int qy, TriangleId id, unsign
 void gather_pixels(const ShadeContext& ctx, int qx, int qy, TriangleId id, unsigned lanes, QuadCache& quad,
                    FragmentBatch& batch);
 
-// quad_lanes of every pending quad, in one loop. A quad that quad_lanes leaves to make_fragment is gathered into
+// quad_lanes of every pending quad, in one call (quad_lanes_many). A quad that quad_lanes leaves to make_fragment is gathered into
 // the batch instead, as gather_quad would have gathered it, and dropped from the pending ones.
 void compute_pending(const ShadeContext& ctx, DirectQuads& direct, QuadCache& quad, FragmentBatch& batch) {
     std::size_t kept = 0;
+    QuadInput in[DirectQuads::capacity];
     for (std::size_t j = 0; j < direct.count; ++j) {
         DirectQuads::Pending& p = direct.pending[j];
-        if (quad_lanes(direct.setups[p.setup], *p.triangle, p.centres, ctx.interpolation, ctx.view.eye,
-                       p.double_sided, p.q, false)) {
+        in[j] = {&direct.setups[p.setup], p.triangle, &p.centres, p.double_sided, &p.q};
+    }
+    const std::uint32_t done = quad_lanes_many(in, direct.count, ctx.interpolation, ctx.view.eye);
+    for (std::size_t j = 0; j < direct.count; ++j) {
+        DirectQuads::Pending& p = direct.pending[j];
+        if (done & (1u << j)) {
             if (kept != j) direct.pending[kept] = p;
             ++kept;
             continue;

@@ -165,6 +165,16 @@ struct LaneValues {
     __builtin_memcpy(out, packed, sizeof packed);
 }
 
+// The lanes into a QuadLanes (its weights only with `weights`).
+[[gnu::always_inline]] inline void store_lanes(const LaneValues& l, bool weights, QuadLanes& out) {
+    out.duv = l.duv;
+    if (weights) store_dvec3s(out.w, l.w);
+    __builtin_memcpy(out.eye_depth, &l.eye_depth, sizeof l.eye_depth);
+    store_vec3s(out.world, l.world);
+    store_vec3s(out.normal, l.normal);
+    store_vec2s(out.uv, {l.u, l.v});
+}
+
 } // namespace
 
 [[gnu::target_clones("avx2", "default")]] bool quad_lanes(const TriangleSetup& s, const TriangleRef& t,
@@ -173,13 +183,20 @@ struct LaneValues {
                                                           bool weights) {
     LaneValues l;
     if (!lane_values(s, t, centres, mode, eye, double_sided, l)) return false;
-    out.duv = l.duv;
-    if (weights) store_dvec3s(out.w, l.w);
-    __builtin_memcpy(out.eye_depth, &l.eye_depth, sizeof l.eye_depth);
-    store_vec3s(out.world, l.world);
-    store_vec3s(out.normal, l.normal);
-    store_vec2s(out.uv, {l.u, l.v});
+    store_lanes(l, weights, out);
     return true;
+}
+
+[[gnu::target_clones("avx2", "default")]] std::uint32_t quad_lanes_many(const QuadInput* in, std::size_t count,
+                                                                        Interpolation mode, glm::vec3 eye) {
+    std::uint32_t done = 0;
+    for (std::size_t j = 0; j < count; ++j) {
+        LaneValues l;
+        if (!lane_values(*in[j].setup, *in[j].triangle, *in[j].centres, mode, eye, in[j].double_sided, l)) continue;
+        store_lanes(l, false, *in[j].out);
+        done |= 1u << j;
+    }
+    return done;
 }
 
 // The lanes stored straight from their vectors into the batch's arrays: no QuadLanes in between, which would cost

@@ -59,6 +59,20 @@ private:
 bool quad_lanes(const TriangleSetup& s, const TriangleRef& t, const QuadCentres& centres, Interpolation mode,
                 glm::vec3 eye, bool double_sided, QuadLanes& out, bool weights = true);
 
+// One whole quad for quad_lanes_many: quad_lanes' own arguments and where its lanes go.
+struct QuadInput {
+    const TriangleSetup* setup = nullptr;
+    const TriangleRef* triangle = nullptr;
+    const QuadCentres* centres = nullptr;
+    bool double_sided = false;
+    QuadLanes* out = nullptr;
+};
+
+// quad_lanes(*in[j].setup, *in[j].triangle, *in[j].centres, mode, eye, in[j].double_sided, *in[j].out, false) for
+// each j < count (at most 32), bit j of the result its return value: the same bits, in one loop whose quads'
+// chains of divisions and square roots overlap.
+std::uint32_t quad_lanes_many(const QuadInput* in, std::size_t count, Interpolation mode, glm::vec3 eye);
+
 struct FragmentBatch;  // fragment.h
 
 // What the four fragments of a quad share besides their triangle: the quad's top-left pixel (even qx, qy), the

@@ -13,6 +13,7 @@
 #include <catch2/catch.hpp>
 
 #include <atomic>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -87,6 +88,48 @@ TEST_CASE("a quad's fragments four lanes at once are make_fragment's bits", "[ra
     for (int i = 0; i < 40; ++i) compare_quads(scene, random_triangle(rng), mode, n);
     CHECK(n.lanes == 40 * 32 * 32);  // no random triangle is degenerate or has a zero normal
     CHECK(n.mismatches == 0);
+}
+
+TEST_CASE("quad_lanes_many gives each quad quad_lanes' bits and result", "[raster][quad]") {
+    Interpolation mode = GENERATE(Interpolation::perspective, Interpolation::affine);
+    bool double_sided = GENERATE(false, true);
+    std::mt19937 rng(11);
+    std::uniform_int_distribution<int> corner(0, 31);
+    // 32 quads of 8 random triangles, a degenerate one and one with zero normals among them, so that some fail.
+    TriangleRef triangles[10];
+    for (int i = 0; i < 8; ++i) triangles[i] = random_triangle(rng);
+    triangles[8] = triangles[0];
+    triangles[8].corner[2].clip = triangles[8].corner[1].clip = triangles[8].corner[0].clip;
+    triangles[9] = triangles[1];
+    for (ClipVertex& c : triangles[9].corner) c.normal = glm::vec3(0.0f);
+    TriangleSetup setups[10];
+    for (int i = 0; i < 10; ++i) setups[i] = triangle_setup(triangles[i]);
+    const glm::vec3 eye{0.2f, -0.1f, 3.0f};
+    QuadCentres centres[32];
+    QuadLanes many[32], alone[32];
+    QuadInput in[32];
+    std::uint32_t expected = 0;
+    for (int j = 0; j < 32; ++j) {
+        int i = j % 10;
+        centres[j] = quad_centres(2 * corner(rng), 2 * corner(rng), {64, 64});
+        in[j] = {&setups[i], &triangles[i], &centres[j], double_sided, &many[j]};
+        if (quad_lanes(setups[i], triangles[i], centres[j], mode, eye, double_sided, alone[j], false))
+            expected |= 1u << j;
+    }
+    const std::uint32_t done = quad_lanes_many(in, 32, mode, eye);
+    CHECK(done == expected);
+    CHECK(std::popcount(expected) == 32 - 6);  // the degenerate triangle's three quads and the zero normals' three
+    int compared = 0;
+    for (int j = 0; j < 32; ++j) {
+        if (!(done & (1u << j))) continue;
+        ++compared;
+        CHECK(same_bits(&many[j].duv, &alone[j].duv, sizeof alone[j].duv));
+        CHECK(same_bits(many[j].eye_depth, alone[j].eye_depth, sizeof alone[j].eye_depth));
+        CHECK(same_bits(many[j].world, alone[j].world, sizeof alone[j].world));
+        CHECK(same_bits(many[j].normal, alone[j].normal, sizeof alone[j].normal));
+        CHECK(same_bits(many[j].uv, alone[j].uv, sizeof alone[j].uv));
+    }
+    CHECK(compared == 26);
 }
 
 TEST_CASE("a tile's pixel centres are pixel_to_ndc's at every quad, odd edges and odd image sizes included", "[raster][quad]") {

@@ -627,12 +627,18 @@ Image shadow_map_image(const ShadowMap& map, int max_face_size, Image recycled) 
     int step = (size + max_face_size - 1) / max_face_size;  // every step-th texel, so a face fits max_face_size
     int out = (size + step - 1) / step;
     Image image = reuse_image(out * int(map.faces.size()), out, std::move(recycled));  // every pixel written below
-    for (std::size_t f = 0; f < map.faces.size(); ++f)
-        for (int j = 0; j < out; ++j)
-            for (int i = 0; i < out; ++i) {
-                float d = map.faces[f].depth[std::size_t(j * step) * std::size_t(size) + std::size_t(i * step)];
-                image.at(int(f) * out + i, j) = std::isfinite(d) ? glm::vec4(d, d, d, 1.0f) : glm::vec4(0.0f);
+    // Rows in parallel: a 2048² map's image is 16 MB, which one thread would take milliseconds to write.
+    tbb::parallel_for(tbb::blocked_range<int>(0, out, 16), [&](const tbb::blocked_range<int>& rows) {
+        for (std::size_t f = 0; f < map.faces.size(); ++f)
+            for (int j = rows.begin(); j != rows.end(); ++j) {
+                const float* row = map.faces[f].depth.data() + std::size_t(j * step) * std::size_t(size);
+                glm::vec4* pixel = &image.at(int(f) * out, j);
+                for (int i = 0; i < out; ++i) {
+                    float d = row[std::size_t(i * step)];
+                    pixel[i] = std::isfinite(d) ? glm::vec4(d, d, d, 1.0f) : glm::vec4(0.0f);
+                }
             }
+    });
     return image;
 }
 

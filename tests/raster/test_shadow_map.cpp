@@ -111,6 +111,30 @@ TEST_CASE("shadow map: a caster between light and plane shadows the plane under 
     CHECK(dump.at(64, 64).r == Approx(1.9f).epsilon(1e-3));  // the box's top, 1.9 below the light
 }
 
+TEST_CASE("shadow map: its image holds every step-th texel of each face side by side, black where no depth",
+          "[shadow_map]") {
+    Scene s = plane_scene(LightType::point, {0.0f, 4.0f, 0.0f}, {0.0f, -1.0f, 0.0f});
+    s.lights[0].shadow.map_size = 96;
+    raster::ShadowMaps maps = raster::render_shadow_maps(s, 32);
+    const raster::ShadowMap& m = maps.maps[0];
+    REQUIRE(m.faces.size() == 6);
+    Image dump = raster::shadow_map_image(m, 40);  // step 3: 32 texels a side
+    REQUIRE(dump.width == 6 * 32);
+    REQUIRE(dump.height == 32);
+    int finite = 0, mismatches = 0;
+    for (int f = 0; f < 6; ++f)
+        for (int j = 0; j < 32; ++j)
+            for (int i = 0; i < 32; ++i) {
+                float d = m.faces[std::size_t(f)].depth[std::size_t(3 * j) * 96 + std::size_t(3 * i)];
+                glm::vec4 expected = std::isfinite(d) ? glm::vec4(d, d, d, 1.0f) : glm::vec4(0.0f);
+                finite += std::isfinite(d) ? 1 : 0;
+                mismatches += dump.at(32 * f + i, j) == expected ? 0 : 1;
+            }
+    CHECK(mismatches == 0);
+    CHECK(finite > 0);           // the plane below the light is seen by some faces
+    CHECK(finite < 6 * 32 * 32); // and the faces looking up see nothing
+}
+
 TEST_CASE("shadow map: filtered lookups are exactly 0 or 1 away from a shadow's edge and step between at it",
           "[shadow_map]") {
     Scene s = plane_scene(LightType::spot, {0.0f, 4.0f, 0.0f}, {0.0f, -1.0f, 0.0f});

@@ -1,6 +1,7 @@
 #include "raster/quad_fragments.h"
 
 #include "core/lanes4.h"
+#include "core/lanes8.h"
 #include "raster/fragment.h"
 
 #include <immintrin.h>
@@ -113,9 +114,10 @@ struct LaneValues {
     UvDerivatives duv;
 };
 
-// quad_lanes' arithmetic (its contract), into vectors.
-[[gnu::always_inline]] inline bool lane_values(const TriangleSetup& s, const TriangleRef& t, const QuadCentres& centres,
-                                               Interpolation mode, glm::vec3 eye, bool double_sided, LaneValues& out) {
+// quad_lanes' double arithmetic: the varying weights and the eye depth of the quad's lanes. False where the
+// triangle is degenerate in double.
+[[gnu::always_inline]] inline bool weight_lanes(const TriangleSetup& s, const QuadCentres& centres, Interpolation mode,
+                                                f64x4 (&w)[3], f32x4& eye_depth) {
     if (!s.usable()) return false;
     f64x4 nx = {centres.x[0], centres.x[1], centres.x[0], centres.x[1]};
     f64x4 ny = {centres.y[0], centres.y[0], centres.y[1], centres.y[1]};
@@ -128,7 +130,6 @@ struct LaneValues {
     f64x4 q[3] = {bary[0] * s.inv_w.x, bary[1] * s.inv_w.y, bary[2] * s.inv_w.z};
     f64x4 sum = q[0] + q[1] + q[2];
     f64x4 reciprocal = 1.0 / sum;
-    f64x4(&w)[3] = out.w;
     for (int i = 0; i < 3; ++i) w[i] = bary[i];
     if (mode == Interpolation::perspective) {
         i64x4 ahead = sum > 0.0;
@@ -137,15 +138,27 @@ struct LaneValues {
         if (any_lane(overflow))  // varying_weights divides there
             for (int i = 0; i < 3; ++i) w[i] = overflow ? q[i] / sum : w[i];
     }
-    out.eye_depth = __builtin_convertvector(reciprocal, f32x4);
-    f32x4 fw[3] = {__builtin_convertvector(w[0], f32x4), __builtin_convertvector(w[1], f32x4),
-                   __builtin_convertvector(w[2], f32x4)};
+    eye_depth = __builtin_convertvector(reciprocal, f32x4);
+    return true;
+}
+
+// The weights rounded to float, as interpolate does.
+[[gnu::always_inline]] inline void float_weights(const f64x4 (&w)[3], f32x4 (&fw)[3]) {
+    for (int i = 0; i < 3; ++i) fw[i] = __builtin_convertvector(w[i], f32x4);
+}
+
+// quad_lanes' arithmetic (its contract), into vectors.
+[[gnu::always_inline]] inline bool lane_values(const TriangleSetup& s, const TriangleRef& t, const QuadCentres& centres,
+                                               Interpolation mode, glm::vec3 eye, bool double_sided, LaneValues& out) {
+    if (!weight_lanes(s, centres, mode, out.w, out.eye_depth)) return false;
+    f32x4 fw[3];
+    float_weights(out.w, fw);
     const ClipVertex &v0 = t.corner[0], &v1 = t.corner[1], &v2 = t.corner[2];
     out.world = blend(fw, v0.world, v1.world, v2.world);
     out.normal = blend(fw, v0.normal, v1.normal, v2.normal);
     if (!unit_normal(out.normal, out.world, eye, double_sided)) return false;
     out.u = blend(fw, v0.uv.x, v1.uv.x, v2.uv.x), out.v = blend(fw, v0.uv.y, v1.uv.y, v2.uv.y);
-    out.duv = uv_derivatives(w, t);
+    out.duv = uv_derivatives(out.w, t);
     return true;
 }
 
@@ -187,8 +200,10 @@ struct LaneValues {
     return true;
 }
 
-[[gnu::target_clones("avx2", "default")]] std::uint32_t quad_lanes_many(const QuadInput* in, std::size_t count,
-                                                                        Interpolation mode, glm::vec3 eye) {
+namespace {
+
+// quad_lanes_many's loop, one quad at a time in 4 lanes.
+std::uint32_t quad_lanes_each(const QuadInput* in, std::size_t count, Interpolation mode, glm::vec3 eye) {
     std::uint32_t done = 0;
     for (std::size_t j = 0; j < count; ++j) {
         LaneValues l;
@@ -197,6 +212,100 @@ struct LaneValues {
         done |= 1u << j;
     }
     return done;
+}
+
+// Two quads of one triangle side by side in 8 lanes (core/lanes8.h: lanes 0-3 the first quad's, 4-7 the second's):
+// each quad's double arithmetic in 4 lanes (weight_lanes), then the float arithmetic of both (the blends, the unit
+// normal) in 8. Each lane does lane_values' operations in the same order, so the same bits. Built for AVX2 only.
+namespace pair8 {
+
+using lanes8::f32x8, lanes8::i32x8, lanes8::Vec3x8;
+#define RT_PAIR_LANES [[gnu::always_inline, gnu::target("avx2")]] inline
+
+RT_PAIR_LANES f32x8 blend(const f32x8 (&w)[3], float a, float b, float c) { return w[0] * a + w[1] * b + w[2] * c; }
+
+RT_PAIR_LANES Vec3x8 blend(const f32x8 (&w)[3], glm::vec3 a, glm::vec3 b, glm::vec3 c) {
+    return {blend(w, a.x, b.x, c.x), blend(w, a.y, b.y, c.y), blend(w, a.z, b.z, c.z)};
+}
+
+// unit_normal of both quads: bit 0 of the result whether the first quad's lanes all have a usable length, bit 1
+// the second's. A quad without is dropped, so its lanes' values (NaN, say) are read by nothing.
+RT_PAIR_LANES unsigned unit_normals(Vec3x8& n, const Vec3x8& world, glm::vec3 eye, bool double_sided) {
+    f32x8 len2 = lanes8::dot(n, n);
+    i32x8 usable = (len2 > 1e-30f) & ((len2 - len2) == 0.0f);  // the difference is NaN for infinities and NaN
+    unsigned lanes = unsigned(_mm256_movemask_ps(__m256(usable)));
+    unsigned quads = ((lanes & 15u) == 15u ? 1u : 0u) | ((lanes >> 4) == 15u ? 2u : 0u);
+    if (quads == 0) return 0;
+    f32x8 len = lanes8::sqrt_lanes(len2);
+    n = {n.x / len, n.y / len, n.z / len};
+    if (!double_sided) return quads;
+    Vec3x8 to_eye{eye.x - world.x, eye.y - world.y, eye.z - world.z};
+    i32x8 flip = (lanes8::dot(n, to_eye) < 0.0f) & std::int32_t(0x80000000u);
+    n = {f32x8(i32x8(n.x) ^ flip), f32x8(i32x8(n.y) ^ flip), f32x8(i32x8(n.z) ^ flip)};
+    return quads;
+}
+
+RT_PAIR_LANES Vec3x4 low(const Vec3x8& v) { return {lanes8::low(v.x), lanes8::low(v.y), lanes8::low(v.z)}; }
+RT_PAIR_LANES Vec3x4 high(const Vec3x8& v) { return {lanes8::high(v.x), lanes8::high(v.y), lanes8::high(v.z)}; }
+
+// lane_values of quads a and b (centres ca and cb) of one triangle: bit 0 of the result a's return value, bit 1 b's.
+RT_PAIR_LANES unsigned lane_values(const TriangleSetup& s, const TriangleRef& t, const QuadCentres& ca,
+                                   const QuadCentres& cb, Interpolation mode, glm::vec3 eye, bool double_sided,
+                                   LaneValues& a, LaneValues& b) {
+    if (!weight_lanes(s, ca, mode, a.w, a.eye_depth) || !weight_lanes(s, cb, mode, b.w, b.eye_depth)) return 0;
+    f32x4 fa[3], fb[3];
+    float_weights(a.w, fa), float_weights(b.w, fb);
+    const f32x8 fw[3] = {lanes8::join(fa[0], fb[0]), lanes8::join(fa[1], fb[1]), lanes8::join(fa[2], fb[2])};
+    const ClipVertex &v0 = t.corner[0], &v1 = t.corner[1], &v2 = t.corner[2];
+    const Vec3x8 world = blend(fw, v0.world, v1.world, v2.world);
+    Vec3x8 normal = blend(fw, v0.normal, v1.normal, v2.normal);
+    const unsigned quads = unit_normals(normal, world, eye, double_sided);
+    if (quads == 0) return 0;
+    const f32x8 u = blend(fw, v0.uv.x, v1.uv.x, v2.uv.x), v = blend(fw, v0.uv.y, v1.uv.y, v2.uv.y);
+    a.world = low(world), a.normal = low(normal), a.u = lanes8::low(u), a.v = lanes8::low(v);
+    b.world = high(world), b.normal = high(normal), b.u = lanes8::high(u), b.v = lanes8::high(v);
+    if (quads & 1u) a.duv = uv_derivatives(a.w, t);
+    if (quads & 2u) b.duv = uv_derivatives(b.w, t);
+    return quads;
+}
+
+#undef RT_PAIR_LANES
+
+} // namespace pair8
+
+// quad_lanes_many's loop for AVX2: two quads at a time in 8 lanes where they see one triangle (as a run of quads
+// along a row mostly does), else one in 4.
+[[gnu::target("avx2")]] std::uint32_t quad_lanes_pairs(const QuadInput* in, std::size_t count, Interpolation mode,
+                                                      glm::vec3 eye) {
+    std::uint32_t done = 0;
+    for (std::size_t j = 0; j < count;) {
+        const QuadInput& p = in[j];
+        if (j + 1 < count && in[j + 1].triangle == p.triangle && in[j + 1].setup == p.setup &&
+            in[j + 1].double_sided == p.double_sided) {
+            LaneValues a, b;
+            unsigned quads = pair8::lane_values(*p.setup, *p.triangle, *p.centres, *in[j + 1].centres, mode, eye,
+                                                p.double_sided, a, b);
+            if (quads & 1u) store_lanes(a, false, *p.out), done |= 1u << j;
+            if (quads & 2u) store_lanes(b, false, *in[j + 1].out), done |= 1u << (j + 1);
+            j += 2;
+            continue;
+        }
+        LaneValues l;
+        if (lane_values(*p.setup, *p.triangle, *p.centres, mode, eye, p.double_sided, l)) {
+            store_lanes(l, false, *p.out);
+            done |= 1u << j;
+        }
+        ++j;
+    }
+    return done;
+}
+
+} // namespace
+
+std::uint32_t quad_lanes_many(const QuadInput* in, std::size_t count, Interpolation mode, glm::vec3 eye,
+                              int max_lanes) {
+    if (max_lanes >= 8 && lanes8::cpu_has_avx2()) return quad_lanes_pairs(in, count, mode, eye);
+    return quad_lanes_each(in, count, mode, eye);
 }
 
 // The lanes stored straight from their vectors into the batch's arrays: no QuadLanes in between, which would cost

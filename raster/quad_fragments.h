@@ -70,8 +70,10 @@ struct QuadInput {
 
 // quad_lanes(*in[j].setup, *in[j].triangle, *in[j].centres, mode, eye, in[j].double_sided, *in[j].out, false) for
 // each j < count (at most 32), bit j of the result its return value: the same bits, in one loop whose quads'
-// chains of divisions and square roots overlap.
-std::uint32_t quad_lanes_many(const QuadInput* in, std::size_t count, Interpolation mode, glm::vec3 eye);
+// chains of divisions and square roots overlap. With AVX2 (and max_lanes 8), two successive quads of one triangle
+// share 8 lanes for their float arithmetic; max_lanes 4 keeps to one quad at a time (for the tests).
+std::uint32_t quad_lanes_many(const QuadInput* in, std::size_t count, Interpolation mode, glm::vec3 eye,
+                              int max_lanes = 8);
 
 struct FragmentBatch;  // fragment.h
 

@@ -90,12 +90,14 @@ TEST_CASE("a quad's fragments four lanes at once are make_fragment's bits", "[ra
     CHECK(n.mismatches == 0);
 }
 
-TEST_CASE("quad_lanes_many gives each quad quad_lanes' bits and result", "[raster][quad]") {
+TEST_CASE("quad_lanes_many gives each quad quad_lanes' bits and result, in 4 lanes and in pairs of 8", "[raster][quad]") {
     Interpolation mode = GENERATE(Interpolation::perspective, Interpolation::affine);
     bool double_sided = GENERATE(false, true);
+    int max_lanes = GENERATE(4, 8);
     std::mt19937 rng(11);
     std::uniform_int_distribution<int> corner(0, 31);
-    // 32 quads of 8 random triangles, a degenerate one and one with zero normals among them, so that some fail.
+    // 32 quads of 8 random triangles, a degenerate one and one with zero normals among them, so that some fail; in
+    // runs of three quads of one triangle, so that the 8-lane road takes both a pair and a quad alone.
     TriangleRef triangles[10];
     for (int i = 0; i < 8; ++i) triangles[i] = random_triangle(rng);
     triangles[8] = triangles[0];
@@ -110,15 +112,15 @@ TEST_CASE("quad_lanes_many gives each quad quad_lanes' bits and result", "[raste
     QuadInput in[32];
     std::uint32_t expected = 0;
     for (int j = 0; j < 32; ++j) {
-        int i = j % 10;
+        int i = (j / 3) % 10;
         centres[j] = quad_centres(2 * corner(rng), 2 * corner(rng), {64, 64});
         in[j] = {&setups[i], &triangles[i], &centres[j], double_sided, &many[j]};
         if (quad_lanes(setups[i], triangles[i], centres[j], mode, eye, double_sided, alone[j], false))
             expected |= 1u << j;
     }
-    const std::uint32_t done = quad_lanes_many(in, 32, mode, eye);
+    const std::uint32_t done = quad_lanes_many(in, 32, mode, eye, max_lanes);
     CHECK(done == expected);
-    CHECK(std::popcount(expected) == 32 - 6);  // the degenerate triangle's three quads and the zero normals' three
+    CHECK(std::popcount(expected) == 32 - 6);  // the degenerate triangle's run of three quads and the zero normals'
     int compared = 0;
     for (int j = 0; j < 32; ++j) {
         if (!(done & (1u << j))) continue;

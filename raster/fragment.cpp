@@ -343,8 +343,8 @@ bool gather_lanes(const ShadeContext& ctx, int qx, int qy, TriangleId id, unsign
 void gather_pixels(const ShadeContext& ctx, int qx, int qy, TriangleId id, unsigned lanes, QuadCache& quad,
                    FragmentBatch& batch);
 
-// quad_lanes of every pending quad, in one call (quad_lanes_many). A quad that quad_lanes leaves to make_fragment is gathered into
-// the batch instead, as gather_quad would have gathered it, and dropped from the pending ones.
+// quad_lanes of every pending quad, in one call (quad_lanes_many). A quad that quad_lanes leaves to make_fragment is
+// gathered into the batch instead, as gather_quad would have gathered it, and dropped from the pending ones.
 void compute_pending(const ShadeContext& ctx, DirectQuads& direct, QuadCache& quad, FragmentBatch& batch) {
     std::size_t kept = 0;
     QuadInput in[DirectQuads::capacity];

@@ -40,6 +40,9 @@ inline bool cpu_has_avx2() { return __builtin_cpu_supports("avx2"); }
     return _mm256_movemask_ps(__m256(m)) == 255;
 }
 
+// Whether no lane of a comparison's mask is true, as lanes4::no_lane.
+[[gnu::always_inline, gnu::target("avx2")]] inline bool no_lane(i32x8 m) { return _mm256_movemask_ps(__m256(m)) == 0; }
+
 // Lanes 0-3 from a, 4-7 from b.
 [[gnu::always_inline, gnu::target("avx2")]] inline f32x8 join(lanes4::f32x4 a, lanes4::f32x4 b) {
     return __builtin_shufflevector(a, b, 0, 1, 2, 3, 4, 5, 6, 7);

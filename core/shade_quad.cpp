@@ -1,6 +1,7 @@
 #include "core/shade_quad.h"
 
 #include "core/lanes4.h"
+#include "core/lanes8.h"
 #include "core/texture_quad.h"
 
 #include <glm/trigonometric.hpp>
@@ -9,6 +10,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <span>
 
 namespace rt {
 
@@ -28,12 +30,6 @@ using namespace lanes4;
 // errno check per lane.
 [[gnu::always_inline]] inline f32x4 sqrt_lanes(f32x4 v) { return f32x4(_mm_sqrt_ps(__m128(v))); }
 
-
-// glm::normalize per lane: v * (1 / sqrt(v . v)).
-[[gnu::always_inline]] inline Vec3x4 normalize(const Vec3x4& v) {
-    f32x4 inv = 1.0f / sqrt_lanes(dot(v, v));
-    return {v.x * inv, v.y * inv, v.z * inv};
-}
 
 // diffuse * texel k's rgb in lane k: the texels turned into one vector per channel by shuffles (a 4x4 transpose
 // without its fourth row), then one multiplication per channel, where lane-by-lane products cost an extract and
@@ -58,75 +54,6 @@ using namespace lanes4;
     glm::vec4 t[4];
     sample_quad(tex, m.sampler, q.uv, quad_lod(tex, m.sampler, q.duv_dx, q.duv_dy), t);
     return times_texels(m.diffuse, t);
-}
-
-struct Incidence4 {
-    Vec3x4 l;  // unit direction towards the light
-    Vec3x4 E;  // irradiance on a surface facing the light, linear RGB
-};
-
-// shading.cpp spot_factor per lane.
-[[gnu::always_inline]] inline f32x4 spot_factor(const Light& light, const Vec3x4& l) {
-    float cos_outer = std::cos(glm::radians(light.outer_cone_deg));
-    float cos_inner = std::cos(glm::radians(light.inner_cone_deg));
-    glm::vec3 d = light.direction;
-    f32x4 cd = (-l.x) * d.x + (-l.y) * d.y + (-l.z) * d.z;
-    f32x4 t = (cd - cos_outer) / std::max(cos_inner - cos_outer, 1e-4f);
-    t = t < 0.0f ? splat(0.0f) : (1.0f < t ? splat(1.0f) : t);  // std::clamp(t, 0, 1)
-    return t * t;
-}
-
-// shading.cpp incidence per lane.
-[[gnu::always_inline]] inline Incidence4 incidence(const Light& light, const Vec3x4& p) {
-    glm::vec3 radiance = light.intensity * light.color;
-    if (light.type == LightType::directional) return {splat(-light.direction), splat(radiance)};
-    Vec3x4 d{light.position.x - p.x, light.position.y - p.y, light.position.z - p.z};
-    f32x4 dist2 = dot(d, d);
-    dist2 = dist2 < 1e-12f ? splat(1e-12f) : dist2;  // std::max(dist2, 1e-12f)
-    f32x4 len = sqrt_lanes(dist2);
-    Vec3x4 l{d.x / len, d.y / len, d.z / len};
-    f32x4 s = (light.type == LightType::spot ? spot_factor(light, l) : splat(1.0f)) / dist2;
-    return {l, {radiance.x * s, radiance.y * s, radiance.z * s}};
-}
-
-// shading.cpp specular_term per lane; the power only in the `lit` lanes (the others are not added).
-[[gnu::always_inline]] inline Vec3x4 specular_term(const Material& m, bool specular, const Vec3x4& n,
-                                                  const Vec3x4& l, const Vec3x4& v, i32x4 lit) {
-    if (!specular) return splat(glm::vec3(0.0f));
-    Vec3x4 h = normalize({l.x + v.x, l.y + v.y, l.z + v.z});
-    f32x4 n_dot_h = dot(n, h);
-    f32x4 base = 0.0f < n_dot_h ? n_dot_h : splat(0.0f);  // std::max(0.0f, n . h)
-    f32x4 power = splat(0.0f);
-    for (int k = 0; k < 4; ++k)
-        if (lit[k]) power[k] = std::pow(base[k], m.shininess);
-    return {m.specular.x * power, m.specular.y * power, m.specular.z * power};
-}
-
-// Light i's visibility factors of the four points.
-[[gnu::always_inline]] inline f32x4 visibility_of(std::span<const float> light_visibility, std::size_t lights,
-                                                 std::size_t i) {
-    if (light_visibility.empty()) return splat(1.0f);
-    f32x4 v;
-    for (std::size_t k = 0; k < 4; ++k) v[k] = light_visibility[k * lights + i];
-    return v;
-}
-
-// color += visibility * E * (k_d max(0, n.l) + specular) in the lanes where shade() adds light i; `specular`
-// whether m has a specular colour (else v is not read).
-[[gnu::always_inline]] inline void add_light(const Scene& scene, const Material& m, bool specular, std::size_t i,
-                                             f32x4 visibility,
-                                             const Vec3x4& p, const Vec3x4& n, const Vec3x4& v, const Vec3x4& kd,
-                                             Vec3x4& color) {
-    i32x4 lit = ~(visibility <= 0.0f);  // shade() skips a light where visibility <= 0, and then where n.l <= 0
-    if (no_lane(lit)) return;
-    Incidence4 in = incidence(scene.lights[i], p);
-    f32x4 n_dot_l = dot(n, in.l);
-    lit &= ~(n_dot_l <= 0.0f);
-    if (no_lane(lit)) return;
-    Vec3x4 s = specular_term(m, specular, n, in.l, v, lit);
-    color.x = lit ? color.x + (visibility * in.E.x) * (kd.x * n_dot_l + s.x) : color.x;
-    color.y = lit ? color.y + (visibility * in.E.y) * (kd.y * n_dot_l + s.y) : color.y;
-    color.z = lit ? color.z + (visibility * in.E.z) * (kd.z * n_dot_l + s.z) : color.z;
 }
 
 // color += shading.cpp projector_light (15.4) per lane: each projector a point light whose radiant colour is
@@ -157,19 +84,39 @@ struct Incidence4 {
     color = {color.x + kd.x * sum.x, color.y + kd.y * sum.y, color.z + kd.z * sum.z};
 }
 
+// The lighting in 4 lanes (one quad) and in 8 (two quads of one material, for AVX2).
+namespace light4 {
+using F = f32x4;
+using I = i32x4;
+using V = Vec3x4;
+constexpr int width = 4;
+#define RT_LIGHT_LANES [[gnu::always_inline]] inline
+#include "core/light_lanes.inc"
+#undef RT_LIGHT_LANES
+} // namespace light4
+
+namespace light8 {
+using F = lanes8::f32x8;
+using I = lanes8::i32x8;
+using V = lanes8::Vec3x8;
+constexpr int width = 8;
+#define RT_LIGHT_LANES [[gnu::always_inline, gnu::target("avx2")]] inline
+using lanes8::dot;
+using lanes8::no_lane;
+using lanes8::sqrt_lanes;
+RT_LIGHT_LANES F splat(float v) { return lanes8::splat8(v); }
+RT_LIGHT_LANES V splat(glm::vec3 v) { return {splat(v.x), splat(v.y), splat(v.z)}; }
+#include "core/light_lanes.inc"
+#undef RT_LIGHT_LANES
+} // namespace light8
+
 // shade()'s ambient, lights and (where `projected` is not empty) projector light at four points of material m
 // with diffuse colours kd.
 [[gnu::always_inline]] inline void light_lanes(const Scene& scene, const Material& m, const Vec3x4& kd,
                                                const Vec3x4& p, const Vec3x4& n, const Vec3x4& eye,
                                                std::span<const float> light_visibility, glm::vec3 (&out)[4],
                                                std::span<const glm::vec3> projected = {}) {
-    const bool specular = m.specular != glm::vec3(0.0f);  // else, as in shade(), no view direction is needed
-    Vec3x4 v = specular ? normalize({eye.x - p.x, eye.y - p.y, eye.z - p.z}) : splat(glm::vec3(0.0f));
-    glm::vec3 a = scene.ambient;
-    Vec3x4 color{a.x * kd.x, a.y * kd.y, a.z * kd.z};
-    std::size_t lights = scene.lights.size();
-    for (std::size_t i = 0; i < lights; ++i)
-        add_light(scene, m, specular, i, visibility_of(light_visibility, lights, i), p, n, v, kd, color);
+    Vec3x4 color = light4::ambient_and_lights(scene, m, kd, p, n, eye, light_visibility);
     if (!projected.empty()) add_projector_light(scene, projected, p, n, kd, color);
     store_vec3s(out, color);
 }
@@ -194,6 +141,20 @@ struct Incidence4 {
     return times_texels(m.diffuse, t);
 }
 
+// shade_quad_pair() in 8 lanes, a's points in lanes 0-3 and b's in 4-7: each quad's texture lookup at its own lod,
+// then the lighting of both at once.
+[[gnu::target("avx2")]] void shade_quad_pair8(const Scene& scene, const SurfaceQuad& a, const SurfaceQuad& b,
+                                              glm::vec3 eye, std::span<const float> light_visibility,
+                                              glm::vec3 (&out_a)[4], glm::vec3 (&out_b)[4]) {
+    const Material& m = scene.materials[std::size_t(a.material)];
+    const Vec3x4 kd_a = albedo(scene, m, a), kd_b = albedo(scene, m, b);  // first, as in shade_quad
+    const lanes8::Vec3x8 colour = light8::ambient_and_lights(
+        scene, m, lanes8::join(kd_a, kd_b), lanes8::load_vec3s(a.position, b.position),
+        lanes8::load_vec3s(a.normal, b.normal), light8::splat(eye), light_visibility);
+    store_vec3s(out_a, {lanes8::low(colour.x), lanes8::low(colour.y), lanes8::low(colour.z)});
+    store_vec3s(out_b, {lanes8::high(colour.x), lanes8::high(colour.y), lanes8::high(colour.z)});
+}
+
 } // namespace
 
 // Built for AVX2 and for baseline x86-64, picked at load time by the CPU (AVX2 without FMA: no operation is
@@ -205,6 +166,16 @@ struct Incidence4 {
     const Vec3x4 kd = albedo(scene, m, q);  // first: the points are loaded after the texture lookup's call, not
                                             // held in registers the call may overwrite (spilled and reloaded)
     light_lanes(scene, m, kd, load_vec3s(q.position), load_vec3s(q.normal), splat(eye), light_visibility, out);
+}
+
+void shade_quad_pair(const Scene& scene, const SurfaceQuad& a, const SurfaceQuad& b, glm::vec3 eye,
+                     std::span<const float> light_visibility, glm::vec3 (&out_a)[4], glm::vec3 (&out_b)[4],
+                     int max_lanes) {
+    if (max_lanes >= 8 && lanes8::cpu_has_avx2())
+        return shade_quad_pair8(scene, a, b, eye, light_visibility, out_a, out_b);
+    const std::size_t half = light_visibility.size() / 2;  // a's points' factors, then b's
+    shade_quad(scene, a, eye, light_visibility.first(half), out_a);
+    shade_quad(scene, b, eye, light_visibility.subspan(half), out_b);
 }
 
 void shade_points(const Scene& scene, const SurfacePoint* const (&points)[4], glm::vec3 eye,

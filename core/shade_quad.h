@@ -33,6 +33,15 @@ struct SurfaceQuad {
 void shade_quad(const Scene& scene, const SurfaceQuad& q, glm::vec3 eye, std::span<const float> light_visibility,
                 glm::vec3 (&out)[4]);
 
+// shade_quad() of two quads a and b of one material (a.material == b.material), to the bit: out_a[k] for a's point
+// k, out_b[k] for b's. light_visibility holds a's factors as shade_quad() reads them, then b's (b's point k's at
+// (4 + k) * lights), or is empty. Where the CPU has AVX2 and max_lanes >= 8, the lighting of both quads goes in 8
+// lanes (two quads a vector, as llvmpipe's 8-wide fragment code); max_lanes 4 calls shade_quad() twice (the tests
+// compare the two).
+void shade_quad_pair(const Scene& scene, const SurfaceQuad& a, const SurfaceQuad& b, glm::vec3 eye,
+                     std::span<const float> light_visibility, glm::vec3 (&out_a)[4], glm::vec3 (&out_b)[4],
+                     int max_lanes = 8);
+
 // out[k] = shade(scene, *points[k], eye, its light visibilities) without projector light, for four points of one
 // material seen from one eye, each with its own uv, footprint and lod (the truth's hits): the four texture lookups
 // batched (texture_quad.h sample_four) and the lighting in 4-lane vectors, to the bit. light_visibility as for

@@ -385,19 +385,33 @@ void shade_pending(const ShadeContext& ctx, DirectQuads& direct, QuadCache& quad
                                         std::span<float>(direct.visibility).first(direct.count * per_quad));
     }
     const OutputChannels out = direct.out;  // a copy: the compiler need not reload it after each store
-    for (std::size_t j = 0; j < direct.count; ++j) {
+    auto surface = [&](std::size_t j) {
         const QuadLanes& q = direct.pending[j].q;
-        const QuadStamp& stamp = direct.pending[j].stamp;
-        std::span<const float> visibility;
-        if (shadows) visibility = std::span<const float>(direct.visibility).subspan(j * per_quad, per_quad);
-        SurfaceQuad points{q.world, q.normal, q.uv, q.duv.dx, q.duv.dy, stamp.material};
-        glm::vec3 colour[4];
-        shade_quad(ctx.scene, points, ctx.view.eye, visibility, colour);
-        write_quad_rgba(out, stamp.qx, stamp.qy, colour);
-        if (out.depth)
-            for (int k = 0; k < 4; ++k)
-                write_aovs(out, std::ptrdiff_t(stamp.qy + (k >> 1)) * out.row_stride + stamp.qx + (k & 1),
-                           q.eye_depth[k], q.normal[k], stamp.object_id, q.uv[k]);
+        return SurfaceQuad{q.world, q.normal, q.uv, q.duv.dx, q.duv.dy, direct.pending[j].stamp.material};
+    };
+    auto visibility = [&](std::size_t j, std::size_t quads) {  // of quads j .. j + quads - 1
+        return shadows ? std::span<const float>(direct.visibility).subspan(j * per_quad, quads * per_quad)
+                       : std::span<const float>();
+    };
+    for (std::size_t j = 0; j < direct.count;) {
+        glm::vec3 colour[2][4];
+        // Two successive quads of one material (most are of one triangle) shaded at once, in 8 lanes with AVX2.
+        const std::size_t quads =
+            j + 1 < direct.count && direct.pending[j + 1].stamp.material == direct.pending[j].stamp.material ? 2 : 1;
+        if (quads == 2)
+            shade_quad_pair(ctx.scene, surface(j), surface(j + 1), ctx.view.eye, visibility(j, 2), colour[0],
+                            colour[1]);
+        else
+            shade_quad(ctx.scene, surface(j), ctx.view.eye, visibility(j, 1), colour[0]);
+        for (std::size_t h = 0; h < quads; ++h, ++j) {
+            const QuadLanes& q = direct.pending[j].q;
+            const QuadStamp& stamp = direct.pending[j].stamp;
+            write_quad_rgba(out, stamp.qx, stamp.qy, colour[h]);
+            if (out.depth)
+                for (int k = 0; k < 4; ++k)
+                    write_aovs(out, std::ptrdiff_t(stamp.qy + (k >> 1)) * out.row_stride + stamp.qx + (k & 1),
+                               q.eye_depth[k], q.normal[k], stamp.object_id, q.uv[k]);
+        }
     }
     direct.shaded += 4 * direct.count;
     direct.count = 0;

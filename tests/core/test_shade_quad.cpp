@@ -9,6 +9,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -277,6 +278,38 @@ TEST_CASE("shade_quad gives shade()'s bits in every lane", "[core][shading]") {
         }
     }
     CHECK(compared == 800);
+    CHECK(differing == 0);
+}
+
+TEST_CASE("shade_quad_pair gives shade()'s bits in every lane of both quads, in 8 lanes and in 4", "[core][shading]") {
+    Scene scene = lit_scene();
+    glm::vec3 eye(0.0f, 4.0f, 5.0f);
+    std::mt19937 rng(9);
+    std::uniform_int_distribution<int> pick(0, 3);
+    const float factors[] = {0.0f, 0.25f, 1.0f, -0.5f};
+    const std::size_t lights = scene.lights.size();
+    int compared = 0, differing = 0;
+    for (int max_lanes : {8, 4})
+        for (int round = 0; round < 200; ++round) {
+            // Both materials (with and without specular and texture); each quad at its own lod.
+            QuadPoints a = random_quad(rng, round % 2), b = random_quad(rng, round % 2);
+            std::vector<float> visibility(8 * lights);  // a's points' factors, then b's
+            for (float& v : visibility) v = factors[pick(rng)];
+            if (round % 7 == 0)  // every light hidden from a's points: lanes 0-3 add nothing, 4-7 do
+                std::fill(visibility.begin(), visibility.begin() + std::ptrdiff_t(4 * lights), 0.0f);
+            bool all_visible = round % 5 == 0;  // an empty span: no shadow effect
+            std::span<const float> vis = all_visible ? std::span<const float>() : std::span<const float>(visibility);
+            glm::vec3 out_a[4], out_b[4];
+            shade_quad_pair(scene, a.view(), b.view(), eye, vis, out_a, out_b, max_lanes);
+            for (int k = 0; k < 8; ++k, ++compared) {
+                const QuadPoints& q = k < 4 ? a : b;
+                const int i = k % 4;
+                SurfacePoint p{q.position[i], q.normal[i], q.uv[i], q.duv_dx, q.duv_dy, q.material, 0};
+                std::span<const float> own = all_visible ? vis : vis.subspan(std::size_t(k) * lights, lights);
+                if (!same_bits(k < 4 ? out_a[i] : out_b[i], shade(scene, p, eye, own))) ++differing;
+            }
+        }
+    CHECK(compared == 2 * 200 * 8);
     CHECK(differing == 0);
 }
 

@@ -325,6 +325,10 @@ struct DirectQuads {
     std::vector<float>& visibility;  // capacity * 4 * lights
     Pending pending[capacity];
     TriangleSetup setups[capacity];  // of the pending quads' triangles, one per run of quads of one triangle
+    // shade_pending's arguments for quad_lanes_many and the shadows' evaluator, kept here: as locals, each flush
+    // zeroed all sixteen of each (their default member initialisers) before filling `count`.
+    QuadInput inputs[capacity];
+    QuadPoints points[capacity];
     TriangleId last_id = 0;          // the triangle of setups[setup_count - 1]
     std::size_t count = 0, setup_count = 0;
     std::uint64_t shaded = 0;
@@ -347,7 +351,7 @@ void gather_pixels(const ShadeContext& ctx, int qx, int qy, TriangleId id, unsig
 // gathered into the batch instead, as gather_quad would have gathered it, and dropped from the pending ones.
 void compute_pending(const ShadeContext& ctx, DirectQuads& direct, QuadCache& quad, FragmentBatch& batch) {
     std::size_t kept = 0;
-    QuadInput in[DirectQuads::capacity];
+    QuadInput* in = direct.inputs;
     for (std::size_t j = 0; j < direct.count; ++j) {
         DirectQuads::Pending& p = direct.pending[j];
         in[j] = {&direct.setups[p.setup], p.triangle, &p.centres, p.double_sided, &p.q};
@@ -378,7 +382,7 @@ void shade_pending(const ShadeContext& ctx, DirectQuads& direct, QuadCache& quad
         static constexpr float ones[4] = {1.0f, 1.0f, 1.0f, 1.0f};
         for (std::size_t i = 0; i < direct.count * per_quad; i += 4)  // preset to 1, four at a time
             std::memcpy(direct.visibility.data() + i, ones, sizeof ones);
-        QuadPoints points[DirectQuads::capacity];  // every pending quad in one call: quad j's at j * per_quad
+        QuadPoints* points = direct.points;  // every pending quad in one call: quad j's at j * per_quad
         for (std::size_t j = 0; j < direct.count; ++j)
             points[j] = {direct.pending[j].q.world, direct.pending[j].q.normal};
         ctx.evaluators.light_visibility(std::span<const QuadPoints>(points, direct.count),
@@ -652,7 +656,7 @@ std::uint64_t shade_tile(const ShadeContext& ctx, const PixelRect& rect, const V
         return shade_batch(ctx, out, scratch);
     }
     scratch.quad_visibility.resize(DirectQuads::capacity * 4 * ctx.scene.lights.size());
-    DirectQuads direct{out, scratch.quad_visibility, {}, {}};
+    DirectQuads direct{out, scratch.quad_visibility, {}, {}, {}, {}};
     gather_tile_direct(ctx, rect, vis, scratch.batch, &direct);
     return direct.shaded + shade_batch(ctx, out, scratch);
 }

@@ -254,19 +254,25 @@ QuadPoints random_quad(std::mt19937& rng, int material) {
     return q;
 }
 
+// n light visibility factors, each none, a quarter, all or a negative one (which shade() takes as none), seeded.
+std::vector<float> random_visibility(std::mt19937& rng, std::size_t n) {
+    static constexpr float factors[] = {0.0f, 0.25f, 1.0f, -0.5f};
+    std::uniform_int_distribution<int> pick(0, 3);
+    std::vector<float> visibility(n);
+    for (float& v : visibility) v = factors[pick(rng)];
+    return visibility;
+}
+
 } // namespace
 
 TEST_CASE("shade_quad gives shade()'s bits in every lane", "[core][shading]") {
     Scene scene = lit_scene();
     glm::vec3 eye(0.0f, 4.0f, 5.0f);
     std::mt19937 rng(7);
-    std::uniform_int_distribution<int> pick(0, 3);
-    const float factors[] = {0.0f, 0.25f, 1.0f, -0.5f};
     int compared = 0, differing = 0;
     for (int round = 0; round < 200; ++round) {
         QuadPoints q = random_quad(rng, round % 2);
-        std::vector<float> visibility(4 * scene.lights.size());
-        for (float& v : visibility) v = factors[pick(rng)];
+        std::vector<float> visibility = random_visibility(rng, 4 * scene.lights.size());
         bool all_visible = round % 5 == 0;  // an empty span: no shadow effect
         std::span<const float> vis = all_visible ? std::span<const float>() : std::span<const float>(visibility);
         glm::vec3 out[4];
@@ -285,16 +291,13 @@ TEST_CASE("shade_quad_pair gives shade()'s bits in every lane of both quads, in 
     Scene scene = lit_scene();
     glm::vec3 eye(0.0f, 4.0f, 5.0f);
     std::mt19937 rng(9);
-    std::uniform_int_distribution<int> pick(0, 3);
-    const float factors[] = {0.0f, 0.25f, 1.0f, -0.5f};
     const std::size_t lights = scene.lights.size();
     int compared = 0, differing = 0;
     for (int max_lanes : {8, 4})
         for (int round = 0; round < 200; ++round) {
             // Both materials (with and without specular and texture); each quad at its own lod.
             QuadPoints a = random_quad(rng, round % 2), b = random_quad(rng, round % 2);
-            std::vector<float> visibility(8 * lights);  // a's points' factors, then b's
-            for (float& v : visibility) v = factors[pick(rng)];
+            std::vector<float> visibility = random_visibility(rng, 8 * lights);  // a's points' factors, then b's
             if (round % 7 == 0)  // every light hidden from a's points: lanes 0-3 add nothing, 4-7 do
                 std::fill(visibility.begin(), visibility.begin() + std::ptrdiff_t(4 * lights), 0.0f);
             bool all_visible = round % 5 == 0;  // an empty span: no shadow effect
@@ -317,9 +320,7 @@ TEST_CASE("shade_points gives shade()'s bits in every lane, each point with its 
     Scene scene = lit_scene();
     glm::vec3 eye(0.0f, 4.0f, 5.0f);
     std::mt19937 rng(11);
-    std::uniform_int_distribution<int> pick(0, 3);
     std::uniform_real_distribution<float> d(-1.0f, 1.0f);
-    const float factors[] = {0.0f, 0.25f, 1.0f, -0.5f};
     int compared = 0, differing = 0;
     for (int round = 0; round < 300; ++round) {
         QuadPoints q = random_quad(rng, round % 2);
@@ -330,8 +331,7 @@ TEST_CASE("shade_points gives shade()'s bits in every lane, each point with its 
             if (round % 3 == 0) p[k].diffuse_lod = texture_lod(scene.textures[0], p[k].duv_dx, p[k].duv_dy);
             p[k].footprint_mean = round % 7 == 0;  // the reference filter: each point's own mean
         }
-        std::vector<float> visibility(4 * scene.lights.size());
-        for (float& v : visibility) v = factors[pick(rng)];
+        std::vector<float> visibility = random_visibility(rng, 4 * scene.lights.size());
         bool all_visible = round % 5 == 0;
         std::span<const float> vis = all_visible ? std::span<const float>() : std::span<const float>(visibility);
         const SurfacePoint* points[4] = {&p[0], &p[1], &p[2], &p[3]};
@@ -358,7 +358,6 @@ TEST_CASE("shade_points with projector light gives shade()'s bits in every lane,
     std::mt19937 rng(13);
     std::uniform_int_distribution<int> pick(0, 3);
     std::uniform_real_distribution<float> d(-1.0f, 1.0f), texel(0.0f, 1.0f);
-    const float factors[] = {0.0f, 0.25f, 1.0f, -0.5f};
     int compared = 0, differing = 0, projector_lit = 0;
     for (int round = 0; round < 300; ++round) {
         QuadPoints q = random_quad(rng, round % 2);
@@ -368,8 +367,7 @@ TEST_CASE("shade_points with projector light gives shade()'s bits in every lane,
             p[k] = {q.position[k], q.normal[k], q.uv[k], q.duv_dx, q.duv_dy, q.material, 0};
             eyes[k] = {3.0f * d(rng), 4.0f, 5.0f * d(rng)};
         }
-        std::vector<float> visibility(4 * scene.lights.size());
-        for (float& v : visibility) v = factors[pick(rng)];
+        std::vector<float> visibility = random_visibility(rng, 4 * scene.lights.size());
         std::vector<glm::vec3> projected(4 * projectors);  // black in about a third of the entries: no light
         for (glm::vec3& t : projected) t = pick(rng) == 0 ? glm::vec3(0.0f) : glm::vec3(texel(rng), texel(rng), texel(rng));
         const SurfacePoint* points[4] = {&p[0], &p[1], &p[2], &p[3]};

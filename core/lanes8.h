@@ -69,6 +69,15 @@ inline bool cpu_has_avx2() { return __builtin_cpu_supports("avx2"); }
     return __builtin_shufflevector(v, v, 4, 5, 6, 7);
 }
 
+// The first quad's points (lanes 0-3) and the second's (4-7) of v, as 4-lane vectors.
+[[gnu::always_inline, gnu::target("avx2")]] inline lanes4::Vec3x4 low(const Vec3x8& v) {
+    return {low(v.x), low(v.y), low(v.z)};
+}
+
+[[gnu::always_inline, gnu::target("avx2")]] inline lanes4::Vec3x4 high(const Vec3x8& v) {
+    return {high(v.x), high(v.y), high(v.z)};
+}
+
 // std::sqrt of each lane (correctly rounded, as std::sqrt and lanes4's _mm_sqrt_ps).
 [[gnu::always_inline, gnu::target("avx2")]] inline f32x8 sqrt_lanes(f32x8 v) {
     return f32x8(_mm256_sqrt_ps(__m256(v)));

@@ -151,8 +151,8 @@ RT_LIGHT_LANES V splat(glm::vec3 v) { return {splat(v.x), splat(v.y), splat(v.z)
     const lanes8::Vec3x8 colour = light8::ambient_and_lights(
         scene, m, lanes8::join(kd_a, kd_b), lanes8::load_vec3s(a.position, b.position),
         lanes8::load_vec3s(a.normal, b.normal), light8::splat(eye), light_visibility);
-    store_vec3s(out_a, {lanes8::low(colour.x), lanes8::low(colour.y), lanes8::low(colour.z)});
-    store_vec3s(out_b, {lanes8::high(colour.x), lanes8::high(colour.y), lanes8::high(colour.z)});
+    store_vec3s(out_a, lanes8::low(colour));
+    store_vec3s(out_b, lanes8::high(colour));
 }
 
 } // namespace

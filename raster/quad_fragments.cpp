@@ -245,9 +245,6 @@ RT_PAIR_LANES unsigned unit_normals(Vec3x8& n, const Vec3x8& world, glm::vec3 ey
     return quads;
 }
 
-RT_PAIR_LANES Vec3x4 low(const Vec3x8& v) { return {lanes8::low(v.x), lanes8::low(v.y), lanes8::low(v.z)}; }
-RT_PAIR_LANES Vec3x4 high(const Vec3x8& v) { return {lanes8::high(v.x), lanes8::high(v.y), lanes8::high(v.z)}; }
-
 // lane_values of quads a and b (centres ca and cb) of one triangle: bit 0 of the result a's return value, bit 1 b's.
 RT_PAIR_LANES unsigned lane_values(const TriangleSetup& s, const TriangleRef& t, const QuadCentres& ca,
                                    const QuadCentres& cb, Interpolation mode, glm::vec3 eye, bool double_sided,
@@ -262,8 +259,8 @@ RT_PAIR_LANES unsigned lane_values(const TriangleSetup& s, const TriangleRef& t,
     const unsigned quads = unit_normals(normal, world, eye, double_sided);
     if (quads == 0) return 0;
     const f32x8 u = blend(fw, v0.uv.x, v1.uv.x, v2.uv.x), v = blend(fw, v0.uv.y, v1.uv.y, v2.uv.y);
-    a.world = low(world), a.normal = low(normal), a.u = lanes8::low(u), a.v = lanes8::low(v);
-    b.world = high(world), b.normal = high(normal), b.u = lanes8::high(u), b.v = lanes8::high(v);
+    a.world = lanes8::low(world), a.normal = lanes8::low(normal), a.u = lanes8::low(u), a.v = lanes8::low(v);
+    b.world = lanes8::high(world), b.normal = lanes8::high(normal), b.u = lanes8::high(u), b.v = lanes8::high(v);
     if (quads & 1u) a.duv = uv_derivatives(a.w, t);
     if (quads & 2u) b.duv = uv_derivatives(b.w, t);
     return quads;
